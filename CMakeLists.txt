@@ -1,0 +1,151 @@
+cmake_minimum_required(VERSION 3.16)
+project(treward LANGUAGES C CXX)
+
+# ---------------------------------------------------------------------------------------------
+# Build settings: release-grade by default (optimised, warnings on).
+# ---------------------------------------------------------------------------------------------
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+# Native tuning is opt-in: binaries must run on any x86-64 box CI or a user has.
+option(TREWARD_NATIVE "Compile with -march=native" OFF)
+if(TREWARD_NATIVE)
+  add_compile_options(-march=native)
+else()
+  # AVX2/FMA are baseline on every x86-64 machine this project targets; fall back if absent.
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag("-mavx2 -mfma" TREWARD_HAS_AVX2)
+  if(TREWARD_HAS_AVX2 AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+    add_compile_options(-mavx2 -mfma)
+  endif()
+endif()
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+find_package(catkin REQUIRED COMPONENTS
+  roscpp rosbag std_msgs sensor_msgs nav_msgs geometry_msgs tf2 tf2_ros message_generation)
+find_package(Eigen3 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(mujoco REQUIRED)
+find_package(Threads REQUIRED)
+find_package(Boost REQUIRED)
+
+add_message_files(DIRECTORY msg FILES
+  Monomial.msg RewardModel.msg RewardStamped.msg State.msg Trajectory.msg FeatureSelection.msg)
+add_service_files(DIRECTORY srv FILES
+  SelectFeatures.srv AmendWeights.srv GetRewardModel.srv SaveRewardModel.srv)
+generate_messages(DEPENDENCIES std_msgs)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES treward_core treward_rl treward_sim treward_learn treward_ros
+  CATKIN_DEPENDS roscpp rosbag std_msgs sensor_msgs nav_msgs geometry_msgs tf2 tf2_ros message_runtime
+  DEPENDS EIGEN3)
+
+# Where the MJCF models live in the source tree; the installed path is tried first at run time.
+add_compile_definitions(
+  TREWARD_SOURCE_MODEL_DIR="${PROJECT_SOURCE_DIR}/models"
+  TREWARD_INSTALL_MODEL_DIR="${CMAKE_INSTALL_PREFIX}/${CATKIN_PACKAGE_SHARE_DESTINATION}/models")
+
+# ---------------------------------------------------------------------------------------------
+# Layers. Each layer is one library built from every .cpp in its folder.
+#   core: Eigen + std only.  rl: core.  sim: MuJoCo.  ros: roscpp/rosbag/tf2 + the others.
+# ---------------------------------------------------------------------------------------------
+# treward_layer(NAME DEPS...): library treward_NAME from every .cpp in src/NAME.
+set(TREWARD_LIBS "")
+macro(treward_layer name)
+  file(GLOB _src CONFIGURE_DEPENDS src/${name}/*.cpp)
+  if(_src)
+    add_library(treward_${name} ${_src})
+    set(VIS_${name} PUBLIC)
+  else()  # header-only (or not written yet)
+    add_library(treward_${name} INTERFACE)
+    set(VIS_${name} INTERFACE)
+  endif()
+  target_include_directories(treward_${name} ${VIS_${name}} include)
+  target_link_libraries(treward_${name} ${VIS_${name}} ${ARGN})
+  list(APPEND TREWARD_LIBS treward_${name})
+endmacro()
+
+treward_layer(core yaml-cpp Threads::Threads)
+target_include_directories(treward_core SYSTEM ${VIS_core} ${EIGEN3_INCLUDE_DIR} ${Boost_INCLUDE_DIRS})
+treward_layer(rl treward_core)
+treward_layer(sim treward_core mujoco::mujoco Threads::Threads)
+# learn: loops that join rl and sim (SAC training on a task, rollouts, IRL, evaluation)
+treward_layer(learn treward_core treward_rl treward_sim)
+treward_layer(ros treward_learn ${catkin_LIBRARIES})
+target_include_directories(treward_ros SYSTEM ${VIS_ros} ${catkin_INCLUDE_DIRS})
+add_dependencies(treward_ros ${PROJECT_NAME}_generate_messages_cpp)
+# Generated message headers live in the devel space.
+target_include_directories(treward_ros ${VIS_ros} ${CATKIN_DEVEL_PREFIX}/${CATKIN_GLOBAL_INCLUDE_DESTINATION})
+
+# ---------------------------------------------------------------------------------------------
+# Executables: one per file in src/nodes (ROS nodes), and the offline `treward` tool whose
+# sub-commands live in src/tools.
+# ---------------------------------------------------------------------------------------------
+file(GLOB TREWARD_NODE_SRC CONFIGURE_DEPENDS src/nodes/*.cpp)
+set(TREWARD_NODES "")
+foreach(src ${TREWARD_NODE_SRC})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} treward_ros)
+  list(APPEND TREWARD_NODES ${name})
+endforeach()
+
+file(GLOB TREWARD_TOOL_SRC CONFIGURE_DEPENDS src/tools/*.cpp)
+if(TREWARD_TOOL_SRC)
+  add_executable(treward_tool ${TREWARD_TOOL_SRC})
+  set_target_properties(treward_tool PROPERTIES OUTPUT_NAME treward)
+  target_link_libraries(treward_tool treward_ros)
+  list(APPEND TREWARD_NODES treward_tool)
+endif()
+
+file(GLOB TREWARD_BENCH_SRC CONFIGURE_DEPENDS bench/*.cpp)
+foreach(src ${TREWARD_BENCH_SRC})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} treward_learn)
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/lib/${PROJECT_NAME})
+endforeach()
+
+install(TARGETS ${TREWARD_LIBS} ${TREWARD_NODES}
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/treward/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(DIRECTORY launch config models rviz data DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+file(GLOB TREWARD_PY_SCRIPTS scripts/*.py)
+catkin_install_python(PROGRAMS ${TREWARD_PY_SCRIPTS} DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+# ---------------------------------------------------------------------------------------------
+# Tests: one gtest binary per ROS-free layer (every .cpp in test/<layer>), rostests for nodes.
+# ---------------------------------------------------------------------------------------------
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  foreach(layer core rl sim learn)
+    file(GLOB TEST_SRC CONFIGURE_DEPENDS test/${layer}/*.cpp)
+    if(TEST_SRC)
+      catkin_add_gtest(test_${layer} ${TEST_SRC} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/test
+        TIMEOUT 900)
+      target_link_libraries(test_${layer} treward_${layer})
+      target_compile_definitions(test_${layer} PRIVATE
+        TREWARD_TEST_DIR="${PROJECT_SOURCE_DIR}/test")
+    endif()
+  endforeach()
+  # rostest node tests: every test/ros/*.test; C++ test nodes are test/ros/<name>_node.cpp
+  file(GLOB ROSTEST_NODE_SRC CONFIGURE_DEPENDS test/ros/*_node.cpp)
+  foreach(src ${ROSTEST_NODE_SRC})
+    get_filename_component(name ${src} NAME_WE)
+    add_rostest_gtest(${name}_gtest test/ros/${name}.test ${src})
+    target_link_libraries(${name}_gtest treward_ros ${GTEST_LIBRARIES})
+    add_dependencies(${name}_gtest ${TREWARD_NODES})
+  endforeach()
+  file(GLOB ROSTEST_PY CONFIGURE_DEPENDS test/ros/*_py.test)
+  foreach(t ${ROSTEST_PY})
+    file(RELATIVE_PATH rel ${PROJECT_SOURCE_DIR} ${t})
+    add_rostest(${rel} DEPENDENCIES ${TREWARD_NODES})
+  endforeach()
+endif()

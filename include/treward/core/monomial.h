@@ -1,0 +1,103 @@
+#pragma once
+/// @file monomial.h
+/// @brief Monomials of the normalized state, candidate sets, and a batch evaluator that shares
+///        partial products between monomials.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "treward/core/types.h"
+
+namespace treward::core {
+
+/// @brief One monomial prod_j z[index[j]]^power[j] of the normalized state z.
+///
+/// Canonical form: @c index strictly increasing, every @c power >= 1. Two monomials are equal
+/// when their canonical forms are.
+struct Monomial {
+  std::vector<uint16_t> index;  ///< state dimensions, strictly increasing
+  std::vector<uint16_t> power;  ///< exponent per index, >= 1
+
+  /// Total degree (sum of powers).
+  int degree() const;
+  /// @brief Build from a multiset of state indices, e.g. {0, 0, 11} -> z0^2 * z11.
+  /// @throw std::invalid_argument if @p factors is empty or holds a negative index.
+  static Monomial fromFactors(std::vector<int> factors);
+  /// The monomial as a sorted multiset of indices ({0, 0, 11} for z0^2 * z11).
+  std::vector<int> factors() const;
+  /// @brief Readable form with state names, e.g. "rootx_vel*rooty^2". Names are taken from
+  ///        @p names when it covers the index, "s<i>" otherwise.
+  std::string expr(const std::vector<std::string>& names) const;
+  /// Value at the normalized state @p z (length > max index). No allocation.
+  double evaluate(const double* z) const;
+
+  bool operator==(const Monomial& o) const { return index == o.index && power == o.power; }
+  bool operator!=(const Monomial& o) const { return !(*this == o); }
+};
+
+/// @brief Check canonical form and that every index is < @p dim.
+/// @throw std::invalid_argument with a message naming the offending entry.
+void validateMonomial(const Monomial& m, int dim);
+
+/// @brief Parse a monomial written with state names or s<i>, e.g. "rootx_vel*rooty^2",
+///        "s8*s8*s0", "z3^2". Whitespace is ignored; repeated factors are merged.
+/// @throw std::invalid_argument naming the unknown name or the malformed part.
+Monomial parseMonomial(const std::string& text, const std::vector<std::string>& names);
+
+/// Default state names s0, s1, ..., s<dim-1>.
+std::vector<std::string> defaultStateNames(int dim);
+
+/// @brief Number of monomials of degree 1..max_degree in @p dim variables
+///        (combinations with replacement): 363 / 1139 / 4059 for dim 11 / 17 / 27 at degree 3.
+std::size_t candidateCount(int dim, int max_degree);
+
+/// @brief All monomials of degree 1..@p max_degree in @p dim variables.
+///
+/// Order (documented, stable): by degree, then lexicographically by the sorted factor list.
+/// For dim = 3, degree 2: z0, z1, z2, z0^2, z0*z1, z0*z2, z1^2, z1*z2, z2^2.
+/// @throw std::invalid_argument if dim < 1 or max_degree < 1.
+std::vector<Monomial> candidateMonomials(int dim, int max_degree);
+
+/// @brief Evaluates a fixed list of monomials on normalized states, sharing partial products.
+///
+/// The monomials are arranged in a prefix tree over their sorted factor lists: every node is
+/// its parent times one z component, so each distinct prefix is multiplied once. For the full
+/// degree-3 candidate set this is one multiplication per candidate.
+class FeatureEvaluator {
+ public:
+  FeatureEvaluator() = default;
+  /// @throw std::invalid_argument if a monomial is invalid for @p dim (see validateMonomial()).
+  FeatureEvaluator(const std::vector<Monomial>& monomials, int dim);
+
+  int dim() const { return dim_; }
+  int numFeatures() const { return num_features_; }
+
+  /// @brief phi for one normalized state: @p z has dim() values, @p phi receives
+  ///        numFeatures() values. Uses a per-thread scratch buffer; no allocation once warm.
+  void evaluate(const double* z, double* phi) const;
+
+  /// @brief phi for many normalized states. @p z is n x dim (row-major); @p phi is resized to
+  ///        n x numFeatures (column-major, so each feature is a contiguous column).
+  ///        Scratch is reused across calls on the same thread (no allocation once warm).
+  void evaluateBatch(const Eigen::Ref<const RowMatrixXd>& z, Eigen::MatrixXd& phi) const;
+
+  /// @brief Sum over rows of phi(z): the feature expectation (sum form) of a block of states,
+  ///        accumulated into @p sums (numFeatures() values) with row weights @p w (nullptr = 1).
+  void accumulateBatch(const Eigen::Ref<const RowMatrixXd>& z, const double* w,
+                       double* sums) const;
+
+ private:
+  struct Node {
+    int parent;  ///< -1: root (value = z[var])
+    int var;     ///< state component multiplied in
+    int slot;    ///< output feature index, or -1 for an internal-only node
+  };
+  int dim_ = 0;
+  int num_features_ = 0;
+  std::vector<Node> nodes_;         ///< topological order: parents before children
+  std::vector<int> feature_node_;   ///< node of each feature (features may repeat)
+};
+
+}  // namespace treward::core

@@ -1,0 +1,116 @@
+#pragma once
+/// @file reward_model.h
+/// @brief The transparent reward R(s) = sum_k theta_k * phi_k(z(s)): evaluation, per-term
+///        contributions, readable expressions, amendment, YAML persistence.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "treward/core/monomial.h"
+#include "treward/core/normalizer.h"
+#include "treward/core/types.h"
+
+namespace treward::core {
+
+/// @brief A request to change weights of existing terms (mirrors treward/AmendWeights).
+///
+/// Terms are addressed by @c index or by @c expr (exactly one of the two is non-empty); new
+/// values come from @c weight (absolute) or @c scale (factor on the current weight), with one
+/// value per addressed term.
+struct Amendment {
+  std::vector<uint32_t> index;
+  std::vector<std::string> expr;
+  std::vector<double> weight;
+  std::vector<double> scale;
+};
+
+/// @brief Transparent reward model.
+///
+/// Evaluation is the one code path used by the simulator loop, the reward_server node and the
+/// evaluation tools.
+class RewardModel {
+ public:
+  RewardModel() = default;
+  /// @brief Build and validate a model.
+  /// @param task        free text, e.g. "half_cheetah"
+  /// @param state_names one per state dimension; empty = s0, s1, ...
+  /// @param normalizer  z = (s - offset) / scale, dimension = state dimension
+  /// @param monomials   the terms' monomials
+  /// @param weights     one weight per monomial
+  /// @throw std::invalid_argument when dimensions disagree, a name is empty or repeated, a
+  ///        weight is not finite, or a monomial is invalid (the message names the term).
+  RewardModel(std::string task, std::vector<std::string> state_names, Normalizer normalizer,
+              std::vector<Monomial> monomials, Eigen::VectorXd weights);
+
+  const std::string& task() const { return task_; }
+  const std::vector<std::string>& stateNames() const { return state_names_; }
+  const Normalizer& normalizer() const { return normalizer_; }
+  const std::vector<Monomial>& monomials() const { return monomials_; }
+  const Eigen::VectorXd& weights() const { return weights_; }
+  const FeatureEvaluator& features() const { return evaluator_; }
+  int dim() const { return normalizer_.dim(); }
+  int numTerms() const { return static_cast<int>(monomials_.size()); }
+  uint32_t revision() const { return revision_; }
+  void setRevision(uint32_t r) { revision_ = r; }
+
+  /// @brief Replace all weights.
+  /// @throw std::invalid_argument if the size differs from numTerms() or a value is not finite.
+  void setWeights(const Eigen::VectorXd& weights);
+
+  /// R(s) for one raw state of dim() values. No allocation once warm.
+  double evaluate(const double* s) const;
+  /// R(s) for one raw state. @throw std::invalid_argument if the size is not dim().
+  double evaluate(const Eigen::Ref<const Eigen::VectorXd>& s) const;
+  /// @brief Per-term contributions weight_k * phi_k(z(s)) into @p term_values (numTerms()
+  ///        values); returns their sum R(s). No allocation once warm.
+  double evaluateTerms(const double* s, double* term_values) const;
+  /// phi(z(s)) for one raw state into @p phi (numTerms() values). No allocation once warm.
+  void featuresOf(const double* s, double* phi) const;
+  /// @brief phi(z(s)) for many raw states (n x dim, row-major) into @p phi (n x numTerms,
+  ///        column-major).
+  void featuresBatch(const Eigen::Ref<const RowMatrixXd>& states, Eigen::MatrixXd& phi) const;
+  /// R(s) for many raw states (n x dim).
+  Eigen::VectorXd evaluateBatch(const Eigen::Ref<const RowMatrixXd>& states) const;
+
+  /// Readable monomial of term @p k with the model's state names.
+  std::string termExpr(int k) const;
+  /// @brief Whole reward, e.g. "1.59*rootx_vel - 0.83*rooty*bthigh_vel", weights printed with
+  ///        @p precision significant digits.
+  std::string expression(int precision = 3) const;
+  /// Index of the term whose monomial equals @p expr parsed with the state names; -1 if none.
+  /// @throw std::invalid_argument if @p expr does not parse.
+  int findTerm(const std::string& expr) const;
+
+  /// @brief Apply an amendment all-or-nothing.
+  /// @return a one-line description of what changed
+  /// @throw std::invalid_argument naming the problem (empty request, both or neither of
+  ///        index/expr, both or neither of weight/scale, length mismatch, unknown index or
+  ///        expression, non-finite value, a term addressed twice); the model is then unchanged.
+  std::string amend(const Amendment& a);
+
+ private:
+  std::string task_;
+  std::vector<std::string> state_names_;
+  Normalizer normalizer_;
+  std::vector<Monomial> monomials_;
+  Eigen::VectorXd weights_;
+  FeatureEvaluator evaluator_;
+  uint32_t revision_ = 0;
+};
+
+/// @brief Save as YAML (atomic write: temp file + rename).
+/// @throw std::runtime_error naming the path on I/O failure.
+void saveRewardModelYaml(const RewardModel& model, const std::string& path);
+/// YAML text of a model (what saveRewardModelYaml writes).
+std::string rewardModelToYaml(const RewardModel& model);
+/// @brief Load and validate a YAML reward model.
+/// @throw std::runtime_error "<path>: <yaml path>: <problem>" for the first problem found
+///        (missing key, wrong type, dimension mismatch, non-finite number, power < 1, index out
+///        of range, repeated name, bad scale).
+RewardModel loadRewardModelYaml(const std::string& path);
+/// Same as loadRewardModelYaml on YAML text; @p source names the text in messages.
+RewardModel rewardModelFromYaml(const std::string& text, const std::string& source);
+
+}  // namespace treward::core

@@ -1,0 +1,15 @@
+# Source this file to get a working treward ROS shell:   source scripts/env.sh
+# Puts Debian's /usr/bin first (a pyenv python3 may shadow the ROS modules) and sources the
+# catkin workspace that scripts/setup builds.
+_treward_root="$(cd "$(dirname "${BASH_SOURCE[0]:-$0}")/.." && pwd)"
+export TREWARD_ROOT="${_treward_root}"
+export TREWARD_WS="${TREWARD_WS:-${_treward_root}/.ws}"
+export PATH="/usr/bin:/bin:${PATH}"
+if [ -f "${TREWARD_WS}/devel/setup.bash" ]; then
+  # shellcheck disable=SC1091
+  source "${TREWARD_WS}/devel/setup.bash"
+else
+  echo "treward: no workspace at ${TREWARD_WS} yet; run ./scripts/setup first" >&2
+fi
+export ROS_HOME="${ROS_HOME:-${HOME:-/tmp}/.ros}"
+unset _treward_root
