@@ -26,7 +26,7 @@ endif()
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
 find_package(catkin REQUIRED COMPONENTS
-  roscpp rosbag std_msgs sensor_msgs nav_msgs geometry_msgs tf2 tf2_ros message_generation)
+  roscpp rosbag std_msgs sensor_msgs nav_msgs geometry_msgs visualization_msgs tf2 tf2_ros message_generation)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(mujoco REQUIRED)
@@ -42,7 +42,7 @@ generate_messages(DEPENDENCIES std_msgs)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES treward_core treward_rl treward_sim treward_learn treward_ros
-  CATKIN_DEPENDS roscpp rosbag std_msgs sensor_msgs nav_msgs geometry_msgs tf2 tf2_ros message_runtime
+  CATKIN_DEPENDS roscpp rosbag std_msgs sensor_msgs nav_msgs geometry_msgs visualization_msgs tf2 tf2_ros message_runtime
   DEPENDS EIGEN3)
 
 # Where the MJCF models live in the source tree; the installed path is tried first at run time.
