@@ -94,6 +94,9 @@ class FeatureEvaluator {
     int var;     ///< state component multiplied in
     int slot;    ///< output feature index, or -1 for an internal-only node
   };
+  /// Per-thread n x (dim + nodes) scratch holding z and every node's value for each row.
+  const Eigen::MatrixXd& nodeValues(const Eigen::Ref<const RowMatrixXd>& z) const;
+
   int dim_ = 0;
   int num_features_ = 0;
   std::vector<Node> nodes_;         ///< topological order: parents before children

@@ -1,0 +1,399 @@
+#include "treward/core/reward_model.h"
+
+#include <cmath>
+#include <iomanip>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include <yaml-cpp/yaml.h>
+
+#include "treward/core/io.h"
+
+namespace treward::core {
+
+RewardModel::RewardModel(std::string task, std::vector<std::string> state_names,
+                         Normalizer normalizer, std::vector<Monomial> monomials,
+                         Eigen::VectorXd weights)
+    : task_(std::move(task)),
+      state_names_(std::move(state_names)),
+      normalizer_(std::move(normalizer)),
+      monomials_(std::move(monomials)) {
+  const int d = normalizer_.dim();
+  if (d < 1) throw std::invalid_argument("reward model: state dimension must be >= 1");
+  if (state_names_.empty()) state_names_ = defaultStateNames(d);
+  if (static_cast<int>(state_names_.size()) != d)
+    throw std::invalid_argument("reward model: " + std::to_string(state_names_.size()) +
+                                " state names for " + std::to_string(d) + " state dimensions");
+  std::set<std::string> seen;
+  for (std::size_t i = 0; i < state_names_.size(); ++i) {
+    const std::string& n = state_names_[i];
+    if (n.empty()) throw std::invalid_argument("reward model: state_names[" + std::to_string(i) + "] is empty");
+    if (n.find_first_of("*^+- \t") != std::string::npos)
+      throw std::invalid_argument("reward model: state_names[" + std::to_string(i) + "] = '" + n +
+                                  "' contains one of '*^+- '");
+    if (!seen.insert(n).second)
+      throw std::invalid_argument("reward model: state name '" + n + "' is repeated");
+  }
+  evaluator_ = FeatureEvaluator(monomials_, d);  // validates every monomial
+  std::set<std::pair<std::vector<uint16_t>, std::vector<uint16_t>>> uniq;
+  for (std::size_t k = 0; k < monomials_.size(); ++k)
+    if (!uniq.insert({monomials_[k].index, monomials_[k].power}).second)
+      throw std::invalid_argument("reward model: term " + std::to_string(k) + " (" +
+                                  monomials_[k].expr(state_names_) + ") is repeated");
+  setWeights(weights);
+}
+
+void RewardModel::setWeights(const Eigen::VectorXd& weights) {
+  if (weights.size() != numTerms())
+    throw std::invalid_argument("reward model: " + std::to_string(weights.size()) +
+                                " weights for " + std::to_string(numTerms()) + " terms");
+  for (int k = 0; k < weights.size(); ++k)
+    if (!std::isfinite(weights[k]))
+      throw std::invalid_argument("reward model: weight of term " + std::to_string(k) +
+                                  " is not finite");
+  weights_ = weights;
+}
+
+namespace {
+thread_local std::vector<double> tl_z;
+thread_local std::vector<double> tl_phi;
+}  // namespace
+
+void RewardModel::featuresOf(const double* s, double* phi) const {
+  auto& z = tl_z;
+  if (z.size() < static_cast<std::size_t>(dim())) z.resize(dim());
+  normalizer_.apply(s, z.data());
+  evaluator_.evaluate(z.data(), phi);
+}
+
+double RewardModel::evaluate(const double* s) const {
+  auto& phi = tl_phi;
+  if (phi.size() < static_cast<std::size_t>(numTerms())) phi.resize(numTerms());
+  featuresOf(s, phi.data());
+  double r = 0.0;
+  for (int k = 0; k < numTerms(); ++k) r += weights_[k] * phi[k];
+  return r;
+}
+
+double RewardModel::evaluate(const Eigen::Ref<const Eigen::VectorXd>& s) const {
+  if (s.size() != dim())
+    throw std::invalid_argument("reward model: state has " + std::to_string(s.size()) +
+                                " values, expected " + std::to_string(dim()));
+  const Eigen::VectorXd copy = s;  // Ref may be strided
+  return evaluate(copy.data());
+}
+
+double RewardModel::evaluateTerms(const double* s, double* term_values) const {
+  featuresOf(s, term_values);
+  double r = 0.0;
+  for (int k = 0; k < numTerms(); ++k) {
+    term_values[k] *= weights_[k];
+    r += term_values[k];
+  }
+  return r;
+}
+
+void RewardModel::featuresBatch(const Eigen::Ref<const RowMatrixXd>& states,
+                                Eigen::MatrixXd& phi) const {
+  RowMatrixXd z;
+  normalizer_.applyRows(states, z);
+  evaluator_.evaluateBatch(z, phi);
+}
+
+Eigen::VectorXd RewardModel::evaluateBatch(const Eigen::Ref<const RowMatrixXd>& states) const {
+  Eigen::MatrixXd phi;
+  featuresBatch(states, phi);
+  return phi * weights_;
+}
+
+std::string RewardModel::termExpr(int k) const { return monomials_.at(k).expr(state_names_); }
+
+std::string RewardModel::expression(int precision) const {
+  if (monomials_.empty()) return "0";
+  std::ostringstream os;
+  os << std::setprecision(precision);
+  for (int k = 0; k < numTerms(); ++k) {
+    const double w = weights_[k];
+    if (k == 0)
+      os << (w < 0 ? "-" : "");
+    else
+      os << (w < 0 ? " - " : " + ");
+    os << std::abs(w) << "*" << termExpr(k);
+  }
+  return os.str();
+}
+
+int RewardModel::findTerm(const std::string& expr) const {
+  const Monomial m = parseMonomial(expr, state_names_);
+  for (int k = 0; k < numTerms(); ++k)
+    if (monomials_[k] == m) return k;
+  return -1;
+}
+
+std::string RewardModel::amend(const Amendment& a) {
+  const bool by_index = !a.index.empty(), by_expr = !a.expr.empty();
+  const bool set_w = !a.weight.empty(), scale_w = !a.scale.empty();
+  if (!by_index && !by_expr && !set_w && !scale_w)
+    throw std::invalid_argument("empty request: give index[] or expr[], and weight[] or scale[]");
+  if (by_index == by_expr)
+    throw std::invalid_argument(by_index ? "give index[] or expr[], not both"
+                                         : "no term addressed: give index[] or expr[]");
+  if (set_w == scale_w)
+    throw std::invalid_argument(set_w ? "give weight[] or scale[], not both"
+                                      : "no new value: give weight[] or scale[]");
+  const std::size_t n = by_index ? a.index.size() : a.expr.size();
+  const std::vector<double>& vals = set_w ? a.weight : a.scale;
+  if (vals.size() != n)
+    throw std::invalid_argument(std::string(by_index ? "index[]" : "expr[]") + " has " +
+                                std::to_string(n) + " entries but " +
+                                (set_w ? "weight[]" : "scale[]") + " has " +
+                                std::to_string(vals.size()));
+  std::vector<int> terms(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (by_index) {
+      if (a.index[i] >= static_cast<uint32_t>(numTerms()))
+        throw std::invalid_argument("index[" + std::to_string(i) + "] = " +
+                                    std::to_string(a.index[i]) + " is out of range (model has " +
+                                    std::to_string(numTerms()) + " terms, 0.." +
+                                    std::to_string(numTerms() - 1) + ")");
+      terms[i] = static_cast<int>(a.index[i]);
+    } else {
+      int k;
+      try {
+        k = findTerm(a.expr[i]);
+      } catch (const std::invalid_argument& e) {
+        throw std::invalid_argument("expr[" + std::to_string(i) + "]: " + e.what());
+      }
+      if (k < 0)
+        throw std::invalid_argument("expr[" + std::to_string(i) + "] = '" + a.expr[i] +
+                                    "' is not a term of the model (terms: " +
+                                    [this] {
+                                      std::string t;
+                                      for (int j = 0; j < numTerms(); ++j)
+                                        t += (j ? ", " : "") + termExpr(j);
+                                      return t;
+                                    }() + ")");
+      terms[i] = k;
+    }
+    if (!std::isfinite(vals[i]))
+      throw std::invalid_argument(std::string(set_w ? "weight[" : "scale[") + std::to_string(i) +
+                                  "] is not finite");
+    for (std::size_t j = 0; j < i; ++j)
+      if (terms[j] == terms[i])
+        throw std::invalid_argument("term " + std::to_string(terms[i]) + " (" +
+                                    termExpr(terms[i]) + ") is addressed twice");
+  }
+  Eigen::VectorXd w = weights_;
+  std::ostringstream msg;
+  msg << std::setprecision(6);
+  for (std::size_t i = 0; i < n; ++i) {
+    const int k = terms[i];
+    const double before = w[k];
+    w[k] = set_w ? vals[i] : w[k] * vals[i];
+    if (!std::isfinite(w[k]))
+      throw std::invalid_argument("new weight of term " + std::to_string(k) + " is not finite");
+    msg << (i ? "; " : "") << termExpr(k) << ": " << before << " -> " << w[k];
+  }
+  weights_ = w;
+  return msg.str();
+}
+
+// ------------------------------------------------------------------------------------------
+// YAML
+// ------------------------------------------------------------------------------------------
+
+std::string rewardModelToYaml(const RewardModel& m) {
+  YAML::Emitter out;
+  out.SetDoublePrecision(17);
+  out << YAML::Comment("treward reward model: R(s) = sum_k weight_k * prod_j z[index_j]^power_j,"
+                       " z = (s - offset) / scale");
+  out << YAML::BeginMap;
+  out << YAML::Key << "task" << YAML::Value << m.task();
+  out << YAML::Key << "revision" << YAML::Value << m.revision();
+  out << YAML::Key << "expression" << YAML::Value << m.expression(4);
+  out << YAML::Key << "state_names" << YAML::Value << YAML::Flow << m.stateNames();
+  out << YAML::Key << "normalizer" << YAML::Value << YAML::BeginMap;
+  const auto vec = [](const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); };
+  out << YAML::Key << "offset" << YAML::Value << YAML::Flow << vec(m.normalizer().offset());
+  out << YAML::Key << "scale" << YAML::Value << YAML::Flow << vec(m.normalizer().scale());
+  out << YAML::EndMap;
+  out << YAML::Key << "terms" << YAML::Value << YAML::BeginSeq;
+  for (int k = 0; k < m.numTerms(); ++k) {
+    const Monomial& mono = m.monomials()[k];
+    out << YAML::BeginMap;
+    out << YAML::Key << "expr" << YAML::Value << m.termExpr(k);
+    out << YAML::Key << "weight" << YAML::Value << m.weights()[k];
+    out << YAML::Key << "index" << YAML::Value << YAML::Flow
+        << std::vector<int>(mono.index.begin(), mono.index.end());
+    out << YAML::Key << "power" << YAML::Value << YAML::Flow
+        << std::vector<int>(mono.power.begin(), mono.power.end());
+    out << YAML::EndMap;
+  }
+  out << YAML::EndSeq << YAML::EndMap;
+  return std::string(out.c_str()) + "\n";
+}
+
+void saveRewardModelYaml(const RewardModel& model, const std::string& path) {
+  writeFileAtomic(path, rewardModelToYaml(model));
+}
+
+namespace {
+
+struct YamlError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+[[noreturn]] void fail(const std::string& where, const std::string& what) {
+  throw YamlError(where + ": " + what);
+}
+
+double finiteNumber(const YAML::Node& n, const std::string& where) {
+  if (!n.IsScalar()) fail(where, "expected a number");
+  double v;
+  try {
+    v = n.as<double>();
+  } catch (const YAML::Exception&) {
+    fail(where, "'" + n.Scalar() + "' is not a number");
+  }
+  if (!std::isfinite(v)) fail(where, "must be finite, got " + n.Scalar());
+  return v;
+}
+
+long integer(const YAML::Node& n, const std::string& where) {
+  if (!n.IsScalar()) fail(where, "expected an integer");
+  try {
+    return n.as<long>();
+  } catch (const YAML::Exception&) {
+    fail(where, "'" + n.Scalar() + "' is not an integer");
+  }
+}
+
+std::vector<double> numberList(const YAML::Node& n, const std::string& where) {
+  if (!n) fail(where, "missing");
+  if (!n.IsSequence()) fail(where, "expected a list of numbers");
+  std::vector<double> v;
+  for (std::size_t i = 0; i < n.size(); ++i)
+    v.push_back(finiteNumber(n[i], where + "[" + std::to_string(i) + "]"));
+  return v;
+}
+
+}  // namespace
+
+RewardModel rewardModelFromYaml(const std::string& text, const std::string& source) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw std::runtime_error(source + ": not valid YAML: " + e.what());
+  }
+  try {
+    if (!root.IsMap()) fail(source, "top level must be a mapping with task, state_names, normalizer, terms");
+    const std::string task = root["task"] ? root["task"].as<std::string>() : std::string();
+    const YAML::Node norm = root["normalizer"];
+    if (!norm || !norm.IsMap()) fail(source + ": normalizer", "missing (needs offset and scale lists)");
+    const std::vector<double> off = numberList(norm["offset"], source + ": normalizer.offset");
+    const std::vector<double> sc = numberList(norm["scale"], source + ": normalizer.scale");
+    if (off.empty()) fail(source + ": normalizer.offset", "must not be empty");
+    if (sc.size() != off.size())
+      fail(source + ": normalizer.scale", "has " + std::to_string(sc.size()) +
+                                              " values but offset has " + std::to_string(off.size()));
+    for (std::size_t i = 0; i < sc.size(); ++i)
+      if (sc[i] <= 0) fail(source + ": normalizer.scale[" + std::to_string(i) + "]", "must be > 0");
+    const int d = static_cast<int>(off.size());
+    std::vector<std::string> names;
+    if (root["state_names"]) {
+      const YAML::Node sn = root["state_names"];
+      if (!sn.IsSequence()) fail(source + ": state_names", "expected a list of names");
+      if (static_cast<int>(sn.size()) != d)
+        fail(source + ": state_names", "has " + std::to_string(sn.size()) + " names but the normalizer has " +
+                                           std::to_string(d) + " dimensions");
+      for (std::size_t i = 0; i < sn.size(); ++i) {
+        if (!sn[i].IsScalar() || sn[i].Scalar().empty())
+          fail(source + ": state_names[" + std::to_string(i) + "]", "expected a non-empty name");
+        names.push_back(sn[i].Scalar());
+      }
+    } else {
+      names = defaultStateNames(d);
+    }
+    const YAML::Node terms = root["terms"];
+    if (!terms) fail(source + ": terms", "missing");
+    if (!terms.IsSequence()) fail(source + ": terms", "expected a list of terms");
+    std::vector<Monomial> monos;
+    Eigen::VectorXd w(static_cast<Eigen::Index>(terms.size()));
+    for (std::size_t k = 0; k < terms.size(); ++k) {
+      const std::string where = source + ": terms[" + std::to_string(k) + "]";
+      const YAML::Node t = terms[k];
+      if (!t.IsMap()) fail(where, "expected a mapping with weight and index/power (or expr)");
+      if (!t["weight"]) fail(where + ".weight", "missing");
+      w[static_cast<Eigen::Index>(k)] = finiteNumber(t["weight"], where + ".weight");
+      Monomial m;
+      if (t["index"] || t["power"]) {
+        if (!t["index"] || !t["index"].IsSequence()) fail(where + ".index", "missing or not a list");
+        if (!t["power"] || !t["power"].IsSequence()) fail(where + ".power", "missing or not a list");
+        if (t["index"].size() != t["power"].size())
+          fail(where, "index has " + std::to_string(t["index"].size()) + " entries but power has " +
+                          std::to_string(t["power"].size()));
+        if (t["index"].size() == 0) fail(where + ".index", "must not be empty");
+        for (std::size_t j = 0; j < t["index"].size(); ++j) {
+          const std::string wi = where + ".index[" + std::to_string(j) + "]";
+          const std::string wp = where + ".power[" + std::to_string(j) + "]";
+          const long i = integer(t["index"][j], wi);
+          const long p = integer(t["power"][j], wp);
+          if (i < 0 || i >= d)
+            fail(wi, std::to_string(i) + " is out of range for " + std::to_string(d) + " state dimensions");
+          if (p < 1) fail(wp, std::to_string(p) + " must be >= 1");
+          if (p > 64) fail(wp, std::to_string(p) + " is larger than 64");
+          if (!m.index.empty() && i <= m.index.back())
+            fail(wi, "indices must be strictly increasing");
+          m.index.push_back(static_cast<uint16_t>(i));
+          m.power.push_back(static_cast<uint16_t>(p));
+        }
+        if (t["expr"]) {
+          Monomial from_expr;
+          try {
+            from_expr = parseMonomial(t["expr"].as<std::string>(), names);
+          } catch (const std::invalid_argument& e) {
+            fail(where + ".expr", e.what());
+          }
+          if (from_expr != m)
+            fail(where + ".expr", "'" + t["expr"].as<std::string>() + "' does not match index/power (" +
+                                      m.expr(names) + ")");
+        }
+      } else if (t["expr"]) {
+        try {
+          m = parseMonomial(t["expr"].as<std::string>(), names);
+        } catch (const std::invalid_argument& e) {
+          fail(where + ".expr", e.what());
+        }
+      } else {
+        fail(where, "needs index and power (or expr)");
+      }
+      monos.push_back(m);
+    }
+    RewardModel model;
+    try {
+      model = RewardModel(task, names, Normalizer(Eigen::Map<const Eigen::VectorXd>(off.data(), d),
+                                                  Eigen::Map<const Eigen::VectorXd>(sc.data(), d)),
+                          monos, w);
+    } catch (const std::invalid_argument& e) {
+      fail(source, e.what());
+    }
+    if (root["revision"]) {
+      const long r = integer(root["revision"], source + ": revision");
+      if (r < 0) fail(source + ": revision", "must be >= 0");
+      model.setRevision(static_cast<uint32_t>(r));
+    }
+    return model;
+  } catch (const YamlError& e) {
+    throw std::runtime_error(e.what());
+  } catch (const YAML::Exception& e) {
+    throw std::runtime_error(source + ": " + e.what());
+  }
+}
+
+RewardModel loadRewardModelYaml(const std::string& path) {
+  return rewardModelFromYaml(readFile(path), path);
+}
+
+}  // namespace treward::core
