@@ -1,0 +1,63 @@
+#pragma once
+/// @file reward_server.h
+/// @brief The reward_server node: serves R(s) of the current RewardModel on /reward, accepts
+///        newer models from a learner, and lets people amend, inspect and save the model.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <ros/ros.h>
+#include <treward/AmendWeights.h>
+#include <treward/GetRewardModel.h>
+#include <treward/RewardModel.h>
+#include <treward/RewardStamped.h>
+#include <treward/SaveRewardModel.h>
+#include <treward/State.h>
+
+#include "treward/core/reward_model.h"
+
+namespace treward {
+
+/// @brief ROS wrapper around core::RewardModel.
+///
+/// Parameters (private): `model_file` (YAML, optional), `state_topic` (default "state"),
+/// `model_topic` (default "reward_model", a learner's latched RewardModel), `queue_size`
+/// (default 2000 states: 2 s at 1 kHz). Publishes `reward` (RewardStamped) and the served model
+/// latched on `~reward_model`; services `~amend_weights`, `~get_reward_model`,
+/// `~save_reward_model`. Never throws out of a callback.
+class RewardServer {
+ public:
+  /// @brief Read parameters, load the model file if given, advertise everything.
+  /// @throw std::runtime_error on invalid parameters or an unreadable model_file (the node's
+  ///        main() reports it and exits non-zero).
+  RewardServer(ros::NodeHandle& nh, ros::NodeHandle& pnh);
+
+ private:
+  struct Params {
+    std::string model_file;
+    std::string state_topic;
+    std::string model_topic;
+    int queue_size;
+  };
+  static Params loadParams(ros::NodeHandle& pnh);
+
+  void onState(const treward::State::ConstPtr& msg);
+  void onModel(const treward::RewardModel::ConstPtr& msg);
+  bool onAmend(treward::AmendWeights::Request& req, treward::AmendWeights::Response& res);
+  bool onGet(treward::GetRewardModel::Request& req, treward::GetRewardModel::Response& res);
+  bool onSave(treward::SaveRewardModel::Request& req, treward::SaveRewardModel::Response& res);
+  /// Install @p model as the served one (revision + 1) and publish it latched.
+  void serve(core::RewardModel model, const std::string& why);
+
+  Params params_;
+  std::optional<core::RewardModel> model_;
+  uint32_t served_revision_ = 0;
+  std::optional<uint32_t> learner_revision_;
+  std::vector<double> term_values_;
+  treward::RewardStamped reward_msg_;
+  ros::Publisher reward_pub_, model_pub_;
+  ros::Subscriber state_sub_, model_sub_;
+  ros::ServiceServer amend_srv_, get_srv_, save_srv_;
+};
+
+}  // namespace treward

@@ -1,0 +1,14 @@
+<!-- Serve a transparent reward model on /reward.
+     roslaunch treward serve_reward.launch model:=/path/reward.yaml state_topic:=/half_cheetah/state
+     Then: rostopic echo /reward ; rosservice call /reward_server/amend_weights ... -->
+<launch>
+  <arg name="model" default="$(find treward)/config/examples/half_cheetah_reward.yaml"
+       doc="reward model YAML (treward save format)"/>
+  <arg name="state_topic" default="state" doc="treward/State topic to evaluate"/>
+  <arg name="model_topic" default="reward_model" doc="latched RewardModel topic of a learner (newer revisions replace the model)"/>
+  <node pkg="treward" type="reward_server" name="reward_server" output="screen">
+    <param name="model_file" value="$(arg model)"/>
+    <param name="state_topic" value="$(arg state_topic)"/>
+    <param name="model_topic" value="$(arg model_topic)"/>
+  </node>
+</launch>

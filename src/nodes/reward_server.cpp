@@ -1,0 +1,17 @@
+// reward_server: serves R(s) of a transparent reward model on /reward.
+#include <ros/ros.h>
+
+#include "treward/ros/reward_server.h"
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "reward_server");
+  ros::NodeHandle nh, pnh("~");
+  try {
+    treward::RewardServer server(nh, pnh);
+    ros::spin();
+  } catch (const std::exception& e) {
+    ROS_FATAL("reward_server: %s", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,86 @@
+#include "treward/ros/conversions.h"
+
+#include <stdexcept>
+
+#include <ros/time.h>
+
+namespace treward::msgconv {
+
+treward::RewardModel toMsg(const core::RewardModel& model) {
+  treward::RewardModel msg;
+  msg.header.stamp = ros::Time::isValid() ? ros::Time::now() : ros::Time(0);
+  msg.revision = model.revision();
+  msg.task = model.task();
+  msg.state_names = model.stateNames();
+  const auto& off = model.normalizer().offset();
+  const auto& sc = model.normalizer().scale();
+  msg.state_offset.assign(off.data(), off.data() + off.size());
+  msg.state_scale.assign(sc.data(), sc.data() + sc.size());
+  for (int k = 0; k < model.numTerms(); ++k) {
+    treward::Monomial t;
+    t.index = model.monomials()[k].index;
+    t.power = model.monomials()[k].power;
+    t.weight = model.weights()[k];
+    t.expr = model.termExpr(k);
+    msg.terms.push_back(t);
+  }
+  msg.expression = model.expression(4);
+  return msg;
+}
+
+core::RewardModel fromMsg(const treward::RewardModel& msg) {
+  if (msg.state_offset.empty())
+    throw std::invalid_argument("RewardModel.state_offset is empty");
+  if (msg.state_offset.size() != msg.state_scale.size())
+    throw std::invalid_argument("RewardModel.state_offset has " +
+                                std::to_string(msg.state_offset.size()) +
+                                " values but state_scale has " +
+                                std::to_string(msg.state_scale.size()));
+  const Eigen::Index d = static_cast<Eigen::Index>(msg.state_offset.size());
+  core::Normalizer norm;
+  try {
+    norm = core::Normalizer(Eigen::Map<const Eigen::VectorXd>(msg.state_offset.data(), d),
+                            Eigen::Map<const Eigen::VectorXd>(msg.state_scale.data(), d));
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("RewardModel ") + e.what());
+  }
+  std::vector<core::Monomial> monos;
+  Eigen::VectorXd w(static_cast<Eigen::Index>(msg.terms.size()));
+  for (std::size_t k = 0; k < msg.terms.size(); ++k) {
+    const auto& t = msg.terms[k];
+    if (t.index.size() != t.power.size())
+      throw std::invalid_argument("RewardModel.terms[" + std::to_string(k) + "]: index has " +
+                                  std::to_string(t.index.size()) + " entries but power has " +
+                                  std::to_string(t.power.size()));
+    core::Monomial m;
+    m.index = t.index;
+    m.power = t.power;
+    monos.push_back(m);
+    w[static_cast<Eigen::Index>(k)] = t.weight;
+  }
+  try {
+    core::RewardModel model(msg.task, msg.state_names, norm, monos, w);
+    model.setRevision(msg.revision);
+    return model;
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("RewardModel: ") + e.what());
+  }
+}
+
+treward::Trajectory toMsg(const StateTrajectory& traj) {
+  treward::Trajectory msg;
+  msg.dim = static_cast<uint32_t>(traj.cols());
+  msg.data.assign(traj.data(), traj.data() + traj.size());
+  return msg;
+}
+
+StateTrajectory fromMsg(const treward::Trajectory& msg) {
+  if (msg.dim == 0) throw std::invalid_argument("Trajectory.dim is 0");
+  if (msg.data.size() % msg.dim != 0)
+    throw std::invalid_argument("Trajectory.data has " + std::to_string(msg.data.size()) +
+                                " values, not a multiple of dim = " + std::to_string(msg.dim));
+  const Eigen::Index rows = static_cast<Eigen::Index>(msg.data.size() / msg.dim);
+  return Eigen::Map<const StateTrajectory>(msg.data.data(), rows, msg.dim);
+}
+
+}  // namespace treward::msgconv

@@ -1,0 +1,157 @@
+#include "treward/ros/reward_server.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "treward/ros/conversions.h"
+
+namespace treward {
+
+RewardServer::Params RewardServer::loadParams(ros::NodeHandle& pnh) {
+  Params p;
+  pnh.param<std::string>("model_file", p.model_file, "");
+  pnh.param<std::string>("state_topic", p.state_topic, "state");
+  pnh.param<std::string>("model_topic", p.model_topic, "reward_model");
+  pnh.param("queue_size", p.queue_size, 2000);
+  if (p.state_topic.empty()) throw std::runtime_error("~state_topic must not be empty");
+  if (p.queue_size < 1)
+    throw std::runtime_error("~queue_size must be >= 1 (got " + std::to_string(p.queue_size) + ")");
+  return p;
+}
+
+RewardServer::RewardServer(ros::NodeHandle& nh, ros::NodeHandle& pnh) : params_(loadParams(pnh)) {
+  reward_pub_ = nh.advertise<treward::RewardStamped>("reward", params_.queue_size);
+  model_pub_ = pnh.advertise<treward::RewardModel>("reward_model", 1, /*latch=*/true);
+  if (!params_.model_file.empty()) {
+    core::RewardModel m = core::loadRewardModelYaml(params_.model_file);  // throws with the path
+    serve(std::move(m), "loaded " + params_.model_file);
+  }
+  state_sub_ = nh.subscribe(params_.state_topic, static_cast<uint32_t>(params_.queue_size),
+                            &RewardServer::onState, this, ros::TransportHints().tcpNoDelay());
+  if (!params_.model_topic.empty())
+    model_sub_ = nh.subscribe(params_.model_topic, 10, &RewardServer::onModel, this);
+  amend_srv_ = pnh.advertiseService("amend_weights", &RewardServer::onAmend, this);
+  get_srv_ = pnh.advertiseService("get_reward_model", &RewardServer::onGet, this);
+  save_srv_ = pnh.advertiseService("save_reward_model", &RewardServer::onSave, this);
+  if (!model_)
+    ROS_INFO("reward_server: no ~model_file; waiting for a RewardModel on %s",
+             model_sub_ ? model_sub_.getTopic().c_str() : "(no ~model_topic)");
+}
+
+void RewardServer::serve(core::RewardModel model, const std::string& why) {
+  ++served_revision_;
+  model.setRevision(served_revision_);
+  model_ = std::move(model);
+  term_values_.assign(model_->numTerms(), 0.0);
+  model_pub_.publish(msgconv::toMsg(*model_));
+  ROS_INFO("reward_server: revision %u (%s): R = %s", served_revision_, why.c_str(),
+           model_->expression(3).c_str());
+}
+
+void RewardServer::onState(const treward::State::ConstPtr& msg) {
+  if (!model_) {
+    ROS_WARN_THROTTLE(5.0, "reward_server: dropping states: no reward model yet (give ~model_file "
+                           "or publish a RewardModel on %s)",
+                      params_.model_topic.c_str());
+    return;
+  }
+  const std::size_t d = static_cast<std::size_t>(model_->dim());
+  if (msg->data.size() != d) {
+    ROS_WARN_THROTTLE(1.0,
+                      "reward_server: dropping state (episode %u, step %u) on %s: expected %zu "
+                      "dimensions, received %zu",
+                      msg->episode, msg->step, state_sub_.getTopic().c_str(), d, msg->data.size());
+    return;
+  }
+  for (std::size_t i = 0; i < d; ++i) {
+    if (!std::isfinite(msg->data[i])) {
+      ROS_WARN_THROTTLE(1.0,
+                        "reward_server: dropping state (episode %u, step %u): data[%zu] = %f is "
+                        "not finite (expected %zu finite dimensions, received %zu)",
+                        msg->episode, msg->step, i, msg->data[i], d, msg->data.size());
+      return;
+    }
+  }
+  reward_msg_.header = msg->header;
+  reward_msg_.model_revision = served_revision_;
+  reward_msg_.reward = model_->evaluateTerms(msg->data.data(), term_values_.data());
+  reward_msg_.term_values = term_values_;
+  reward_pub_.publish(reward_msg_);
+}
+
+void RewardServer::onModel(const treward::RewardModel::ConstPtr& msg) {
+  if (learner_revision_ && msg->revision <= *learner_revision_) {
+    ROS_INFO("reward_server: ignoring RewardModel revision %u on %s (already have %u)",
+             msg->revision, model_sub_.getTopic().c_str(), *learner_revision_);
+    return;
+  }
+  try {
+    core::RewardModel m = msgconv::fromMsg(*msg);
+    learner_revision_ = msg->revision;
+    serve(std::move(m), "RewardModel revision " + std::to_string(msg->revision) + " from " +
+                            model_sub_.getTopic());
+  } catch (const std::exception& e) {
+    ROS_ERROR("reward_server: rejected RewardModel revision %u on %s: %s (the served model is "
+              "unchanged)",
+              msg->revision, model_sub_.getTopic().c_str(), e.what());
+  }
+}
+
+bool RewardServer::onAmend(treward::AmendWeights::Request& req,
+                           treward::AmendWeights::Response& res) {
+  if (!model_) {
+    res.success = false;
+    res.message = "no reward model is served yet; load one with ~model_file or publish a "
+                  "RewardModel on " + params_.model_topic;
+    return true;
+  }
+  core::RewardModel candidate = *model_;
+  core::Amendment a{req.index, req.expr, req.weight, req.scale};
+  try {
+    const std::string what = candidate.amend(a);
+    serve(std::move(candidate), "amended: " + what);
+    res.success = true;
+    res.message = what;
+  } catch (const std::exception& e) {
+    res.success = false;
+    res.message = std::string(e.what()) +
+                  ". Nothing changed; list the terms with: rosservice call " +
+                  ros::this_node::getName() + "/get_reward_model";
+    ROS_WARN("reward_server: amend_weights refused: %s", e.what());
+  }
+  res.model = msgconv::toMsg(*model_);
+  return true;
+}
+
+bool RewardServer::onGet(treward::GetRewardModel::Request&, treward::GetRewardModel::Response& res) {
+  if (model_) {
+    res.model = msgconv::toMsg(*model_);
+  } else {
+    ROS_WARN("reward_server: get_reward_model called before any model was served");
+  }
+  return true;
+}
+
+bool RewardServer::onSave(treward::SaveRewardModel::Request& req,
+                          treward::SaveRewardModel::Response& res) {
+  res.success = false;
+  if (!model_) {
+    res.message = "no reward model is served yet";
+    return true;
+  }
+  if (req.path.empty()) {
+    res.message = "path is empty; give a file, e.g. rosservice call " + ros::this_node::getName() +
+                  "/save_reward_model \"path: '/tmp/reward.yaml'\"";
+    return true;
+  }
+  try {
+    core::saveRewardModelYaml(*model_, req.path);
+    res.success = true;
+    res.message = "saved revision " + std::to_string(model_->revision()) + " to " + req.path;
+  } catch (const std::exception& e) {
+    res.message = e.what();
+  }
+  return true;
+}
+
+}  // namespace treward
