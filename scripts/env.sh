@@ -6,8 +6,12 @@ export TREWARD_ROOT="${_treward_root}"
 export TREWARD_WS="${TREWARD_WS:-${_treward_root}/.ws}"
 export PATH="/usr/bin:/bin:${PATH}"
 if [ -f "${TREWARD_WS}/devel/setup.bash" ]; then
+  # ROS's setup scripts are not nounset-safe: relax -u while sourcing them.
+  case $- in *u*) _treward_u=1; set +u ;; *) _treward_u=0 ;; esac
   # shellcheck disable=SC1091
   source "${TREWARD_WS}/devel/setup.bash"
+  [ "${_treward_u}" = 1 ] && set -u
+  unset _treward_u
 else
   echo "treward: no workspace at ${TREWARD_WS} yet; run ./scripts/setup first" >&2
 fi
