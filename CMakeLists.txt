@@ -26,7 +26,7 @@ endif()
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
 find_package(catkin REQUIRED COMPONENTS
-  roscpp rosbag std_msgs sensor_msgs nav_msgs geometry_msgs visualization_msgs tf2 tf2_ros message_generation)
+  roscpp rosbag std_msgs sensor_msgs nav_msgs geometry_msgs visualization_msgs tf2 tf2_msgs tf2_ros message_generation)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(mujoco REQUIRED)
@@ -34,7 +34,8 @@ find_package(Threads REQUIRED)
 find_package(Boost REQUIRED)
 
 add_message_files(DIRECTORY msg FILES
-  Monomial.msg RewardModel.msg RewardStamped.msg State.msg Trajectory.msg FeatureSelection.msg)
+  Monomial.msg RewardModel.msg RewardStamped.msg State.msg Trajectory.msg FeatureSelection.msg
+  EpisodeReturn.msg IrlProgress.msg)
 add_service_files(DIRECTORY srv FILES
   SelectFeatures.srv AmendWeights.srv GetRewardModel.srv SaveRewardModel.srv)
 generate_messages(DEPENDENCIES std_msgs)
@@ -42,7 +43,7 @@ generate_messages(DEPENDENCIES std_msgs)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES treward_core treward_rl treward_sim treward_learn treward_ros
-  CATKIN_DEPENDS roscpp rosbag std_msgs sensor_msgs nav_msgs geometry_msgs visualization_msgs tf2 tf2_ros message_runtime
+  CATKIN_DEPENDS roscpp rosbag std_msgs sensor_msgs nav_msgs geometry_msgs visualization_msgs tf2 tf2_msgs tf2_ros message_runtime
   DEPENDS EIGEN3)
 
 # Where the MJCF models live in the source tree; the installed path is tried first at run time.

@@ -29,6 +29,7 @@
   <depend>visualization_msgs</depend>
   <depend>tf2</depend>
   <depend>tf2_ros</depend>
+  <depend>tf2_msgs</depend>
 
   <exec_depend>rospy</exec_depend>
   <test_depend>rostest</test_depend>

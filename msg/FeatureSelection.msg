@@ -3,3 +3,6 @@ Header      header                       # stamp: when the selection finished
 RewardModel model                        # selected terms with their initial weights, normalizer and names
 float64[]   scores                       # F-statistic of each selected term, in model term order
 float64[]   expert_feature_expectations  # mu_e, one per selected term, in model term order
+float64     expert_mean_length           # mean expert trajectory length (states); IRL gradient scale
+string      expectation                  # how mu_e was computed: "sum" (paper), "mean" or "discounted"
+uint32      candidates_evaluated         # number of candidate monomials ranked

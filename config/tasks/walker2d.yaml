@@ -1,0 +1,36 @@
+# Walker2d-v4 task configuration for treward.
+#
+# Sections: state_names (the observation order of the Gymnasium v4 task) and selection
+# (feature selection, see docs/selection.md).
+# Other sections (irl:, sac:, ...) are added by their modules.
+# Defaults follow the paper's text; each comment names the authors'-code alternative
+# (baimukashev/reward-learning), so both variants can be compared.
+
+# 17 observation dimensions -> 1139 candidate monomials of degree 1..3
+state_names: [rootz, rooty, thigh_joint, leg_joint, foot_joint, thigh_left_joint, leg_left_joint, foot_left_joint, rootx_vel, rootz_vel, rooty_vel, thigh_joint_vel, leg_joint_vel, foot_joint_vel, thigh_left_joint_vel, leg_left_joint_vel, foot_left_joint_vel]
+
+selection:
+  max_degree: 3              # candidates: all monomials of degree 1..3 of the normalized state
+  num_features: 16           # k: the paper's value for Walker2d-v4 (authors' code: n_selected = 16)
+  normalizer: zscore         # paper: zero mean / unit std; authors' code: minmax (to [-1, 1])
+  expectation: sum           # paper: sum over the trajectory; options: mean; authors' code: discounted
+  gamma: 0.99                # discount of 'discounted' (divided by the number of states), code: 0.99
+  labels: joint              # paper: log P(s1) + sum [log P(s_t,s_t+1) - log P(s_t)]; code: marginal
+  kde:
+    bandwidth: scott         # scott | silverman | a number; authors' code: silverman
+    convention: scipy        # scipy: factor^2 x data covariance; authors' code: sklearn (scalar h)
+    max_reference_points: 0  # 0 = exact over all states; N = subsample N reference points
+  noise:                     # labels of non-expert trajectories
+    mode: paper              # paper: uniform in [min, 10th percentile] of expert labels; code: [min, 1.1*min]
+    percentile: 10
+    num_trajectories: -1     # -1 = all non-expert trajectories given; authors' code: 50
+  stability:                 # off by default (the paper only mentions cross-validation);
+                             # authors' code: on, 10-fold shuffled CV with seed 42
+    enabled: false
+    folds: 10
+    seed: 42
+    threshold: 0.3           # authors' code for Walker2d-v4: 0.3
+  drop_top_outliers: 0       # drop the N highest-log-prob expert trajectories; authors' code: yes (20)
+  seed: 0                    # noise labels, initial weights, KDE subsampling
+  init_weights: uniform      # Unif[-1, 1] (paper and code), or a list of num_features numbers
+  threads: 0                 # 0 = all cores

@@ -1,0 +1,62 @@
+#pragma once
+/// @file parallel.h
+/// @brief A minimal parallel-for over an index range on std::thread (no pool, no OpenMP).
+#include <algorithm>
+#include <atomic>
+#include <cstddef>
+#include <exception>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+namespace treward::core {
+
+/// @brief Number of worker threads to use for a request of @p requested threads:
+///        requested > 0 is taken as is, 0 (or negative) means std::thread::hardware_concurrency().
+inline int resolveThreads(int requested) {
+  if (requested > 0) return requested;
+  const unsigned hw = std::thread::hardware_concurrency();
+  return hw == 0 ? 1 : static_cast<int>(hw);
+}
+
+/// @brief Call fn(i, worker) for every i in [0, n) on up to @p threads threads
+///        (0 = all cores). Items are handed out dynamically one at a time, so the items should be
+///        coarse (a block of work each). @p worker is in [0, number of threads used) and lets the
+///        caller keep per-thread scratch. The first exception thrown by @p fn is rethrown in the
+///        calling thread after all workers stopped (remaining items are skipped).
+/// @return the number of threads actually used (>= 1).
+template <class Fn>
+int parallelFor(std::size_t n, int threads, Fn&& fn) {
+  const int t = static_cast<int>(std::max<std::size_t>(
+      1, std::min<std::size_t>(n, static_cast<std::size_t>(resolveThreads(threads)))));
+  if (t == 1) {
+    for (std::size_t i = 0; i < n; ++i) fn(i, 0);
+    return 1;
+  }
+  std::atomic<std::size_t> next{0};
+  std::atomic<bool> failed{false};
+  std::exception_ptr error;
+  std::mutex error_mutex;
+  auto work = [&](int worker) {
+    while (!failed.load(std::memory_order_relaxed)) {
+      const std::size_t i = next.fetch_add(1);
+      if (i >= n) break;
+      try {
+        fn(i, worker);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(error_mutex);
+        if (!error) error = std::current_exception();
+        failed = true;
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  pool.reserve(static_cast<std::size_t>(t - 1));
+  for (int w = 1; w < t; ++w) pool.emplace_back(work, w);
+  work(0);
+  for (auto& th : pool) th.join();
+  if (error) std::rethrow_exception(error);
+  return t;
+}
+
+}  // namespace treward::core

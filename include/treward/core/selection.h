@@ -1,0 +1,176 @@
+#pragma once
+/// @file selection.h
+/// @brief Unsupervised feature selection (paper, section 4): normalize the expert states,
+///        label the trajectories with KDE log-probabilities, compute per-trajectory feature
+///        expectations of all candidate monomials, rank them by the F-statistic against the
+///        labels and keep the top k as the terms of a RewardModel.
+///
+/// selectFeatures() is the single code path used by the feature_selector node, the
+/// `treward select` command and the benchmark. See docs/selection.md.
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "treward/core/feature_expectations.h"
+#include "treward/core/kde.h"
+#include "treward/core/monomial.h"
+#include "treward/core/normalizer.h"
+#include "treward/core/pseudo_labels.h"
+#include "treward/core/reward_model.h"
+#include "treward/core/types.h"
+
+namespace YAML {
+class Node;
+}
+
+namespace treward::core {
+
+/// How non-expert trajectories are labelled.
+enum class NoiseMode {
+  /// uniform between the minimum and the `percentile`-th percentile (default 10) of the expert
+  /// labels (paper: "the bottom 10th percentile of expert log probabilities")
+  Paper,
+  /// uniform between min and 1.1 x min of the expert labels (authors' code). For negative
+  /// labels (the usual case) this interval lies below every expert label; for a positive
+  /// minimum it lies above the minimum, i.e. inside the expert range; the bounds are ordered
+  /// either way.
+  Code
+};
+
+/// @brief Parse "paper" / "code" (case-insensitive).
+/// @throw std::invalid_argument listing the accepted names.
+NoiseMode parseNoiseMode(const std::string& name);
+/// Name as accepted by parseNoiseMode().
+std::string toString(NoiseMode mode);
+
+/// Initial weights of the selected terms.
+enum class InitWeightsMode {
+  Uniform,  ///< Unif[-1, 1], seeded by SelectionConfig::seed (paper and authors' code)
+  Given     ///< SelectionConfig::initial_weights, one per selected term
+};
+
+/// Cross-validated stability ranking (authors' code; off by default).
+struct StabilityOptions {
+  bool enabled = false;
+  int folds = 10;          ///< k of the shuffled k-fold split of the rows
+  uint64_t seed = 42;      ///< shuffle seed (the fold split is treward's own, not numpy's)
+  double threshold = 0.6;  ///< a candidate counts in a fold when F / max F of that fold > this
+};
+
+/// @brief Everything that controls a selection. Defaults follow the paper's text; every
+///        authors'-code alternative is an option (see docs/selection.md).
+struct SelectionConfig {
+  int max_degree = 3;     ///< candidates: monomials of degree 1..max_degree
+  int num_features = 12;  ///< k; clamped to the candidate count (with a progress message)
+  NormalizerKind normalizer = NormalizerKind::ZScore;  ///< authors' code: MinMax
+  ExpectationOptions expectation;                      ///< authors' code: discounted, 0.99
+  LabelMode label_mode = LabelMode::Joint;             ///< authors' code: Marginal
+  /// Bandwidth rule / convention / subsampling of both KDEs (authors' code: Silverman +
+  /// Sklearn). Its seed and threads fields are ignored: they come from @c seed and @c threads.
+  KdeOptions kde;
+  NoiseMode noise_mode = NoiseMode::Paper;
+  double noise_percentile = 10.0;  ///< Paper noise: upper bound percentile of the expert labels
+  /// Non-expert trajectories to use (the first ones given): -1 = all given, 0 = none.
+  /// More than given is clamped with a progress message.
+  int num_non_expert = -1;
+  StabilityOptions stability;
+  /// Drop this many expert trajectories with the highest labels before ranking (authors' code:
+  /// 20 for Walker2d and Ant). They are also left out of mu_e.
+  int drop_top_outliers = 0;
+  uint64_t seed = 0;  ///< seeds the noise labels, the initial weights and KDE subsampling
+  InitWeightsMode init_weights = InitWeightsMode::Uniform;
+  std::vector<double> initial_weights;  ///< InitWeightsMode::Given: one per selected term
+  int threads = 0;                      ///< worker threads, 0 = all cores
+
+  /// @brief Read the `selection:` mapping of a task file (pass that node, not the root).
+  ///        Absent keys keep their defaults; a null node gives the defaults.
+  /// @throw std::invalid_argument "selection.<key>: <problem>" for an unknown key, a wrong
+  ///        type or a bad value (the accepted values are listed).
+  static SelectionConfig fromYaml(const YAML::Node& node);
+  /// @brief Read the `selection:` section of a task YAML file (defaults if the file has none).
+  /// @throw std::invalid_argument "<path>: ..." for a parse error or a bad value.
+  static SelectionConfig fromTaskFile(const std::string& path);
+  /// YAML text of the `selection:` mapping with every key (fromYaml() reads it back).
+  std::string toYaml() const;
+  /// @brief Check ranges (k >= 1, degree >= 1, percentile in (0, 100], folds >= 2, ...).
+  /// @throw std::invalid_argument naming the field.
+  void validate() const;
+};
+
+/// @brief `state_names:` of a task YAML file (empty if the file has none).
+/// @throw std::invalid_argument "<path>: ..." on a parse error or a non-string entry.
+std::vector<std::string> loadTaskStateNames(const std::string& path);
+
+/// Result of selectFeatures().
+struct SelectionResult {
+  /// The selected terms in rank order (best first), the fitted normalizer, initial weights.
+  RewardModel model;
+  std::vector<double> scores;  ///< F-statistic of each term of @c model, in term order
+  /// mu_e: mean over the (kept) expert trajectories of the terms' feature expectations, with
+  /// the model's normalizer and the configured expectation options
+  Eigen::VectorXd expert_feature_expectations;
+  std::size_t candidates_evaluated = 0;  ///< number of candidate monomials scored
+  std::vector<Monomial> candidates;      ///< all candidates, in candidateMonomials() order
+  Eigen::VectorXd all_scores;            ///< F per candidate
+  Eigen::VectorXd all_pvalues;           ///< p-value per candidate
+  Eigen::VectorXd stability_counts;      ///< folds passed per candidate (stability only)
+  std::vector<int> selected;             ///< candidate index of each term, in term order
+  /// Feature expectations of the ranked rows (rows x candidates): kept experts first (input
+  /// order), then the non-expert trajectories used
+  Eigen::MatrixXd X;
+  Eigen::VectorXd Y;                         ///< label of each row of X
+  std::vector<bool> row_is_expert;           ///< per row of X
+  std::vector<std::size_t> row_source;       ///< per row: index in the expert / non-expert input
+  Eigen::VectorXd expert_log_p;              ///< KDE label of every expert trajectory (input order)
+  std::vector<std::size_t> dropped_experts;  ///< experts dropped as outliers (input indices)
+  double noise_low = 0.0, noise_high = 0.0;  ///< interval the non-expert labels were drawn from
+  PseudoLabels labels;                       ///< KDE details (bandwidths, per-state densities)
+  std::vector<std::pair<std::string, double>> phase_seconds;  ///< wall time per phase
+};
+
+/// @brief The whole selection from trajectories and a config.
+///
+/// Steps: validate; candidates = candidateMonomials(d, max_degree); normalizer fitted on all
+/// expert states; pseudo-labels of the expert trajectories from KDEs fitted on all (normalized)
+/// expert states / pairs; optional outlier drop; non-expert rows labelled with noise; X of all
+/// rows; F-test per candidate; top k by F (ties: lower candidate index) or, with stability,
+/// by fold count (ties: higher F, then lower index); RewardModel with initial weights; mu_e.
+///
+/// @param expert       expert trajectories of raw states (T_i x d each), at least 3
+/// @param non_expert   non-expert trajectories (may be empty), same d
+/// @param state_names  one per dimension, or empty for s0, s1, ...
+/// @param task         free text stored in the model, e.g. "half_cheetah"
+/// @param progress     called with one-line progress messages (may be empty)
+/// @throw std::invalid_argument for bad input, naming the problem: fewer than 3 expert
+///        trajectories, an empty trajectory, ragged dimensions (trajectory index), NaN/Inf
+///        (expert/non-expert trajectory, step and dimension), wrong number of state names,
+///        k = 0 or other invalid config, too few experts left after dropping outliers, given
+///        initial weights of the wrong length.
+SelectionResult selectFeatures(const std::vector<StateTrajectory>& expert,
+                               const std::vector<StateTrajectory>& non_expert,
+                               const std::vector<std::string>& state_names, const std::string& task,
+                               const SelectionConfig& cfg,
+                               const std::function<void(const std::string&)>& progress = {});
+
+/// @brief Indices of the @p k best candidates: higher @p scores first, ties by lower index.
+///        With non-empty @p counts (stability) higher counts first, then higher score, then
+///        lower index. k is clamped to the number of candidates.
+std::vector<int> rankTopK(const Eigen::Ref<const Eigen::VectorXd>& scores,
+                          const Eigen::Ref<const Eigen::VectorXd>& counts, std::size_t k);
+
+/// @brief Stability counts: for each of @p folds shuffled folds (seeded), the F-test on the
+///        other rows, scores divided by their maximum, count of folds with score > threshold.
+/// @throw std::invalid_argument if folds < 2 or a training split has fewer than 3 rows.
+Eigen::VectorXd stabilityCounts(const Eigen::Ref<const Eigen::MatrixXd>& X,
+                                const Eigen::Ref<const Eigen::VectorXd>& Y,
+                                const StabilityOptions& options);
+
+/// @brief Percentile of @p values with numpy's default (linear interpolation) method.
+/// @throw std::invalid_argument if @p values is empty or q is outside [0, 100].
+double percentileLinear(std::vector<double> values, double q);
+
+}  // namespace treward::core

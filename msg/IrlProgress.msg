@@ -1,0 +1,12 @@
+# Progress of the IRL learner, one message per finished iteration
+Header  header
+uint32  iteration            # finished iterations (1-based), = revision of the published RewardModel
+uint32  iterations           # total iterations configured
+float64 grad_norm            # ||mu_e - mu_a|| as used by the update (per-state scale when configured)
+float64 return_gt_mean       # mean ground-truth return of the learner's rollouts this iteration
+float64 return_gt_std
+float64 x_velocity_mean      # mean forward velocity of the rollouts (m/s)
+uint64  env_steps            # environment steps so far (all iterations)
+float64 wall_time_s          # wall time so far (s)
+float64 eta_s                # estimated time to finish (s)
+string  expression           # the reward after this iteration

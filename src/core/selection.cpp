@@ -1,0 +1,678 @@
+#include "treward/core/selection.h"
+
+#include <algorithm>
+#include <cctype>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <random>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include <yaml-cpp/yaml.h>
+
+#include "treward/core/f_test.h"
+#include "treward/core/parallel.h"
+
+namespace treward::core {
+
+namespace {
+
+std::string lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+// ---- seeded streams (platform independent) ----------------------------------------------
+
+uint64_t splitmix64(uint64_t x) {
+  x += 0x9E3779B97F4A7C15ULL;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
+  return x ^ (x >> 31);
+}
+
+// Independent streams derived from the config seed.
+enum Stream : uint64_t { kNoiseStream = 1, kWeightStream = 2, kKdeStream = 3, kFoldStream = 4 };
+uint64_t streamSeed(uint64_t seed, Stream s) { return splitmix64(seed ^ splitmix64(s)); }
+
+// Uniform in [0, 1) with 53 random bits (std::uniform_real_distribution's algorithm is not
+// fixed by the standard; this is).
+double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
+
+// Uniform integer in [0, n), n >= 1.
+std::size_t uniformIndex(std::mt19937_64& rng, std::size_t n) {
+  const std::size_t i = static_cast<std::size_t>(uniform01(rng) * static_cast<double>(n));
+  return std::min(i, n - 1);
+}
+
+double secondsSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+std::string fmt(double v, int prec = 4) {
+  std::ostringstream os;
+  os.precision(prec);
+  os << v;
+  return os.str();
+}
+
+// ---- YAML helpers --------------------------------------------------------------------------
+
+[[noreturn]] void yamlError(const std::string& key, const std::string& problem) {
+  throw std::invalid_argument(key + ": " + problem);
+}
+
+std::string scalarText(const YAML::Node& n) { return n.IsScalar() ? n.Scalar() : "<non-scalar>"; }
+
+void checkKeys(const YAML::Node& node, const std::string& path,
+               const std::vector<std::string>& allowed) {
+  if (!node.IsMap()) yamlError(path, "expected a mapping");
+  for (const auto& kv : node) {
+    const std::string key = kv.first.as<std::string>();
+    if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
+      std::string list;
+      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+      yamlError(path + "." + key, "unknown key (known keys: " + list + ")");
+    }
+  }
+}
+
+template <class T>
+T scalarAs(const YAML::Node& n, const std::string& key, const char* what) {
+  if (!n.IsScalar()) yamlError(key, std::string("expected ") + what);
+  try {
+    return n.as<T>();
+  } catch (const YAML::Exception&) {
+    yamlError(key, std::string("expected ") + what + ", got '" + scalarText(n) + "'");
+  }
+}
+
+int readInt(const YAML::Node& n, const std::string& key) {
+  return scalarAs<int>(n, key, "an integer");
+}
+double readDouble(const YAML::Node& n, const std::string& key) {
+  const double v = scalarAs<double>(n, key, "a number");
+  if (!std::isfinite(v)) yamlError(key, "expected a finite number, got '" + scalarText(n) + "'");
+  return v;
+}
+bool readBool(const YAML::Node& n, const std::string& key) {
+  return scalarAs<bool>(n, key, "true or false");
+}
+uint64_t readSeed(const YAML::Node& n, const std::string& key) {
+  const std::string t = scalarText(n);
+  if (!n.IsScalar() || t.empty() || t[0] == '-')
+    yamlError(key, "expected a non-negative integer, got '" + t + "'");
+  return scalarAs<uint64_t>(n, key, "a non-negative integer");
+}
+std::string readString(const YAML::Node& n, const std::string& key) {
+  return scalarAs<std::string>(n, key, "a string");
+}
+
+template <class Parse>
+auto readEnum(const YAML::Node& n, const std::string& key, Parse parse) {
+  const std::string s = readString(n, key);
+  try {
+    return parse(s);
+  } catch (const std::invalid_argument& e) {
+    yamlError(key, e.what());
+  }
+}
+
+}  // namespace
+
+// ---- enums ---------------------------------------------------------------------------------
+
+NoiseMode parseNoiseMode(const std::string& name) {
+  const std::string s = lower(name);
+  if (s == "paper") return NoiseMode::Paper;
+  if (s == "code") return NoiseMode::Code;
+  throw std::invalid_argument("unknown noise mode '" + name + "' (accepted: paper, code)");
+}
+
+std::string toString(NoiseMode mode) { return mode == NoiseMode::Paper ? "paper" : "code"; }
+
+// ---- config ----------------------------------------------------------------------------------
+
+void SelectionConfig::validate() const {
+  auto bad = [](const std::string& field, const std::string& problem) {
+    throw std::invalid_argument("selection config: " + field + " " + problem);
+  };
+  if (max_degree < 1) bad("max_degree", "must be >= 1, got " + std::to_string(max_degree));
+  if (max_degree > 8) bad("max_degree", "must be <= 8, got " + std::to_string(max_degree));
+  if (num_features < 1)
+    bad("num_features", "(k) must be >= 1, got " + std::to_string(num_features));
+  validateExpectationOptions(expectation);
+  if (kde.bandwidth < 0.0 || !std::isfinite(kde.bandwidth))
+    bad("kde.bandwidth", "must be a rule or a finite number > 0");
+  if (!(noise_percentile > 0.0 && noise_percentile <= 100.0))
+    bad("noise.percentile", "must be in (0, 100], got " + fmt(noise_percentile));
+  if (num_non_expert < -1)
+    bad("noise.num_trajectories",
+        "must be -1 (all) or >= 0, got " + std::to_string(num_non_expert));
+  if (stability.enabled) {
+    if (stability.folds < 2)
+      bad("stability.folds", "must be >= 2, got " + std::to_string(stability.folds));
+    if (!std::isfinite(stability.threshold)) bad("stability.threshold", "must be a finite number");
+  }
+  if (drop_top_outliers < 0)
+    bad("drop_top_outliers", "must be >= 0, got " + std::to_string(drop_top_outliers));
+  if (init_weights == InitWeightsMode::Given) {
+    if (initial_weights.empty()) bad("init_weights", "list is empty");
+    for (std::size_t i = 0; i < initial_weights.size(); ++i)
+      if (!std::isfinite(initial_weights[i]))
+        bad("init_weights[" + std::to_string(i) + "]", "is not finite");
+  }
+}
+
+SelectionConfig SelectionConfig::fromYaml(const YAML::Node& node) {
+  SelectionConfig c;
+  const std::string root = "selection";
+  if (!node || node.IsNull()) return c;
+  checkKeys(node, root,
+            {"max_degree", "num_features", "normalizer", "expectation", "gamma", "labels", "kde",
+             "noise", "stability", "drop_top_outliers", "seed", "init_weights", "threads"});
+  if (node["max_degree"]) c.max_degree = readInt(node["max_degree"], root + ".max_degree");
+  if (node["num_features"]) c.num_features = readInt(node["num_features"], root + ".num_features");
+  if (node["normalizer"])
+    c.normalizer = readEnum(node["normalizer"], root + ".normalizer", parseNormalizerKind);
+  if (node["expectation"])
+    c.expectation.kind = readEnum(node["expectation"], root + ".expectation", parseExpectationKind);
+  if (node["gamma"]) c.expectation.gamma = readDouble(node["gamma"], root + ".gamma");
+  if (node["labels"]) c.label_mode = readEnum(node["labels"], root + ".labels", parseLabelMode);
+  if (const YAML::Node k = node["kde"]) {
+    const std::string p = root + ".kde";
+    if (!k.IsNull()) {
+      checkKeys(k, p, {"bandwidth", "convention", "max_reference_points"});
+      if (const YAML::Node b = k["bandwidth"]) {
+        const std::string key = p + ".bandwidth";
+        if (!b.IsScalar()) yamlError(key, "expected scott, silverman or a number > 0");
+        double v = 0.0;
+        if (YAML::convert<double>::decode(b, v)) {
+          if (!(v > 0.0) || !std::isfinite(v))
+            yamlError(key, "a numeric bandwidth must be finite and > 0, got '" + b.Scalar() + "'");
+          c.kde.bandwidth = v;
+        } else {
+          c.kde.bandwidth = 0.0;
+          try {
+            c.kde.rule = parseBandwidthRule(b.Scalar());
+          } catch (const std::invalid_argument&) {
+            yamlError(key, "expected scott, silverman or a number > 0, got '" + b.Scalar() + "'");
+          }
+        }
+      }
+      if (k["convention"])
+        c.kde.convention = readEnum(k["convention"], p + ".convention", parseKdeConvention);
+      if (k["max_reference_points"]) {
+        const int m = readInt(k["max_reference_points"], p + ".max_reference_points");
+        if (m < 0) yamlError(p + ".max_reference_points", "must be >= 0 (0 = all points)");
+        c.kde.max_reference_points = static_cast<std::size_t>(m);
+      }
+    }
+  }
+  if (const YAML::Node n = node["noise"]) {
+    const std::string p = root + ".noise";
+    if (!n.IsNull()) {
+      checkKeys(n, p, {"mode", "percentile", "num_trajectories"});
+      if (n["mode"]) c.noise_mode = readEnum(n["mode"], p + ".mode", parseNoiseMode);
+      if (n["percentile"]) c.noise_percentile = readDouble(n["percentile"], p + ".percentile");
+      if (n["num_trajectories"])
+        c.num_non_expert = readInt(n["num_trajectories"], p + ".num_trajectories");
+    }
+  }
+  if (const YAML::Node s = node["stability"]) {
+    const std::string p = root + ".stability";
+    if (!s.IsNull()) {
+      checkKeys(s, p, {"enabled", "folds", "seed", "threshold"});
+      if (s["enabled"]) c.stability.enabled = readBool(s["enabled"], p + ".enabled");
+      if (s["folds"]) c.stability.folds = readInt(s["folds"], p + ".folds");
+      if (s["seed"]) c.stability.seed = readSeed(s["seed"], p + ".seed");
+      if (s["threshold"]) c.stability.threshold = readDouble(s["threshold"], p + ".threshold");
+    }
+  }
+  if (node["drop_top_outliers"])
+    c.drop_top_outliers = readInt(node["drop_top_outliers"], root + ".drop_top_outliers");
+  if (node["seed"]) c.seed = readSeed(node["seed"], root + ".seed");
+  if (const YAML::Node w = node["init_weights"]) {
+    const std::string key = root + ".init_weights";
+    if (w.IsSequence()) {
+      c.init_weights = InitWeightsMode::Given;
+      for (std::size_t i = 0; i < w.size(); ++i)
+        c.initial_weights.push_back(readDouble(w[i], key + "[" + std::to_string(i) + "]"));
+    } else {
+      const std::string s = readString(w, key);
+      if (lower(s) != "uniform")
+        yamlError(key, "expected 'uniform' or a list of numbers, got '" + s + "'");
+      c.init_weights = InitWeightsMode::Uniform;
+    }
+  }
+  if (node["threads"]) c.threads = readInt(node["threads"], root + ".threads");
+  c.validate();
+  return c;
+}
+
+SelectionConfig SelectionConfig::fromTaskFile(const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw std::invalid_argument(path + ": " + e.what());
+  }
+  try {
+    if (!root || root.IsNull()) return SelectionConfig{};
+    if (!root.IsMap()) throw std::invalid_argument("expected a mapping at the top level");
+    return fromYaml(root["selection"]);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(path + ": " + e.what());
+  }
+}
+
+std::string SelectionConfig::toYaml() const {
+  YAML::Emitter out;
+  out.SetDoublePrecision(17);
+  out << YAML::BeginMap;
+  out << YAML::Key << "max_degree" << YAML::Value << max_degree;
+  out << YAML::Key << "num_features" << YAML::Value << num_features;
+  out << YAML::Key << "normalizer" << YAML::Value << toString(normalizer);
+  out << YAML::Key << "expectation" << YAML::Value << toString(expectation.kind);
+  out << YAML::Key << "gamma" << YAML::Value << expectation.gamma;
+  out << YAML::Key << "labels" << YAML::Value << toString(label_mode);
+  out << YAML::Key << "kde" << YAML::Value << YAML::BeginMap;
+  if (kde.bandwidth > 0.0)
+    out << YAML::Key << "bandwidth" << YAML::Value << kde.bandwidth;
+  else
+    out << YAML::Key << "bandwidth" << YAML::Value << toString(kde.rule);
+  out << YAML::Key << "convention" << YAML::Value << toString(kde.convention);
+  out << YAML::Key << "max_reference_points" << YAML::Value << kde.max_reference_points;
+  out << YAML::EndMap;
+  out << YAML::Key << "noise" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "mode" << YAML::Value << toString(noise_mode);
+  out << YAML::Key << "percentile" << YAML::Value << noise_percentile;
+  out << YAML::Key << "num_trajectories" << YAML::Value << num_non_expert;
+  out << YAML::EndMap;
+  out << YAML::Key << "stability" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "enabled" << YAML::Value << stability.enabled;
+  out << YAML::Key << "folds" << YAML::Value << stability.folds;
+  out << YAML::Key << "seed" << YAML::Value << stability.seed;
+  out << YAML::Key << "threshold" << YAML::Value << stability.threshold;
+  out << YAML::EndMap;
+  out << YAML::Key << "drop_top_outliers" << YAML::Value << drop_top_outliers;
+  out << YAML::Key << "seed" << YAML::Value << seed;
+  if (init_weights == InitWeightsMode::Given) {
+    out << YAML::Key << "init_weights" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+    for (double w : initial_weights) out << w;
+    out << YAML::EndSeq;
+  } else {
+    out << YAML::Key << "init_weights" << YAML::Value << "uniform";
+  }
+  out << YAML::Key << "threads" << YAML::Value << threads;
+  out << YAML::EndMap;
+  return std::string(out.c_str()) + "\n";
+}
+
+std::vector<std::string> loadTaskStateNames(const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw std::invalid_argument(path + ": " + e.what());
+  }
+  std::vector<std::string> names;
+  if (!root || !root.IsMap() || !root["state_names"]) return names;
+  const YAML::Node n = root["state_names"];
+  if (!n.IsSequence()) throw std::invalid_argument(path + ": state_names: expected a list");
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    if (!n[i].IsScalar() || n[i].Scalar().empty())
+      throw std::invalid_argument(path + ": state_names[" + std::to_string(i) +
+                                  "]: expected a non-empty string");
+    names.push_back(n[i].Scalar());
+  }
+  return names;
+}
+
+// ---- ranking -------------------------------------------------------------------------------
+
+std::vector<int> rankTopK(const Eigen::Ref<const Eigen::VectorXd>& scores,
+                          const Eigen::Ref<const Eigen::VectorXd>& counts, std::size_t k) {
+  const int K = static_cast<int>(scores.size());
+  const bool use_counts = counts.size() > 0;
+  if (use_counts && counts.size() != scores.size())
+    throw std::invalid_argument("rankTopK: counts and scores differ in length");
+  std::vector<int> order(static_cast<std::size_t>(K));
+  std::iota(order.begin(), order.end(), 0);
+  auto better = [&](int a, int b) {
+    if (use_counts && counts[a] != counts[b]) return counts[a] > counts[b];
+    if (scores[a] != scores[b]) return scores[a] > scores[b];
+    return a < b;
+  };
+  k = std::min<std::size_t>(k, order.size());
+  std::partial_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(k), order.end(),
+                    better);
+  order.resize(k);
+  return order;
+}
+
+Eigen::VectorXd stabilityCounts(const Eigen::Ref<const Eigen::MatrixXd>& X,
+                                const Eigen::Ref<const Eigen::VectorXd>& Y,
+                                const StabilityOptions& options) {
+  const Eigen::Index n = X.rows();
+  const int folds = options.folds;
+  if (folds < 2) throw std::invalid_argument("stability: folds must be >= 2");
+  if (n < folds)
+    throw std::invalid_argument("stability: " + std::to_string(folds) + " folds need at least " +
+                                std::to_string(folds) + " rows, got " + std::to_string(n));
+  // Shuffled k-fold split like sklearn's KFold(shuffle=True): the first n % folds folds get
+  // one extra row.
+  std::vector<Eigen::Index> perm(static_cast<std::size_t>(n));
+  std::iota(perm.begin(), perm.end(), Eigen::Index{0});
+  std::mt19937_64 rng(streamSeed(options.seed, kFoldStream));
+  for (std::size_t i = perm.size(); i > 1; --i) std::swap(perm[i - 1], perm[uniformIndex(rng, i)]);
+  const Eigen::Index base = n / folds, extra = n % folds;
+  if (n - (base + (extra ? 1 : 0)) < 3)
+    throw std::invalid_argument("stability: a training split would have fewer than 3 rows (" +
+                                std::to_string(n) + " rows, " + std::to_string(folds) + " folds)");
+  Eigen::VectorXd counts = Eigen::VectorXd::Zero(X.cols());
+  Eigen::Index start = 0;
+  for (int f = 0; f < folds; ++f) {
+    const Eigen::Index size = base + (f < extra ? 1 : 0);
+    std::vector<char> in_test(static_cast<std::size_t>(n), 0);
+    for (Eigen::Index i = start; i < start + size; ++i)
+      in_test[static_cast<std::size_t>(perm[i])] = 1;
+    start += size;
+    Eigen::MatrixXd Xt(n - size, X.cols());
+    Eigen::VectorXd Yt(n - size);
+    Eigen::Index r = 0;
+    for (Eigen::Index i = 0; i < n; ++i) {
+      if (in_test[static_cast<std::size_t>(i)]) continue;
+      Xt.row(r) = X.row(i);
+      Yt[r] = Y[i];
+      ++r;
+    }
+    const FTestResult ft = fRegression(Xt, Yt);
+    const double mx = ft.f.size() ? ft.f.maxCoeff() : 0.0;
+    if (!(mx > 0.0)) continue;
+    for (Eigen::Index k = 0; k < X.cols(); ++k)
+      if (ft.f[k] / mx > options.threshold) counts[k] += 1.0;
+  }
+  return counts;
+}
+
+double percentileLinear(std::vector<double> values, double q) {
+  if (values.empty()) throw std::invalid_argument("percentile of no values");
+  if (!(q >= 0.0 && q <= 100.0))
+    throw std::invalid_argument("percentile must be in [0, 100], got " + fmt(q));
+  std::sort(values.begin(), values.end());
+  const double pos = q / 100.0 * static_cast<double>(values.size() - 1);
+  const std::size_t lo = static_cast<std::size_t>(std::floor(pos));
+  const std::size_t hi = std::min(lo + 1, values.size() - 1);
+  const double frac = pos - static_cast<double>(lo);
+  return values[lo] + frac * (values[hi] - values[lo]);
+}
+
+// ---- the selection -------------------------------------------------------------------------
+
+namespace {
+
+void validateTrajectories(const std::vector<StateTrajectory>& trajs, const std::string& kind,
+                          Eigen::Index dim) {
+  for (std::size_t i = 0; i < trajs.size(); ++i) {
+    const auto& tr = trajs[i];
+    const std::string name = kind + " trajectory " + std::to_string(i);
+    if (tr.rows() == 0) throw std::invalid_argument(name + " has no states");
+    if (tr.cols() != dim)
+      throw std::invalid_argument(name + " has " + std::to_string(tr.cols()) +
+                                  " state dimensions, expected " + std::to_string(dim) +
+                                  " (expert trajectory 0 has " + std::to_string(dim) + ")");
+    if (!tr.allFinite()) {
+      for (Eigen::Index t = 0; t < tr.rows(); ++t)
+        for (Eigen::Index j = 0; j < tr.cols(); ++j)
+          if (!std::isfinite(tr(t, j)))
+            throw std::invalid_argument(name + ", step " + std::to_string(t) + ", dimension " +
+                                        std::to_string(j) + ": value is " +
+                                        (std::isnan(tr(t, j)) ? "NaN" : "infinite"));
+    }
+  }
+}
+
+}  // namespace
+
+SelectionResult selectFeatures(const std::vector<StateTrajectory>& expert,
+                               const std::vector<StateTrajectory>& non_expert,
+                               const std::vector<std::string>& state_names, const std::string& task,
+                               const SelectionConfig& cfg,
+                               const std::function<void(const std::string&)>& progress) {
+  const auto t_total = std::chrono::steady_clock::now();
+  auto say = [&](const std::string& msg) {
+    if (progress) progress(msg);
+  };
+  SelectionResult res;
+  auto phase = [&](const std::string& name, std::chrono::steady_clock::time_point t0) {
+    const double s = secondsSince(t0);
+    res.phase_seconds.emplace_back(name, s);
+    return s;
+  };
+
+  // ---- validation ----
+  auto t0 = std::chrono::steady_clock::now();
+  cfg.validate();
+  if (expert.size() < 3)
+    throw std::invalid_argument("feature selection needs at least 3 expert trajectories, got " +
+                                std::to_string(expert.size()));
+  const Eigen::Index d = expert[0].cols();
+  if (d < 1) throw std::invalid_argument("expert trajectory 0 has no state dimensions");
+  validateTrajectories(expert, "expert", d);
+  validateTrajectories(non_expert, "non-expert", d);
+  if (!state_names.empty() && static_cast<Eigen::Index>(state_names.size()) != d)
+    throw std::invalid_argument("got " + std::to_string(state_names.size()) + " state names for " +
+                                std::to_string(d) + " state dimensions");
+  const std::vector<std::string> names =
+      state_names.empty() ? defaultStateNames(static_cast<int>(d)) : state_names;
+  const std::size_t n_expert = expert.size();
+  if (static_cast<std::size_t>(cfg.drop_top_outliers) + 3 > n_expert)
+    throw std::invalid_argument("drop_top_outliers = " + std::to_string(cfg.drop_top_outliers) +
+                                " leaves fewer than 3 of the " + std::to_string(n_expert) +
+                                " expert trajectories");
+  std::size_t n_non =
+      cfg.num_non_expert < 0 ? non_expert.size() : static_cast<std::size_t>(cfg.num_non_expert);
+  if (n_non > non_expert.size()) {
+    say("noise.num_trajectories = " + std::to_string(n_non) + " but only " +
+        std::to_string(non_expert.size()) + " non-expert trajectories were given; using " +
+        std::to_string(non_expert.size()));
+    n_non = non_expert.size();
+  }
+
+  // ---- candidates ----
+  res.candidates = candidateMonomials(static_cast<int>(d), cfg.max_degree);
+  const std::size_t K = res.candidates.size();
+  res.candidates_evaluated = K;
+  std::size_t k = static_cast<std::size_t>(cfg.num_features);
+  if (k > K) {
+    say("num_features k = " + std::to_string(k) + " exceeds the " + std::to_string(K) +
+        " candidates; selecting all " + std::to_string(K));
+    k = K;
+  }
+  if (cfg.init_weights == InitWeightsMode::Given && cfg.initial_weights.size() != k)
+    throw std::invalid_argument("init_weights lists " + std::to_string(cfg.initial_weights.size()) +
+                                " weights but " + std::to_string(k) + " terms are selected");
+  say("feature selection: " + std::to_string(n_expert) + " expert + " + std::to_string(n_non) +
+      " non-expert trajectories, " + std::to_string(d) + " state dimensions, " + std::to_string(K) +
+      " candidate monomials (degree <= " + std::to_string(cfg.max_degree) +
+      "), k = " + std::to_string(k));
+  phase("validate", t0);
+
+  // ---- normalizer ----
+  t0 = std::chrono::steady_clock::now();
+  Eigen::Index n_states = 0;
+  for (const auto& tr : expert) n_states += tr.rows();
+  Normalizer normalizer;
+  {
+    RowMatrixXd all(n_states, d);
+    Eigen::Index r = 0;
+    for (const auto& tr : expert) {
+      all.middleRows(r, tr.rows()) = tr;
+      r += tr.rows();
+    }
+    normalizer = Normalizer::fit(all, cfg.normalizer);
+  }
+  std::vector<StateTrajectory> normalized(n_expert);
+  for (std::size_t i = 0; i < n_expert; ++i) normalizer.applyRows(expert[i], normalized[i]);
+  say("normalizer (" + toString(cfg.normalizer) + ") fitted on " + std::to_string(n_states) +
+      " expert states");
+  phase("normalize", t0);
+
+  // ---- pseudo-labels ----
+  t0 = std::chrono::steady_clock::now();
+  PseudoLabelOptions lo;
+  lo.mode = cfg.label_mode;
+  lo.kde = cfg.kde;
+  lo.kde.seed = streamSeed(cfg.seed, kKdeStream);
+  lo.kde.threads = cfg.threads;
+  say("pseudo-labels (" + toString(cfg.label_mode) + ", " + toString(cfg.kde.convention) + " " +
+      (cfg.kde.bandwidth > 0 ? fmt(cfg.kde.bandwidth) : toString(cfg.kde.rule)) + " bandwidth" +
+      (cfg.kde.max_reference_points
+           ? ", <= " + std::to_string(cfg.kde.max_reference_points) + " reference points"
+           : std::string(", exact")) +
+      ")...");
+  res.labels = computePseudoLabels(normalized, lo);
+  normalized.clear();
+  normalized.shrink_to_fit();
+  res.expert_log_p = res.labels.log_p;
+  res.phase_seconds.emplace_back("kde_marginal", res.labels.marginal_seconds);
+  if (cfg.label_mode == LabelMode::Joint)
+    res.phase_seconds.emplace_back("kde_joint", res.labels.joint_seconds);
+  {
+    std::string msg = "pseudo-labels: marginal KDE over " + std::to_string(res.labels.num_states) +
+                      " states (factor " + fmt(res.labels.marginal_factor) + ", " +
+                      fmt(res.labels.marginal_seconds, 3) + " s)";
+    if (cfg.label_mode == LabelMode::Joint)
+      msg += ", joint KDE over " + std::to_string(res.labels.num_pairs) + " pairs (factor " +
+             fmt(res.labels.joint_factor) + ", " + fmt(res.labels.joint_seconds, 3) + " s)";
+    if (cfg.kde.max_reference_points)
+      msg += "; mean subsampling error of the densities " +
+             fmt(res.labels.marginal_subsample_error, 3) +
+             (cfg.label_mode == LabelMode::Joint ? " / " + fmt(res.labels.joint_subsample_error, 3)
+                                                 : std::string());
+    say(msg);
+    if (res.labels.marginal_rank < d ||
+        (cfg.label_mode == LabelMode::Joint && res.labels.joint_rank < 2 * d))
+      say("warning: degenerate state covariance; KDE on a subspace of rank " +
+          std::to_string(res.labels.marginal_rank) +
+          (cfg.label_mode == LabelMode::Joint
+               ? " (marginal) / " + std::to_string(res.labels.joint_rank) + " (joint)"
+               : std::string()));
+  }
+  phase("labels", t0);
+
+  // ---- outliers ----
+  std::vector<std::size_t> kept(n_expert);
+  std::iota(kept.begin(), kept.end(), std::size_t{0});
+  if (cfg.drop_top_outliers > 0) {
+    std::vector<std::size_t> order = kept;
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      return res.expert_log_p[static_cast<Eigen::Index>(a)] >
+             res.expert_log_p[static_cast<Eigen::Index>(b)];
+    });
+    res.dropped_experts.assign(order.begin(), order.begin() + cfg.drop_top_outliers);
+    std::sort(res.dropped_experts.begin(), res.dropped_experts.end());
+    kept.clear();
+    for (std::size_t i = 0; i < n_expert; ++i)
+      if (!std::binary_search(res.dropped_experts.begin(), res.dropped_experts.end(), i))
+        kept.push_back(i);
+    say("dropped the " + std::to_string(cfg.drop_top_outliers) +
+        " expert trajectories with the highest log-probability");
+  }
+
+  // ---- rows and labels ----
+  const std::size_t rows = kept.size() + n_non;
+  res.Y.resize(static_cast<Eigen::Index>(rows));
+  std::vector<StateTrajectory> row_trajs;
+  row_trajs.reserve(rows);
+  std::vector<double> kept_labels;
+  for (std::size_t i : kept) {
+    res.Y[static_cast<Eigen::Index>(row_trajs.size())] =
+        res.expert_log_p[static_cast<Eigen::Index>(i)];
+    kept_labels.push_back(res.expert_log_p[static_cast<Eigen::Index>(i)]);
+    row_trajs.push_back(expert[i]);
+    res.row_is_expert.push_back(true);
+    res.row_source.push_back(i);
+  }
+  if (n_non > 0) {
+    const double mn = *std::min_element(kept_labels.begin(), kept_labels.end());
+    if (cfg.noise_mode == NoiseMode::Paper) {
+      res.noise_low = mn;
+      res.noise_high = percentileLinear(kept_labels, cfg.noise_percentile);
+    } else {
+      res.noise_low = std::min(mn, 1.1 * mn);
+      res.noise_high = std::max(mn, 1.1 * mn);
+    }
+    std::mt19937_64 rng(streamSeed(cfg.seed, kNoiseStream));
+    for (std::size_t j = 0; j < n_non; ++j) {
+      res.Y[static_cast<Eigen::Index>(row_trajs.size())] =
+          res.noise_low + (res.noise_high - res.noise_low) * uniform01(rng);
+      row_trajs.push_back(non_expert[j]);
+      res.row_is_expert.push_back(false);
+      res.row_source.push_back(j);
+    }
+    say("non-expert labels uniform in [" + fmt(res.noise_low, 8) + ", " + fmt(res.noise_high, 8) +
+        "] (" + toString(cfg.noise_mode) + ")");
+  }
+
+  // ---- feature expectations ----
+  t0 = std::chrono::steady_clock::now();
+  {
+    const FeatureEvaluator all_features(res.candidates, static_cast<int>(d));
+    res.X = featureExpectations(all_features, normalizer, row_trajs, cfg.expectation, cfg.threads);
+  }
+  say("feature expectations (" + toString(cfg.expectation.kind) + ") of " + std::to_string(rows) +
+      " trajectories x " + std::to_string(K) + " candidates (" + fmt(phase("features", t0), 3) +
+      " s)");
+
+  // ---- ranking ----
+  t0 = std::chrono::steady_clock::now();
+  const FTestResult ft = fRegression(res.X, res.Y);
+  res.all_scores = ft.f;
+  res.all_pvalues = ft.p_value;
+  if (cfg.stability.enabled) {
+    res.stability_counts = stabilityCounts(res.X, res.Y, cfg.stability);
+    say("stability selection: " + std::to_string(cfg.stability.folds) + " folds, threshold " +
+        fmt(cfg.stability.threshold));
+  }
+  res.selected = rankTopK(res.all_scores, res.stability_counts, k);
+  phase("rank", t0);
+
+  // ---- model ----
+  t0 = std::chrono::steady_clock::now();
+  std::vector<Monomial> terms;
+  for (int c : res.selected) {
+    terms.push_back(res.candidates[static_cast<std::size_t>(c)]);
+    res.scores.push_back(res.all_scores[c]);
+  }
+  Eigen::VectorXd w(static_cast<Eigen::Index>(k));
+  if (cfg.init_weights == InitWeightsMode::Given) {
+    for (std::size_t i = 0; i < k; ++i) w[static_cast<Eigen::Index>(i)] = cfg.initial_weights[i];
+  } else {
+    std::mt19937_64 rng(streamSeed(cfg.seed, kWeightStream));
+    for (std::size_t i = 0; i < k; ++i)
+      w[static_cast<Eigen::Index>(i)] = -1.0 + 2.0 * uniform01(rng);
+  }
+  res.model = RewardModel(task, names, normalizer, terms, w);
+  std::vector<StateTrajectory> kept_trajs;
+  kept_trajs.reserve(kept.size());
+  for (std::size_t i : kept) kept_trajs.push_back(expert[i]);
+  res.expert_feature_expectations = meanFeatureExpectation(
+      res.model.features(), res.model.normalizer(), kept_trajs, cfg.expectation, cfg.threads);
+  phase("model", t0);
+  {
+    std::string msg = "selected " + std::to_string(k) + " of " + std::to_string(K) + ":";
+    for (std::size_t i = 0; i < k && i < 5; ++i)
+      msg += " " + res.model.termExpr(static_cast<int>(i)) + " (F " + fmt(res.scores[i]) + ")";
+    if (k > 5) msg += " ...";
+    say(msg);
+  }
+  res.phase_seconds.emplace_back("total", secondsSince(t_total));
+  return res;
+}
+
+}  // namespace treward::core
