@@ -83,4 +83,39 @@ StateTrajectory fromMsg(const treward::Trajectory& msg) {
   return Eigen::Map<const StateTrajectory>(msg.data.data(), rows, msg.dim);
 }
 
+treward::FeatureSelection toMsg(const core::SelectionRecord& s) {
+  treward::FeatureSelection msg;
+  msg.header.stamp = ros::Time::isValid() ? ros::Time::now() : ros::Time(0);
+  msg.model = toMsg(s.model);
+  msg.scores = s.scores;
+  msg.expert_feature_expectations.assign(s.mu_e.data(), s.mu_e.data() + s.mu_e.size());
+  msg.expert_mean_length = s.expert_mean_length;
+  msg.expectation = core::toString(s.expectation.kind);
+  msg.candidates_evaluated = static_cast<uint32_t>(s.candidates_evaluated);
+  return msg;
+}
+
+core::SelectionRecord fromMsg(const treward::FeatureSelection& msg) {
+  core::SelectionRecord s;
+  s.model = fromMsg(msg.model);
+  s.scores = msg.scores;
+  s.mu_e = Eigen::Map<const Eigen::VectorXd>(
+      msg.expert_feature_expectations.data(),
+      static_cast<Eigen::Index>(msg.expert_feature_expectations.size()));
+  s.expert_mean_length = msg.expert_mean_length;
+  try {
+    s.expectation.kind =
+        core::parseExpectationKind(msg.expectation.empty() ? "sum" : msg.expectation);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("FeatureSelection.expectation: ") + e.what());
+  }
+  s.candidates_evaluated = msg.candidates_evaluated;
+  try {
+    core::validateSelection(s);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("FeatureSelection: ") + e.what());
+  }
+  return s;
+}
+
 }  // namespace treward::msgconv

@@ -4,10 +4,12 @@
 #include <string>
 #include <vector>
 
+#include <treward/FeatureSelection.h>
 #include <treward/RewardModel.h>
 #include <treward/Trajectory.h>
 
 #include "treward/core/reward_model.h"
+#include "treward/core/selection_io.h"
 #include "treward/core/types.h"
 
 namespace treward::msgconv {
@@ -23,5 +25,12 @@ treward::Trajectory toMsg(const StateTrajectory& traj);
 /// @brief Message -> trajectory.
 /// @throw std::invalid_argument if dim is 0 or data.size() is not a multiple of dim.
 StateTrajectory fromMsg(const treward::Trajectory& msg);
+
+/// @brief Selection record -> message (header.stamp = now when ROS time is available).
+///        The message carries the expectation kind only; its gamma is not transmitted.
+treward::FeatureSelection toMsg(const core::SelectionRecord& selection);
+/// @brief Message -> validated record (expectation gamma = the core default, 0.99).
+/// @throw std::invalid_argument naming the offending field (model, sizes, expectation).
+core::SelectionRecord fromMsg(const treward::FeatureSelection& msg);
 
 }  // namespace treward::msgconv

@@ -1,0 +1,147 @@
+#pragma once
+/// @file irl.h
+/// @brief Max-ent IRL feature matching over SAC (paper Algorithm 1), with relabelled replay,
+///        per-iteration run-directory output and kill-safe resume. ROS-free: the offline
+///        `treward learn` command and the irl_learner node share this code path.
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "treward/core/feature_expectations.h"
+#include "treward/core/reward_model.h"
+#include "treward/learn/sac_trainer.h"
+
+namespace YAML {
+class Node;
+}
+
+namespace treward::learn {
+
+/// How theta follows the gradient mu_e - mu_a.
+enum class IrlUpdate {
+  GradientAscent,  ///< theta += lr * g (paper), lr decayed per iteration
+  Adam             ///< Adam on -g with g clipped to [-clip, clip] (authors' code)
+};
+
+/// Adam moments of the theta update (unused by plain gradient ascent).
+struct IrlUpdateState {
+  Eigen::VectorXd m, v;
+};
+
+/// IRL configuration (the `irl:` section of a profile YAML).
+struct IrlConfig {
+  int iterations = 50;          ///< M
+  double learning_rate = 0.05;  ///< alpha (paper table, HalfCheetah)
+  double lr_decay = 0.985;      ///< alpha_i = alpha * decay^i
+  IrlUpdate update = IrlUpdate::GradientAscent;
+  double adam_beta1 = 0.9, adam_beta2 = 0.999, adam_eps = 5e-8;
+  double grad_clip = 1.0;       ///< Adam only: g clipped element-wise to [-clip, clip]
+  int rollouts = 10;            ///< N learner trajectories per iteration for mu_a
+  bool deterministic_rollouts = true;  ///< rollouts use the policy mean (expert demos do too)
+  long sac_steps_first = 20000;        ///< env transitions in iteration 1 (warm start)
+  long sac_steps_per_iteration = 5000; ///< env transitions added per later iteration
+  bool fresh_sac_each_iteration = false;  ///< authors: new SAC from scratch every iteration
+  /// Gradient scale: true divides mu_e - mu_a by the expert's mean trajectory length, i.e.
+  /// uses per-state feature averages (what the paper's alpha = 0.05 is sized for); false
+  /// uses the summed form as is.
+  bool gradient_per_state = true;
+  bool checkpoint_replay_buffer = true;  ///< resume continues with the same replay data
+  core::ExpectationOptions expectation;  ///< must equal what mu_e was computed with
+  TrainConfig train;                     ///< SAC and env settings (terminate_when_unhealthy off)
+  uint64_t seed = 0;
+
+  /// @brief Read the `irl:` and `sac:` sections of a profile (unknown keys are errors).
+  /// @throw std::invalid_argument naming the key and the problem.
+  static IrlConfig fromYaml(const YAML::Node& profile, const std::string& task);
+};
+
+/// What the learner starts from (a feature selection).
+struct IrlInputs {
+  core::RewardModel initial;       ///< selected monomials, normalizer, initial weights
+  Eigen::VectorXd mu_e;            ///< expert feature expectations (same options as config)
+  double expert_mean_length = 1000;  ///< mean expert trajectory length (gradient scale)
+};
+
+/// One finished IRL iteration.
+struct IterationRecord {
+  int iteration = 0;             ///< 1-based
+  double learning_rate = 0;
+  double grad_norm = 0;          ///< ||mu_e - mu_a|| (scaled as the update uses it)
+  double return_gt_mean = 0;     ///< learner rollouts' ground-truth return
+  double return_gt_std = 0;
+  double x_velocity_mean = 0;
+  long env_steps_iteration = 0;
+  long env_steps_total = 0;
+  double wall_s_iteration = 0;
+  double wall_s_total = 0;
+  double eta_s = 0;              ///< estimated time for the remaining iterations
+  Eigen::VectorXd theta;         ///< weights after the update
+};
+
+/// @brief The IRL loop with its run directory.
+///
+/// Run directory: `reward_iter_NNN.yaml` after every iteration, `reward.yaml` (latest),
+/// `policy.bin` (latest SAC actor), `metrics.csv`, `inputs.yaml` (initial model, mu_e) and
+/// `checkpoint/` (state.yaml written last and atomically, naming the SAC files it needs), so a
+/// kill at any moment loses at most the iteration in progress.
+class IrlLearner {
+ public:
+  /// @throw std::invalid_argument if mu_e and the model's term count differ, or the model's
+  ///        dimension differs from the task's.
+  IrlLearner(IrlConfig cfg, IrlInputs inputs, std::string run_dir);
+  ~IrlLearner();
+
+  /// @brief Continue from run_dir/checkpoint if it exists.
+  /// @return the number of completed iterations found (0 = fresh start)
+  /// @throw std::runtime_error if the checkpoint exists but is unreadable or belongs to another
+  ///        model (names the file).
+  int resume();
+  bool finished() const { return iteration_ >= cfg_.iterations; }
+  int completedIterations() const { return iteration_; }
+  /// @brief Run the next iteration: train SAC on the current reward, roll out, update theta,
+  ///        write the run directory. @param log receives progress lines.
+  IterationRecord runIteration(const std::function<void(const std::string&)>& log = {});
+  /// Current reward (revision = completed iterations).
+  const core::RewardModel& model() const { return model_; }
+  const std::vector<IterationRecord>& history() const { return history_; }
+  const std::string& runDir() const { return run_dir_; }
+  SacTrainer& trainer() { return *trainer_; }
+
+ private:
+  void newTrainer(uint64_t seed);
+  void writeOutputs(const IterationRecord& rec);
+  void writeCheckpoint();
+
+  IrlConfig cfg_;
+  IrlInputs in_;
+  std::string run_dir_;
+  core::RewardModel model_;
+  std::unique_ptr<SacTrainer> trainer_;
+  std::unique_ptr<sim::VecEnv> rollout_env_;
+  int iteration_ = 0;
+  IrlUpdateState adam_;
+  std::vector<IterationRecord> history_;
+  double wall_total_ = 0;
+};
+
+/// Parse "gradient" / "adam". @throw std::invalid_argument.
+IrlUpdate parseIrlUpdate(const std::string& s);
+
+/// Learning rate of iteration @p iteration (1-based): alpha * decay^(iteration - 1).
+double irlLearningRate(const IrlConfig& cfg, int iteration);
+
+/// @brief One theta update with gradient @p grad = mu_e - mu_a (already scaled).
+/// @param iteration 1-based (Adam bias correction)
+/// @param state     Adam moments, sized on first use
+Eigen::VectorXd irlUpdate(const Eigen::VectorXd& theta, const Eigen::VectorXd& grad, const IrlConfig& cfg,
+                          int iteration, IrlUpdateState& state);
+
+/// @brief The IRL gradient: mu_e - mu_a, divided by @p expert_mean_length when
+///        cfg.gradient_per_state.
+Eigen::VectorXd irlGradient(const Eigen::VectorXd& mu_e, const Eigen::VectorXd& mu_a, const IrlConfig& cfg,
+                            double expert_mean_length);
+
+}  // namespace treward::learn

@@ -1,0 +1,113 @@
+#pragma once
+/// @file sac_trainer.h
+/// @brief SAC on a MuJoCo task: vectorised env stepping, replay, updates, episode bookkeeping.
+///        Used by expert training (ground-truth reward), IRL (learned reward, relabelled replay)
+///        and `treward train-policy`.
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "treward/core/reward_model.h"
+#include "treward/core/types.h"
+#include "treward/rl/replay_buffer.h"
+#include "treward/rl/sac.h"
+#include "treward/sim/vec_env.h"
+
+namespace treward::learn {
+
+/// Configuration of SAC training on a task.
+struct TrainConfig {
+  std::string task = "half_cheetah";
+  int num_envs = 4;         ///< parallel environment copies (paper: 4)
+  int env_threads = 1;      ///< threads stepping the envs (the SAC update owns the cores)
+  long learning_starts = 10000;          ///< first transitions use uniform random actions
+  double updates_per_transition = 1.0;   ///< gradient updates per env transition (UTD ratio)
+  std::size_t buffer_capacity = 1000000;
+  bool terminate_when_unhealthy = true;  ///< false during IRL (authors' choice)
+  int max_episode_steps = 1000;
+  uint64_t seed = 0;
+  rl::SacConfig sac;  ///< obs_dim / act_dim are filled from the task
+};
+
+/// One finished training episode.
+struct EpisodeRecord {
+  long env_steps = 0;          ///< total env transitions when it finished
+  int length = 0;              ///< steps in the episode
+  double return_gt = 0;        ///< ground-truth return
+  double return_train = 0;     ///< return under the training reward (= gt without a model)
+  bool terminated = false;     ///< ended by the health rule (not the time limit)
+};
+
+/// Progress snapshot passed to the progress callback.
+struct TrainProgress {
+  long env_steps = 0;
+  long target_steps = 0;
+  long updates = 0;
+  double recent_return_gt = 0;     ///< mean ground-truth return of the last 10 episodes
+  double recent_return_train = 0;  ///< same under the training reward
+  int episodes = 0;
+  double updates_per_s = 0;
+  double env_steps_per_s = 0;
+  double eta_s = 0;
+};
+
+/// @brief Trains SAC on one task with either the ground-truth reward or a RewardModel.
+///
+/// With a RewardModel the replay buffer stores phi(next state) per transition and rewards are
+/// recomputed as theta . phi at sampling time (relabelling), so setRewardWeights() changes the
+/// reward of everything already stored. Terminal flags are stored only for health-rule
+/// terminations, never for time-limit truncations.
+class SacTrainer {
+ public:
+  /// @param reward  nullptr = ground-truth reward; otherwise the learned reward (its
+  ///                monomials fix the feature vector; weights can change later)
+  /// @throw std::invalid_argument if the reward model's dimension differs from the task's.
+  explicit SacTrainer(const TrainConfig& cfg, std::shared_ptr<const core::RewardModel> reward = nullptr);
+
+  /// @brief New reward weights (same monomials): every stored and future reward becomes
+  ///        theta . phi(next state). @throw std::invalid_argument on a size mismatch.
+  void setRewardWeights(const Eigen::VectorXd& theta);
+
+  /// @brief Collect @p env_steps more transitions (and the matching updates).
+  /// @param progress called about every @p progress_every_s seconds and at the end
+  void train(long env_steps, const std::function<void(const TrainProgress&)>& progress = {},
+             double progress_every_s = 10.0);
+
+  /// Deterministic actions for a batch of observations (n x obs_dim) -> (n x act_dim).
+  void act(const Eigen::Ref<const RowMatrixXd>& obs, RowMatrixXd& actions);
+
+  rl::Sac& sac() { return *sac_; }
+  const rl::ReplayBuffer& buffer() const { return *buffer_; }
+  const std::vector<EpisodeRecord>& episodes() const { return episodes_; }
+  long envSteps() const { return env_steps_; }
+  const TrainConfig& config() const { return cfg_; }
+  int obsDim() const { return env_->obsDim(); }
+  int actDim() const { return env_->actDim(); }
+
+  /// @brief Save SAC (+ replay buffer when @p with_buffer) and the trainer's counters.
+  void saveCheckpoint(const std::string& path, bool with_buffer) const;
+  /// @brief Restore what saveCheckpoint wrote. Episodes in progress restart from a reset.
+  void loadCheckpoint(const std::string& path, bool with_buffer);
+
+ private:
+  void resetEnv(int i);
+  TrainConfig cfg_;
+  std::shared_ptr<const core::RewardModel> reward_;
+  std::unique_ptr<sim::VecEnv> env_;
+  std::unique_ptr<rl::Sac> sac_;
+  std::unique_ptr<rl::ReplayBuffer> buffer_;
+  std::mt19937_64 rng_;
+  long env_steps_ = 0;
+  uint64_t episode_counter_ = 0;
+  RowMatrixXd obs_, next_obs_, actions_;
+  std::vector<sim::StepInfo> info_;
+  std::vector<double> ep_gt_, ep_train_;
+  std::vector<int> ep_len_;
+  std::vector<EpisodeRecord> episodes_;
+  double update_debt_ = 0;
+};
+
+}  // namespace treward::learn

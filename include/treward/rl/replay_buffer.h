@@ -1,0 +1,101 @@
+#pragma once
+/// @file replay_buffer.h
+/// @brief Ring-buffer replay memory (float32) with optional reward relabelling.
+#include <cstddef>
+#include <cstdint>
+#include <iosfwd>
+#include <random>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "treward/core/types.h"
+
+namespace treward::rl {
+
+/// @brief A sampled minibatch: one transition per row.
+struct Batch {
+  RowMatrixXf obs;       ///< batch x obs_dim
+  RowMatrixXf act;       ///< batch x act_dim (as stored: environment scale)
+  RowMatrixXf reward;    ///< batch x 1 (stored or relabelled reward)
+  RowMatrixXf next_obs;  ///< batch x obs_dim
+  RowMatrixXf done;      ///< batch x 1: 1 for a true termination, else 0
+  int size() const { return static_cast<int>(obs.rows()); }
+};
+
+/// @brief Replay memory holding the last capacity() transitions (oldest overwritten first).
+///
+/// Each transition stores obs, act, reward, next_obs, a terminal flag and, when
+/// featureDim() > 0, a feature vector phi(next_obs) used for relabelling: after
+/// setRewardWeights(theta, bias) every sampled reward is theta . phi + bias (accumulated in
+/// double, rounded to float) instead of the stored reward.
+class ReplayBuffer {
+ public:
+  /// @throw std::invalid_argument if capacity == 0, obs_dim < 1, act_dim < 1 or feature_dim < 0.
+  ReplayBuffer(std::size_t capacity, int obs_dim, int act_dim, int feature_dim = 0);
+
+  /// @brief Append a transition (overwrites the oldest one when full).
+  /// @param terminal true only for a real termination (the bootstrap is cut); a time-limit
+  ///        truncation must be stored with terminal = false.
+  /// @param next_phi featureDim() values (phi of next_obs); required when featureDim() > 0.
+  /// @throw std::invalid_argument if next_phi is missing while featureDim() > 0.
+  void add(const float* obs, const float* act, float reward, const float* next_obs, bool terminal,
+           const double* next_phi = nullptr);
+
+  std::size_t size() const { return size_; }
+  std::size_t capacity() const { return capacity_; }
+  int obsDim() const { return obs_dim_; }
+  int actDim() const { return act_dim_; }
+  int featureDim() const { return feature_dim_; }
+  /// Total number of add() calls since construction (or since the state that was loaded).
+  std::uint64_t added() const { return added_; }
+
+  /// @brief Relabel rewards as theta . phi + bias from now on.
+  /// @throw std::invalid_argument if theta.size() != featureDim() or featureDim() == 0.
+  void setRewardWeights(const Eigen::VectorXd& theta, double bias = 0.0);
+  /// Go back to the stored rewards.
+  void clearRewardWeights();
+  bool relabelling() const { return relabel_; }
+  const Eigen::VectorXd& rewardWeights() const { return theta_; }
+  double rewardBias() const { return bias_; }
+
+  /// @brief The reward a sample of slot i gets now (stored, or relabelled).
+  /// @throw std::out_of_range if i >= size().
+  float rewardAt(std::size_t i) const;
+  /// Stored reward of slot i (what add() was given). @throw std::out_of_range.
+  float storedRewardAt(std::size_t i) const;
+  /// Slot of the k-th oldest transition (0 = oldest).
+  std::size_t slotOfAge(std::size_t k) const;
+  /// Pointers into the storage of slot i (obs_dim, act_dim, obs_dim, feature_dim floats).
+  const float* obsAt(std::size_t i) const { return &obs_[i * obs_dim_]; }
+  const float* actAt(std::size_t i) const { return &act_[i * act_dim_]; }
+  const float* nextObsAt(std::size_t i) const { return &next_obs_[i * obs_dim_]; }
+  const float* phiAt(std::size_t i) const { return &phi_[i * feature_dim_]; }
+  bool terminalAt(std::size_t i) const { return done_[i] != 0; }
+
+  /// @brief Sample @p batch transitions uniformly with replacement into @p out (resized).
+  ///        Consumes exactly @p batch draws of @p rng.
+  /// @throw std::runtime_error if the buffer is empty.
+  void sample(int batch, std::mt19937_64& rng, Batch& out) const;
+  /// @brief Copy the given slots into @p out (resized).
+  void gather(const std::vector<std::size_t>& slots, Batch& out) const;
+
+  /// @brief Binary dump (dims, ring position, relabelling state and the filled slots).
+  void save(std::ostream& os) const;
+  /// @brief Replace this buffer's whole state (including capacity and dims) by a dump.
+  /// @throw std::runtime_error on a wrong magic number, unsupported version or truncated data.
+  void load(std::istream& is);
+
+ private:
+  std::size_t capacity_;
+  int obs_dim_, act_dim_, feature_dim_;
+  std::size_t size_ = 0, head_ = 0;  // head_: next slot to write
+  std::uint64_t added_ = 0;
+  std::vector<float> obs_, act_, reward_, next_obs_, phi_;
+  std::vector<std::uint8_t> done_;
+  bool relabel_ = false;
+  Eigen::VectorXd theta_;
+  double bias_ = 0.0;
+};
+
+}  // namespace treward::rl

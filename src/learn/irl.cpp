@@ -1,0 +1,359 @@
+#include "treward/learn/irl.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iomanip>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include <yaml-cpp/yaml.h>
+
+#include "treward/core/io.h"
+#include "treward/learn/rollout.h"
+
+namespace treward::learn {
+
+IrlUpdate parseIrlUpdate(const std::string& s) {
+  if (s == "gradient" || s == "gradient_ascent" || s == "sgd") return IrlUpdate::GradientAscent;
+  if (s == "adam") return IrlUpdate::Adam;
+  throw std::invalid_argument("irl.update: unknown '" + s + "' (use gradient or adam)");
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Apply the keys of one `irl:` / `sac:` mapping; unknown keys are errors.
+void applyIrl(const YAML::Node& n, IrlConfig& c, const std::string& where) {
+  if (!n) return;
+  if (!n.IsMap()) throw std::invalid_argument(where + ": expected a mapping");
+  for (const auto& kv : n) {
+    const std::string k = kv.first.as<std::string>();
+    const YAML::Node v = kv.second;
+    const std::string at = where + "." + k;
+    try {
+      if (k == "iterations") c.iterations = v.as<int>();
+      else if (k == "learning_rate") c.learning_rate = v.as<double>();
+      else if (k == "lr_decay") c.lr_decay = v.as<double>();
+      else if (k == "update") c.update = parseIrlUpdate(v.as<std::string>());
+      else if (k == "adam_beta1") c.adam_beta1 = v.as<double>();
+      else if (k == "adam_beta2") c.adam_beta2 = v.as<double>();
+      else if (k == "adam_eps") c.adam_eps = v.as<double>();
+      else if (k == "grad_clip") c.grad_clip = v.as<double>();
+      else if (k == "rollouts") c.rollouts = v.as<int>();
+      else if (k == "deterministic_rollouts") c.deterministic_rollouts = v.as<bool>();
+      else if (k == "sac_steps_first") c.sac_steps_first = static_cast<long>(v.as<double>());
+      else if (k == "sac_steps_per_iteration") c.sac_steps_per_iteration = static_cast<long>(v.as<double>());
+      else if (k == "fresh_sac_each_iteration") c.fresh_sac_each_iteration = v.as<bool>();
+      else if (k == "gradient_per_state") c.gradient_per_state = v.as<bool>();
+      else if (k == "checkpoint_replay_buffer") c.checkpoint_replay_buffer = v.as<bool>();
+      else if (k == "expectation") c.expectation.kind = core::parseExpectationKind(v.as<std::string>());
+      else if (k == "expectation_gamma") c.expectation.gamma = v.as<double>();
+      else if (k == "seed") c.seed = v.as<uint64_t>();
+      else throw std::invalid_argument(at + ": unknown key");
+    } catch (const YAML::Exception& e) {
+      throw std::invalid_argument(at + ": bad value (" + e.what() + ")");
+    }
+  }
+}
+
+void applySac(const YAML::Node& n, TrainConfig& t, const std::string& where) {
+  if (!n) return;
+  if (!n.IsMap()) throw std::invalid_argument(where + ": expected a mapping");
+  for (const auto& kv : n) {
+    const std::string k = kv.first.as<std::string>();
+    const YAML::Node v = kv.second;
+    const std::string at = where + "." + k;
+    try {
+      if (k == "num_envs") t.num_envs = v.as<int>();
+      else if (k == "env_threads") t.env_threads = v.as<int>();
+      else if (k == "learning_starts") t.learning_starts = static_cast<long>(v.as<double>());
+      else if (k == "updates_per_transition") t.updates_per_transition = v.as<double>();
+      else if (k == "buffer_capacity") t.buffer_capacity = static_cast<std::size_t>(v.as<double>());
+      else if (k == "terminate_when_unhealthy") t.terminate_when_unhealthy = v.as<bool>();
+      else if (k == "batch_size") t.sac.batch_size = v.as<int>();
+      else if (k == "lr") t.sac.lr = v.as<double>();
+      else if (k == "gamma") t.sac.gamma = v.as<double>();
+      else if (k == "tau") t.sac.tau = v.as<double>();
+      else if (k == "hidden") t.sac.hidden = v.as<std::vector<int>>();
+      else if (k == "threads") t.sac.threads = v.as<int>();
+      else throw std::invalid_argument(at + ": unknown key");
+    } catch (const YAML::Exception& e) {
+      throw std::invalid_argument(at + ": bad value (" + e.what() + ")");
+    }
+  }
+}
+
+std::string iterName(int i) {
+  std::ostringstream os;
+  os << std::setw(3) << std::setfill('0') << i;
+  return os.str();
+}
+
+std::string vecYaml(const Eigen::VectorXd& v) {
+  std::ostringstream os;
+  os.precision(17);
+  os << "[";
+  for (int i = 0; i < v.size(); ++i) os << (i ? ", " : "") << v[i];
+  os << "]";
+  return os.str();
+}
+
+Eigen::VectorXd yamlVec(const YAML::Node& n, const std::string& where) {
+  if (!n || !n.IsSequence()) throw std::runtime_error(where + ": missing list");
+  const auto v = n.as<std::vector<double>>();
+  return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
+}
+
+}  // namespace
+
+double irlLearningRate(const IrlConfig& cfg, int iteration) {
+  return cfg.learning_rate * std::pow(cfg.lr_decay, iteration - 1);
+}
+
+Eigen::VectorXd irlGradient(const Eigen::VectorXd& mu_e, const Eigen::VectorXd& mu_a, const IrlConfig& cfg,
+                            double expert_mean_length) {
+  if (mu_e.size() != mu_a.size())
+    throw std::invalid_argument("mu_e has " + std::to_string(mu_e.size()) + " values, mu_a " +
+                                std::to_string(mu_a.size()));
+  Eigen::VectorXd g = mu_e - mu_a;
+  if (cfg.gradient_per_state) g /= expert_mean_length;
+  return g;
+}
+
+Eigen::VectorXd irlUpdate(const Eigen::VectorXd& theta, const Eigen::VectorXd& grad, const IrlConfig& cfg,
+                          int iteration, IrlUpdateState& st) {
+  const double lr = irlLearningRate(cfg, iteration);
+  if (cfg.update == IrlUpdate::GradientAscent) return theta + lr * grad;
+  // Adam ascent on the log-likelihood with the gradient clipped element-wise.
+  if (st.m.size() != theta.size()) st.m = st.v = Eigen::VectorXd::Zero(theta.size());
+  const Eigen::VectorXd gc = grad.cwiseMax(-cfg.grad_clip).cwiseMin(cfg.grad_clip);
+  st.m = cfg.adam_beta1 * st.m + (1 - cfg.adam_beta1) * gc;
+  st.v = cfg.adam_beta2 * st.v + (1 - cfg.adam_beta2) * gc.cwiseAbs2();
+  const double bc1 = 1 - std::pow(cfg.adam_beta1, iteration), bc2 = 1 - std::pow(cfg.adam_beta2, iteration);
+  return theta + lr * ((st.m / bc1).array() / ((st.v / bc2).array().sqrt() + cfg.adam_eps)).matrix();
+}
+
+IrlConfig IrlConfig::fromYaml(const YAML::Node& profile, const std::string& task) {
+  IrlConfig c;
+  c.train.task = task;
+  c.train.terminate_when_unhealthy = false;  // authors: off during IRL
+  if (!profile || !profile.IsMap()) throw std::invalid_argument("profile: expected a mapping");
+  for (const auto& kv : profile) {
+    const std::string k = kv.first.as<std::string>();
+    if (k != "irl" && k != "sac" && k != "tasks" && k != "description")
+      throw std::invalid_argument("profile: unknown section '" + k + "' (irl, sac, tasks)");
+  }
+  applyIrl(profile["irl"], c, "irl");
+  applySac(profile["sac"], c.train, "sac");
+  if (profile["tasks"] && profile["tasks"][task]) {
+    const YAML::Node t = profile["tasks"][task];
+    applyIrl(t["irl"], c, "tasks." + task + ".irl");
+    applySac(t["sac"], c.train, "tasks." + task + ".sac");
+  }
+  if (c.iterations < 1) throw std::invalid_argument("irl.iterations must be >= 1");
+  if (!(c.learning_rate > 0)) throw std::invalid_argument("irl.learning_rate must be > 0");
+  if (!(c.lr_decay > 0 && c.lr_decay <= 1)) throw std::invalid_argument("irl.lr_decay must be in (0, 1]");
+  if (c.rollouts < 1) throw std::invalid_argument("irl.rollouts must be >= 1");
+  if (c.sac_steps_first < 1 || c.sac_steps_per_iteration < 1)
+    throw std::invalid_argument("irl.sac_steps_first and irl.sac_steps_per_iteration must be >= 1");
+  if (c.train.num_envs < 1) throw std::invalid_argument("sac.num_envs must be >= 1");
+  core::validateExpectationOptions(c.expectation);
+  c.train.seed = c.seed;
+  return c;
+}
+
+IrlLearner::IrlLearner(IrlConfig cfg, IrlInputs inputs, std::string run_dir)
+    : cfg_(std::move(cfg)), in_(std::move(inputs)), run_dir_(std::move(run_dir)), model_(in_.initial) {
+  if (in_.mu_e.size() != model_.numTerms())
+    throw std::invalid_argument("mu_e has " + std::to_string(in_.mu_e.size()) + " values but the model has " +
+                                std::to_string(model_.numTerms()) + " terms");
+  if (!in_.mu_e.allFinite()) throw std::invalid_argument("mu_e contains NaN or Inf");
+  if (!(in_.expert_mean_length > 0)) throw std::invalid_argument("expert_mean_length must be > 0");
+  core::makeDirectories(run_dir_ + "/checkpoint");
+  model_.setRevision(0);
+  sim::TaskOptions topts;
+  topts.terminate_when_unhealthy = cfg_.train.terminate_when_unhealthy;
+  topts.max_episode_steps = cfg_.train.max_episode_steps;
+  rollout_env_ = std::make_unique<sim::VecEnv>(cfg_.train.task, std::min(cfg_.rollouts, 4), topts, 1);
+  newTrainer(cfg_.seed);
+  // inputs.yaml: what this run learns from (lets a resume check it is the same run).
+  std::ostringstream os;
+  os << "# IRL inputs: the initial model (selection) and the expert feature expectations\n"
+     << "expert_mean_length: " << in_.expert_mean_length << "\nmu_e: " << vecYaml(in_.mu_e)
+     << "\nexpectation: " << core::toString(cfg_.expectation.kind) << "\ninitial_model:\n";
+  std::istringstream ym(core::rewardModelToYaml(in_.initial));
+  for (std::string line; std::getline(ym, line);) os << "  " << line << "\n";
+  core::writeFileAtomic(run_dir_ + "/inputs.yaml", os.str());
+}
+
+IrlLearner::~IrlLearner() = default;
+
+void IrlLearner::newTrainer(uint64_t seed) {
+  TrainConfig t = cfg_.train;
+  t.seed = seed;
+  trainer_ = std::make_unique<SacTrainer>(t, std::make_shared<core::RewardModel>(model_));
+}
+
+IterationRecord IrlLearner::runIteration(const std::function<void(const std::string&)>& log) {
+  if (finished()) throw std::logic_error("IRL already finished");
+  const auto t0 = Clock::now();
+  const int it = iteration_ + 1;
+  IterationRecord rec;
+  rec.iteration = it;
+  rec.learning_rate = irlLearningRate(cfg_, it);
+
+  long steps;
+  if (cfg_.fresh_sac_each_iteration) {
+    newTrainer(cfg_.seed + 1000ULL * it);
+    steps = cfg_.sac_steps_per_iteration;
+  } else {
+    trainer_->setRewardWeights(model_.weights());
+    steps = iteration_ == 0 ? cfg_.sac_steps_first : cfg_.sac_steps_per_iteration;
+  }
+  const long before = trainer_->envSteps();
+  trainer_->train(steps, [&](const TrainProgress& p) {
+    if (!log) return;
+    char buf[256];
+    std::snprintf(buf, sizeof buf,
+                  "iteration %d: SAC %ld/%ld steps, return(gt) %.1f, updates/s %.0f", it,
+                  p.env_steps - before, steps, p.recent_return_gt, p.updates_per_s);
+    log(buf);
+  }, 20.0);
+  rec.env_steps_iteration = trainer_->envSteps() - before;
+
+  // Learner rollouts -> mu_a, exactly as mu_e was computed.
+  const BatchPolicy pol = [&](const Eigen::Ref<const RowMatrixXd>& o, RowMatrixXd& a) {
+    const Eigen::Index n = o.rows();
+    RowMatrixXf of = o.cast<float>(), af(n, trainer_->actDim());
+    trainer_->sac().act(of.data(), static_cast<int>(n), af.data(), cfg_.deterministic_rollouts);
+    a = af.cast<double>();
+  };
+  const auto rolls = collectRollouts(*rollout_env_, pol, cfg_.rollouts, 500000ULL + 1000ULL * it);
+  std::vector<StateTrajectory> states;
+  for (const auto& r : rolls) {
+    states.push_back(r.states);
+    rec.return_gt_mean += r.return_gt / rolls.size();
+    rec.x_velocity_mean += r.mean_x_velocity / rolls.size();
+  }
+  for (const auto& r : rolls)
+    rec.return_gt_std += (r.return_gt - rec.return_gt_mean) * (r.return_gt - rec.return_gt_mean) / rolls.size();
+  rec.return_gt_std = std::sqrt(rec.return_gt_std);
+  const Eigen::VectorXd mu_a = core::meanFeatureExpectation(model_.features(), model_.normalizer(), states,
+                                                            cfg_.expectation, 2);
+  const Eigen::VectorXd g = irlGradient(in_.mu_e, mu_a, cfg_, in_.expert_mean_length);
+  rec.grad_norm = g.norm();
+  const Eigen::VectorXd theta = irlUpdate(model_.weights(), g, cfg_, it, adam_);
+  model_.setWeights(theta);
+  model_.setRevision(static_cast<uint32_t>(it));
+  iteration_ = it;
+  rec.theta = theta;
+  rec.wall_s_iteration = std::chrono::duration<double>(Clock::now() - t0).count();
+  wall_total_ += rec.wall_s_iteration;
+  rec.wall_s_total = wall_total_;
+  rec.env_steps_total = trainer_->envSteps();
+  if (cfg_.fresh_sac_each_iteration) {
+    rec.env_steps_total = 0;
+    for (const auto& h : history_) rec.env_steps_total += h.env_steps_iteration;
+    rec.env_steps_total += rec.env_steps_iteration;
+  }
+  rec.eta_s = wall_total_ / it * (cfg_.iterations - it);
+  history_.push_back(rec);
+  writeOutputs(rec);
+  writeCheckpoint();
+  return rec;
+}
+
+void IrlLearner::writeOutputs(const IterationRecord& rec) {
+  core::saveRewardModelYaml(model_, run_dir_ + "/reward_iter_" + iterName(rec.iteration) + ".yaml");
+  core::saveRewardModelYaml(model_, run_dir_ + "/reward.yaml");
+  trainer_->sac().savePolicy(run_dir_ + "/policy.bin");
+  std::ostringstream os;
+  os << "iteration,learning_rate,grad_norm,return_gt_mean,return_gt_std,x_velocity_mean,"
+        "env_steps_iteration,env_steps_total,wall_s_iteration,wall_s_total\n";
+  os.precision(10);
+  for (const auto& h : history_)
+    os << h.iteration << "," << h.learning_rate << "," << h.grad_norm << "," << h.return_gt_mean << ","
+       << h.return_gt_std << "," << h.x_velocity_mean << "," << h.env_steps_iteration << ","
+       << h.env_steps_total << "," << h.wall_s_iteration << "," << h.wall_s_total << "\n";
+  core::writeFileAtomic(run_dir_ + "/metrics.csv", os.str());
+}
+
+void IrlLearner::writeCheckpoint() {
+  const std::string dir = run_dir_ + "/checkpoint";
+  const std::string trainer_file = "trainer_" + iterName(iteration_);
+  trainer_->saveCheckpoint(dir + "/" + trainer_file, cfg_.checkpoint_replay_buffer);
+  std::ostringstream os;
+  os.precision(17);
+  os << "# IRL checkpoint (written last; names the trainer files it needs)\n"
+     << "completed_iterations: " << iteration_ << "\ntrainer: " << trainer_file
+     << "\nwith_buffer: " << (cfg_.checkpoint_replay_buffer ? "true" : "false")
+     << "\ntheta: " << vecYaml(model_.weights()) << "\nmu_e: " << vecYaml(in_.mu_e)
+     << "\nadam_m: " << vecYaml(adam_.m) << "\nadam_v: " << vecYaml(adam_.v)
+     << "\nwall_s_total: " << wall_total_ << "\nhistory:\n";
+  for (const auto& h : history_)
+    os << "  - [" << h.iteration << ", " << h.learning_rate << ", " << h.grad_norm << ", " << h.return_gt_mean
+       << ", " << h.return_gt_std << ", " << h.x_velocity_mean << ", " << h.env_steps_iteration << ", "
+       << h.env_steps_total << ", " << h.wall_s_iteration << ", " << h.wall_s_total << "]\n";
+  core::writeFileAtomic(dir + "/state.yaml", os.str());
+  // Remove the previous iteration's trainer files (the new state no longer names them).
+  if (iteration_ > 1) {
+    const std::string old = dir + "/trainer_" + iterName(iteration_ - 1);
+    std::remove(old.c_str());
+    std::remove((old + ".sac").c_str());
+  }
+}
+
+int IrlLearner::resume() {
+  const std::string dir = run_dir_ + "/checkpoint";
+  const std::string state = dir + "/state.yaml";
+  std::string text;
+  try {
+    text = core::readFile(state);
+  } catch (const std::runtime_error&) {
+    return 0;  // nothing to resume
+  }
+  try {
+    const YAML::Node n = YAML::Load(text);
+    const int done = n["completed_iterations"].as<int>();
+    const Eigen::VectorXd mu_e = yamlVec(n["mu_e"], state + ": mu_e");
+    if (mu_e.size() != in_.mu_e.size() || (mu_e - in_.mu_e).cwiseAbs().maxCoeff() > 1e-9 * (1 + in_.mu_e.cwiseAbs().maxCoeff()))
+      throw std::runtime_error(state + ": belongs to another selection (mu_e differs); use a new run directory");
+    const Eigen::VectorXd theta = yamlVec(n["theta"], state + ": theta");
+    model_.setWeights(theta);
+    model_.setRevision(static_cast<uint32_t>(done));
+    adam_.m = yamlVec(n["adam_m"], state + ": adam_m");
+    adam_.v = yamlVec(n["adam_v"], state + ": adam_v");
+    wall_total_ = n["wall_s_total"].as<double>();
+    history_.clear();
+    for (const auto& row : n["history"]) {
+      const auto v = row.as<std::vector<double>>();
+      if (v.size() != 10) throw std::runtime_error(state + ": history row has " + std::to_string(v.size()) + " values");
+      IterationRecord h;
+      h.iteration = static_cast<int>(v[0]);
+      h.learning_rate = v[1];
+      h.grad_norm = v[2];
+      h.return_gt_mean = v[3];
+      h.return_gt_std = v[4];
+      h.x_velocity_mean = v[5];
+      h.env_steps_iteration = static_cast<long>(v[6]);
+      h.env_steps_total = static_cast<long>(v[7]);
+      h.wall_s_iteration = v[8];
+      h.wall_s_total = v[9];
+      history_.push_back(h);
+    }
+    iteration_ = done;
+    if (!cfg_.fresh_sac_each_iteration) {
+      newTrainer(cfg_.seed);
+      trainer_->loadCheckpoint(dir + "/" + n["trainer"].as<std::string>(), n["with_buffer"].as<bool>());
+      trainer_->setRewardWeights(model_.weights());
+    }
+    return done;
+  } catch (const YAML::Exception& e) {
+    throw std::runtime_error(state + ": unreadable checkpoint: " + e.what());
+  }
+}
+
+}  // namespace treward::learn

@@ -1,0 +1,188 @@
+#include "treward/learn/sac_trainer.h"
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "treward/core/io.h"
+
+namespace treward::learn {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double seconds(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
+}
+}  // namespace
+
+SacTrainer::SacTrainer(const TrainConfig& cfg, std::shared_ptr<const core::RewardModel> reward)
+    : cfg_(cfg), reward_(std::move(reward)), rng_(cfg.seed * 0x9E3779B97F4A7C15ULL + 17) {
+  if (cfg_.num_envs < 1) throw std::invalid_argument("num_envs must be >= 1");
+  if (cfg_.updates_per_transition < 0) throw std::invalid_argument("updates_per_transition must be >= 0");
+  sim::TaskOptions topts;
+  topts.terminate_when_unhealthy = cfg_.terminate_when_unhealthy;
+  topts.max_episode_steps = cfg_.max_episode_steps;
+  env_ = std::make_unique<sim::VecEnv>(cfg_.task, cfg_.num_envs, topts, cfg_.env_threads);
+  if (reward_ && reward_->dim() != env_->obsDim())
+    throw std::invalid_argument("reward model has " + std::to_string(reward_->dim()) +
+                                " state dimensions but task " + cfg_.task + " has " +
+                                std::to_string(env_->obsDim()));
+  cfg_.sac.obs_dim = env_->obsDim();
+  cfg_.sac.act_dim = env_->actDim();
+  if (cfg_.sac.seed == 0) cfg_.sac.seed = cfg_.seed;
+  sac_ = std::make_unique<rl::Sac>(cfg_.sac);
+  const int feat = reward_ ? reward_->numTerms() : 0;
+  buffer_ = std::make_unique<rl::ReplayBuffer>(cfg_.buffer_capacity, env_->obsDim(), env_->actDim(), feat);
+  if (reward_) buffer_->setRewardWeights(reward_->weights());
+  obs_.resize(cfg_.num_envs, env_->obsDim());
+  actions_.resize(cfg_.num_envs, env_->actDim());
+  ep_gt_.assign(cfg_.num_envs, 0.0);
+  ep_train_.assign(cfg_.num_envs, 0.0);
+  ep_len_.assign(cfg_.num_envs, 0);
+  for (int i = 0; i < cfg_.num_envs; ++i) resetEnv(i);
+}
+
+void SacTrainer::resetEnv(int i) {
+  const uint64_t seed = cfg_.seed * 1000003ULL + episode_counter_++;
+  env_->reset(i, seed, obs_.row(i).data());
+  ep_gt_[i] = ep_train_[i] = 0.0;
+  ep_len_[i] = 0;
+}
+
+void SacTrainer::setRewardWeights(const Eigen::VectorXd& theta) {
+  if (!reward_) throw std::invalid_argument("setRewardWeights: trainer uses the ground-truth reward");
+  auto m = std::make_shared<core::RewardModel>(*reward_);
+  m->setWeights(theta);  // validates size and finiteness
+  reward_ = m;
+  buffer_->setRewardWeights(theta);
+}
+
+void SacTrainer::act(const Eigen::Ref<const RowMatrixXd>& obs, RowMatrixXd& actions) {
+  const Eigen::Index n = obs.rows();
+  RowMatrixXf o = obs.cast<float>();
+  RowMatrixXf a(n, actDim());
+  sac_->act(o.data(), static_cast<int>(n), a.data(), /*deterministic=*/true);
+  actions = a.cast<double>();
+}
+
+void SacTrainer::train(long env_steps, const std::function<void(const TrainProgress&)>& progress,
+                       double progress_every_s) {
+  const int n = cfg_.num_envs, od = env_->obsDim(), ad = env_->actDim();
+  const int feat = reward_ ? reward_->numTerms() : 0;
+  const long target = env_steps_ + env_steps;
+  RowMatrixXf obs_f(n, od), act_f(n, ad);
+  std::vector<float> next_f(od);
+  std::vector<double> phi(feat);
+  const Eigen::VectorXd& lo = env_->env(0).actionLow();
+  const Eigen::VectorXd& hi = env_->env(0).actionHigh();
+  std::uniform_real_distribution<double> unif(0.0, 1.0);
+  const auto t_start = Clock::now();
+  auto t_last = t_start;
+  const long updates_start = sac_->updates();
+  const long steps_start = env_steps_;
+
+  const auto report = [&](Clock::time_point now) {
+    if (!progress) return;
+    TrainProgress p;
+    p.env_steps = env_steps_;
+    p.target_steps = target;
+    p.updates = sac_->updates();
+    p.episodes = static_cast<int>(episodes_.size());
+    const int k = std::min<int>(10, static_cast<int>(episodes_.size()));
+    for (int j = 0; j < k; ++j) {
+      p.recent_return_gt += episodes_[episodes_.size() - 1 - j].return_gt / k;
+      p.recent_return_train += episodes_[episodes_.size() - 1 - j].return_train / k;
+    }
+    const double el = std::max(1e-9, seconds(t_start, now));
+    p.updates_per_s = (sac_->updates() - updates_start) / el;
+    p.env_steps_per_s = (env_steps_ - steps_start) / el;
+    p.eta_s = p.env_steps_per_s > 0 ? (target - env_steps_) / p.env_steps_per_s : 0;
+    progress(p);
+  };
+
+  while (env_steps_ < target) {
+    if (env_steps_ < cfg_.learning_starts) {
+      for (int i = 0; i < n; ++i)
+        for (int j = 0; j < ad; ++j) actions_(i, j) = lo[j] + (hi[j] - lo[j]) * unif(rng_);
+    } else {
+      obs_f = obs_.cast<float>();
+      sac_->act(obs_f.data(), n, act_f.data(), /*deterministic=*/false);
+      actions_ = act_f.cast<double>();
+    }
+    env_->step(actions_, next_obs_, info_);
+    for (int i = 0; i < n; ++i) {
+      const sim::StepInfo& inf = info_[i];
+      const double* s_next = next_obs_.row(i).data();
+      double r;
+      if (reward_) {
+        reward_->featuresOf(s_next, phi.data());
+        r = reward_->weights().dot(Eigen::Map<const Eigen::VectorXd>(phi.data(), feat));
+      } else {
+        r = inf.reward;
+      }
+      for (int j = 0; j < od; ++j) next_f[j] = static_cast<float>(s_next[j]);
+      obs_f.row(i) = obs_.row(i).cast<float>();
+      const Eigen::RowVectorXf a_row = actions_.row(i).cast<float>();
+      buffer_->add(obs_f.row(i).data(), a_row.data(), static_cast<float>(r), next_f.data(),
+                   inf.terminated, reward_ ? phi.data() : nullptr);
+      ep_gt_[i] += inf.reward;
+      ep_train_[i] += r;
+      ++ep_len_[i];
+      ++env_steps_;
+      if (inf.terminated || inf.truncated) {
+        episodes_.push_back({env_steps_, ep_len_[i], ep_gt_[i], ep_train_[i], inf.terminated});
+        resetEnv(i);
+      } else {
+        obs_.row(i) = next_obs_.row(i);
+      }
+    }
+    if (env_steps_ >= cfg_.learning_starts && buffer_->size() >= static_cast<std::size_t>(cfg_.sac.batch_size)) {
+      update_debt_ += cfg_.updates_per_transition * n;
+      while (update_debt_ >= 1.0) {
+        sac_->update(*buffer_);
+        update_debt_ -= 1.0;
+      }
+    }
+    const auto now = Clock::now();
+    if (seconds(t_last, now) >= progress_every_s) {
+      report(now);
+      t_last = now;
+    }
+  }
+  report(Clock::now());
+}
+
+void SacTrainer::saveCheckpoint(const std::string& path, bool with_buffer) const {
+  sac_->saveCheckpoint(path + ".sac", with_buffer ? buffer_.get() : nullptr);
+  std::ostringstream os;
+  os << "treward-trainer 1\n"
+     << env_steps_ << " " << episode_counter_ << " " << update_debt_ << " " << episodes_.size() << "\n";
+  os.precision(17);
+  for (const auto& e : episodes_)
+    os << e.env_steps << " " << e.length << " " << e.return_gt << " " << e.return_train << " "
+       << e.terminated << "\n";
+  os << rng_ << "\n";
+  core::writeFileAtomic(path, os.str());
+}
+
+void SacTrainer::loadCheckpoint(const std::string& path, bool with_buffer) {
+  std::istringstream is(core::readFile(path));
+  std::string magic;
+  int version = 0;
+  is >> magic >> version;
+  if (magic != "treward-trainer" || version != 1)
+    throw std::runtime_error(path + ": not a treward trainer checkpoint");
+  std::size_t n_ep = 0;
+  is >> env_steps_ >> episode_counter_ >> update_debt_ >> n_ep;
+  episodes_.resize(n_ep);
+  for (auto& e : episodes_) is >> e.env_steps >> e.length >> e.return_gt >> e.return_train >> e.terminated;
+  is >> rng_;
+  if (!is) throw std::runtime_error(path + ": truncated trainer checkpoint");
+  sac_->loadCheckpoint(path + ".sac", with_buffer ? buffer_.get() : nullptr);
+  if (reward_) buffer_->setRewardWeights(reward_->weights());
+  for (int i = 0; i < cfg_.num_envs; ++i) resetEnv(i);
+}
+
+}  // namespace treward::learn

@@ -1,0 +1,18 @@
+// demo_replayer: reads demonstrations from a bag and calls select_features with them.
+#include <ros/ros.h>
+
+#include "treward/ros/demo_replayer_node.h"
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "demo_replayer");
+  ros::NodeHandle nh, pnh("~");
+  try {
+    treward::DemoReplayerNode node(nh, pnh);
+    const bool ok = node.run();
+    if (node.keepAlive()) ros::spin();
+    return ok ? 0 : 1;
+  } catch (const std::exception& e) {
+    ROS_FATAL("demo_replayer: %s", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,19 @@
+// feature_selector: unsupervised feature selection served as `select_features`.
+#include <ros/ros.h>
+
+#include "treward/ros/feature_selector_node.h"
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "feature_selector");
+  ros::NodeHandle nh, pnh("~");
+  try {
+    treward::FeatureSelectorNode node(nh, pnh);
+    ros::AsyncSpinner spinner(node.spinnerThreads());
+    spinner.start();
+    ros::waitForShutdown();
+  } catch (const std::exception& e) {
+    ROS_FATAL("feature_selector: %s", e.what());
+    return 1;
+  }
+  return 0;
+}

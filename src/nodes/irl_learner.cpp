@@ -1,0 +1,17 @@
+// irl_learner: max-ent IRL over SAC on a feature selection; publishes the reward per iteration.
+#include <ros/ros.h>
+
+#include "treward/ros/irl_learner_node.h"
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "irl_learner");
+  ros::NodeHandle nh, pnh("~");
+  try {
+    treward::IrlLearnerNode node(nh, pnh);
+    ros::spin();
+  } catch (const std::exception& e) {
+    ROS_FATAL("irl_learner: %s", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,20 @@
+/// @file sim.cpp
+/// @brief `rosrun treward sim _task:=half_cheetah`: runs one MuJoCo task (see SimNode).
+#include <exception>
+
+#include <ros/ros.h>
+
+#include "treward/ros/sim_node.h"
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "sim");
+  ros::NodeHandle nh, pnh("~");
+  try {
+    treward::SimNode node(nh, pnh);
+    node.spin();
+  } catch (const std::exception& e) {
+    ROS_FATAL("sim: %s", e.what());
+    return 1;
+  }
+  return 0;
+}

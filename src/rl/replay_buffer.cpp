@@ -1,0 +1,205 @@
+#include "treward/rl/replay_buffer.h"
+
+#include <algorithm>
+#include <istream>
+#include <ostream>
+#include <stdexcept>
+#include <string>
+
+#include "binary_io.h"
+#include "treward/rl/random.h"
+
+namespace treward::rl {
+
+namespace {
+constexpr char kMagic[9] = "TRWRBUF1";
+constexpr std::uint32_t kVersion = 1;
+}  // namespace
+
+ReplayBuffer::ReplayBuffer(std::size_t capacity, int obs_dim, int act_dim, int feature_dim)
+    : capacity_(capacity), obs_dim_(obs_dim), act_dim_(act_dim), feature_dim_(feature_dim) {
+  if (capacity == 0) throw std::invalid_argument("ReplayBuffer: capacity must be > 0");
+  if (obs_dim < 1 || act_dim < 1)
+    throw std::invalid_argument("ReplayBuffer: obs_dim and act_dim must be >= 1 (got " +
+                                std::to_string(obs_dim) + ", " + std::to_string(act_dim) + ")");
+  if (feature_dim < 0)
+    throw std::invalid_argument("ReplayBuffer: feature_dim must be >= 0, got " +
+                                std::to_string(feature_dim));
+  obs_.assign(capacity * obs_dim, 0.0f);
+  next_obs_.assign(capacity * obs_dim, 0.0f);
+  act_.assign(capacity * act_dim, 0.0f);
+  reward_.assign(capacity, 0.0f);
+  done_.assign(capacity, 0);
+  phi_.assign(capacity * static_cast<std::size_t>(feature_dim), 0.0f);
+}
+
+void ReplayBuffer::add(const float* obs, const float* act, float reward, const float* next_obs,
+                       bool terminal, const double* next_phi) {
+  if (feature_dim_ > 0 && next_phi == nullptr)
+    throw std::invalid_argument("ReplayBuffer::add: next_phi is required (feature_dim = " +
+                                std::to_string(feature_dim_) + ")");
+  const std::size_t i = head_;
+  std::copy(obs, obs + obs_dim_, &obs_[i * obs_dim_]);
+  std::copy(next_obs, next_obs + obs_dim_, &next_obs_[i * obs_dim_]);
+  std::copy(act, act + act_dim_, &act_[i * act_dim_]);
+  reward_[i] = reward;
+  done_[i] = terminal ? 1 : 0;
+  for (int j = 0; j < feature_dim_; ++j)
+    phi_[i * feature_dim_ + j] = static_cast<float>(next_phi[j]);
+  head_ = (head_ + 1) % capacity_;
+  size_ = std::min(size_ + 1, capacity_);
+  ++added_;
+}
+
+void ReplayBuffer::setRewardWeights(const Eigen::VectorXd& theta, double bias) {
+  if (feature_dim_ == 0)
+    throw std::invalid_argument(
+        "ReplayBuffer::setRewardWeights: buffer was built without features (feature_dim = 0)");
+  if (theta.size() != feature_dim_)
+    throw std::invalid_argument("ReplayBuffer::setRewardWeights: theta has " +
+                                std::to_string(theta.size()) + " values, feature_dim is " +
+                                std::to_string(feature_dim_));
+  theta_ = theta;
+  bias_ = bias;
+  relabel_ = true;
+}
+
+void ReplayBuffer::clearRewardWeights() {
+  relabel_ = false;
+  theta_.resize(0);
+  bias_ = 0.0;
+}
+
+float ReplayBuffer::storedRewardAt(std::size_t i) const {
+  if (i >= size_)
+    throw std::out_of_range("ReplayBuffer: slot " + std::to_string(i) + " >= size " +
+                            std::to_string(size_));
+  return reward_[i];
+}
+
+float ReplayBuffer::rewardAt(std::size_t i) const {
+  if (i >= size_)
+    throw std::out_of_range("ReplayBuffer: slot " + std::to_string(i) + " >= size " +
+                            std::to_string(size_));
+  if (!relabel_) return reward_[i];
+  const float* phi = &phi_[i * feature_dim_];
+  double r = bias_;
+  for (int j = 0; j < feature_dim_; ++j) r += theta_[j] * static_cast<double>(phi[j]);
+  return static_cast<float>(r);
+}
+
+std::size_t ReplayBuffer::slotOfAge(std::size_t k) const {
+  if (k >= size_)
+    throw std::out_of_range("ReplayBuffer: age " + std::to_string(k) + " >= size " +
+                            std::to_string(size_));
+  return size_ < capacity_ ? k : (head_ + k) % capacity_;
+}
+
+void ReplayBuffer::gather(const std::vector<std::size_t>& slots, Batch& out) const {
+  const int n = static_cast<int>(slots.size());
+  out.obs.resize(n, obs_dim_);
+  out.next_obs.resize(n, obs_dim_);
+  out.act.resize(n, act_dim_);
+  out.reward.resize(n, 1);
+  out.done.resize(n, 1);
+  for (int r = 0; r < n; ++r) {
+    const std::size_t i = slots[r];
+    if (i >= size_)
+      throw std::out_of_range("ReplayBuffer::gather: slot " + std::to_string(i) + " >= size " +
+                              std::to_string(size_));
+    std::copy_n(&obs_[i * obs_dim_], obs_dim_, out.obs.row(r).data());
+    std::copy_n(&next_obs_[i * obs_dim_], obs_dim_, out.next_obs.row(r).data());
+    std::copy_n(&act_[i * act_dim_], act_dim_, out.act.row(r).data());
+    out.reward(r, 0) = rewardAt(i);
+    out.done(r, 0) = done_[i] ? 1.0f : 0.0f;
+  }
+}
+
+void ReplayBuffer::sample(int batch, std::mt19937_64& rng, Batch& out) const {
+  if (size_ == 0) throw std::runtime_error("ReplayBuffer::sample: buffer is empty");
+  if (batch < 1)
+    throw std::invalid_argument("ReplayBuffer::sample: batch must be >= 1, got " +
+                                std::to_string(batch));
+  out.obs.resize(batch, obs_dim_);
+  out.next_obs.resize(batch, obs_dim_);
+  out.act.resize(batch, act_dim_);
+  out.reward.resize(batch, 1);
+  out.done.resize(batch, 1);
+  for (int r = 0; r < batch; ++r) {
+    const std::size_t i = uniformIndex(rng, size_);
+    std::copy_n(&obs_[i * obs_dim_], obs_dim_, out.obs.row(r).data());
+    std::copy_n(&next_obs_[i * obs_dim_], obs_dim_, out.next_obs.row(r).data());
+    std::copy_n(&act_[i * act_dim_], act_dim_, out.act.row(r).data());
+    out.reward(r, 0) = relabel_ ? rewardAt(i) : reward_[i];
+    out.done(r, 0) = done_[i] ? 1.0f : 0.0f;
+  }
+}
+
+void ReplayBuffer::save(std::ostream& os) const {
+  os.write(kMagic, 8);
+  bin::put<std::uint32_t>(os, kVersion);
+  bin::put<std::uint64_t>(os, capacity_);
+  bin::put<std::int32_t>(os, obs_dim_);
+  bin::put<std::int32_t>(os, act_dim_);
+  bin::put<std::int32_t>(os, feature_dim_);
+  bin::put<std::uint64_t>(os, size_);
+  bin::put<std::uint64_t>(os, head_);
+  bin::put<std::uint64_t>(os, added_);
+  bin::put<std::uint8_t>(os, relabel_ ? 1 : 0);
+  bin::put<double>(os, bias_);
+  bin::put<std::uint64_t>(os, static_cast<std::uint64_t>(theta_.size()));
+  bin::putArray(os, theta_.data(), static_cast<std::size_t>(theta_.size()));
+  // Slots [0, size) are the filled ones (the ring fills from slot 0 and only wraps when full).
+  bin::putArray(os, obs_.data(), size_ * obs_dim_);
+  bin::putArray(os, act_.data(), size_ * act_dim_);
+  bin::putArray(os, reward_.data(), size_);
+  bin::putArray(os, next_obs_.data(), size_ * obs_dim_);
+  bin::putArray(os, done_.data(), size_);
+  bin::putArray(os, phi_.data(), size_ * feature_dim_);
+  if (!os) throw std::runtime_error("ReplayBuffer::save: write failed");
+}
+
+void ReplayBuffer::load(std::istream& is) {
+  bin::Reader rd(is, "replay buffer");
+  rd.expectMagic(kMagic);
+  const auto version = rd.get<std::uint32_t>("version");
+  if (version != kVersion)
+    rd.fail("unsupported version " + std::to_string(version) + " (expected " +
+            std::to_string(kVersion) + ")");
+  const auto capacity = rd.get<std::uint64_t>("capacity");
+  const auto obs_dim = rd.get<std::int32_t>("obs_dim");
+  const auto act_dim = rd.get<std::int32_t>("act_dim");
+  const auto feature_dim = rd.get<std::int32_t>("feature_dim");
+  const auto size = rd.get<std::uint64_t>("size");
+  const auto head = rd.get<std::uint64_t>("head");
+  const auto added = rd.get<std::uint64_t>("added");
+  if (capacity == 0 || obs_dim < 1 || act_dim < 1 || feature_dim < 0 || size > capacity ||
+      head >= capacity || (size < capacity && head != size) || added < size)
+    rd.fail("inconsistent header (capacity " + std::to_string(capacity) + ", size " +
+            std::to_string(size) + ", head " + std::to_string(head) + ")");
+  const bool relabel = rd.get<std::uint8_t>("relabel flag") != 0;
+  const double bias = rd.get<double>("reward bias");
+  const auto ntheta = rd.get<std::uint64_t>("theta size");
+  if (ntheta != (relabel ? static_cast<std::uint64_t>(feature_dim) : 0u))
+    rd.fail("size mismatch for theta: " + std::to_string(ntheta) + " values, feature_dim " +
+            std::to_string(feature_dim));
+  Eigen::VectorXd theta(static_cast<Eigen::Index>(ntheta));
+  rd.getArray(theta.data(), ntheta, "theta");
+
+  ReplayBuffer b(capacity, obs_dim, act_dim, feature_dim);
+  rd.getArray(b.obs_.data(), size * obs_dim, "obs");
+  rd.getArray(b.act_.data(), size * act_dim, "act");
+  rd.getArray(b.reward_.data(), size, "reward");
+  rd.getArray(b.next_obs_.data(), size * obs_dim, "next_obs");
+  rd.getArray(b.done_.data(), size, "terminal flags");
+  rd.getArray(b.phi_.data(), size * feature_dim, "phi");
+  b.size_ = size;
+  b.head_ = head;
+  b.added_ = added;
+  b.relabel_ = relabel;
+  b.bias_ = relabel ? bias : 0.0;
+  b.theta_ = theta;
+  *this = std::move(b);
+}
+
+}  // namespace treward::rl

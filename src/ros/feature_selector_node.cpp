@@ -1,0 +1,183 @@
+#include "treward/ros/feature_selector_node.h"
+
+#include <chrono>
+#include <future>
+#include <stdexcept>
+
+#include "treward/ros/conversions.h"
+#include "treward/ros/selection_pipeline.h"
+
+namespace treward {
+
+FeatureSelectorNode::Params FeatureSelectorNode::loadParams(ros::NodeHandle& pnh) {
+  Params p;
+  std::string config;
+  pnh.param<std::string>("config", config, "");
+  pnh.param<std::string>("task", p.task, "");
+  pnh.param("threads", p.threads, -1);
+  pnh.param("spinner_threads", p.spinner_threads, 4);
+  pnh.param("max_candidates", p.max_candidates, 200000);
+  const std::string ns = pnh.getNamespace();
+  if (p.spinner_threads < 2)
+    throw std::runtime_error(ns + "/spinner_threads must be >= 2 (one waits for the worker), got " +
+                             std::to_string(p.spinner_threads));
+  if (p.threads < -1)
+    throw std::runtime_error(ns + "/threads must be -1 (config), 0 (all cores) or > 0, got " +
+                             std::to_string(p.threads));
+  if (p.max_candidates < 1)
+    throw std::runtime_error(ns + "/max_candidates must be >= 1, got " +
+                             std::to_string(p.max_candidates));
+  try {
+    const pipeline::TaskSettings s = pipeline::loadTaskSettings(p.task, config);
+    p.config_path = s.config_path;
+    p.selection = s.selection;
+    p.state_names = s.state_names;
+  } catch (const std::exception& e) {
+    throw std::runtime_error(ns + "/config: " + e.what());
+  }
+  if (p.threads >= 0) p.selection.threads = p.threads;
+  return p;
+}
+
+FeatureSelectorNode::FeatureSelectorNode(ros::NodeHandle& nh, ros::NodeHandle& pnh)
+    : params_(loadParams(pnh)) {
+  selection_pub_ = nh.advertise<treward::FeatureSelection>("feature_selection", 1, /*latch=*/true);
+  worker_ = std::thread(&FeatureSelectorNode::workerLoop, this);
+  select_srv_ = nh.advertiseService("select_features", &FeatureSelectorNode::onSelect, this);
+  if (params_.config_path.empty() && !params_.task.empty())
+    ROS_WARN(
+        "feature_selector: no config/tasks/%s.yaml found and no ~config given: built-in defaults",
+        params_.task.c_str());
+  ROS_INFO("feature_selector: config %s, task '%s', k = %d, max degree %d; serving %s",
+           params_.config_path.empty() ? "(built-in defaults)" : params_.config_path.c_str(),
+           params_.task.c_str(), params_.selection.num_features, params_.selection.max_degree,
+           select_srv_.getService().c_str());
+}
+
+FeatureSelectorNode::~FeatureSelectorNode() {
+  select_srv_.shutdown();
+  {
+    std::lock_guard<std::mutex> l(mu_);
+    stop_ = true;
+  }
+  cv_.notify_all();
+  if (worker_.joinable()) worker_.join();
+}
+
+void FeatureSelectorNode::workerLoop() {
+  while (true) {
+    std::function<void()> job;
+    {
+      std::unique_lock<std::mutex> l(mu_);
+      cv_.wait(l, [&] { return stop_ || job_; });
+      if (!job_) return;  // stop requested and nothing pending
+      job = std::move(job_);
+      job_ = nullptr;
+    }
+    job();
+  }
+}
+
+bool FeatureSelectorNode::onSelect(treward::SelectFeatures::Request& req,
+                                   treward::SelectFeatures::Response& res) {
+  bool expected = false;
+  if (!busy_.compare_exchange_strong(expected, true)) {
+    res.success = false;
+    res.message = "busy: a selection is already running; call again when it has finished";
+    ROS_WARN("feature_selector: rejected a call: %s", res.message.c_str());
+    return true;
+  }
+  std::promise<void> done;
+  {
+    std::lock_guard<std::mutex> l(mu_);
+    if (stop_) {
+      busy_ = false;
+      res.success = false;
+      res.message = "shutting down";
+      return true;
+    }
+    job_ = [&] {
+      try {
+        select(req, res);
+      } catch (const std::exception& e) {
+        res = treward::SelectFeatures::Response();
+        res.success = false;
+        res.message = e.what();
+      } catch (...) {
+        res = treward::SelectFeatures::Response();
+        res.success = false;
+        res.message = "unknown error";
+      }
+      done.set_value();
+    };
+  }
+  cv_.notify_one();
+  done.get_future().wait();
+  if (!res.success) ROS_ERROR("feature_selector: selection failed: %s", res.message.c_str());
+  busy_ = false;
+  return true;
+}
+
+void FeatureSelectorNode::select(const treward::SelectFeatures::Request& req,
+                                 treward::SelectFeatures::Response& res) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto convert = [](const std::vector<treward::Trajectory>& in, const char* what) {
+    std::vector<StateTrajectory> out;
+    out.reserve(in.size());
+    for (std::size_t i = 0; i < in.size(); ++i) {
+      try {
+        out.push_back(msgconv::fromMsg(in[i]));
+      } catch (const std::invalid_argument& e) {
+        throw std::invalid_argument(std::string(what) + "[" + std::to_string(i) + "]: " + e.what());
+      }
+    }
+    return out;
+  };
+  const std::vector<StateTrajectory> expert = convert(req.expert, "expert");
+  const std::vector<StateTrajectory> non_expert = convert(req.non_expert, "non_expert");
+  if (expert.size() < 3)
+    throw std::invalid_argument("at least 3 expert trajectories are needed, got " +
+                                std::to_string(expert.size()));
+  core::SelectionConfig cfg = params_.selection;
+  if (req.max_degree > 0)
+    cfg.max_degree = static_cast<int>(std::min<uint32_t>(req.max_degree, 1000));
+  if (req.num_features > 0)
+    cfg.num_features = static_cast<int>(std::min<uint32_t>(req.num_features, 1000000));
+  cfg.validate();
+  const std::size_t dim = static_cast<std::size_t>(expert.front().cols());
+  const std::size_t count = core::candidateCount(static_cast<int>(dim), cfg.max_degree);
+  if (count > static_cast<std::size_t>(params_.max_candidates))
+    throw std::invalid_argument(
+        "max_degree " + std::to_string(cfg.max_degree) + " on " + std::to_string(dim) +
+        " dimensions gives " + std::to_string(count) +
+        " candidates, more than ~max_candidates = " + std::to_string(params_.max_candidates));
+  const std::vector<std::string> names = pipeline::resolveStateNames(
+      req.state_names, {}, params_.state_names, dim, params_.config_path);
+  ROS_INFO(
+      "feature_selector: selecting %d of %zu candidates (degree <= %d) from %zu expert and %zu "
+      "non-expert "
+      "trajectories of dimension %zu",
+      cfg.num_features, count, cfg.max_degree, expert.size(), non_expert.size(), dim);
+  const pipeline::SelectionOutput out = pipeline::runSelection(
+      expert, non_expert, names, params_.task, cfg,
+      [](const std::string& line) { ROS_INFO("feature_selector: %s", line.c_str()); });
+  const treward::FeatureSelection msg = msgconv::toMsg(out.record);
+  res.success = true;
+  res.model = msg.model;
+  res.scores = msg.scores;
+  res.expert_feature_expectations = msg.expert_feature_expectations;
+  res.candidates_evaluated = msg.candidates_evaluated;
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  char buf[200];
+  std::snprintf(
+      buf, sizeof buf,
+      "selected %d of %u candidates from %zu expert + %zu non-expert trajectories in %.2f s",
+      out.record.model.numTerms(), msg.candidates_evaluated, expert.size(), non_expert.size(),
+      secs);
+  res.message = buf;
+  selection_pub_.publish(msg);
+  ROS_INFO("feature_selector: %s; published on %s\n%s", res.message.c_str(),
+           selection_pub_.getTopic().c_str(), pipeline::describeSelection(out.record).c_str());
+}
+
+}  // namespace treward

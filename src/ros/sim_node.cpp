@@ -1,0 +1,318 @@
+/// @file sim_node.cpp
+/// @brief The `sim` node: a MuJoCo task stepped in (or faster than) real time, with State,
+///        tf2 and marker output.
+#include "treward/ros/sim_node.h"
+
+#include <sys/stat.h>
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <type_traits>
+
+#include <geometry_msgs/TransformStamped.h>
+#include <treward/State.h>
+
+#include "treward/ros/body_transforms.h"
+
+namespace treward {
+namespace {
+
+std::string joinNames(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& n : v) s += (s.empty() ? "" : ", ") + n;
+  return s;
+}
+
+[[noreturn]] void badParam(const std::string& name, const std::string& value,
+                           const std::string& why) {
+  throw std::invalid_argument("sim node: parameter ~" + name + " = '" + value + "' " + why);
+}
+
+std::string str(double v) {
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
+
+/// Read ~name into @p value if it is set; a value of the wrong type is an error, not a silent
+/// fallback to the default. Doubles also accept integers.
+template <typename T>
+void getParam(const ::ros::NodeHandle& pnh, const std::string& name, T& value) {
+  if (!pnh.hasParam(name)) return;
+  if (pnh.getParam(name, value)) return;
+  if constexpr (std::is_same_v<T, double>) {
+    int i = 0;
+    if (pnh.getParam(name, i)) {
+      value = i;
+      return;
+    }
+  }
+  std::string shown = "?";
+  pnh.getParam(name, shown);
+  const char* want = std::is_same_v<T, std::string> ? "a string"
+                     : std::is_same_v<T, bool>      ? "a bool"
+                     : std::is_same_v<T, int>       ? "an integer"
+                                                    : "a number";
+  badParam(name, shown, std::string("has the wrong type; expected ") + want);
+}
+
+}  // namespace
+
+SimNodeParams SimNode::loadParams(const ::ros::NodeHandle& pnh) {
+  SimNodeParams p;
+  getParam(pnh, "task", p.task);
+  const auto valid = sim::Task::names();
+  if (std::find(valid.begin(), valid.end(), p.task) == valid.end()) {
+    badParam("task", p.task, "is not a task; valid: " + joinNames(valid));
+  }
+  getParam(pnh, "rate", p.rate);
+  if (!std::isfinite(p.rate)) {
+    badParam("rate", str(p.rate), "must be a finite number (< 0 real time, 0 as fast as possible)");
+  }
+  if (p.rate < 0) p.rate = -1.0;  // real time, resolved to 1/dt by the constructor
+  getParam(pnh, "policy", p.policy);
+  getParam(pnh, "action_mode", p.action_mode);
+  if (p.action_mode != "random" && p.action_mode != "zero") {
+    badParam("action_mode", p.action_mode, "must be 'random' or 'zero'");
+  }
+  if (!p.policy.empty()) {
+    struct stat st {};
+    if (::stat(p.policy.c_str(), &st) != 0 || !S_ISREG(st.st_mode)) {
+      badParam("policy", p.policy, "is not a readable file");
+    }
+  }
+  getParam(pnh, "seed", p.seed);
+  if (p.seed < 0) badParam("seed", std::to_string(p.seed), "must be >= 0");
+  getParam(pnh, "episodes", p.episodes);
+  if (p.episodes < 0) badParam("episodes", std::to_string(p.episodes), "must be >= 0");
+  getParam(pnh, "terminate_when_unhealthy", p.terminate_when_unhealthy);
+  getParam(pnh, "max_episode_steps", p.max_episode_steps);
+  if (p.max_episode_steps < 1) {
+    badParam("max_episode_steps", std::to_string(p.max_episode_steps), "must be >= 1");
+  }
+  getParam(pnh, "viz_rate", p.viz_rate);
+  if (!std::isfinite(p.viz_rate) || p.viz_rate < 0) {
+    badParam("viz_rate", str(p.viz_rate), "must be >= 0 (0 = every step)");
+  }
+  getParam(pnh, "world_frame", p.world_frame);
+  if (p.world_frame.empty()) badParam("world_frame", "", "must not be empty");
+  return p;
+}
+
+SimNode::SimNode(::ros::NodeHandle& nh, ::ros::NodeHandle& pnh) : params_(loadParams(pnh)) {
+  sim::TaskOptions opts;
+  opts.terminate_when_unhealthy = params_.terminate_when_unhealthy;
+  opts.max_episode_steps = params_.max_episode_steps;
+  task_ = sim::Task::make(params_.task, opts);
+  if (!params_.policy.empty()) {
+    policy_ = std::make_unique<rl::Policy>(rl::Policy::load(params_.policy));
+    if (policy_->obsDim() != task_->obsDim() || policy_->actDim() != task_->actDim()) {
+      throw std::invalid_argument("sim node: policy file '" + params_.policy + "' is for obs " +
+                                  std::to_string(policy_->obsDim()) + " / act " +
+                                  std::to_string(policy_->actDim()) + " but task " + params_.task +
+                                  " has obs " + std::to_string(task_->obsDim()) + " / act " +
+                                  std::to_string(task_->actDim()));
+    }
+  }
+  if (params_.rate < 0) params_.rate = 1.0 / task_->dt();  // real time
+  frames_ = treward::bodyFrameNames(task_->model(), params_.world_frame);
+  obs_.assign(task_->obsDim(), 0.0);
+  action_.assign(task_->actDim(), 0.0);
+  action_rng_.seed(static_cast<uint64_t>(params_.seed));
+
+  state_pub_ = nh.advertise<treward::State>("state", 100);
+  marker_pub_ = pnh.advertise<visualization_msgs::MarkerArray>("markers", 1, /*latch=*/true);
+  const std::string actions =
+      policy_ ? "policy " + params_.policy + " (deterministic)" : params_.action_mode;
+  ROS_INFO("sim: task %s (obs %d, act %d, dt %.3f s), rate %s, actions %s, seed %d, episodes %d",
+           params_.task.c_str(), task_->obsDim(), task_->actDim(), task_->dt(),
+           params_.rate > 0 ? (str(params_.rate) + " Hz").c_str() : "as fast as possible",
+           actions.c_str(), params_.seed, params_.episodes);
+  resetEpisode();
+  publishMarkers();
+}
+
+void SimNode::resetEpisode() {
+  task_->reset(static_cast<uint64_t>(params_.seed) + episode_, obs_.data());
+  step_ = 0;
+  episode_over_ = false;
+  const ::ros::Time now = ::ros::Time::now();
+  publishState(now);
+  publishTf(now);
+}
+
+void SimNode::chooseAction() {
+  if (policy_) {
+    policy_->act(obs_.data(), action_.data());  // deterministic: tanh(mean), scaled
+    return;
+  }
+  if (params_.action_mode == "zero") {
+    std::fill(action_.begin(), action_.end(), 0.0);
+    return;
+  }
+  const auto& lo = task_->actionLow();
+  const auto& hi = task_->actionHigh();
+  for (size_t a = 0; a < action_.size(); ++a) {
+    const double u = static_cast<double>(action_rng_() >> 11) * 0x1.0p-53;
+    action_[a] = lo[a] + (hi[a] - lo[a]) * u;
+  }
+}
+
+bool SimNode::stepOnce() {
+  if (episode_over_) {
+    ++episode_;
+    if (params_.episodes > 0 && episode_ >= static_cast<uint32_t>(params_.episodes)) return false;
+    resetEpisode();
+    return true;
+  }
+  chooseAction();
+  const sim::StepInfo info = task_->step(action_.data(), obs_.data());
+  ++step_;
+  episode_over_ = info.terminated || info.truncated;
+  const ::ros::Time now = ::ros::Time::now();
+  publishState(now);
+  publishTf(now);
+  if (episode_over_) {
+    ROS_DEBUG("sim: episode %u ended after %u steps (%s)", episode_, step_,
+              info.terminated ? "terminated" : "truncated");
+  }
+  if ((::ros::WallTime::now() - last_markers_).toSec() >= 1.0) publishMarkers();
+  return true;
+}
+
+void SimNode::spin() {
+  std::unique_ptr<::ros::WallRate> rate;
+  if (params_.rate > 0) rate = std::make_unique<::ros::WallRate>(params_.rate);
+  while (::ros::ok()) {
+    if (!stepOnce()) {
+      ROS_INFO("sim: %d episodes done", params_.episodes);
+      break;
+    }
+    ::ros::spinOnce();
+    if (rate) rate->sleep();
+  }
+}
+
+void SimNode::publishState(const ::ros::Time& stamp) {
+  treward::State msg;
+  msg.header.stamp = stamp;
+  msg.header.frame_id = params_.world_frame;
+  msg.episode = episode_;
+  msg.step = step_;
+  msg.data = obs_;
+  state_pub_.publish(msg);
+}
+
+void SimNode::publishTf(const ::ros::Time& stamp) {
+  const ::ros::WallTime now = ::ros::WallTime::now();
+  if (params_.viz_rate > 0 && step_ != 0 && (now - last_tf_).toSec() < 1.0 / params_.viz_rate) {
+    return;
+  }
+  last_tf_ = now;
+  treward::bodyTransforms(task_->model(), task_->data(), frames_, stamp, tf_msgs_);
+  tf_.sendTransform(tf_msgs_);
+}
+
+void SimNode::publishMarkers() {
+  last_markers_ = ::ros::WallTime::now();
+  marker_pub_.publish(buildMarkers());
+}
+
+visualization_msgs::MarkerArray SimNode::buildMarkers() const {
+  using visualization_msgs::Marker;
+  const mjModel* m = task_->model();
+  visualization_msgs::MarkerArray arr;
+  auto base = [&](int g, int sub) {
+    Marker mk;
+    mk.header.frame_id = frames_[m->geom_bodyid[g]];
+    mk.header.stamp = ::ros::Time(0);  // latest available transform
+    mk.ns = params_.task;
+    mk.id = 3 * g + sub;
+    mk.action = Marker::ADD;
+    mk.frame_locked = true;
+    mk.pose.position.x = m->geom_pos[3 * g];
+    mk.pose.position.y = m->geom_pos[3 * g + 1];
+    mk.pose.position.z = m->geom_pos[3 * g + 2];
+    mk.pose.orientation.w = m->geom_quat[4 * g];
+    mk.pose.orientation.x = m->geom_quat[4 * g + 1];
+    mk.pose.orientation.y = m->geom_quat[4 * g + 2];
+    mk.pose.orientation.z = m->geom_quat[4 * g + 3];
+    mk.color.r = m->geom_rgba[4 * g];
+    mk.color.g = m->geom_rgba[4 * g + 1];
+    mk.color.b = m->geom_rgba[4 * g + 2];
+    mk.color.a = m->geom_rgba[4 * g + 3];
+    return mk;
+  };
+  for (int g = 0; g < m->ngeom; ++g) {
+    const double* s = m->geom_size + 3 * g;
+    switch (m->geom_type[g]) {
+      case mjGEOM_PLANE: {
+        Marker mk = base(g, 0);
+        mk.type = Marker::CUBE;
+        // An infinite plane; draw its rendering extent, capped to keep RViz's view sensible.
+        mk.scale.x = 2 * std::min(s[0] > 0 ? s[0] : 10.0, 10.0);
+        mk.scale.y = 2 * std::min(s[1] > 0 ? s[1] : 10.0, 10.0);
+        mk.scale.z = 0.002;
+        mk.pose.position.z -= 0.001;
+        arr.markers.push_back(mk);
+        break;
+      }
+      case mjGEOM_SPHERE: {
+        Marker mk = base(g, 0);
+        mk.type = Marker::SPHERE;
+        mk.scale.x = mk.scale.y = mk.scale.z = 2 * s[0];
+        arr.markers.push_back(mk);
+        break;
+      }
+      case mjGEOM_ELLIPSOID: {
+        Marker mk = base(g, 0);
+        mk.type = Marker::SPHERE;
+        mk.scale.x = 2 * s[0];
+        mk.scale.y = 2 * s[1];
+        mk.scale.z = 2 * s[2];
+        arr.markers.push_back(mk);
+        break;
+      }
+      case mjGEOM_BOX: {
+        Marker mk = base(g, 0);
+        mk.type = Marker::CUBE;
+        mk.scale.x = 2 * s[0];
+        mk.scale.y = 2 * s[1];
+        mk.scale.z = 2 * s[2];
+        arr.markers.push_back(mk);
+        break;
+      }
+      case mjGEOM_CYLINDER:
+      case mjGEOM_CAPSULE: {
+        Marker cyl = base(g, 0);
+        cyl.type = Marker::CYLINDER;  // along the geom's local z, like MuJoCo
+        cyl.scale.x = cyl.scale.y = 2 * s[0];
+        cyl.scale.z = 2 * s[1];
+        arr.markers.push_back(cyl);
+        if (m->geom_type[g] == mjGEOM_CAPSULE) {
+          // End caps: spheres at +-half-length along the geom's z axis (in the body frame).
+          mjtNum axis[3];
+          const mjtNum z[3] = {0, 0, 1};
+          mju_rotVecQuat(axis, z, m->geom_quat + 4 * g);
+          for (int k = 0; k < 2; ++k) {
+            Marker cap = base(g, 1 + k);
+            cap.type = Marker::SPHERE;
+            cap.scale.x = cap.scale.y = cap.scale.z = 2 * s[0];
+            const double sign = k == 0 ? 1.0 : -1.0;
+            cap.pose.position.x += sign * s[1] * axis[0];
+            cap.pose.position.y += sign * s[1] * axis[1];
+            cap.pose.position.z += sign * s[1] * axis[2];
+            arr.markers.push_back(cap);
+          }
+        }
+        break;
+      }
+      default:
+        break;  // meshes, height fields: not drawn
+    }
+  }
+  return arr;
+}
+
+}  // namespace treward

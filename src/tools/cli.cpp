@@ -1,0 +1,84 @@
+#include "cli.h"
+
+#include <cmath>
+#include <cstdio>
+#include <algorithm>
+#include <cstring>
+
+namespace treward::cli {
+
+std::vector<Command>& commands() {
+  static std::vector<Command> c;
+  return c;
+}
+
+Args::Args(int argc, char** argv, int first, const std::map<std::string, std::string>& spec,
+           const std::vector<std::string>& flags) {
+  for (int i = first; i < argc; ++i) {
+    std::string a = argv[i];
+    if (a.rfind("--", 0) != 0) throw std::invalid_argument("unexpected argument '" + a + "'");
+    std::string key = a.substr(2), val;
+    const auto eq = key.find('=');
+    if (eq != std::string::npos) {
+      val = key.substr(eq + 1);
+      key = key.substr(0, eq);
+    }
+    const bool is_flag = std::find(flags.begin(), flags.end(), key) != flags.end();
+    if (!spec.count(key) && !is_flag) {
+      std::string known;
+      for (const auto& kv : spec) known += " --" + kv.first;
+      for (const auto& f : flags) known += " --" + f;
+      throw std::invalid_argument("unknown option --" + key + " (options:" + known + ")");
+    }
+    if (!is_flag && eq == std::string::npos) {
+      if (i + 1 >= argc) throw std::invalid_argument("option --" + key + " needs a value");
+      val = argv[++i];
+    }
+    values_[key] = val;
+  }
+}
+
+std::string Args::str(const std::string& k, const std::string& def) const {
+  auto it = values_.find(k);
+  return it == values_.end() ? def : it->second;
+}
+
+std::string Args::required(const std::string& k) const {
+  auto it = values_.find(k);
+  if (it == values_.end() || it->second.empty())
+    throw std::invalid_argument("missing required option --" + k);
+  return it->second;
+}
+
+long Args::integer(const std::string& k, long def) const {
+  auto it = values_.find(k);
+  if (it == values_.end()) return def;
+  char* end = nullptr;
+  const double v = std::strtod(it->second.c_str(), &end);  // accepts 3e5
+  if (end == it->second.c_str() || *end != '\0' || v != std::floor(v))
+    throw std::invalid_argument("--" + k + " expects an integer, got '" + it->second + "'");
+  return static_cast<long>(v);
+}
+
+double Args::number(const std::string& k, double def) const {
+  auto it = values_.find(k);
+  if (it == values_.end()) return def;
+  char* end = nullptr;
+  const double v = std::strtod(it->second.c_str(), &end);
+  if (end == it->second.c_str() || *end != '\0' || !std::isfinite(v))
+    throw std::invalid_argument("--" + k + " expects a number, got '" + it->second + "'");
+  return v;
+}
+
+std::string duration(double s) {
+  char buf[32];
+  if (s < 120)
+    std::snprintf(buf, sizeof buf, "%.0f s", s);
+  else if (s < 7200)
+    std::snprintf(buf, sizeof buf, "%.1f min", s / 60);
+  else
+    std::snprintf(buf, sizeof buf, "%.1f h", s / 3600);
+  return buf;
+}
+
+}  // namespace treward::cli

@@ -1,0 +1,123 @@
+// treward learn: the main job offline (no roscore): expert bag -> feature selection -> max-ent
+// IRL over SAC -> run directory. Same code path as learn.launch (selection pipeline + IrlLearner).
+#include <cstdio>
+#include <fstream>
+
+#include <yaml-cpp/yaml.h>
+
+#include "cli.h"
+#include "treward/core/io.h"
+#include "treward/learn/irl.h"
+#include "treward/ros/selection_pipeline.h"
+
+namespace treward::cli {
+namespace {
+
+bool fileExists(const std::string& p) { return std::ifstream(p).good(); }
+
+// A profile name ("quick", "paper") from the installed or source config, or a YAML path.
+std::string profilePath(const std::string& p) {
+  if (p.find('/') != std::string::npos || p.size() > 5 && p.substr(p.size() - 5) == ".yaml") return p;
+  for (const std::string dir : {std::string(TREWARD_INSTALL_MODEL_DIR) + "/../config/profiles",
+                                std::string(TREWARD_SOURCE_MODEL_DIR) + "/../config/profiles"}) {
+    const std::string f = dir + "/" + p + ".yaml";
+    if (fileExists(f)) return f;
+  }
+  throw std::invalid_argument("unknown profile '" + p + "' (quick, paper, or a YAML file path)");
+}
+
+int run(int argc, char** argv) {
+  const std::map<std::string, std::string> spec = {
+      {"bag", "expert demonstration bag"},
+      {"task", "half_cheetah | hopper | walker2d | ant (default half_cheetah)"},
+      {"profile", "quick (default) | paper | path to a profile YAML"},
+      {"out", "run directory"},
+      {"config", "selection config (default config/tasks/<task>.yaml)"},
+      {"topic", "expert State topic (default /<task>/state)"},
+      {"non-expert-topic", "non-expert topic (default /<task>/non_expert_state if present; none = off)"},
+      {"selection", "use this selection YAML instead of selecting from the bag"},
+      {"iterations", "override irl.iterations"}};
+  for (int i = 0; i < argc; ++i)
+    if (std::string(argv[i]) == "--help") {
+      std::printf("usage: treward learn --bag B.bag --task T --profile quick --out DIR [--resume]\n");
+      for (const auto& kv : spec) std::printf("  --%-18s %s\n", kv.first.c_str(), kv.second.c_str());
+      std::printf("  --%-18s %s\n", "resume", "continue the run in --out after a stop");
+      return 0;
+    }
+  Args a(argc, argv, 0, spec, {"resume"});
+  const std::string task = a.str("task", "half_cheetah"), out = a.required("out");
+  const std::string profile_file = profilePath(a.str("profile", "quick"));
+  YAML::Node profile;
+  try {
+    profile = YAML::LoadFile(profile_file);
+  } catch (const YAML::Exception& e) {
+    throw std::invalid_argument(profile_file + ": " + e.what());
+  }
+  learn::IrlConfig cfg;
+  try {
+    cfg = learn::IrlConfig::fromYaml(profile, task);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(profile_file + ": " + e.what());
+  }
+  if (a.has("iterations")) cfg.iterations = static_cast<int>(a.integer("iterations", cfg.iterations));
+  core::makeDirectories(out);
+  const bool resume = a.flag("resume");
+
+  core::SelectionRecord sel;
+  const std::string sel_file = out + "/selection.yaml";
+  if (a.has("selection")) {
+    sel = core::loadSelectionYaml(a.required("selection"));
+  } else if (resume && fileExists(sel_file)) {
+    sel = core::loadSelectionYaml(sel_file);
+    std::printf("[learn] resume: using %s\n", sel_file.c_str());
+  } else {
+    pipeline::DemoSource src;
+    src.bag = a.required("bag");
+    src.task = task;
+    src.topic = a.str("topic", "");
+    src.non_expert_topic = a.str("non-expert-topic", "");
+    const pipeline::TaskSettings ts = pipeline::loadTaskSettings(task, a.str("config", ""));
+    const pipeline::Demos demos = pipeline::loadDemos(src);
+    const auto names = pipeline::resolveStateNames({}, demos.expert.state_names, ts.state_names,
+                                                   demos.expert.dim(), ts.config_path);
+    std::printf("[learn] %s: %zu expert trajectories from %s, %zu non-expert\n", src.bag.c_str(),
+                demos.expert.trajectories.size(), demos.expert.topic.c_str(),
+                demos.non_expert.trajectories.size());
+    std::fflush(stdout);
+    core::SelectionConfig scfg = ts.selection;
+    scfg.expectation = cfg.expectation;  // mu_e and mu_a must be computed the same way
+    const pipeline::SelectionOutput res = pipeline::runSelection(
+        demos.expert.trajectories, demos.non_expert.trajectories, names, task, scfg,
+        [](const std::string& line) {
+          std::printf("[select] %s\n", line.c_str());
+          std::fflush(stdout);
+        });
+    sel = res.record;
+    std::printf("[select] %s", pipeline::describeSelection(sel).c_str());
+  }
+  if (sel.expectation.kind != cfg.expectation.kind)
+    throw std::invalid_argument("the selection's mu_e uses expectation '" + core::toString(sel.expectation.kind) +
+                                "' but the profile says '" + core::toString(cfg.expectation.kind) + "'");
+  learn::IrlLearner learner(cfg, {sel.model, sel.mu_e, sel.expert_mean_length}, out);
+  core::saveSelectionYaml(sel, sel_file);
+  if (resume) std::printf("[learn] resume: %d of %d iterations already done\n", learner.resume(), cfg.iterations);
+  while (!learner.finished()) {
+    const learn::IterationRecord r = learner.runIteration([](const std::string& line) {
+      std::printf("[learn] %s\n", line.c_str());
+      std::fflush(stdout);
+    });
+    std::printf("[learn] iteration %d/%d  |mu_e-mu_a| %.4g  return(gt) %.1f +- %.1f  vx %.2f  env steps %ld "
+                "(+%ld)  %s  ETA %s\n[learn]   R = %s\n",
+                r.iteration, cfg.iterations, r.grad_norm, r.return_gt_mean, r.return_gt_std, r.x_velocity_mean,
+                r.env_steps_total, r.env_steps_iteration, duration(r.wall_s_iteration).c_str(),
+                duration(r.eta_s).c_str(), learner.model().expression(3).c_str());
+    std::fflush(stdout);
+  }
+  std::printf("[learn] done: %s/reward.yaml (%d terms)\n", out.c_str(), learner.model().numTerms());
+  return 0;
+}
+
+const Register reg({"learn", "expert bag -> selection -> max-ent IRL over SAC (offline learn.launch)", run});
+
+}  // namespace
+}  // namespace treward::cli

@@ -1,0 +1,126 @@
+// treward train-expert: SAC on a task's ground-truth reward (offline, no roscore).
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <numeric>
+#include <sstream>
+
+#include "cli.h"
+#include "treward/core/io.h"
+#include "treward/learn/rollout.h"
+#include "treward/learn/sac_trainer.h"
+
+namespace treward::cli {
+namespace {
+
+int run(int argc, char** argv) {
+  const std::map<std::string, std::string> spec = {
+      {"task", "half_cheetah | hopper | walker2d | ant"},
+      {"steps", "env transitions (default 300000)"},
+      {"out", "output directory"},
+      {"seed", "seed (default 0)"},
+      {"envs", "parallel envs (default 4)"},
+      {"utd", "gradient updates per transition (default 1)"},
+      {"learning-starts", "random-action transitions first (default 10000)"},
+      {"batch", "batch size (default 256)"},
+      {"lr", "learning rate (default 3e-4)"},
+      {"threads", "SAC threads (default 1)"},
+      {"snapshot", "also save the policy at this many steps, e.g. 40000 (non-expert)"},
+      {"eval-episodes", "deterministic evaluation episodes at the end (default 10)"},
+      {"checkpoint-every", "env steps between checkpoints (default 50000; 0 = off)"}};
+  for (int i = 0; i < argc; ++i)
+    if (std::string(argv[i]) == "--help") {
+      std::printf("usage: treward train-expert --task T --steps N --out DIR [options]\n");
+      for (const auto& kv : spec) std::printf("  --%-18s %s\n", kv.first.c_str(), kv.second.c_str());
+      return 0;
+    }
+  Args a(argc, argv, 0, spec);
+  learn::TrainConfig cfg;
+  cfg.task = a.str("task", "half_cheetah");
+  const long steps = a.integer("steps", 300000);
+  const std::string out = a.required("out");
+  cfg.seed = static_cast<uint64_t>(a.integer("seed", 0));
+  cfg.num_envs = static_cast<int>(a.integer("envs", 4));
+  cfg.updates_per_transition = a.number("utd", 1.0);
+  cfg.learning_starts = a.integer("learning-starts", 10000);
+  cfg.sac.batch_size = static_cast<int>(a.integer("batch", 256));
+  cfg.sac.lr = a.number("lr", 3e-4);
+  cfg.sac.threads = static_cast<int>(a.integer("threads", 1));
+  const long snapshot = a.integer("snapshot", 0);
+  const int eval_eps = static_cast<int>(a.integer("eval-episodes", 10));
+  const long ckpt_every = a.integer("checkpoint-every", 50000);
+  if (steps <= 0) throw std::invalid_argument("--steps must be > 0");
+  core::makeDirectories(out);
+
+  learn::SacTrainer trainer(cfg);
+  const std::string ckpt = out + "/checkpoint";
+  std::printf("[train-expert] task %s, %ld steps, %d envs, batch %d, utd %.2f, out %s\n",
+              cfg.task.c_str(), steps, cfg.num_envs, cfg.sac.batch_size, cfg.updates_per_transition,
+              out.c_str());
+  std::fflush(stdout);
+  std::ofstream curve_tmp;  // learning curve is rewritten atomically at every checkpoint
+  const auto writeCurve = [&] {
+    std::ostringstream os;
+    os << "env_steps,episode,length,return_gt,terminated\n";
+    os.precision(10);
+    int e = 0;
+    for (const auto& r : trainer.episodes())
+      os << r.env_steps << "," << e++ << "," << r.length << "," << r.return_gt << "," << r.terminated << "\n";
+    core::writeFileAtomic(out + "/learning_curve.csv", os.str());
+  };
+  const auto progress = [&](const learn::TrainProgress& p) {
+    const double eta = p.env_steps_per_s > 0 ? (steps - p.env_steps) / p.env_steps_per_s : 0.0;
+    std::printf("[train-expert %s] %ld/%ld steps  episodes %d  return(last 10) %.1f  "
+                "updates/s %.0f  env steps/s %.0f  ETA %s\n",
+                cfg.task.c_str(), p.env_steps, steps, p.episodes, p.recent_return_gt,
+                p.updates_per_s, p.env_steps_per_s, duration(eta).c_str());
+    std::fflush(stdout);
+  };
+  // Train in chunks so that snapshots and checkpoints land on the requested step counts.
+  std::vector<long> marks;
+  if (snapshot > 0 && snapshot < steps) marks.push_back(snapshot);
+  if (ckpt_every > 0)
+    for (long s = ckpt_every; s < steps; s += ckpt_every) marks.push_back(s);
+  marks.push_back(steps);
+  std::sort(marks.begin(), marks.end());
+  marks.erase(std::unique(marks.begin(), marks.end()), marks.end());
+  for (long m : marks) {
+    if (m > trainer.envSteps()) trainer.train(m - trainer.envSteps(), progress, 15.0);
+    if (m == snapshot) {
+      trainer.sac().savePolicy(out + "/policy_" + std::to_string(snapshot) + ".bin");
+      std::printf("[train-expert] saved snapshot policy at %ld steps\n", snapshot);
+    }
+    if (ckpt_every > 0 && m % ckpt_every == 0) {
+      trainer.saveCheckpoint(ckpt, false);
+      trainer.sac().savePolicy(out + "/policy.bin");  // latest policy, usable mid-run
+    }
+    writeCurve();
+  }
+  trainer.sac().savePolicy(out + "/policy.bin");
+
+  // Deterministic evaluation from random initial states.
+  sim::TaskOptions topts;
+  sim::VecEnv eval_env(cfg.task, std::min(eval_eps, 4), topts, 1);
+  const auto rolls = learn::collectRollouts(
+      eval_env, [&](const Eigen::Ref<const RowMatrixXd>& o, RowMatrixXd& act) { trainer.act(o, act); },
+      eval_eps, 900000 + cfg.seed * 1000);
+  double mean = 0, sq = 0;
+  for (const auto& r : rolls) mean += r.return_gt / rolls.size();
+  for (const auto& r : rolls) sq += (r.return_gt - mean) * (r.return_gt - mean) / rolls.size();
+  std::ostringstream ev;
+  ev << "task: " << cfg.task << "\nenv_steps: " << trainer.envSteps() << "\nupdates: "
+     << trainer.sac().updates() << "\neval_episodes: " << rolls.size()
+     << "\nreturn_mean: " << mean << "\nreturn_std: " << std::sqrt(sq) << "\nreturns: [";
+  for (std::size_t i = 0; i < rolls.size(); ++i) ev << (i ? ", " : "") << rolls[i].return_gt;
+  ev << "]\n";
+  core::writeFileAtomic(out + "/eval.yaml", ev.str());
+  std::printf("[train-expert] done: %ld steps; deterministic return over %zu episodes: %.1f +- %.1f\n"
+              "[train-expert] wrote %s/policy.bin, learning_curve.csv, eval.yaml\n",
+              trainer.envSteps(), rolls.size(), mean, std::sqrt(sq), out.c_str());
+  return 0;
+}
+
+const Register reg({"train-expert", "train SAC on a task's ground-truth reward", run});
+
+}  // namespace
+}  // namespace treward::cli

@@ -1,0 +1,196 @@
+// Tests of the learn layer: IRL update rule, feature-matching gradient, relabelled replay in
+// the trainer, run directory and resume.
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include "treward/core/feature_expectations.h"
+#include "treward/core/io.h"
+#include "treward/learn/irl.h"
+#include "treward/learn/rollout.h"
+#include "treward/learn/sac_trainer.h"
+
+using namespace treward;
+
+namespace {
+
+std::string tempDir(const std::string& name) {
+  const std::string d = ::testing::TempDir() + "treward_learn_" + name + "_" + std::to_string(::getpid());
+  core::makeDirectories(d);
+  return d;
+}
+
+// A 3-term reward on HalfCheetah's 17-dim state (rootx_vel, rootz_vel^2, rooty*bthigh).
+core::RewardModel cheetahModel() {
+  std::vector<core::Monomial> m = {core::Monomial::fromFactors({8}), core::Monomial::fromFactors({9, 9}),
+                                   core::Monomial::fromFactors({1, 2})};
+  Eigen::VectorXd w(3);
+  w << 0.5, -0.2, 0.1;
+  return core::RewardModel("half_cheetah", {}, core::Normalizer::identity(17), m, w);
+}
+
+learn::IrlConfig tinyConfig() {
+  learn::IrlConfig c;
+  c.iterations = 2;
+  c.rollouts = 2;
+  c.sac_steps_first = 400;
+  c.sac_steps_per_iteration = 200;
+  c.train.task = "half_cheetah";
+  c.train.num_envs = 2;
+  c.train.learning_starts = 100;
+  c.train.updates_per_transition = 0.25;
+  c.train.buffer_capacity = 5000;
+  c.train.max_episode_steps = 100;
+  c.train.sac.hidden = {16, 16};
+  c.train.sac.batch_size = 32;
+  return c;
+}
+
+}  // namespace
+
+TEST(IrlUpdate, GradientAscentWithDecay) {
+  learn::IrlConfig c;
+  c.learning_rate = 0.1;
+  c.lr_decay = 0.5;
+  learn::IrlUpdateState st;
+  Eigen::VectorXd th(2), g(2);
+  th << 1.0, -1.0;
+  g << 2.0, 4.0;
+  const Eigen::VectorXd t1 = learn::irlUpdate(th, g, c, 1, st);
+  EXPECT_DOUBLE_EQ(t1[0], 1.2);
+  EXPECT_DOUBLE_EQ(t1[1], -0.6);
+  const Eigen::VectorXd t3 = learn::irlUpdate(th, g, c, 3, st);  // lr = 0.1 * 0.25
+  EXPECT_DOUBLE_EQ(t3[0], 1.05);
+  EXPECT_DOUBLE_EQ(learn::irlLearningRate(c, 3), 0.025);
+}
+
+TEST(IrlUpdate, AdamClipsAndBiasCorrects) {
+  learn::IrlConfig c;
+  c.update = learn::IrlUpdate::Adam;
+  c.learning_rate = 0.01;
+  c.grad_clip = 1.0;
+  learn::IrlUpdateState st;
+  Eigen::VectorXd th = Eigen::VectorXd::Zero(2), g(2);
+  g << 50.0, -0.5;  // first component clipped to 1
+  const Eigen::VectorXd t1 = learn::irlUpdate(th, g, c, 1, st);
+  // After one step with bias correction, the step is lr * g/|g| (up to eps) per component.
+  EXPECT_NEAR(t1[0], 0.01, 1e-8);
+  EXPECT_NEAR(t1[1], -0.01, 1e-8);
+  EXPECT_NEAR(st.m[0], 0.1, 1e-12);  // (1 - 0.9) * clipped 1
+}
+
+TEST(IrlGradient, ZeroWhenLearnerReplaysExpertData) {
+  const core::RewardModel m = cheetahModel();
+  std::vector<StateTrajectory> trajs;
+  for (int e = 0; e < 3; ++e) trajs.push_back(StateTrajectory::Random(50 + 10 * e, 17));
+  const Eigen::VectorXd mu_e = core::meanFeatureExpectation(m.features(), m.normalizer(), trajs);
+  const Eigen::VectorXd mu_a = core::meanFeatureExpectation(m.features(), m.normalizer(), trajs);
+  learn::IrlConfig c;
+  const Eigen::VectorXd g = learn::irlGradient(mu_e, mu_a, c, 60.0);
+  EXPECT_EQ(g.norm(), 0.0);
+  learn::IrlUpdateState st;
+  EXPECT_EQ(learn::irlUpdate(m.weights(), g, c, 1, st), m.weights());
+  // Per-state scaling divides the summed gradient by the expert length.
+  const Eigen::VectorXd g2 = learn::irlGradient(mu_e, Eigen::VectorXd::Zero(3), c, 60.0);
+  EXPECT_NEAR((g2 * 60.0 - mu_e).norm(), 0.0, 1e-12);
+}
+
+TEST(IrlConfig, ProfileYamlAndErrors) {
+  const YAML::Node p = YAML::Load(
+      "irl: {iterations: 3, learning_rate: 0.1, update: adam}\n"
+      "sac: {batch_size: 64, num_envs: 2}\n"
+      "tasks: {hopper: {irl: {learning_rate: 0.2}}}\n");
+  const learn::IrlConfig c = learn::IrlConfig::fromYaml(p, "hopper");
+  EXPECT_EQ(c.iterations, 3);
+  EXPECT_DOUBLE_EQ(c.learning_rate, 0.2);
+  EXPECT_EQ(c.update, learn::IrlUpdate::Adam);
+  EXPECT_EQ(c.train.sac.batch_size, 64);
+  EXPECT_FALSE(c.train.terminate_when_unhealthy);
+  EXPECT_THROW(learn::IrlConfig::fromYaml(YAML::Load("irl: {iteratons: 3}"), "hopper"), std::invalid_argument);
+  EXPECT_THROW(learn::IrlConfig::fromYaml(YAML::Load("irl: {update: newton}"), "hopper"), std::invalid_argument);
+  EXPECT_THROW(learn::IrlConfig::fromYaml(YAML::Load("irl: {iterations: 0}"), "hopper"), std::invalid_argument);
+  for (const char* f : {"quick.yaml", "paper.yaml"})
+    for (const char* t : {"half_cheetah", "hopper", "walker2d", "ant"})
+      EXPECT_NO_THROW(learn::IrlConfig::fromYaml(YAML::LoadFile(std::string(TREWARD_TEST_DIR) +
+                                                                "/../config/profiles/" + f), t))
+          << f << " " << t;
+}
+
+TEST(SacTrainer, RelabelledRewardsFollowTheta) {
+  learn::TrainConfig tc = tinyConfig().train;
+  tc.learning_starts = 1000000;  // random actions only: this test is about the buffer
+  auto model = std::make_shared<core::RewardModel>(cheetahModel());
+  learn::SacTrainer tr(tc, model);
+  tr.train(60);
+  const auto& buf = tr.buffer();
+  ASSERT_EQ(buf.size(), 60u);
+  Eigen::VectorXd theta(3);
+  theta << -1.0, 2.0, 0.5;
+  tr.setRewardWeights(theta);
+  for (std::size_t i = 0; i < buf.size(); ++i) {
+    const float* phi = buf.phiAt(i);
+    // phi stored is phi(z(next_obs)): recompute from the stored next observation.
+    std::vector<double> s(buf.nextObsAt(i), buf.nextObsAt(i) + 17);
+    std::vector<double> ref(3);
+    model->featuresOf(s.data(), ref.data());
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(phi[k], ref[k], 1e-4 * (1 + std::abs(ref[k])));
+    const double expect = theta[0] * phi[0] + theta[1] * phi[1] + theta[2] * phi[2];
+    EXPECT_NEAR(buf.rewardAt(i), expect, 1e-4 * (1 + std::abs(expect)));
+  }
+}
+
+TEST(IrlLearner, WritesRunDirectoryAndResumesAfterStop) {
+  const std::string dir = tempDir("resume");
+  learn::IrlInputs in{cheetahModel(), Eigen::VectorXd::Constant(3, 5.0), 100.0};
+  {
+    learn::IrlLearner l(tinyConfig(), in, dir);
+    EXPECT_EQ(l.resume(), 0);
+    const learn::IterationRecord r = l.runIteration();
+    EXPECT_EQ(r.iteration, 1);
+    EXPECT_GT(r.env_steps_iteration, 0);
+    EXPECT_TRUE(r.theta.allFinite());
+    EXPECT_EQ(l.model().revision(), 1u);
+  }  // "stopped" after iteration 1
+  const core::RewardModel after1 = core::loadRewardModelYaml(dir + "/reward_iter_001.yaml");
+  learn::IrlLearner l2(tinyConfig(), in, dir);
+  ASSERT_EQ(l2.resume(), 1);
+  EXPECT_EQ(l2.model().weights(), after1.weights());
+  const learn::IterationRecord r2 = l2.runIteration();
+  EXPECT_EQ(r2.iteration, 2);
+  EXPECT_TRUE(l2.finished());
+  const core::RewardModel final_model = core::loadRewardModelYaml(dir + "/reward.yaml");
+  EXPECT_EQ(final_model.revision(), 2u);
+  EXPECT_EQ(final_model.numTerms(), 3);
+  EXPECT_NO_THROW(core::loadRewardModelYaml(dir + "/reward_iter_002.yaml"));
+  std::ifstream metrics(dir + "/metrics.csv");
+  int lines = 0;
+  for (std::string l; std::getline(metrics, l);) ++lines;
+  EXPECT_EQ(lines, 3);  // header + 2 iterations
+  // A different selection must not resume from this directory.
+  learn::IrlInputs other{cheetahModel(), Eigen::VectorXd::Constant(3, 7.0), 100.0};
+  learn::IrlLearner l3(tinyConfig(), other, dir);
+  EXPECT_THROW(l3.resume(), std::runtime_error);
+}
+
+TEST(Rollouts, SeededAndIndependentOfEnvCount) {
+  sim::TaskOptions o;
+  o.max_episode_steps = 30;
+  sim::VecEnv one("half_cheetah", 1, o, 1), three("half_cheetah", 3, o, 1);
+  const learn::BatchPolicy zero = [](const Eigen::Ref<const RowMatrixXd>& obs, RowMatrixXd& a) {
+    a = RowMatrixXd::Constant(obs.rows(), 6, 0.3);
+  };
+  const auto a = learn::collectRollouts(one, zero, 4, 77);
+  const auto b = learn::collectRollouts(three, zero, 4, 77);
+  ASSERT_EQ(a.size(), 4u);
+  ASSERT_EQ(b.size(), 4u);
+  for (int e = 0; e < 4; ++e) {
+    EXPECT_EQ(a[e].length, 30);
+    EXPECT_EQ(a[e].states, b[e].states);
+    EXPECT_EQ(a[e].return_gt, b[e].return_gt);
+  }
+  EXPECT_NE(a[0].states, a[1].states);
+}

@@ -1,0 +1,166 @@
+// Replay buffer: ring semantics, sampling, relabelling, save/load.
+#include <gtest/gtest.h>
+
+#include <random>
+#include <set>
+#include <sstream>
+#include <vector>
+
+#include "treward/rl/replay_buffer.h"
+
+using treward::rl::Batch;
+using treward::rl::ReplayBuffer;
+
+namespace {
+// Transition number t has obs = (t, t + 0.5), act = (-t), reward = 10 t, next_obs = obs + 1,
+// phi = (t, 1, t^2 / 100), terminal when t % 7 == 0.
+void addNumbered(ReplayBuffer& b, int t) {
+  const float o[2] = {static_cast<float>(t), t + 0.5f};
+  const float a[1] = {-static_cast<float>(t)};
+  const float o2[2] = {t + 1.0f, t + 1.5f};
+  const double phi[3] = {static_cast<double>(t), 1.0, t * t / 100.0};
+  b.add(o, a, 10.0f * t, o2, t % 7 == 0, b.featureDim() > 0 ? phi : nullptr);
+}
+}  // namespace
+
+TEST(ReplayBuffer, RingOverwritesOldest) {
+  ReplayBuffer b(5, 2, 1);
+  EXPECT_EQ(b.size(), 0u);
+  for (int t = 0; t < 3; ++t) addNumbered(b, t);
+  EXPECT_EQ(b.size(), 3u);
+  EXPECT_EQ(b.slotOfAge(0), 0u);
+  for (int t = 3; t < 12; ++t) addNumbered(b, t);
+  EXPECT_EQ(b.size(), 5u);
+  EXPECT_EQ(b.capacity(), 5u);
+  EXPECT_EQ(b.added(), 12u);
+  // oldest kept is t = 7, newest t = 11
+  for (std::size_t k = 0; k < 5; ++k) {
+    const std::size_t s = b.slotOfAge(k);
+    const int t = 7 + static_cast<int>(k);
+    EXPECT_EQ(b.obsAt(s)[0], static_cast<float>(t));
+    EXPECT_EQ(b.obsAt(s)[1], t + 0.5f);
+    EXPECT_EQ(b.actAt(s)[0], -static_cast<float>(t));
+    EXPECT_EQ(b.nextObsAt(s)[0], t + 1.0f);
+    EXPECT_EQ(b.storedRewardAt(s), 10.0f * t);
+    EXPECT_EQ(b.terminalAt(s), t % 7 == 0);
+  }
+  EXPECT_THROW(b.slotOfAge(5), std::out_of_range);
+  EXPECT_THROW(b.rewardAt(5), std::out_of_range);
+}
+
+TEST(ReplayBuffer, SampleIsConsistentAndCoversTheBuffer) {
+  ReplayBuffer b(50, 2, 1);
+  for (int t = 0; t < 80; ++t) addNumbered(b, t);  // holds t = 30..79
+  std::mt19937_64 rng(1);
+  Batch batch;
+  std::set<int> seen;
+  for (int rep = 0; rep < 40; ++rep) {
+    b.sample(64, rng, batch);
+    ASSERT_EQ(batch.size(), 64);
+    for (int r = 0; r < 64; ++r) {
+      const int t = static_cast<int>(batch.obs(r, 0));
+      ASSERT_GE(t, 30);
+      ASSERT_LT(t, 80);
+      EXPECT_EQ(batch.obs(r, 1), t + 0.5f);
+      EXPECT_EQ(batch.act(r, 0), -static_cast<float>(t));
+      EXPECT_EQ(batch.reward(r, 0), 10.0f * t);
+      EXPECT_EQ(batch.next_obs(r, 0), t + 1.0f);
+      EXPECT_EQ(batch.done(r, 0), t % 7 == 0 ? 1.0f : 0.0f);
+      seen.insert(t);
+    }
+  }
+  EXPECT_EQ(seen.size(), 50u);
+  // same seed, same samples
+  std::mt19937_64 r1(5), r2(5);
+  Batch b1, b2;
+  b.sample(32, r1, b1);
+  b.sample(32, r2, b2);
+  EXPECT_EQ(b1.obs, b2.obs);
+  EXPECT_THROW(ReplayBuffer(4, 2, 1).sample(8, rng, batch), std::runtime_error);
+}
+
+TEST(ReplayBuffer, RelabellingUsesThetaDotPhi) {
+  ReplayBuffer b(20, 2, 1, 3);
+  for (int t = 0; t < 25; ++t) addNumbered(b, t);
+  EXPECT_FALSE(b.relabelling());
+  for (std::size_t i = 0; i < b.size(); ++i) EXPECT_EQ(b.rewardAt(i), b.storedRewardAt(i));
+
+  Eigen::VectorXd theta(3);
+  theta << 0.5, -2.0, 3.0;
+  b.setRewardWeights(theta, 0.25);
+  EXPECT_TRUE(b.relabelling());
+  for (std::size_t i = 0; i < b.size(); ++i) {
+    const double t = b.obsAt(i)[0];
+    const double phi[3] = {t, 1.0, static_cast<double>(static_cast<float>(t * t / 100.0))};
+    const double expect = 0.25 + 0.5 * phi[0] - 2.0 * phi[1] + 3.0 * phi[2];
+    EXPECT_EQ(b.rewardAt(i), static_cast<float>(expect)) << i;
+    EXPECT_NE(b.rewardAt(i), b.storedRewardAt(i));
+  }
+  std::mt19937_64 rng(3);
+  Batch batch;
+  b.sample(100, rng, batch);
+  for (int r = 0; r < 100; ++r) {
+    const double t = batch.obs(r, 0);
+    const double expect = 0.25 + 0.5 * t - 2.0 + 3.0 * static_cast<float>(t * t / 100.0);
+    EXPECT_EQ(batch.reward(r, 0), static_cast<float>(expect));
+  }
+  // new theta: rewards of stored transitions change accordingly
+  Eigen::VectorXd theta2(3);
+  theta2 << -1.0, 0.0, 0.0;
+  b.setRewardWeights(theta2);
+  for (std::size_t i = 0; i < b.size(); ++i) EXPECT_EQ(b.rewardAt(i), -b.obsAt(i)[0]);
+  b.clearRewardWeights();
+  for (std::size_t i = 0; i < b.size(); ++i) EXPECT_EQ(b.rewardAt(i), b.storedRewardAt(i));
+
+  EXPECT_THROW(b.setRewardWeights(Eigen::VectorXd::Zero(2)), std::invalid_argument);
+  ReplayBuffer plain(4, 2, 1);
+  EXPECT_THROW(plain.setRewardWeights(Eigen::VectorXd::Zero(0)), std::invalid_argument);
+  const float o[2] = {0, 0}, a[1] = {0};
+  EXPECT_THROW(b.add(o, a, 0.0f, o, false, nullptr), std::invalid_argument);
+}
+
+TEST(ReplayBuffer, SaveLoadRoundTrip) {
+  ReplayBuffer b(16, 2, 1, 3);
+  for (int t = 0; t < 21; ++t) addNumbered(b, t);  // wrapped
+  Eigen::VectorXd theta(3);
+  theta << 1.0, 2.0, -0.5;
+  b.setRewardWeights(theta, -1.0);
+  std::stringstream ss;
+  b.save(ss);
+  ReplayBuffer c(1, 1, 1);
+  c.load(ss);
+  EXPECT_EQ(c.capacity(), 16u);
+  EXPECT_EQ(c.size(), 16u);
+  EXPECT_EQ(c.featureDim(), 3);
+  EXPECT_EQ(c.added(), 21u);
+  EXPECT_TRUE(c.relabelling());
+  EXPECT_EQ(c.rewardBias(), -1.0);
+  for (std::size_t i = 0; i < 16; ++i) {
+    EXPECT_EQ(c.slotOfAge(i), b.slotOfAge(i));
+    EXPECT_EQ(c.obsAt(i)[1], b.obsAt(i)[1]);
+    EXPECT_EQ(c.rewardAt(i), b.rewardAt(i));
+    EXPECT_EQ(c.storedRewardAt(i), b.storedRewardAt(i));
+    EXPECT_EQ(c.terminalAt(i), b.terminalAt(i));
+    EXPECT_EQ(c.phiAt(i)[2], b.phiAt(i)[2]);
+  }
+  // both continue identically
+  addNumbered(b, 99);
+  addNumbered(c, 99);
+  std::mt19937_64 r1(8), r2(8);
+  Batch x, y;
+  b.sample(40, r1, x);
+  c.sample(40, r2, y);
+  EXPECT_EQ(x.obs, y.obs);
+  EXPECT_EQ(x.reward, y.reward);
+
+  std::stringstream bad("NOTABUFFxxxxxxxxxxxxxxxxxxxxxxxx");
+  try {
+    c.load(bad);
+    FAIL() << "expected an exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("magic"), std::string::npos) << e.what();
+  }
+  std::string s = ss.str();
+  std::stringstream trunc(s.substr(0, s.size() / 2));
+  EXPECT_THROW(c.load(trunc), std::runtime_error);
+}

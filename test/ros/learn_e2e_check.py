@@ -1,0 +1,108 @@
+#!/usr/bin/env python3
+"""End-to-end rostest of learn.launch's node graph on a tiny budget.
+
+Checks that the learner publishes RewardModels with k finite terms (revision = iteration), that
+/reward answers a State with the served model, that amend_weights works on the learned model, and
+that the run directory holds reloadable per-iteration rewards and metrics.
+"""
+import math
+import os
+import sys
+import threading
+import time
+import unittest
+
+import rospy
+import rostest
+import yaml
+from treward.msg import IrlProgress, RewardModel, RewardStamped, State
+from treward.srv import AmendWeights, GetRewardModel
+
+
+class LearnEndToEnd(unittest.TestCase):
+    def setUp(self):
+        self.lock = threading.Lock()
+        self.models, self.progress, self.rewards = [], [], []
+        rospy.Subscriber('reward_model', RewardModel, self.on(self.models), queue_size=10)
+        rospy.Subscriber('irl_progress', IrlProgress, self.on(self.progress), queue_size=10)
+        rospy.Subscriber('reward', RewardStamped, self.on(self.rewards), queue_size=100)
+        self.state_pub = rospy.Publisher('state', State, queue_size=10)
+        self.out = rospy.get_param('~out')
+        self.iterations = rospy.get_param('~iterations')
+        self.k = rospy.get_param('~k')
+
+    def on(self, store):
+        def cb(msg):
+            with self.lock:
+                store.append(msg)
+        return cb
+
+    def wait_for(self, pred, timeout, what):
+        deadline = time.time() + timeout
+        while time.time() < deadline and not rospy.is_shutdown():
+            with self.lock:
+                if pred():
+                    return
+            time.sleep(0.1)
+        self.fail('timed out waiting for ' + what)
+
+    def test_learned_reward_is_published_served_and_amendable(self):
+        self.wait_for(lambda: any(p.iteration == self.iterations for p in self.progress), 540,
+                      'iteration %d of the IRL learner' % self.iterations)
+        with self.lock:
+            last = [m for m in self.models if m.revision == self.iterations]
+        self.assertTrue(last, 'no RewardModel with revision %d' % self.iterations)
+        model = last[-1]
+        self.assertEqual(len(model.terms), self.k)
+        self.assertEqual(len(model.state_names), 17)
+        for t in model.terms:
+            self.assertTrue(math.isfinite(t.weight))
+            self.assertTrue(all(p >= 1 for p in t.power))
+
+        rospy.wait_for_service('reward_server/get_reward_model', timeout=30)
+        get = rospy.ServiceProxy('reward_server/get_reward_model', GetRewardModel)
+        self.wait_for(lambda: len(get().model.terms) == self.k and
+                      [t.weight for t in get().model.terms] == [t.weight for t in model.terms],
+                      30, 'reward_server to serve the learned model')
+        served = get().model
+        self.wait_for(lambda: self.state_pub.get_num_connections() > 0, 10, 'reward_server subscription')
+        s = State()
+        s.header.stamp = rospy.Time(123.0)
+        s.data = [0.1 * i for i in range(17)]
+        self.state_pub.publish(s)
+        self.wait_for(lambda: any(r.header.stamp == s.header.stamp for r in self.rewards), 10, '/reward')
+        with self.lock:
+            r = [r for r in self.rewards if r.header.stamp == s.header.stamp][0]
+        z = [(v - o) / c for v, o, c in zip(s.data, served.state_offset, served.state_scale)]
+        expect = 0.0
+        for t in served.terms:
+            m = t.weight
+            for i, p in zip(t.index, t.power):
+                m *= z[i] ** p
+            expect += m
+        self.assertAlmostEqual(r.reward, expect, places=6)
+
+        amend = rospy.ServiceProxy('reward_server/amend_weights', AmendWeights)
+        res = amend(index=[], expr=[served.terms[0].expr], weight=[], scale=[2.0])
+        self.assertTrue(res.success, res.message)
+        self.assertAlmostEqual(res.model.terms[0].weight, 2.0 * served.terms[0].weight)
+        self.assertEqual(res.model.revision, served.revision + 1)
+
+        for i in range(1, self.iterations + 1):
+            path = os.path.join(self.out, 'reward_iter_%03d.yaml' % i)
+            with open(path) as f:
+                y = yaml.safe_load(f)
+            self.assertEqual(len(y['terms']), self.k, path)
+            self.assertEqual(y['revision'], i, path)
+        with open(os.path.join(self.out, 'reward.yaml')) as f:
+            final = yaml.safe_load(f)
+        self.assertEqual([t['weight'] for t in final['terms']], [t.weight for t in model.terms])
+        with open(os.path.join(self.out, 'metrics.csv')) as f:
+            self.assertEqual(len(f.read().strip().splitlines()), 1 + self.iterations)
+        self.assertTrue(os.path.exists(os.path.join(self.out, 'policy.bin')))
+        self.assertTrue(os.path.exists(os.path.join(self.out, 'selection.yaml')))
+
+
+if __name__ == '__main__':
+    rospy.init_node('learn_e2e_check')
+    rostest.rosrun('treward', 'learn_e2e', LearnEndToEnd, sys.argv)
