@@ -5,7 +5,7 @@
 # adds sac_steps_per_iteration new env steps.
 description: 15-minute budget with relabelled replay (warm-started SAC)
 irl:
-  iterations: 10
+  iterations: 12
   learning_rate: 0.05            # paper's HalfCheetah value; per task below
   lr_decay: 0.985
   update: gradient
@@ -13,7 +13,7 @@ irl:
   deterministic_rollouts: true
   fresh_sac_each_iteration: false
   sac_steps_first: 30000         # warm start on the initial reward
-  sac_steps_per_iteration: 8000  # new env steps per later iteration
+  sac_steps_per_iteration: 15000 # new env steps per later iteration
   gradient_per_state: true
   expectation: sum
   seed: 0

@@ -1,9 +1,12 @@
 // feature_selector: unsupervised feature selection served as `select_features`.
+#include <cstdio>
+
 #include <ros/ros.h>
 
 #include "treward/ros/feature_selector_node.h"
 
 int main(int argc, char** argv) {
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);  // progress lines reach roslaunch promptly
   ros::init(argc, argv, "feature_selector");
   ros::NodeHandle nh, pnh("~");
   try {

@@ -1,9 +1,12 @@
 // irl_learner: max-ent IRL over SAC on a feature selection; publishes the reward per iteration.
+#include <cstdio>
+
 #include <ros/ros.h>
 
 #include "treward/ros/irl_learner_node.h"
 
 int main(int argc, char** argv) {
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);  // progress lines reach roslaunch promptly
   ros::init(argc, argv, "irl_learner");
   ros::NodeHandle nh, pnh("~");
   try {

@@ -1,9 +1,12 @@
 // reward_server: serves R(s) of a transparent reward model on /reward.
+#include <cstdio>
+
 #include <ros/ros.h>
 
 #include "treward/ros/reward_server.h"
 
 int main(int argc, char** argv) {
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);  // progress lines reach roslaunch promptly
   ros::init(argc, argv, "reward_server");
   ros::NodeHandle nh, pnh("~");
   try {

@@ -2,11 +2,14 @@
 /// @brief `rosrun treward sim _task:=half_cheetah`: runs one MuJoCo task (see SimNode).
 #include <exception>
 
+#include <cstdio>
+
 #include <ros/ros.h>
 
 #include "treward/ros/sim_node.h"
 
 int main(int argc, char** argv) {
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);  // progress lines reach roslaunch promptly
   ros::init(argc, argv, "sim");
   ros::NodeHandle nh, pnh("~");
   try {

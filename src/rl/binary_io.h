@@ -11,6 +11,8 @@
 #include <type_traits>
 #include <vector>
 
+#include "treward/core/io.h"
+
 namespace treward::rl::bin {
 
 template <class T>
@@ -108,6 +110,37 @@ inline std::uint64_t checksum(const char* p, std::size_t n) {
   }
   for (; i < n; ++i) h = (h ^ static_cast<unsigned char>(p[i])) * 1099511628211ull;
   return h;
+}
+
+/// Start a file: the 8-byte magic and the version.
+inline void putHeader(std::ostream& os, const char (&magic)[9], std::uint32_t version) {
+  os.write(magic, 8);
+  put<std::uint32_t>(os, version);
+}
+
+/// Append the checksum of @p data and write it to @p path atomically.
+inline void writeChecked(const std::string& path, std::string data) {
+  const std::uint64_t sum = checksum(data.data(), data.size());
+  data.append(reinterpret_cast<const char*>(&sum), sizeof sum);
+  core::writeFileAtomic(path, data);
+}
+
+/// @brief Check the framing of a file's bytes @p data read through @p is (an istringstream of
+///        @p data): size, magic, version and trailing checksum; @p is is left at the payload.
+/// @throw std::runtime_error "<what>: <problem>".
+inline void checkFraming(const std::string& data, std::istream& is, const std::string& what,
+                         const char (&magic)[9], std::uint32_t version) {
+  if (data.size() < 8 + sizeof(std::uint64_t))
+    throw std::runtime_error(what + ": too short (" + std::to_string(data.size()) + " bytes)");
+  Reader rd(is, what);
+  rd.expectMagic(magic);
+  const auto v = rd.get<std::uint32_t>("version");
+  if (v != version)
+    rd.fail("unsupported version " + std::to_string(v) + " (expected " + std::to_string(version) + ")");
+  std::uint64_t stored;
+  std::memcpy(&stored, data.data() + data.size() - sizeof stored, sizeof stored);
+  if (stored != checksum(data.data(), data.size() - sizeof stored))
+    rd.fail("checksum mismatch (file corrupted or truncated)");
 }
 
 }  // namespace treward::rl::bin

@@ -43,8 +43,7 @@ Policy::Policy(const std::vector<int>& sizes, std::vector<float> params, Eigen::
 
 void Policy::save(const std::string& path) const {
   std::ostringstream os;
-  os.write(kMagic, 8);
-  bin::put<std::uint32_t>(os, kVersion);
+  bin::putHeader(os, kMagic, kVersion);
   bin::put<std::int32_t>(os, static_cast<std::int32_t>(shape_.sizes().size()));
   for (int s : shape_.sizes()) bin::put<std::int32_t>(os, s);
   bin::put<double>(os, log_std_min_);
@@ -52,28 +51,15 @@ void Policy::save(const std::string& path) const {
   bin::putArray(os, low_.data(), static_cast<std::size_t>(low_.size()));
   bin::putArray(os, high_.data(), static_cast<std::size_t>(high_.size()));
   bin::putVector(os, params_);
-  std::string data = os.str();
-  const std::uint64_t sum = bin::checksum(data.data(), data.size());
-  data.append(reinterpret_cast<const char*>(&sum), sizeof sum);
-  core::writeFileAtomic(path, data);
+  bin::writeChecked(path, os.str());
 }
 
 Policy Policy::load(const std::string& path) {
   const std::string data = core::readFile(path);
   const std::string what = "policy file " + path;
-  if (data.size() < 8 + sizeof(std::uint64_t))
-    throw std::runtime_error(what + ": too short (" + std::to_string(data.size()) + " bytes)");
   std::istringstream is(data);
+  bin::checkFraming(data, is, what, kMagic, kVersion);
   bin::Reader rd(is, what);
-  rd.expectMagic(kMagic);
-  const auto version = rd.get<std::uint32_t>("version");
-  if (version != kVersion)
-    rd.fail("unsupported version " + std::to_string(version) + " (expected " +
-            std::to_string(kVersion) + ")");
-  std::uint64_t stored;
-  std::memcpy(&stored, data.data() + data.size() - sizeof stored, sizeof stored);
-  if (stored != bin::checksum(data.data(), data.size() - sizeof stored))
-    rd.fail("checksum mismatch (file corrupted or truncated)");
   const auto ns = rd.get<std::int32_t>("number of layer sizes");
   if (ns < 2 || ns > 64) rd.fail("implausible number of layer sizes " + std::to_string(ns));
   std::vector<int> sizes(static_cast<std::size_t>(ns));

@@ -109,8 +109,7 @@ void Sac::savePolicy(const std::string& path) const { policy().save(path); }
 
 void Sac::saveCheckpoint(const std::string& path, const ReplayBuffer* buffer) const {
   std::ostringstream os;
-  os.write(kMagic, 8);
-  bin::put<std::uint32_t>(os, kVersion);
+  bin::putHeader(os, kMagic, kVersion);
   bin::put<std::int32_t>(os, cfg_.obs_dim);
   bin::put<std::int32_t>(os, cfg_.act_dim);
   bin::put<std::int32_t>(os, static_cast<std::int32_t>(cfg_.hidden.size()));
@@ -137,28 +136,15 @@ void Sac::saveCheckpoint(const std::string& path, const ReplayBuffer* buffer) co
   bin::put<std::uint8_t>(os, buffer != nullptr ? 1 : 0);
   if (buffer != nullptr) buffer->save(os);
   if (!os) throw std::runtime_error(path + ": could not serialise the checkpoint");
-  std::string data = os.str();
-  const std::uint64_t sum = bin::checksum(data.data(), data.size());
-  data.append(reinterpret_cast<const char*>(&sum), sizeof sum);
-  core::writeFileAtomic(path, data);
+  bin::writeChecked(path, os.str());
 }
 
 void Sac::loadCheckpoint(const std::string& path, ReplayBuffer* buffer) {
   const std::string data = core::readFile(path);
   const std::string what = "SAC checkpoint " + path;
-  if (data.size() < 8 + sizeof(std::uint64_t))
-    throw std::runtime_error(what + ": too short (" + std::to_string(data.size()) + " bytes)");
   std::istringstream is(data);
+  bin::checkFraming(data, is, what, kMagic, kVersion);
   bin::Reader rd(is, what);
-  rd.expectMagic(kMagic);
-  const auto version = rd.get<std::uint32_t>("version");
-  if (version != kVersion)
-    rd.fail("unsupported version " + std::to_string(version) + " (expected " +
-            std::to_string(kVersion) + ")");
-  std::uint64_t stored;
-  std::memcpy(&stored, data.data() + data.size() - sizeof stored, sizeof stored);
-  if (stored != bin::checksum(data.data(), data.size() - sizeof stored))
-    rd.fail("checksum mismatch (file corrupted or truncated)");
 
   auto expectDim = [&](const char* field, long file, long mine) {
     if (file != mine)
