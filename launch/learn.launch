@@ -41,6 +41,9 @@
     <include file="$(find treward)/launch/sim.launch">
       <arg name="task" value="$(arg task)"/>
       <arg name="policy" value="$(arg out)/policy.bin"/>
+      <arg name="reload_policy" value="true"/>
+      <arg name="action_mode" value="zero"/>
+      <arg name="terminate_when_unhealthy" value="false"/>
       <arg name="rviz" value="true"/>
     </include>
   </group>

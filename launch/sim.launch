@@ -5,6 +5,7 @@
 <launch>
   <arg name="task" default="half_cheetah" doc="hopper | walker2d | half_cheetah | ant"/>
   <arg name="policy" default="" doc="policy file driving the robot (empty: action_mode)"/>
+  <arg name="reload_policy" default="false" doc="policy may appear later and is reloaded when it changes (learner runs)"/>
   <arg name="action_mode" default="random" doc="random | zero, used without a policy"/>
   <arg name="rate" default="-1" doc="env steps per wall second; -1 = real time (1/dt); 0 = as fast as possible"/>
   <arg name="seed" default="0" doc="episode e is reset with seed + e"/>
@@ -16,6 +17,7 @@
   <node pkg="treward" type="sim" name="sim" output="screen" required="true">
     <param name="task" value="$(arg task)"/>
     <param name="policy" value="$(arg policy)"/>
+    <param name="reload_policy" type="bool" value="$(arg reload_policy)"/>
     <param name="action_mode" value="$(arg action_mode)"/>
     <param name="rate" type="double" value="$(arg rate)"/>
     <param name="seed" type="int" value="$(arg seed)"/>
@@ -24,6 +26,7 @@
     <param name="viz_rate" type="double" value="$(arg viz_rate)"/>
   </node>
 
+  <!-- RViz is not installed by scripts/setup (large): apt-get install rviz -->
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz"
         args="-d $(find treward)/rviz/treward.rviz"/>
 </launch>

@@ -76,7 +76,8 @@ SimNodeParams SimNode::loadParams(const ::ros::NodeHandle& pnh) {
   if (p.action_mode != "random" && p.action_mode != "zero") {
     badParam("action_mode", p.action_mode, "must be 'random' or 'zero'");
   }
-  if (!p.policy.empty()) {
+  getParam(pnh, "reload_policy", p.reload_policy);
+  if (!p.policy.empty() && !p.reload_policy) {
     struct stat st {};
     if (::stat(p.policy.c_str(), &st) != 0 || !S_ISREG(st.st_mode)) {
       badParam("policy", p.policy, "is not a readable file");
@@ -105,16 +106,7 @@ SimNode::SimNode(::ros::NodeHandle& nh, ::ros::NodeHandle& pnh) : params_(loadPa
   opts.terminate_when_unhealthy = params_.terminate_when_unhealthy;
   opts.max_episode_steps = params_.max_episode_steps;
   task_ = sim::Task::make(params_.task, opts);
-  if (!params_.policy.empty()) {
-    policy_ = std::make_unique<rl::Policy>(rl::Policy::load(params_.policy));
-    if (policy_->obsDim() != task_->obsDim() || policy_->actDim() != task_->actDim()) {
-      throw std::invalid_argument("sim node: policy file '" + params_.policy + "' is for obs " +
-                                  std::to_string(policy_->obsDim()) + " / act " +
-                                  std::to_string(policy_->actDim()) + " but task " + params_.task +
-                                  " has obs " + std::to_string(task_->obsDim()) + " / act " +
-                                  std::to_string(task_->actDim()));
-    }
-  }
+  maybeLoadPolicy();
   if (params_.rate < 0) params_.rate = 1.0 / task_->dt();  // real time
   frames_ = treward::bodyFrameNames(task_->model(), params_.world_frame);
   obs_.assign(task_->obsDim(), 0.0);
@@ -133,7 +125,33 @@ SimNode::SimNode(::ros::NodeHandle& nh, ::ros::NodeHandle& pnh) : params_(loadPa
   publishMarkers();
 }
 
+void SimNode::maybeLoadPolicy() {
+  if (params_.policy.empty()) return;
+  struct stat st {};
+  if (::stat(params_.policy.c_str(), &st) != 0) return;  // not there (yet): keep what we have
+  const long long mtime = static_cast<long long>(st.st_mtim.tv_sec) * 1000000000LL + st.st_mtim.tv_nsec;
+  if (mtime == policy_mtime_ns_) return;
+  try {
+    auto p = std::make_unique<rl::Policy>(rl::Policy::load(params_.policy));
+    if (p->obsDim() != task_->obsDim() || p->actDim() != task_->actDim()) {
+      throw std::invalid_argument("sim node: policy file '" + params_.policy + "' is for obs " +
+                                  std::to_string(p->obsDim()) + " / act " +
+                                  std::to_string(p->actDim()) + " but task " + params_.task +
+                                  " has obs " + std::to_string(task_->obsDim()) + " / act " +
+                                  std::to_string(task_->actDim()));
+    }
+    policy_ = std::move(p);
+    policy_mtime_ns_ = mtime;
+    if (params_.reload_policy) ROS_INFO("sim: loaded policy %s", params_.policy.c_str());
+  } catch (const std::exception& e) {
+    if (!params_.reload_policy) throw;
+    policy_mtime_ns_ = mtime;  // do not retry the same broken file every episode
+    ROS_WARN("sim: cannot load policy %s (keeping the previous actions): %s", params_.policy.c_str(), e.what());
+  }
+}
+
 void SimNode::resetEpisode() {
+  if (params_.reload_policy) maybeLoadPolicy();
   task_->reset(static_cast<uint64_t>(params_.seed) + episode_, obs_.data());
   step_ = 0;
   episode_over_ = false;

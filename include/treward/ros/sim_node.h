@@ -26,6 +26,9 @@ struct SimNodeParams {
   double rate = -1.0;
   /// ~policy: policy file (treward::rl::Policy, deterministic actions); empty = ~action_mode
   std::string policy;
+  /// ~reload_policy: the policy file may appear later (actions from ~action_mode until then)
+  /// and is reloaded at an episode start whenever it changes (a learner rewriting it).
+  bool reload_policy = false;
   std::string action_mode = "random";  ///< ~action_mode: random (uniform in range) or zero
   int seed = 0;      ///< ~seed: episode e is reset with seed + e; also seeds random actions
   int episodes = 0;  ///< ~episodes: stop after this many episodes (0 = forever)
@@ -68,6 +71,8 @@ class SimNode {
 
  private:
   void resetEpisode();
+  /// Load ~policy if it exists and changed since the last load (see reload_policy).
+  void maybeLoadPolicy();
   void chooseAction();
   void publishState(const ::ros::Time& stamp);
   void publishTf(const ::ros::Time& stamp);
@@ -78,6 +83,7 @@ class SimNode {
   SimNodeParams params_;
   std::unique_ptr<sim::Task> task_;
   std::unique_ptr<rl::Policy> policy_;
+  long long policy_mtime_ns_ = -1;  ///< modification time of the loaded policy file
   ::ros::Publisher state_pub_, marker_pub_;
   tf2_ros::TransformBroadcaster tf_;
   std::vector<std::string> frames_;
