@@ -103,15 +103,16 @@ void SacTrainer::train(long env_steps, const std::function<void(const TrainProgr
   };
 
   while (env_steps_ < target) {
+    obs_f = obs_.cast<float>();  // float copy of this step's observations (policy input, buffer)
     if (env_steps_ < cfg_.learning_starts) {
       for (int i = 0; i < n; ++i)
         for (int j = 0; j < ad; ++j) actions_(i, j) = lo[j] + (hi[j] - lo[j]) * unif(rng_);
     } else {
-      obs_f = obs_.cast<float>();
       sac_->act(obs_f.data(), n, act_f.data(), /*deterministic=*/false);
       actions_ = act_f.cast<double>();
     }
     env_->step(actions_, next_obs_, info_);
+    act_f = actions_.cast<float>();
     for (int i = 0; i < n; ++i) {
       const sim::StepInfo& inf = info_[i];
       const double* s_next = next_obs_.row(i).data();
@@ -123,9 +124,7 @@ void SacTrainer::train(long env_steps, const std::function<void(const TrainProgr
         r = inf.reward;
       }
       for (int j = 0; j < od; ++j) next_f[j] = static_cast<float>(s_next[j]);
-      obs_f.row(i) = obs_.row(i).cast<float>();
-      const Eigen::RowVectorXf a_row = actions_.row(i).cast<float>();
-      buffer_->add(obs_f.row(i).data(), a_row.data(), static_cast<float>(r), next_f.data(),
+      buffer_->add(obs_f.row(i).data(), act_f.row(i).data(), static_cast<float>(r), next_f.data(),
                    inf.terminated, reward_ ? phi.data() : nullptr);
       ep_gt_[i] += inf.reward;
       ep_train_[i] += r;

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <random>
+#include <stdexcept>
 #include <vector>
 
 #include "treward/rl/gemm.h"
@@ -207,10 +208,15 @@ TEST(Gemm, Avx2MatchesReference) {
   gemm::setActive(before);
 }
 
-TEST(Gemm, Avx512MatchesReference) {
-  if (!gemm::avx512Available()) GTEST_SKIP() << "no AVX-512 on this CPU/build";
+TEST(Gemm, Avx512MatchesReferenceOrIsRefused) {
   const gemm::Isa before = gemm::active();
-  checkGemm(gemm::Isa::Avx512);
+  if (gemm::avx512Available()) {
+    checkGemm(gemm::Isa::Avx512);
+  } else {
+    // Without AVX-512 the dispatcher must never pick it, and forcing it must fail loudly.
+    EXPECT_EQ(before, gemm::Isa::Avx2);
+    EXPECT_THROW(gemm::setActive(gemm::Isa::Avx512), std::runtime_error);
+  }
   gemm::setActive(before);
 }
 
