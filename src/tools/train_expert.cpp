@@ -1,7 +1,6 @@
 // treward train-expert: SAC on a task's ground-truth reward (offline, no roscore).
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <numeric>
 #include <sstream>
 
@@ -58,7 +57,6 @@ int run(int argc, char** argv) {
               cfg.task.c_str(), steps, cfg.num_envs, cfg.sac.batch_size, cfg.updates_per_transition,
               out.c_str());
   std::fflush(stdout);
-  std::ofstream curve_tmp;  // learning curve is rewritten atomically at every checkpoint
   const auto writeCurve = [&] {
     std::ostringstream os;
     os << "env_steps,episode,length,return_gt,terminated\n";
