@@ -243,6 +243,7 @@ IterationRecord IrlLearner::runIteration(const std::function<void(const std::str
   rec.return_gt_std = std::sqrt(rec.return_gt_std);
   const Eigen::VectorXd mu_a = core::meanFeatureExpectation(model_.features(), model_.normalizer(), states,
                                                             cfg_.expectation, 2);
+  rec.mu_a = mu_a;
   const Eigen::VectorXd g = irlGradient(in_.mu_e, mu_a, cfg_, in_.expert_mean_length);
   rec.grad_norm = g.norm();
   const Eigen::VectorXd theta = irlUpdate(model_.weights(), g, cfg_, it, adam_);
@@ -279,6 +280,24 @@ void IrlLearner::writeOutputs(const IterationRecord& rec) {
        << h.return_gt_std << "," << h.x_velocity_mean << "," << h.env_steps_iteration << ","
        << h.env_steps_total << "," << h.wall_s_iteration << "," << h.wall_s_total << "\n";
   core::writeFileAtomic(run_dir_ + "/metrics.csv", os.str());
+  // Per-term view of the feature matching (what the gradient is made of). Iterations resumed
+  // from a checkpoint have no stored mu_a and are left out.
+  std::ostringstream fe;
+  fe.precision(10);
+  fe << "iteration,quantity";
+  for (int k = 0; k < model_.numTerms(); ++k) fe << "," << model_.termExpr(k);
+  fe << "\n0,mu_e";
+  for (int k = 0; k < in_.mu_e.size(); ++k) fe << "," << in_.mu_e[k];
+  fe << "\n";
+  for (const auto& h : history_) {
+    if (h.mu_a.size() != in_.mu_e.size()) continue;
+    fe << h.iteration << ",mu_a";
+    for (int k = 0; k < h.mu_a.size(); ++k) fe << "," << h.mu_a[k];
+    fe << "\n" << h.iteration << ",theta";
+    for (int k = 0; k < h.theta.size(); ++k) fe << "," << h.theta[k];
+    fe << "\n";
+  }
+  core::writeFileAtomic(run_dir_ + "/feature_expectations.csv", fe.str());
 }
 
 void IrlLearner::writeCheckpoint() {

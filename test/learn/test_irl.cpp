@@ -2,8 +2,10 @@
 // the trainer, run directory and resume.
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
@@ -170,10 +172,18 @@ TEST(IrlLearner, WritesRunDirectoryAndResumesAfterStop) {
   int lines = 0;
   for (std::string l; std::getline(metrics, l);) ++lines;
   EXPECT_EQ(lines, 3);  // header + 2 iterations
+  std::ifstream fe(dir + "/feature_expectations.csv");
+  std::vector<std::string> rows;
+  for (std::string l; std::getline(fe, l);) rows.push_back(l);
+  ASSERT_EQ(rows.size(), 4u);  // header, mu_e, and mu_a + theta of iteration 2 (1 was resumed)
+  EXPECT_EQ(rows[0].rfind("iteration,quantity,s8,s9^2,s1*s2", 0), 0u) << rows[0];
+  EXPECT_EQ(rows[1].rfind("0,mu_e,5,5,5", 0), 0u) << rows[1];
+  EXPECT_EQ(rows[2].rfind("2,mu_a,", 0), 0u) << rows[2];
   // A different selection must not resume from this directory.
   learn::IrlInputs other{cheetahModel(), Eigen::VectorXd::Constant(3, 7.0), 100.0};
   learn::IrlLearner l3(tinyConfig(), other, dir);
   EXPECT_THROW(l3.resume(), std::runtime_error);
+  std::filesystem::remove_all(dir);
 }
 
 TEST(Rollouts, SeededAndIndependentOfEnvCount) {

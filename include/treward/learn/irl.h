@@ -79,12 +79,14 @@ struct IterationRecord {
   double wall_s_total = 0;
   double eta_s = 0;              ///< estimated time for the remaining iterations
   Eigen::VectorXd theta;         ///< weights after the update
+  Eigen::VectorXd mu_a;          ///< learner feature expectations of this iteration's rollouts
 };
 
 /// @brief The IRL loop with its run directory.
 ///
 /// Run directory: `reward_iter_NNN.yaml` after every iteration, `reward.yaml` (latest),
-/// `policy.bin` (latest SAC actor), `metrics.csv`, `inputs.yaml` (initial model, mu_e) and
+/// `policy.bin` (latest SAC actor), `metrics.csv`, `feature_expectations.csv` (mu_e, then
+/// mu_a and theta of every iteration, one column per term), `inputs.yaml` (initial model, mu_e) and
 /// `checkpoint/` (state.yaml written last and atomically, naming the SAC files it needs), so a
 /// kill at any moment loses at most the iteration in progress.
 class IrlLearner {
