@@ -25,65 +25,67 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// Apply the keys of one `irl:` / `sac:` mapping; unknown keys are errors.
-void applyIrl(const YAML::Node& n, IrlConfig& c, const std::string& where) {
+// Walk the keys of one `irl:` / `sac:` mapping: set(key, value) returns false for an unknown
+// key (an error naming it); a value of the wrong type is an error naming the key.
+template <class Set>
+void applyKeys(const YAML::Node& n, const std::string& where, Set&& set) {
   if (!n) return;
   if (!n.IsMap()) throw std::invalid_argument(where + ": expected a mapping");
   for (const auto& kv : n) {
     const std::string k = kv.first.as<std::string>();
-    const YAML::Node v = kv.second;
     const std::string at = where + "." + k;
+    bool known;
     try {
-      if (k == "iterations") c.iterations = v.as<int>();
-      else if (k == "learning_rate") c.learning_rate = v.as<double>();
-      else if (k == "lr_decay") c.lr_decay = v.as<double>();
-      else if (k == "update") c.update = parseIrlUpdate(v.as<std::string>());
-      else if (k == "adam_beta1") c.adam_beta1 = v.as<double>();
-      else if (k == "adam_beta2") c.adam_beta2 = v.as<double>();
-      else if (k == "adam_eps") c.adam_eps = v.as<double>();
-      else if (k == "grad_clip") c.grad_clip = v.as<double>();
-      else if (k == "rollouts") c.rollouts = v.as<int>();
-      else if (k == "deterministic_rollouts") c.deterministic_rollouts = v.as<bool>();
-      else if (k == "sac_steps_first") c.sac_steps_first = static_cast<long>(v.as<double>());
-      else if (k == "sac_steps_per_iteration") c.sac_steps_per_iteration = static_cast<long>(v.as<double>());
-      else if (k == "fresh_sac_each_iteration") c.fresh_sac_each_iteration = v.as<bool>();
-      else if (k == "gradient_per_state") c.gradient_per_state = v.as<bool>();
-      else if (k == "checkpoint_replay_buffer") c.checkpoint_replay_buffer = v.as<bool>();
-      else if (k == "expectation") c.expectation.kind = core::parseExpectationKind(v.as<std::string>());
-      else if (k == "expectation_gamma") c.expectation.gamma = v.as<double>();
-      else if (k == "seed") c.seed = v.as<uint64_t>();
-      else throw std::invalid_argument(at + ": unknown key");
+      known = set(k, kv.second);
     } catch (const YAML::Exception& e) {
       throw std::invalid_argument(at + ": bad value (" + e.what() + ")");
     }
+    if (!known) throw std::invalid_argument(at + ": unknown key");
   }
 }
 
+void applyIrl(const YAML::Node& n, IrlConfig& c, const std::string& where) {
+  applyKeys(n, where, [&c](const std::string& k, const YAML::Node& v) {
+    if (k == "iterations") c.iterations = v.as<int>();
+    else if (k == "learning_rate") c.learning_rate = v.as<double>();
+    else if (k == "lr_decay") c.lr_decay = v.as<double>();
+    else if (k == "update") c.update = parseIrlUpdate(v.as<std::string>());
+    else if (k == "adam_beta1") c.adam_beta1 = v.as<double>();
+    else if (k == "adam_beta2") c.adam_beta2 = v.as<double>();
+    else if (k == "adam_eps") c.adam_eps = v.as<double>();
+    else if (k == "grad_clip") c.grad_clip = v.as<double>();
+    else if (k == "rollouts") c.rollouts = v.as<int>();
+    else if (k == "deterministic_rollouts") c.deterministic_rollouts = v.as<bool>();
+    else if (k == "sac_steps_first") c.sac_steps_first = static_cast<long>(v.as<double>());
+    else if (k == "sac_steps_per_iteration") c.sac_steps_per_iteration = static_cast<long>(v.as<double>());
+    else if (k == "fresh_sac_each_iteration") c.fresh_sac_each_iteration = v.as<bool>();
+    else if (k == "gradient_per_state") c.gradient_per_state = v.as<bool>();
+    else if (k == "checkpoint_replay_buffer") c.checkpoint_replay_buffer = v.as<bool>();
+    else if (k == "expectation") c.expectation.kind = core::parseExpectationKind(v.as<std::string>());
+    else if (k == "expectation_gamma") c.expectation.gamma = v.as<double>();
+    else if (k == "seed") c.seed = v.as<uint64_t>();
+    else return false;
+    return true;
+  });
+}
+
 void applySac(const YAML::Node& n, TrainConfig& t, const std::string& where) {
-  if (!n) return;
-  if (!n.IsMap()) throw std::invalid_argument(where + ": expected a mapping");
-  for (const auto& kv : n) {
-    const std::string k = kv.first.as<std::string>();
-    const YAML::Node v = kv.second;
-    const std::string at = where + "." + k;
-    try {
-      if (k == "num_envs") t.num_envs = v.as<int>();
-      else if (k == "env_threads") t.env_threads = v.as<int>();
-      else if (k == "learning_starts") t.learning_starts = static_cast<long>(v.as<double>());
-      else if (k == "updates_per_transition") t.updates_per_transition = v.as<double>();
-      else if (k == "buffer_capacity") t.buffer_capacity = static_cast<std::size_t>(v.as<double>());
-      else if (k == "terminate_when_unhealthy") t.terminate_when_unhealthy = v.as<bool>();
-      else if (k == "batch_size") t.sac.batch_size = v.as<int>();
-      else if (k == "lr") t.sac.lr = v.as<double>();
-      else if (k == "gamma") t.sac.gamma = v.as<double>();
-      else if (k == "tau") t.sac.tau = v.as<double>();
-      else if (k == "hidden") t.sac.hidden = v.as<std::vector<int>>();
-      else if (k == "threads") t.sac.threads = v.as<int>();
-      else throw std::invalid_argument(at + ": unknown key");
-    } catch (const YAML::Exception& e) {
-      throw std::invalid_argument(at + ": bad value (" + e.what() + ")");
-    }
-  }
+  applyKeys(n, where, [&t](const std::string& k, const YAML::Node& v) {
+    if (k == "num_envs") t.num_envs = v.as<int>();
+    else if (k == "env_threads") t.env_threads = v.as<int>();
+    else if (k == "learning_starts") t.learning_starts = static_cast<long>(v.as<double>());
+    else if (k == "updates_per_transition") t.updates_per_transition = v.as<double>();
+    else if (k == "buffer_capacity") t.buffer_capacity = static_cast<std::size_t>(v.as<double>());
+    else if (k == "terminate_when_unhealthy") t.terminate_when_unhealthy = v.as<bool>();
+    else if (k == "batch_size") t.sac.batch_size = v.as<int>();
+    else if (k == "lr") t.sac.lr = v.as<double>();
+    else if (k == "gamma") t.sac.gamma = v.as<double>();
+    else if (k == "tau") t.sac.tau = v.as<double>();
+    else if (k == "hidden") t.sac.hidden = v.as<std::vector<int>>();
+    else if (k == "threads") t.sac.threads = v.as<int>();
+    else return false;
+    return true;
+  });
 }
 
 std::string iterName(int i) {
