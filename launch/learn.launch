@@ -32,6 +32,8 @@
     <param name="profile" value="$(arg profile_file)"/>
     <param name="out" value="$(arg out)"/>
     <param name="resume" value="$(arg resume)"/>
+    <param name="bag" value="$(arg bag)"/>  <!-- expert states for the Wasserstein progress metric -->
+    <param name="topic" value="$(arg topic)"/>
   </node>
   <node pkg="treward" type="reward_server" name="reward_server" output="screen">
     <param name="state_topic" value="$(arg state_topic)"/>

@@ -6,6 +6,7 @@ float64 grad_norm            # ||mu_e - mu_a|| as used by the update (per-state 
 float64 return_gt_mean       # mean ground-truth return of the learner's rollouts this iteration
 float64 return_gt_std
 float64 x_velocity_mean      # mean forward velocity of the rollouts (m/s)
+float64 wasserstein          # W1 between expert and rollout states (normalizer units); NaN = not measured
 uint64  env_steps            # environment steps so far (all iterations)
 float64 wall_time_s          # wall time so far (s)
 float64 eta_s                # estimated time to finish (s)

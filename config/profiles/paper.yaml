@@ -15,6 +15,7 @@ irl:
   sac_steps_per_iteration: 1000000
   gradient_per_state: true       # gradient as per-state feature averages (see docs/irl.md)
   expectation: sum               # must match the selection's expectation (paper: sum)
+  wasserstein_states: 1000        # W1(expert, learner states) per iteration on this many states (0 = off)
   seed: 0
 sac:
   num_envs: 4                    # "Number of parallel envs"

@@ -1,8 +1,9 @@
 # IRL profile "quick": a budget that finishes `./scripts/demo` (selection + IRL) in at most 15
-# minutes on a 2-core machine and still yields a reward that makes the learner run forward on
-# the shipped HalfCheetah demo. SAC is warm-started across iterations and its replay buffer is
-# relabelled with the new weights after every update (treward's default), so each iteration only
-# adds sac_steps_per_iteration new env steps.
+# minutes on a 2-core machine (195k env steps, 0.4 % of the paper's 5e7). What it yields on the
+# shipped HalfCheetah demo is measured in docs/RESULTS.md; with 12 iterations the learner does
+# not yet run forward (docs/irl.md). SAC is warm-started across iterations and its replay buffer
+# is relabelled with the new weights after every update (treward's default), so each iteration
+# only adds sac_steps_per_iteration new env steps.
 description: 15-minute budget with relabelled replay (warm-started SAC)
 irl:
   iterations: 12
@@ -16,6 +17,7 @@ irl:
   sac_steps_per_iteration: 15000 # new env steps per later iteration
   gradient_per_state: true
   expectation: sum
+  wasserstein_states: 1000        # W1(expert, learner states) per iteration on this many states (0 = off)
   seed: 0
 sac:
   num_envs: 4

@@ -10,6 +10,12 @@
 state_names: [torso_z, torso_qw, torso_qx, torso_qy, torso_qz, hip_1, ankle_1, hip_2, ankle_2, hip_3, ankle_3, hip_4, ankle_4, torso_vx, torso_vy, torso_vz, torso_wx, torso_wy, torso_wz, hip_1_vel, ankle_1_vel, hip_2_vel, ankle_2_vel, hip_3_vel, ankle_3_vel, hip_4_vel, ankle_4_vel]
 
 selection:
+  mode: proposed             # proposed (F-test ranking, the paper) | baselines: linear (every state
+                             # dimension), random (num_features random candidates), manual (below)
+  manual: [torso_vx, torso_z, torso_z^2, torso_qw, torso_vy^2]
+                             # used only by mode: manual (treward select/learn --mode manual);
+                             # ground truth: torso_vx + 1 while healthy (0.2 <= torso_z <= 1) - 0.5 |a|^2: forward
+                             # velocity, a height band, uprightness (qw), sideways-drift penalty
   max_degree: 3              # candidates: all monomials of degree 1..3 of the normalized state
   num_features: 20           # k: the paper's value for Ant-v4 (authors' code: n_selected = 20)
   normalizer: zscore         # paper: zero mean / unit std; authors' code: minmax (to [-1, 1])

@@ -10,6 +10,12 @@
 state_names: [rootz, rooty, bthigh, bshin, bfoot, fthigh, fshin, ffoot, rootx_vel, rootz_vel, rooty_vel, bthigh_vel, bshin_vel, bfoot_vel, fthigh_vel, fshin_vel, ffoot_vel]
 
 selection:
+  mode: proposed             # proposed (F-test ranking, the paper) | baselines: linear (every state
+                             # dimension), random (num_features random candidates), manual (below)
+  manual: [rootx_vel, rooty^2, rootz_vel^2]
+                             # used only by mode: manual (treward select/learn --mode manual);
+                             # ground truth: rootx_vel - 0.1 |a|^2 (control-free here: forward velocity, plus pitch
+                             # and bounce penalties a designer would add against flipping)
   max_degree: 3              # candidates: all monomials of degree 1..3 of the normalized state
   num_features: 12           # k: the paper's value for HalfCheetah-v4 (authors' code: n_selected = 12)
   normalizer: zscore         # paper: zero mean / unit std; authors' code: minmax (to [-1, 1])

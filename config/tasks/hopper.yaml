@@ -10,6 +10,12 @@
 state_names: [rootz, rooty, thigh_joint, leg_joint, foot_joint, rootx_vel, rootz_vel, rooty_vel, thigh_joint_vel, leg_joint_vel, foot_joint_vel]
 
 selection:
+  mode: proposed             # proposed (F-test ranking, the paper) | baselines: linear (every state
+                             # dimension), random (num_features random candidates), manual (below)
+  manual: [rootx_vel, rootz, rooty^2, rooty_vel^2]
+                             # used only by mode: manual (treward select/learn --mode manual);
+                             # ground truth: rootx_vel + 1 while healthy (rootz > 0.7, |rooty| < 0.2) - 1e-3 |a|^2:
+                             # forward velocity, torso height, pitch and pitch-rate penalties
   max_degree: 3              # candidates: all monomials of degree 1..3 of the normalized state
   num_features: 10           # k: the paper's value for Hopper-v4 (authors' code: n_selected = 10)
   normalizer: zscore         # paper: zero mean / unit std; authors' code: minmax (to [-1, 1])

@@ -10,6 +10,12 @@
 state_names: [rootz, rooty, thigh_joint, leg_joint, foot_joint, thigh_left_joint, leg_left_joint, foot_left_joint, rootx_vel, rootz_vel, rooty_vel, thigh_joint_vel, leg_joint_vel, foot_joint_vel, thigh_left_joint_vel, leg_left_joint_vel, foot_left_joint_vel]
 
 selection:
+  mode: proposed             # proposed (F-test ranking, the paper) | baselines: linear (every state
+                             # dimension), random (num_features random candidates), manual (below)
+  manual: [rootx_vel, rootz, rootz^2, rooty^2]
+                             # used only by mode: manual (treward select/learn --mode manual);
+                             # ground truth: rootx_vel + 1 while healthy (0.8 < rootz < 2, |rooty| < 1) - 1e-3 |a|^2:
+                             # forward velocity, a height band (rootz, rootz^2), pitch penalty
   max_degree: 3              # candidates: all monomials of degree 1..3 of the normalized state
   num_features: 16           # k: the paper's value for Walker2d-v4 (authors' code: n_selected = 16)
   normalizer: zscore         # paper: zero mean / unit std; authors' code: minmax (to [-1, 1])

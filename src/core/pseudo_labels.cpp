@@ -69,12 +69,7 @@ PseudoLabels computePseudoLabels(const std::vector<StateTrajectory>& trajectorie
   {
     const auto t0 = std::chrono::steady_clock::now();
     const std::clock_t c0 = std::clock();
-    RowMatrixXd states(n_states, d);
-    Eigen::Index r = 0;
-    for (const auto& tr : trajectories) {
-      states.middleRows(r, tr.rows()) = tr;
-      r += tr.rows();
-    }
+    RowMatrixXd states = stackTrajectories(trajectories);
     const GaussianKde kde(states, options.kde);
     states.resize(0, 0);
     Eigen::VectorXd err;

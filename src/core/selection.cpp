@@ -35,7 +35,13 @@ uint64_t splitmix64(uint64_t x) {
 }
 
 // Independent streams derived from the config seed.
-enum Stream : uint64_t { kNoiseStream = 1, kWeightStream = 2, kKdeStream = 3, kFoldStream = 4 };
+enum Stream : uint64_t {
+  kNoiseStream = 1,
+  kWeightStream = 2,
+  kKdeStream = 3,
+  kFoldStream = 4,
+  kRandomTermStream = 5
+};
 uint64_t streamSeed(uint64_t seed, Stream s) { return splitmix64(seed ^ splitmix64(s)); }
 
 // Uniform in [0, 1) with 53 random bits (std::uniform_real_distribution's algorithm is not
@@ -134,6 +140,49 @@ NoiseMode parseNoiseMode(const std::string& name) {
 
 std::string toString(NoiseMode mode) { return mode == NoiseMode::Paper ? "paper" : "code"; }
 
+SelectionMode parseSelectionMode(const std::string& name) {
+  const std::string s = lower(name);
+  if (s == "proposed") return SelectionMode::Proposed;
+  if (s == "linear") return SelectionMode::Linear;
+  if (s == "random") return SelectionMode::Random;
+  if (s == "manual") return SelectionMode::Manual;
+  throw std::invalid_argument("unknown selection mode '" + name +
+                              "' (accepted: proposed, linear, random, manual)");
+}
+
+std::string toString(SelectionMode mode) {
+  switch (mode) {
+    case SelectionMode::Linear: return "linear";
+    case SelectionMode::Random: return "random";
+    case SelectionMode::Manual: return "manual";
+    case SelectionMode::Proposed: break;
+  }
+  return "proposed";
+}
+
+std::vector<Monomial> parseManualTerms(const std::vector<std::string>& manual,
+                                       const std::vector<std::string>& state_names, int dim) {
+  if (manual.empty()) throw std::invalid_argument("selection.manual: the list is empty");
+  const std::vector<std::string> names = state_names.empty() ? defaultStateNames(dim) : state_names;
+  std::vector<Monomial> terms;
+  for (std::size_t i = 0; i < manual.size(); ++i) {
+    const std::string where = "selection.manual[" + std::to_string(i) + "] = '" + manual[i] + "'";
+    Monomial m;
+    try {
+      m = parseMonomial(manual[i], names);
+      validateMonomial(m, dim);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(where + ": " + e.what());
+    }
+    for (std::size_t j = 0; j < terms.size(); ++j)
+      if (terms[j] == m)
+        throw std::invalid_argument(where + ": repeats selection.manual[" + std::to_string(j) +
+                                    "] ('" + manual[j] + "')");
+    terms.push_back(std::move(m));
+  }
+  return terms;
+}
+
 // ---- config ----------------------------------------------------------------------------------
 
 void SelectionConfig::validate() const {
@@ -159,6 +208,11 @@ void SelectionConfig::validate() const {
   }
   if (drop_top_outliers < 0)
     bad("drop_top_outliers", "must be >= 0, got " + std::to_string(drop_top_outliers));
+  if (mode == SelectionMode::Manual && manual.empty())
+    bad("manual", "must list at least one monomial when mode is manual");
+  for (std::size_t i = 0; i < manual.size(); ++i)
+    if (manual[i].find_first_not_of(" \t") == std::string::npos)
+      bad("manual[" + std::to_string(i) + "]", "is empty");
   if (init_weights == InitWeightsMode::Given) {
     if (initial_weights.empty()) bad("init_weights", "list is empty");
     for (std::size_t i = 0; i < initial_weights.size(); ++i)
@@ -172,8 +226,16 @@ SelectionConfig SelectionConfig::fromYaml(const YAML::Node& node) {
   const std::string root = "selection";
   if (!node || node.IsNull()) return c;
   checkKeys(node, root,
-            {"max_degree", "num_features", "normalizer", "expectation", "gamma", "labels", "kde",
-             "noise", "stability", "drop_top_outliers", "seed", "init_weights", "threads"});
+            {"mode", "manual", "max_degree", "num_features", "normalizer", "expectation", "gamma",
+             "labels", "kde", "noise", "stability", "drop_top_outliers", "seed", "init_weights",
+             "threads"});
+  if (node["mode"]) c.mode = readEnum(node["mode"], root + ".mode", parseSelectionMode);
+  if (const YAML::Node m = node["manual"]) {
+    const std::string key = root + ".manual";
+    if (!m.IsSequence() && !m.IsNull()) yamlError(key, "expected a list of monomial expressions");
+    for (std::size_t i = 0; m.IsSequence() && i < m.size(); ++i)
+      c.manual.push_back(readString(m[i], key + "[" + std::to_string(i) + "]"));
+  }
   if (node["max_degree"]) c.max_degree = readInt(node["max_degree"], root + ".max_degree");
   if (node["num_features"]) c.num_features = readInt(node["num_features"], root + ".num_features");
   if (node["normalizer"])
@@ -273,6 +335,10 @@ std::string SelectionConfig::toYaml() const {
   YAML::Emitter out;
   out.SetDoublePrecision(17);
   out << YAML::BeginMap;
+  out << YAML::Key << "mode" << YAML::Value << toString(mode);
+  out << YAML::Key << "manual" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+  for (const std::string& m : manual) out << m;
+  out << YAML::EndSeq;
   out << YAML::Key << "max_degree" << YAML::Value << max_degree;
   out << YAML::Key << "num_features" << YAML::Value << num_features;
   out << YAML::Key << "normalizer" << YAML::Value << toString(normalizer);
@@ -483,12 +549,21 @@ SelectionResult selectFeatures(const std::vector<StateTrajectory>& expert,
     n_non = non_expert.size();
   }
 
-  // ---- candidates ----
+  // ---- candidates and the number of terms ----
   res.candidates = candidateMonomials(static_cast<int>(d), cfg.max_degree);
   const std::size_t K = res.candidates.size();
   res.candidates_evaluated = K;
+  std::vector<Monomial> manual_terms;  // parsed now: a bad name fails before the KDE
+  if (cfg.mode == SelectionMode::Manual)
+    manual_terms = parseManualTerms(cfg.manual, names, static_cast<int>(d));
   std::size_t k = static_cast<std::size_t>(cfg.num_features);
-  if (k > K) {
+  if (cfg.mode == SelectionMode::Linear || cfg.mode == SelectionMode::Manual) {
+    k = cfg.mode == SelectionMode::Linear ? static_cast<std::size_t>(d) : manual_terms.size();
+    say("mode " + toString(cfg.mode) + ": num_features = " + std::to_string(cfg.num_features) +
+        " is ignored; the terms are " +
+        (cfg.mode == SelectionMode::Linear ? "the " + std::to_string(d) + " state dimensions"
+                                           : "the " + std::to_string(k) + " listed monomials"));
+  } else if (k > K) {
     say("num_features k = " + std::to_string(k) + " exceeds the " + std::to_string(K) +
         " candidates; selecting all " + std::to_string(K));
     k = K;
@@ -496,7 +571,8 @@ SelectionResult selectFeatures(const std::vector<StateTrajectory>& expert,
   if (cfg.init_weights == InitWeightsMode::Given && cfg.initial_weights.size() != k)
     throw std::invalid_argument("init_weights lists " + std::to_string(cfg.initial_weights.size()) +
                                 " weights but " + std::to_string(k) + " terms are selected");
-  say("feature selection: " + std::to_string(n_expert) + " expert + " + std::to_string(n_non) +
+  say("feature selection (mode " + toString(cfg.mode) + "): " + std::to_string(n_expert) +
+      " expert + " + std::to_string(n_non) +
       " non-expert trajectories, " + std::to_string(d) + " state dimensions, " + std::to_string(K) +
       " candidate monomials (degree <= " + std::to_string(cfg.max_degree) +
       "), k = " + std::to_string(k));
@@ -504,18 +580,9 @@ SelectionResult selectFeatures(const std::vector<StateTrajectory>& expert,
 
   // ---- normalizer ----
   t0 = std::chrono::steady_clock::now();
-  Eigen::Index n_states = 0;
-  for (const auto& tr : expert) n_states += tr.rows();
-  Normalizer normalizer;
-  {
-    RowMatrixXd all(n_states, d);
-    Eigen::Index r = 0;
-    for (const auto& tr : expert) {
-      all.middleRows(r, tr.rows()) = tr;
-      r += tr.rows();
-    }
-    normalizer = Normalizer::fit(all, cfg.normalizer);
-  }
+  const RowMatrixXd expert_states = stackTrajectories(expert);
+  const Normalizer normalizer = Normalizer::fit(expert_states, cfg.normalizer);
+  const Eigen::Index n_states = expert_states.rows();
   std::vector<StateTrajectory> normalized(n_expert);
   for (std::size_t i = 0; i < n_expert; ++i) normalizer.applyRows(expert[i], normalized[i]);
   say("normalizer (" + toString(cfg.normalizer) + ") fitted on " + std::to_string(n_states) +
@@ -629,26 +696,68 @@ SelectionResult selectFeatures(const std::vector<StateTrajectory>& expert,
       " trajectories x " + std::to_string(K) + " candidates (" + fmt(phase("features", t0), 3) +
       " s)");
 
-  // ---- ranking ----
+  // ---- ranking (F of every candidate in every mode) and the terms ----
   t0 = std::chrono::steady_clock::now();
   const FTestResult ft = fRegression(res.X, res.Y);
   res.all_scores = ft.f;
   res.all_pvalues = ft.p_value;
-  if (cfg.stability.enabled) {
-    res.stability_counts = stabilityCounts(res.X, res.Y, cfg.stability);
-    say("stability selection: " + std::to_string(cfg.stability.folds) + " folds, threshold " +
-        fmt(cfg.stability.threshold));
+  if (cfg.stability.enabled && cfg.mode != SelectionMode::Proposed)
+    say("stability selection ranks candidates; mode " + toString(cfg.mode) + " does not rank, skipped");
+  std::vector<Monomial> terms;
+  switch (cfg.mode) {
+    case SelectionMode::Proposed:
+      if (cfg.stability.enabled) {
+        res.stability_counts = stabilityCounts(res.X, res.Y, cfg.stability);
+        say("stability selection: " + std::to_string(cfg.stability.folds) + " folds, threshold " +
+            fmt(cfg.stability.threshold));
+      }
+      res.selected = rankTopK(res.all_scores, res.stability_counts, k);
+      break;
+    case SelectionMode::Linear:  // candidateMonomials() lists z_0..z_{d-1} first
+      for (Eigen::Index j = 0; j < d; ++j) res.selected.push_back(static_cast<int>(j));
+      break;
+    case SelectionMode::Random: {
+      // partial Fisher-Yates: the first k of a seeded shuffle of 0..K-1, in candidate order
+      std::vector<int> perm(K);
+      std::iota(perm.begin(), perm.end(), 0);
+      std::mt19937_64 rng(streamSeed(cfg.seed, kRandomTermStream));
+      for (std::size_t i = 0; i < k; ++i) std::swap(perm[i], perm[i + uniformIndex(rng, K - i)]);
+      res.selected.assign(perm.begin(), perm.begin() + static_cast<std::ptrdiff_t>(k));
+      std::sort(res.selected.begin(), res.selected.end());
+      break;
+    }
+    case SelectionMode::Manual:
+      for (const Monomial& m : manual_terms) {
+        const auto it = std::find(res.candidates.begin(), res.candidates.end(), m);
+        res.selected.push_back(it == res.candidates.end()
+                                   ? -1
+                                   : static_cast<int>(it - res.candidates.begin()));
+      }
+      break;
   }
-  res.selected = rankTopK(res.all_scores, res.stability_counts, k);
+  std::vector<Monomial> outside;  // manual terms that are not candidates: F of their own column
+  for (std::size_t t = 0; t < k; ++t) {
+    const int c = res.selected[t];
+    terms.push_back(c >= 0 ? res.candidates[static_cast<std::size_t>(c)] : manual_terms[t]);
+    if (c < 0) outside.push_back(manual_terms[t]);
+  }
+  Eigen::VectorXd outside_f;
+  if (!outside.empty()) {
+    const FeatureEvaluator ev(outside, static_cast<int>(d));
+    outside_f = fRegression(featureExpectations(ev, normalizer, row_trajs, cfg.expectation,
+                                                cfg.threads),
+                            res.Y)
+                    .f;
+    say(std::to_string(outside.size()) + " manual term(s) of degree > max_degree " +
+        std::to_string(cfg.max_degree) + " are not candidates; their F is computed separately");
+  }
+  for (std::size_t t = 0, o = 0; t < k; ++t)
+    res.scores.push_back(res.selected[t] >= 0 ? res.all_scores[res.selected[t]]
+                                              : outside_f[static_cast<Eigen::Index>(o++)]);
   phase("rank", t0);
 
   // ---- model ----
   t0 = std::chrono::steady_clock::now();
-  std::vector<Monomial> terms;
-  for (int c : res.selected) {
-    terms.push_back(res.candidates[static_cast<std::size_t>(c)]);
-    res.scores.push_back(res.all_scores[c]);
-  }
   Eigen::VectorXd w(static_cast<Eigen::Index>(k));
   if (cfg.init_weights == InitWeightsMode::Given) {
     for (std::size_t i = 0; i < k; ++i) w[static_cast<Eigen::Index>(i)] = cfg.initial_weights[i];
@@ -665,7 +774,8 @@ SelectionResult selectFeatures(const std::vector<StateTrajectory>& expert,
       res.model.features(), res.model.normalizer(), kept_trajs, cfg.expectation, cfg.threads);
   phase("model", t0);
   {
-    std::string msg = "selected " + std::to_string(k) + " of " + std::to_string(K) + ":";
+    std::string msg = "selected " + std::to_string(k) + " of " + std::to_string(K) + " (" +
+                      toString(cfg.mode) + "):";
     for (std::size_t i = 0; i < k && i < 5; ++i)
       msg += " " + res.model.termExpr(static_cast<int>(i)) + " (F " + fmt(res.scores[i]) + ")";
     if (k > 5) msg += " ...";

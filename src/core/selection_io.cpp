@@ -42,7 +42,8 @@ void saveSelectionYaml(const SelectionRecord& s, const std::string& path) {
   os << "]\n  expert_mean_length: " << s.expert_mean_length
      << "\n  expectation: " << toString(s.expectation.kind)
      << "\n  expectation_gamma: " << s.expectation.gamma
-     << "\n  candidates_evaluated: " << s.candidates_evaluated << "\n";
+     << "\n  candidates_evaluated: " << s.candidates_evaluated
+     << "\n  mode: " << toString(s.mode) << "\n";
   writeFileAtomic(path, os.str());
 }
 
@@ -60,6 +61,7 @@ SelectionRecord loadSelectionYaml(const std::string& path) {
     s.expectation.kind = parseExpectationKind(n["expectation"].as<std::string>("sum"));
     s.expectation.gamma = n["expectation_gamma"].as<double>(0.99);
     s.candidates_evaluated = n["candidates_evaluated"].as<std::size_t>(0);
+    s.mode = parseSelectionMode(n["mode"].as<std::string>("proposed"));
   } catch (const YAML::Exception& e) {
     throw std::runtime_error(path + ": selection: " + e.what());
   } catch (const std::invalid_argument& e) {

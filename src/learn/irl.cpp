@@ -11,6 +11,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "treward/core/io.h"
+#include "treward/core/metrics.h"
 #include "treward/learn/rollout.h"
 
 namespace treward::learn {
@@ -61,6 +62,7 @@ void applyIrl(const YAML::Node& n, IrlConfig& c, const std::string& where) {
     else if (k == "fresh_sac_each_iteration") c.fresh_sac_each_iteration = v.as<bool>();
     else if (k == "gradient_per_state") c.gradient_per_state = v.as<bool>();
     else if (k == "checkpoint_replay_buffer") c.checkpoint_replay_buffer = v.as<bool>();
+    else if (k == "wasserstein_states") c.wasserstein_states = v.as<int>();
     else if (k == "expectation") c.expectation.kind = core::parseExpectationKind(v.as<std::string>());
     else if (k == "expectation_gamma") c.expectation.gamma = v.as<double>();
     else if (k == "seed") c.seed = v.as<uint64_t>();
@@ -162,6 +164,7 @@ IrlConfig IrlConfig::fromYaml(const YAML::Node& profile, const std::string& task
   if (c.sac_steps_first < 1 || c.sac_steps_per_iteration < 1)
     throw std::invalid_argument("irl.sac_steps_first and irl.sac_steps_per_iteration must be >= 1");
   if (c.train.num_envs < 1) throw std::invalid_argument("sac.num_envs must be >= 1");
+  if (c.wasserstein_states < 0) throw std::invalid_argument("irl.wasserstein_states must be >= 0 (0 = off)");
   core::validateExpectationOptions(c.expectation);
   c.train.seed = c.seed;
   return c;
@@ -174,6 +177,9 @@ IrlLearner::IrlLearner(IrlConfig cfg, IrlInputs inputs, std::string run_dir)
                                 std::to_string(model_.numTerms()) + " terms");
   if (!in_.mu_e.allFinite()) throw std::invalid_argument("mu_e contains NaN or Inf");
   if (!(in_.expert_mean_length > 0)) throw std::invalid_argument("expert_mean_length must be > 0");
+  if (in_.expert_states.rows() > 0 && in_.expert_states.cols() != model_.dim())
+    throw std::invalid_argument("expert states have dimension " + std::to_string(in_.expert_states.cols()) +
+                                " but the model has " + std::to_string(model_.dim()));
   core::makeDirectories(run_dir_ + "/checkpoint");
   model_.setRevision(0);
   sim::TaskOptions topts;
@@ -246,6 +252,14 @@ IterationRecord IrlLearner::runIteration(const std::function<void(const std::str
   const Eigen::VectorXd mu_a = core::meanFeatureExpectation(model_.features(), model_.normalizer(), states,
                                                             cfg_.expectation, 2);
   rec.mu_a = mu_a;
+  if (cfg_.wasserstein_states > 0 && in_.expert_states.rows() > 0) {
+    const RowMatrixXd learner = stackTrajectories(states);
+    core::WassersteinOptions wo;
+    wo.n = cfg_.wasserstein_states;
+    wo.seed = cfg_.seed + static_cast<uint64_t>(it);
+    wo.scale = model_.normalizer().scale();
+    rec.wasserstein = core::wassersteinSubsampled(in_.expert_states, learner, wo).distance;
+  }
   const Eigen::VectorXd g = irlGradient(in_.mu_e, mu_a, cfg_, in_.expert_mean_length);
   rec.grad_norm = g.norm();
   const Eigen::VectorXd theta = irlUpdate(model_.weights(), g, cfg_, it, adam_);
@@ -275,12 +289,13 @@ void IrlLearner::writeOutputs(const IterationRecord& rec) {
   trainer_->sac().savePolicy(run_dir_ + "/policy.bin");
   std::ostringstream os;
   os << "iteration,learning_rate,grad_norm,return_gt_mean,return_gt_std,x_velocity_mean,"
-        "env_steps_iteration,env_steps_total,wall_s_iteration,wall_s_total\n";
+        "env_steps_iteration,env_steps_total,wall_s_iteration,wall_s_total,wasserstein\n";
   os.precision(10);
   for (const auto& h : history_)
     os << h.iteration << "," << h.learning_rate << "," << h.grad_norm << "," << h.return_gt_mean << ","
        << h.return_gt_std << "," << h.x_velocity_mean << "," << h.env_steps_iteration << ","
-       << h.env_steps_total << "," << h.wall_s_iteration << "," << h.wall_s_total << "\n";
+       << h.env_steps_total << "," << h.wall_s_iteration << "," << h.wall_s_total << ","
+       << (std::isfinite(h.wasserstein) ? std::to_string(h.wasserstein) : std::string("nan")) << "\n";
   core::writeFileAtomic(run_dir_ + "/metrics.csv", os.str());
   // Per-term view of the feature matching (what the gradient is made of). Iterations resumed
   // from a checkpoint have no stored mu_a and are left out.
@@ -317,7 +332,8 @@ void IrlLearner::writeCheckpoint() {
   for (const auto& h : history_)
     os << "  - [" << h.iteration << ", " << h.learning_rate << ", " << h.grad_norm << ", " << h.return_gt_mean
        << ", " << h.return_gt_std << ", " << h.x_velocity_mean << ", " << h.env_steps_iteration << ", "
-       << h.env_steps_total << ", " << h.wall_s_iteration << ", " << h.wall_s_total << "]\n";
+       << h.env_steps_total << ", " << h.wall_s_iteration << ", " << h.wall_s_total << ", "
+       << (std::isfinite(h.wasserstein) ? h.wasserstein : -1.0) << "]\n";
   core::writeFileAtomic(dir + "/state.yaml", os.str());
   // Remove the previous iteration's trainer files (the new state no longer names them).
   if (iteration_ > 1) {
@@ -351,7 +367,9 @@ int IrlLearner::resume() {
     history_.clear();
     for (const auto& row : n["history"]) {
       const auto v = row.as<std::vector<double>>();
-      if (v.size() != 10) throw std::runtime_error(state + ": history row has " + std::to_string(v.size()) + " values");
+      // 11 values (10 in checkpoints written before the Wasserstein column; -1 = not measured)
+      if (v.size() != 10 && v.size() != 11)
+        throw std::runtime_error(state + ": history row has " + std::to_string(v.size()) + " values, expected 11");
       IterationRecord h;
       h.iteration = static_cast<int>(v[0]);
       h.learning_rate = v[1];
@@ -363,6 +381,7 @@ int IrlLearner::resume() {
       h.env_steps_total = static_cast<long>(v[7]);
       h.wall_s_iteration = v[8];
       h.wall_s_total = v[9];
+      if (v.size() == 11 && v[10] >= 0) h.wasserstein = v[10];
       history_.push_back(h);
     }
     iteration_ = done;

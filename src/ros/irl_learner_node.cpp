@@ -5,6 +5,7 @@
 #include <treward/RewardModel.h>
 
 #include "treward/ros/conversions.h"
+#include "treward/ros/selection_pipeline.h"
 
 namespace treward {
 
@@ -14,6 +15,8 @@ IrlLearnerNode::Params IrlLearnerNode::loadParams(ros::NodeHandle& pnh) {
   pnh.param<std::string>("profile", p.profile, "");
   pnh.param<std::string>("out", p.out, "");
   pnh.param<std::string>("selection_file", p.selection_file, "");
+  pnh.param<std::string>("bag", p.bag, "");
+  pnh.param<std::string>("topic", p.topic, "");
   pnh.param("resume", p.resume, false);
   pnh.param("shutdown_when_done", p.shutdown_when_done, true);
   if (p.profile.empty())
@@ -73,7 +76,20 @@ void IrlLearnerNode::start(core::SelectionRecord sel) {
 
 void IrlLearnerNode::run(core::SelectionRecord sel) {
   try {
-    learn::IrlInputs in{sel.model, sel.mu_e, sel.expert_mean_length};
+    learn::IrlInputs in{sel.model, sel.mu_e, sel.expert_mean_length, {}};
+    if (!params_.bag.empty()) {
+      // Only the progress metric needs the expert states: a bag problem is a warning.
+      try {
+        pipeline::DemoSource src;
+        src.bag = params_.bag;
+        src.task = params_.task;
+        src.topic = params_.topic;
+        src.non_expert_topic = "none";
+        in.expert_states = stackTrajectories(pipeline::loadDemos(src).expert.trajectories);
+      } catch (const std::exception& e) {
+        ROS_WARN("irl_learner: no Wasserstein metric (cannot read expert states: %s)", e.what());
+      }
+    }
     learn::IrlLearner learner(cfg_, std::move(in), params_.out);
     core::saveSelectionYaml(sel, params_.out + "/selection.yaml");
     if (params_.resume) {
@@ -95,15 +111,16 @@ void IrlLearnerNode::run(core::SelectionRecord sel) {
       p.return_gt_mean = r.return_gt_mean;
       p.return_gt_std = r.return_gt_std;
       p.x_velocity_mean = r.x_velocity_mean;
+      p.wasserstein = r.wasserstein;
       p.env_steps = static_cast<uint64_t>(r.env_steps_total);
       p.wall_time_s = r.wall_s_total;
       p.eta_s = r.eta_s;
       p.expression = learner.model().expression(3);
       progress_pub_.publish(p);
       ROS_INFO("irl_learner: iteration %d/%d  |mu_e-mu_a| %.4g  return(gt) %.1f +- %.1f  vx %.2f  "
-               "env steps %ld (+%ld)  %.0f s  ETA %.0f s  R = %s",
+               "W1 %.3g  env steps %ld (+%ld)  %.0f s  ETA %.0f s  R = %s",
                r.iteration, cfg_.iterations, r.grad_norm, r.return_gt_mean, r.return_gt_std,
-               r.x_velocity_mean, r.env_steps_total, r.env_steps_iteration, r.wall_s_iteration, r.eta_s,
+               r.x_velocity_mean, r.wasserstein, r.env_steps_total, r.env_steps_iteration, r.wall_s_iteration, r.eta_s,
                p.expression.c_str());
     }
     if (learner.finished())

@@ -168,6 +168,7 @@ core::SelectionRecord makeRecord(const core::SelectionResult& result,
   r.mu_e = result.expert_feature_expectations;
   r.expectation = config.expectation;
   r.candidates_evaluated = result.candidates_evaluated;
+  r.mode = config.mode;
   const std::set<std::size_t> dropped(result.dropped_experts.begin(), result.dropped_experts.end());
   double total = 0;
   std::size_t n = 0;
@@ -194,7 +195,8 @@ SelectionOutput runSelection(const std::vector<StateTrajectory>& expert,
 
 std::string scoresCsv(const core::SelectionResult& r) {
   std::vector<char> sel(r.candidates.size(), 0);
-  for (int i : r.selected) sel.at(static_cast<std::size_t>(i)) = 1;
+  for (int i : r.selected)
+    if (i >= 0) sel.at(static_cast<std::size_t>(i)) = 1;  // -1: a manual non-candidate term
   const auto& names = r.model.stateNames();
   std::string out = "expr,F,p_value,selected\n";
   for (std::size_t i = 0; i < r.candidates.size(); ++i) {

@@ -4,6 +4,10 @@
 #include <cstdio>
 #include <algorithm>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
+
+#include <yaml-cpp/yaml.h>
 
 namespace treward::cli {
 
@@ -78,6 +82,43 @@ std::string duration(double s) {
     std::snprintf(buf, sizeof buf, "%.1f min", s / 60);
   else
     std::snprintf(buf, sizeof buf, "%.1f h", s / 3600);
+  return buf;
+}
+
+std::string findProfile(const std::string& p) {
+  const bool is_path =
+      p.find('/') != std::string::npos || (p.size() > 5 && p.compare(p.size() - 5, 5, ".yaml") == 0);
+  if (is_path) return p;
+  const std::string roots[] = {TREWARD_INSTALL_MODEL_DIR, TREWARD_SOURCE_MODEL_DIR};
+  for (const std::string& models : roots) {
+    const std::string file = models + "/../config/profiles/" + p + ".yaml";
+    if (std::ifstream(file).good()) return std::filesystem::path(file).lexically_normal().string();
+  }
+  throw std::invalid_argument("unknown profile '" + p + "' (quick, paper, or a YAML file path)");
+}
+
+learn::IrlConfig loadProfile(const std::string& path, const std::string& task) {
+  try {
+    return learn::IrlConfig::fromYaml(YAML::LoadFile(path), task);
+  } catch (const YAML::Exception& e) {
+    throw std::invalid_argument(path + ": " + e.what());
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(path + ": " + e.what());
+  }
+}
+
+std::string trainProgressLine(const std::string& tag, const learn::TrainProgress& p,
+                              long total_steps, bool with_learned) {
+  const double eta =
+      p.env_steps_per_s > 0 ? static_cast<double>(total_steps - p.env_steps) / p.env_steps_per_s : 0;
+  char learned[48] = "";
+  if (with_learned) std::snprintf(learned, sizeof learned, "  learned %.1f", p.recent_return_train);
+  char buf[320];
+  std::snprintf(buf, sizeof buf,
+                "[%s] %ld/%ld steps  episodes %d  return(last 10) %.1f%s  updates/s %.0f  "
+                "env steps/s %.0f  ETA %s",
+                tag.c_str(), p.env_steps, total_steps, p.episodes, p.recent_return_gt, learned,
+                p.updates_per_s, p.env_steps_per_s, duration(eta).c_str());
   return buf;
 }
 

@@ -6,6 +6,9 @@
 #include <string>
 #include <vector>
 
+#include "treward/learn/irl.h"
+#include "treward/learn/sac_trainer.h"
+
 namespace treward::cli {
 
 /// Parsed "--key value" / "--flag" arguments of one sub-command.
@@ -42,5 +45,18 @@ struct Register {
 
 /// Progress line helper: "12.3 min" / "45 s".
 std::string duration(double seconds);
+
+/// @brief The file of a profile: a name ("quick", "paper") is config/profiles/<name>.yaml of
+///        the installed package, else of the source tree; a value with a '/' or ending in
+///        ".yaml" is a path. @throw std::invalid_argument for an unknown name.
+std::string findProfile(const std::string& name_or_path);
+/// @brief learn::IrlConfig::fromYaml() of the profile file @p path for @p task.
+/// @throw std::invalid_argument "<path>: <problem>" (parse error, unknown key, bad value).
+learn::IrlConfig loadProfile(const std::string& path, const std::string& task);
+
+/// @brief Progress line of a SAC training run: "[<tag>] <steps>/<total> steps  episodes N
+///        return(last 10) R [learned L]  updates/s U  env steps/s E  ETA T".
+std::string trainProgressLine(const std::string& tag, const learn::TrainProgress& p,
+                              long total_steps, bool with_learned);
 
 }  // namespace treward::cli

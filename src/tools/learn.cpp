@@ -3,8 +3,6 @@
 #include <cstdio>
 #include <fstream>
 
-#include <yaml-cpp/yaml.h>
-
 #include "cli.h"
 #include "treward/core/io.h"
 #include "treward/learn/irl.h"
@@ -15,20 +13,9 @@ namespace {
 
 bool fileExists(const std::string& p) { return std::ifstream(p).good(); }
 
-// A profile name ("quick", "paper") from the installed or source config, or a YAML path.
-std::string profilePath(const std::string& p) {
-  if (p.find('/') != std::string::npos || p.size() > 5 && p.substr(p.size() - 5) == ".yaml") return p;
-  for (const std::string dir : {std::string(TREWARD_INSTALL_MODEL_DIR) + "/../config/profiles",
-                                std::string(TREWARD_SOURCE_MODEL_DIR) + "/../config/profiles"}) {
-    const std::string f = dir + "/" + p + ".yaml";
-    if (fileExists(f)) return f;
-  }
-  throw std::invalid_argument("unknown profile '" + p + "' (quick, paper, or a YAML file path)");
-}
-
 int run(int argc, char** argv) {
   const std::map<std::string, std::string> spec = {
-      {"bag", "expert demonstration bag"},
+      {"bag", "expert demonstration bag (with --selection: only for the Wasserstein metric)"},
       {"task", "half_cheetah | hopper | walker2d | ant (default half_cheetah)"},
       {"profile", "quick (default) | paper | path to a profile YAML"},
       {"out", "run directory"},
@@ -36,7 +23,8 @@ int run(int argc, char** argv) {
       {"topic", "expert State topic (default /<task>/state)"},
       {"non-expert-topic", "non-expert topic (default /<task>/non_expert_state if present; none = off)"},
       {"selection", "use this selection YAML instead of selecting from the bag"},
-      {"iterations", "override irl.iterations"}};
+      {"iterations", "override irl.iterations"},
+      {"mode", "selection mode: proposed | linear | random | manual (default: the config's)"}};
   for (int i = 0; i < argc; ++i)
     if (std::string(argv[i]) == "--help") {
       std::printf("usage: treward learn --bag B.bag --task T --profile quick --out DIR [--resume]\n");
@@ -46,38 +34,34 @@ int run(int argc, char** argv) {
     }
   Args a(argc, argv, 0, spec, {"resume"});
   const std::string task = a.str("task", "half_cheetah"), out = a.required("out");
-  const std::string profile_file = profilePath(a.str("profile", "quick"));
-  YAML::Node profile;
-  try {
-    profile = YAML::LoadFile(profile_file);
-  } catch (const YAML::Exception& e) {
-    throw std::invalid_argument(profile_file + ": " + e.what());
-  }
-  learn::IrlConfig cfg;
-  try {
-    cfg = learn::IrlConfig::fromYaml(profile, task);
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(profile_file + ": " + e.what());
-  }
+  learn::IrlConfig cfg = loadProfile(findProfile(a.str("profile", "quick")), task);
   if (a.has("iterations")) cfg.iterations = static_cast<int>(a.integer("iterations", cfg.iterations));
   core::makeDirectories(out);
   const bool resume = a.flag("resume");
 
   core::SelectionRecord sel;
+  RowMatrixXd expert_states;  // for the Wasserstein progress metric (needs --bag)
   const std::string sel_file = out + "/selection.yaml";
+  pipeline::DemoSource src;
+  src.bag = a.str("bag", "");
+  src.task = task;
+  src.topic = a.str("topic", "");
+  src.non_expert_topic = a.str("non-expert-topic", "");
+  const bool select_now = !a.has("selection") && !(resume && fileExists(sel_file));
+  if (!select_now && !src.bag.empty()) {
+    src.non_expert_topic = "none";
+    expert_states = stackTrajectories(pipeline::loadDemos(src).expert.trajectories);
+  }
   if (a.has("selection")) {
     sel = core::loadSelectionYaml(a.required("selection"));
-  } else if (resume && fileExists(sel_file)) {
+  } else if (!select_now) {
     sel = core::loadSelectionYaml(sel_file);
     std::printf("[learn] resume: using %s\n", sel_file.c_str());
   } else {
-    pipeline::DemoSource src;
-    src.bag = a.required("bag");
-    src.task = task;
-    src.topic = a.str("topic", "");
-    src.non_expert_topic = a.str("non-expert-topic", "");
+    if (src.bag.empty()) throw std::invalid_argument("missing required option --bag (or give --selection)");
     const pipeline::TaskSettings ts = pipeline::loadTaskSettings(task, a.str("config", ""));
     const pipeline::Demos demos = pipeline::loadDemos(src);
+    expert_states = stackTrajectories(demos.expert.trajectories);
     const auto names = pipeline::resolveStateNames({}, demos.expert.state_names, ts.state_names,
                                                    demos.expert.dim(), ts.config_path);
     std::printf("[learn] %s: %zu expert trajectories from %s, %zu non-expert\n", src.bag.c_str(),
@@ -86,6 +70,7 @@ int run(int argc, char** argv) {
     std::fflush(stdout);
     core::SelectionConfig scfg = ts.selection;
     scfg.expectation = cfg.expectation;  // mu_e and mu_a must be computed the same way
+    if (a.has("mode")) scfg.mode = core::parseSelectionMode(a.str("mode", ""));
     const pipeline::SelectionOutput res = pipeline::runSelection(
         demos.expert.trajectories, demos.non_expert.trajectories, names, task, scfg,
         [](const std::string& line) {
@@ -98,7 +83,8 @@ int run(int argc, char** argv) {
   if (sel.expectation.kind != cfg.expectation.kind)
     throw std::invalid_argument("the selection's mu_e uses expectation '" + core::toString(sel.expectation.kind) +
                                 "' but the profile says '" + core::toString(cfg.expectation.kind) + "'");
-  learn::IrlLearner learner(cfg, {sel.model, sel.mu_e, sel.expert_mean_length}, out);
+  if (expert_states.rows() == 0) std::printf("[learn] no --bag: no Wasserstein metric per iteration\n");
+  learn::IrlLearner learner(cfg, {sel.model, sel.mu_e, sel.expert_mean_length, expert_states}, out);
   core::saveSelectionYaml(sel, sel_file);
   if (resume) std::printf("[learn] resume: %d of %d iterations already done\n", learner.resume(), cfg.iterations);
   while (!learner.finished()) {
@@ -106,10 +92,10 @@ int run(int argc, char** argv) {
       std::printf("[learn] %s\n", line.c_str());
       std::fflush(stdout);
     });
-    std::printf("[learn] iteration %d/%d  |mu_e-mu_a| %.4g  return(gt) %.1f +- %.1f  vx %.2f  env steps %ld "
-                "(+%ld)  %s  ETA %s\n[learn]   R = %s\n",
+    std::printf("[learn] iteration %d/%d  |mu_e-mu_a| %.4g  return(gt) %.1f +- %.1f  vx %.2f  W1 %.3g  "
+                "env steps %ld (+%ld)  %s  ETA %s\n[learn]   R = %s\n",
                 r.iteration, cfg.iterations, r.grad_norm, r.return_gt_mean, r.return_gt_std, r.x_velocity_mean,
-                r.env_steps_total, r.env_steps_iteration, duration(r.wall_s_iteration).c_str(),
+                r.wasserstein, r.env_steps_total, r.env_steps_iteration, duration(r.wall_s_iteration).c_str(),
                 duration(r.eta_s).c_str(), learner.model().expression(3).c_str());
     std::fflush(stdout);
   }

@@ -30,6 +30,11 @@ int run(int argc, char** argv) {
       {"config",
        "task config YAML with selection: and state_names: (default config/tasks/<task>.yaml)"},
       {"k", "number of features (default: the config's num_features)"},
+      {"mode",
+       "proposed (F-test ranking) | linear | random | manual (baselines; default: the config's "
+       "mode)"},
+      {"manual", "manual mode: monomials, comma-separated, e.g. rootx_vel,rooty^2 (default: the "
+                 "config's manual list)"},
       {"max-degree", "maximum monomial degree (default: the config's max_degree)"},
       {"seed", "seed (default: the config's seed)"},
       {"threads", "worker threads, 0 = all cores (default: the config's threads)"},
@@ -81,6 +86,13 @@ int run(int argc, char** argv) {
     const long k = a.integer("k", 0);
     if (k < 1) throw std::invalid_argument("--k must be >= 1");
     cfg.num_features = static_cast<int>(k);
+  }
+  if (a.has("mode")) cfg.mode = core::parseSelectionMode(a.str("mode", ""));
+  if (a.has("manual")) {  // split on commas only: an expression may contain spaces
+    cfg.manual.clear();
+    std::istringstream is(a.str("manual", ""));
+    for (std::string e; std::getline(is, e, ',');)
+      if (e.find_first_not_of(' ') != std::string::npos) cfg.manual.push_back(e);
   }
   if (a.has("max-degree")) cfg.max_degree = static_cast<int>(a.integer("max-degree", 3));
   if (a.has("seed")) {

@@ -6,7 +6,7 @@
 
 #include "cli.h"
 #include "treward/core/io.h"
-#include "treward/learn/rollout.h"
+#include "treward/learn/policy_training.h"
 #include "treward/learn/sac_trainer.h"
 
 namespace treward::cli {
@@ -57,33 +57,16 @@ int run(int argc, char** argv) {
               cfg.task.c_str(), steps, cfg.num_envs, cfg.sac.batch_size, cfg.updates_per_transition,
               out.c_str());
   std::fflush(stdout);
-  const auto writeCurve = [&] {
-    std::ostringstream os;
-    os << "env_steps,episode,length,return_gt,terminated\n";
-    os.precision(10);
-    int e = 0;
-    for (const auto& r : trainer.episodes())
-      os << r.env_steps << "," << e++ << "," << r.length << "," << r.return_gt << "," << r.terminated << "\n";
-    core::writeFileAtomic(out + "/learning_curve.csv", os.str());
-  };
   const auto progress = [&](const learn::TrainProgress& p) {
-    const double eta = p.env_steps_per_s > 0 ? (steps - p.env_steps) / p.env_steps_per_s : 0.0;
-    std::printf("[train-expert %s] %ld/%ld steps  episodes %d  return(last 10) %.1f  "
-                "updates/s %.0f  env steps/s %.0f  ETA %s\n",
-                cfg.task.c_str(), p.env_steps, steps, p.episodes, p.recent_return_gt,
-                p.updates_per_s, p.env_steps_per_s, duration(eta).c_str());
+    std::printf("%s\n", trainProgressLine("train-expert " + cfg.task, p, steps, false).c_str());
     std::fflush(stdout);
   };
   // Train in chunks so that snapshots and checkpoints land on the requested step counts.
   std::vector<long> marks;
-  if (snapshot > 0 && snapshot < steps) marks.push_back(snapshot);
+  if (snapshot > 0) marks.push_back(snapshot);
   if (ckpt_every > 0)
     for (long s = ckpt_every; s < steps; s += ckpt_every) marks.push_back(s);
-  marks.push_back(steps);
-  std::sort(marks.begin(), marks.end());
-  marks.erase(std::unique(marks.begin(), marks.end()), marks.end());
-  for (long m : marks) {
-    if (m > trainer.envSteps()) trainer.train(m - trainer.envSteps(), progress, 15.0);
+  learn::trainToMarks(trainer, steps, marks, [&](long m) {
     if (m == snapshot) {
       trainer.sac().savePolicy(out + "/policy_" + std::to_string(snapshot) + ".bin");
       std::printf("[train-expert] saved snapshot policy at %ld steps\n", snapshot);
@@ -92,29 +75,22 @@ int run(int argc, char** argv) {
       trainer.saveCheckpoint(ckpt, false);
       trainer.sac().savePolicy(out + "/policy.bin");  // latest policy, usable mid-run
     }
-    writeCurve();
-  }
+    core::writeFileAtomic(out + "/learning_curve.csv", learn::learningCurveCsv(trainer.episodes(), false));
+  }, progress, 15.0);
   trainer.sac().savePolicy(out + "/policy.bin");
 
   // Deterministic evaluation from random initial states.
-  sim::TaskOptions topts;
-  sim::VecEnv eval_env(cfg.task, std::min(eval_eps, 4), topts, 1);
-  const auto rolls = learn::collectRollouts(
-      eval_env, [&](const Eigen::Ref<const RowMatrixXd>& o, RowMatrixXd& act) { trainer.act(o, act); },
-      eval_eps, 900000 + cfg.seed * 1000);
-  double mean = 0, sq = 0;
-  for (const auto& r : rolls) mean += r.return_gt / rolls.size();
-  for (const auto& r : rolls) sq += (r.return_gt - mean) * (r.return_gt - mean) / rolls.size();
-  std::ostringstream ev;
-  ev << "task: " << cfg.task << "\nenv_steps: " << trainer.envSteps() << "\nupdates: "
-     << trainer.sac().updates() << "\neval_episodes: " << rolls.size()
-     << "\nreturn_mean: " << mean << "\nreturn_std: " << std::sqrt(sq) << "\nreturns: [";
-  for (std::size_t i = 0; i < rolls.size(); ++i) ev << (i ? ", " : "") << rolls[i].return_gt;
-  ev << "]\n";
-  core::writeFileAtomic(out + "/eval.yaml", ev.str());
+  const learn::PolicyEvaluation ev = learn::evaluateDeterministic(trainer, eval_eps, 900000 + cfg.seed * 1000);
+  std::ostringstream os;
+  os << "task: " << cfg.task << "\nenv_steps: " << trainer.envSteps() << "\nupdates: "
+     << trainer.sac().updates() << "\neval_episodes: " << ev.returns.size()
+     << "\nreturn_mean: " << ev.mean << "\nreturn_std: " << ev.std << "\nreturns: [";
+  for (std::size_t i = 0; i < ev.returns.size(); ++i) os << (i ? ", " : "") << ev.returns[i];
+  os << "]\n";
+  core::writeFileAtomic(out + "/eval.yaml", os.str());
   std::printf("[train-expert] done: %ld steps; deterministic return over %zu episodes: %.1f +- %.1f\n"
               "[train-expert] wrote %s/policy.bin, learning_curve.csv, eval.yaml\n",
-              trainer.envSteps(), rolls.size(), mean, std::sqrt(sq), out.c_str());
+              trainer.envSteps(), ev.returns.size(), ev.mean, ev.std, out.c_str());
   return 0;
 }
 

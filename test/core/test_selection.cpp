@@ -401,13 +401,18 @@ TEST(SelectionConfig, ShippedTaskFiles) {
     const SelectionConfig c = SelectionConfig::fromTaskFile(path);
     EXPECT_EQ(c.num_features, t.k) << t.task;
     EXPECT_EQ(c.max_degree, 3) << t.task;
-    // everything else is the paper's default
+    // everything else is the paper's default; the manual list (mode: manual only) parses
+    EXPECT_EQ(c.mode, SelectionMode::Proposed) << t.task;
     SelectionConfig expected;
     expected.num_features = t.k;
+    expected.manual = c.manual;
     expected.stability.threshold = c.stability.threshold;
     EXPECT_EQ(c.toYaml(), expected.toYaml()) << t.task;
     const auto names = loadTaskStateNames(path);
     EXPECT_EQ(names.size(), t.dim) << t.task;
+    EXPECT_FALSE(c.manual.empty()) << t.task;
+    EXPECT_EQ(parseManualTerms(c.manual, names, static_cast<int>(t.dim)).size(), c.manual.size())
+        << t.task;
     EXPECT_EQ(candidateCount(static_cast<int>(names.size()), c.max_degree), t.dim == 11   ? 363u
                                                                             : t.dim == 17 ? 1139u
                                                                                           : 4059u);

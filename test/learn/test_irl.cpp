@@ -147,7 +147,8 @@ TEST(SacTrainer, RelabelledRewardsFollowTheta) {
 
 TEST(IrlLearner, WritesRunDirectoryAndResumesAfterStop) {
   const std::string dir = tempDir("resume");
-  learn::IrlInputs in{cheetahModel(), Eigen::VectorXd::Constant(3, 5.0), 100.0};
+  // Expert states only feed the Wasserstein column of metrics.csv.
+  learn::IrlInputs in{cheetahModel(), Eigen::VectorXd::Constant(3, 5.0), 100.0, RowMatrixXd::Random(40, 17)};
   {
     learn::IrlLearner l(tinyConfig(), in, dir);
     EXPECT_EQ(l.resume(), 0);
@@ -156,6 +157,7 @@ TEST(IrlLearner, WritesRunDirectoryAndResumesAfterStop) {
     EXPECT_GT(r.env_steps_iteration, 0);
     EXPECT_TRUE(r.theta.allFinite());
     EXPECT_EQ(l.model().revision(), 1u);
+    EXPECT_TRUE(std::isfinite(r.wasserstein) && r.wasserstein > 0) << r.wasserstein;
   }  // "stopped" after iteration 1
   const core::RewardModel after1 = core::loadRewardModelYaml(dir + "/reward_iter_001.yaml");
   learn::IrlLearner l2(tinyConfig(), in, dir);
@@ -169,9 +171,14 @@ TEST(IrlLearner, WritesRunDirectoryAndResumesAfterStop) {
   EXPECT_EQ(final_model.numTerms(), 3);
   EXPECT_NO_THROW(core::loadRewardModelYaml(dir + "/reward_iter_002.yaml"));
   std::ifstream metrics(dir + "/metrics.csv");
-  int lines = 0;
-  for (std::string l; std::getline(metrics, l);) ++lines;
-  EXPECT_EQ(lines, 3);  // header + 2 iterations
+  std::vector<std::string> mrows;
+  for (std::string l; std::getline(metrics, l);) mrows.push_back(l);
+  ASSERT_EQ(mrows.size(), 3u);  // header + 2 iterations
+  EXPECT_NE(mrows[0].find(",wasserstein"), std::string::npos) << mrows[0];
+  for (int i = 1; i <= 2; ++i) {  // iteration 1's value survives the resume
+    const double w = std::stod(mrows[i].substr(mrows[i].rfind(',') + 1));
+    EXPECT_TRUE(std::isfinite(w) && w > 0) << mrows[i];
+  }
   std::ifstream fe(dir + "/feature_expectations.csv");
   std::vector<std::string> rows;
   for (std::string l; std::getline(fe, l);) rows.push_back(l);
@@ -180,7 +187,7 @@ TEST(IrlLearner, WritesRunDirectoryAndResumesAfterStop) {
   EXPECT_EQ(rows[1].rfind("0,mu_e,5,5,5", 0), 0u) << rows[1];
   EXPECT_EQ(rows[2].rfind("2,mu_a,", 0), 0u) << rows[2];
   // A different selection must not resume from this directory.
-  learn::IrlInputs other{cheetahModel(), Eigen::VectorXd::Constant(3, 7.0), 100.0};
+  learn::IrlInputs other{cheetahModel(), Eigen::VectorXd::Constant(3, 7.0), 100.0, {}};
   learn::IrlLearner l3(tinyConfig(), other, dir);
   EXPECT_THROW(l3.resume(), std::runtime_error);
   std::filesystem::remove_all(dir);

@@ -47,6 +47,22 @@ NoiseMode parseNoiseMode(const std::string& name);
 /// Name as accepted by parseNoiseMode().
 std::string toString(NoiseMode mode);
 
+/// @brief Which terms the selection returns (docs/selection.md, "Baselines"). Every mode runs
+///        the same normalizer, labels, F-test, mu_e and initial weights; only the choice of
+///        the terms differs.
+enum class SelectionMode {
+  Proposed,  ///< top k candidates by F-statistic (the paper's method; default)
+  Linear,    ///< every state dimension as a degree-1 term z_0..z_{d-1} (k is ignored)
+  Random,    ///< k candidates drawn uniformly without replacement (seeded by @c seed)
+  Manual     ///< the monomials listed in SelectionConfig::manual, in that order (k ignored)
+};
+
+/// @brief Parse "proposed" / "linear" / "random" / "manual" (case-insensitive).
+/// @throw std::invalid_argument listing the accepted names.
+SelectionMode parseSelectionMode(const std::string& name);
+/// Name as accepted by parseSelectionMode().
+std::string toString(SelectionMode mode);
+
 /// Initial weights of the selected terms.
 enum class InitWeightsMode {
   Uniform,  ///< Unif[-1, 1], seeded by SelectionConfig::seed (paper and authors' code)
@@ -64,6 +80,10 @@ struct StabilityOptions {
 /// @brief Everything that controls a selection. Defaults follow the paper's text; every
 ///        authors'-code alternative is an option (see docs/selection.md).
 struct SelectionConfig {
+  SelectionMode mode = SelectionMode::Proposed;  ///< how the terms are chosen (baselines)
+  /// SelectionMode::Manual: the terms as monomial expressions with state names or s<i>, e.g.
+  ///        "rootx_vel", "rooty^2", "rootz*rootx_vel" (parseMonomial()). Other modes ignore it.
+  std::vector<std::string> manual;
   int max_degree = 3;     ///< candidates: monomials of degree 1..max_degree
   int num_features = 12;  ///< k; clamped to the candidate count (with a progress message)
   NormalizerKind normalizer = NormalizerKind::ZScore;  ///< authors' code: MinMax
@@ -96,7 +116,8 @@ struct SelectionConfig {
   static SelectionConfig fromTaskFile(const std::string& path);
   /// YAML text of the `selection:` mapping with every key (fromYaml() reads it back).
   std::string toYaml() const;
-  /// @brief Check ranges (k >= 1, degree >= 1, percentile in (0, 100], folds >= 2, ...).
+  /// @brief Check ranges (k >= 1, degree >= 1, percentile in (0, 100], folds >= 2, a
+  ///        non-empty manual list in manual mode, ...).
   /// @throw std::invalid_argument naming the field.
   void validate() const;
 };
@@ -109,7 +130,9 @@ std::vector<std::string> loadTaskStateNames(const std::string& path);
 struct SelectionResult {
   /// The selected terms in rank order (best first), the fitted normalizer, initial weights.
   RewardModel model;
-  std::vector<double> scores;  ///< F-statistic of each term of @c model, in term order
+  /// F-statistic of each term of @c model against the labels, in term order (every mode; for
+  /// a manual term outside the candidate set it is computed from that term's own column)
+  std::vector<double> scores;
   /// mu_e: mean over the (kept) expert trajectories of the terms' feature expectations, with
   /// the model's normalizer and the configured expectation options
   Eigen::VectorXd expert_feature_expectations;
@@ -118,7 +141,9 @@ struct SelectionResult {
   Eigen::VectorXd all_scores;            ///< F per candidate
   Eigen::VectorXd all_pvalues;           ///< p-value per candidate
   Eigen::VectorXd stability_counts;      ///< folds passed per candidate (stability only)
-  std::vector<int> selected;             ///< candidate index of each term, in term order
+  /// Candidate index of each term, in term order; -1 for a manual term that is not a
+  /// candidate (degree above max_degree)
+  std::vector<int> selected;
   /// Feature expectations of the ranked rows (rows x candidates): kept experts first (input
   /// order), then the non-expert trajectories used
   Eigen::MatrixXd X;
@@ -137,8 +162,10 @@ struct SelectionResult {
 /// Steps: validate; candidates = candidateMonomials(d, max_degree); normalizer fitted on all
 /// expert states; pseudo-labels of the expert trajectories from KDEs fitted on all (normalized)
 /// expert states / pairs; optional outlier drop; non-expert rows labelled with noise; X of all
-/// rows; F-test per candidate; top k by F (ties: lower candidate index) or, with stability,
-/// by fold count (ties: higher F, then lower index); RewardModel with initial weights; mu_e.
+/// rows; F-test per candidate; the terms by cfg.mode: proposed = top k by F (ties: lower
+/// candidate index) or, with stability, by fold count (ties: higher F, then lower index);
+/// linear = z_0..z_{d-1}; random = k candidates drawn without replacement, in candidate order;
+/// manual = cfg.manual in the listed order; RewardModel with initial weights; mu_e.
 ///
 /// @param expert       expert trajectories of raw states (T_i x d each), at least 3
 /// @param non_expert   non-expert trajectories (may be empty), same d
@@ -149,12 +176,22 @@ struct SelectionResult {
 ///        trajectories, an empty trajectory, ragged dimensions (trajectory index), NaN/Inf
 ///        (expert/non-expert trajectory, step and dimension), wrong number of state names,
 ///        k = 0 or other invalid config, too few experts left after dropping outliers, given
-///        initial weights of the wrong length.
+///        initial weights of the wrong length, a manual term that does not parse or is
+///        repeated ("selection.manual[i] = '...': ...", checked before any heavy work).
 SelectionResult selectFeatures(const std::vector<StateTrajectory>& expert,
                                const std::vector<StateTrajectory>& non_expert,
                                const std::vector<std::string>& state_names, const std::string& task,
                                const SelectionConfig& cfg,
                                const std::function<void(const std::string&)>& progress = {});
+
+/// @brief The monomials of a manual term list (SelectionConfig::manual), parsed with
+///        parseMonomial() against @p state_names (empty = s0, s1, ...) and checked against
+///        @p dim dimensions.
+/// @throw std::invalid_argument "selection.manual[i] = '<text>': <problem>" for an entry that
+///        does not parse (unknown name, bad exponent, index out of range) or repeats an earlier
+///        one (naming both indices), and "selection.manual: the list is empty" for no entries.
+std::vector<Monomial> parseManualTerms(const std::vector<std::string>& manual,
+                                       const std::vector<std::string>& state_names, int dim);
 
 /// @brief Indices of the @p k best candidates: higher @p scores first, ties by lower index.
 ///        With non-empty @p counts (stability) higher counts first, then higher score, then

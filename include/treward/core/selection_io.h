@@ -8,6 +8,7 @@
 
 #include "treward/core/feature_expectations.h"
 #include "treward/core/reward_model.h"
+#include "treward/core/selection.h"
 
 namespace treward::core {
 
@@ -19,6 +20,7 @@ struct SelectionRecord {
   double expert_mean_length = 0;     ///< mean expert trajectory length (states)
   ExpectationOptions expectation;    ///< how mu_e was computed
   std::size_t candidates_evaluated = 0;
+  SelectionMode mode = SelectionMode::Proposed;  ///< how the terms were chosen (baselines)
 };
 
 /// @brief Check sizes (scores and mu_e match the terms) and finiteness.
@@ -27,7 +29,8 @@ void validateSelection(const SelectionRecord& s);
 
 /// @brief Save as YAML: the reward-model keys (so the file also loads as a RewardModel) plus
 ///        `selection: {scores, expert_feature_expectations, expert_mean_length, expectation,
-///        expectation_gamma, candidates_evaluated}`. Atomic write.
+///        expectation_gamma, candidates_evaluated, mode}`. Atomic write. (`mode` is optional
+///        when loading: files written before it existed are `proposed`.)
 void saveSelectionYaml(const SelectionRecord& s, const std::string& path);
 /// @brief Load and validate. @throw std::runtime_error "<path>: <field>: <problem>".
 SelectionRecord loadSelectionYaml(const std::string& path);

@@ -4,6 +4,7 @@
 ///        per-iteration run-directory output and kill-safe resume. ROS-free: the offline
 ///        `treward learn` command and the irl_learner node share this code path.
 #include <functional>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -49,6 +50,10 @@ struct IrlConfig {
   /// uses the summed form as is.
   bool gradient_per_state = true;
   bool checkpoint_replay_buffer = true;  ///< resume continues with the same replay data
+  /// States subsampled from the expert and from the learner's rollouts for the per-iteration
+  /// Wasserstein distance (core::wassersteinSubsampled, W_1 in normalizer units); 0 = off.
+  /// Only computed when IrlInputs::expert_states is given.
+  int wasserstein_states = 1000;
   core::ExpectationOptions expectation;  ///< must equal what mu_e was computed with
   TrainConfig train;                     ///< SAC and env settings (terminate_when_unhealthy off)
   uint64_t seed = 0;
@@ -63,6 +68,9 @@ struct IrlInputs {
   core::RewardModel initial;       ///< selected monomials, normalizer, initial weights
   Eigen::VectorXd mu_e;            ///< expert feature expectations (same options as config)
   double expert_mean_length = 1000;  ///< mean expert trajectory length (gradient scale)
+  /// Expert demonstration states, one per row (optional: empty = no Wasserstein metric). They
+  /// only measure progress; the update uses mu_e alone.
+  RowMatrixXd expert_states;
 };
 
 /// One finished IRL iteration.
@@ -73,6 +81,8 @@ struct IterationRecord {
   double return_gt_mean = 0;     ///< learner rollouts' ground-truth return
   double return_gt_std = 0;
   double x_velocity_mean = 0;
+  /// W_1 between expert and learner-rollout states in normalizer units (NaN when not measured)
+  double wasserstein = std::numeric_limits<double>::quiet_NaN();
   long env_steps_iteration = 0;
   long env_steps_total = 0;
   double wall_s_iteration = 0;

@@ -34,6 +34,7 @@ class IrlLearnerNode {
  private:
   struct Params {
     std::string task, profile, out, selection_file;
+    std::string bag, topic;  ///< expert states for the Wasserstein progress metric ("" = none)
     bool resume = false;
     bool shutdown_when_done = true;
   };

@@ -1,0 +1,197 @@
+// treward evaluate: measure a learned reward and the policy trained on it (returns, expert
+// ratio, learned-vs-ground-truth correlation, Wasserstein distance to the expert states,
+// reward size). Offline, no roscore. The measurements are learn::evaluatePolicy.
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+
+#include "cli.h"
+#include "treward/core/io.h"
+#include "treward/learn/evaluate.h"
+#include "treward/ros/bag_reader.h"
+#include "treward/ros/selection_pipeline.h"
+
+namespace treward::cli {
+namespace {
+
+bool fileExists(const std::string& p) { return std::ifstream(p).good(); }
+
+std::string requireFile(const std::string& path, const std::string& what) {
+  if (!fileExists(path)) throw std::invalid_argument(what + " not found: " + path);
+  return path;
+}
+
+// data/policies/<task>_expert.bin of the installed package or the source tree; "" if none.
+std::string defaultExpertPolicy(const std::string& task) {
+  for (const std::string& dir : {std::string(TREWARD_INSTALL_MODEL_DIR) + "/../data/policies",
+                                std::string(TREWARD_SOURCE_MODEL_DIR) + "/../data/policies"}) {
+    const std::string f = dir + "/" + task + "_expert.bin";
+    if (fileExists(f)) return std::filesystem::path(f).lexically_normal().string();
+  }
+  return "";
+}
+
+// The EpisodeReturn topic recorded next to a State topic: ".../state" -> ".../episode_return",
+// ".../non_expert_state" -> ".../non_expert_episode_return" (record-demo's naming).
+std::string returnTopicFor(const std::string& state_topic) {
+  const std::string suffix = "state";
+  if (state_topic.size() >= suffix.size() &&
+      state_topic.compare(state_topic.size() - suffix.size(), suffix.size(), suffix) == 0)
+    return state_topic.substr(0, state_topic.size() - suffix.size()) + "episode_return";
+  return "";
+}
+
+// Ground-truth return of every trajectory of @p set from the EpisodeReturn messages of
+// @p topic: matched by episode number (treward/State) and checked against the trajectory
+// length; other types are paired in order when the counts agree. NaN = unknown.
+std::vector<double> matchReturns(const std::string& bag, const std::string& topic, const bagio::TrajectorySet& set,
+                                 std::string& note) {
+  std::vector<double> out(set.trajectories.size(), std::nan(""));
+  if (topic.empty() || topic == "none" || set.trajectories.empty()) {
+    note = "no return topic";
+    return out;
+  }
+  const auto recs = bagio::readEpisodeReturns(bag, topic);
+  if (recs.empty()) {
+    note = topic + " not in the bag";
+    return out;
+  }
+  std::size_t matched = 0, length_mismatch = 0;
+  const bool by_id = !set.episode_ids.empty() && set.episode_ids.front() >= 0;
+  if (by_id) {
+    std::map<int64_t, bagio::EpisodeReturnRecord> by_ep;
+    for (const auto& r : recs) by_ep[r.episode] = r;
+    for (std::size_t i = 0; i < set.trajectories.size(); ++i) {
+      const auto it = by_ep.find(set.episode_ids[i]);
+      if (it == by_ep.end()) continue;
+      if (static_cast<Eigen::Index>(it->second.steps) != set.trajectories[i].rows()) {
+        ++length_mismatch;
+        continue;
+      }
+      out[i] = it->second.ground_truth_return;
+      ++matched;
+    }
+  } else if (recs.size() == set.trajectories.size()) {
+    for (std::size_t i = 0; i < recs.size(); ++i) out[i] = recs[i].ground_truth_return, ++matched;
+  }
+  note = topic + ": " + std::to_string(matched) + " of " + std::to_string(set.trajectories.size()) + " matched";
+  if (length_mismatch) note += ", " + std::to_string(length_mismatch) + " with a different length skipped";
+  return out;
+}
+
+int run(int argc, char** argv) {
+  const std::map<std::string, std::string> spec = {
+      {"run", "IRL run directory (reads DIR/reward.yaml and DIR/policy.bin)"},
+      {"reward", "reward model YAML (instead of --run)"},
+      {"policy", "learner policy file (instead of --run)"},
+      {"bag", "demo bag: expert (and non-expert) trajectories and their EpisodeReturn topics"},
+      {"task", "task (default: the reward model's task)"},
+      {"topic", "expert State topic (default /<task>/state)"},
+      {"non-expert-topic", "non-expert topic (default /<task>/non_expert_state if present; none = off)"},
+      {"return-topic", "expert EpisodeReturn topic (default: <topic> with state -> episode_return; none = off)"},
+      {"non-expert-return-topic", "non-expert EpisodeReturn topic (default derived the same way)"},
+      {"expert-policy", "expert policy (default data/policies/<task>_expert.bin if it exists; none = off)"},
+      {"non-expert-policy", "non-expert policy for the correlation set (optional)"},
+      {"episodes", "episodes per seed (default 10)"},
+      {"seeds", "evaluation seeds (default 3)"},
+      {"correlation-trajectories", "trajectories of the correlation study (default 150)"},
+      {"wasserstein-states", "states subsampled from each set (default 1000)"},
+      {"max-episode-steps", "episode length limit (default 1000)"},
+      {"envs", "parallel env copies (default 4)"},
+      {"seed", "first reset seed of the evaluation (default 3000000)"},
+      {"out", "write the results as YAML to this file (atomic)"}};
+  const std::vector<std::string> flags = {"stochastic"};
+  for (int i = 0; i < argc; ++i)
+    if (std::string(argv[i]) == "--help") {
+      std::printf("usage: treward evaluate (--run DIR | --reward R.yaml --policy P.bin) --bag B.bag [options]\n");
+      for (const auto& kv : spec) std::printf("  --%-26s %s\n", kv.first.c_str(), kv.second.c_str());
+      std::printf("  --%-26s %s\n", "stochastic", "sample actions from the policies (default deterministic)");
+      return 0;
+    }
+  Args a(argc, argv, 0, spec, flags);
+  std::string reward_file, policy_file;
+  if (a.has("run")) {
+    if (a.has("reward") || a.has("policy")) throw std::invalid_argument("give either --run or --reward/--policy, not both");
+    const std::string dir = a.required("run");
+    reward_file = requireFile(dir + "/reward.yaml", "reward model (--run " + dir + ")");
+    policy_file = requireFile(dir + "/policy.bin", "learner policy (--run " + dir + ")");
+  } else {
+    if (!a.has("reward") || !a.has("policy"))
+      throw std::invalid_argument("missing --run DIR, or both --reward R.yaml and --policy P.bin");
+    reward_file = requireFile(a.required("reward"), "reward model (--reward)");
+    policy_file = requireFile(a.required("policy"), "learner policy (--policy)");
+  }
+  if (!a.has("bag")) throw std::invalid_argument("missing required option --bag (expert demonstrations)");
+  const std::string bag = requireFile(a.required("bag"), "bag (--bag)");
+
+  learn::EvaluationInputs in;
+  in.reward = core::loadRewardModelYaml(reward_file);
+  in.policy_file = policy_file;
+  learn::EvaluationConfig cfg;
+  cfg.task = a.str("task", in.reward.task().empty() ? "half_cheetah" : in.reward.task());
+  cfg.episodes = static_cast<int>(a.integer("episodes", cfg.episodes));
+  cfg.seeds = static_cast<int>(a.integer("seeds", cfg.seeds));
+  cfg.correlation_trajectories = static_cast<int>(a.integer("correlation-trajectories", cfg.correlation_trajectories));
+  cfg.wasserstein_states = static_cast<int>(a.integer("wasserstein-states", cfg.wasserstein_states));
+  cfg.max_episode_steps = static_cast<int>(a.integer("max-episode-steps", cfg.max_episode_steps));
+  cfg.num_envs = static_cast<int>(a.integer("envs", cfg.num_envs));
+  cfg.seed_base = static_cast<uint64_t>(a.integer("seed", static_cast<long>(cfg.seed_base)));
+  cfg.stochastic_actions = a.flag("stochastic");
+  cfg.validate();
+
+  const std::string ep = a.str("expert-policy", "");
+  if (ep == "none") {
+    in.expert_policy_file.clear();
+  } else if (!ep.empty()) {
+    in.expert_policy_file = requireFile(ep, "expert policy (--expert-policy)");
+  } else {
+    in.expert_policy_file = defaultExpertPolicy(cfg.task);
+  }
+  if (a.has("non-expert-policy"))
+    in.non_expert_policy_file = requireFile(a.required("non-expert-policy"), "non-expert policy (--non-expert-policy)");
+
+  pipeline::DemoSource src;
+  src.bag = bag;
+  src.task = cfg.task;
+  src.topic = a.str("topic", "");
+  src.non_expert_topic = a.str("non-expert-topic", "");
+  const pipeline::Demos demos = pipeline::loadDemos(src);
+  in.expert = demos.expert.trajectories;
+  in.non_expert = demos.non_expert.trajectories;
+  std::string note_e, note_n;
+  in.expert_returns =
+      matchReturns(bag, a.str("return-topic", returnTopicFor(demos.expert.topic)), demos.expert, note_e);
+  if (!demos.non_expert.trajectories.empty())
+    in.non_expert_returns = matchReturns(
+        bag, a.str("non-expert-return-topic", returnTopicFor(demos.non_expert.topic)), demos.non_expert, note_n);
+  std::printf("[evaluate] %s: %zu expert trajectories from %s (returns: %s), %zu non-expert%s\n", bag.c_str(),
+              in.expert.size(), demos.expert.topic.c_str(), note_e.c_str(), in.non_expert.size(),
+              in.non_expert.empty() ? "" : (" from " + demos.non_expert.topic + " (returns: " + note_n + ")").c_str());
+  std::printf("[evaluate] reward %s (%d terms), learner %s, expert policy %s, non-expert policy %s\n",
+              reward_file.c_str(), in.reward.numTerms(), policy_file.c_str(),
+              in.expert_policy_file.empty() ? "none" : in.expert_policy_file.c_str(),
+              in.non_expert_policy_file.empty() ? "none" : in.non_expert_policy_file.c_str());
+  std::fflush(stdout);
+
+  const learn::EvaluationResult res = learn::evaluatePolicy(cfg, in, [](const std::string& line) {
+    std::printf("[evaluate] %s\n", line.c_str());
+    std::fflush(stdout);
+  });
+  std::printf("%s", res.table().c_str());
+  if (a.has("out")) {
+    const std::string out = a.required("out");
+    std::string yaml = "# treward evaluate --reward " + reward_file + " --policy " + policy_file + " --bag " + bag + "\n";
+    yaml += res.toYaml();
+    core::writeFileAtomic(out, yaml);
+    std::printf("[evaluate] wrote %s\n", out.c_str());
+  }
+  return 0;
+}
+
+const Register reg({"evaluate", "returns, expert ratio, reward correlation, Wasserstein distance of a learned reward",
+                    run});
+
+}  // namespace
+}  // namespace treward::cli

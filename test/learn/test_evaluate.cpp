@@ -1,0 +1,189 @@
+// Tests of learn::evaluatePolicy on a tiny setup: a 2-term reward, an untrained policy saved to
+// a temporary file, short episodes. Checks that the fields are finite and consistent.
+#include <cmath>
+#include <numeric>
+#include <string>
+#include <unistd.h>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include "treward/core/io.h"
+#include "treward/learn/evaluate.h"
+#include "treward/rl/sac.h"
+
+using namespace treward;
+
+namespace {
+
+std::string tempPolicy(const std::string& name, uint64_t seed) {
+  const std::string d = ::testing::TempDir() + "treward_eval_" + std::to_string(::getpid());
+  core::makeDirectories(d);
+  rl::SacConfig c;
+  c.obs_dim = 17;  // HalfCheetah
+  c.act_dim = 6;
+  c.hidden = {16, 16};
+  c.seed = seed;
+  rl::Sac sac(c);
+  const std::string path = d + "/" + name;
+  sac.savePolicy(path);
+  return path;
+}
+
+// R = 0.5 * rootx_vel - 0.2 * rootz_vel^2 on HalfCheetah's state, with a non-trivial normalizer.
+core::RewardModel twoTermModel() {
+  std::vector<core::Monomial> m = {core::Monomial::fromFactors({8}), core::Monomial::fromFactors({9, 9})};
+  Eigen::VectorXd w(2);
+  w << 0.5, -0.2;
+  Eigen::VectorXd off = Eigen::VectorXd::Constant(17, 0.1), sc = Eigen::VectorXd::Constant(17, 2.0);
+  return core::RewardModel("half_cheetah", {}, core::Normalizer(off, sc), m, w);
+}
+
+learn::EvaluationConfig tinyConfig() {
+  learn::EvaluationConfig c;
+  c.task = "half_cheetah";
+  c.episodes = 2;
+  c.seeds = 2;
+  c.correlation_trajectories = 9;
+  c.wasserstein_states = 40;
+  c.max_episode_steps = 30;
+  c.num_envs = 2;
+  return c;
+}
+
+learn::EvaluationInputs tinyInputs(const std::string& policy) {
+  learn::EvaluationInputs in;
+  in.reward = twoTermModel();
+  in.policy_file = policy;
+  for (int i = 0; i < 4; ++i) in.expert.push_back(StateTrajectory::Random(25 + i, 17));
+  in.expert_returns = {100.0, std::nan(""), 140.0, 120.0};  // one unknown
+  in.non_expert = {StateTrajectory::Random(20, 17), StateTrajectory::Random(22, 17)};
+  in.non_expert_returns = {-5.0, 7.0};
+  return in;
+}
+
+}  // namespace
+
+TEST(Evaluate, TinySetupFieldsAreConsistent) {
+  const learn::EvaluationConfig cfg = tinyConfig();
+  const learn::EvaluationInputs in = tinyInputs(tempPolicy("learner.bin", 1));
+  const learn::EvaluationResult r = learn::evaluatePolicy(cfg, in);
+
+  EXPECT_EQ(r.reward_parameters, 2);
+  EXPECT_EQ(r.reward_parameters, in.reward.numTerms());
+  // Returns: per seed and pooled.
+  ASSERT_EQ(r.learner.per_seed.size(), 2u);
+  std::vector<double> all;
+  double vx = 0;
+  for (const auto& s : r.learner.per_seed) {
+    ASSERT_EQ(s.stats.episodes, 2);
+    ASSERT_EQ(s.stats.returns.size(), 2u);
+    EXPECT_NEAR(s.stats.mean, (s.stats.returns[0] + s.stats.returns[1]) / 2, 1e-9);
+    EXPECT_NEAR(s.stats.std, std::abs(s.stats.returns[0] - s.stats.returns[1]) / 2, 1e-9);
+    for (int l : s.stats.lengths) EXPECT_EQ(l, 30);  // HalfCheetah never terminates
+    all.insert(all.end(), s.stats.returns.begin(), s.stats.returns.end());
+    for (double v : s.stats.x_velocities) vx += v / 4;
+  }
+  EXPECT_EQ(r.learner.pooled.episodes, 4);
+  EXPECT_NEAR(r.learner.pooled.mean, std::accumulate(all.begin(), all.end(), 0.0) / 4, 1e-9);
+  EXPECT_NEAR(r.learner.pooled.mean_x_velocity, vx, 1e-12);
+  EXPECT_TRUE(std::isfinite(r.learner.pooled.std));
+  EXPECT_NE(r.learner.per_seed[0].stats.returns[0], r.learner.per_seed[1].stats.returns[0]);  // other initial states
+  // Expert reference: the known demo returns (NaN skipped).
+  EXPECT_TRUE(r.has_expert_demo_returns);
+  EXPECT_FALSE(r.has_expert_policy);
+  EXPECT_EQ(r.expert_reference, "expert_demos");
+  EXPECT_EQ(r.expert_demos.episodes, 3);
+  EXPECT_DOUBLE_EQ(r.expert_return, 120.0);
+  EXPECT_NEAR(r.return_ratio, r.learner.pooled.mean / 120.0, 1e-12);
+  // Correlation: 3 expert demos, 2 non-expert demos (all there are), 4 learner rollouts.
+  ASSERT_EQ(r.correlation_samples.size(), 9u);
+  ASSERT_EQ(r.correlation_mix.size(), 3u);
+  EXPECT_EQ(r.correlation_mix[0].source, "expert_demos");
+  EXPECT_EQ(r.correlation_mix[0].trajectories, 3);
+  EXPECT_EQ(r.correlation_mix[1].source, "non_expert_demos");
+  EXPECT_EQ(r.correlation_mix[1].trajectories, 2);
+  EXPECT_EQ(r.correlation_mix[2].source, "learner_rollouts");
+  EXPECT_EQ(r.correlation_mix[2].trajectories, 4);
+  // Demo samples: the given return, and the learned return = sum of R over the states.
+  EXPECT_DOUBLE_EQ(r.correlation_samples[1].ground_truth_return, 140.0);
+  EXPECT_NEAR(r.correlation_samples[1].learned_return, in.reward.evaluateBatch(in.expert[2]).sum(), 1e-9);
+  EXPECT_NEAR(r.correlation_samples[3].learned_return, in.reward.evaluateBatch(in.non_expert[0]).sum(), 1e-9);
+  Eigen::VectorXd gt(9), lr(9);
+  for (int i = 0; i < 9; ++i) {
+    EXPECT_TRUE(std::isfinite(r.correlation_samples[i].learned_return));
+    gt[i] = r.correlation_samples[i].ground_truth_return;
+    lr[i] = r.correlation_samples[i].learned_return;
+  }
+  ASSERT_TRUE(std::isfinite(r.pearson)) << r.pearson_note;
+  EXPECT_GE(r.pearson, -1.0);
+  EXPECT_LE(r.pearson, 1.0);
+  const Eigen::ArrayXd dg = gt.array() - gt.mean(), dl = lr.array() - lr.mean();
+  EXPECT_NEAR(r.pearson, (dg * dl).sum() / std::sqrt(dg.square().sum() * dl.square().sum()), 1e-12);
+  // Wasserstein: expert 25+26+27+28 = 106 states, learner 4 x 30 = 120 -> 40 each.
+  EXPECT_EQ(r.expert_states, 106);
+  EXPECT_EQ(r.learner_states, 120);
+  EXPECT_EQ(r.wasserstein_states_used, 40);
+  EXPECT_TRUE(std::isfinite(r.wasserstein1));
+  EXPECT_GT(r.wasserstein1, 0.0);
+  EXPECT_LE(r.wasserstein1, r.wasserstein2 + 1e-12);
+  // Output.
+  const YAML::Node y = YAML::Load(r.toYaml());
+  EXPECT_EQ(y["reward_parameters"].as<int>(), 2);
+  EXPECT_NEAR(y["learner"]["pooled"]["return_mean"].as<double>(), r.learner.pooled.mean, 1e-6 * (1 + std::abs(r.learner.pooled.mean)));
+  EXPECT_EQ(y["correlation"]["samples"].size(), 9u);
+  EXPECT_EQ(y["correlation"]["mix"]["learner_rollouts"].as<int>(), 4);
+  EXPECT_EQ(y["wasserstein"]["states_per_set"].as<int>(), 40);
+  EXPECT_NE(r.table().find("Pearson"), std::string::npos);
+}
+
+TEST(Evaluate, ExpertPolicyRolloutsAndDeterminism) {
+  learn::EvaluationConfig cfg = tinyConfig();
+  cfg.seeds = 1;
+  cfg.correlation_trajectories = 6;
+  const std::string pol = tempPolicy("learner2.bin", 2);
+  learn::EvaluationInputs in = tinyInputs(pol);
+  in.expert_returns.clear();
+  in.expert_policy_file = pol;  // the same policy as expert: same initial states -> same returns
+  in.non_expert_policy_file = tempPolicy("non_expert.bin", 3);
+  const learn::EvaluationResult r = learn::evaluatePolicy(cfg, in);
+  ASSERT_TRUE(r.has_expert_policy);
+  EXPECT_FALSE(r.has_expert_demo_returns);
+  EXPECT_EQ(r.expert_reference, "expert_policy");
+  EXPECT_EQ(r.expert_policy.pooled.returns, r.learner.pooled.returns);
+  EXPECT_DOUBLE_EQ(r.return_ratio, 1.0);
+  ASSERT_EQ(r.correlation_mix.size(), 3u);
+  EXPECT_EQ(r.correlation_mix[0].source, "expert_policy_rollouts");
+  EXPECT_EQ(r.correlation_mix[1].source, "non_expert_policy_rollouts");
+  EXPECT_EQ(r.correlation_mix[2].source, "learner_rollouts");
+  for (const auto& p : r.correlation_mix) EXPECT_EQ(p.trajectories, 2);
+  for (const auto& s : r.correlation_samples) EXPECT_EQ(s.length, 30);
+  // Same inputs, same numbers.
+  const learn::EvaluationResult r2 = learn::evaluatePolicy(cfg, in);
+  EXPECT_EQ(r2.learner.pooled.returns, r.learner.pooled.returns);
+  EXPECT_EQ(r2.pearson, r.pearson);
+  EXPECT_EQ(r2.wasserstein1, r.wasserstein1);
+}
+
+TEST(Evaluate, Errors) {
+  const learn::EvaluationConfig cfg = tinyConfig();
+  const std::string pol = tempPolicy("learner3.bin", 4);
+  learn::EvaluationInputs in = tinyInputs(pol);
+  in.expert.push_back(StateTrajectory::Random(5, 11));
+  in.expert_returns.push_back(1.0);
+  try {
+    learn::evaluatePolicy(cfg, in);
+    ADD_FAILURE() << "no throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("expert trajectory 4 has dimension 11"), std::string::npos) << e.what();
+  }
+  in = tinyInputs(pol);
+  in.expert_returns.pop_back();
+  EXPECT_THROW(learn::evaluatePolicy(cfg, in), std::invalid_argument);
+  in = tinyInputs(pol + ".missing");
+  EXPECT_THROW(learn::evaluatePolicy(cfg, in), std::runtime_error);
+  learn::EvaluationConfig bad = cfg;
+  bad.episodes = 0;
+  EXPECT_THROW(learn::evaluatePolicy(bad, tinyInputs(pol)), std::invalid_argument);
+}
