@@ -104,7 +104,7 @@ def plot_irl(runs, out_dir, expert_return):
     ax_r.legend(fontsize=8)
     ax_r.grid(alpha=0.3)
     ax_w.set_xlabel("IRL iteration")
-    ax_w.set_ylabel("W1(expert, learner states) [z units]")
+    ax_w.set_ylabel("W1(expert, learner states) [normalizer units]")
     if any_w:
         ax_w.legend(fontsize=8)
     else:

@@ -3,10 +3,12 @@
 
 Checks that the learner publishes RewardModels with k finite terms (revision = iteration), that
 /reward answers a State with the served model, that amend_weights works on the learned model, and
-that the run directory holds reloadable per-iteration rewards and metrics.
+that the run directory holds reloadable per-iteration rewards and metrics (with the Wasserstein
+column), and that `treward evaluate` measures the run directory.
 """
 import math
 import os
+import subprocess
 import sys
 import threading
 import time
@@ -30,6 +32,7 @@ class LearnEndToEnd(unittest.TestCase):
         self.out = rospy.get_param('~out')
         self.iterations = rospy.get_param('~iterations')
         self.k = rospy.get_param('~k')
+        self.bag = rospy.get_param('~bag')
 
     def on(self, store):
         def cb(msg):
@@ -97,10 +100,36 @@ class LearnEndToEnd(unittest.TestCase):
         with open(os.path.join(self.out, 'reward.yaml')) as f:
             final = yaml.safe_load(f)
         self.assertEqual([t['weight'] for t in final['terms']], [t.weight for t in model.terms])
+        with self.lock:
+            w = [p.wasserstein for p in self.progress]
+        self.assertTrue(w and all(math.isfinite(x) and x > 0 for x in w), w)
         with open(os.path.join(self.out, 'metrics.csv')) as f:
-            self.assertEqual(len(f.read().strip().splitlines()), 1 + self.iterations)
+            rows = f.read().strip().splitlines()
+        self.assertEqual(len(rows), 1 + self.iterations)
+        self.assertTrue(rows[0].endswith(',wasserstein'), rows[0])
+        self.assertTrue(all(float(r.rsplit(',', 1)[1]) > 0 for r in rows[1:]), rows)
         self.assertTrue(os.path.exists(os.path.join(self.out, 'policy.bin')))
         self.assertTrue(os.path.exists(os.path.join(self.out, 'selection.yaml')))
+
+        # The evaluation tool on this run directory, with a tiny budget.
+        ev_path = os.path.join(self.out, 'evaluation.yaml')
+        cmd = ['rosrun', 'treward', 'treward', 'evaluate', '--run', self.out, '--bag', self.bag,
+               '--episodes', '2', '--seeds', '2', '--correlation-trajectories', '9',
+               '--max-episode-steps', '100', '--wasserstein-states', '150', '--out', ev_path]
+        proc = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, timeout=300)
+        self.assertEqual(proc.returncode, 0, proc.stdout.decode(errors='replace')[-2000:])
+        with open(ev_path) as f:
+            ev = yaml.safe_load(f)
+        self.assertEqual(ev['reward_parameters'], self.k)
+        self.assertEqual(ev['learner']['pooled']['episodes'], 4)
+        self.assertEqual(len(ev['learner']['per_seed']), 2)
+        self.assertEqual(ev['correlation']['trajectories'], 9)
+        self.assertEqual(sum(ev['correlation']['mix'].values()), 9)
+        self.assertTrue(-1.0 <= ev['correlation']['pearson'] <= 1.0, ev['correlation'])
+        self.assertGreater(ev['wasserstein']['w1'], 0.0)
+        self.assertLessEqual(ev['wasserstein']['w1'], ev['wasserstein']['w2'] + 1e-9)
+        self.assertEqual(ev['wasserstein']['states_per_set'], 150)
+        self.assertGreater(ev['expert_return'], 1000.0)  # the shipped expert's demos
 
 
 if __name__ == '__main__':
