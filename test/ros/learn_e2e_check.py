@@ -4,7 +4,8 @@
 Checks that the learner publishes RewardModels with k finite terms (revision = iteration), that
 /reward answers a State with the served model, that amend_weights works on the learned model, and
 that the run directory holds reloadable per-iteration rewards and metrics (with the Wasserstein
-column), and that `treward evaluate` measures the run directory.
+column), that `treward evaluate` measures the run directory, `treward train-policy` trains on the
+learned reward and scripts/plot_results.py renders its three plots.
 """
 import math
 import os
@@ -116,8 +117,7 @@ class LearnEndToEnd(unittest.TestCase):
         cmd = ['rosrun', 'treward', 'treward', 'evaluate', '--run', self.out, '--bag', self.bag,
                '--episodes', '2', '--seeds', '2', '--correlation-trajectories', '9',
                '--max-episode-steps', '100', '--wasserstein-states', '150', '--out', ev_path]
-        proc = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, timeout=300)
-        self.assertEqual(proc.returncode, 0, proc.stdout.decode(errors='replace')[-2000:])
+        self.run_ok(cmd)
         with open(ev_path) as f:
             ev = yaml.safe_load(f)
         self.assertEqual(ev['reward_parameters'], self.k)
@@ -130,6 +130,26 @@ class LearnEndToEnd(unittest.TestCase):
         self.assertLessEqual(ev['wasserstein']['w1'], ev['wasserstein']['w2'] + 1e-9)
         self.assertEqual(ev['wasserstein']['states_per_set'], 150)
         self.assertGreater(ev['expert_return'], 1000.0)  # the shipped expert's demos
+
+        # RL from scratch on the learned reward (tiny: 2 envs x 1000-step episodes = 2 episodes),
+        # then the plots of all three kinds.
+        rl_dir = os.path.join(self.out, 'rl')
+        profile = os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'fixtures', 'tiny_profile.yaml')
+        self.run_ok(['rosrun', 'treward', 'treward', 'train-policy', '--reward', os.path.join(self.out, 'reward.yaml'),
+                     '--steps', '2400', '--profile', profile, '--eval-episodes', '1', '--out', rl_dir])
+        with open(os.path.join(rl_dir, 'learning_curve.csv')) as f:
+            self.assertTrue(f.readline().startswith('env_steps,'))
+        plots = os.path.join(self.out, 'plots')
+        script = os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..', 'scripts', 'plot_results.py')
+        self.run_ok(['/usr/bin/python3', script, '--out', plots, '--irl', 'e2e=' + self.out,
+                     '--evaluation', ev_path, '--curve', 'tiny=' + rl_dir, '--window', '1'])
+        for name in ('irl_curves.png', 'reward_scatter.png', 'rl_curves.png'):
+            with open(os.path.join(plots, name), 'rb') as f:
+                self.assertEqual(f.read(8), b'\x89PNG\r\n\x1a\n', name)
+
+    def run_ok(self, cmd):
+        proc = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, timeout=300)
+        self.assertEqual(proc.returncode, 0, ' '.join(cmd) + '\n' + proc.stdout.decode(errors='replace')[-2000:])
 
 
 if __name__ == '__main__':
