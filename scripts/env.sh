@@ -12,6 +12,9 @@ if [ -f "${TREWARD_WS}/devel/setup.bash" ]; then
   source "${TREWARD_WS}/devel/setup.bash"
   [ "${_treward_u}" = 1 ] && set -u
   unset _treward_u
+  # The offline tool as a plain command: `treward learn ...` (same binary as `rosrun treward treward`,
+  # without rosrun's search of the source tree).
+  case ":${PATH}:" in *":${TREWARD_WS}/devel/lib/treward:"*) ;; *) export PATH="${PATH}:${TREWARD_WS}/devel/lib/treward" ;; esac
 else
   echo "treward: no workspace at ${TREWARD_WS} yet; run ./scripts/setup first" >&2
 fi

@@ -39,8 +39,8 @@ def main():
         sys.exit(2)
     out, modes = sys.argv[1], sys.argv[2:]
     print("| mode | terms | learner return (gt), mean +- std | mean x-velocity | expert return | ratio "
-          "| Pearson r (n) | W1 / W2 (z units) | IRL env steps | IRL wall time |")
-    print("|---|---|---|---|---|---|---|---|---|---|")
+          "| Pearson r (n) | r without learner rollouts | W1 / W2 (z units) | IRL env steps | IRL wall time |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
     for m in modes:
         run = os.path.join(out, "irl_" + m)
         ev = load(os.path.join(run, "evaluation.yaml"))
@@ -48,10 +48,11 @@ def main():
         lp = ev["learner"]["pooled"]
         corr = ev["correlation"]
         w = ev["wasserstein"]
-        print("| %s | %d | %s +- %s | %s | %s (%s) | %s | %s (%d) | %s / %s | %s | %s min |" % (
+        print("| %s | %d | %s +- %s | %s | %s (%s) | %s | %s (%d) | %s | %s / %s | %s | %s min |" % (
             m, ev["reward_parameters"], fmt(lp["return_mean"]), fmt(lp["return_std"]),
             fmt(lp.get("mean_x_velocity"), 2), fmt(ev["expert_return"]), ev["expert_reference"],
             fmt(ev["return_ratio"], 2), fmt(corr["pearson"], 3), corr["trajectories"],
+            fmt(corr.get("pearson_without_learner"), 3),
             fmt(w["w1"], 2), fmt(w["w2"], 2), met.get("env_steps_total", "?"),
             fmt(float(met.get("wall_s_total", "nan")) / 60, 1)))
     print()
@@ -79,8 +80,9 @@ def main():
             p = os.path.join(out, "amend_x" + f, "evaluation.yaml")
             if not os.path.isfile(p):
                 continue
-            lp = load(p)["learner"]["pooled"]
-            xs = lp.get("x_velocities", [])
+            learner = load(p)["learner"]
+            lp = learner["pooled"]
+            xs = [x for ps in learner.get("per_seed", []) for x in ps["stats"].get("x_velocities", [])]
             sd = math.sqrt(sum((x - lp["mean_x_velocity"]) ** 2 for x in xs) / len(xs)) if xs else float("nan")
             print("| x%s | %s +- %s | %s +- %s |" % (f, fmt(lp["mean_x_velocity"], 2), fmt(sd, 2),
                                                   fmt(lp["return_mean"]), fmt(lp["return_std"])))

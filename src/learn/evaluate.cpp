@@ -302,19 +302,24 @@ EvaluationResult evaluatePolicy(const EvaluationConfig& c, const EvaluationInput
   else
     addDemos(in.non_expert, in.non_expert_returns, share, "non_expert_demos");
   addRollouts(learner, total - taken, 2, "learner_rollouts");
-  {
-    Eigen::VectorXd gt(static_cast<Eigen::Index>(res.correlation_samples.size())), lr(gt.size());
-    for (Eigen::Index i = 0; i < gt.size(); ++i) {
-      gt[i] = res.correlation_samples[static_cast<std::size_t>(i)].ground_truth_return;
-      lr[i] = res.correlation_samples[static_cast<std::size_t>(i)].learned_return;
-    }
+  // Pearson over a subset of the samples (NaN and a note when undefined).
+  const auto pearsonOf = [&res](bool with_learner, std::string& note) {
+    std::vector<double> gt, lr;
+    for (const auto& c : res.correlation_samples)
+      if (with_learner || c.source != "learner_rollouts") {
+        gt.push_back(c.ground_truth_return);
+        lr.push_back(c.learned_return);
+      }
     try {
-      res.pearson = core::pearson(lr, gt);
+      return core::pearson(Eigen::Map<const Eigen::VectorXd>(lr.data(), static_cast<Eigen::Index>(lr.size())),
+                           Eigen::Map<const Eigen::VectorXd>(gt.data(), static_cast<Eigen::Index>(gt.size())));
     } catch (const std::invalid_argument& e) {
-      res.pearson = kNaN;
-      res.pearson_note = e.what();
+      note = e.what();
+      return kNaN;
     }
-  }
+  };
+  res.pearson = pearsonOf(true, res.pearson_note);
+  res.pearson_without_learner = pearsonOf(false, res.pearson_without_learner_note);
 
   // 3. Wasserstein distance between expert demo states and learner evaluation states.
   {
@@ -378,6 +383,9 @@ std::string EvaluationResult::toYaml() const {
   y << YAML::Key << "correlation" << YAML::Value << YAML::BeginMap;
   y << YAML::Key << "pearson" << YAML::Value << pearson;
   if (!pearson_note.empty()) y << YAML::Key << "note" << YAML::Value << pearson_note;
+  y << YAML::Key << "pearson_without_learner" << YAML::Value << pearson_without_learner;
+  if (!pearson_without_learner_note.empty())
+    y << YAML::Key << "note_without_learner" << YAML::Value << pearson_without_learner_note;
   y << YAML::Key << "trajectories" << YAML::Value << static_cast<int>(correlation_samples.size());
   y << YAML::Key << "mix" << YAML::Value << YAML::BeginMap;
   for (const auto& p : correlation_mix) y << YAML::Key << p.source << YAML::Value << p.trajectories;
@@ -433,6 +441,10 @@ std::string EvaluationResult::table() const {
   for (const auto& p : correlation_mix) mix += (mix.empty() ? "" : ", ") + std::to_string(p.trajectories) + " " + p.source;
   row("Pearson(learned, gt return)", fmt(pearson, 3) + "  over " + std::to_string(correlation_samples.size()) +
                                          " trajectories" + (pearson_note.empty() ? "" : " (" + pearson_note + ")"));
+  row("  without the learner's rollouts", fmt(pearson_without_learner, 3) +
+                                              (pearson_without_learner_note.empty()
+                                                   ? std::string()
+                                                   : " (" + pearson_without_learner_note + ")"));
   row("  correlation mix", mix.empty() ? "(none)" : mix);
   row("Wasserstein W1 / W2 (expert-learner)", fmt(wasserstein1, 3) + " / " + fmt(wasserstein2, 3) + "  (" +
                                                   std::to_string(wasserstein_states_used) +

@@ -121,6 +121,10 @@ TEST(Evaluate, TinySetupFieldsAreConsistent) {
   EXPECT_LE(r.pearson, 1.0);
   const Eigen::ArrayXd dg = gt.array() - gt.mean(), dl = lr.array() - lr.mean();
   EXPECT_NEAR(r.pearson, (dg * dl).sum() / std::sqrt(dg.square().sum() * dl.square().sum()), 1e-12);
+  // Without the learner's rollouts: the first 5 samples (3 expert + 2 non-expert demos).
+  const Eigen::ArrayXd g5 = gt.head(5).array() - gt.head(5).mean(), l5 = lr.head(5).array() - lr.head(5).mean();
+  ASSERT_TRUE(std::isfinite(r.pearson_without_learner)) << r.pearson_without_learner_note;
+  EXPECT_NEAR(r.pearson_without_learner, (g5 * l5).sum() / std::sqrt(g5.square().sum() * l5.square().sum()), 1e-12);
   // Wasserstein: expert 25+26+27+28 = 106 states, learner 4 x 30 = 120 -> 40 each.
   EXPECT_EQ(r.expert_states, 106);
   EXPECT_EQ(r.learner_states, 120);

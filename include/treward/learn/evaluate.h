@@ -127,6 +127,10 @@ struct EvaluationResult {
   std::vector<CorrelationSample> correlation_samples;
   double pearson = 0;  ///< Pearson(learned, ground truth) over correlation_samples (NaN if undefined)
   std::string pearson_note;  ///< why pearson is NaN ("" when defined)
+  /// Pearson over the expert and non-expert samples only: whether the reward orders trajectories
+  /// it was not trained against (the learner's own rollouts can dominate @c pearson).
+  double pearson_without_learner = 0;
+  std::string pearson_without_learner_note;  ///< why it is NaN ("" when defined)
 
   /// W_1 / W_2 between expert demo states and the learner's evaluation-rollout states, both
   /// divided by the reward model's normalizer scale (z-score: expert-std units).
