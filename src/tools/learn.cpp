@@ -48,6 +48,9 @@ int run(int argc, char** argv) {
   src.topic = a.str("topic", "");
   src.non_expert_topic = a.str("non-expert-topic", "");
   const bool select_now = !a.has("selection") && !(resume && fileExists(sel_file));
+  if (!select_now && a.has("mode"))
+    std::printf("[learn] --mode is ignored: the selection comes from %s\n",
+                a.has("selection") ? a.required("selection").c_str() : sel_file.c_str());
   if (!select_now && !src.bag.empty()) {
     src.non_expert_topic = "none";
     expert_states = stackTrajectories(pipeline::loadDemos(src).expert.trajectories);
