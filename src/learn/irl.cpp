@@ -113,6 +113,16 @@ Eigen::VectorXd yamlVec(const YAML::Node& n, const std::string& where) {
 
 }  // namespace
 
+std::string iterationSummary(const IterationRecord& r, int iterations) {
+  char buf[320];
+  std::snprintf(buf, sizeof buf,
+                "iteration %d/%d  |mu_e-mu_a| %.4g  return(gt) %.1f +- %.1f  vx %.2f  W1 %.3g  env steps %ld "
+                "(+%ld)  %.0f s  ETA %.0f s",
+                r.iteration, iterations, r.grad_norm, r.return_gt_mean, r.return_gt_std, r.x_velocity_mean,
+                r.wasserstein, r.env_steps_total, r.env_steps_iteration, r.wall_s_iteration, r.eta_s);
+  return buf;
+}
+
 double irlLearningRate(const IrlConfig& cfg, int iteration) {
   return cfg.learning_rate * std::pow(cfg.lr_decay, iteration - 1);
 }

@@ -84,8 +84,7 @@ void IrlLearnerNode::run(core::SelectionRecord sel) {
         src.bag = params_.bag;
         src.task = params_.task;
         src.topic = params_.topic;
-        src.non_expert_topic = "none";
-        in.expert_states = stackTrajectories(pipeline::loadDemos(src).expert.trajectories);
+        in.expert_states = pipeline::loadExpertStates(src);
       } catch (const std::exception& e) {
         ROS_WARN("irl_learner: no Wasserstein metric (cannot read expert states: %s)", e.what());
       }
@@ -117,10 +116,7 @@ void IrlLearnerNode::run(core::SelectionRecord sel) {
       p.eta_s = r.eta_s;
       p.expression = learner.model().expression(3);
       progress_pub_.publish(p);
-      ROS_INFO("irl_learner: iteration %d/%d  |mu_e-mu_a| %.4g  return(gt) %.1f +- %.1f  vx %.2f  "
-               "W1 %.3g  env steps %ld (+%ld)  %.0f s  ETA %.0f s  R = %s",
-               r.iteration, cfg_.iterations, r.grad_norm, r.return_gt_mean, r.return_gt_std,
-               r.x_velocity_mean, r.wasserstein, r.env_steps_total, r.env_steps_iteration, r.wall_s_iteration, r.eta_s,
+      ROS_INFO("irl_learner: %s  R = %s", learn::iterationSummary(r, cfg_.iterations).c_str(),
                p.expression.c_str());
     }
     if (learner.finished())

@@ -159,6 +159,11 @@ std::vector<std::string> resolveStateNames(const std::vector<std::string>& given
   return *chosen;
 }
 
+RowMatrixXd loadExpertStates(DemoSource source) {
+  source.non_expert_topic = "none";
+  return stackTrajectories(loadDemos(source).expert.trajectories);
+}
+
 core::SelectionRecord makeRecord(const core::SelectionResult& result,
                                  const std::vector<StateTrajectory>& expert,
                                  const core::SelectionConfig& config) {

@@ -51,10 +51,7 @@ int run(int argc, char** argv) {
   if (!select_now && a.has("mode"))
     std::printf("[learn] --mode is ignored: the selection comes from %s\n",
                 a.has("selection") ? a.required("selection").c_str() : sel_file.c_str());
-  if (!select_now && !src.bag.empty()) {
-    src.non_expert_topic = "none";
-    expert_states = stackTrajectories(pipeline::loadDemos(src).expert.trajectories);
-  }
+  if (!select_now && !src.bag.empty()) expert_states = pipeline::loadExpertStates(src);
   if (a.has("selection")) {
     sel = core::loadSelectionYaml(a.required("selection"));
   } else if (!select_now) {
@@ -95,11 +92,8 @@ int run(int argc, char** argv) {
       std::printf("[learn] %s\n", line.c_str());
       std::fflush(stdout);
     });
-    std::printf("[learn] iteration %d/%d  |mu_e-mu_a| %.4g  return(gt) %.1f +- %.1f  vx %.2f  W1 %.3g  "
-                "env steps %ld (+%ld)  %s  ETA %s\n[learn]   R = %s\n",
-                r.iteration, cfg.iterations, r.grad_norm, r.return_gt_mean, r.return_gt_std, r.x_velocity_mean,
-                r.wasserstein, r.env_steps_total, r.env_steps_iteration, duration(r.wall_s_iteration).c_str(),
-                duration(r.eta_s).c_str(), learner.model().expression(3).c_str());
+    std::printf("[learn] %s\n[learn]   R = %s\n", learn::iterationSummary(r, cfg.iterations).c_str(),
+                learner.model().expression(3).c_str());
     std::fflush(stdout);
   }
   std::printf("[learn] done: %s/reward.yaml (%d terms)\n", out.c_str(), learner.model().numTerms());

@@ -139,6 +139,10 @@ class IrlLearner {
   double wall_total_ = 0;
 };
 
+/// @brief One-line summary of a finished iteration, as the node and `treward learn` log it:
+///        "iteration i/M  |mu_e-mu_a| g  return(gt) m +- s  vx v  W1 w  env steps n (+k)  t s  ETA e s".
+std::string iterationSummary(const IterationRecord& r, int iterations);
+
 /// Parse "gradient" / "adam". @throw std::invalid_argument.
 IrlUpdate parseIrlUpdate(const std::string& s);
 
