@@ -1,11 +1,11 @@
 <!-- Learn a transparent reward from an expert bag:
-       roslaunch treward learn.launch bag:=/abs/path/demo.bag [task:=half_cheetah] [profile:=quick]
-                                      [out:=/abs/run/dir] [resume:=true] [rviz:=true]
+       roslaunch treward learn.launch bag:=demo.bag [task:=half_cheetah] [profile:=quick]
+                                      [out:=run/dir] [resume:=true] [rviz:=true]
      demo_replayer reads the bag and calls feature_selector; irl_learner waits for the latched
      feature_selection, runs max-ent IRL over SAC and publishes /reward_model after every
      iteration; reward_server serves /reward from it. The launch ends when irl_learner is done. -->
 <launch>
-  <arg name="bag" doc="expert demonstration bag (required; absolute path)"/>
+  <arg name="bag" doc="expert demonstration bag (required; a relative path is taken from the directory roslaunch was started in)"/>
   <arg name="task" default="half_cheetah" doc="half_cheetah | hopper | walker2d | ant"/>
   <arg name="profile" default="quick" doc="quick (15 min) | paper (appendix table), or a YAML path via profile_file"/>
   <arg name="profile_file" default="$(find treward)/config/profiles/$(arg profile).yaml"/>

@@ -6,3 +6,4 @@ float64[]   expert_feature_expectations  # mu_e, one per selected term, in model
 float64     expert_mean_length           # mean expert trajectory length (states); IRL gradient scale
 string      expectation                  # how mu_e was computed: "sum" (paper), "mean" or "discounted"
 uint32      candidates_evaluated         # number of candidate monomials ranked
+float64[]   feature_scale                # pooled per-state std of each term (IRL per-feature step scale); empty = none

@@ -1,23 +1,29 @@
-# IRL profile "quick": a budget that finishes `./scripts/demo` (selection + IRL) in at most 15
-# minutes on a 2-core machine (195k env steps, 0.4 % of the paper's 5e7). What it yields on the
-# shipped HalfCheetah demo is measured in docs/RESULTS.md; with 12 iterations the learner does
-# not yet run forward (docs/irl.md). SAC is warm-started across iterations and its replay buffer
-# is relabelled with the new weights after every update (treward's default), so each iteration
-# only adds sac_steps_per_iteration new env steps.
-description: 15-minute budget with relabelled replay (warm-started SAC)
+# IRL profile "quick": the budget of `./scripts/demo` (selection + IRL in at most 15 minutes on a
+# 2-core machine): 175k env steps, 0.35 % of the paper's 5e7. SAC is warm-started across
+# iterations and its replay buffer is relabelled with the new weights after every reward step
+# (treward's default), so each iteration adds sac_steps_per_iteration new env steps and takes
+# one small reward step. What it yields on the shipped HalfCheetah demo is measured in
+# docs/irl.md (ablation) and docs/RESULTS.md. Each key below is one lever of that ablation.
+description: 15-minute budget, small frequent reward steps over a warm-started SAC
 irl:
-  iterations: 12
-  learning_rate: 0.05            # paper's HalfCheetah value; per task below
+  iterations: 30
+  learning_rate: 0.2             # step in feature-std units (with precondition); per task below
   lr_decay: 0.985
-  update: gradient
+  update: gradient               # gradient (paper's rule) | adam (authors' code)
+  precondition: true             # divide the gradient by each term's pooled variance (the
+                                 # max-ent Hessian's diagonal): a scale-free step per term
+  weight_bound: 0                # |theta_k| * std_k <= bound; 0 = unbounded
   rollouts: 4                    # learner trajectories per iteration for mu_a
-  deterministic_rollouts: true
+  deterministic_rollouts: false  # sampled actions, as the shipped demos were recorded
   fresh_sac_each_iteration: false
-  sac_steps_first: 30000         # warm start on the initial reward
-  sac_steps_per_iteration: 15000 # new env steps per later iteration
+  sac_steps_first: 30000         # warm start on the initial (informed) reward
+  sac_steps_per_iteration: 5000  # new env steps per later iteration: a reward step every 5k
+  expert_reset_prob: 0.5         # SAC training episodes start from an expert state half the time
+  sac_reset_every: 0             # fresh SAC agent on the kept replay buffer every N iterations
+  sac_reset_updates: 0
   gradient_per_state: true
   expectation: sum
-  wasserstein_states: 1000        # W1(expert, learner states) per iteration on this many states (0 = off)
+  wasserstein_states: 1000       # W1(expert, learner states) per iteration on this many states (0 = off)
   seed: 0
 sac:
   num_envs: 4
@@ -31,7 +37,7 @@ sac:
   buffer_capacity: 200000
   terminate_when_unhealthy: false
 tasks:
-  half_cheetah: {irl: {learning_rate: 0.05, lr_decay: 0.985}}
-  walker2d:     {irl: {learning_rate: 0.03, lr_decay: 0.99}}
-  hopper:       {irl: {learning_rate: 0.05, lr_decay: 0.99}}
-  ant:          {irl: {learning_rate: 0.03, lr_decay: 0.985}}
+  half_cheetah: {irl: {learning_rate: 0.2, lr_decay: 0.985}}
+  walker2d:     {irl: {learning_rate: 0.2, lr_decay: 0.99}}
+  hopper:       {irl: {learning_rate: 0.2, lr_decay: 0.99}}
+  ant:          {irl: {learning_rate: 0.2, lr_decay: 0.985}}

@@ -18,14 +18,36 @@ selection:
                              # and bounce penalties a designer would add against flipping)
   max_degree: 3              # candidates: all monomials of degree 1..3 of the normalized state
   num_features: 12           # k: the paper's value for HalfCheetah-v4 (authors' code: n_selected = 12)
-  normalizer: zscore         # paper: zero mean / unit std; authors' code: minmax (to [-1, 1])
+  normalizer: box            # bounded features (docs/irl.md, ablation): every state dimension is
+                             # clipped to a box and mapped to [-1, 1], so every monomial stays in
+                             # [-1, 1]; the box is part of the reward model. paper: zscore (zero
+                             # mean / unit std); authors' code: minmax for selection, a clip box
+                             # for the reward
+  box:                       # normalizer: box. low/high (state units, one per dimension) given
+                             # here, or empty: fitted on the expert + non-expert states, half
+                             # width x margin. `treward box --task half_cheetah` prints the
+                             # authors'-style box from random-action rollouts (measured worse
+                             # here: it saturates rootx_vel for the expert, docs/irl.md)
+    low: []
+    high: []
+    margin: 1.5
+  ranking:                   # how the proposed mode turns F-scores into terms
+    heredity: strong         # strong: a product enters with all its divisors (x*y^2 brings x, y,
+                             # x*y, y^2), so rootx_vel itself is in; none: plain top k (paper)
+    max_correlation: 1.0     # skip a candidate correlated (|r|, over trajectories) above this
+                             # with a chosen one; 1 = off
   expectation: sum           # paper: sum over the trajectory; options: mean; authors' code: discounted
   gamma: 0.99                # discount of 'discounted' (divided by the number of states), code: 0.99
-  labels: joint              # paper: log P(s1) + sum [log P(s_t,s_t+1) - log P(s_t)]; code: marginal
+  labels: marginal           # marginal: sum_t log P(s_t) (authors' code); joint: the paper's
+                             # log P(s1) + sum [log P(s_t,s_t+1) - log P(s_t)], whose labels run
+                             # against typicality in 34 dimensions (docs/selection.md)
   kde:
     bandwidth: scott         # scott | silverman | a number; authors' code: silverman
     convention: scipy        # scipy: factor^2 x data covariance; authors' code: sklearn (scalar h)
     max_reference_points: 0  # 0 = exact over all states; N = subsample N reference points
+    leave_one_out: false     # true: score each trajectory by a KDE of the other trajectories
+                             # (removes the own-kernel dominance; changes the selection away
+                             # from rootx_vel on this demo, docs/irl.md)
   noise:                     # labels of non-expert trajectories
     mode: paper              # paper: uniform in [min, 10th percentile] of expert labels; code: [min, 1.1*min]
     percentile: 10
@@ -38,5 +60,8 @@ selection:
     threshold: 0.6           # authors' code for HalfCheetah-v4: 0.6
   drop_top_outliers: 0       # drop the N highest-log-prob expert trajectories; authors' code: no
   seed: 0                    # noise labels, initial weights, KDE subsampling
-  init_weights: uniform      # Unif[-1, 1] (paper and code), or a list of num_features numbers
+  init_weights: informed     # informed: one feature-matching step from the non-expert states
+                             # (needs non-expert trajectories); uniform: Unif[-1, 1] (paper and
+                             # code); or a list of num_features numbers
+  init_gap: 2.0              # informed: expert minus non-expert reward per state
   threads: 0                 # 0 = all cores

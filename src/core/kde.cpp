@@ -1,6 +1,7 @@
 #include "treward/core/kde.h"
 
 #include <algorithm>
+#include <map>
 #include <cctype>
 #include <cmath>
 #include <cstring>
@@ -407,6 +408,84 @@ Eigen::VectorXd GaussianKde::logDensityAtData(Eigen::VectorXd* subsample_rel_err
   for (std::size_t k = 0; k < ref_index_.size(); ++k)
     self_pos[static_cast<std::size_t>(ref_index_[k])] = static_cast<Eigen::Index>(k);
   return evaluate(aug, subsample_rel_error, self_pos.data());
+}
+
+Eigen::VectorXd GaussianKde::logDensityAtDataLeaveGroupOut(const std::vector<int>& group) const {
+  if (dim_ == 0) throw std::invalid_argument("KDE: not fitted");
+  const Eigen::Index n = data_aug_.rows();
+  if (static_cast<Eigen::Index>(group.size()) != n)
+    throw std::invalid_argument("KDE: " + std::to_string(group.size()) + " group ids for " + std::to_string(n) +
+                                " data points");
+  std::map<int, Eigen::Index> group_size;
+  for (int g : group) ++group_size[g];
+  for (const auto& [g, c] : group_size)
+    if (c == n)
+      throw std::invalid_argument("KDE: group " + std::to_string(g) + " holds every data point; nothing is left out");
+  const Eigen::Index B = kSymmetricBlock;
+  const Eigen::Index nb = (n + B - 1) / B;
+  std::vector<std::pair<Eigen::Index, Eigen::Index>> pairs;
+  for (Eigen::Index I = 0; I < nb; ++I)
+    for (Eigen::Index J = I; J < nb; ++J) pairs.emplace_back(I, J);
+  constexpr std::size_t kChunks = 16;  // fixed chunking: bitwise reproducible for any threads
+  const std::size_t chunks = std::min(kChunks, pairs.size());
+  const int threads = resolveThreads(options_.threads);
+  struct Scratch {
+    RowMatrixXd q, e;
+  };
+  std::vector<Scratch> scratch(static_cast<std::size_t>(threads));
+  std::vector<Eigen::VectorXd> acc(chunks, Eigen::VectorXd::Zero(n));
+  const int r = rank_;
+  parallelFor(chunks, threads, [&](std::size_t c, int w) {
+    Scratch& sc = scratch[static_cast<std::size_t>(w)];
+    Eigen::VectorXd& a = acc[c];
+    const std::size_t p_begin = c * pairs.size() / chunks, p_end = (c + 1) * pairs.size() / chunks;
+    for (std::size_t p = p_begin; p < p_end; ++p) {
+      const Eigen::Index i0 = pairs[p].first * B, j0 = pairs[p].second * B;
+      const Eigen::Index ni = std::min(B, n - i0), nj = std::min(B, n - j0);
+      sc.q.resize(ni, r + 2);
+      sc.q.leftCols(r) = data_aug_.block(i0, 0, ni, r);
+      sc.q.col(r) = data_aug_.block(i0, r + 1, ni, 1);
+      sc.q.col(r + 1).setOnes();
+      sc.e.resize(ni, nj);
+      sc.e.noalias() = sc.q * data_aug_.middleRows(j0, nj).transpose();
+      expNonPositiveInPlace(sc.e.data(), static_cast<std::size_t>(sc.e.size()));
+      for (Eigen::Index i = 0; i < ni; ++i)
+        for (Eigen::Index j = 0; j < nj; ++j)
+          if (group[static_cast<std::size_t>(i0 + i)] == group[static_cast<std::size_t>(j0 + j)]) sc.e(i, j) = 0.0;
+      a.segment(i0, ni) += sc.e.rowwise().sum();
+      if (i0 != j0) a.segment(j0, nj) += sc.e.colwise().sum().transpose();
+    }
+  });
+  Eigen::VectorXd sum = acc[0];
+  for (std::size_t c = 1; c < chunks; ++c) sum += acc[c];
+  // log_norm_ holds -log n; the left-out mean divides by n - n_g instead.
+  const double log_n = std::log(static_cast<double>(n_ref_));
+  Eigen::VectorXd out(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const int g = group[static_cast<std::size_t>(i)];
+    double log_s;
+    if (sum[i] >= kSafeSum) {
+      log_s = std::log(sum[i]);
+    } else {  // far from every other group: explicit log-sum-exp over the other points
+      double emax = -std::numeric_limits<double>::infinity();
+      std::vector<double> e;
+      e.reserve(static_cast<std::size_t>(n));
+      const double* yq = data_aug_.row(i).data();
+      for (Eigen::Index j = 0; j < n; ++j) {
+        if (group[static_cast<std::size_t>(j)] == g) continue;
+        const double* y = data_aug_.row(j).data();
+        double d2 = 0.0;
+        for (int k = 0; k < r; ++k) d2 += (yq[k] - y[k]) * (yq[k] - y[k]);
+        e.push_back(-0.5 * d2);
+        emax = std::max(emax, e.back());
+      }
+      double acc_s = 0.0;
+      for (double v : e) acc_s += std::exp(v - emax);
+      log_s = emax + std::log(acc_s);
+    }
+    out[i] = log_s + log_norm_ + log_n - std::log(static_cast<double>(n - group_size[g]));
+  }
+  return out;
 }
 
 }  // namespace treward::core

@@ -12,11 +12,17 @@ NormalizerKind parseNormalizerKind(const std::string& name) {
   for (char c : name) n.push_back(static_cast<char>(std::tolower(static_cast<unsigned char>(c))));
   if (n == "zscore" || n == "z-score" || n == "standard") return NormalizerKind::ZScore;
   if (n == "minmax" || n == "min-max") return NormalizerKind::MinMax;
-  throw std::invalid_argument("unknown normalizer '" + name + "' (use zscore or minmax)");
+  if (n == "box" || n == "bounded") return NormalizerKind::Box;
+  throw std::invalid_argument("unknown normalizer '" + name + "' (use zscore, minmax or box)");
 }
 
 std::string toString(NormalizerKind kind) {
-  return kind == NormalizerKind::ZScore ? "zscore" : "minmax";
+  switch (kind) {
+    case NormalizerKind::ZScore: return "zscore";
+    case NormalizerKind::MinMax: return "minmax";
+    case NormalizerKind::Box: return "box";
+  }
+  return "zscore";
 }
 
 Normalizer::Normalizer(Eigen::VectorXd offset, Eigen::VectorXd scale)
@@ -34,11 +40,61 @@ Normalizer::Normalizer(Eigen::VectorXd offset, Eigen::VectorXd scale)
   inv_scale_ = scale_.cwiseInverse();
 }
 
+Normalizer::Normalizer(Eigen::VectorXd offset, Eigen::VectorXd scale, Eigen::VectorXd low,
+                       Eigen::VectorXd high)
+    : Normalizer(std::move(offset), std::move(scale)) {
+  if (low.size() == 0 && high.size() == 0) return;
+  if (low.size() != offset_.size() || high.size() != offset_.size())
+    throw std::invalid_argument("normalizer: clip bounds low/high have " + std::to_string(low.size()) + "/" +
+                                std::to_string(high.size()) + " values, expected " +
+                                std::to_string(offset_.size()) + " (or none)");
+  for (int i = 0; i < low.size(); ++i) {
+    if (!std::isfinite(low[i]) || !std::isfinite(high[i]))
+      throw std::invalid_argument("normalizer: clip bound low/high[" + std::to_string(i) + "] is not finite");
+    if (!(low[i] < high[i]))
+      throw std::invalid_argument("normalizer: clip bound low[" + std::to_string(i) + "] = " +
+                                  std::to_string(low[i]) + " must be < high[" + std::to_string(i) +
+                                  "] = " + std::to_string(high[i]));
+  }
+  low_ = std::move(low);
+  high_ = std::move(high);
+}
+
+Normalizer Normalizer::box(const Eigen::VectorXd& low, const Eigen::VectorXd& high) {
+  if (low.size() != high.size())
+    throw std::invalid_argument("normalizer: box low has " + std::to_string(low.size()) +
+                                " values but high has " + std::to_string(high.size()));
+  for (int i = 0; i < low.size(); ++i)
+    if (!(low[i] < high[i]) || !std::isfinite(low[i]) || !std::isfinite(high[i]))
+      throw std::invalid_argument("normalizer: box dimension " + std::to_string(i) + ": low " +
+                                  std::to_string(low[i]) + " must be finite and < high " +
+                                  std::to_string(high[i]));
+  return Normalizer(0.5 * (low + high), 0.5 * (high - low), low, high);
+}
+
+Normalizer Normalizer::fitBox(const Eigen::Ref<const RowMatrixXd>& states, double margin) {
+  if (states.rows() == 0) throw std::invalid_argument("normalizer: no states to fit on");
+  if (!states.allFinite()) throw std::invalid_argument("normalizer: states contain NaN or Inf");
+  if (!(margin >= 1.0) || !std::isfinite(margin))
+    throw std::invalid_argument("normalizer: box margin must be >= 1, got " + std::to_string(margin));
+  const int d = static_cast<int>(states.cols());
+  Eigen::VectorXd lo(d), hi(d);
+  for (int j = 0; j < d; ++j) {
+    const double mn = states.col(j).minCoeff(), mx = states.col(j).maxCoeff();
+    const double c = 0.5 * (mn + mx);
+    const double h = (mx - mn) > 1e-12 ? 0.5 * (mx - mn) * margin : 1.0;
+    lo[j] = c - h;
+    hi[j] = c + h;
+  }
+  return box(lo, hi);
+}
+
 Normalizer Normalizer::identity(int dim) {
   return Normalizer(Eigen::VectorXd::Zero(dim), Eigen::VectorXd::Ones(dim));
 }
 
 Normalizer Normalizer::fit(const Eigen::Ref<const RowMatrixXd>& states, NormalizerKind kind) {
+  if (kind == NormalizerKind::Box) return fitBox(states, 1.0);
   if (states.rows() == 0) throw std::invalid_argument("normalizer: no states to fit on");
   if (!states.allFinite()) throw std::invalid_argument("normalizer: states contain NaN or Inf");
   const int d = static_cast<int>(states.cols());
@@ -64,7 +120,9 @@ Eigen::VectorXd Normalizer::apply(const Eigen::Ref<const Eigen::VectorXd>& s) co
   if (s.size() != dim())
     throw std::invalid_argument("normalizer: state has " + std::to_string(s.size()) +
                                 " values, expected " + std::to_string(dim()));
-  return (s - offset_).cwiseProduct(inv_scale_);
+  Eigen::VectorXd z(dim());
+  apply(s.data(), z.data());
+  return z;
 }
 
 void Normalizer::applyRows(const Eigen::Ref<const RowMatrixXd>& states, RowMatrixXd& z) const {
@@ -72,6 +130,10 @@ void Normalizer::applyRows(const Eigen::Ref<const RowMatrixXd>& states, RowMatri
     throw std::invalid_argument("normalizer: states have " + std::to_string(states.cols()) +
                                 " columns, expected " + std::to_string(dim()));
   z.resize(states.rows(), states.cols());
+  if (clipped()) {
+    for (Eigen::Index r = 0; r < states.rows(); ++r) apply(states.row(r).data(), z.row(r).data());
+    return;
+  }
   z.noalias() = (states.rowwise() - offset_.transpose()) * inv_scale_.asDiagonal();
 }
 

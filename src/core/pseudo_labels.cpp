@@ -1,5 +1,7 @@
 #include "treward/core/pseudo_labels.h"
 
+#include <algorithm>
+
 #include <cctype>
 #include <chrono>
 #include <ctime>
@@ -73,7 +75,14 @@ PseudoLabels computePseudoLabels(const std::vector<StateTrajectory>& trajectorie
     const GaussianKde kde(states, options.kde);
     states.resize(0, 0);
     Eigen::VectorXd err;
-    out.state_log_density = kde.logDensityAtData(&err);
+    if (options.leave_one_out) {
+      std::vector<int> group;
+      for (std::size_t i = 0; i < trajectories.size(); ++i)
+        group.insert(group.end(), static_cast<std::size_t>(trajectories[i].rows()), static_cast<int>(i));
+      out.state_log_density = kde.logDensityAtDataLeaveGroupOut(group);
+    } else {
+      out.state_log_density = kde.logDensityAtData(&err);
+    }
     out.marginal_factor = kde.factor();
     out.marginal_rank = kde.rank();
     out.marginal_subsample_error = err.size() ? err.mean() : 0.0;
@@ -98,7 +107,15 @@ PseudoLabels computePseudoLabels(const std::vector<StateTrajectory>& trajectorie
     const GaussianKde kde(pairs, ko);
     pairs.resize(0, 0);
     Eigen::VectorXd err;
-    out.pair_log_density = kde.logDensityAtData(&err);
+    if (options.leave_one_out) {
+      std::vector<int> group;
+      for (std::size_t i = 0; i < trajectories.size(); ++i)
+        group.insert(group.end(), static_cast<std::size_t>(std::max<Eigen::Index>(trajectories[i].rows() - 1, 0)),
+                     static_cast<int>(i));
+      out.pair_log_density = kde.logDensityAtDataLeaveGroupOut(group);
+    } else {
+      out.pair_log_density = kde.logDensityAtData(&err);
+    }
     out.joint_factor = kde.factor();
     out.joint_rank = kde.rank();
     out.joint_subsample_error = err.size() ? err.mean() : 0.0;
@@ -115,6 +132,58 @@ PseudoLabels computePseudoLabels(const std::vector<StateTrajectory>& trajectorie
         options.mode == LabelMode::Joint
             ? Eigen::Ref<const Eigen::VectorXd>(out.pair_log_density.segment(p0, T - 1))
             : Eigen::Ref<const Eigen::VectorXd>(none),
+        options.mode);
+    s0 += T;
+    p0 += T - 1;
+  }
+  return out;
+}
+
+Eigen::VectorXd labelTrajectories(const std::vector<StateTrajectory>& reference,
+                                  const std::vector<StateTrajectory>& queries,
+                                  const PseudoLabelOptions& options) {
+  if (reference.empty()) throw std::invalid_argument("labelTrajectories: no reference trajectories");
+  const Eigen::Index d = reference[0].cols();
+  const auto pairsOf = [d](const std::vector<StateTrajectory>& trajs) {
+    Eigen::Index n = 0;
+    for (const auto& t : trajs) n += std::max<Eigen::Index>(t.rows() - 1, 0);
+    RowMatrixXd p(n, 2 * d);
+    Eigen::Index r = 0;
+    for (const auto& t : trajs) {
+      const Eigen::Index m = t.rows() - 1;
+      if (m <= 0) continue;
+      p.block(r, 0, m, d) = t.topRows(m);
+      p.block(r, d, m, d) = t.bottomRows(m);
+      r += m;
+    }
+    return p;
+  };
+  for (std::size_t i = 0; i < queries.size(); ++i) {
+    if (queries[i].cols() != d)
+      throw std::invalid_argument("labelTrajectories: query trajectory " + std::to_string(i) + " has " +
+                                  std::to_string(queries[i].cols()) + " dimensions, the reference " +
+                                  std::to_string(d));
+    if (queries[i].rows() == 0)
+      throw std::invalid_argument("labelTrajectories: query trajectory " + std::to_string(i) + " has no states");
+  }
+  const GaussianKde marginal(stackTrajectories(reference), options.kde);
+  const Eigen::VectorXd state_ld = marginal.logDensity(stackTrajectories(queries));
+  Eigen::VectorXd pair_ld;
+  if (options.mode == LabelMode::Joint) {
+    KdeOptions ko = options.kde;
+    ko.seed = options.kde.seed + 1;
+    const GaussianKde joint(pairsOf(reference), ko);
+    pair_ld = joint.logDensity(pairsOf(queries));
+  }
+  Eigen::VectorXd out(static_cast<Eigen::Index>(queries.size()));
+  Eigen::Index s0 = 0, p0 = 0;
+  const Eigen::VectorXd none;
+  for (std::size_t i = 0; i < queries.size(); ++i) {
+    const Eigen::Index T = queries[i].rows();
+    out[static_cast<Eigen::Index>(i)] = trajectoryLogProbability(
+        state_ld.segment(s0, T),
+        options.mode == LabelMode::Joint ? Eigen::Ref<const Eigen::VectorXd>(pair_ld.segment(p0, T - 1))
+                                         : Eigen::Ref<const Eigen::VectorXd>(none),
         options.mode);
     s0 += T;
     p0 += T - 1;

@@ -207,7 +207,7 @@ std::string rewardModelToYaml(const RewardModel& m) {
   YAML::Emitter out;
   out.SetDoublePrecision(17);
   out << YAML::Comment("treward reward model: R(s) = sum_k weight_k * prod_j z[index_j]^power_j,"
-                       " z = (s - offset) / scale");
+                       " z = (clip(s, low, high) - offset) / scale");
   out << YAML::BeginMap;
   out << YAML::Key << "task" << YAML::Value << m.task();
   out << YAML::Key << "revision" << YAML::Value << m.revision();
@@ -217,6 +217,10 @@ std::string rewardModelToYaml(const RewardModel& m) {
   const auto vec = [](const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); };
   out << YAML::Key << "offset" << YAML::Value << YAML::Flow << vec(m.normalizer().offset());
   out << YAML::Key << "scale" << YAML::Value << YAML::Flow << vec(m.normalizer().scale());
+  if (m.normalizer().clipped()) {  // bounded features: s is clipped to [low, high] first
+    out << YAML::Key << "low" << YAML::Value << YAML::Flow << vec(m.normalizer().low());
+    out << YAML::Key << "high" << YAML::Value << YAML::Flow << vec(m.normalizer().high());
+  }
   out << YAML::EndMap;
   out << YAML::Key << "terms" << YAML::Value << YAML::BeginSeq;
   for (int k = 0; k < m.numTerms(); ++k) {
@@ -301,6 +305,23 @@ RewardModel rewardModelFromYaml(const std::string& text, const std::string& sour
     for (std::size_t i = 0; i < sc.size(); ++i)
       if (sc[i] <= 0) fail(source + ": normalizer.scale[" + std::to_string(i) + "]", "must be > 0");
     const int d = static_cast<int>(off.size());
+    std::vector<double> lo, hi;  // optional clip bounds (bounded features)
+    if (norm["low"] || norm["high"]) {
+      if (!norm["low"] || !norm["high"])
+        fail(source + ": normalizer", std::string("has ") + (norm["low"] ? "low" : "high") +
+                                          " but not " + (norm["low"] ? "high" : "low") + " (give both or neither)");
+      lo = numberList(norm["low"], source + ": normalizer.low");
+      hi = numberList(norm["high"], source + ": normalizer.high");
+      if (static_cast<int>(lo.size()) != d)
+        fail(source + ": normalizer.low", "has " + std::to_string(lo.size()) + " values but offset has " +
+                                              std::to_string(d));
+      if (static_cast<int>(hi.size()) != d)
+        fail(source + ": normalizer.high", "has " + std::to_string(hi.size()) + " values but offset has " +
+                                               std::to_string(d));
+      for (int i = 0; i < d; ++i)
+        if (!(lo[static_cast<std::size_t>(i)] < hi[static_cast<std::size_t>(i)]))
+          fail(source + ": normalizer.low[" + std::to_string(i) + "]", "must be < high[" + std::to_string(i) + "]");
+    }
     std::vector<std::string> names;
     if (root["state_names"]) {
       const YAML::Node sn = root["state_names"];
@@ -373,9 +394,10 @@ RewardModel rewardModelFromYaml(const std::string& text, const std::string& sour
     }
     RewardModel model;
     try {
-      model = RewardModel(task, names, Normalizer(Eigen::Map<const Eigen::VectorXd>(off.data(), d),
-                                                  Eigen::Map<const Eigen::VectorXd>(sc.data(), d)),
-                          monos, w);
+      const auto as_vec = [](const std::vector<double>& v) {
+        return Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size())));
+      };
+      model = RewardModel(task, names, Normalizer(as_vec(off), as_vec(sc), as_vec(lo), as_vec(hi)), monos, w);
     } catch (const std::invalid_argument& e) {
       fail(source, e.what());
     }

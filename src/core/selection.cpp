@@ -213,6 +213,18 @@ void SelectionConfig::validate() const {
   for (std::size_t i = 0; i < manual.size(); ++i)
     if (manual[i].find_first_not_of(" \t") == std::string::npos)
       bad("manual[" + std::to_string(i) + "]", "is empty");
+  if (box_low.size() != box_high.size())
+    bad("box", "low has " + std::to_string(box_low.size()) + " values but high has " +
+                   std::to_string(box_high.size()));
+  for (std::size_t i = 0; i < box_low.size(); ++i)
+    if (!(box_low[i] < box_high[i]) || !std::isfinite(box_low[i]) || !std::isfinite(box_high[i]))
+      bad("box.low[" + std::to_string(i) + "]", "must be finite and < box.high[" + std::to_string(i) + "]");
+  if (!(box_margin >= 1.0) || !std::isfinite(box_margin))
+    bad("box.margin", "must be >= 1, got " + fmt(box_margin));
+  if (!(ranking.max_correlation > 0.0 && ranking.max_correlation <= 1.0))
+    bad("ranking.max_correlation", "must be in (0, 1] (1 = off), got " + fmt(ranking.max_correlation));
+  if (!(init_gap > 0.0) || !std::isfinite(init_gap))
+    bad("init_gap", "must be a finite number > 0, got " + fmt(init_gap));
   if (init_weights == InitWeightsMode::Given) {
     if (initial_weights.empty()) bad("init_weights", "list is empty");
     for (std::size_t i = 0; i < initial_weights.size(); ++i)
@@ -228,7 +240,7 @@ SelectionConfig SelectionConfig::fromYaml(const YAML::Node& node) {
   checkKeys(node, root,
             {"mode", "manual", "max_degree", "num_features", "normalizer", "expectation", "gamma",
              "labels", "kde", "noise", "stability", "drop_top_outliers", "seed", "init_weights",
-             "threads"});
+             "init_gap", "threads", "box", "ranking"});
   if (node["mode"]) c.mode = readEnum(node["mode"], root + ".mode", parseSelectionMode);
   if (const YAML::Node m = node["manual"]) {
     const std::string key = root + ".manual";
@@ -240,6 +252,34 @@ SelectionConfig SelectionConfig::fromYaml(const YAML::Node& node) {
   if (node["num_features"]) c.num_features = readInt(node["num_features"], root + ".num_features");
   if (node["normalizer"])
     c.normalizer = readEnum(node["normalizer"], root + ".normalizer", parseNormalizerKind);
+  if (const YAML::Node b = node["box"]) {
+    const std::string p = root + ".box";
+    if (!b.IsNull()) {
+      checkKeys(b, p, {"low", "high", "margin"});
+      for (const char* side : {"low", "high"}) {
+        const YAML::Node v = b[side];
+        if (!v || v.IsNull()) continue;
+        const std::string key = p + "." + side;
+        if (!v.IsSequence()) yamlError(key, "expected a list of numbers (one per state dimension)");
+        auto& dst = std::string(side) == "low" ? c.box_low : c.box_high;
+        for (std::size_t i = 0; i < v.size(); ++i) dst.push_back(readDouble(v[i], key + "[" + std::to_string(i) + "]"));
+      }
+      if (b["margin"]) c.box_margin = readDouble(b["margin"], p + ".margin");
+    }
+  }
+  if (const YAML::Node r = node["ranking"]) {
+    const std::string p = root + ".ranking";
+    if (!r.IsNull()) {
+      checkKeys(r, p, {"heredity", "max_correlation"});
+      if (r["heredity"]) {
+        const std::string h = lower(readString(r["heredity"], p + ".heredity"));
+        if (h != "strong" && h != "none") yamlError(p + ".heredity", "expected strong or none, got '" + h + "'");
+        c.ranking.heredity = h == "strong";
+      }
+      if (r["max_correlation"]) c.ranking.max_correlation = readDouble(r["max_correlation"], p + ".max_correlation");
+    }
+  }
+  if (node["init_gap"]) c.init_gap = readDouble(node["init_gap"], root + ".init_gap");
   if (node["expectation"])
     c.expectation.kind = readEnum(node["expectation"], root + ".expectation", parseExpectationKind);
   if (node["gamma"]) c.expectation.gamma = readDouble(node["gamma"], root + ".gamma");
@@ -247,7 +287,8 @@ SelectionConfig SelectionConfig::fromYaml(const YAML::Node& node) {
   if (const YAML::Node k = node["kde"]) {
     const std::string p = root + ".kde";
     if (!k.IsNull()) {
-      checkKeys(k, p, {"bandwidth", "convention", "max_reference_points"});
+      checkKeys(k, p, {"bandwidth", "convention", "max_reference_points", "leave_one_out"});
+      if (k["leave_one_out"]) c.leave_one_out = readBool(k["leave_one_out"], p + ".leave_one_out");
       if (const YAML::Node b = k["bandwidth"]) {
         const std::string key = p + ".bandwidth";
         if (!b.IsScalar()) yamlError(key, "expected scott, silverman or a number > 0");
@@ -305,9 +346,9 @@ SelectionConfig SelectionConfig::fromYaml(const YAML::Node& node) {
         c.initial_weights.push_back(readDouble(w[i], key + "[" + std::to_string(i) + "]"));
     } else {
       const std::string s = readString(w, key);
-      if (lower(s) != "uniform")
-        yamlError(key, "expected 'uniform' or a list of numbers, got '" + s + "'");
-      c.init_weights = InitWeightsMode::Uniform;
+      if (lower(s) == "uniform") c.init_weights = InitWeightsMode::Uniform;
+      else if (lower(s) == "informed") c.init_weights = InitWeightsMode::Informed;
+      else yamlError(key, "expected 'uniform', 'informed' or a list of numbers, got '" + s + "'");
     }
   }
   if (node["threads"]) c.threads = readInt(node["threads"], root + ".threads");
@@ -342,6 +383,15 @@ std::string SelectionConfig::toYaml() const {
   out << YAML::Key << "max_degree" << YAML::Value << max_degree;
   out << YAML::Key << "num_features" << YAML::Value << num_features;
   out << YAML::Key << "normalizer" << YAML::Value << toString(normalizer);
+  out << YAML::Key << "box" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "low" << YAML::Value << YAML::Flow << box_low;
+  out << YAML::Key << "high" << YAML::Value << YAML::Flow << box_high;
+  out << YAML::Key << "margin" << YAML::Value << box_margin;
+  out << YAML::EndMap;
+  out << YAML::Key << "ranking" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "heredity" << YAML::Value << (ranking.heredity ? "strong" : "none");
+  out << YAML::Key << "max_correlation" << YAML::Value << ranking.max_correlation;
+  out << YAML::EndMap;
   out << YAML::Key << "expectation" << YAML::Value << toString(expectation.kind);
   out << YAML::Key << "gamma" << YAML::Value << expectation.gamma;
   out << YAML::Key << "labels" << YAML::Value << toString(label_mode);
@@ -352,6 +402,7 @@ std::string SelectionConfig::toYaml() const {
     out << YAML::Key << "bandwidth" << YAML::Value << toString(kde.rule);
   out << YAML::Key << "convention" << YAML::Value << toString(kde.convention);
   out << YAML::Key << "max_reference_points" << YAML::Value << kde.max_reference_points;
+  out << YAML::Key << "leave_one_out" << YAML::Value << leave_one_out;
   out << YAML::EndMap;
   out << YAML::Key << "noise" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "mode" << YAML::Value << toString(noise_mode);
@@ -371,8 +422,10 @@ std::string SelectionConfig::toYaml() const {
     for (double w : initial_weights) out << w;
     out << YAML::EndSeq;
   } else {
-    out << YAML::Key << "init_weights" << YAML::Value << "uniform";
+    out << YAML::Key << "init_weights" << YAML::Value
+        << (init_weights == InitWeightsMode::Informed ? "informed" : "uniform");
   }
+  out << YAML::Key << "init_gap" << YAML::Value << init_gap;
   out << YAML::Key << "threads" << YAML::Value << threads;
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
@@ -581,12 +634,34 @@ SelectionResult selectFeatures(const std::vector<StateTrajectory>& expert,
   // ---- normalizer ----
   t0 = std::chrono::steady_clock::now();
   const RowMatrixXd expert_states = stackTrajectories(expert);
-  const Normalizer normalizer = Normalizer::fit(expert_states, cfg.normalizer);
   const Eigen::Index n_states = expert_states.rows();
+  const std::vector<StateTrajectory> used_non_expert(non_expert.begin(),
+                                                     non_expert.begin() + static_cast<std::ptrdiff_t>(n_non));
+  Normalizer normalizer;
+  if (cfg.normalizer != NormalizerKind::Box) {
+    normalizer = Normalizer::fit(expert_states, cfg.normalizer);
+    say("normalizer (" + toString(cfg.normalizer) + ") fitted on " + std::to_string(n_states) +
+        " expert states");
+  } else if (!cfg.box_low.empty()) {
+    if (static_cast<Eigen::Index>(cfg.box_low.size()) != d)
+      throw std::invalid_argument("selection config: box.low/high have " + std::to_string(cfg.box_low.size()) +
+                                  " values but the states have " + std::to_string(d) + " dimensions");
+    normalizer = Normalizer::box(Eigen::Map<const Eigen::VectorXd>(cfg.box_low.data(), d),
+                                 Eigen::Map<const Eigen::VectorXd>(cfg.box_high.data(), d));
+    say("normalizer (box) from the configured bounds: states clipped to [low, high], mapped to [-1, 1]");
+  } else {
+    RowMatrixXd all = expert_states;
+    if (n_non > 0) {
+      const RowMatrixXd ne = stackTrajectories(used_non_expert);
+      all.conservativeResize(all.rows() + ne.rows(), Eigen::NoChange);
+      all.bottomRows(ne.rows()) = ne;
+    }
+    normalizer = Normalizer::fitBox(all, cfg.box_margin);
+    say("normalizer (box) fitted on " + std::to_string(all.rows()) + " expert and non-expert states, margin " +
+        fmt(cfg.box_margin) + ": states clipped to the box, mapped to [-1, 1]");
+  }
   std::vector<StateTrajectory> normalized(n_expert);
   for (std::size_t i = 0; i < n_expert; ++i) normalizer.applyRows(expert[i], normalized[i]);
-  say("normalizer (" + toString(cfg.normalizer) + ") fitted on " + std::to_string(n_states) +
-      " expert states");
   phase("normalize", t0);
 
   // ---- pseudo-labels ----
@@ -596,9 +671,11 @@ SelectionResult selectFeatures(const std::vector<StateTrajectory>& expert,
   lo.kde = cfg.kde;
   lo.kde.seed = streamSeed(cfg.seed, kKdeStream);
   lo.kde.threads = cfg.threads;
+  lo.leave_one_out = cfg.leave_one_out;
   say("pseudo-labels (" + toString(cfg.label_mode) + ", " + toString(cfg.kde.convention) + " " +
       (cfg.kde.bandwidth > 0 ? fmt(cfg.kde.bandwidth) : toString(cfg.kde.rule)) + " bandwidth" +
-      (cfg.kde.max_reference_points
+      (cfg.leave_one_out ? std::string(", leave-one-trajectory-out") : std::string()) +
+      (cfg.kde.max_reference_points && !cfg.leave_one_out
            ? ", <= " + std::to_string(cfg.kde.max_reference_points) + " reference points"
            : std::string(", exact")) +
       ")...");
@@ -711,7 +788,16 @@ SelectionResult selectFeatures(const std::vector<StateTrajectory>& expert,
         say("stability selection: " + std::to_string(cfg.stability.folds) + " folds, threshold " +
             fmt(cfg.stability.threshold));
       }
-      res.selected = rankTopK(res.all_scores, res.stability_counts, k);
+      if (cfg.ranking.heredity || cfg.ranking.max_correlation < 1.0) {
+        const std::vector<int> order = rankTopK(res.all_scores, res.stability_counts, K);
+        res.selected = rankProposed(res.candidates, order, res.X, cfg.ranking, k);
+        say(std::string("ranking rules:") + (cfg.ranking.heredity ? " strong heredity" : "") +
+            (cfg.ranking.max_correlation < 1.0 ? " redundancy |r| <= " + fmt(cfg.ranking.max_correlation) : "") +
+            "; " + std::to_string(res.selected.size()) + " terms");
+        if (res.selected.size() < k) k = res.selected.size();
+      } else {
+        res.selected = rankTopK(res.all_scores, res.stability_counts, k);
+      }
       break;
     case SelectionMode::Linear:  // candidateMonomials() lists z_0..z_{d-1} first
       for (Eigen::Index j = 0; j < d; ++j) res.selected.push_back(static_cast<int>(j));
@@ -759,8 +845,20 @@ SelectionResult selectFeatures(const std::vector<StateTrajectory>& expert,
   // ---- model ----
   t0 = std::chrono::steady_clock::now();
   Eigen::VectorXd w(static_cast<Eigen::Index>(k));
-  if (cfg.init_weights == InitWeightsMode::Given) {
+  const FeatureEvaluator term_features(terms, static_cast<int>(d));
+  const TermStatistics stats = termStatistics(term_features, normalizer, expert, used_non_expert);
+  res.feature_scale = stats.pooled_std;
+  InitWeightsMode init = cfg.init_weights;
+  if (init == InitWeightsMode::Informed && n_non == 0) {
+    say("init_weights: informed needs non-expert trajectories and none are used; falling back to uniform");
+    init = InitWeightsMode::Uniform;
+  }
+  if (init == InitWeightsMode::Given) {
     for (std::size_t i = 0; i < k; ++i) w[static_cast<Eigen::Index>(i)] = cfg.initial_weights[i];
+  } else if (init == InitWeightsMode::Informed) {
+    w = informedWeights(stats, cfg.init_gap);
+    say("initial weights: informed (one feature-matching step from the non-expert states, reward gap " +
+        fmt(cfg.init_gap) + " per state)");
   } else {
     std::mt19937_64 rng(streamSeed(cfg.seed, kWeightStream));
     for (std::size_t i = 0; i < k; ++i)

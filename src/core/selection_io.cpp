@@ -27,6 +27,14 @@ void validateSelection(const SelectionRecord& s) {
   }
   if (!(s.expert_mean_length > 0) || !std::isfinite(s.expert_mean_length))
     throw std::invalid_argument("selection: expert_mean_length must be > 0");
+  if (s.feature_scale.size() != 0) {
+    if (static_cast<std::size_t>(s.feature_scale.size()) != k)
+      throw std::invalid_argument("selection: feature_scale has " + std::to_string(s.feature_scale.size()) +
+                                  " values for " + std::to_string(k) + " terms");
+    for (Eigen::Index i = 0; i < s.feature_scale.size(); ++i)
+      if (!(s.feature_scale[i] > 0) || !std::isfinite(s.feature_scale[i]))
+        throw std::invalid_argument("selection: feature_scale[" + std::to_string(i) + "] must be finite and > 0");
+  }
   validateExpectationOptions(s.expectation);
 }
 
@@ -44,6 +52,11 @@ void saveSelectionYaml(const SelectionRecord& s, const std::string& path) {
      << "\n  expectation_gamma: " << s.expectation.gamma
      << "\n  candidates_evaluated: " << s.candidates_evaluated
      << "\n  mode: " << toString(s.mode) << "\n";
+  if (s.feature_scale.size() > 0) {
+    os << "  feature_scale: [";
+    for (Eigen::Index i = 0; i < s.feature_scale.size(); ++i) os << (i ? ", " : "") << s.feature_scale[i];
+    os << "]\n";
+  }
   writeFileAtomic(path, os.str());
 }
 
@@ -62,6 +75,10 @@ SelectionRecord loadSelectionYaml(const std::string& path) {
     s.expectation.gamma = n["expectation_gamma"].as<double>(0.99);
     s.candidates_evaluated = n["candidates_evaluated"].as<std::size_t>(0);
     s.mode = parseSelectionMode(n["mode"].as<std::string>("proposed"));
+    if (n["feature_scale"]) {
+      const auto fs = n["feature_scale"].as<std::vector<double>>();
+      s.feature_scale = Eigen::Map<const Eigen::VectorXd>(fs.data(), static_cast<Eigen::Index>(fs.size()));
+    }
   } catch (const YAML::Exception& e) {
     throw std::runtime_error(path + ": selection: " + e.what());
   } catch (const std::invalid_argument& e) {

@@ -61,6 +61,11 @@ void applyIrl(const YAML::Node& n, IrlConfig& c, const std::string& where) {
     else if (k == "sac_steps_per_iteration") c.sac_steps_per_iteration = static_cast<long>(v.as<double>());
     else if (k == "fresh_sac_each_iteration") c.fresh_sac_each_iteration = v.as<bool>();
     else if (k == "gradient_per_state") c.gradient_per_state = v.as<bool>();
+    else if (k == "sac_reset_every") c.sac_reset_every = v.as<int>();
+    else if (k == "sac_reset_updates") c.sac_reset_updates = static_cast<long>(v.as<double>());
+    else if (k == "expert_reset_prob") c.expert_reset_prob = v.as<double>();
+    else if (k == "precondition") c.precondition = v.as<bool>();
+    else if (k == "weight_bound") c.weight_bound = v.as<double>();
     else if (k == "checkpoint_replay_buffer") c.checkpoint_replay_buffer = v.as<bool>();
     else if (k == "wasserstein_states") c.wasserstein_states = v.as<int>();
     else if (k == "expectation") c.expectation.kind = core::parseExpectationKind(v.as<std::string>());
@@ -150,6 +155,22 @@ Eigen::VectorXd irlUpdate(const Eigen::VectorXd& theta, const Eigen::VectorXd& g
   return theta + lr * ((st.m / bc1).array() / ((st.v / bc2).array().sqrt() + cfg.adam_eps)).matrix();
 }
 
+Eigen::VectorXd irlScaledUpdate(const Eigen::VectorXd& theta, const Eigen::VectorXd& grad,
+                                const Eigen::VectorXd& feature_scale, const IrlConfig& cfg, int iteration,
+                                IrlUpdateState& state) {
+  if (feature_scale.size() == 0) return irlUpdate(theta, grad, cfg, iteration, state);
+  if (feature_scale.size() != theta.size())
+    throw std::invalid_argument("feature_scale has " + std::to_string(feature_scale.size()) + " values for " +
+                                std::to_string(theta.size()) + " weights");
+  const Eigen::VectorXd g = cfg.precondition ? Eigen::VectorXd(grad.cwiseQuotient(feature_scale.cwiseAbs2())) : grad;
+  Eigen::VectorXd t = irlUpdate(theta, g, cfg, iteration, state);
+  if (cfg.weight_bound > 0) {
+    const Eigen::VectorXd b = cfg.weight_bound * feature_scale.cwiseInverse();
+    t = t.cwiseMax(-b).cwiseMin(b);
+  }
+  return t;
+}
+
 IrlConfig IrlConfig::fromYaml(const YAML::Node& profile, const std::string& task) {
   IrlConfig c;
   c.train.task = task;
@@ -174,6 +195,12 @@ IrlConfig IrlConfig::fromYaml(const YAML::Node& profile, const std::string& task
   if (c.sac_steps_first < 1 || c.sac_steps_per_iteration < 1)
     throw std::invalid_argument("irl.sac_steps_first and irl.sac_steps_per_iteration must be >= 1");
   if (c.train.num_envs < 1) throw std::invalid_argument("sac.num_envs must be >= 1");
+  if (c.sac_reset_every < 0) throw std::invalid_argument("irl.sac_reset_every must be >= 0 (0 = off)");
+  if (c.sac_reset_updates < 0) throw std::invalid_argument("irl.sac_reset_updates must be >= 0");
+  if (!(c.expert_reset_prob >= 0 && c.expert_reset_prob <= 1))
+    throw std::invalid_argument("irl.expert_reset_prob must be in [0, 1] (0 = off)");
+  if (!(c.weight_bound >= 0) || !std::isfinite(c.weight_bound))
+    throw std::invalid_argument("irl.weight_bound must be >= 0 (0 = unbounded)");
   if (c.wasserstein_states < 0) throw std::invalid_argument("irl.wasserstein_states must be >= 0 (0 = off)");
   core::validateExpectationOptions(c.expectation);
   c.train.seed = c.seed;
@@ -187,9 +214,16 @@ IrlLearner::IrlLearner(IrlConfig cfg, IrlInputs inputs, std::string run_dir)
                                 std::to_string(model_.numTerms()) + " terms");
   if (!in_.mu_e.allFinite()) throw std::invalid_argument("mu_e contains NaN or Inf");
   if (!(in_.expert_mean_length > 0)) throw std::invalid_argument("expert_mean_length must be > 0");
+  if (in_.feature_scale.size() != 0 && in_.feature_scale.size() != model_.numTerms())
+    throw std::invalid_argument("feature_scale has " + std::to_string(in_.feature_scale.size()) +
+                                " values but the model has " + std::to_string(model_.numTerms()) + " terms");
   if (in_.expert_states.rows() > 0 && in_.expert_states.cols() != model_.dim())
     throw std::invalid_argument("expert states have dimension " + std::to_string(in_.expert_states.cols()) +
                                 " but the model has " + std::to_string(model_.dim()));
+  if (cfg_.expert_reset_prob > 0 && in_.expert_states.rows() == 0)
+    throw std::invalid_argument("irl.expert_reset_prob = " + std::to_string(cfg_.expert_reset_prob) +
+                                " needs the expert states: give treward learn --bag (irl_learner: ~bag), "
+                                "or set irl.expert_reset_prob: 0");
   core::makeDirectories(run_dir_ + "/checkpoint");
   model_.setRevision(0);
   sim::TaskOptions topts;
@@ -213,6 +247,7 @@ void IrlLearner::newTrainer(uint64_t seed) {
   TrainConfig t = cfg_.train;
   t.seed = seed;
   trainer_ = std::make_unique<SacTrainer>(t, std::make_shared<core::RewardModel>(model_));
+  if (cfg_.expert_reset_prob > 0) trainer_->setResetStates(in_.expert_states, cfg_.expert_reset_prob);
 }
 
 IterationRecord IrlLearner::runIteration(const std::function<void(const std::string&)>& log) {
@@ -230,6 +265,12 @@ IterationRecord IrlLearner::runIteration(const std::function<void(const std::str
   } else {
     trainer_->setRewardWeights(model_.weights());
     steps = iteration_ == 0 ? cfg_.sac_steps_first : cfg_.sac_steps_per_iteration;
+    if (cfg_.sac_reset_every > 0 && it > 1 && (it - 1) % cfg_.sac_reset_every == 0) {
+      trainer_->resetAgent(cfg_.seed + 7919ULL * static_cast<uint64_t>(it), cfg_.sac_reset_updates);
+      if (log)
+        log("iteration " + std::to_string(it) + ": fresh SAC agent on the relabelled replay buffer (" +
+            std::to_string(cfg_.sac_reset_updates) + " catch-up updates)");
+    }
   }
   const long before = trainer_->envSteps();
   trainer_->train(steps, [&](const TrainProgress& p) {
@@ -272,7 +313,7 @@ IterationRecord IrlLearner::runIteration(const std::function<void(const std::str
   }
   const Eigen::VectorXd g = irlGradient(in_.mu_e, mu_a, cfg_, in_.expert_mean_length);
   rec.grad_norm = g.norm();
-  const Eigen::VectorXd theta = irlUpdate(model_.weights(), g, cfg_, it, adam_);
+  const Eigen::VectorXd theta = irlScaledUpdate(model_.weights(), g, in_.feature_scale, cfg_, it, adam_);
   model_.setWeights(theta);
   model_.setRevision(static_cast<uint32_t>(it));
   iteration_ = it;

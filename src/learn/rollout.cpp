@@ -1,5 +1,7 @@
 #include "treward/learn/rollout.h"
 
+#include <algorithm>
+#include <random>
 #include <stdexcept>
 
 namespace treward::learn {
@@ -51,6 +53,25 @@ std::vector<Rollout> collectRollouts(sim::VecEnv& env, const BatchPolicy& policy
     }
   }
   return out;
+}
+
+RowMatrixXd randomActionStates(const std::string& task, int episodes, uint64_t seed,
+                               bool terminate_when_unhealthy) {
+  if (episodes < 1) throw std::invalid_argument("random-action rollouts: episodes must be >= 1");
+  sim::TaskOptions opts;
+  opts.terminate_when_unhealthy = terminate_when_unhealthy;
+  sim::VecEnv env(task, std::min(episodes, 4), opts, 1);
+  const Eigen::VectorXd lo = env.env(0).actionLow(), hi = env.env(0).actionHigh();
+  std::mt19937_64 rng(seed ^ 0x5851F42D4C957F2DULL);
+  const BatchPolicy random = [&](const Eigen::Ref<const RowMatrixXd>& o, RowMatrixXd& a) {
+    a.resize(o.rows(), lo.size());
+    for (Eigen::Index i = 0; i < a.rows(); ++i)
+      for (Eigen::Index j = 0; j < a.cols(); ++j)
+        a(i, j) = lo[j] + (hi[j] - lo[j]) * (static_cast<double>(rng() >> 11) * 0x1.0p-53);
+  };
+  std::vector<StateTrajectory> states;
+  for (auto& r : collectRollouts(env, random, episodes, seed)) states.push_back(std::move(r.states));
+  return stackTrajectories(states);
 }
 
 }  // namespace treward::learn

@@ -6,6 +6,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <mujoco/mujoco.h>
+
 #include "treward/core/io.h"
 
 namespace treward::learn {
@@ -47,8 +49,41 @@ SacTrainer::SacTrainer(const TrainConfig& cfg, std::shared_ptr<const core::Rewar
 void SacTrainer::resetEnv(int i) {
   const uint64_t seed = cfg_.seed * 1000003ULL + episode_counter_++;
   env_->reset(i, seed, obs_.row(i).data());
+  if (reset_prob_ > 0 && reset_states_.rows() > 0) {
+    // Own stream per episode (seeded by the episode's seed), so resets do not shift rng_.
+    std::mt19937_64 r(seed ^ 0xD1B54A32D192ED03ULL);
+    const double u = static_cast<double>(r() >> 11) * 0x1.0p-53;
+    if (u < reset_prob_) {
+      const auto row = static_cast<Eigen::Index>(r() % static_cast<uint64_t>(reset_states_.rows()));
+      sim::Task& task = env_->env(i);
+      const mjModel* m = task.model();
+      const int start = task.spec().obs_qpos_start;
+      std::vector<double> qpos(task.data()->qpos, task.data()->qpos + m->nq);
+      std::vector<double> qvel(static_cast<std::size_t>(m->nv));
+      const double* o = reset_states_.row(row).data();
+      for (int j = start; j < m->nq; ++j) qpos[static_cast<std::size_t>(j)] = o[j - start];
+      for (int j = 0; j < m->nv; ++j) qvel[static_cast<std::size_t>(j)] = o[m->nq - start + j];
+      task.setState(qpos.data(), qvel.data());
+      task.observe(obs_.row(i).data());
+    }
+  }
   ep_gt_[i] = ep_train_[i] = 0.0;
   ep_len_[i] = 0;
+}
+
+void SacTrainer::setResetStates(RowMatrixXd observations, double probability) {
+  if (!(probability >= 0 && probability <= 1))
+    throw std::invalid_argument("expert_reset_prob must be in [0, 1], got " + std::to_string(probability));
+  if (probability > 0 && observations.rows() == 0)
+    throw std::invalid_argument("expert-state resets need expert states (none given)");
+  if (observations.rows() > 0 && observations.cols() != env_->obsDim())
+    throw std::invalid_argument("expert states have " + std::to_string(observations.cols()) +
+                                " dimensions but task " + cfg_.task + " observes " + std::to_string(env_->obsDim()));
+  const sim::Task& t = env_->env(0);
+  if (observations.rows() > 0 && t.model()->nq - t.spec().obs_qpos_start + t.model()->nv > env_->obsDim())
+    throw std::invalid_argument("task " + cfg_.task + ": its observation does not hold the whole qpos/qvel");
+  reset_states_ = std::move(observations);
+  reset_prob_ = probability;
 }
 
 void SacTrainer::setRewardWeights(const Eigen::VectorXd& theta) {
@@ -57,6 +92,14 @@ void SacTrainer::setRewardWeights(const Eigen::VectorXd& theta) {
   m->setWeights(theta);  // validates size and finiteness
   reward_ = m;
   buffer_->setRewardWeights(theta);
+}
+
+void SacTrainer::resetAgent(uint64_t seed, long extra_updates) {
+  rl::SacConfig c = cfg_.sac;
+  c.seed = seed;
+  sac_ = std::make_unique<rl::Sac>(c);
+  if (buffer_->size() < static_cast<std::size_t>(c.batch_size)) return;
+  for (long i = 0; i < extra_updates; ++i) sac_->update(*buffer_);
 }
 
 void SacTrainer::act(const Eigen::Ref<const RowMatrixXd>& obs, RowMatrixXd& actions) {

@@ -16,6 +16,12 @@ treward::RewardModel toMsg(const core::RewardModel& model) {
   const auto& sc = model.normalizer().scale();
   msg.state_offset.assign(off.data(), off.data() + off.size());
   msg.state_scale.assign(sc.data(), sc.data() + sc.size());
+  if (model.normalizer().clipped()) {
+    const auto& lo = model.normalizer().low();
+    const auto& hi = model.normalizer().high();
+    msg.state_low.assign(lo.data(), lo.data() + lo.size());
+    msg.state_high.assign(hi.data(), hi.data() + hi.size());
+  }
   for (int k = 0; k < model.numTerms(); ++k) {
     treward::Monomial t;
     t.index = model.monomials()[k].index;
@@ -39,8 +45,10 @@ core::RewardModel fromMsg(const treward::RewardModel& msg) {
   const Eigen::Index d = static_cast<Eigen::Index>(msg.state_offset.size());
   core::Normalizer norm;
   try {
-    norm = core::Normalizer(Eigen::Map<const Eigen::VectorXd>(msg.state_offset.data(), d),
-                            Eigen::Map<const Eigen::VectorXd>(msg.state_scale.data(), d));
+    const auto vec = [](const std::vector<double>& v) {
+      return Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size())));
+    };
+    norm = core::Normalizer(vec(msg.state_offset), vec(msg.state_scale), vec(msg.state_low), vec(msg.state_high));
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(std::string("RewardModel ") + e.what());
   }
@@ -92,6 +100,7 @@ treward::FeatureSelection toMsg(const core::SelectionRecord& s) {
   msg.expert_mean_length = s.expert_mean_length;
   msg.expectation = core::toString(s.expectation.kind);
   msg.candidates_evaluated = static_cast<uint32_t>(s.candidates_evaluated);
+  msg.feature_scale.assign(s.feature_scale.data(), s.feature_scale.data() + s.feature_scale.size());
   return msg;
 }
 
@@ -110,6 +119,8 @@ core::SelectionRecord fromMsg(const treward::FeatureSelection& msg) {
     throw std::invalid_argument(std::string("FeatureSelection.expectation: ") + e.what());
   }
   s.candidates_evaluated = msg.candidates_evaluated;
+  s.feature_scale = Eigen::Map<const Eigen::VectorXd>(msg.feature_scale.data(),
+                                                      static_cast<Eigen::Index>(msg.feature_scale.size()));
   try {
     core::validateSelection(s);
   } catch (const std::invalid_argument& e) {

@@ -1,5 +1,7 @@
 #include "treward/ros/demo_replayer_node.h"
 
+#include "treward/ros/paths.h"
+
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -42,6 +44,7 @@ DemoReplayerNode::Params DemoReplayerNode::loadParams(ros::NodeHandle& pnh) {
   pnh.param<std::string>("bag", src.bag, "");
   if (src.bag.empty())
     throw std::runtime_error(ns + "/bag is required (path of the demonstration bag)");
+  src.bag = rospath::resolveUserPath(src.bag);
   pnh.param<std::string>("task", src.task, "");
   pnh.param<std::string>("topic", src.topic, "");
   pnh.param<std::string>("non_expert_topic", src.non_expert_topic, "");

@@ -1,5 +1,7 @@
 #include "treward/ros/feature_selector_node.h"
 
+#include "treward/ros/paths.h"
+
 #include <chrono>
 #include <future>
 #include <stdexcept>
@@ -13,6 +15,7 @@ FeatureSelectorNode::Params FeatureSelectorNode::loadParams(ros::NodeHandle& pnh
   Params p;
   std::string config;
   pnh.param<std::string>("config", config, "");
+  config = rospath::resolveUserPath(config);
   pnh.param<std::string>("task", p.task, "");
   pnh.param("threads", p.threads, -1);
   pnh.param("spinner_threads", p.spinner_threads, 4);

@@ -5,6 +5,7 @@
 #include <treward/RewardModel.h>
 
 #include "treward/ros/conversions.h"
+#include "treward/ros/paths.h"
 #include "treward/ros/selection_pipeline.h"
 
 namespace treward {
@@ -19,6 +20,10 @@ IrlLearnerNode::Params IrlLearnerNode::loadParams(ros::NodeHandle& pnh) {
   pnh.param<std::string>("topic", p.topic, "");
   pnh.param("resume", p.resume, false);
   pnh.param("shutdown_when_done", p.shutdown_when_done, true);
+  p.profile = rospath::resolveUserPath(p.profile);
+  p.out = rospath::resolveUserPath(p.out);
+  p.selection_file = rospath::resolveUserPath(p.selection_file);
+  p.bag = rospath::resolveUserPath(p.bag);
   if (p.profile.empty())
     throw std::runtime_error("~profile is required (e.g. $(find treward)/config/profiles/quick.yaml)");
   if (p.out.empty()) throw std::runtime_error("~out (run directory) is required");
@@ -76,9 +81,10 @@ void IrlLearnerNode::start(core::SelectionRecord sel) {
 
 void IrlLearnerNode::run(core::SelectionRecord sel) {
   try {
-    learn::IrlInputs in{sel.model, sel.mu_e, sel.expert_mean_length, {}};
+    learn::IrlInputs in{sel.model, sel.mu_e, sel.expert_mean_length, {}, sel.feature_scale};
     if (!params_.bag.empty()) {
-      // Only the progress metric needs the expert states: a bag problem is a warning.
+      // The progress metric and expert-state resets use the expert states: without resets a
+      // bag problem is a warning (IrlLearner rejects resets without states).
       try {
         pipeline::DemoSource src;
         src.bag = params_.bag;
@@ -86,7 +92,8 @@ void IrlLearnerNode::run(core::SelectionRecord sel) {
         src.topic = params_.topic;
         in.expert_states = pipeline::loadExpertStates(src);
       } catch (const std::exception& e) {
-        ROS_WARN("irl_learner: no Wasserstein metric (cannot read expert states: %s)", e.what());
+        ROS_WARN("irl_learner: no Wasserstein metric and no expert-state resets (cannot read expert states: %s)",
+                 e.what());
       }
     }
     learn::IrlLearner learner(cfg_, std::move(in), params_.out);

@@ -4,12 +4,14 @@
 #include <stdexcept>
 
 #include "treward/ros/conversions.h"
+#include "treward/ros/paths.h"
 
 namespace treward {
 
 RewardServer::Params RewardServer::loadParams(ros::NodeHandle& pnh) {
   Params p;
   pnh.param<std::string>("model_file", p.model_file, "");
+  p.model_file = rospath::resolveUserPath(p.model_file);
   pnh.param<std::string>("state_topic", p.state_topic, "state");
   pnh.param<std::string>("model_topic", p.model_topic, "reward_model");
   pnh.param("queue_size", p.queue_size, 2000);

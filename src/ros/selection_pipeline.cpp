@@ -174,6 +174,7 @@ core::SelectionRecord makeRecord(const core::SelectionResult& result,
   r.expectation = config.expectation;
   r.candidates_evaluated = result.candidates_evaluated;
   r.mode = config.mode;
+  r.feature_scale = result.feature_scale;
   const std::set<std::size_t> dropped(result.dropped_experts.begin(), result.dropped_experts.end());
   double total = 0;
   std::size_t n = 0;

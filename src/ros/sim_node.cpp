@@ -2,6 +2,7 @@
 /// @brief The `sim` node: a MuJoCo task stepped in (or faster than) real time, with State,
 ///        tf2 and marker output.
 #include "treward/ros/sim_node.h"
+#include "treward/ros/paths.h"
 
 #include <sys/stat.h>
 #include <algorithm>
@@ -72,6 +73,7 @@ SimNodeParams SimNode::loadParams(const ::ros::NodeHandle& pnh) {
   }
   if (p.rate < 0) p.rate = -1.0;  // real time, resolved to 1/dt by the constructor
   getParam(pnh, "policy", p.policy);
+  p.policy = rospath::resolveUserPath(p.policy);
   getParam(pnh, "action_mode", p.action_mode);
   if (p.action_mode != "random" && p.action_mode != "zero") {
     badParam("action_mode", p.action_mode, "must be 'random' or 'zero'");

@@ -84,7 +84,7 @@ int run(int argc, char** argv) {
     throw std::invalid_argument("the selection's mu_e uses expectation '" + core::toString(sel.expectation.kind) +
                                 "' but the profile says '" + core::toString(cfg.expectation.kind) + "'");
   if (expert_states.rows() == 0) std::printf("[learn] no --bag: no Wasserstein metric per iteration\n");
-  learn::IrlLearner learner(cfg, {sel.model, sel.mu_e, sel.expert_mean_length, expert_states}, out);
+  learn::IrlLearner learner(cfg, {sel.model, sel.mu_e, sel.expert_mean_length, expert_states, sel.feature_scale}, out);
   core::saveSelectionYaml(sel, sel_file);
   if (resume) std::printf("[learn] resume: %d of %d iterations already done\n", learner.resume(), cfg.iterations);
   while (!learner.finished()) {

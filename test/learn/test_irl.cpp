@@ -211,3 +211,107 @@ TEST(Rollouts, SeededAndIndependentOfEnvCount) {
   }
   EXPECT_NE(a[0].states, a[1].states);
 }
+
+TEST(IrlUpdate, PreconditionedStepAndWeightBound) {
+  learn::IrlConfig c;
+  c.learning_rate = 0.5;
+  c.lr_decay = 1.0;
+  learn::IrlUpdateState st;
+  Eigen::VectorXd theta(3), g(3), s(3);
+  theta << 0.0, 1.0, -1.0;
+  g << 0.2, 0.2, -0.1;
+  s << 0.1, 1.0, 2.0;
+  // no scales: plain gradient ascent, whatever the flags say
+  c.precondition = true;
+  EXPECT_TRUE(learn::irlScaledUpdate(theta, g, Eigen::VectorXd(), c, 1, st).isApprox(theta + 0.5 * g));
+  // precondition: g_k / s_k^2, so a feature measured in 10x smaller units gets a 100x larger
+  // weight step (the same step in reward per feature std)
+  const Eigen::VectorXd t = learn::irlScaledUpdate(theta, g, s, c, 1, st);
+  EXPECT_NEAR(t[0], 0.5 * 0.2 / 0.01, 1e-12);
+  EXPECT_NEAR(t[1], 1.0 + 0.5 * 0.2, 1e-12);
+  EXPECT_NEAR(t[2], -1.0 - 0.5 * 0.1 / 4.0, 1e-12);
+  // bound: |theta_k| s_k <= 0.5
+  c.weight_bound = 0.5;
+  const Eigen::VectorXd b = learn::irlScaledUpdate(theta, g, s, c, 1, st);
+  EXPECT_NEAR(b[0], 5.0, 1e-12);   // 10 clipped to 0.5 / 0.1
+  EXPECT_NEAR(b[1], 0.5, 1e-12);   // 1.1 clipped to 0.5 / 1
+  EXPECT_NEAR(b[2], -0.25, 1e-12); // -1.0125 clipped to -0.5 / 2
+  EXPECT_THROW(learn::irlScaledUpdate(theta, g, Eigen::VectorXd::Ones(2), c, 1, st), std::invalid_argument);
+}
+
+TEST(IrlConfig, NewLeversParseAndValidate) {
+  const YAML::Node p = YAML::Load(
+      "irl: {precondition: true, weight_bound: 3, expert_reset_prob: 0.5, sac_reset_every: 10, "
+      "sac_reset_updates: 2000}\n");
+  const learn::IrlConfig c = learn::IrlConfig::fromYaml(p, "half_cheetah");
+  EXPECT_TRUE(c.precondition);
+  EXPECT_DOUBLE_EQ(c.weight_bound, 3.0);
+  EXPECT_DOUBLE_EQ(c.expert_reset_prob, 0.5);
+  EXPECT_EQ(c.sac_reset_every, 10);
+  EXPECT_EQ(c.sac_reset_updates, 2000);
+  for (const char* bad : {"irl: {expert_reset_prob: 1.5}", "irl: {weight_bound: -1}", "irl: {sac_reset_every: -2}"})
+    EXPECT_THROW(learn::IrlConfig::fromYaml(YAML::Load(bad), "half_cheetah"), std::invalid_argument) << bad;
+  // resets need the expert states
+  learn::IrlConfig r = tinyConfig();
+  r.expert_reset_prob = 0.5;
+  learn::IrlInputs in{cheetahModel(), Eigen::VectorXd::Constant(3, 5.0), 100.0, {}};
+  try {
+    learn::IrlLearner l(r, in, tempDir("noexpert"));
+    FAIL() << "expected an error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("--bag"), std::string::npos) << e.what();
+  }
+}
+
+TEST(SacTrainer, ExpertStateResetsStartEpisodesAtExpertStates) {
+  learn::TrainConfig tc = tinyConfig().train;
+  tc.learning_starts = 1000000;  // random actions
+  tc.max_episode_steps = 5;      // many resets
+  learn::SacTrainer tr(tc, std::make_shared<core::RewardModel>(cheetahModel()));
+  RowMatrixXd expert(2, 17);
+  for (int j = 0; j < 17; ++j) {
+    expert(0, j) = 0.01 * (j + 1);
+    expert(1, j) = -0.02 * (j + 1);
+  }
+  expert(0, 8) = 5.5;  // running fast
+  expert(1, 8) = 6.0;
+  EXPECT_THROW(tr.setResetStates(RowMatrixXd(2, 5), 1.0), std::invalid_argument);
+  EXPECT_THROW(tr.setResetStates(expert, 1.5), std::invalid_argument);
+  tr.setResetStates(expert, 1.0);
+  tr.train(2 * 5 * 4);  // 2 envs, 4 episodes each: every episode after the first starts at an expert state
+  const auto& buf = tr.buffer();
+  int starts = 0;
+  for (std::size_t i = 0; i < buf.size(); ++i) {
+    if ((i / 2) % 5 != 0 || i < 10) continue;  // first transition of each later episode (2 envs interleaved)
+    const float* o = buf.obsAt(i);
+    const bool is0 = std::abs(o[8] - 5.5f) < 1e-5f, is1 = std::abs(o[8] - 6.0f) < 1e-5f;
+    EXPECT_TRUE(is0 || is1) << "transition " << i << " starts at rootx_vel " << o[8];
+    for (int j = 0; j < 17; ++j)
+      if (j != 8) EXPECT_NEAR(o[j], is0 ? expert(0, j) : expert(1, j), 1e-5) << i << "," << j;
+    ++starts;
+  }
+  EXPECT_EQ(starts, 6);
+  // probability 0: the task's own resets again (rootx_vel near 0 at the start); the episode in
+  // progress already started from an expert state, the next one does not
+  tr.setResetStates(expert, 0.0);
+  tr.train(2 * 5 * 2);
+  EXPECT_LT(std::abs(buf.obsAt(buf.size() - 10)[8]), 1.0f);
+}
+
+TEST(SacTrainer, ResetAgentKeepsTheBufferAndChangesTheActor) {
+  learn::TrainConfig tc = tinyConfig().train;
+  tc.learning_starts = 50;
+  learn::SacTrainer tr(tc, std::make_shared<core::RewardModel>(cheetahModel()));
+  tr.train(200);
+  const std::size_t n = tr.buffer().size();
+  RowMatrixXd obs = RowMatrixXd::Constant(1, 17, 0.1), a0, a1;
+  tr.act(obs, a0);
+  tr.resetAgent(12345, 10);
+  tr.act(obs, a1);
+  EXPECT_EQ(tr.buffer().size(), n);
+  EXPECT_EQ(tr.envSteps(), 200);
+  EXPECT_GT((a0 - a1).cwiseAbs().maxCoeff(), 1e-6);
+  EXPECT_EQ(tr.sac().updates(), 10);
+  tr.train(50);  // and training goes on
+  EXPECT_EQ(tr.buffer().size(), n + 50);
+}

@@ -69,15 +69,24 @@ class LearnEndToEnd(unittest.TestCase):
                       [t.weight for t in get().model.terms] == [t.weight for t in model.terms],
                       30, 'reward_server to serve the learned model')
         served = get().model
+        # the shipped HalfCheetah config selects with the bounded (box) normalizer: the served
+        # model carries its clip box, and every normalized value stays in [-1, 1]
+        self.assertEqual(len(served.state_low), 17)
+        self.assertEqual(len(served.state_high), 17)
+        self.assertTrue(all(lo < hi for lo, hi in zip(served.state_low, served.state_high)))
         self.wait_for(lambda: self.state_pub.get_num_connections() > 0, 10, 'reward_server subscription')
         s = State()
         s.header.stamp = rospy.Time(123.0)
         s.data = [0.1 * i for i in range(17)]
+        s.data[8] = 50.0  # rootx_vel far outside the box: /reward must clip it
         self.state_pub.publish(s)
         self.wait_for(lambda: any(r.header.stamp == s.header.stamp for r in self.rewards), 10, '/reward')
         with self.lock:
             r = [r for r in self.rewards if r.header.stamp == s.header.stamp][0]
-        z = [(v - o) / c for v, o, c in zip(s.data, served.state_offset, served.state_scale)]
+        x = list(s.data)
+        if served.state_low:  # bounded model: clip to [low, high] first
+            x = [min(max(v, lo), hi) for v, lo, hi in zip(x, served.state_low, served.state_high)]
+        z = [(v - o) / c for v, o, c in zip(x, served.state_offset, served.state_scale)]
         expect = 0.0
         for t in served.terms:
             m = t.weight

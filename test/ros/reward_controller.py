@@ -20,6 +20,8 @@ from treward.srv import AmendWeights, GetRewardModel
 
 def evaluate(model, s):
     """Independent evaluation of a RewardModel message at raw state s."""
+    if model.state_low:  # bounded model: clip to [low, high] first
+        s = [min(max(v, lo), hi) for v, lo, hi in zip(s, model.state_low, model.state_high)]
     z = [(v - o) / c for v, o, c in zip(s, model.state_offset, model.state_scale)]
     total = 0.0
     for t in model.terms:

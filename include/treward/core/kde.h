@@ -137,6 +137,16 @@ class GaussianKde {
   static constexpr int kReferenceBlock = 512;
   static constexpr int kSymmetricBlock = 256;
 
+  /// @brief Leave-one-group-out log-density at every data point: for point i of group g,
+  ///        log( 1/(n - n_g) sum_{j not in g} N(x_i; x_j, Sigma) ) with the kernel fitted on
+  ///        all points. Used with one group per trajectory, it scores a trajectory's states by
+  ///        the other trajectories only, so a point's own kernel (and its trajectory's
+  ///        neighbours) cannot dominate. Always exact (ignores subsampling).
+  /// @param group one id per data row (any integers)
+  /// @throw std::invalid_argument if group has another size than numData(), or a group holds
+  ///        every point (nothing is left out of it).
+  Eigen::VectorXd logDensityAtDataLeaveGroupOut(const std::vector<int>& group) const;
+
  private:
   // Augmented reference rows [y, 1, -|y|^2/2] and the matching query rows [y, -|y|^2/2, 1]
   // make one GEMM produce -|y_q - y_r|^2 / 2 directly.

@@ -33,6 +33,11 @@ struct PseudoLabelOptions {
   /// Used for both KDEs (the pair KDE's rule uses 2d and the number of pairs); when
   /// subsampling, the pair KDE uses seed + 1.
   KdeOptions kde;
+  /// Score each trajectory's states (and pairs) by a KDE of the *other* trajectories
+  /// (GaussianKde::logDensityAtDataLeaveGroupOut): in many dimensions a point's own kernel
+  /// dominates its density, which makes log P(tau) reward atypical trajectories; leaving the
+  /// trajectory out removes that. Always exact.
+  bool leave_one_out = false;
 };
 
 /// Labels and what they were computed from.
@@ -72,5 +77,14 @@ double trajectoryLogProbability(const Eigen::Ref<const Eigen::VectorXd>& state_l
 ///        a value is not finite, or Joint mode has fewer than 2 consecutive pairs in total.
 PseudoLabels computePseudoLabels(const std::vector<StateTrajectory>& trajectories,
                                  const PseudoLabelOptions& options = {});
+
+/// @brief log P(tau) of @p queries under KDEs fitted on @p reference (the same formula and
+///        KDE options as computePseudoLabels(); leave_one_out does not apply, since the queries
+///        are not reference points). Scores e.g. non-expert trajectories on the same footing as
+///        leave-one-out expert labels.
+/// @throw std::invalid_argument as computePseudoLabels(), or if a query's dimension differs.
+Eigen::VectorXd labelTrajectories(const std::vector<StateTrajectory>& reference,
+                                  const std::vector<StateTrajectory>& queries,
+                                  const PseudoLabelOptions& options = {});
 
 }  // namespace treward::core

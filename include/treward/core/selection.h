@@ -65,8 +65,25 @@ std::string toString(SelectionMode mode);
 
 /// Initial weights of the selected terms.
 enum class InitWeightsMode {
-  Uniform,  ///< Unif[-1, 1], seeded by SelectionConfig::seed (paper and authors' code)
-  Given     ///< SelectionConfig::initial_weights, one per selected term
+  Uniform,   ///< Unif[-1, 1], seeded by SelectionConfig::seed (paper and authors' code)
+  Given,     ///< SelectionConfig::initial_weights, one per selected term
+  /// One preconditioned feature-matching step from the non-expert trajectories:
+  /// theta_k = c (m_e,k - m_n,k) / v_k, with m the per-state feature means of the expert and
+  /// non-expert states, v_k the pooled per-state variance, and c such that the expected reward
+  /// gap sum_k theta_k (m_e,k - m_n,k) equals SelectionConfig::init_gap (informedWeights()).
+  /// Falls back to Uniform (with a progress message) when no non-expert trajectory is given.
+  Informed
+};
+
+/// @brief How the proposed mode turns F-scores into terms (rankProposed()).
+struct RankingOptions {
+  /// Strong heredity: a product enters only together with all its divisors (x*y^2 brings x,
+  /// y, y^2, x*y), so the selected set is closed under division, as in hierarchical
+  /// polynomial models. A candidate whose missing divisors do not fit in k is skipped.
+  bool heredity = false;
+  /// Redundancy-aware ranking: skip a candidate whose trajectory-level feature expectation
+  /// correlates with one already chosen by more than this in absolute value (1 = off).
+  double max_correlation = 1.0;
 };
 
 /// Cross-validated stability ranking (authors' code; off by default).
@@ -87,8 +104,16 @@ struct SelectionConfig {
   int max_degree = 3;     ///< candidates: monomials of degree 1..max_degree
   int num_features = 12;  ///< k; clamped to the candidate count (with a progress message)
   NormalizerKind normalizer = NormalizerKind::ZScore;  ///< authors' code: MinMax
+  /// NormalizerKind::Box: the clip box in state units (both empty = fit on the expert and
+  /// non-expert states, widened by box_margin about each dimension's centre).
+  std::vector<double> box_low, box_high;
+  double box_margin = 1.5;  ///< widening of a fitted box (half width x margin), >= 1
+  RankingOptions ranking;   ///< heredity and redundancy rules of the proposed mode
   ExpectationOptions expectation;                      ///< authors' code: discounted, 0.99
   LabelMode label_mode = LabelMode::Joint;             ///< authors' code: Marginal
+  /// Leave-one-trajectory-out KDE labels (PseudoLabelOptions::leave_one_out), key
+  /// `kde.leave_one_out`
+  bool leave_one_out = false;
   /// Bandwidth rule / convention / subsampling of both KDEs (authors' code: Silverman +
   /// Sklearn). Its seed and threads fields are ignored: they come from @c seed and @c threads.
   KdeOptions kde;
@@ -104,6 +129,7 @@ struct SelectionConfig {
   uint64_t seed = 0;  ///< seeds the noise labels, the initial weights and KDE subsampling
   InitWeightsMode init_weights = InitWeightsMode::Uniform;
   std::vector<double> initial_weights;  ///< InitWeightsMode::Given: one per selected term
+  double init_gap = 2.0;  ///< InitWeightsMode::Informed: expert minus non-expert reward per state
   int threads = 0;                      ///< worker threads, 0 = all cores
 
   /// @brief Read the `selection:` mapping of a task file (pass that node, not the root).
@@ -154,6 +180,9 @@ struct SelectionResult {
   std::vector<std::size_t> dropped_experts;  ///< experts dropped as outliers (input indices)
   double noise_low = 0.0, noise_high = 0.0;  ///< interval the non-expert labels were drawn from
   PseudoLabels labels;                       ///< KDE details (bandwidths, per-state densities)
+  /// Pooled standard deviation of each term's per-state value over the expert and non-expert
+  /// states (the IRL update's per-feature scale, IrlInputs::feature_scale)
+  Eigen::VectorXd feature_scale;
   std::vector<std::pair<std::string, double>> phase_seconds;  ///< wall time per phase
 };
 
@@ -192,6 +221,40 @@ SelectionResult selectFeatures(const std::vector<StateTrajectory>& expert,
 ///        one (naming both indices), and "selection.manual: the list is empty" for no entries.
 std::vector<Monomial> parseManualTerms(const std::vector<std::string>& manual,
                                        const std::vector<std::string>& state_names, int dim);
+
+/// @brief The proper divisors of @p m (every monomial m' != m, degree >= 1, with m' | m), by
+///        degree then candidate order. E.g. x*y^2 -> x, y, x*y, y^2.
+std::vector<Monomial> monomialDivisors(const Monomial& m);
+
+/// @brief The proposed mode's terms: walk the candidates in @p order (best first) and take
+///        each unless RankingOptions rules it out (redundant with a chosen term, or, with
+///        heredity, its missing divisors do not fit in @p k); with heredity its missing divisors
+///        are taken first (lowest degree first). Stops at k terms.
+/// @param candidates all candidates (candidateMonomials() order)
+/// @param X          trajectory x candidate feature expectations (redundancy; may be empty
+///                   when max_correlation >= 1)
+/// @return candidate indices in the order taken
+std::vector<int> rankProposed(const std::vector<Monomial>& candidates, const std::vector<int>& order,
+                              const Eigen::Ref<const Eigen::MatrixXd>& X, const RankingOptions& options,
+                              std::size_t k);
+
+/// Per-state statistics of the selected terms used for the informed start and the IRL scale.
+struct TermStatistics {
+  Eigen::VectorXd expert_mean;      ///< per-state mean over the expert states
+  Eigen::VectorXd non_expert_mean;  ///< per-state mean over the non-expert states (empty if none)
+  Eigen::VectorXd pooled_std;       ///< std over expert and non-expert states together (>= 1e-6)
+};
+
+/// @brief Per-state feature statistics of @p features on raw trajectories (normalized with
+///        @p normalizer). @p non_expert may be empty.
+TermStatistics termStatistics(const FeatureEvaluator& features, const Normalizer& normalizer,
+                              const std::vector<StateTrajectory>& expert,
+                              const std::vector<StateTrajectory>& non_expert);
+
+/// @brief InitWeightsMode::Informed: theta_k = c (m_e,k - m_n,k) / v_k with the reward gap
+///        sum_k theta_k (m_e,k - m_n,k) = @p gap. All-zero differences give zero weights.
+/// @throw std::invalid_argument if the statistics have no non-expert mean.
+Eigen::VectorXd informedWeights(const TermStatistics& stats, double gap);
 
 /// @brief Indices of the @p k best candidates: higher @p scores first, ties by lower index.
 ///        With non-empty @p counts (stability) higher counts first, then higher score, then

@@ -21,6 +21,9 @@ struct SelectionRecord {
   ExpectationOptions expectation;    ///< how mu_e was computed
   std::size_t candidates_evaluated = 0;
   SelectionMode mode = SelectionMode::Proposed;  ///< how the terms were chosen (baselines)
+  /// Pooled per-state std of each term over expert and non-expert states (the IRL update's
+  /// per-feature scale); empty in files written before it existed (then no scaling).
+  Eigen::VectorXd feature_scale;
 };
 
 /// @brief Check sizes (scores and mu_e match the terms) and finiteness.

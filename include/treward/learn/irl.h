@@ -49,6 +49,22 @@ struct IrlConfig {
   /// uses per-state feature averages (what the paper's alpha = 0.05 is sized for); false
   /// uses the summed form as is.
   bool gradient_per_state = true;
+  /// Per-feature step scale: true divides g_k by s_k^2 (s = IrlInputs::feature_scale, the
+  /// pooled per-state std), a diagonal Newton step on the max-ent objective whose Hessian is
+  /// Cov[phi]; the step is then the same whatever units a feature has. Ignored without scales.
+  bool precondition = false;
+  /// Keep |theta_k| s_k <= weight_bound (reward per feature std); 0 = unbounded. With
+  /// feature scales only.
+  double weight_bound = 0.0;
+  /// Expert-state resets: probability that a SAC training episode starts from a random expert
+  /// state (IrlInputs::expert_states) instead of the task's reset; 0 = off. The rollouts that
+  /// estimate mu_a always use the task's own initial states.
+  double expert_reset_prob = 0.0;
+  /// Agent resets (warm-started SAC only): at iterations 1 + n * sac_reset_every (n >= 1) the
+  /// SAC agent is replaced by a fresh one that keeps the relabelled replay buffer
+  /// (SacTrainer::resetAgent), followed by sac_reset_updates updates on the buffer; 0 = off.
+  int sac_reset_every = 0;
+  long sac_reset_updates = 0;
   bool checkpoint_replay_buffer = true;  ///< resume continues with the same replay data
   /// States subsampled from the expert and from the learner's rollouts for the per-iteration
   /// Wasserstein distance (core::wassersteinSubsampled, W_1 in normalizer units); 0 = off.
@@ -71,6 +87,9 @@ struct IrlInputs {
   /// Expert demonstration states, one per row (optional: empty = no Wasserstein metric). They
   /// only measure progress; the update uses mu_e alone.
   RowMatrixXd expert_states;
+  /// Pooled per-state std of each term (selection's feature_scale); empty = no per-feature
+  /// scaling (IrlConfig::precondition and weight_bound are then ignored).
+  Eigen::VectorXd feature_scale;
 };
 
 /// One finished IRL iteration.
@@ -154,6 +173,13 @@ double irlLearningRate(const IrlConfig& cfg, int iteration);
 /// @param state     Adam moments, sized on first use
 Eigen::VectorXd irlUpdate(const Eigen::VectorXd& theta, const Eigen::VectorXd& grad, const IrlConfig& cfg,
                           int iteration, IrlUpdateState& state);
+
+/// @brief irlUpdate() with the per-feature scale @p feature_scale (empty = plain irlUpdate()):
+///        with cfg.precondition the gradient is divided by scale^2 first; with
+///        cfg.weight_bound > 0 the result is clipped to |theta_k| <= weight_bound / scale_k.
+Eigen::VectorXd irlScaledUpdate(const Eigen::VectorXd& theta, const Eigen::VectorXd& grad,
+                                const Eigen::VectorXd& feature_scale, const IrlConfig& cfg, int iteration,
+                                IrlUpdateState& state);
 
 /// @brief The IRL gradient: mu_e - mu_a, divided by @p expert_mean_length when
 ///        cfg.gradient_per_state.

@@ -3,6 +3,7 @@
 /// @brief Roll a policy out in a task: state trajectories and ground-truth returns.
 #include <cstdint>
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "treward/core/types.h"
@@ -28,5 +29,12 @@ using BatchPolicy = std::function<void(const Eigen::Ref<const RowMatrixXd>&, Row
 ///        @p seed_base + e (so results do not depend on env.size()).
 std::vector<Rollout> collectRollouts(sim::VecEnv& env, const BatchPolicy& policy, int episodes,
                                      uint64_t seed_base);
+
+/// @brief States of @p episodes episodes of uniformly random actions in @p task (seeded),
+///        stacked: what the authors' code fits its per-task clip box on ("random-action
+///        rollouts"). Episodes end at the health rule when @p terminate_when_unhealthy.
+/// @throw std::invalid_argument for an unknown task or episodes < 1.
+RowMatrixXd randomActionStates(const std::string& task, int episodes, uint64_t seed,
+                               bool terminate_when_unhealthy);
 
 }  // namespace treward::learn

@@ -71,6 +71,23 @@ class SacTrainer {
   ///        theta . phi(next state). @throw std::invalid_argument on a size mismatch.
   void setRewardWeights(const Eigen::VectorXd& theta);
 
+  /// @brief Expert-state resets ("IRL without RL", Swamy et al. 2023): from now on each
+  ///        training episode starts, with probability @p probability, from a random row of
+  ///        @p observations (the task's observation layout) instead of the normal reset. The
+  ///        coordinates the observation leaves out (x, and y for Ant) keep their reset value;
+  ///        the dynamics do not depend on them. Episodes in progress are not touched.
+  /// @throw std::invalid_argument if the columns differ from the task's observation size,
+  ///        there are no rows while probability > 0, or probability is outside [0, 1].
+  void setResetStates(RowMatrixXd observations, double probability);
+
+  /// @brief Replace the agent (actor, critics, temperature and their optimizers) by a fresh
+///        one seeded with @p seed, keeping the replay buffer, the environments and the counters,
+///        then run @p extra_updates gradient updates on the (relabelled) buffer. Against the
+///        primacy bias (Nikishin et al. 2022): an agent trained on early IRL rewards stays in
+///        the gait it found first; a fresh one relearns from all the data under the current
+///        reward.
+  void resetAgent(uint64_t seed, long extra_updates = 0);
+
   /// @brief Collect @p env_steps more transitions (and the matching updates).
   /// @param progress called about every @p progress_every_s seconds and at the end
   void train(long env_steps, const std::function<void(const TrainProgress&)>& progress = {},
@@ -108,6 +125,8 @@ class SacTrainer {
   std::vector<int> ep_len_;
   std::vector<EpisodeRecord> episodes_;
   double update_debt_ = 0;
+  RowMatrixXd reset_states_;   // expert observations for expert-state resets
+  double reset_prob_ = 0.0;
 };
 
 }  // namespace treward::learn
