@@ -1,9 +1,9 @@
 # IRL profile "standard": between quick and paper, at most 1e6 env steps per run (issue 11):
-# the quick recipe for longer, 30k + 94 x 5k = 500k env steps (1 % of the paper's 5e7), about
+# the quick recipe for longer, 30k + 74 x 5k = 400k env steps (0.8 % of the paper's 5e7), about
 # 35 minutes on one core of the 2-core machine. Measured in docs/irl.md and docs/RESULTS.md.
-description: at most 1e6 env steps (1e6 budget of issue 11): 500k env steps, the quick recipe for longer
+description: "at most 1e6 env steps (issue 11) - 400k env steps, the quick recipe for longer"
 irl:
-  iterations: 95
+  iterations: 75
   learning_rate: 0.2             # step in feature-std units (with precondition); per task below
   lr_decay: 0.99
   update: gradient               # gradient (paper's rule) | adam (authors' code)
@@ -31,7 +31,7 @@ sac:
   tau: 0.005
   learning_starts: 5000
   updates_per_transition: 0.5
-  buffer_capacity: 500000
+  buffer_capacity: 400000
   terminate_when_unhealthy: false
 tasks:
   half_cheetah: {irl: {learning_rate: 0.2, lr_decay: 0.99}}

@@ -342,7 +342,7 @@ Eigen::VectorXd GaussianKde::logDensity(const Eigen::Ref<const RowMatrixXd>& que
   return evaluate(aug, subsample_rel_error, nullptr);
 }
 
-Eigen::VectorXd GaussianKde::evaluateSymmetric() const {
+Eigen::VectorXd GaussianKde::symmetricKernelSums(const std::vector<int>* group) const {
   const Eigen::Index n = data_aug_.rows();
   const Eigen::Index B = kSymmetricBlock;
   const Eigen::Index nb = (n + B - 1) / B;
@@ -377,17 +377,28 @@ Eigen::VectorXd GaussianKde::evaluateSymmetric() const {
       sc.e.resize(ni, nj);
       sc.e.noalias() = sc.q * data_aug_.middleRows(j0, nj).transpose();
       expNonPositiveInPlace(sc.e.data(), static_cast<std::size_t>(sc.e.size()));
+      if (group) {  // leave each point's own group out
+        const std::vector<int>& g = *group;
+        for (Eigen::Index i = 0; i < ni; ++i)
+          for (Eigen::Index j = 0; j < nj; ++j)
+            if (g[static_cast<std::size_t>(i0 + i)] == g[static_cast<std::size_t>(j0 + j)]) sc.e(i, j) = 0.0;
+      }
       a.segment(i0, ni) += sc.e.rowwise().sum();
       if (i0 != j0) a.segment(j0, nj) += sc.e.colwise().sum().transpose();
     }
   });
   Eigen::VectorXd s = acc[0];
   for (std::size_t c = 1; c < chunks; ++c) s += acc[c];
-  Eigen::VectorXd out(n);
-  for (Eigen::Index i = 0; i < n; ++i) {
+  return s;
+}
+
+Eigen::VectorXd GaussianKde::evaluateSymmetric() const {
+  const Eigen::VectorXd s = symmetricKernelSums(nullptr);
+  Eigen::VectorXd out(s.size());
+  for (Eigen::Index i = 0; i < s.size(); ++i) {
     const double log_s = s[i] >= kSafeSum
                              ? std::log(s[i])
-                             : exactLogSums(data_aug_.row(i).data(), data_aug_, r).first;
+                             : exactLogSums(data_aug_.row(i).data(), data_aug_, rank_).first;
     out[i] = log_s + log_norm_;
   }
   return out;
@@ -421,43 +432,8 @@ Eigen::VectorXd GaussianKde::logDensityAtDataLeaveGroupOut(const std::vector<int
   for (const auto& [g, c] : group_size)
     if (c == n)
       throw std::invalid_argument("KDE: group " + std::to_string(g) + " holds every data point; nothing is left out");
-  const Eigen::Index B = kSymmetricBlock;
-  const Eigen::Index nb = (n + B - 1) / B;
-  std::vector<std::pair<Eigen::Index, Eigen::Index>> pairs;
-  for (Eigen::Index I = 0; I < nb; ++I)
-    for (Eigen::Index J = I; J < nb; ++J) pairs.emplace_back(I, J);
-  constexpr std::size_t kChunks = 16;  // fixed chunking: bitwise reproducible for any threads
-  const std::size_t chunks = std::min(kChunks, pairs.size());
-  const int threads = resolveThreads(options_.threads);
-  struct Scratch {
-    RowMatrixXd q, e;
-  };
-  std::vector<Scratch> scratch(static_cast<std::size_t>(threads));
-  std::vector<Eigen::VectorXd> acc(chunks, Eigen::VectorXd::Zero(n));
+  const Eigen::VectorXd sum = symmetricKernelSums(&group);
   const int r = rank_;
-  parallelFor(chunks, threads, [&](std::size_t c, int w) {
-    Scratch& sc = scratch[static_cast<std::size_t>(w)];
-    Eigen::VectorXd& a = acc[c];
-    const std::size_t p_begin = c * pairs.size() / chunks, p_end = (c + 1) * pairs.size() / chunks;
-    for (std::size_t p = p_begin; p < p_end; ++p) {
-      const Eigen::Index i0 = pairs[p].first * B, j0 = pairs[p].second * B;
-      const Eigen::Index ni = std::min(B, n - i0), nj = std::min(B, n - j0);
-      sc.q.resize(ni, r + 2);
-      sc.q.leftCols(r) = data_aug_.block(i0, 0, ni, r);
-      sc.q.col(r) = data_aug_.block(i0, r + 1, ni, 1);
-      sc.q.col(r + 1).setOnes();
-      sc.e.resize(ni, nj);
-      sc.e.noalias() = sc.q * data_aug_.middleRows(j0, nj).transpose();
-      expNonPositiveInPlace(sc.e.data(), static_cast<std::size_t>(sc.e.size()));
-      for (Eigen::Index i = 0; i < ni; ++i)
-        for (Eigen::Index j = 0; j < nj; ++j)
-          if (group[static_cast<std::size_t>(i0 + i)] == group[static_cast<std::size_t>(j0 + j)]) sc.e(i, j) = 0.0;
-      a.segment(i0, ni) += sc.e.rowwise().sum();
-      if (i0 != j0) a.segment(j0, nj) += sc.e.colwise().sum().transpose();
-    }
-  });
-  Eigen::VectorXd sum = acc[0];
-  for (std::size_t c = 1; c < chunks; ++c) sum += acc[c];
   // log_norm_ holds -log n; the left-out mean divides by n - n_g instead.
   const double log_n = std::log(static_cast<double>(n_ref_));
   Eigen::VectorXd out(n);

@@ -44,6 +44,27 @@ double trajectoryLogProbability(const Eigen::Ref<const Eigen::VectorXd>& state_l
   return y;
 }
 
+namespace {
+
+// [s_t, s_t+1] of every trajectory, stacked (trajectories in order): the points of P(s_t, s_t+1).
+RowMatrixXd consecutivePairs(const std::vector<StateTrajectory>& trajectories) {
+  const Eigen::Index d = trajectories.empty() ? 0 : trajectories[0].cols();
+  Eigen::Index n = 0;
+  for (const auto& t : trajectories) n += std::max<Eigen::Index>(t.rows() - 1, 0);
+  RowMatrixXd pairs(n, 2 * d);
+  Eigen::Index r = 0;
+  for (const auto& t : trajectories) {
+    const Eigen::Index m = t.rows() - 1;
+    if (m <= 0) continue;
+    pairs.block(r, 0, m, d) = t.topRows(m);
+    pairs.block(r, d, m, d) = t.bottomRows(m);
+    r += m;
+  }
+  return pairs;
+}
+
+}  // namespace
+
 PseudoLabels computePseudoLabels(const std::vector<StateTrajectory>& trajectories,
                                  const PseudoLabelOptions& options) {
   if (trajectories.empty()) throw std::invalid_argument("pseudo-labels: no trajectories");
@@ -93,15 +114,7 @@ PseudoLabels computePseudoLabels(const std::vector<StateTrajectory>& trajectorie
     const auto t0 = std::chrono::steady_clock::now();
     const std::clock_t c0 = std::clock();
     out.num_pairs = static_cast<std::size_t>(n_pairs);
-    RowMatrixXd pairs(n_pairs, 2 * d);
-    Eigen::Index r = 0;
-    for (const auto& tr : trajectories) {
-      const Eigen::Index m = tr.rows() - 1;
-      if (m <= 0) continue;
-      pairs.block(r, 0, m, d) = tr.topRows(m);
-      pairs.block(r, d, m, d) = tr.bottomRows(m);
-      r += m;
-    }
+    RowMatrixXd pairs = consecutivePairs(trajectories);
     KdeOptions ko = options.kde;
     ko.seed = options.kde.seed + 1;
     const GaussianKde kde(pairs, ko);
@@ -144,20 +157,6 @@ Eigen::VectorXd labelTrajectories(const std::vector<StateTrajectory>& reference,
                                   const PseudoLabelOptions& options) {
   if (reference.empty()) throw std::invalid_argument("labelTrajectories: no reference trajectories");
   const Eigen::Index d = reference[0].cols();
-  const auto pairsOf = [d](const std::vector<StateTrajectory>& trajs) {
-    Eigen::Index n = 0;
-    for (const auto& t : trajs) n += std::max<Eigen::Index>(t.rows() - 1, 0);
-    RowMatrixXd p(n, 2 * d);
-    Eigen::Index r = 0;
-    for (const auto& t : trajs) {
-      const Eigen::Index m = t.rows() - 1;
-      if (m <= 0) continue;
-      p.block(r, 0, m, d) = t.topRows(m);
-      p.block(r, d, m, d) = t.bottomRows(m);
-      r += m;
-    }
-    return p;
-  };
   for (std::size_t i = 0; i < queries.size(); ++i) {
     if (queries[i].cols() != d)
       throw std::invalid_argument("labelTrajectories: query trajectory " + std::to_string(i) + " has " +
@@ -172,8 +171,8 @@ Eigen::VectorXd labelTrajectories(const std::vector<StateTrajectory>& reference,
   if (options.mode == LabelMode::Joint) {
     KdeOptions ko = options.kde;
     ko.seed = options.kde.seed + 1;
-    const GaussianKde joint(pairsOf(reference), ko);
-    pair_ld = joint.logDensity(pairsOf(queries));
+    const GaussianKde joint(consecutivePairs(reference), ko);
+    pair_ld = joint.logDensity(consecutivePairs(queries));
   }
   Eigen::VectorXd out(static_cast<Eigen::Index>(queries.size()));
   Eigen::Index s0 = 0, p0 = 0;

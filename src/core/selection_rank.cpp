@@ -121,7 +121,11 @@ TermStatistics termStatistics(const FeatureEvaluator& features, const Normalizer
   if (nn > 0) st.non_expert_mean = sn / nn;
   const Eigen::VectorXd mean = (se + sn) / (ne + nn);
   const Eigen::VectorXd var = ((qe + qn) / (ne + nn)).array() - mean.array().square();
-  st.pooled_std = var.cwiseMax(0.0).cwiseSqrt().cwiseMax(1e-6);
+  // Floor: a term (nearly) constant on all the data would otherwise get an unbounded
+  // preconditioned step the first time a learner moves it.
+  st.pooled_std = var.cwiseMax(0.0).cwiseSqrt();
+  const double floor = std::max(1e-9, 1e-3 * st.pooled_std.maxCoeff());
+  st.pooled_std = st.pooled_std.cwiseMax(floor);
   return st;
 }
 

@@ -401,12 +401,21 @@ TEST(SelectionConfig, ShippedTaskFiles) {
     const SelectionConfig c = SelectionConfig::fromTaskFile(path);
     EXPECT_EQ(c.num_features, t.k) << t.task;
     EXPECT_EQ(c.max_degree, 3) << t.task;
-    // everything else is the paper's default; the manual list (mode: manual only) parses
+    // everything else is the paper's default, except HalfCheetah's issue-11 levers (the
+    // measured best on its demo, docs/irl.md); the manual list (mode: manual only) parses
     EXPECT_EQ(c.mode, SelectionMode::Proposed) << t.task;
     SelectionConfig expected;
     expected.num_features = t.k;
     expected.manual = c.manual;
     expected.stability.threshold = c.stability.threshold;
+    if (std::string(t.task) == "half_cheetah") {
+      expected.normalizer = NormalizerKind::Box;
+      expected.box_margin = 1.5;
+      expected.ranking.heredity = true;
+      expected.label_mode = LabelMode::Marginal;
+      expected.init_weights = InitWeightsMode::Informed;
+      expected.init_gap = 2.0;
+    }
     EXPECT_EQ(c.toYaml(), expected.toYaml()) << t.task;
     const auto names = loadTaskStateNames(path);
     EXPECT_EQ(names.size(), t.dim) << t.task;

@@ -3,9 +3,12 @@
 // independent typicality (mean log-density of a trajectory's states under an isotropic KDE of
 // the *other* trajectories, brute force here), and the label formula must rank the expert
 // trajectories above the non-expert ones when both are scored on equal footing (experts
-// leave-one-out, non-experts under the experts' KDE).
+// leave-one-out, non-experts under the experts' KDE). Also: node path parameters resolve
+// relative paths against the directory roslaunch was started from.
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
 #include <numeric>
 #include <string>
 #include <vector>
@@ -15,6 +18,7 @@
 
 #include "treward/core/pseudo_labels.h"
 #include "treward/core/selection.h"
+#include "treward/ros/paths.h"
 #include "treward/ros/selection_pipeline.h"
 
 namespace {
@@ -106,6 +110,24 @@ TEST(DemoLabels, ShippedConfigLabelsPointTheRightWay) {
   const double auc = above / static_cast<double>(le.size() * ln.size());
   std::printf("[demo labels] P(expert label > non-expert label) = %.3f\n", auc);
   EXPECT_GE(auc, 0.95);
+}
+
+// Path parameters: roslaunch runs nodes in ~/.ros, so `bag:=demo.bag` must mean the directory
+// roslaunch was started from, which it passes on as PWD.
+TEST(Paths, RelativeParametersMeanTheLaunchDirectory) {
+  const char* old_pwd = std::getenv("PWD");
+  const std::string keep = old_pwd ? old_pwd : "";
+  ::setenv("PWD", "/tmp", 1);
+  EXPECT_EQ(rospath::resolveUserPath("demo.bag"), "/tmp/demo.bag");
+  EXPECT_EQ(rospath::resolveUserPath("runs/../data/demo.bag"), "/tmp/data/demo.bag");
+  EXPECT_EQ(rospath::resolveUserPath("/abs/demo.bag"), "/abs/demo.bag");
+  EXPECT_EQ(rospath::resolveUserPath(""), "");
+  ::setenv("HOME", "/home/me", 1);
+  EXPECT_EQ(rospath::resolveUserPath("~/demo.bag"), "/home/me/demo.bag");
+  ::setenv("PWD", "relative/nonsense", 1);  // not an absolute directory: the working directory
+  const std::string cwd = std::filesystem::current_path().string();
+  EXPECT_EQ(rospath::resolveUserPath("demo.bag"), (std::filesystem::path(cwd) / "demo.bag").string());
+  if (old_pwd) ::setenv("PWD", keep.c_str(), 1);
 }
 
 }  // namespace

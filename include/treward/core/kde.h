@@ -157,6 +157,9 @@ class GaussianKde {
   Eigen::VectorXd evaluate(const Eigen::Ref<const RowMatrixXd>& query_aug,
                            Eigen::VectorXd* rel_error, const Eigen::Index* self_pos) const;
   Eigen::VectorXd evaluateSymmetric() const;
+  // sum_j exp(-|y_i - y_j|^2 / 2) at every data point over all data points (group: only those
+  // of another group), each pair computed once
+  Eigen::VectorXd symmetricKernelSums(const std::vector<int>* group) const;
 
   KdeOptions options_;
   int dim_ = 0;

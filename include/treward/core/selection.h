@@ -242,7 +242,8 @@ std::vector<int> rankProposed(const std::vector<Monomial>& candidates, const std
 struct TermStatistics {
   Eigen::VectorXd expert_mean;      ///< per-state mean over the expert states
   Eigen::VectorXd non_expert_mean;  ///< per-state mean over the non-expert states (empty if none)
-  Eigen::VectorXd pooled_std;       ///< std over expert and non-expert states together (>= 1e-6)
+  /// std over expert and non-expert states together, floored at 1e-3 x the largest term's
+  Eigen::VectorXd pooled_std;
 };
 
 /// @brief Per-state feature statistics of @p features on raw trajectories (normalized with
