@@ -189,12 +189,16 @@ struct SelectionResult {
 /// @brief The whole selection from trajectories and a config.
 ///
 /// Steps: validate; candidates = candidateMonomials(d, max_degree); normalizer fitted on all
-/// expert states; pseudo-labels of the expert trajectories from KDEs fitted on all (normalized)
-/// expert states / pairs; optional outlier drop; non-expert rows labelled with noise; X of all
-/// rows; F-test per candidate; the terms by cfg.mode: proposed = top k by F (ties: lower
-/// candidate index) or, with stability, by fold count (ties: higher F, then lower index);
-/// linear = z_0..z_{d-1}; random = k candidates drawn without replacement, in candidate order;
-/// manual = cfg.manual in the listed order; RewardModel with initial weights; mu_e.
+/// expert states (box: the configured box, or one fitted on expert + non-expert states with
+/// box_margin); pseudo-labels of the expert trajectories from KDEs fitted on all (normalized)
+/// expert states / pairs (optionally leave-one-trajectory-out); optional outlier drop;
+/// non-expert rows labelled with noise; X of all rows; F-test per candidate; the terms by
+/// cfg.mode: proposed = top k by F (ties: lower candidate index) or, with stability, by fold
+/// count (ties: higher F, then lower index), filtered by rankProposed() when heredity or
+/// redundancy is on; linear = z_0..z_{d-1}; random = k candidates drawn without replacement,
+/// in candidate order; manual = cfg.manual in the listed order; per-term statistics
+/// (termStatistics(): feature_scale, and informedWeights() for init_weights: informed);
+/// RewardModel with initial weights; mu_e.
 ///
 /// @param expert       expert trajectories of raw states (T_i x d each), at least 3
 /// @param non_expert   non-expert trajectories (may be empty), same d
