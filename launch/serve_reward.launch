@@ -5,7 +5,7 @@
   <arg name="model" default="$(find treward)/config/examples/half_cheetah_reward.yaml"
        doc="reward model YAML (treward save format)"/>
   <arg name="state_topic" default="state" doc="treward/State topic to evaluate"/>
-  <arg name="model_topic" default="reward_model" doc="latched RewardModel topic of a learner (newer revisions replace the model)"/>
+  <arg name="model_topic" default="reward_model" doc="latched RewardModel topic of a learner (the newest valid model by header stamp replaces the served one)"/>
   <node pkg="treward" type="reward_server" name="reward_server" output="screen">
     <param name="model_file" value="$(arg model)"/>
     <param name="state_topic" value="$(arg state_topic)"/>

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <stdexcept>
@@ -60,22 +61,35 @@ double Monomial::evaluate(const double* z) const {
 }
 
 void validateMonomial(const Monomial& m, int dim) {
-  if (m.index.empty()) throw std::invalid_argument("monomial has no factors");
+  if (m.index.empty()) throw ModelPartError(-1, "index", "index[] is empty (no factors)");
   if (m.index.size() != m.power.size())
-    throw std::invalid_argument("monomial has " + std::to_string(m.index.size()) +
-                                " indices but " + std::to_string(m.power.size()) + " powers");
+    throw ModelPartError(-1, "power", "index[] has " + std::to_string(m.index.size()) +
+                                          " entries but power[] has " +
+                                          std::to_string(m.power.size()));
+  int degree = 0;
   for (std::size_t j = 0; j < m.index.size(); ++j) {
+    const std::string ij = "index[" + std::to_string(j) + "]";
+    const std::string pj = "power[" + std::to_string(j) + "]";
     if (m.index[j] >= dim)
-      throw std::invalid_argument("index[" + std::to_string(j) + "] = " +
-                                  std::to_string(m.index[j]) + " is out of range for " +
-                                  std::to_string(dim) + " state dimensions");
-    if (m.power[j] < 1)
-      throw std::invalid_argument("power[" + std::to_string(j) + "] = " +
-                                  std::to_string(m.power[j]) + " must be >= 1");
-    if (j > 0 && m.index[j] <= m.index[j - 1])
-      throw std::invalid_argument("index[] must be strictly increasing (index[" +
-                                  std::to_string(j) + "] = " + std::to_string(m.index[j]) + ")");
+      throw ModelPartError(-1, ij, ij + " = " + std::to_string(m.index[j]) +
+                                       " is out of range for " + std::to_string(dim) +
+                                       " state dimensions");
+    if (j > 0 && m.index[j] == m.index[j - 1])
+      throw ModelPartError(-1, ij, ij + " = " + std::to_string(m.index[j]) +
+                                       " repeats index[" + std::to_string(j - 1) +
+                                       "] (give each index once, with its total power)");
+    if (j > 0 && m.index[j] < m.index[j - 1])
+      throw ModelPartError(-1, ij, "index[] must be strictly increasing (" + ij + " = " +
+                                       std::to_string(m.index[j]) + " after " +
+                                       std::to_string(m.index[j - 1]) + ")");
+    if (m.power[j] < 1 || m.power[j] > kMaxMonomialPower)
+      throw ModelPartError(-1, pj, pj + " = " + std::to_string(m.power[j]) +
+                                       " is out of range 1.." + std::to_string(kMaxMonomialPower));
+    degree += m.power[j];
   }
+  if (degree > kMaxMonomialDegree)
+    throw ModelPartError(-1, "power", "total degree " + std::to_string(degree) +
+                                          " is larger than " + std::to_string(kMaxMonomialDegree));
 }
 
 std::vector<std::string> defaultStateNames(int dim) {
@@ -92,12 +106,35 @@ std::string trim(const std::string& s) {
   return out;
 }
 
+// The decimal number @p digits (digits only, non-empty), or @p max + 1 when it is larger than
+// @p max (no overflow, whatever its length).
+long boundedNumber(const std::string& digits, long max) {
+  long v = 0;
+  for (char c : digits) {
+    v = 10 * v + (c - '0');
+    if (v > max) return max + 1;
+  }
+  return v;
+}
+
+bool allDigits(const std::string& s) {
+  return !s.empty() &&
+         std::all_of(s.begin(), s.end(), [](char c) { return std::isdigit(static_cast<unsigned char>(c)); });
+}
+
+// Largest s<i> index: Monomial stores indices as uint16.
+constexpr long kMaxParsedIndex = 65535;
+
 bool parseIndexName(const std::string& tok, int& idx) {
   // "s12" or "z12"
   if (tok.size() < 2 || (tok[0] != 's' && tok[0] != 'z')) return false;
-  for (std::size_t i = 1; i < tok.size(); ++i)
-    if (!std::isdigit(static_cast<unsigned char>(tok[i]))) return false;
-  idx = std::stoi(tok.substr(1));
+  const std::string digits = tok.substr(1);
+  if (!allDigits(digits)) return false;
+  const long v = boundedNumber(digits, kMaxParsedIndex);
+  if (v > kMaxParsedIndex)
+    throw std::invalid_argument("index " + digits + " in '" + tok + "' is too large (at most " +
+                                std::to_string(kMaxParsedIndex) + ")");
+  idx = static_cast<int>(v);
   return true;
 }
 }  // namespace
@@ -118,11 +155,16 @@ Monomial parseMonomial(const std::string& text, const std::vector<std::string>& 
     if (caret != std::string::npos) {
       base = part.substr(0, caret);
       const std::string e = part.substr(caret + 1);
-      if (e.empty() || !std::all_of(e.begin(), e.end(), [](char c) { return std::isdigit(c); }))
+      if (!allDigits(e))
         throw std::invalid_argument("malformed exponent in '" + part + "' of '" + text + "'");
-      pw = std::stoi(e);
-      if (pw < 1 || pw > 64)
-        throw std::invalid_argument("exponent in '" + part + "' must be between 1 and 64");
+      const long v = boundedNumber(e, kMaxMonomialPower);
+      if (v > kMaxMonomialPower)
+        throw std::invalid_argument("exponent " + e + " in '" + part + "' is too large (at most " +
+                                    std::to_string(kMaxMonomialPower) + ")");
+      pw = static_cast<int>(v);
+      if (pw < 1)
+        throw std::invalid_argument("exponent in '" + part + "' must be between 1 and " +
+                                    std::to_string(kMaxMonomialPower));
     }
     int idx = -1;
     const auto it = std::find(names.begin(), names.end(), base);
@@ -138,6 +180,9 @@ Monomial parseMonomial(const std::string& text, const std::vector<std::string>& 
       throw std::invalid_argument("unknown state name '" + base + "' in '" + text +
                                   "' (known: " + known + ", or s<i>)");
     }
+    if (static_cast<int>(factors.size()) + pw > kMaxMonomialDegree)
+      throw std::invalid_argument("degree of '" + text + "' is larger than " +
+                                  std::to_string(kMaxMonomialDegree));
     for (int p = 0; p < pw; ++p) factors.push_back(idx);
     if (end == t.size()) break;
     start = end + 1;
@@ -146,11 +191,13 @@ Monomial parseMonomial(const std::string& text, const std::vector<std::string>& 
 }
 
 std::size_t candidateCount(int dim, int max_degree) {
-  // sum_{k=1..D} C(dim + k - 1, k)
+  // sum_{k=1..D} C(dim + k - 1, k), saturated: callers compare it with a limit
+  constexpr std::size_t kMax = std::numeric_limits<std::size_t>::max();
   std::size_t total = 0;
   for (int k = 1; k <= max_degree; ++k) {
     double c = 1.0;
     for (int i = 1; i <= k; ++i) c = c * (dim + i - 1) / i;
+    if (!(c < 9.0e18) || total > kMax - static_cast<std::size_t>(std::llround(c))) return kMax;
     total += static_cast<std::size_t>(std::llround(c));
   }
   return total;
@@ -158,6 +205,13 @@ std::size_t candidateCount(int dim, int max_degree) {
 
 std::vector<Monomial> candidateMonomials(int dim, int max_degree) {
   if (dim < 1) throw std::invalid_argument("candidate monomials need dim >= 1");
+  // Bound the dimension, not only the count: see kMaxSelectionDim (d x d KDE covariances).
+  if (dim > kMaxSelectionDim)
+    throw std::invalid_argument("feature selection supports at most " +
+                                std::to_string(kMaxSelectionDim) + " state dimensions, got " +
+                                std::to_string(dim) +
+                                " (its KDEs hold a dense d x d covariance; select on a subset "
+                                "of the state)");
   if (max_degree < 1) throw std::invalid_argument("candidate monomials need max_degree >= 1");
   std::vector<Monomial> out;
   out.reserve(candidateCount(dim, max_degree));
@@ -186,8 +240,8 @@ FeatureEvaluator::FeatureEvaluator(const std::vector<Monomial>& monomials, int d
   for (std::size_t k = 0; k < monomials.size(); ++k) {
     try {
       validateMonomial(monomials[k], dim);
-    } catch (const std::invalid_argument& e) {
-      throw std::invalid_argument("term " + std::to_string(k) + ": " + e.what());
+    } catch (const ModelPartError& e) {
+      throw ModelPartError(static_cast<int>(k), e.field(), "term " + std::to_string(k) + ": " + e.what());
     }
     int node = -1;
     for (int var : monomials[k].factors()) {

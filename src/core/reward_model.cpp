@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <iomanip>
+#include <map>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -12,36 +13,83 @@
 
 namespace treward::core {
 
+void validateRewardModelParts(const std::vector<std::string>& state_names,
+                              const Normalizer& normalizer, const std::vector<Monomial>& monomials,
+                              const Eigen::VectorXd& weights,
+                              const std::vector<std::string>& term_exprs) {
+  const int d = normalizer.dim();
+  if (d < 1 || d > kMaxRewardStateDim)
+    throw ModelPartError(-1, "normalizer", "state dimension " + std::to_string(d) +
+                                               " is out of range 1.." +
+                                               std::to_string(kMaxRewardStateDim));
+  if (!state_names.empty() && static_cast<int>(state_names.size()) != d)
+    throw ModelPartError(-1, "state_names", std::to_string(state_names.size()) +
+                                                " state names for " + std::to_string(d) +
+                                                " state dimensions");
+  const std::vector<std::string> names = state_names.empty() ? defaultStateNames(d) : state_names;
+  std::set<std::string> seen;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const std::string field = "state_names[" + std::to_string(i) + "]";
+    const std::string& n = names[i];
+    if (n.empty()) throw ModelPartError(-1, field, field + " is empty");
+    if (n.find_first_of("*^+- \t") != std::string::npos)
+      throw ModelPartError(-1, field, field + " = '" + n + "' contains one of '*^+- '");
+    if (!seen.insert(n).second)
+      throw ModelPartError(-1, field, "state name '" + n + "' is repeated");
+  }
+  if (weights.size() != static_cast<Eigen::Index>(monomials.size()))
+    throw ModelPartError(-1, "weights", std::to_string(weights.size()) + " weights for " +
+                                            std::to_string(monomials.size()) + " terms");
+  if (!term_exprs.empty() && term_exprs.size() != monomials.size())
+    throw ModelPartError(-1, "expr", std::to_string(term_exprs.size()) + " expressions for " +
+                                         std::to_string(monomials.size()) + " terms");
+  std::map<std::pair<std::vector<uint16_t>, std::vector<uint16_t>>, std::size_t> first;
+  for (std::size_t k = 0; k < monomials.size(); ++k) {
+    const Monomial& m = monomials[k];
+    const int t = static_cast<int>(k);
+    const std::string given = term_exprs.empty() ? std::string() : term_exprs[k];
+    // The term as its sender wrote it, else as index/power read (only when they pair up).
+    const std::string shown = !given.empty() ? given
+                              : m.index.size() == m.power.size() ? m.expr(names)
+                                                                 : std::string();
+    const std::string brief = shown.size() > 80 ? shown.substr(0, 77) + "..." : shown;
+    const std::string term = "term " + std::to_string(k) + (brief.empty() ? "" : " (" + brief + ")");
+    try {
+      validateMonomial(m, d);
+    } catch (const ModelPartError& e) {
+      throw ModelPartError(t, e.field(), term + ": " + e.what());
+    }
+    if (!std::isfinite(weights[static_cast<Eigen::Index>(k)]))
+      throw ModelPartError(t, "weight", term + ": weight is not finite");
+    if (!given.empty()) {
+      Monomial parsed;
+      try {
+        parsed = parseMonomial(given, names);
+      } catch (const std::invalid_argument& e) {
+        throw ModelPartError(t, "expr", term + ": expr does not parse: " + e.what());
+      }
+      if (parsed != m)
+        throw ModelPartError(t, "expr", term + ": expr '" + given +
+                                            "' does not match index/power (" + m.expr(names) + ")");
+    }
+    const auto [it, inserted] = first.emplace(std::make_pair(m.index, m.power), k);
+    if (!inserted)
+      throw ModelPartError(t, "", term + " is repeated (same monomial as term " +
+                                      std::to_string(it->second) + ")");
+  }
+}
+
 RewardModel::RewardModel(std::string task, std::vector<std::string> state_names,
                          Normalizer normalizer, std::vector<Monomial> monomials,
-                         Eigen::VectorXd weights)
+                         Eigen::VectorXd weights, const std::vector<std::string>& term_exprs)
     : task_(std::move(task)),
       state_names_(std::move(state_names)),
       normalizer_(std::move(normalizer)),
       monomials_(std::move(monomials)) {
-  const int d = normalizer_.dim();
-  if (d < 1) throw std::invalid_argument("reward model: state dimension must be >= 1");
-  if (state_names_.empty()) state_names_ = defaultStateNames(d);
-  if (static_cast<int>(state_names_.size()) != d)
-    throw std::invalid_argument("reward model: " + std::to_string(state_names_.size()) +
-                                " state names for " + std::to_string(d) + " state dimensions");
-  std::set<std::string> seen;
-  for (std::size_t i = 0; i < state_names_.size(); ++i) {
-    const std::string& n = state_names_[i];
-    if (n.empty()) throw std::invalid_argument("reward model: state_names[" + std::to_string(i) + "] is empty");
-    if (n.find_first_of("*^+- \t") != std::string::npos)
-      throw std::invalid_argument("reward model: state_names[" + std::to_string(i) + "] = '" + n +
-                                  "' contains one of '*^+- '");
-    if (!seen.insert(n).second)
-      throw std::invalid_argument("reward model: state name '" + n + "' is repeated");
-  }
-  evaluator_ = FeatureEvaluator(monomials_, d);  // validates every monomial
-  std::set<std::pair<std::vector<uint16_t>, std::vector<uint16_t>>> uniq;
-  for (std::size_t k = 0; k < monomials_.size(); ++k)
-    if (!uniq.insert({monomials_[k].index, monomials_[k].power}).second)
-      throw std::invalid_argument("reward model: term " + std::to_string(k) + " (" +
-                                  monomials_[k].expr(state_names_) + ") is repeated");
-  setWeights(weights);
+  validateRewardModelParts(state_names_, normalizer_, monomials_, weights, term_exprs);
+  if (state_names_.empty()) state_names_ = defaultStateNames(normalizer_.dim());
+  evaluator_ = FeatureEvaluator(monomials_, normalizer_.dim());
+  weights_ = std::move(weights);
 }
 
 void RewardModel::setWeights(const Eigen::VectorXd& weights) {
@@ -341,6 +389,7 @@ RewardModel rewardModelFromYaml(const std::string& text, const std::string& sour
     if (!terms) fail(source + ": terms", "missing");
     if (!terms.IsSequence()) fail(source + ": terms", "expected a list of terms");
     std::vector<Monomial> monos;
+    std::vector<std::string> exprs;  // checked against index/power by validateRewardModelParts()
     Eigen::VectorXd w(static_cast<Eigen::Index>(terms.size()));
     for (std::size_t k = 0; k < terms.size(); ++k) {
       const std::string where = source + ": terms[" + std::to_string(k) + "]";
@@ -349,6 +398,7 @@ RewardModel rewardModelFromYaml(const std::string& text, const std::string& sour
       if (!t["weight"]) fail(where + ".weight", "missing");
       w[static_cast<Eigen::Index>(k)] = finiteNumber(t["weight"], where + ".weight");
       Monomial m;
+      std::string expr;
       if (t["index"] || t["power"]) {
         if (!t["index"] || !t["index"].IsSequence()) fail(where + ".index", "missing or not a list");
         if (!t["power"] || !t["power"].IsSequence()) fail(where + ".power", "missing or not a list");
@@ -361,26 +411,15 @@ RewardModel rewardModelFromYaml(const std::string& text, const std::string& sour
           const std::string wp = where + ".power[" + std::to_string(j) + "]";
           const long i = integer(t["index"][j], wi);
           const long p = integer(t["power"][j], wp);
-          if (i < 0 || i >= d)
+          // Only what the uint16 fields can hold; the ranges are validateRewardModelParts()'s.
+          if (i < 0 || i > 65535)
             fail(wi, std::to_string(i) + " is out of range for " + std::to_string(d) + " state dimensions");
-          if (p < 1) fail(wp, std::to_string(p) + " must be >= 1");
-          if (p > 64) fail(wp, std::to_string(p) + " is larger than 64");
-          if (!m.index.empty() && i <= m.index.back())
-            fail(wi, "indices must be strictly increasing");
+          if (p < 0 || p > 65535)
+            fail(wp, std::to_string(p) + " is out of range 1.." + std::to_string(kMaxMonomialPower));
           m.index.push_back(static_cast<uint16_t>(i));
           m.power.push_back(static_cast<uint16_t>(p));
         }
-        if (t["expr"]) {
-          Monomial from_expr;
-          try {
-            from_expr = parseMonomial(t["expr"].as<std::string>(), names);
-          } catch (const std::invalid_argument& e) {
-            fail(where + ".expr", e.what());
-          }
-          if (from_expr != m)
-            fail(where + ".expr", "'" + t["expr"].as<std::string>() + "' does not match index/power (" +
-                                      m.expr(names) + ")");
-        }
+        if (t["expr"]) expr = t["expr"].as<std::string>();
       } else if (t["expr"]) {
         try {
           m = parseMonomial(t["expr"].as<std::string>(), names);
@@ -391,13 +430,19 @@ RewardModel rewardModelFromYaml(const std::string& text, const std::string& sour
         fail(where, "needs index and power (or expr)");
       }
       monos.push_back(m);
+      exprs.push_back(expr);
     }
     RewardModel model;
     try {
       const auto as_vec = [](const std::vector<double>& v) {
         return Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size())));
       };
-      model = RewardModel(task, names, Normalizer(as_vec(off), as_vec(sc), as_vec(lo), as_vec(hi)), monos, w);
+      model = RewardModel(task, names, Normalizer(as_vec(off), as_vec(sc), as_vec(lo), as_vec(hi)), monos, w,
+                          exprs);
+    } catch (const ModelPartError& e) {  // point at the place in the file
+      std::string at = e.field();
+      if (e.term() >= 0) at = "terms[" + std::to_string(e.term()) + "]" + (at.empty() ? "" : "." + at);
+      fail(at.empty() ? source : source + ": " + at, e.what());
     } catch (const std::invalid_argument& e) {
       fail(source, e.what());
     }

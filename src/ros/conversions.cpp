@@ -35,14 +35,6 @@ treward::RewardModel toMsg(const core::RewardModel& model) {
 }
 
 core::RewardModel fromMsg(const treward::RewardModel& msg) {
-  if (msg.state_offset.empty())
-    throw std::invalid_argument("RewardModel.state_offset is empty");
-  if (msg.state_offset.size() != msg.state_scale.size())
-    throw std::invalid_argument("RewardModel.state_offset has " +
-                                std::to_string(msg.state_offset.size()) +
-                                " values but state_scale has " +
-                                std::to_string(msg.state_scale.size()));
-  const Eigen::Index d = static_cast<Eigen::Index>(msg.state_offset.size());
   core::Normalizer norm;
   try {
     const auto vec = [](const std::vector<double>& v) {
@@ -53,21 +45,21 @@ core::RewardModel fromMsg(const treward::RewardModel& msg) {
     throw std::invalid_argument(std::string("RewardModel ") + e.what());
   }
   std::vector<core::Monomial> monos;
+  std::vector<std::string> exprs;
   Eigen::VectorXd w(static_cast<Eigen::Index>(msg.terms.size()));
   for (std::size_t k = 0; k < msg.terms.size(); ++k) {
     const auto& t = msg.terms[k];
-    if (t.index.size() != t.power.size())
-      throw std::invalid_argument("RewardModel.terms[" + std::to_string(k) + "]: index has " +
-                                  std::to_string(t.index.size()) + " entries but power has " +
-                                  std::to_string(t.power.size()));
     core::Monomial m;
     m.index = t.index;
     m.power = t.power;
-    monos.push_back(m);
+    monos.push_back(std::move(m));
+    exprs.push_back(t.expr);
     w[static_cast<Eigen::Index>(k)] = t.weight;
   }
   try {
-    core::RewardModel model(msg.task, msg.state_names, norm, monos, w);
+    // Every check of the model (and of each term's expr against its index/power) is
+    // core::validateRewardModelParts(), run by the constructor.
+    core::RewardModel model(msg.task, msg.state_names, norm, monos, w, exprs);
     model.setRevision(msg.revision);
     return model;
   } catch (const std::invalid_argument& e) {

@@ -1,6 +1,7 @@
 #include "treward/ros/reward_server.h"
 
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "treward/ros/conversions.h"
@@ -81,21 +82,38 @@ void RewardServer::onState(const treward::State::ConstPtr& msg) {
   reward_pub_.publish(reward_msg_);
 }
 
+namespace {
+std::string stampText(const ros::Time& t) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%u.%09u", t.sec, t.nsec);
+  return buf;
+}
+}  // namespace
+
 void RewardServer::onModel(const treward::RewardModel::ConstPtr& msg) {
-  if (learner_revision_ && msg->revision <= *learner_revision_) {
-    ROS_INFO("reward_server: ignoring RewardModel revision %u on %s (already have %u)",
-             msg->revision, model_sub_.getTopic().c_str(), *learner_revision_);
+  // The topic is the trust boundary: the newest valid model on it wins, newest by header stamp
+  // (zero = time of receipt); revision is informational (a restarted learner counts from 0).
+  const bool unstamped = msg->header.stamp.isZero();
+  const ros::Time stamp = unstamped ? ros::Time::now() : msg->header.stamp;
+  // Equal stamps are a re-delivery (a latched model after a reconnect): ignoring it keeps an
+  // amendment made since.
+  if (last_topic_stamp_ && stamp <= *last_topic_stamp_) {
+    ROS_INFO("reward_server: ignoring RewardModel (revision %u) on %s: its stamp %s is not newer "
+             "than the last accepted one, %s",
+             msg->revision, model_sub_.getTopic().c_str(), stampText(stamp).c_str(),
+             stampText(*last_topic_stamp_).c_str());
     return;
   }
   try {
     core::RewardModel m = msgconv::fromMsg(*msg);
-    learner_revision_ = msg->revision;
-    serve(std::move(m), "RewardModel revision " + std::to_string(msg->revision) + " from " +
-                            model_sub_.getTopic());
+    last_topic_stamp_ = stamp;
+    serve(std::move(m), "RewardModel (revision " + std::to_string(msg->revision) + ", stamp " +
+                            stampText(stamp) + (unstamped ? " (unstamped: time of receipt)" : "") +
+                            ") from " + model_sub_.getTopic());
   } catch (const std::exception& e) {
-    ROS_ERROR("reward_server: rejected RewardModel revision %u on %s: %s (the served model is "
-              "unchanged)",
-              msg->revision, model_sub_.getTopic().c_str(), e.what());
+    ROS_ERROR("reward_server: rejected RewardModel (revision %u, stamp %s) on %s: %s (the served "
+              "model is unchanged)",
+              msg->revision, stampText(stamp).c_str(), model_sub_.getTopic().c_str(), e.what());
   }
 }
 

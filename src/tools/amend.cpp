@@ -45,8 +45,12 @@ int run(int argc, char** argv) {
     throw std::invalid_argument("give --scale F or --weight W (exactly one)");
   core::RewardModel model = core::loadRewardModelYaml(in);
   core::Amendment req;
-  if (isIndex(term))
+  if (isIndex(term)) {
+    if (std::stoul(term) >= static_cast<unsigned long>(model.numTerms()))  // isIndex: <= 9 digits
+      throw std::invalid_argument("--term " + term + ": the model has " + std::to_string(model.numTerms()) +
+                                  " terms (give an index below that, or the term's monomial)");
     req.index = {static_cast<uint32_t>(std::stoul(term))};
+  }
   else
     req.expr = {term};
   if (a.has("scale"))

@@ -1,7 +1,11 @@
-// rostest of the reward_server node: /reward values, amendment, bad calls, model replacement.
+// rostest of the reward_server node: /reward values, amendment, bad calls, model replacement,
+// the update rule of the followed model topic (newest valid model by header stamp wins).
 #include <cmath>
 #include <cstdio>
+#include <functional>
+#include <limits>
 #include <mutex>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -21,6 +25,33 @@ namespace {
 double toyReward(const std::vector<double>& s, const std::vector<double>& w) {
   const double z0 = (s[0] - 1.0) / 2.0, z1 = s[1], z2 = (s[2] + 1.0) / 0.5;
   return w[0] * z0 + w[1] * z1 * z2 * z2 + w[2] * z0 * z0;
+}
+
+// Independent computation of R(s) for an unclipped RewardModel message.
+double msgReward(const treward::RewardModel& m, const std::vector<double>& s) {
+  double r = 0.0;
+  for (const auto& t : m.terms) {
+    double v = t.weight;
+    for (std::size_t j = 0; j < t.index.size(); ++j) {
+      const double z = (s[t.index[j]] - m.state_offset[t.index[j]]) / m.state_scale[t.index[j]];
+      v *= std::pow(z, t.power[j]);
+    }
+    r += v;
+  }
+  return r;
+}
+
+// A one-term model on the fixture's state (x, vx, theta): weight * z[index]^power.
+treward::RewardModel oneTermModel(const treward::RewardModel& base, uint16_t index, uint16_t power,
+                                  double weight, const std::string& expr) {
+  treward::RewardModel m = base;
+  m.terms.resize(1);
+  m.terms[0].index = {index};
+  m.terms[0].power = {power};
+  m.terms[0].weight = weight;
+  m.terms[0].expr = expr;
+  m.expression.clear();
+  return m;
 }
 
 class RewardServerTest : public ::testing::Test {
@@ -79,6 +110,32 @@ class RewardServerTest : public ::testing::Test {
     std::vector<double> w;
     for (const auto& t : g.response.model.terms) w.push_back(t.weight);
     return w;
+  }
+
+  treward::RewardModel served() {
+    treward::GetRewardModel g;
+    EXPECT_TRUE(get_.call(g));
+    return g.response.model;
+  }
+
+  /// Poll get_reward_model until @p done holds for the served model; false on timeout.
+  bool waitServed(const std::function<bool(const treward::RewardModel&)>& done,
+                  treward::RewardModel& out, double timeout = 5.0) {
+    const ros::Time end = ros::Time::now() + ros::Duration(timeout);
+    while (ros::Time::now() < end) {
+      out = served();
+      if (done(out)) return true;
+      ros::Duration(0.05).sleep();
+    }
+    return false;
+  }
+
+  /// Wait until reward_server is connected to this test's model publisher.
+  void waitModelSubscriber() {
+    const ros::Time end = ros::Time::now() + ros::Duration(10);
+    while (model_pub_.getNumSubscribers() == 0 && ros::Time::now() < end)
+      ros::Duration(0.05).sleep();
+    ASSERT_GT(model_pub_.getNumSubscribers(), 0u) << "reward_server did not subscribe to reward_model";
   }
 
   ros::NodeHandle nh_;
@@ -191,6 +248,7 @@ TEST_F(RewardServerTest, NewerLearnerModelReplacesServedModel) {
   m.terms[0].index = {1};
   m.terms[0].power = {1};
   m.terms[0].weight = 0.25;
+  m.terms[0].expr = "vx";  // a given expr must match index/power
   model_pub_.publish(m);
   const ros::Time end = ros::Time::now() + ros::Duration(5);
   std::vector<double> w;
@@ -211,6 +269,169 @@ TEST_F(RewardServerTest, NewerLearnerModelReplacesServedModel) {
   ros::Duration(0.5).sleep();
   ASSERT_TRUE(rewardOf({0.0, 4.0, 0.0}, 4001, r));
   EXPECT_NEAR(r.reward, 1.0, 1e-12);
+}
+
+// Issue item 2: a model that fails validation on the followed topic (power 65535; its revision
+// is larger than any before, so the old "larger revision wins" rule accepted it) is refused:
+// the served model stays and /reward keeps answering every state.
+TEST_F(RewardServerTest, InvalidTopicModelIsRefusedAndRewardKeepsFlowing) {
+  const treward::RewardModel before = served();
+  ASSERT_FALSE(before.terms.empty());
+  waitModelSubscriber();
+  treward::RewardModel bad = before;
+  bad.header.stamp = ros::Time::now();
+  bad.revision = 1000;
+  bad.terms[0].power.assign(bad.terms[0].index.size(), 65535);
+  model_pub_.publish(bad);
+  ros::Duration(1.0).sleep();
+
+  const treward::RewardModel after = served();
+  EXPECT_EQ(after.revision, before.revision);
+  EXPECT_EQ(after.expression, before.expression);
+  ASSERT_EQ(after.terms.size(), before.terms.size());
+  for (std::size_t k = 0; k < before.terms.size(); ++k) {
+    EXPECT_EQ(after.terms[k].index, before.terms[k].index) << "term " << k;
+    EXPECT_EQ(after.terms[k].power, before.terms[k].power) << "term " << k;
+    EXPECT_EQ(after.terms[k].weight, before.terms[k].weight) << "term " << k;
+  }
+
+  // /reward keeps publishing: a burst of 200 states (1 kHz) is answered in full, with the old model.
+  std::vector<treward::State> burst(200);
+  for (uint32_t i = 0; i < burst.size(); ++i) {
+    burst[i].header.stamp = ros::Time(5000.0 + i);
+    burst[i].step = 5000 + i;
+    burst[i].data = {0.01 * i, 1.0 - 0.005 * i, 0.3};
+  }
+  for (const auto& st : burst) {
+    state_pub_.publish(st);
+    ros::Duration(0.001).sleep();
+  }
+  const auto inBurst = [&](const treward::RewardStamped& r) {
+    return r.header.stamp >= burst.front().header.stamp && r.header.stamp <= burst.back().header.stamp;
+  };
+  const ros::Time end = ros::Time::now() + ros::Duration(5);
+  std::vector<treward::RewardStamped> answers;
+  while (ros::Time::now() < end) {
+    answers.clear();
+    {
+      std::lock_guard<std::mutex> l(mu_);
+      for (const auto& r : rewards_)
+        if (inBurst(r)) answers.push_back(r);
+    }
+    if (answers.size() >= burst.size()) break;
+    ros::Duration(0.05).sleep();
+  }
+  EXPECT_EQ(answers.size(), burst.size());
+  std::size_t wrong = 0;  // rewards not computed with the served model
+  for (const auto& r : answers) {
+    const std::size_t i = static_cast<std::size_t>(r.header.stamp.sec - 5000);
+    const double expected = msgReward(before, burst[i].data);
+    if (std::abs(r.reward - expected) > 1e-9 || r.model_revision != before.revision) {
+      if (wrong++ == 0)
+        ADD_FAILURE() << "state " << i << ": reward " << r.reward << " (revision "
+                      << r.model_revision << "), expected " << expected << " (revision "
+                      << before.revision << ")";
+    }
+  }
+  EXPECT_EQ(wrong, 0u);
+
+  // The topic still works: the next valid model (later stamp) is served as the next revision,
+  // so the refused one was never served, not even briefly.
+  treward::RewardModel good = oneTermModel(before, 1, 1, 0.75, "vx");
+  good.header.stamp = ros::Time::now();
+  good.revision = 1001;
+  model_pub_.publish(good);
+  treward::RewardModel now_served;
+  ASSERT_TRUE(waitServed([](const treward::RewardModel& m) {
+    return m.terms.size() == 1 && m.terms[0].weight == 0.75;
+  }, now_served));
+  EXPECT_EQ(now_served.revision, before.revision + 1);
+}
+
+// Issue item 1: revision is informational. A model with revision 4294967295 (which locked out
+// every later learner under the old rule), then a restarted learner's revision 0 with a later
+// stamp: the second one is served.
+TEST_F(RewardServerTest, RestartedLearnerReplacesMaxRevisionModel) {
+  const treward::RewardModel base = served();
+  waitModelSubscriber();
+  treward::RewardModel first = oneTermModel(base, 0, 1, 1.25, "x");
+  first.revision = std::numeric_limits<uint32_t>::max();
+  first.header.stamp = ros::Time::now();
+  model_pub_.publish(first);
+  treward::RewardModel got;
+  ASSERT_TRUE(waitServed([](const treward::RewardModel& m) {
+    return m.terms.size() == 1 && m.terms[0].index == std::vector<uint16_t>{0} &&
+           m.terms[0].weight == 1.25;
+  }, got)) << "the revision-4294967295 model was not served; serving " << got.expression;
+  const uint32_t rev_first = got.revision;
+
+  treward::RewardModel second = oneTermModel(base, 2, 2, -0.5, "theta^2");
+  second.revision = 0;
+  second.header.stamp = ros::Time::now();
+  ASSERT_GT(second.header.stamp, first.header.stamp);
+  model_pub_.publish(second);
+  ASSERT_TRUE(waitServed([](const treward::RewardModel& m) {
+    return m.terms.size() == 1 && m.terms[0].index == std::vector<uint16_t>{2} &&
+           m.terms[0].power == std::vector<uint16_t>{2} && m.terms[0].weight == -0.5;
+  }, got)) << "the revision-0 model with a later stamp was not served; serving " << got.expression;
+  EXPECT_EQ(got.expression, "-0.5*theta^2");
+  EXPECT_EQ(got.revision, rev_first + 1);  // the server's own counter, not the learner's 0
+  treward::RewardStamped r;
+  ASSERT_TRUE(rewardOf({0.0, 0.0, 1.0}, 6000, r));
+  EXPECT_NEAR(r.reward, -0.5 * 16.0, 1e-12);  // z2 = (1 + 1) / 0.5 = 4
+  EXPECT_EQ(r.model_revision, got.revision);
+}
+
+// The rest of the rule: an older stamp is ignored, a zero stamp counts as now (accepted), and an
+// amendment always applies, also on top of a topic model.
+TEST_F(RewardServerTest, OlderStampIgnoredZeroStampAcceptedAmendApplies) {
+  const treward::RewardModel base = served();
+  waitModelSubscriber();
+  treward::RewardModel a = oneTermModel(base, 1, 1, 2.0, "vx");
+  a.revision = 7;
+  a.header.stamp = ros::Time::now();
+  model_pub_.publish(a);
+  treward::RewardModel got;
+  ASSERT_TRUE(waitServed([](const treward::RewardModel& m) {
+    return m.terms.size() == 1 && m.terms[0].weight == 2.0;
+  }, got));
+  const uint32_t rev_a = got.revision;
+
+  treward::RewardModel older = oneTermModel(base, 1, 1, 3.0, "vx");
+  older.revision = 8;  // a larger revision does not help an older stamp
+  older.header.stamp = a.header.stamp - ros::Duration(10.0);
+  model_pub_.publish(older);
+  ros::Duration(1.0).sleep();
+  got = served();
+  EXPECT_EQ(got.revision, rev_a);
+  ASSERT_EQ(got.terms.size(), 1u);
+  EXPECT_EQ(got.terms[0].weight, 2.0) << "a model with an older stamp replaced the served one";
+
+  treward::RewardModel again = oneTermModel(base, 1, 1, 3.5, "vx");  // re-delivery: same stamp
+  again.header.stamp = a.header.stamp;
+  model_pub_.publish(again);
+  ros::Duration(1.0).sleep();
+  got = served();
+  EXPECT_EQ(got.revision, rev_a);
+  ASSERT_EQ(got.terms.size(), 1u);
+  EXPECT_EQ(got.terms[0].weight, 2.0) << "a model with the same stamp (a re-delivery) replaced the served one";
+
+  treward::RewardModel unstamped = oneTermModel(base, 1, 1, 4.0, "vx");
+  unstamped.revision = 0;
+  unstamped.header.stamp = ros::Time(0);
+  model_pub_.publish(unstamped);
+  ASSERT_TRUE(waitServed([](const treward::RewardModel& m) {
+    return m.terms.size() == 1 && m.terms[0].weight == 4.0;
+  }, got)) << "a zero-stamped model was not accepted";
+  EXPECT_EQ(got.revision, rev_a + 1);  // the older one was never served
+
+  treward::AmendWeights amend;
+  amend.request.index = {0};
+  amend.request.weight = {-1.5};
+  ASSERT_TRUE(amend_.call(amend));
+  ASSERT_TRUE(amend.response.success) << amend.response.message;
+  EXPECT_EQ(amend.response.model.revision, rev_a + 2);
+  EXPECT_EQ(weights(), std::vector<double>{-1.5});
 }
 
 }  // namespace

@@ -26,6 +26,37 @@ struct Amendment {
   std::vector<double> scale;
 };
 
+/// @brief Largest state dimension of a reward model. Monomial indices are uint16 anyway; the
+///        bound keeps a model from the topic or a file from making every user allocate
+///        per-dimension tables (names, normalizer, scratch) of arbitrary size, and is far above
+///        any robot state (11..27 dimensions for the MuJoCo tasks).
+inline constexpr int kMaxRewardStateDim = 10000;
+
+/// @brief The one validation of a reward model, run by the RewardModel constructor and therefore
+///        by every way a model is made: the YAML loader, msgconv::fromMsg (the reward_server's
+///        model topic, the irl_learner's feature_selection), the selection and the services.
+///
+/// Checks, in this order: state dimension in 1..kMaxRewardStateDim; one non-empty state name
+/// per dimension, without '*^+- ' and not repeated; one weight per term; then per term: the
+/// monomial (validateMonomial(): index in range, no index twice, power in
+/// 1..kMaxMonomialPower, total degree <= kMaxMonomialDegree), a finite weight, the readable
+/// expression (if given) parsing to the same monomial as index/power, and no term repeating an
+/// earlier one. The normalizer's own values (sizes, finite, scale > 0, clip low < high) are
+/// checked where it is built, by the Normalizer constructors; here its dimension is.
+///
+/// @param state_names one per dimension, or empty for s0, s1, ...
+/// @param normalizer  defines the state dimension
+/// @param monomials   the terms
+/// @param weights     one per term
+/// @param term_exprs  empty, or one readable monomial per term ("" = not given), e.g. the
+///                    `expr` of a message or file term
+/// @throw ModelPartError naming the part: term number (-1 for names, dimension, sizes) and
+///        field, e.g. "term 3 (rootx_vel^2): power[0] = 65535 is out of range 1..64".
+void validateRewardModelParts(const std::vector<std::string>& state_names,
+                              const Normalizer& normalizer, const std::vector<Monomial>& monomials,
+                              const Eigen::VectorXd& weights,
+                              const std::vector<std::string>& term_exprs = {});
+
 /// @brief Transparent reward model.
 ///
 /// Evaluation is the one code path used by the simulator loop, the reward_server node and the
@@ -39,10 +70,13 @@ class RewardModel {
   /// @param normalizer  z = (s - offset) / scale, dimension = state dimension
   /// @param monomials   the terms' monomials
   /// @param weights     one weight per monomial
-  /// @throw std::invalid_argument when dimensions disagree, a name is empty or repeated, a
-  ///        weight is not finite, or a monomial is invalid (the message names the term).
+  /// @param term_exprs  optional readable form of each term (see validateRewardModelParts());
+  ///                    checked, not stored (the model prints its own, termExpr())
+  /// @throw ModelPartError (a std::invalid_argument) from validateRewardModelParts(), naming
+  ///        the term and field.
   RewardModel(std::string task, std::vector<std::string> state_names, Normalizer normalizer,
-              std::vector<Monomial> monomials, Eigen::VectorXd weights);
+              std::vector<Monomial> monomials, Eigen::VectorXd weights,
+              const std::vector<std::string>& term_exprs = {});
 
   const std::string& task() const { return task_; }
   const std::vector<std::string>& stateNames() const { return state_names_; }
@@ -105,10 +139,11 @@ class RewardModel {
 void saveRewardModelYaml(const RewardModel& model, const std::string& path);
 /// YAML text of a model (what saveRewardModelYaml writes).
 std::string rewardModelToYaml(const RewardModel& model);
-/// @brief Load and validate a YAML reward model.
+/// @brief Load and validate a YAML reward model (validateRewardModelParts(), with each term's
+///        `expr` checked against its index/power when both are given).
 /// @throw std::runtime_error "<path>: <yaml path>: <problem>" for the first problem found
-///        (missing key, wrong type, dimension mismatch, non-finite number, power < 1, index out
-///        of range, repeated name, bad scale).
+///        (missing key, wrong type, dimension mismatch, non-finite number, power out of
+///        1..64, index out of range, expr not matching index/power, repeated name, bad scale).
 RewardModel loadRewardModelYaml(const std::string& path);
 /// Same as loadRewardModelYaml on YAML text; @p source names the text in messages.
 RewardModel rewardModelFromYaml(const std::string& text, const std::string& source);

@@ -16,8 +16,11 @@ namespace treward::msgconv {
 
 /// @brief Core model -> message (header.stamp = now if @p stamp is zero).
 treward::RewardModel toMsg(const core::RewardModel& model);
-/// @brief Message -> validated core model.
-/// @throw std::invalid_argument naming the offending field (sizes, names, terms, scale).
+/// @brief Message -> validated core model: core::validateRewardModelParts() (through the
+///        RewardModel constructor), with each term's non-empty @c expr checked against its
+///        index/power.
+/// @throw std::invalid_argument "RewardModel: ..." naming the offending field or term, e.g.
+///        "RewardModel: term 3 (rootx_vel^2): power[0] = 65535 is out of range 1..64".
 core::RewardModel fromMsg(const treward::RewardModel& msg);
 
 /// Row-major T x dim trajectory -> message.

@@ -1,7 +1,7 @@
 #pragma once
 /// @file reward_server.h
-/// @brief The reward_server node: serves R(s) of the current RewardModel on /reward, accepts
-///        newer models from a learner, and lets people amend, inspect and save the model.
+/// @brief The reward_server node: serves R(s) of the current RewardModel on /reward, follows
+///        the models a learner publishes, and lets people amend, inspect and save the model.
 #include <optional>
 #include <string>
 #include <vector>
@@ -25,6 +25,18 @@ namespace treward {
 /// (default 2000 states: 2 s at 1 kHz). Publishes `reward` (RewardStamped) and the served model
 /// latched on `~reward_model`; services `~amend_weights`, `~get_reward_model`,
 /// `~save_reward_model`. Never throws out of a callback.
+///
+/// Model updates: the followed `model_topic` is the trust boundary (ROS 1 has no
+/// authentication: whoever can publish there is trusted to set the reward). On it the newest
+/// valid model wins. "Newest" is decided by `header.stamp`: a message stamped no later than the
+/// last one accepted from the topic is ignored (INFO log naming both stamps; an equal stamp is a
+/// re-delivery, e.g. a latched model after a reconnect, and must not undo an amendment); a zero
+/// stamp counts as the time of receipt, so it is accepted (publishers should stamp models). The message's `revision` is informational
+/// only (a restarted learner starts at 0 again). A model that fails validation
+/// (core::validateRewardModelParts()) is refused with an ERROR log: the served model stays and
+/// /reward keeps being published. An `~amend_weights` call always applies to the served model.
+/// The served `revision` is this server's own counter: load = 1, + 1 per accepted model or
+/// amendment.
 class RewardServer {
  public:
   /// @brief Read parameters, load the model file if given, advertise everything.
@@ -52,7 +64,8 @@ class RewardServer {
   Params params_;
   std::optional<core::RewardModel> model_;
   uint32_t served_revision_ = 0;
-  std::optional<uint32_t> learner_revision_;
+  /// header.stamp (zero = time of receipt) of the last model accepted from model_topic
+  std::optional<ros::Time> last_topic_stamp_;
   std::vector<double> term_values_;
   treward::RewardStamped reward_msg_;
   ros::Publisher reward_pub_, model_pub_;
