@@ -120,6 +120,8 @@ install(DIRECTORY include/treward/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINAT
 install(DIRECTORY launch config models rviz data DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 file(GLOB TREWARD_PY_SCRIPTS scripts/*.py)
 catkin_install_python(PROGRAMS ${TREWARD_PY_SCRIPTS} DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+# Example controller node (rosrun treward reward_listener.py; launch/reward_listener.launch).
+catkin_install_python(PROGRAMS examples/reward_listener.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # ---------------------------------------------------------------------------------------------
 # Tests: one gtest binary per ROS-free layer (every .cpp in test/<layer>), rostests for nodes.
@@ -135,6 +137,10 @@ if(CATKIN_ENABLE_TESTING)
         TREWARD_TEST_DIR="${PROJECT_SOURCE_DIR}/test")
     endif()
   endforeach()
+  # test_core compiles the header of `treward export --format cpp` with the build's compiler.
+  if(TARGET test_core)
+    target_compile_definitions(test_core PRIVATE TREWARD_CXX_COMPILER="${CMAKE_CXX_COMPILER}")
+  endif()
   # rostest node tests: every test/ros/*.test; C++ test nodes are test/ros/<name>_node.cpp
   file(GLOB ROSTEST_NODE_SRC CONFIGURE_DEPENDS test/ros/*_node.cpp)
   foreach(src ${ROSTEST_NODE_SRC})
