@@ -72,7 +72,7 @@ Normalizer Normalizer::box(const Eigen::VectorXd& low, const Eigen::VectorXd& hi
   return Normalizer(0.5 * (low + high), 0.5 * (high - low), low, high);
 }
 
-Normalizer Normalizer::fitBox(const Eigen::Ref<const RowMatrixXd>& states, double margin) {
+Normalizer Normalizer::fitBox(const Eigen::Ref<const RowMatrixXd>& states, double margin, bool symmetric) {
   if (states.rows() == 0) throw std::invalid_argument("normalizer: no states to fit on");
   if (!states.allFinite()) throw std::invalid_argument("normalizer: states contain NaN or Inf");
   if (!(margin >= 1.0) || !std::isfinite(margin))
@@ -81,8 +81,9 @@ Normalizer Normalizer::fitBox(const Eigen::Ref<const RowMatrixXd>& states, doubl
   Eigen::VectorXd lo(d), hi(d);
   for (int j = 0; j < d; ++j) {
     const double mn = states.col(j).minCoeff(), mx = states.col(j).maxCoeff();
-    const double c = 0.5 * (mn + mx);
-    const double h = (mx - mn) > 1e-12 ? 0.5 * (mx - mn) * margin : 1.0;
+    const double c = symmetric ? 0.0 : 0.5 * (mn + mx);
+    const double reach = symmetric ? std::max(std::abs(mn), std::abs(mx)) : 0.5 * (mx - mn);
+    const double h = reach > 1e-12 ? reach * margin : 1.0;
     lo[j] = c - h;
     hi[j] = c + h;
   }

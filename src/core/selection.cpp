@@ -255,7 +255,7 @@ SelectionConfig SelectionConfig::fromYaml(const YAML::Node& node) {
   if (const YAML::Node b = node["box"]) {
     const std::string p = root + ".box";
     if (!b.IsNull()) {
-      checkKeys(b, p, {"low", "high", "margin"});
+      checkKeys(b, p, {"low", "high", "margin", "symmetric"});
       for (const char* side : {"low", "high"}) {
         const YAML::Node v = b[side];
         if (!v || v.IsNull()) continue;
@@ -265,6 +265,7 @@ SelectionConfig SelectionConfig::fromYaml(const YAML::Node& node) {
         for (std::size_t i = 0; i < v.size(); ++i) dst.push_back(readDouble(v[i], key + "[" + std::to_string(i) + "]"));
       }
       if (b["margin"]) c.box_margin = readDouble(b["margin"], p + ".margin");
+      if (b["symmetric"]) c.box_symmetric = readBool(b["symmetric"], p + ".symmetric");
     }
   }
   if (const YAML::Node r = node["ranking"]) {
@@ -387,6 +388,7 @@ std::string SelectionConfig::toYaml() const {
   out << YAML::Key << "low" << YAML::Value << YAML::Flow << box_low;
   out << YAML::Key << "high" << YAML::Value << YAML::Flow << box_high;
   out << YAML::Key << "margin" << YAML::Value << box_margin;
+  out << YAML::Key << "symmetric" << YAML::Value << box_symmetric;
   out << YAML::EndMap;
   out << YAML::Key << "ranking" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "heredity" << YAML::Value << (ranking.heredity ? "strong" : "none");
@@ -531,8 +533,27 @@ double percentileLinear(std::vector<double> values, double q) {
 }
 
 // ---- the selection -------------------------------------------------------------------------
+//
+// selectFeatures() runs the stages below in order; each stage fills its part of the result.
 
 namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Forwards a progress line to the caller's callback, if there is one.
+struct Say {
+  const std::function<void(const std::string&)>& progress;
+  void operator()(const std::string& msg) const {
+    if (progress) progress(msg);
+  }
+};
+
+// Appends the wall time since t0 to res.phase_seconds as phase `name` and returns it.
+double phase(SelectionResult& res, const std::string& name, Clock::time_point t0) {
+  const double s = secondsSince(t0);
+  res.phase_seconds.emplace_back(name, s);
+  return s;
+}
 
 void validateTrajectories(const std::vector<StateTrajectory>& trajs, const std::string& kind,
                           Eigen::Index dim) {
@@ -555,40 +576,39 @@ void validateTrajectories(const std::vector<StateTrajectory>& trajs, const std::
   }
 }
 
-}  // namespace
+// What the checks decide before any heavy work.
+struct SelectionPlan {
+  Eigen::Index d = 0;                  // state dimensions
+  std::vector<std::string> names;      // state names (given, or s0, s1, ...)
+  std::size_t n_expert = 0;            // expert trajectories given
+  std::size_t n_non = 0;               // non-expert trajectories used: the first n_non given
+  std::size_t K = 0;                   // candidate monomials
+  std::size_t k = 0;                   // terms to select (the ranking rules may find fewer)
+  std::vector<Monomial> manual_terms;  // mode manual: parsed early, so a bad name fails before the KDE
+};
 
-SelectionResult selectFeatures(const std::vector<StateTrajectory>& expert,
-                               const std::vector<StateTrajectory>& non_expert,
-                               const std::vector<std::string>& state_names, const std::string& task,
-                               const SelectionConfig& cfg,
-                               const std::function<void(const std::string&)>& progress) {
-  const auto t_total = std::chrono::steady_clock::now();
-  auto say = [&](const std::string& msg) {
-    if (progress) progress(msg);
-  };
-  SelectionResult res;
-  auto phase = [&](const std::string& name, std::chrono::steady_clock::time_point t0) {
-    const double s = secondsSince(t0);
-    res.phase_seconds.emplace_back(name, s);
-    return s;
-  };
-
-  // ---- validation ----
-  auto t0 = std::chrono::steady_clock::now();
+// Stage 1a: the config, the trajectories, the state names and the outlier count; how many
+// non-expert trajectories are used.
+SelectionPlan checkInputs(const std::vector<StateTrajectory>& expert,
+                          const std::vector<StateTrajectory>& non_expert,
+                          const std::vector<std::string>& state_names, const SelectionConfig& cfg,
+                          const Say& say) {
   cfg.validate();
   if (expert.size() < 3)
     throw std::invalid_argument("feature selection needs at least 3 expert trajectories, got " +
                                 std::to_string(expert.size()));
-  const Eigen::Index d = expert[0].cols();
+  SelectionPlan plan;
+  plan.d = expert[0].cols();
+  const Eigen::Index d = plan.d;
   if (d < 1) throw std::invalid_argument("expert trajectory 0 has no state dimensions");
   validateTrajectories(expert, "expert", d);
   validateTrajectories(non_expert, "non-expert", d);
   if (!state_names.empty() && static_cast<Eigen::Index>(state_names.size()) != d)
     throw std::invalid_argument("got " + std::to_string(state_names.size()) + " state names for " +
                                 std::to_string(d) + " state dimensions");
-  const std::vector<std::string> names =
-      state_names.empty() ? defaultStateNames(static_cast<int>(d)) : state_names;
-  const std::size_t n_expert = expert.size();
+  plan.names = state_names.empty() ? defaultStateNames(static_cast<int>(d)) : state_names;
+  plan.n_expert = expert.size();
+  const std::size_t n_expert = plan.n_expert;
   if (static_cast<std::size_t>(cfg.drop_top_outliers) + 3 > n_expert)
     throw std::invalid_argument("drop_top_outliers = " + std::to_string(cfg.drop_top_outliers) +
                                 " leaves fewer than 3 of the " + std::to_string(n_expert) +
@@ -601,17 +621,23 @@ SelectionResult selectFeatures(const std::vector<StateTrajectory>& expert,
         std::to_string(non_expert.size()));
     n_non = non_expert.size();
   }
+  plan.n_non = n_non;
+  return plan;
+}
 
-  // ---- candidates and the number of terms ----
+// Stage 1b: the candidates (res.candidates), the manual terms and the number of terms k; the
+// summary line of the run.
+void planTerms(const SelectionConfig& cfg, SelectionPlan& plan, SelectionResult& res, const Say& say) {
+  const Eigen::Index d = plan.d;
   res.candidates = candidateMonomials(static_cast<int>(d), cfg.max_degree);
-  const std::size_t K = res.candidates.size();
+  plan.K = res.candidates.size();
+  const std::size_t K = plan.K;
   res.candidates_evaluated = K;
-  std::vector<Monomial> manual_terms;  // parsed now: a bad name fails before the KDE
   if (cfg.mode == SelectionMode::Manual)
-    manual_terms = parseManualTerms(cfg.manual, names, static_cast<int>(d));
+    plan.manual_terms = parseManualTerms(cfg.manual, plan.names, static_cast<int>(d));
   std::size_t k = static_cast<std::size_t>(cfg.num_features);
   if (cfg.mode == SelectionMode::Linear || cfg.mode == SelectionMode::Manual) {
-    k = cfg.mode == SelectionMode::Linear ? static_cast<std::size_t>(d) : manual_terms.size();
+    k = cfg.mode == SelectionMode::Linear ? static_cast<std::size_t>(d) : plan.manual_terms.size();
     say("mode " + toString(cfg.mode) + ": num_features = " + std::to_string(cfg.num_features) +
         " is ignored; the terms are " +
         (cfg.mode == SelectionMode::Linear ? "the " + std::to_string(d) + " state dimensions"
@@ -624,19 +650,21 @@ SelectionResult selectFeatures(const std::vector<StateTrajectory>& expert,
   if (cfg.init_weights == InitWeightsMode::Given && cfg.initial_weights.size() != k)
     throw std::invalid_argument("init_weights lists " + std::to_string(cfg.initial_weights.size()) +
                                 " weights but " + std::to_string(k) + " terms are selected");
-  say("feature selection (mode " + toString(cfg.mode) + "): " + std::to_string(n_expert) +
-      " expert + " + std::to_string(n_non) +
+  say("feature selection (mode " + toString(cfg.mode) + "): " + std::to_string(plan.n_expert) +
+      " expert + " + std::to_string(plan.n_non) +
       " non-expert trajectories, " + std::to_string(d) + " state dimensions, " + std::to_string(K) +
       " candidate monomials (degree <= " + std::to_string(cfg.max_degree) +
       "), k = " + std::to_string(k));
-  phase("validate", t0);
+  plan.k = k;
+}
 
-  // ---- normalizer ----
-  t0 = std::chrono::steady_clock::now();
+// Stage 2: the normalizer: zscore / minmax fitted on the expert states, the configured box, or
+// a box fitted on the expert and used non-expert states.
+Normalizer fitSelectionNormalizer(const std::vector<StateTrajectory>& expert,
+                                  const std::vector<StateTrajectory>& used_non_expert,
+                                  const SelectionConfig& cfg, Eigen::Index d, const Say& say) {
   const RowMatrixXd expert_states = stackTrajectories(expert);
   const Eigen::Index n_states = expert_states.rows();
-  const std::vector<StateTrajectory> used_non_expert(non_expert.begin(),
-                                                     non_expert.begin() + static_cast<std::ptrdiff_t>(n_non));
   Normalizer normalizer;
   if (cfg.normalizer != NormalizerKind::Box) {
     normalizer = Normalizer::fit(expert_states, cfg.normalizer);
@@ -651,21 +679,31 @@ SelectionResult selectFeatures(const std::vector<StateTrajectory>& expert,
     say("normalizer (box) from the configured bounds: states clipped to [low, high], mapped to [-1, 1]");
   } else {
     RowMatrixXd all = expert_states;
-    if (n_non > 0) {
+    if (!used_non_expert.empty()) {
       const RowMatrixXd ne = stackTrajectories(used_non_expert);
       all.conservativeResize(all.rows() + ne.rows(), Eigen::NoChange);
       all.bottomRows(ne.rows()) = ne;
     }
-    normalizer = Normalizer::fitBox(all, cfg.box_margin);
-    say("normalizer (box) fitted on " + std::to_string(all.rows()) + " expert and non-expert states, margin " +
-        fmt(cfg.box_margin) + ": states clipped to the box, mapped to [-1, 1]");
+    normalizer = Normalizer::fitBox(all, cfg.box_margin, cfg.box_symmetric);
+    say("normalizer (box" + std::string(cfg.box_symmetric ? ", symmetric about 0" : "") + ") fitted on " +
+        std::to_string(all.rows()) + " expert and non-expert states, margin " + fmt(cfg.box_margin) +
+        ": states clipped to the box, mapped to [-1, 1]");
   }
-  std::vector<StateTrajectory> normalized(n_expert);
-  for (std::size_t i = 0; i < n_expert; ++i) normalizer.applyRows(expert[i], normalized[i]);
-  phase("normalize", t0);
+  return normalizer;
+}
 
-  // ---- pseudo-labels ----
-  t0 = std::chrono::steady_clock::now();
+// The expert trajectories in normalized coordinates (the KDE's input).
+std::vector<StateTrajectory> normalizeAll(const Normalizer& normalizer,
+                                          const std::vector<StateTrajectory>& expert) {
+  std::vector<StateTrajectory> normalized(expert.size());
+  for (std::size_t i = 0; i < expert.size(); ++i) normalizer.applyRows(expert[i], normalized[i]);
+  return normalized;
+}
+
+// Stage 3: the KDE pseudo-labels of the expert trajectories (res.labels, res.expert_log_p and
+// the kde_* phase times) with their progress lines. Frees the normalized trajectories once used.
+void expertLabels(std::vector<StateTrajectory> normalized, const SelectionConfig& cfg, Eigen::Index d,
+                  SelectionResult& res, const Say& say) {
   PseudoLabelOptions lo;
   lo.mode = cfg.label_mode;
   lo.kde = cfg.kde;
@@ -686,30 +724,31 @@ SelectionResult selectFeatures(const std::vector<StateTrajectory>& expert,
   res.phase_seconds.emplace_back("kde_marginal", res.labels.marginal_seconds);
   if (cfg.label_mode == LabelMode::Joint)
     res.phase_seconds.emplace_back("kde_joint", res.labels.joint_seconds);
-  {
-    std::string msg = "pseudo-labels: marginal KDE over " + std::to_string(res.labels.num_states) +
-                      " states (factor " + fmt(res.labels.marginal_factor) + ", " +
-                      fmt(res.labels.marginal_seconds, 3) + " s)";
-    if (cfg.label_mode == LabelMode::Joint)
-      msg += ", joint KDE over " + std::to_string(res.labels.num_pairs) + " pairs (factor " +
-             fmt(res.labels.joint_factor) + ", " + fmt(res.labels.joint_seconds, 3) + " s)";
-    if (cfg.kde.max_reference_points)
-      msg += "; mean subsampling error of the densities " +
-             fmt(res.labels.marginal_subsample_error, 3) +
-             (cfg.label_mode == LabelMode::Joint ? " / " + fmt(res.labels.joint_subsample_error, 3)
-                                                 : std::string());
-    say(msg);
-    if (res.labels.marginal_rank < d ||
-        (cfg.label_mode == LabelMode::Joint && res.labels.joint_rank < 2 * d))
-      say("warning: degenerate state covariance; KDE on a subspace of rank " +
-          std::to_string(res.labels.marginal_rank) +
-          (cfg.label_mode == LabelMode::Joint
-               ? " (marginal) / " + std::to_string(res.labels.joint_rank) + " (joint)"
-               : std::string()));
-  }
-  phase("labels", t0);
+  std::string msg = "pseudo-labels: marginal KDE over " + std::to_string(res.labels.num_states) +
+                    " states (factor " + fmt(res.labels.marginal_factor) + ", " +
+                    fmt(res.labels.marginal_seconds, 3) + " s)";
+  if (cfg.label_mode == LabelMode::Joint)
+    msg += ", joint KDE over " + std::to_string(res.labels.num_pairs) + " pairs (factor " +
+           fmt(res.labels.joint_factor) + ", " + fmt(res.labels.joint_seconds, 3) + " s)";
+  if (cfg.kde.max_reference_points)
+    msg += "; mean subsampling error of the densities " +
+           fmt(res.labels.marginal_subsample_error, 3) +
+           (cfg.label_mode == LabelMode::Joint ? " / " + fmt(res.labels.joint_subsample_error, 3)
+                                               : std::string());
+  say(msg);
+  if (res.labels.marginal_rank < d ||
+      (cfg.label_mode == LabelMode::Joint && res.labels.joint_rank < 2 * d))
+    say("warning: degenerate state covariance; KDE on a subspace of rank " +
+        std::to_string(res.labels.marginal_rank) +
+        (cfg.label_mode == LabelMode::Joint
+             ? " (marginal) / " + std::to_string(res.labels.joint_rank) + " (joint)"
+             : std::string()));
+}
 
-  // ---- outliers ----
+// Stage 4a: the expert trajectories kept for ranking (input indices, in order); with
+// drop_top_outliers the ones with the highest labels go to res.dropped_experts instead.
+std::vector<std::size_t> dropOutliers(const SelectionConfig& cfg, std::size_t n_expert,
+                                      SelectionResult& res, const Say& say) {
   std::vector<std::size_t> kept(n_expert);
   std::iota(kept.begin(), kept.end(), std::size_t{0});
   if (cfg.drop_top_outliers > 0) {
@@ -727,8 +766,17 @@ SelectionResult selectFeatures(const std::vector<StateTrajectory>& expert,
     say("dropped the " + std::to_string(cfg.drop_top_outliers) +
         " expert trajectories with the highest log-probability");
   }
+  return kept;
+}
 
-  // ---- rows and labels ----
+// Stage 4b: the trajectories of the ranked rows, kept experts first, then the first n_non
+// non-experts; fills res.Y (expert labels, then noise labels from kNoiseStream), the noise
+// interval, res.row_is_expert and res.row_source.
+std::vector<StateTrajectory> labelledRows(const std::vector<StateTrajectory>& expert,
+                                          const std::vector<StateTrajectory>& non_expert,
+                                          const std::vector<std::size_t>& kept, std::size_t n_non,
+                                          const SelectionConfig& cfg, SelectionResult& res,
+                                          const Say& say) {
   const std::size_t rows = kept.size() + n_non;
   res.Y.resize(static_cast<Eigen::Index>(rows));
   std::vector<StateTrajectory> row_trajs;
@@ -762,74 +810,83 @@ SelectionResult selectFeatures(const std::vector<StateTrajectory>& expert,
     say("non-expert labels uniform in [" + fmt(res.noise_low, 8) + ", " + fmt(res.noise_high, 8) +
         "] (" + toString(cfg.noise_mode) + ")");
   }
+  return row_trajs;
+}
 
-  // ---- feature expectations ----
-  t0 = std::chrono::steady_clock::now();
+// Stage 5: the feature expectations of every candidate on every row (res.X). Times itself as
+// phase "features", whose time its progress line reports.
+void candidateExpectations(const Normalizer& normalizer, const std::vector<StateTrajectory>& row_trajs,
+                           const SelectionConfig& cfg, Eigen::Index d, SelectionResult& res,
+                           const Say& say) {
+  const auto t0 = Clock::now();
   {
     const FeatureEvaluator all_features(res.candidates, static_cast<int>(d));
     res.X = featureExpectations(all_features, normalizer, row_trajs, cfg.expectation, cfg.threads);
   }
-  say("feature expectations (" + toString(cfg.expectation.kind) + ") of " + std::to_string(rows) +
-      " trajectories x " + std::to_string(K) + " candidates (" + fmt(phase("features", t0), 3) +
-      " s)");
+  say("feature expectations (" + toString(cfg.expectation.kind) + ") of " +
+      std::to_string(row_trajs.size()) + " trajectories x " + std::to_string(res.candidates.size()) +
+      " candidates (" + fmt(phase(res, "features", t0), 3) + " s)");
+}
 
-  // ---- ranking (F of every candidate in every mode) and the terms ----
-  t0 = std::chrono::steady_clock::now();
-  const FTestResult ft = fRegression(res.X, res.Y);
-  res.all_scores = ft.f;
-  res.all_pvalues = ft.p_value;
-  if (cfg.stability.enabled && cfg.mode != SelectionMode::Proposed)
-    say("stability selection ranks candidates; mode " + toString(cfg.mode) + " does not rank, skipped");
-  std::vector<Monomial> terms;
-  switch (cfg.mode) {
-    case SelectionMode::Proposed:
-      if (cfg.stability.enabled) {
-        res.stability_counts = stabilityCounts(res.X, res.Y, cfg.stability);
-        say("stability selection: " + std::to_string(cfg.stability.folds) + " folds, threshold " +
-            fmt(cfg.stability.threshold));
-      }
-      if (cfg.ranking.heredity || cfg.ranking.max_correlation < 1.0) {
-        const std::vector<int> order = rankTopK(res.all_scores, res.stability_counts, K);
-        res.selected = rankProposed(res.candidates, order, res.X, cfg.ranking, k);
-        say(std::string("ranking rules:") + (cfg.ranking.heredity ? " strong heredity" : "") +
-            (cfg.ranking.max_correlation < 1.0 ? " redundancy |r| <= " + fmt(cfg.ranking.max_correlation) : "") +
-            "; " + std::to_string(res.selected.size()) + " terms");
-        if (res.selected.size() < k) k = res.selected.size();
-      } else {
-        res.selected = rankTopK(res.all_scores, res.stability_counts, k);
-      }
-      break;
-    case SelectionMode::Linear:  // candidateMonomials() lists z_0..z_{d-1} first
-      for (Eigen::Index j = 0; j < d; ++j) res.selected.push_back(static_cast<int>(j));
-      break;
-    case SelectionMode::Random: {
-      // partial Fisher-Yates: the first k of a seeded shuffle of 0..K-1, in candidate order
-      std::vector<int> perm(K);
-      std::iota(perm.begin(), perm.end(), 0);
-      std::mt19937_64 rng(streamSeed(cfg.seed, kRandomTermStream));
-      for (std::size_t i = 0; i < k; ++i) std::swap(perm[i], perm[i + uniformIndex(rng, K - i)]);
-      res.selected.assign(perm.begin(), perm.begin() + static_cast<std::ptrdiff_t>(k));
-      std::sort(res.selected.begin(), res.selected.end());
-      break;
-    }
-    case SelectionMode::Manual:
-      for (const Monomial& m : manual_terms) {
-        const auto it = std::find(res.candidates.begin(), res.candidates.end(), m);
-        res.selected.push_back(it == res.candidates.end()
-                                   ? -1
-                                   : static_cast<int>(it - res.candidates.begin()));
-      }
-      break;
+// Proposed mode: the top k candidates by F (with stability: by fold count first), filtered by
+// rankProposed() when heredity or redundancy is on (which may give fewer than k).
+std::vector<int> proposedTerms(const SelectionConfig& cfg, std::size_t K, std::size_t k,
+                               SelectionResult& res, const Say& say) {
+  if (cfg.stability.enabled) {
+    res.stability_counts = stabilityCounts(res.X, res.Y, cfg.stability);
+    say("stability selection: " + std::to_string(cfg.stability.folds) + " folds, threshold " +
+        fmt(cfg.stability.threshold));
   }
-  std::vector<Monomial> outside;  // manual terms that are not candidates: F of their own column
+  if (cfg.ranking.heredity || cfg.ranking.max_correlation < 1.0) {
+    const std::vector<int> order = rankTopK(res.all_scores, res.stability_counts, K);
+    std::vector<int> selected = rankProposed(res.candidates, order, res.X, cfg.ranking, k);
+    say(std::string("ranking rules:") + (cfg.ranking.heredity ? " strong heredity" : "") +
+        (cfg.ranking.max_correlation < 1.0 ? " redundancy |r| <= " + fmt(cfg.ranking.max_correlation) : "") +
+        "; " + std::to_string(selected.size()) + " terms");
+    return selected;
+  }
+  return rankTopK(res.all_scores, res.stability_counts, k);
+}
+
+// Random mode: partial Fisher-Yates, the first k of a seeded shuffle of 0..K-1, in candidate
+// order.
+std::vector<int> randomTerms(std::size_t K, std::size_t k, uint64_t seed) {
+  std::vector<int> perm(K);
+  std::iota(perm.begin(), perm.end(), 0);
+  std::mt19937_64 rng(seed);
+  for (std::size_t i = 0; i < k; ++i) std::swap(perm[i], perm[i + uniformIndex(rng, K - i)]);
+  std::vector<int> selected(perm.begin(), perm.begin() + static_cast<std::ptrdiff_t>(k));
+  std::sort(selected.begin(), selected.end());
+  return selected;
+}
+
+// Manual mode: the candidate index of each manual term, -1 for one that is not a candidate.
+std::vector<int> manualTermIndices(const std::vector<Monomial>& candidates,
+                                   const std::vector<Monomial>& manual_terms) {
+  std::vector<int> selected;
+  for (const Monomial& m : manual_terms) {
+    const auto it = std::find(candidates.begin(), candidates.end(), m);
+    selected.push_back(it == candidates.end() ? -1 : static_cast<int>(it - candidates.begin()));
+  }
+  return selected;
+}
+
+// The first k selected terms and their F (res.scores); a manual term outside the candidates
+// gets the F of its own column.
+std::vector<Monomial> scoreTerms(std::size_t k, const SelectionConfig& cfg, const SelectionPlan& plan,
+                                 const Normalizer& normalizer,
+                                 const std::vector<StateTrajectory>& row_trajs, SelectionResult& res,
+                                 const Say& say) {
+  std::vector<Monomial> terms;
+  std::vector<Monomial> outside;  // manual terms that are not candidates
   for (std::size_t t = 0; t < k; ++t) {
     const int c = res.selected[t];
-    terms.push_back(c >= 0 ? res.candidates[static_cast<std::size_t>(c)] : manual_terms[t]);
-    if (c < 0) outside.push_back(manual_terms[t]);
+    terms.push_back(c >= 0 ? res.candidates[static_cast<std::size_t>(c)] : plan.manual_terms[t]);
+    if (c < 0) outside.push_back(plan.manual_terms[t]);
   }
   Eigen::VectorXd outside_f;
   if (!outside.empty()) {
-    const FeatureEvaluator ev(outside, static_cast<int>(d));
+    const FeatureEvaluator ev(outside, static_cast<int>(plan.d));
     outside_f = fRegression(featureExpectations(ev, normalizer, row_trajs, cfg.expectation,
                                                 cfg.threads),
                             res.Y)
@@ -840,16 +897,53 @@ SelectionResult selectFeatures(const std::vector<StateTrajectory>& expert,
   for (std::size_t t = 0, o = 0; t < k; ++t)
     res.scores.push_back(res.selected[t] >= 0 ? res.all_scores[res.selected[t]]
                                               : outside_f[static_cast<Eigen::Index>(o++)]);
-  phase("rank", t0);
+  return terms;
+}
 
-  // ---- model ----
-  t0 = std::chrono::steady_clock::now();
+// Stage 6: the F-test of every candidate (every mode: res.all_scores, res.all_pvalues), the
+// terms by cfg.mode (res.selected) and each term's F (res.scores). Returns the terms in rank
+// order.
+std::vector<Monomial> rankTerms(const SelectionConfig& cfg, const SelectionPlan& plan,
+                                const Normalizer& normalizer,
+                                const std::vector<StateTrajectory>& row_trajs, SelectionResult& res,
+                                const Say& say) {
+  const FTestResult ft = fRegression(res.X, res.Y);
+  res.all_scores = ft.f;
+  res.all_pvalues = ft.p_value;
+  if (cfg.stability.enabled && cfg.mode != SelectionMode::Proposed)
+    say("stability selection ranks candidates; mode " + toString(cfg.mode) + " does not rank, skipped");
+  switch (cfg.mode) {
+    case SelectionMode::Proposed:
+      res.selected = proposedTerms(cfg, plan.K, plan.k, res, say);
+      break;
+    case SelectionMode::Linear:  // candidateMonomials() lists z_0..z_{d-1} first
+      for (Eigen::Index j = 0; j < plan.d; ++j) res.selected.push_back(static_cast<int>(j));
+      break;
+    case SelectionMode::Random:
+      res.selected = randomTerms(plan.K, plan.k, streamSeed(cfg.seed, kRandomTermStream));
+      break;
+    case SelectionMode::Manual:
+      res.selected = manualTermIndices(res.candidates, plan.manual_terms);
+      break;
+  }
+  const std::size_t k = std::min(plan.k, res.selected.size());  // the ranking rules may find fewer
+  return scoreTerms(k, cfg, plan, normalizer, row_trajs, res, say);
+}
+
+// Stage 7: the per-term statistics (res.feature_scale) and the initial weights: given,
+// informed (uniform when no non-expert trajectory is used) or uniform from kWeightStream.
+Eigen::VectorXd initialWeights(const std::vector<Monomial>& terms, const Normalizer& normalizer,
+                               const std::vector<StateTrajectory>& expert,
+                               const std::vector<StateTrajectory>& used_non_expert,
+                               const SelectionConfig& cfg, Eigen::Index d, SelectionResult& res,
+                               const Say& say) {
+  const std::size_t k = terms.size();
   Eigen::VectorXd w(static_cast<Eigen::Index>(k));
   const FeatureEvaluator term_features(terms, static_cast<int>(d));
   const TermStatistics stats = termStatistics(term_features, normalizer, expert, used_non_expert);
   res.feature_scale = stats.pooled_std;
   InitWeightsMode init = cfg.init_weights;
-  if (init == InitWeightsMode::Informed && n_non == 0) {
+  if (init == InitWeightsMode::Informed && used_non_expert.empty()) {
     say("init_weights: informed needs non-expert trajectories and none are used; falling back to uniform");
     init = InitWeightsMode::Uniform;
   }
@@ -864,21 +958,76 @@ SelectionResult selectFeatures(const std::vector<StateTrajectory>& expert,
     for (std::size_t i = 0; i < k; ++i)
       w[static_cast<Eigen::Index>(i)] = -1.0 + 2.0 * uniform01(rng);
   }
+  return w;
+}
+
+// Stage 8: the RewardModel (res.model) and mu_e over the kept expert trajectories.
+void assembleModel(const std::string& task, const std::vector<std::string>& names,
+                   const Normalizer& normalizer, const std::vector<Monomial>& terms,
+                   const Eigen::VectorXd& w, const std::vector<StateTrajectory>& expert,
+                   const std::vector<std::size_t>& kept, const SelectionConfig& cfg,
+                   SelectionResult& res) {
   res.model = RewardModel(task, names, normalizer, terms, w);
   std::vector<StateTrajectory> kept_trajs;
   kept_trajs.reserve(kept.size());
   for (std::size_t i : kept) kept_trajs.push_back(expert[i]);
   res.expert_feature_expectations = meanFeatureExpectation(
       res.model.features(), res.model.normalizer(), kept_trajs, cfg.expectation, cfg.threads);
-  phase("model", t0);
-  {
-    std::string msg = "selected " + std::to_string(k) + " of " + std::to_string(K) + " (" +
-                      toString(cfg.mode) + "):";
-    for (std::size_t i = 0; i < k && i < 5; ++i)
-      msg += " " + res.model.termExpr(static_cast<int>(i)) + " (F " + fmt(res.scores[i]) + ")";
-    if (k > 5) msg += " ...";
-    say(msg);
-  }
+}
+
+// The closing progress line: the first five terms with their F.
+void saySelected(const SelectionConfig& cfg, const SelectionResult& res, const Say& say) {
+  const std::size_t k = res.scores.size();
+  std::string msg = "selected " + std::to_string(k) + " of " + std::to_string(res.candidates.size()) +
+                    " (" + toString(cfg.mode) + "):";
+  for (std::size_t i = 0; i < k && i < 5; ++i)
+    msg += " " + res.model.termExpr(static_cast<int>(i)) + " (F " + fmt(res.scores[i]) + ")";
+  if (k > 5) msg += " ...";
+  say(msg);
+}
+
+}  // namespace
+
+SelectionResult selectFeatures(const std::vector<StateTrajectory>& expert,
+                               const std::vector<StateTrajectory>& non_expert,
+                               const std::vector<std::string>& state_names, const std::string& task,
+                               const SelectionConfig& cfg,
+                               const std::function<void(const std::string&)>& progress) {
+  const auto t_total = Clock::now();
+  const Say say{progress};
+  SelectionResult res;
+
+  auto t0 = Clock::now();
+  SelectionPlan plan = checkInputs(expert, non_expert, state_names, cfg, say);
+  planTerms(cfg, plan, res, say);
+  phase(res, "validate", t0);
+
+  t0 = Clock::now();
+  const std::vector<StateTrajectory> used_non_expert(
+      non_expert.begin(), non_expert.begin() + static_cast<std::ptrdiff_t>(plan.n_non));
+  const Normalizer normalizer = fitSelectionNormalizer(expert, used_non_expert, cfg, plan.d, say);
+  std::vector<StateTrajectory> normalized = normalizeAll(normalizer, expert);
+  phase(res, "normalize", t0);
+
+  t0 = Clock::now();
+  expertLabels(std::move(normalized), cfg, plan.d, res, say);
+  phase(res, "labels", t0);
+
+  const std::vector<std::size_t> kept = dropOutliers(cfg, plan.n_expert, res, say);
+  const std::vector<StateTrajectory> row_trajs =
+      labelledRows(expert, non_expert, kept, plan.n_non, cfg, res, say);
+  candidateExpectations(normalizer, row_trajs, cfg, plan.d, res, say);  // phase "features"
+
+  t0 = Clock::now();
+  const std::vector<Monomial> terms = rankTerms(cfg, plan, normalizer, row_trajs, res, say);
+  phase(res, "rank", t0);
+
+  t0 = Clock::now();
+  const Eigen::VectorXd w =
+      initialWeights(terms, normalizer, expert, used_non_expert, cfg, plan.d, res, say);
+  assembleModel(task, plan.names, normalizer, terms, w, expert, kept, cfg, res);
+  phase(res, "model", t0);
+  saySelected(cfg, res, say);
   res.phase_seconds.emplace_back("total", secondsSince(t_total));
   return res;
 }

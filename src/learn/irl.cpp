@@ -84,6 +84,7 @@ void applySac(const YAML::Node& n, TrainConfig& t, const std::string& where) {
     else if (k == "updates_per_transition") t.updates_per_transition = v.as<double>();
     else if (k == "buffer_capacity") t.buffer_capacity = static_cast<std::size_t>(v.as<double>());
     else if (k == "terminate_when_unhealthy") t.terminate_when_unhealthy = v.as<bool>();
+    else if (k == "absorbing_termination") t.absorbing_termination = v.as<bool>();
     else if (k == "batch_size") t.sac.batch_size = v.as<int>();
     else if (k == "lr") t.sac.lr = v.as<double>();
     else if (k == "gamma") t.sac.gamma = v.as<double>();
@@ -138,7 +139,9 @@ Eigen::VectorXd irlGradient(const Eigen::VectorXd& mu_e, const Eigen::VectorXd& 
     throw std::invalid_argument("mu_e has " + std::to_string(mu_e.size()) + " values, mu_a " +
                                 std::to_string(mu_a.size()));
   Eigen::VectorXd g = mu_e - mu_a;
-  if (cfg.gradient_per_state) g /= expert_mean_length;
+  // mean and discounted expectations are per-state averages already; only the sum form scales
+  // with the trajectory length.
+  if (cfg.gradient_per_state && cfg.expectation.kind == core::ExpectationKind::Sum) g /= expert_mean_length;
   return g;
 }
 
@@ -202,6 +205,9 @@ IrlConfig IrlConfig::fromYaml(const YAML::Node& profile, const std::string& task
   if (!(c.weight_bound >= 0) || !std::isfinite(c.weight_bound))
     throw std::invalid_argument("irl.weight_bound must be >= 0 (0 = unbounded)");
   if (c.wasserstein_states < 0) throw std::invalid_argument("irl.wasserstein_states must be >= 0 (0 = off)");
+  if (c.train.absorbing_termination && !c.train.terminate_when_unhealthy)
+    throw std::invalid_argument("sac.absorbing_termination needs sac.terminate_when_unhealthy: true (without "
+                                "termination there is no terminal state)");
   core::validateExpectationOptions(c.expectation);
   c.train.seed = c.seed;
   return c;
@@ -294,6 +300,14 @@ IterationRecord IrlLearner::runIteration(const std::function<void(const std::str
   std::vector<StateTrajectory> states;
   for (const auto& r : rolls) {
     states.push_back(r.states);
+    if (cfg_.train.absorbing_termination && r.terminated && r.length < cfg_.train.max_episode_steps) {
+      // the terminal state is absorbing: the learner stays in its last state for the rest of
+      // the episode, as SAC's targets assume (TrainConfig::absorbing_termination)
+      StateTrajectory& st = states.back();
+      const Eigen::Index n0 = st.rows();
+      st.conservativeResize(cfg_.train.max_episode_steps, Eigen::NoChange);
+      for (Eigen::Index t = n0; t < st.rows(); ++t) st.row(t) = st.row(n0 - 1);
+    }
     rec.return_gt_mean += r.return_gt / rolls.size();
     rec.x_velocity_mean += r.mean_x_velocity / rolls.size();
   }
@@ -304,7 +318,9 @@ IterationRecord IrlLearner::runIteration(const std::function<void(const std::str
                                                             cfg_.expectation, 2);
   rec.mu_a = mu_a;
   if (cfg_.wasserstein_states > 0 && in_.expert_states.rows() > 0) {
-    const RowMatrixXd learner = stackTrajectories(states);
+    std::vector<StateTrajectory> visited;  // without the absorbing padding
+    for (const auto& r : rolls) visited.push_back(r.states);
+    const RowMatrixXd learner = stackTrajectories(visited);
     core::WassersteinOptions wo;
     wo.n = cfg_.wasserstein_states;
     wo.seed = cfg_.seed + static_cast<uint64_t>(it);

@@ -118,6 +118,7 @@ void SacTrainer::train(long env_steps, const std::function<void(const TrainProgr
   RowMatrixXf obs_f(n, od), act_f(n, ad);
   std::vector<float> next_f(od);
   std::vector<double> phi(feat);
+  const double absorbing_scale = 1.0 / (1.0 - cfg_.sac.gamma);
   const Eigen::VectorXd& lo = env_->env(0).actionLow();
   const Eigen::VectorXd& hi = env_->env(0).actionHigh();
   std::uniform_real_distribution<double> unif(0.0, 1.0);
@@ -162,6 +163,8 @@ void SacTrainer::train(long env_steps, const std::function<void(const TrainProgr
       double r;
       if (reward_) {
         reward_->featuresOf(s_next, phi.data());
+        if (inf.terminated && cfg_.absorbing_termination)  // relabelled as theta . phi / (1 - gamma)
+          for (double& v : phi) v *= absorbing_scale;
         r = reward_->weights().dot(Eigen::Map<const Eigen::VectorXd>(phi.data(), feat));
       } else {
         r = inf.reward;

@@ -65,6 +65,29 @@ TEST(BoxNormalizer, FitWidensTheRangeByTheMargin) {
   EXPECT_THROW(Normalizer::fitBox(s, 0.5), std::invalid_argument);
 }
 
+TEST(BoxNormalizer, SymmetricBoxIsCentredOnZeroAndKeepsTheSign) {
+  RowMatrixXd s(3, 3);
+  s << 1, -4, 0, 2, 1, 0, 3, 2, 0;  // dim 0 positive only, dim 1 both signs, dim 2 zero
+  const Normalizer n = Normalizer::fitBox(s, 1.5, /*symmetric=*/true);
+  EXPECT_DOUBLE_EQ(n.high()[0], 4.5);  // 1.5 x max |s|
+  EXPECT_DOUBLE_EQ(n.low()[0], -4.5);
+  EXPECT_DOUBLE_EQ(n.high()[1], 6.0);
+  EXPECT_DOUBLE_EQ(n.low()[1], -6.0);
+  EXPECT_DOUBLE_EQ(n.high()[2], 1.0);  // all-zero dimension: half width 1
+  // z keeps the sign of the state, and 0 maps to 0
+  double z[3];
+  const double rest[3] = {0.0, -2.0, 0.0}, far[3] = {100.0, 100.0, 0.0}, zero[3] = {0.0, 0.0, 0.0};
+  n.apply(rest, z);
+  EXPECT_DOUBLE_EQ(z[0], 0.0);
+  EXPECT_DOUBLE_EQ(z[1], -2.0 / 6.0);
+  n.apply(far, z);  // clipped
+  EXPECT_DOUBLE_EQ(z[0], 1.0);
+  EXPECT_DOUBLE_EQ(z[1], 1.0);
+  // a data-centred box ([0.5, 3.5] in dim 0) puts a state at rest on its lower edge
+  Normalizer::fitBox(s, 1.5).apply(zero, z);
+  EXPECT_DOUBLE_EQ(z[0], -1.0);
+}
+
 TEST(BoxNormalizer, RewardModelEvaluatesAndRoundTripsTheBounds) {
   const Normalizer n = Normalizer::box(vec({-2, -1}), vec({2, 1}));
   std::vector<Monomial> m{Monomial::fromFactors({0}), Monomial::fromFactors({0, 0, 1})};
@@ -259,6 +282,8 @@ TEST(SelectionConfig, NewKeysRoundTripAndErrors) {
   EXPECT_DOUBLE_EQ(c.ranking.max_correlation, 0.95);
   EXPECT_EQ(c.init_weights, InitWeightsMode::Informed);
   EXPECT_TRUE(c.leave_one_out);
+  EXPECT_FALSE(c.box_symmetric);
+  EXPECT_TRUE(SelectionConfig::fromYaml(YAML::Load("box: {symmetric: true}")).box_symmetric);
   const SelectionConfig back = SelectionConfig::fromYaml(YAML::Load(c.toYaml()));
   EXPECT_EQ(back.toYaml(), c.toYaml());
   const auto error = [](const std::string& y) {
@@ -275,4 +300,5 @@ TEST(SelectionConfig, NewKeysRoundTripAndErrors) {
   EXPECT_NE(error("box: {low: [0, 1], high: [2]}").find("box"), std::string::npos);
   EXPECT_NE(error("init_weights: clever").find("selection.init_weights"), std::string::npos);
   EXPECT_NE(error("box: {size: 3}").find("selection.box.size"), std::string::npos);
+  EXPECT_NE(error("box: {symmetric: maybe}").find("selection.box.symmetric"), std::string::npos);
 }

@@ -395,14 +395,14 @@ TEST(SelectionConfig, ShippedTaskFiles) {
     const char* task;
     int k;
     std::size_t dim;
-  } tasks[] = {{"half_cheetah", 12, 17}, {"walker2d", 16, 17}, {"hopper", 10, 11}, {"ant", 20, 27}};
+  } tasks[] = {{"half_cheetah", 12, 17}, {"walker2d", 16, 17}, {"hopper", 12, 11}, {"ant", 20, 27}};
   for (const auto& t : tasks) {
     const std::string path = dir + t.task + ".yaml";
     const SelectionConfig c = SelectionConfig::fromTaskFile(path);
     EXPECT_EQ(c.num_features, t.k) << t.task;
     EXPECT_EQ(c.max_degree, 3) << t.task;
-    // everything else is the paper's default, except HalfCheetah's issue-11 levers (the
-    // measured best on its demo, docs/irl.md); the manual list (mode: manual only) parses
+    // everything else is the paper's default, except HalfCheetah's and Hopper's issue-11
+    // levers (the measured best on their demos, docs/irl.md); the manual list parses
     EXPECT_EQ(c.mode, SelectionMode::Proposed) << t.task;
     SelectionConfig expected;
     expected.num_features = t.k;
@@ -411,6 +411,16 @@ TEST(SelectionConfig, ShippedTaskFiles) {
     if (std::string(t.task) == "half_cheetah") {
       expected.normalizer = NormalizerKind::Box;
       expected.box_margin = 1.5;
+      expected.ranking.heredity = true;
+      expected.label_mode = LabelMode::Marginal;
+      expected.init_weights = InitWeightsMode::Informed;
+      expected.init_gap = 2.0;
+    }
+    if (std::string(t.task) == "hopper") {  // the Hopper ablation's best (docs/irl.md)
+      expected.num_features = 12;
+      expected.normalizer = NormalizerKind::Box;
+      expected.box_margin = 1.5;
+      expected.box_symmetric = true;
       expected.ranking.heredity = true;
       expected.label_mode = LabelMode::Marginal;
       expected.init_weights = InitWeightsMode::Informed;

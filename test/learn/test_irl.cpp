@@ -99,6 +99,13 @@ TEST(IrlGradient, ZeroWhenLearnerReplaysExpertData) {
   // Per-state scaling divides the summed gradient by the expert length.
   const Eigen::VectorXd g2 = learn::irlGradient(mu_e, Eigen::VectorXd::Zero(3), c, 60.0);
   EXPECT_NEAR((g2 * 60.0 - mu_e).norm(), 0.0, 1e-12);
+  // Mean and discounted expectations are per-state already: never divided again.
+  for (const auto kind : {core::ExpectationKind::Mean, core::ExpectationKind::Discounted}) {
+    learn::IrlConfig cm;
+    cm.expectation.kind = kind;
+    const Eigen::VectorXd g3 = learn::irlGradient(mu_e, Eigen::VectorXd::Zero(3), cm, 60.0);
+    EXPECT_NEAR((g3 - mu_e).norm(), 0.0, 1e-12) << core::toString(kind);
+  }
 }
 
 TEST(IrlConfig, ProfileYamlAndErrors) {
@@ -249,7 +256,11 @@ TEST(IrlConfig, NewLeversParseAndValidate) {
   EXPECT_DOUBLE_EQ(c.expert_reset_prob, 0.5);
   EXPECT_EQ(c.sac_reset_every, 10);
   EXPECT_EQ(c.sac_reset_updates, 2000);
-  for (const char* bad : {"irl: {expert_reset_prob: 1.5}", "irl: {weight_bound: -1}", "irl: {sac_reset_every: -2}"})
+  const learn::IrlConfig a = learn::IrlConfig::fromYaml(
+      YAML::Load("sac: {terminate_when_unhealthy: true, absorbing_termination: true}"), "hopper");
+  EXPECT_TRUE(a.train.terminate_when_unhealthy && a.train.absorbing_termination);
+  for (const char* bad : {"irl: {expert_reset_prob: 1.5}", "irl: {weight_bound: -1}", "irl: {sac_reset_every: -2}",
+                          "sac: {absorbing_termination: true}"})
     EXPECT_THROW(learn::IrlConfig::fromYaml(YAML::Load(bad), "half_cheetah"), std::invalid_argument) << bad;
   // resets need the expert states
   learn::IrlConfig r = tinyConfig();
@@ -314,4 +325,46 @@ TEST(SacTrainer, ResetAgentKeepsTheBufferAndChangesTheActor) {
   EXPECT_EQ(tr.sac().updates(), 10);
   tr.train(50);  // and training goes on
   EXPECT_EQ(tr.buffer().size(), n + 50);
+}
+
+TEST(SacTrainer, AbsorbingTerminationScalesTheTerminalReward) {
+  // Hopper under random actions falls within ~20-50 steps: many terminal transitions.
+  std::vector<core::Monomial> m = {core::Monomial::fromFactors({0}), core::Monomial::fromFactors({5})};
+  Eigen::VectorXd w(2);
+  w << -1.0, 0.5;
+  auto model = std::make_shared<core::RewardModel>("hopper", std::vector<std::string>{},
+                                                   core::Normalizer::identity(11), m, w);
+  learn::TrainConfig tc = tinyConfig().train;
+  tc.task = "hopper";
+  tc.learning_starts = 1000000;  // random actions: this test is about the buffer
+  tc.terminate_when_unhealthy = true;
+  tc.absorbing_termination = true;
+  learn::SacTrainer tr(tc, model);
+  tr.train(400);
+  const auto& buf = tr.buffer();
+  const double scale = 1.0 / (1.0 - tc.sac.gamma);
+  int terminal = 0;
+  for (std::size_t i = 0; i < buf.size(); ++i) {
+    std::vector<double> s(buf.nextObsAt(i), buf.nextObsAt(i) + 11), ref(2);
+    model->featuresOf(s.data(), ref.data());
+    const double f = buf.terminalAt(i) ? scale : 1.0;
+    terminal += buf.terminalAt(i);
+    for (int k = 0; k < 2; ++k) EXPECT_NEAR(buf.phiAt(i)[k], f * ref[k], 1e-4 * (1 + std::abs(f * ref[k]))) << i;
+    const double r = w.dot(Eigen::Vector2d(f * ref[0], f * ref[1]));
+    EXPECT_NEAR(buf.rewardAt(i), r, 1e-3 * (1 + std::abs(r))) << i;
+  }
+  EXPECT_GT(terminal, 2);  // the property is exercised
+  // Off (the default): terminal transitions keep the plain reward.
+  tc.absorbing_termination = false;
+  learn::SacTrainer plain(tc, model);
+  plain.train(400);
+  int checked = 0;
+  for (std::size_t i = 0; i < plain.buffer().size(); ++i) {
+    if (!plain.buffer().terminalAt(i)) continue;
+    std::vector<double> s(plain.buffer().nextObsAt(i), plain.buffer().nextObsAt(i) + 11), ref(2);
+    model->featuresOf(s.data(), ref.data());
+    EXPECT_NEAR(plain.buffer().phiAt(i)[0], ref[0], 1e-4 * (1 + std::abs(ref[0])));
+    ++checked;
+  }
+  EXPECT_GT(checked, 2);
 }

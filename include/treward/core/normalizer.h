@@ -49,8 +49,11 @@ class Normalizer {
   static Normalizer box(const Eigen::VectorXd& low, const Eigen::VectorXd& high);
   /// @brief Box fitted on states: per dimension the range [min, max] widened by @p margin about
   ///        its centre (margin 1.5: half width x 1.5); a constant dimension gets half width 1.
+  ///        With @p symmetric the box is centred on 0 instead, [-h, h] with h = margin x max |s|
+  ///        (sklearn's MaxAbsScaler, clipped): z keeps the sign of the state, so z = 0 is a
+  ///        robot at rest and an odd power of a velocity tells forward from backward.
   /// @throw std::invalid_argument if there are no rows, a value is not finite or margin < 1.
-  static Normalizer fitBox(const Eigen::Ref<const RowMatrixXd>& states, double margin);
+  static Normalizer fitBox(const Eigen::Ref<const RowMatrixXd>& states, double margin, bool symmetric = false);
 
   /// Identity normalizer (offset 0, scale 1) of dimension @p dim.
   static Normalizer identity(int dim);

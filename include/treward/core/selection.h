@@ -108,6 +108,8 @@ struct SelectionConfig {
   /// non-expert states, widened by box_margin about each dimension's centre).
   std::vector<double> box_low, box_high;
   double box_margin = 1.5;  ///< widening of a fitted box (half width x margin), >= 1
+  /// A fitted box centred on 0: [-h, h], h = box_margin x max |s| (Normalizer::fitBox).
+  bool box_symmetric = false;
   RankingOptions ranking;   ///< heredity and redundancy rules of the proposed mode
   ExpectationOptions expectation;                      ///< authors' code: discounted, 0.99
   LabelMode label_mode = LabelMode::Joint;             ///< authors' code: Marginal

@@ -45,9 +45,10 @@ struct IrlConfig {
   long sac_steps_first = 20000;        ///< env transitions in iteration 1 (warm start)
   long sac_steps_per_iteration = 5000; ///< env transitions added per later iteration
   bool fresh_sac_each_iteration = false;  ///< authors: new SAC from scratch every iteration
-  /// Gradient scale: true divides mu_e - mu_a by the expert's mean trajectory length, i.e.
-  /// uses per-state feature averages (what the paper's alpha = 0.05 is sized for); false
-  /// uses the summed form as is.
+  /// Gradient scale: with `expectation: sum`, true divides mu_e - mu_a by the expert's mean
+  /// trajectory length, i.e. uses per-state feature averages (what the paper's alpha = 0.05 is
+  /// sized for); false uses the summed form as is. mean and discounted expectations are
+  /// per-state averages already and are never divided.
   bool gradient_per_state = true;
   /// Per-feature step scale: true divides g_k by s_k^2 (s = IrlInputs::feature_scale, the
   /// pooled per-state std), a diagonal Newton step on the max-ent objective whose Hessian is
@@ -182,7 +183,8 @@ Eigen::VectorXd irlScaledUpdate(const Eigen::VectorXd& theta, const Eigen::Vecto
                                 IrlUpdateState& state);
 
 /// @brief The IRL gradient: mu_e - mu_a, divided by @p expert_mean_length when
-///        cfg.gradient_per_state.
+///        cfg.gradient_per_state and the expectation is the sum form (mean and discounted
+///        expectations are per-state already).
 Eigen::VectorXd irlGradient(const Eigen::VectorXd& mu_e, const Eigen::VectorXd& mu_a, const IrlConfig& cfg,
                             double expert_mean_length);
 

@@ -27,6 +27,13 @@ struct TrainConfig {
   double updates_per_transition = 1.0;   ///< gradient updates per env transition (UTD ratio)
   std::size_t buffer_capacity = 1000000;
   bool terminate_when_unhealthy = true;  ///< false during IRL (authors' choice)
+  /// With terminate_when_unhealthy and a RewardModel: a terminal transition's learned reward
+  /// treats the terminal state as absorbing, theta . phi(s_T) / (1 - gamma), the discounted
+  /// value of staying in it for ever (what the episode would pay without termination). Without
+  /// it, ending the episode is worth 0, so a learned reward that is negative in the states
+  /// the learner visits teaches it to fall at once (the survival / termination bias of
+  /// rewards learned from states; Kostrikov et al. 2019 add an absorbing state for it).
+  bool absorbing_termination = false;
   int max_episode_steps = 1000;
   uint64_t seed = 0;
   rl::SacConfig sac;  ///< obs_dim / act_dim are filled from the task
