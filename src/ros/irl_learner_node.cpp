@@ -4,6 +4,7 @@
 #include <treward/IrlProgress.h>
 #include <treward/RewardModel.h>
 
+#include "treward/core/factored.h"
 #include "treward/ros/conversions.h"
 #include "treward/ros/paths.h"
 #include "treward/ros/selection_pipeline.h"
@@ -123,8 +124,9 @@ void IrlLearnerNode::run(core::SelectionRecord sel) {
       p.eta_s = r.eta_s;
       p.expression = learner.model().expression(3);
       progress_pub_.publish(p);
-      ROS_INFO("irl_learner: %s  R = %s", learn::iterationSummary(r, cfg_.iterations).c_str(),
-               p.expression.c_str());
+      ROS_INFO("irl_learner: %s  R = %s  (factored: %s)", learn::iterationSummary(r, cfg_.iterations).c_str(),
+               p.expression.c_str(),
+               core::factoredExpression(core::factorReward(learner.model()), learner.model().stateNames()).c_str());
     }
     if (learner.finished())
       ROS_INFO("irl_learner: done: %s/reward.yaml (%d terms): R = %s", params_.out.c_str(),

@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include "cli.h"
+#include "treward/core/factored.h"
 #include "treward/core/io.h"
 #include "treward/learn/irl.h"
 #include "treward/ros/selection_pipeline.h"
@@ -92,8 +93,9 @@ int run(int argc, char** argv) {
       std::printf("[learn] %s\n", line.c_str());
       std::fflush(stdout);
     });
-    std::printf("[learn] %s\n[learn]   R = %s\n", learn::iterationSummary(r, cfg.iterations).c_str(),
-                learner.model().expression(3).c_str());
+    std::printf("[learn] %s\n[learn]   R = %s\n[learn]     = %s\n", learn::iterationSummary(r, cfg.iterations).c_str(),
+                learner.model().expression(3).c_str(),
+                core::factoredExpression(core::factorReward(learner.model()), learner.model().stateNames()).c_str());
     std::fflush(stdout);
   }
   std::printf("[learn] done: %s/reward.yaml (%d terms)\n", out.c_str(), learner.model().numTerms());
