@@ -20,6 +20,7 @@
 #include "treward/core/export.h"
 #include "treward/core/factored.h"
 #include "treward/core/reward_model.h"
+#include "model_helpers.h"
 
 #ifndef TREWARD_CXX_COMPILER
 #define TREWARD_CXX_COMPILER "c++"
@@ -30,11 +31,8 @@ using namespace treward::core;
 
 namespace {
 
-Monomial mono(std::vector<int> factors) { return Monomial::fromFactors(std::move(factors)); }
-
-Eigen::VectorXd vec(std::vector<double> v) {
-  return Eigen::Map<Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
-}
+using test::mono;
+using test::vec;
 
 // Bounded model (clip box), 5 dims, 7 terms of degree 1..3 with shared factors.
 RewardModel clippedModel() {
@@ -344,14 +342,15 @@ TEST(Export, CppHeaderMatchesRewardModel) {
 }
 
 TEST(Export, PythonModuleMatchesRewardModelWithoutNumpy) {
-  if (::access("/usr/bin/python3", X_OK) != 0) GTEST_SKIP() << "no /usr/bin/python3";
+  // scripts/setup installs python3 (and python3-numpy): a missing one is a broken setup, not a skip
+  ASSERT_EQ(::access("/usr/bin/python3", X_OK), 0) << "no /usr/bin/python3 (run ./scripts/setup)";
   checkPython(clippedModel(), "clipped", false);
   checkPython(plainModel(), "plain", false);
 }
 
 TEST(Export, PythonModuleMatchesRewardModelWithNumpy) {
-  if (::access("/usr/bin/python3", X_OK) != 0) GTEST_SKIP() << "no /usr/bin/python3";
-  if (!pythonHas("numpy")) GTEST_SKIP() << "numpy not importable by /usr/bin/python3";
+  ASSERT_EQ(::access("/usr/bin/python3", X_OK), 0) << "no /usr/bin/python3 (run ./scripts/setup)";
+  ASSERT_TRUE(pythonHas("numpy")) << "numpy not importable by /usr/bin/python3 (scripts/setup installs python3-numpy)";
   checkPython(clippedModel(), "clipped", true);
   checkPython(plainModel(), "plain", true);
 }

@@ -11,17 +11,15 @@
 
 #include "treward/core/factored.h"
 #include "treward/core/reward_model.h"
+#include "model_helpers.h"
 
 using namespace treward;
 using namespace treward::core;
 
 namespace {
 
-Monomial mono(std::vector<int> factors) { return Monomial::fromFactors(std::move(factors)); }
-
-Eigen::VectorXd vec(std::vector<double> v) {
-  return Eigen::Map<Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
-}
+using test::mono;
+using test::vec;
 
 // The reward printed in the paper (config/examples/half_cheetah_reward.yaml), in term order.
 RewardModel paperCheetah() {
