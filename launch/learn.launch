@@ -1,9 +1,16 @@
 <!-- Learn a transparent reward from an expert bag:
        roslaunch treward learn.launch bag:=demo.bag [task:=half_cheetah] [profile:=quick]
-                                      [out:=run/dir] [resume:=true] [rviz:=true]
+                                      [out:=run/dir] [resume:=true | overwrite:=true]
+                                      [keep_serving:=false] [rviz:=true]
      demo_replayer reads the bag and calls feature_selector; irl_learner waits for the latched
      feature_selection, runs max-ent IRL over SAC and publishes /reward_model after every
-     iteration; reward_server serves /reward from it. The launch ends when irl_learner is done. -->
+     iteration; reward_server serves /reward from it.
+     When IRL is done, the launch keeps serving the final reward (amend it with rosservice
+     call /reward_server/amend_weights, Ctrl-C to end); keep_serving:=false ends the launch
+     instead. A failed step (unreadable bag, failed selection, IRL error, no selection within
+     selection_timeout) ends the launch with the error on the console, and out/status.yaml
+     says failed (roslaunch itself always exits 0; scripts/demo turns status.yaml into its exit
+     code). -->
 <launch>
   <arg name="bag" doc="expert demonstration bag (required; a relative path is taken from the directory roslaunch was started in)"/>
   <arg name="task" default="half_cheetah" doc="half_cheetah | hopper | walker2d | ant"/>
@@ -14,15 +21,23 @@
   <arg name="topic" default="/$(arg task)/state" doc="expert State topic in the bag"/>
   <arg name="non_expert_topic" default="/$(arg task)/non_expert_state"/>
   <arg name="resume" default="false" doc="continue the run in out after a stop"/>
+  <arg name="overwrite" default="false" doc="replace a previous run's outputs in out (without resume or overwrite, a used out is refused)"/>
+  <arg name="keep_serving" default="true" doc="after the last iteration keep serving /reward (true) or end the launch (false)"/>
+  <arg name="max_trajectories" default="0" doc="read at most this many expert trajectories from the bag (0 = all)"/>
+  <arg name="selection_timeout" default="600" doc="seconds irl_learner waits for the feature selection (0 = for ever)"/>
   <arg name="rviz" default="false" doc="also run the sim playing the learner's policy, with RViz"/>
   <arg name="state_topic" default="state" doc="State topic reward_server evaluates"/>
 
-  <node pkg="treward" type="feature_selector" name="feature_selector" output="screen">
+  <!-- required: if a step's node fails, the launch ends (instead of waiting for ever) -->
+  <node pkg="treward" type="feature_selector" name="feature_selector" output="screen" required="true">
     <param name="config" value="$(arg config)"/>
     <param name="task" value="$(arg task)"/>
   </node>
-  <node pkg="treward" type="demo_replayer" name="demo_replayer" output="screen">
+  <node pkg="treward" type="demo_replayer" name="demo_replayer" output="screen" required="true">
     <param name="bag" value="$(arg bag)"/>
+    <param name="keep_alive" value="true"/>  <!-- stays up after a successful call; exits 1 on failure -->
+    <param name="wait_timeout" value="60"/>  <!-- for the select_features service -->
+    <param name="max_trajectories" value="$(arg max_trajectories)"/>
     <param name="topic" value="$(arg topic)"/>
     <param name="non_expert_topic" value="$(arg non_expert_topic)"/>
     <param name="task" value="$(arg task)"/>
@@ -32,12 +47,16 @@
     <param name="profile" value="$(arg profile_file)"/>
     <param name="out" value="$(arg out)"/>
     <param name="resume" value="$(arg resume)"/>
+    <param name="overwrite" value="$(arg overwrite)"/>
+    <param name="keep_alive" value="$(arg keep_serving)"/>
+    <param name="selection_timeout" value="$(arg selection_timeout)"/>
     <param name="bag" value="$(arg bag)"/>  <!-- expert states for the Wasserstein progress metric -->
     <param name="topic" value="$(arg topic)"/>
   </node>
   <node pkg="treward" type="reward_server" name="reward_server" output="screen">
     <param name="state_topic" value="$(arg state_topic)"/>
     <param name="model_topic" value="reward_model"/>
+    <param name="save_directory" value="$(arg out)"/>  <!-- ~save_reward_model writes only here -->
   </node>
   <group if="$(arg rviz)">
     <include file="$(find treward)/launch/sim.launch">

@@ -1,5 +1,6 @@
 #include "treward/learn/irl.h"
 
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -7,6 +8,7 @@
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
 
 #include <yaml-cpp/yaml.h>
 
@@ -174,6 +176,70 @@ Eigen::VectorXd irlScaledUpdate(const Eigen::VectorXd& theta, const Eigen::Vecto
   return t;
 }
 
+std::vector<std::pair<std::string, std::string>> IrlConfig::settings() const {
+  std::vector<std::pair<std::string, std::string>> out;
+  const auto put = [&out](const std::string& k, const auto& v) {
+    using V = std::decay_t<decltype(v)>;
+    std::ostringstream os;
+    if constexpr (std::is_same_v<V, bool>) {
+      os << (v ? "true" : "false");
+    } else if constexpr (std::is_same_v<V, double>) {
+      char buf[32];  // shortest text that reads back as the same double
+      const auto r = std::to_chars(buf, buf + sizeof buf, v);
+      os << std::string(buf, r.ptr);
+    } else {
+      os << v;
+    }
+    out.emplace_back(k, os.str());
+  };
+  put("irl.iterations", iterations);
+  put("irl.learning_rate", learning_rate);
+  put("irl.lr_decay", lr_decay);
+  put("irl.update", update == IrlUpdate::Adam ? "adam" : "gradient");
+  put("irl.adam_beta1", adam_beta1);
+  put("irl.adam_beta2", adam_beta2);
+  put("irl.adam_eps", adam_eps);
+  put("irl.grad_clip", grad_clip);
+  put("irl.rollouts", rollouts);
+  put("irl.deterministic_rollouts", deterministic_rollouts);
+  put("irl.sac_steps_first", sac_steps_first);
+  put("irl.sac_steps_per_iteration", sac_steps_per_iteration);
+  put("irl.fresh_sac_each_iteration", fresh_sac_each_iteration);
+  put("irl.gradient_per_state", gradient_per_state);
+  put("irl.precondition", precondition);
+  put("irl.weight_bound", weight_bound);
+  put("irl.expert_reset_prob", expert_reset_prob);
+  put("irl.sac_reset_every", sac_reset_every);
+  put("irl.sac_reset_updates", sac_reset_updates);
+  put("irl.checkpoint_replay_buffer", checkpoint_replay_buffer);
+  put("irl.wasserstein_states", wasserstein_states);
+  put("irl.expectation", core::toString(expectation.kind));
+  put("irl.expectation_gamma", expectation.gamma);
+  put("irl.seed", seed);
+  put("task", train.task);
+  put("sac.num_envs", train.num_envs);
+  put("sac.env_threads", train.env_threads);
+  put("sac.learning_starts", train.learning_starts);
+  put("sac.updates_per_transition", train.updates_per_transition);
+  put("sac.buffer_capacity", train.buffer_capacity);
+  put("sac.terminate_when_unhealthy", train.terminate_when_unhealthy);
+  put("sac.absorbing_termination", train.absorbing_termination);
+  put("sac.max_episode_steps", train.max_episode_steps);
+  put("sac.batch_size", train.sac.batch_size);
+  put("sac.lr", train.sac.lr);
+  put("sac.gamma", train.sac.gamma);
+  put("sac.tau", train.sac.tau);
+  std::string hidden;
+  for (int h : train.sac.hidden) hidden += (hidden.empty() ? "" : " ") + std::to_string(h);
+  put("sac.hidden", "[" + hidden + "]");
+  put("sac.threads", train.sac.threads);
+  return out;
+}
+
+bool IrlConfig::mayChangeOnResume(const std::string& key) {
+  return key == "irl.iterations" || key == "sac.env_threads" || key == "sac.threads";
+}
+
 IrlConfig IrlConfig::fromYaml(const YAML::Node& profile, const std::string& task) {
   IrlConfig c;
   c.train.task = task;
@@ -249,14 +315,24 @@ IrlLearner::IrlLearner(IrlConfig cfg, IrlInputs inputs, std::string run_dir)
 
 IrlLearner::~IrlLearner() = default;
 
+void IrlLearner::setStopFlag(const std::atomic<bool>* stop) {
+  stop_ = stop;
+  if (trainer_) trainer_->setStopFlag(stop);
+}
+
 void IrlLearner::newTrainer(uint64_t seed) {
   TrainConfig t = cfg_.train;
   t.seed = seed;
   trainer_ = std::make_unique<SacTrainer>(t, std::make_shared<core::RewardModel>(model_));
+  trainer_->setStopFlag(stop_);
   if (cfg_.expert_reset_prob > 0) trainer_->setResetStates(in_.expert_states, cfg_.expert_reset_prob);
 }
 
 IterationRecord IrlLearner::runIteration(const std::function<void(const std::string&)>& log) {
+  const auto check_stop = [this] {
+    if (stop_ && stop_->load(std::memory_order_relaxed)) throw TrainingStopped("IRL stopped");
+  };
+  check_stop();
   if (finished()) throw std::logic_error("IRL already finished");
   const auto t0 = Clock::now();
   const int it = iteration_ + 1;
@@ -288,6 +364,7 @@ IterationRecord IrlLearner::runIteration(const std::function<void(const std::str
     log(buf);
   }, 20.0);
   rec.env_steps_iteration = trainer_->envSteps() - before;
+  check_stop();
 
   // Learner rollouts -> mu_a, exactly as mu_e was computed.
   const BatchPolicy pol = [&](const Eigen::Ref<const RowMatrixXd>& o, RowMatrixXd& a) {
@@ -395,7 +472,11 @@ void IrlLearner::writeCheckpoint() {
      << "\nwith_buffer: " << (cfg_.checkpoint_replay_buffer ? "true" : "false")
      << "\ntheta: " << vecYaml(model_.weights()) << "\nmu_e: " << vecYaml(in_.mu_e)
      << "\nadam_m: " << vecYaml(adam_.m) << "\nadam_v: " << vecYaml(adam_.v)
-     << "\nwall_s_total: " << wall_total_ << "\nhistory:\n";
+     << "\nwall_s_total: " << wall_total_ << "\nterms:\n";
+  for (int k = 0; k < in_.initial.numTerms(); ++k) os << "  - \"" << in_.initial.termExpr(k) << "\"\n";
+  os << "config:\n";
+  for (const auto& [key, value] : cfg_.settings()) os << "  " << key << ": \"" << value << "\"\n";
+  os << "history:\n";
   for (const auto& h : history_)
     os << "  - [" << h.iteration << ", " << h.learning_rate << ", " << h.grad_norm << ", " << h.return_gt_mean
        << ", " << h.return_gt_std << ", " << h.x_velocity_mean << ", " << h.env_steps_iteration << ", "
@@ -425,6 +506,28 @@ int IrlLearner::resume() {
     const Eigen::VectorXd mu_e = yamlVec(n["mu_e"], state + ": mu_e");
     if (mu_e.size() != in_.mu_e.size() || (mu_e - in_.mu_e).cwiseAbs().maxCoeff() > 1e-9 * (1 + in_.mu_e.cwiseAbs().maxCoeff()))
       throw std::runtime_error(state + ": belongs to another selection (mu_e differs); use a new run directory");
+    // Checkpoints record the selection's terms and the configuration (older ones do not).
+    if (n["terms"]) {
+      const auto terms = n["terms"].as<std::vector<std::string>>();
+      for (int k = 0; k < std::max<int>(static_cast<int>(terms.size()), in_.initial.numTerms()); ++k) {
+        const std::string was = k < static_cast<int>(terms.size()) ? terms[k] : "(none)";
+        const std::string now = k < in_.initial.numTerms() ? in_.initial.termExpr(k) : "(none)";
+        if (was != now)
+          throw std::runtime_error(state + ": belongs to another selection: term " + std::to_string(k + 1) +
+                                   " is '" + was + "' in the checkpoint but '" + now + "' now");
+      }
+    }
+    if (n["config"]) {
+      for (const auto& [key, value] : cfg_.settings()) {
+        if (IrlConfig::mayChangeOnResume(key)) continue;
+        const YAML::Node was = n["config"][key];
+        const std::string was_s = was ? was.as<std::string>() : "(not recorded)";
+        if (was_s != value)
+          throw std::runtime_error(state + ": the checkpoint was made with " + key + " = " + was_s +
+                                   " but this run has " + key + " = " + value +
+                                   "; resume with the profile of the original run, or start a new run");
+      }
+    }
     const Eigen::VectorXd theta = yamlVec(n["theta"], state + ": theta");
     model_.setWeights(theta);
     model_.setRevision(static_cast<uint32_t>(done));

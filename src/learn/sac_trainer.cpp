@@ -99,7 +99,10 @@ void SacTrainer::resetAgent(uint64_t seed, long extra_updates) {
   c.seed = seed;
   sac_ = std::make_unique<rl::Sac>(c);
   if (buffer_->size() < static_cast<std::size_t>(c.batch_size)) return;
-  for (long i = 0; i < extra_updates; ++i) sac_->update(*buffer_);
+  for (long i = 0; i < extra_updates; ++i) {
+    checkStop();
+    sac_->update(*buffer_);
+  }
 }
 
 void SacTrainer::act(const Eigen::Ref<const RowMatrixXd>& obs, RowMatrixXd& actions) {
@@ -147,6 +150,7 @@ void SacTrainer::train(long env_steps, const std::function<void(const TrainProgr
   };
 
   while (env_steps_ < target) {
+    checkStop();
     obs_f = obs_.cast<float>();  // float copy of this step's observations (policy input, buffer)
     if (env_steps_ < cfg_.learning_starts) {
       for (int i = 0; i < n; ++i)

@@ -9,7 +9,7 @@ int main(int argc, char** argv) {
   try {
     treward::DemoReplayerNode node(nh, pnh);
     const bool ok = node.run();
-    if (node.keepAlive()) ros::spin();
+    if (ok && node.keepAlive()) ros::spin();  // a failure ends the node (and a launch that requires it)
     return ok ? 0 : 1;
   } catch (const std::exception& e) {
     ROS_FATAL("demo_replayer: %s", e.what());

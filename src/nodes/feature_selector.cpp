@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
     ros::AsyncSpinner spinner(node.spinnerThreads());
     spinner.start();
     ros::waitForShutdown();
+    node.cancel();  // before the spinner joins its threads: one may be waiting for a selection
   } catch (const std::exception& e) {
     ROS_FATAL("feature_selector: %s", e.what());
     return 1;

@@ -12,9 +12,9 @@ int main(int argc, char** argv) {
   try {
     treward::IrlLearnerNode node(nh, pnh);
     ros::spin();
+    return node.exitCode();
   } catch (const std::exception& e) {
     ROS_FATAL("irl_learner: %s", e.what());
     return 1;
   }
-  return 0;
 }

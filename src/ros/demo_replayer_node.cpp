@@ -1,6 +1,6 @@
 #include "treward/ros/demo_replayer_node.h"
 
-#include "treward/ros/paths.h"
+#include "treward/ros/params.h"
 
 #include <cmath>
 #include <sstream>
@@ -9,85 +9,47 @@
 #include "treward/ros/conversions.h"
 
 namespace treward {
-namespace {
-
-/// A list parameter given as a YAML list of strings or as one "a, b c" string.
-std::vector<std::string> stringList(ros::NodeHandle& pnh, const std::string& name) {
-  XmlRpc::XmlRpcValue v;
-  if (!pnh.getParam(name, v)) return {};
-  const std::string full = pnh.getNamespace() + "/" + name;
-  std::vector<std::string> out;
-  if (v.getType() == XmlRpc::XmlRpcValue::TypeString) {
-    std::string s = static_cast<std::string>(v);
-    for (char& c : s)
-      if (c == ',') c = ' ';
-    std::istringstream is(s);
-    for (std::string w; is >> w;) out.push_back(w);
-    return out;
-  }
-  if (v.getType() != XmlRpc::XmlRpcValue::TypeArray)
-    throw std::runtime_error(full + " must be a list of strings");
-  for (int i = 0; i < v.size(); ++i) {
-    if (v[i].getType() != XmlRpc::XmlRpcValue::TypeString)
-      throw std::runtime_error(full + "[" + std::to_string(i) + "] must be a string");
-    out.push_back(static_cast<std::string>(v[i]));
-  }
-  return out;
-}
-
-}  // namespace
 
 DemoReplayerNode::Params DemoReplayerNode::loadParams(ros::NodeHandle& pnh) {
+  rosparam::ParamReader r(pnh, "demo_replayer");
   Params p;
-  const std::string ns = pnh.getNamespace();
   auto& src = p.source;
-  pnh.param<std::string>("bag", src.bag, "");
-  if (src.bag.empty())
-    throw std::runtime_error(ns + "/bag is required (path of the demonstration bag)");
-  src.bag = rospath::resolveUserPath(src.bag);
-  pnh.param<std::string>("task", src.task, "");
-  pnh.param<std::string>("topic", src.topic, "");
-  pnh.param<std::string>("non_expert_topic", src.non_expert_topic, "");
-  std::string type, stamp;
-  pnh.param<std::string>("type", type, "auto");
-  pnh.param<std::string>("stamp_source", stamp, "auto");
+  src.bag = r.getPath("bag", "", /*required=*/true);
+  src.task = r.getString("task", "");
+  src.topic = r.getString("topic", "");
+  src.non_expert_topic = r.getString("non_expert_topic", "");
+  const std::string type = r.getString("type", "auto");
+  const std::string stamp = r.getString("stamp_source", "auto");
   try {
     src.read.type = bagio::parseInputType(type);
+  } catch (const std::invalid_argument& e) {
+    r.fail("type", e.what());
+  }
+  try {
     src.read.stamp_source = bagio::parseStampSource(stamp);
   } catch (const std::invalid_argument& e) {
-    throw std::runtime_error(ns + "/type or stamp_source: " + e.what());
+    r.fail("stamp_source", e.what());
   }
-  src.read.joints = stringList(pnh, "joints");
-  pnh.param("joint_velocities", src.read.joint_velocities, true);
-  src.read.odom_fields = stringList(pnh, "odom_fields");
-  try {
-    for (const auto& f : src.read.odom_fields) bagio::parseOdometryField(f);
-  } catch (const std::invalid_argument& e) {
-    throw std::runtime_error(ns + "/odom_fields: " + e.what());
+  src.read.joints = r.getStringList("joints");
+  src.read.joint_velocities = r.getBool("joint_velocities", true);
+  src.read.odom_fields = r.getStringList("odom_fields");
+  for (const auto& f : src.read.odom_fields) {
+    try {
+      bagio::parseOdometryField(f);
+    } catch (const std::invalid_argument& e) {
+      r.fail("odom_fields", e.what());
+    }
   }
-  pnh.param<std::string>("episode_topic", src.read.episode_topic, "");
-  pnh.param("time_gap", src.read.time_gap, 0.5);
-  if (!std::isfinite(src.read.time_gap))
-    throw std::runtime_error(ns + "/time_gap must be a finite number of seconds (<= 0 disables)");
-  int max_traj = 0;
-  pnh.param("max_trajectories", max_traj, 0);
-  if (max_traj < 0)
-    throw std::runtime_error(ns + "/max_trajectories must be >= 0 (0 = all), got " +
-                             std::to_string(max_traj));
-  src.read.max_trajectories = static_cast<std::size_t>(max_traj);
-  p.state_names = stringList(pnh, "state_names");
-  pnh.param("max_degree", p.max_degree, 0);
-  pnh.param("num_features", p.num_features, 0);
-  if (p.max_degree < 0)
-    throw std::runtime_error(ns + "/max_degree must be >= 0 (0 = selector's config)");
-  if (p.num_features < 0)
-    throw std::runtime_error(ns + "/num_features must be >= 0 (0 = selector's config)");
-  pnh.param<std::string>("service", p.service, "select_features");
-  if (p.service.empty()) throw std::runtime_error(ns + "/service must not be empty");
-  pnh.param("wait_timeout", p.wait_timeout, 0.0);
-  if (!(p.wait_timeout >= 0))
-    throw std::runtime_error(ns + "/wait_timeout must be >= 0 (0 = forever)");
-  pnh.param("keep_alive", p.keep_alive, false);
+  src.read.episode_topic = r.getString("episode_topic", "");
+  src.read.time_gap = r.getDouble("time_gap", 0.5);  // <= 0 disables
+  src.read.max_trajectories = static_cast<std::size_t>(r.getInt("max_trajectories", 0, 0));  // 0 = all
+  p.state_names = r.getStringList("state_names");
+  p.max_degree = r.getInt("max_degree", 0, 0);      // 0 = the selector's config
+  p.num_features = r.getInt("num_features", 0, 0);  // 0 = the selector's config
+  p.service = r.getString("service", "select_features", /*required=*/true);
+  p.wait_timeout = r.getDouble("wait_timeout", 0.0, 0.0);  // 0 = for ever
+  p.keep_alive = r.getBool("keep_alive", false);
+  r.warnUnread();
   return p;
 }
 

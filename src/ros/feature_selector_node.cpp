@@ -1,35 +1,27 @@
 #include "treward/ros/feature_selector_node.h"
 
-#include "treward/ros/paths.h"
+#include "treward/ros/params.h"
 
 #include <chrono>
 #include <future>
 #include <stdexcept>
 
+#include "treward/core/parallel.h"
 #include "treward/ros/conversions.h"
 #include "treward/ros/selection_pipeline.h"
 
 namespace treward {
 
 FeatureSelectorNode::Params FeatureSelectorNode::loadParams(ros::NodeHandle& pnh) {
+  rosparam::ParamReader r(pnh, "feature_selector");
   Params p;
-  std::string config;
-  pnh.param<std::string>("config", config, "");
-  config = rospath::resolveUserPath(config);
-  pnh.param<std::string>("task", p.task, "");
-  pnh.param("threads", p.threads, -1);
-  pnh.param("spinner_threads", p.spinner_threads, 4);
-  pnh.param("max_candidates", p.max_candidates, 200000);
+  const std::string config = r.getPath("config");
+  p.task = r.getString("task", "");
+  p.threads = r.getInt("threads", -1, -1);  // -1 = the config's, 0 = all cores
+  p.spinner_threads = r.getInt("spinner_threads", 4, 2);  // one waits for the worker
+  p.max_candidates = r.getInt("max_candidates", 200000, 1);
+  r.warnUnread();
   const std::string ns = pnh.getNamespace();
-  if (p.spinner_threads < 2)
-    throw std::runtime_error(ns + "/spinner_threads must be >= 2 (one waits for the worker), got " +
-                             std::to_string(p.spinner_threads));
-  if (p.threads < -1)
-    throw std::runtime_error(ns + "/threads must be -1 (config), 0 (all cores) or > 0, got " +
-                             std::to_string(p.threads));
-  if (p.max_candidates < 1)
-    throw std::runtime_error(ns + "/max_candidates must be >= 1, got " +
-                             std::to_string(p.max_candidates));
   try {
     const pipeline::TaskSettings s = pipeline::loadTaskSettings(p.task, config);
     p.config_path = s.config_path;
@@ -58,6 +50,7 @@ FeatureSelectorNode::FeatureSelectorNode(ros::NodeHandle& nh, ros::NodeHandle& p
 }
 
 FeatureSelectorNode::~FeatureSelectorNode() {
+  cancel_ = true;  // a running selection ends at its next block of work
   select_srv_.shutdown();
   {
     std::lock_guard<std::mutex> l(mu_);
@@ -68,6 +61,7 @@ FeatureSelectorNode::~FeatureSelectorNode() {
 }
 
 void FeatureSelectorNode::workerLoop() {
+  const core::CancelScope scope(&cancel_);  // every parallelFor of the selection checks it
   while (true) {
     std::function<void()> job;
     {
@@ -102,6 +96,10 @@ bool FeatureSelectorNode::onSelect(treward::SelectFeatures::Request& req,
     job_ = [&] {
       try {
         select(req, res);
+      } catch (const core::OperationCancelled&) {
+        res = treward::SelectFeatures::Response();
+        res.success = false;
+        res.message = "cancelled: feature_selector is shutting down";
       } catch (const std::exception& e) {
         res = treward::SelectFeatures::Response();
         res.success = false;

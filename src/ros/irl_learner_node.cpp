@@ -6,28 +6,28 @@
 
 #include "treward/core/factored.h"
 #include "treward/ros/conversions.h"
-#include "treward/ros/paths.h"
+#include "treward/learn/run_dir.h"
+#include "treward/ros/params.h"
+#include "treward/sim/task.h"
 #include "treward/ros/selection_pipeline.h"
 
 namespace treward {
 
 IrlLearnerNode::Params IrlLearnerNode::loadParams(ros::NodeHandle& pnh) {
+  rosparam::ParamReader r(pnh, "irl_learner");
   Params p;
-  pnh.param<std::string>("task", p.task, "half_cheetah");
-  pnh.param<std::string>("profile", p.profile, "");
-  pnh.param<std::string>("out", p.out, "");
-  pnh.param<std::string>("selection_file", p.selection_file, "");
-  pnh.param<std::string>("bag", p.bag, "");
-  pnh.param<std::string>("topic", p.topic, "");
-  pnh.param("resume", p.resume, false);
-  pnh.param("shutdown_when_done", p.shutdown_when_done, true);
-  p.profile = rospath::resolveUserPath(p.profile);
-  p.out = rospath::resolveUserPath(p.out);
-  p.selection_file = rospath::resolveUserPath(p.selection_file);
-  p.bag = rospath::resolveUserPath(p.bag);
-  if (p.profile.empty())
-    throw std::runtime_error("~profile is required (e.g. $(find treward)/config/profiles/quick.yaml)");
-  if (p.out.empty()) throw std::runtime_error("~out (run directory) is required");
+  p.task = r.getChoice("task", "half_cheetah", sim::Task::names());
+  p.profile = r.getPath("profile", "", /*required=*/true);
+  p.out = r.getPath("out", "", /*required=*/true);
+  p.selection_file = r.getPath("selection_file");
+  p.bag = r.getPath("bag");
+  p.topic = r.getString("topic", "");
+  p.resume = r.getBool("resume", false);
+  p.overwrite = r.getBool("overwrite", false);
+  if (p.resume && p.overwrite) r.fail("overwrite", "and ~resume are both true: choose one");
+  p.keep_alive = r.getBool("keep_alive", false);
+  p.selection_timeout = r.getDouble("selection_timeout", 600.0, 0.0);
+  r.warnUnread();
   return p;
 }
 
@@ -43,14 +43,61 @@ IrlLearnerNode::IrlLearnerNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) : para
   } catch (const std::invalid_argument& e) {
     throw std::runtime_error(params_.profile + ": " + e.what());
   }
+  learn::prepareRunDir(params_.out,
+                       params_.resume      ? learn::RunDirPolicy::Resume
+                       : params_.overwrite ? learn::RunDirPolicy::Overwrite
+                                           : learn::RunDirPolicy::Fresh,
+                       "resume:=true", "overwrite:=true");
+  writeStatus("running", "waiting for the feature selection", 0);
   model_pub_ = nh.advertise<treward::RewardModel>("reward_model", 1, /*latch=*/true);
   progress_pub_ = nh.advertise<treward::IrlProgress>("irl_progress", 10, /*latch=*/true);
   if (!params_.selection_file.empty()) {
     start(core::loadSelectionYaml(params_.selection_file));
   } else {
     selection_sub_ = nh.subscribe("feature_selection", 1, &IrlLearnerNode::onSelection, this);
-    ROS_INFO("irl_learner: waiting for a FeatureSelection on %s", selection_sub_.getTopic().c_str());
+    wait_start_ = ros::WallTime::now();
+    wait_timer_ = nh.createWallTimer(ros::WallDuration(1.0), &IrlLearnerNode::onWaitTimer, this);
+    ROS_INFO("irl_learner: waiting for a FeatureSelection on %s (published by feature_selector when "
+             "demo_replayer calls select_features)%s",
+             selection_sub_.getTopic().c_str(),
+             params_.selection_timeout > 0
+                 ? (", for at most " + std::to_string(static_cast<int>(params_.selection_timeout)) + " s").c_str()
+                 : "");
   }
+}
+
+void IrlLearnerNode::onWaitTimer(const ros::WallTimerEvent&) {
+  if (started_ || failed_) {
+    wait_timer_.stop();
+    return;
+  }
+  const double waited = (ros::WallTime::now() - wait_start_).toSec();
+  if (params_.selection_timeout > 0 && waited >= params_.selection_timeout) {
+    wait_timer_.stop();
+    fail("no FeatureSelection on " + selection_sub_.getTopic() + " within ~selection_timeout = " +
+         std::to_string(static_cast<int>(params_.selection_timeout)) +
+         " s: is feature_selector running, and did demo_replayer call select_features? "
+         "(rosnode list; rosservice list | grep select_features)");
+    return;
+  }
+  const int w = static_cast<int>(waited);
+  if (w > 0 && w % 30 == 0)
+    ROS_INFO("irl_learner: still waiting for a FeatureSelection on %s (%d s)", selection_sub_.getTopic().c_str(), w);
+}
+
+void IrlLearnerNode::writeStatus(const std::string& state, const std::string& message, int done) {
+  try {
+    learn::writeRunStatus(params_.out, {state, message, done, cfg_.iterations});
+  } catch (const std::exception& e) {
+    ROS_WARN("irl_learner: %s", e.what());
+  }
+}
+
+void IrlLearnerNode::fail(const std::string& what) {
+  failed_ = true;
+  ROS_ERROR("irl_learner: %s", what.c_str());
+  writeStatus("failed", what, completed_);
+  ros::requestShutdown();
 }
 
 IrlLearnerNode::~IrlLearnerNode() {
@@ -66,7 +113,7 @@ void IrlLearnerNode::onSelection(const treward::FeatureSelection::ConstPtr& msg)
   try {
     start(msgconv::fromMsg(*msg));
   } catch (const std::exception& e) {
-    ROS_ERROR("irl_learner: rejected FeatureSelection: %s", e.what());
+    fail(std::string("rejected the FeatureSelection on ") + selection_sub_.getTopic() + ": " + e.what());
   }
 }
 
@@ -98,6 +145,7 @@ void IrlLearnerNode::run(core::SelectionRecord sel) {
       }
     }
     learn::IrlLearner learner(cfg_, std::move(in), params_.out);
+    learner.setStopFlag(&stop_);  // Ctrl-C: the iteration in progress ends within milliseconds
     core::saveSelectionYaml(sel, params_.out + "/selection.yaml");
     if (params_.resume) {
       const int done = learner.resume();
@@ -106,6 +154,8 @@ void IrlLearnerNode::run(core::SelectionRecord sel) {
     }
     // Publish the current model (the initial one, or the resumed one) right away.
     model_pub_.publish(msgconv::toMsg(learner.model()));
+    completed_ = learner.completedIterations();
+    writeStatus("running", "learning", learner.completedIterations());
     while (!learner.finished() && !stop_ && ros::ok()) {
       const learn::IterationRecord r =
           learner.runIteration([](const std::string& line) { ROS_INFO("irl_learner: %s", line.c_str()); });
@@ -124,17 +174,35 @@ void IrlLearnerNode::run(core::SelectionRecord sel) {
       p.eta_s = r.eta_s;
       p.expression = learner.model().expression(3);
       progress_pub_.publish(p);
+      completed_ = learner.completedIterations();
+      writeStatus("running", "learning", learner.completedIterations());
       ROS_INFO("irl_learner: %s  R = %s  (factored: %s)", learn::iterationSummary(r, cfg_.iterations).c_str(),
                p.expression.c_str(),
                core::factoredExpression(core::factorReward(learner.model()), learner.model().stateNames()).c_str());
     }
-    if (learner.finished())
-      ROS_INFO("irl_learner: done: %s/reward.yaml (%d terms): R = %s", params_.out.c_str(),
-               learner.model().numTerms(), learner.model().expression(3).c_str());
+    if (learner.finished()) {
+      const std::string result = params_.out + "/reward.yaml";
+      writeStatus("done", result, learner.completedIterations());
+      ROS_INFO("irl_learner: done: %s (%d terms): R = %s", result.c_str(), learner.model().numTerms(),
+               learner.model().expression(3).c_str());
+      if (params_.keep_alive)
+        ROS_INFO("irl_learner: keeping the final reward on %s (reward_server serves /reward); "
+                 "Ctrl-C ends the launch", model_pub_.getTopic().c_str());
+      else
+        ros::requestShutdown();
+    } else {
+      writeStatus("stopped", "stopped after iteration " + std::to_string(learner.completedIterations()) +
+                                 "; resume:=true continues it",
+                  learner.completedIterations());
+    }
+  } catch (const learn::TrainingStopped&) {
+    const std::string msg = "stopped during an iteration; its partial work is dropped, the last checkpoint is "
+                            "complete: resume:=true continues from it";
+    ROS_INFO("irl_learner: %s", msg.c_str());
+    writeStatus("stopped", msg, completed_);
   } catch (const std::exception& e) {
-    ROS_ERROR("irl_learner: IRL failed: %s", e.what());
+    fail(std::string("IRL failed: ") + e.what());
   }
-  if (params_.shutdown_when_done) ros::requestShutdown();
 }
 
 }  // namespace treward

@@ -2,14 +2,13 @@
 /// @brief The `sim` node: a MuJoCo task stepped in (or faster than) real time, with State,
 ///        tf2 and marker output.
 #include "treward/ros/sim_node.h"
-#include "treward/ros/paths.h"
+#include "treward/ros/params.h"
 
 #include <sys/stat.h>
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
-#include <type_traits>
 
 #include <geometry_msgs/TransformStamped.h>
 #include <treward/State.h>
@@ -19,87 +18,35 @@
 namespace treward {
 namespace {
 
-std::string joinNames(const std::vector<std::string>& v) {
-  std::string s;
-  for (const auto& n : v) s += (s.empty() ? "" : ", ") + n;
-  return s;
-}
-
-[[noreturn]] void badParam(const std::string& name, const std::string& value,
-                           const std::string& why) {
-  throw std::invalid_argument("sim node: parameter ~" + name + " = '" + value + "' " + why);
-}
-
 std::string str(double v) {
   std::ostringstream os;
   os << v;
   return os.str();
 }
 
-/// Read ~name into @p value if it is set; a value of the wrong type is an error, not a silent
-/// fallback to the default. Doubles also accept integers.
-template <typename T>
-void getParam(const ::ros::NodeHandle& pnh, const std::string& name, T& value) {
-  if (!pnh.hasParam(name)) return;
-  if (pnh.getParam(name, value)) return;
-  if constexpr (std::is_same_v<T, double>) {
-    int i = 0;
-    if (pnh.getParam(name, i)) {
-      value = i;
-      return;
-    }
-  }
-  std::string shown = "?";
-  pnh.getParam(name, shown);
-  const char* want = std::is_same_v<T, std::string> ? "a string"
-                     : std::is_same_v<T, bool>      ? "a bool"
-                     : std::is_same_v<T, int>       ? "an integer"
-                                                    : "a number";
-  badParam(name, shown, std::string("has the wrong type; expected ") + want);
-}
-
 }  // namespace
 
 SimNodeParams SimNode::loadParams(const ::ros::NodeHandle& pnh) {
+  rosparam::ParamReader r(pnh, "sim");
   SimNodeParams p;
-  getParam(pnh, "task", p.task);
-  const auto valid = sim::Task::names();
-  if (std::find(valid.begin(), valid.end(), p.task) == valid.end()) {
-    badParam("task", p.task, "is not a task; valid: " + joinNames(valid));
-  }
-  getParam(pnh, "rate", p.rate);
-  if (!std::isfinite(p.rate)) {
-    badParam("rate", str(p.rate), "must be a finite number (< 0 real time, 0 as fast as possible)");
-  }
-  if (p.rate < 0) p.rate = -1.0;  // real time, resolved to 1/dt by the constructor
-  getParam(pnh, "policy", p.policy);
-  p.policy = rospath::resolveUserPath(p.policy);
-  getParam(pnh, "action_mode", p.action_mode);
-  if (p.action_mode != "random" && p.action_mode != "zero") {
-    badParam("action_mode", p.action_mode, "must be 'random' or 'zero'");
-  }
-  getParam(pnh, "reload_policy", p.reload_policy);
+  p.task = r.getChoice("task", p.task, sim::Task::names());
+  p.rate = r.getDouble("rate", p.rate);  // < 0 real time, 0 as fast as possible
+  if (p.rate < 0) p.rate = -1.0;         // real time, resolved to 1/dt by the constructor
+  p.policy = r.getPath("policy", p.policy);
+  p.action_mode = r.getChoice("action_mode", p.action_mode, {"random", "zero"});
+  p.reload_policy = r.getBool("reload_policy", p.reload_policy);
   if (!p.policy.empty() && !p.reload_policy) {
     struct stat st {};
-    if (::stat(p.policy.c_str(), &st) != 0 || !S_ISREG(st.st_mode)) {
-      badParam("policy", p.policy, "is not a readable file");
-    }
+    if (::stat(p.policy.c_str(), &st) != 0 || !S_ISREG(st.st_mode))
+      r.fail("policy", "= '" + p.policy + "' is not a readable file");
   }
-  getParam(pnh, "seed", p.seed);
-  if (p.seed < 0) badParam("seed", std::to_string(p.seed), "must be >= 0");
-  getParam(pnh, "episodes", p.episodes);
-  if (p.episodes < 0) badParam("episodes", std::to_string(p.episodes), "must be >= 0");
-  getParam(pnh, "terminate_when_unhealthy", p.terminate_when_unhealthy);
-  getParam(pnh, "max_episode_steps", p.max_episode_steps);
-  if (p.max_episode_steps < 1) {
-    badParam("max_episode_steps", std::to_string(p.max_episode_steps), "must be >= 1");
-  }
-  getParam(pnh, "viz_rate", p.viz_rate);
-  if (!std::isfinite(p.viz_rate) || p.viz_rate < 0) {
-    badParam("viz_rate", str(p.viz_rate), "must be >= 0 (0 = every step)");
-  }
-  getParam(pnh, "world_frame", p.world_frame);
-  if (p.world_frame.empty()) badParam("world_frame", "", "must not be empty");
+  p.seed = r.getInt("seed", p.seed, 0);
+  p.episodes = r.getInt("episodes", p.episodes, 0);  // 0 = for ever
+  p.terminate_when_unhealthy = r.getBool("terminate_when_unhealthy", p.terminate_when_unhealthy);
+  p.max_episode_steps = r.getInt("max_episode_steps", p.max_episode_steps, 1);
+  p.viz_rate = r.getDouble("viz_rate", p.viz_rate, 0.0);  // 0 = every step
+  p.world_frame = r.getString("world_frame", p.world_frame, /*required=*/true);
+  r.warnUnread();
   return p;
 }
 

@@ -7,6 +7,7 @@
 #include "treward/core/factored.h"
 #include "treward/core/io.h"
 #include "treward/learn/irl.h"
+#include "treward/learn/run_dir.h"
 #include "treward/ros/selection_pipeline.h"
 
 namespace treward::cli {
@@ -28,17 +29,24 @@ int run(int argc, char** argv) {
       {"mode", "selection mode: proposed | linear | random | manual (default: the config's)"}};
   for (int i = 0; i < argc; ++i)
     if (std::string(argv[i]) == "--help") {
-      std::printf("usage: treward learn --bag B.bag --task T --profile quick --out DIR [--resume]\n");
+      std::printf("usage: treward learn --bag B.bag --task T --profile quick --out DIR [--resume | --overwrite]\n");
       for (const auto& kv : spec) std::printf("  --%-18s %s\n", kv.first.c_str(), kv.second.c_str());
       std::printf("  --%-18s %s\n", "resume", "continue the run in --out after a stop");
+      std::printf("  --%-18s %s\n", "overwrite", "replace a previous run's outputs in --out (without --resume or");
+      std::printf("  %-20s %s\n", "", "--overwrite, a directory holding a previous run is refused)");
       return 0;
     }
-  Args a(argc, argv, 0, spec, {"resume"});
+  Args a(argc, argv, 0, spec, {"resume", "overwrite"});
   const std::string task = a.str("task", "half_cheetah"), out = a.required("out");
   learn::IrlConfig cfg = loadProfile(findProfile(a.str("profile", "quick")), task);
   if (a.has("iterations")) cfg.iterations = static_cast<int>(a.integer("iterations", cfg.iterations));
-  core::makeDirectories(out);
   const bool resume = a.flag("resume");
+  if (resume && a.flag("overwrite")) throw std::invalid_argument("--resume and --overwrite exclude each other");
+  learn::prepareRunDir(out,
+                       resume                ? learn::RunDirPolicy::Resume
+                       : a.flag("overwrite") ? learn::RunDirPolicy::Overwrite
+                                             : learn::RunDirPolicy::Fresh,
+                       "--resume", "--overwrite");
 
   core::SelectionRecord sel;
   RowMatrixXd expert_states;  // for the Wasserstein progress metric (needs --bag)

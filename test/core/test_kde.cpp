@@ -1,10 +1,14 @@
 // Gaussian KDE: exactness against a brute-force implementation and against scipy/sklearn.
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <chrono>
 #include <random>
+#include <thread>
 
 #include "selection_test_util.h"
 #include "treward/core/kde.h"
+#include "treward/core/parallel.h"
 
 using namespace treward;
 using namespace treward::core;
@@ -279,4 +283,30 @@ TEST(Kde, BadInputIsRejected) {
   q(1, 0) = INFINITY;
   EXPECT_THROW(kde.logDensity(q), std::invalid_argument);
   EXPECT_THROW(GaussianKde(RowMatrixXd::Ones(10, 2)), std::invalid_argument);  // no variance
+}
+
+// Issue 13, item 7: a computation built on parallelFor stops when the calling thread's cancel
+// flag is raised (a node's Ctrl-C), within one block of work.
+TEST(Kde, CancelScopeStopsAnEvaluationWithinASecond) {
+  std::mt19937_64 rng(5);
+  const RowMatrixXd data = correlatedCloud(rng, 60000, 17);
+  KdeOptions o;
+  o.threads = 2;
+  const GaussianKde kde(data, o);
+  std::atomic<bool> stop{false};
+  const CancelScope scope(&stop);
+  std::thread raiser([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    stop = true;
+  });
+  const auto t0 = std::chrono::steady_clock::now();
+  // 60k x 60k kernel evaluations take far longer than 0.2 s on this machine.
+  EXPECT_THROW(kde.logDensityAtData(), OperationCancelled);
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  raiser.join();
+  EXPECT_LT(s, 1.5) << "the KDE did not stop within a second of the flag";
+  // Without a raised flag (and outside the scope) the same code runs to the end.
+  stop = false;
+  const GaussianKde small(data.topRows(500), o);
+  EXPECT_EQ(small.logDensityAtData().size(), 500);
 }

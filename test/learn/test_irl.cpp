@@ -1,5 +1,8 @@
 // Tests of the learn layer: IRL update rule, feature-matching gradient, relabelled replay in
 // the trainer, run directory and resume.
+#include <atomic>
+#include <chrono>
+#include <thread>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -14,6 +17,7 @@
 #include "treward/core/io.h"
 #include "treward/learn/irl.h"
 #include "treward/learn/rollout.h"
+#include "treward/learn/run_dir.h"
 #include "treward/learn/sac_trainer.h"
 
 using namespace treward;
@@ -197,6 +201,130 @@ TEST(IrlLearner, WritesRunDirectoryAndResumesAfterStop) {
   learn::IrlInputs other{cheetahModel(), Eigen::VectorXd::Constant(3, 7.0), 100.0, {}};
   learn::IrlLearner l3(tinyConfig(), other, dir);
   EXPECT_THROW(l3.resume(), std::runtime_error);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(IrlLearner, ResumeRefusesAnotherConfigurationNamingTheKey) {
+  const std::string dir = tempDir("resume_cfg");
+  learn::IrlInputs in{cheetahModel(), Eigen::VectorXd::Constant(3, 5.0), 100.0, {}};
+  learn::IrlConfig c = tinyConfig();
+  c.wasserstein_states = 0;
+  {
+    learn::IrlLearner l(c, in, dir);
+    l.runIteration();
+  }
+  learn::IrlConfig lr = c;
+  lr.learning_rate = 0.5;
+  learn::IrlLearner l2(lr, in, dir);
+  try {
+    l2.resume();
+    FAIL() << "a checkpoint of another learning rate was resumed";
+  } catch (const std::runtime_error& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("irl.learning_rate = 0.05"), std::string::npos) << m;
+    EXPECT_NE(m.find("irl.learning_rate = 0.5"), std::string::npos) << m;
+  }
+  learn::IrlConfig env = c;
+  env.train.num_envs = 3;
+  learn::IrlLearner l3(env, in, dir);
+  try {
+    l3.resume();
+    FAIL() << "a checkpoint of another num_envs was resumed";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("sac.num_envs"), std::string::npos) << e.what();
+  }
+  // The same selection's mu_e but another term is another selection.
+  core::RewardModel m = cheetahModel();
+  std::vector<core::Monomial> mono = m.monomials();
+  mono[2] = core::Monomial::fromFactors({1, 3});
+  learn::IrlInputs other{core::RewardModel("half_cheetah", {}, core::Normalizer::identity(17), mono, m.weights()),
+                         in.mu_e, 100.0, {}};
+  learn::IrlLearner l4(c, other, dir);
+  try {
+    l4.resume();
+    FAIL() << "a checkpoint of another selection was resumed";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("term 3"), std::string::npos) << e.what();
+  }
+  // More iterations (extending the run) and other thread counts resume.
+  learn::IrlConfig longer = c;
+  longer.iterations = 3;
+  longer.train.sac.threads = 2;
+  learn::IrlLearner l5(longer, in, dir);
+  EXPECT_EQ(l5.resume(), 1);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(IrlLearner, StopFlagEndsAnIterationWithinASecondAndTheCheckpointResumes) {
+  const std::string dir = tempDir("stop");
+  learn::IrlInputs in{cheetahModel(), Eigen::VectorXd::Constant(3, 5.0), 100.0, {}};
+  learn::IrlConfig c = tinyConfig();
+  c.wasserstein_states = 0;
+  c.iterations = 3;
+  std::atomic<bool> stop{false};
+  {
+    learn::IrlLearner l(c, in, dir);
+    l.setStopFlag(&stop);
+    l.runIteration();  // iteration 1 completes and is checkpointed
+    // Training that would take minutes: raise the flag after 0.3 s (the learner's trainer
+    // sees the learner's flag).
+    std::thread raiser([&] {
+      std::this_thread::sleep_for(std::chrono::milliseconds(300));
+      stop = true;
+    });
+    const auto t0 = std::chrono::steady_clock::now();
+    EXPECT_THROW(
+        {
+          for (int i = 0; i < 1000; ++i) l.trainer().train(100000);  // far longer than 0.3 s
+        },
+        learn::TrainingStopped);
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    raiser.join();
+    EXPECT_LT(s, 1.3) << "training did not stop within a second of the flag";
+    EXPECT_THROW(l.runIteration(), learn::TrainingStopped);  // a raised flag stops at once
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir + "/reward_iter_002.yaml"));
+  learn::IrlLearner l2(c, in, dir);
+  EXPECT_EQ(l2.resume(), 1);  // the checkpoint of iteration 1 is complete
+  EXPECT_EQ(l2.runIteration().iteration, 2);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(RunDir, FreshRefusesAPreviousRunOverwriteRemovesOnlyItsOutputs) {
+  const std::string dir = tempDir("rundir");
+  EXPECT_NO_THROW(learn::prepareRunDir(dir + "/new", learn::RunDirPolicy::Fresh, "--resume", "--overwrite"));
+  EXPECT_TRUE(std::filesystem::is_directory(dir + "/new"));
+  for (const char* f : {"/reward.yaml", "/reward_iter_001.yaml", "/reward_iter_002.yaml", "/metrics.csv", "/demo.log",
+                        "/notes.txt"})
+    std::ofstream(dir + f) << "x\n";
+  core::makeDirectories(dir + "/checkpoint");
+  std::ofstream(dir + "/checkpoint/state.yaml") << "x\n";
+  EXPECT_EQ(learn::previousRunOutputs(dir),
+            (std::vector<std::string>{"checkpoint", "metrics.csv", "reward.yaml", "reward_iter_001.yaml",
+                                      "reward_iter_002.yaml"}));
+  try {
+    learn::prepareRunDir(dir, learn::RunDirPolicy::Fresh, "--resume", "--overwrite");
+    FAIL() << "a directory with a previous run was accepted";
+  } catch (const std::runtime_error& e) {
+    const std::string m = e.what();
+    for (const char* want : {"holds a previous run", "checkpoint/", "2 reward_iter_*.yaml", "--resume", "--overwrite"})
+      EXPECT_NE(m.find(want), std::string::npos) << want << " in: " << m;
+  }
+  EXPECT_TRUE(std::filesystem::exists(dir + "/reward.yaml"));  // refused: nothing removed
+  learn::prepareRunDir(dir, learn::RunDirPolicy::Resume, "--resume", "--overwrite");
+  EXPECT_TRUE(std::filesystem::exists(dir + "/checkpoint/state.yaml"));
+  learn::prepareRunDir(dir, learn::RunDirPolicy::Overwrite, "--resume", "--overwrite");
+  EXPECT_TRUE(learn::previousRunOutputs(dir).empty());
+  EXPECT_TRUE(std::filesystem::exists(dir + "/demo.log"));  // not an IRL output: kept
+  EXPECT_TRUE(std::filesystem::exists(dir + "/notes.txt"));
+  // status.yaml round trip, with a message that needs quoting
+  learn::writeRunStatus(dir, {"failed", "IRL failed: \"x\": bad\nvalue", 3, 12});
+  const learn::RunStatus st = learn::readRunStatus(dir);
+  EXPECT_EQ(st.state, "failed");
+  EXPECT_EQ(st.message, "IRL failed: \"x\": bad\nvalue");
+  EXPECT_EQ(st.completed_iterations, 3);
+  EXPECT_EQ(st.iterations, 12);
+  EXPECT_THROW(learn::readRunStatus(dir + "/new"), std::runtime_error);
   std::filesystem::remove_all(dir);
 }
 

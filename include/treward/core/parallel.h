@@ -6,10 +6,43 @@
 #include <cstddef>
 #include <exception>
 #include <mutex>
+#include <stdexcept>
 #include <thread>
 #include <vector>
 
 namespace treward::core {
+
+/// @brief Thrown by parallelFor() when the calling thread's cancel flag (CancelScope) is set.
+class OperationCancelled : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// @brief The cancel flag of the current thread (nullptr = none); see CancelScope.
+inline const std::atomic<bool>*& currentCancelFlag() {
+  thread_local const std::atomic<bool>* flag = nullptr;
+  return flag;
+}
+
+/// @brief While alive, every parallelFor() called from this thread checks @p flag before each
+///        item and throws OperationCancelled once it is true: long computations built on
+///        parallelFor (KDE pseudo-labels, feature expectations) stop within one item of work
+///        (a node's Ctrl-C), without a flag argument through every layer.
+class CancelScope {
+ public:
+  explicit CancelScope(const std::atomic<bool>* flag) : previous_(currentCancelFlag()) { currentCancelFlag() = flag; }
+  ~CancelScope() { currentCancelFlag() = previous_; }
+  CancelScope(const CancelScope&) = delete;
+  CancelScope& operator=(const CancelScope&) = delete;
+
+ private:
+  const std::atomic<bool>* previous_;
+};
+
+/// @throw OperationCancelled when @p flag is set.
+inline void throwIfCancelled(const std::atomic<bool>* flag) {
+  if (flag && flag->load(std::memory_order_relaxed)) throw OperationCancelled("cancelled");
+}
 
 /// @brief Number of worker threads to use for a request of @p requested threads:
 ///        requested > 0 is taken as is, 0 (or negative) means std::thread::hardware_concurrency().
@@ -23,14 +56,19 @@ inline int resolveThreads(int requested) {
 ///        (0 = all cores). Items are handed out dynamically one at a time, so the items should be
 ///        coarse (a block of work each). @p worker is in [0, number of threads used) and lets the
 ///        caller keep per-thread scratch. The first exception thrown by @p fn is rethrown in the
-///        calling thread after all workers stopped (remaining items are skipped).
+///        calling thread after all workers stopped (remaining items are skipped). With a
+///        CancelScope active in the calling thread, a raised flag throws OperationCancelled.
 /// @return the number of threads actually used (>= 1).
 template <class Fn>
 int parallelFor(std::size_t n, int threads, Fn&& fn) {
   const int t = static_cast<int>(std::max<std::size_t>(
       1, std::min<std::size_t>(n, static_cast<std::size_t>(resolveThreads(threads)))));
+  const std::atomic<bool>* cancel = currentCancelFlag();
   if (t == 1) {
-    for (std::size_t i = 0; i < n; ++i) fn(i, 0);
+    for (std::size_t i = 0; i < n; ++i) {
+      throwIfCancelled(cancel);
+      fn(i, 0);
+    }
     return 1;
   }
   std::atomic<std::size_t> next{0};
@@ -42,6 +80,7 @@ int parallelFor(std::size_t n, int threads, Fn&& fn) {
       const std::size_t i = next.fetch_add(1);
       if (i >= n) break;
       try {
+        throwIfCancelled(cancel);
         fn(i, worker);
       } catch (...) {
         std::lock_guard<std::mutex> lock(error_mutex);

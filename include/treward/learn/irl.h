@@ -78,6 +78,13 @@ struct IrlConfig {
   /// @brief Read the `irl:` and `sac:` sections of a profile (unknown keys are errors).
   /// @throw std::invalid_argument naming the key and the problem.
   static IrlConfig fromYaml(const YAML::Node& profile, const std::string& task);
+
+  /// @brief Every setting as (profile key, value text), e.g. ("irl.learning_rate", "0.2"):
+  ///        what a checkpoint records so that a resume can refuse a different configuration.
+  std::vector<std::pair<std::string, std::string>> settings() const;
+  /// @brief Settings a resumed run may change: irl.iterations (extend or shorten a run) and
+  ///        the thread counts (speed only).
+  static bool mayChangeOnResume(const std::string& key);
 };
 
 /// What the learner starts from (a feature selection).
@@ -141,9 +148,14 @@ class IrlLearner {
   const std::vector<IterationRecord>& history() const { return history_; }
   const std::string& runDir() const { return run_dir_; }
   SacTrainer& trainer() { return *trainer_; }
+  /// @brief Ctrl-C: while @p stop is true runIteration() throws TrainingStopped within
+  ///        milliseconds, without writing that iteration's outputs; the last checkpoint stays
+  ///        complete, so resume() in a new IrlLearner continues from it. nullptr = none.
+  void setStopFlag(const std::atomic<bool>* stop);
 
  private:
   void newTrainer(uint64_t seed);
+  const std::atomic<bool>* stop_ = nullptr;
   void writeOutputs(const IterationRecord& rec);
   void writeCheckpoint();
 

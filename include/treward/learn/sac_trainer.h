@@ -4,6 +4,8 @@
 ///        Used by expert training (ground-truth reward), IRL (learned reward, relabelled replay)
 ///        and `treward train-policy`.
 #include <cstdint>
+#include <atomic>
+#include <stdexcept>
 #include <functional>
 #include <memory>
 #include <random>
@@ -61,6 +63,13 @@ struct TrainProgress {
   double eta_s = 0;
 };
 
+/// @brief Thrown by SacTrainer::train() / resetAgent() when the stop flag is raised: the
+///        trainer is then mid-way (use a checkpoint to continue, not this object).
+class TrainingStopped : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 /// @brief Trains SAC on one task with either the ground-truth reward or a RewardModel.
 ///
 /// With a RewardModel the replay buffer stores phi(next state) per transition and rewards are
@@ -100,6 +109,10 @@ class SacTrainer {
   void train(long env_steps, const std::function<void(const TrainProgress&)>& progress = {},
              double progress_every_s = 10.0);
 
+  /// @brief A flag that train() and resetAgent() check every env step / update: when it
+  ///        becomes true they throw TrainingStopped within milliseconds (Ctrl-C). nullptr = none.
+  void setStopFlag(const std::atomic<bool>* stop) { stop_ = stop; }
+
   /// Deterministic actions for a batch of observations (n x obs_dim) -> (n x act_dim).
   void act(const Eigen::Ref<const RowMatrixXd>& obs, RowMatrixXd& actions);
 
@@ -134,6 +147,10 @@ class SacTrainer {
   double update_debt_ = 0;
   RowMatrixXd reset_states_;   // expert observations for expert-state resets
   double reset_prob_ = 0.0;
+  const std::atomic<bool>* stop_ = nullptr;
+  void checkStop() const {
+    if (stop_ && stop_->load(std::memory_order_relaxed)) throw TrainingStopped("SAC training stopped");
+  }
 };
 
 }  // namespace treward::learn

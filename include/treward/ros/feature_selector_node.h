@@ -44,6 +44,9 @@ class FeatureSelectorNode {
 
   /// Threads the AsyncSpinner of main() should use (parameter `spinner_threads`).
   int spinnerThreads() const { return params_.spinner_threads; }
+  /// @brief Ctrl-C: a selection in progress stops within one block of work (core::CancelScope)
+  ///        and its call fails with "cancelled"; call before the spinner is destroyed.
+  void cancel() { cancel_ = true; }
 
  private:
   struct Params {
@@ -71,6 +74,7 @@ class FeatureSelectorNode {
   std::condition_variable cv_;
   std::function<void()> job_;  ///< pending job for the worker, guarded by mu_
   bool stop_ = false;
+  std::atomic<bool> cancel_{false};
   std::thread worker_;
 };
 

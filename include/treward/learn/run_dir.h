@@ -1,0 +1,46 @@
+#pragma once
+/// @file run_dir.h
+/// @brief The run directory of an IRL run: what a new run may find there, and the status file
+///        that tells a script or a user how the run ended.
+#include <string>
+#include <vector>
+
+namespace treward::learn {
+
+/// @brief What to do with a run directory that already holds a run's outputs.
+enum class RunDirPolicy {
+  Fresh,      ///< refuse a directory that holds a previous run's outputs
+  Resume,     ///< continue the run found there (IrlLearner::resume())
+  Overwrite,  ///< delete the previous run's outputs (only the files an IRL run writes) first
+};
+
+/// @brief The files and directories of an IRL run found in @p dir (reward.yaml,
+///        reward_iter_NNN.yaml, metrics.csv, checkpoint/, policy.bin, ...), sorted; other files
+///        (e.g. a demo.log) are not listed.
+std::vector<std::string> previousRunOutputs(const std::string& dir);
+
+/// @brief Make @p dir ready for a run under @p policy (creates it).
+/// @param how_to_resume, how_to_overwrite how the caller's user asks for the other policies
+///        (e.g. "--resume", "resume:=true"), quoted in the error.
+/// @throw std::runtime_error for Fresh when previousRunOutputs() is not empty, naming the
+///        directory, what it holds and the options; or when a file cannot be removed.
+void prepareRunDir(const std::string& dir, RunDirPolicy policy, const std::string& how_to_resume,
+                   const std::string& how_to_overwrite);
+
+/// @brief How a run stands, as written to `status.yaml` in its directory.
+struct RunStatus {
+  std::string state;    ///< running | done | failed | stopped
+  std::string message;  ///< what happened (the error for failed)
+  int completed_iterations = 0;
+  int iterations = 0;
+};
+
+/// @brief Write @p dir/status.yaml atomically (with the time of writing).
+/// @throw std::runtime_error when it cannot be written.
+void writeRunStatus(const std::string& dir, const RunStatus& status);
+
+/// @brief Read @p dir/status.yaml.
+/// @throw std::runtime_error naming the file when it is missing or malformed.
+RunStatus readRunStatus(const std::string& dir);
+
+}  // namespace treward::learn

@@ -1,0 +1,112 @@
+#include "treward/learn/run_dir.h"
+
+#include <algorithm>
+#include <ctime>
+#include <filesystem>
+#include <regex>
+#include <stdexcept>
+#include <system_error>
+
+#include <yaml-cpp/yaml.h>
+
+#include "treward/core/io.h"
+
+namespace treward::learn {
+namespace fs = std::filesystem;
+
+namespace {
+
+bool isRunOutput(const std::string& name) {
+  static const std::vector<std::string> fixed = {
+      "reward.yaml", "metrics.csv", "feature_expectations.csv", "policy.bin", "inputs.yaml",
+      "selection.yaml", "status.yaml", "checkpoint", "evaluation.yaml"};
+  static const std::regex iter(R"(reward_iter_[0-9]+\.yaml)");
+  return std::find(fixed.begin(), fixed.end(), name) != fixed.end() || std::regex_match(name, iter);
+}
+
+std::string yamlQuote(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    if (c == '\n') {
+      out += "\\n";
+      continue;
+    }
+    out += c;
+  }
+  return out + "\"";
+}
+
+}  // namespace
+
+std::vector<std::string> previousRunOutputs(const std::string& dir) {
+  std::vector<std::string> out;
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return out;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    const std::string name = e.path().filename().string();
+    if (isRunOutput(name)) out.push_back(name);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+void prepareRunDir(const std::string& dir, RunDirPolicy policy, const std::string& how_to_resume,
+                   const std::string& how_to_overwrite) {
+  const std::vector<std::string> old = previousRunOutputs(dir);
+  if (policy == RunDirPolicy::Fresh && !old.empty()) {
+    std::size_t iters = 0;
+    std::string listed;
+    for (const auto& n : old) {
+      if (n.rfind("reward_iter_", 0) == 0) {
+        ++iters;
+        continue;
+      }
+      listed += (listed.empty() ? "" : ", ") + n + (n == "checkpoint" ? "/" : "");
+    }
+    if (iters) listed += (listed.empty() ? "" : ", ") + std::to_string(iters) + " reward_iter_*.yaml";
+    throw std::runtime_error("run directory " + dir + " holds a previous run (" + listed + "): " +
+                             how_to_resume + " continues it, " + how_to_overwrite +
+                             " replaces it, or choose another run directory");
+  }
+  if (policy == RunDirPolicy::Overwrite) {
+    for (const auto& n : old) {
+      std::error_code ec;
+      fs::remove_all(fs::path(dir) / n, ec);
+      if (ec)
+        throw std::runtime_error("cannot remove " + (fs::path(dir) / n).string() +
+                                 " of the previous run: " + ec.message());
+    }
+  }
+  core::makeDirectories(dir);
+}
+
+void writeRunStatus(const std::string& dir, const RunStatus& s) {
+  char when[32] = "";
+  const std::time_t now = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&now, &tm);
+  std::strftime(when, sizeof when, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  const std::string text = "# treward IRL run status (irl_learner)\nstate: " + s.state +
+                           "\nmessage: " + yamlQuote(s.message) +
+                           "\ncompleted_iterations: " + std::to_string(s.completed_iterations) +
+                           "\niterations: " + std::to_string(s.iterations) + "\nupdated: " + when + "\n";
+  core::writeFileAtomic(dir + "/status.yaml", text);
+}
+
+RunStatus readRunStatus(const std::string& dir) {
+  const std::string path = dir + "/status.yaml";
+  try {
+    const YAML::Node n = YAML::Load(core::readFile(path));
+    RunStatus s;
+    s.state = n["state"].as<std::string>();
+    s.message = n["message"] ? n["message"].as<std::string>() : "";
+    s.completed_iterations = n["completed_iterations"] ? n["completed_iterations"].as<int>() : 0;
+    s.iterations = n["iterations"] ? n["iterations"].as<int>() : 0;
+    return s;
+  } catch (const YAML::Exception& e) {
+    throw std::runtime_error(path + ": malformed run status: " + e.what());
+  }
+}
+
+}  // namespace treward::learn
