@@ -22,7 +22,8 @@ void writeFileAtomic(const std::string& path, const std::string& content) {
   if (path.empty()) throw std::runtime_error("cannot write a file with an empty path");
   std::random_device rd;
   const std::string tmp = path + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(rd());
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  // O_EXCL: never open an existing file (or follow a symbolic link planted under that name).
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
   if (fd < 0) throw std::runtime_error(path + ": cannot create temporary file: " + osError());
   const char* p = content.data();
   std::size_t left = content.size();

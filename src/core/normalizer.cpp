@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 namespace treward::core {
@@ -36,6 +37,14 @@ Normalizer::Normalizer(Eigen::VectorXd offset, Eigen::VectorXd scale)
     if (!std::isfinite(scale_[i]) || scale_[i] <= 0.0)
       throw std::invalid_argument("normalizer: scale[" + std::to_string(i) +
                                   "] must be finite and > 0");
+    // z multiplies by 1 / scale: a subnormal scale (e.g. 4.9e-324) has no finite inverse and
+    // would turn every reward into Inf or NaN.
+    if (!std::isfinite(1.0 / scale_[i])) {
+      std::ostringstream v;
+      v << scale_[i];
+      throw std::invalid_argument("normalizer: scale[" + std::to_string(i) + "] = " + v.str() +
+                                  " is too small (1 / scale is not finite)");
+    }
   }
   inv_scale_ = scale_.cwiseInverse();
 }

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <iomanip>
+#include <limits>
 #include <map>
 #include <set>
 #include <sstream>
@@ -321,6 +322,11 @@ long integer(const YAML::Node& n, const std::string& where) {
   }
 }
 
+std::string scalarText(const YAML::Node& n, const std::string& where) {
+  if (!n.IsScalar()) fail(where, "expected text");
+  return n.Scalar();
+}
+
 std::vector<double> numberList(const YAML::Node& n, const std::string& where) {
   if (!n) fail(where, "missing");
   if (!n.IsSequence()) fail(where, "expected a list of numbers");
@@ -341,7 +347,9 @@ RewardModel rewardModelFromYaml(const std::string& text, const std::string& sour
   }
   try {
     if (!root.IsMap()) fail(source, "top level must be a mapping with task, state_names, normalizer, terms");
-    const std::string task = root["task"] ? root["task"].as<std::string>() : std::string();
+    if (root["task"] && !root["task"].IsScalar() && !root["task"].IsNull())
+      fail(source + ": task", "expected text");
+    const std::string task = root["task"] && root["task"].IsScalar() ? root["task"].Scalar() : std::string();
     const YAML::Node norm = root["normalizer"];
     if (!norm || !norm.IsMap()) fail(source + ": normalizer", "missing (needs offset and scale lists)");
     const std::vector<double> off = numberList(norm["offset"], source + ": normalizer.offset");
@@ -419,10 +427,10 @@ RewardModel rewardModelFromYaml(const std::string& text, const std::string& sour
           m.index.push_back(static_cast<uint16_t>(i));
           m.power.push_back(static_cast<uint16_t>(p));
         }
-        if (t["expr"]) expr = t["expr"].as<std::string>();
+        if (t["expr"]) expr = scalarText(t["expr"], where + ".expr");
       } else if (t["expr"]) {
         try {
-          m = parseMonomial(t["expr"].as<std::string>(), names);
+          m = parseMonomial(scalarText(t["expr"], where + ".expr"), names);
         } catch (const std::invalid_argument& e) {
           fail(where + ".expr", e.what());
         }
@@ -448,7 +456,9 @@ RewardModel rewardModelFromYaml(const std::string& text, const std::string& sour
     }
     if (root["revision"]) {
       const long r = integer(root["revision"], source + ": revision");
-      if (r < 0) fail(source + ": revision", "must be >= 0");
+      if (r < 0 || r > static_cast<long>(std::numeric_limits<uint32_t>::max()))
+        fail(source + ": revision", std::to_string(r) + " is out of range 0.." +
+                                        std::to_string(std::numeric_limits<uint32_t>::max()));
       model.setRevision(static_cast<uint32_t>(r));
     }
     return model;

@@ -38,6 +38,7 @@ class Normalizer {
   Normalizer() = default;
   /// @brief Normalizer with explicit offset and scale.
   /// @throw std::invalid_argument if sizes differ, a value is not finite, or a scale is <= 0
+  ///        or so small (subnormal) that 1 / scale is not finite
   ///        (the message names the index).
   Normalizer(Eigen::VectorXd offset, Eigen::VectorXd scale);
   /// @brief Normalizer with clip bounds in state units (both empty = no clip).

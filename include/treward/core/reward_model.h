@@ -143,7 +143,8 @@ std::string rewardModelToYaml(const RewardModel& model);
 ///        `expr` checked against its index/power when both are given).
 /// @throw std::runtime_error "<path>: <yaml path>: <problem>" for the first problem found
 ///        (missing key, wrong type, dimension mismatch, non-finite number, power out of
-///        1..64, index out of range, expr not matching index/power, repeated name, bad scale).
+///        1..64, index out of range, expr not matching index/power, repeated name, bad scale,
+///        revision out of 0..4294967295).
 RewardModel loadRewardModelYaml(const std::string& path);
 /// Same as loadRewardModelYaml on YAML text; @p source names the text in messages.
 RewardModel rewardModelFromYaml(const std::string& text, const std::string& source);
