@@ -38,6 +38,7 @@
   <node pkg="treward" type="reward_server" name="reward_server" output="screen">
     <param name="state_topic" value="$(arg state_topic)"/>
     <param name="model_topic" value="reward_model"/>
+    <param name="save_directory" value="$(arg out)"/>  <!-- save_reward_model writes into the run -->
   </node>
   <group if="$(arg rviz)">
     <include file="$(find treward)/launch/sim.launch">

@@ -16,6 +16,9 @@ RewardServer::Params RewardServer::loadParams(ros::NodeHandle& pnh) {
   pnh.param<std::string>("state_topic", p.state_topic, "state");
   pnh.param<std::string>("model_topic", p.model_topic, "reward_model");
   pnh.param("queue_size", p.queue_size, 2000);
+  pnh.param<std::string>("save_directory", p.save_directory, "");
+  p.save_directory = p.save_directory.empty() ? rospath::defaultSaveDirectory()
+                                              : rospath::resolveUserPath(p.save_directory);
   if (p.state_topic.empty()) throw std::runtime_error("~state_topic must not be empty");
   if (p.queue_size < 1)
     throw std::runtime_error("~queue_size must be >= 1 (got " + std::to_string(p.queue_size) + ")");
@@ -38,6 +41,11 @@ RewardServer::RewardServer(ros::NodeHandle& nh, ros::NodeHandle& pnh) : params_(
   save_srv_ = pnh.advertiseService("save_reward_model", &RewardServer::onSave, this);
   if (!model_)
     ROS_INFO("reward_server: no ~model_file; waiting for a RewardModel on %s",
+  if (params_.save_directory.empty())
+    ROS_WARN("reward_server: ~save_reward_model is disabled: no ~save_directory and neither "
+             "ROS_HOME nor HOME is set");
+  else
+    ROS_INFO("reward_server: ~save_reward_model writes inside %s", params_.save_directory.c_str());
              model_sub_ ? model_sub_.getTopic().c_str() : "(no ~model_topic)");
 }
 
@@ -160,14 +168,24 @@ bool RewardServer::onSave(treward::SaveRewardModel::Request& req,
     return true;
   }
   if (req.path.empty()) {
-    res.message = "path is empty; give a file, e.g. rosservice call " + ros::this_node::getName() +
-                  "/save_reward_model \"path: '/tmp/reward.yaml'\"";
+    res.message = "path is empty; give a file inside " + params_.save_directory +
+                  " (~save_directory), e.g. rosservice call " + ros::this_node::getName() +
+                  "/save_reward_model \"path: 'reward.yaml'\"";
+    return true;
+  }
+  std::string path;
+  try {
+    path = rospath::confinedSavePath(params_.save_directory, req.path);
+  } catch (const std::exception& e) {
+    res.message = e.what();
+    ROS_WARN("reward_server: save_reward_model %s", e.what());
     return true;
   }
   try {
-    core::saveRewardModelYaml(*model_, req.path);
+    core::saveRewardModelYaml(*model_, path);  // temp file in the same directory + rename
     res.success = true;
-    res.message = "saved revision " + std::to_string(model_->revision()) + " to " + req.path;
+    res.message = "saved revision " + std::to_string(model_->revision()) + " to " + path;
+    ROS_INFO("reward_server: %s", res.message.c_str());
   } catch (const std::exception& e) {
     res.message = e.what();
   }

@@ -1,12 +1,20 @@
 // rostest of the reward_server node: /reward values, amendment, bad calls, model replacement,
-// the update rule of the followed model topic (newest valid model by header stamp wins).
+// the update rule of the followed model topic (newest valid model by header stamp wins), and
+// where ~save_reward_model may write (inside ~save_directory only).
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <functional>
+#include <iterator>
 #include <limits>
 #include <mutex>
 #include <string>
 #include <vector>
+
+#include <unistd.h>
 
 #include <gtest/gtest.h>
 #include <ros/ros.h>
@@ -18,8 +26,19 @@
 #include <treward/State.h>
 
 #include "treward/core/reward_model.h"
+#include "treward/ros/paths.h"
 
 namespace {
+
+namespace fs = std::filesystem;
+
+// Every path under @p dir (not following symbolic links), sorted.
+std::vector<fs::path> listTree(const fs::path& dir) {
+  std::vector<fs::path> out;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) out.push_back(e.path());
+  std::sort(out.begin(), out.end());
+  return out;
+}
 
 // Independent computation of the fixture's reward with weights w.
 double toyReward(const std::vector<double>& s, const std::vector<double>& w) {
@@ -130,6 +149,13 @@ class RewardServerTest : public ::testing::Test {
     return false;
   }
 
+  /// The server's ~save_directory (the .test file sets it).
+  fs::path saveDirectory() {
+    std::string dir;
+    EXPECT_TRUE(ros::param::get("reward_server/save_directory", dir));
+    return fs::path(dir);
+  }
+
   /// Wait until reward_server is connected to this test's model publisher.
   void waitModelSubscriber() {
     const ros::Time end = ros::Time::now() + ros::Duration(10);
@@ -226,17 +252,100 @@ TEST_F(RewardServerTest, DropsBadStatesAndStaysAlive) {
   EXPECT_TRUE(rewardOf({1.0, 0.0, 0.0}, 3003, r));                    // still serving
 }
 
-TEST_F(RewardServerTest, SaveWritesLoadableModel) {
-  const std::string path = "/tmp/treward_rostest_saved_" + std::to_string(::getpid()) + ".yaml";
-  treward::SaveRewardModel s;
-  s.request.path = path;
-  ASSERT_TRUE(save_.call(s));
-  ASSERT_TRUE(s.response.success) << s.response.message;
-  const auto m = treward::core::loadRewardModelYaml(path);
-  EXPECT_EQ(m.numTerms(), 3);
+// ~save_reward_model writes inside ~save_directory only (the .test file points it at a temp
+// directory): a relative path lands inside it (subdirectories created on demand), an absolute
+// path inside it is taken as it is.
+TEST_F(RewardServerTest, SaveWritesLoadableModelInsideSaveDirectory) {
+  const fs::path dir = saveDirectory();
+  ASSERT_FALSE(dir.empty());
+  fs::remove_all(dir);  // created on demand by the server
   const std::vector<double> w = weights();
-  for (int k = 0; k < 3; ++k) EXPECT_EQ(m.weights()[k], w[k]);
-  std::remove(path.c_str());
+  ASSERT_EQ(w.size(), 3u);
+  const auto expectSaved = [&](const std::string& request, const fs::path& file) {
+    treward::SaveRewardModel s;
+    s.request.path = request;
+    ASSERT_TRUE(save_.call(s));
+    ASSERT_TRUE(s.response.success) << request << ": " << s.response.message;
+    EXPECT_NE(s.response.message.find(file.string()), std::string::npos) << s.response.message;
+    ASSERT_TRUE(fs::is_regular_file(file)) << file;
+    const auto m = treward::core::loadRewardModelYaml(file.string());
+    ASSERT_EQ(m.numTerms(), 3);
+    for (int k = 0; k < 3; ++k) EXPECT_EQ(m.weights()[k], w[k]) << request;
+  };
+  expectSaved("saved.yaml", dir / "saved.yaml");
+  expectSaved("runs/a/b/saved.yaml", dir / "runs/a/b/saved.yaml");  // subdirectories on demand
+  expectSaved("./runs/x/../c.yaml", dir / "runs/c.yaml");            // '..' that stays inside
+  expectSaved((dir / "absolute.yaml").string(), dir / "absolute.yaml");
+  expectSaved("saved.yaml", dir / "saved.yaml");  // replaces the earlier file (rename)
+  // No temporary files left behind.
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    EXPECT_EQ(e.path().filename().string().find(".tmp."), std::string::npos) << e.path();
+  fs::remove_all(dir);
+}
+
+// Requests that would write outside ~save_directory are refused: success false, a message
+// naming the reason and the directory, nothing written anywhere, the served model unchanged.
+TEST_F(RewardServerTest, SaveRefusesPathsOutsideSaveDirectory) {
+  const fs::path dir = saveDirectory();
+  ASSERT_FALSE(dir.empty());
+  fs::remove_all(dir);
+  const fs::path outside = fs::path("/tmp") / ("treward_reward_server_test_outside_" + std::to_string(::getpid()));
+  fs::remove_all(outside);
+  fs::create_directories(outside);
+  fs::create_directories(dir);
+  // A symbolic link inside the directory to a directory outside, and one to a file outside.
+  fs::create_directory_symlink(outside, dir / "escape");
+  const fs::path victim = outside / "victim.yaml";
+  { std::ofstream(victim) << "do not overwrite\n"; }
+  fs::create_symlink(victim, dir / "victim_link.yaml");
+  fs::create_symlink(outside / "missing.yaml", dir / "dangling.yaml");
+  fs::create_directories(dir / "sub");
+  const std::vector<fs::path> before = listTree(dir);
+  const treward::RewardModel served_before = served();
+
+  struct Case {
+    std::string path, reason;  // reason: a part of the expected message
+  };
+  const std::vector<Case> cases = {
+      {"../x.yaml", "'..'"},
+      {"sub/../../x.yaml", "'..'"},
+      {"sub/../../" + dir.filename().string() + "_sibling/x.yaml", "'..'"},
+      {"/tmp/elsewhere.yaml", "outside the save directory"},
+      {(dir.parent_path() / "x.yaml").string(), "outside the save directory"},
+      {"escape/x.yaml", "symbolic link"},
+      {"escape/new/sub/x.yaml", "symbolic link"},
+      {"victim_link.yaml", "symbolic link"},
+      {"dangling.yaml", "symbolic link"},
+      {(dir / "escape" / "x.yaml").string(), "symbolic link"},
+      {std::string("ok.yaml\0/../../x.yaml", 21), "NUL"},
+      {".", "save directory itself"},
+      {dir.string(), "save directory itself"},
+      {"sub", "is a directory"},
+      {"sub/", "names a directory"},
+  };
+  for (const Case& c : cases) {
+    treward::SaveRewardModel s;
+    s.request.path = c.path;
+    ASSERT_TRUE(save_.call(s)) << c.path;
+    EXPECT_FALSE(s.response.success) << c.path << ": " << s.response.message;
+    EXPECT_NE(s.response.message.find(c.reason), std::string::npos) << c.path << ": " << s.response.message;
+    EXPECT_NE(s.response.message.find(dir.string()), std::string::npos)
+        << c.path << ": the message does not name the save directory: " << s.response.message;
+  }
+  EXPECT_FALSE(fs::exists("/tmp/elsewhere.yaml"));
+  EXPECT_FALSE(fs::exists(dir.parent_path() / "x.yaml"));
+  EXPECT_FALSE(fs::exists(fs::path(dir.string() + "_sibling")));
+  EXPECT_EQ(listTree(outside), (std::vector<fs::path>{victim}));  // nothing new outside
+  std::ifstream in(victim);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(text, "do not overwrite\n");
+  EXPECT_TRUE(fs::is_symlink(dir / "victim_link.yaml"));
+  EXPECT_EQ(listTree(dir), before);  // nothing new inside either
+  const treward::RewardModel served_after = served();
+  EXPECT_EQ(served_after.revision, served_before.revision);
+  EXPECT_EQ(served_after.expression, served_before.expression);
+  fs::remove_all(dir);
+  fs::remove_all(outside);
 }
 
 TEST_F(RewardServerTest, NewerLearnerModelReplacesServedModel) {
@@ -432,6 +541,46 @@ TEST_F(RewardServerTest, OlderStampIgnoredZeroStampAcceptedAmendApplies) {
   ASSERT_TRUE(amend.response.success) << amend.response.message;
   EXPECT_EQ(amend.response.model.revision, rev_a + 2);
   EXPECT_EQ(weights(), std::vector<double>{-1.5});
+}
+
+// rospath::confinedSavePath() itself (no ROS): the save directory given through a symbolic link.
+TEST(ConfinedSavePath, DirectoryBehindASymbolicLink) {
+  const fs::path base = fs::path("/tmp") / ("treward_confined_path_test_" + std::to_string(::getpid()));
+  fs::remove_all(base);
+  fs::create_directories(base / "real");
+  fs::create_directory_symlink(base / "real", base / "link");
+  const std::string dir = (base / "link").string();
+  using treward::rospath::confinedSavePath;
+  EXPECT_EQ(confinedSavePath(dir, "a.yaml"), (base / "real" / "a.yaml").string());
+  EXPECT_EQ(confinedSavePath(dir, (base / "link" / "b.yaml").string()), (base / "real" / "b.yaml").string());
+  EXPECT_EQ(confinedSavePath(dir, (base / "real" / "c" / "d.yaml").string()),
+            (base / "real" / "c" / "d.yaml").string());
+  EXPECT_TRUE(fs::is_directory(base / "real" / "c"));  // created on demand
+  EXPECT_THROW(confinedSavePath(dir, (base / "e.yaml").string()), std::runtime_error);
+  EXPECT_THROW(confinedSavePath(dir, "../real/../e.yaml"), std::runtime_error);
+  EXPECT_THROW(confinedSavePath("relative/dir", "a.yaml"), std::runtime_error);
+  EXPECT_THROW(confinedSavePath("", "a.yaml"), std::runtime_error);
+  // A missing save directory is created, but not for a refused request.
+  const std::string fresh = (base / "fresh" / "models").string();
+  EXPECT_THROW(confinedSavePath(fresh, "../x.yaml"), std::runtime_error);
+  EXPECT_FALSE(fs::exists(base / "fresh"));
+  EXPECT_EQ(confinedSavePath(fresh, "x.yaml"), fresh + "/x.yaml");
+  EXPECT_TRUE(fs::is_directory(fresh));
+  fs::remove_all(base);
+}
+
+TEST(ConfinedSavePath, DefaultDirectory) {
+  const char* old_ros_home = std::getenv("ROS_HOME");
+  const std::string saved = old_ros_home ? old_ros_home : "";
+  ::setenv("ROS_HOME", "/somewhere/ros_home", 1);
+  EXPECT_EQ(treward::rospath::defaultSaveDirectory(), "/somewhere/ros_home/treward/models");
+  ::unsetenv("ROS_HOME");
+  const char* home = std::getenv("HOME");
+  if (home && *home) {
+    EXPECT_EQ(treward::rospath::defaultSaveDirectory(),
+              (fs::path(home) / ".ros/treward/models").lexically_normal().string());
+  }
+  if (old_ros_home) ::setenv("ROS_HOME", saved.c_str(), 1);
 }
 
 }  // namespace

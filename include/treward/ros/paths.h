@@ -16,4 +16,26 @@ namespace treward::rospath {
 ///        not a directory. An empty path stays empty.
 std::string resolveUserPath(const std::string& path);
 
+/// @brief The default directory the reward_server saves models in: $ROS_HOME/treward/models
+///        when ROS_HOME is set, else $HOME/.ros/treward/models (where roslaunch keeps its own
+///        files); empty when neither is set.
+std::string defaultSaveDirectory();
+
+/// @brief The file a save request may write, for a server that only writes inside
+///        @p directory.
+///
+/// A relative @p request is taken inside @p directory; an absolute one must lie inside it
+/// (as configured or with its symbolic links resolved). Refused: an empty request or one
+/// holding a NUL byte; a path that leaves the directory, through `..` components or through a
+/// symbolic link (the directory the file lands in, std::filesystem::weakly_canonical, must be
+/// inside the canonical @p directory, and so must a symbolic link at the file itself); the
+/// directory itself or an existing directory as the file. On success @p directory and the
+/// subdirectories of the request inside it exist (created as needed, never outside it).
+/// @param directory absolute directory saves are confined to (created when missing)
+/// @param request   the path a caller asked for
+/// @return the absolute file to write, symbolic links resolved, inside @p directory
+/// @throw std::runtime_error saying why the request is refused and naming @p directory (then
+///        nothing outside it was created), or naming the path that could not be created.
+std::string confinedSavePath(const std::string& directory, const std::string& request);
+
 }  // namespace treward::rospath

@@ -22,9 +22,18 @@ namespace treward {
 ///
 /// Parameters (private): `model_file` (YAML, optional), `state_topic` (default "state"),
 /// `model_topic` (default "reward_model", a learner's latched RewardModel), `queue_size`
-/// (default 2000 states: 2 s at 1 kHz). Publishes `reward` (RewardStamped) and the served model
-/// latched on `~reward_model`; services `~amend_weights`, `~get_reward_model`,
-/// `~save_reward_model`. Never throws out of a callback.
+/// (default 2000 states: 2 s at 1 kHz), `save_directory` (default $ROS_HOME/treward/models,
+/// else ~/.ros/treward/models; "~/..." and relative paths as rospath::resolveUserPath()).
+/// Publishes `reward` (RewardStamped) and the served model latched on `~reward_model`; services
+/// `~amend_weights`, `~get_reward_model`, `~save_reward_model`. Never throws out of a callback.
+///
+/// Saving: `~save_reward_model` writes only inside `save_directory` (any caller can call it, so
+/// it must not be a way to overwrite any file the process may write). A relative path is taken
+/// inside the directory, an absolute one must lie inside it; a path leaving it through `..` or a
+/// symbolic link is refused (rospath::confinedSavePath()) with success false and a message
+/// naming the reason and the directory, and nothing is written. The directory and the
+/// request's subdirectories in it are created on demand; the file is written atomically
+/// (core::saveRewardModelYaml(): temporary file in the same directory, then rename).
 ///
 /// Model updates: the followed `model_topic` is the trust boundary (ROS 1 has no
 /// authentication: whoever can publish there is trusted to set the reward). On it the newest
@@ -53,6 +62,7 @@ class RewardServer {
   };
   static Params loadParams(ros::NodeHandle& pnh);
 
+    std::string save_directory;  ///< absolute; empty = saving disabled (no ROS_HOME / HOME)
   void onState(const treward::State::ConstPtr& msg);
   void onModel(const treward::RewardModel::ConstPtr& msg);
   bool onAmend(treward::AmendWeights::Request& req, treward::AmendWeights::Response& res);
