@@ -27,7 +27,9 @@ RewardServer::Params RewardServer::loadParams(ros::NodeHandle& pnh) {
 
 RewardServer::RewardServer(ros::NodeHandle& nh, ros::NodeHandle& pnh) : params_(loadParams(pnh)) {
   reward_pub_ = nh.advertise<treward::RewardStamped>("reward", params_.queue_size);
-  model_pub_ = pnh.advertise<treward::RewardModel>("reward_model", 1, /*latch=*/true);
+  // Queue 10, not 1: a model replaced right after it was served (a learner's model, then an
+  // amendment) still reaches every subscriber, so each /reward model_revision can be looked up.
+  model_pub_ = pnh.advertise<treward::RewardModel>("reward_model", 10, /*latch=*/true);
   if (!params_.model_file.empty()) {
     core::RewardModel m = core::loadRewardModelYaml(params_.model_file);  // throws with the path
     serve(std::move(m), "loaded " + params_.model_file);
@@ -39,13 +41,13 @@ RewardServer::RewardServer(ros::NodeHandle& nh, ros::NodeHandle& pnh) : params_(
   amend_srv_ = pnh.advertiseService("amend_weights", &RewardServer::onAmend, this);
   get_srv_ = pnh.advertiseService("get_reward_model", &RewardServer::onGet, this);
   save_srv_ = pnh.advertiseService("save_reward_model", &RewardServer::onSave, this);
-  if (!model_)
-    ROS_INFO("reward_server: no ~model_file; waiting for a RewardModel on %s",
   if (params_.save_directory.empty())
     ROS_WARN("reward_server: ~save_reward_model is disabled: no ~save_directory and neither "
              "ROS_HOME nor HOME is set");
   else
     ROS_INFO("reward_server: ~save_reward_model writes inside %s", params_.save_directory.c_str());
+  if (!model_)
+    ROS_INFO("reward_server: no ~model_file; waiting for a RewardModel on %s",
              model_sub_ ? model_sub_.getTopic().c_str() : "(no ~model_topic)");
 }
 
@@ -96,6 +98,12 @@ std::string stampText(const ros::Time& t) {
   std::snprintf(buf, sizeof buf, "%u.%09u", t.sec, t.nsec);
   return buf;
 }
+
+// At most @p max characters of @p s: a refused message may carry megabytes of names or
+// expressions, and the ERROR line quoting the reason must stay a line.
+std::string bounded(const std::string& s, std::size_t max = 2000) {
+  return s.size() <= max ? s : s.substr(0, max) + "... (" + std::to_string(s.size()) + " characters)";
+}
 }  // namespace
 
 void RewardServer::onModel(const treward::RewardModel::ConstPtr& msg) {
@@ -121,7 +129,8 @@ void RewardServer::onModel(const treward::RewardModel::ConstPtr& msg) {
   } catch (const std::exception& e) {
     ROS_ERROR("reward_server: rejected RewardModel (revision %u, stamp %s) on %s: %s (the served "
               "model is unchanged)",
-              msg->revision, stampText(stamp).c_str(), model_sub_.getTopic().c_str(), e.what());
+              msg->revision, stampText(stamp).c_str(), model_sub_.getTopic().c_str(),
+              bounded(e.what()).c_str());
   }
 }
 

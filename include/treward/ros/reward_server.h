@@ -43,9 +43,12 @@ namespace treward {
 /// stamp counts as the time of receipt, so it is accepted (publishers should stamp models). The message's `revision` is informational
 /// only (a restarted learner starts at 0 again). A model that fails validation
 /// (core::validateRewardModelParts()) is refused with an ERROR log: the served model stays and
-/// /reward keeps being published. An `~amend_weights` call always applies to the served model.
-/// The served `revision` is this server's own counter: load = 1, + 1 per accepted model or
-/// amendment.
+/// /reward keeps being published; the reason is logged cut to 2000 characters (a message may
+/// carry megabytes of names or expressions). An `~amend_weights` call always applies to the
+/// served model. The served `revision` is this server's own counter: load = 1, + 1 per
+/// accepted model or amendment. `~reward_model` is published with a queue of 10, so a
+/// subscriber gets every revision even when one replaces another at once, and can look up the
+/// model of each reward's `model_revision`.
 class RewardServer {
  public:
   /// @brief Read parameters, load the model file if given, advertise everything.
@@ -59,10 +62,10 @@ class RewardServer {
     std::string state_topic;
     std::string model_topic;
     int queue_size;
+    std::string save_directory;  ///< absolute; empty = saving disabled (no ROS_HOME / HOME)
   };
   static Params loadParams(ros::NodeHandle& pnh);
 
-    std::string save_directory;  ///< absolute; empty = saving disabled (no ROS_HOME / HOME)
   void onState(const treward::State::ConstPtr& msg);
   void onModel(const treward::RewardModel::ConstPtr& msg);
   bool onAmend(treward::AmendWeights::Request& req, treward::AmendWeights::Response& res);
