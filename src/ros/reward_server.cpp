@@ -5,26 +5,29 @@
 #include <stdexcept>
 
 #include "treward/ros/conversions.h"
+#include "treward/ros/params.h"
 #include "treward/ros/paths.h"
 
 namespace treward {
 
 RewardServer::Params RewardServer::loadParams(ros::NodeHandle& pnh) {
+  rosparam::ParamReader r(pnh, "reward_server");
   Params p;
-  pnh.param<std::string>("model_file", p.model_file, "");
-  p.model_file = rospath::resolveUserPath(p.model_file);
-  pnh.param<std::string>("state_topic", p.state_topic, "state");
-  pnh.param<std::string>("model_topic", p.model_topic, "reward_model");
-  pnh.param("queue_size", p.queue_size, 2000);
-  if (p.state_topic.empty()) throw std::runtime_error("~state_topic must not be empty");
-  if (p.queue_size < 1)
-    throw std::runtime_error("~queue_size must be >= 1 (got " + std::to_string(p.queue_size) + ")");
+  p.model_file = r.getPath("model_file");
+  p.state_topic = r.getString("state_topic", "state", /*required=*/true);
+  p.model_topic = r.getString("model_topic", "reward_model");  // empty = follow no learner
+  p.queue_size = r.getInt("queue_size", 2000, 1);
+  p.save_directory = r.getPath("save_directory");
+  if (p.save_directory.empty()) p.save_directory = rospath::defaultSaveDirectory();
+  r.warnUnread();
   return p;
 }
 
 RewardServer::RewardServer(ros::NodeHandle& nh, ros::NodeHandle& pnh) : params_(loadParams(pnh)) {
   reward_pub_ = nh.advertise<treward::RewardStamped>("reward", params_.queue_size);
-  model_pub_ = pnh.advertise<treward::RewardModel>("reward_model", 1, /*latch=*/true);
+  // Queue 10, not 1: a model replaced right after it was served (a learner's model, then an
+  // amendment) still reaches every subscriber, so each /reward model_revision can be looked up.
+  model_pub_ = pnh.advertise<treward::RewardModel>("reward_model", 10, /*latch=*/true);
   if (!params_.model_file.empty()) {
     core::RewardModel m = core::loadRewardModelYaml(params_.model_file);  // throws with the path
     serve(std::move(m), "loaded " + params_.model_file);
@@ -36,6 +39,11 @@ RewardServer::RewardServer(ros::NodeHandle& nh, ros::NodeHandle& pnh) : params_(
   amend_srv_ = pnh.advertiseService("amend_weights", &RewardServer::onAmend, this);
   get_srv_ = pnh.advertiseService("get_reward_model", &RewardServer::onGet, this);
   save_srv_ = pnh.advertiseService("save_reward_model", &RewardServer::onSave, this);
+  if (params_.save_directory.empty())
+    ROS_WARN("reward_server: ~save_reward_model is disabled: no ~save_directory and neither "
+             "ROS_HOME nor HOME is set");
+  else
+    ROS_INFO("reward_server: ~save_reward_model writes inside %s", params_.save_directory.c_str());
   if (!model_)
     ROS_INFO("reward_server: no ~model_file; waiting for a RewardModel on %s",
              model_sub_ ? model_sub_.getTopic().c_str() : "(no ~model_topic)");
@@ -88,6 +96,12 @@ std::string stampText(const ros::Time& t) {
   std::snprintf(buf, sizeof buf, "%u.%09u", t.sec, t.nsec);
   return buf;
 }
+
+// At most @p max characters of @p s: a refused message may carry megabytes of names or
+// expressions, and the ERROR line quoting the reason must stay a line.
+std::string bounded(const std::string& s, std::size_t max = 2000) {
+  return s.size() <= max ? s : s.substr(0, max) + "... (" + std::to_string(s.size()) + " characters)";
+}
 }  // namespace
 
 void RewardServer::onModel(const treward::RewardModel::ConstPtr& msg) {
@@ -113,7 +127,8 @@ void RewardServer::onModel(const treward::RewardModel::ConstPtr& msg) {
   } catch (const std::exception& e) {
     ROS_ERROR("reward_server: rejected RewardModel (revision %u, stamp %s) on %s: %s (the served "
               "model is unchanged)",
-              msg->revision, stampText(stamp).c_str(), model_sub_.getTopic().c_str(), e.what());
+              msg->revision, stampText(stamp).c_str(), model_sub_.getTopic().c_str(),
+              bounded(e.what()).c_str());
   }
 }
 
@@ -160,14 +175,24 @@ bool RewardServer::onSave(treward::SaveRewardModel::Request& req,
     return true;
   }
   if (req.path.empty()) {
-    res.message = "path is empty; give a file, e.g. rosservice call " + ros::this_node::getName() +
-                  "/save_reward_model \"path: '/tmp/reward.yaml'\"";
+    res.message = "path is empty; give a file inside " + params_.save_directory +
+                  " (~save_directory), e.g. rosservice call " + ros::this_node::getName() +
+                  "/save_reward_model \"path: 'reward.yaml'\"";
+    return true;
+  }
+  std::string path;
+  try {
+    path = rospath::confinedSavePath(params_.save_directory, req.path);
+  } catch (const std::exception& e) {
+    res.message = e.what();
+    ROS_WARN("reward_server: save_reward_model %s", e.what());
     return true;
   }
   try {
-    core::saveRewardModelYaml(*model_, req.path);
+    core::saveRewardModelYaml(*model_, path);  // temp file in the same directory + rename
     res.success = true;
-    res.message = "saved revision " + std::to_string(model_->revision()) + " to " + req.path;
+    res.message = "saved revision " + std::to_string(model_->revision()) + " to " + path;
+    ROS_INFO("reward_server: %s", res.message.c_str());
   } catch (const std::exception& e) {
     res.message = e.what();
   }

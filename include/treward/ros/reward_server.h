@@ -22,9 +22,18 @@ namespace treward {
 ///
 /// Parameters (private): `model_file` (YAML, optional), `state_topic` (default "state"),
 /// `model_topic` (default "reward_model", a learner's latched RewardModel), `queue_size`
-/// (default 2000 states: 2 s at 1 kHz). Publishes `reward` (RewardStamped) and the served model
-/// latched on `~reward_model`; services `~amend_weights`, `~get_reward_model`,
-/// `~save_reward_model`. Never throws out of a callback.
+/// (default 2000 states: 2 s at 1 kHz), `save_directory` (default $ROS_HOME/treward/models,
+/// else ~/.ros/treward/models; "~/..." and relative paths as rospath::resolveUserPath()).
+/// Publishes `reward` (RewardStamped) and the served model latched on `~reward_model`; services
+/// `~amend_weights`, `~get_reward_model`, `~save_reward_model`. Never throws out of a callback.
+///
+/// Saving: `~save_reward_model` writes only inside `save_directory` (any caller can call it, so
+/// it must not be a way to overwrite any file the process may write). A relative path is taken
+/// inside the directory, an absolute one must lie inside it; a path leaving it through `..` or a
+/// symbolic link is refused (rospath::confinedSavePath()) with success false and a message
+/// naming the reason and the directory, and nothing is written. The directory and the
+/// request's subdirectories in it are created on demand; the file is written atomically
+/// (core::saveRewardModelYaml(): temporary file in the same directory, then rename).
 ///
 /// Model updates: the followed `model_topic` is the trust boundary (ROS 1 has no
 /// authentication: whoever can publish there is trusted to set the reward). On it the newest
@@ -34,9 +43,12 @@ namespace treward {
 /// stamp counts as the time of receipt, so it is accepted (publishers should stamp models). The message's `revision` is informational
 /// only (a restarted learner starts at 0 again). A model that fails validation
 /// (core::validateRewardModelParts()) is refused with an ERROR log: the served model stays and
-/// /reward keeps being published. An `~amend_weights` call always applies to the served model.
-/// The served `revision` is this server's own counter: load = 1, + 1 per accepted model or
-/// amendment.
+/// /reward keeps being published; the reason is logged cut to 2000 characters (a message may
+/// carry megabytes of names or expressions). An `~amend_weights` call always applies to the
+/// served model. The served `revision` is this server's own counter: load = 1, + 1 per
+/// accepted model or amendment. `~reward_model` is published with a queue of 10, so a
+/// subscriber gets every revision even when one replaces another at once, and can look up the
+/// model of each reward's `model_revision`.
 class RewardServer {
  public:
   /// @brief Read parameters, load the model file if given, advertise everything.
@@ -50,6 +62,7 @@ class RewardServer {
     std::string state_topic;
     std::string model_topic;
     int queue_size;
+    std::string save_directory;  ///< absolute; empty = saving disabled (no ROS_HOME / HOME)
   };
   static Params loadParams(ros::NodeHandle& pnh);
 
