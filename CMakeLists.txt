@@ -13,20 +13,24 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 # Native tuning is opt-in: binaries must run on any x86-64 box CI or a user has.
 option(TREWARD_NATIVE "Compile with -march=native" OFF)
+# TREWARD_ARCH_FLAGS change Eigen's alignment (part of the ABI): they are exported to every
+# package that uses treward (cmake/treward-extras.cmake.in), which must compile with them too.
+set(TREWARD_ARCH_FLAGS "")
 if(TREWARD_NATIVE)
-  add_compile_options(-march=native)
+  set(TREWARD_ARCH_FLAGS -march=native)
 else()
   # AVX2/FMA are baseline on every x86-64 machine this project targets; fall back if absent.
   include(CheckCXXCompilerFlag)
   check_cxx_compiler_flag("-mavx2 -mfma" TREWARD_HAS_AVX2)
   if(TREWARD_HAS_AVX2 AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
-    add_compile_options(-mavx2 -mfma)
+    set(TREWARD_ARCH_FLAGS -mavx2 -mfma)
   endif()
 endif()
+add_compile_options(${TREWARD_ARCH_FLAGS})
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
 find_package(catkin REQUIRED COMPONENTS
-  roscpp rosbag std_msgs sensor_msgs nav_msgs geometry_msgs visualization_msgs tf2 tf2_msgs tf2_ros message_generation)
+  roscpp roslib rosbag std_msgs sensor_msgs nav_msgs geometry_msgs visualization_msgs tf2 tf2_msgs tf2_ros message_generation)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(mujoco REQUIRED)
@@ -40,16 +44,20 @@ add_service_files(DIRECTORY srv FILES
   SelectFeatures.srv AmendWeights.srv GetRewardModel.srv SaveRewardModel.srv)
 generate_messages(DEPENDENCIES std_msgs)
 
+# yaml-cpp, MuJoCo, Threads and the TREWARD_ARCH_FLAGS reach users of treward through
+# cmake/treward-extras.cmake.in (their CMake configs export targets, which DEPENDS cannot pass on).
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES treward_core treward_rl treward_sim treward_learn treward_ros
-  CATKIN_DEPENDS roscpp rosbag std_msgs sensor_msgs nav_msgs geometry_msgs visualization_msgs tf2 tf2_msgs tf2_ros message_runtime
-  DEPENDS EIGEN3)
+  CATKIN_DEPENDS roscpp roslib rosbag std_msgs sensor_msgs nav_msgs geometry_msgs visualization_msgs tf2 tf2_msgs tf2_ros message_runtime
+  DEPENDS EIGEN3
+  CFG_EXTRAS treward-extras.cmake)
 
-# Where the MJCF models live in the source tree; the installed path is tried first at run time.
-add_compile_definitions(
-  TREWARD_SOURCE_MODEL_DIR="${PROJECT_SOURCE_DIR}/models"
-  TREWARD_INSTALL_MODEL_DIR="${CMAKE_INSTALL_PREFIX}/${CATKIN_PACKAGE_SHARE_DESTINATION}/models")
+# Package directories the ROS-free layers fall back on (core::packageDirs(), after the
+# environment, the ROS package path and the install beside the library): the source tree, then
+# the configured install prefix. Defined for this one file so a new prefix rebuilds only it.
+set_source_files_properties(src/core/package_paths.cpp PROPERTIES COMPILE_DEFINITIONS
+  "TREWARD_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\";TREWARD_INSTALL_SHARE_DIR=\"${CMAKE_INSTALL_PREFIX}/${CATKIN_PACKAGE_SHARE_DESTINATION}\"")
 
 # ---------------------------------------------------------------------------------------------
 # Layers. Each layer is one library built from every .cpp in its folder.
@@ -71,7 +79,7 @@ macro(treward_layer name)
   list(APPEND TREWARD_LIBS treward_${name})
 endmacro()
 
-treward_layer(core yaml-cpp Threads::Threads)
+treward_layer(core yaml-cpp Threads::Threads ${CMAKE_DL_LIBS})
 target_include_directories(treward_core SYSTEM ${VIS_core} ${EIGEN3_INCLUDE_DIR} ${Boost_INCLUDE_DIRS})
 treward_layer(rl treward_core)
 treward_layer(sim treward_core mujoco::mujoco Threads::Threads)

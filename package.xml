@@ -14,13 +14,25 @@
   <buildtool_depend>catkin</buildtool_depend>
 
   <build_depend>message_generation</build_depend>
-  <build_depend>eigen</build_depend>
-  <build_depend>yaml-cpp</build_depend>
-  <build_depend>boost</build_depend>
   <build_export_depend>message_runtime</build_export_depend>
   <exec_depend>message_runtime</exec_depend>
 
+  <!-- Eigen is header-only and in treward's public headers: build and build-export only. -->
+  <build_depend>eigen</build_depend>
+  <build_export_depend>eigen</build_export_depend>
+  <!-- Boost (boost/math) is used in the sources only. -->
+  <build_depend>boost</build_depend>
+  <!-- yaml-cpp: linked by the libraries (and found again by treward-extras.cmake). -->
+  <depend>yaml-cpp</depend>
+  <!-- MuJoCo 2.2 (Debian 12: libmujoco-dev, runtime libmujoco2.2.2). rosdep has no key for
+       MuJoCo in the Debian-packaged ROS, so the key is named like the Debian package; a rosdep
+       user maps it in a local rosdep source. The headers are in treward's public API
+       (treward/sim/model.h), hence build, build-export and exec (depend). -->
+  <depend>libmujoco-dev</depend>
+
   <depend>roscpp</depend>
+  <!-- roslib: ros::package::getPath("treward") finds config/, models/ and data/. -->
+  <depend>roslib</depend>
   <depend>rosbag</depend>
   <depend>std_msgs</depend>
   <depend>sensor_msgs</depend>
@@ -31,7 +43,14 @@
   <depend>tf2_ros</depend>
   <depend>tf2_msgs</depend>
 
+  <!-- Python nodes and scripts (examples/reward_listener.py, scripts/*.py). -->
   <exec_depend>rospy</exec_depend>
+  <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>python3-yaml</exec_depend>
+  <exec_depend>python3-matplotlib</exec_depend>
+
   <test_depend>rostest</test_depend>
   <test_depend>rosunit</test_depend>
+  <test_depend>python3-numpy</test_depend>
+  <test_depend>python3-yaml</test_depend>
 </package>

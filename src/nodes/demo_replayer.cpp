@@ -2,9 +2,11 @@
 #include <ros/ros.h>
 
 #include "treward/ros/demo_replayer_node.h"
+#include "treward/ros/paths.h"
 
 int main(int argc, char** argv) {
   ros::init(argc, argv, "demo_replayer");
+  treward::rospath::usePackagePath();
   ros::NodeHandle nh, pnh("~");
   try {
     treward::DemoReplayerNode node(nh, pnh);

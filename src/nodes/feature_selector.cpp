@@ -4,10 +4,12 @@
 #include <ros/ros.h>
 
 #include "treward/ros/feature_selector_node.h"
+#include "treward/ros/paths.h"
 
 int main(int argc, char** argv) {
   std::setvbuf(stdout, nullptr, _IOLBF, 0);  // progress lines reach roslaunch promptly
   ros::init(argc, argv, "feature_selector");
+  treward::rospath::usePackagePath();
   ros::NodeHandle nh, pnh("~");
   try {
     treward::FeatureSelectorNode node(nh, pnh);

@@ -4,10 +4,12 @@
 #include <ros/ros.h>
 
 #include "treward/ros/irl_learner_node.h"
+#include "treward/ros/paths.h"
 
 int main(int argc, char** argv) {
   std::setvbuf(stdout, nullptr, _IOLBF, 0);  // progress lines reach roslaunch promptly
   ros::init(argc, argv, "irl_learner");
+  treward::rospath::usePackagePath();
   ros::NodeHandle nh, pnh("~");
   try {
     treward::IrlLearnerNode node(nh, pnh);

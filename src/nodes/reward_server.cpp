@@ -4,10 +4,12 @@
 #include <ros/ros.h>
 
 #include "treward/ros/reward_server.h"
+#include "treward/ros/paths.h"
 
 int main(int argc, char** argv) {
   std::setvbuf(stdout, nullptr, _IOLBF, 0);  // progress lines reach roslaunch promptly
   ros::init(argc, argv, "reward_server");
+  treward::rospath::usePackagePath();
   ros::NodeHandle nh, pnh("~");
   try {
     treward::RewardServer server(nh, pnh);

@@ -7,10 +7,12 @@
 #include <ros/ros.h>
 
 #include "treward/ros/sim_node.h"
+#include "treward/ros/paths.h"
 
 int main(int argc, char** argv) {
   std::setvbuf(stdout, nullptr, _IOLBF, 0);  // progress lines reach roslaunch promptly
   ros::init(argc, argv, "sim");
+  treward::rospath::usePackagePath();
   ros::NodeHandle nh, pnh("~");
   try {
     treward::SimNode node(nh, pnh);

@@ -4,6 +4,10 @@
 #include <filesystem>
 #include <system_error>
 
+#include <ros/package.h>
+
+#include "treward/core/package_paths.h"
+
 namespace treward::rospath {
 
 std::string resolveUserPath(const std::string& path) {
@@ -23,6 +27,15 @@ std::string resolveUserPath(const std::string& path) {
   else base = fs::current_path(ec);
   if (ec || base.empty()) return path;
   return (base / p).lexically_normal().string();
+}
+
+void usePackagePath() {
+  core::setPackageDirResolver([]() -> std::string {
+    // Without a ROS environment rospack has nowhere to look (and would print an error).
+    const char* rpp = std::getenv("ROS_PACKAGE_PATH");
+    if (!rpp || !*rpp) return "";
+    return ros::package::getPath("treward");
+  });
 }
 
 }  // namespace treward::rospath

@@ -1,5 +1,7 @@
 #include "treward/ros/selection_pipeline.h"
 
+#include "treward/core/package_paths.h"
+
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
@@ -44,15 +46,7 @@ std::string num(double v) {
 
 std::string defaultTaskConfigPath(const std::string& task) {
   if (!plainName(task)) return "";
-  for (const std::string& base :
-       {std::string(TREWARD_INSTALL_MODEL_DIR), std::string(TREWARD_SOURCE_MODEL_DIR)}) {
-    const std::string p =
-        (std::filesystem::path(base) / ".." / "config" / "tasks" / (task + ".yaml"))
-            .lexically_normal()
-            .string();
-    if (fileExists(p)) return p;
-  }
-  return "";
+  return core::findPackageFile("config/tasks/" + task + ".yaml");
 }
 
 TaskSettings loadTaskSettings(const std::string& task, const std::string& config_path) {

@@ -7,12 +7,8 @@
 #include <cstdlib>
 #include <stdexcept>
 
-#ifndef TREWARD_INSTALL_MODEL_DIR
-#define TREWARD_INSTALL_MODEL_DIR ""
-#endif
-#ifndef TREWARD_SOURCE_MODEL_DIR
-#define TREWARD_SOURCE_MODEL_DIR ""
-#endif
+#include "treward/core/package_paths.h"
+
 
 namespace treward::sim {
 namespace {
@@ -41,9 +37,7 @@ std::vector<std::string> modelSearchPath(const std::string& model_dir) {
   if (!model_dir.empty()) return {model_dir};
   std::vector<std::string> dirs;
   if (const char* env = std::getenv("TREWARD_MODEL_DIR"); env && *env) dirs.emplace_back(env);
-  for (const char* d : {TREWARD_INSTALL_MODEL_DIR, TREWARD_SOURCE_MODEL_DIR}) {
-    if (*d) dirs.emplace_back(d);
-  }
+  for (const auto& pkg : core::packageDirs()) dirs.push_back(pkg + "/models");
   return dirs;
 }
 
@@ -57,7 +51,8 @@ std::string findModelFile(const std::string& file_name, const std::string& model
   }
   throw std::runtime_error("treward::sim: model file '" + file_name +
                            "' not found; tried: " + (tried.empty() ? "(no directory)" : tried) +
-                           " (set TREWARD_MODEL_DIR or TaskOptions::model_dir)");
+                           " (set TREWARD_MODEL_DIR to the models directory, TREWARD_PACKAGE_DIR to the treward "
+                           "package directory, or TaskOptions::model_dir)");
 }
 
 ModelPtr loadModel(const std::string& path) {

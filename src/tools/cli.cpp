@@ -9,6 +9,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "treward/core/package_paths.h"
+
 namespace treward::cli {
 
 std::vector<Command>& commands() {
@@ -89,12 +91,11 @@ std::string findProfile(const std::string& p) {
   const bool is_path =
       p.find('/') != std::string::npos || (p.size() > 5 && p.compare(p.size() - 5, 5, ".yaml") == 0);
   if (is_path) return p;
-  const std::string roots[] = {TREWARD_INSTALL_MODEL_DIR, TREWARD_SOURCE_MODEL_DIR};
-  for (const std::string& models : roots) {
-    const std::string file = models + "/../config/profiles/" + p + ".yaml";
-    if (std::ifstream(file).good()) return std::filesystem::path(file).lexically_normal().string();
-  }
-  throw std::invalid_argument("unknown profile '" + p + "' (quick, paper, or a YAML file path)");
+  const std::string file = core::findPackageFile("config/profiles/" + p + ".yaml");
+  if (!file.empty()) return file;
+  throw std::invalid_argument("unknown profile '" + p +
+                              "' (quick, paper, or a YAML file path); config/profiles/" + p +
+                              ".yaml " + core::packageSearchDescription());
 }
 
 learn::IrlConfig loadProfile(const std::string& path, const std::string& task) {

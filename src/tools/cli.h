@@ -47,8 +47,9 @@ struct Register {
 std::string duration(double seconds);
 
 /// @brief The file of a profile: a name ("quick", "paper") is config/profiles/<name>.yaml of
-///        the installed package, else of the source tree; a value with a '/' or ending in
-///        ".yaml" is a path. @throw std::invalid_argument for an unknown name.
+///        the first package directory holding it (core::findPackageFile()); a value with a '/'
+///        or ending in ".yaml" is a path. @throw std::invalid_argument for an unknown name,
+///        listing the directories searched.
 std::string findProfile(const std::string& name_or_path);
 /// @brief learn::IrlConfig::fromYaml() of the profile file @p path for @p task.
 /// @throw std::invalid_argument "<path>: <problem>" (parse error, unknown key, bad value).

@@ -9,6 +9,7 @@
 
 #include "cli.h"
 #include "treward/core/io.h"
+#include "treward/core/package_paths.h"
 #include "treward/learn/evaluate.h"
 #include "treward/ros/bag_reader.h"
 #include "treward/ros/selection_pipeline.h"
@@ -23,14 +24,9 @@ std::string requireFile(const std::string& path, const std::string& what) {
   return path;
 }
 
-// data/policies/<task>_expert.bin of the installed package or the source tree; "" if none.
+// data/policies/<task>_expert.bin of the package (core::packageDirs()); "" if none.
 std::string defaultExpertPolicy(const std::string& task) {
-  for (const std::string& dir : {std::string(TREWARD_INSTALL_MODEL_DIR) + "/../data/policies",
-                                std::string(TREWARD_SOURCE_MODEL_DIR) + "/../data/policies"}) {
-    const std::string f = dir + "/" + task + "_expert.bin";
-    if (fileExists(f)) return std::filesystem::path(f).lexically_normal().string();
-  }
-  return "";
+  return core::findPackageFile("data/policies/" + task + "_expert.bin");
 }
 
 // The EpisodeReturn topic recorded next to a State topic: ".../state" -> ".../episode_return",

@@ -4,8 +4,10 @@
 #include <exception>
 
 #include "cli.h"
+#include "treward/ros/paths.h"
 
 int main(int argc, char** argv) {
+  treward::rospath::usePackagePath();
   auto& cmds = treward::cli::commands();
   if (argc < 2 || !std::strcmp(argv[1], "help") || !std::strcmp(argv[1], "--help")) {
     std::printf("usage: treward COMMAND [options]   (treward COMMAND --help for its options)\n\n");

@@ -16,4 +16,11 @@ namespace treward::rospath {
 ///        not a directory. An empty path stays empty.
 std::string resolveUserPath(const std::string& path);
 
+/// @brief Make the ROS-free layers find config/, models/ and data/ where ROS finds the
+///        package: registers `ros::package::getPath("treward")` (asked once, on the first
+///        lookup; skipped when ROS_PACKAGE_PATH is unset) as the package directory of
+///        core::packageDirs(), after TREWARD_PACKAGE_DIR.
+///        Every node and the `treward` tool call this first thing in main().
+void usePackagePath();
+
 }  // namespace treward::rospath

@@ -21,8 +21,9 @@ struct TaskSettings {
   std::vector<std::string> state_names;  ///< the file's `state_names:` (may be empty)
 };
 
-/// @brief config/tasks/<task>.yaml of the installed package or, failing that, of the source
-///        tree; "" when @p task is empty, not a plain name ([A-Za-z0-9_]) or has no file.
+/// @brief config/tasks/<task>.yaml in the first package directory holding it
+///        (core::findPackageFile()); "" when @p task is empty, not a plain name
+///        ([A-Za-z0-9_]) or has no file.
 std::string defaultTaskConfigPath(const std::string& task);
 
 /// @brief Read the task settings from @p config_path, or from defaultTaskConfigPath(task)

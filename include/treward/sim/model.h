@@ -15,9 +15,9 @@ using ModelPtr = std::shared_ptr<mjModel>;
 /// @brief Directories searched for model files, in order.
 ///
 /// If @p model_dir is non-empty it is the only entry. Otherwise: the environment variable
-/// TREWARD_MODEL_DIR (if set and non-empty), then the install directory
-/// (TREWARD_INSTALL_MODEL_DIR, compiled in), then the source tree's models/ directory
-/// (TREWARD_SOURCE_MODEL_DIR, compiled in).
+/// TREWARD_MODEL_DIR (if set and non-empty), then the models/ directory of every package
+/// directory core::packageDirs() finds (TREWARD_PACKAGE_DIR, the ROS package path, the
+/// install beside the library, the source tree built from, the configured install prefix).
 /// @param model_dir explicit directory, or empty for the search path above
 std::vector<std::string> modelSearchPath(const std::string& model_dir = "");
 

@@ -25,7 +25,7 @@ struct TaskOptions {
   /// StepInfo::truncated becomes true on this step of an episode (<= 0: never truncate).
   int max_episode_steps = 1000;
   /// Directory holding the model files. Empty = search TREWARD_MODEL_DIR (environment), then
-  /// the install directory, then the source tree (see modelSearchPath()).
+  /// the package directories of core::packageDirs() (see modelSearchPath()).
   std::string model_dir;
 };
 
