@@ -12,8 +12,10 @@
 3. lookup:     the installed `treward` tool finds config, models, profiles and policies in the
                install, ahead of the source tree it was built from (which still exists and is
                compiled in): through the ROS package path, and with no ROS environment at all
-               (the install beside the libraries); TREWARD_PACKAGE_DIR overrides both. Then a
-               short `treward box --task hopper` run loads the installed MuJoCo model.
+               (the install beside the libraries), and from a copy of the install elsewhere;
+               TREWARD_PACKAGE_DIR overrides them. `roslaunch treward learn.launch` resolves the
+               installed node and configs, and a short `treward box --task hopper` run loads
+               the installed MuJoCo model.
 
 Each step is one JUnit test case in the --xml file; a failed step fails the test (nothing is
 skipped: a step that cannot run because an earlier one failed is reported as failed).
@@ -45,7 +47,10 @@ def run(cmd, env=None, cwd=None, timeout=600):
 
 
 def cache_value(build, key):
-    with open(os.path.join(build, "CMakeCache.txt")) as f:
+    cache = os.path.join(build, "CMakeCache.txt")
+    if not os.path.isfile(cache):
+        raise StepFailed("no %s: is --build the catkin build directory?" % cache)
+    with open(cache) as f:
         for line in f:
             m = re.match(r"^%s:[A-Z]+=(.*)$" % re.escape(key), line.strip())
             if m:
@@ -74,7 +79,11 @@ class InstallTest:
     def __init__(self, args):
         self.source = os.path.realpath(args.source)
         self.build = os.path.realpath(args.build)
-        self.prefix = cache_value(self.build, "CMAKE_INSTALL_PREFIX")
+        self.setup_error = None
+        try:
+            self.prefix = cache_value(self.build, "CMAKE_INSTALL_PREFIX")
+        except StepFailed as e:
+            self.setup_error, self.prefix = e, "/nonexistent"
         self.share = os.path.join(self.prefix, "share", "treward")
         self.tmp = tempfile.mkdtemp(prefix="treward_install_test_")
         self.keep = args.keep
@@ -82,6 +91,8 @@ class InstallTest:
 
     # -- 1 ---------------------------------------------------------------------------------
     def step_install(self):
+        if self.setup_error:
+            raise self.setup_error
         ws = os.path.realpath(self.workspace) + os.sep
         if not os.path.realpath(self.prefix).startswith(ws) and not os.environ.get("TREWARD_INSTALL_TEST_ANY_PREFIX"):
             raise StepFailed(
@@ -104,6 +115,7 @@ class InstallTest:
             "share/treward/cmake/trewardConfig.cmake", "share/treward/cmake/treward-extras.cmake",
             "share/treward/launch/learn.launch",
             "share/treward/config/tasks/hopper.yaml", "share/treward/config/profiles/quick.yaml",
+            "share/treward/config/examples/half_cheetah_reward.yaml",
             "share/treward/models/hopper.xml", "share/treward/data/policies/hopper_expert.bin",
             "share/treward/msg/RewardModel.msg", "share/treward/srv/AmendWeights.srv",
         ]
@@ -191,6 +203,16 @@ class InstallTest:
         if os.path.realpath(rospack) != os.path.realpath(self.share):
             raise StepFailed("rospack find treward = %s in the installed environment, expected %s" % (rospack, self.share))
         report.append("installed environment:\n" + self._check_in(self.share, env, "installed environment"))
+        # roslaunch resolves the installed launch file, node and config (no roscore needed).
+        bag = os.path.join(self.share, "data", "half_cheetah_demo.bag")
+        node = run(["roslaunch", "--args", "irl_learner", "treward", "learn.launch", "bag:=" + bag], env=env).strip()
+        params = run(["roslaunch", "--dump-params", "treward", "learn.launch", "bag:=" + bag], env=env)
+        want = [os.path.join(self.prefix, "lib", "treward", "irl_learner"),
+                os.path.join(self.share, "config", "tasks", "half_cheetah.yaml"),
+                os.path.join(self.share, "config", "profiles", "quick.yaml")]
+        if want[0] not in node or any(w not in params for w in want[1:]):
+            raise StepFailed("roslaunch treward learn.launch does not use the install (%s):\n%s\n%s" % (want, node, params))
+        report.append("roslaunch treward learn.launch: %s, %s, %s" % tuple(want))
         # No ROS environment at all: only the library path (the install beside the libraries).
         bare = clean_env({"LD_LIBRARY_PATH": os.path.join(self.prefix, "lib")})
         report.append("no ROS environment:\n" + self._check_in(self.share, bare, "no ROS environment"))
