@@ -24,10 +24,10 @@
   <build_depend>boost</build_depend>
   <!-- yaml-cpp: linked by the libraries (and found again by treward-extras.cmake). -->
   <depend>yaml-cpp</depend>
-  <!-- MuJoCo 2.2 (Debian 12: libmujoco-dev, runtime libmujoco2.2.2). rosdep has no key for
-       MuJoCo in the Debian-packaged ROS, so the key is named like the Debian package; a rosdep
-       user maps it in a local rosdep source. The headers are in treward's public API
-       (treward/sim/model.h), hence build, build-export and exec (depend). -->
+  <!-- MuJoCo 2.2 (Debian 12: libmujoco-dev, runtime libmujoco2.2.2). There is no rosdep key
+       for MuJoCo that we rely on, so the key is named like the Debian package (scripts/setup
+       installs it; a rosdep user maps the key in a local rosdep source). The headers are in
+       treward's public API (treward/sim/model.h), hence build, build-export and exec (depend). -->
   <depend>libmujoco-dev</depend>
 
   <depend>roscpp</depend>
