@@ -5,6 +5,10 @@
 #include <stdexcept>
 #include <system_error>
 
+#include <ros/package.h>
+
+#include "treward/core/package_paths.h"
+
 namespace treward::rospath {
 
 std::string resolveUserPath(const std::string& path) {
@@ -119,6 +123,14 @@ std::string confinedSavePath(const std::string& directory, const std::string& re
   if (ec || !(parent_real == root_real || strictlyInside(root_real, parent_real)))
     throw refused("its directory " + parent.string() + " does not resolve inside the save directory");
   return (parent_real / real.filename()).string();
+
+void usePackagePath() {
+  core::setPackageDirResolver([]() -> std::string {
+    // Without a ROS environment rospack has nowhere to look (and would print an error).
+    const char* rpp = std::getenv("ROS_PACKAGE_PATH");
+    if (!rpp || !*rpp) return "";
+    return ros::package::getPath("treward");
+  });
 }
 
 }  // namespace treward::rospath

@@ -38,4 +38,11 @@ std::string defaultSaveDirectory();
 ///        nothing outside it was created), or naming the path that could not be created.
 std::string confinedSavePath(const std::string& directory, const std::string& request);
 
+/// @brief Make the ROS-free layers find config/, models/ and data/ where ROS finds the
+///        package: registers `ros::package::getPath("treward")` (asked once, on the first
+///        lookup; skipped when ROS_PACKAGE_PATH is unset) as the package directory of
+///        core::packageDirs(), after TREWARD_PACKAGE_DIR.
+///        Every node and the `treward` tool call this first thing in main().
+void usePackagePath();
+
 }  // namespace treward::rospath
