@@ -123,6 +123,7 @@ std::string confinedSavePath(const std::string& directory, const std::string& re
   if (ec || !(parent_real == root_real || strictlyInside(root_real, parent_real)))
     throw refused("its directory " + parent.string() + " does not resolve inside the save directory");
   return (parent_real / real.filename()).string();
+}
 
 void usePackagePath() {
   core::setPackageDirResolver([]() -> std::string {
