@@ -163,11 +163,16 @@ if(CATKIN_ENABLE_TESTING)
     file(RELATIVE_PATH rel ${PROJECT_SOURCE_DIR} ${t})
     add_rostest(${rel} DEPENDENCIES ${TREWARD_NODES} ${PROJECT_NAME}_generate_messages)
   endforeach()
-  # Install test (run_tests_treward_install): installs the workspace into its install space,
-  # builds and runs the downstream package test/downstream against the install, and checks the
-  # installed `treward` finds the installed config and models (test/install/test_install.py).
-  set(_install_xml ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/install-test_install.xml)
-  catkin_run_tests_target(install test_install install-test_install.xml
-    COMMAND "${PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/test/install/test_install.py --source ${PROJECT_SOURCE_DIR} --build ${CMAKE_BINARY_DIR} --xml ${_install_xml}"
-    DEPENDENCIES ${TREWARD_LIBS} ${TREWARD_NODES} ${PROJECT_NAME}_generate_messages)
+  # Install test (run_tests_treward_install), opt-in with -DTREWARD_INSTALL_TEST=ON: it installs
+  # into the workspace's install space, and a workspace inside the source tree (./scripts/setup's
+  # .ws) would then hold a second copy of every executable under the package directory, which
+  # `rosrun treward ...` of the other tests refuses as ambiguous. Run it in a workspace outside
+  # the source tree (docs/install.md).
+  option(TREWARD_INSTALL_TEST "add the install + downstream-package test to run_tests" OFF)
+  if(TREWARD_INSTALL_TEST)
+    set(_install_xml ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/install-test_install.xml)
+    catkin_run_tests_target(install test_install install-test_install.xml
+      COMMAND "${PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/test/install/test_install.py --source ${PROJECT_SOURCE_DIR} --build ${CMAKE_BINARY_DIR} --xml ${_install_xml}"
+      DEPENDENCIES ${TREWARD_LIBS} ${TREWARD_NODES} ${PROJECT_NAME}_generate_messages)
+  endif()
 endif()
