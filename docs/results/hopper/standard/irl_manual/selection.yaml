@@ -1,0 +1,36 @@
+# treward reward model: R(s) = sum_k weight_k * prod_j z[index_j]^power_j, z = (clip(s, low, high) - offset) / scale
+task: hopper
+revision: 0
+expression: 4.818*rootx_vel + 9.914*rootz - 14.91*rooty^2 - 9.983*rooty_vel^2
+state_names: [rootz, rooty, thigh_joint, leg_joint, foot_joint, rootx_vel, rootz_vel, rooty_vel, thigh_joint_vel, leg_joint_vel, foot_joint_vel]
+normalizer:
+  offset: [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]
+  scale: [2.4074311923267864, 0.29294612716709478, 2.2701026994480031, 1.4355866093530087, 1.4286993354243005, 7.9586842214385882, 8.0448141174008949, 7.6716752882368198, 10.19547973675401, 15, 15]
+  low: [-2.4074311923267864, -0.29294612716709478, -2.2701026994480031, -1.4355866093530087, -1.4286993354243005, -7.9586842214385882, -8.0448141174008949, -7.6716752882368198, -10.19547973675401, -15, -15]
+  high: [2.4074311923267864, 0.29294612716709478, 2.2701026994480031, 1.4355866093530087, 1.4286993354243005, 7.9586842214385882, 8.0448141174008949, 7.6716752882368198, 10.19547973675401, 15, 15]
+terms:
+  - expr: rootx_vel
+    weight: 4.8182977352705434
+    index: [5]
+    power: [1]
+  - expr: rootz
+    weight: 9.9143646723933312
+    index: [0]
+    power: [1]
+  - expr: rooty^2
+    weight: -14.911071112653181
+    index: [1]
+    power: [2]
+  - expr: rooty_vel^2
+    weight: -9.9827655476691906
+    index: [7]
+    power: [2]
+selection:
+  scores: [907.19871265070526, 1181.7692539675227, 74.473062719854568, 157.51140202297984]
+  expert_feature_expectations: [256.50873444792234, 476.66414908623739, 17.652183730583673, 7.6749242541254512]
+  expert_mean_length: 854.20000000000005
+  expectation: sum
+  expectation_gamma: 0.98999999999999999
+  candidates_evaluated: 363
+  mode: manual
+  feature_scale: [0.079249312911561925, 0.06685909883282401, 0.035739624705492072, 0.015662865924915503]
