@@ -163,12 +163,22 @@ if(CATKIN_ENABLE_TESTING)
     file(RELATIVE_PATH rel ${PROJECT_SOURCE_DIR} ${t})
     add_rostest(${rel} DEPENDENCIES ${TREWARD_NODES} ${PROJECT_NAME}_generate_messages)
   endforeach()
-  # Install test (run_tests_treward_install), opt-in with -DTREWARD_INSTALL_TEST=ON: it installs
-  # into the workspace's install space, and a workspace inside the source tree (./scripts/setup's
-  # .ws) would then hold a second copy of every executable under the package directory, which
-  # `rosrun treward ...` of the other tests refuses as ambiguous. Run it in a workspace outside
-  # the source tree (docs/install.md).
-  option(TREWARD_INSTALL_TEST "add the install + downstream-package test to run_tests" OFF)
+  # Install test (run_tests_treward_install): installs into the configured prefix and builds a
+  # downstream package against it. A prefix inside the package directory would put a second copy
+  # of every executable under it, which `rosrun treward ...` refuses as ambiguous; rosrun skips
+  # only <package>/build/, so ./scripts/setup installs its .ws into <source>/build/install, and a
+  # prefix elsewhere in the source tree leaves the test out with a note (docs/install.md).
+  option(TREWARD_INSTALL_TEST "add the install + downstream-package test to run_tests" ON)
+  get_filename_component(_prefix_real "${CMAKE_INSTALL_PREFIX}" REALPATH)
+  get_filename_component(_source_real "${PROJECT_SOURCE_DIR}" REALPATH)
+  string(FIND "${_prefix_real}/" "${_source_real}/" _in_source)
+  string(FIND "${_prefix_real}/" "${_source_real}/build/" _in_source_build)
+  if(TREWARD_INSTALL_TEST AND _in_source EQUAL 0 AND NOT _in_source_build EQUAL 0)
+    message(STATUS "treward: install test left out: CMAKE_INSTALL_PREFIX=${CMAKE_INSTALL_PREFIX} is "
+      "inside the package directory (rosrun would find every executable twice); configure with "
+      "-DCMAKE_INSTALL_PREFIX=${PROJECT_SOURCE_DIR}/build/install or a prefix outside ${PROJECT_SOURCE_DIR}")
+    set(TREWARD_INSTALL_TEST OFF)
+  endif()
   if(TREWARD_INSTALL_TEST)
     set(_install_xml ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/install-test_install.xml)
     catkin_run_tests_target(install test_install install-test_install.xml

@@ -93,13 +93,21 @@ class InstallTest:
     def step_install(self):
         if self.setup_error:
             raise self.setup_error
-        ws = os.path.realpath(self.workspace) + os.sep
-        if not os.path.realpath(self.prefix).startswith(ws) and not os.environ.get("TREWARD_INSTALL_TEST_ANY_PREFIX"):
+        prefix = os.path.realpath(self.prefix) + os.sep
+        source = self.source + os.sep
+        if prefix.startswith(source) and not prefix.startswith(source + "build" + os.sep):
             raise StepFailed(
-                "CMAKE_INSTALL_PREFIX=%s is outside the workspace %s; this test installs into the "
-                "configured prefix and does so only into the workspace's own install space. "
-                "Configure with the default prefix (catkin_make), or set "
-                "TREWARD_INSTALL_TEST_ANY_PREFIX=1 to install there anyway." % (self.prefix, self.workspace))
+                "CMAKE_INSTALL_PREFIX=%s lies inside the package directory %s: rosrun would find every "
+                "installed executable a second time and refuse the other tests' `rosrun treward ...` "
+                "as ambiguous. Configure with -DCMAKE_INSTALL_PREFIX=%s/build/install (what "
+                "./scripts/setup does) or a prefix outside it." % (self.prefix, self.source, self.source))
+        ours = prefix.startswith(os.path.realpath(self.workspace) + os.sep) or prefix.startswith(source + "build" + os.sep)
+        if not ours and not os.environ.get("TREWARD_INSTALL_TEST_ANY_PREFIX"):
+            raise StepFailed(
+                "CMAKE_INSTALL_PREFIX=%s is neither in the workspace %s nor in %s/build; this test "
+                "installs into the configured prefix and does so only into a prefix of the build's "
+                "own. Configure with the default prefix (catkin_make), or set "
+                "TREWARD_INSTALL_TEST_ANY_PREFIX=1 to install there anyway." % (self.prefix, self.workspace, self.source))
         out = run(["cmake", "--install", self.build])
         need = [
             "setup.bash",
@@ -141,7 +149,9 @@ class InstallTest:
         banned = [os.path.join(self.workspace, "devel"), os.path.join(self.workspace, "src"), self.source]
         for var in ("CMAKE_PREFIX_PATH", "LD_LIBRARY_PATH", "ROS_PACKAGE_PATH", "PKG_CONFIG_PATH"):
             for entry in env.get(var, "").split(":"):
-                if entry and any(os.path.realpath(entry).startswith(os.path.realpath(b)) for b in banned):
+                real = os.path.realpath(entry)
+                in_prefix = (real + os.sep).startswith(os.path.realpath(self.prefix) + os.sep)
+                if entry and not in_prefix and any((real + os.sep).startswith(os.path.realpath(b) + os.sep) for b in banned):
                     raise StepFailed("%s from the install's setup.bash contains %s (the devel space or "
                                      "source tree); the test would not test the install" % (var, entry))
         src = os.path.join(self.tmp, "downstream")
