@@ -38,8 +38,9 @@ sac:
   terminate_when_unhealthy: false
 tasks:
   half_cheetah: {irl: {learning_rate: 0.2, lr_decay: 0.985}}
-  walker2d:     {irl: {learning_rate: 0.2, lr_decay: 0.99}}
+  walker2d:     {irl: {learning_rate: 0.2, lr_decay: 0.99}, sac: {terminate_when_unhealthy: true}}
   hopper:       {irl: {learning_rate: 0.2, lr_decay: 0.99}, sac: {terminate_when_unhealthy: true}}
   # hopper: Gymnasium's termination on during IRL too (authors' code: off); off, a fallen hopper
   # lies for the rest of its episode and the learner never gets up on this budget (docs/irl.md)
-  ant:          {irl: {learning_rate: 0.2, lr_decay: 0.985}}
+  ant:          {irl: {learning_rate: 0.2, lr_decay: 0.985}, sac: {terminate_when_unhealthy: true}}
+  # walker2d, ant: termination on as for hopper (a fallen walker or a flipped ant cannot get up)

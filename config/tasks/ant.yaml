@@ -18,10 +18,24 @@ selection:
                              # velocity, a height band, uprightness (qw), sideways-drift penalty
   max_degree: 3              # candidates: all monomials of degree 1..3 of the normalized state
   num_features: 20           # k: the paper's value for Ant-v4 (authors' code: n_selected = 20)
-  normalizer: zscore         # paper: zero mean / unit std; authors' code: minmax (to [-1, 1])
+  normalizer: box            # bounded features (docs/irl.md): every dimension clipped to a box and
+                             # mapped to [-1, 1]. paper: zscore; authors' code: minmax + a clip box
+  box:                       # fitted on the expert + non-expert states (low/high empty)
+    low: []
+    high: []
+    margin: 1.5
+    symmetric: true          # centred on 0 (h = 1.5 x max |s|): z keeps the state's sign, so a
+                             # standing robot has its forward velocity z = 0 and its height is > 0;
+                             # a data-centred box puts the expert's mean speed at z = 0 instead
+  ranking:
+    heredity: strong         # a product enters with all its divisors; none: plain top k (paper)
+    max_correlation: 1.0     # 1 = off
   expectation: sum           # paper: sum over the trajectory; options: mean; authors' code: discounted
+                             # (must match the IRL profile's irl.expectation; with termination on
+                             # during IRL the sum carries the episode's length, docs/irl.md)
   gamma: 0.99                # discount of 'discounted' (divided by the number of states), code: 0.99
-  labels: joint              # paper: log P(s1) + sum [log P(s_t,s_t+1) - log P(s_t)]; code: marginal
+  labels: marginal           # marginal: sum_t log P(s_t) (authors' code); joint: the paper's
+                             # log P(s1) + sum [log P(s_t,s_t+1) - log P(s_t)] (docs/selection.md)
   kde:
     bandwidth: scott         # scott | silverman | a number; authors' code: silverman
     convention: scipy        # scipy: factor^2 x data covariance; authors' code: sklearn (scalar h)
@@ -36,7 +50,10 @@ selection:
     folds: 10
     seed: 42
     threshold: 0.6           # authors' code for Ant-v4: 0.6
-  drop_top_outliers: 0       # drop the N highest-log-prob expert trajectories; authors' code: yes (20)
+  drop_top_outliers: 0       # drop the N highest-log-prob expert trajectories; authors' code: yes (20),
+                             # off here as for HalfCheetah and Hopper (not measured on this task)
   seed: 0                    # noise labels, initial weights, KDE subsampling
-  init_weights: uniform      # Unif[-1, 1] (paper and code), or a list of num_features numbers
+  init_weights: informed     # informed: one feature-matching step from the non-expert states;
+                             # uniform: Unif[-1, 1] (paper and code); or a list of num_features numbers
+  init_gap: 2.0              # informed: expert minus non-expert reward per state
   threads: 0                 # 0 = all cores

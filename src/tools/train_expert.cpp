@@ -1,6 +1,8 @@
 // treward train-expert: SAC on a task's ground-truth reward (offline, no roscore).
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <numeric>
 #include <sstream>
 
@@ -26,14 +28,16 @@ int run(int argc, char** argv) {
       {"threads", "SAC threads (default 1)"},
       {"snapshot", "also save the policy at this many steps, e.g. 40000 (non-expert)"},
       {"eval-episodes", "deterministic evaluation episodes at the end (default 10)"},
-      {"checkpoint-every", "env steps between checkpoints (default 50000; 0 = off)"}};
+      {"checkpoint-every", "env steps between checkpoints, with the replay buffer (default 50000; 0 = off)"},
+      {"resume", "continue from OUT/checkpoint (same settings; --steps may grow)"},
+      {"chunk-steps", "train at most this many env steps in this call, checkpoint, exit (0 = all)"}};
   for (int i = 0; i < argc; ++i)
     if (std::string(argv[i]) == "--help") {
       std::printf("usage: treward train-expert --task T --steps N --out DIR [options]\n");
       for (const auto& kv : spec) std::printf("  --%-18s %s\n", kv.first.c_str(), kv.second.c_str());
       return 0;
     }
-  Args a(argc, argv, 0, spec);
+  Args a(argc, argv, 0, spec, {"resume"});
   learn::TrainConfig cfg;
   cfg.task = a.str("task", "half_cheetah");
   const long steps = a.integer("steps", 300000);
@@ -48,35 +52,79 @@ int run(int argc, char** argv) {
   const long snapshot = a.integer("snapshot", 0);
   const int eval_eps = static_cast<int>(a.integer("eval-episodes", 10));
   const long ckpt_every = a.integer("checkpoint-every", 50000);
+  const bool resume = a.flag("resume");
+  const long chunk = a.integer("chunk-steps", 0);
   if (steps <= 0) throw std::invalid_argument("--steps must be > 0");
+  if (chunk < 0) throw std::invalid_argument("--chunk-steps must be >= 0");
+  if (chunk > 0 && ckpt_every <= 0)
+    throw std::invalid_argument("--chunk-steps needs checkpoints (--checkpoint-every > 0) to resume from");
   core::makeDirectories(out);
 
-  learn::SacTrainer trainer(cfg);
+  // What a resume must share with the run it continues (steps may grow, threads may change).
+  std::ostringstream settings;
+  settings.precision(17);
+  settings << "task: " << cfg.task << "\nseed: " << cfg.seed << "\nenvs: " << cfg.num_envs
+           << "\nutd: " << cfg.updates_per_transition << "\nlearning_starts: " << cfg.learning_starts
+           << "\nbatch: " << cfg.sac.batch_size << "\nlr: " << cfg.sac.lr << "\nsnapshot: " << snapshot
+           << "\ncheckpoint_every: " << ckpt_every << "\n";
+  const std::string settings_path = out + "/train_expert_settings.yaml";
   const std::string ckpt = out + "/checkpoint";
-  std::printf("[train-expert] task %s, %ld steps, %d envs, batch %d, utd %.2f, out %s\n",
-              cfg.task.c_str(), steps, cfg.num_envs, cfg.sac.batch_size, cfg.updates_per_transition,
-              out.c_str());
+  learn::SacTrainer trainer(cfg);
+  if (resume && std::filesystem::exists(ckpt)) {
+    const std::string saved = std::filesystem::exists(settings_path) ? core::readFile(settings_path) : "";
+    if (saved != settings.str()) {
+      std::istringstream want(settings.str()), have(saved);
+      std::string w, h;
+      while (std::getline(want, w)) {
+        std::getline(have, h);
+        if (w != h)
+          throw std::runtime_error(out + ": --resume with other settings than the checkpoint's (" +
+                                   (h.empty() ? "no " + settings_path : "'" + h + "'") + " vs now '" +
+                                   w + "'); use the original options or a new --out");
+      }
+    }
+    trainer.loadCheckpoint(ckpt, true);
+    std::printf("[train-expert] resumed %s at %ld env steps\n", ckpt.c_str(), trainer.envSteps());
+  } else {
+    if (!resume && std::filesystem::exists(ckpt))
+      throw std::runtime_error(out + " holds a checkpoint: pass --resume to continue it, or use a new --out");
+    core::writeFileAtomic(settings_path, settings.str());
+  }
+  const long start = trainer.envSteps();
+  const long stop_at = chunk > 0 ? std::min(steps, start + chunk) : steps;
+  std::printf("[train-expert] task %s, %ld steps (this call to %ld), %d envs, batch %d, utd %.2f, out %s\n",
+              cfg.task.c_str(), steps, stop_at, cfg.num_envs, cfg.sac.batch_size,
+              cfg.updates_per_transition, out.c_str());
   std::fflush(stdout);
   const auto progress = [&](const learn::TrainProgress& p) {
     std::printf("%s\n", trainProgressLine("train-expert " + cfg.task, p, steps, false).c_str());
     std::fflush(stdout);
   };
-  // Train in chunks so that snapshots and checkpoints land on the requested step counts.
+  // Train in chunks so that snapshots and checkpoints land on the requested step counts; marks
+  // a resumed run already passed are not redone.
   std::vector<long> marks;
   if (snapshot > 0) marks.push_back(snapshot);
   if (ckpt_every > 0)
     for (long s = ckpt_every; s < steps; s += ckpt_every) marks.push_back(s);
-  learn::trainToMarks(trainer, steps, marks, [&](long m) {
+  if (stop_at < steps) marks.push_back(stop_at);
+  marks.erase(std::remove_if(marks.begin(), marks.end(), [&](long m) { return m <= start || m > stop_at; }),
+              marks.end());
+  learn::trainToMarks(trainer, stop_at, marks, [&](long m) {
     if (m == snapshot) {
       trainer.sac().savePolicy(out + "/policy_" + std::to_string(snapshot) + ".bin");
       std::printf("[train-expert] saved snapshot policy at %ld steps\n", snapshot);
     }
-    if (ckpt_every > 0 && m % ckpt_every == 0) {
-      trainer.saveCheckpoint(ckpt, false);
+    if (ckpt_every > 0 && (m % ckpt_every == 0 || m == stop_at)) {
+      trainer.saveCheckpoint(ckpt, true);
       trainer.sac().savePolicy(out + "/policy.bin");  // latest policy, usable mid-run
     }
     core::writeFileAtomic(out + "/learning_curve.csv", learn::learningCurveCsv(trainer.episodes(), false));
   }, progress, 15.0);
+  if (trainer.envSteps() < steps) {
+    std::printf("[train-expert] chunk done at %ld of %ld env steps (checkpoint %s); continue with the "
+                "same command and --resume\n", trainer.envSteps(), steps, ckpt.c_str());
+    return 0;
+  }
   trainer.sac().savePolicy(out + "/policy.bin");
 
   // Deterministic evaluation from random initial states.
