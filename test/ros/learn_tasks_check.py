@@ -1,0 +1,128 @@
+#!/usr/bin/env python3
+"""learn.launch on Walker2d (17 state dimensions, 1139 candidates) and Ant (27, 4059).
+
+For each task the test records a small bag with `treward record-demo` from the shipped
+40k-step non-expert policy (as expert and as non-expert: only the dimensions are under test
+here), runs `roslaunch treward learn.launch bag:=T.bag task:=T keep_serving:=false` with a
+one-iteration budget and checks that the launch ends with status 0 and a reward over the task's
+state names, selected among all of the task's candidates, with a clip box of the task's size.
+Also: `treward train-expert` in resumable chunks (--chunk-steps, --resume), as the Walker2d and
+Ant experts are trained.
+"""
+import math
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import unittest
+
+import rospy
+import rostest
+import yaml
+
+TASKS = {  # task -> (state dimensions, candidate monomials of degree 1..3, k of config/tasks)
+    'walker2d': (17, 1139, 16),
+    'ant': (27, 4059, 20),
+}
+
+
+def run(cmd, cwd, timeout):
+    p = subprocess.run(cmd, cwd=cwd, env=dict(os.environ, PWD=cwd), stdout=subprocess.PIPE,
+                       stderr=subprocess.STDOUT, universal_newlines=True, timeout=timeout)
+    return p.returncode, p.stdout
+
+
+class LearnTasks(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.dir = tempfile.mkdtemp(prefix='treward_learn_tasks_')
+        with open(rospy.get_param('~profile')) as f:
+            profile = yaml.safe_load(f)
+        profile['irl']['iterations'] = 1
+        profile['description'] = 'one IRL iteration (learn_tasks rostest)'
+        cls.profile = os.path.join(cls.dir, 'one_iteration.yaml')
+        with open(cls.profile, 'w') as f:
+            yaml.safe_dump(profile, f)
+
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.dir, ignore_errors=True)
+
+    def learn(self, task):
+        dims, candidates, k = TASKS[task]
+        policy = rospy.get_param('~%s_policy' % task)
+        self.assertTrue(os.path.isfile(policy), 'no shipped policy %s' % policy)
+        bag = task + '.bag'
+        rc, out = run(['rosrun', 'treward', 'treward', 'record-demo', '--task', task, '--policy', policy,
+                       '--non-expert-policy', policy, '--episodes', '4', '--non-expert-episodes', '2',
+                       '--tf-episodes', '0', '--compression', 'none', '--out', bag], self.dir, 300)
+        self.assertEqual(rc, 0, out)
+        run_dir = 'run_' + task
+        rc, out = run(['roslaunch', '--screen', 'treward', 'learn.launch', 'bag:=' + bag, 'task:=' + task,
+                       'profile_file:=' + self.profile, 'out:=' + run_dir, 'keep_serving:=false',
+                       'overwrite:=true'], self.dir, 600)
+        self.assertEqual(rc, 0, out[-4000:])
+        run_dir = os.path.join(self.dir, run_dir)
+        with open(os.path.join(run_dir, 'status.yaml')) as f:
+            status = yaml.safe_load(f)
+        self.assertEqual(status.get('state'), 'done', '%s\n%s' % (status, out[-4000:]))
+        with open(os.path.join(run_dir, 'reward.yaml')) as f:
+            reward = yaml.safe_load(f)
+        with open(os.path.join(run_dir, 'selection.yaml')) as f:
+            selection = yaml.safe_load(f)
+        self.assertEqual(reward['task'], task)
+        self.assertEqual(len(reward['state_names']), dims)
+        self.assertEqual(reward['revision'], 1)
+        self.assertEqual(selection['selection']['candidates_evaluated'], candidates)
+        self.assertEqual(selection['selection']['mode'], 'proposed')
+        self.assertEqual(len(reward['terms']), k)
+        for t in reward['terms']:
+            self.assertTrue(math.isfinite(t['weight']), t)
+        norm = reward['normalizer']
+        for key in ('offset', 'scale', 'low', 'high'):
+            self.assertEqual(len(norm[key]), dims, key)
+        self.assertTrue(all(lo < hi for lo, hi in zip(norm['low'], norm['high'])))
+
+    def test_train_expert_runs_in_resumable_chunks(self):
+        out = os.path.join(self.dir, 'expert')
+        base = ['rosrun', 'treward', 'treward', 'train-expert', '--task', 'hopper', '--steps', '1200',
+                '--learning-starts', '300', '--checkpoint-every', '400', '--snapshot', '400',
+                '--eval-episodes', '1', '--out', out]
+        rc, log = run(base + ['--chunk-steps', '600'], self.dir, 300)
+        self.assertEqual(rc, 0, log)
+        self.assertIn('chunk done at 600 of 1200', log)
+        self.assertFalse(os.path.exists(os.path.join(out, 'eval.yaml')), 'a chunk is not the end')
+        snapshot = os.path.join(out, 'policy_400.bin')
+        with open(snapshot, 'rb') as f:
+            snap = f.read()
+        # a used directory needs --resume; a resume with other settings is refused by name
+        rc, log = run(base, self.dir, 60)
+        self.assertNotEqual(rc, 0, log)
+        self.assertIn('--resume', log)
+        rc, log = run(base + ['--resume', '--seed', '3'], self.dir, 60)
+        self.assertNotEqual(rc, 0, log)
+        self.assertIn('seed', log)
+        rc, log = run(base + ['--resume'], self.dir, 300)
+        self.assertEqual(rc, 0, log)
+        self.assertIn('resumed', log)
+        with open(os.path.join(out, 'eval.yaml')) as f:
+            ev = yaml.safe_load(f)
+        self.assertEqual(ev['env_steps'], 1200)
+        with open(os.path.join(out, 'learning_curve.csv')) as f:
+            steps = [int(l.split(',')[0]) for l in f.read().strip().splitlines()[1:]]
+        self.assertEqual(steps, sorted(steps))
+        self.assertGreater(steps[-1], 600, 'the curve continues after the resume')
+        with open(snapshot, 'rb') as f:
+            self.assertEqual(f.read(), snap, 'the resumed run rewrote the 400-step snapshot')
+
+    def test_walker2d(self):
+        self.learn('walker2d')
+
+    def test_ant(self):
+        self.learn('ant')
+
+
+if __name__ == '__main__':
+    rospy.init_node('learn_tasks_check')
+    rostest.rosrun('treward', 'learn_tasks', LearnTasks, sys.argv)
