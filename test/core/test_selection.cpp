@@ -401,8 +401,8 @@ TEST(SelectionConfig, ShippedTaskFiles) {
     const SelectionConfig c = SelectionConfig::fromTaskFile(path);
     EXPECT_EQ(c.num_features, t.k) << t.task;
     EXPECT_EQ(c.max_degree, 3) << t.task;
-    // everything else is the paper's default, except HalfCheetah's and Hopper's issue-11
-    // levers (the measured best on their demos, docs/irl.md); the manual list parses
+    // everything else is the paper's default, except the issue-11 levers (the measured best on
+    // the HalfCheetah and Hopper demos, docs/irl.md); the manual list parses
     EXPECT_EQ(c.mode, SelectionMode::Proposed) << t.task;
     SelectionConfig expected;
     expected.num_features = t.k;
@@ -416,8 +416,10 @@ TEST(SelectionConfig, ShippedTaskFiles) {
       expected.init_weights = InitWeightsMode::Informed;
       expected.init_gap = 2.0;
     }
-    if (std::string(t.task) == "hopper") {  // the Hopper ablation's best (docs/irl.md)
-      expected.num_features = 12;
+    const std::string task = t.task;
+    if (task == "hopper" || task == "walker2d" || task == "ant") {
+      // the Hopper ablation's best (docs/irl.md), carried over to Walker2d and Ant (issue 12)
+      expected.num_features = task == "hopper" ? 12 : t.k;
       expected.normalizer = NormalizerKind::Box;
       expected.box_margin = 1.5;
       expected.box_symmetric = true;
