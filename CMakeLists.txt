@@ -165,18 +165,17 @@ if(CATKIN_ENABLE_TESTING)
   endforeach()
   # Install test (run_tests_treward_install): installs into the configured prefix and builds a
   # downstream package against it. A prefix inside the package directory would put a second copy
-  # of every executable under it, which `rosrun treward ...` refuses as ambiguous; rosrun skips
-  # only <package>/build/, so ./scripts/setup installs its .ws into <source>/build/install, and a
-  # prefix elsewhere in the source tree leaves the test out with a note (docs/install.md).
+  # of every executable and launch file under it, which rosrun and roslaunch refuse as ambiguous
+  # (so ./scripts/setup installs its .ws outside the repository); for such a prefix the test is
+  # left out with a note (docs/install.md).
   option(TREWARD_INSTALL_TEST "add the install + downstream-package test to run_tests" ON)
   get_filename_component(_prefix_real "${CMAKE_INSTALL_PREFIX}" REALPATH)
   get_filename_component(_source_real "${PROJECT_SOURCE_DIR}" REALPATH)
   string(FIND "${_prefix_real}/" "${_source_real}/" _in_source)
-  string(FIND "${_prefix_real}/" "${_source_real}/build/" _in_source_build)
-  if(TREWARD_INSTALL_TEST AND _in_source EQUAL 0 AND NOT _in_source_build EQUAL 0)
+  if(TREWARD_INSTALL_TEST AND _in_source EQUAL 0)
     message(STATUS "treward: install test left out: CMAKE_INSTALL_PREFIX=${CMAKE_INSTALL_PREFIX} is "
-      "inside the package directory (rosrun would find every executable twice); configure with "
-      "-DCMAKE_INSTALL_PREFIX=${PROJECT_SOURCE_DIR}/build/install or a prefix outside ${PROJECT_SOURCE_DIR}")
+      "inside the package directory (rosrun and roslaunch would find every file twice); configure "
+      "a prefix outside ${PROJECT_SOURCE_DIR} (./scripts/setup does)")
     set(TREWARD_INSTALL_TEST OFF)
   endif()
   if(TREWARD_INSTALL_TEST)

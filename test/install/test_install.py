@@ -94,20 +94,20 @@ class InstallTest:
         if self.setup_error:
             raise self.setup_error
         prefix = os.path.realpath(self.prefix) + os.sep
-        source = self.source + os.sep
-        if prefix.startswith(source) and not prefix.startswith(source + "build" + os.sep):
+        if prefix.startswith(self.source + os.sep):
             raise StepFailed(
-                "CMAKE_INSTALL_PREFIX=%s lies inside the package directory %s: rosrun would find every "
-                "installed executable a second time and refuse the other tests' `rosrun treward ...` "
-                "as ambiguous. Configure with -DCMAKE_INSTALL_PREFIX=%s/build/install (what "
-                "./scripts/setup does) or a prefix outside it." % (self.prefix, self.source, self.source))
-        ours = prefix.startswith(os.path.realpath(self.workspace) + os.sep) or prefix.startswith(source + "build" + os.sep)
+                "CMAKE_INSTALL_PREFIX=%s lies inside the package directory %s: rosrun and roslaunch "
+                "would find every installed executable and launch file a second time and refuse the "
+                "other tests' `rosrun treward ...` as ambiguous. Configure a prefix outside it "
+                "(./scripts/setup does)." % (self.prefix, self.source))
+        ours = prefix.startswith(os.path.realpath(self.workspace) + os.sep) or \
+            os.path.isfile(os.path.join(self.prefix, ".treward-setup-prefix"))
         if not ours and not os.environ.get("TREWARD_INSTALL_TEST_ANY_PREFIX"):
             raise StepFailed(
-                "CMAKE_INSTALL_PREFIX=%s is neither in the workspace %s nor in %s/build; this test "
-                "installs into the configured prefix and does so only into a prefix of the build's "
-                "own. Configure with the default prefix (catkin_make), or set "
-                "TREWARD_INSTALL_TEST_ANY_PREFIX=1 to install there anyway." % (self.prefix, self.workspace, self.source))
+                "CMAKE_INSTALL_PREFIX=%s is neither in the workspace %s nor the install space "
+                "./scripts/setup made; this test installs into the configured prefix and does so only "
+                "into a prefix of the build's own. Configure with the default prefix (catkin_make), or "
+                "set TREWARD_INSTALL_TEST_ANY_PREFIX=1 to install there anyway." % (self.prefix, self.workspace))
         out = run(["cmake", "--install", self.build])
         need = [
             "setup.bash",
