@@ -278,6 +278,9 @@ Eigen::VectorXd GaussianKde::evaluate(const Eigen::Ref<const RowMatrixXd>& query
     Eigen::VectorXd s, s2;
   };
   std::vector<Scratch> scratch(static_cast<std::size_t>(threads));
+  // The calling thread's cancel flag, checked per reference block too: one query block runs
+  // over every reference point, which for 1e5 points is seconds.
+  const std::atomic<bool>* cancel = currentCancelFlag();
   parallelFor(static_cast<std::size_t>(nqb), threads, [&](std::size_t b, int w) {
     Scratch& sc = scratch[static_cast<std::size_t>(w)];
     const Eigen::Index i0 = static_cast<Eigen::Index>(b) * kQueryBlock;
@@ -286,6 +289,7 @@ Eigen::VectorXd GaussianKde::evaluate(const Eigen::Ref<const RowMatrixXd>& query
     sc.s.setZero(mq);
     if (want_err) sc.s2.setZero(mq);
     for (Eigen::Index j0 = 0; j0 < nref; j0 += kReferenceBlock) {
+      throwIfCancelled(cancel);
       const Eigen::Index nr = std::min<Eigen::Index>(kReferenceBlock, nref - j0);
       sc.e.resize(mq, nr);
       sc.e.noalias() = q * ref.middleRows(j0, nr).transpose();
@@ -362,11 +366,14 @@ Eigen::VectorXd GaussianKde::symmetricKernelSums(const std::vector<int>* group) 
   std::vector<Scratch> scratch(static_cast<std::size_t>(threads));
   std::vector<Eigen::VectorXd> acc(chunks, Eigen::VectorXd::Zero(n));
   const int r = rank_;
+  // checked per block pair: a chunk is 1/16 of the whole sum (seconds for 1e5 points)
+  const std::atomic<bool>* cancel = currentCancelFlag();
   parallelFor(chunks, threads, [&](std::size_t c, int w) {
     Scratch& sc = scratch[static_cast<std::size_t>(w)];
     Eigen::VectorXd& a = acc[c];
     const std::size_t p_begin = c * pairs.size() / chunks, p_end = (c + 1) * pairs.size() / chunks;
     for (std::size_t p = p_begin; p < p_end; ++p) {
+      throwIfCancelled(cancel);
       const Eigen::Index i0 = pairs[p].first * B, j0 = pairs[p].second * B;
       const Eigen::Index ni = std::min(B, n - i0), nj = std::min(B, n - j0);
       // query form of block I: swap the last two columns of the reference form
