@@ -149,9 +149,8 @@ class InstallTest:
         banned = [os.path.join(self.workspace, "devel"), os.path.join(self.workspace, "src"), self.source]
         for var in ("CMAKE_PREFIX_PATH", "LD_LIBRARY_PATH", "ROS_PACKAGE_PATH", "PKG_CONFIG_PATH"):
             for entry in env.get(var, "").split(":"):
-                real = os.path.realpath(entry)
-                in_prefix = (real + os.sep).startswith(os.path.realpath(self.prefix) + os.sep)
-                if entry and not in_prefix and any((real + os.sep).startswith(os.path.realpath(b) + os.sep) for b in banned):
+                real = os.path.realpath(entry) + os.sep
+                if entry and any(real.startswith(os.path.realpath(b) + os.sep) for b in banned):
                     raise StepFailed("%s from the install's setup.bash contains %s (the devel space or "
                                      "source tree); the test would not test the install" % (var, entry))
         src = os.path.join(self.tmp, "downstream")
