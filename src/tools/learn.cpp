@@ -87,7 +87,7 @@ int run(int argc, char** argv) {
           std::fflush(stdout);
         });
     sel = res.record;
-    std::printf("[select] %s", pipeline::describeSelection(sel).c_str());
+    std::printf("[select] %s\n", pipeline::describeSelection(sel).c_str());
   }
   if (sel.expectation.kind != cfg.expectation.kind)
     throw std::invalid_argument("the selection's mu_e uses expectation '" + core::toString(sel.expectation.kind) +
