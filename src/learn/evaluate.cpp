@@ -342,7 +342,10 @@ EvaluationResult evaluatePolicy(const EvaluationConfig& c, const EvaluationInput
     res.wasserstein1 = w1.distance;
     res.wasserstein2 = w2.distance;
     res.wasserstein_states_used = w1.n_used;
-    res.wasserstein_units = "states divided by the reward model's normalizer scale (z-score fit: expert std)";
+    res.wasserstein_units = std::string("states divided by the reward model's normalizer scale (") +
+                            (model.normalizer().clipped() ? "box: half the clip box's width"
+                                                          : "offset/scale normalizer, e.g. the expert std") +
+                            "), not clipped";
   }
   res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return res;

@@ -1,9 +1,9 @@
 #!/usr/bin/env python3
 """learn.launch on Walker2d (17 state dimensions, 1139 candidates) and Ant (27, 4059).
 
-For each task the test records a small bag with `treward record-demo` from the shipped
-40k-step non-expert policy (as expert and as non-expert: only the dimensions are under test
-here), runs `roslaunch treward learn.launch bag:=T.bag task:=T keep_serving:=false` with a
+For each task the test records a small bag with `scripts/record_bag` (the helper that
+scripts/results calls to make the unshipped Walker2d and Ant bags: `treward record-demo` with the
+shipped expert and 40k-step non-expert policies), here 4 expert and 2 non-expert episodes, runs `roslaunch treward learn.launch bag:=T.bag task:=T keep_serving:=false` with a
 one-iteration budget and checks that the launch ends with status 0 and a reward over the task's
 state names, selected among all of the task's candidates, with a clip box of the task's size.
 Also: `treward train-expert` in resumable chunks (--chunk-steps, --resume), as the Walker2d and
@@ -27,8 +27,8 @@ TASKS = {  # task -> (state dimensions, candidate monomials of degree 1..3, k of
 }
 
 
-def run(cmd, cwd, timeout):
-    p = subprocess.run(cmd, cwd=cwd, env=dict(os.environ, PWD=cwd), stdout=subprocess.PIPE,
+def run(cmd, cwd, timeout, **env):
+    p = subprocess.run(cmd, cwd=cwd, env=dict(os.environ, PWD=cwd, **env), stdout=subprocess.PIPE,
                        stderr=subprocess.STDOUT, universal_newlines=True, timeout=timeout)
     return p.returncode, p.stdout
 
@@ -51,13 +51,12 @@ class LearnTasks(unittest.TestCase):
 
     def learn(self, task):
         dims, candidates, k = TASKS[task]
-        policy = rospy.get_param('~%s_policy' % task)
-        self.assertTrue(os.path.isfile(policy), 'no shipped policy %s' % policy)
         bag = task + '.bag'
-        rc, out = run(['rosrun', 'treward', 'treward', 'record-demo', '--task', task, '--policy', policy,
-                       '--non-expert-policy', policy, '--episodes', '4', '--non-expert-episodes', '2',
-                       '--tf-episodes', '0', '--compression', 'none', '--out', bag], self.dir, 300)
+        rc, out = run([rospy.get_param('~record_bag'), task, bag, '--tf-episodes', '0', '--compression', 'none'],
+                      self.dir, 300, EXPERT_EPISODES='4', NON_EXPERT_EPISODES='2')
         self.assertEqual(rc, 0, out)
+        self.assertIn('4 expert episodes', out)
+        self.assertIn('2 non-expert', out)
         run_dir = 'run_' + task
         rc, out = run(['roslaunch', '--screen', 'treward', 'learn.launch', 'bag:=' + bag, 'task:=' + task,
                        'profile_file:=' + self.profile, 'out:=' + run_dir, 'keep_serving:=false',
