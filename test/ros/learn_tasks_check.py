@@ -3,7 +3,8 @@
 
 For each task the test records a small bag with `scripts/record_bag` (the helper that
 scripts/results calls to make the unshipped Walker2d and Ant bags: `treward record-demo` with the
-shipped expert and 40k-step non-expert policies), here 4 expert and 2 non-expert episodes, runs `roslaunch treward learn.launch bag:=T.bag task:=T keep_serving:=false` with a
+shipped expert and 40k-step non-expert policies), here 4 expert and 2 non-expert episodes,
+runs `roslaunch treward learn.launch bag:=T.bag task:=T keep_serving:=false` with a
 one-iteration budget and checks that the launch ends with status 0 and a reward over the task's
 state names, selected among all of the task's candidates, with a clip box of the task's size.
 Also: `treward train-expert` in resumable chunks (--chunk-steps, --resume), as the Walker2d and
