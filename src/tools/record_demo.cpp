@@ -26,8 +26,13 @@ struct Recorder {
   std::vector<std::string> frames;
 };
 
-// One episode of policy p; returns the ground-truth return.
-double recordEpisode(Recorder& r, const rl::Policy& p, uint32_t episode, uint64_t seed,
+struct EpisodeResult {
+  double ret;      // ground-truth return
+  uint32_t steps;  // states written
+};
+
+// One episode of policy p.
+EpisodeResult recordEpisode(Recorder& r, const rl::Policy& p, uint32_t episode, uint64_t seed,
                      const std::string& state_topic, const std::string& return_topic, bool with_tf,
                      std::mt19937_64* sampler) {
   const int od = r.task.obsDim(), ad = r.task.actDim();
@@ -72,7 +77,7 @@ double recordEpisode(Recorder& r, const rl::Policy& p, uint32_t episode, uint64_
   er.terminated = terminated;
   r.bag.write(return_topic, er.header.stamp, er);
   r.t0 += step * dt + 1.0;  // 1 s gap between episodes (lets time-gap splitting work too)
-  return ret;
+  return {ret, step};
 }
 
 int run(int argc, char** argv) {
@@ -87,13 +92,17 @@ int run(int argc, char** argv) {
       {"tf-episodes", "expert episodes that also get /tf (default 2; tf is large)"},
       {"compression", "bz2 (default) | lz4 | none"},
       {"actions", "stochastic (default: sample the SAC policy, as SB3's predict does) | deterministic"}};
+  const std::vector<std::string> flags = {"no-terminate-when-unhealthy"};
   for (int i = 0; i < argc; ++i)
     if (std::string(argv[i]) == "--help") {
       std::printf("usage: treward record-demo --task T --policy P --out B.bag [options]\n");
       for (const auto& kv : spec) std::printf("  --%-20s %s\n", kv.first.c_str(), kv.second.c_str());
+      std::printf("  --%-20s %s\n", "no-terminate-when-unhealthy",
+                  "every episode runs its full length (the authors' demos: fixed-length "
+                  "trajectories); default: Gymnasium's health rule ends it");
       return 0;
     }
-  Args a(argc, argv, 0, spec);
+  Args a(argc, argv, 0, spec, flags);
   const std::string task_name = a.required("task"), out = a.required("out");
   const rl::Policy expert = rl::Policy::load(a.required("policy"));
   std::unique_ptr<rl::Policy> non_expert;
@@ -102,6 +111,7 @@ int run(int argc, char** argv) {
   const long n_exp = a.integer("episodes", 100), n_non = a.integer("non-expert-episodes", 20);
   const uint64_t seed = static_cast<uint64_t>(a.integer("seed", 1000));
   auto task = sim::Task::make(task_name);
+  if (a.flag("no-terminate-when-unhealthy")) task->setTerminateWhenUnhealthy(false);
   if (expert.obsDim() != task->obsDim() || expert.actDim() != task->actDim())
     throw std::invalid_argument("policy has obs/act " + std::to_string(expert.obsDim()) + "/" +
                                 std::to_string(expert.actDim()) + ", task " + task_name + " has " +
@@ -125,21 +135,23 @@ int run(int argc, char** argv) {
                bodyFrameNames(task->model())};
   double sum = 0;
   for (long e = 0; e < n_exp; ++e) {
-    const double r = recordEpisode(rec, expert, static_cast<uint32_t>(e), seed + e,
-                                   rec.prefix + "/state", rec.prefix + "/episode_return",
-                                   e < rec.tf_episodes, samp);
-    sum += r;
-    std::printf("[record-demo] expert episode %ld/%ld return %.1f\n", e + 1, n_exp, r);
+    const EpisodeResult r = recordEpisode(rec, expert, static_cast<uint32_t>(e), seed + e,
+                                          rec.prefix + "/state", rec.prefix + "/episode_return",
+                                          e < rec.tf_episodes, samp);
+    sum += r.ret;
+    std::printf("[record-demo] expert episode %ld/%ld return %.1f, %u steps\n", e + 1, n_exp, r.ret,
+                r.steps);
     std::fflush(stdout);
   }
   double sum_non = 0;
   if (non_expert) {
     for (long e = 0; e < n_non; ++e) {
-      const double r = recordEpisode(rec, *non_expert, static_cast<uint32_t>(e), seed + 100000 + e,
-                                     rec.prefix + "/non_expert_state",
-                                     rec.prefix + "/non_expert_episode_return", false, samp);
-      sum_non += r;
-      std::printf("[record-demo] non-expert episode %ld/%ld return %.1f\n", e + 1, n_non, r);
+      const EpisodeResult r = recordEpisode(rec, *non_expert, static_cast<uint32_t>(e),
+                                            seed + 100000 + e, rec.prefix + "/non_expert_state",
+                                            rec.prefix + "/non_expert_episode_return", false, samp);
+      sum_non += r.ret;
+      std::printf("[record-demo] non-expert episode %ld/%ld return %.1f, %u steps\n", e + 1, n_non,
+                  r.ret, r.steps);
     }
   }
   bag.close();

@@ -126,7 +126,8 @@ TEST(IrlConfig, ProfileYamlAndErrors) {
   EXPECT_THROW(learn::IrlConfig::fromYaml(YAML::Load("irl: {iteratons: 3}"), "hopper"), std::invalid_argument);
   EXPECT_THROW(learn::IrlConfig::fromYaml(YAML::Load("irl: {update: newton}"), "hopper"), std::invalid_argument);
   EXPECT_THROW(learn::IrlConfig::fromYaml(YAML::Load("irl: {iterations: 0}"), "hopper"), std::invalid_argument);
-  for (const char* f : {"quick.yaml", "paper.yaml"})
+  for (const char* f : {"quick.yaml", "paper.yaml", "standard.yaml", "experiments/quick_adam_30x5k.yaml",
+                        "experiments/standard_775k.yaml"})
     for (const char* t : {"half_cheetah", "hopper", "walker2d", "ant"})
       EXPECT_NO_THROW(learn::IrlConfig::fromYaml(YAML::LoadFile(std::string(TREWARD_TEST_DIR) +
                                                                 "/../config/profiles/" + f), t))

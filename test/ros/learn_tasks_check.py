@@ -3,7 +3,8 @@
 
 For each task the test records a small bag with `scripts/record_bag` (the helper that
 scripts/results calls to make the unshipped Walker2d and Ant bags: `treward record-demo` with the
-shipped expert and 40k-step non-expert policies), here 4 expert and 2 non-expert episodes,
+shipped expert and 40k-step non-expert policies), here 4 expert and 2 non-expert episodes
+(Walker2d's of the fixed 1000 steps record_bag gives it: termination off, as the authors' demos),
 runs `roslaunch treward learn.launch bag:=T.bag task:=T keep_serving:=false` with a
 one-iteration budget and checks that the launch ends with status 0 and a reward over the task's
 state names, selected among all of the task's candidates, with a clip box of the task's size.
@@ -12,6 +13,7 @@ Ant experts are trained.
 """
 import math
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -32,6 +34,11 @@ def run(cmd, cwd, timeout, **env):
     p = subprocess.run(cmd, cwd=cwd, env=dict(os.environ, PWD=cwd, **env), stdout=subprocess.PIPE,
                        stderr=subprocess.STDOUT, universal_newlines=True, timeout=timeout)
     return p.returncode, p.stdout
+
+
+def episode_steps(record_log):
+    """Steps of each episode that `treward record-demo` reports ('... return R, N steps')."""
+    return [int(m) for m in re.findall(r'episode \d+/\d+ return [-0-9.]+, (\d+) steps', record_log)]
 
 
 class LearnTasks(unittest.TestCase):
@@ -58,6 +65,12 @@ class LearnTasks(unittest.TestCase):
         self.assertEqual(rc, 0, out)
         self.assertIn('4 expert episodes', out)
         self.assertIn('2 non-expert', out)
+        steps = episode_steps(out)
+        self.assertEqual(len(steps), 6, out)
+        if task == 'walker2d':
+            # record_bag's Walker2d demos have the authors' fixed length (termination off): the
+            # 40k-step non-expert walker falls after about 180 steps when termination is on
+            self.assertEqual(steps, [1000] * 6, out)
         run_dir = 'run_' + task
         rc, out = run(['roslaunch', '--screen', 'treward', 'learn.launch', 'bag:=' + bag, 'task:=' + task,
                        'profile_file:=' + self.profile, 'out:=' + run_dir, 'keep_serving:=false',
@@ -115,6 +128,20 @@ class LearnTasks(unittest.TestCase):
         self.assertGreater(steps[-1], 600, 'the curve continues after the resume')
         with open(snapshot, 'rb') as f:
             self.assertEqual(f.read(), snap, 'the resumed run rewrote the 400-step snapshot')
+
+    def test_record_bag_termination_rule(self):
+        bag = os.path.join(self.dir, 'walker2d_terminating.bag')
+        rc, out = run([rospy.get_param('~record_bag'), 'walker2d', bag, '--tf-episodes', '0',
+                       '--compression', 'none'], self.dir, 300, EXPERT_EPISODES='0',
+                      NON_EXPERT_EPISODES='2', TERMINATION='on')
+        self.assertEqual(rc, 0, out)
+        steps = episode_steps(out)
+        self.assertEqual(len(steps), 2, out)
+        self.assertLess(min(steps), 1000, 'with termination on the non-expert walker falls\n' + out)
+        rc, out = run([rospy.get_param('~record_bag'), 'walker2d', bag], self.dir, 60,
+                      TERMINATION='sometimes')
+        self.assertEqual(rc, 2, out)
+        self.assertIn('TERMINATION must be on or off', out)
 
     def test_walker2d(self):
         self.learn('walker2d')

@@ -1,7 +1,7 @@
-# treward evaluate --reward /work/main/runs/results_walker2d_standard/irl_proposed/reward.yaml --policy /work/main/runs/results_walker2d_standard/irl_proposed/policy.bin --bag /work/main/runs/walker2d_demo.bag
+# treward evaluate --reward /work/main/runs/results_walker2d_noterm/irl_proposed/reward.yaml --policy /work/main/runs/results_walker2d_noterm/irl_proposed/policy.bin --bag runs/walker2d_demo_noterm.bag
 # treward evaluate: learned reward + policy (see include/treward/learn/evaluate.h)
 task: walker2d
-reward_expression: 47.33*foot_joint + 2.001*foot_joint_vel - 0.4574*foot_joint*foot_joint_vel + 63.95*foot_joint_vel^2 + 66.25*foot_joint*foot_joint_vel^2 + 5221*rootz - 14.34*rooty - 32.05*foot_left_joint - 21.86*rootz*rooty - 56.1*rootz*foot_left_joint + 48.22*rooty*foot_left_joint + 70.91*rootz*rooty*foot_left_joint - 107.2*thigh_joint + 137.9*thigh_joint*foot_left_joint - 188.8*rootz*thigh_joint + 244.6*rootz*thigh_joint*foot_left_joint
+reward_expression: -83.61*thigh_joint - 28.79*foot_left_joint + 203.8*rootx_vel + 93.47*thigh_joint*foot_left_joint - 745.1*thigh_joint*rootx_vel - 370.4*foot_left_joint*rootx_vel + 1712*thigh_joint*foot_left_joint*rootx_vel + 119.6*rootz + 11.45*foot_joint + 1.893*foot_joint_vel + 53.43*rootz*foot_joint + 6.288*rootz*foot_joint_vel + 1.847*foot_joint*foot_joint_vel + 9.493*rootz*foot_joint*foot_joint_vel + 30.8*foot_joint^2 - 76.14*rootz*foot_left_joint
 reward_parameters: 16
 config:
   episodes: 10
@@ -14,48 +14,48 @@ config:
   terminate_when_unhealthy: true
   actions: deterministic
 learner:
-  policy_file: /work/main/runs/results_walker2d_standard/irl_proposed/policy.bin
+  policy_file: /work/main/runs/results_walker2d_noterm/irl_proposed/policy.bin
   pooled:
     episodes: 30
-    return_mean: 660.7656107
-    return_std: 451.4845132
-    mean_x_velocity: -0.3691205243
-    mean_length: 765.8
-  std_of_seed_means: 79.7005491
+    return_mean: 1570.077431
+    return_std: 1012.386889
+    mean_x_velocity: 1.446043929
+    mean_length: 631.9333333
+  std_of_seed_means: 262.0954027
   per_seed:
     - seed_index: 0
       first_reset_seed: 3000000
       stats:
         episodes: 10
-        return_mean: 770.0175445
-        return_std: 410.1677082
-        mean_x_velocity: -0.2659051675
-        mean_length: 843.2
-        returns: [-32.56709222, 983.6902164, 996.4718111, 964.1424136, 960.4395768, 984.9923624, -67.21663777, 962.2788643, 976.831496, 971.1124347]
-        x_velocities: [-1.133506878, -0.01398073646, -0.00130195245, -0.03384650092, -0.03757792659, -0.01279736302, -1.342761878, -0.03569386313, -0.02086043785, -0.02672413875]
-        lengths: [238, 1000, 1000, 1000, 1000, 1000, 194, 1000, 1000, 1000]
+        return_mean: 1488.654167
+        return_std: 954.088164
+        mean_x_velocity: 1.405301151
+        mean_length: 618.8
+        returns: [1113.587746, 2557.712118, 2618.475665, 590.6505053, 424.1060415, 2577.19703, 1989.081918, 407.727842, 2286.641753, 321.3610534]
+        x_velocities: [1.362400225, 1.560933067, 1.621635873, 1.737829735, 1.427015769, 1.580413556, 0.9923925446, 1.3199391, 1.290003946, 1.160447694]
+        lengths: [472, 1000, 1000, 216, 175, 1000, 1000, 176, 1000, 149]
     - seed_index: 1
       first_reset_seed: 3010000
       stats:
         episodes: 10
-        return_mean: 630.1454246
-        return_std: 441.1798191
-        mean_x_velocity: -0.4072706011
-        mean_length: 760.7
-        returns: [-51.13354716, 985.5994198, 980.3544366, 733.5656397, 795.5417816, 965.2680766, 963.6126291, 2.573455208, 973.9199968, -47.84764212]
-        x_velocities: [-1.264187896, -0.01217842429, -0.01730527775, -0.2626971751, -0.2015099379, -0.03268395794, -0.03442043416, -0.984774378, -0.02368119245, -1.239267337]
-        lengths: [191, 1000, 1000, 1000, 1000, 1000, 1000, 219, 1000, 197]
+        return_mean: 1923.94827
+        return_std: 976.6588144
+        mean_x_velocity: 1.563899716
+        mean_length: 747.2
+        returns: [2361.329528, 2527.933874, 2902.098998, 2291.050577, 2733.831219, 518.9717735, 454.510306, 2596.850868, 2464.25376, 388.6517952]
+        x_velocities: [1.364399289, 1.689667585, 1.905323774, 1.293962133, 1.737201942, 1.624606529, 1.500886888, 1.60012562, 1.490054082, 1.432769313]
+        lengths: [1000, 941, 1000, 1000, 1000, 198, 182, 1000, 991, 160]
     - seed_index: 2
       first_reset_seed: 3020000
       stats:
         episodes: 10
-        return_mean: 582.1338631
-        return_std: 479.1462018
-        mean_x_velocity: -0.4341858042
-        mean_length: 693.5
-        returns: [973.8936099, -46.89393099, 960.2688369, 994.7225726, -79.61786455, 961.8889586, 78.70636772, 37.6924889, 975.4664688, 965.2111226]
-        x_velocities: [-0.02386249006, -1.234501569, -0.0377625004, -0.003046220009, -1.384834199, -0.03613925149, -0.7230550231, -0.8438181657, -0.02225709727, -0.03258152579]
-        lengths: [1000, 197, 1000, 1000, 205, 1000, 287, 246, 1000, 1000]
+        return_mean: 1297.629855
+        return_std: 1002.273901
+        mean_x_velocity: 1.368930921
+        mean_length: 529.8
+        returns: [518.9504121, 1147.86929, 323.7072095, 2853.720734, 371.6779816, 636.6863514, 2708.648288, 205.0197639, 2468.388994, 1741.629521]
+        x_velocities: [1.486665154, 0.5820314356, 1.190803471, 1.856904748, 1.283913939, 1.689964704, 1.712088028, 0.9559441128, 1.471521043, 1.459472574]
+        lengths: [209, 727, 148, 1000, 163, 237, 1000, 105, 1000, 709]
 expert_policy:
   policy_file: /work/main/.ws/src/treward/data/policies/walker2d_expert.bin
   pooled:
@@ -101,14 +101,14 @@ expert_policy:
         lengths: [1000, 1000, 1000, 1000, 1000, 1000, 1000, 1000, 1000, 1000]
 expert_demos:
   episodes: 150
-  return_mean: 3609.582995
-  return_std: 581.9921447
+  return_mean: 3556.460109
+  return_std: 750.3027981
 expert_reference: expert_demos
-expert_return: 3609.582995
-return_ratio: 0.1830587111
+expert_return: 3556.460109
+return_ratio: 0.4414719644
 correlation:
-  pearson: 0.6360057642
-  pearson_without_learner: 0.9980435424
+  pearson: 0.984125613
+  pearson_without_learner: 0.9992377424
   trajectories: 150
   mix:
     expert_policy_rollouts: 50
@@ -117,164 +117,164 @@ correlation:
   learned_return: sum over the trajectory's states of RewardModel::evaluate
   sample_columns: [source, ground_truth_return, learned_return, length]
   samples:
-    - [expert_policy_rollouts, 3789.444872, 2827591.641, 1000]
-    - [expert_policy_rollouts, 3585.416532, 2845997.315, 1000]
-    - [expert_policy_rollouts, 3602.703501, 2854762.172, 1000]
-    - [expert_policy_rollouts, 3867.896572, 2780300.108, 1000]
-    - [expert_policy_rollouts, 3872.42594, 2804698.337, 1000]
-    - [expert_policy_rollouts, 3499.215675, 2817421.778, 1000]
-    - [expert_policy_rollouts, 3807.48471, 2808714.424, 1000]
-    - [expert_policy_rollouts, 3756.19826, 2896006.634, 1000]
-    - [expert_policy_rollouts, 3720.659208, 2840537.969, 1000]
-    - [expert_policy_rollouts, 3622.997194, 2836707.256, 1000]
-    - [expert_policy_rollouts, 3862.621837, 2864313.377, 1000]
-    - [expert_policy_rollouts, 3626.73335, 2830367.583, 1000]
-    - [expert_policy_rollouts, 3762.251251, 2855713.321, 1000]
-    - [expert_policy_rollouts, 3661.470997, 2794438.686, 1000]
-    - [expert_policy_rollouts, 3836.775414, 2842027.919, 1000]
-    - [expert_policy_rollouts, 3806.850314, 2819239.929, 1000]
-    - [expert_policy_rollouts, 3586.072331, 2834728.084, 1000]
-    - [expert_policy_rollouts, 3056.328835, 2218140.532, 797]
-    - [expert_policy_rollouts, 3740.233036, 2866700.452, 1000]
-    - [expert_policy_rollouts, 3850.957875, 2797382.735, 1000]
-    - [expert_policy_rollouts, 3973.939342, 2936295.004, 1000]
-    - [expert_policy_rollouts, 3760.04681, 2854775.619, 1000]
-    - [expert_policy_rollouts, 3702.558539, 2789859.472, 1000]
-    - [expert_policy_rollouts, 3826.845157, 2828354.193, 1000]
-    - [expert_policy_rollouts, 3794.380049, 2796100.558, 1000]
-    - [expert_policy_rollouts, 3714.327486, 2819911.013, 1000]
-    - [expert_policy_rollouts, 3928.928679, 2861874.205, 1000]
-    - [expert_policy_rollouts, 3570.713343, 2819880.35, 1000]
-    - [expert_policy_rollouts, 3797.878482, 2843992.191, 1000]
-    - [expert_policy_rollouts, 3725.397254, 2834217.583, 1000]
-    - [expert_policy_rollouts, 3874.442595, 2811147.259, 1000]
-    - [expert_policy_rollouts, 3839.135976, 2770028.658, 1000]
-    - [expert_policy_rollouts, 3603.572633, 2841649.849, 1000]
-    - [expert_policy_rollouts, 3559.367261, 2836102.866, 1000]
-    - [expert_policy_rollouts, 3877.272544, 2800997.706, 1000]
-    - [expert_policy_rollouts, 3820.876926, 2814014.017, 1000]
-    - [expert_policy_rollouts, 3881.411849, 2894924.643, 1000]
-    - [expert_policy_rollouts, 3787.499032, 2881294.823, 1000]
-    - [expert_policy_rollouts, 3870.859177, 2890431.149, 1000]
-    - [expert_policy_rollouts, 3858.883509, 2824765.157, 1000]
-    - [expert_policy_rollouts, 3731.88489, 2760156.134, 1000]
-    - [expert_policy_rollouts, 3573.83583, 2855470.456, 1000]
-    - [expert_policy_rollouts, 3769.456665, 2863092.608, 1000]
-    - [expert_policy_rollouts, 3499.757888, 2798520.121, 1000]
-    - [expert_policy_rollouts, 3791.891388, 2863189.071, 1000]
-    - [expert_policy_rollouts, 3616.37997, 2850541.095, 1000]
-    - [expert_policy_rollouts, 3680.236519, 2819982.957, 1000]
-    - [expert_policy_rollouts, 3781.688918, 2824974.156, 1000]
-    - [expert_policy_rollouts, 3909.690533, 2792783.048, 1000]
-    - [expert_policy_rollouts, 3897.251891, 2812549.909, 1000]
-    - [non_expert_policy_rollouts, 345.5126983, 535612.5803, 191]
-    - [non_expert_policy_rollouts, 334.9382139, 524427.9616, 192]
-    - [non_expert_policy_rollouts, 354.8013995, 517080.6973, 186]
-    - [non_expert_policy_rollouts, 413.2006534, 683795.8975, 246]
-    - [non_expert_policy_rollouts, 447.0575496, 644890.7386, 231]
-    - [non_expert_policy_rollouts, 368.1791071, 521394.3915, 193]
-    - [non_expert_policy_rollouts, 291.8067445, 458147.0229, 172]
-    - [non_expert_policy_rollouts, 321.1917844, 514274.9115, 180]
-    - [non_expert_policy_rollouts, 383.7453108, 581452.5199, 213]
-    - [non_expert_policy_rollouts, 301.9031611, 478815.4596, 175]
-    - [non_expert_policy_rollouts, 322.4029797, 521982.3326, 189]
-    - [non_expert_policy_rollouts, 336.3939795, 546120.7476, 198]
-    - [non_expert_policy_rollouts, 351.2443354, 525443.2291, 188]
-    - [non_expert_policy_rollouts, 447.0592041, 562070.2345, 200]
-    - [non_expert_policy_rollouts, 404.7381421, 575429.0182, 206]
-    - [non_expert_policy_rollouts, 454.8417796, 670302.5638, 246]
-    - [non_expert_policy_rollouts, 364.4562924, 567957.7796, 210]
-    - [non_expert_policy_rollouts, 314.7236425, 505361.1012, 185]
-    - [non_expert_policy_rollouts, 330.0150789, 519182.7951, 190]
-    - [non_expert_policy_rollouts, 280.0930396, 468895.7598, 174]
-    - [non_expert_policy_rollouts, 402.9905724, 631967.9851, 224]
-    - [non_expert_policy_rollouts, 369.8487032, 555572.8968, 201]
-    - [non_expert_policy_rollouts, 353.7398677, 550422.6146, 202]
-    - [non_expert_policy_rollouts, 328.6477941, 502522.6123, 177]
-    - [non_expert_policy_rollouts, 350.9136882, 562968.9135, 204]
-    - [non_expert_policy_rollouts, 288.6752103, 465887.8046, 169]
-    - [non_expert_policy_rollouts, 335.8241401, 477921.4535, 172]
-    - [non_expert_policy_rollouts, 360.4070846, 541151.4114, 196]
-    - [non_expert_policy_rollouts, 371.6985301, 536477.5773, 194]
-    - [non_expert_policy_rollouts, 93.26882785, 507724.0746, 177]
-    - [non_expert_policy_rollouts, 381.2488733, 577142.8552, 209]
-    - [non_expert_policy_rollouts, 405.901833, 580509.5789, 212]
-    - [non_expert_policy_rollouts, 338.6504545, 511025.8329, 183]
-    - [non_expert_policy_rollouts, 302.4537179, 495026.2023, 179]
-    - [non_expert_policy_rollouts, 255.2811485, 424719.8164, 159]
-    - [non_expert_policy_rollouts, 299.0126064, 494679.5498, 175]
-    - [non_expert_policy_rollouts, 314.7803167, 426644.7201, 157]
-    - [non_expert_policy_rollouts, 398.6765258, 613937.18, 220]
-    - [non_expert_policy_rollouts, 336.9272419, 511743.6817, 183]
-    - [non_expert_policy_rollouts, 485.1083506, 615195.2727, 216]
-    - [non_expert_policy_rollouts, 401.8530205, 600860.5638, 216]
-    - [non_expert_policy_rollouts, 513.5366219, 703286.3872, 258]
-    - [non_expert_policy_rollouts, 447.0419262, 878622.3427, 312]
-    - [non_expert_policy_rollouts, 336.8261697, 540639.9673, 198]
-    - [non_expert_policy_rollouts, 403.6900176, 568494.6834, 209]
-    - [non_expert_policy_rollouts, 327.4753844, 499963.2292, 175]
-    - [non_expert_policy_rollouts, 330.5806921, 517655.7988, 189]
-    - [non_expert_policy_rollouts, 374.265342, 559405.838, 205]
-    - [non_expert_policy_rollouts, 304.7330905, 497011.3819, 180]
-    - [non_expert_policy_rollouts, 405.1439795, 595873.7151, 221]
-    - [learner_rollouts, 961.6874514, 3234012.943, 1000]
-    - [learner_rollouts, 964.8978725, 3244765.461, 1000]
-    - [learner_rollouts, 998.0294352, 3202066.448, 1000]
-    - [learner_rollouts, 963.1911545, 3226904.475, 1000]
-    - [learner_rollouts, 966.4880568, 3192916.393, 1000]
-    - [learner_rollouts, 970.6458359, 3196525.486, 1000]
-    - [learner_rollouts, 966.550962, 3215093.644, 1000]
-    - [learner_rollouts, 42.96358293, 807490.478, 258]
-    - [learner_rollouts, 13.72152287, 709332.8668, 228]
-    - [learner_rollouts, -49.76344704, 574294.5364, 189]
-    - [learner_rollouts, 964.1703525, 3230100.602, 1000]
-    - [learner_rollouts, 966.4042908, 3201099.67, 1000]
-    - [learner_rollouts, 967.0487911, 3218190.779, 1000]
-    - [learner_rollouts, 983.6524378, 3196164.771, 1000]
-    - [learner_rollouts, -33.14658677, 626852.1885, 203]
-    - [learner_rollouts, 997.2698205, 3197969.886, 1000]
-    - [learner_rollouts, 962.9961574, 3231555.526, 1000]
-    - [learner_rollouts, 999.4944995, 3194266.845, 1000]
-    - [learner_rollouts, -32.91915065, 645300.0491, 208]
-    - [learner_rollouts, 981.885783, 3194419.459, 1000]
-    - [learner_rollouts, 966.2647893, 3207869.702, 1000]
-    - [learner_rollouts, 962.8934451, 3229799.244, 1000]
-    - [learner_rollouts, -51.98693935, 575568.4113, 191]
-    - [learner_rollouts, 994.3321538, 3209115.126, 1000]
-    - [learner_rollouts, 997.3218604, 3204536.454, 1000]
-    - [learner_rollouts, 980.2123504, 3162657.796, 1000]
-    - [learner_rollouts, 978.409702, 3160250.288, 1000]
-    - [learner_rollouts, -5.456785013, 664218.0989, 214]
-    - [learner_rollouts, 965.6650809, 3218031.754, 1000]
-    - [learner_rollouts, 996.8855217, 3205210.843, 1000]
-    - [learner_rollouts, 973.0483286, 3172554.141, 1000]
-    - [learner_rollouts, 980.5603691, 3161684.424, 1000]
-    - [learner_rollouts, 74.35203272, 892332.7356, 284]
-    - [learner_rollouts, 991.9468448, 3196127.16, 1000]
-    - [learner_rollouts, -71.49958746, 696503.5099, 230]
-    - [learner_rollouts, 971.768935, 3201711.5, 1000]
-    - [learner_rollouts, 965.2161023, 3222954.892, 1000]
-    - [learner_rollouts, -54.15485132, 631838.4652, 210]
-    - [learner_rollouts, 984.2079209, 3195988.989, 1000]
-    - [learner_rollouts, 997.4151175, 3208053.344, 1000]
-    - [learner_rollouts, 962.8326507, 3241176.969, 1000]
-    - [learner_rollouts, 42.00338861, 791323.3744, 253]
-    - [learner_rollouts, 983.2135564, 3194488.679, 1000]
-    - [learner_rollouts, 962.6039064, 3232147.984, 1000]
-    - [learner_rollouts, -38.87026657, 648147.5822, 211]
-    - [learner_rollouts, 994.8490638, 3195746.443, 1000]
-    - [learner_rollouts, 966.9260811, 3212653.442, 1000]
-    - [learner_rollouts, 967.1743491, 3220751.333, 1000]
-    - [learner_rollouts, 979.847972, 3163589.836, 1000]
-    - [learner_rollouts, 971.876191, 3172888.075, 1000]
+    - [expert_policy_rollouts, 3789.444872, 187063.7016, 1000]
+    - [expert_policy_rollouts, 3585.416532, 179943.8112, 1000]
+    - [expert_policy_rollouts, 3602.703501, 180662.2684, 1000]
+    - [expert_policy_rollouts, 3867.896572, 192003.743, 1000]
+    - [expert_policy_rollouts, 3872.42594, 190433.5189, 1000]
+    - [expert_policy_rollouts, 3499.215675, 171258.3329, 1000]
+    - [expert_policy_rollouts, 3807.48471, 186012.7797, 1000]
+    - [expert_policy_rollouts, 3756.19826, 176117.6156, 1000]
+    - [expert_policy_rollouts, 3720.659208, 182312.5581, 1000]
+    - [expert_policy_rollouts, 3622.997194, 184223.8384, 1000]
+    - [expert_policy_rollouts, 3862.621837, 187128.1236, 1000]
+    - [expert_policy_rollouts, 3626.73335, 179985.9739, 1000]
+    - [expert_policy_rollouts, 3762.251251, 184204.5864, 1000]
+    - [expert_policy_rollouts, 3661.470997, 178904.5142, 1000]
+    - [expert_policy_rollouts, 3836.775414, 192225.3914, 1000]
+    - [expert_policy_rollouts, 3806.850314, 188093.0619, 1000]
+    - [expert_policy_rollouts, 3586.072331, 173384.9704, 1000]
+    - [expert_policy_rollouts, 3056.328835, 137596.9028, 797]
+    - [expert_policy_rollouts, 3740.233036, 177114.2397, 1000]
+    - [expert_policy_rollouts, 3850.957875, 183753.5059, 1000]
+    - [expert_policy_rollouts, 3973.939342, 183079.3803, 1000]
+    - [expert_policy_rollouts, 3760.04681, 187660.0039, 1000]
+    - [expert_policy_rollouts, 3702.558539, 183875.4988, 1000]
+    - [expert_policy_rollouts, 3826.845157, 190240.136, 1000]
+    - [expert_policy_rollouts, 3794.380049, 185860.6328, 1000]
+    - [expert_policy_rollouts, 3714.327486, 186804.4001, 1000]
+    - [expert_policy_rollouts, 3928.928679, 189144.0349, 1000]
+    - [expert_policy_rollouts, 3570.713343, 177648.0302, 1000]
+    - [expert_policy_rollouts, 3797.878482, 187804.701, 1000]
+    - [expert_policy_rollouts, 3725.397254, 182437.6654, 1000]
+    - [expert_policy_rollouts, 3874.442595, 191859.2751, 1000]
+    - [expert_policy_rollouts, 3839.135976, 187955.0509, 1000]
+    - [expert_policy_rollouts, 3603.572633, 178287.0637, 1000]
+    - [expert_policy_rollouts, 3559.367261, 175878.0885, 1000]
+    - [expert_policy_rollouts, 3877.272544, 193372.7807, 1000]
+    - [expert_policy_rollouts, 3820.876926, 189272.1359, 1000]
+    - [expert_policy_rollouts, 3881.411849, 183207.2599, 1000]
+    - [expert_policy_rollouts, 3787.499032, 186179.9799, 1000]
+    - [expert_policy_rollouts, 3870.859177, 177542.632, 1000]
+    - [expert_policy_rollouts, 3858.883509, 192692.3538, 1000]
+    - [expert_policy_rollouts, 3731.88489, 185542.8178, 1000]
+    - [expert_policy_rollouts, 3573.83583, 178700.2093, 1000]
+    - [expert_policy_rollouts, 3769.456665, 185491.87, 1000]
+    - [expert_policy_rollouts, 3499.757888, 170961.7197, 1000]
+    - [expert_policy_rollouts, 3791.891388, 188973.5573, 1000]
+    - [expert_policy_rollouts, 3616.37997, 176121.7446, 1000]
+    - [expert_policy_rollouts, 3680.236519, 185684.757, 1000]
+    - [expert_policy_rollouts, 3781.688918, 191819.2548, 1000]
+    - [expert_policy_rollouts, 3909.690533, 186750.2969, 1000]
+    - [expert_policy_rollouts, 3897.251891, 187345.6655, 1000]
+    - [non_expert_policy_rollouts, 345.5126983, 13886.55817, 191]
+    - [non_expert_policy_rollouts, 334.9382139, 14383.37187, 192]
+    - [non_expert_policy_rollouts, 354.8013995, 14165.00897, 186]
+    - [non_expert_policy_rollouts, 413.2006534, 17598.46685, 246]
+    - [non_expert_policy_rollouts, 447.0575496, 18352.54717, 231]
+    - [non_expert_policy_rollouts, 368.1791071, 13793.5392, 193]
+    - [non_expert_policy_rollouts, 291.8067445, 11560.42444, 172]
+    - [non_expert_policy_rollouts, 321.1917844, 13095.4385, 180]
+    - [non_expert_policy_rollouts, 383.7453108, 15557.11856, 213]
+    - [non_expert_policy_rollouts, 301.9031611, 13171.38201, 175]
+    - [non_expert_policy_rollouts, 322.4029797, 14282.92293, 189]
+    - [non_expert_policy_rollouts, 336.3939795, 14522.25301, 198]
+    - [non_expert_policy_rollouts, 351.2443354, 14366.73473, 188]
+    - [non_expert_policy_rollouts, 447.0592041, 18376.68936, 200]
+    - [non_expert_policy_rollouts, 404.7381421, 16457.75257, 206]
+    - [non_expert_policy_rollouts, 454.8417796, 18378.81055, 246]
+    - [non_expert_policy_rollouts, 364.4562924, 15105.47531, 210]
+    - [non_expert_policy_rollouts, 314.7236425, 13758.70976, 185]
+    - [non_expert_policy_rollouts, 330.0150789, 14307.61623, 190]
+    - [non_expert_policy_rollouts, 280.0930396, 10959.18713, 174]
+    - [non_expert_policy_rollouts, 402.9905724, 16311.72653, 224]
+    - [non_expert_policy_rollouts, 369.8487032, 16208.10304, 201]
+    - [non_expert_policy_rollouts, 353.7398677, 14997.30563, 202]
+    - [non_expert_policy_rollouts, 328.6477941, 13788.95134, 177]
+    - [non_expert_policy_rollouts, 350.9136882, 14653.74143, 204]
+    - [non_expert_policy_rollouts, 288.6752103, 13098.54873, 169]
+    - [non_expert_policy_rollouts, 335.8241401, 13118.43493, 172]
+    - [non_expert_policy_rollouts, 360.4070846, 15672.2714, 196]
+    - [non_expert_policy_rollouts, 371.6985301, 15360.81667, 194]
+    - [non_expert_policy_rollouts, 93.26882785, 9728.7961, 177]
+    - [non_expert_policy_rollouts, 381.2488733, 15984.77068, 209]
+    - [non_expert_policy_rollouts, 405.901833, 17179.6223, 212]
+    - [non_expert_policy_rollouts, 338.6504545, 13985.95908, 183]
+    - [non_expert_policy_rollouts, 302.4537179, 13614.74154, 179]
+    - [non_expert_policy_rollouts, 255.2811485, 9975.863086, 159]
+    - [non_expert_policy_rollouts, 299.0126064, 13093.12275, 175]
+    - [non_expert_policy_rollouts, 314.7803167, 11882.96483, 157]
+    - [non_expert_policy_rollouts, 398.6765258, 17643.53019, 220]
+    - [non_expert_policy_rollouts, 336.9272419, 13952.54129, 183]
+    - [non_expert_policy_rollouts, 485.1083506, 18026.59505, 216]
+    - [non_expert_policy_rollouts, 401.8530205, 17376.07234, 216]
+    - [non_expert_policy_rollouts, 513.5366219, 21146.96528, 258]
+    - [non_expert_policy_rollouts, 447.0419262, 20803.27748, 312]
+    - [non_expert_policy_rollouts, 336.8261697, 14223.61025, 198]
+    - [non_expert_policy_rollouts, 403.6900176, 16224.62583, 209]
+    - [non_expert_policy_rollouts, 327.4753844, 13020.2108, 175]
+    - [non_expert_policy_rollouts, 330.5806921, 14366.61134, 189]
+    - [non_expert_policy_rollouts, 374.265342, 14301.24429, 205]
+    - [non_expert_policy_rollouts, 304.7330905, 13784.50224, 180]
+    - [non_expert_policy_rollouts, 405.1439795, 16628.22842, 221]
+    - [learner_rollouts, 584.0956628, 37432.88269, 214]
+    - [learner_rollouts, 537.2001086, 32478.77272, 208]
+    - [learner_rollouts, 466.1163239, 28176.56012, 186]
+    - [learner_rollouts, 424.4844397, 26012.2148, 176]
+    - [learner_rollouts, 539.5327193, 34203.7956, 204]
+    - [learner_rollouts, 2594.928883, 166045.3257, 1000]
+    - [learner_rollouts, 508.2236858, 30341.78569, 194]
+    - [learner_rollouts, 390.7146911, 24126.07817, 167]
+    - [learner_rollouts, 462.9633096, 27596.84658, 184]
+    - [learner_rollouts, 2616.78556, 169734.5509, 1000]
+    - [learner_rollouts, 1110.047017, 69795.63989, 418]
+    - [learner_rollouts, 2590.931294, 168115.401, 1000]
+    - [learner_rollouts, 2433.176023, 162596.9156, 1000]
+    - [learner_rollouts, 2566.021015, 163418.6924, 1000]
+    - [learner_rollouts, 2223.098031, 151250.0436, 1000]
+    - [learner_rollouts, 2019.935959, 128088.4351, 784]
+    - [learner_rollouts, 2560.224782, 167714.8555, 1000]
+    - [learner_rollouts, 2529.668587, 161454.3078, 960]
+    - [learner_rollouts, 328.6868118, 21189.27071, 149]
+    - [learner_rollouts, 2605.328008, 166935.7132, 1000]
+    - [learner_rollouts, 538.0099989, 33832.97591, 203]
+    - [learner_rollouts, 349.0738527, 21917.61483, 156]
+    - [learner_rollouts, 400.0983554, 24592.0582, 172]
+    - [learner_rollouts, 680.1276552, 41701.98107, 253]
+    - [learner_rollouts, 2730.695087, 173991.6755, 1000]
+    - [learner_rollouts, 347.5262901, 21959.30637, 153]
+    - [learner_rollouts, 586.610213, 36689.14468, 225]
+    - [learner_rollouts, 171.8459533, 11771.41313, 91]
+    - [learner_rollouts, 375.1511838, 23825.18138, 174]
+    - [learner_rollouts, 182.5611926, 12367.09045, 96]
+    - [learner_rollouts, 478.324992, 35543.12934, 274]
+    - [learner_rollouts, 366.0548593, 23377.08873, 162]
+    - [learner_rollouts, 2436.242452, 162635.2789, 1000]
+    - [learner_rollouts, 2199.190086, 133480.8134, 706]
+    - [learner_rollouts, 2674.354, 170616.0401, 1000]
+    - [learner_rollouts, 2809.03644, 176985.3988, 1000]
+    - [learner_rollouts, 584.6837695, 35460.93699, 222]
+    - [learner_rollouts, 510.4009482, 31584.30983, 205]
+    - [learner_rollouts, 2326.216494, 154767.4851, 1000]
+    - [learner_rollouts, 412.8162498, 25599.60585, 178]
+    - [learner_rollouts, 392.8292165, 24342.29676, 167]
+    - [learner_rollouts, 414.8097119, 25590.13362, 179]
+    - [learner_rollouts, 3150.068933, 190520.1233, 996]
+    - [learner_rollouts, 1663.035979, 126898.8229, 1000]
+    - [learner_rollouts, 411.0506988, 25649.52402, 172]
+    - [learner_rollouts, 1556.087316, 100755.8619, 602]
+    - [learner_rollouts, 417.7894858, 25821.26443, 182]
+    - [learner_rollouts, 2314.431451, 155030.4671, 1000]
+    - [learner_rollouts, 2595.89546, 169266.6177, 1000]
+    - [learner_rollouts, 1334.678729, 87328.44825, 578]
 wasserstein:
-  w1: 0.9972800084
-  w2: 1.020269544
+  w1: 0.5247102714
+  w2: 0.5894881715
   states_per_set: 1000
-  expert_states_available: 144840
-  learner_states_available: 22974
+  expert_states_available: 150000
+  learner_states_available: 18958
   expert_set: expert demonstration states
   learner_set: states of the learner's return-evaluation rollouts
   units: "states divided by the reward model's normalizer scale (box: half the clip box's width), not clipped"
   method: exact optimal assignment on uniform subsamples without replacement, Euclidean ground distance
-wall_s: 20.65895508
+wall_s: 16.59248963

@@ -1,75 +1,75 @@
 # treward reward model: R(s) = sum_k weight_k * prod_j z[index_j]^power_j, z = (clip(s, low, high) - offset) / scale
 task: walker2d
 revision: 75
-expression: 47.33*foot_joint + 2.001*foot_joint_vel - 0.4574*foot_joint*foot_joint_vel + 63.95*foot_joint_vel^2 + 66.25*foot_joint*foot_joint_vel^2 + 5221*rootz - 14.34*rooty - 32.05*foot_left_joint - 21.86*rootz*rooty - 56.1*rootz*foot_left_joint + 48.22*rooty*foot_left_joint + 70.91*rootz*rooty*foot_left_joint - 107.2*thigh_joint + 137.9*thigh_joint*foot_left_joint - 188.8*rootz*thigh_joint + 244.6*rootz*thigh_joint*foot_left_joint
+expression: -83.61*thigh_joint - 28.79*foot_left_joint + 203.8*rootx_vel + 93.47*thigh_joint*foot_left_joint - 745.1*thigh_joint*rootx_vel - 370.4*foot_left_joint*rootx_vel + 1712*thigh_joint*foot_left_joint*rootx_vel + 119.6*rootz + 11.45*foot_joint + 1.893*foot_joint_vel + 53.43*rootz*foot_joint + 6.288*rootz*foot_joint_vel + 1.847*foot_joint*foot_joint_vel + 9.493*rootz*foot_joint*foot_joint_vel + 30.8*foot_joint^2 - 76.14*rootz*foot_left_joint
 state_names: [rootz, rooty, thigh_joint, leg_joint, foot_joint, thigh_left_joint, leg_left_joint, foot_left_joint, rootx_vel, rootz_vel, rooty_vel, thigh_joint_vel, leg_joint_vel, foot_joint_vel, thigh_left_joint_vel, leg_left_joint_vel, foot_left_joint_vel]
 normalizer:
   offset: [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]
-  scale: [2.2083077192237619, 1.4964943453420059, 2.2920093419803491, 4.335701891176436, 2.2359221346784532, 4.0973381936988922, 4.2217611183818811, 2.1709241337177607, 10.202193064579458, 9.7282493917020325, 15, 15, 15, 15, 15, 15, 15]
-  low: [-2.2083077192237619, -1.4964943453420059, -2.2920093419803491, -4.335701891176436, -2.2359221346784532, -4.0973381936988922, -4.2217611183818811, -2.1709241337177607, -10.202193064579458, -9.7282493917020325, -15, -15, -15, -15, -15, -15, -15]
-  high: [2.2083077192237619, 1.4964943453420059, 2.2920093419803491, 4.335701891176436, 2.2359221346784532, 4.0973381936988922, 4.2217611183818811, 2.1709241337177607, 10.202193064579458, 9.7282493917020325, 15, 15, 15, 15, 15, 15, 15]
+  scale: [2.573169454330106, 14.765724217833821, 4.713362964303017, 4.5357150033486713, 2.5029704732412226, 4.6101144484248211, 4.5043263478999727, 2.3998778120086315, 15, 15, 15, 15, 15, 15, 15, 15, 15]
+  low: [-2.573169454330106, -14.765724217833821, -4.713362964303017, -4.5357150033486713, -2.5029704732412226, -4.6101144484248211, -4.5043263478999727, -2.3998778120086315, -15, -15, -15, -15, -15, -15, -15, -15, -15]
+  high: [2.573169454330106, 14.765724217833821, 4.713362964303017, 4.5357150033486713, 2.5029704732412226, 4.6101144484248211, 4.5043263478999727, 2.3998778120086315, 15, 15, 15, 15, 15, 15, 15, 15, 15]
 terms:
+  - expr: thigh_joint
+    weight: -83.611521281642524
+    index: [2]
+    power: [1]
+  - expr: foot_left_joint
+    weight: -28.792094665293344
+    index: [7]
+    power: [1]
+  - expr: rootx_vel
+    weight: 203.79417900935411
+    index: [8]
+    power: [1]
+  - expr: thigh_joint*foot_left_joint
+    weight: 93.471174981700273
+    index: [2, 7]
+    power: [1, 1]
+  - expr: thigh_joint*rootx_vel
+    weight: -745.05412596491738
+    index: [2, 8]
+    power: [1, 1]
+  - expr: foot_left_joint*rootx_vel
+    weight: -370.36048534470353
+    index: [7, 8]
+    power: [1, 1]
+  - expr: thigh_joint*foot_left_joint*rootx_vel
+    weight: 1712.0882920497381
+    index: [2, 7, 8]
+    power: [1, 1, 1]
+  - expr: rootz
+    weight: 119.63143668665137
+    index: [0]
+    power: [1]
   - expr: foot_joint
-    weight: 47.325589009773303
+    weight: 11.445445375615117
     index: [4]
     power: [1]
   - expr: foot_joint_vel
-    weight: 2.0013978410871185
+    weight: 1.8927262244649634
     index: [13]
     power: [1]
+  - expr: rootz*foot_joint
+    weight: 53.426318171764436
+    index: [0, 4]
+    power: [1, 1]
+  - expr: rootz*foot_joint_vel
+    weight: 6.2878203113991429
+    index: [0, 13]
+    power: [1, 1]
   - expr: foot_joint*foot_joint_vel
-    weight: -0.45736739652689135
+    weight: 1.8469522007770582
     index: [4, 13]
     power: [1, 1]
-  - expr: foot_joint_vel^2
-    weight: 63.948081608583443
-    index: [13]
+  - expr: rootz*foot_joint*foot_joint_vel
+    weight: 9.4933860226427047
+    index: [0, 4, 13]
+    power: [1, 1, 1]
+  - expr: foot_joint^2
+    weight: 30.799270681750858
+    index: [4]
     power: [2]
-  - expr: foot_joint*foot_joint_vel^2
-    weight: 66.245841589706288
-    index: [4, 13]
-    power: [1, 2]
-  - expr: rootz
-    weight: 5220.590896240531
-    index: [0]
-    power: [1]
-  - expr: rooty
-    weight: -14.343812353038015
-    index: [1]
-    power: [1]
-  - expr: foot_left_joint
-    weight: -32.050343332953986
-    index: [7]
-    power: [1]
-  - expr: rootz*rooty
-    weight: -21.863251493008541
-    index: [0, 1]
-    power: [1, 1]
   - expr: rootz*foot_left_joint
-    weight: -56.100380947158222
+    weight: -76.143901238083771
     index: [0, 7]
     power: [1, 1]
-  - expr: rooty*foot_left_joint
-    weight: 48.221133718929124
-    index: [1, 7]
-    power: [1, 1]
-  - expr: rootz*rooty*foot_left_joint
-    weight: 70.907867531627303
-    index: [0, 1, 7]
-    power: [1, 1, 1]
-  - expr: thigh_joint
-    weight: -107.1505964511238
-    index: [2]
-    power: [1]
-  - expr: thigh_joint*foot_left_joint
-    weight: 137.90569668488817
-    index: [2, 7]
-    power: [1, 1]
-  - expr: rootz*thigh_joint
-    weight: -188.81822469278029
-    index: [0, 2]
-    power: [1, 1]
-  - expr: rootz*thigh_joint*foot_left_joint
-    weight: 244.57716583170904
-    index: [0, 2, 7]
-    power: [1, 1, 1]
