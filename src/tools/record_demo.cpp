@@ -33,8 +33,8 @@ struct EpisodeResult {
 
 // One episode of policy p.
 EpisodeResult recordEpisode(Recorder& r, const rl::Policy& p, uint32_t episode, uint64_t seed,
-                     const std::string& state_topic, const std::string& return_topic, bool with_tf,
-                     std::mt19937_64* sampler) {
+                            const std::string& state_topic, const std::string& return_topic,
+                            bool with_tf, std::mt19937_64* sampler) {
   const int od = r.task.obsDim(), ad = r.task.actDim();
   std::vector<double> obs(od), act(ad);
   r.task.reset(seed, obs.data());
