@@ -24,9 +24,10 @@ import rospy
 import rostest
 import yaml
 
-TASKS = {  # task -> (state dimensions, candidate monomials of degree 1..3, k of config/tasks)
-    'walker2d': (17, 1139, 16),
-    'ant': (27, 4059, 20),
+TASKS = {  # task -> (state dimensions, candidate monomials of degree 1..3, k of config/tasks,
+           #          whether record_bag records it with termination off: fixed 1000-step episodes)
+    'walker2d': (17, 1139, 16, True),
+    'ant': (27, 4059, 20, False),
 }
 
 
@@ -58,7 +59,7 @@ class LearnTasks(unittest.TestCase):
         shutil.rmtree(cls.dir, ignore_errors=True)
 
     def learn(self, task):
-        dims, candidates, k = TASKS[task]
+        dims, candidates, k, fixed_length = TASKS[task]
         bag = task + '.bag'
         rc, out = run([rospy.get_param('~record_bag'), task, bag, '--tf-episodes', '0', '--compression', 'none'],
                       self.dir, 300, EXPERT_EPISODES='4', NON_EXPERT_EPISODES='2')
@@ -67,9 +68,9 @@ class LearnTasks(unittest.TestCase):
         self.assertIn('2 non-expert', out)
         steps = episode_steps(out)
         self.assertEqual(len(steps), 6, out)
-        if task == 'walker2d':
-            # record_bag's Walker2d demos have the authors' fixed length (termination off): the
-            # 40k-step non-expert walker falls after about 180 steps when termination is on
+        if fixed_length:
+            # the authors' fixed-length demos (termination off): the 40k-step non-expert walker
+            # falls after about 180 steps when termination is on
             self.assertEqual(steps, [1000] * 6, out)
         run_dir = 'run_' + task
         rc, out = run(['roslaunch', '--screen', 'treward', 'learn.launch', 'bag:=' + bag, 'task:=' + task,
