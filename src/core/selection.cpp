@@ -208,6 +208,10 @@ void SelectionConfig::validate() const {
   }
   if (drop_top_outliers < 0)
     bad("drop_top_outliers", "must be >= 0, got " + std::to_string(drop_top_outliers));
+  if (!(drop_top_fraction >= 0.0 && drop_top_fraction < 1.0))
+    bad("drop_top_fraction", "must be in [0, 1) (0 = off), got " + fmt(drop_top_fraction));
+  if (drop_top_outliers > 0 && drop_top_fraction > 0.0)
+    bad("drop_top_fraction", "give drop_top_outliers (a count) or drop_top_fraction (a share), not both");
   if (mode == SelectionMode::Manual && manual.empty())
     bad("manual", "must list at least one monomial when mode is manual");
   for (std::size_t i = 0; i < manual.size(); ++i)
@@ -239,7 +243,8 @@ SelectionConfig SelectionConfig::fromYaml(const YAML::Node& node) {
   if (!node || node.IsNull()) return c;
   checkKeys(node, root,
             {"mode", "manual", "max_degree", "num_features", "normalizer", "expectation", "gamma",
-             "labels", "kde", "noise", "stability", "drop_top_outliers", "seed", "init_weights",
+             "labels", "kde", "noise", "stability", "drop_top_outliers", "drop_top_fraction", "seed",
+             "init_weights",
              "init_gap", "threads", "box", "ranking"});
   if (node["mode"]) c.mode = readEnum(node["mode"], root + ".mode", parseSelectionMode);
   if (const YAML::Node m = node["manual"]) {
@@ -338,6 +343,8 @@ SelectionConfig SelectionConfig::fromYaml(const YAML::Node& node) {
   }
   if (node["drop_top_outliers"])
     c.drop_top_outliers = readInt(node["drop_top_outliers"], root + ".drop_top_outliers");
+  if (node["drop_top_fraction"])
+    c.drop_top_fraction = readDouble(node["drop_top_fraction"], root + ".drop_top_fraction");
   if (node["seed"]) c.seed = readSeed(node["seed"], root + ".seed");
   if (const YAML::Node w = node["init_weights"]) {
     const std::string key = root + ".init_weights";
@@ -418,6 +425,7 @@ std::string SelectionConfig::toYaml() const {
   out << YAML::Key << "threshold" << YAML::Value << stability.threshold;
   out << YAML::EndMap;
   out << YAML::Key << "drop_top_outliers" << YAML::Value << drop_top_outliers;
+  out << YAML::Key << "drop_top_fraction" << YAML::Value << drop_top_fraction;
   out << YAML::Key << "seed" << YAML::Value << seed;
   if (init_weights == InitWeightsMode::Given) {
     out << YAML::Key << "init_weights" << YAML::Value << YAML::Flow << YAML::BeginSeq;
@@ -582,6 +590,7 @@ struct SelectionPlan {
   std::vector<std::string> names;      // state names (given, or s0, s1, ...)
   std::size_t n_expert = 0;            // expert trajectories given
   std::size_t n_non = 0;               // non-expert trajectories used: the first n_non given
+  std::size_t n_drop = 0;              // expert trajectories dropped as outliers
   std::size_t K = 0;                   // candidate monomials
   std::size_t k = 0;                   // terms to select (the ranking rules may find fewer)
   std::vector<Monomial> manual_terms;  // mode manual: parsed early, so a bad name fails before the KDE
@@ -609,10 +618,17 @@ SelectionPlan checkInputs(const std::vector<StateTrajectory>& expert,
   plan.names = state_names.empty() ? defaultStateNames(static_cast<int>(d)) : state_names;
   plan.n_expert = expert.size();
   const std::size_t n_expert = plan.n_expert;
-  if (static_cast<std::size_t>(cfg.drop_top_outliers) + 3 > n_expert)
-    throw std::invalid_argument("drop_top_outliers = " + std::to_string(cfg.drop_top_outliers) +
-                                " leaves fewer than 3 of the " + std::to_string(n_expert) +
-                                " expert trajectories");
+  const bool by_share = cfg.drop_top_fraction > 0.0;
+  plan.n_drop = by_share ? static_cast<std::size_t>(std::lround(cfg.drop_top_fraction *
+                                                                 static_cast<double>(n_expert)))
+                         : static_cast<std::size_t>(cfg.drop_top_outliers);
+  if (plan.n_drop + 3 > n_expert)
+    throw std::invalid_argument(
+        (by_share ? "drop_top_fraction = " + fmt(cfg.drop_top_fraction) + " (" +
+                        std::to_string(plan.n_drop) + " trajectories)"
+                  : "drop_top_outliers = " + std::to_string(cfg.drop_top_outliers)) +
+        " leaves fewer than 3 of the " + std::to_string(n_expert) +
+        " expert trajectories; lower it or give more demonstrations");
   std::size_t n_non =
       cfg.num_non_expert < 0 ? non_expert.size() : static_cast<std::size_t>(cfg.num_non_expert);
   if (n_non > non_expert.size()) {
@@ -747,24 +763,27 @@ void expertLabels(std::vector<StateTrajectory> normalized, const SelectionConfig
 
 // Stage 4a: the expert trajectories kept for ranking (input indices, in order); with
 // drop_top_outliers the ones with the highest labels go to res.dropped_experts instead.
-std::vector<std::size_t> dropOutliers(const SelectionConfig& cfg, std::size_t n_expert,
+std::vector<std::size_t> dropOutliers(const SelectionConfig& cfg, const SelectionPlan& plan,
                                       SelectionResult& res, const Say& say) {
+  const std::size_t n_expert = plan.n_expert;
   std::vector<std::size_t> kept(n_expert);
   std::iota(kept.begin(), kept.end(), std::size_t{0});
-  if (cfg.drop_top_outliers > 0) {
+  if (plan.n_drop > 0) {
     std::vector<std::size_t> order = kept;
     std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
       return res.expert_log_p[static_cast<Eigen::Index>(a)] >
              res.expert_log_p[static_cast<Eigen::Index>(b)];
     });
-    res.dropped_experts.assign(order.begin(), order.begin() + cfg.drop_top_outliers);
+    res.dropped_experts.assign(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(plan.n_drop));
     std::sort(res.dropped_experts.begin(), res.dropped_experts.end());
     kept.clear();
     for (std::size_t i = 0; i < n_expert; ++i)
       if (!std::binary_search(res.dropped_experts.begin(), res.dropped_experts.end(), i))
         kept.push_back(i);
-    say("dropped the " + std::to_string(cfg.drop_top_outliers) +
-        " expert trajectories with the highest log-probability");
+    say("dropped the " + std::to_string(plan.n_drop) + " of " + std::to_string(n_expert) +
+        " expert trajectories with the highest log-probability" +
+        (cfg.drop_top_fraction > 0.0 ? " (drop_top_fraction " + fmt(cfg.drop_top_fraction) + ")"
+                                     : std::string()));
   }
   return kept;
 }
@@ -1013,7 +1032,7 @@ SelectionResult selectFeatures(const std::vector<StateTrajectory>& expert,
   expertLabels(std::move(normalized), cfg, plan.d, res, say);
   phase(res, "labels", t0);
 
-  const std::vector<std::size_t> kept = dropOutliers(cfg, plan.n_expert, res, say);
+  const std::vector<std::size_t> kept = dropOutliers(cfg, plan, res, say);
   const std::vector<StateTrajectory> row_trajs =
       labelledRows(expert, non_expert, kept, plan.n_non, cfg, res, say);
   candidateExpectations(normalizer, row_trajs, cfg, plan.d, res, say);  // phase "features"

@@ -255,6 +255,36 @@ TEST(Selection, DropTopOutliers) {
     EXPECT_FALSE(std::binary_search(r.dropped_experts.begin(), r.dropped_experts.end(), src));
   cfg.drop_top_outliers = 13;
   EXPECT_THROW(selectFeatures(experts, {}, {}, "outliers", cfg), std::invalid_argument);
+
+  // the same as a share: round(0.27 x 15) = 4, the same trajectories
+  cfg.drop_top_outliers = 0;
+  cfg.drop_top_fraction = 0.27;
+  std::string msgs;
+  const SelectionResult f = selectFeatures(experts, {}, {}, "outliers", cfg,
+                                           [&](const std::string& m) { msgs += m + "\n"; });
+  EXPECT_EQ(f.dropped_experts, r.dropped_experts);
+  EXPECT_EQ(f.X, r.X);
+  EXPECT_NE(msgs.find("dropped the 4 of 15 expert trajectories"), std::string::npos) << msgs;
+  // a share rounds down to none on a small set, and a share leaving fewer than 3 is refused
+  cfg.drop_top_fraction = 0.03;  // round(0.45) = 0
+  EXPECT_TRUE(selectFeatures(experts, {}, {}, "outliers", cfg).dropped_experts.empty());
+  cfg.drop_top_fraction = 0.9;  // 14 of 15
+  try {
+    selectFeatures(experts, {}, {}, "outliers", cfg);
+    ADD_FAILURE() << "a share leaving 1 expert trajectory was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("drop_top_fraction = 0.9 (14 trajectories)"), std::string::npos)
+        << e.what();
+  }
+  // a count and a share together, or a share outside [0, 1), are config errors
+  cfg.drop_top_fraction = 0.2;
+  cfg.drop_top_outliers = 2;
+  EXPECT_THROW(cfg.validate(), std::invalid_argument);
+  cfg.drop_top_outliers = 0;
+  cfg.drop_top_fraction = 1.0;
+  EXPECT_THROW(cfg.validate(), std::invalid_argument);
+  cfg.drop_top_fraction = -0.1;
+  EXPECT_THROW(cfg.validate(), std::invalid_argument);
 }
 
 TEST(Selection, ClampsKAndUsesGivenWeights) {
@@ -323,6 +353,7 @@ kde: {bandwidth: silverman, convention: sklearn, max_reference_points: 5000}
 noise: {mode: code, percentile: 20, num_trajectories: 50}
 stability: {enabled: true, folds: 5, seed: 7, threshold: 0.3}
 drop_top_outliers: 20
+drop_top_fraction: 0
 seed: 99
 init_weights: [0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7]
 threads: 1
@@ -417,6 +448,7 @@ TEST(SelectionConfig, ShippedTaskFiles) {
       expected.init_gap = 2.0;
     }
     const std::string task = t.task;
+    if (task == "walker2d") expected.drop_top_fraction = 0.1333;  // the authors' 20 of 150 (docs/RESULTS.md)
     if (task == "hopper" || task == "walker2d" || task == "ant") {
       // the Hopper ablation's best (docs/irl.md), carried over to Walker2d and Ant (issue 12)
       expected.num_features = task == "hopper" ? 12 : t.k;

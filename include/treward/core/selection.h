@@ -128,6 +128,10 @@ struct SelectionConfig {
   /// Drop this many expert trajectories with the highest labels before ranking (authors' code:
   /// 20 for Walker2d and Ant). They are also left out of mu_e.
   int drop_top_outliers = 0;
+  /// The same as a share of the expert trajectories given: round(fraction x n) are dropped
+  /// (Walker2d: 0.1333, the authors' 20 of 150 on a bag of any size). In [0, 1); 0 = off; not
+  /// together with @c drop_top_outliers.
+  double drop_top_fraction = 0.0;
   uint64_t seed = 0;  ///< seeds the noise labels, the initial weights and KDE subsampling
   InitWeightsMode init_weights = InitWeightsMode::Uniform;
   std::vector<double> initial_weights;  ///< InitWeightsMode::Given: one per selected term
