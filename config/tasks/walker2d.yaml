@@ -53,8 +53,8 @@ selection:
   drop_top_outliers: 0       # drop the N highest-log-prob expert trajectories (a count); authors' code: 20
   drop_top_fraction: 0.1333  # the same as a share of the experts given: the authors' 20 of 150, on a
                              # bag of any size (round(0.1333 x n); 0 = off). On the shipped expert's
-                             # bag it brings rootz into the 16 terms: learner 1617 / 1657 (IRL seeds
-                             # 0 / 1) instead of 157; on the earlier expert's bag it gave 337
+                             # bag it brings rootz into the 16 terms: learner 1617 / 1657 / 1207 (IRL
+                             # seeds 0-2) instead of 157 / 379; on the earlier expert's bag it gave 337
                              # instead of 1570. The ranking is a near-tie (docs/RESULTS.md, Walker2d)
   seed: 0                    # noise labels, initial weights, KDE subsampling
   init_weights: informed     # informed: one feature-matching step from the non-expert states;

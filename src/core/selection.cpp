@@ -762,7 +762,8 @@ void expertLabels(std::vector<StateTrajectory> normalized, const SelectionConfig
 }
 
 // Stage 4a: the expert trajectories kept for ranking (input indices, in order); with
-// drop_top_outliers the ones with the highest labels go to res.dropped_experts instead.
+// drop_top_outliers or drop_top_fraction (plan.n_drop) the ones with the highest labels go to
+// res.dropped_experts instead.
 std::vector<std::size_t> dropOutliers(const SelectionConfig& cfg, const SelectionPlan& plan,
                                       SelectionResult& res, const Say& say) {
   const std::size_t n_expert = plan.n_expert;
