@@ -30,6 +30,11 @@ selection:
   ranking:
     heredity: strong         # a product enters with all its divisors; none: plain top k (paper)
     max_correlation: 1.0     # 1 = off
+    expectation: mean        # rank on per-state means (mu_e stays the sum, as expectation: below):
+                             # 19 of the 150 demos end early, their labels follow the length (r 0.999)
+                             # and summed terms positive on every state rank first; on means
+                             # torso_vx and torso_z are selected (docs/RESULTS.md, Ant). same = as
+                             # expectation:; paper and authors' code rank on mu's own form
   expectation: sum           # paper: sum over the trajectory; options: mean; authors' code: discounted
                              # (must match the IRL profile's irl.expectation; with termination on
                              # during IRL the sum carries the episode's length, docs/irl.md)

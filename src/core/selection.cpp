@@ -276,13 +276,24 @@ SelectionConfig SelectionConfig::fromYaml(const YAML::Node& node) {
   if (const YAML::Node r = node["ranking"]) {
     const std::string p = root + ".ranking";
     if (!r.IsNull()) {
-      checkKeys(r, p, {"heredity", "max_correlation"});
+      checkKeys(r, p, {"heredity", "max_correlation", "expectation"});
       if (r["heredity"]) {
         const std::string h = lower(readString(r["heredity"], p + ".heredity"));
         if (h != "strong" && h != "none") yamlError(p + ".heredity", "expected strong or none, got '" + h + "'");
         c.ranking.heredity = h == "strong";
       }
       if (r["max_correlation"]) c.ranking.max_correlation = readDouble(r["max_correlation"], p + ".max_correlation");
+      if (r["expectation"]) {
+        const std::string key = p + ".expectation";
+        const std::string e = lower(readString(r["expectation"], key));
+        if (e == "same") {
+          c.ranking.expectation.reset();
+        } else if (e == "sum" || e == "mean" || e == "discounted") {
+          c.ranking.expectation = parseExpectationKind(e);
+        } else {
+          yamlError(key, "expected same (as selection.expectation), sum, mean or discounted, got '" + e + "'");
+        }
+      }
     }
   }
   if (node["init_gap"]) c.init_gap = readDouble(node["init_gap"], root + ".init_gap");
@@ -380,6 +391,12 @@ SelectionConfig SelectionConfig::fromTaskFile(const std::string& path) {
   }
 }
 
+ExpectationOptions SelectionConfig::rankingExpectation() const {
+  ExpectationOptions options = expectation;
+  if (ranking.expectation) options.kind = *ranking.expectation;
+  return options;
+}
+
 std::string SelectionConfig::toYaml() const {
   YAML::Emitter out;
   out.SetDoublePrecision(17);
@@ -400,6 +417,8 @@ std::string SelectionConfig::toYaml() const {
   out << YAML::Key << "ranking" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "heredity" << YAML::Value << (ranking.heredity ? "strong" : "none");
   out << YAML::Key << "max_correlation" << YAML::Value << ranking.max_correlation;
+  out << YAML::Key << "expectation" << YAML::Value
+      << (ranking.expectation ? toString(*ranking.expectation) : std::string("same"));
   out << YAML::EndMap;
   out << YAML::Key << "expectation" << YAML::Value << toString(expectation.kind);
   out << YAML::Key << "gamma" << YAML::Value << expectation.gamma;
@@ -841,11 +860,15 @@ void candidateExpectations(const Normalizer& normalizer, const std::vector<State
   const auto t0 = Clock::now();
   {
     const FeatureEvaluator all_features(res.candidates, static_cast<int>(d));
-    res.X = featureExpectations(all_features, normalizer, row_trajs, cfg.expectation, cfg.threads);
+    res.X = featureExpectations(all_features, normalizer, row_trajs, cfg.rankingExpectation(),
+                                cfg.threads);
   }
-  say("feature expectations (" + toString(cfg.expectation.kind) + ") of " +
-      std::to_string(row_trajs.size()) + " trajectories x " + std::to_string(res.candidates.size()) +
-      " candidates (" + fmt(phase(res, "features", t0), 3) + " s)");
+  const std::string kind = toString(cfg.rankingExpectation().kind);
+  say("feature expectations (" +
+      (cfg.ranking.expectation ? kind + " for the ranking, mu_e " + toString(cfg.expectation.kind) : kind) +
+      ") of " + std::to_string(row_trajs.size()) + " trajectories x " +
+      std::to_string(res.candidates.size()) + " candidates (" + fmt(phase(res, "features", t0), 3) +
+      " s)");
 }
 
 // Proposed mode: the top k candidates by F (with stability: by fold count first), filtered by
@@ -907,7 +930,7 @@ std::vector<Monomial> scoreTerms(std::size_t k, const SelectionConfig& cfg, cons
   Eigen::VectorXd outside_f;
   if (!outside.empty()) {
     const FeatureEvaluator ev(outside, static_cast<int>(plan.d));
-    outside_f = fRegression(featureExpectations(ev, normalizer, row_trajs, cfg.expectation,
+    outside_f = fRegression(featureExpectations(ev, normalizer, row_trajs, cfg.rankingExpectation(),
                                                 cfg.threads),
                             res.Y)
                     .f;

@@ -287,6 +287,64 @@ TEST(Selection, DropTopOutliers) {
   EXPECT_THROW(cfg.validate(), std::invalid_argument);
 }
 
+// ranking.expectation: mean. Experts whose states are iid draws of one distribution and whose
+// lengths differ (40..160): the KDE labels (sums of log P over the states) follow the length, so
+// in the sum form the top candidate is one whose trajectory sum follows the length too. Ranked
+// on per-state means, no candidate carries the length; mu_e keeps the sum form.
+TEST(Selection, RankingOnPerStateMeans) {
+  std::mt19937_64 rng(41);
+  std::normal_distribution<double> nd;
+  std::vector<int> lengths;
+  for (int i = 0; i < 14; ++i) lengths.push_back(40 + 120 * i / 13);
+  std::shuffle(lengths.begin(), lengths.end(), rng);
+  std::vector<StateTrajectory> experts;
+  for (int T : lengths) {
+    StateTrajectory tr(T, kDim);
+    for (int t = 0; t < T; ++t)
+      for (int j = 0; j < kDim; ++j) tr(t, j) = nd(rng) + j;
+    experts.push_back(tr);
+  }
+  Eigen::VectorXd len(14);
+  for (int i = 0; i < 14; ++i) len[i] = lengths[static_cast<std::size_t>(i)];
+  auto corrWithLength = [&](const Eigen::VectorXd& x) {
+    const Eigen::ArrayXd a = x.array() - x.mean(), b = len.array() - len.mean();
+    return (a * b).sum() / std::sqrt(a.square().sum() * b.square().sum());
+  };
+  SelectionConfig cfg = smallConfig(3);
+  cfg.label_mode = LabelMode::Marginal;
+  const SelectionResult by_sum = selectFeatures(experts, {}, kNames, "length", cfg);
+  EXPECT_GT(std::abs(corrWithLength(by_sum.Y)), 0.95);  // the labels follow the length
+  EXPECT_GT(std::abs(corrWithLength(by_sum.X.col(by_sum.selected[0]))), 0.9)
+      << by_sum.model.termExpr(0);
+
+  cfg.ranking.expectation = ExpectationKind::Mean;
+  std::string msgs;
+  const SelectionResult by_mean = selectFeatures(experts, {}, kNames, "length", cfg,
+                                                 [&](const std::string& m) { msgs += m + "\n"; });
+  EXPECT_NE(msgs.find("feature expectations (mean for the ranking, mu_e sum)"), std::string::npos) << msgs;
+  EXPECT_EQ(by_mean.Y, by_sum.Y);  // the same labels
+  // X holds per-state means: the sum form divided by each trajectory's length
+  for (int c : {0, 5, 20})
+    for (int i = 0; i < 14; ++i)
+      EXPECT_NEAR(by_mean.X(i, c), by_sum.X(i, c) / len[i], 1e-9 * (1.0 + std::abs(by_sum.X(i, c))));
+  // no candidate's per-state mean carries the length: the median |r| with it is small, and the
+  // best F (a chance correlation with the labels) is far below the sum form's
+  std::vector<double> r_len;
+  for (Eigen::Index c = 0; c < by_mean.X.cols(); ++c) r_len.push_back(std::abs(corrWithLength(by_mean.X.col(c))));
+  std::nth_element(r_len.begin(), r_len.begin() + r_len.size() / 2, r_len.end());
+  EXPECT_LT(r_len[r_len.size() / 2], 0.4);
+  EXPECT_LT(by_mean.all_scores.maxCoeff(), 0.1 * by_sum.all_scores.maxCoeff())
+      << by_mean.all_scores.maxCoeff() << " vs " << by_sum.all_scores.maxCoeff();
+  EXPECT_NE(by_mean.selected[0], by_sum.selected[0]);
+  // mu_e: the sum form over the expert trajectories, whatever the ranking used
+  const Eigen::VectorXd mu_sum = meanFeatureExpectation(
+      by_mean.model.features(), by_mean.model.normalizer(), experts, cfg.expectation, 1);
+  EXPECT_LT((by_mean.expert_feature_expectations - mu_sum).cwiseAbs().maxCoeff(),
+            1e-9 * (1.0 + mu_sum.cwiseAbs().maxCoeff()));
+  EXPECT_EQ(cfg.rankingExpectation().kind, ExpectationKind::Mean);
+  EXPECT_EQ(cfg.rankingExpectation().gamma, cfg.expectation.gamma);
+}
+
 TEST(Selection, ClampsKAndUsesGivenWeights) {
   const auto experts = plantedExperts(6, 40, 38);
   SelectionConfig cfg = smallConfig(500);
@@ -384,6 +442,14 @@ threads: 1
   const SelectionConfig back = SelectionConfig::fromYaml(YAML::Load(c.toYaml()));
   EXPECT_EQ(back.toYaml(), c.toYaml());
   EXPECT_EQ(back.initial_weights, c.initial_weights);
+  EXPECT_FALSE(c.ranking.expectation.has_value());  // same as selection.expectation
+  const SelectionConfig ranked = SelectionConfig::fromYaml(YAML::Load("ranking: {expectation: mean}"));
+  ASSERT_TRUE(ranked.ranking.expectation.has_value());
+  EXPECT_EQ(*ranked.ranking.expectation, ExpectationKind::Mean);
+  EXPECT_EQ(ranked.rankingExpectation().kind, ExpectationKind::Mean);
+  EXPECT_EQ(ranked.expectation.kind, ExpectationKind::Sum);
+  EXPECT_EQ(SelectionConfig::fromYaml(YAML::Load(ranked.toYaml())).toYaml(), ranked.toYaml());
+  EXPECT_FALSE(SelectionConfig::fromYaml(YAML::Load("ranking: {expectation: same}")).ranking.expectation);
   const SelectionConfig numeric = SelectionConfig::fromYaml(YAML::Load("kde: {bandwidth: 0.25}"));
   EXPECT_EQ(numeric.kde.bandwidth, 0.25);
   EXPECT_EQ(SelectionConfig::fromYaml(YAML::Load(numeric.toYaml())).kde.bandwidth, 0.25);
@@ -418,6 +484,10 @@ threads: 1
   EXPECT_NE(error("stability: {enabled: maybe}").find("selection.stability.enabled"),
             std::string::npos);
   EXPECT_NE(error("[1, 2]").find("expected a mapping"), std::string::npos);
+  EXPECT_NE(error("ranking: {expectation: median}")
+                .find("selection.ranking.expectation: expected same (as selection.expectation), sum, mean or discounted, got 'median'"),
+            std::string::npos)
+      << error("ranking: {expectation: median}");
 }
 
 TEST(SelectionConfig, ShippedTaskFiles) {
@@ -449,6 +519,7 @@ TEST(SelectionConfig, ShippedTaskFiles) {
     }
     const std::string task = t.task;
     if (task == "walker2d") expected.drop_top_fraction = 0.1333;  // the authors' 20 of 150 (docs/RESULTS.md)
+    if (task == "ant") expected.ranking.expectation = ExpectationKind::Mean;  // docs/RESULTS.md, Ant
     if (task == "hopper" || task == "walker2d" || task == "ant") {
       // the Hopper ablation's best (docs/irl.md), carried over to Walker2d and Ant (issue 12)
       expected.num_features = task == "hopper" ? 12 : t.k;

@@ -9,6 +9,7 @@
 /// `treward select` command and the benchmark. See docs/selection.md.
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -84,6 +85,15 @@ struct RankingOptions {
   /// Redundancy-aware ranking: skip a candidate whose trajectory-level feature expectation
   /// correlates with one already chosen by more than this in absolute value (1 = off).
   double max_correlation = 1.0;
+  /// The feature expectations the F-test ranks on (key `ranking.expectation`), when they
+  /// should differ from mu_e's (SelectionConfig::expectation). Empty (`same`, the default):
+  /// the same. ExpectationKind::Mean ranks on per-state averages, so a candidate's score does
+  /// not grow with a trajectory's length; with early termination in the demonstrations the
+  /// labels follow the length, and summed candidates that are positive on every state rank
+  /// first (docs/selection.md, "Ranking on per-state means"). Discounted uses
+  /// SelectionConfig::expectation's gamma. Only the ranking (X, every candidate's F and the
+  /// redundancy and stability rules) uses it; mu_e, the IRL's expectations, stay as they are.
+  std::optional<ExpectationKind> expectation;
 };
 
 /// Cross-validated stability ranking (authors' code; off by default).
@@ -146,6 +156,9 @@ struct SelectionConfig {
   /// @brief Read the `selection:` section of a task YAML file (defaults if the file has none).
   /// @throw std::invalid_argument "<path>: ..." for a parse error or a bad value.
   static SelectionConfig fromTaskFile(const std::string& path);
+  /// The expectation options of the ranking: ranking.expectation's kind if set (with
+  /// expectation's gamma), else @c expectation.
+  ExpectationOptions rankingExpectation() const;
   /// YAML text of the `selection:` mapping with every key (fromYaml() reads it back).
   std::string toYaml() const;
   /// @brief Check ranges (k >= 1, degree >= 1, percentile in (0, 100], folds >= 2, a
@@ -176,8 +189,9 @@ struct SelectionResult {
   /// Candidate index of each term, in term order; -1 for a manual term that is not a
   /// candidate (degree above max_degree)
   std::vector<int> selected;
-  /// Feature expectations of the ranked rows (rows x candidates): kept experts first (input
-  /// order), then the non-expert trajectories used
+  /// Feature expectations of the ranked rows (rows x candidates), with
+  /// SelectionConfig::rankingExpectation(): kept experts first (input order), then the
+  /// non-expert trajectories used
   Eigen::MatrixXd X;
   Eigen::VectorXd Y;                         ///< label of each row of X
   std::vector<bool> row_is_expert;           ///< per row of X
