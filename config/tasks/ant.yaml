@@ -56,8 +56,9 @@ selection:
     seed: 42
     threshold: 0.6           # authors' code for Ant-v4: 0.6
   drop_top_outliers: 0       # drop the N highest-log-prob expert trajectories; authors' code: yes (20),
-                             # off here: on the Ant bag it moves torso_vx from rank 105 to 42, still
-                             # outside k = 20 (docs/RESULTS.md, Ant); IRL with it not run
+                             # off here: on the Ant bag (ranked on sums) it moves torso_vx from rank
+                             # 104 to 42, still outside k = 20 (docs/RESULTS.md, Ant); IRL with it
+                             # not run
   seed: 0                    # noise labels, initial weights, KDE subsampling
   init_weights: informed     # informed: one feature-matching step from the non-expert states;
                              # uniform: Unif[-1, 1] (paper and code); or a list of num_features numbers
