@@ -194,6 +194,7 @@ void SelectionConfig::validate() const {
   if (num_features < 1)
     bad("num_features", "(k) must be >= 1, got " + std::to_string(num_features));
   validateExpectationOptions(expectation);
+  validateExpectationOptions(rankingExpectation());  // ranking.expectation: discounted uses gamma
   if (kde.bandwidth < 0.0 || !std::isfinite(kde.bandwidth))
     bad("kde.bandwidth", "must be a rule or a finite number > 0");
   if (!(noise_percentile > 0.0 && noise_percentile <= 100.0))

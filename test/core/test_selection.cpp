@@ -450,6 +450,10 @@ threads: 1
   EXPECT_EQ(ranked.expectation.kind, ExpectationKind::Sum);
   EXPECT_EQ(SelectionConfig::fromYaml(YAML::Load(ranked.toYaml())).toYaml(), ranked.toYaml());
   EXPECT_FALSE(SelectionConfig::fromYaml(YAML::Load("ranking: {expectation: same}")).ranking.expectation);
+  // a discounted ranking checks the (otherwise unused) gamma
+  EXPECT_NO_THROW(SelectionConfig::fromYaml(YAML::Load("gamma: 1.5")));
+  EXPECT_THROW(SelectionConfig::fromYaml(YAML::Load("gamma: 1.5\nranking: {expectation: discounted}")),
+               std::invalid_argument);
   const SelectionConfig numeric = SelectionConfig::fromYaml(YAML::Load("kde: {bandwidth: 0.25}"));
   EXPECT_EQ(numeric.kde.bandwidth, 0.25);
   EXPECT_EQ(SelectionConfig::fromYaml(YAML::Load(numeric.toYaml())).kde.bandwidth, 0.25);
