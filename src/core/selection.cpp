@@ -289,10 +289,12 @@ SelectionConfig SelectionConfig::fromYaml(const YAML::Node& node) {
         const std::string e = lower(readString(r["expectation"], key));
         if (e == "same") {
           c.ranking.expectation.reset();
-        } else if (e == "sum" || e == "mean" || e == "discounted") {
-          c.ranking.expectation = parseExpectationKind(e);
         } else {
-          yamlError(key, "expected same (as selection.expectation), sum, mean or discounted, got '" + e + "'");
+          try {
+            c.ranking.expectation = parseExpectationKind(e);  // the kinds' one list of names
+          } catch (const std::invalid_argument&) {
+            yamlError(key, "expected same (as selection.expectation), sum, mean or discounted, got '" + e + "'");
+          }
         }
       }
     }
@@ -859,12 +861,12 @@ void candidateExpectations(const Normalizer& normalizer, const std::vector<State
                            const SelectionConfig& cfg, Eigen::Index d, SelectionResult& res,
                            const Say& say) {
   const auto t0 = Clock::now();
+  const ExpectationOptions ranked = cfg.rankingExpectation();
   {
     const FeatureEvaluator all_features(res.candidates, static_cast<int>(d));
-    res.X = featureExpectations(all_features, normalizer, row_trajs, cfg.rankingExpectation(),
-                                cfg.threads);
+    res.X = featureExpectations(all_features, normalizer, row_trajs, ranked, cfg.threads);
   }
-  const std::string kind = toString(cfg.rankingExpectation().kind);
+  const std::string kind = toString(ranked.kind);
   say("feature expectations (" +
       (cfg.ranking.expectation ? kind + " for the ranking, mu_e " + toString(cfg.expectation.kind) : kind) +
       ") of " + std::to_string(row_trajs.size()) + " trajectories x " +
