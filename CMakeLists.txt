@@ -41,7 +41,7 @@ add_message_files(DIRECTORY msg FILES
   Monomial.msg RewardModel.msg RewardStamped.msg State.msg Trajectory.msg FeatureSelection.msg
   EpisodeReturn.msg IrlProgress.msg)
 add_service_files(DIRECTORY srv FILES
-  SelectFeatures.srv AmendWeights.srv GetRewardModel.srv SaveRewardModel.srv)
+  SelectFeatures.srv AmendWeights.srv GetRewardModel.srv SaveRewardModel.srv AbortRun.srv)
 generate_messages(DEPENDENCIES std_msgs)
 
 # yaml-cpp, MuJoCo, Threads and the TREWARD_ARCH_FLAGS reach users of treward through
@@ -148,6 +148,15 @@ if(CATKIN_ENABLE_TESTING)
   # test_core compiles the header of `treward export --format cpp` with the build's compiler.
   if(TARGET test_core)
     target_compile_definitions(test_core PRIVATE TREWARD_CXX_COMPILER="${CMAKE_CXX_COMPILER}")
+  endif()
+  # test_tools: the `treward` command run as a subprocess (its options as a user types them).
+  file(GLOB TOOLS_TEST_SRC CONFIGURE_DEPENDS test/tools/*.cpp)
+  if(TOOLS_TEST_SRC AND TARGET treward_tool)
+    catkin_add_gtest(test_tools ${TOOLS_TEST_SRC} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/test)
+    target_link_libraries(test_tools gtest_main)
+    target_compile_definitions(test_tools PRIVATE TREWARD_TEST_DIR="${PROJECT_SOURCE_DIR}/test"
+      TREWARD_CLI="$<TARGET_FILE:treward_tool>")
+    add_dependencies(test_tools treward_tool)
   endif()
   # rostest node tests: every test/ros/*.test; C++ test nodes are test/ros/<name>_node.cpp
   file(GLOB ROSTEST_NODE_SRC CONFIGURE_DEPENDS test/ros/*_node.cpp)

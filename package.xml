@@ -44,6 +44,9 @@
   <depend>tf2_msgs</depend>
 
   <!-- Python nodes and scripts (examples/reward_listener.py, scripts/*.py). -->
+  <!-- rviz: only for the visualisation of sim.launch and learn.launch rviz:=true; scripts/setup
+       does not install it (Qt and OpenGL, hundreds of MB on a headless machine): apt-get install rviz -->
+  <exec_depend>rviz</exec_depend>
   <exec_depend>rospy</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-yaml</exec_depend>

@@ -7,10 +7,15 @@
      iteration; reward_server serves /reward from it.
      When IRL is done, the launch keeps serving the final reward (amend it with rosservice
      call /reward_server/amend_weights, Ctrl-C to end); keep_serving:=false ends the launch
-     instead. A failed step (unreadable bag, failed selection, IRL error, no selection within
-     selection_timeout) ends the launch with the error on the console, and out/status.yaml
-     says failed (roslaunch itself always exits 0; scripts/demo turns status.yaml into its exit
-     code). -->
+     instead.
+     How it ended is in out/status.yaml (roslaunch itself always exits 0): irl_learner owns the
+     file. A failed step (unreadable bag or failed selection: demo_replayer reports it on
+     irl_learner/abort_run; feature_selector that cannot start, likewise; an IRL error; no
+     selection within selection_timeout) ends the launch with the error on the console and
+     state failed with the message; Ctrl-C at any stage gives state stopped. A run directory
+     that is refused (used without resume/overwrite, or a resume with another profile or
+     selection) is left byte-identical, status.yaml included: the refusal is the FATAL line on
+     the console. scripts/demo turns all of this into its exit status. -->
 <launch>
   <arg name="bag" doc="expert demonstration bag (required; a relative path is taken from the directory roslaunch was started in)"/>
   <arg name="task" default="half_cheetah" doc="half_cheetah | hopper | walker2d | ant"/>
@@ -32,6 +37,7 @@
   <node pkg="treward" type="feature_selector" name="feature_selector" output="screen" required="true">
     <param name="config" value="$(arg config)"/>
     <param name="task" value="$(arg task)"/>
+    <param name="abort_service" value="irl_learner/abort_run"/>  <!-- tells the learner if it cannot start -->
   </node>
   <node pkg="treward" type="demo_replayer" name="demo_replayer" output="screen" required="true">
     <param name="bag" value="$(arg bag)"/>
@@ -41,6 +47,7 @@
     <param name="topic" value="$(arg topic)"/>
     <param name="non_expert_topic" value="$(arg non_expert_topic)"/>
     <param name="task" value="$(arg task)"/>
+    <param name="abort_service" value="irl_learner/abort_run"/>  <!-- a failed step is recorded in out/status.yaml -->
   </node>
   <node pkg="treward" type="irl_learner" name="irl_learner" output="screen" required="true">
     <param name="task" value="$(arg task)"/>

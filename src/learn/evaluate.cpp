@@ -167,6 +167,30 @@ std::string fmt(double v, int prec = 1) {
 
 }  // namespace
 
+void EvaluationConfig::setProtocol(const std::string& name) {
+  if (name == "gymnasium") {
+    terminate_when_unhealthy = true;
+    stochastic_actions = false;
+    episodes = 10;
+    seeds = 3;
+  } else if (name == "paper") {
+    terminate_when_unhealthy = false;
+    stochastic_actions = true;
+    episodes = 5;
+    seeds = 1;
+  } else {
+    throw std::invalid_argument("evaluation protocol '" + name +
+                                "' is unknown: gymnasium (termination on, deterministic actions, 3 x 10 "
+                                "episodes) or paper (termination off, sampled actions, 5 episodes)");
+  }
+}
+
+std::string EvaluationConfig::protocol() const {
+  if (terminate_when_unhealthy && !stochastic_actions) return "gymnasium";
+  if (!terminate_when_unhealthy && stochastic_actions) return "paper";
+  return "custom";
+}
+
 void EvaluationConfig::validate() const {
   requirePositive(episodes, "episodes");
   requirePositive(seeds, "seeds");
@@ -360,6 +384,7 @@ std::string EvaluationResult::toYaml() const {
   y << YAML::Key << "reward_expression" << YAML::Value << reward_expression;
   y << YAML::Key << "reward_parameters" << YAML::Value << reward_parameters;
   y << YAML::Key << "config" << YAML::Value << YAML::BeginMap;
+  y << YAML::Key << "protocol" << YAML::Value << config.protocol();
   y << YAML::Key << "episodes" << YAML::Value << config.episodes;
   y << YAML::Key << "seeds" << YAML::Value << config.seeds;
   y << YAML::Key << "seed_base" << YAML::Value << config.seed_base;

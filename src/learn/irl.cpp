@@ -93,6 +93,9 @@ void applySac(const YAML::Node& n, TrainConfig& t, const std::string& where) {
     else if (k == "tau") t.sac.tau = v.as<double>();
     else if (k == "hidden") t.sac.hidden = v.as<std::vector<int>>();
     else if (k == "threads") t.sac.threads = v.as<int>();
+    else if (k == "action_penalty") t.action_penalty = v.as<double>();
+    else if (k == "target_entropy") t.sac.target_entropy = v.as<double>();
+    else if (k == "init_alpha") t.sac.init_alpha = v.as<double>();
     else return false;
     return true;
   });
@@ -233,6 +236,9 @@ std::vector<std::pair<std::string, std::string>> IrlConfig::settings() const {
   for (int h : train.sac.hidden) hidden += (hidden.empty() ? "" : " ") + std::to_string(h);
   put("sac.hidden", "[" + hidden + "]");
   put("sac.threads", train.sac.threads);
+  put("sac.action_penalty", train.action_penalty);
+  put("sac.target_entropy", train.sac.target_entropy);
+  put("sac.init_alpha", train.sac.init_alpha);
   return out;
 }
 
@@ -274,6 +280,12 @@ IrlConfig IrlConfig::fromYaml(const YAML::Node& profile, const std::string& task
   if (c.train.absorbing_termination && !c.train.terminate_when_unhealthy)
     throw std::invalid_argument("sac.absorbing_termination needs sac.terminate_when_unhealthy: true (without "
                                 "termination there is no terminal state)");
+  if (!(c.train.action_penalty >= 0) || !std::isfinite(c.train.action_penalty))
+    throw std::invalid_argument("sac.action_penalty must be >= 0 (0 = off, the pure learned reward)");
+  if (!(c.train.sac.init_alpha > 0) || !std::isfinite(c.train.sac.init_alpha))
+    throw std::invalid_argument("sac.init_alpha must be > 0");
+  if (std::isinf(c.train.sac.target_entropy))
+    throw std::invalid_argument("sac.target_entropy must be finite (omit it for -act_dim)");
   core::validateExpectationOptions(c.expectation);
   c.train.seed = c.seed;
   return c;
@@ -311,6 +323,14 @@ IrlLearner::IrlLearner(IrlConfig cfg, IrlInputs inputs, std::string run_dir)
   std::istringstream ym(core::rewardModelToYaml(in_.initial));
   for (std::string line; std::getline(ym, line);) os << "  " << line << "\n";
   core::writeFileAtomic(run_dir_ + "/inputs.yaml", os.str());
+  // settings.yaml: every setting of this run (IrlConfig::settings(), the IRL seed among them),
+  // so a results table can be built from run directories alone (scripts/runs_table.py).
+  YAML::Emitter y;
+  y << YAML::Comment("treward IRL run settings (IrlConfig::settings(): profile keys as the run used them)");
+  y << YAML::BeginMap;
+  for (const auto& [key, value] : cfg_.settings()) y << YAML::Key << key << YAML::Value << value;
+  y << YAML::EndMap;
+  core::writeFileAtomic(run_dir_ + "/settings.yaml", std::string(y.c_str()) + "\n");
 }
 
 IrlLearner::~IrlLearner() = default;
@@ -491,43 +511,82 @@ void IrlLearner::writeCheckpoint() {
   }
 }
 
-int IrlLearner::resume() {
-  const std::string dir = run_dir_ + "/checkpoint";
-  const std::string state = dir + "/state.yaml";
+namespace {
+
+// The checkpoint's state.yaml, or an empty node when there is none (nothing to resume).
+YAML::Node readCheckpointState(const std::string& state) {
   std::string text;
   try {
     text = core::readFile(state);
   } catch (const std::runtime_error&) {
-    return 0;  // nothing to resume
+    return YAML::Node();
   }
   try {
-    const YAML::Node n = YAML::Load(text);
+    return YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw std::runtime_error(state + ": unreadable checkpoint: " + e.what());
+  }
+}
+
+}  // namespace
+
+int checkResume(const std::string& run_dir, const IrlConfig& cfg, const IrlInputs* inputs) {
+  const std::string state = run_dir + "/checkpoint/state.yaml";
+  const YAML::Node n = readCheckpointState(state);
+  if (n.IsNull()) return 0;
+  try {
     const int done = n["completed_iterations"].as<int>();
-    const Eigen::VectorXd mu_e = yamlVec(n["mu_e"], state + ": mu_e");
-    if (mu_e.size() != in_.mu_e.size() || (mu_e - in_.mu_e).cwiseAbs().maxCoeff() > 1e-9 * (1 + in_.mu_e.cwiseAbs().maxCoeff()))
-      throw std::runtime_error(state + ": belongs to another selection (mu_e differs); use a new run directory");
-    // Checkpoints record the selection's terms and the configuration (older ones do not).
-    if (n["terms"]) {
-      const auto terms = n["terms"].as<std::vector<std::string>>();
-      for (int k = 0; k < std::max<int>(static_cast<int>(terms.size()), in_.initial.numTerms()); ++k) {
-        const std::string was = k < static_cast<int>(terms.size()) ? terms[k] : "(none)";
-        const std::string now = k < in_.initial.numTerms() ? in_.initial.termExpr(k) : "(none)";
-        if (was != now)
-          throw std::runtime_error(state + ": belongs to another selection: term " + std::to_string(k + 1) +
-                                   " is '" + was + "' in the checkpoint but '" + now + "' now");
-      }
-    }
     if (n["config"]) {
-      for (const auto& [key, value] : cfg_.settings()) {
+      // A key an older checkpoint did not record was then at its default value.
+      const auto defaults = IrlConfig{}.settings();
+      for (const auto& [key, value] : cfg.settings()) {
         if (IrlConfig::mayChangeOnResume(key)) continue;
         const YAML::Node was = n["config"][key];
-        const std::string was_s = was ? was.as<std::string>() : "(not recorded)";
+        std::string was_s = "(not recorded)";
+        if (was) {
+          was_s = was.as<std::string>();
+        } else {
+          for (const auto& [dk, dv] : defaults)
+            if (dk == key) was_s = dv;
+        }
         if (was_s != value)
           throw std::runtime_error(state + ": the checkpoint was made with " + key + " = " + was_s +
                                    " but this run has " + key + " = " + value +
                                    "; resume with the profile of the original run, or start a new run");
       }
     }
+    if (inputs) {
+      const Eigen::VectorXd mu_e = yamlVec(n["mu_e"], state + ": mu_e");
+      if (mu_e.size() != inputs->mu_e.size() ||
+          (mu_e - inputs->mu_e).cwiseAbs().maxCoeff() > 1e-9 * (1 + inputs->mu_e.cwiseAbs().maxCoeff()))
+        throw std::runtime_error(state + ": belongs to another selection (mu_e differs); use a new run directory");
+      // Checkpoints record the selection's terms (older ones do not).
+      if (n["terms"]) {
+        const auto terms = n["terms"].as<std::vector<std::string>>();
+        const int now_terms = inputs->initial.numTerms();
+        for (int k = 0; k < std::max<int>(static_cast<int>(terms.size()), now_terms); ++k) {
+          const std::string was = k < static_cast<int>(terms.size()) ? terms[k] : "(none)";
+          const std::string now = k < now_terms ? inputs->initial.termExpr(k) : "(none)";
+          if (was != now)
+            throw std::runtime_error(state + ": belongs to another selection: term " + std::to_string(k + 1) +
+                                     " is '" + was + "' in the checkpoint but '" + now + "' now");
+        }
+      }
+    }
+    return done;
+  } catch (const YAML::Exception& e) {
+    throw std::runtime_error(state + ": unreadable checkpoint: " + e.what());
+  }
+}
+
+int IrlLearner::resume() {
+  const std::string dir = run_dir_ + "/checkpoint";
+  const std::string state = dir + "/state.yaml";
+  checkResume(run_dir_, cfg_, &in_);  // throws for another configuration or selection
+  const YAML::Node n = readCheckpointState(state);
+  if (n.IsNull()) return 0;  // nothing to resume
+  try {
+    const int done = n["completed_iterations"].as<int>();
     const Eigen::VectorXd theta = yamlVec(n["theta"], state + ": theta");
     model_.setWeights(theta);
     model_.setRevision(static_cast<uint32_t>(done));

@@ -18,7 +18,7 @@ namespace {
 
 bool isRunOutput(const std::string& name) {
   static const std::vector<std::string> fixed = {
-      "reward.yaml", "metrics.csv", "feature_expectations.csv", "policy.bin", "inputs.yaml",
+      "reward.yaml", "metrics.csv", "feature_expectations.csv", "policy.bin", "inputs.yaml", "settings.yaml",
       "selection.yaml", "status.yaml", "checkpoint", "evaluation.yaml"};
   static const std::regex iter(R"(reward_iter_[0-9]+\.yaml)");
   return std::find(fixed.begin(), fixed.end(), name) != fixed.end() || std::regex_match(name, iter);
@@ -90,7 +90,8 @@ void writeRunStatus(const std::string& dir, const RunStatus& s) {
   const std::string text = "# treward IRL run status (irl_learner)\nstate: " + s.state +
                            "\nmessage: " + yamlQuote(s.message) +
                            "\ncompleted_iterations: " + std::to_string(s.completed_iterations) +
-                           "\niterations: " + std::to_string(s.iterations) + "\nupdated: " + when + "\n";
+                           "\niterations: " + std::to_string(s.iterations) +
+                           (s.run_id.empty() ? "" : "\nrun_id: " + yamlQuote(s.run_id)) + "\nupdated: " + when + "\n";
   core::writeFileAtomic(dir + "/status.yaml", text);
 }
 
@@ -103,6 +104,7 @@ RunStatus readRunStatus(const std::string& dir) {
     s.message = n["message"] ? n["message"].as<std::string>() : "";
     s.completed_iterations = n["completed_iterations"] ? n["completed_iterations"].as<int>() : 0;
     s.iterations = n["iterations"] ? n["iterations"].as<int>() : 0;
+    s.run_id = n["run_id"] ? n["run_id"].as<std::string>() : "";
     return s;
   } catch (const YAML::Exception& e) {
     throw std::runtime_error(path + ": malformed run status: " + e.what());

@@ -37,7 +37,12 @@ SacTrainer::SacTrainer(const TrainConfig& cfg, std::shared_ptr<const core::Rewar
   sac_ = std::make_unique<rl::Sac>(cfg_.sac);
   const int feat = reward_ ? reward_->numTerms() : 0;
   buffer_ = std::make_unique<rl::ReplayBuffer>(cfg_.buffer_capacity, env_->obsDim(), env_->actDim(), feat);
-  if (reward_) buffer_->setRewardWeights(reward_->weights());
+  if (!(cfg_.action_penalty >= 0) || !std::isfinite(cfg_.action_penalty))
+    throw std::invalid_argument("action_penalty must be finite and >= 0");
+  if (reward_) {
+    buffer_->setRewardWeights(reward_->weights());
+    buffer_->setActionPenalty(cfg_.action_penalty);
+  }
   obs_.resize(cfg_.num_envs, env_->obsDim());
   actions_.resize(cfg_.num_envs, env_->actDim());
   ep_gt_.assign(cfg_.num_envs, 0.0);
@@ -170,6 +175,7 @@ void SacTrainer::train(long env_steps, const std::function<void(const TrainProgr
         if (inf.terminated && cfg_.absorbing_termination)  // relabelled as theta . phi / (1 - gamma)
           for (double& v : phi) v *= absorbing_scale;
         r = reward_->weights().dot(Eigen::Map<const Eigen::VectorXd>(phi.data(), feat));
+        if (cfg_.action_penalty > 0) r -= cfg_.action_penalty * actions_.row(i).squaredNorm();
       } else {
         r = inf.reward;
       }
@@ -230,7 +236,10 @@ void SacTrainer::loadCheckpoint(const std::string& path, bool with_buffer) {
   is >> rng_;
   if (!is) throw std::runtime_error(path + ": truncated trainer checkpoint");
   sac_->loadCheckpoint(path + ".sac", with_buffer ? buffer_.get() : nullptr);
-  if (reward_) buffer_->setRewardWeights(reward_->weights());
+  if (reward_) {
+    buffer_->setRewardWeights(reward_->weights());
+    buffer_->setActionPenalty(cfg_.action_penalty);
+  }
   for (int i = 0; i < cfg_.num_envs; ++i) resetEnv(i);
 }
 

@@ -5,6 +5,7 @@
 
 #include "treward/ros/feature_selector_node.h"
 #include "treward/ros/paths.h"
+#include "treward/ros/run_abort.h"
 
 int main(int argc, char** argv) {
   std::setvbuf(stdout, nullptr, _IOLBF, 0);  // progress lines reach roslaunch promptly
@@ -19,6 +20,7 @@ int main(int argc, char** argv) {
     node.cancel();  // before the spinner joins its threads: one may be waiting for a selection
   } catch (const std::exception& e) {
     ROS_FATAL("feature_selector: %s", e.what());
+    treward::rosutil::reportRunFailure(nh, pnh, "feature_selector", e.what());
     return 1;
   }
   return 0;

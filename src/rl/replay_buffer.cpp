@@ -1,6 +1,7 @@
 #include "treward/rl/replay_buffer.h"
 
 #include <algorithm>
+#include <cmath>
 #include <istream>
 #include <ostream>
 #include <stdexcept>
@@ -64,6 +65,12 @@ void ReplayBuffer::setRewardWeights(const Eigen::VectorXd& theta, double bias) {
   relabel_ = true;
 }
 
+void ReplayBuffer::setActionPenalty(double c) {
+  if (!(c >= 0) || !std::isfinite(c))
+    throw std::invalid_argument("ReplayBuffer::setActionPenalty: must be finite and >= 0, got " + std::to_string(c));
+  action_penalty_ = c;
+}
+
 void ReplayBuffer::clearRewardWeights() {
   relabel_ = false;
   theta_.resize(0);
@@ -85,6 +92,12 @@ float ReplayBuffer::rewardAt(std::size_t i) const {
   const float* phi = &phi_[i * feature_dim_];
   double r = bias_;
   for (int j = 0; j < feature_dim_; ++j) r += theta_[j] * static_cast<double>(phi[j]);
+  if (action_penalty_ > 0) {
+    const float* a = &act_[i * act_dim_];
+    double a2 = 0;
+    for (int j = 0; j < act_dim_; ++j) a2 += static_cast<double>(a[j]) * a[j];
+    r -= action_penalty_ * a2;
+  }
   return static_cast<float>(r);
 }
 

@@ -49,6 +49,7 @@ DemoReplayerNode::Params DemoReplayerNode::loadParams(ros::NodeHandle& pnh) {
   p.service = r.getString("service", "select_features", /*required=*/true);
   p.wait_timeout = r.getDouble("wait_timeout", 0.0, 0.0);  // 0 = for ever
   p.keep_alive = r.getBool("keep_alive", false);
+  r.getString("abort_service", "");  // used by rosutil::reportRunFailure() in main()
   r.warnUnread();
   return p;
 }
@@ -85,7 +86,14 @@ treward::SelectFeatures::Request DemoReplayerNode::makeRequest() {
   return req;
 }
 
+std::string DemoReplayerNode::failure() const {
+  if (response_.success || response_.message.empty()) return "";
+  return failed_call_ ? "selection failed (" + nh_.resolveName(params_.service) + "): " + response_.message
+                      : response_.message;
+}
+
 bool DemoReplayerNode::run() {
+  failed_call_ = false;
   treward::SelectFeatures srv;
   srv.request = makeRequest();
   response_ = treward::SelectFeatures::Response();
@@ -112,6 +120,7 @@ bool DemoReplayerNode::run() {
   }
   response_ = srv.response;
   if (!response_.success) {
+    failed_call_ = true;
     ROS_ERROR("demo_replayer: selection failed: %s", response_.message.c_str());
     return false;
   }

@@ -20,6 +20,7 @@ FeatureSelectorNode::Params FeatureSelectorNode::loadParams(ros::NodeHandle& pnh
   p.threads = r.getInt("threads", -1, -1);  // -1 = the config's, 0 = all cores
   p.spinner_threads = r.getInt("spinner_threads", 4, 2);  // one waits for the worker
   p.max_candidates = r.getInt("max_candidates", 200000, 1);
+  r.getString("abort_service", "");  // used by rosutil::reportRunFailure() in main()
   r.warnUnread();
   const std::string ns = pnh.getNamespace();
   try {

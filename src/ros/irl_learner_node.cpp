@@ -1,5 +1,9 @@
 #include "treward/ros/irl_learner_node.h"
 
+#include <unistd.h>
+
+#include <ctime>
+
 #include <yaml-cpp/yaml.h>
 #include <treward/IrlProgress.h>
 #include <treward/RewardModel.h>
@@ -12,6 +16,22 @@
 #include "treward/ros/selection_pipeline.h"
 
 namespace treward {
+namespace {
+
+// "<node>@<host>:<pid>:<UTC start time>": differs between two learner processes, so a
+// reward_server can tell a new learner run from an old model of the same run (RewardModel.run_id).
+std::string makeRunId() {
+  char host[256] = "";
+  gethostname(host, sizeof host - 1);
+  char when[32] = "";
+  const std::time_t now = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&now, &tm);
+  std::strftime(when, sizeof when, "%Y%m%dT%H%M%SZ", &tm);
+  return ros::this_node::getName() + "@" + host + ":" + std::to_string(getpid()) + ":" + when;
+}
+
+}  // namespace
 
 IrlLearnerNode::Params IrlLearnerNode::loadParams(ros::NodeHandle& pnh) {
   rosparam::ParamReader r(pnh, "irl_learner");
@@ -31,7 +51,8 @@ IrlLearnerNode::Params IrlLearnerNode::loadParams(ros::NodeHandle& pnh) {
   return p;
 }
 
-IrlLearnerNode::IrlLearnerNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) : params_(loadParams(pnh)) {
+IrlLearnerNode::IrlLearnerNode(ros::NodeHandle& nh, ros::NodeHandle& pnh)
+    : params_(loadParams(pnh)), run_id_(makeRunId()) {
   YAML::Node profile;
   try {
     profile = YAML::LoadFile(params_.profile);
@@ -43,16 +64,28 @@ IrlLearnerNode::IrlLearnerNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) : para
   } catch (const std::invalid_argument& e) {
     throw std::runtime_error(params_.profile + ": " + e.what());
   }
-  learn::prepareRunDir(params_.out,
-                       params_.resume      ? learn::RunDirPolicy::Resume
-                       : params_.overwrite ? learn::RunDirPolicy::Overwrite
-                                           : learn::RunDirPolicy::Fresh,
-                       "resume:=true", "overwrite:=true");
-  writeStatus("running", "waiting for the feature selection", 0);
+  // The checks that can refuse the run directory come before anything is written into it.
+  if (params_.resume) {
+    // The settings now; the selection when it arrives (start()). Until then nothing is written.
+    const int done = learn::checkResume(params_.out, cfg_, nullptr);
+    ROS_INFO("irl_learner: resume: %s holds %d of %d iterations; the run continues once its "
+             "selection arrives and matches the checkpoint",
+             params_.out.c_str(), done, cfg_.iterations);
+  } else {
+    learn::prepareRunDir(params_.out, params_.overwrite ? learn::RunDirPolicy::Overwrite : learn::RunDirPolicy::Fresh,
+                         "resume:=true", "overwrite:=true");
+    accepted_ = true;
+    writeStatus("running", "waiting for the feature selection", 0);
+  }
   model_pub_ = nh.advertise<treward::RewardModel>("reward_model", 1, /*latch=*/true);
   progress_pub_ = nh.advertise<treward::IrlProgress>("irl_progress", 10, /*latch=*/true);
+  abort_srv_ = pnh.advertiseService("abort_run", &IrlLearnerNode::onAbort, this);
   if (!params_.selection_file.empty()) {
-    start(core::loadSelectionYaml(params_.selection_file));
+    try {
+      start(core::loadSelectionYaml(params_.selection_file));
+    } catch (const std::exception& e) {
+      fail("selection_file " + params_.selection_file + ": " + e.what());
+    }
   } else {
     selection_sub_ = nh.subscribe("feature_selection", 1, &IrlLearnerNode::onSelection, this);
     wait_start_ = ros::WallTime::now();
@@ -64,6 +97,40 @@ IrlLearnerNode::IrlLearnerNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) : para
                  ? (", for at most " + std::to_string(static_cast<int>(params_.selection_timeout)) + " s").c_str()
                  : "");
   }
+}
+
+treward::RewardModel IrlLearnerNode::modelMsg(const core::RewardModel& m) const {
+  treward::RewardModel msg = msgconv::toMsg(m);
+  msg.run_id = run_id_;
+  return msg;
+}
+
+bool IrlLearnerNode::onAbort(treward::AbortRun::Request& req, treward::AbortRun::Response& res) {
+  const std::string reason = (req.source.empty() ? std::string("abort_run") : req.source) + ": " +
+                             (req.reason.empty() ? std::string("(no reason given)") : req.reason);
+  res.accepted = false;
+  if (finished_) {
+    res.message = "the run is done (" + params_.out + "/reward.yaml); nothing to abort";
+  } else if (failed_) {
+    res.message = "the run has failed already";
+  } else if (!started_) {
+    const bool recorded = accepted_;
+    fail(reason);
+    res.accepted = recorded;
+    res.message = recorded ? "the run is marked failed in " + params_.out + "/status.yaml; irl_learner ends"
+                           : "the resumed run had not started (its selection had not arrived): " + params_.out +
+                                 " is left as it was; irl_learner ends";
+  } else {
+    {
+      std::lock_guard<std::mutex> l(abort_mu_);
+      abort_reason_ = reason;
+    }
+    stop_ = true;  // the iteration in progress ends within milliseconds; endEarly() records it
+    res.accepted = true;
+    res.message = "stopping the IRL run; " + params_.out + "/status.yaml will say failed";
+  }
+  ROS_WARN("irl_learner: abort_run from '%s': %s", req.source.c_str(), res.message.c_str());
+  return true;
 }
 
 void IrlLearnerNode::onWaitTimer(const ros::WallTimerEvent&) {
@@ -87,7 +154,7 @@ void IrlLearnerNode::onWaitTimer(const ros::WallTimerEvent&) {
 
 void IrlLearnerNode::writeStatus(const std::string& state, const std::string& message, int done) {
   try {
-    learn::writeRunStatus(params_.out, {state, message, done, cfg_.iterations});
+    learn::writeRunStatus(params_.out, {state, message, done, cfg_.iterations, run_id_});
   } catch (const std::exception& e) {
     ROS_WARN("irl_learner: %s", e.what());
   }
@@ -96,13 +163,39 @@ void IrlLearnerNode::writeStatus(const std::string& state, const std::string& me
 void IrlLearnerNode::fail(const std::string& what) {
   failed_ = true;
   ROS_ERROR("irl_learner: %s", what.c_str());
-  writeStatus("failed", what, completed_);
+  if (accepted_)
+    writeStatus("failed", what, completed_);
+  else
+    ROS_ERROR("irl_learner: the run was not started: nothing in %s was changed", params_.out.c_str());
   ros::requestShutdown();
+}
+
+void IrlLearnerNode::endEarly(const std::string& message) {
+  std::string reason;
+  {
+    std::lock_guard<std::mutex> l(abort_mu_);
+    reason = abort_reason_;
+  }
+  if (!reason.empty()) {
+    fail(reason + " (IRL stopped after iteration " + std::to_string(completed_) +
+         "; resume:=true continues from the last checkpoint)");
+    return;
+  }
+  ROS_INFO("irl_learner: %s", message.c_str());
+  writeStatus("stopped", message, completed_);
 }
 
 IrlLearnerNode::~IrlLearnerNode() {
   stop_ = true;
   if (worker_.joinable()) worker_.join();
+  // Shut down (Ctrl-C, or the launch ended) before the selection arrived: the worker never ran,
+  // so the run's status is written here.
+  if (accepted_ && !started_ && !failed_) {
+    const std::string msg = "stopped before the feature selection arrived (Ctrl-C, or the launch ended); "
+                            "nothing was learned";
+    ROS_INFO("irl_learner: %s", msg.c_str());
+    writeStatus("stopped", msg, 0);
+  }
 }
 
 void IrlLearnerNode::onSelection(const treward::FeatureSelection::ConstPtr& msg) {
@@ -123,6 +216,14 @@ void IrlLearnerNode::start(core::SelectionRecord sel) {
     throw std::runtime_error("the selection's mu_e was computed with expectation '" +
                              core::toString(sel.expectation.kind) + "' but the profile says '" +
                              core::toString(cfg_.expectation.kind) + "'");
+  if (!accepted_) {
+    // resume: the selection must be the checkpoint's before anything in the run directory changes
+    const learn::IrlInputs probe{sel.model, sel.mu_e, sel.expert_mean_length, {}, sel.feature_scale};
+    completed_ = learn::checkResume(params_.out, cfg_, &probe);
+    learn::prepareRunDir(params_.out, learn::RunDirPolicy::Resume, "resume:=true", "overwrite:=true");
+    accepted_ = true;
+    writeStatus("running", "resuming", completed_);
+  }
   started_ = true;
   worker_ = std::thread([this, s = std::move(sel)]() mutable { run(std::move(s)); });
 }
@@ -153,13 +254,13 @@ void IrlLearnerNode::run(core::SelectionRecord sel) {
                params_.out.c_str());
     }
     // Publish the current model (the initial one, or the resumed one) right away.
-    model_pub_.publish(msgconv::toMsg(learner.model()));
+    model_pub_.publish(modelMsg(learner.model()));
     completed_ = learner.completedIterations();
     writeStatus("running", "learning", learner.completedIterations());
     while (!learner.finished() && !stop_ && ros::ok()) {
       const learn::IterationRecord r =
           learner.runIteration([](const std::string& line) { ROS_INFO("irl_learner: %s", line.c_str()); });
-      model_pub_.publish(msgconv::toMsg(learner.model()));
+      model_pub_.publish(modelMsg(learner.model()));
       treward::IrlProgress p;
       p.header.stamp = ros::Time::now();
       p.iteration = r.iteration;
@@ -182,6 +283,7 @@ void IrlLearnerNode::run(core::SelectionRecord sel) {
     }
     if (learner.finished()) {
       const std::string result = params_.out + "/reward.yaml";
+      finished_ = true;
       writeStatus("done", result, learner.completedIterations());
       ROS_INFO("irl_learner: done: %s (%d terms): R = %s", result.c_str(), learner.model().numTerms(),
                learner.model().expression(3).c_str());
@@ -191,15 +293,12 @@ void IrlLearnerNode::run(core::SelectionRecord sel) {
       else
         ros::requestShutdown();
     } else {
-      writeStatus("stopped", "stopped after iteration " + std::to_string(learner.completedIterations()) +
-                                 "; resume:=true continues it",
-                  learner.completedIterations());
+      endEarly("stopped after iteration " + std::to_string(learner.completedIterations()) +
+               "; resume:=true continues it");
     }
   } catch (const learn::TrainingStopped&) {
-    const std::string msg = "stopped during an iteration; its partial work is dropped, the last checkpoint is "
-                            "complete: resume:=true continues from it";
-    ROS_INFO("irl_learner: %s", msg.c_str());
-    writeStatus("stopped", msg, completed_);
+    endEarly("stopped during an iteration; its partial work is dropped, the last checkpoint is "
+             "complete: resume:=true continues from it");
   } catch (const std::exception& e) {
     fail(std::string("IRL failed: ") + e.what());
   }

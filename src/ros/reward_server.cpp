@@ -19,6 +19,7 @@ RewardServer::Params RewardServer::loadParams(ros::NodeHandle& pnh) {
   p.queue_size = r.getInt("queue_size", 2000, 1);
   p.save_directory = r.getPath("save_directory");
   if (p.save_directory.empty()) p.save_directory = rospath::defaultSaveDirectory();
+  p.max_clock_skew = r.getDouble("max_clock_skew", 10.0, 0.0);
   r.warnUnread();
   return p;
 }
@@ -54,9 +55,15 @@ void RewardServer::serve(core::RewardModel model, const std::string& why) {
   model.setRevision(served_revision_);
   model_ = std::move(model);
   term_values_.assign(model_->numTerms(), 0.0);
-  model_pub_.publish(msgconv::toMsg(*model_));
+  model_pub_.publish(servedMsg());
   ROS_INFO("reward_server: revision %u (%s): R = %s", served_revision_, why.c_str(),
            model_->expression(3).c_str());
+}
+
+treward::RewardModel RewardServer::servedMsg() const {
+  treward::RewardModel m = msgconv::toMsg(*model_);
+  m.run_id = last_topic_run_id_;
+  return m;
 }
 
 void RewardServer::onState(const treward::State::ConstPtr& msg) {
@@ -105,25 +112,41 @@ std::string bounded(const std::string& s, std::size_t max = 2000) {
 }  // namespace
 
 void RewardServer::onModel(const treward::RewardModel::ConstPtr& msg) {
-  // The topic is the trust boundary: the newest valid model on it wins, newest by header stamp
-  // (zero = time of receipt); revision is informational (a restarted learner counts from 0).
+  // The topic is the trust boundary: the newest valid model on it wins (reward_server.h, Model
+  // updates): a new run_id is a new learner run; within a run, newest by header stamp (zero,
+  // or too far in the future, = time of receipt); revision is informational.
+  const ros::Time now = ros::Time::now();
   const bool unstamped = msg->header.stamp.isZero();
-  const ros::Time stamp = unstamped ? ros::Time::now() : msg->header.stamp;
+  ros::Time stamp = unstamped ? now : msg->header.stamp;
+  std::string stamp_note = unstamped ? " (unstamped: time of receipt)" : "";
+  if (!unstamped && stamp > now + ros::Duration(params_.max_clock_skew)) {
+    ROS_WARN("reward_server: RewardModel (revision %u, run_id '%s') on %s is stamped %s, %.1f s ahead "
+             "of this clock (%s), more than ~max_clock_skew = %.1f s: taking the time of receipt "
+             "as its stamp. Check the publisher's clock (chrony / ntp).",
+             msg->revision, bounded(msg->run_id, 200).c_str(), model_sub_.getTopic().c_str(),
+             stampText(stamp).c_str(), (stamp - now).toSec(), stampText(now).c_str(),
+             params_.max_clock_skew);
+    stamp = now;
+    stamp_note = " (" + stampText(msg->header.stamp) + " lay in the future: time of receipt)";
+  }
+  const bool new_run = !msg->run_id.empty() && msg->run_id != last_topic_run_id_;
   // Equal stamps are a re-delivery (a latched model after a reconnect): ignoring it keeps an
   // amendment made since.
-  if (last_topic_stamp_ && stamp <= *last_topic_stamp_) {
+  if (!new_run && last_topic_stamp_ && stamp <= *last_topic_stamp_) {
     ROS_INFO("reward_server: ignoring RewardModel (revision %u) on %s: its stamp %s is not newer "
-             "than the last accepted one, %s",
+             "than the last accepted one, %s, of the same run_id '%s'",
              msg->revision, model_sub_.getTopic().c_str(), stampText(stamp).c_str(),
-             stampText(*last_topic_stamp_).c_str());
+             stampText(*last_topic_stamp_).c_str(), bounded(msg->run_id, 200).c_str());
     return;
   }
   try {
     core::RewardModel m = msgconv::fromMsg(*msg);
     last_topic_stamp_ = stamp;
+    last_topic_run_id_ = msg->run_id;
     serve(std::move(m), "RewardModel (revision " + std::to_string(msg->revision) + ", stamp " +
-                            stampText(stamp) + (unstamped ? " (unstamped: time of receipt)" : "") +
-                            ") from " + model_sub_.getTopic());
+                            stampText(stamp) + stamp_note +
+                            (msg->run_id.empty() ? "" : ", run_id " + bounded(msg->run_id, 200)) +
+                            (new_run ? ", a new run" : "") + ") from " + model_sub_.getTopic());
   } catch (const std::exception& e) {
     ROS_ERROR("reward_server: rejected RewardModel (revision %u, stamp %s) on %s: %s (the served "
               "model is unchanged)",
@@ -154,13 +177,13 @@ bool RewardServer::onAmend(treward::AmendWeights::Request& req,
                   ros::this_node::getName() + "/get_reward_model";
     ROS_WARN("reward_server: amend_weights refused: %s", e.what());
   }
-  res.model = msgconv::toMsg(*model_);
+  res.model = servedMsg();
   return true;
 }
 
 bool RewardServer::onGet(treward::GetRewardModel::Request&, treward::GetRewardModel::Response& res) {
   if (model_) {
-    res.model = msgconv::toMsg(*model_);
+    res.model = servedMsg();
   } else {
     ROS_WARN("reward_server: get_reward_model called before any model was served");
   }

@@ -40,10 +40,10 @@ int run(int argc, char** argv) {
     }
   Args a(argc, argv, 0, spec, {"no-termination"});
   const std::string task = a.required("task");
-  const long episodes = a.integer("episodes", 20);
-  const double margin = a.number("margin", 1.5);
+  const long episodes = a.integer("episodes", 20, 1, 1000000);
+  const double margin = a.number("margin", 1.5, 0.0);
   const RowMatrixXd states =
-      learn::randomActionStates(task, static_cast<int>(episodes), static_cast<uint64_t>(a.integer("seed", 0)),
+      learn::randomActionStates(task, static_cast<int>(episodes), a.seed("seed", 0),
                                 !a.flag("no-termination"));
   const core::Normalizer box = core::Normalizer::fitBox(states, margin);
   std::vector<std::string> names = sim::Task::make(task)->stateNames();

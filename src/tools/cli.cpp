@@ -9,6 +9,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "treward/core/numbers.h"
 #include "treward/core/package_paths.h"
 
 namespace treward::cli {
@@ -56,24 +57,23 @@ std::string Args::required(const std::string& k) const {
   return it->second;
 }
 
-long Args::integer(const std::string& k, long def) const {
+long Args::integer(const std::string& k, long def, long lo, long hi) const {
   auto it = values_.find(k);
   if (it == values_.end()) return def;
-  char* end = nullptr;
-  const double v = std::strtod(it->second.c_str(), &end);  // accepts 3e5
-  if (end == it->second.c_str() || *end != '\0' || v != std::floor(v))
-    throw std::invalid_argument("--" + k + " expects an integer, got '" + it->second + "'");
-  return static_cast<long>(v);
+  return static_cast<long>(core::parseInteger(it->second, "--" + k, lo, hi));
 }
 
-double Args::number(const std::string& k, double def) const {
+double Args::number(const std::string& k, double def, double lo, double hi) const {
   auto it = values_.find(k);
   if (it == values_.end()) return def;
-  char* end = nullptr;
-  const double v = std::strtod(it->second.c_str(), &end);
-  if (end == it->second.c_str() || *end != '\0' || !std::isfinite(v))
-    throw std::invalid_argument("--" + k + " expects a number, got '" + it->second + "'");
-  return v;
+  return core::parseNumber(it->second, "--" + k, lo, hi);
+}
+
+std::uint64_t Args::seed(const std::string& k, std::uint64_t def) const {
+  auto it = values_.find(k);
+  if (it == values_.end()) return def;
+  return static_cast<std::uint64_t>(
+      core::parseInteger(it->second, "--" + k, 0, std::numeric_limits<std::int64_t>::max()));
 }
 
 std::string duration(double s) {

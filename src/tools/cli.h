@@ -1,6 +1,8 @@
 #pragma once
 // Minimal argument parsing for the `treward` command's sub-commands.
+#include <cstdint>
 #include <functional>
+#include <limits>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -22,8 +24,17 @@ class Args {
   std::string str(const std::string& k, const std::string& def) const;
   /// @throw std::invalid_argument naming the option when absent
   std::string required(const std::string& k) const;
-  long integer(const std::string& k, long def) const;
-  double number(const std::string& k, double def) const;
+  /// @brief The integer value of --k (core::parseInteger: "3e5" is accepted, "1e10" outside
+  ///        [lo, hi], "inf", "nan", "2.5" and "12abc" are refused), or @p def when absent.
+  /// @throw std::invalid_argument naming --k, the range and the text
+  long integer(const std::string& k, long def, long lo = std::numeric_limits<int>::min(),
+               long hi = std::numeric_limits<int>::max()) const;
+  /// @brief The finite number value of --k in [lo, hi] (core::parseNumber), or @p def.
+  /// @throw std::invalid_argument naming --k, the range and the text
+  double number(const std::string& k, double def, double lo = -std::numeric_limits<double>::max(),
+                double hi = std::numeric_limits<double>::max()) const;
+  /// @brief integer() for a seed: any value in [0, 2^63).
+  std::uint64_t seed(const std::string& k, std::uint64_t def) const;
   bool flag(const std::string& k) const { return has(k); }
 
  private:

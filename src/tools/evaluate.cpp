@@ -90,8 +90,10 @@ int run(int argc, char** argv) {
       {"non-expert-return-topic", "non-expert EpisodeReturn topic (default derived the same way)"},
       {"expert-policy", "expert policy (default data/policies/<task>_expert.bin if it exists; none = off)"},
       {"non-expert-policy", "non-expert policy for the correlation set (optional)"},
-      {"episodes", "episodes per seed (default 10)"},
-      {"seeds", "evaluation seeds (default 3)"},
+      {"protocol", "gymnasium (default: termination on, deterministic actions, 3 seeds x 10 episodes) | paper "
+                   "(the authors': termination off, sampled actions, 5 episodes)"},
+      {"episodes", "episodes per seed (default: the protocol's)"},
+      {"seeds", "evaluation seeds (default: the protocol's)"},
       {"correlation-trajectories", "trajectories of the correlation study (default 150)"},
       {"wasserstein-states", "states subsampled from each set (default 1000)"},
       {"max-episode-steps", "episode length limit (default 1000)"},
@@ -127,14 +129,15 @@ int run(int argc, char** argv) {
   in.policy_file = policy_file;
   learn::EvaluationConfig cfg;
   cfg.task = a.str("task", in.reward.task().empty() ? "half_cheetah" : in.reward.task());
-  cfg.episodes = static_cast<int>(a.integer("episodes", cfg.episodes));
-  cfg.seeds = static_cast<int>(a.integer("seeds", cfg.seeds));
-  cfg.correlation_trajectories = static_cast<int>(a.integer("correlation-trajectories", cfg.correlation_trajectories));
-  cfg.wasserstein_states = static_cast<int>(a.integer("wasserstein-states", cfg.wasserstein_states));
-  cfg.max_episode_steps = static_cast<int>(a.integer("max-episode-steps", cfg.max_episode_steps));
-  cfg.num_envs = static_cast<int>(a.integer("envs", cfg.num_envs));
-  cfg.seed_base = static_cast<uint64_t>(a.integer("seed", static_cast<long>(cfg.seed_base)));
-  cfg.stochastic_actions = a.flag("stochastic");
+  cfg.setProtocol(a.str("protocol", "gymnasium"));  // the options below refine it
+  cfg.episodes = static_cast<int>(a.integer("episodes", cfg.episodes, 1, 1000000));
+  cfg.seeds = static_cast<int>(a.integer("seeds", cfg.seeds, 1, 10000));
+  cfg.correlation_trajectories = static_cast<int>(a.integer("correlation-trajectories", cfg.correlation_trajectories, 0, 1000000));
+  cfg.wasserstein_states = static_cast<int>(a.integer("wasserstein-states", cfg.wasserstein_states, 0, 100000000));
+  cfg.max_episode_steps = static_cast<int>(a.integer("max-episode-steps", cfg.max_episode_steps, 1, 100000000));
+  cfg.num_envs = static_cast<int>(a.integer("envs", cfg.num_envs, 1, 1024));
+  cfg.seed_base = a.seed("seed", cfg.seed_base);
+  if (a.flag("stochastic")) cfg.stochastic_actions = true;
   cfg.validate();
 
   const std::string ep = a.str("expert-policy", "");

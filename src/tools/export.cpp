@@ -49,7 +49,7 @@ int run(int argc, char** argv) {
   core::ExportOptions opt;
   opt.symbols = a.flag("symbols");
   opt.latex_document = a.flag("standalone");
-  opt.precision = static_cast<int>(a.integer("precision", 4));
+  opt.precision = static_cast<int>(a.integer("precision", 4, 1, 17));
   opt.cpp_namespace = a.str("namespace", "");
   if (a.has("topic") && !a.has("bag")) throw std::invalid_argument("--topic needs --bag");
   RowMatrixXd demo;

@@ -39,7 +39,7 @@ int run(int argc, char** argv) {
   Args a(argc, argv, 0, spec, {"resume", "overwrite"});
   const std::string task = a.str("task", "half_cheetah"), out = a.required("out");
   learn::IrlConfig cfg = loadProfile(findProfile(a.str("profile", "quick")), task);
-  if (a.has("iterations")) cfg.iterations = static_cast<int>(a.integer("iterations", cfg.iterations));
+  if (a.has("iterations")) cfg.iterations = static_cast<int>(a.integer("iterations", cfg.iterations, 1, 1000000));
   const bool resume = a.flag("resume");
   if (resume && a.flag("overwrite")) throw std::invalid_argument("--resume and --overwrite exclude each other");
   learn::prepareRunDir(out,
@@ -47,6 +47,7 @@ int run(int argc, char** argv) {
                        : a.flag("overwrite") ? learn::RunDirPolicy::Overwrite
                                              : learn::RunDirPolicy::Fresh,
                        "--resume", "--overwrite");
+  if (resume) learn::checkResume(out, cfg, nullptr);  // the settings now, the selection below
 
   core::SelectionRecord sel;
   RowMatrixXd expert_states;  // for the Wasserstein progress metric (needs --bag)
@@ -93,7 +94,11 @@ int run(int argc, char** argv) {
     throw std::invalid_argument("the selection's mu_e uses expectation '" + core::toString(sel.expectation.kind) +
                                 "' but the profile says '" + core::toString(cfg.expectation.kind) + "'");
   if (expert_states.rows() == 0) std::printf("[learn] no --bag: no Wasserstein metric per iteration\n");
-  learn::IrlLearner learner(cfg, {sel.model, sel.mu_e, sel.expert_mean_length, expert_states, sel.feature_scale}, out);
+  learn::IrlInputs inputs{sel.model, sel.mu_e, sel.expert_mean_length, expert_states, sel.feature_scale};
+  // A refused resume (other settings or another selection) must leave every file as it was:
+  // check before the learner and the selection writer touch the run directory.
+  if (resume) learn::checkResume(out, cfg, &inputs);
+  learn::IrlLearner learner(cfg, std::move(inputs), out);
   core::saveSelectionYaml(sel, sel_file);
   if (resume) std::printf("[learn] resume: %d of %d iterations already done\n", learner.resume(), cfg.iterations);
   while (!learner.finished()) {

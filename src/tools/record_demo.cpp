@@ -108,8 +108,8 @@ int run(int argc, char** argv) {
   std::unique_ptr<rl::Policy> non_expert;
   if (a.has("non-expert-policy"))
     non_expert = std::make_unique<rl::Policy>(rl::Policy::load(a.required("non-expert-policy")));
-  const long n_exp = a.integer("episodes", 100), n_non = a.integer("non-expert-episodes", 20);
-  const uint64_t seed = static_cast<uint64_t>(a.integer("seed", 1000));
+  const long n_exp = a.integer("episodes", 100, 0, 10000000), n_non = a.integer("non-expert-episodes", 20, 0, 10000000);
+  const uint64_t seed = a.seed("seed", 1000);
   auto task = sim::Task::make(task_name);
   if (a.flag("no-terminate-when-unhealthy")) task->setTerminateWhenUnhealthy(false);
   if (expert.obsDim() != task->obsDim() || expert.actDim() != task->actDim())
@@ -131,7 +131,7 @@ int run(int argc, char** argv) {
     throw std::invalid_argument("--actions must be stochastic or deterministic");
   std::mt19937_64 sampler(seed * 7919 + 1);
   std::mt19937_64* samp = actions == "stochastic" ? &sampler : nullptr;
-  Recorder rec{bag, *task, "/" + task_name, static_cast<int>(a.integer("tf-episodes", 2)), 1.0,
+  Recorder rec{bag, *task, "/" + task_name, static_cast<int>(a.integer("tf-episodes", 2, 0, 10000000)), 1.0,
                bodyFrameNames(task->model())};
   double sum = 0;
   for (long e = 0; e < n_exp; ++e) {

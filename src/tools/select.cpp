@@ -75,7 +75,7 @@ int run(int argc, char** argv) {
   src.read.odom_fields = splitList(a.str("odom-fields", ""));
   src.read.episode_topic = a.str("episode-topic", "");
   src.read.time_gap = a.number("time-gap", 0.5);
-  const long max_traj = a.integer("max-trajectories", 0);
+  const long max_traj = a.integer("max-trajectories", 0, 0, std::numeric_limits<int>::max());
   if (max_traj < 0) throw std::invalid_argument("--max-trajectories must be >= 0");
   src.read.max_trajectories = static_cast<std::size_t>(max_traj);
   const bool quiet = a.flag("quiet");
@@ -83,7 +83,7 @@ int run(int argc, char** argv) {
   pipeline::TaskSettings task = pipeline::loadTaskSettings(src.task, a.str("config", ""));
   core::SelectionConfig cfg = task.selection;
   if (a.has("k")) {
-    const long k = a.integer("k", 0);
+    const long k = a.integer("k", 0, 1, 1000000);
     if (k < 1) throw std::invalid_argument("--k must be >= 1");
     cfg.num_features = static_cast<int>(k);
   }
@@ -94,13 +94,13 @@ int run(int argc, char** argv) {
     for (std::string e; std::getline(is, e, ',');)
       if (e.find_first_not_of(' ') != std::string::npos) cfg.manual.push_back(e);
   }
-  if (a.has("max-degree")) cfg.max_degree = static_cast<int>(a.integer("max-degree", 3));
+  if (a.has("max-degree")) cfg.max_degree = static_cast<int>(a.integer("max-degree", 3, 1, 100));
   if (a.has("seed")) {
-    const long s = a.integer("seed", 0);
+    const long s = a.integer("seed", 0, 0, std::numeric_limits<long>::max());
     if (s < 0) throw std::invalid_argument("--seed must be >= 0");
     cfg.seed = static_cast<uint64_t>(s);
   }
-  if (a.has("threads")) cfg.threads = static_cast<int>(a.integer("threads", 0));
+  if (a.has("threads")) cfg.threads = static_cast<int>(a.integer("threads", 0, 0, 1024));
   cfg.validate();
   if (!quiet)
     std::printf("[select] config %s\n",

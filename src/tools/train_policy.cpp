@@ -66,14 +66,14 @@ int run(int argc, char** argv) {
         "give --terminate-when-unhealthy or --no-terminate-when-unhealthy, not both");
   if (a.flag("terminate-when-unhealthy")) o.train.terminate_when_unhealthy = true;
   if (a.flag("no-terminate-when-unhealthy")) o.train.terminate_when_unhealthy = false;
-  const long seed = a.integer("seed", 0);
+  const long seed = a.integer("seed", 0, 0, std::numeric_limits<long>::max());
   if (seed < 0) throw std::invalid_argument("--seed must be >= 0");
   o.train.seed = static_cast<uint64_t>(seed);
-  o.steps = a.integer("steps", 300000);
+  o.steps = a.integer("steps", 300000, 1, 1000000000000L);
   if (o.steps <= 0) throw std::invalid_argument("--steps must be > 0");
   o.out_dir = a.required("out");
-  o.eval_episodes = static_cast<int>(a.integer("eval-episodes", 10));
-  o.save_every = a.integer("save-every", 50000);
+  o.eval_episodes = static_cast<int>(a.integer("eval-episodes", 10, 0, 1000000));
+  o.save_every = a.integer("save-every", 50000, 0, 1000000000000L);
   if (!ground_truth) o.reward = model;
 
   const std::string tag = "train-policy " + task;

@@ -244,10 +244,30 @@ class InstallTest:
         report.append("treward box --task hopper --episodes 1 (no ROS environment): ok")
         return "\n".join(report)
 
+    def step_python_messages(self):
+        """The installed Python messages and services import and work in the installed
+        environment, from the install (not the devel space or the source tree)."""
+        env = installed_env(self.prefix)
+        code = ("import os, sys, io\n"
+                "import treward.msg, treward.srv\n"
+                "m = treward.msg.RewardModel(revision=3, run_id='r', state_names=['x'],\n"
+                "    terms=[treward.msg.Monomial(index=[0], power=[1], weight=1.5, expr='x')])\n"
+                "b = io.BytesIO(); m.serialize(b)\n"
+                "n = treward.msg.RewardModel(); n.deserialize(b.getvalue())\n"
+                "assert n.revision == 3 and n.run_id == 'r' and n.terms[0].weight == 1.5, n\n"
+                "treward.srv.AbortRunRequest(source='s', reason='r'); treward.srv.GetRewardModelResponse()\n"
+                "print(os.path.realpath(treward.msg.__file__)); print(os.path.realpath(treward.srv.__file__))\n")
+        out = run(["python3", "-c", code], env=env)
+        files = [line for line in out.splitlines() if line.strip()]
+        prefix = os.path.realpath(self.prefix)
+        if len(files) != 2 or not all(f.startswith(prefix + os.sep) for f in files):
+            raise StepFailed("treward.msg / treward.srv were not imported from the install %s:\n%s" % (prefix, out))
+        return "import treward.msg, treward.srv from the install: RewardModel round trip ok (%s)" % files[0]
+
     def run_all(self, xml_path):
         cases = []
         failed_before = None
-        for name in ("install", "downstream", "lookup"):
+        for name in ("install", "downstream", "lookup", "python_messages"):
             t0 = time.time()
             if failed_before:
                 ok, text = False, "not run: step '%s' failed" % failed_before

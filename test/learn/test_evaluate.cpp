@@ -191,3 +191,30 @@ TEST(Evaluate, Errors) {
   bad.episodes = 0;
   EXPECT_THROW(learn::evaluatePolicy(bad, tinyInputs(pol)), std::invalid_argument);
 }
+
+// --protocol: the paper's protocol is the authors' evaluation (termination off, sampled actions,
+// 5 episodes); gymnasium is the default. The name written to evaluation.yaml follows the fields.
+TEST(Evaluate, Protocols) {
+  learn::EvaluationConfig c;
+  EXPECT_EQ(c.protocol(), "gymnasium");
+  c.setProtocol("paper");
+  EXPECT_FALSE(c.terminate_when_unhealthy);
+  EXPECT_TRUE(c.stochastic_actions);
+  EXPECT_EQ(c.episodes, 5);
+  EXPECT_EQ(c.seeds, 1);
+  EXPECT_EQ(c.protocol(), "paper");
+  c.setProtocol("gymnasium");
+  EXPECT_TRUE(c.terminate_when_unhealthy);
+  EXPECT_FALSE(c.stochastic_actions);
+  EXPECT_EQ(c.episodes, 10);
+  EXPECT_EQ(c.seeds, 3);
+  c.stochastic_actions = true;
+  EXPECT_EQ(c.protocol(), "custom");
+  try {
+    c.setProtocol("Paper ");
+    FAIL() << "an unknown protocol was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("gymnasium"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("paper"), std::string::npos) << e.what();
+  }
+}

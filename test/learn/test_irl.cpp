@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -256,6 +257,57 @@ TEST(IrlLearner, ResumeRefusesAnotherConfigurationNamingTheKey) {
   std::filesystem::remove_all(dir);
 }
 
+namespace {
+// Every file under dir with its bytes: "byte-identical" as a value.
+std::map<std::string, std::string> treeOf(const std::string& dir) {
+  std::map<std::string, std::string> out;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(dir))
+    if (e.is_regular_file()) out[e.path().string()] = core::readFile(e.path().string());
+  return out;
+}
+}  // namespace
+
+// Issue 28: learn::checkResume() is the whole resume check and writes nothing, so the CLI and
+// irl_learner can refuse a resume before anything in the run directory changes.
+TEST(IrlLearner, CheckResumeRefusesWithoutTouchingTheRunDirectory) {
+  const std::string dir = tempDir("check_resume");
+  learn::IrlInputs in{cheetahModel(), Eigen::VectorXd::Constant(3, 5.0), 100.0, {}};
+  learn::IrlConfig c = tinyConfig();
+  c.wasserstein_states = 0;
+  EXPECT_EQ(learn::checkResume(dir, c, &in), 0);  // nothing to resume yet
+  {
+    learn::IrlLearner l(c, in, dir);
+    l.runIteration();
+  }
+  const auto before = treeOf(dir);
+  EXPECT_EQ(learn::checkResume(dir, c, &in), 1);
+  EXPECT_EQ(learn::checkResume(dir, c, nullptr), 1);
+  learn::IrlConfig other = c;
+  other.learning_rate = 0.5;
+  const learn::IrlInputs* selections[] = {nullptr, &in};
+  for (const learn::IrlInputs* sel : selections) {
+    try {
+      learn::checkResume(dir, other, sel);
+      FAIL() << "another learning rate passed the check";
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find("irl.learning_rate = 0.05 but this run has irl.learning_rate = 0.5"),
+                std::string::npos)
+          << e.what();
+      EXPECT_NE(std::string(e.what()).find("checkpoint/state.yaml"), std::string::npos) << e.what();
+    }
+  }
+  learn::IrlInputs moved = in;
+  moved.mu_e[1] += 1.0;
+  EXPECT_THROW(learn::checkResume(dir, c, &moved), std::runtime_error);
+  EXPECT_EQ(learn::checkResume(dir, c, nullptr), 1);  // the settings alone do not see the selection
+  // A new setting that an older checkpoint did not record counts as its default value.
+  learn::IrlConfig penalty = c;
+  penalty.train.action_penalty = 0.5;
+  EXPECT_THROW(learn::checkResume(dir, penalty, &in), std::runtime_error);
+  EXPECT_EQ(treeOf(dir), before);
+  std::filesystem::remove_all(dir);
+}
+
 TEST(IrlLearner, StopFlagEndsAnIterationWithinASecondAndTheCheckpointResumes) {
   const std::string dir = tempDir("stop");
   learn::IrlInputs in{cheetahModel(), Eigen::VectorXd::Constant(3, 5.0), 100.0, {}};
@@ -388,8 +440,15 @@ TEST(IrlConfig, NewLeversParseAndValidate) {
   const learn::IrlConfig a = learn::IrlConfig::fromYaml(
       YAML::Load("sac: {terminate_when_unhealthy: true, absorbing_termination: true}"), "hopper");
   EXPECT_TRUE(a.train.terminate_when_unhealthy && a.train.absorbing_termination);
+  const learn::IrlConfig s = learn::IrlConfig::fromYaml(
+      YAML::Load("sac: {action_penalty: 0.5, target_entropy: -16, init_alpha: 0.1}"), "ant");
+  EXPECT_DOUBLE_EQ(s.train.action_penalty, 0.5);
+  EXPECT_DOUBLE_EQ(s.train.sac.target_entropy, -16.0);
+  EXPECT_DOUBLE_EQ(s.train.sac.init_alpha, 0.1);
+  EXPECT_TRUE(std::isnan(learn::IrlConfig::fromYaml(YAML::Load("{}"), "ant").train.sac.target_entropy));
   for (const char* bad : {"irl: {expert_reset_prob: 1.5}", "irl: {weight_bound: -1}", "irl: {sac_reset_every: -2}",
-                          "sac: {absorbing_termination: true}"})
+                          "sac: {absorbing_termination: true}", "sac: {action_penalty: -0.1}",
+                          "sac: {init_alpha: 0}", "sac: {target_entropy: .inf}"})
     EXPECT_THROW(learn::IrlConfig::fromYaml(YAML::Load(bad), "half_cheetah"), std::invalid_argument) << bad;
   // resets need the expert states
   learn::IrlConfig r = tinyConfig();

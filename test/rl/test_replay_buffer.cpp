@@ -1,6 +1,7 @@
 // Replay buffer: ring semantics, sampling, relabelling, save/load.
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <random>
 #include <set>
 #include <sstream>
@@ -117,6 +118,28 @@ TEST(ReplayBuffer, RelabellingUsesThetaDotPhi) {
   EXPECT_THROW(plain.setRewardWeights(Eigen::VectorXd::Zero(0)), std::invalid_argument);
   const float o[2] = {0, 0}, a[1] = {0};
   EXPECT_THROW(b.add(o, a, 0.0f, o, false, nullptr), std::invalid_argument);
+}
+
+// sac.action_penalty: relabelled rewards subtract c * |a|^2 of the stored action (a prior on
+// top of the learned state-only reward); the stored reward and plain buffers are unaffected.
+TEST(ReplayBuffer, ActionPenaltySubtractsSquaredActionWhileRelabelling) {
+  ReplayBuffer b(8, 1, 2, 1);
+  const float o[1] = {0.0f};
+  const double phi[1] = {2.0};
+  const float a0[2] = {0.5f, -1.0f}, a1[2] = {0.0f, 0.0f};
+  b.add(o, a0, 7.0f, o, false, phi);
+  b.add(o, a1, 7.0f, o, false, phi);
+  b.setActionPenalty(0.5);
+  EXPECT_EQ(b.rewardAt(0), 7.0f);  // not relabelling: the stored reward
+  Eigen::VectorXd theta(1);
+  theta << 3.0;
+  b.setRewardWeights(theta);
+  EXPECT_FLOAT_EQ(b.rewardAt(0), static_cast<float>(6.0 - 0.5 * (0.25 + 1.0)));
+  EXPECT_FLOAT_EQ(b.rewardAt(1), 6.0f);  // zero action: no penalty
+  b.setActionPenalty(0.0);
+  EXPECT_FLOAT_EQ(b.rewardAt(0), 6.0f);
+  EXPECT_THROW(b.setActionPenalty(-1.0), std::invalid_argument);
+  EXPECT_THROW(b.setActionPenalty(std::numeric_limits<double>::infinity()), std::invalid_argument);
 }
 
 TEST(ReplayBuffer, SaveLoadRoundTrip) {

@@ -5,6 +5,7 @@ Each case starts `roslaunch treward learn.launch ...` (or `rosrun treward irl_le
 a temporary folder with relative paths, as typed in a shell (PWD set), and checks how it ends:
 the exit status, the error on the console and the run's status.yaml.
 """
+import hashlib
 import os
 import shutil
 import signal
@@ -15,6 +16,7 @@ import time
 import unittest
 
 import rosbag
+import rospkg
 import rospy
 import rostest
 import yaml
@@ -60,6 +62,17 @@ def status(run_dir):
         return None
 
 
+def tree(run_dir):
+    """Every file under run_dir (relative path -> sha256 of its bytes): 'byte-identical'."""
+    out = {}
+    for base, _, files in os.walk(run_dir):
+        for name in files:
+            path = os.path.join(base, name)
+            with open(path, 'rb') as f:
+                out[os.path.relpath(path, run_dir)] = hashlib.sha256(f.read()).hexdigest()
+    return out
+
+
 class LearnLaunch(unittest.TestCase):
     def setUp(self):
         self.dir = tempfile.mkdtemp(prefix='treward_learn_launch_')
@@ -92,17 +105,100 @@ class LearnLaunch(unittest.TestCase):
         self.fail('run status never became %s (now %s); console:\n%s' % (state, status(run_dir),
                                                                          proc.output()[-4000:]))
 
-    def test_bag_without_a_usable_topic_ends_the_launch_with_the_error(self):
+    def chatter_bag(self):
         with rosbag.Bag(os.path.join(self.dir, 'chatter.bag'), 'w') as b:
             for i in range(5):
                 b.write('/chatter', String(data='hello %d' % i), rospy.Time(1 + i))
-        p = self.launch('bag:=chatter.bag', 'out:=run_bad', 'profile_file:=' + self.profile)
-        rc = p.wait(120)
+        return 'chatter.bag'
+
+    def assert_ended(self, p, run_dir, state, within, *reasons):
+        """The launch p ends within `within` s and run_dir/status.yaml says `state` with every
+        one of `reasons` in its message."""
+        t0 = time.time()
+        rc = p.wait(within)
         out = p.output()
-        self.assertIsNotNone(rc, 'learn.launch still running 120 s after a bag without a State topic:\n' + out[-3000:])
+        self.assertIsNotNone(rc, 'launch still running %d s later:\n%s' % (within, out[-3000:]))
+        s = status(run_dir)
+        self.assertIsNotNone(s, 'no status.yaml in %s; console:\n%s' % (run_dir, out[-3000:]))
+        self.assertEqual(s['state'], state, '%s\n%s' % (s, out[-3000:]))
+        for r in reasons:
+            self.assertIn(r, s['message'], s)
+        return out, time.time() - t0
+
+    def test_bag_without_a_usable_topic_ends_the_launch_with_the_error(self):
+        p = self.launch('bag:=' + self.chatter_bag(), 'out:=run_bad', 'profile_file:=' + self.profile)
+        # issue 28: status.yaml says failed with the replayer's reason (it said running before)
+        out, _ = self.assert_ended(p, os.path.join(self.dir, 'run_bad'), 'failed', 30, 'demo_replayer', '/chatter')
         self.assertIn(os.path.join(self.dir, 'chatter.bag'), out)  # the relative path, resolved
         self.assertIn('/chatter', out)  # the error lists what the bag holds
         self.assertIn('REQUIRED process [demo_replayer', out)
+
+    def bad_selection_config(self):
+        """The shipped task file with a manual reward naming a state that does not exist:
+        feature_selector starts, and the selection fails when it is called."""
+        shipped = os.path.join(rospkg.RosPack().get_path('treward'), 'config', 'tasks', 'half_cheetah.yaml')
+        with open(shipped) as f:
+            cfg = yaml.safe_load(f)
+        cfg['selection']['mode'] = 'manual'
+        cfg['selection']['manual'] = ['no_such_feature']
+        path = os.path.join(self.dir, 'bad_selection.yaml')
+        with open(path, 'w') as f:
+            yaml.safe_dump(cfg, f)
+        return path
+
+    def test_a_failed_selection_ends_the_launch_as_failed_with_the_reason(self):
+        os.symlink(self.bag, os.path.join(self.dir, 'demo.bag'))
+        p = self.launch('bag:=demo.bag', 'out:=run_sel', 'profile_file:=' + self.profile, 'max_trajectories:=5',
+                        'config:=' + self.bad_selection_config())
+        self.assert_ended(p, os.path.join(self.dir, 'run_sel'), 'failed', 30,
+                          'demo_replayer', 'selection failed', "unknown state name 'no_such_feature'")
+
+    def test_ctrl_c_before_the_selection_arrives_is_a_stop(self):
+        os.symlink(self.bag, os.path.join(self.dir, 'demo.bag'))
+        run = os.path.join(self.dir, 'run_early')
+        p = self.launch('bag:=demo.bag', 'out:=run_early', 'profile_file:=' + self.profile)
+        deadline = time.time() + 30
+        while time.time() < deadline and (status(run) or {}).get('message') != 'waiting for the feature selection':
+            time.sleep(0.1)
+        self.assertEqual((status(run) or {}).get('message'), 'waiting for the feature selection', p.output()[-3000:])
+        os.killpg(p.p.pid, signal.SIGINT)
+        self.assert_ended(p, run, 'stopped', 30, 'before the feature selection arrived')
+        self.assertFalse(os.path.exists(os.path.join(run, 'reward.yaml')))
+
+    def demo(self, out, *args, bag=None, profile=None):
+        """scripts/demo as a user runs it (on the built workspace), into `out`."""
+        script = os.path.join(rospkg.RosPack().get_path('treward'), 'scripts', 'demo')
+        env = dict(os.environ, TREWARD_SKIP_SETUP='1', TREWARD_DEMO_BAG=bag or self.bag,
+                   TREWARD_DEMO_OUT=os.path.join(self.dir, out), TREWARD_DEMO_PROFILE=profile or self.profile,
+                   PWD=self.dir)
+        log = open(os.path.join(self.dir, out + '_demo.log'), 'w')
+        p = subprocess.Popen([script] + list(args), cwd=self.dir, env=env, stdout=log, stderr=subprocess.STDOUT,
+                             start_new_session=True)
+        return p, log.name
+
+    def test_demo_script_exits_non_zero_with_the_reason(self):
+        cases = [('demo_bad', [], os.path.join(self.dir, self.chatter_bag()), 1, 'failed', 'demo_replayer'),
+                 ('demo_sel', ['max_trajectories:=5', 'config:=' + self.bad_selection_config()], None, 1, 'failed',
+                  "unknown state name 'no_such_feature'"),
+                 ('demo_int', [], None, 130, 'stopped', 'before the feature selection arrived')]
+        for out, args, bag, want_rc, word, reason in cases:
+            p, log = self.demo(out, *args, bag=bag)
+            if word == 'stopped':
+                run = os.path.join(self.dir, out)
+                deadline = time.time() + 30
+                while time.time() < deadline and (status(run) or {}).get('message') != 'waiting for the feature selection':
+                    time.sleep(0.1)
+                os.killpg(p.pid, signal.SIGINT)
+            try:
+                rc = p.wait(60)
+            except subprocess.TimeoutExpired:
+                os.killpg(p.pid, signal.SIGKILL)
+                rc = None
+            with open(log) as f:
+                text = f.read()
+            self.assertEqual(rc, want_rc, '%s:\n%s' % (out, text[-3000:]))
+            self.assertIn('treward demo: ' + word, text, text[-3000:])
+            self.assertIn(reason, text, text[-3000:])
 
     def test_irl_learner_gives_up_waiting_for_a_selection(self):
         p = self.start(['rosrun', 'treward', 'irl_learner', '__ns:=/lonely', '_profile:=' + self.profile,
@@ -197,6 +293,36 @@ class LearnLaunch(unittest.TestCase):
         self.assertEqual(rc, 0, out[-3000:])
         self.assertEqual(status(run)['state'], 'done', out[-3000:])
         self.assertNotIn('ERROR', out)
+        # 4. issue 28: a refused resume leaves every file of the finished run byte-identical,
+        # status.yaml included (it used to turn 'done' into 'failed'); the refusal is on the
+        # console. Through the launch (another profile; another selection) and the CLI.
+        before = tree(run)
+        with open(self.profile) as f:
+            prof = yaml.safe_load(f)
+        prof['irl']['learning_rate'] = 0.07
+        changed = os.path.join(self.dir, 'changed_profile.yaml')
+        with open(changed, 'w') as f:
+            yaml.safe_dump(prof, f)
+        p = self.launch('bag:=demo.bag', 'out:=run', 'profile_file:=' + changed, 'resume:=true')
+        rc = p.wait(60)
+        out = p.output()
+        self.assertIsNotNone(rc, out[-3000:])
+        self.assertIn('irl.learning_rate = 0.05 but this run has irl.learning_rate = 0.07', out)
+        self.assertEqual(tree(run), before, 'a resume refused for its profile changed the run directory')
+        p = self.launch('bag:=demo.bag', 'out:=run', 'profile_file:=' + self.profile, 'resume:=true',
+                        'max_trajectories:=5', 'keep_serving:=false')
+        rc = p.wait(120)
+        out = p.output()
+        self.assertIsNotNone(rc, out[-3000:])
+        self.assertIn('belongs to another selection', out)
+        self.assertEqual(tree(run), before, 'a resume refused for its selection changed the run directory')
+        cli = subprocess.run(['rosrun', 'treward', 'treward', 'learn', '--task', 'half_cheetah', '--profile', changed,
+                              '--out', run, '--resume', '--selection', os.path.join(run, 'selection.yaml')],
+                             cwd=self.dir, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, timeout=120)
+        text = cli.stdout.decode(errors='replace')
+        self.assertEqual(cli.returncode, 1, text)
+        self.assertIn('irl.learning_rate = 0.05 but this run has irl.learning_rate = 0.07', text)
+        self.assertEqual(tree(run), before, 'treward learn --resume, refused, changed the run directory')
 
 
 if __name__ == '__main__':

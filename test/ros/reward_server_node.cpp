@@ -544,6 +544,56 @@ TEST_F(RewardServerTest, OlderStampIgnoredZeroStampAcceptedAmendApplies) {
 }
 
 // rospath::confinedSavePath() itself (no ROS): the save directory given through a symbolic link.
+// Issue 28: one valid model stamped far in the future (a publisher with a skewed clock) must
+// not lock out later models. Under the old rule (newest stamp wins) the model stamped now that
+// follows it was ignored until the server restarted. Now the future stamp counts as the time of
+// receipt, and a model of a new run_id is taken whatever its stamp; within one run_id an older
+// stamp is still ignored.
+TEST_F(RewardServerTest, FarFutureStampDoesNotLockOutLaterModels) {
+  const treward::RewardModel base = served();
+  waitModelSubscriber();
+  treward::RewardModel future = oneTermModel(base, 1, 1, 6.0, "vx");
+  future.run_id = "skewed-learner";
+  future.header.stamp = ros::Time::now() + ros::Duration(1.0e6);  // 11.6 days ahead
+  model_pub_.publish(future);
+  treward::RewardModel got;
+  ASSERT_TRUE(waitServed([](const treward::RewardModel& m) {
+    return m.terms.size() == 1 && m.terms[0].weight == 6.0;
+  }, got)) << "the future-stamped model was not served; serving " << got.expression;
+  EXPECT_EQ(got.run_id, "skewed-learner");
+
+  ros::Duration(0.2).sleep();
+  treward::RewardModel later = oneTermModel(base, 1, 1, 7.0, "vx");  // same run, stamped now
+  later.run_id = "skewed-learner";
+  later.header.stamp = ros::Time::now();
+  model_pub_.publish(later);
+  ASSERT_TRUE(waitServed([](const treward::RewardModel& m) {
+    return m.terms.size() == 1 && m.terms[0].weight == 7.0;
+  }, got)) << "a model stamped now was locked out by one stamped 1e6 s ahead; serving " << got.expression;
+
+  // A new learner run whose clock is an hour behind: a new run_id, accepted.
+  treward::RewardModel behind = oneTermModel(base, 2, 2, -0.25, "theta^2");
+  behind.run_id = "new-learner";
+  behind.header.stamp = ros::Time::now() - ros::Duration(3600.0);
+  model_pub_.publish(behind);
+  ASSERT_TRUE(waitServed([](const treward::RewardModel& m) {
+    return m.terms.size() == 1 && m.terms[0].weight == -0.25;
+  }, got)) << "a new run_id's model was not served; serving " << got.expression;
+  EXPECT_EQ(got.run_id, "new-learner");
+  const uint32_t rev = got.revision;
+
+  // Within that run an older stamp is still ignored.
+  treward::RewardModel older = oneTermModel(base, 2, 2, -0.75, "theta^2");
+  older.run_id = "new-learner";
+  older.header.stamp = behind.header.stamp - ros::Duration(10.0);
+  model_pub_.publish(older);
+  ros::Duration(1.0).sleep();
+  got = served();
+  EXPECT_EQ(got.revision, rev);
+  ASSERT_EQ(got.terms.size(), 1u);
+  EXPECT_EQ(got.terms[0].weight, -0.25) << "an older stamp of the same run replaced the served model";
+}
+
 TEST(ConfinedSavePath, DirectoryBehindASymbolicLink) {
   const fs::path base = fs::path("/tmp") / ("treward_confined_path_test_" + std::to_string(::getpid()));
   fs::remove_all(base);

@@ -41,6 +41,14 @@ struct EvaluationConfig {
 
   /// @brief Check every field. @throw std::invalid_argument naming the field.
   void validate() const;
+  /// @brief Set an evaluation protocol: "gymnasium" (the default fields: termination on,
+  ///        deterministic actions, 3 seeds x 10 episodes) or "paper" (the authors' code:
+  ///        termination off, actions sampled from the policy, 5 episodes, one seed).
+  /// @throw std::invalid_argument for another name, listing both.
+  void setProtocol(const std::string& name);
+  /// @brief "gymnasium" or "paper" when the rollout fields are those of a protocol (episode
+  ///        counts aside), else "custom".
+  std::string protocol() const;
 };
 
 /// What is evaluated.

@@ -123,7 +123,8 @@ struct IterationRecord {
 ///
 /// Run directory: `reward_iter_NNN.yaml` after every iteration, `reward.yaml` (latest),
 /// `policy.bin` (latest SAC actor), `metrics.csv`, `feature_expectations.csv` (mu_e, then
-/// mu_a and theta of every iteration, one column per term), `inputs.yaml` (initial model, mu_e) and
+/// mu_a and theta of every iteration, one column per term), `inputs.yaml` (initial model, mu_e),
+/// `settings.yaml` (IrlConfig::settings(): every setting of the run, `irl.seed` among them) and
 /// `checkpoint/` (state.yaml written last and atomically, naming the SAC files it needs), so a
 /// kill at any moment loses at most the iteration in progress.
 class IrlLearner {
@@ -170,6 +171,18 @@ class IrlLearner {
   std::vector<IterationRecord> history_;
   double wall_total_ = 0;
 };
+
+/// @brief Check, without writing anything, that the run in @p run_dir may be resumed: its
+///        checkpoint (if any) was made with the same settings (IrlConfig::settings(), but for
+///        IrlConfig::mayChangeOnResume()) and, when @p inputs is given, the same selection (mu_e
+///        and terms). The CLI and irl_learner call it before they write anything into the run
+///        directory, so a refused resume leaves every file as it was; IrlLearner::resume()
+///        checks the same.
+/// @param inputs the run's selection, or nullptr to check the settings only (irl_learner
+///        before the selection has arrived)
+/// @return the completed iterations of the checkpoint; 0 when there is none
+/// @throw std::runtime_error naming checkpoint/state.yaml and the first difference
+int checkResume(const std::string& run_dir, const IrlConfig& cfg, const IrlInputs* inputs);
 
 /// @brief One-line summary of a finished iteration, as the node and `treward learn` log it:
 ///        "iteration i/M  |mu_e-mu_a| g  return(gt) m +- s  vx v  W1 w  env steps n (+k)  t s  ETA e s".

@@ -33,6 +33,7 @@ struct RunStatus {
   std::string message;  ///< what happened (the error for failed)
   int completed_iterations = 0;
   int iterations = 0;
+  std::string run_id;   ///< the writer's run id (irl_learner: RewardModel.run_id); "" = none
 };
 
 /// @brief Write @p dir/status.yaml atomically (with the time of writing).

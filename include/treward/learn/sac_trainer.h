@@ -37,6 +37,11 @@ struct TrainConfig {
   /// rewards learned from states; Kostrikov et al. 2019 add an absorbing state for it).
   bool absorbing_termination = false;
   int max_episode_steps = 1000;
+  /// A prior on top of a learned reward, not part of it: the reward SAC trains on is
+  /// R(s') - action_penalty * |a|^2 (a state-only reward cannot see torque; the ground truth of
+  /// the MuJoCo tasks charges it). 0 = off (the default: the pure learned reward). Only with a
+  /// RewardModel; the ground-truth reward already has its control cost.
+  double action_penalty = 0.0;
   uint64_t seed = 0;
   rl::SacConfig sac;  ///< obs_dim / act_dim are filled from the task
 };

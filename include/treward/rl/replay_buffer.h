@@ -56,6 +56,11 @@ class ReplayBuffer {
   /// Go back to the stored rewards.
   void clearRewardWeights();
   bool relabelling() const { return relabel_; }
+  /// @brief Relabelled rewards also subtract @p c * |a|^2 (the transition's stored action);
+  ///        0 = off. Applies only while relabelling. @throw std::invalid_argument if c < 0 or
+  ///        not finite.
+  void setActionPenalty(double c);
+  double actionPenalty() const { return action_penalty_; }
   const Eigen::VectorXd& rewardWeights() const { return theta_; }
   double rewardBias() const { return bias_; }
 
@@ -96,6 +101,7 @@ class ReplayBuffer {
   bool relabel_ = false;
   Eigen::VectorXd theta_;
   double bias_ = 0.0;
+  double action_penalty_ = 0.0;
 };
 
 }  // namespace treward::rl

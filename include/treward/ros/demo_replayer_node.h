@@ -21,7 +21,9 @@ namespace treward {
 /// `state_names` (list), `episode_topic`, `time_gap` (s, default 0.5), `stamp_source`
 /// (auto | header | receipt), `max_trajectories` (0 = all), `task`, `max_degree` and
 /// `num_features` (0 = the selector's config), `service` (default "select_features"),
-/// `wait_timeout` (s to wait for the service, 0 = forever), `keep_alive` (default false).
+/// `wait_timeout` (s to wait for the service, 0 = forever), `keep_alive` (default false),
+/// `abort_service` (the learner's treward/AbortRun service that main() tells about a failure,
+/// rosutil::reportRunFailure(); "" = none; learn.launch: irl_learner/abort_run).
 class DemoReplayerNode {
  public:
   /// @brief Read and validate the parameters (the bag is read by run()).
@@ -41,6 +43,9 @@ class DemoReplayerNode {
   bool run();
 
   bool keepAlive() const { return params_.keep_alive; }
+  /// @brief Why the last run() returned false ("" after a success or a shutdown), e.g.
+  ///        "selection failed (feature_selector): at least 3 expert trajectories are needed".
+  std::string failure() const;
   /// Response of the last call made by run().
   const treward::SelectFeatures::Response& response() const { return response_; }
 
@@ -61,6 +66,7 @@ class DemoReplayerNode {
   bool read_ = false;
   pipeline::Demos demos_;
   treward::SelectFeatures::Response response_;
+  bool failed_call_ = false;  ///< the service answered success = false
 };
 
 }  // namespace treward

@@ -24,7 +24,9 @@ namespace treward {
 /// default config/tasks/<task>.yaml of the package when it exists, else the built-in
 /// defaults), `task` (free text stored in the model, default ""), `threads` (overrides the
 /// config's selection.threads when >= 0, default -1), `spinner_threads` (default 4, >= 2),
-/// `max_candidates` (refuse requests whose degree gives more candidates, default 200000).
+/// `max_candidates` (refuse requests whose degree gives more candidates, default 200000),
+/// `abort_service` (main() tells this treward/AbortRun service when the node cannot start,
+/// rosutil::reportRunFailure(); "" = none; learn.launch: irl_learner/abort_run).
 /// Request fields max_degree / num_features override the config when non-zero; empty
 /// state_names in a request fall back to the config's state_names, then to s0, s1, ...
 ///

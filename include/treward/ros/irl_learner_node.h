@@ -10,7 +10,9 @@
 #include <thread>
 
 #include <ros/ros.h>
+#include <treward/AbortRun.h>
 #include <treward/FeatureSelection.h>
+#include <treward/RewardModel.h>
 
 #include "treward/core/selection_io.h"
 #include "treward/learn/irl.h"
@@ -28,10 +30,22 @@ namespace treward {
 /// 600, 0 = for ever), `bag`/`topic` (expert states for the Wasserstein metric and the
 /// expert-state resets), `keep_alive` (default false: after the last iteration the node
 /// stays up, so a launch whose node is required keeps running and serving; false ends it).
-/// Publishes `reward_model` (latched RewardModel, revision = iteration) and `irl_progress`,
-/// and writes `status.yaml` (learn::RunStatus: running, done, failed or stopped) in `out`.
-/// A failure (bad selection, selection timeout, an IRL error) logs an ERROR, writes state
-/// failed, shuts the node down and makes exitCode() 1.
+/// Publishes `reward_model` (latched RewardModel, revision = iteration, `run_id` = this
+/// process's run id) and `irl_progress`, serves `~abort_run` (treward/AbortRun), and writes
+/// `status.yaml` (learn::RunStatus: running, done, failed or stopped) in `out`.
+///
+/// Who writes what, and when (docs/architecture.md, "How a run ends"):
+/// - Every check that can refuse the run directory (a used directory without resume or
+///   overwrite; a resume whose checkpoint has other settings, learn::checkResume(); a resume
+///   whose selection differs, checked when the selection arrives) comes before anything is
+///   written into it. A refused run leaves every file there byte-identical, status.yaml
+///   included: the refusal is the ERROR/FATAL on the console and the exit status 1.
+/// - Once the run is accepted the node owns status.yaml: `running` while it waits and learns,
+///   `done` at the end, `failed` with the message for a failure of its own (bad selection,
+///   selection timeout, an IRL error) or one reported on `~abort_run` (demo_replayer: an
+///   unusable bag or a failed selection; feature_selector: it could not start), and `stopped`
+///   when ROS shuts it down (Ctrl-C) at any stage, before the selection arrives included.
+/// A failure logs an ERROR, shuts the node down and makes exitCode() 1.
 class IrlLearnerNode {
  public:
   /// @throw std::runtime_error on bad parameters or an unreadable profile/selection file.
@@ -54,20 +68,34 @@ class IrlLearnerNode {
   void start(core::SelectionRecord sel);
   void run(core::SelectionRecord sel);
   void onWaitTimer(const ros::WallTimerEvent&);
-  /// Log @p what as an ERROR, record it in status.yaml and shut the node down (exit code 1).
+  bool onAbort(treward::AbortRun::Request& req, treward::AbortRun::Response& res);
+  /// Log @p what as an ERROR, record it in status.yaml (once the run is accepted) and shut the
+  /// node down (exit code 1).
   void fail(const std::string& what);
+  /// The IRL loop ended early: failed with the abort reason if ~abort_run asked for it, else
+  /// stopped with @p message.
+  void endEarly(const std::string& message);
   void writeStatus(const std::string& state, const std::string& message, int done);
+  treward::RewardModel modelMsg(const core::RewardModel& m) const;
 
   Params params_;
   learn::IrlConfig cfg_;
+  const std::string run_id_;  ///< node name, host, pid and start time: one id per process
   ros::Publisher model_pub_, progress_pub_;
   ros::Subscriber selection_sub_;
+  ros::ServiceServer abort_srv_;
   ros::WallTimer wait_timer_;
   ros::WallTime wait_start_;
   std::thread worker_;
   std::atomic<bool> started_{false};
   std::atomic<bool> stop_{false};
   std::atomic<bool> failed_{false};
+  /// the run directory is this run's to write (fresh or overwrite: at once; resume: once the
+  /// selection passed learn::checkResume())
+  std::atomic<bool> accepted_{false};
+  std::atomic<bool> finished_{false};
+  std::mutex abort_mu_;
+  std::string abort_reason_;  ///< set by ~abort_run while IRL runs
   std::atomic<int> completed_{0};  ///< iterations done (for status.yaml at a stop or failure)
 };
 

@@ -23,7 +23,8 @@ namespace treward {
 /// Parameters (private): `model_file` (YAML, optional), `state_topic` (default "state"),
 /// `model_topic` (default "reward_model", a learner's latched RewardModel), `queue_size`
 /// (default 2000 states: 2 s at 1 kHz), `save_directory` (default $ROS_HOME/treward/models,
-/// else ~/.ros/treward/models; "~/..." and relative paths as rospath::resolveUserPath()).
+/// else ~/.ros/treward/models; "~/..." and relative paths as rospath::resolveUserPath()),
+/// `max_clock_skew` (default 10 s; see Model updates).
 /// Publishes `reward` (RewardStamped) and the served model latched on `~reward_model`; services
 /// `~amend_weights`, `~get_reward_model`, `~save_reward_model`. Never throws out of a callback.
 ///
@@ -37,16 +38,26 @@ namespace treward {
 ///
 /// Model updates: the followed `model_topic` is the trust boundary (ROS 1 has no
 /// authentication: whoever can publish there is trusted to set the reward). On it the newest
-/// valid model wins. "Newest" is decided by `header.stamp`: a message stamped no later than the
-/// last one accepted from the topic is ignored (INFO log naming both stamps; an equal stamp is a
-/// re-delivery, e.g. a latched model after a reconnect, and must not undo an amendment); a zero
-/// stamp counts as the time of receipt, so it is accepted (publishers should stamp models). The message's `revision` is informational
-/// only (a restarted learner starts at 0 again). A model that fails validation
+/// valid model wins, decided by `run_id` and `header.stamp`:
+/// - a model whose non-empty `run_id` differs from that of the last model accepted from the
+///   topic is a new learner run and is accepted whatever its stamp (a restarted learner, or one
+///   on a machine whose clock is behind);
+/// - otherwise a model stamped no later than the last one accepted is ignored (INFO log naming
+///   both stamps; an equal stamp is a re-delivery, e.g. a latched model after a reconnect, and
+///   must not undo an amendment);
+/// - a zero stamp counts as the time of receipt (publishers should stamp models), and so does a
+///   stamp more than `~max_clock_skew` seconds (default 10) ahead of this server's clock (WARN
+///   naming the skew): one message from a publisher with a skewed clock cannot lock out every
+///   later model.
+/// The message's `revision` is informational only (a restarted learner starts at 0 again). A
+/// model that fails validation
 /// (core::validateRewardModelParts()) is refused with an ERROR log: the served model stays and
 /// /reward keeps being published; the reason is logged cut to 2000 characters (a message may
 /// carry megabytes of names or expressions). An `~amend_weights` call always applies to the
 /// served model. The served `revision` is this server's own counter: load = 1, + 1 per
-/// accepted model or amendment. `~reward_model` is published with a queue of 10, so a
+/// accepted model or amendment; the served message's `run_id` is that of the last model
+/// accepted from the topic (empty for a loaded file). `~reward_model` is published with a
+/// queue of 10, so a
 /// subscriber gets every revision even when one replaces another at once, and can look up the
 /// model of each reward's `model_revision`.
 class RewardServer {
@@ -63,6 +74,7 @@ class RewardServer {
     std::string model_topic;
     int queue_size;
     std::string save_directory;  ///< absolute; empty = saving disabled (no ROS_HOME / HOME)
+    double max_clock_skew;       ///< s a model's stamp may lie ahead of this clock
   };
   static Params loadParams(ros::NodeHandle& pnh);
 
@@ -73,12 +85,16 @@ class RewardServer {
   bool onSave(treward::SaveRewardModel::Request& req, treward::SaveRewardModel::Response& res);
   /// Install @p model as the served one (revision + 1) and publish it latched.
   void serve(core::RewardModel model, const std::string& why);
+  /// The served model as a message (with the run_id of the last accepted topic model).
+  treward::RewardModel servedMsg() const;
 
   Params params_;
   std::optional<core::RewardModel> model_;
   uint32_t served_revision_ = 0;
   /// header.stamp (zero = time of receipt) of the last model accepted from model_topic
   std::optional<ros::Time> last_topic_stamp_;
+  /// run_id of the last model accepted from model_topic (also the served message's run_id)
+  std::string last_topic_run_id_;
   std::vector<double> term_values_;
   treward::RewardStamped reward_msg_;
   ros::Publisher reward_pub_, model_pub_;

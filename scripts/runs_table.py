@@ -1,0 +1,182 @@
+#!/usr/bin/env python3
+"""Every run under a results folder, one row each: docs/results/runs.csv and the "Every run"
+table of docs/RESULTS.md are written from the run directories alone, so no run can be left out
+by hand.
+
+usage: /usr/bin/python3 scripts/runs_table.py [ROOT] [--csv FILE] [--results-md FILE]
+
+  ROOT            folder searched for run directories (default docs/results)
+  --csv FILE      where the CSV goes (default ROOT/runs.csv)
+  --results-md F  also replace the table between the markers
+                  <!-- runs-table:begin --> and <!-- runs-table:end --> in F
+
+A run directory is a folder holding evaluation.yaml (`treward evaluate --out`). Read from it:
+evaluation.yaml (task, bag, protocol, learner return), metrics.csv (env steps of an IRL run),
+reward.yaml (terms), selection.yaml (mode), settings.yaml (the IRL settings, irl.seed among
+them; written by `treward learn` / irl_learner since 2026-12-18) and, for older runs,
+checkpoint/state.yaml or a `seed` file. A value a directory does not record is left empty.
+"""
+import csv
+import math
+import os
+import re
+import sys
+
+import yaml
+
+COLUMNS = ["task", "mode", "bag", "irl_seed", "env_steps", "protocol", "return_mean", "return_std",
+           "x_velocity", "terms", "variant", "run_dir"]
+BEGIN, END = "<!-- runs-table:begin -->", "<!-- runs-table:end -->"
+
+
+def load_yaml(path):
+    try:
+        with open(path) as f:
+            return yaml.safe_load(f) or {}
+    except (OSError, yaml.YAMLError):
+        return {}
+
+
+def protocol(cfg):
+    if cfg.get("protocol"):
+        return cfg["protocol"]
+    term = cfg.get("terminate_when_unhealthy")
+    acts = cfg.get("actions")
+    if term is True and acts == "deterministic":
+        return "gymnasium"
+    if term is False and acts == "stochastic":
+        return "paper"
+    return "termination %s, %s actions" % ("on" if term else "off", acts)
+
+
+def bag_of(path):
+    """The --bag of the `# treward evaluate ...` command line at the top of evaluation.yaml."""
+    try:
+        with open(path) as f:
+            first = f.readline()
+    except OSError:
+        return ""
+    m = re.search(r"--bag (\S+)", first)
+    return os.path.basename(m.group(1)) if m else ""
+
+
+def env_steps(run):
+    try:
+        with open(os.path.join(run, "metrics.csv")) as f:
+            rows = list(csv.DictReader(f))
+        return int(float(rows[-1]["env_steps_total"])) if rows else ""
+    except (OSError, KeyError, ValueError):
+        return ""
+
+
+def irl_seed(run):
+    s = load_yaml(os.path.join(run, "settings.yaml"))
+    if "irl.seed" in s:
+        return str(s["irl.seed"])
+    st = load_yaml(os.path.join(run, "checkpoint", "state.yaml"))
+    if "irl.seed" in (st.get("config") or {}):
+        return str(st["config"]["irl.seed"])
+    try:
+        with open(os.path.join(run, "seed")) as f:
+            return f.read().strip()
+    except OSError:
+        return ""
+
+
+def mode_of(run):
+    sel = load_yaml(os.path.join(run, "selection.yaml"))
+    if (sel.get("selection") or {}).get("mode"):
+        return sel["selection"]["mode"]
+    if os.path.exists(os.path.join(run, "train_policy.yaml")):
+        return "rl_on_reward"
+    return ""
+
+
+def fmt(x, nd):
+    if x is None or x == "" or (isinstance(x, float) and not math.isfinite(x)):
+        return ""
+    return "%.*f" % (nd, x)
+
+
+def row(root, run):
+    ev = load_yaml(os.path.join(run, "evaluation.yaml"))
+    pooled = (ev.get("learner") or {}).get("pooled") or {}
+    reward = load_yaml(os.path.join(run, "reward.yaml"))
+    rel = os.path.relpath(run, root)
+    return {
+        "task": ev.get("task", ""),
+        "mode": mode_of(run),
+        "bag": bag_of(os.path.join(run, "evaluation.yaml")),
+        "irl_seed": irl_seed(run),
+        "env_steps": env_steps(run),
+        "protocol": protocol(ev.get("config") or {}),
+        "return_mean": fmt(pooled.get("return_mean"), 1),
+        "return_std": fmt(pooled.get("return_std"), 1),
+        "x_velocity": fmt(pooled.get("mean_x_velocity"), 2),
+        "terms": len(reward.get("terms") or []) or "",
+        "variant": rel.split(os.sep)[1] if len(rel.split(os.sep)) > 2 else "",
+        "run_dir": rel,
+    }
+
+
+def find_runs(root):
+    runs = []
+    for base, dirs, files in os.walk(root):
+        dirs.sort()
+        if "evaluation.yaml" in files:
+            runs.append(base)
+    return sorted(runs)
+
+
+def markdown(rows):
+    head = ["task", "mode", "variant", "IRL seed", "env steps", "protocol", "return", "x-vel", "terms", "run directory"]
+    out = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for r in rows:
+        ret = "%s +- %s" % (r["return_mean"], r["return_std"]) if r["return_mean"] else ""
+        out.append("| " + " | ".join(str(v) for v in [
+            r["task"], r["mode"], r["variant"], r["irl_seed"] or "not recorded", r["env_steps"], r["protocol"],
+            ret, r["x_velocity"], r["terms"], "`%s`" % r["run_dir"]]) + " |")
+    return "\n".join(out)
+
+
+def main(argv):
+    args = list(argv)
+    opts = {}
+    for key in ("--csv", "--results-md"):
+        if key in args:
+            i = args.index(key)
+            if i + 1 >= len(args):
+                sys.exit("runs_table: %s needs a value" % key)
+            opts[key] = args[i + 1]
+            del args[i:i + 2]
+    if any(a.startswith("--") for a in args) or len(args) > 1:
+        sys.exit(__doc__)
+    root = args[0] if args else "docs/results"
+    if not os.path.isdir(root):
+        sys.exit("runs_table: no folder %s" % root)
+    rows = [row(root, r) for r in find_runs(root)]
+    rows.sort(key=lambda r: (r["task"], r["mode"], r["variant"], r["irl_seed"], r["run_dir"]))
+    out_csv = opts.get("--csv", os.path.join(root, "runs.csv"))
+    tmp = out_csv + ".tmp"
+    with open(tmp, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=COLUMNS)
+        w.writeheader()
+        w.writerows(rows)
+    os.replace(tmp, out_csv)
+    print("runs_table: %d runs -> %s" % (len(rows), out_csv))
+    md = opts.get("--results-md")
+    if md:
+        with open(md) as f:
+            text = f.read()
+        if BEGIN not in text or END not in text:
+            sys.exit("runs_table: %s has no %s ... %s markers" % (md, BEGIN, END))
+        a, b = text.index(BEGIN) + len(BEGIN), text.index(END)
+        text = text[:a] + "\n" + markdown(rows) + "\n" + text[b:]
+        with open(md + ".tmp", "w") as f:
+            f.write(text)
+        os.replace(md + ".tmp", md)
+        print("runs_table: table of %d runs -> %s" % (len(rows), md))
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])
