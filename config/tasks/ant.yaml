@@ -59,6 +59,8 @@ selection:
                              # off here: on the Ant bag (ranked on sums) it moves torso_vx from rank
                              # 104 to 42, still outside k = 20 (docs/RESULTS.md, Ant); IRL with it
                              # not run
+  drop_side: highest         # which end drop_top_* drops: highest | lowest (the authors' code drops
+                             # the 20 lowest on Ant, with summed labels the demos that end early)
   seed: 0                    # noise labels, initial weights, KDE subsampling
   init_weights: informed     # informed: one feature-matching step from the non-expert states;
                              # uniform: Unif[-1, 1] (paper and code); or a list of num_features numbers

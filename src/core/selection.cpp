@@ -244,7 +244,7 @@ SelectionConfig SelectionConfig::fromYaml(const YAML::Node& node) {
   if (!node || node.IsNull()) return c;
   checkKeys(node, root,
             {"mode", "manual", "max_degree", "num_features", "normalizer", "expectation", "gamma",
-             "labels", "kde", "noise", "stability", "drop_top_outliers", "drop_top_fraction", "seed",
+             "labels", "kde", "noise", "stability", "drop_top_outliers", "drop_top_fraction", "drop_side", "seed",
              "init_weights",
              "init_gap", "threads", "box", "ranking"});
   if (node["mode"]) c.mode = readEnum(node["mode"], root + ".mode", parseSelectionMode);
@@ -359,6 +359,13 @@ SelectionConfig SelectionConfig::fromYaml(const YAML::Node& node) {
     c.drop_top_outliers = readInt(node["drop_top_outliers"], root + ".drop_top_outliers");
   if (node["drop_top_fraction"])
     c.drop_top_fraction = readDouble(node["drop_top_fraction"], root + ".drop_top_fraction");
+  if (node["drop_side"]) {
+    const std::string key = root + ".drop_side";
+    const std::string side = lower(readString(node["drop_side"], key));
+    if (side != "highest" && side != "lowest")
+      throw std::invalid_argument(key + ": '" + side + "' is not one of highest, lowest");
+    c.drop_lowest = side == "lowest";
+  }
   if (node["seed"]) c.seed = readSeed(node["seed"], root + ".seed");
   if (const YAML::Node w = node["init_weights"]) {
     const std::string key = root + ".init_weights";
@@ -448,6 +455,7 @@ std::string SelectionConfig::toYaml() const {
   out << YAML::EndMap;
   out << YAML::Key << "drop_top_outliers" << YAML::Value << drop_top_outliers;
   out << YAML::Key << "drop_top_fraction" << YAML::Value << drop_top_fraction;
+  out << YAML::Key << "drop_side" << YAML::Value << (drop_lowest ? "lowest" : "highest");
   out << YAML::Key << "seed" << YAML::Value << seed;
   if (init_weights == InitWeightsMode::Given) {
     out << YAML::Key << "init_weights" << YAML::Value << YAML::Flow << YAML::BeginSeq;
@@ -784,8 +792,8 @@ void expertLabels(std::vector<StateTrajectory> normalized, const SelectionConfig
 }
 
 // Stage 4a: the expert trajectories kept for ranking (input indices, in order); with
-// drop_top_outliers or drop_top_fraction (plan.n_drop) the ones with the highest labels go to
-// res.dropped_experts instead.
+// drop_top_outliers or drop_top_fraction (plan.n_drop) the ones with the highest labels (the
+// lowest with drop_lowest) go to res.dropped_experts instead.
 std::vector<std::size_t> dropOutliers(const SelectionConfig& cfg, const SelectionPlan& plan,
                                       SelectionResult& res, const Say& say) {
   const std::size_t n_expert = plan.n_expert;
@@ -794,8 +802,9 @@ std::vector<std::size_t> dropOutliers(const SelectionConfig& cfg, const Selectio
   if (plan.n_drop > 0) {
     std::vector<std::size_t> order = kept;
     std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-      return res.expert_log_p[static_cast<Eigen::Index>(a)] >
-             res.expert_log_p[static_cast<Eigen::Index>(b)];
+      const double la = res.expert_log_p[static_cast<Eigen::Index>(a)];
+      const double lb = res.expert_log_p[static_cast<Eigen::Index>(b)];
+      return cfg.drop_lowest ? la < lb : la > lb;
     });
     res.dropped_experts.assign(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(plan.n_drop));
     std::sort(res.dropped_experts.begin(), res.dropped_experts.end());
@@ -804,7 +813,7 @@ std::vector<std::size_t> dropOutliers(const SelectionConfig& cfg, const Selectio
       if (!std::binary_search(res.dropped_experts.begin(), res.dropped_experts.end(), i))
         kept.push_back(i);
     say("dropped the " + std::to_string(plan.n_drop) + " of " + std::to_string(n_expert) +
-        " expert trajectories with the highest log-probability" +
+        " expert trajectories with the " + (cfg.drop_lowest ? "lowest" : "highest") + " log-probability" +
         (cfg.drop_top_fraction > 0.0 ? " (drop_top_fraction " + fmt(cfg.drop_top_fraction) + ")"
                                      : std::string()));
   }

@@ -285,6 +285,28 @@ TEST(Selection, DropTopOutliers) {
   EXPECT_THROW(cfg.validate(), std::invalid_argument);
   cfg.drop_top_fraction = -0.1;
   EXPECT_THROW(cfg.validate(), std::invalid_argument);
+
+  // drop_side: lowest drops the other end (the authors' rule on Ant): the 4 lowest labels go,
+  // every kept expert label is above every dropped one.
+  cfg.drop_top_fraction = 0.0;
+  cfg.drop_top_outliers = 4;
+  cfg.drop_lowest = true;
+  msgs.clear();
+  const SelectionResult lo = selectFeatures(experts, {}, {}, "outliers", cfg,
+                                            [&](const std::string& m) { msgs += m + "\n"; });
+  ASSERT_EQ(lo.dropped_experts.size(), 4u);
+  double highest_dropped = -INFINITY;
+  for (std::size_t i : lo.dropped_experts) {
+    highest_dropped = std::max(highest_dropped, lo.expert_log_p[static_cast<Eigen::Index>(i)]);
+    EXPECT_FALSE(std::binary_search(r.dropped_experts.begin(), r.dropped_experts.end(), i)) << i;
+  }
+  EXPECT_GE(lo.Y.minCoeff(), highest_dropped);
+  EXPECT_NE(msgs.find("with the lowest log-probability"), std::string::npos) << msgs;
+  // the YAML key and its round trip
+  const SelectionConfig y = SelectionConfig::fromYaml(YAML::Load("{drop_top_outliers: 20, drop_side: Lowest}"));
+  EXPECT_TRUE(y.drop_lowest);
+  EXPECT_FALSE(SelectionConfig::fromYaml(YAML::Load("{drop_side: highest}")).drop_lowest);
+  EXPECT_THROW(SelectionConfig::fromYaml(YAML::Load("{drop_side: middle}")), std::invalid_argument);
 }
 
 // ranking.expectation: mean. Experts whose states are iid draws of one distribution and whose

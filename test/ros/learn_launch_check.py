@@ -90,6 +90,22 @@ class LearnLaunch(unittest.TestCase):
         self.procs.append(p)
         return p
 
+    def tiny_profile(self, name, section, key, value):
+        """A copy of the tiny profile with one value changed; returns its path."""
+        with open(self.profile) as f:
+            prof = yaml.safe_load(f)
+        prof[section][key] = value
+        path = os.path.join(self.dir, name)
+        with open(path, 'w') as f:
+            yaml.safe_dump(prof, f)
+        return path
+
+    def wait_message(self, run_dir, message, timeout):
+        deadline = time.time() + timeout
+        while time.time() < deadline and (status(run_dir) or {}).get('message') != message:
+            time.sleep(0.1)
+        return (status(run_dir) or {}).get('message')
+
     def launch(self, *args):
         return self.start(['roslaunch', '--screen', 'treward', 'learn.launch'] + list(args))
 
@@ -157,10 +173,8 @@ class LearnLaunch(unittest.TestCase):
         os.symlink(self.bag, os.path.join(self.dir, 'demo.bag'))
         run = os.path.join(self.dir, 'run_early')
         p = self.launch('bag:=demo.bag', 'out:=run_early', 'profile_file:=' + self.profile)
-        deadline = time.time() + 30
-        while time.time() < deadline and (status(run) or {}).get('message') != 'waiting for the feature selection':
-            time.sleep(0.1)
-        self.assertEqual((status(run) or {}).get('message'), 'waiting for the feature selection', p.output()[-3000:])
+        self.assertEqual(self.wait_message(run, 'waiting for the feature selection', 30),
+                         'waiting for the feature selection', p.output()[-3000:])
         os.killpg(p.p.pid, signal.SIGINT)
         self.assert_ended(p, run, 'stopped', 30, 'before the feature selection arrived')
         self.assertFalse(os.path.exists(os.path.join(run, 'reward.yaml')))
@@ -184,10 +198,7 @@ class LearnLaunch(unittest.TestCase):
         for out, args, bag, want_rc, word, reason in cases:
             p, log = self.demo(out, *args, bag=bag)
             if word == 'stopped':
-                run = os.path.join(self.dir, out)
-                deadline = time.time() + 30
-                while time.time() < deadline and (status(run) or {}).get('message') != 'waiting for the feature selection':
-                    time.sleep(0.1)
+                self.wait_message(os.path.join(self.dir, out), 'waiting for the feature selection', 30)
                 os.killpg(p.pid, signal.SIGINT)
             try:
                 rc = p.wait(60)
@@ -228,12 +239,7 @@ class LearnLaunch(unittest.TestCase):
         # Item 7: the first iteration would take many minutes (1e6 SAC steps); Ctrl-C (SIGINT to
         # roslaunch) must end the launch within seconds, with the run marked stopped and no
         # half-written checkpoint.
-        with open(self.profile) as f:
-            prof = yaml.safe_load(f)
-        prof['irl']['sac_steps_first'] = 1000000
-        slow = os.path.join(self.dir, 'slow_profile.yaml')
-        with open(slow, 'w') as f:
-            yaml.safe_dump(prof, f)
+        slow = self.tiny_profile('slow_profile.yaml', 'irl', 'sac_steps_first', 1000000)
         os.symlink(self.bag, os.path.join(self.dir, 'demo.bag'))
         run = os.path.join(self.dir, 'run_stop')
         p = self.launch('bag:=demo.bag', 'out:=run_stop', 'profile_file:=' + slow, 'max_trajectories:=6')
@@ -297,12 +303,7 @@ class LearnLaunch(unittest.TestCase):
         # status.yaml included (it used to turn 'done' into 'failed'); the refusal is on the
         # console. Through the launch (another profile; another selection) and the CLI.
         before = tree(run)
-        with open(self.profile) as f:
-            prof = yaml.safe_load(f)
-        prof['irl']['learning_rate'] = 0.07
-        changed = os.path.join(self.dir, 'changed_profile.yaml')
-        with open(changed, 'w') as f:
-            yaml.safe_dump(prof, f)
+        changed = self.tiny_profile('changed_profile.yaml', 'irl', 'learning_rate', 0.07)
         p = self.launch('bag:=demo.bag', 'out:=run', 'profile_file:=' + changed, 'resume:=true')
         rc = p.wait(60)
         out = p.output()

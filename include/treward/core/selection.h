@@ -142,6 +142,11 @@ struct SelectionConfig {
   /// (Walker2d: 0.1333, the authors' 20 of 150 on a bag of any size). In [0, 1); 0 = off; not
   /// together with @c drop_top_outliers.
   double drop_top_fraction = 0.0;
+  /// Which end of the label order drop_top_outliers / drop_top_fraction drop (YAML
+  /// `drop_side: highest | lowest`): false = the highest log-probabilities (the most typical
+  /// demos; the authors' code on Walker2d), true = the lowest (the authors' code on Ant, where
+  /// with summed labels those are the demos that end early).
+  bool drop_lowest = false;
   uint64_t seed = 0;  ///< seeds the noise labels, the initial weights and KDE subsampling
   InitWeightsMode init_weights = InitWeightsMode::Uniform;
   std::vector<double> initial_weights;  ///< InitWeightsMode::Given: one per selected term
