@@ -10,7 +10,8 @@ usage: /usr/bin/python3 scripts/runs_table.py [ROOT] [--csv FILE] [--results-md 
   --results-md F  also replace the table between the markers
                   <!-- runs-table:begin --> and <!-- runs-table:end --> in F
 
-A run directory is a folder holding evaluation.yaml (`treward evaluate --out`). Read from it:
+A run directory is a folder holding evaluation.yaml (`treward evaluate --out`); each
+evaluation*.yaml in it is one row (e.g. evaluation_paper.yaml from `--protocol paper`). Read:
 evaluation.yaml (task, bag, protocol, learner return), metrics.csv (env steps of an IRL run),
 reward.yaml (terms), selection.yaml (mode), settings.yaml (the IRL settings, irl.seed among
 them; written by `treward learn` / irl_learner since 2026-12-18) and, for older runs,
@@ -98,15 +99,15 @@ def fmt(x, nd):
     return "%.*f" % (nd, x)
 
 
-def row(root, run):
-    ev = load_yaml(os.path.join(run, "evaluation.yaml"))
+def row(root, run, evaluation="evaluation.yaml"):
+    ev = load_yaml(os.path.join(run, evaluation))
     pooled = (ev.get("learner") or {}).get("pooled") or {}
     reward = load_yaml(os.path.join(run, "reward.yaml"))
     rel = os.path.relpath(run, root)
     return {
         "task": ev.get("task", ""),
         "mode": mode_of(run),
-        "bag": bag_of(os.path.join(run, "evaluation.yaml")),
+        "bag": bag_of(os.path.join(run, evaluation)),
         "irl_seed": irl_seed(run),
         "env_steps": env_steps(run),
         "protocol": protocol(ev.get("config") or {}),
@@ -154,7 +155,8 @@ def main(argv):
     root = args[0] if args else "docs/results"
     if not os.path.isdir(root):
         sys.exit("runs_table: no folder %s" % root)
-    rows = [row(root, r) for r in find_runs(root)]
+    rows = [row(root, r, e) for r in find_runs(root)
+            for e in sorted(f for f in os.listdir(r) if re.fullmatch(r"evaluation.*\.yaml", f))]
     rows.sort(key=lambda r: (r["task"], r["mode"], r["variant"], r["irl_seed"], r["run_dir"]))
     out_csv = opts.get("--csv", os.path.join(root, "runs.csv"))
     tmp = out_csv + ".tmp"

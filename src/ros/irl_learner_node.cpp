@@ -115,7 +115,9 @@ bool IrlLearnerNode::onAbort(treward::AbortRun::Request& req, treward::AbortRun:
     res.message = "the run has failed already";
   } else if (!started_) {
     const bool recorded = accepted_;
-    fail(reason);
+    // The reporter exits right after this call; ending a moment later lets the launch name it
+    // (REQUIRED process [demo_replayer] has died) rather than this node.
+    fail(reason, 3.0);
     res.accepted = recorded;
     res.message = recorded ? "the run is marked failed in " + params_.out + "/status.yaml; irl_learner ends"
                            : "the resumed run had not started (its selection had not arrived): " + params_.out +
@@ -160,14 +162,19 @@ void IrlLearnerNode::writeStatus(const std::string& state, const std::string& me
   }
 }
 
-void IrlLearnerNode::fail(const std::string& what) {
+void IrlLearnerNode::fail(const std::string& what, double shutdown_delay_s) {
   failed_ = true;
   ROS_ERROR("irl_learner: %s", what.c_str());
   if (accepted_)
     writeStatus("failed", what, completed_);
   else
     ROS_ERROR("irl_learner: the run was not started: nothing in %s was changed", params_.out.c_str());
-  ros::requestShutdown();
+  if (shutdown_delay_s > 0)
+    shutdown_timer_ = ros::NodeHandle().createWallTimer(
+        ros::WallDuration(shutdown_delay_s), [](const ros::WallTimerEvent&) { ros::requestShutdown(); },
+        /*oneshot=*/true);
+  else
+    ros::requestShutdown();
 }
 
 void IrlLearnerNode::endEarly(const std::string& message) {

@@ -70,8 +70,8 @@ class IrlLearnerNode {
   void onWaitTimer(const ros::WallTimerEvent&);
   bool onAbort(treward::AbortRun::Request& req, treward::AbortRun::Response& res);
   /// Log @p what as an ERROR, record it in status.yaml (once the run is accepted) and shut the
-  /// node down (exit code 1).
-  void fail(const std::string& what);
+  /// node down (exit code 1), after @p shutdown_delay_s seconds (0 = at once).
+  void fail(const std::string& what, double shutdown_delay_s = 0.0);
   /// The IRL loop ended early: failed with the abort reason if ~abort_run asked for it, else
   /// stopped with @p message.
   void endEarly(const std::string& message);
@@ -85,6 +85,7 @@ class IrlLearnerNode {
   ros::Subscriber selection_sub_;
   ros::ServiceServer abort_srv_;
   ros::WallTimer wait_timer_;
+  ros::WallTimer shutdown_timer_;  ///< fail() with a delay
   ros::WallTime wait_start_;
   std::thread worker_;
   std::atomic<bool> started_{false};
