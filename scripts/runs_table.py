@@ -155,6 +155,13 @@ def main(argv):
     root = args[0] if args else "docs/results"
     if not os.path.isdir(root):
         sys.exit("runs_table: no folder %s" % root)
+    md = opts.get("--results-md")
+    text = None
+    if md:  # checked before anything is written
+        with open(md) as f:
+            text = f.read()
+        if BEGIN not in text or END not in text:
+            sys.exit("runs_table: %s has no %s ... %s markers" % (md, BEGIN, END))
     rows = [row(root, r, e) for r in find_runs(root)
             for e in sorted(f for f in os.listdir(r) if re.fullmatch(r"evaluation.*\.yaml", f))]
     rows.sort(key=lambda r: (r["task"], r["mode"], r["variant"], r["irl_seed"], r["run_dir"]))
@@ -166,12 +173,7 @@ def main(argv):
         w.writerows(rows)
     os.replace(tmp, out_csv)
     print("runs_table: %d runs -> %s" % (len(rows), out_csv))
-    md = opts.get("--results-md")
     if md:
-        with open(md) as f:
-            text = f.read()
-        if BEGIN not in text or END not in text:
-            sys.exit("runs_table: %s has no %s ... %s markers" % (md, BEGIN, END))
         a, b = text.index(BEGIN) + len(BEGIN), text.index(END)
         text = text[:a] + "\n" + markdown(rows) + "\n" + text[b:]
         with open(md + ".tmp", "w") as f:

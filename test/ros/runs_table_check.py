@@ -1,0 +1,98 @@
+#!/usr/bin/env python3
+"""scripts/runs_table.py on a made-up results folder: one row per evaluation*.yaml, the fields
+read from the run directory (seed from settings.yaml or a seed file, env steps from metrics.csv,
+mode from selection.yaml, protocol from evaluation.yaml), and the Markdown table written between
+the markers of a RESULTS file and nowhere else."""
+import csv
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import unittest
+
+import rospkg
+import rospy
+import rostest
+import yaml
+
+SCRIPT = os.path.join(rospkg.RosPack().get_path('treward'), 'scripts', 'runs_table.py')
+
+
+def write(path, text):
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    with open(path, 'w') as f:
+        f.write(text)
+
+
+def evaluation(bag, mean, std, vx, protocol=None, terminate=True, actions='deterministic'):
+    cfg = {'episodes': 10, 'seeds': 3, 'terminate_when_unhealthy': terminate, 'actions': actions}
+    if protocol:
+        cfg['protocol'] = protocol
+    body = {'task': 'hopper', 'config': cfg,
+            'learner': {'pooled': {'episodes': 30, 'return_mean': mean, 'return_std': std,
+                                   'mean_x_velocity': vx}}}
+    return ('# treward evaluate --run /x/run --bag /data/%s\n' % bag) + yaml.safe_dump(body)
+
+
+class RunsTable(unittest.TestCase):
+    def setUp(self):
+        self.root = tempfile.mkdtemp(prefix='treward_runs_table_')
+        a = os.path.join(self.root, 'hopper', 'standard_seed2', 'irl_proposed')
+        write(os.path.join(a, 'evaluation.yaml'), evaluation('hopper_demo.bag', 2454.06, 637.45, 1.6222, 'gymnasium'))
+        write(os.path.join(a, 'evaluation_paper.yaml'),
+              evaluation('hopper_demo.bag', 2716.9, 35.0, 1.718, terminate=False, actions='stochastic'))
+        write(os.path.join(a, 'metrics.csv'), 'iteration,env_steps_total\n1,30000\n75,400000\n')
+        write(os.path.join(a, 'reward.yaml'), yaml.safe_dump({'terms': [{'expr': 'rootz'}, {'expr': 'rootx_vel'}]}))
+        write(os.path.join(a, 'selection.yaml'), yaml.safe_dump({'selection': {'mode': 'proposed'}}))
+        write(os.path.join(a, 'settings.yaml'), 'irl.seed: 2\nirl.iterations: 75\n')
+        b = os.path.join(self.root, 'hopper', 'standard', 'irl_linear')
+        write(os.path.join(b, 'evaluation.yaml'), evaluation('hopper_demo.bag', 2886.4, 50.1, 1.89))
+        write(os.path.join(b, 'selection.yaml'), yaml.safe_dump({'selection': {'mode': 'linear'}}))
+        write(os.path.join(b, 'seed'), '0\n')
+        write(os.path.join(self.root, 'hopper', 'notes', 'readme.txt'), 'not a run')
+        self.md = os.path.join(self.root, 'RESULTS.md')
+        write(self.md, 'before\n<!-- runs-table:begin -->\nold table\n<!-- runs-table:end -->\nafter\n')
+
+    def tearDown(self):
+        shutil.rmtree(self.root, ignore_errors=True)
+
+    def test_rows_come_from_the_run_directories(self):
+        out = os.path.join(self.root, 'runs.csv')
+        p = subprocess.run(['/usr/bin/python3', SCRIPT, self.root, '--csv', out, '--results-md', self.md],
+                           stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True)
+        self.assertEqual(p.returncode, 0, p.stdout)
+        with open(out) as f:
+            rows = list(csv.DictReader(f))
+        self.assertEqual(len(rows), 3, rows)  # two evaluations of one run, one of the other
+        by = {(r['run_dir'], r['protocol']): r for r in rows}
+        g = by[(os.path.join('hopper', 'standard_seed2', 'irl_proposed'), 'gymnasium')]
+        self.assertEqual((g['task'], g['mode'], g['irl_seed'], g['env_steps'], g['terms'], g['bag'], g['variant']),
+                         ('hopper', 'proposed', '2', '400000', '2', 'hopper_demo.bag', 'standard_seed2'))
+        self.assertEqual((g['return_mean'], g['return_std'], g['x_velocity']), ('2454.1', '637.5', '1.62'))
+        paper = by[(os.path.join('hopper', 'standard_seed2', 'irl_proposed'), 'paper')]
+        self.assertEqual(paper['return_mean'], '2716.9')  # protocol read from the rollout rules
+        lin = by[(os.path.join('hopper', 'standard', 'irl_linear'), 'gymnasium')]
+        self.assertEqual((lin['mode'], lin['irl_seed'], lin['env_steps']), ('linear', '0', ''))
+        with open(self.md) as f:
+            text = f.read()
+        self.assertTrue(text.startswith('before\n<!-- runs-table:begin -->\n'), text)
+        self.assertTrue(text.endswith('<!-- runs-table:end -->\nafter\n'), text)
+        self.assertNotIn('old table', text)
+        self.assertEqual(text.count('| hopper |'), 3, text)
+
+    def test_a_results_file_without_markers_is_refused_and_left_alone(self):
+        write(self.md, 'no markers here\n')
+        p = subprocess.run(['/usr/bin/python3', SCRIPT, self.root, '--csv', os.path.join(self.root, 'r.csv'),
+                            '--results-md', self.md],
+                           stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True)
+        self.assertNotEqual(p.returncode, 0, p.stdout)
+        self.assertIn('markers', p.stdout)
+        self.assertFalse(os.path.exists(os.path.join(self.root, 'r.csv')))  # nothing written
+        with open(self.md) as f:
+            self.assertEqual(f.read(), 'no markers here\n')
+
+
+if __name__ == '__main__':
+    rospy.init_node('runs_table_check', anonymous=True)
+    rostest.rosrun('treward', 'runs_table', RunsTable, sys.argv)
