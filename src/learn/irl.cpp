@@ -513,7 +513,7 @@ void IrlLearner::writeCheckpoint() {
 
 namespace {
 
-// The checkpoint's state.yaml, or an empty node when there is none (nothing to resume).
+// The checkpoint's state.yaml, or a null node when there is none (nothing to resume).
 YAML::Node readCheckpointState(const std::string& state) {
   std::string text;
   try {
@@ -528,11 +528,8 @@ YAML::Node readCheckpointState(const std::string& state) {
   }
 }
 
-}  // namespace
-
-int checkResume(const std::string& run_dir, const IrlConfig& cfg, const IrlInputs* inputs) {
-  const std::string state = run_dir + "/checkpoint/state.yaml";
-  const YAML::Node n = readCheckpointState(state);
+// checkResume() on the state.yaml @p n (read from @p state) already loaded.
+int checkResumeState(const YAML::Node& n, const std::string& state, const IrlConfig& cfg, const IrlInputs* inputs) {
   if (n.IsNull()) return 0;
   try {
     const int done = n["completed_iterations"].as<int>();
@@ -579,11 +576,18 @@ int checkResume(const std::string& run_dir, const IrlConfig& cfg, const IrlInput
   }
 }
 
+}  // namespace
+
+int checkResume(const std::string& run_dir, const IrlConfig& cfg, const IrlInputs* inputs) {
+  const std::string state = run_dir + "/checkpoint/state.yaml";
+  return checkResumeState(readCheckpointState(state), state, cfg, inputs);
+}
+
 int IrlLearner::resume() {
   const std::string dir = run_dir_ + "/checkpoint";
   const std::string state = dir + "/state.yaml";
-  checkResume(run_dir_, cfg_, &in_);  // throws for another configuration or selection
-  const YAML::Node n = readCheckpointState(state);
+  const YAML::Node n = readCheckpointState(state);  // read once, checked, then loaded
+  checkResumeState(n, state, cfg_, &in_);  // throws for another configuration or selection
   if (n.IsNull()) return 0;  // nothing to resume
   try {
     const int done = n["completed_iterations"].as<int>();

@@ -37,9 +37,7 @@ SacTrainer::SacTrainer(const TrainConfig& cfg, std::shared_ptr<const core::Rewar
   sac_ = std::make_unique<rl::Sac>(cfg_.sac);
   const int feat = reward_ ? reward_->numTerms() : 0;
   buffer_ = std::make_unique<rl::ReplayBuffer>(cfg_.buffer_capacity, env_->obsDim(), env_->actDim(), feat);
-  if (!(cfg_.action_penalty >= 0) || !std::isfinite(cfg_.action_penalty))
-    throw std::invalid_argument("action_penalty must be finite and >= 0");
-  if (reward_) {
+  if (reward_) {  // setActionPenalty() validates the penalty
     buffer_->setRewardWeights(reward_->weights());
     buffer_->setActionPenalty(cfg_.action_penalty);
   }
