@@ -1,5 +1,7 @@
 #include "treward/core/export.h"
 
+#include "treward/core/strings.h"
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -271,28 +273,18 @@ bool validIdentifierPath(const std::string& ns) {
 
 // ---------------------------------------------------------------------------------------------
 
-ExportFormat parseExportFormat(const std::string& name) {
-  std::string n;
-  for (char c : name) n.push_back(static_cast<char>(std::tolower(static_cast<unsigned char>(c))));
-  if (n == "cpp" || n == "c++" || n == "hpp" || n == "cxx") return ExportFormat::Cpp;
-  if (n == "python" || n == "py") return ExportFormat::Python;
-  if (n == "latex" || n == "tex") return ExportFormat::Latex;
-  if (n == "markdown" || n == "md") return ExportFormat::Markdown;
-  if (n == "text" || n == "txt") return ExportFormat::Text;
-  throw std::invalid_argument("unknown export format '" + name +
-                              "' (use cpp, python, latex, markdown or text)");
-}
+namespace {
+const EnumNames<ExportFormat> kExportFormatNames{
+    "export format",
+    {{"cpp", ExportFormat::Cpp}, {"python", ExportFormat::Python}, {"latex", ExportFormat::Latex},
+     {"markdown", ExportFormat::Markdown}, {"text", ExportFormat::Text}, {"c++", ExportFormat::Cpp},
+     {"hpp", ExportFormat::Cpp}, {"cxx", ExportFormat::Cpp}, {"py", ExportFormat::Python},
+     {"tex", ExportFormat::Latex}, {"md", ExportFormat::Markdown}, {"txt", ExportFormat::Text}}};
+}  // namespace
 
-std::string toString(ExportFormat format) {
-  switch (format) {
-    case ExportFormat::Cpp: return "cpp";
-    case ExportFormat::Python: return "python";
-    case ExportFormat::Latex: return "latex";
-    case ExportFormat::Markdown: return "markdown";
-    case ExportFormat::Text: return "text";
-  }
-  return "text";
-}
+ExportFormat parseExportFormat(const std::string& name) { return kExportFormatNames.parse(name); }
+
+std::string toString(ExportFormat format) { return kExportFormatNames.name(format); }
 
 std::string exportNamespace(const std::string& task) {
   std::string out = "treward_reward";

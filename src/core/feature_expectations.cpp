@@ -1,5 +1,7 @@
 #include "treward/core/feature_expectations.h"
 
+#include "treward/core/strings.h"
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -52,27 +54,17 @@ void check(const FeatureEvaluator& features, const Normalizer& normalizer,
 }
 }  // namespace
 
-ExpectationKind parseExpectationKind(const std::string& name) {
-  std::string s = name;
-  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (s == "sum") return ExpectationKind::Sum;
-  if (s == "mean") return ExpectationKind::Mean;
-  if (s == "discounted") return ExpectationKind::Discounted;
-  throw std::invalid_argument("unknown feature expectation '" + name +
-                              "' (accepted: sum, mean, discounted)");
-}
+namespace {
+const EnumNames<ExpectationKind> kExpectationNames{
+    "feature expectation",
+    {{"sum", ExpectationKind::Sum}, {"mean", ExpectationKind::Mean}, {"discounted", ExpectationKind::Discounted}}};
+}  // namespace
 
-std::string toString(ExpectationKind kind) {
-  switch (kind) {
-    case ExpectationKind::Sum:
-      return "sum";
-    case ExpectationKind::Mean:
-      return "mean";
-    case ExpectationKind::Discounted:
-      return "discounted";
-  }
-  return "sum";
-}
+ExpectationKind parseExpectationKind(const std::string& name) { return kExpectationNames.parse(name); }
+
+std::string toString(ExpectationKind kind) { return kExpectationNames.name(kind); }
+
+const EnumNames<ExpectationKind>& expectationNames() { return kExpectationNames; }
 
 void validateExpectationOptions(const ExpectationOptions& options) {
   if (options.kind == ExpectationKind::Discounted && !(options.gamma > 0.0 && options.gamma <= 1.0))

@@ -76,4 +76,6 @@ void makeDirectories(const std::string& path) {
     throw std::runtime_error(path + ": not a directory");
 }
 
+bool fileExists(const std::string& path) { return std::ifstream(path).good(); }
+
 }  // namespace treward::core

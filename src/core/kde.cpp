@@ -1,5 +1,7 @@
 #include "treward/core/kde.h"
 
+#include "treward/core/strings.h"
+
 #include <algorithm>
 #include <map>
 #include <cctype>
@@ -80,11 +82,6 @@ void expNonPositiveInPlace(double* x, std::size_t n) {
   }
 }
 
-std::string lower(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
-
 void checkFinite(const Eigen::Ref<const RowMatrixXd>& x, const char* what) {
   if (x.allFinite()) return;
   for (Eigen::Index i = 0; i < x.rows(); ++i)
@@ -133,27 +130,20 @@ double relativeError(double log_s, double log_s2, std::size_t m, std::size_t n) 
 
 }  // namespace
 
-BandwidthRule parseBandwidthRule(const std::string& name) {
-  const std::string s = lower(name);
-  if (s == "scott") return BandwidthRule::Scott;
-  if (s == "silverman") return BandwidthRule::Silverman;
-  throw std::invalid_argument("unknown bandwidth rule '" + name + "' (accepted: scott, silverman)");
-}
+namespace {
+const EnumNames<BandwidthRule> kBandwidthRuleNames{
+    "bandwidth rule", {{"scott", BandwidthRule::Scott}, {"silverman", BandwidthRule::Silverman}}};
+const EnumNames<KdeConvention> kKdeConventionNames{
+    "KDE convention", {{"scipy", KdeConvention::Scipy}, {"sklearn", KdeConvention::Sklearn}}};
+}  // namespace
 
-std::string toString(BandwidthRule rule) {
-  return rule == BandwidthRule::Scott ? "scott" : "silverman";
-}
+BandwidthRule parseBandwidthRule(const std::string& name) { return kBandwidthRuleNames.parse(name); }
 
-KdeConvention parseKdeConvention(const std::string& name) {
-  const std::string s = lower(name);
-  if (s == "scipy") return KdeConvention::Scipy;
-  if (s == "sklearn") return KdeConvention::Sklearn;
-  throw std::invalid_argument("unknown KDE convention '" + name + "' (accepted: scipy, sklearn)");
-}
+std::string toString(BandwidthRule rule) { return kBandwidthRuleNames.name(rule); }
 
-std::string toString(KdeConvention convention) {
-  return convention == KdeConvention::Scipy ? "scipy" : "sklearn";
-}
+KdeConvention parseKdeConvention(const std::string& name) { return kKdeConventionNames.parse(name); }
+
+std::string toString(KdeConvention convention) { return kKdeConventionNames.name(convention); }
 
 double bandwidthFactor(BandwidthRule rule, double n, int d) {
   if (!(n >= 1.0) || d < 1)

@@ -1,5 +1,7 @@
 #include "treward/core/normalizer.h"
 
+#include "treward/core/strings.h"
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -8,23 +10,20 @@
 
 namespace treward::core {
 
-NormalizerKind parseNormalizerKind(const std::string& name) {
-  std::string n;
-  for (char c : name) n.push_back(static_cast<char>(std::tolower(static_cast<unsigned char>(c))));
-  if (n == "zscore" || n == "z-score" || n == "standard") return NormalizerKind::ZScore;
-  if (n == "minmax" || n == "min-max") return NormalizerKind::MinMax;
-  if (n == "box" || n == "bounded") return NormalizerKind::Box;
-  throw std::invalid_argument("unknown normalizer '" + name + "' (use zscore, minmax or box)");
-}
+namespace {
+const EnumNames<NormalizerKind> kNormalizerNames{"normalizer",
+                                                 {{"zscore", NormalizerKind::ZScore},
+                                                  {"minmax", NormalizerKind::MinMax},
+                                                  {"box", NormalizerKind::Box},
+                                                  {"z-score", NormalizerKind::ZScore},
+                                                  {"standard", NormalizerKind::ZScore},
+                                                  {"min-max", NormalizerKind::MinMax},
+                                                  {"bounded", NormalizerKind::Box}}};
+}  // namespace
 
-std::string toString(NormalizerKind kind) {
-  switch (kind) {
-    case NormalizerKind::ZScore: return "zscore";
-    case NormalizerKind::MinMax: return "minmax";
-    case NormalizerKind::Box: return "box";
-  }
-  return "zscore";
-}
+NormalizerKind parseNormalizerKind(const std::string& name) { return kNormalizerNames.parse(name); }
+
+std::string toString(NormalizerKind kind) { return kNormalizerNames.name(kind); }
 
 Normalizer::Normalizer(Eigen::VectorXd offset, Eigen::VectorXd scale)
     : offset_(std::move(offset)), scale_(std::move(scale)) {

@@ -1,5 +1,7 @@
 #include "treward/core/pseudo_labels.h"
 
+#include "treward/core/strings.h"
+
 #include <algorithm>
 
 #include <cctype>
@@ -10,23 +12,19 @@
 namespace treward::core {
 
 namespace {
-double secondsSince(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 double cpuSecondsSince(std::clock_t c0) {
   return static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
 }
 }  // namespace
 
-LabelMode parseLabelMode(const std::string& name) {
-  std::string s = name;
-  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (s == "joint") return LabelMode::Joint;
-  if (s == "marginal") return LabelMode::Marginal;
-  throw std::invalid_argument("unknown label mode '" + name + "' (accepted: joint, marginal)");
-}
+namespace {
+const EnumNames<LabelMode> kLabelModeNames{"label mode",
+                                           {{"joint", LabelMode::Joint}, {"marginal", LabelMode::Marginal}}};
+}  // namespace
 
-std::string toString(LabelMode mode) { return mode == LabelMode::Joint ? "joint" : "marginal"; }
+LabelMode parseLabelMode(const std::string& name) { return kLabelModeNames.parse(name); }
+
+std::string toString(LabelMode mode) { return kLabelModeNames.name(mode); }
 
 double trajectoryLogProbability(const Eigen::Ref<const Eigen::VectorXd>& state_log_density,
                                 const Eigen::Ref<const Eigen::VectorXd>& pair_log_density,

@@ -10,6 +10,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "treward/core/config_io.h"
 #include "treward/core/io.h"
 
 namespace treward::core {
@@ -301,39 +302,28 @@ struct YamlError : std::runtime_error {
   throw YamlError(where + ": " + what);
 }
 
+// The configuration layer's readers; their errors become this file's YamlError.
+template <class F>
+auto checked(F read) -> decltype(read()) {
+  try {
+    return read();
+  } catch (const std::invalid_argument& e) {
+    throw YamlError(e.what());
+  }
+}
 double finiteNumber(const YAML::Node& n, const std::string& where) {
-  if (!n.IsScalar()) fail(where, "expected a number");
-  double v;
-  try {
-    v = n.as<double>();
-  } catch (const YAML::Exception&) {
-    fail(where, "'" + n.Scalar() + "' is not a number");
-  }
-  if (!std::isfinite(v)) fail(where, "must be finite, got " + n.Scalar());
-  return v;
+  return checked([&] { return config::readNumber(n, where); });
 }
-
 long integer(const YAML::Node& n, const std::string& where) {
-  if (!n.IsScalar()) fail(where, "expected an integer");
-  try {
-    return n.as<long>();
-  } catch (const YAML::Exception&) {
-    fail(where, "'" + n.Scalar() + "' is not an integer");
-  }
+  return checked([&] { return config::readInteger(n, where); });
 }
-
 std::string scalarText(const YAML::Node& n, const std::string& where) {
-  if (!n.IsScalar()) fail(where, "expected text");
-  return n.Scalar();
+  return checked([&] { return config::readString(n, where); });
 }
-
 std::vector<double> numberList(const YAML::Node& n, const std::string& where) {
   if (!n) fail(where, "missing");
   if (!n.IsSequence()) fail(where, "expected a list of numbers");
-  std::vector<double> v;
-  for (std::size_t i = 0; i < n.size(); ++i)
-    v.push_back(finiteNumber(n[i], where + "[" + std::to_string(i) + "]"));
-  return v;
+  return checked([&] { return config::readNumbers(n, where); });
 }
 
 }  // namespace
@@ -341,9 +331,9 @@ std::vector<double> numberList(const YAML::Node& n, const std::string& where) {
 RewardModel rewardModelFromYaml(const std::string& text, const std::string& source) {
   YAML::Node root;
   try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw std::runtime_error(source + ": not valid YAML: " + e.what());
+    root = config::parseText(text, source);
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(std::string(e.what()) + " (not valid YAML)");
   }
   try {
     if (!root.IsMap()) fail(source, "top level must be a mapping with task, state_names, normalizer, terms");

@@ -13,17 +13,14 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "treward/core/config_io.h"
 #include "treward/core/f_test.h"
+#include "treward/core/strings.h"
 #include "treward/core/parallel.h"
 
 namespace treward::core {
 
 namespace {
-
-std::string lower(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
 
 // ---- seeded streams (platform independent) ----------------------------------------------
 
@@ -54,111 +51,44 @@ std::size_t uniformIndex(std::mt19937_64& rng, std::size_t n) {
   return std::min(i, n - 1);
 }
 
-double secondsSince(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
+std::string fmt(double v, int precision = 4) { return formatNumber(v, precision); }
 
-std::string fmt(double v, int prec = 4) {
-  std::ostringstream os;
-  os.precision(prec);
-  os << v;
-  return os.str();
-}
+// ---- YAML readers: the configuration layer's, with the selection's messages ------------------
 
-// ---- YAML helpers --------------------------------------------------------------------------
-
-[[noreturn]] void yamlError(const std::string& key, const std::string& problem) {
-  throw std::invalid_argument(key + ": " + problem);
-}
-
-std::string scalarText(const YAML::Node& n) { return n.IsScalar() ? n.Scalar() : "<non-scalar>"; }
-
-void checkKeys(const YAML::Node& node, const std::string& path,
-               const std::vector<std::string>& allowed) {
-  if (!node.IsMap()) yamlError(path, "expected a mapping");
-  for (const auto& kv : node) {
-    const std::string key = kv.first.as<std::string>();
-    if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
-      std::string list;
-      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-      yamlError(path + "." + key, "unknown key (known keys: " + list + ")");
-    }
-  }
-}
-
-template <class T>
-T scalarAs(const YAML::Node& n, const std::string& key, const char* what) {
-  if (!n.IsScalar()) yamlError(key, std::string("expected ") + what);
-  try {
-    return n.as<T>();
-  } catch (const YAML::Exception&) {
-    yamlError(key, std::string("expected ") + what + ", got '" + scalarText(n) + "'");
-  }
-}
-
-int readInt(const YAML::Node& n, const std::string& key) {
-  return scalarAs<int>(n, key, "an integer");
-}
-double readDouble(const YAML::Node& n, const std::string& key) {
-  const double v = scalarAs<double>(n, key, "a number");
-  if (!std::isfinite(v)) yamlError(key, "expected a finite number, got '" + scalarText(n) + "'");
-  return v;
-}
-bool readBool(const YAML::Node& n, const std::string& key) {
-  return scalarAs<bool>(n, key, "true or false");
-}
-uint64_t readSeed(const YAML::Node& n, const std::string& key) {
-  const std::string t = scalarText(n);
-  if (!n.IsScalar() || t.empty() || t[0] == '-')
-    yamlError(key, "expected a non-negative integer, got '" + t + "'");
-  return scalarAs<uint64_t>(n, key, "a non-negative integer");
-}
-std::string readString(const YAML::Node& n, const std::string& key) {
-  return scalarAs<std::string>(n, key, "a string");
-}
-
+using config::checkKeys;
+using config::readBool;
+using config::readSeed;
+using config::readString;
+[[noreturn]] void yamlError(const std::string& key, const std::string& problem) { config::fail(key, problem); }
+int readInt(const YAML::Node& n, const std::string& key) { return config::readInt(n, key); }
+double readDouble(const YAML::Node& n, const std::string& key) { return config::readNumber(n, key); }
 template <class Parse>
 auto readEnum(const YAML::Node& n, const std::string& key, Parse parse) {
-  const std::string s = readString(n, key);
-  try {
-    return parse(s);
-  } catch (const std::invalid_argument& e) {
-    yamlError(key, e.what());
-  }
+  return config::readChoice(n, key, parse);
 }
+
+const EnumNames<NoiseMode> kNoiseModeNames{"noise mode", {{"paper", NoiseMode::Paper}, {"code", NoiseMode::Code}}};
+const EnumNames<SelectionMode> kSelectionModeNames{"selection mode",
+                                                   {{"proposed", SelectionMode::Proposed},
+                                                    {"linear", SelectionMode::Linear},
+                                                    {"random", SelectionMode::Random},
+                                                    {"manual", SelectionMode::Manual}}};
+const EnumNames<bool> kHeredityNames{"heredity", {{"strong", true}, {"none", false}}};
+const EnumNames<bool> kDropSideNames{"drop side", {{"highest", false}, {"lowest", true}}};
+const EnumNames<InitWeightsMode> kInitWeightsNames{
+    "init_weights", {{"uniform", InitWeightsMode::Uniform}, {"informed", InitWeightsMode::Informed}}};
 
 }  // namespace
 
 // ---- enums ---------------------------------------------------------------------------------
 
-NoiseMode parseNoiseMode(const std::string& name) {
-  const std::string s = lower(name);
-  if (s == "paper") return NoiseMode::Paper;
-  if (s == "code") return NoiseMode::Code;
-  throw std::invalid_argument("unknown noise mode '" + name + "' (accepted: paper, code)");
-}
+NoiseMode parseNoiseMode(const std::string& name) { return kNoiseModeNames.parse(name); }
 
-std::string toString(NoiseMode mode) { return mode == NoiseMode::Paper ? "paper" : "code"; }
+std::string toString(NoiseMode mode) { return kNoiseModeNames.name(mode); }
 
-SelectionMode parseSelectionMode(const std::string& name) {
-  const std::string s = lower(name);
-  if (s == "proposed") return SelectionMode::Proposed;
-  if (s == "linear") return SelectionMode::Linear;
-  if (s == "random") return SelectionMode::Random;
-  if (s == "manual") return SelectionMode::Manual;
-  throw std::invalid_argument("unknown selection mode '" + name +
-                              "' (accepted: proposed, linear, random, manual)");
-}
+SelectionMode parseSelectionMode(const std::string& name) { return kSelectionModeNames.parse(name); }
 
-std::string toString(SelectionMode mode) {
-  switch (mode) {
-    case SelectionMode::Linear: return "linear";
-    case SelectionMode::Random: return "random";
-    case SelectionMode::Manual: return "manual";
-    case SelectionMode::Proposed: break;
-  }
-  return "proposed";
-}
+std::string toString(SelectionMode mode) { return kSelectionModeNames.name(mode); }
 
 std::vector<Monomial> parseManualTerms(const std::vector<std::string>& manual,
                                        const std::vector<std::string>& state_names, int dim) {
@@ -278,11 +208,7 @@ SelectionConfig SelectionConfig::fromYaml(const YAML::Node& node) {
     const std::string p = root + ".ranking";
     if (!r.IsNull()) {
       checkKeys(r, p, {"heredity", "max_correlation", "expectation"});
-      if (r["heredity"]) {
-        const std::string h = lower(readString(r["heredity"], p + ".heredity"));
-        if (h != "strong" && h != "none") yamlError(p + ".heredity", "expected strong or none, got '" + h + "'");
-        c.ranking.heredity = h == "strong";
-      }
+      if (r["heredity"]) c.ranking.heredity = config::readEnum(r["heredity"], p + ".heredity", kHeredityNames);
       if (r["max_correlation"]) c.ranking.max_correlation = readDouble(r["max_correlation"], p + ".max_correlation");
       if (r["expectation"]) {
         const std::string key = p + ".expectation";
@@ -312,9 +238,11 @@ SelectionConfig SelectionConfig::fromYaml(const YAML::Node& node) {
       if (const YAML::Node b = k["bandwidth"]) {
         const std::string key = p + ".bandwidth";
         if (!b.IsScalar()) yamlError(key, "expected scott, silverman or a number > 0");
-        double v = 0.0;
-        if (YAML::convert<double>::decode(b, v)) {
-          if (!(v > 0.0) || !std::isfinite(v))
+        const std::string t = b.Scalar();
+        const bool numeric = !t.empty() && t.find_first_not_of("0123456789+-.eE") == std::string::npos;
+        if (numeric) {
+          const double v = config::readNumber(b, key);
+          if (!(v > 0.0))
             yamlError(key, "a numeric bandwidth must be finite and > 0, got '" + b.Scalar() + "'");
           c.kde.bandwidth = v;
         } else {
@@ -359,13 +287,7 @@ SelectionConfig SelectionConfig::fromYaml(const YAML::Node& node) {
     c.drop_top_outliers = readInt(node["drop_top_outliers"], root + ".drop_top_outliers");
   if (node["drop_top_fraction"])
     c.drop_top_fraction = readDouble(node["drop_top_fraction"], root + ".drop_top_fraction");
-  if (node["drop_side"]) {
-    const std::string key = root + ".drop_side";
-    const std::string side = lower(readString(node["drop_side"], key));
-    if (side != "highest" && side != "lowest")
-      throw std::invalid_argument(key + ": '" + side + "' is not one of highest, lowest");
-    c.drop_lowest = side == "lowest";
-  }
+  if (node["drop_side"]) c.drop_lowest = config::readEnum(node["drop_side"], root + ".drop_side", kDropSideNames);
   if (node["seed"]) c.seed = readSeed(node["seed"], root + ".seed");
   if (const YAML::Node w = node["init_weights"]) {
     const std::string key = root + ".init_weights";
@@ -375,9 +297,11 @@ SelectionConfig SelectionConfig::fromYaml(const YAML::Node& node) {
         c.initial_weights.push_back(readDouble(w[i], key + "[" + std::to_string(i) + "]"));
     } else {
       const std::string s = readString(w, key);
-      if (lower(s) == "uniform") c.init_weights = InitWeightsMode::Uniform;
-      else if (lower(s) == "informed") c.init_weights = InitWeightsMode::Informed;
-      else yamlError(key, "expected 'uniform', 'informed' or a list of numbers, got '" + s + "'");
+      try {
+        c.init_weights = kInitWeightsNames.parse(s);
+      } catch (const std::invalid_argument&) {
+        yamlError(key, "expected 'uniform', 'informed' or a list of numbers, got '" + s + "'");
+      }
     }
   }
   if (node["threads"]) c.threads = readInt(node["threads"], root + ".threads");
@@ -386,19 +310,12 @@ SelectionConfig SelectionConfig::fromYaml(const YAML::Node& node) {
 }
 
 SelectionConfig SelectionConfig::fromTaskFile(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::Exception& e) {
-    throw std::invalid_argument(path + ": " + e.what());
-  }
-  try {
+  const YAML::Node root = config::loadFile(path);
+  return config::withFile(path, [&] {
     if (!root || root.IsNull()) return SelectionConfig{};
-    if (!root.IsMap()) throw std::invalid_argument("expected a mapping at the top level");
+    config::requireMap(root, "the top level");
     return fromYaml(root["selection"]);
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(path + ": " + e.what());
-  }
+  });
 }
 
 ExpectationOptions SelectionConfig::rankingExpectation() const {
@@ -425,7 +342,7 @@ std::string SelectionConfig::toYaml() const {
   out << YAML::Key << "symmetric" << YAML::Value << box_symmetric;
   out << YAML::EndMap;
   out << YAML::Key << "ranking" << YAML::Value << YAML::BeginMap;
-  out << YAML::Key << "heredity" << YAML::Value << (ranking.heredity ? "strong" : "none");
+  out << YAML::Key << "heredity" << YAML::Value << kHeredityNames.name(ranking.heredity);
   out << YAML::Key << "max_correlation" << YAML::Value << ranking.max_correlation;
   out << YAML::Key << "expectation" << YAML::Value
       << (ranking.expectation ? toString(*ranking.expectation) : std::string("same"));
@@ -455,7 +372,7 @@ std::string SelectionConfig::toYaml() const {
   out << YAML::EndMap;
   out << YAML::Key << "drop_top_outliers" << YAML::Value << drop_top_outliers;
   out << YAML::Key << "drop_top_fraction" << YAML::Value << drop_top_fraction;
-  out << YAML::Key << "drop_side" << YAML::Value << (drop_lowest ? "lowest" : "highest");
+  out << YAML::Key << "drop_side" << YAML::Value << kDropSideNames.name(drop_lowest);
   out << YAML::Key << "seed" << YAML::Value << seed;
   if (init_weights == InitWeightsMode::Given) {
     out << YAML::Key << "init_weights" << YAML::Value << YAML::Flow << YAML::BeginSeq;
@@ -463,7 +380,7 @@ std::string SelectionConfig::toYaml() const {
     out << YAML::EndSeq;
   } else {
     out << YAML::Key << "init_weights" << YAML::Value
-        << (init_weights == InitWeightsMode::Informed ? "informed" : "uniform");
+        << kInitWeightsNames.name(init_weights);
   }
   out << YAML::Key << "init_gap" << YAML::Value << init_gap;
   out << YAML::Key << "threads" << YAML::Value << threads;
@@ -472,23 +389,17 @@ std::string SelectionConfig::toYaml() const {
 }
 
 std::vector<std::string> loadTaskStateNames(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::Exception& e) {
-    throw std::invalid_argument(path + ": " + e.what());
-  }
-  std::vector<std::string> names;
-  if (!root || !root.IsMap() || !root["state_names"]) return names;
-  const YAML::Node n = root["state_names"];
-  if (!n.IsSequence()) throw std::invalid_argument(path + ": state_names: expected a list");
-  for (std::size_t i = 0; i < n.size(); ++i) {
-    if (!n[i].IsScalar() || n[i].Scalar().empty())
-      throw std::invalid_argument(path + ": state_names[" + std::to_string(i) +
-                                  "]: expected a non-empty string");
-    names.push_back(n[i].Scalar());
-  }
-  return names;
+  const YAML::Node root = config::loadFile(path);
+  return config::withFile(path, [&] {
+    std::vector<std::string> names;
+    if (!root || !root.IsMap() || !root["state_names"]) return names;
+    const YAML::Node n = root["state_names"];
+    if (!n.IsSequence()) config::fail("state_names", "expected a list");
+    names = config::readStrings(n, "state_names");
+    for (std::size_t i = 0; i < names.size(); ++i)
+      if (names[i].empty()) config::fail("state_names[" + std::to_string(i) + "]", "expected a non-empty string");
+    return names;
+  });
 }
 
 // ---- ranking -------------------------------------------------------------------------------

@@ -6,6 +6,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "treward/core/config_io.h"
 #include "treward/core/io.h"
 
 namespace treward::core {
@@ -38,26 +39,26 @@ void validateSelection(const SelectionRecord& s) {
   validateExpectationOptions(s.expectation);
 }
 
+namespace {
+std::vector<double> toStd(const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
+}  // namespace
+
 void saveSelectionYaml(const SelectionRecord& s, const std::string& path) {
   validateSelection(s);
-  std::ostringstream os;
-  os << rewardModelToYaml(s.model);
-  os.precision(17);
-  os << "selection:\n  scores: [";
-  for (std::size_t i = 0; i < s.scores.size(); ++i) os << (i ? ", " : "") << s.scores[i];
-  os << "]\n  expert_feature_expectations: [";
-  for (Eigen::Index i = 0; i < s.mu_e.size(); ++i) os << (i ? ", " : "") << s.mu_e[i];
-  os << "]\n  expert_mean_length: " << s.expert_mean_length
-     << "\n  expectation: " << toString(s.expectation.kind)
-     << "\n  expectation_gamma: " << s.expectation.gamma
-     << "\n  candidates_evaluated: " << s.candidates_evaluated
-     << "\n  mode: " << toString(s.mode) << "\n";
-  if (s.feature_scale.size() > 0) {
-    os << "  feature_scale: [";
-    for (Eigen::Index i = 0; i < s.feature_scale.size(); ++i) os << (i ? ", " : "") << s.feature_scale[i];
-    os << "]\n";
-  }
-  writeFileAtomic(path, os.str());
+  YAML::Emitter y;
+  y.SetDoublePrecision(17);
+  y << YAML::BeginMap << YAML::Key << "selection" << YAML::Value << YAML::BeginMap;
+  y << YAML::Key << "scores" << YAML::Value << YAML::Flow << s.scores;
+  y << YAML::Key << "expert_feature_expectations" << YAML::Value << YAML::Flow << toStd(s.mu_e);
+  y << YAML::Key << "expert_mean_length" << YAML::Value << s.expert_mean_length;
+  y << YAML::Key << "expectation" << YAML::Value << toString(s.expectation.kind);
+  y << YAML::Key << "expectation_gamma" << YAML::Value << s.expectation.gamma;
+  y << YAML::Key << "candidates_evaluated" << YAML::Value << s.candidates_evaluated;
+  y << YAML::Key << "mode" << YAML::Value << toString(s.mode);
+  if (s.feature_scale.size() > 0) y << YAML::Key << "feature_scale" << YAML::Value << YAML::Flow << toStd(s.feature_scale);
+  y << YAML::EndMap << YAML::EndMap;
+  // The reward model's own document (with its comment) first, then the selection's mapping.
+  writeFileAtomic(path, rewardModelToYaml(s.model) + y.c_str() + "\n");
 }
 
 SelectionRecord loadSelectionYaml(const std::string& path) {
@@ -65,24 +66,23 @@ SelectionRecord loadSelectionYaml(const std::string& path) {
   SelectionRecord s;
   s.model = rewardModelFromYaml(text, path);
   try {
-    const YAML::Node n = YAML::Load(text)["selection"];
+    const YAML::Node n = config::parseText(text, path)["selection"];
     if (!n || !n.IsMap()) throw std::runtime_error(path + ": selection: missing (is this a selection file?)");
-    s.scores = n["scores"].as<std::vector<double>>();
-    const auto mu = n["expert_feature_expectations"].as<std::vector<double>>();
-    s.mu_e = Eigen::Map<const Eigen::VectorXd>(mu.data(), static_cast<Eigen::Index>(mu.size()));
-    s.expert_mean_length = n["expert_mean_length"].as<double>();
-    s.expectation.kind = parseExpectationKind(n["expectation"].as<std::string>("sum"));
-    s.expectation.gamma = n["expectation_gamma"].as<double>(0.99);
-    s.candidates_evaluated = n["candidates_evaluated"].as<std::size_t>(0);
-    s.mode = parseSelectionMode(n["mode"].as<std::string>("proposed"));
-    if (n["feature_scale"]) {
-      const auto fs = n["feature_scale"].as<std::vector<double>>();
-      s.feature_scale = Eigen::Map<const Eigen::VectorXd>(fs.data(), static_cast<Eigen::Index>(fs.size()));
-    }
-  } catch (const YAML::Exception& e) {
-    throw std::runtime_error(path + ": selection: " + e.what());
+    s.scores = config::readNumbers(config::require(n, "scores", "selection"), "selection.scores");
+    s.mu_e = config::readVector(n["expert_feature_expectations"], "selection.expert_feature_expectations");
+    s.expert_mean_length =
+        config::readNumber(config::require(n, "expert_mean_length", "selection"), "selection.expert_mean_length");
+    if (n["expectation"])
+      s.expectation.kind = config::readEnum(n["expectation"], "selection.expectation", expectationNames());
+    if (n["expectation_gamma"])
+      s.expectation.gamma = config::readNumber(n["expectation_gamma"], "selection.expectation_gamma", 0.0, 1.0);
+    if (n["candidates_evaluated"])
+      s.candidates_evaluated = static_cast<std::size_t>(
+          config::readInteger(n["candidates_evaluated"], "selection.candidates_evaluated", 0));
+    if (n["mode"]) s.mode = config::readChoice(n["mode"], "selection.mode", parseSelectionMode);
+    if (n["feature_scale"]) s.feature_scale = config::readVector(n["feature_scale"], "selection.feature_scale");
   } catch (const std::invalid_argument& e) {
-    throw std::runtime_error(path + ": selection: " + e.what());
+    throw std::runtime_error(path + ": " + e.what());
   }
   try {
     validateSelection(s);

@@ -12,93 +12,86 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "treward/core/config_io.h"
 #include "treward/core/io.h"
 #include "treward/core/metrics.h"
 #include "treward/learn/rollout.h"
 
 namespace treward::learn {
 
-IrlUpdate parseIrlUpdate(const std::string& s) {
-  if (s == "gradient" || s == "gradient_ascent" || s == "sgd") return IrlUpdate::GradientAscent;
-  if (s == "adam") return IrlUpdate::Adam;
-  throw std::invalid_argument("irl.update: unknown '" + s + "' (use gradient or adam)");
-}
+namespace {
+const core::EnumNames<IrlUpdate> kIrlUpdateNames{"IRL update",
+                                                 {{"gradient", IrlUpdate::GradientAscent},
+                                                  {"adam", IrlUpdate::Adam},
+                                                  {"gradient_ascent", IrlUpdate::GradientAscent},
+                                                  {"sgd", IrlUpdate::GradientAscent}}};
+}  // namespace
+
+IrlUpdate parseIrlUpdate(const std::string& s) { return kIrlUpdateNames.parse(s); }
 
 namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// Walk the keys of one `irl:` / `sac:` mapping: set(key, value) returns false for an unknown
-// key (an error naming it); a value of the wrong type is an error naming the key.
-template <class Set>
-void applyKeys(const YAML::Node& n, const std::string& where, Set&& set) {
-  if (!n) return;
-  if (!n.IsMap()) throw std::invalid_argument(where + ": expected a mapping");
-  for (const auto& kv : n) {
-    const std::string k = kv.first.as<std::string>();
-    const std::string at = where + "." + k;
-    bool known;
-    try {
-      known = set(k, kv.second);
-    } catch (const YAML::Exception& e) {
-      throw std::invalid_argument(at + ": bad value (" + e.what() + ")");
-    }
-    if (!known) throw std::invalid_argument(at + ": unknown key");
-  }
-}
-
-void applyIrl(const YAML::Node& n, IrlConfig& c, const std::string& where) {
-  applyKeys(n, where, [&c](const std::string& k, const YAML::Node& v) {
-    if (k == "iterations") c.iterations = v.as<int>();
-    else if (k == "learning_rate") c.learning_rate = v.as<double>();
-    else if (k == "lr_decay") c.lr_decay = v.as<double>();
-    else if (k == "update") c.update = parseIrlUpdate(v.as<std::string>());
-    else if (k == "adam_beta1") c.adam_beta1 = v.as<double>();
-    else if (k == "adam_beta2") c.adam_beta2 = v.as<double>();
-    else if (k == "adam_eps") c.adam_eps = v.as<double>();
-    else if (k == "grad_clip") c.grad_clip = v.as<double>();
-    else if (k == "rollouts") c.rollouts = v.as<int>();
-    else if (k == "deterministic_rollouts") c.deterministic_rollouts = v.as<bool>();
-    else if (k == "sac_steps_first") c.sac_steps_first = static_cast<long>(v.as<double>());
-    else if (k == "sac_steps_per_iteration") c.sac_steps_per_iteration = static_cast<long>(v.as<double>());
-    else if (k == "fresh_sac_each_iteration") c.fresh_sac_each_iteration = v.as<bool>();
-    else if (k == "gradient_per_state") c.gradient_per_state = v.as<bool>();
-    else if (k == "sac_reset_every") c.sac_reset_every = v.as<int>();
-    else if (k == "sac_reset_updates") c.sac_reset_updates = static_cast<long>(v.as<double>());
-    else if (k == "expert_reset_prob") c.expert_reset_prob = v.as<double>();
-    else if (k == "precondition") c.precondition = v.as<bool>();
-    else if (k == "weight_bound") c.weight_bound = v.as<double>();
-    else if (k == "checkpoint_replay_buffer") c.checkpoint_replay_buffer = v.as<bool>();
-    else if (k == "wasserstein_states") c.wasserstein_states = v.as<int>();
-    else if (k == "expectation") c.expectation.kind = core::parseExpectationKind(v.as<std::string>());
-    else if (k == "expectation_gamma") c.expectation.gamma = v.as<double>();
-    else if (k == "seed") c.seed = v.as<uint64_t>();
-    else return false;
-    return true;
-  });
-}
-
-void applySac(const YAML::Node& n, TrainConfig& t, const std::string& where) {
-  applyKeys(n, where, [&t](const std::string& k, const YAML::Node& v) {
-    if (k == "num_envs") t.num_envs = v.as<int>();
-    else if (k == "env_threads") t.env_threads = v.as<int>();
-    else if (k == "learning_starts") t.learning_starts = static_cast<long>(v.as<double>());
-    else if (k == "updates_per_transition") t.updates_per_transition = v.as<double>();
-    else if (k == "buffer_capacity") t.buffer_capacity = static_cast<std::size_t>(v.as<double>());
-    else if (k == "terminate_when_unhealthy") t.terminate_when_unhealthy = v.as<bool>();
-    else if (k == "absorbing_termination") t.absorbing_termination = v.as<bool>();
-    else if (k == "batch_size") t.sac.batch_size = v.as<int>();
-    else if (k == "lr") t.sac.lr = v.as<double>();
-    else if (k == "gamma") t.sac.gamma = v.as<double>();
-    else if (k == "tau") t.sac.tau = v.as<double>();
-    else if (k == "hidden") t.sac.hidden = v.as<std::vector<int>>();
-    else if (k == "threads") t.sac.threads = v.as<int>();
-    else if (k == "action_penalty") t.action_penalty = v.as<double>();
-    else if (k == "target_entropy") t.sac.target_entropy = v.as<double>();
-    else if (k == "init_alpha") t.sac.init_alpha = v.as<double>();
-    else return false;
-    return true;
-  });
+// The profile keys of IrlConfig, in one table: what a profile may set (with its range), what
+// settings.yaml and a checkpoint record, and what a resume may change.
+const core::config::FieldTable<IrlConfig>& irlFields() {
+  static const core::config::FieldTable<IrlConfig> table = [] {
+    using C = IrlConfig;
+    constexpr double kBig = std::numeric_limits<double>::max();
+    constexpr long kSteps = 1000000000000L;  // 1e12 env steps: any real budget
+    core::config::FieldTable<C> t;
+    t.integer<int>("irl.iterations", [](C& c) -> int& { return c.iterations; }, 1, 1000000, /*resumable=*/true)
+        .number("irl.learning_rate", [](C& c) -> double& { return c.learning_rate; }, 0.0, kBig)
+        .number("irl.lr_decay", [](C& c) -> double& { return c.lr_decay; }, 0.0, 1.0)
+        .choice<IrlUpdate>("irl.update", [](C& c) -> IrlUpdate& { return c.update; }, kIrlUpdateNames)
+        .number("irl.adam_beta1", [](C& c) -> double& { return c.adam_beta1; }, 0.0, 1.0)
+        .number("irl.adam_beta2", [](C& c) -> double& { return c.adam_beta2; }, 0.0, 1.0)
+        .number("irl.adam_eps", [](C& c) -> double& { return c.adam_eps; }, 0.0, kBig)
+        .number("irl.grad_clip", [](C& c) -> double& { return c.grad_clip; }, 0.0, kBig)
+        .integer<int>("irl.rollouts", [](C& c) -> int& { return c.rollouts; }, 1, 100000)
+        .flag("irl.deterministic_rollouts", [](C& c) -> bool& { return c.deterministic_rollouts; })
+        .integer<long>("irl.sac_steps_first", [](C& c) -> long& { return c.sac_steps_first; }, 1, kSteps)
+        .integer<long>("irl.sac_steps_per_iteration", [](C& c) -> long& { return c.sac_steps_per_iteration; }, 1,
+                       kSteps)
+        .flag("irl.fresh_sac_each_iteration", [](C& c) -> bool& { return c.fresh_sac_each_iteration; })
+        .flag("irl.gradient_per_state", [](C& c) -> bool& { return c.gradient_per_state; })
+        .flag("irl.precondition", [](C& c) -> bool& { return c.precondition; })
+        .number("irl.weight_bound", [](C& c) -> double& { return c.weight_bound; }, 0.0, kBig)
+        .number("irl.expert_reset_prob", [](C& c) -> double& { return c.expert_reset_prob; }, 0.0, 1.0)
+        .integer<int>("irl.sac_reset_every", [](C& c) -> int& { return c.sac_reset_every; }, 0, 1000000)
+        .integer<long>("irl.sac_reset_updates", [](C& c) -> long& { return c.sac_reset_updates; }, 0, kSteps)
+        .flag("irl.checkpoint_replay_buffer", [](C& c) -> bool& { return c.checkpoint_replay_buffer; })
+        .integer<int>("irl.wasserstein_states", [](C& c) -> int& { return c.wasserstein_states; }, 0, 100000000)
+        .choice<core::ExpectationKind>(
+            "irl.expectation", [](C& c) -> core::ExpectationKind& { return c.expectation.kind; },
+            core::expectationNames())
+        .number("irl.expectation_gamma", [](C& c) -> double& { return c.expectation.gamma; }, 0.0, 1.0)
+        .seed("irl.seed", [](C& c) -> uint64_t& { return c.seed; })
+        .recorded("task", [](const C& c) { return c.train.task; })
+        .integer<int>("sac.num_envs", [](C& c) -> int& { return c.train.num_envs; }, 1, 1024)
+        .integer<int>("sac.env_threads", [](C& c) -> int& { return c.train.env_threads; }, 0, 1024, true)
+        .integer<long>("sac.learning_starts", [](C& c) -> long& { return c.train.learning_starts; }, 0, kSteps)
+        .number("sac.updates_per_transition", [](C& c) -> double& { return c.train.updates_per_transition; }, 0.0,
+                1e6)
+        .integer<std::size_t>("sac.buffer_capacity", [](C& c) -> std::size_t& { return c.train.buffer_capacity; },
+                              1, kSteps)
+        .flag("sac.terminate_when_unhealthy", [](C& c) -> bool& { return c.train.terminate_when_unhealthy; })
+        .flag("sac.absorbing_termination", [](C& c) -> bool& { return c.train.absorbing_termination; })
+        .integer<int>("sac.max_episode_steps", [](C& c) -> int& { return c.train.max_episode_steps; }, 1,
+                      100000000)
+        .integer<int>("sac.batch_size", [](C& c) -> int& { return c.train.sac.batch_size; }, 1, 10000000)
+        .number("sac.lr", [](C& c) -> double& { return c.train.sac.lr; }, 0.0, kBig)
+        .number("sac.gamma", [](C& c) -> double& { return c.train.sac.gamma; }, 0.0, 1.0)
+        .number("sac.tau", [](C& c) -> double& { return c.train.sac.tau; }, 0.0, 1.0)
+        .integers("sac.hidden", [](C& c) -> std::vector<int>& { return c.train.sac.hidden; }, 1, 65536)
+        .integer<int>("sac.threads", [](C& c) -> int& { return c.train.sac.threads; }, 0, 1024, true)
+        .number("sac.action_penalty", [](C& c) -> double& { return c.train.action_penalty; }, 0.0, kBig)
+        .number("sac.target_entropy", [](C& c) -> double& { return c.train.sac.target_entropy; }, -kBig, kBig)
+        .number("sac.init_alpha", [](C& c) -> double& { return c.train.sac.init_alpha; }, 0.0, kBig);
+    return t;
+  }();
+  return table;
 }
 
 std::string iterName(int i) {
@@ -107,19 +100,15 @@ std::string iterName(int i) {
   return os.str();
 }
 
-std::string vecYaml(const Eigen::VectorXd& v) {
-  std::ostringstream os;
-  os.precision(17);
-  os << "[";
-  for (int i = 0; i < v.size(); ++i) os << (i ? ", " : "") << v[i];
-  os << "]";
-  return os.str();
-}
+std::vector<double> toStd(const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
 
+// A checkpoint's list of numbers (a missing or malformed one is an unreadable checkpoint).
 Eigen::VectorXd yamlVec(const YAML::Node& n, const std::string& where) {
-  if (!n || !n.IsSequence()) throw std::runtime_error(where + ": missing list");
-  const auto v = n.as<std::vector<double>>();
-  return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
+  try {
+    return core::config::readVector(n, where);
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(e.what());
+  }
 }
 
 }  // namespace
@@ -179,89 +168,27 @@ Eigen::VectorXd irlScaledUpdate(const Eigen::VectorXd& theta, const Eigen::Vecto
   return t;
 }
 
-std::vector<std::pair<std::string, std::string>> IrlConfig::settings() const {
-  std::vector<std::pair<std::string, std::string>> out;
-  const auto put = [&out](const std::string& k, const auto& v) {
-    using V = std::decay_t<decltype(v)>;
-    std::ostringstream os;
-    if constexpr (std::is_same_v<V, bool>) {
-      os << (v ? "true" : "false");
-    } else if constexpr (std::is_same_v<V, double>) {
-      char buf[32];  // shortest text that reads back as the same double
-      const auto r = std::to_chars(buf, buf + sizeof buf, v);
-      os << std::string(buf, r.ptr);
-    } else {
-      os << v;
-    }
-    out.emplace_back(k, os.str());
-  };
-  put("irl.iterations", iterations);
-  put("irl.learning_rate", learning_rate);
-  put("irl.lr_decay", lr_decay);
-  put("irl.update", update == IrlUpdate::Adam ? "adam" : "gradient");
-  put("irl.adam_beta1", adam_beta1);
-  put("irl.adam_beta2", adam_beta2);
-  put("irl.adam_eps", adam_eps);
-  put("irl.grad_clip", grad_clip);
-  put("irl.rollouts", rollouts);
-  put("irl.deterministic_rollouts", deterministic_rollouts);
-  put("irl.sac_steps_first", sac_steps_first);
-  put("irl.sac_steps_per_iteration", sac_steps_per_iteration);
-  put("irl.fresh_sac_each_iteration", fresh_sac_each_iteration);
-  put("irl.gradient_per_state", gradient_per_state);
-  put("irl.precondition", precondition);
-  put("irl.weight_bound", weight_bound);
-  put("irl.expert_reset_prob", expert_reset_prob);
-  put("irl.sac_reset_every", sac_reset_every);
-  put("irl.sac_reset_updates", sac_reset_updates);
-  put("irl.checkpoint_replay_buffer", checkpoint_replay_buffer);
-  put("irl.wasserstein_states", wasserstein_states);
-  put("irl.expectation", core::toString(expectation.kind));
-  put("irl.expectation_gamma", expectation.gamma);
-  put("irl.seed", seed);
-  put("task", train.task);
-  put("sac.num_envs", train.num_envs);
-  put("sac.env_threads", train.env_threads);
-  put("sac.learning_starts", train.learning_starts);
-  put("sac.updates_per_transition", train.updates_per_transition);
-  put("sac.buffer_capacity", train.buffer_capacity);
-  put("sac.terminate_when_unhealthy", train.terminate_when_unhealthy);
-  put("sac.absorbing_termination", train.absorbing_termination);
-  put("sac.max_episode_steps", train.max_episode_steps);
-  put("sac.batch_size", train.sac.batch_size);
-  put("sac.lr", train.sac.lr);
-  put("sac.gamma", train.sac.gamma);
-  put("sac.tau", train.sac.tau);
-  std::string hidden;
-  for (int h : train.sac.hidden) hidden += (hidden.empty() ? "" : " ") + std::to_string(h);
-  put("sac.hidden", "[" + hidden + "]");
-  put("sac.threads", train.sac.threads);
-  put("sac.action_penalty", train.action_penalty);
-  put("sac.target_entropy", train.sac.target_entropy);
-  put("sac.init_alpha", train.sac.init_alpha);
-  return out;
-}
+std::vector<std::pair<std::string, std::string>> IrlConfig::settings() const { return irlFields().settings(*this); }
 
-bool IrlConfig::mayChangeOnResume(const std::string& key) {
-  return key == "irl.iterations" || key == "sac.env_threads" || key == "sac.threads";
-}
+bool IrlConfig::mayChangeOnResume(const std::string& key) { return irlFields().resumable(key); }
 
 IrlConfig IrlConfig::fromYaml(const YAML::Node& profile, const std::string& task) {
   IrlConfig c;
   c.train.task = task;
   c.train.terminate_when_unhealthy = false;  // authors: off during IRL
   if (!profile || !profile.IsMap()) throw std::invalid_argument("profile: expected a mapping");
-  for (const auto& kv : profile) {
-    const std::string k = kv.first.as<std::string>();
-    if (k != "irl" && k != "sac" && k != "tasks" && k != "description")
-      throw std::invalid_argument("profile: unknown section '" + k + "' (irl, sac, tasks)");
-  }
-  applyIrl(profile["irl"], c, "irl");
-  applySac(profile["sac"], c.train, "sac");
-  if (profile["tasks"] && profile["tasks"][task]) {
-    const YAML::Node t = profile["tasks"][task];
-    applyIrl(t["irl"], c, "tasks." + task + ".irl");
-    applySac(t["sac"], c.train, "tasks." + task + ".sac");
+  core::config::checkKeys(profile, "profile", {"description", "irl", "sac", "tasks"});
+  const auto& fields = irlFields();
+  fields.read(profile["irl"], "irl", "irl", c);
+  fields.read(profile["sac"], "sac", "sac", c);
+  if (const YAML::Node tasks = profile["tasks"]) {
+    core::config::requireMap(tasks, "tasks");
+    if (const YAML::Node t = tasks[task]) {
+      const std::string where = "tasks." + task;
+      core::config::checkKeys(t, where, {"irl", "sac"});
+      fields.read(t["irl"], "irl", where + ".irl", c);
+      fields.read(t["sac"], "sac", where + ".sac", c);
+    }
   }
   if (c.iterations < 1) throw std::invalid_argument("irl.iterations must be >= 1");
   if (!(c.learning_rate > 0)) throw std::invalid_argument("irl.learning_rate must be > 0");
@@ -291,6 +218,11 @@ IrlConfig IrlConfig::fromYaml(const YAML::Node& profile, const std::string& task
   return c;
 }
 
+IrlConfig IrlConfig::fromFile(const std::string& path, const std::string& task) {
+  const YAML::Node profile = core::config::loadFile(path);
+  return core::config::withFile(path, [&] { return fromYaml(profile, task); });
+}
+
 IrlLearner::IrlLearner(IrlConfig cfg, IrlInputs inputs, std::string run_dir)
     : cfg_(std::move(cfg)), in_(std::move(inputs)), run_dir_(std::move(run_dir)), model_(in_.initial) {
   if (in_.mu_e.size() != model_.numTerms())
@@ -316,13 +248,19 @@ IrlLearner::IrlLearner(IrlConfig cfg, IrlInputs inputs, std::string run_dir)
   rollout_env_ = std::make_unique<sim::VecEnv>(cfg_.train.task, std::min(cfg_.rollouts, 4), topts, 1);
   newTrainer(cfg_.seed);
   // inputs.yaml: what this run learns from (lets a resume check it is the same run).
-  std::ostringstream os;
-  os << "# IRL inputs: the initial model (selection) and the expert feature expectations\n"
-     << "expert_mean_length: " << in_.expert_mean_length << "\nmu_e: " << vecYaml(in_.mu_e)
-     << "\nexpectation: " << core::toString(cfg_.expectation.kind) << "\ninitial_model:\n";
-  std::istringstream ym(core::rewardModelToYaml(in_.initial));
-  for (std::string line; std::getline(ym, line);) os << "  " << line << "\n";
-  core::writeFileAtomic(run_dir_ + "/inputs.yaml", os.str());
+  {
+    YAML::Emitter y;
+    y.SetDoublePrecision(17);
+    y << YAML::Comment("IRL inputs: the initial model (selection) and the expert feature expectations");
+    y << YAML::BeginMap;
+    y << YAML::Key << "expert_mean_length" << YAML::Value << in_.expert_mean_length;
+    y << YAML::Key << "mu_e" << YAML::Value << YAML::Flow << toStd(in_.mu_e);
+    y << YAML::Key << "expectation" << YAML::Value << core::toString(cfg_.expectation.kind);
+    y << YAML::Key << "initial_model" << YAML::Value
+      << core::config::parseText(core::rewardModelToYaml(in_.initial), "initial model");
+    y << YAML::EndMap;
+    core::writeFileAtomic(run_dir_ + "/inputs.yaml", std::string(y.c_str()) + "\n");
+  }
   // settings.yaml: every setting of this run (IrlConfig::settings(), the IRL seed among them),
   // so a results table can be built from run directories alone (scripts/runs_table.py).
   YAML::Emitter y;
@@ -485,24 +423,31 @@ void IrlLearner::writeCheckpoint() {
   const std::string dir = run_dir_ + "/checkpoint";
   const std::string trainer_file = "trainer_" + iterName(iteration_);
   trainer_->saveCheckpoint(dir + "/" + trainer_file, cfg_.checkpoint_replay_buffer);
-  std::ostringstream os;
-  os.precision(17);
-  os << "# IRL checkpoint (written last; names the trainer files it needs)\n"
-     << "completed_iterations: " << iteration_ << "\ntrainer: " << trainer_file
-     << "\nwith_buffer: " << (cfg_.checkpoint_replay_buffer ? "true" : "false")
-     << "\ntheta: " << vecYaml(model_.weights()) << "\nmu_e: " << vecYaml(in_.mu_e)
-     << "\nadam_m: " << vecYaml(adam_.m) << "\nadam_v: " << vecYaml(adam_.v)
-     << "\nwall_s_total: " << wall_total_ << "\nterms:\n";
-  for (int k = 0; k < in_.initial.numTerms(); ++k) os << "  - \"" << in_.initial.termExpr(k) << "\"\n";
-  os << "config:\n";
-  for (const auto& [key, value] : cfg_.settings()) os << "  " << key << ": \"" << value << "\"\n";
-  os << "history:\n";
+  YAML::Emitter y;
+  y.SetDoublePrecision(17);
+  y << YAML::Comment("IRL checkpoint (written last; names the trainer files it needs)");
+  y << YAML::BeginMap;
+  y << YAML::Key << "completed_iterations" << YAML::Value << iteration_;
+  y << YAML::Key << "trainer" << YAML::Value << trainer_file;
+  y << YAML::Key << "with_buffer" << YAML::Value << cfg_.checkpoint_replay_buffer;
+  y << YAML::Key << "theta" << YAML::Value << YAML::Flow << toStd(model_.weights());
+  y << YAML::Key << "mu_e" << YAML::Value << YAML::Flow << toStd(in_.mu_e);
+  y << YAML::Key << "adam_m" << YAML::Value << YAML::Flow << toStd(adam_.m);
+  y << YAML::Key << "adam_v" << YAML::Value << YAML::Flow << toStd(adam_.v);
+  y << YAML::Key << "wall_s_total" << YAML::Value << wall_total_;
+  y << YAML::Key << "terms" << YAML::Value << YAML::BeginSeq;
+  for (int k = 0; k < in_.initial.numTerms(); ++k) y << in_.initial.termExpr(k);
+  y << YAML::EndSeq;
+  y << YAML::Key << "config" << YAML::Value << YAML::BeginMap;
+  for (const auto& [key, value] : cfg_.settings()) y << YAML::Key << key << YAML::Value << value;
+  y << YAML::EndMap;
+  y << YAML::Key << "history" << YAML::Value << YAML::BeginSeq;
   for (const auto& h : history_)
-    os << "  - [" << h.iteration << ", " << h.learning_rate << ", " << h.grad_norm << ", " << h.return_gt_mean
-       << ", " << h.return_gt_std << ", " << h.x_velocity_mean << ", " << h.env_steps_iteration << ", "
-       << h.env_steps_total << ", " << h.wall_s_iteration << ", " << h.wall_s_total << ", "
-       << (std::isfinite(h.wasserstein) ? h.wasserstein : -1.0) << "]\n";
-  core::writeFileAtomic(dir + "/state.yaml", os.str());
+    y << YAML::Flow << YAML::BeginSeq << h.iteration << h.learning_rate << h.grad_norm << h.return_gt_mean
+      << h.return_gt_std << h.x_velocity_mean << h.env_steps_iteration << h.env_steps_total << h.wall_s_iteration
+      << h.wall_s_total << (std::isfinite(h.wasserstein) ? h.wasserstein : -1.0) << YAML::EndSeq;
+  y << YAML::EndSeq << YAML::EndMap;
+  core::writeFileAtomic(dir + "/state.yaml", std::string(y.c_str()) + "\n");
   // Remove the previous iteration's trainer files (the new state no longer names them).
   if (iteration_ > 1) {
     const std::string old = dir + "/trainer_" + iterName(iteration_ - 1);
@@ -522,9 +467,9 @@ YAML::Node readCheckpointState(const std::string& state) {
     return YAML::Node();
   }
   try {
-    return YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw std::runtime_error(state + ": unreadable checkpoint: " + e.what());
+    return core::config::parseText(text, state);
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(std::string(e.what()) + " (unreadable checkpoint)");
   }
 }
 
@@ -532,7 +477,8 @@ YAML::Node readCheckpointState(const std::string& state) {
 int checkResumeState(const YAML::Node& n, const std::string& state, const IrlConfig& cfg, const IrlInputs* inputs) {
   if (n.IsNull()) return 0;
   try {
-    const int done = n["completed_iterations"].as<int>();
+    const int done = core::config::readInt(core::config::require(n, "completed_iterations", ""),
+                                           "completed_iterations", 0);
     if (n["config"]) {
       // A key an older checkpoint did not record was then at its default value.
       const auto defaults = IrlConfig{}.settings();
@@ -541,7 +487,7 @@ int checkResumeState(const YAML::Node& n, const std::string& state, const IrlCon
         const YAML::Node was = n["config"][key];
         std::string was_s = "(not recorded)";
         if (was) {
-          was_s = was.as<std::string>();
+          was_s = core::config::readString(was, "config." + key);
         } else {
           for (const auto& [dk, dv] : defaults)
             if (dk == key) was_s = dv;
@@ -559,7 +505,7 @@ int checkResumeState(const YAML::Node& n, const std::string& state, const IrlCon
         throw std::runtime_error(state + ": belongs to another selection (mu_e differs); use a new run directory");
       // Checkpoints record the selection's terms (older ones do not).
       if (n["terms"]) {
-        const auto terms = n["terms"].as<std::vector<std::string>>();
+        const auto terms = core::config::readStrings(n["terms"], "terms");
         const int now_terms = inputs->initial.numTerms();
         for (int k = 0; k < std::max<int>(static_cast<int>(terms.size()), now_terms); ++k) {
           const std::string was = k < static_cast<int>(terms.size()) ? terms[k] : "(none)";
@@ -571,6 +517,8 @@ int checkResumeState(const YAML::Node& n, const std::string& state, const IrlCon
       }
     }
     return done;
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(state + ": unreadable checkpoint: " + e.what());
   } catch (const YAML::Exception& e) {
     throw std::runtime_error(state + ": unreadable checkpoint: " + e.what());
   }
@@ -590,16 +538,18 @@ int IrlLearner::resume() {
   checkResumeState(n, state, cfg_, &in_);  // throws for another configuration or selection
   if (n.IsNull()) return 0;  // nothing to resume
   try {
-    const int done = n["completed_iterations"].as<int>();
+    using namespace core::config;
+    const int done = readInt(require(n, "completed_iterations", ""), "completed_iterations", 0);
     const Eigen::VectorXd theta = yamlVec(n["theta"], state + ": theta");
     model_.setWeights(theta);
     model_.setRevision(static_cast<uint32_t>(done));
     adam_.m = yamlVec(n["adam_m"], state + ": adam_m");
     adam_.v = yamlVec(n["adam_v"], state + ": adam_v");
-    wall_total_ = n["wall_s_total"].as<double>();
+    wall_total_ = readNumber(require(n, "wall_s_total", ""), "wall_s_total");
     history_.clear();
-    for (const auto& row : n["history"]) {
-      const auto v = row.as<std::vector<double>>();
+    const YAML::Node rows = n["history"];
+    for (std::size_t r = 0; rows && r < rows.size(); ++r) {
+      const auto v = readNumbers(rows[r], "history[" + std::to_string(r) + "]");
       // 11 values (10 in checkpoints written before the Wasserstein column; -1 = not measured)
       if (v.size() != 10 && v.size() != 11)
         throw std::runtime_error(state + ": history row has " + std::to_string(v.size()) + " values, expected 11");
@@ -620,10 +570,13 @@ int IrlLearner::resume() {
     iteration_ = done;
     if (!cfg_.fresh_sac_each_iteration) {
       newTrainer(cfg_.seed);
-      trainer_->loadCheckpoint(dir + "/" + n["trainer"].as<std::string>(), n["with_buffer"].as<bool>());
+      trainer_->loadCheckpoint(dir + "/" + readString(require(n, "trainer", ""), "trainer"),
+                               readBool(require(n, "with_buffer", ""), "with_buffer"));
       trainer_->setRewardWeights(model_.weights());
     }
     return done;
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(state + ": unreadable checkpoint: " + e.what());
   } catch (const YAML::Exception& e) {
     throw std::runtime_error(state + ": unreadable checkpoint: " + e.what());
   }

@@ -9,6 +9,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "treward/core/config_io.h"
 #include "treward/core/io.h"
 
 namespace treward::learn {
@@ -24,18 +25,6 @@ bool isRunOutput(const std::string& name) {
   return std::find(fixed.begin(), fixed.end(), name) != fixed.end() || std::regex_match(name, iter);
 }
 
-std::string yamlQuote(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    if (c == '\n') {
-      out += "\\n";
-      continue;
-    }
-    out += c;
-  }
-  return out + "\"";
-}
 
 }  // namespace
 
@@ -87,26 +76,33 @@ void writeRunStatus(const std::string& dir, const RunStatus& s) {
   std::tm tm{};
   gmtime_r(&now, &tm);
   std::strftime(when, sizeof when, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  const std::string text = "# treward IRL run status (irl_learner)\nstate: " + s.state +
-                           "\nmessage: " + yamlQuote(s.message) +
-                           "\ncompleted_iterations: " + std::to_string(s.completed_iterations) +
-                           "\niterations: " + std::to_string(s.iterations) +
-                           (s.run_id.empty() ? "" : "\nrun_id: " + yamlQuote(s.run_id)) + "\nupdated: " + when + "\n";
+  YAML::Emitter y;
+  y << YAML::Comment("treward IRL run status (irl_learner)");
+  y << YAML::BeginMap;
+  y << YAML::Key << "state" << YAML::Value << s.state;
+  y << YAML::Key << "message" << YAML::Value << YAML::DoubleQuoted << s.message;
+  y << YAML::Key << "completed_iterations" << YAML::Value << s.completed_iterations;
+  y << YAML::Key << "iterations" << YAML::Value << s.iterations;
+  if (!s.run_id.empty()) y << YAML::Key << "run_id" << YAML::Value << YAML::DoubleQuoted << s.run_id;
+  y << YAML::Key << "updated" << YAML::Value << when;
+  y << YAML::EndMap;
+  const std::string text = std::string(y.c_str()) + "\n";
   core::writeFileAtomic(dir + "/status.yaml", text);
 }
 
 RunStatus readRunStatus(const std::string& dir) {
   const std::string path = dir + "/status.yaml";
   try {
-    const YAML::Node n = YAML::Load(core::readFile(path));
+    const YAML::Node n = core::config::parseText(core::readFile(path), path);
     RunStatus s;
-    s.state = n["state"].as<std::string>();
-    s.message = n["message"] ? n["message"].as<std::string>() : "";
-    s.completed_iterations = n["completed_iterations"] ? n["completed_iterations"].as<int>() : 0;
-    s.iterations = n["iterations"] ? n["iterations"].as<int>() : 0;
-    s.run_id = n["run_id"] ? n["run_id"].as<std::string>() : "";
+    s.state = core::config::readString(core::config::require(n, "state", ""), "state");
+    if (n["message"]) s.message = core::config::readString(n["message"], "message");
+    if (n["completed_iterations"])
+      s.completed_iterations = core::config::readInt(n["completed_iterations"], "completed_iterations", 0);
+    if (n["iterations"]) s.iterations = core::config::readInt(n["iterations"], "iterations", 0);
+    if (n["run_id"]) s.run_id = core::config::readString(n["run_id"], "run_id");
     return s;
-  } catch (const YAML::Exception& e) {
+  } catch (const std::invalid_argument& e) {
     throw std::runtime_error(path + ": malformed run status: " + e.what());
   }
 }

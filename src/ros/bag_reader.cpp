@@ -17,19 +17,14 @@
 #include <treward/EpisodeReturn.h>
 #include <treward/State.h>
 
+#include "treward/core/strings.h"
+
 namespace treward::bagio {
 namespace {
 
-std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
-  return s;
-}
+using core::lower;
 
-std::string joinNames(const std::vector<std::string>& v) {
-  std::string out = "[";
-  for (std::size_t i = 0; i < v.size(); ++i) out += (i ? ", " : "") + v[i];
-  return out + "]";
-}
+std::string joinNames(const std::vector<std::string>& v) { return "[" + core::join(v) + "]"; }
 
 /// Open a bag for reading; errors name the file.
 void openBag(rosbag::Bag& bag, const std::string& path) {
@@ -149,35 +144,29 @@ std::string stateName(const std::vector<std::string>& names, std::size_t j) {
 
 }  // namespace
 
-InputType parseInputType(const std::string& name) {
-  const std::string n = lower(name);
-  if (n == "auto" || n.empty()) return InputType::Auto;
-  if (n == "state" || n == "treward/state") return InputType::State;
-  if (n == "float64_multi_array" || n == "float64multiarray" || n == "std_msgs/float64multiarray")
-    return InputType::Float64MultiArray;
-  if (n == "joint_state" || n == "jointstate" || n == "sensor_msgs/jointstate")
-    return InputType::JointState;
-  if (n == "odometry" || n == "nav_msgs/odometry") return InputType::Odometry;
-  throw std::invalid_argument(
-      "unknown input type '" + name +
-      "' (accepted: auto, state, float64_multi_array, joint_state, odometry)");
-}
+namespace {
+const core::EnumNames<InputType> kInputTypeNames{"input type",
+                                                 {{"auto", InputType::Auto},
+                                                  {"state", InputType::State},
+                                                  {"float64_multi_array", InputType::Float64MultiArray},
+                                                  {"joint_state", InputType::JointState},
+                                                  {"odometry", InputType::Odometry},
+                                                  {"", InputType::Auto},
+                                                  {"treward/state", InputType::State},
+                                                  {"float64multiarray", InputType::Float64MultiArray},
+                                                  {"std_msgs/float64multiarray", InputType::Float64MultiArray},
+                                                  {"jointstate", InputType::JointState},
+                                                  {"sensor_msgs/jointstate", InputType::JointState},
+                                                  {"nav_msgs/odometry", InputType::Odometry}}};
+const core::EnumNames<StampSource> kStampSourceNames{
+    "stamp source",
+    {{"auto", StampSource::Auto}, {"header", StampSource::Header}, {"receipt", StampSource::Receipt},
+     {"", StampSource::Auto}}};
+}  // namespace
 
-std::string toString(InputType type) {
-  switch (type) {
-    case InputType::Auto:
-      return "auto";
-    case InputType::State:
-      return "state";
-    case InputType::Float64MultiArray:
-      return "float64_multi_array";
-    case InputType::JointState:
-      return "joint_state";
-    case InputType::Odometry:
-      return "odometry";
-  }
-  return "auto";
-}
+InputType parseInputType(const std::string& name) { return kInputTypeNames.parse(name); }
+
+std::string toString(InputType type) { return kInputTypeNames.name(type); }
 
 std::string rosDataType(InputType type) {
   switch (type) {
@@ -195,26 +184,9 @@ std::string rosDataType(InputType type) {
   return "";
 }
 
-StampSource parseStampSource(const std::string& name) {
-  const std::string n = lower(name);
-  if (n == "auto" || n.empty()) return StampSource::Auto;
-  if (n == "header") return StampSource::Header;
-  if (n == "receipt") return StampSource::Receipt;
-  throw std::invalid_argument("unknown stamp source '" + name +
-                              "' (accepted: auto, header, receipt)");
-}
+StampSource parseStampSource(const std::string& name) { return kStampSourceNames.parse(name); }
 
-std::string toString(StampSource source) {
-  switch (source) {
-    case StampSource::Auto:
-      return "auto";
-    case StampSource::Header:
-      return "header";
-    case StampSource::Receipt:
-      return "receipt";
-  }
-  return "auto";
-}
+std::string toString(StampSource source) { return kStampSourceNames.name(source); }
 
 std::vector<BagTopic> listTopics(const std::string& bag_path) {
   rosbag::Bag bag;

@@ -4,7 +4,6 @@
 
 #include <ctime>
 
-#include <yaml-cpp/yaml.h>
 #include <treward/IrlProgress.h>
 #include <treward/RewardModel.h>
 
@@ -53,16 +52,10 @@ IrlLearnerNode::Params IrlLearnerNode::loadParams(ros::NodeHandle& pnh) {
 
 IrlLearnerNode::IrlLearnerNode(ros::NodeHandle& nh, ros::NodeHandle& pnh)
     : params_(loadParams(pnh)), run_id_(makeRunId()) {
-  YAML::Node profile;
   try {
-    profile = YAML::LoadFile(params_.profile);
-  } catch (const YAML::Exception& e) {
-    throw std::runtime_error(params_.profile + ": " + e.what());
-  }
-  try {
-    cfg_ = learn::IrlConfig::fromYaml(profile, params_.task);
+    cfg_ = learn::IrlConfig::fromFile(params_.profile, params_.task);
   } catch (const std::invalid_argument& e) {
-    throw std::runtime_error(params_.profile + ": " + e.what());
+    throw std::runtime_error(e.what());
   }
   // The checks that can refuse the run directory come before anything is written into it.
   if (params_.resume) {

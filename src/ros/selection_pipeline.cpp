@@ -1,5 +1,6 @@
 #include "treward/ros/selection_pipeline.h"
 
+#include "treward/core/io.h"
 #include "treward/core/package_paths.h"
 
 #include <algorithm>
@@ -14,10 +15,7 @@
 namespace treward::pipeline {
 namespace {
 
-bool fileExists(const std::string& path) {
-  std::ifstream f(path);
-  return f.good();
-}
+using core::fileExists;
 
 bool plainName(const std::string& s) {
   return !s.empty() && std::all_of(s.begin(), s.end(),

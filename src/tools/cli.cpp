@@ -7,7 +7,6 @@
 #include <filesystem>
 #include <fstream>
 
-#include <yaml-cpp/yaml.h>
 
 #include "treward/core/numbers.h"
 #include "treward/core/package_paths.h"
@@ -99,13 +98,7 @@ std::string findProfile(const std::string& p) {
 }
 
 learn::IrlConfig loadProfile(const std::string& path, const std::string& task) {
-  try {
-    return learn::IrlConfig::fromYaml(YAML::LoadFile(path), task);
-  } catch (const YAML::Exception& e) {
-    throw std::invalid_argument(path + ": " + e.what());
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(path + ": " + e.what());
-  }
+  return learn::IrlConfig::fromFile(path, task);
 }
 
 std::string trainProgressLine(const std::string& tag, const learn::TrainProgress& p,

@@ -17,7 +17,7 @@
 namespace treward::cli {
 namespace {
 
-bool fileExists(const std::string& p) { return std::ifstream(p).good(); }
+using core::fileExists;
 
 std::string requireFile(const std::string& path, const std::string& what) {
   if (!fileExists(path)) throw std::invalid_argument(what + " not found: " + path);

@@ -13,7 +13,7 @@
 namespace treward::cli {
 namespace {
 
-bool fileExists(const std::string& p) { return std::ifstream(p).good(); }
+using core::fileExists;
 
 int run(int argc, char** argv) {
   const std::map<std::string, std::string> spec = {

@@ -235,7 +235,7 @@ TEST(RewardModelYaml, MalformedFilesAreRejectedWithTheirPath) {
   expectError(base, "terms: missing");
   expectError("[1, 2", "not valid YAML");
   expectError(good.substr(0, good.find("terms:")) + "terms:\n  - {weight: abc, index: [0], power: [1]}\n",
-              "not a number");
+              "terms[0].weight: expects a number, got 'abc'");
   std::remove(path.c_str());
   EXPECT_THROW(loadRewardModelYaml(path), std::runtime_error);  // missing file
 }

@@ -497,7 +497,7 @@ threads: 1
   EXPECT_NE(error("kde: {bandwith: scott}").find("selection.kde.bandwith: unknown key"),
             std::string::npos);
   EXPECT_NE(error("num_feature: 3").find("selection.num_feature: unknown key"), std::string::npos);
-  EXPECT_NE(error("num_features: many").find("selection.num_features: expected an integer"),
+  EXPECT_NE(error("num_features: many").find("selection.num_features: expects an integer"),
             std::string::npos);
   EXPECT_NE(error("labels: conditional").find("selection.labels"), std::string::npos);
   EXPECT_NE(error("kde: {bandwidth: -1}").find("selection.kde.bandwidth"), std::string::npos);

@@ -1,16 +1,17 @@
-# Experiment profile of docs/irl.md ("What was tried"): the quick budget (about 175k env steps)
-# spent on 30 iterations of 5000 steps with the authors' Adam update (gradient clipped to
-# [-1, 1]) at learning rate 0.1. Not a recommended setting: see the measured outcome there.
+# Experiment profile: the quick budget (30k + 29 x 5k = 175k env steps) spent on 30 iterations
+# of 5000 steps with the authors' Adam update (gradient clipped to [-1, 1]) at learning rate 0.1.
+# Not a recommended setting; docs/irl.md ("Before the ablation") has what it was for.
+# Every key: see config/profiles/quick.yaml and docs/irl.md.
 description: quick budget, Adam update, 30 shorter iterations (experiment of docs/irl.md)
 irl:
   iterations: 30
   learning_rate: 0.1
   lr_decay: 0.985
-  update: adam
+  update: adam                   # gradient (paper's rule) | adam (authors' code)
   rollouts: 4                    # learner trajectories per iteration for mu_a
   deterministic_rollouts: true
   fresh_sac_each_iteration: false
-  sac_steps_first: 30000         # warm start on the initial reward
+  sac_steps_first: 30000         # SAC env steps of the first iteration, on the initial reward
   sac_steps_per_iteration: 5000  # new env steps per later iteration
   gradient_per_state: true
   expectation: sum

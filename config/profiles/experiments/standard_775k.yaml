@@ -1,7 +1,7 @@
-# Experiment profile of docs/RESULTS.md (Walker2d, "Budget"): the standard profile with twice
-# its iterations, 30k + 149 x 5k = 775k env steps (still within the issue-11 bound of 1e6), the
-# replay buffer large enough to keep the whole run as standard's does. Everything else is
-# standard.yaml's.
+# Experiment profile: the standard profile with twice its iterations, 30k + 149 x 5k = 775k env
+# steps (still under 1e6), and a replay buffer large enough to keep the whole run, as standard's
+# does. Everything else is standard.yaml's; every key: see config/profiles/standard.yaml and
+# docs/irl.md. docs/RESULTS.md (Walker2d, Ant) uses it.
 description: "standard for twice as long - 775k env steps (experiment of docs/RESULTS.md)"
 irl:
   iterations: 150
@@ -32,13 +32,13 @@ sac:
   tau: 0.005
   learning_starts: 5000
   updates_per_transition: 0.5
-  buffer_capacity: 800000
+  buffer_capacity: 800000        # replay buffer size in transitions (here: the whole run)
   terminate_when_unhealthy: false
 tasks:
   half_cheetah: {irl: {learning_rate: 0.2, lr_decay: 0.99}}
   walker2d:     {irl: {learning_rate: 0.2, lr_decay: 0.99}, sac: {terminate_when_unhealthy: true}}
   hopper:       {irl: {learning_rate: 0.2, lr_decay: 0.99}, sac: {terminate_when_unhealthy: true}}
   # hopper: Gymnasium's termination on during IRL too (authors' code: off); off, a fallen hopper
-  # lies for the rest of its episode and the learner never gets up on this budget (docs/irl.md)
+  # lies for the rest of its episode (docs/irl.md, "Termination during IRL")
   ant:          {irl: {learning_rate: 0.2, lr_decay: 0.99}, sac: {terminate_when_unhealthy: true}}
   # walker2d, ant: termination on as for hopper (a fallen walker or a flipped ant cannot get up)

@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 
 #include "treward/core/monomial.h"
+#include "treward/core/strings.h"
 #include "treward/core/normalizer.h"
 #include "treward/core/types.h"
 
@@ -26,6 +27,8 @@ enum class ExpectationKind {
 ExpectationKind parseExpectationKind(const std::string& name);
 /// Name as accepted by parseExpectationKind().
 std::string toString(ExpectationKind kind);
+/// The names of the kinds (sum, mean, discounted), for config readers.
+const EnumNames<ExpectationKind>& expectationNames();
 
 /// Options of the feature expectation.
 struct ExpectationOptions {

@@ -20,4 +20,7 @@ std::string readFile(const std::string& path);
 /// @throw std::runtime_error naming the path on failure.
 void makeDirectories(const std::string& path);
 
+/// Whether @p path names a file (or directory) this process can open for reading.
+bool fileExists(const std::string& path);
+
 }  // namespace treward::core

@@ -78,6 +78,9 @@ struct IrlConfig {
   /// @brief Read the `irl:` and `sac:` sections of a profile (unknown keys are errors).
   /// @throw std::invalid_argument naming the key and the problem.
   static IrlConfig fromYaml(const YAML::Node& profile, const std::string& task);
+  /// @brief Read the profile file @p path for @p task (fromYaml()).
+  /// @throw std::invalid_argument "<path>: <key>: <problem>" (unreadable file, YAML error, bad key).
+  static IrlConfig fromFile(const std::string& path, const std::string& task);
 
   /// @brief Every setting as (profile key, value text), e.g. ("irl.learning_rate", "0.2"):
   ///        what a checkpoint records so that a resume can refuse a different configuration.

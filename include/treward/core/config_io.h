@@ -1,0 +1,224 @@
+#pragma once
+/// @file config_io.h
+/// @brief The one configuration layer: every YAML file treward reads goes through these checked
+///        readers, so every error names the file and the key, and every config struct is described
+///        by one FieldTable that drives its parsing, its emitted settings and its resume check.
+///
+/// Errors are std::invalid_argument with the text "<key>: <problem>" (readers) or
+/// "<file>: <key>: <problem>" (after withFile()).
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Core>
+#include <yaml-cpp/yaml.h>
+
+#include "treward/core/strings.h"
+
+namespace treward::core::config {
+
+/// @brief Throw std::invalid_argument("<key>: <problem>").
+[[noreturn]] void fail(const std::string& key, const std::string& problem);
+
+/// @brief Parse a YAML file.
+/// @throw std::invalid_argument "<path>: cannot read ..." or "<path>: <YAML error with line>".
+YAML::Node loadFile(const std::string& path);
+/// @brief Parse YAML text; @p what names it in errors (a file name, "message field yaml").
+/// @throw std::invalid_argument "<what>: <YAML error>".
+YAML::Node parseText(const std::string& text, const std::string& what);
+
+/// @brief Run @p body; an std::invalid_argument it throws is rethrown prefixed with "<path>: ".
+template <class F>
+auto withFile(const std::string& path, F&& body) -> decltype(body()) {
+  try {
+    return body();
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(path + ": " + e.what());
+  } catch (const YAML::Exception& e) {
+    throw std::invalid_argument(path + ": " + e.what());
+  }
+}
+
+/// The scalar's text, or "<list>" / "<mapping>" for a non-scalar (for messages).
+std::string describe(const YAML::Node& n);
+
+/// @brief @p node must be a mapping whose keys are all in @p allowed.
+/// @throw "<path>.<key>: unknown key (known keys: ...)" or "<path>: expected a mapping".
+void checkKeys(const YAML::Node& node, const std::string& path, const std::vector<std::string>& allowed);
+/// @brief @p node must be a mapping (an absent or null node is an empty one).
+/// @throw "<path>: expected a mapping".
+void requireMap(const YAML::Node& node, const std::string& path);
+
+/// @brief Checked scalar readers. Integers must be written as integers (no "2.5" for a count;
+///        exponent forms such as 3e5 are accepted when exact); numbers must be finite; both in
+///        decimal notation (core::parseInteger, core::parseNumber).
+/// @throw "<key>: expects <type> in [lo, hi], got '<text>'" (or "<key>: expected <type>, got
+///        '<list>'" for a non-scalar).
+long readInteger(const YAML::Node& n, const std::string& key, long lo = std::numeric_limits<long>::min(),
+                 long hi = std::numeric_limits<long>::max());
+int readInt(const YAML::Node& n, const std::string& key, int lo = std::numeric_limits<int>::min(),
+            int hi = std::numeric_limits<int>::max());
+uint64_t readSeed(const YAML::Node& n, const std::string& key);
+double readNumber(const YAML::Node& n, const std::string& key, double lo = -std::numeric_limits<double>::max(),
+                  double hi = std::numeric_limits<double>::max());
+bool readBool(const YAML::Node& n, const std::string& key);
+std::string readString(const YAML::Node& n, const std::string& key);
+/// A list of numbers (finite), of strings, of integers; an absent or null node is an empty list.
+std::vector<double> readNumbers(const YAML::Node& n, const std::string& key);
+std::vector<std::string> readStrings(const YAML::Node& n, const std::string& key);
+std::vector<int> readInts(const YAML::Node& n, const std::string& key, int lo = std::numeric_limits<int>::min(),
+                          int hi = std::numeric_limits<int>::max());
+Eigen::VectorXd readVector(const YAML::Node& n, const std::string& key);
+/// @brief The enum named by the scalar (EnumNames::parse).
+/// @throw "<key>: unknown <what> '<text>' (accepted: ...)".
+template <class E>
+E readEnum(const YAML::Node& n, const std::string& key, const EnumNames<E>& names) {
+  const std::string s = readString(n, key);
+  try {
+    return names.parse(s);
+  } catch (const std::invalid_argument& e) {
+    fail(key, e.what());
+  }
+}
+/// @brief The value @p parse (a function of the text that throws std::invalid_argument) makes
+///        of the scalar, e.g. readChoice(n, key, parseSelectionMode).
+/// @throw "<key>: <parse's message>".
+template <class Parse>
+auto readChoice(const YAML::Node& n, const std::string& key, Parse parse) -> decltype(parse(std::string())) {
+  const std::string s = readString(n, key);
+  try {
+    return parse(s);
+  } catch (const std::invalid_argument& e) {
+    fail(key, e.what());
+  }
+}
+/// @brief The node @p key of @p map, required.
+/// @throw "<where>.<key>: missing".
+YAML::Node require(const YAML::Node& map, const std::string& key, const std::string& where);
+
+/// Shortest decimal text that reads back as the same double ("0.1", "3e-05", "400000").
+std::string numberText(double v);
+
+/// @brief A config struct's keys, in one table: reading a YAML section into it, its settings as
+///        (key, canonical text) pairs (what settings.yaml records and a resume compares), and the
+///        keys allowed to differ on resume.
+///
+/// Each entry names a dotted key ("irl.learning_rate", "sac.hidden") and a reference into the
+/// struct; numbers carry their range, checked when read (cross-field rules stay in the struct's
+/// validate()).
+template <class C>
+class FieldTable {
+ public:
+  /// An integer field (int, long, std::size_t ...) in [lo, hi].
+  template <class T>
+  FieldTable& integer(std::string key, std::function<T&(C&)> ref, long lo, long hi, bool resumable = false) {
+    add(std::move(key), resumable,
+        [ref, lo, hi](C& c, const YAML::Node& n, const std::string& at) {
+          ref(c) = static_cast<T>(readInteger(n, at, lo, hi));
+        },
+        [ref](const C& c) { return std::to_string(ref(const_cast<C&>(c))); });
+    return *this;
+  }
+  /// A finite number in [lo, hi].
+  FieldTable& number(std::string key, std::function<double&(C&)> ref, double lo, double hi, bool resumable = false) {
+    add(std::move(key), resumable,
+        [ref, lo, hi](C& c, const YAML::Node& n, const std::string& at) { ref(c) = readNumber(n, at, lo, hi); },
+        [ref](const C& c) { return numberText(ref(const_cast<C&>(c))); });
+    return *this;
+  }
+  FieldTable& flag(std::string key, std::function<bool&(C&)> ref) {
+    add(std::move(key), false,
+        [ref](C& c, const YAML::Node& n, const std::string& at) { ref(c) = readBool(n, at); },
+        [ref](const C& c) { return std::string(ref(const_cast<C&>(c)) ? "true" : "false"); });
+    return *this;
+  }
+  FieldTable& seed(std::string key, std::function<uint64_t&(C&)> ref) {
+    add(std::move(key), false,
+        [ref](C& c, const YAML::Node& n, const std::string& at) { ref(c) = readSeed(n, at); },
+        [ref](const C& c) { return std::to_string(ref(const_cast<C&>(c))); });
+    return *this;
+  }
+  template <class E>
+  FieldTable& choice(std::string key, std::function<E&(C&)> ref, const EnumNames<E>& names) {
+    add(std::move(key), false,
+        [ref, &names](C& c, const YAML::Node& n, const std::string& at) { ref(c) = readEnum(n, at, names); },
+        [ref, &names](const C& c) { return names.name(ref(const_cast<C&>(c))); });
+    return *this;
+  }
+  /// A list of integers in [lo, hi], written "[a b c]".
+  FieldTable& integers(std::string key, std::function<std::vector<int>&(C&)> ref, int lo, int hi) {
+    add(std::move(key), false,
+        [ref, lo, hi](C& c, const YAML::Node& n, const std::string& at) { ref(c) = readInts(n, at, lo, hi); },
+        [ref](const C& c) {
+          std::vector<std::string> parts;
+          for (int v : ref(const_cast<C&>(c))) parts.push_back(std::to_string(v));
+          return "[" + join(parts, " ") + "]";
+        });
+    return *this;
+  }
+  /// A setting that is recorded (settings()) but not read from a profile (e.g. the task name).
+  FieldTable& recorded(std::string key, std::function<std::string(const C&)> text) {
+    add(std::move(key), false, nullptr, std::move(text));
+    return *this;
+  }
+
+  /// @brief Read every key of the mapping @p section as "<prefix>.<key>" (e.g. prefix "sac").
+  ///        Absent keys keep their values. @p where names the section in errors
+  ///        ("tasks.ant.sac").
+  /// @throw "<where>.<key>: unknown key (known keys: ...)" or the reader's error.
+  void read(const YAML::Node& section, const std::string& prefix, const std::string& where, C& c) const {
+    if (!section || section.IsNull()) return;
+    requireMap(section, where);
+    for (const auto& kv : section) {
+      const std::string k = kv.first.as<std::string>();
+      const Entry* e = find(prefix + "." + k);
+      if (!e || !e->read) {
+        std::vector<std::string> known;
+        for (const Entry& x : entries_)
+          if (x.read && x.key.rfind(prefix + ".", 0) == 0) known.push_back(x.key.substr(prefix.size() + 1));
+        fail(where + "." + k, "unknown key (known keys: " + join(known) + ")");
+      }
+      e->read(c, kv.second, where + "." + k);
+    }
+  }
+  /// Every setting as (key, canonical text), in table order.
+  std::vector<std::pair<std::string, std::string>> settings(const C& c) const {
+    std::vector<std::pair<std::string, std::string>> out;
+    for (const Entry& e : entries_) out.emplace_back(e.key, e.text(c));
+    return out;
+  }
+  /// Whether @p key may differ between a checkpoint and the run that resumes it.
+  bool resumable(const std::string& key) const {
+    const Entry* e = find(key);
+    return e && e->resumable;
+  }
+  /// The dotted keys, in table order.
+  std::vector<std::string> keys() const {
+    std::vector<std::string> out;
+    for (const Entry& e : entries_) out.push_back(e.key);
+    return out;
+  }
+
+ private:
+  struct Entry {
+    std::string key;
+    bool resumable;
+    std::function<void(C&, const YAML::Node&, const std::string&)> read;
+    std::function<std::string(const C&)> text;
+  };
+  void add(std::string key, bool resumable, std::function<void(C&, const YAML::Node&, const std::string&)> read,
+           std::function<std::string(const C&)> text) {
+    entries_.push_back({std::move(key), resumable, std::move(read), std::move(text)});
+  }
+  const Entry* find(const std::string& key) const {
+    for (const Entry& e : entries_)
+      if (e.key == key) return &e;
+    return nullptr;
+  }
+  std::vector<Entry> entries_;
+};
+
+}  // namespace treward::core::config
