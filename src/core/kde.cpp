@@ -1,5 +1,6 @@
 #include "treward/core/kde.h"
 
+#include "treward/core/random.h"
 #include "treward/core/strings.h"
 
 #include <algorithm>
@@ -229,8 +230,7 @@ GaussianKde::GaussianKde(const Eigen::Ref<const RowMatrixXd>& data, const KdeOpt
     std::iota(idx.begin(), idx.end(), Eigen::Index{0});
     std::mt19937_64 rng(options.seed);
     for (std::size_t i = 0; i < n_ref_; ++i) {  // partial Fisher-Yates
-      std::uniform_int_distribution<std::size_t> pick(i, n_data_ - 1);
-      std::swap(idx[i], idx[pick(rng)]);
+      std::swap(idx[i], idx[uniformInt<std::size_t>(rng, i, n_data_ - 1)]);
     }
     idx.resize(n_ref_);
     std::sort(idx.begin(), idx.end());

@@ -1,5 +1,6 @@
 #include "treward/core/metrics.h"
 
+#include "treward/core/random.h"
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -204,8 +205,8 @@ WassersteinResult wassersteinSubsampled(const Eigen::Ref<const RowMatrixXd>& a, 
     std::iota(idx.begin(), idx.end(), Eigen::Index(0));
     if (m < s.rows())
       for (Eigen::Index k = 0; k < m; ++k) {
-        std::uniform_int_distribution<Eigen::Index> u(k, s.rows() - 1);
-        std::swap(idx[static_cast<std::size_t>(k)], idx[static_cast<std::size_t>(u(rng))]);
+        std::swap(idx[static_cast<std::size_t>(k)],
+                  idx[static_cast<std::size_t>(uniformInt<Eigen::Index>(rng, k, s.rows() - 1))]);
       }
     RowMatrixXd out(m, d);
     for (Eigen::Index k = 0; k < m; ++k) {

@@ -17,21 +17,15 @@
 #include "treward/core/f_test.h"
 #include "treward/core/strings.h"
 #include "treward/core/parallel.h"
+#include "treward/core/random.h"
 
 namespace treward::core {
 
 namespace {
 
-// ---- seeded streams (platform independent) ----------------------------------------------
+// ---- seeded streams (core/random.h) ------------------------------------------------------
 
-uint64_t splitmix64(uint64_t x) {
-  x += 0x9E3779B97F4A7C15ULL;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
-  return x ^ (x >> 31);
-}
-
-// Independent streams derived from the config seed.
+// The selection's independent streams of its config seed (core::mixedStream).
 enum Stream : uint64_t {
   kNoiseStream = 1,
   kWeightStream = 2,
@@ -39,15 +33,11 @@ enum Stream : uint64_t {
   kFoldStream = 4,
   kRandomTermStream = 5
 };
-uint64_t streamSeed(uint64_t seed, Stream s) { return splitmix64(seed ^ splitmix64(s)); }
+uint64_t streamSeed(uint64_t seed, Stream s) { return mixedStream(seed, s); }
 
-// Uniform in [0, 1) with 53 random bits (std::uniform_real_distribution's algorithm is not
-// fixed by the standard; this is).
-double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
-
-// Uniform integer in [0, n), n >= 1.
+// Uniform integer in [0, n), n >= 1, from one 53-bit uniform.
 std::size_t uniformIndex(std::mt19937_64& rng, std::size_t n) {
-  const std::size_t i = static_cast<std::size_t>(uniform01(rng) * static_cast<double>(n));
+  const std::size_t i = static_cast<std::size_t>(unitDouble(rng) * static_cast<double>(n));
   return std::min(i, n - 1);
 }
 
@@ -764,7 +754,7 @@ std::vector<StateTrajectory> labelledRows(const std::vector<StateTrajectory>& ex
     std::mt19937_64 rng(streamSeed(cfg.seed, kNoiseStream));
     for (std::size_t j = 0; j < n_non; ++j) {
       res.Y[static_cast<Eigen::Index>(row_trajs.size())] =
-          res.noise_low + (res.noise_high - res.noise_low) * uniform01(rng);
+          res.noise_low + (res.noise_high - res.noise_low) * unitDouble(rng);
       row_trajs.push_back(non_expert[j]);
       res.row_is_expert.push_back(false);
       res.row_source.push_back(j);
@@ -922,7 +912,7 @@ Eigen::VectorXd initialWeights(const std::vector<Monomial>& terms, const Normali
   } else {
     std::mt19937_64 rng(streamSeed(cfg.seed, kWeightStream));
     for (std::size_t i = 0; i < k; ++i)
-      w[static_cast<Eigen::Index>(i)] = -1.0 + 2.0 * uniform01(rng);
+      w[static_cast<Eigen::Index>(i)] = -1.0 + 2.0 * unitDouble(rng);
   }
   return w;
 }

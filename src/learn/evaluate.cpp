@@ -1,5 +1,6 @@
 #include "treward/learn/evaluate.h"
 
+#include "treward/core/random.h"
 #include <chrono>
 #include <cmath>
 #include <iomanip>
@@ -48,7 +49,7 @@ class Roller {
   sim::VecEnv& env() { return *env_; }
   std::vector<Rollout> run(const rl::Policy& p, int episodes, uint64_t seed_base) {
     if (episodes <= 0) return {};
-    std::mt19937_64 rng(seed_base * 6364136223846793005ULL + 1442695040888963407ULL);
+    std::mt19937_64 rng(core::streams::kEvaluationActions.derive(seed_base));
     const BatchPolicy bp = [&](const Eigen::Ref<const RowMatrixXd>& o, RowMatrixXd& a) {
       if (!cfg_.stochastic_actions) {
         p.actBatch(o, a);

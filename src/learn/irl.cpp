@@ -15,6 +15,7 @@
 #include "treward/core/config_io.h"
 #include "treward/core/io.h"
 #include "treward/core/metrics.h"
+#include "treward/core/random.h"
 #include "treward/learn/rollout.h"
 
 namespace treward::learn {
@@ -306,7 +307,7 @@ IterationRecord IrlLearner::runIteration(const std::function<void(const std::str
     trainer_->setRewardWeights(model_.weights());
     steps = iteration_ == 0 ? cfg_.sac_steps_first : cfg_.sac_steps_per_iteration;
     if (cfg_.sac_reset_every > 0 && it > 1 && (it - 1) % cfg_.sac_reset_every == 0) {
-      trainer_->resetAgent(cfg_.seed + 7919ULL * static_cast<uint64_t>(it), cfg_.sac_reset_updates);
+      trainer_->resetAgent(core::streams::kAgentReset.derive(cfg_.seed, static_cast<uint64_t>(it)), cfg_.sac_reset_updates);
       if (log)
         log("iteration " + std::to_string(it) + ": fresh SAC agent on the relabelled replay buffer (" +
             std::to_string(cfg_.sac_reset_updates) + " catch-up updates)");
@@ -331,7 +332,7 @@ IterationRecord IrlLearner::runIteration(const std::function<void(const std::str
     trainer_->sac().act(of.data(), static_cast<int>(n), af.data(), cfg_.deterministic_rollouts);
     a = af.cast<double>();
   };
-  const auto rolls = collectRollouts(*rollout_env_, pol, cfg_.rollouts, 500000ULL + 1000ULL * it);
+  const auto rolls = collectRollouts(*rollout_env_, pol, cfg_.rollouts, core::streams::kIrlRollouts.derive(0, static_cast<uint64_t>(it)));
   std::vector<StateTrajectory> states;
   for (const auto& r : rolls) {
     states.push_back(r.states);

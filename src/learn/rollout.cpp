@@ -1,5 +1,6 @@
 #include "treward/learn/rollout.h"
 
+#include "treward/core/random.h"
 #include <algorithm>
 #include <random>
 #include <stdexcept>
@@ -62,7 +63,7 @@ RowMatrixXd randomActionStates(const std::string& task, int episodes, uint64_t s
   opts.terminate_when_unhealthy = terminate_when_unhealthy;
   sim::VecEnv env(task, std::min(episodes, 4), opts, 1);
   const Eigen::VectorXd lo = env.env(0).actionLow(), hi = env.env(0).actionHigh();
-  std::mt19937_64 rng(seed ^ 0x5851F42D4C957F2DULL);
+  std::mt19937_64 rng(core::streams::kRandomActions.derive(seed));
   const BatchPolicy random = [&](const Eigen::Ref<const RowMatrixXd>& o, RowMatrixXd& a) {
     a.resize(o.rows(), lo.size());
     for (Eigen::Index i = 0; i < a.rows(); ++i)

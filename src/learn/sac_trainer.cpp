@@ -1,5 +1,6 @@
 #include "treward/learn/sac_trainer.h"
 
+#include "treward/core/random.h"
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -50,12 +51,12 @@ SacTrainer::SacTrainer(const TrainConfig& cfg, std::shared_ptr<const core::Rewar
 }
 
 void SacTrainer::resetEnv(int i) {
-  const uint64_t seed = cfg_.seed * 1000003ULL + episode_counter_++;
+  const uint64_t seed = core::streams::kTrainingEpisode.derive(cfg_.seed, episode_counter_++);
   env_->reset(i, seed, obs_.row(i).data());
   if (reset_prob_ > 0 && reset_states_.rows() > 0) {
     // Own stream per episode (seeded by the episode's seed), so resets do not shift rng_.
-    std::mt19937_64 r(seed ^ 0xD1B54A32D192ED03ULL);
-    const double u = static_cast<double>(r() >> 11) * 0x1.0p-53;
+    std::mt19937_64 r(core::streams::kExpertReset.derive(seed));
+    const double u = core::unitDouble(r);
     if (u < reset_prob_) {
       const auto row = static_cast<Eigen::Index>(r() % static_cast<uint64_t>(reset_states_.rows()));
       sim::Task& task = env_->env(i);
@@ -127,7 +128,6 @@ void SacTrainer::train(long env_steps, const std::function<void(const TrainProgr
   const double absorbing_scale = 1.0 / (1.0 - cfg_.sac.gamma);
   const Eigen::VectorXd& lo = env_->env(0).actionLow();
   const Eigen::VectorXd& hi = env_->env(0).actionHigh();
-  std::uniform_real_distribution<double> unif(0.0, 1.0);
   const auto t_start = Clock::now();
   auto t_last = t_start;
   const long updates_start = sac_->updates();
@@ -157,7 +157,7 @@ void SacTrainer::train(long env_steps, const std::function<void(const TrainProgr
     obs_f = obs_.cast<float>();  // float copy of this step's observations (policy input, buffer)
     if (env_steps_ < cfg_.learning_starts) {
       for (int i = 0; i < n; ++i)
-        for (int j = 0; j < ad; ++j) actions_(i, j) = lo[j] + (hi[j] - lo[j]) * unif(rng_);
+        for (int j = 0; j < ad; ++j) actions_(i, j) = lo[j] + (hi[j] - lo[j]) * core::uniformReal(rng_, 0.0, 1.0);
     } else {
       sac_->act(obs_f.data(), n, act_f.data(), /*deterministic=*/false);
       actions_ = act_f.cast<double>();

@@ -1,5 +1,6 @@
 #include "treward/rl/mlp.h"
 
+#include "treward/core/random.h"
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -31,8 +32,8 @@ template <class S>
 void MlpShape::initParams(S* params, std::mt19937_64& rng) const {
   for (int l = 0; l < layers(); ++l) {
     const double bound = 1.0 / std::sqrt(static_cast<double>(in(l)));
-    std::uniform_real_distribution<double> u(-bound, bound);
-    for (std::size_t i = weightOffset(l); i < layerEnd(l); ++i) params[i] = static_cast<S>(u(rng));
+    for (std::size_t i = weightOffset(l); i < layerEnd(l); ++i)
+      params[i] = static_cast<S>(core::uniformReal(rng, -bound, bound));
   }
 }
 

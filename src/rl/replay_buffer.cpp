@@ -139,7 +139,7 @@ void ReplayBuffer::sample(int batch, std::mt19937_64& rng, Batch& out) const {
   out.reward.resize(batch, 1);
   out.done.resize(batch, 1);
   for (int r = 0; r < batch; ++r) {
-    const std::size_t i = uniformIndex(rng, size_);
+    const std::size_t i = fastIndex(rng, size_);
     std::copy_n(&obs_[i * obs_dim_], obs_dim_, out.obs.row(r).data());
     std::copy_n(&next_obs_[i * obs_dim_], obs_dim_, out.next_obs.row(r).data());
     std::copy_n(&act_[i * act_dim_], act_dim_, out.act.row(r).data());

@@ -3,12 +3,13 @@
 #include <unistd.h>
 
 #include <ctime>
+#include <sstream>
 
 #include <treward/IrlProgress.h>
 #include <treward/RewardModel.h>
 
-#include "treward/core/factored.h"
 #include "treward/ros/conversions.h"
+#include "treward/learn/learning_job.h"
 #include "treward/learn/run_dir.h"
 #include "treward/ros/params.h"
 #include "treward/sim/task.h"
@@ -212,13 +213,9 @@ void IrlLearnerNode::onSelection(const treward::FeatureSelection::ConstPtr& msg)
 
 void IrlLearnerNode::start(core::SelectionRecord sel) {
   core::validateSelection(sel);
-  if (sel.expectation.kind != cfg_.expectation.kind)
-    throw std::runtime_error("the selection's mu_e was computed with expectation '" +
-                             core::toString(sel.expectation.kind) + "' but the profile says '" +
-                             core::toString(cfg_.expectation.kind) + "'");
+  const learn::IrlInputs probe = learn::irlInputsFromSelection(sel, cfg_, {});  // checks the expectation
   if (!accepted_) {
     // resume: the selection must be the checkpoint's before anything in the run directory changes
-    const learn::IrlInputs probe{sel.model, sel.mu_e, sel.expert_mean_length, {}, sel.feature_scale};
     completed_ = learn::checkResume(params_.out, cfg_, &probe);
     learn::prepareRunDir(params_.out, learn::RunDirPolicy::Resume, "resume:=true", "overwrite:=true");
     accepted_ = true;
@@ -230,7 +227,7 @@ void IrlLearnerNode::start(core::SelectionRecord sel) {
 
 void IrlLearnerNode::run(core::SelectionRecord sel) {
   try {
-    learn::IrlInputs in{sel.model, sel.mu_e, sel.expert_mean_length, {}, sel.feature_scale};
+    RowMatrixXd expert_states;
     if (!params_.bag.empty()) {
       // The progress metric and expert-state resets use the expert states: without resets a
       // bag problem is a warning (IrlLearner rejects resets without states).
@@ -239,28 +236,26 @@ void IrlLearnerNode::run(core::SelectionRecord sel) {
         src.bag = params_.bag;
         src.task = params_.task;
         src.topic = params_.topic;
-        in.expert_states = pipeline::loadExpertStates(src);
+        expert_states = pipeline::loadExpertStates(src);
       } catch (const std::exception& e) {
         ROS_WARN("irl_learner: no Wasserstein metric and no expert-state resets (cannot read expert states: %s)",
                  e.what());
       }
     }
-    learn::IrlLearner learner(cfg_, std::move(in), params_.out);
-    learner.setStopFlag(&stop_);  // Ctrl-C: the iteration in progress ends within milliseconds
-    core::saveSelectionYaml(sel, params_.out + "/selection.yaml");
-    if (params_.resume) {
-      const int done = learner.resume();
-      ROS_INFO("irl_learner: resume: %d of %d iterations already done in %s", done, cfg_.iterations,
-               params_.out.c_str());
-    }
-    // Publish the current model (the initial one, or the resumed one) right away.
-    model_pub_.publish(modelMsg(learner.model()));
-    completed_ = learner.completedIterations();
-    writeStatus("running", "learning", learner.completedIterations());
-    while (!learner.finished() && !stop_ && ros::ok()) {
-      const learn::IterationRecord r =
-          learner.runIteration([](const std::string& line) { ROS_INFO("irl_learner: %s", line.c_str()); });
-      model_pub_.publish(modelMsg(learner.model()));
+    learn::LearningCallbacks cb;
+    cb.stop_flag = &stop_;  // Ctrl-C: the iteration in progress ends within milliseconds
+    cb.should_stop = [this] { return stop_ || !ros::ok(); };
+    cb.log = [](const std::string& line) { ROS_INFO("irl_learner: %s", line.c_str()); };
+    cb.started = [this](const core::RewardModel& m, int done) {
+      if (params_.resume)
+        ROS_INFO("irl_learner: resume: %d of %d iterations already done in %s", done, cfg_.iterations,
+                 params_.out.c_str());
+      model_pub_.publish(modelMsg(m));  // the current model (the initial one, or the resumed one)
+      completed_ = done;
+      writeStatus("running", "learning", done);
+    };
+    cb.iteration = [this](const learn::IterationRecord& r, const core::RewardModel& m) {
+      model_pub_.publish(modelMsg(m));
       treward::IrlProgress p;
       p.header.stamp = ros::Time::now();
       p.iteration = r.iteration;
@@ -273,28 +268,28 @@ void IrlLearnerNode::run(core::SelectionRecord sel) {
       p.env_steps = static_cast<uint64_t>(r.env_steps_total);
       p.wall_time_s = r.wall_s_total;
       p.eta_s = r.eta_s;
-      p.expression = learner.model().expression(3);
+      p.expression = m.expression(3);
       progress_pub_.publish(p);
-      completed_ = learner.completedIterations();
-      writeStatus("running", "learning", learner.completedIterations());
-      ROS_INFO("irl_learner: %s  R = %s  (factored: %s)", learn::iterationSummary(r, cfg_.iterations).c_str(),
-               p.expression.c_str(),
-               core::factoredExpression(core::factorReward(learner.model()), learner.model().stateNames()).c_str());
-    }
-    if (learner.finished()) {
+      completed_ = r.iteration;
+      writeStatus("running", "learning", r.iteration);
+      std::istringstream lines(learn::iterationReport(r, m, cfg_.iterations));
+      for (std::string line; std::getline(lines, line);) ROS_INFO("irl_learner: %s", line.c_str());
+    };
+    const learn::LearningOutcome res = learn::runLearning(cfg_, sel, std::move(expert_states), params_.out,
+                                                          params_.resume, cb);
+    if (res.finished) {
       const std::string result = params_.out + "/reward.yaml";
       finished_ = true;
-      writeStatus("done", result, learner.completedIterations());
-      ROS_INFO("irl_learner: done: %s (%d terms): R = %s", result.c_str(), learner.model().numTerms(),
-               learner.model().expression(3).c_str());
+      writeStatus("done", result, res.completed);
+      ROS_INFO("irl_learner: done: %s (%d terms): R = %s", result.c_str(), res.model.numTerms(),
+               res.model.expression(3).c_str());
       if (params_.keep_alive)
         ROS_INFO("irl_learner: keeping the final reward on %s (reward_server serves /reward); "
                  "Ctrl-C ends the launch", model_pub_.getTopic().c_str());
       else
         ros::requestShutdown();
     } else {
-      endEarly("stopped after iteration " + std::to_string(learner.completedIterations()) +
-               "; resume:=true continues it");
+      endEarly("stopped after iteration " + std::to_string(res.completed) + "; resume:=true continues it");
     }
   } catch (const learn::TrainingStopped&) {
     endEarly("stopped during an iteration; its partial work is dropped, the last checkpoint is "

@@ -2,6 +2,8 @@
 /// @brief Gymnasium-v4 semantics of the four locomotion tasks.
 #include "treward/sim/task.h"
 
+#include "treward/core/random.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -13,18 +15,17 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-/// Uniform double in [0, 1) from the top 53 bits (portable, unlike std::uniform_real_distribution).
-double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
+using core::unitDouble;
 
 /// Uniform in [lo, hi).
 double uniform(std::mt19937_64& rng, double lo, double hi) {
-  return lo + (hi - lo) * uniform01(rng);
+  return lo + (hi - lo) * unitDouble(rng);
 }
 
 /// Standard normal by Box-Muller (one value per two uniforms; no cached state).
 double standardNormal(std::mt19937_64& rng) {
-  const double u1 = 1.0 - uniform01(rng);  // (0, 1]
-  const double u2 = uniform01(rng);
+  const double u1 = 1.0 - unitDouble(rng);  // (0, 1]
+  const double u2 = unitDouble(rng);
   return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * M_PI * u2);
 }
 

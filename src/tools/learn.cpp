@@ -1,12 +1,12 @@
 // treward learn: the main job offline (no roscore): expert bag -> feature selection -> max-ent
 // IRL over SAC -> run directory. Same code path as learn.launch (selection pipeline + IrlLearner).
 #include <cstdio>
-#include <fstream>
+#include <sstream>
 
 #include "cli.h"
-#include "treward/core/factored.h"
 #include "treward/core/io.h"
 #include "treward/learn/irl.h"
+#include "treward/learn/learning_job.h"
 #include "treward/learn/run_dir.h"
 #include "treward/ros/selection_pipeline.h"
 
@@ -79,7 +79,6 @@ int run(int argc, char** argv) {
                 demos.non_expert.trajectories.size());
     std::fflush(stdout);
     core::SelectionConfig scfg = ts.selection;
-    scfg.expectation = cfg.expectation;  // mu_e and mu_a must be computed the same way
     if (a.has("mode")) scfg.mode = core::parseSelectionMode(a.str("mode", ""));
     const pipeline::SelectionOutput res = pipeline::runSelection(
         demos.expert.trajectories, demos.non_expert.trajectories, names, task, scfg,
@@ -90,28 +89,22 @@ int run(int argc, char** argv) {
     sel = res.record;
     std::printf("[select] %s\n", pipeline::describeSelection(sel).c_str());
   }
-  if (sel.expectation.kind != cfg.expectation.kind)
-    throw std::invalid_argument("the selection's mu_e uses expectation '" + core::toString(sel.expectation.kind) +
-                                "' but the profile says '" + core::toString(cfg.expectation.kind) + "'");
   if (expert_states.rows() == 0) std::printf("[learn] no --bag: no Wasserstein metric per iteration\n");
-  learn::IrlInputs inputs{sel.model, sel.mu_e, sel.expert_mean_length, expert_states, sel.feature_scale};
-  // A refused resume (other settings or another selection) must leave every file as it was:
-  // check before the learner and the selection writer touch the run directory.
-  if (resume) learn::checkResume(out, cfg, &inputs);
-  learn::IrlLearner learner(cfg, std::move(inputs), out);
-  core::saveSelectionYaml(sel, sel_file);
-  if (resume) std::printf("[learn] resume: %d of %d iterations already done\n", learner.resume(), cfg.iterations);
-  while (!learner.finished()) {
-    const learn::IterationRecord r = learner.runIteration([](const std::string& line) {
-      std::printf("[learn] %s\n", line.c_str());
-      std::fflush(stdout);
-    });
-    std::printf("[learn] %s\n[learn]   R = %s\n[learn]     = %s\n", learn::iterationSummary(r, cfg.iterations).c_str(),
-                learner.model().expression(3).c_str(),
-                core::factoredExpression(core::factorReward(learner.model()), learner.model().stateNames()).c_str());
+  learn::LearningCallbacks cb;
+  cb.log = [](const std::string& line) {
+    std::printf("[learn] %s\n", line.c_str());
     std::fflush(stdout);
-  }
-  std::printf("[learn] done: %s/reward.yaml (%d terms)\n", out.c_str(), learner.model().numTerms());
+  };
+  cb.started = [resume, &cfg](const core::RewardModel&, int done) {
+    if (resume) std::printf("[learn] resume: %d of %d iterations already done\n", done, cfg.iterations);
+  };
+  cb.iteration = [&cfg](const learn::IterationRecord& r, const core::RewardModel& m) {
+    std::istringstream lines(learn::iterationReport(r, m, cfg.iterations));
+    for (std::string line; std::getline(lines, line);) std::printf("[learn] %s\n", line.c_str());
+    std::fflush(stdout);
+  };
+  const learn::LearningOutcome res = learn::runLearning(cfg, sel, std::move(expert_states), out, resume, cb);
+  std::printf("[learn] done: %s/reward.yaml (%d terms)\n", out.c_str(), res.model.numTerms());
   return 0;
 }
 

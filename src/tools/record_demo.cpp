@@ -10,6 +10,7 @@
 #include <treward/State.h>
 
 #include "cli.h"
+#include "treward/core/random.h"
 #include "treward/rl/policy.h"
 #include "treward/ros/body_transforms.h"
 #include "treward/sim/task.h"
@@ -129,7 +130,7 @@ int run(int argc, char** argv) {
   const std::string actions = a.str("actions", "stochastic");
   if (actions != "stochastic" && actions != "deterministic")
     throw std::invalid_argument("--actions must be stochastic or deterministic");
-  std::mt19937_64 sampler(seed * 7919 + 1);
+  std::mt19937_64 sampler(core::streams::kDemoActions.derive(seed));
   std::mt19937_64* samp = actions == "stochastic" ? &sampler : nullptr;
   Recorder rec{bag, *task, "/" + task_name, static_cast<int>(a.integer("tf-episodes", 2, 0, 10000000)), 1.0,
                bodyFrameNames(task->model())};

@@ -6,12 +6,12 @@
 #include <cstdint>
 #include <random>
 
+#include "treward/core/random.h"
+
 namespace treward::rl {
 
-/// @brief Uniform index in [0, n) from one 64-bit draw (multiply-shift; n > 0).
-inline std::size_t uniformIndex(std::mt19937_64& rng, std::size_t n) {
-  return static_cast<std::size_t>((static_cast<unsigned __int128>(rng()) * n) >> 64);
-}
+/// Uniform index in [0, n) from one 64-bit draw (core::fastIndex).
+using core::fastIndex;
 
 /// @brief Fill @p out with @p n standard normal samples (Box-Muller, vectorised). Consumes
 ///        exactly ceil(n / 2) draws of @p rng, so the stream position is a function of n only.
