@@ -1,5 +1,6 @@
 #include "treward/learn/evaluate.h"
 
+#include "treward/core/strings.h"
 #include "treward/core/random.h"
 #include <chrono>
 #include <cmath>
@@ -372,7 +373,7 @@ EvaluationResult evaluatePolicy(const EvaluationConfig& c, const EvaluationInput
                                                           : "offset/scale normalizer, e.g. the expert std") +
                             "), not clipped";
   }
-  res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  res.wall_s = core::secondsSince(t0);
   return res;
 }
 

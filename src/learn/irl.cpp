@@ -12,6 +12,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "treward/core/strings.h"
 #include "treward/core/config_io.h"
 #include "treward/core/io.h"
 #include "treward/core/metrics.h"
@@ -370,7 +371,7 @@ IterationRecord IrlLearner::runIteration(const std::function<void(const std::str
   model_.setRevision(static_cast<uint32_t>(it));
   iteration_ = it;
   rec.theta = theta;
-  rec.wall_s_iteration = std::chrono::duration<double>(Clock::now() - t0).count();
+  rec.wall_s_iteration = core::secondsSince(t0);
   wall_total_ += rec.wall_s_iteration;
   rec.wall_s_total = wall_total_;
   rec.env_steps_total = trainer_->envSteps();

@@ -10,6 +10,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "treward/core/strings.h"
 #include "treward/core/io.h"
 #include "treward/learn/rollout.h"
 
@@ -158,7 +159,7 @@ PolicyTrainingSummary trainPolicy(const PolicyTrainingOptions& o,
   }
   if (!learned) s.recent_return_learned = std::numeric_limits<double>::quiet_NaN();
   s.evaluation = evaluateDeterministic(trainer, o.eval_episodes, 900000 + o.train.seed * 1000);
-  s.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  s.wall_s = core::secondsSince(t0);
   core::writeFileAtomic(dir + "train_policy.yaml", runYaml(o, trainer, &s));
   if (!s.evaluation.returns.empty()) {
     char buf[160];

@@ -1,5 +1,6 @@
 #include "treward/ros/feature_selector_node.h"
 
+#include "treward/core/strings.h"
 #include "treward/ros/params.h"
 
 #include <chrono>
@@ -169,7 +170,7 @@ void FeatureSelectorNode::select(const treward::SelectFeatures::Request& req,
   res.scores = msg.scores;
   res.expert_feature_expectations = msg.expert_feature_expectations;
   res.candidates_evaluated = msg.candidates_evaluated;
-  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double secs = core::secondsSince(t0);
   char buf[200];
   std::snprintf(
       buf, sizeof buf,
