@@ -441,7 +441,7 @@ void IrlLearner::writeCheckpoint() {
   for (int k = 0; k < in_.initial.numTerms(); ++k) y << in_.initial.termExpr(k);
   y << YAML::EndSeq;
   y << YAML::Key << "config" << YAML::Value << YAML::BeginMap;
-  for (const auto& [key, value] : cfg_.settings()) y << YAML::Key << key << YAML::Value << value;
+  for (const auto& [key, value] : cfg_.settings()) y << YAML::Key << key << YAML::Value << YAML::DoubleQuoted << value;  // text, as compared
   y << YAML::EndMap;
   y << YAML::Key << "history" << YAML::Value << YAML::BeginSeq;
   for (const auto& h : history_)
