@@ -25,7 +25,7 @@
 using treward::RowMatrixXd;
 using treward::sim::StepInfo;
 using treward::sim::Task;
-using treward::sim::TaskOptions;
+using treward::sim::EnvOptions;
 using treward::sim::VecEnv;
 
 namespace {
@@ -95,7 +95,7 @@ double cpuSeconds() {
 /// Env-steps/s of a VecEnv; @p cpu_util receives process CPU time / wall time of the run
 /// (about 2 when both threads really ran in parallel).
 double runVec(const std::string& name, int n, int threads, int steps_per_env, double& cpu_util) {
-  TaskOptions opts;
+  EnvOptions opts;
   opts.terminate_when_unhealthy = false;
   opts.max_episode_steps = 0;
   VecEnv vec(name, n, opts, threads);
@@ -150,7 +150,7 @@ int main(int argc, char** argv) {
   try {
     bool first = true;
     for (const auto& name : tasks) {
-      TaskOptions opts;
+      EnvOptions opts;
       opts.terminate_when_unhealthy = false;  // identical physics in both loops, no early ends
       opts.max_episode_steps = 0;
       auto task = Task::make(name, opts);

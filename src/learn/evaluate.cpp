@@ -42,7 +42,7 @@ rl::Policy loadPolicy(const std::string& path, const char* what, int obs_dim, in
 class Roller {
  public:
   Roller(const EvaluationConfig& c) : cfg_(c) {
-    sim::TaskOptions topts;
+    sim::EnvOptions topts;
     topts.terminate_when_unhealthy = c.terminate_when_unhealthy;
     topts.max_episode_steps = c.max_episode_steps;
     env_ = std::make_unique<sim::VecEnv>(c.task, c.num_envs, topts, c.env_threads);

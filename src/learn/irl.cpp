@@ -244,7 +244,7 @@ IrlLearner::IrlLearner(IrlConfig cfg, IrlInputs inputs, std::string run_dir)
                                 "or set irl.expert_reset_prob: 0");
   core::makeDirectories(run_dir_ + "/checkpoint");
   model_.setRevision(0);
-  sim::TaskOptions topts;
+  sim::EnvOptions topts;
   topts.terminate_when_unhealthy = cfg_.train.terminate_when_unhealthy;
   topts.max_episode_steps = cfg_.train.max_episode_steps;
   rollout_env_ = std::make_unique<sim::VecEnv>(cfg_.train.task, std::min(cfg_.rollouts, 4), topts, 1);

@@ -49,7 +49,7 @@ void trainToMarks(SacTrainer& trainer, long total_steps, std::vector<long> marks
 PolicyEvaluation evaluateDeterministic(SacTrainer& trainer, int episodes, uint64_t seed_base) {
   PolicyEvaluation ev;
   if (episodes <= 0) return ev;
-  sim::VecEnv env(trainer.config().task, std::min(episodes, 4), sim::TaskOptions{}, 1);
+  sim::VecEnv env(trainer.config().task, std::min(episodes, 4), sim::EnvOptions{}, 1);
   const auto rolls = collectRollouts(
       env, [&](const Eigen::Ref<const RowMatrixXd>& o, RowMatrixXd& a) { trainer.act(o, a); },
       episodes, seed_base);

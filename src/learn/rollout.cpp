@@ -59,7 +59,7 @@ std::vector<Rollout> collectRollouts(sim::VecEnv& env, const BatchPolicy& policy
 RowMatrixXd randomActionStates(const std::string& task, int episodes, uint64_t seed,
                                bool terminate_when_unhealthy) {
   if (episodes < 1) throw std::invalid_argument("random-action rollouts: episodes must be >= 1");
-  sim::TaskOptions opts;
+  sim::EnvOptions opts;
   opts.terminate_when_unhealthy = terminate_when_unhealthy;
   sim::VecEnv env(task, std::min(episodes, 4), opts, 1);
   const Eigen::VectorXd lo = env.env(0).actionLow(), hi = env.env(0).actionHigh();

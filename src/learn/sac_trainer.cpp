@@ -24,7 +24,7 @@ SacTrainer::SacTrainer(const TrainConfig& cfg, std::shared_ptr<const core::Rewar
     : cfg_(cfg), reward_(std::move(reward)), rng_(cfg.seed * 0x9E3779B97F4A7C15ULL + 17) {
   if (cfg_.num_envs < 1) throw std::invalid_argument("num_envs must be >= 1");
   if (cfg_.updates_per_transition < 0) throw std::invalid_argument("updates_per_transition must be >= 0");
-  sim::TaskOptions topts;
+  sim::EnvOptions topts;
   topts.terminate_when_unhealthy = cfg_.terminate_when_unhealthy;
   topts.max_episode_steps = cfg_.max_episode_steps;
   env_ = std::make_unique<sim::VecEnv>(cfg_.task, cfg_.num_envs, topts, cfg_.env_threads);

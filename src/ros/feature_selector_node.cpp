@@ -25,7 +25,7 @@ FeatureSelectorNode::Params FeatureSelectorNode::loadParams(ros::NodeHandle& pnh
   r.warnUnread();
   const std::string ns = pnh.getNamespace();
   try {
-    const pipeline::TaskSettings s = pipeline::loadTaskSettings(p.task, config);
+    const pipeline::TaskFile s = pipeline::loadTaskSettings(p.task, config);
     p.config_path = s.config_path;
     p.selection = s.selection;
     p.state_names = s.state_names;

@@ -36,7 +36,7 @@ std::string makeRunId() {
 IrlLearnerNode::Params IrlLearnerNode::loadParams(ros::NodeHandle& pnh) {
   rosparam::ParamReader r(pnh, "irl_learner");
   Params p;
-  p.task = r.getChoice("task", "half_cheetah", sim::Task::names());
+  p.task = r.getChoice("task", sim::kDefaultTask, sim::Task::names());
   p.profile = r.getPath("profile", "", /*required=*/true);
   p.out = r.getPath("out", "", /*required=*/true);
   p.selection_file = r.getPath("selection_file");

@@ -47,8 +47,8 @@ std::string defaultTaskConfigPath(const std::string& task) {
   return core::findPackageFile("config/tasks/" + task + ".yaml");
 }
 
-TaskSettings loadTaskSettings(const std::string& task, const std::string& config_path) {
-  TaskSettings s;
+TaskFile loadTaskSettings(const std::string& task, const std::string& config_path) {
+  TaskFile s;
   s.task = task;
   s.config_path = config_path.empty() ? defaultTaskConfigPath(task) : config_path;
   if (s.config_path.empty()) return s;  // defaults

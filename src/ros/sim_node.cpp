@@ -51,7 +51,7 @@ SimNodeParams SimNode::loadParams(const ::ros::NodeHandle& pnh) {
 }
 
 SimNode::SimNode(::ros::NodeHandle& nh, ::ros::NodeHandle& pnh) : params_(loadParams(pnh)) {
-  sim::TaskOptions opts;
+  sim::EnvOptions opts;
   opts.terminate_when_unhealthy = params_.terminate_when_unhealthy;
   opts.max_episode_steps = params_.max_episode_steps;
   task_ = sim::Task::make(params_.task, opts);

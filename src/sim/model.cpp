@@ -52,7 +52,7 @@ std::string findModelFile(const std::string& file_name, const std::string& model
   throw std::runtime_error("treward::sim: model file '" + file_name +
                            "' not found; tried: " + (tried.empty() ? "(no directory)" : tried) +
                            " (set TREWARD_MODEL_DIR to the models directory, TREWARD_PACKAGE_DIR to the treward "
-                           "package directory, or TaskOptions::model_dir)");
+                           "package directory, or EnvOptions::model_dir)");
 }
 
 ModelPtr loadModel(const std::string& path) {

@@ -3,6 +3,7 @@
 #include "treward/sim/task.h"
 
 #include "treward/core/random.h"
+#include "treward/core/strings.h"
 
 #include <algorithm>
 #include <cmath>
@@ -69,92 +70,46 @@ void coordinateNames(const mjModel* m, std::vector<std::string>& qpos_names,
   }
 }
 
-std::string validNames() {
-  std::string s;
-  for (const auto& n : Task::names()) s += (s.empty() ? "" : ", ") + n;
-  return s;
-}
-
 }  // namespace
 
-std::vector<std::string> Task::names() { return {"hopper", "walker2d", "half_cheetah", "ant"}; }
-
-TaskSpec Task::specFor(const std::string& name) {
-  TaskSpec s;
-  s.name = name;
-  if (name == "hopper") {
-    s.model_file = "hopper.xml";
-    s.frame_skip = 4;
-    s.obs_qpos_start = 1;
-    s.obs_vel_clip = 10.0;
-    s.ctrl_cost_weight = 1e-3;
-    s.healthy_reward = 1.0;
-    s.health = HealthRule::Hopper;
-    s.z_index = 1;
-    s.angle_index = 2;
-    s.z_lo = 0.7;
-    s.z_hi = kInf;
-    s.angle_lo = -0.2;
-    s.angle_hi = 0.2;
-    s.state_lo = -100.0;
-    s.state_hi = 100.0;
-    s.reset_noise_scale = 5e-3;
-    s.qvel_noise_normal = false;
-  } else if (name == "walker2d") {
-    s.model_file = "walker2d.xml";
-    s.frame_skip = 4;
-    s.obs_qpos_start = 1;
-    s.obs_vel_clip = 10.0;
-    s.ctrl_cost_weight = 1e-3;
-    s.healthy_reward = 1.0;
-    s.health = HealthRule::Walker;
-    s.z_index = 1;
-    s.angle_index = 2;
-    s.z_lo = 0.8;
-    s.z_hi = 2.0;
-    s.angle_lo = -1.0;
-    s.angle_hi = 1.0;
-    s.reset_noise_scale = 5e-3;
-    s.qvel_noise_normal = false;
-  } else if (name == "half_cheetah") {
-    s.model_file = "half_cheetah.xml";
-    s.frame_skip = 5;
-    s.obs_qpos_start = 1;
-    s.obs_vel_clip = 0.0;
-    s.ctrl_cost_weight = 0.1;
-    s.healthy_reward = 0.0;
-    s.health = HealthRule::None;
-    s.reset_noise_scale = 0.1;
-    s.qvel_noise_normal = true;
-  } else if (name == "ant") {
-    s.model_file = "ant.xml";
-    s.frame_skip = 5;
-    s.obs_qpos_start = 2;
-    s.obs_vel_clip = 0.0;
-    s.ctrl_cost_weight = 0.5;
-    s.healthy_reward = 1.0;
-    s.x_body = "torso";
-    s.health = HealthRule::Ant;
-    s.z_index = 2;
-    s.z_lo = 0.2;
-    s.z_hi = 1.0;
-    s.reset_noise_scale = 0.1;
-    s.qvel_noise_normal = true;
-  } else {
-    throw std::invalid_argument("treward::sim: unknown task '" + name +
-                                "'; valid names: " + validNames());
-  }
-  return s;
+// The tasks' constants (Gymnasium v4, docs/tasks.md), one row per task, in TaskConstants'
+// field order. The health columns of a task without a health rule are unused.
+const std::vector<TaskConstants>& taskTable() {
+  static const std::vector<TaskConstants> table = {
+      //  name           model file           skip qpos0 vclip  fwd  ctrl   healthy x_body
+      //  health               z  angle  z_lo z_hi  angle_lo angle_hi state_lo state_hi  noise  normal qvel noise
+      {"hopper", "hopper.xml", 4, 1, 10.0, 1.0, 1e-3, 1.0, "",
+       HealthRule::Hopper, 1, 2, 0.7, kInf, -0.2, 0.2, -100.0, 100.0, 5e-3, false},
+      {"walker2d", "walker2d.xml", 4, 1, 10.0, 1.0, 1e-3, 1.0, "",
+       HealthRule::Walker, 1, 2, 0.8, 2.0, -1.0, 1.0, 0.0, 0.0, 5e-3, false},
+      {"half_cheetah", "half_cheetah.xml", 5, 1, 0.0, 1.0, 0.1, 0.0, "",
+       HealthRule::None, 1, 2, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.1, true},
+      {"ant", "ant.xml", 5, 2, 0.0, 1.0, 0.5, 1.0, "torso",
+       HealthRule::Ant, 2, 2, 0.2, 1.0, 0.0, 0.0, 0.0, 0.0, 0.1, true},
+  };
+  return table;
 }
 
-std::unique_ptr<Task> Task::make(const std::string& name, const TaskOptions& opts) {
-  TaskSpec spec = specFor(name);  // throws invalid_argument first
+std::vector<std::string> Task::names() {
+  std::vector<std::string> out;
+  for (const TaskConstants& t : taskTable()) out.push_back(t.name);
+  return out;
+}
+
+TaskConstants Task::specFor(const std::string& name) {
+  for (const TaskConstants& t : taskTable())
+    if (t.name == name) return t;
+  throw std::invalid_argument("treward::sim: unknown task '" + name + "'; valid names: " + core::join(names()));
+}
+
+std::unique_ptr<Task> Task::make(const std::string& name, const EnvOptions& opts) {
+  TaskConstants spec = specFor(name);  // throws invalid_argument first
   const std::string path = findModelFile(spec.model_file, opts.model_dir);
   ModelPtr model = loadModel(path);
   return std::make_unique<Task>(std::move(spec), std::move(model), opts);
 }
 
-Task::Task(TaskSpec spec, ModelPtr model, const TaskOptions& opts)
+Task::Task(TaskConstants spec, ModelPtr model, const EnvOptions& opts)
     : spec_(std::move(spec)), model_(std::move(model)), opts_(opts) {
   if (!model_) throw std::runtime_error("treward::sim: Task '" + spec_.name + "' got no model");
   const mjModel* m = model_.get();

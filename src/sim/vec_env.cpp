@@ -114,7 +114,7 @@ class VecEnv::Pool {
   bool stop_ = false;  // written under mu_ before the final generation bump
 };
 
-VecEnv::VecEnv(const std::string& task, int n, const TaskOptions& opts, int threads) {
+VecEnv::VecEnv(const std::string& task, int n, const EnvOptions& opts, int threads) {
   if (n < 1)
     throw std::invalid_argument("treward::sim::VecEnv: n must be >= 1, got " + std::to_string(n));
   if (threads < 0) {

@@ -11,6 +11,7 @@
 #include "treward/core/io.h"
 #include "treward/core/package_paths.h"
 #include "treward/learn/evaluate.h"
+#include "treward/sim/task.h"
 #include "treward/ros/bag_reader.h"
 #include "treward/ros/selection_pipeline.h"
 
@@ -128,7 +129,7 @@ int run(int argc, char** argv) {
   in.reward = core::loadRewardModelYaml(reward_file);
   in.policy_file = policy_file;
   learn::EvaluationConfig cfg;
-  cfg.task = a.str("task", in.reward.task().empty() ? "half_cheetah" : in.reward.task());
+  cfg.task = a.str("task", in.reward.task().empty() ? std::string(sim::kDefaultTask) : in.reward.task());
   cfg.setProtocol(a.str("protocol", "gymnasium"));  // the options below refine it
   cfg.episodes = static_cast<int>(a.integer("episodes", cfg.episodes, 1, 1000000));
   cfg.seeds = static_cast<int>(a.integer("seeds", cfg.seeds, 1, 10000));

@@ -8,6 +8,7 @@
 #include "treward/learn/irl.h"
 #include "treward/learn/learning_job.h"
 #include "treward/learn/run_dir.h"
+#include "treward/sim/task.h"
 #include "treward/ros/selection_pipeline.h"
 
 namespace treward::cli {
@@ -37,7 +38,7 @@ int run(int argc, char** argv) {
       return 0;
     }
   Args a(argc, argv, 0, spec, {"resume", "overwrite"});
-  const std::string task = a.str("task", "half_cheetah"), out = a.required("out");
+  const std::string task = a.str("task", sim::kDefaultTask), out = a.required("out");
   learn::IrlConfig cfg = loadProfile(findProfile(a.str("profile", "quick")), task);
   if (a.has("iterations")) cfg.iterations = static_cast<int>(a.integer("iterations", cfg.iterations, 1, 1000000));
   const bool resume = a.flag("resume");
@@ -69,7 +70,7 @@ int run(int argc, char** argv) {
     std::printf("[learn] resume: using %s\n", sel_file.c_str());
   } else {
     if (src.bag.empty()) throw std::invalid_argument("missing required option --bag (or give --selection)");
-    const pipeline::TaskSettings ts = pipeline::loadTaskSettings(task, a.str("config", ""));
+    const pipeline::TaskFile ts = pipeline::loadTaskSettings(task, a.str("config", ""));
     const pipeline::Demos demos = pipeline::loadDemos(src);
     expert_states = stackTrajectories(demos.expert.trajectories);
     const auto names = pipeline::resolveStateNames({}, demos.expert.state_names, ts.state_names,

@@ -80,7 +80,7 @@ int run(int argc, char** argv) {
   src.read.max_trajectories = static_cast<std::size_t>(max_traj);
   const bool quiet = a.flag("quiet");
 
-  pipeline::TaskSettings task = pipeline::loadTaskSettings(src.task, a.str("config", ""));
+  pipeline::TaskFile task = pipeline::loadTaskSettings(src.task, a.str("config", ""));
   core::SelectionConfig cfg = task.selection;
   if (a.has("k")) {
     const long k = a.integer("k", 0, 1, 1000000);

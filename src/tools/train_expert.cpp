@@ -10,6 +10,7 @@
 #include "treward/core/io.h"
 #include "treward/learn/policy_training.h"
 #include "treward/learn/sac_trainer.h"
+#include "treward/sim/task.h"
 
 namespace treward::cli {
 namespace {
@@ -39,7 +40,7 @@ int run(int argc, char** argv) {
     }
   Args a(argc, argv, 0, spec, {"resume"});
   learn::TrainConfig cfg;
-  cfg.task = a.str("task", "half_cheetah");
+  cfg.task = a.str("task", sim::kDefaultTask);
   const long steps = a.integer("steps", 300000, 1, 1000000000000L);
   const std::string out = a.required("out");
   cfg.seed = a.seed("seed", 0);

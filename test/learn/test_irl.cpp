@@ -382,7 +382,7 @@ TEST(RunDir, FreshRefusesAPreviousRunOverwriteRemovesOnlyItsOutputs) {
 }
 
 TEST(Rollouts, SeededAndIndependentOfEnvCount) {
-  sim::TaskOptions o;
+  sim::EnvOptions o;
   o.max_episode_steps = 30;
   sim::VecEnv one("half_cheetah", 1, o, 1), three("half_cheetah", 3, o, 1);
   const learn::BatchPolicy zero = [](const Eigen::Ref<const RowMatrixXd>& obs, RowMatrixXd& a) {

@@ -20,7 +20,7 @@ using treward::sim::loadModel;
 using treward::sim::ModelPtr;
 using treward::sim::StepInfo;
 using treward::sim::Task;
-using treward::sim::TaskOptions;
+using treward::sim::EnvOptions;
 
 namespace {
 
@@ -268,7 +268,7 @@ TEST(SimModels, SanityRolloutsMatchReference) {
 }
 
 TEST(SimModels, MissingModelFileErrorNamesTheFile) {
-  TaskOptions opts;
+  EnvOptions opts;
   opts.model_dir = "/nonexistent/treward_models";
   try {
     Task::make("hopper", opts);
@@ -290,7 +290,7 @@ TEST(SimModels, InvalidModelFileErrorCarriesMuJoCoMessage) {
     f << "<mujoco><worldbody><body><geom type=\"sphere\" size=\"0.1\"/><joint type=\"bogus\"/>"
          "</body></worldbody></mujoco>\n";
   }
-  TaskOptions opts;
+  EnvOptions opts;
   opts.model_dir = dir;
   try {
     Task::make("hopper", opts);

@@ -14,7 +14,7 @@
 
 using treward::sim::StepInfo;
 using treward::sim::Task;
-using treward::sim::TaskOptions;
+using treward::sim::EnvOptions;
 
 namespace {
 
@@ -366,7 +366,7 @@ TEST(SimTask, AntTerminationRulesClosedInterval) {
 }
 
 TEST(SimTask, TruncatesAtMaxEpisodeSteps) {
-  TaskOptions opts;
+  EnvOptions opts;
   opts.max_episode_steps = 7;
   auto t = Task::make("half_cheetah", opts);
   t->reset(0, nullptr);

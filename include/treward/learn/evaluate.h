@@ -11,6 +11,7 @@
 
 #include "treward/core/reward_model.h"
 #include "treward/core/types.h"
+#include "treward/sim/task.h"
 
 namespace treward::learn {
 
@@ -22,7 +23,7 @@ namespace treward::learn {
 ///  - correlation rollouts of group g (0 expert, 1 non-expert, 2 learner), trajectory i:
 ///    seed_base + 1000000 + 100000 * g + i.
 struct EvaluationConfig {
-  std::string task = "half_cheetah";
+  std::string task = sim::kDefaultTask;
   int episodes = 10;  ///< per seed (paper: 10)
   int seeds = 3;      ///< seeds of the return evaluation (paper: 3)
   uint64_t seed_base = 3000000;

@@ -36,7 +36,7 @@ struct PolicyEvaluation {
 };
 
 /// @brief @p episodes deterministic episodes of the trainer's policy in a fresh env of its
-///        task with Gymnasium-v4 semantics (default sim::TaskOptions: early termination on,
+///        task with Gymnasium-v4 semantics (default sim::EnvOptions: early termination on,
 ///        1000 steps), episode e reset with seed @p seed_base + e; at most 4 envs at a time.
 PolicyEvaluation evaluateDeterministic(SacTrainer& trainer, int episodes, uint64_t seed_base);
 

@@ -22,7 +22,7 @@ namespace treward::learn {
 
 /// Configuration of SAC training on a task.
 struct TrainConfig {
-  std::string task = "half_cheetah";
+  std::string task = sim::kDefaultTask;
   int num_envs = 4;         ///< parallel environment copies (paper: 4)
   int env_threads = 1;      ///< threads stepping the envs (the SAC update owns the cores)
   long learning_starts = 10000;          ///< first transitions use uniform random actions

@@ -13,8 +13,8 @@
 
 namespace treward::pipeline {
 
-/// Selection settings of a task.
-struct TaskSettings {
+/// What a task file (config/tasks/<task>.yaml) holds for the selection.
+struct TaskFile {
   std::string task;
   std::string config_path;          ///< file the settings came from; "" = none found, defaults used
   core::SelectionConfig selection;  ///< the file's `selection:` section
@@ -29,7 +29,7 @@ std::string defaultTaskConfigPath(const std::string& task);
 /// @brief Read the task settings from @p config_path, or from defaultTaskConfigPath(task)
 ///        when @p config_path is empty (defaults when there is none).
 /// @throw std::invalid_argument "<path>: ..." when the file cannot be read or has a bad value.
-TaskSettings loadTaskSettings(const std::string& task, const std::string& config_path);
+TaskFile loadTaskSettings(const std::string& task, const std::string& config_path);
 
 /// What to read from a bag.
 struct DemoSource {

@@ -20,7 +20,7 @@ namespace treward {
 
 /// Parameters of the sim node (private namespace ~).
 struct SimNodeParams {
-  std::string task = "half_cheetah";  ///< ~task: hopper, walker2d, half_cheetah, ant
+  std::string task = sim::kDefaultTask;  ///< ~task: hopper, walker2d, half_cheetah, ant
   /// ~rate: env steps per wall-clock second; unset or negative = 1/dt = real time;
   /// 0 = as fast as possible. After construction it holds the rate in use.
   double rate = -1.0;

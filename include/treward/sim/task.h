@@ -17,8 +17,11 @@
 
 namespace treward::sim {
 
-/// Options common to every task.
-struct TaskOptions {
+/// The task a tool or node uses when none is given.
+inline constexpr const char* kDefaultTask = "half_cheetah";
+
+/// How an environment runs its episodes (termination, length, model files), for any task.
+struct EnvOptions {
   /// Terminate (and pay the healthy reward on every step) when the robot becomes unhealthy.
   /// With false the episode never terminates and the healthy reward is paid only while healthy.
   bool terminate_when_unhealthy = true;
@@ -49,8 +52,9 @@ enum class HealthRule {
   Ant      ///< all of qpos/qvel finite and z in [z_lo,z_hi]: closed
 };
 
-/// Static description of one task (constants of Gymnasium's v4 defaults).
-struct TaskSpec {
+/// The constants of one task (Gymnasium v4 defaults): model, frame skip, reward weights,
+/// health rule, reset noise. One row per task in src/sim/task.cpp's table.
+struct TaskConstants {
   std::string name;         ///< "hopper", "walker2d", "half_cheetah", "ant"
   std::string model_file;   ///< e.g. "hopper.xml"
   int frame_skip = 1;       ///< mj_step calls per env step
@@ -84,16 +88,16 @@ class Task {
   /// @throw std::invalid_argument for an unknown name (the message lists the valid names)
   /// @throw std::runtime_error when the model file is missing or invalid (names the file and
   ///        carries MuJoCo's message), or the model does not fit the task (sizes).
-  static std::unique_ptr<Task> make(const std::string& name, const TaskOptions& opts = {});
+  static std::unique_ptr<Task> make(const std::string& name, const EnvOptions& opts = {});
   /// Valid task names, in a fixed order.
   static std::vector<std::string> names();
   /// @brief The constants of a task.
   /// @throw std::invalid_argument for an unknown name.
-  static TaskSpec specFor(const std::string& name);
+  static TaskConstants specFor(const std::string& name);
 
   /// @brief Task on an already loaded model (used by make() and clone()).
   /// @throw std::runtime_error if the model does not fit the spec.
-  Task(TaskSpec spec, ModelPtr model, const TaskOptions& opts);
+  Task(TaskConstants spec, ModelPtr model, const EnvOptions& opts);
   ~Task();
   Task(const Task&) = delete;
   Task& operator=(const Task&) = delete;
@@ -103,7 +107,7 @@ class Task {
   std::unique_ptr<Task> clone() const;
 
   const std::string& name() const { return spec_.name; }
-  const TaskSpec& spec() const { return spec_; }
+  const TaskConstants& spec() const { return spec_; }
   int obsDim() const { return obs_dim_; }
   int actDim() const { return model_->nu; }
   /// Duration of one env step: timestep * frame_skip (s).
@@ -116,9 +120,9 @@ class Task {
   const std::vector<std::string>& actionNames() const { return action_names_; }
   const Eigen::VectorXd& actionLow() const { return act_low_; }
   const Eigen::VectorXd& actionHigh() const { return act_high_; }
-  const TaskOptions& options() const { return opts_; }
+  const EnvOptions& options() const { return opts_; }
 
-  /// @brief Reset: qpos = qpos0 + noise, qvel = noise (see TaskSpec), mj_forward, step 0.
+  /// @brief Reset: qpos = qpos0 + noise, qvel = noise (see TaskConstants), mj_forward, step 0.
   /// @param seed seeds the task's RNG; the same seed gives a bit-identical reset
   /// @param obs output, obsDim() values (may be nullptr)
   void reset(uint64_t seed, double* obs);
@@ -154,10 +158,10 @@ class Task {
   const mjData* data() const { return data_; }
 
  private:
-  TaskSpec spec_;
+  TaskConstants spec_;
   ModelPtr model_;
   mjData* data_ = nullptr;
-  TaskOptions opts_;
+  EnvOptions opts_;
   int obs_dim_ = 0;
   int x_body_id_ = -1;
   int episode_step_ = 0;

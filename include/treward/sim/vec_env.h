@@ -25,7 +25,7 @@ class VecEnv {
   /// @param threads worker threads including the caller; 0 = min(n, hardware threads)
   /// @throw std::invalid_argument for n < 1, threads < 0 or an unknown task
   /// @throw std::runtime_error if the model cannot be loaded (see Task::make)
-  VecEnv(const std::string& task, int n, const TaskOptions& opts = {}, int threads = 0);
+  VecEnv(const std::string& task, int n, const EnvOptions& opts = {}, int threads = 0);
   ~VecEnv();
   VecEnv(const VecEnv&) = delete;
   VecEnv& operator=(const VecEnv&) = delete;
