@@ -21,7 +21,7 @@
   <arg name="task" default="half_cheetah" doc="half_cheetah | hopper | walker2d | ant"/>
   <arg name="profile" default="quick" doc="quick (15 min) | paper (appendix table), or a YAML path via profile_file"/>
   <arg name="profile_file" default="$(find treward)/config/profiles/$(arg profile).yaml"/>
-  <arg name="config" default="$(find treward)/config/tasks/$(arg task).yaml" doc="selection config"/>
+  <arg name="config" default="$(find treward)/config/tasks/$(arg task).yaml" doc="task file: state names, selection, the task's IRL and SAC settings"/>
   <arg name="out" default="$(env HOME)/.ros/treward/runs/$(arg task)_$(arg profile)" doc="run directory"/>
   <arg name="topic" default="/$(arg task)/state" doc="expert State topic in the bag"/>
   <arg name="non_expert_topic" default="/$(arg task)/non_expert_state"/>
@@ -52,6 +52,7 @@
   <node pkg="treward" type="irl_learner" name="irl_learner" output="screen" required="true">
     <param name="task" value="$(arg task)"/>
     <param name="profile" value="$(arg profile_file)"/>
+    <param name="config" value="$(arg config)"/>  <!-- the task file's irl: / sac: sections -->
     <param name="out" value="$(arg out)"/>
     <param name="resume" value="$(arg resume)"/>
     <param name="overwrite" value="$(arg overwrite)"/>

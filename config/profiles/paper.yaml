@@ -18,7 +18,8 @@ irl:
   sac_steps_per_iteration: 1000000  # SAC env steps of each later iteration, >= 1
   gradient_per_state: true       # true: gradient as per-state feature averages; false: raw sums
                                  # (docs/irl.md, "Gradient scale")
-  expectation: sum               # sum | mean | discounted; must match the selection's expectation
+  precondition: false            # the paper's plain gradient step (the recipe: true)
+  expert_reset_prob: 0           # SAC episodes start from the task's reset only (the recipe: 0.5)
                                  # (paper: sum)
   wasserstein_states: 1000        # W1(expert, learner states) per iteration on this many states (0 = off)
   # seed: the IRL seed (SAC and the run's other random draws). Keep this line without a
@@ -37,8 +38,9 @@ sac:
   buffer_capacity: 1000000       # replay buffer size in transitions
   terminate_when_unhealthy: false  # Gymnasium's early termination during IRL: true | false
                                    # (authors: false; evaluation always has it on)
-tasks:                           # per task: the same keys as irl: and sac:, overriding them
+tasks:                           # per task: the same keys as irl: and sac:, overriding them and
+                                 # the task file (the authors keep termination off during IRL)
   half_cheetah: {irl: {learning_rate: 0.05, lr_decay: 0.985}, sac: {batch_size: 1024}}
-  walker2d:     {irl: {learning_rate: 0.03, lr_decay: 0.99},  sac: {batch_size: 256}}
-  hopper:       {irl: {learning_rate: 0.05, lr_decay: 0.99},  sac: {batch_size: 512}}
-  ant:          {irl: {learning_rate: 0.03, lr_decay: 0.985}, sac: {batch_size: 256}}
+  walker2d:     {irl: {learning_rate: 0.03, lr_decay: 0.99},  sac: {batch_size: 256, terminate_when_unhealthy: false}}
+  hopper:       {irl: {learning_rate: 0.05, lr_decay: 0.99},  sac: {batch_size: 512, terminate_when_unhealthy: false}}
+  ant:          {irl: {learning_rate: 0.03, lr_decay: 0.985}, sac: {batch_size: 256, terminate_when_unhealthy: false}}

@@ -1,76 +1,22 @@
-# Ant-v4 task file for treward.
-#
-# state_names: the observation order of the Gymnasium v4 task (docs/tasks.md).
-# selection:   feature selection. Every key, its default and its range: docs/selection.md,
-#              "Configuration". A key left out keeps its default; an unknown key is an error.
-# Each comment gives what the key does and its accepted values, then the paper's and the
-# authors' code's choice (docs/reference.md). Why the shipped values: docs/RESULTS.md, Ant.
+# Ant-v4 task file for treward: what differs from the defaults of config/task_template.yaml
+# (the template lists every key, its default and its range).
 
 # 27 observation dimensions -> 4059 candidate monomials of degree 1..3
 state_names: [torso_z, torso_qw, torso_qx, torso_qy, torso_qz, hip_1, ankle_1, hip_2, ankle_2, hip_3, ankle_3, hip_4, ankle_4, torso_vx, torso_vy, torso_vz, torso_wx, torso_wy, torso_wz, hip_1_vel, ankle_1_vel, hip_2_vel, ankle_2_vel, hip_3_vel, ankle_3_vel, hip_4_vel, ankle_4_vel]
 
 selection:
-  mode: proposed             # proposed (F-test ranking, the paper) | baselines: linear (every state
-                             # dimension), random (num_features random candidates), manual (below)
   manual: [torso_vx, torso_z, torso_z^2, torso_qw, torso_vy^2]
                              # monomials by state name; used only by mode: manual
                              # (treward select/learn --mode manual). Ground truth: torso_vx
                              # + 1 while healthy (0.2 <= torso_z <= 1) - 0.5 |a|^2; this list:
                              # forward velocity, a height band, uprightness (qw), sideways-drift
                              # penalty
-  max_degree: 3              # candidates: all monomials of degree 1..max_degree (1-8)
-  num_features: 20           # k, the number of terms (>= 1). Paper and authors' code: 20
-  normalizer: box            # zscore (zero mean, unit std; the paper) | minmax (to [-1, 1]) |
-                             # box: every dimension clipped to a box and mapped to [-1, 1].
-                             # Authors' code: minmax for selection, a clip box for the reward
-  box:                       # used by normalizer: box
-    low: []                  # box bounds in state units, one per dimension; empty: fitted on the
-    high: []                 # expert + non-expert states
-    margin: 1.5              # fitted box: half width x margin (>= 1)
-    symmetric: true          # true: the fitted box is centred on 0 (h = margin x max |s|), so z
-                             # keeps the state's sign: a standing robot has its forward velocity
-                             # z = 0 and its height > 0. false: centred on the data, which puts
-                             # the expert's mean speed at z = 0
+  num_features: 20           # k (the paper's value)
   ranking:
-    heredity: strong         # strong: a product enters with all its divisors; none: plain top k
-                             # (the paper)
-    max_correlation: 1.0     # skip a candidate correlated above this with a chosen one; (0, 1],
-                             # 1 = off
-    expectation: mean        # the form of the expectations the ranking uses: same (as
-                             # expectation: below; the paper and the authors' code) | sum | mean |
-                             # discounted. mu_e keeps expectation:. mean ranks on per-state means,
-                             # so a candidate does not score by how long its demonstrations last
-                             # (docs/selection.md, "Ranking on per-state means")
-  expectation: sum           # feature expectation per trajectory: sum (the paper) | mean |
-                             # discounted (authors' code). Must match the IRL profile's
-                             # irl.expectation; with termination on during IRL the sum carries
-                             # the episode's length (docs/irl.md)
-  gamma: 0.99                # discount of 'discounted' (divided by the number of states), (0, 1]
-  labels: marginal           # marginal: sum_t log P(s_t) (authors' code); joint: the paper's
-                             # log P(s1) + sum [log P(s_t,s_t+1) - log P(s_t)] (docs/selection.md)
-  kde:
-    bandwidth: scott         # scott | silverman | a number > 0; authors' code: silverman
-    convention: scipy        # scipy: factor^2 x data covariance; sklearn: scalar h (authors' code)
-    max_reference_points: 0  # 0 = exact over all states; N = subsample N reference points
-  noise:                     # labels of non-expert trajectories
-    mode: paper              # paper: uniform in [min, percentile] of expert labels; code: [min, 1.1*min]
-    percentile: 10           # upper bound of mode paper, in (0, 100]
-    num_trajectories: -1     # -1 = all non-expert trajectories given, else a count; authors' code: 20
-  stability:                 # cross-validated ranking; off by default (the paper only mentions
-                             # cross-validation); authors' code: on, 10-fold shuffled, seed 42
-    enabled: false
-    folds: 10                # >= 2
-    seed: 42
-    threshold: 0.6           # a candidate counts in a fold when F / the fold's max F exceeds this;
-                             # authors' code for Ant: 0.6
-  drop_top_outliers: 0       # drop N expert trajectories at one end of the label order before
-                             # ranking (a count, >= 0, 0 = off); authors' code for Ant: 20
-                             # (docs/RESULTS.md, Ant, has what it does here)
-  drop_side: highest         # which end drop_top_* drops: highest | lowest (the authors' code
-                             # drops the 20 lowest on Ant: with summed labels, the demos that end
-                             # early)
-  seed: 0                    # noise labels, initial weights, KDE subsampling
-  init_weights: informed     # informed: one feature-matching step from the non-expert states;
-                             # uniform: Unif[-1, 1] (paper and code); or a list of num_features numbers
-  init_gap: 2.0              # informed: expert minus non-expert reward per state (> 0)
-  threads: 0                 # 0 = all cores; results do not depend on it
+    expectation: mean        # rank candidates on per-state means, so a candidate does not score
+                             # by how long its demonstrations last (19 of the shipped expert's
+                             # 150 demos end early; docs/selection.md, "Ranking on per-state means")
+
+sac:
+  terminate_when_unhealthy: true  # Gymnasium's termination on during IRL (authors' code: off):
+                                  # a flipped ant cannot right itself

@@ -63,6 +63,8 @@ const EnumNames<SelectionMode> kSelectionModeNames{"selection mode",
                                                     {"linear", SelectionMode::Linear},
                                                     {"random", SelectionMode::Random},
                                                     {"manual", SelectionMode::Manual}}};
+const EnumNames<SelectionPreset> kPresetNames{
+    "selection preset", {{"recipe", SelectionPreset::Recipe}, {"paper", SelectionPreset::Paper}}};
 const EnumNames<bool> kHeredityNames{"heredity", {{"strong", true}, {"none", false}}};
 const EnumNames<bool> kDropSideNames{"drop side", {{"highest", false}, {"lowest", true}}};
 const EnumNames<InitWeightsMode> kInitWeightsNames{
@@ -71,6 +73,22 @@ const EnumNames<InitWeightsMode> kInitWeightsNames{
 }  // namespace
 
 // ---- enums ---------------------------------------------------------------------------------
+
+SelectionPreset parseSelectionPreset(const std::string& name) { return kPresetNames.parse(name); }
+
+std::string toString(SelectionPreset preset) { return kPresetNames.name(preset); }
+
+SelectionConfig SelectionConfig::preset(SelectionPreset p) {
+  SelectionConfig c;  // the recipe
+  if (p == SelectionPreset::Paper) {
+    c.normalizer = NormalizerKind::ZScore;
+    c.box_symmetric = false;
+    c.ranking.heredity = false;
+    c.label_mode = LabelMode::Joint;
+    c.init_weights = InitWeightsMode::Uniform;
+  }
+  return c;
+}
 
 NoiseMode parseNoiseMode(const std::string& name) { return kNoiseModeNames.parse(name); }
 
@@ -159,14 +177,15 @@ void SelectionConfig::validate() const {
 }
 
 SelectionConfig SelectionConfig::fromYaml(const YAML::Node& node) {
-  SelectionConfig c;
   const std::string root = "selection";
-  if (!node || node.IsNull()) return c;
+  if (!node || node.IsNull()) return SelectionConfig{};
   checkKeys(node, root,
-            {"mode", "manual", "max_degree", "num_features", "normalizer", "expectation", "gamma",
+            {"preset", "mode", "manual", "max_degree", "num_features", "normalizer", "expectation", "gamma",
              "labels", "kde", "noise", "stability", "drop_top_outliers", "drop_top_fraction", "drop_side", "seed",
              "init_weights",
              "init_gap", "threads", "box", "ranking"});
+  SelectionConfig c = preset(node["preset"] ? config::readEnum(node["preset"], root + ".preset", kPresetNames)
+                                            : SelectionPreset::Recipe);
   if (node["mode"]) c.mode = readEnum(node["mode"], root + ".mode", parseSelectionMode);
   if (const YAML::Node m = node["manual"]) {
     const std::string key = root + ".manual";
@@ -303,7 +322,7 @@ SelectionConfig SelectionConfig::fromTaskFile(const std::string& path) {
   const YAML::Node root = config::loadFile(path);
   return config::withFile(path, [&] {
     if (!root || root.IsNull()) return SelectionConfig{};
-    config::requireMap(root, "the top level");
+    config::checkKeys(root, "the top level", {"state_names", "selection", "irl", "sac"});
     return fromYaml(root["selection"]);
   });
 }

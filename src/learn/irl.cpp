@@ -15,6 +15,7 @@
 #include "treward/core/strings.h"
 #include "treward/core/config_io.h"
 #include "treward/core/io.h"
+#include "treward/core/package_paths.h"
 #include "treward/core/metrics.h"
 #include "treward/core/random.h"
 #include "treward/learn/rollout.h"
@@ -65,10 +66,11 @@ const core::config::FieldTable<IrlConfig>& irlFields() {
         .integer<long>("irl.sac_reset_updates", [](C& c) -> long& { return c.sac_reset_updates; }, 0, kSteps)
         .flag("irl.checkpoint_replay_buffer", [](C& c) -> bool& { return c.checkpoint_replay_buffer; })
         .integer<int>("irl.wasserstein_states", [](C& c) -> int& { return c.wasserstein_states; }, 0, 100000000)
-        .choice<core::ExpectationKind>(
-            "irl.expectation", [](C& c) -> core::ExpectationKind& { return c.expectation.kind; },
-            core::expectationNames())
-        .number("irl.expectation_gamma", [](C& c) -> double& { return c.expectation.gamma; }, 0.0, 1.0)
+        // the selection's, set by runLearning(): recorded, not read, and checked on resume
+        // through the selection (mu_e), so not compared as settings
+        .recorded("irl.expectation", [](const C& c) { return core::toString(c.expectation.kind); }, true)
+        .recorded("irl.expectation_gamma", [](const C& c) { return core::config::numberText(c.expectation.gamma); },
+                  true)
         .seed("irl.seed", [](C& c) -> uint64_t& { return c.seed; })
         .recorded("task", [](const C& c) { return c.train.task; })
         .integer<int>("sac.num_envs", [](C& c) -> int& { return c.train.num_envs; }, 1, 1024)
@@ -174,22 +176,53 @@ std::vector<std::pair<std::string, std::string>> IrlConfig::settings() const { r
 
 bool IrlConfig::mayChangeOnResume(const std::string& key) { return irlFields().resumable(key); }
 
-IrlConfig IrlConfig::fromYaml(const YAML::Node& profile, const std::string& task) {
+TrainConfig irlTrainDefaults() {
+  TrainConfig t;
+  t.num_envs = 4;
+  t.learning_starts = 5000;
+  t.updates_per_transition = 0.5;
+  t.buffer_capacity = 400000;
+  t.terminate_when_unhealthy = false;
+  return t;
+}
+
+namespace {
+
+// One layer's `irl:` and `sac:` sections (where: "irl", "tasks.ant" + ".irl", "task file" ...).
+void readLayer(const YAML::Node& irl, const YAML::Node& sac, const std::string& where, IrlConfig& c) {
+  YAML::Node rest = irl;
+  if (irl && irl.IsMap() && (irl["expectation"] || irl["expectation_gamma"])) {
+    // Older profiles name the expectation; the IRL now takes the selection's, and an explicit
+    // one must agree with it (configForSelection()).
+    if (irl["expectation"])
+      c.profile_expectation =
+          core::config::readEnum(irl["expectation"], where + "irl.expectation", core::expectationNames());
+    rest = YAML::Clone(irl);
+    rest.remove("expectation");
+    rest.remove("expectation_gamma");
+  }
+  irlFields().read(rest, "irl", where + "irl", c);
+  irlFields().read(sac, "sac", where + "sac", c);
+}
+
+}  // namespace
+
+IrlConfig IrlConfig::fromYaml(const YAML::Node& profile, const std::string& task, const YAML::Node& task_file) {
   IrlConfig c;
   c.train.task = task;
-  c.train.terminate_when_unhealthy = false;  // authors: off during IRL
   if (!profile || !profile.IsMap()) throw std::invalid_argument("profile: expected a mapping");
-  core::config::checkKeys(profile, "profile", {"description", "irl", "sac", "tasks"});
-  const auto& fields = irlFields();
-  fields.read(profile["irl"], "irl", "irl", c);
-  fields.read(profile["sac"], "sac", "sac", c);
+  core::config::checkKeys(profile, "profile", {"description", "base", "irl", "sac", "tasks"});
+  readLayer(profile["irl"], profile["sac"], "", c);
+  if (task_file && !task_file.IsNull()) {
+    core::config::requireMap(task_file, "task file");
+    readLayer(task_file["irl"], task_file["sac"], "task file: ", c);
+  }
   if (const YAML::Node tasks = profile["tasks"]) {
     core::config::requireMap(tasks, "tasks");
     if (const YAML::Node t = tasks[task]) {
-      const std::string where = "tasks." + task;
-      core::config::checkKeys(t, where, {"irl", "sac"});
-      fields.read(t["irl"], "irl", where + ".irl", c);
-      fields.read(t["sac"], "sac", where + ".sac", c);
+      const std::string where = "tasks." + task + ".";
+      core::config::checkKeys(t, "tasks." + task, {"irl", "sac"});
+      readLayer(t["irl"], t["sac"], where, c);
     }
   }
   if (c.iterations < 1) throw std::invalid_argument("irl.iterations must be >= 1");
@@ -220,9 +253,63 @@ IrlConfig IrlConfig::fromYaml(const YAML::Node& profile, const std::string& task
   return c;
 }
 
-IrlConfig IrlConfig::fromFile(const std::string& path, const std::string& task) {
-  const YAML::Node profile = core::config::loadFile(path);
-  return core::config::withFile(path, [&] { return fromYaml(profile, task); });
+namespace {
+
+// The file a profile's `base:` names: a path (with '/' or ending in .yaml) relative to the
+// profile's folder, else a name in that folder, then in config/profiles/.
+std::string baseProfilePath(const std::string& base, const std::string& from) {
+  const std::string dir = from.find('/') == std::string::npos ? "." : from.substr(0, from.rfind('/'));
+  const bool is_path = base.find('/') != std::string::npos ||
+                       (base.size() > 5 && base.compare(base.size() - 5, 5, ".yaml") == 0);
+  if (is_path) return base[0] == '/' ? base : dir + "/" + base;
+  if (core::fileExists(dir + "/" + base + ".yaml")) return dir + "/" + base + ".yaml";
+  const std::string shipped = core::findPackageFile("config/profiles/" + base + ".yaml");
+  if (shipped.empty()) core::config::fail("base", "no profile '" + base + "' next to " + from + " or in config/profiles/");
+  return shipped;
+}
+
+// Merge @p over into @p under, mapping by mapping (a scalar or list in @p over replaces).
+YAML::Node mergeYaml(const YAML::Node& under, const YAML::Node& over) {
+  if (!under || !under.IsMap() || !over.IsMap()) return YAML::Clone(over);
+  YAML::Node out = YAML::Clone(under);
+  for (const auto& kv : over) {
+    const std::string k = kv.first.as<std::string>();
+    out[k] = mergeYaml(out[k], kv.second);
+  }
+  return out;
+}
+
+}  // namespace
+
+IrlConfig IrlConfig::fromFile(const std::string& path, const std::string& task, const std::string& task_file_path) {
+  // The profile with its base chain merged in (the base first, each file's keys override it).
+  // (yaml-cpp nodes share their data on assignment: each file keeps its own node, and the merge
+  // works on clones.)
+  std::vector<std::string> chain{path};
+  std::vector<YAML::Node> files{core::config::loadFile(path)};
+  while (files.back().IsMap() && files.back()["base"]) {
+    const YAML::Node& cur = files.back();
+    const std::string base = core::config::withFile(chain.back(), [&] {
+      return baseProfilePath(core::config::readString(cur["base"], "base"), chain.back());
+    });
+    for (const std::string& seen : chain)
+      if (seen == base) throw std::invalid_argument(path + ": base: the profiles extend each other in a cycle");
+    chain.push_back(base);
+    files.push_back(core::config::loadFile(base));
+  }
+  YAML::Node merged = YAML::Clone(files.back());
+  for (std::size_t i = files.size() - 1; i-- > 0;) merged.reset(mergeYaml(merged, files[i]));
+  if (merged.IsMap()) merged.remove("base");
+  YAML::Node task_file;
+  if (!task_file_path.empty()) task_file = core::config::loadFile(task_file_path);
+  try {
+    return fromYaml(merged, task, task_file);
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    // errors of the task file's layer name that file, the others the profile
+    if (what.rfind("task file: ", 0) == 0) throw std::invalid_argument(task_file_path + ": " + what.substr(11));
+    throw std::invalid_argument(path + ": " + what);
+  }
 }
 
 IrlLearner::IrlLearner(IrlConfig cfg, IrlInputs inputs, std::string run_dir)

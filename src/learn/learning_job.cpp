@@ -7,23 +7,18 @@
 
 namespace treward::learn {
 
-void checkSelectionForProfile(const core::SelectionRecord& sel, const IrlConfig& cfg) {
-  const auto& a = sel.expectation;
-  const auto& b = cfg.expectation;
-  const bool gamma_matters = b.kind == core::ExpectationKind::Discounted;
-  if (a.kind != b.kind || (gamma_matters && a.gamma != b.gamma)) {
-    const auto text = [gamma_matters](const core::ExpectationOptions& o) {
-      return "'" + core::toString(o.kind) + "'" + (gamma_matters ? " (gamma " + core::formatNumber(o.gamma, 6) + ")" : "");
-    };
-    throw std::invalid_argument("the selection's mu_e was computed with expectation " + text(a) +
-                                " but the profile's IRL uses " + text(b) +
-                                " for mu_a: set selection.expectation in the task file and irl.expectation in "
-                                "the profile alike");
-  }
+IrlConfig configForSelection(IrlConfig cfg, const core::SelectionRecord& sel) {
+  if (cfg.profile_expectation && *cfg.profile_expectation != sel.expectation.kind)
+    throw std::invalid_argument("the selection's mu_e was computed with expectation '" +
+                                core::toString(sel.expectation.kind) + "' but the profile's irl.expectation says '" +
+                                core::toString(*cfg.profile_expectation) +
+                                "': the IRL uses the selection's (the task file's selection.expectation); "
+                                "remove irl.expectation from the profile");
+  cfg.expectation = sel.expectation;
+  return cfg;
 }
 
-IrlInputs irlInputsFromSelection(const core::SelectionRecord& sel, const IrlConfig& cfg, RowMatrixXd expert_states) {
-  checkSelectionForProfile(sel, cfg);
+IrlInputs irlInputsFromSelection(const core::SelectionRecord& sel, RowMatrixXd expert_states) {
   return IrlInputs{sel.model, sel.mu_e, sel.expert_mean_length, std::move(expert_states), sel.feature_scale};
 }
 
@@ -32,9 +27,11 @@ std::string iterationReport(const IterationRecord& r, const core::RewardModel& m
          core::factoredExpression(core::factorReward(model), model.stateNames());
 }
 
-LearningOutcome runLearning(const IrlConfig& cfg, const core::SelectionRecord& sel, RowMatrixXd expert_states,
-                            const std::string& out, bool resume, const LearningCallbacks& cb) {
-  IrlInputs inputs = irlInputsFromSelection(sel, cfg, std::move(expert_states));
+LearningOutcome runLearning(const IrlConfig& profile_cfg, const core::SelectionRecord& sel,
+                            RowMatrixXd expert_states, const std::string& out, bool resume,
+                            const LearningCallbacks& cb) {
+  const IrlConfig cfg = configForSelection(profile_cfg, sel);
+  IrlInputs inputs = irlInputsFromSelection(sel, std::move(expert_states));
   // A refused resume (other settings or another selection) leaves every file as it was: the
   // check comes before IrlLearner and the selection writer touch the run directory.
   if (resume) checkResume(out, cfg, &inputs);

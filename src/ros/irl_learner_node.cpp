@@ -38,6 +38,8 @@ IrlLearnerNode::Params IrlLearnerNode::loadParams(ros::NodeHandle& pnh) {
   Params p;
   p.task = r.getChoice("task", sim::kDefaultTask, sim::Task::names());
   p.profile = r.getPath("profile", "", /*required=*/true);
+  // the task file's irl: / sac: sections (default: the package's config/tasks/<task>.yaml)
+  p.config = r.getPath("config", pipeline::defaultTaskConfigPath(p.task));
   p.out = r.getPath("out", "", /*required=*/true);
   p.selection_file = r.getPath("selection_file");
   p.bag = r.getPath("bag");
@@ -54,7 +56,7 @@ IrlLearnerNode::Params IrlLearnerNode::loadParams(ros::NodeHandle& pnh) {
 IrlLearnerNode::IrlLearnerNode(ros::NodeHandle& nh, ros::NodeHandle& pnh)
     : params_(loadParams(pnh)), run_id_(makeRunId()) {
   try {
-    cfg_ = learn::IrlConfig::fromFile(params_.profile, params_.task);
+    cfg_ = learn::IrlConfig::fromFile(params_.profile, params_.task, params_.config);
   } catch (const std::invalid_argument& e) {
     throw std::runtime_error(e.what());
   }
@@ -213,7 +215,8 @@ void IrlLearnerNode::onSelection(const treward::FeatureSelection::ConstPtr& msg)
 
 void IrlLearnerNode::start(core::SelectionRecord sel) {
   core::validateSelection(sel);
-  const learn::IrlInputs probe = learn::irlInputsFromSelection(sel, cfg_, {});  // checks the expectation
+  cfg_ = learn::configForSelection(cfg_, sel);  // mu_a as mu_e
+  const learn::IrlInputs probe = learn::irlInputsFromSelection(sel, {});
   if (!accepted_) {
     // resume: the selection must be the checkpoint's before anything in the run directory changes
     completed_ = learn::checkResume(params_.out, cfg_, &probe);

@@ -10,6 +10,7 @@
 
 #include "treward/core/numbers.h"
 #include "treward/core/package_paths.h"
+#include "treward/ros/selection_pipeline.h"
 
 namespace treward::cli {
 
@@ -97,8 +98,8 @@ std::string findProfile(const std::string& p) {
                               ".yaml " + core::packageSearchDescription());
 }
 
-learn::IrlConfig loadProfile(const std::string& path, const std::string& task) {
-  return learn::IrlConfig::fromFile(path, task);
+learn::IrlConfig loadProfile(const std::string& path, const std::string& task, const std::string& task_file) {
+  return learn::IrlConfig::fromFile(path, task, task_file.empty() ? pipeline::defaultTaskConfigPath(task) : task_file);
 }
 
 std::string trainProgressLine(const std::string& tag, const learn::TrainProgress& p,

@@ -62,9 +62,10 @@ std::string duration(double seconds);
 ///        or ending in ".yaml" is a path. @throw std::invalid_argument for an unknown name,
 ///        listing the directories searched.
 std::string findProfile(const std::string& name_or_path);
-/// @brief learn::IrlConfig::fromYaml() of the profile file @p path for @p task.
+/// @brief learn::IrlConfig::fromFile() of the profile file @p path for @p task, with the task
+///        file @p task_file's irl: / sac: sections ("" = config/tasks/<task>.yaml if any).
 /// @throw std::invalid_argument "<path>: <problem>" (parse error, unknown key, bad value).
-learn::IrlConfig loadProfile(const std::string& path, const std::string& task);
+learn::IrlConfig loadProfile(const std::string& path, const std::string& task, const std::string& task_file = "");
 
 /// @brief Progress line of a SAC training run: "[<tag>] <steps>/<total> steps  episodes N
 ///        return(last 10) R [learned L]  updates/s U  env steps/s E  ETA T".

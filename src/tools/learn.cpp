@@ -39,7 +39,7 @@ int run(int argc, char** argv) {
     }
   Args a(argc, argv, 0, spec, {"resume", "overwrite"});
   const std::string task = a.str("task", sim::kDefaultTask), out = a.required("out");
-  learn::IrlConfig cfg = loadProfile(findProfile(a.str("profile", "quick")), task);
+  learn::IrlConfig cfg = loadProfile(findProfile(a.str("profile", "quick")), task, a.str("config", ""));
   if (a.has("iterations")) cfg.iterations = static_cast<int>(a.integer("iterations", cfg.iterations, 1, 1000000));
   const bool resume = a.flag("resume");
   if (resume && a.flag("overwrite")) throw std::invalid_argument("--resume and --overwrite exclude each other");

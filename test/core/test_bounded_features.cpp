@@ -201,7 +201,9 @@ TEST(Heredity, SelectedSetIsClosedUnderDivision) {
   // the best candidate comes in with its divisors ahead of it
   EXPECT_EQ(sel[0], 0);  // z0 (divisor of z0^3, the first degree-3 candidate)
   // without heredity the same order gives the first 9 degree-3 candidates
-  const std::vector<int> plain = rankProposed(cand, order, Eigen::MatrixXd(), RankingOptions{}, 9);
+  RankingOptions no_heredity;
+  no_heredity.heredity = false;
+  const std::vector<int> plain = rankProposed(cand, order, Eigen::MatrixXd(), no_heredity, 9);
   EXPECT_EQ(plain, std::vector<int>(order.begin(), order.begin() + 9));
 }
 
@@ -282,8 +284,8 @@ TEST(SelectionConfig, NewKeysRoundTripAndErrors) {
   EXPECT_DOUBLE_EQ(c.ranking.max_correlation, 0.95);
   EXPECT_EQ(c.init_weights, InitWeightsMode::Informed);
   EXPECT_TRUE(c.leave_one_out);
-  EXPECT_FALSE(c.box_symmetric);
-  EXPECT_TRUE(SelectionConfig::fromYaml(YAML::Load("box: {symmetric: true}")).box_symmetric);
+  EXPECT_TRUE(c.box_symmetric);  // the recipe's default
+  EXPECT_FALSE(SelectionConfig::fromYaml(YAML::Load("box: {symmetric: false}")).box_symmetric);
   const SelectionConfig back = SelectionConfig::fromYaml(YAML::Load(c.toYaml()));
   EXPECT_EQ(back.toYaml(), c.toYaml());
   const auto error = [](const std::string& y) {

@@ -1,5 +1,8 @@
 // The whole feature selection: planted driver, noise labels, stability, outliers, config,
 // bad input.
+#include <cstdio>
+#include <fstream>
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -54,7 +57,7 @@ int candidateIndex(const std::vector<Monomial>& cands, std::vector<int> factors)
 }
 
 SelectionConfig smallConfig(int k = 5) {
-  SelectionConfig c;
+  SelectionConfig c = SelectionConfig::preset(SelectionPreset::Paper);  // these tests check the paper's rules
   c.num_features = k;
   return c;
 }
@@ -479,12 +482,30 @@ threads: 1
   const SelectionConfig numeric = SelectionConfig::fromYaml(YAML::Load("kde: {bandwidth: 0.25}"));
   EXPECT_EQ(numeric.kde.bandwidth, 0.25);
   EXPECT_EQ(SelectionConfig::fromYaml(YAML::Load(numeric.toYaml())).kde.bandwidth, 0.25);
-  // defaults
+  // defaults: the shipped recipe
   const SelectionConfig d = SelectionConfig::fromYaml(YAML::Node());
   EXPECT_EQ(d.num_features, 12);
-  EXPECT_EQ(d.label_mode, LabelMode::Joint);
+  EXPECT_EQ(d.label_mode, LabelMode::Marginal);
+  EXPECT_EQ(d.normalizer, NormalizerKind::Box);
+  EXPECT_TRUE(d.box_symmetric);
+  EXPECT_TRUE(d.ranking.heredity);
+  EXPECT_EQ(d.init_weights, InitWeightsMode::Informed);
   EXPECT_EQ(d.kde.convention, KdeConvention::Scipy);
   EXPECT_FALSE(d.stability.enabled);
+  // the paper's text as a preset; later keys override it
+  const SelectionConfig p = SelectionConfig::fromYaml(YAML::Load("preset: paper\nnum_features: 7"));
+  EXPECT_EQ(p.label_mode, LabelMode::Joint);
+  EXPECT_EQ(p.normalizer, NormalizerKind::ZScore);
+  EXPECT_FALSE(p.ranking.heredity);
+  EXPECT_EQ(p.init_weights, InitWeightsMode::Uniform);
+  EXPECT_EQ(p.num_features, 7);
+  EXPECT_EQ(p.toYaml(), [] {
+    SelectionConfig e = SelectionConfig::preset(SelectionPreset::Paper);
+    e.num_features = 7;
+    return e.toYaml();
+  }());
+  EXPECT_EQ(SelectionConfig::fromYaml(YAML::Load("preset: paper\nlabels: marginal")).label_mode, LabelMode::Marginal);
+  EXPECT_EQ(SelectionConfig::fromYaml(YAML::Load("preset: recipe")).toYaml(), SelectionConfig{}.toYaml());
 
   auto error = [](const std::string& text) {
     try {
@@ -516,6 +537,33 @@ threads: 1
       << error("ranking: {expectation: median}");
 }
 
+// config/task_template.yaml lists every selection key at its default: it cannot drift from the code.
+TEST(SelectionConfig, TemplateListsEveryKeyAtItsDefault) {
+  const std::string path = std::string(TREWARD_TEST_DIR) + "/../config/task_template.yaml";
+  EXPECT_EQ(SelectionConfig::fromTaskFile(path).toYaml(), SelectionConfig{}.toYaml());
+  const YAML::Node tmpl = YAML::LoadFile(path)["selection"];
+  const YAML::Node all = YAML::Load(SelectionConfig{}.toYaml());
+  for (const auto& kv : all) {
+    const std::string key = kv.first.as<std::string>();
+    ASSERT_TRUE(tmpl[key]) << "config/task_template.yaml lacks selection." << key;
+    if (kv.second.IsMap())
+      for (const auto& sub : kv.second)
+        EXPECT_TRUE(tmpl[key][sub.first.as<std::string>()])
+            << "config/task_template.yaml lacks selection." << key << "." << sub.first.as<std::string>();
+  }
+  EXPECT_TRUE(loadTaskStateNames(path).empty());
+  // a task file's top-level keys are checked too
+  const std::string bad = std::string(testing::TempDir()) + "/treward_bad_task.yaml";
+  { std::ofstream(bad) << "selection: {}\nsellection: {num_features: 3}\n"; }
+  try {
+    SelectionConfig::fromTaskFile(bad);
+    ADD_FAILURE() << "an unknown top-level key was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("sellection: unknown key"), std::string::npos) << e.what();
+  }
+  std::remove(bad.c_str());
+}
+
 TEST(SelectionConfig, ShippedTaskFiles) {
   const std::string dir = std::string(TREWARD_TEST_DIR) + "/../config/tasks/";
   const struct {
@@ -528,35 +576,19 @@ TEST(SelectionConfig, ShippedTaskFiles) {
     const SelectionConfig c = SelectionConfig::fromTaskFile(path);
     EXPECT_EQ(c.num_features, t.k) << t.task;
     EXPECT_EQ(c.max_degree, 3) << t.task;
-    // everything else is the paper's default, except the issue-11 levers (the measured best on
-    // the HalfCheetah and Hopper demos, docs/irl.md); the manual list parses
+    // everything else is the recipe (the defaults), except what the task file says it changes;
+    // the manual list parses
     EXPECT_EQ(c.mode, SelectionMode::Proposed) << t.task;
     SelectionConfig expected;
     expected.num_features = t.k;
     expected.manual = c.manual;
-    expected.stability.threshold = c.stability.threshold;
-    if (std::string(t.task) == "half_cheetah") {
-      expected.normalizer = NormalizerKind::Box;
-      expected.box_margin = 1.5;
-      expected.ranking.heredity = true;
-      expected.label_mode = LabelMode::Marginal;
-      expected.init_weights = InitWeightsMode::Informed;
-      expected.init_gap = 2.0;
-    }
     const std::string task = t.task;
-    if (task == "walker2d") expected.drop_top_fraction = 0.1333;  // the authors' 20 of 150 (docs/RESULTS.md)
-    if (task == "ant") expected.ranking.expectation = ExpectationKind::Mean;  // docs/RESULTS.md, Ant
-    if (task == "hopper" || task == "walker2d" || task == "ant") {
-      // the Hopper ablation's best (docs/irl.md), carried over to Walker2d and Ant (issue 12)
-      expected.num_features = task == "hopper" ? 12 : t.k;
-      expected.normalizer = NormalizerKind::Box;
-      expected.box_margin = 1.5;
-      expected.box_symmetric = true;
-      expected.ranking.heredity = true;
-      expected.label_mode = LabelMode::Marginal;
-      expected.init_weights = InitWeightsMode::Informed;
-      expected.init_gap = 2.0;
+    if (task == "half_cheetah") expected.box_symmetric = false;  // as its results were measured
+    if (task == "walker2d") {
+      expected.drop_top_fraction = 0.1333;  // the authors' 20 of 150 (docs/RESULTS.md)
+      expected.stability.threshold = 0.3;   // the authors' Walker2d threshold
     }
+    if (task == "ant") expected.ranking.expectation = ExpectationKind::Mean;  // docs/RESULTS.md, Ant
     EXPECT_EQ(c.toYaml(), expected.toYaml()) << t.task;
     const auto names = loadTaskStateNames(path);
     EXPECT_EQ(names.size(), t.dim) << t.task;

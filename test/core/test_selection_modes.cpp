@@ -40,7 +40,7 @@ std::vector<StateTrajectory> others(int n = 3, int T = 30, uint64_t seed = 52) {
 }
 
 SelectionConfig modeConfig(SelectionMode mode, int k = 5) {
-  SelectionConfig c;
+  SelectionConfig c = SelectionConfig::preset(SelectionPreset::Paper);  // the paper's rules
   c.mode = mode;
   c.num_features = k;
   return c;
@@ -216,7 +216,7 @@ TEST(SelectionModes, ManualErrorsNameTheIndex) {
 TEST(SelectionModes, ProposedIsUnchangedAndThePipelineIsShared) {
   const auto ex = experts();
   const auto ne = others();
-  SelectionConfig dflt;
+  SelectionConfig dflt = SelectionConfig::preset(SelectionPreset::Paper);
   dflt.num_features = kDim;
   SelectionConfig prop = dflt;
   prop.mode = SelectionMode::Proposed;

@@ -17,6 +17,7 @@
 #include "treward/core/feature_expectations.h"
 #include "treward/core/io.h"
 #include "treward/learn/irl.h"
+#include "treward/learn/learning_job.h"
 #include "treward/learn/rollout.h"
 #include "treward/learn/run_dir.h"
 #include "treward/learn/sac_trainer.h"
@@ -41,7 +42,12 @@ core::RewardModel cheetahModel() {
 }
 
 learn::IrlConfig tinyConfig() {
-  learn::IrlConfig c;
+  learn::IrlConfig c;  // the paper's IRL settings (the recipe's defaults need expert states)
+  c.learning_rate = 0.05;
+  c.lr_decay = 0.985;
+  c.deterministic_rollouts = true;
+  c.precondition = false;
+  c.expert_reset_prob = 0.0;
   c.iterations = 2;
   c.rollouts = 2;
   c.sac_steps_first = 400;
@@ -113,6 +119,56 @@ TEST(IrlGradient, ZeroWhenLearnerReplaysExpertData) {
   }
 }
 
+namespace {
+std::string writeTemp(const std::string& name, const std::string& text) {
+  const std::string path = std::string(testing::TempDir()) + "/treward_" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+}  // namespace
+
+// Defaults (the recipe) < profile (with its base chain) < task file < the profile's tasks.<task>.
+TEST(IrlConfig, LayersOfProfileBaseAndTaskFile) {
+  const std::string base = writeTemp("base_profile.yaml", "irl: {iterations: 5, learning_rate: 0.3}\nsac: {lr: 0.001}\n");
+  const std::string derived = writeTemp(
+      "derived_profile.yaml",
+      "base: treward_base_profile.yaml\nirl: {iterations: 7}\ntasks: {hopper: {irl: {rollouts: 9}}}\n");
+  const std::string task = writeTemp("task.yaml", "irl: {learning_rate: 0.35, rollouts: 3}\nsac: {terminate_when_unhealthy: true}\n");
+  const learn::IrlConfig c = learn::IrlConfig::fromFile(derived, "hopper", task);
+  EXPECT_EQ(c.iterations, 7);                     // the derived profile over its base
+  EXPECT_DOUBLE_EQ(c.train.sac.lr, 0.001);        // from the base
+  EXPECT_DOUBLE_EQ(c.learning_rate, 0.35);        // the task file over the profiles
+  EXPECT_EQ(c.rollouts, 9);                       // the profile's tasks.hopper over the task file
+  EXPECT_TRUE(c.train.terminate_when_unhealthy);  // the task file
+  EXPECT_EQ(c.train.buffer_capacity, 400000u);    // the recipe's default
+  // the recipe is the default: the shipped standard profile adds nothing to it
+  const std::string root = std::string(TREWARD_TEST_DIR) + "/../config/";
+  EXPECT_EQ(learn::IrlConfig::fromFile(root + "profiles/standard.yaml", "half_cheetah").settings(),
+            [] {
+              learn::IrlConfig d;
+              d.train.task = "half_cheetah";
+              return d.settings();
+            }());
+  // a task file's bad key names that file; a base cycle is refused
+  const std::string bad_task = writeTemp("bad_task.yaml", "sac: {lr: fast}\n");
+  try {
+    learn::IrlConfig::fromFile(base, "hopper", bad_task);
+    ADD_FAILURE() << "a bad task-file value was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find(bad_task + ": sac.lr: expects a number"), std::string::npos) << e.what();
+  }
+  const std::string a = writeTemp("cycle_a.yaml", "base: treward_cycle_b.yaml\n");
+  writeTemp("cycle_b.yaml", "base: treward_cycle_a.yaml\n");
+  EXPECT_THROW(learn::IrlConfig::fromFile(a, "hopper"), std::invalid_argument);
+  // an older profile's irl.expectation must agree with the selection's
+  const learn::IrlConfig old = learn::IrlConfig::fromYaml(YAML::Load("irl: {expectation: mean}"), "hopper");
+  core::SelectionRecord sel;
+  sel.expectation.kind = core::ExpectationKind::Sum;
+  EXPECT_THROW(learn::configForSelection(old, sel), std::invalid_argument);
+  sel.expectation.kind = core::ExpectationKind::Mean;
+  EXPECT_EQ(learn::configForSelection(old, sel).expectation.kind, core::ExpectationKind::Mean);
+}
+
 TEST(IrlConfig, ProfileYamlAndErrors) {
   const YAML::Node p = YAML::Load(
       "irl: {iterations: 3, learning_rate: 0.1, update: adam}\n"
@@ -127,11 +183,11 @@ TEST(IrlConfig, ProfileYamlAndErrors) {
   EXPECT_THROW(learn::IrlConfig::fromYaml(YAML::Load("irl: {iteratons: 3}"), "hopper"), std::invalid_argument);
   EXPECT_THROW(learn::IrlConfig::fromYaml(YAML::Load("irl: {update: newton}"), "hopper"), std::invalid_argument);
   EXPECT_THROW(learn::IrlConfig::fromYaml(YAML::Load("irl: {iterations: 0}"), "hopper"), std::invalid_argument);
-  for (const char* f : {"quick.yaml", "paper.yaml", "standard.yaml", "experiments/quick_adam_30x5k.yaml",
+  const std::string root = std::string(TREWARD_TEST_DIR) + "/../config/";
+  for (const char* f : {"quick.yaml", "paper.yaml", "standard.yaml", "long.yaml", "experiments/quick_adam_30x5k.yaml",
                         "experiments/standard_775k.yaml"})
     for (const char* t : {"half_cheetah", "hopper", "walker2d", "ant"})
-      EXPECT_NO_THROW(learn::IrlConfig::fromYaml(YAML::LoadFile(std::string(TREWARD_TEST_DIR) +
-                                                                "/../config/profiles/" + f), t))
+      EXPECT_NO_THROW(learn::IrlConfig::fromFile(root + "profiles/" + f, t, root + "tasks/" + t + ".yaml"))
           << f << " " << t;
 }
 

@@ -25,6 +25,7 @@
 #include "treward/ros/conversions.h"
 #include "treward/ros/demo_replayer_node.h"
 #include "treward/ros/selection_pipeline.h"
+#include "treward/ros/selection_pipeline.h"
 
 namespace {
 
@@ -502,6 +503,20 @@ TEST_F(ReplayerTest, BadParamsBagsAndServiceFailures) {
 }
 
 }  // namespace
+
+// A robot without a task file gets the shipped recipe, not the paper's text settings.
+TEST(TaskFile, NoTaskFileGivesTheRecipe) {
+  const auto none = treward::pipeline::loadTaskSettings("robot_without_a_task_file", "");
+  EXPECT_TRUE(none.config_path.empty());
+  EXPECT_TRUE(none.state_names.empty());
+  const treward::core::SelectionConfig& c = none.selection;
+  EXPECT_EQ(c.normalizer, treward::core::NormalizerKind::Box);
+  EXPECT_TRUE(c.box_symmetric);
+  EXPECT_TRUE(c.ranking.heredity);
+  EXPECT_EQ(c.label_mode, treward::core::LabelMode::Marginal);
+  EXPECT_EQ(c.init_weights, treward::core::InitWeightsMode::Informed);
+  EXPECT_EQ(c.toYaml(), treward::core::SelectionConfig::preset(treward::core::SelectionPreset::Recipe).toYaml());
+}
 
 int main(int argc, char** argv) {
   ::testing::InitGoogleTest(&argc, argv);

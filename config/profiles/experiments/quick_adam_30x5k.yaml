@@ -14,7 +14,8 @@ irl:
   sac_steps_first: 30000         # SAC env steps of the first iteration, on the initial reward
   sac_steps_per_iteration: 5000  # new env steps per later iteration
   gradient_per_state: true
-  expectation: sum
+  precondition: false            # the paper's plain gradient step (the recipe: true)
+  expert_reset_prob: 0           # SAC episodes start from the task's reset only (the recipe: 0.5)
   wasserstein_states: 1000        # W1(expert, learner states) per iteration on this many states (0 = off)
   seed: 0
 sac:

@@ -160,8 +160,8 @@ class FieldTable {
     return *this;
   }
   /// A setting that is recorded (settings()) but not read from a profile (e.g. the task name).
-  FieldTable& recorded(std::string key, std::function<std::string(const C&)> text) {
-    add(std::move(key), false, nullptr, std::move(text));
+  FieldTable& recorded(std::string key, std::function<std::string(const C&)> text, bool resumable = false) {
+    add(std::move(key), resumable, nullptr, std::move(text));
     return *this;
   }
 

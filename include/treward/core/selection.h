@@ -81,7 +81,7 @@ struct RankingOptions {
   /// Strong heredity: a product enters only together with all its divisors (x*y^2 brings x,
   /// y, y^2, x*y), so the selected set is closed under division, as in hierarchical
   /// polynomial models. A candidate whose missing divisors do not fit in k is skipped.
-  bool heredity = false;
+  bool heredity = true;
   /// Redundancy-aware ranking: skip a candidate whose trajectory-level feature expectation
   /// correlates with one already chosen by more than this in absolute value (1 = off).
   double max_correlation = 1.0;
@@ -104,7 +104,22 @@ struct StabilityOptions {
   double threshold = 0.6;  ///< a candidate counts in a fold when F / max F of that fold > this
 };
 
-/// @brief Everything that controls a selection. Defaults follow the paper's text; every
+/// The named starting points of a selection config (YAML `selection.preset`).
+enum class SelectionPreset {
+  /// The shipped recipe, the default: bounded box features (symmetric fitted box), strong
+  /// heredity, marginal KDE labels, the informed initial weights (docs/selection.md).
+  Recipe,
+  /// The paper's text: z-score features, plain top-k ranking, the paper's joint labels,
+  /// uniform initial weights.
+  Paper
+};
+/// "recipe" | "paper"
+/// @throw std::invalid_argument naming the accepted presets.
+SelectionPreset parseSelectionPreset(const std::string& name);
+std::string toString(SelectionPreset preset);
+
+/// @brief Everything that controls a selection. Defaults are the shipped recipe
+///        (SelectionPreset::Recipe); preset(SelectionPreset::Paper) gives the paper's text; every
 ///        authors'-code alternative is an option (see docs/selection.md).
 struct SelectionConfig {
   SelectionMode mode = SelectionMode::Proposed;  ///< how the terms are chosen (baselines)
@@ -113,16 +128,16 @@ struct SelectionConfig {
   std::vector<std::string> manual;
   int max_degree = 3;     ///< candidates: monomials of degree 1..max_degree
   int num_features = 12;  ///< k; clamped to the candidate count (with a progress message)
-  NormalizerKind normalizer = NormalizerKind::ZScore;  ///< authors' code: MinMax
+  NormalizerKind normalizer = NormalizerKind::Box;  ///< paper: ZScore; authors' code: MinMax
   /// NormalizerKind::Box: the clip box in state units (both empty = fit on the expert and
   /// non-expert states, widened by box_margin about each dimension's centre).
   std::vector<double> box_low, box_high;
   double box_margin = 1.5;  ///< widening of a fitted box (half width x margin), >= 1
   /// A fitted box centred on 0: [-h, h], h = box_margin x max |s| (Normalizer::fitBox).
-  bool box_symmetric = false;
+  bool box_symmetric = true;
   RankingOptions ranking;   ///< heredity and redundancy rules of the proposed mode
   ExpectationOptions expectation;                      ///< authors' code: discounted, 0.99
-  LabelMode label_mode = LabelMode::Joint;             ///< authors' code: Marginal
+  LabelMode label_mode = LabelMode::Marginal;          ///< paper: Joint
   /// Leave-one-trajectory-out KDE labels (PseudoLabelOptions::leave_one_out), key
   /// `kde.leave_one_out`
   bool leave_one_out = false;
@@ -148,13 +163,18 @@ struct SelectionConfig {
   /// with summed labels those are the demos that end early).
   bool drop_lowest = false;
   uint64_t seed = 0;  ///< seeds the noise labels, the initial weights and KDE subsampling
-  InitWeightsMode init_weights = InitWeightsMode::Uniform;
+  InitWeightsMode init_weights = InitWeightsMode::Informed;  ///< paper: Uniform
   std::vector<double> initial_weights;  ///< InitWeightsMode::Given: one per selected term
   double init_gap = 2.0;  ///< InitWeightsMode::Informed: expert minus non-expert reward per state
   int threads = 0;                      ///< worker threads, 0 = all cores
 
+  /// @brief The config of a preset: the defaults (Recipe), or the defaults with the paper's
+  ///        text settings (Paper: z-score, no heredity, joint labels, uniform initial weights,
+  ///        an unsymmetric fitted box).
+  static SelectionConfig preset(SelectionPreset p);
   /// @brief Read the `selection:` mapping of a task file (pass that node, not the root).
-  ///        Absent keys keep their defaults; a null node gives the defaults.
+  ///        `preset:` (recipe | paper, default recipe) gives the starting values; other keys
+  ///        override them. Absent keys keep the preset's values; a null node gives the recipe.
   /// @throw std::invalid_argument "selection.<key>: <problem>" for an unknown key, a wrong
   ///        type or a bad value (the accepted values are listed).
   static SelectionConfig fromYaml(const YAML::Node& node);

@@ -6,18 +6,17 @@
 #include <functional>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
+#include <yaml-cpp/yaml.h>
 
 #include "treward/core/feature_expectations.h"
 #include "treward/core/reward_model.h"
 #include "treward/learn/sac_trainer.h"
 
-namespace YAML {
-class Node;
-}
 
 namespace treward::learn {
 
@@ -32,17 +31,25 @@ struct IrlUpdateState {
   Eigen::VectorXd m, v;
 };
 
-/// IRL configuration (the `irl:` section of a profile YAML).
+/// @brief SAC settings of the shipped IRL recipe (IrlConfig::train's defaults): 4 envs,
+///        5000 random-action steps, 0.5 updates per transition, a 400k buffer, Gymnasium's
+///        termination off (a task file turns it on for the tasks that fall).
+TrainConfig irlTrainDefaults();
+
+/// @brief IRL configuration: the `irl:` and `sac:` sections of a profile and a task file.
+///        The defaults are the shipped recipe (the `standard` profile's budget, 400k env
+///        steps); config/profiles/paper.yaml holds the paper's settings.
 struct IrlConfig {
-  int iterations = 50;          ///< M
-  double learning_rate = 0.05;  ///< alpha (paper table, HalfCheetah)
-  double lr_decay = 0.985;      ///< alpha_i = alpha * decay^i
+  int iterations = 75;          ///< M (paper: 50)
+  double learning_rate = 0.2;   ///< alpha, in feature-std units with precondition (paper: 0.05)
+  double lr_decay = 0.99;       ///< alpha_i = alpha * decay^i
   IrlUpdate update = IrlUpdate::GradientAscent;
   double adam_beta1 = 0.9, adam_beta2 = 0.999, adam_eps = 5e-8;
   double grad_clip = 1.0;       ///< Adam only: g clipped element-wise to [-clip, clip]
-  int rollouts = 10;            ///< N learner trajectories per iteration for mu_a
-  bool deterministic_rollouts = true;  ///< rollouts use the policy mean (expert demos do too)
-  long sac_steps_first = 20000;        ///< env transitions in iteration 1 (warm start)
+  int rollouts = 4;             ///< N learner trajectories per iteration for mu_a (paper: 10)
+  bool deterministic_rollouts = false;  ///< true: rollouts use the policy mean; false: sampled,
+                                        ///< as the shipped demos were recorded
+  long sac_steps_first = 30000;        ///< env transitions in iteration 1 (warm start)
   long sac_steps_per_iteration = 5000; ///< env transitions added per later iteration
   bool fresh_sac_each_iteration = false;  ///< authors: new SAC from scratch every iteration
   /// Gradient scale: with `expectation: sum`, true divides mu_e - mu_a by the expert's mean
@@ -53,14 +60,14 @@ struct IrlConfig {
   /// Per-feature step scale: true divides g_k by s_k^2 (s = IrlInputs::feature_scale, the
   /// pooled per-state std), a diagonal Newton step on the max-ent objective whose Hessian is
   /// Cov[phi]; the step is then the same whatever units a feature has. Ignored without scales.
-  bool precondition = false;
+  bool precondition = true;
   /// Keep |theta_k| s_k <= weight_bound (reward per feature std); 0 = unbounded. With
   /// feature scales only.
   double weight_bound = 0.0;
   /// Expert-state resets: probability that a SAC training episode starts from a random expert
   /// state (IrlInputs::expert_states) instead of the task's reset; 0 = off. The rollouts that
   /// estimate mu_a always use the task's own initial states.
-  double expert_reset_prob = 0.0;
+  double expert_reset_prob = 0.5;
   /// Agent resets (warm-started SAC only): at iterations 1 + n * sac_reset_every (n >= 1) the
   /// SAC agent is replaced by a fresh one that keeps the relabelled replay buffer
   /// (SacTrainer::resetAgent), followed by sac_reset_updates updates on the buffer; 0 = off.
@@ -71,16 +78,31 @@ struct IrlConfig {
   /// Wasserstein distance (core::wassersteinSubsampled, W_1 in normalizer units); 0 = off.
   /// Only computed when IrlInputs::expert_states is given.
   int wasserstein_states = 1000;
-  core::ExpectationOptions expectation;  ///< must equal what mu_e was computed with
-  TrainConfig train;                     ///< SAC and env settings (terminate_when_unhealthy off)
+  /// mu_a's feature expectation: always the selection's (runLearning() sets it from the
+  ///        selection record; a profile cannot set it, so mu_e and mu_a cannot disagree)
+  core::ExpectationOptions expectation;
+  /// `irl.expectation` of an older profile: no longer a setting, but when given the selection's
+  /// kind must equal it (learn::configForSelection() refuses otherwise).
+  std::optional<core::ExpectationKind> profile_expectation;
+  TrainConfig train = irlTrainDefaults();  ///< SAC and env settings
   uint64_t seed = 0;
 
   /// @brief Read the `irl:` and `sac:` sections of a profile (unknown keys are errors).
   /// @throw std::invalid_argument naming the key and the problem.
-  static IrlConfig fromYaml(const YAML::Node& profile, const std::string& task);
-  /// @brief Read the profile file @p path for @p task (fromYaml()).
-  /// @throw std::invalid_argument "<path>: <key>: <problem>" (unreadable file, YAML error, bad key).
-  static IrlConfig fromFile(const std::string& path, const std::string& task);
+  ///
+  /// Layers, each overriding the one before: the defaults (the recipe); the `irl:` / `sac:`
+  /// sections of @p profile; those of @p task_file (what the task needs whatever the budget,
+  /// e.g. termination for a robot that falls); the profile's `tasks.<task>:` block (a preset's
+  /// per-task values, e.g. the paper's learning rates).
+  static IrlConfig fromYaml(const YAML::Node& profile, const std::string& task,
+                            const YAML::Node& task_file = YAML::Node());
+  /// @brief Read the profile file @p path for @p task, with its `base:` chain (a profile may
+  ///        extend another: `base: standard`, a name in the same folder or config/profiles/,
+  ///        or a path relative to the profile), then @p task_file_path's `irl:` / `sac:`
+  ///        sections ("" = none).
+  /// @throw std::invalid_argument "<path>: <key>: <problem>" (unreadable file, YAML error, bad
+  ///        key, a base cycle).
+  static IrlConfig fromFile(const std::string& path, const std::string& task, const std::string& task_file_path = "");
 
   /// @brief Every setting as (profile key, value text), e.g. ("irl.learning_rate", "0.2"):
   ///        what a checkpoint records so that a resume can refuse a different configuration.

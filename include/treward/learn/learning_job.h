@@ -13,16 +13,15 @@
 
 namespace treward::learn {
 
-/// @brief Check that @p sel can drive an IRL run with @p cfg: mu_e must have been computed with
-///        the feature expectation the profile uses for mu_a (kind, and gamma when discounted).
-/// @throw std::invalid_argument naming both settings.
-void checkSelectionForProfile(const core::SelectionRecord& sel, const IrlConfig& cfg);
+/// @brief @p cfg for the selection @p sel: mu_a uses the feature expectation mu_e was computed
+///        with (the task file's selection.expectation is its one source).
+/// @throw std::invalid_argument when an older profile's irl.expectation names another kind.
+IrlConfig configForSelection(IrlConfig cfg, const core::SelectionRecord& sel);
 
-/// @brief The IRL inputs of a selection (checkSelectionForProfile() first).
+/// @brief The IRL inputs of a selection.
 /// @param expert_states the expert's states for the Wasserstein metric and the expert-state
 ///        resets (may be empty)
-/// @throw std::invalid_argument as checkSelectionForProfile().
-IrlInputs irlInputsFromSelection(const core::SelectionRecord& sel, const IrlConfig& cfg, RowMatrixXd expert_states);
+IrlInputs irlInputsFromSelection(const core::SelectionRecord& sel, RowMatrixXd expert_states);
 
 /// @brief The lines reported after an iteration: the summary (iterationSummary()), the reward
 ///        and its factored form, each on its own line.
@@ -54,7 +53,7 @@ struct LearningOutcome {
 
 /// @brief Run the IRL job of @p sel into @p out.
 ///
-/// With @p resume the checkpoint is checked first (settings and selection,
+/// The IRL runs with configForSelection(cfg, sel). With @p resume the checkpoint is checked first (settings and selection,
 /// learn::checkResume()): a refused resume throws before anything in @p out is written. Then
 /// IrlLearner writes its inputs and settings, the selection is saved as out/selection.yaml, a
 /// resume loads the checkpoint, and iterations run until the profile's count is reached or

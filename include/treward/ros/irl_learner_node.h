@@ -22,7 +22,8 @@ namespace treward {
 /// @brief ROS wrapper of learn::IrlLearner.
 ///
 /// Parameters (private, read with rosparam::ParamReader: a wrong type is an error):
-/// `task` (default half_cheetah), `profile` (profile YAML path, required), `out` (run
+/// `task` (default half_cheetah), `profile` (profile YAML path, required), `config` (task
+/// file whose `irl:` / `sac:` sections apply; default config/tasks/<task>.yaml), `out` (run
 /// directory, required), `resume` (default false: continue the run in `out`), `overwrite`
 /// (default false: replace a previous run's outputs in `out`; without either, a directory
 /// holding a previous run is refused), `selection_file` (selection YAML; empty = wait for the
@@ -56,7 +57,7 @@ class IrlLearnerNode {
 
  private:
   struct Params {
-    std::string task, profile, out, selection_file;
+    std::string task, profile, config, out, selection_file;
     std::string bag, topic;  ///< expert states for the Wasserstein progress metric ("" = none)
     bool resume = false;
     bool overwrite = false;

@@ -1,0 +1,81 @@
+# treward task file template: every key a task file may hold, at its default value.
+#
+# A task file (config/tasks/<task>.yaml, or any file given as config:= / --config) holds
+# everything about one task: its state names, its feature selection, and the IRL and SAC
+# settings the task needs whatever the budget. A key left out keeps the default shown here (the
+# shipped recipe); an unknown key is an error naming the file and the key. The shipped task
+# files list only what differs from these defaults. Profiles (config/profiles/) hold budgets.
+# More on each key: docs/selection.md ("Configuration") and docs/irl.md ("Profiles").
+
+state_names: []              # one name per state dimension, in the message's order; empty: the
+                             # names in the bag, else s0, s1, ...
+
+selection:
+  preset: recipe             # the starting values: recipe (the defaults below, the shipped
+                             # recipe) | paper (the paper's text: normalizer zscore, heredity none,
+                             # labels joint, init_weights uniform); the keys below override it
+  mode: proposed             # proposed (F-test ranking, the paper) | baselines: linear (every state
+                             # dimension), random (num_features random candidates), manual (below)
+  manual: []                 # monomials by state name, e.g. [rootx_vel, rooty^2]; used only by
+                             # mode: manual (treward select/learn --mode manual)
+  max_degree: 3              # candidates: all monomials of degree 1..max_degree (1-8)
+  num_features: 12           # k, the number of terms (>= 1). Paper: 12 (HalfCheetah, Hopper),
+                             # 16 (Walker2d), 20 (Ant)
+  normalizer: box            # zscore (zero mean, unit std; the paper) | minmax (to [-1, 1]) |
+                             # box: every state dimension clipped to a box and mapped to [-1, 1],
+                             # so every monomial stays in [-1, 1]; the box is part of the reward
+                             # model. Authors' code: minmax for selection, a clip box for the reward
+  box:                       # used by normalizer: box
+    low: []                  # box bounds in state units, one per dimension; empty: fitted on the
+    high: []                 # expert + non-expert states. `treward box --task half_cheetah`
+                             # prints the authors'-style box from random-action rollouts
+    margin: 1.5              # fitted box: half width x margin about its centre (>= 1)
+    symmetric: true          # true: the fitted box is centred on 0 (h = margin x max |s|), so
+                             # z = 0 is s = 0; false: centred on the states' midrange
+  ranking:                   # how the proposed mode turns F-scores into terms
+    heredity: strong         # strong: a product enters with all its divisors (x*y^2 brings x, y,
+                             # x*y, y^2); none: plain top k (the paper)
+    max_correlation: 1.0     # skip a candidate correlated (|r|, over trajectories) above this
+                             # with a chosen one; (0, 1], 1 = off
+    expectation: same        # the expectations the ranking uses: same (as expectation: below) |
+                             # sum | mean | discounted; mean ranks on per-state means
+  expectation: sum           # feature expectation per trajectory: sum (the paper) | mean |
+                             # discounted (authors' code). The IRL's mu_a uses the same
+  gamma: 0.99                # discount of 'discounted' (divided by the number of states), (0, 1]
+  labels: marginal           # marginal: sum_t log P(s_t) (authors' code); joint: the paper's
+                             # log P(s1) + sum [log P(s_t,s_t+1) - log P(s_t)] (docs/selection.md)
+  kde:
+    bandwidth: scott         # scott | silverman | a number > 0; authors' code: silverman
+    convention: scipy        # scipy: factor^2 x data covariance; sklearn: scalar h (authors' code)
+    max_reference_points: 0  # 0 = exact over all states; N = subsample N reference points
+    leave_one_out: false     # true: score each trajectory by a KDE of the other trajectories
+                             # (removes the own-kernel dominance); false: all trajectories
+  noise:                     # labels of non-expert trajectories
+    mode: paper              # paper: uniform in [min, percentile] of expert labels; code: [min, 1.1*min]
+    percentile: 10           # upper bound of mode paper, in (0, 100]
+    num_trajectories: -1     # -1 = all non-expert trajectories given, else a count; authors' code: 0
+  stability:                 # cross-validated ranking; off by default (the paper only mentions
+                             # cross-validation); authors' code: on, 10-fold shuffled, seed 42
+    enabled: false
+    folds: 10                # >= 2
+    seed: 42
+    threshold: 0.6           # a candidate counts in a fold when F / the fold's max F exceeds this;
+                             # authors' code: 0.6 (HalfCheetah, Ant), 0.3 (Walker2d)
+  drop_top_outliers: 0       # drop N expert trajectories at one end of the label order before
+                             # ranking (>= 0, 0 = off); authors' code: 20 on Walker2d and Ant
+  drop_top_fraction: 0.0     # the same as a share of the experts given, round(f x n), in [0, 1),
+                             # 0 = off; not together with drop_top_outliers
+  drop_side: highest         # which end drop_top_* drops: highest | lowest (authors' code:
+                             # highest on Walker2d, lowest on Ant)
+  seed: 0                    # noise labels, initial weights, KDE subsampling
+  init_weights: informed     # informed: one feature-matching step from the non-expert states
+                             # (needs non-expert trajectories); uniform: Unif[-1, 1] (paper and
+                             # code); or a list of num_features numbers
+  init_gap: 2.0              # informed: expert minus non-expert reward per state (> 0)
+  threads: 0                 # 0 = all cores; results do not depend on it
+
+# The task's IRL and SAC settings: any key of a profile's irl: and sac: sections
+# (docs/irl.md). They override the profile's, and a profile's tasks.<task>: block overrides
+# them. Empty here: the profile decides.
+irl: {}
+sac: {}
