@@ -61,6 +61,15 @@ selection:
     seed: 42
     threshold: 0.6           # a candidate counts in a fold when F / the fold's max F exceeds this;
                              # authors' code: 0.6 (HalfCheetah, Ant), 0.3 (Walker2d)
+  bootstrap:                 # stability of the selected set: the ranked trajectories resampled
+                             # with replacement (experts and non-experts apart), the ranking
+                             # rerun on each; each term's selection frequency goes into
+                             # selection.yaml and the progress output
+    resamples: 100           # 0 = off; up to 100000
+    seed: 0                  # the resampling stream
+    warn_below: 0.5          # warn about a selected term chosen in fewer resamples than this, [0, 1]
+    prefer: false            # true: rank candidates by selection frequency first (then F), so the
+                             # selected set is the stable one; false: measure and report only
   drop_top_outliers: 0       # drop N expert trajectories at one end of the label order before
                              # ranking (>= 0, 0 = off); authors' code: 20 on Walker2d and Ant
   drop_top_fraction: 0.0     # the same as a share of the experts given, round(f x n), in [0, 1),

@@ -7,3 +7,4 @@ float64     expert_mean_length           # mean expert trajectory length (states
 string      expectation                  # how mu_e was computed: "sum" (paper), "mean" or "discounted"
 uint32      candidates_evaluated         # number of candidate monomials ranked
 float64[]   feature_scale                # pooled per-state std of each term (IRL per-feature step scale); empty = none
+float64[]   selection_frequency          # bootstrap selection frequency of each term in [0, 1]; empty = not measured

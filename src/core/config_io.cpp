@@ -5,6 +5,7 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "treward/core/io.h"
 #include "treward/core/numbers.h"
 
 namespace treward::core::config {
@@ -14,7 +15,7 @@ void fail(const std::string& key, const std::string& problem) {
 }
 
 YAML::Node loadFile(const std::string& path) {
-  if (!std::ifstream(path).good()) throw std::invalid_argument(path + ": cannot read the file (missing or not readable)");
+  if (!fileExists(path)) throw std::invalid_argument(path + ": cannot read the file (missing or not readable)");
   try {
     return YAML::LoadFile(path);
   } catch (const YAML::Exception& e) {
@@ -125,6 +126,16 @@ YAML::Node require(const YAML::Node& map, const std::string& key, const std::str
   const YAML::Node n = map[key];
   if (!n) fail(where.empty() ? key : where + "." + key, "missing");
   return n;
+}
+
+YAML::Node merge(const YAML::Node& under, const YAML::Node& over) {
+  if (!under || !under.IsMap() || !over.IsMap()) return YAML::Clone(over);
+  YAML::Node out = YAML::Clone(under);
+  for (const auto& kv : over) {
+    const std::string k = kv.first.as<std::string>();
+    out[k] = merge(out[k], kv.second);
+  }
+  return out;
 }
 
 std::string numberText(double v) {

@@ -2,6 +2,8 @@
 /// @brief Search order for the package's shared files (see package_paths.h).
 #include "treward/core/package_paths.h"
 
+#include "treward/core/strings.h"
+
 #include <dlfcn.h>
 #include <sys/stat.h>
 
@@ -134,8 +136,7 @@ std::string findPackageFile(const std::string& relative) {
 }
 
 std::string packageSearchDescription() {
-  std::string s;
-  for (const auto& d : packageDirs()) s += (s.empty() ? "" : ", ") + d;
+  const std::string s = join(packageDirs());
   return "searched: " + (s.empty() ? std::string("(no package directory found)") : s) +
          " (set TREWARD_PACKAGE_DIR to the treward package directory)";
 }

@@ -31,7 +31,8 @@ enum Stream : uint64_t {
   kWeightStream = 2,
   kKdeStream = 3,
   kFoldStream = 4,
-  kRandomTermStream = 5
+  kRandomTermStream = 5,
+  kBootstrapStream = 6
 };
 uint64_t streamSeed(uint64_t seed, Stream s) { return mixedStream(seed, s); }
 
@@ -145,6 +146,12 @@ void SelectionConfig::validate() const {
       bad("stability.folds", "must be >= 2, got " + std::to_string(stability.folds));
     if (!std::isfinite(stability.threshold)) bad("stability.threshold", "must be a finite number");
   }
+  if (bootstrap.resamples < 0 || bootstrap.resamples > 100000)
+    bad("bootstrap.resamples", "must be in [0, 100000] (0 = off), got " + std::to_string(bootstrap.resamples));
+  if (!(bootstrap.warn_below >= 0.0 && bootstrap.warn_below <= 1.0))
+    bad("bootstrap.warn_below", "must be in [0, 1], got " + fmt(bootstrap.warn_below));
+  if (bootstrap.prefer && bootstrap.resamples == 0)
+    bad("bootstrap.prefer", "needs bootstrap.resamples > 0");
   if (drop_top_outliers < 0)
     bad("drop_top_outliers", "must be >= 0, got " + std::to_string(drop_top_outliers));
   if (!(drop_top_fraction >= 0.0 && drop_top_fraction < 1.0))
@@ -181,7 +188,7 @@ SelectionConfig SelectionConfig::fromYaml(const YAML::Node& node) {
   if (!node || node.IsNull()) return SelectionConfig{};
   checkKeys(node, root,
             {"preset", "mode", "manual", "max_degree", "num_features", "normalizer", "expectation", "gamma",
-             "labels", "kde", "noise", "stability", "drop_top_outliers", "drop_top_fraction", "drop_side", "seed",
+             "labels", "kde", "noise", "stability", "bootstrap", "drop_top_outliers", "drop_top_fraction", "drop_side", "seed",
              "init_weights",
              "init_gap", "threads", "box", "ranking"});
   SelectionConfig c = preset(node["preset"] ? config::readEnum(node["preset"], root + ".preset", kPresetNames)
@@ -292,6 +299,16 @@ SelectionConfig SelectionConfig::fromYaml(const YAML::Node& node) {
       if (s["threshold"]) c.stability.threshold = readDouble(s["threshold"], p + ".threshold");
     }
   }
+  if (const YAML::Node b = node["bootstrap"]) {
+    const std::string p = root + ".bootstrap";
+    if (!b.IsNull()) {
+      checkKeys(b, p, {"resamples", "seed", "warn_below", "prefer"});
+      if (b["resamples"]) c.bootstrap.resamples = config::readInt(b["resamples"], p + ".resamples", 0, 100000);
+      if (b["seed"]) c.bootstrap.seed = readSeed(b["seed"], p + ".seed");
+      if (b["warn_below"]) c.bootstrap.warn_below = config::readNumber(b["warn_below"], p + ".warn_below", 0.0, 1.0);
+      if (b["prefer"]) c.bootstrap.prefer = readBool(b["prefer"], p + ".prefer");
+    }
+  }
   if (node["drop_top_outliers"])
     c.drop_top_outliers = readInt(node["drop_top_outliers"], root + ".drop_top_outliers");
   if (node["drop_top_fraction"])
@@ -378,6 +395,12 @@ std::string SelectionConfig::toYaml() const {
   out << YAML::Key << "folds" << YAML::Value << stability.folds;
   out << YAML::Key << "seed" << YAML::Value << stability.seed;
   out << YAML::Key << "threshold" << YAML::Value << stability.threshold;
+  out << YAML::EndMap;
+  out << YAML::Key << "bootstrap" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "resamples" << YAML::Value << bootstrap.resamples;
+  out << YAML::Key << "seed" << YAML::Value << bootstrap.seed;
+  out << YAML::Key << "warn_below" << YAML::Value << bootstrap.warn_below;
+  out << YAML::Key << "prefer" << YAML::Value << bootstrap.prefer;
   out << YAML::EndMap;
   out << YAML::Key << "drop_top_outliers" << YAML::Value << drop_top_outliers;
   out << YAML::Key << "drop_top_fraction" << YAML::Value << drop_top_fraction;
@@ -803,8 +826,45 @@ void candidateExpectations(const Normalizer& normalizer, const std::vector<State
       " s)");
 }
 
-// Proposed mode: the top k candidates by F (with stability: by fold count first), filtered by
-// rankProposed() when heredity or redundancy is on (which may give fewer than k).
+// The proposed rule on one set of rows: the top k candidates by F (with @p counts: by count
+// first), filtered by rankProposed() when heredity or redundancy is on (which may give fewer
+// than k).
+std::vector<int> proposedRule(const SelectionConfig& cfg, const std::vector<Monomial>& candidates,
+                              const Eigen::VectorXd& scores, const Eigen::VectorXd& counts,
+                              const Eigen::MatrixXd& X, std::size_t K, std::size_t k) {
+  if (cfg.ranking.heredity || cfg.ranking.max_correlation < 1.0)
+    return rankProposed(candidates, rankTopK(scores, counts, K), X, cfg.ranking, k);
+  return rankTopK(scores, counts, k);
+}
+
+// Bootstrap selection frequency of every candidate (BootstrapOptions): the rows of X resampled
+// with replacement, experts and non-experts apart, the F-test and proposedRule() on each.
+Eigen::VectorXd bootstrapFrequency(const SelectionConfig& cfg, const SelectionResult& res, std::size_t K,
+                                   std::size_t k) {
+  std::vector<Eigen::Index> groups[2];
+  for (Eigen::Index i = 0; i < res.X.rows(); ++i) groups[res.row_is_expert[static_cast<std::size_t>(i)] ? 0 : 1].push_back(i);
+  std::mt19937_64 rng(streamSeed(cfg.bootstrap.seed, kBootstrapStream));
+  Eigen::MatrixXd Xb(res.X.rows(), res.X.cols());
+  Eigen::VectorXd Yb(res.X.rows());
+  Eigen::VectorXd freq = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(K));
+  for (int r = 0; r < cfg.bootstrap.resamples; ++r) {
+    Eigen::Index row = 0;
+    for (const auto& g : groups)
+      for (std::size_t j = 0; j < g.size(); ++j, ++row) {
+        const Eigen::Index src = g[uniformIndex(rng, g.size())];
+        Xb.row(row) = res.X.row(src);
+        Yb[row] = res.Y[src];
+      }
+    Eigen::VectorXd f = fRegression(Xb, Yb).f;
+    for (Eigen::Index c = 0; c < f.size(); ++c)
+      if (!std::isfinite(f[c])) f[c] = 0.0;  // a column constant on this resample ranks last
+    for (int c : proposedRule(cfg, res.candidates, f, Eigen::VectorXd(), Xb, K, k)) freq[c] += 1.0;
+  }
+  return freq / static_cast<double>(cfg.bootstrap.resamples);
+}
+
+// Proposed mode: proposedRule() on all rows (with stability: fold counts first; with
+// bootstrap.prefer: selection frequency first).
 std::vector<int> proposedTerms(const SelectionConfig& cfg, std::size_t K, std::size_t k,
                                SelectionResult& res, const Say& say) {
   if (cfg.stability.enabled) {
@@ -812,15 +872,43 @@ std::vector<int> proposedTerms(const SelectionConfig& cfg, std::size_t K, std::s
     say("stability selection: " + std::to_string(cfg.stability.folds) + " folds, threshold " +
         fmt(cfg.stability.threshold));
   }
-  if (cfg.ranking.heredity || cfg.ranking.max_correlation < 1.0) {
-    const std::vector<int> order = rankTopK(res.all_scores, res.stability_counts, K);
-    std::vector<int> selected = rankProposed(res.candidates, order, res.X, cfg.ranking, k);
+  std::vector<int> selected = proposedRule(cfg, res.candidates, res.all_scores, res.stability_counts, res.X, K, k);
+  if (cfg.ranking.heredity || cfg.ranking.max_correlation < 1.0)
     say(std::string("ranking rules:") + (cfg.ranking.heredity ? " strong heredity" : "") +
         (cfg.ranking.max_correlation < 1.0 ? " redundancy |r| <= " + fmt(cfg.ranking.max_correlation) : "") +
         "; " + std::to_string(selected.size()) + " terms");
-    return selected;
+  if (cfg.bootstrap.resamples > 0) {
+    const auto t0 = std::chrono::steady_clock::now();
+    res.selection_frequency = bootstrapFrequency(cfg, res, K, k);
+    say("bootstrap: the selection rerun on " + std::to_string(cfg.bootstrap.resamples) +
+        " resamples of the ranked trajectories (" + fmt(secondsSince(t0), 3) + " s)");
+    if (cfg.bootstrap.prefer) {
+      selected = proposedRule(cfg, res.candidates, res.all_scores, res.selection_frequency, res.X, K, k);
+      say("bootstrap.prefer: candidates ranked by selection frequency, then F");
+    }
   }
-  return rankTopK(res.all_scores, res.stability_counts, k);
+  return selected;
+}
+
+// Each term's bootstrap frequency (res.term_frequency), reported with a warning for the terms
+// chosen in fewer than bootstrap.warn_below of the resamples.
+void reportTermFrequency(const SelectionConfig& cfg, const std::vector<Monomial>& terms,
+                         const std::vector<std::string>& names, SelectionResult& res, const Say& say) {
+  if (res.selection_frequency.size() == 0) return;
+  std::string line, unstable;
+  for (std::size_t t = 0; t < terms.size(); ++t) {
+    const int c = res.selected[t];
+    const double f = c >= 0 ? res.selection_frequency[c] : -1.0;
+    res.term_frequency.push_back(f);
+    const std::string e = terms[t].expr(names);
+    line += (line.empty() ? "" : ", ") + e + " " + (f >= 0 ? fmt(f, 2) : std::string("-"));
+    if (f >= 0 && f < cfg.bootstrap.warn_below) unstable += (unstable.empty() ? "" : ", ") + e + " " + fmt(f, 2);
+  }
+  say("selection frequency (bootstrap): " + line);
+  if (!unstable.empty())
+    say("warning: unstable selection: chosen in fewer than " + fmt(cfg.bootstrap.warn_below, 2) + " of the " +
+        std::to_string(cfg.bootstrap.resamples) + " resamples: " + unstable +
+        " (near-ties in the ranking; bootstrap.prefer: true selects the stable set)");
 }
 
 // Random mode: partial Fisher-Yates, the first k of a seeded shuffle of 0..K-1, in candidate
@@ -902,7 +990,9 @@ std::vector<Monomial> rankTerms(const SelectionConfig& cfg, const SelectionPlan&
       break;
   }
   const std::size_t k = std::min(plan.k, res.selected.size());  // the ranking rules may find fewer
-  return scoreTerms(k, cfg, plan, normalizer, row_trajs, res, say);
+  std::vector<Monomial> terms = scoreTerms(k, cfg, plan, normalizer, row_trajs, res, say);
+  reportTermFrequency(cfg, terms, plan.names, res, say);
+  return terms;
 }
 
 // Stage 7: the per-term statistics (res.feature_scale) and the initial weights: given,

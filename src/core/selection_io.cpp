@@ -36,6 +36,17 @@ void validateSelection(const SelectionRecord& s) {
       if (!(s.feature_scale[i] > 0) || !std::isfinite(s.feature_scale[i]))
         throw std::invalid_argument("selection: feature_scale[" + std::to_string(i) + "] must be finite and > 0");
   }
+  if (!s.selection_frequency.empty()) {
+    if (s.selection_frequency.size() != k)
+      throw std::invalid_argument("selection: selection_frequency has " + std::to_string(s.selection_frequency.size()) +
+                                  " values for " + std::to_string(k) + " terms");
+    for (std::size_t i = 0; i < k; ++i) {
+      const double f = s.selection_frequency[i];
+      if (!(f == -1.0 || (f >= 0.0 && f <= 1.0)))
+        throw std::invalid_argument("selection: selection_frequency[" + std::to_string(i) +
+                                    "] must be in [0, 1] (or -1: not a candidate)");
+    }
+  }
   validateExpectationOptions(s.expectation);
 }
 
@@ -56,6 +67,8 @@ void saveSelectionYaml(const SelectionRecord& s, const std::string& path) {
   y << YAML::Key << "candidates_evaluated" << YAML::Value << s.candidates_evaluated;
   y << YAML::Key << "mode" << YAML::Value << toString(s.mode);
   if (s.feature_scale.size() > 0) y << YAML::Key << "feature_scale" << YAML::Value << YAML::Flow << toStd(s.feature_scale);
+  if (!s.selection_frequency.empty())
+    y << YAML::Key << "selection_frequency" << YAML::Value << YAML::Flow << s.selection_frequency;
   y << YAML::EndMap << YAML::EndMap;
   // The reward model's own document (with its comment) first, then the selection's mapping.
   writeFileAtomic(path, rewardModelToYaml(s.model) + y.c_str() + "\n");
@@ -81,6 +94,8 @@ SelectionRecord loadSelectionYaml(const std::string& path) {
           config::readInteger(n["candidates_evaluated"], "selection.candidates_evaluated", 0));
     if (n["mode"]) s.mode = config::readChoice(n["mode"], "selection.mode", parseSelectionMode);
     if (n["feature_scale"]) s.feature_scale = config::readVector(n["feature_scale"], "selection.feature_scale");
+    if (n["selection_frequency"])
+      s.selection_frequency = config::readNumbers(n["selection_frequency"], "selection.selection_frequency");
   } catch (const std::invalid_argument& e) {
     throw std::runtime_error(path + ": " + e.what());
   }

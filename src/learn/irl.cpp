@@ -268,17 +268,6 @@ std::string baseProfilePath(const std::string& base, const std::string& from) {
   return shipped;
 }
 
-// Merge @p over into @p under, mapping by mapping (a scalar or list in @p over replaces).
-YAML::Node mergeYaml(const YAML::Node& under, const YAML::Node& over) {
-  if (!under || !under.IsMap() || !over.IsMap()) return YAML::Clone(over);
-  YAML::Node out = YAML::Clone(under);
-  for (const auto& kv : over) {
-    const std::string k = kv.first.as<std::string>();
-    out[k] = mergeYaml(out[k], kv.second);
-  }
-  return out;
-}
-
 }  // namespace
 
 IrlConfig IrlConfig::fromFile(const std::string& path, const std::string& task, const std::string& task_file_path) {
@@ -298,7 +287,7 @@ IrlConfig IrlConfig::fromFile(const std::string& path, const std::string& task, 
     files.push_back(core::config::loadFile(base));
   }
   YAML::Node merged = YAML::Clone(files.back());
-  for (std::size_t i = files.size() - 1; i-- > 0;) merged.reset(mergeYaml(merged, files[i]));
+  for (std::size_t i = files.size() - 1; i-- > 0;) merged.reset(core::config::merge(merged, files[i]));
   if (merged.IsMap()) merged.remove("base");
   YAML::Node task_file;
   if (!task_file_path.empty()) task_file = core::config::loadFile(task_file_path);

@@ -93,6 +93,7 @@ treward::FeatureSelection toMsg(const core::SelectionRecord& s) {
   msg.expectation = core::toString(s.expectation.kind);
   msg.candidates_evaluated = static_cast<uint32_t>(s.candidates_evaluated);
   msg.feature_scale.assign(s.feature_scale.data(), s.feature_scale.data() + s.feature_scale.size());
+  msg.selection_frequency = s.selection_frequency;
   return msg;
 }
 
@@ -113,6 +114,7 @@ core::SelectionRecord fromMsg(const treward::FeatureSelection& msg) {
   s.candidates_evaluated = msg.candidates_evaluated;
   s.feature_scale = Eigen::Map<const Eigen::VectorXd>(msg.feature_scale.data(),
                                                       static_cast<Eigen::Index>(msg.feature_scale.size()));
+  s.selection_frequency = msg.selection_frequency;
   try {
     core::validateSelection(s);
   } catch (const std::invalid_argument& e) {

@@ -1,5 +1,7 @@
 #include "treward/ros/params.h"
 
+#include "treward/core/strings.h"
+
 #include <cmath>
 #include <sstream>
 
@@ -127,9 +129,7 @@ std::string ParamReader::getChoice(const std::string& name, const std::string& d
   const std::string s = getString(name, def);
   for (const auto& c : choices)
     if (s == c) return s;
-  std::string list;
-  for (const auto& c : choices) list += (list.empty() ? "" : ", ") + c;
-  fail(name, "must be one of " + list + ", got '" + s + "'");
+  fail(name, "must be one of " + core::join(choices) + ", got '" + s + "'");
 }
 
 std::vector<std::string> ParamReader::unread() const {

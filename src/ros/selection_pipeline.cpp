@@ -167,6 +167,7 @@ core::SelectionRecord makeRecord(const core::SelectionResult& result,
   r.candidates_evaluated = result.candidates_evaluated;
   r.mode = config.mode;
   r.feature_scale = result.feature_scale;
+  r.selection_frequency = result.term_frequency;
   const std::set<std::size_t> dropped(result.dropped_experts.begin(), result.dropped_experts.end());
   double total = 0;
   std::size_t n = 0;
@@ -241,7 +242,16 @@ std::string describeSelection(const core::SelectionRecord& rec) {
   for (int k = 0; k < rec.model.numTerms(); ++k) {
     std::snprintf(buf, sizeof buf, "\n  %2d. F = %-12.6g mu_e = %-12.6g ", k + 1,
                   rec.scores[static_cast<std::size_t>(k)], rec.mu_e[k]);
-    os << buf << rec.model.termExpr(k);
+    os << buf;
+    if (!rec.selection_frequency.empty()) {
+      const double f = rec.selection_frequency[static_cast<std::size_t>(k)];
+      if (f >= 0)
+        std::snprintf(buf, sizeof buf, "freq %4.2f  ", f);
+      else
+        std::snprintf(buf, sizeof buf, "freq  -    ");
+      os << buf;
+    }
+    os << rec.model.termExpr(k);
   }
   return os.str();
 }

@@ -601,3 +601,57 @@ TEST(SelectionConfig, ShippedTaskFiles) {
   }
   EXPECT_THROW(SelectionConfig::fromTaskFile(dir + "no_such_task.yaml"), std::invalid_argument);
 }
+
+// Bootstrap stability (selection.bootstrap): every candidate's selection frequency under
+// resampling of the ranked trajectories, reported per term, reproducible for a seed, and the
+// stable set on request.
+TEST(Selection, BootstrapFrequenciesArePerTermReproducibleAndPreferable) {
+  const auto experts = plantedExperts(16, 120, 31);
+  SelectionConfig cfg = smallConfig(5);
+  cfg.bootstrap.resamples = 40;
+  cfg.bootstrap.warn_below = 1.0;  // any term not chosen in every resample is reported
+  std::string msgs;
+  const SelectionResult r =
+      selectFeatures(experts, {}, kNames, "planted", cfg, [&](const std::string& m) { msgs += m + "\n"; });
+  ASSERT_EQ(r.selection_frequency.size(), static_cast<Eigen::Index>(r.candidates.size()));
+  EXPECT_GE(r.selection_frequency.minCoeff(), 0.0);
+  EXPECT_LE(r.selection_frequency.maxCoeff(), 1.0);
+  // each resample selects k terms (no heredity here): the frequencies sum to k
+  EXPECT_NEAR(r.selection_frequency.sum(), 5.0, 1e-9);
+  ASSERT_EQ(r.term_frequency.size(), r.selected.size());
+  for (std::size_t t = 0; t < r.selected.size(); ++t)
+    EXPECT_EQ(r.term_frequency[t], r.selection_frequency[r.selected[t]]);
+  // the planted driver's square ranks first in the full data and in nearly every resample
+  const int driver = candidateIndex(r.candidates, {kDriver, kDriver});
+  ASSERT_EQ(r.selected[0], driver);
+  EXPECT_GE(r.selection_frequency[driver], 0.9);
+  EXPECT_NE(msgs.find("selection frequency (bootstrap): "), std::string::npos) << msgs;
+  const bool any_below = *std::min_element(r.term_frequency.begin(), r.term_frequency.end()) < 1.0;
+  EXPECT_EQ(msgs.find("warning: unstable selection") != std::string::npos, any_below) << msgs;
+  // the same seed gives the same frequencies; another seed other resamples
+  const SelectionResult again = selectFeatures(experts, {}, kNames, "planted", cfg);
+  EXPECT_EQ(again.selection_frequency, r.selection_frequency);
+  SelectionConfig other = cfg;
+  other.bootstrap.seed = 5;
+  EXPECT_NE(selectFeatures(experts, {}, kNames, "planted", other).selection_frequency, r.selection_frequency);
+  // prefer: the terms are the candidates with the highest frequencies (ties: higher F)
+  SelectionConfig pref = cfg;
+  pref.bootstrap.prefer = true;
+  const SelectionResult p = selectFeatures(experts, {}, kNames, "planted", pref);
+  EXPECT_EQ(p.selection_frequency, r.selection_frequency);  // measured on the F ranking
+  std::vector<double> sorted(r.selection_frequency.data(), r.selection_frequency.data() + r.selection_frequency.size());
+  std::sort(sorted.rbegin(), sorted.rend());
+  for (std::size_t t = 0; t < p.term_frequency.size(); ++t) EXPECT_EQ(p.term_frequency[t], sorted[t]) << t;
+  // off: nothing measured; prefer without resamples is a config error
+  SelectionConfig off = cfg;
+  off.bootstrap.resamples = 0;
+  EXPECT_EQ(selectFeatures(experts, {}, kNames, "planted", off).selection_frequency.size(), 0);
+  off.bootstrap.prefer = true;
+  EXPECT_THROW(off.validate(), std::invalid_argument);
+  EXPECT_THROW(SelectionConfig::fromYaml(YAML::Load("bootstrap: {resamples: -1}")), std::invalid_argument);
+  EXPECT_THROW(SelectionConfig::fromYaml(YAML::Load("bootstrap: {warn_below: 2}")), std::invalid_argument);
+  const SelectionConfig y = SelectionConfig::fromYaml(YAML::Load("bootstrap: {resamples: 7, prefer: true, seed: 3}"));
+  EXPECT_EQ(y.bootstrap.resamples, 7);
+  EXPECT_TRUE(y.bootstrap.prefer);
+  EXPECT_EQ(SelectionConfig::fromYaml(YAML::Load(y.toYaml())).toYaml(), y.toYaml());
+}

@@ -296,5 +296,15 @@ TEST(SelectionModes, RecordKeepsTheMode) {
   const SelectionRecord back = loadSelectionYaml(path);
   EXPECT_EQ(back.mode, SelectionMode::Linear);
   EXPECT_EQ(back.scores, rec.scores);
+  EXPECT_TRUE(back.selection_frequency.empty());  // not measured: not written
+  // the bootstrap frequencies travel with the selection file, and bad ones are refused
+  rec.selection_frequency.assign(static_cast<std::size_t>(rec.model.numTerms()), 0.25);
+  rec.selection_frequency[0] = 1.0;
+  saveSelectionYaml(rec, path);
+  EXPECT_EQ(loadSelectionYaml(path).selection_frequency, rec.selection_frequency);
+  rec.selection_frequency[0] = 1.5;
+  EXPECT_THROW(saveSelectionYaml(rec, path), std::invalid_argument);
+  rec.selection_frequency.pop_back();
+  EXPECT_THROW(validateSelection(rec), std::invalid_argument);
   std::remove(path.c_str());
 }

@@ -218,3 +218,26 @@ TEST(Evaluate, Protocols) {
     EXPECT_NE(std::string(e.what()).find("paper"), std::string::npos) << e.what();
   }
 }
+
+// `treward evaluate` twice on the same inputs gives the same per-episode figures, under both
+// protocols (the paper's samples its actions from a seeded stream of its own).
+TEST(Evaluate, BothProtocolsAreReproducibleEpisodeByEpisode) {
+  const std::string pol = tempPolicy("repro.bin", 4);
+  for (const char* protocol : {"gymnasium", "paper"}) {
+    learn::EvaluationConfig cfg = tinyConfig();
+    const int episodes = cfg.episodes, seeds = cfg.seeds;
+    cfg.setProtocol(protocol);
+    cfg.episodes = episodes;  // the tiny budget, the protocol's termination and actions
+    cfg.seeds = seeds;
+    const learn::EvaluationInputs in = tinyInputs(pol);
+    const learn::EvaluationResult a = learn::evaluatePolicy(cfg, in);
+    const learn::EvaluationResult b = learn::evaluatePolicy(cfg, in);
+    ASSERT_EQ(a.learner.per_seed.size(), b.learner.per_seed.size()) << protocol;
+    for (std::size_t s = 0; s < a.learner.per_seed.size(); ++s) {
+      EXPECT_EQ(a.learner.per_seed[s].stats.returns, b.learner.per_seed[s].stats.returns) << protocol;
+      EXPECT_EQ(a.learner.per_seed[s].stats.lengths, b.learner.per_seed[s].stats.lengths) << protocol;
+    }
+    EXPECT_EQ(a.pearson, b.pearson) << protocol;
+    EXPECT_EQ(a.wasserstein1, b.wasserstein1) << protocol;
+  }
+}

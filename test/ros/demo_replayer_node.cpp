@@ -413,6 +413,9 @@ TEST_F(ReplayerTest, JointStateBagThroughTheService) {
     EXPECT_DOUBLE_EQ(back.mu_e[k], out.record.mu_e[k]);
   }
   EXPECT_EQ(back.model.stateNames(), out.record.model.stateNames());
+  // the bootstrap selection frequencies travel in the message
+  ASSERT_EQ(out.record.selection_frequency.size(), 4u);
+  EXPECT_EQ(back.selection_frequency, out.record.selection_frequency);
   treward::FeatureSelection bad = msg;
   bad.scores.pop_back();
   expectError([&] { treward::msgconv::fromMsg(bad); }, {"FeatureSelection", "scores"});

@@ -99,6 +99,10 @@ auto readChoice(const YAML::Node& n, const std::string& key, Parse parse) -> dec
 /// @throw "<where>.<key>: missing".
 YAML::Node require(const YAML::Node& map, const std::string& key, const std::string& where);
 
+/// @brief @p over laid over @p under, mapping by mapping (a scalar or a list in @p over
+///        replaces); a new node, neither input is changed.
+YAML::Node merge(const YAML::Node& under, const YAML::Node& over);
+
 /// Shortest decimal text that reads back as the same double ("0.1", "3e-05", "400000").
 std::string numberText(double v);
 

@@ -104,6 +104,22 @@ struct StabilityOptions {
   double threshold = 0.6;  ///< a candidate counts in a fold when F / max F of that fold > this
 };
 
+/// @brief Bootstrap stability of the proposed selection (key `selection.bootstrap`): the
+///        ranked trajectories are resampled with replacement (experts and non-experts apart,
+///        each keeping its count), the F-test and the ranking rules run on each resample, and
+///        each candidate's selection frequency is the share of resamples that select it. The
+///        labels are the full data's.
+struct BootstrapOptions {
+  int resamples = 100;     ///< 0 = off
+  uint64_t seed = 0;       ///< resampling stream (independent of SelectionConfig::seed's)
+  /// A selected term chosen in fewer than this share of the resamples is reported as unstable
+  /// (a warning in the progress output), in [0, 1].
+  double warn_below = 0.5;
+  /// true: rank the candidates by selection frequency first (then F), so the selected set is
+  /// the stable one; false: the frequencies are only measured and reported.
+  bool prefer = false;
+};
+
 /// The named starting points of a selection config (YAML `selection.preset`).
 enum class SelectionPreset {
   /// The shipped recipe, the default: bounded box features (symmetric fitted box), strong
@@ -150,6 +166,7 @@ struct SelectionConfig {
   /// More than given is clamped with a progress message.
   int num_non_expert = -1;
   StabilityOptions stability;
+  BootstrapOptions bootstrap;
   /// Drop this many expert trajectories with the highest labels before ranking (authors' code:
   /// 20 for Walker2d and Ant). They are also left out of mu_e.
   int drop_top_outliers = 0;
@@ -211,6 +228,12 @@ struct SelectionResult {
   Eigen::VectorXd all_scores;            ///< F per candidate
   Eigen::VectorXd all_pvalues;           ///< p-value per candidate
   Eigen::VectorXd stability_counts;      ///< folds passed per candidate (stability only)
+  /// Bootstrap selection frequency per candidate in [0, 1] (proposed mode with
+  /// bootstrap.resamples > 0; else empty)
+  Eigen::VectorXd selection_frequency;
+  /// The same for each term of @c model, in term order (empty when not measured; -1 for a
+  /// manual term outside the candidates)
+  std::vector<double> term_frequency;
   /// Candidate index of each term, in term order; -1 for a manual term that is not a
   /// candidate (degree above max_degree)
   std::vector<int> selected;

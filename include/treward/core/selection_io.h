@@ -24,6 +24,9 @@ struct SelectionRecord {
   /// Pooled per-state std of each term over expert and non-expert states (the IRL update's
   /// per-feature scale); empty in files written before it existed (then no scaling).
   Eigen::VectorXd feature_scale;
+  /// Bootstrap selection frequency of each term in [0, 1] (SelectionResult::term_frequency);
+  /// empty when not measured.
+  std::vector<double> selection_frequency;
 };
 
 /// @brief Check sizes (scores and mu_e match the terms) and finiteness.
@@ -32,7 +35,8 @@ void validateSelection(const SelectionRecord& s);
 
 /// @brief Save as YAML: the reward-model keys (so the file also loads as a RewardModel) plus
 ///        `selection: {scores, expert_feature_expectations, expert_mean_length, expectation,
-///        expectation_gamma, candidates_evaluated, mode}`. Atomic write. (`mode` is optional
+///        expectation_gamma, candidates_evaluated, mode, feature_scale, selection_frequency}`.
+///        Atomic write. (`mode` is optional
 ///        when loading: files written before it existed are `proposed`.)
 void saveSelectionYaml(const SelectionRecord& s, const std::string& path);
 /// @brief Load and validate. @throw std::runtime_error "<path>: <field>: <problem>".
