@@ -146,6 +146,10 @@ KdeConvention parseKdeConvention(const std::string& name) { return kKdeConventio
 
 std::string toString(KdeConvention convention) { return kKdeConventionNames.name(convention); }
 
+const EnumNames<KdeConvention>& kdeConventionNames() { return kKdeConventionNames; }
+
+const EnumNames<BandwidthRule>& bandwidthRuleNames() { return kBandwidthRuleNames; }
+
 double bandwidthFactor(BandwidthRule rule, double n, int d) {
   if (!(n >= 1.0) || d < 1)
     throw std::invalid_argument("bandwidth rule needs n >= 1 and d >= 1 (got n = " +

@@ -25,6 +25,8 @@ NormalizerKind parseNormalizerKind(const std::string& name) { return kNormalizer
 
 std::string toString(NormalizerKind kind) { return kNormalizerNames.name(kind); }
 
+const EnumNames<NormalizerKind>& normalizerNames() { return kNormalizerNames; }
+
 Normalizer::Normalizer(Eigen::VectorXd offset, Eigen::VectorXd scale)
     : offset_(std::move(offset)), scale_(std::move(scale)) {
   if (offset_.size() != scale_.size())

@@ -26,6 +26,8 @@ LabelMode parseLabelMode(const std::string& name) { return kLabelModeNames.parse
 
 std::string toString(LabelMode mode) { return kLabelModeNames.name(mode); }
 
+const EnumNames<LabelMode>& labelModeNames() { return kLabelModeNames; }
+
 double trajectoryLogProbability(const Eigen::Ref<const Eigen::VectorXd>& state_log_density,
                                 const Eigen::Ref<const Eigen::VectorXd>& pair_log_density,
                                 LabelMode mode) {

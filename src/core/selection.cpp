@@ -44,19 +44,10 @@ std::size_t uniformIndex(std::mt19937_64& rng, std::size_t n) {
 
 std::string fmt(double v, int precision = 4) { return formatNumber(v, precision); }
 
-// ---- YAML readers: the configuration layer's, with the selection's messages ------------------
+// ---- the names of the selection's own enums (the table of selectionFields() reads them) ------
 
-using config::checkKeys;
-using config::readBool;
-using config::readSeed;
 using config::readString;
 [[noreturn]] void yamlError(const std::string& key, const std::string& problem) { config::fail(key, problem); }
-int readInt(const YAML::Node& n, const std::string& key) { return config::readInt(n, key); }
-double readDouble(const YAML::Node& n, const std::string& key) { return config::readNumber(n, key); }
-template <class Parse>
-auto readEnum(const YAML::Node& n, const std::string& key, Parse parse) {
-  return config::readChoice(n, key, parse);
-}
 
 const EnumNames<NoiseMode> kNoiseModeNames{"noise mode", {{"paper", NoiseMode::Paper}, {"code", NoiseMode::Code}}};
 const EnumNames<SelectionMode> kSelectionModeNames{"selection mode",
@@ -183,154 +174,137 @@ void SelectionConfig::validate() const {
   }
 }
 
+namespace {
+
+// The keys of the `selection:` mapping, in one table: what a task file may set, in the order
+// toYaml() writes them (a section's keys together). Ranges are checked by validate().
+const config::FieldTable<SelectionConfig>& selectionFields() {
+  static const config::FieldTable<SelectionConfig> table = [] {
+    using C = SelectionConfig;
+    using config::FieldTable;
+    constexpr long kMax = std::numeric_limits<int>::max(), kMin = std::numeric_limits<int>::min();
+    FieldTable<C> t;
+    t.choice<SelectionMode>("mode", [](C& c) -> SelectionMode& { return c.mode; }, kSelectionModeNames)
+        .strings("manual", [](C& c) -> std::vector<std::string>& { return c.manual; })
+        .integer<int>("max_degree", [](C& c) -> int& { return c.max_degree; }, kMin, kMax)
+        .integer<int>("num_features", [](C& c) -> int& { return c.num_features; }, kMin, kMax)
+        .choice<NormalizerKind>("normalizer", [](C& c) -> NormalizerKind& { return c.normalizer; }, normalizerNames())
+        .numbers("box.low", [](C& c) -> std::vector<double>& { return c.box_low; })
+        .numbers("box.high", [](C& c) -> std::vector<double>& { return c.box_high; })
+        .number("box.margin", [](C& c) -> double& { return c.box_margin; })
+        .flag("box.symmetric", [](C& c) -> bool& { return c.box_symmetric; })
+        .choice<bool>("ranking.heredity", [](C& c) -> bool& { return c.ranking.heredity; }, kHeredityNames)
+        .number("ranking.max_correlation", [](C& c) -> double& { return c.ranking.max_correlation; })
+        .custom(
+            "ranking.expectation",
+            [](C& c, const YAML::Node& n, const std::string& key) {
+              const std::string e = lower(readString(n, key));
+              if (e == "same") {
+                c.ranking.expectation.reset();
+                return;
+              }
+              try {
+                c.ranking.expectation = parseExpectationKind(e);  // the kinds' one list of names
+              } catch (const std::invalid_argument&) {
+                yamlError(key, "expected same (as selection.expectation), sum, mean or discounted, got '" + e + "'");
+              }
+            },
+            [](YAML::Emitter& y, const C& c) {
+              y << (c.ranking.expectation ? toString(*c.ranking.expectation) : std::string("same"));
+            },
+            [](const C& c) { return c.ranking.expectation ? toString(*c.ranking.expectation) : std::string("same"); })
+        .choice<ExpectationKind>("expectation", [](C& c) -> ExpectationKind& { return c.expectation.kind; },
+                                 expectationNames())
+        .number("gamma", [](C& c) -> double& { return c.expectation.gamma; })
+        .choice<LabelMode>("labels", [](C& c) -> LabelMode& { return c.label_mode; }, labelModeNames())
+        .custom(
+            "kde.bandwidth",
+            [](C& c, const YAML::Node& b, const std::string& key) {
+              if (!b.IsScalar()) yamlError(key, "expected scott, silverman or a number > 0");
+              const std::string t = b.Scalar();
+              if (!t.empty() && t.find_first_not_of("0123456789+-.eE") == std::string::npos) {
+                const double v = config::readNumber(b, key);
+                if (!(v > 0.0)) yamlError(key, "a numeric bandwidth must be finite and > 0, got '" + t + "'");
+                c.kde.bandwidth = v;
+                return;
+              }
+              try {
+                c.kde.rule = parseBandwidthRule(t);
+                c.kde.bandwidth = 0.0;
+              } catch (const std::invalid_argument&) {
+                yamlError(key, "expected scott, silverman or a number > 0, got '" + t + "'");
+              }
+            },
+            [](YAML::Emitter& y, const C& c) {
+              if (c.kde.bandwidth > 0.0)
+                y << c.kde.bandwidth;
+              else
+                y << toString(c.kde.rule);
+            },
+            [](const C& c) { return c.kde.bandwidth > 0.0 ? config::numberText(c.kde.bandwidth) : toString(c.kde.rule); })
+        .choice<KdeConvention>("kde.convention", [](C& c) -> KdeConvention& { return c.kde.convention; },
+                               kdeConventionNames())
+        .integer<std::size_t>("kde.max_reference_points", [](C& c) -> std::size_t& { return c.kde.max_reference_points; },
+                              0, std::numeric_limits<long>::max())
+        .flag("kde.leave_one_out", [](C& c) -> bool& { return c.leave_one_out; })
+        .choice<NoiseMode>("noise.mode", [](C& c) -> NoiseMode& { return c.noise_mode; }, kNoiseModeNames)
+        .number("noise.percentile", [](C& c) -> double& { return c.noise_percentile; })
+        .integer<int>("noise.num_trajectories", [](C& c) -> int& { return c.num_non_expert; }, kMin, kMax)
+        .flag("stability.enabled", [](C& c) -> bool& { return c.stability.enabled; })
+        .integer<int>("stability.folds", [](C& c) -> int& { return c.stability.folds; }, kMin, kMax)
+        .seed("stability.seed", [](C& c) -> uint64_t& { return c.stability.seed; })
+        .number("stability.threshold", [](C& c) -> double& { return c.stability.threshold; })
+        .integer<int>("bootstrap.resamples", [](C& c) -> int& { return c.bootstrap.resamples; }, 0, 100000)
+        .seed("bootstrap.seed", [](C& c) -> uint64_t& { return c.bootstrap.seed; })
+        .number("bootstrap.warn_below", [](C& c) -> double& { return c.bootstrap.warn_below; }, 0.0, 1.0)
+        .flag("bootstrap.prefer", [](C& c) -> bool& { return c.bootstrap.prefer; })
+        .integer<int>("drop_top_outliers", [](C& c) -> int& { return c.drop_top_outliers; }, kMin, kMax)
+        .number("drop_top_fraction", [](C& c) -> double& { return c.drop_top_fraction; })
+        .choice<bool>("drop_side", [](C& c) -> bool& { return c.drop_lowest; }, kDropSideNames)
+        .seed("seed", [](C& c) -> uint64_t& { return c.seed; })
+        .custom(
+            "init_weights",
+            [](C& c, const YAML::Node& w, const std::string& key) {
+              if (w.IsSequence()) {
+                c.init_weights = InitWeightsMode::Given;
+                c.initial_weights = config::readNumbers(w, key);
+                return;
+              }
+              const std::string s = readString(w, key);
+              try {
+                c.init_weights = kInitWeightsNames.parse(s);
+              } catch (const std::invalid_argument&) {
+                yamlError(key, "expected 'uniform', 'informed' or a list of numbers, got '" + s + "'");
+              }
+            },
+            [](YAML::Emitter& y, const C& c) {
+              if (c.init_weights == InitWeightsMode::Given)
+                y << YAML::Flow << c.initial_weights;
+              else
+                y << kInitWeightsNames.name(c.init_weights);
+            },
+            [](const C& c) {
+              if (c.init_weights != InitWeightsMode::Given) return kInitWeightsNames.name(c.init_weights);
+              std::vector<std::string> w;
+              for (double v : c.initial_weights) w.push_back(config::numberText(v));
+              return "[" + join(w) + "]";
+            })
+        .number("init_gap", [](C& c) -> double& { return c.init_gap; })
+        .integer<int>("threads", [](C& c) -> int& { return c.threads; }, kMin, kMax);
+    return t;
+  }();
+  return table;
+}
+
+}  // namespace
+
 SelectionConfig SelectionConfig::fromYaml(const YAML::Node& node) {
   const std::string root = "selection";
   if (!node || node.IsNull()) return SelectionConfig{};
-  checkKeys(node, root,
-            {"preset", "mode", "manual", "max_degree", "num_features", "normalizer", "expectation", "gamma",
-             "labels", "kde", "noise", "stability", "bootstrap", "drop_top_outliers", "drop_top_fraction", "drop_side", "seed",
-             "init_weights",
-             "init_gap", "threads", "box", "ranking"});
+  config::requireMap(node, root);
   SelectionConfig c = preset(node["preset"] ? config::readEnum(node["preset"], root + ".preset", kPresetNames)
                                             : SelectionPreset::Recipe);
-  if (node["mode"]) c.mode = readEnum(node["mode"], root + ".mode", parseSelectionMode);
-  if (const YAML::Node m = node["manual"]) {
-    const std::string key = root + ".manual";
-    if (!m.IsSequence() && !m.IsNull()) yamlError(key, "expected a list of monomial expressions");
-    for (std::size_t i = 0; m.IsSequence() && i < m.size(); ++i)
-      c.manual.push_back(readString(m[i], key + "[" + std::to_string(i) + "]"));
-  }
-  if (node["max_degree"]) c.max_degree = readInt(node["max_degree"], root + ".max_degree");
-  if (node["num_features"]) c.num_features = readInt(node["num_features"], root + ".num_features");
-  if (node["normalizer"])
-    c.normalizer = readEnum(node["normalizer"], root + ".normalizer", parseNormalizerKind);
-  if (const YAML::Node b = node["box"]) {
-    const std::string p = root + ".box";
-    if (!b.IsNull()) {
-      checkKeys(b, p, {"low", "high", "margin", "symmetric"});
-      for (const char* side : {"low", "high"}) {
-        const YAML::Node v = b[side];
-        if (!v || v.IsNull()) continue;
-        const std::string key = p + "." + side;
-        if (!v.IsSequence()) yamlError(key, "expected a list of numbers (one per state dimension)");
-        auto& dst = std::string(side) == "low" ? c.box_low : c.box_high;
-        for (std::size_t i = 0; i < v.size(); ++i) dst.push_back(readDouble(v[i], key + "[" + std::to_string(i) + "]"));
-      }
-      if (b["margin"]) c.box_margin = readDouble(b["margin"], p + ".margin");
-      if (b["symmetric"]) c.box_symmetric = readBool(b["symmetric"], p + ".symmetric");
-    }
-  }
-  if (const YAML::Node r = node["ranking"]) {
-    const std::string p = root + ".ranking";
-    if (!r.IsNull()) {
-      checkKeys(r, p, {"heredity", "max_correlation", "expectation"});
-      if (r["heredity"]) c.ranking.heredity = config::readEnum(r["heredity"], p + ".heredity", kHeredityNames);
-      if (r["max_correlation"]) c.ranking.max_correlation = readDouble(r["max_correlation"], p + ".max_correlation");
-      if (r["expectation"]) {
-        const std::string key = p + ".expectation";
-        const std::string e = lower(readString(r["expectation"], key));
-        if (e == "same") {
-          c.ranking.expectation.reset();
-        } else {
-          try {
-            c.ranking.expectation = parseExpectationKind(e);  // the kinds' one list of names
-          } catch (const std::invalid_argument&) {
-            yamlError(key, "expected same (as selection.expectation), sum, mean or discounted, got '" + e + "'");
-          }
-        }
-      }
-    }
-  }
-  if (node["init_gap"]) c.init_gap = readDouble(node["init_gap"], root + ".init_gap");
-  if (node["expectation"])
-    c.expectation.kind = readEnum(node["expectation"], root + ".expectation", parseExpectationKind);
-  if (node["gamma"]) c.expectation.gamma = readDouble(node["gamma"], root + ".gamma");
-  if (node["labels"]) c.label_mode = readEnum(node["labels"], root + ".labels", parseLabelMode);
-  if (const YAML::Node k = node["kde"]) {
-    const std::string p = root + ".kde";
-    if (!k.IsNull()) {
-      checkKeys(k, p, {"bandwidth", "convention", "max_reference_points", "leave_one_out"});
-      if (k["leave_one_out"]) c.leave_one_out = readBool(k["leave_one_out"], p + ".leave_one_out");
-      if (const YAML::Node b = k["bandwidth"]) {
-        const std::string key = p + ".bandwidth";
-        if (!b.IsScalar()) yamlError(key, "expected scott, silverman or a number > 0");
-        const std::string t = b.Scalar();
-        const bool numeric = !t.empty() && t.find_first_not_of("0123456789+-.eE") == std::string::npos;
-        if (numeric) {
-          const double v = config::readNumber(b, key);
-          if (!(v > 0.0))
-            yamlError(key, "a numeric bandwidth must be finite and > 0, got '" + b.Scalar() + "'");
-          c.kde.bandwidth = v;
-        } else {
-          c.kde.bandwidth = 0.0;
-          try {
-            c.kde.rule = parseBandwidthRule(b.Scalar());
-          } catch (const std::invalid_argument&) {
-            yamlError(key, "expected scott, silverman or a number > 0, got '" + b.Scalar() + "'");
-          }
-        }
-      }
-      if (k["convention"])
-        c.kde.convention = readEnum(k["convention"], p + ".convention", parseKdeConvention);
-      if (k["max_reference_points"]) {
-        const int m = readInt(k["max_reference_points"], p + ".max_reference_points");
-        if (m < 0) yamlError(p + ".max_reference_points", "must be >= 0 (0 = all points)");
-        c.kde.max_reference_points = static_cast<std::size_t>(m);
-      }
-    }
-  }
-  if (const YAML::Node n = node["noise"]) {
-    const std::string p = root + ".noise";
-    if (!n.IsNull()) {
-      checkKeys(n, p, {"mode", "percentile", "num_trajectories"});
-      if (n["mode"]) c.noise_mode = readEnum(n["mode"], p + ".mode", parseNoiseMode);
-      if (n["percentile"]) c.noise_percentile = readDouble(n["percentile"], p + ".percentile");
-      if (n["num_trajectories"])
-        c.num_non_expert = readInt(n["num_trajectories"], p + ".num_trajectories");
-    }
-  }
-  if (const YAML::Node s = node["stability"]) {
-    const std::string p = root + ".stability";
-    if (!s.IsNull()) {
-      checkKeys(s, p, {"enabled", "folds", "seed", "threshold"});
-      if (s["enabled"]) c.stability.enabled = readBool(s["enabled"], p + ".enabled");
-      if (s["folds"]) c.stability.folds = readInt(s["folds"], p + ".folds");
-      if (s["seed"]) c.stability.seed = readSeed(s["seed"], p + ".seed");
-      if (s["threshold"]) c.stability.threshold = readDouble(s["threshold"], p + ".threshold");
-    }
-  }
-  if (const YAML::Node b = node["bootstrap"]) {
-    const std::string p = root + ".bootstrap";
-    if (!b.IsNull()) {
-      checkKeys(b, p, {"resamples", "seed", "warn_below", "prefer"});
-      if (b["resamples"]) c.bootstrap.resamples = config::readInt(b["resamples"], p + ".resamples", 0, 100000);
-      if (b["seed"]) c.bootstrap.seed = readSeed(b["seed"], p + ".seed");
-      if (b["warn_below"]) c.bootstrap.warn_below = config::readNumber(b["warn_below"], p + ".warn_below", 0.0, 1.0);
-      if (b["prefer"]) c.bootstrap.prefer = readBool(b["prefer"], p + ".prefer");
-    }
-  }
-  if (node["drop_top_outliers"])
-    c.drop_top_outliers = readInt(node["drop_top_outliers"], root + ".drop_top_outliers");
-  if (node["drop_top_fraction"])
-    c.drop_top_fraction = readDouble(node["drop_top_fraction"], root + ".drop_top_fraction");
-  if (node["drop_side"]) c.drop_lowest = config::readEnum(node["drop_side"], root + ".drop_side", kDropSideNames);
-  if (node["seed"]) c.seed = readSeed(node["seed"], root + ".seed");
-  if (const YAML::Node w = node["init_weights"]) {
-    const std::string key = root + ".init_weights";
-    if (w.IsSequence()) {
-      c.init_weights = InitWeightsMode::Given;
-      for (std::size_t i = 0; i < w.size(); ++i)
-        c.initial_weights.push_back(readDouble(w[i], key + "[" + std::to_string(i) + "]"));
-    } else {
-      const std::string s = readString(w, key);
-      try {
-        c.init_weights = kInitWeightsNames.parse(s);
-      } catch (const std::invalid_argument&) {
-        yamlError(key, "expected 'uniform', 'informed' or a list of numbers, got '" + s + "'");
-      }
-    }
-  }
-  if (node["threads"]) c.threads = readInt(node["threads"], root + ".threads");
+  selectionFields().readNested(node, root, c, {"preset"});
   c.validate();
   return c;
 }
@@ -353,70 +327,7 @@ ExpectationOptions SelectionConfig::rankingExpectation() const {
 std::string SelectionConfig::toYaml() const {
   YAML::Emitter out;
   out.SetDoublePrecision(17);
-  out << YAML::BeginMap;
-  out << YAML::Key << "mode" << YAML::Value << toString(mode);
-  out << YAML::Key << "manual" << YAML::Value << YAML::Flow << YAML::BeginSeq;
-  for (const std::string& m : manual) out << m;
-  out << YAML::EndSeq;
-  out << YAML::Key << "max_degree" << YAML::Value << max_degree;
-  out << YAML::Key << "num_features" << YAML::Value << num_features;
-  out << YAML::Key << "normalizer" << YAML::Value << toString(normalizer);
-  out << YAML::Key << "box" << YAML::Value << YAML::BeginMap;
-  out << YAML::Key << "low" << YAML::Value << YAML::Flow << box_low;
-  out << YAML::Key << "high" << YAML::Value << YAML::Flow << box_high;
-  out << YAML::Key << "margin" << YAML::Value << box_margin;
-  out << YAML::Key << "symmetric" << YAML::Value << box_symmetric;
-  out << YAML::EndMap;
-  out << YAML::Key << "ranking" << YAML::Value << YAML::BeginMap;
-  out << YAML::Key << "heredity" << YAML::Value << kHeredityNames.name(ranking.heredity);
-  out << YAML::Key << "max_correlation" << YAML::Value << ranking.max_correlation;
-  out << YAML::Key << "expectation" << YAML::Value
-      << (ranking.expectation ? toString(*ranking.expectation) : std::string("same"));
-  out << YAML::EndMap;
-  out << YAML::Key << "expectation" << YAML::Value << toString(expectation.kind);
-  out << YAML::Key << "gamma" << YAML::Value << expectation.gamma;
-  out << YAML::Key << "labels" << YAML::Value << toString(label_mode);
-  out << YAML::Key << "kde" << YAML::Value << YAML::BeginMap;
-  if (kde.bandwidth > 0.0)
-    out << YAML::Key << "bandwidth" << YAML::Value << kde.bandwidth;
-  else
-    out << YAML::Key << "bandwidth" << YAML::Value << toString(kde.rule);
-  out << YAML::Key << "convention" << YAML::Value << toString(kde.convention);
-  out << YAML::Key << "max_reference_points" << YAML::Value << kde.max_reference_points;
-  out << YAML::Key << "leave_one_out" << YAML::Value << leave_one_out;
-  out << YAML::EndMap;
-  out << YAML::Key << "noise" << YAML::Value << YAML::BeginMap;
-  out << YAML::Key << "mode" << YAML::Value << toString(noise_mode);
-  out << YAML::Key << "percentile" << YAML::Value << noise_percentile;
-  out << YAML::Key << "num_trajectories" << YAML::Value << num_non_expert;
-  out << YAML::EndMap;
-  out << YAML::Key << "stability" << YAML::Value << YAML::BeginMap;
-  out << YAML::Key << "enabled" << YAML::Value << stability.enabled;
-  out << YAML::Key << "folds" << YAML::Value << stability.folds;
-  out << YAML::Key << "seed" << YAML::Value << stability.seed;
-  out << YAML::Key << "threshold" << YAML::Value << stability.threshold;
-  out << YAML::EndMap;
-  out << YAML::Key << "bootstrap" << YAML::Value << YAML::BeginMap;
-  out << YAML::Key << "resamples" << YAML::Value << bootstrap.resamples;
-  out << YAML::Key << "seed" << YAML::Value << bootstrap.seed;
-  out << YAML::Key << "warn_below" << YAML::Value << bootstrap.warn_below;
-  out << YAML::Key << "prefer" << YAML::Value << bootstrap.prefer;
-  out << YAML::EndMap;
-  out << YAML::Key << "drop_top_outliers" << YAML::Value << drop_top_outliers;
-  out << YAML::Key << "drop_top_fraction" << YAML::Value << drop_top_fraction;
-  out << YAML::Key << "drop_side" << YAML::Value << kDropSideNames.name(drop_lowest);
-  out << YAML::Key << "seed" << YAML::Value << seed;
-  if (init_weights == InitWeightsMode::Given) {
-    out << YAML::Key << "init_weights" << YAML::Value << YAML::Flow << YAML::BeginSeq;
-    for (double w : initial_weights) out << w;
-    out << YAML::EndSeq;
-  } else {
-    out << YAML::Key << "init_weights" << YAML::Value
-        << kInitWeightsNames.name(init_weights);
-  }
-  out << YAML::Key << "init_gap" << YAML::Value << init_gap;
-  out << YAML::Key << "threads" << YAML::Value << threads;
-  out << YAML::EndMap;
+  selectionFields().emit(out, *this);
   return std::string(out.c_str()) + "\n";
 }
 

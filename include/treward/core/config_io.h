@@ -6,6 +6,7 @@
 ///
 /// Errors are std::invalid_argument with the text "<key>: <problem>" (readers) or
 /// "<file>: <key>: <problem>" (after withFile()).
+#include <algorithm>
 #include <cstdint>
 #include <functional>
 #include <limits>
@@ -116,6 +117,10 @@ std::string numberText(double v);
 template <class C>
 class FieldTable {
  public:
+  using Read = std::function<void(C&, const YAML::Node&, const std::string&)>;
+  using Emit = std::function<void(YAML::Emitter&, const C&)>;
+  using Text = std::function<std::string(const C&)>;
+
   /// An integer field (int, long, std::size_t ...) in [lo, hi].
   template <class T>
   FieldTable& integer(std::string key, std::function<T&(C&)> ref, long lo, long hi, bool resumable = false) {
@@ -123,25 +128,30 @@ class FieldTable {
         [ref, lo, hi](C& c, const YAML::Node& n, const std::string& at) {
           ref(c) = static_cast<T>(readInteger(n, at, lo, hi));
         },
+        [ref](YAML::Emitter& y, const C& c) { y << ref(const_cast<C&>(c)); },
         [ref](const C& c) { return std::to_string(ref(const_cast<C&>(c))); });
     return *this;
   }
   /// A finite number in [lo, hi].
-  FieldTable& number(std::string key, std::function<double&(C&)> ref, double lo, double hi, bool resumable = false) {
+  FieldTable& number(std::string key, std::function<double&(C&)> ref, double lo = -std::numeric_limits<double>::max(),
+                     double hi = std::numeric_limits<double>::max(), bool resumable = false) {
     add(std::move(key), resumable,
         [ref, lo, hi](C& c, const YAML::Node& n, const std::string& at) { ref(c) = readNumber(n, at, lo, hi); },
+        [ref](YAML::Emitter& y, const C& c) { y << ref(const_cast<C&>(c)); },
         [ref](const C& c) { return numberText(ref(const_cast<C&>(c))); });
     return *this;
   }
   FieldTable& flag(std::string key, std::function<bool&(C&)> ref) {
     add(std::move(key), false,
         [ref](C& c, const YAML::Node& n, const std::string& at) { ref(c) = readBool(n, at); },
+        [ref](YAML::Emitter& y, const C& c) { y << ref(const_cast<C&>(c)); },
         [ref](const C& c) { return std::string(ref(const_cast<C&>(c)) ? "true" : "false"); });
     return *this;
   }
   FieldTable& seed(std::string key, std::function<uint64_t&(C&)> ref) {
     add(std::move(key), false,
         [ref](C& c, const YAML::Node& n, const std::string& at) { ref(c) = readSeed(n, at); },
+        [ref](YAML::Emitter& y, const C& c) { y << ref(const_cast<C&>(c)); },
         [ref](const C& c) { return std::to_string(ref(const_cast<C&>(c))); });
     return *this;
   }
@@ -149,13 +159,15 @@ class FieldTable {
   FieldTable& choice(std::string key, std::function<E&(C&)> ref, const EnumNames<E>& names) {
     add(std::move(key), false,
         [ref, &names](C& c, const YAML::Node& n, const std::string& at) { ref(c) = readEnum(n, at, names); },
+        [ref, &names](YAML::Emitter& y, const C& c) { y << names.name(ref(const_cast<C&>(c))); },
         [ref, &names](const C& c) { return names.name(ref(const_cast<C&>(c))); });
     return *this;
   }
-  /// A list of integers in [lo, hi], written "[a b c]".
+  /// A list of integers in [lo, hi], written "[a b c]" in settings.
   FieldTable& integers(std::string key, std::function<std::vector<int>&(C&)> ref, int lo, int hi) {
     add(std::move(key), false,
         [ref, lo, hi](C& c, const YAML::Node& n, const std::string& at) { ref(c) = readInts(n, at, lo, hi); },
+        [ref](YAML::Emitter& y, const C& c) { y << YAML::Flow << ref(const_cast<C&>(c)); },
         [ref](const C& c) {
           std::vector<std::string> parts;
           for (int v : ref(const_cast<C&>(c))) parts.push_back(std::to_string(v));
@@ -163,9 +175,34 @@ class FieldTable {
         });
     return *this;
   }
+  /// A list of finite numbers (an absent or null value is an empty list).
+  FieldTable& numbers(std::string key, std::function<std::vector<double>&(C&)> ref) {
+    add(std::move(key), false,
+        [ref](C& c, const YAML::Node& n, const std::string& at) { ref(c) = readNumbers(n, at); },
+        [ref](YAML::Emitter& y, const C& c) { y << YAML::Flow << ref(const_cast<C&>(c)); },
+        [ref](const C& c) {
+          std::vector<std::string> parts;
+          for (double v : ref(const_cast<C&>(c))) parts.push_back(numberText(v));
+          return "[" + join(parts, " ") + "]";
+        });
+    return *this;
+  }
+  /// A list of strings.
+  FieldTable& strings(std::string key, std::function<std::vector<std::string>&(C&)> ref) {
+    add(std::move(key), false,
+        [ref](C& c, const YAML::Node& n, const std::string& at) { ref(c) = readStrings(n, at); },
+        [ref](YAML::Emitter& y, const C& c) { y << YAML::Flow << ref(const_cast<C&>(c)); },
+        [ref](const C& c) { return "[" + join(ref(const_cast<C&>(c)), ", ") + "]"; });
+    return *this;
+  }
+  /// A field with its own reader and writer (a value of several forms, e.g. a rule or a number).
+  FieldTable& custom(std::string key, Read read, Emit emit, Text text) {
+    add(std::move(key), false, std::move(read), std::move(emit), std::move(text));
+    return *this;
+  }
   /// A setting that is recorded (settings()) but not read from a profile (e.g. the task name).
-  FieldTable& recorded(std::string key, std::function<std::string(const C&)> text, bool resumable = false) {
-    add(std::move(key), resumable, nullptr, std::move(text));
+  FieldTable& recorded(std::string key, Text text, bool resumable = false) {
+    add(std::move(key), resumable, nullptr, nullptr, std::move(text));
     return *this;
   }
 
@@ -179,14 +216,51 @@ class FieldTable {
     for (const auto& kv : section) {
       const std::string k = kv.first.as<std::string>();
       const Entry* e = find(prefix + "." + k);
-      if (!e || !e->read) {
-        std::vector<std::string> known;
-        for (const Entry& x : entries_)
-          if (x.read && x.key.rfind(prefix + ".", 0) == 0) known.push_back(x.key.substr(prefix.size() + 1));
-        fail(where + "." + k, "unknown key (known keys: " + join(known) + ")");
-      }
+      if (!e || !e->read) fail(where + "." + k, "unknown key (known keys: " + join(keysUnder(prefix)) + ")");
       e->read(c, kv.second, where + "." + k);
     }
+  }
+  /// @brief Read a mapping whose keys are the table's own ("mode") and its sections' ("box" with
+  ///        the keys "box.low", ...); a null section is left as it is. @p skip lists keys read
+  ///        elsewhere (e.g. a preset).
+  /// @throw "<where>.<key>: unknown key (known keys: ...)" or the reader's error.
+  void readNested(const YAML::Node& node, const std::string& where, C& c,
+                  const std::vector<std::string>& skip = {}) const {
+    if (!node || node.IsNull()) return;
+    requireMap(node, where);
+    for (const auto& kv : node) {
+      const std::string k = kv.first.as<std::string>();
+      if (std::find(skip.begin(), skip.end(), k) != skip.end()) continue;
+      if (const Entry* e = find(k); e && e->read) {
+        e->read(c, kv.second, where + "." + k);
+      } else if (!keysUnder(k).empty()) {
+        read(kv.second, k, where + "." + k, c);
+      } else {
+        std::vector<std::string> known = skip;
+        for (const std::string& t : topKeys()) known.push_back(t);
+        fail(where + "." + k, "unknown key (known keys: " + join(known) + ")");
+      }
+    }
+  }
+  /// @brief Emit every readable entry as a mapping, sections ("box.low") as nested mappings, in
+  ///        table order (a section's entries must be contiguous).
+  void emit(YAML::Emitter& y, const C& c) const {
+    y << YAML::BeginMap;
+    std::string open;  // the section being written
+    for (const Entry& e : entries_) {
+      if (!e.emit) continue;
+      const auto dot = e.key.find('.');
+      const std::string section = dot == std::string::npos ? "" : e.key.substr(0, dot);
+      if (section != open) {
+        if (!open.empty()) y << YAML::EndMap;
+        if (!section.empty()) y << YAML::Key << section << YAML::Value << YAML::BeginMap;
+        open = section;
+      }
+      y << YAML::Key << (dot == std::string::npos ? e.key : e.key.substr(dot + 1)) << YAML::Value;
+      e.emit(y, c);
+    }
+    if (!open.empty()) y << YAML::EndMap;
+    y << YAML::EndMap;
   }
   /// Every setting as (key, canonical text), in table order.
   std::vector<std::pair<std::string, std::string>> settings(const C& c) const {
@@ -210,17 +284,34 @@ class FieldTable {
   struct Entry {
     std::string key;
     bool resumable;
-    std::function<void(C&, const YAML::Node&, const std::string&)> read;
-    std::function<std::string(const C&)> text;
+    Read read;
+    Emit emit;
+    Text text;
   };
-  void add(std::string key, bool resumable, std::function<void(C&, const YAML::Node&, const std::string&)> read,
-           std::function<std::string(const C&)> text) {
-    entries_.push_back({std::move(key), resumable, std::move(read), std::move(text)});
+  void add(std::string key, bool resumable, Read read, Emit emit, Text text) {
+    entries_.push_back({std::move(key), resumable, std::move(read), std::move(emit), std::move(text)});
   }
   const Entry* find(const std::string& key) const {
     for (const Entry& e : entries_)
       if (e.key == key) return &e;
     return nullptr;
+  }
+  // The readable keys "<prefix>.x", as "x".
+  std::vector<std::string> keysUnder(const std::string& prefix) const {
+    std::vector<std::string> out;
+    for (const Entry& e : entries_)
+      if (e.read && e.key.rfind(prefix + ".", 0) == 0) out.push_back(e.key.substr(prefix.size() + 1));
+    return out;
+  }
+  // The readable top-level keys and section names, in table order.
+  std::vector<std::string> topKeys() const {
+    std::vector<std::string> out;
+    for (const Entry& e : entries_) {
+      if (!e.read) continue;
+      const std::string t = e.key.substr(0, e.key.find('.'));
+      if (std::find(out.begin(), out.end(), t) == out.end()) out.push_back(t);
+    }
+    return out;
   }
   std::vector<Entry> entries_;
 };

@@ -27,6 +27,7 @@
 
 #include <Eigen/Core>
 
+#include "treward/core/strings.h"
 #include "treward/core/types.h"
 
 namespace treward::core {
@@ -53,6 +54,9 @@ std::string toString(BandwidthRule rule);
 KdeConvention parseKdeConvention(const std::string& name);
 /// Name as accepted by parseKdeConvention().
 std::string toString(KdeConvention convention);
+/// The names of the conventions and rules, for config readers.
+const EnumNames<KdeConvention>& kdeConventionNames();
+const EnumNames<BandwidthRule>& bandwidthRuleNames();
 
 /// @brief The rule's factor for @p n points in @p d dimensions (scipy's scotts_factor /
 ///        silverman_factor with n_eff = n; sklearn's bandwidth="scott"/"silverman").

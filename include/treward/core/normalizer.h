@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 
+#include "treward/core/strings.h"
 #include "treward/core/types.h"
 
 namespace treward::core {
@@ -26,6 +27,8 @@ enum class NormalizerKind {
 NormalizerKind parseNormalizerKind(const std::string& name);
 /// @brief Name of a kind as accepted by parseNormalizerKind().
 std::string toString(NormalizerKind kind);
+/// The names of the kinds, for config readers.
+const EnumNames<NormalizerKind>& normalizerNames();
 
 /// @brief Affine normalization of states: z = (s - offset) / scale, element-wise, after an
 ///        optional clip of s to [low, high] (empty bounds = no clip).

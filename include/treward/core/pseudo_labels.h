@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 
+#include "treward/core/strings.h"
 #include "treward/core/kde.h"
 #include "treward/core/types.h"
 
@@ -26,6 +27,8 @@ enum class LabelMode {
 LabelMode parseLabelMode(const std::string& name);
 /// Name as accepted by parseLabelMode().
 std::string toString(LabelMode mode);
+/// The names of the modes, for config readers.
+const EnumNames<LabelMode>& labelModeNames();
 
 /// Options of computePseudoLabels().
 struct PseudoLabelOptions {
