@@ -70,3 +70,30 @@ TEST(Cli, AGoodNumberGetsPastTheParser) {
   EXPECT_EQ(r.status, 0) << r.output;
   EXPECT_EQ(r.output.find("expects"), std::string::npos) << r.output;
 }
+
+// `treward settings` resolves the layers a run would use: the task file's termination on
+// Hopper, the quick profile's budget, a profile that extends another, and a bad key named with
+// its file.
+TEST(Cli, SettingsResolvesProfileAndTaskFile) {
+  const Result q = runCli("settings --task hopper --profile quick");
+  ASSERT_EQ(q.status, 0) << q.output;
+  EXPECT_NE(q.output.find("irl.iterations: \"30\""), std::string::npos) << q.output;
+  EXPECT_NE(q.output.find("sac.terminate_when_unhealthy: \"true\""), std::string::npos) << q.output;  // task file
+  EXPECT_NE(q.output.find("irl.lr_decay: \"0.99\""), std::string::npos) << q.output;  // task file over quick's
+  const Result c = runCli("settings --task half_cheetah --profile quick");
+  ASSERT_EQ(c.status, 0) << c.output;
+  EXPECT_NE(c.output.find("irl.lr_decay: \"0.985\""), std::string::npos) << c.output;
+  EXPECT_NE(c.output.find("sac.terminate_when_unhealthy: \"false\""), std::string::npos) << c.output;
+  const Result l = runCli("settings --task walker2d --profile long");  // base: standard
+  ASSERT_EQ(l.status, 0) << l.output;
+  EXPECT_NE(l.output.find("irl.iterations: \"195\""), std::string::npos) << l.output;
+  EXPECT_NE(l.output.find("sac.buffer_capacity: \"1000000\""), std::string::npos) << l.output;
+  EXPECT_NE(l.output.find("irl.learning_rate: \"0.2\""), std::string::npos) << l.output;
+  const std::string bad = ::testing::TempDir() + "treward_bad_settings_task.yaml";
+  { std::FILE* f = std::fopen(bad.c_str(), "w"); std::fputs("sac: {lr: fast}\n", f); std::fclose(f); }
+  const Result b = runCli("settings --task hopper --config " + bad);
+  EXPECT_EQ(b.status, 1) << b.output;
+  EXPECT_NE(b.output.find(bad + ": sac.lr: expects a number"), std::string::npos) << b.output;
+  std::remove(bad.c_str());
+  EXPECT_EQ(runCli("settings --task no_such_task").status, 1);
+}

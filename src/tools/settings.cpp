@@ -1,0 +1,42 @@
+// treward settings: the IRL settings a run would use, resolved from the defaults, a profile
+// (with its base chain), the task file and the profile's tasks.<task> block, without running
+// anything. The same text as the run's settings.yaml.
+#include <cstdio>
+
+#include "cli.h"
+#include "treward/learn/irl.h"
+#include "treward/sim/task.h"
+
+namespace treward::cli {
+namespace {
+
+int run(int argc, char** argv) {
+  const std::map<std::string, std::string> spec = {
+      {"task", "half_cheetah | hopper | walker2d | ant (default half_cheetah)"},
+      {"profile", "quick (default) | standard | long | paper | path to a profile YAML"},
+      {"config", "task file (default config/tasks/<task>.yaml)"}};
+  for (int i = 0; i < argc; ++i)
+    if (std::string(argv[i]) == "--help") {
+      std::printf(
+          "usage: treward settings [--task T] [--profile P] [--config TASK.yaml]\n"
+          "Prints every IRL setting a run of `treward learn` / learn.launch would use, as YAML (the\n"
+          "run's settings.yaml): the defaults, then the profile and the profiles it extends, then\n"
+          "the task file, then the profile's tasks.<task> block. irl.expectation is the\n"
+          "selection's at run time (sum unless the task file says otherwise).\n");
+      for (const auto& kv : spec) std::printf("  --%-10s %s\n", kv.first.c_str(), kv.second.c_str());
+      return 0;
+    }
+  Args a(argc, argv, 0, spec);
+  const std::string task = a.str("task", sim::kDefaultTask);
+  sim::Task::specFor(task);  // an unknown task is refused with the valid names
+  const std::string profile = findProfile(a.str("profile", "quick"));
+  const learn::IrlConfig cfg = loadProfile(profile, task, a.str("config", ""));
+  std::printf("# treward settings --task %s --profile %s\n", task.c_str(), profile.c_str());
+  for (const auto& [key, value] : cfg.settings()) std::printf("%s: \"%s\"\n", key.c_str(), value.c_str());
+  return 0;
+}
+
+const Register reg({"settings", "the IRL settings a run would use (profile + task file), as settings.yaml", run});
+
+}  // namespace
+}  // namespace treward::cli
