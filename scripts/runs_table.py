@@ -3,12 +3,16 @@
 table of docs/RESULTS.md are written from the run directories alone, so no run can be left out
 by hand.
 
-usage: /usr/bin/python3 scripts/runs_table.py [ROOT] [--csv FILE] [--results-md FILE]
+usage: /usr/bin/python3 scripts/runs_table.py [ROOT] [--csv FILE] [--results-md FILE] [--cells FILE]
 
   ROOT            folder searched for run directories (default docs/results)
   --csv FILE      where the CSV goes (default ROOT/runs.csv)
   --results-md F  also replace the table between the markers
-                  <!-- runs-table:begin --> and <!-- runs-table:end --> in F
+                  <!-- runs-table:begin --> and <!-- runs-table:end --> in F, and (with cells)
+                  the one between <!-- cells-table:begin --> and <!-- cells-table:end -->
+  --cells FILE    the pooled cells: a YAML list of {cell: name, runs: [run dirs under ROOT]}
+                  (default ROOT/cells.yaml if it exists); each cell's mean +- std over its
+                  runs' means, per protocol that every run has, its worst run and every run
 
 A run directory is a folder holding evaluation.yaml (`treward evaluate --out`); each
 evaluation*.yaml in it is one row (e.g. evaluation_paper.yaml from `--protocol paper`). Read:
@@ -28,6 +32,7 @@ import yaml
 COLUMNS = ["task", "mode", "bag", "irl_seed", "env_steps", "protocol", "return_mean", "return_std",
            "x_velocity", "terms", "variant", "run_dir"]
 BEGIN, END = "<!-- runs-table:begin -->", "<!-- runs-table:end -->"
+CELLS_BEGIN, CELLS_END = "<!-- cells-table:begin -->", "<!-- cells-table:end -->"
 
 
 def load_yaml(path):
@@ -140,10 +145,46 @@ def markdown(rows):
     return "\n".join(out)
 
 
+def cells_markdown(cells, rows):
+    """The pooled cells as a Markdown table; a problem with a cell ends the script."""
+    by_run = {}
+    for r in rows:
+        by_run.setdefault(r["run_dir"], {})[r["protocol"]] = r
+    head = ["cell", "protocol", "runs", "mean +- std over the runs", "worst run", "every run (IRL seed: return)"]
+    out = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for c in cells:
+        name, runs = c.get("cell"), c.get("runs") or []
+        if not name or len(runs) < 2:
+            sys.exit("runs_table: cells: each cell needs a name and at least two runs: %r" % (c,))
+        for run in runs:
+            if run not in by_run:
+                sys.exit("runs_table: cells: %s: no evaluated run directory %s" % (name, run))
+        firsts = [next(iter(by_run[run].values())) for run in runs]
+        for key in ("task", "env_steps"):
+            if len(set(str(f[key]) for f in firsts)) > 1:
+                sys.exit("runs_table: cells: %s: the runs differ in %s (%s)" %
+                         (name, key, ", ".join(str(f[key]) for f in firsts)))
+        protocols = sorted(set.intersection(*(set(by_run[run]) for run in runs)))
+        for proto in protocols:
+            picked = [by_run[run][proto] for run in runs]
+            means = [float(p["return_mean"]) for p in picked]
+            mean = sum(means) / len(means)
+            std = math.sqrt(sum((m - mean) ** 2 for m in means) / len(means))
+            every = ", ".join("%s: %.0f" % (p["irl_seed"] or "?", m) for p, m in zip(picked, means))
+            out.append("| %s | %s | %d | **%.0f +- %.0f** | %.0f | %s |" % (name, proto, len(means), mean, std,
+                                                                          min(means), every))
+    return "\n".join(out)
+
+
+def replace_block(text, begin, end, body):
+    a, b = text.index(begin) + len(begin), text.index(end)
+    return text[:a] + "\n" + body + "\n" + text[b:]
+
+
 def main(argv):
     args = list(argv)
     opts = {}
-    for key in ("--csv", "--results-md"):
+    for key in ("--csv", "--results-md", "--cells"):
         if key in args:
             i = args.index(key)
             if i + 1 >= len(args):
@@ -156,15 +197,28 @@ def main(argv):
     if not os.path.isdir(root):
         sys.exit("runs_table: no folder %s" % root)
     md = opts.get("--results-md")
+    cells_file = opts.get("--cells", os.path.join(root, "cells.yaml"))
+    cells = None
+    if "--cells" in opts or os.path.exists(cells_file):
+        try:
+            with open(cells_file) as f:
+                cells = yaml.safe_load(f) or []
+        except (OSError, yaml.YAMLError) as e:
+            sys.exit("runs_table: %s: %s" % (cells_file, e))
+        if not isinstance(cells, list):
+            sys.exit("runs_table: %s: expected a list of cells" % cells_file)
     text = None
     if md:  # checked before anything is written
         with open(md) as f:
             text = f.read()
         if BEGIN not in text or END not in text:
             sys.exit("runs_table: %s has no %s ... %s markers" % (md, BEGIN, END))
+        if cells is not None and (CELLS_BEGIN not in text or CELLS_END not in text):
+            sys.exit("runs_table: %s has no %s ... %s markers (for %s)" % (md, CELLS_BEGIN, CELLS_END, cells_file))
     rows = [row(root, r, e) for r in find_runs(root)
             for e in sorted(f for f in os.listdir(r) if re.fullmatch(r"evaluation.*\.yaml", f))]
     rows.sort(key=lambda r: (r["task"], r["mode"], r["variant"], r["irl_seed"], r["run_dir"]))
+    cells_md = cells_markdown(cells, rows) if cells is not None else None  # checked before writing
     out_csv = opts.get("--csv", os.path.join(root, "runs.csv"))
     tmp = out_csv + ".tmp"
     with open(tmp, "w", newline="") as f:
@@ -174,8 +228,9 @@ def main(argv):
     os.replace(tmp, out_csv)
     print("runs_table: %d runs -> %s" % (len(rows), out_csv))
     if md:
-        a, b = text.index(BEGIN) + len(BEGIN), text.index(END)
-        text = text[:a] + "\n" + markdown(rows) + "\n" + text[b:]
+        text = replace_block(text, BEGIN, END, markdown(rows))
+        if cells_md is not None:
+            text = replace_block(text, CELLS_BEGIN, CELLS_END, cells_md)
         with open(md + ".tmp", "w") as f:
             f.write(text)
         os.replace(md + ".tmp", md)

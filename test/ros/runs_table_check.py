@@ -81,6 +81,39 @@ class RunsTable(unittest.TestCase):
         self.assertNotIn('old table', text)
         self.assertEqual(text.count('| hopper |'), 3, text)
 
+    def test_cells_pool_the_listed_runs(self):
+        c = os.path.join(self.root, 'hopper', 'standard', 'irl_proposed')
+        write(os.path.join(c, 'evaluation.yaml'), evaluation('hopper_demo.bag', 2652.7, 72.0, 1.68, 'gymnasium'))
+        write(os.path.join(c, 'metrics.csv'), 'iteration,env_steps_total\n75,400000\n')
+        write(os.path.join(c, 'settings.yaml'), 'irl.seed: 1\n')
+        cells = os.path.join(self.root, 'cells.yaml')
+        write(cells, yaml.safe_dump([{'cell': 'Hopper proposed', 'runs': [
+            'hopper/standard/irl_proposed', 'hopper/standard_seed2/irl_proposed']}]))
+        write(self.md, 'a\n<!-- runs-table:begin -->\n<!-- runs-table:end -->\nb\n'
+                       '<!-- cells-table:begin -->\nold\n<!-- cells-table:end -->\nc\n')
+        p = subprocess.run(['/usr/bin/python3', SCRIPT, self.root, '--csv', os.path.join(self.root, 'r.csv'),
+                            '--results-md', self.md],
+                           stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True)
+        self.assertEqual(p.returncode, 0, p.stdout)
+        with open(self.md) as f:
+            text = f.read()
+        # mean and population std of 2652.7 and 2454.06; only the protocol both runs have
+        self.assertIn('| Hopper proposed | gymnasium | 2 | **2553 +- 99** | 2454 | 1: 2653, 2: 2454 |', text)
+        self.assertNotIn('| Hopper proposed | paper', text)
+        self.assertNotIn('old', text)
+        self.assertTrue(text.endswith('<!-- cells-table:end -->\nc\n'), text)
+        # runs of another budget cannot be pooled, and nothing is written then
+        write(os.path.join(c, 'metrics.csv'), 'iteration,env_steps_total\n150,775000\n')
+        before = text
+        p = subprocess.run(['/usr/bin/python3', SCRIPT, self.root, '--csv', os.path.join(self.root, 'r2.csv'),
+                            '--results-md', self.md],
+                           stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True)
+        self.assertNotEqual(p.returncode, 0, p.stdout)
+        self.assertIn('differ in env_steps', p.stdout)
+        self.assertFalse(os.path.exists(os.path.join(self.root, 'r2.csv')))
+        with open(self.md) as f:
+            self.assertEqual(f.read(), before)
+
     def test_a_results_file_without_markers_is_refused_and_left_alone(self):
         write(self.md, 'no markers here\n')
         p = subprocess.run(['/usr/bin/python3', SCRIPT, self.root, '--csv', os.path.join(self.root, 'r.csv'),

@@ -1,0 +1,17 @@
+# The cells of the results tables that pool several IRL runs (one configuration, several IRL
+# seeds). scripts/runs_table.py writes each cell's mean +- std over the runs' mean returns, the
+# worst run and every run's figure into docs/RESULTS.md (between the cells-table markers), from
+# the run directories listed here; a cell whose runs disagree in task or env steps is refused.
+# A run directory is relative to docs/results/. Every run is also a row of the "Every run" table.
+- cell: HalfCheetah, proposed, standard (400k), shipped bag
+  runs: [half_cheetah/standard/irl_proposed, half_cheetah/ablation/standard_s1, half_cheetah/standard_seed2/irl_proposed]
+- cell: Hopper, proposed, standard (400k), the Hopper bag
+  runs: [hopper/ablation/standard_s0, hopper/standard/irl_proposed, hopper/standard_seed2/irl_proposed]
+- cell: Walker2d, proposed, standard (400k), shipped bag (20 of 150 dropped)
+  runs: [walker2d/standard/irl_proposed, walker2d/standard_seed1/irl_proposed, walker2d/standard_seed2/irl_proposed]
+- cell: Walker2d, proposed, standard (400k), shipped bag, no demos dropped
+  runs: [walker2d/standard_no_drop/irl_proposed, walker2d/standard_no_drop_seed1/irl_proposed]
+- cell: Ant, proposed (ranked on per-state means), standard (400k)
+  runs: [ant/standard_ranking_mean/irl_proposed, ant/standard_seed1/irl_proposed]
+- cell: Ant, proposed, standard (400k), action penalty 0.5 (a prior on the learner)
+  runs: [ant/standard_action_penalty_0.5/irl_proposed, ant/standard_action_penalty_0.5_seed1/irl_proposed]
