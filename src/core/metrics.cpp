@@ -1,6 +1,5 @@
 #include "treward/core/metrics.h"
 
-#include "treward/core/random.h"
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -8,6 +7,8 @@
 #include <random>
 #include <stdexcept>
 #include <string>
+
+#include "treward/core/random.h"
 
 namespace treward::core {
 

@@ -1,7 +1,5 @@
 #include "treward/learn/evaluate.h"
 
-#include "treward/core/strings.h"
-#include "treward/core/random.h"
 #include <chrono>
 #include <cmath>
 #include <iomanip>
@@ -13,6 +11,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "treward/core/strings.h"
+#include "treward/core/random.h"
 #include "treward/core/metrics.h"
 #include "treward/learn/rollout.h"
 #include "treward/rl/policy.h"

@@ -3,7 +3,6 @@
 #include <stdexcept>
 
 #include "treward/core/factored.h"
-#include "treward/core/strings.h"
 
 namespace treward::learn {
 

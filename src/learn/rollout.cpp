@@ -1,9 +1,10 @@
 #include "treward/learn/rollout.h"
 
-#include "treward/core/random.h"
 #include <algorithm>
 #include <random>
 #include <stdexcept>
+
+#include "treward/core/random.h"
 
 namespace treward::learn {
 

@@ -1,6 +1,5 @@
 #include "treward/learn/sac_trainer.h"
 
-#include "treward/core/random.h"
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -9,6 +8,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include "treward/core/random.h"
 #include "treward/core/io.h"
 
 namespace treward::learn {

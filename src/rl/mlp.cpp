@@ -1,11 +1,11 @@
 #include "treward/rl/mlp.h"
 
-#include "treward/core/random.h"
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
+#include "treward/core/random.h"
 #include "treward/rl/gemm.h"
 
 namespace treward::rl {
