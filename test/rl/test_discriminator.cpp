@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "gradient_check.h"
 #include "treward/rl/discriminator.h"
 
 using namespace treward;
@@ -20,23 +21,12 @@ RowMatrixXd gaussian(std::mt19937_64& rng, int n, int d, double mean, double sd)
   return x;
 }
 
-// Central differences of loss(params) against the analytic gradient, on every parameter.
+// The analytic gradient against central differences of loss(params), on every parameter.
 template <class Loss>
-void expectGradientMatches(std::vector<double>& params, const std::vector<double>& grad, Loss loss) {
-  ASSERT_EQ(params.size(), grad.size());
-  const double h = 1e-6;
-  double worst = 0;
-  for (std::size_t i = 0; i < params.size(); ++i) {
-    const double keep = params[i];
-    params[i] = keep + h;
-    const double up = loss();
-    params[i] = keep - h;
-    const double down = loss();
-    params[i] = keep;
-    const double fd = (up - down) / (2 * h);
-    worst = std::max(worst, std::abs(fd - grad[i]) / (1e-6 + std::abs(fd) + std::abs(grad[i])));
-  }
-  EXPECT_LT(worst, 1e-5);
+void expectGradientMatches(std::vector<double>& params, const std::vector<double>& grad, Loss loss, const char* what) {
+  std::vector<double> num(params.size());
+  for (std::size_t i = 0; i < params.size(); ++i) num[i] = test::centralDifference(params, i, loss);
+  test::expectGradClose(grad, num, what);
 }
 
 AirlBatch airlBatch(std::mt19937_64& rng, int n, int d, double mean) {
@@ -57,7 +47,7 @@ TEST(Discriminator, GailLossGradientMatchesFiniteDifferences) {
   const RowMatrixXd e = gaussian(rng, 6, 3, 1.0, 1.0), a = gaussian(rng, 5, 3, -1.0, 1.0);
   std::vector<double> grad;
   d.lossAndGradient(e, a, &grad);
-  expectGradientMatches(d.params(), grad, [&] { return d.lossAndGradient(e, a, nullptr).loss; });
+  expectGradientMatches(d.params(), grad, [&] { return d.lossAndGradient(e, a, nullptr).loss; }, "loss");
 }
 
 TEST(Discriminator, AirlLossGradientMatchesFiniteDifferences) {
@@ -67,7 +57,7 @@ TEST(Discriminator, AirlLossGradientMatchesFiniteDifferences) {
   std::vector<double> grad;
   d.lossAndGradient(e, a, &grad);
   EXPECT_EQ(grad.size(), d.gShape().paramCount() + d.hShape().paramCount());
-  expectGradientMatches(d.params(), grad, [&] { return d.lossAndGradient(e, a, nullptr).loss; });
+  expectGradientMatches(d.params(), grad, [&] { return d.lossAndGradient(e, a, nullptr).loss; }, "loss");
   // f = g(s) + gamma h(s') - h(s), with h(s') dropped at the terminal row; the reward is f - log pi
   const Eigen::VectorXd f = d.f(e), r = d.reward(e);
   EXPECT_NEAR((r - (f - e.log_pi)).norm(), 0.0, 1e-12);

@@ -7,6 +7,7 @@
 #include <random>
 #include <vector>
 
+#include "gradient_check.h"
 #include "treward/rl/random.h"
 #include "treward/rl/sac_core.h"
 
@@ -58,28 +59,7 @@ TestBatch<S> makeBatch(int n, std::uint64_t seed) {
   return b;
 }
 
-// Central difference of f w.r.t. p[i].
-template <class F>
-double fd(std::vector<double>& p, std::size_t i, F&& f, double h = 1e-6) {
-  const double keep = p[i];
-  p[i] = keep + h;
-  const double fp = f();
-  p[i] = keep - h;
-  const double fm = f();
-  p[i] = keep;
-  return (fp - fm) / (2 * h);
-}
-
-void expectGradClose(const std::vector<double>& an, const std::vector<double>& num,
-                     const char* what) {
-  ASSERT_EQ(an.size(), num.size());
-  int nonzero = 0;
-  for (std::size_t i = 0; i < an.size(); ++i) {
-    EXPECT_NEAR(an[i], num[i], 1e-7 + 1e-5 * std::abs(num[i])) << what << " parameter " << i;
-    if (std::abs(num[i]) > 1e-8) ++nonzero;
-  }
-  EXPECT_GT(nonzero, static_cast<int>(an.size()) / 3) << what << ": gradient mostly zero";
-}
+using treward::test::expectGradClose;
 
 }  // namespace
 
@@ -152,7 +132,7 @@ TEST(SquashedGaussian, ReparameterisedGradientWrtActorParams) {
   mlpBackward(shape, p.data(), n, b.obs.data(), kObs, acts, dout.data(), 2 * kAct, scratch,
               grad.data());
   std::vector<double> num(p.size());
-  for (std::size_t i = 0; i < p.size(); ++i) num[i] = fd(p, i, loss);
+  for (std::size_t i = 0; i < p.size(); ++i) num[i] = treward::test::centralDifference(p, i, loss);
   expectGradClose(grad, num, "actor (log-prob + action)");
   // The clamped log_std unit gets exactly zero gradient.
   for (int r = 0; r < 16; ++r)
@@ -174,7 +154,7 @@ TEST(SacGradients, CriticLoss) {
   std::vector<double>& p = core.criticParams();
   std::vector<double> num(p.size());
   for (std::size_t i = 0; i < p.size(); ++i)
-    num[i] = fd(p, i, [&] { return core.criticLoss(b.ref(), b.eps_next.data(), nullptr); });
+    num[i] = treward::test::centralDifference(p, i, [&] { return core.criticLoss(b.ref(), b.eps_next.data(), nullptr); });
   expectGradClose(grad, num, "critic loss");
 }
 
@@ -190,7 +170,7 @@ TEST(SacGradients, ActorLoss) {
   std::vector<double>& p = core.actorParams();
   std::vector<double> num(p.size());
   for (std::size_t i = 0; i < p.size(); ++i)
-    num[i] = fd(p, i, [&] { return core.actorLoss(b.ref(), b.eps_cur.data(), nullptr); });
+    num[i] = treward::test::centralDifference(p, i, [&] { return core.actorLoss(b.ref(), b.eps_cur.data(), nullptr); });
   expectGradClose(grad, num, "actor loss");
 
   // The minimum really switches between the critics on this batch (both paths are tested):
