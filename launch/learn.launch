@@ -1,7 +1,7 @@
 <!-- Learn a transparent reward from an expert bag:
        roslaunch treward learn.launch bag:=demo.bag [task:=half_cheetah] [profile:=quick]
                                       [out:=run/dir] [resume:=true | overwrite:=true]
-                                      [keep_serving:=false] [rviz:=true]
+                                      [keep_serving:=false] [rviz:=true] [mode:=gail | airl]
      demo_replayer reads the bag and calls feature_selector; irl_learner waits for the latched
      feature_selection, runs max-ent IRL over SAC and publishes /reward_model after every
      iteration; reward_server serves /reward from it.
@@ -22,7 +22,9 @@
   <arg name="profile" default="quick" doc="quick (15 min) | paper (appendix table), or a YAML path via profile_file"/>
   <arg name="profile_file" default="$(find treward)/config/profiles/$(arg profile).yaml"/>
   <arg name="config" default="$(find treward)/config/tasks/$(arg task).yaml" doc="task file: state names, selection, the task's IRL and SAC settings"/>
-  <arg name="out" default="$(env HOME)/.ros/treward/runs/$(arg task)_$(arg profile)" doc="run directory"/>
+  <arg name="mode" default="irl" doc="irl (the transparent reward) | gail | airl (adversarial baselines: no RewardModel, no /reward)"/>
+  <arg name="transparent" value="$(eval mode == 'irl')"/>
+  <arg name="out" default="$(eval env('HOME') + '/.ros/treward/runs/' + task + '_' + profile + ('' if mode == 'irl' else '_' + mode))" doc="run directory"/>
   <arg name="topic" default="/$(arg task)/state" doc="expert State topic in the bag"/>
   <arg name="non_expert_topic" default="/$(arg task)/non_expert_state"/>
   <arg name="resume" default="false" doc="continue the run in out after a stop"/>
@@ -34,12 +36,12 @@
   <arg name="state_topic" default="state" doc="State topic reward_server evaluates"/>
 
   <!-- required: if a step's node fails, the launch ends (instead of waiting for ever) -->
-  <node pkg="treward" type="feature_selector" name="feature_selector" output="screen" required="true">
+  <node if="$(arg transparent)" pkg="treward" type="feature_selector" name="feature_selector" output="screen" required="true">
     <param name="config" value="$(arg config)"/>
     <param name="task" value="$(arg task)"/>
     <param name="abort_service" value="irl_learner/abort_run"/>  <!-- tells the learner if it cannot start -->
   </node>
-  <node pkg="treward" type="demo_replayer" name="demo_replayer" output="screen" required="true">
+  <node if="$(arg transparent)" pkg="treward" type="demo_replayer" name="demo_replayer" output="screen" required="true">
     <param name="bag" value="$(arg bag)"/>
     <param name="keep_alive" value="true"/>  <!-- stays up after a successful call; exits 1 on failure -->
     <param name="wait_timeout" value="60"/>  <!-- for the select_features service -->
@@ -60,8 +62,9 @@
     <param name="selection_timeout" value="$(arg selection_timeout)"/>
     <param name="bag" value="$(arg bag)"/>  <!-- expert states for the Wasserstein progress metric -->
     <param name="topic" value="$(arg topic)"/>
+    <param name="mode" value="$(arg mode)"/>
   </node>
-  <node pkg="treward" type="reward_server" name="reward_server" output="screen">
+  <node if="$(arg transparent)" pkg="treward" type="reward_server" name="reward_server" output="screen">
     <param name="state_topic" value="$(arg state_topic)"/>
     <param name="model_topic" value="reward_model"/>
     <param name="save_directory" value="$(arg out)"/>  <!-- ~save_reward_model writes only here -->

@@ -18,7 +18,9 @@ A run directory is a folder holding evaluation.yaml (`treward evaluate --out`); 
 evaluation*.yaml in it is one row (e.g. evaluation_paper.yaml from `--protocol paper`). Read:
 evaluation.yaml (task, bag, protocol, learner return), metrics.csv (env steps of an IRL run),
 reward.yaml (terms), selection.yaml (mode), settings.yaml (the IRL settings, irl.seed among
-them; written by `treward learn` / irl_learner since 2026-12-18) and, for older runs,
+them; written by `treward learn` / irl_learner since 2026-12-18; `adversarial.kind` gail or airl
+is the mode of an adversarial baseline, whose size is discriminator.yaml's parameter count) and,
+for older runs,
 checkpoint/state.yaml or a `seed` file. A value a directory does not record is left empty.
 """
 import csv
@@ -90,6 +92,9 @@ def irl_seed(run):
 
 
 def mode_of(run):
+    kind = load_yaml(os.path.join(run, "settings.yaml")).get("adversarial.kind")
+    if kind and kind != "irl":
+        return kind  # gail | airl: the adversarial baselines
     sel = load_yaml(os.path.join(run, "selection.yaml"))
     if (sel.get("selection") or {}).get("mode"):
         return sel["selection"]["mode"]
@@ -119,7 +124,9 @@ def row(root, run, evaluation="evaluation.yaml"):
         "return_mean": fmt(pooled.get("return_mean"), 1),
         "return_std": fmt(pooled.get("return_std"), 1),
         "x_velocity": fmt(pooled.get("mean_x_velocity"), 2),
-        "terms": len(reward.get("terms") or []) or "",
+        # the reward's size: its terms, or an adversarial network's parameter count
+        "terms": len(reward.get("terms") or []) or
+                 load_yaml(os.path.join(run, "discriminator.yaml")).get("parameters", ""),
         "variant": rel.split(os.sep)[1] if len(rel.split(os.sep)) > 2 else "",
         "run_dir": rel,
     }

@@ -232,6 +232,21 @@ ReturnStats ReturnStats::of(std::vector<double> returns, std::vector<double> x_v
   return s;
 }
 
+TrajectoryReward TrajectoryReward::of(const core::RewardModel& model) {
+  TrajectoryReward r;
+  r.task = model.task();
+  r.description = model.expression(4);
+  r.parameters = model.numTerms();
+  r.dim = model.dim();
+  r.trajectory_return = [model](const StateTrajectory& t) { return model.evaluateBatch(t).sum(); };
+  r.scale = model.normalizer().scale();
+  r.scale_units = std::string("states divided by the reward model's normalizer scale (") +
+                  (model.normalizer().clipped() ? "box: half the clip box's width"
+                                                : "offset/scale normalizer, e.g. the expert std") +
+                  "), not clipped";
+  return r;
+}
+
 EvaluationResult evaluatePolicy(const EvaluationConfig& c, const EvaluationInputs& in,
                                 const std::function<void(const std::string&)>& log) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -239,13 +254,14 @@ EvaluationResult evaluatePolicy(const EvaluationConfig& c, const EvaluationInput
   const auto say = [&](const std::string& s) {
     if (log) log(s);
   };
-  const core::RewardModel& model = in.reward;
+  const TrajectoryReward& model = in.reward;
+  if (!model.trajectory_return) throw std::invalid_argument("evaluation: no learned reward given");
   if (in.expert.empty()) throw std::invalid_argument("evaluation: no expert trajectories given");
   if (in.policy_file.empty()) throw std::invalid_argument("evaluation: no learner policy file given");
   Roller roller(c);
   const int od = roller.env().obsDim(), ad = roller.env().actDim();
-  if (model.dim() != od)
-    throw std::invalid_argument("evaluation: the reward model has state dimension " + std::to_string(model.dim()) +
+  if (model.dim != od)
+    throw std::invalid_argument("evaluation: the reward model has state dimension " + std::to_string(model.dim) +
                                 " but task " + c.task + " has " + std::to_string(od));
   checkTrajectories(in.expert, in.expert_returns, "expert", od);
   checkTrajectories(in.non_expert, in.non_expert_returns, "non-expert", od);
@@ -260,8 +276,8 @@ EvaluationResult evaluatePolicy(const EvaluationConfig& c, const EvaluationInput
   EvaluationResult res;
   res.task = c.task;
   res.config = c;
-  res.reward_expression = model.expression(4);
-  res.reward_parameters = model.numTerms();
+  res.reward_expression = model.description;
+  res.reward_parameters = model.parameters;
 
   // 1. Ground-truth returns over seeds x episodes (learner, and the expert policy if given).
   say("learner returns: " + std::to_string(c.seeds) + " seeds x " + std::to_string(c.episodes) + " episodes");
@@ -304,7 +320,7 @@ EvaluationResult evaluatePolicy(const EvaluationConfig& c, const EvaluationInput
     say("correlation: " + std::to_string(n) + " " + source);
     const auto rolls = roller.run(p, n, corr_base + 100000ULL * static_cast<uint64_t>(group));
     for (const Rollout& r : rolls)
-      res.correlation_samples.push_back({source, r.return_gt, model.evaluateBatch(r.states).sum(), r.length});
+      res.correlation_samples.push_back({source, r.return_gt, model.trajectory_return(r.states), r.length});
     res.correlation_mix.push_back({source, n});
     taken += n;
   };
@@ -313,7 +329,7 @@ EvaluationResult evaluatePolicy(const EvaluationConfig& c, const EvaluationInput
     int used = 0;
     for (std::size_t i = 0; i < ret.size() && used < n; ++i) {
       if (!std::isfinite(ret[i])) continue;
-      res.correlation_samples.push_back({source, ret[i], model.evaluateBatch(t[i]).sum(), static_cast<int>(t[i].rows())});
+      res.correlation_samples.push_back({source, ret[i], model.trajectory_return(t[i]), static_cast<int>(t[i].rows())});
       ++used;
     }
     if (used > 0) res.correlation_mix.push_back({source, used});
@@ -358,7 +374,7 @@ EvaluationResult evaluatePolicy(const EvaluationConfig& c, const EvaluationInput
     core::WassersteinOptions wo;
     wo.n = c.wasserstein_states;
     wo.seed = c.wasserstein_seed;
-    wo.scale = model.normalizer().scale();
+    wo.scale = model.scale;
     say("wasserstein: " + std::to_string(std::min({wo.n, res.expert_states, res.learner_states})) +
         " states from each set");
     wo.p = 1;
@@ -368,10 +384,8 @@ EvaluationResult evaluatePolicy(const EvaluationConfig& c, const EvaluationInput
     res.wasserstein1 = w1.distance;
     res.wasserstein2 = w2.distance;
     res.wasserstein_states_used = w1.n_used;
-    res.wasserstein_units = std::string("states divided by the reward model's normalizer scale (") +
-                            (model.normalizer().clipped() ? "box: half the clip box's width"
-                                                          : "offset/scale normalizer, e.g. the expert std") +
-                            "), not clipped";
+    res.wasserstein_units = model.scale_units;
+    res.wasserstein_label = model.scale_label;
   }
   res.wall_s = core::secondsSince(t0);
   return res;
@@ -478,7 +492,7 @@ std::string EvaluationResult::table() const {
   row("  correlation mix", mix.empty() ? "(none)" : mix);
   row("Wasserstein W1 / W2 (expert-learner)", fmt(wasserstein1, 3) + " / " + fmt(wasserstein2, 3) + "  (" +
                                                   std::to_string(wasserstein_states_used) +
-                                                  " states per set, normalizer units)");
+                                                  " states per set, " + wasserstein_label + ")");
   row("reward parameters", std::to_string(reward_parameters));
   row("wall time", fmt(wall_s) + " s");
   return os.str();

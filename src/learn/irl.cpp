@@ -92,7 +92,19 @@ const core::config::FieldTable<IrlConfig>& irlFields() {
         .integer<int>("sac.threads", [](C& c) -> int& { return c.train.sac.threads; }, 0, 1024, true)
         .number("sac.action_penalty", [](C& c) -> double& { return c.train.action_penalty; }, 0.0, kBig)
         .number("sac.target_entropy", [](C& c) -> double& { return c.train.sac.target_entropy; }, -kBig, kBig)
-        .number("sac.init_alpha", [](C& c) -> double& { return c.train.sac.init_alpha; }, 0.0, kBig);
+        .number("sac.init_alpha", [](C& c) -> double& { return c.train.sac.init_alpha; }, 0.0, kBig)
+        .choice<LearnerKind>("adversarial.kind", [](C& c) -> LearnerKind& { return c.adversarial.kind; },
+                             learnerKindNames())
+        .integers("adversarial.hidden", [](C& c) -> std::vector<int>& { return c.adversarial.hidden; }, 1, 65536)
+        .number("adversarial.lr", [](C& c) -> double& { return c.adversarial.lr; }, 0.0, kBig)
+        .number("adversarial.logit_penalty", [](C& c) -> double& { return c.adversarial.logit_penalty; }, 0.0, kBig)
+        .integer<long>("adversarial.update_every", [](C& c) -> long& { return c.adversarial.update_every; }, 1,
+                       kSteps)
+        .integer<int>("adversarial.updates", [](C& c) -> int& { return c.adversarial.updates; }, 0, 100000000)
+        .integer<int>("adversarial.batch_size", [](C& c) -> int& { return c.adversarial.batch_size; }, 1, 10000000)
+        .integer<long>("adversarial.learner_window", [](C& c) -> long& { return c.adversarial.learner_window; },
+                       1, kSteps)
+        .integer<long>("adversarial.warmup", [](C& c) -> long& { return c.adversarial.warmup; }, 0, kSteps);
     return t;
   }();
   return table;
@@ -125,6 +137,40 @@ std::string iterationSummary(const IterationRecord& r, int iterations) {
                 r.iteration, iterations, r.grad_norm, r.return_gt_mean, r.return_gt_std, r.x_velocity_mean,
                 r.wasserstein, r.env_steps_total, r.env_steps_iteration, r.wall_s_iteration, r.eta_s);
   return buf;
+}
+
+std::string metricsCsv(const std::vector<IterationRecord>& history) {
+  std::ostringstream os;
+  os << "iteration,learning_rate,grad_norm,return_gt_mean,return_gt_std,x_velocity_mean,"
+        "env_steps_iteration,env_steps_total,wall_s_iteration,wall_s_total,wasserstein\n";
+  os.precision(10);
+  for (const auto& h : history)
+    os << h.iteration << "," << h.learning_rate << "," << h.grad_norm << "," << h.return_gt_mean << ","
+       << h.return_gt_std << "," << h.x_velocity_mean << "," << h.env_steps_iteration << ","
+       << h.env_steps_total << "," << h.wall_s_iteration << "," << h.wall_s_total << ","
+       << (std::isfinite(h.wasserstein) ? std::to_string(h.wasserstein) : std::string("nan")) << "\n";
+  return os.str();
+}
+
+void summariseRollouts(const std::vector<Rollout>& rolls, const RowMatrixXd& expert_states, int wasserstein_states,
+                       const Eigen::VectorXd& scale, uint64_t seed, IterationRecord& rec) {
+  const double n = static_cast<double>(rolls.size());
+  rec.return_gt_mean = rec.return_gt_std = rec.x_velocity_mean = 0;
+  for (const auto& r : rolls) {
+    rec.return_gt_mean += r.return_gt / n;
+    rec.x_velocity_mean += r.mean_x_velocity / n;
+  }
+  for (const auto& r : rolls) rec.return_gt_std += (r.return_gt - rec.return_gt_mean) * (r.return_gt - rec.return_gt_mean) / n;
+  rec.return_gt_std = std::sqrt(rec.return_gt_std);
+  if (wasserstein_states > 0 && expert_states.rows() > 0 && !rolls.empty()) {
+    std::vector<StateTrajectory> visited;
+    for (const auto& r : rolls) visited.push_back(r.states);
+    core::WassersteinOptions wo;
+    wo.n = wasserstein_states;
+    wo.seed = seed;
+    wo.scale = scale;
+    rec.wasserstein = core::wassersteinSubsampled(expert_states, stackTrajectories(visited), wo).distance;
+  }
 }
 
 double irlLearningRate(const IrlConfig& cfg, int iteration) {
@@ -189,7 +235,8 @@ TrainConfig irlTrainDefaults() {
 namespace {
 
 // One layer's `irl:` and `sac:` sections (where: "irl", "tasks.ant" + ".irl", "task file" ...).
-void readLayer(const YAML::Node& irl, const YAML::Node& sac, const std::string& where, IrlConfig& c) {
+void readLayer(const YAML::Node& irl, const YAML::Node& sac, const YAML::Node& adversarial, const std::string& where,
+               IrlConfig& c) {
   YAML::Node rest = irl;
   if (irl && irl.IsMap() && (irl["expectation"] || irl["expectation_gamma"])) {
     // Older profiles name the expectation; the IRL now takes the selection's, and an explicit
@@ -203,6 +250,7 @@ void readLayer(const YAML::Node& irl, const YAML::Node& sac, const std::string& 
   }
   irlFields().read(rest, "irl", where + "irl", c);
   irlFields().read(sac, "sac", where + "sac", c);
+  irlFields().read(adversarial, "adversarial", where + "adversarial", c);
 }
 
 }  // namespace
@@ -211,18 +259,18 @@ IrlConfig IrlConfig::fromYaml(const YAML::Node& profile, const std::string& task
   IrlConfig c;
   c.train.task = task;
   if (!profile || !profile.IsMap()) throw std::invalid_argument("profile: expected a mapping");
-  core::config::checkKeys(profile, "profile", {"description", "base", "irl", "sac", "tasks"});
-  readLayer(profile["irl"], profile["sac"], "", c);
+  core::config::checkKeys(profile, "profile", {"description", "base", "irl", "sac", "adversarial", "tasks"});
+  readLayer(profile["irl"], profile["sac"], profile["adversarial"], "", c);
   if (task_file && !task_file.IsNull()) {
     core::config::requireMap(task_file, "task file");
-    readLayer(task_file["irl"], task_file["sac"], "task file: ", c);
+    readLayer(task_file["irl"], task_file["sac"], task_file["adversarial"], "task file: ", c);
   }
   if (const YAML::Node tasks = profile["tasks"]) {
     core::config::requireMap(tasks, "tasks");
     if (const YAML::Node t = tasks[task]) {
       const std::string where = "tasks." + task + ".";
-      core::config::checkKeys(t, "tasks." + task, {"irl", "sac"});
-      readLayer(t["irl"], t["sac"], where, c);
+      core::config::checkKeys(t, "tasks." + task, {"irl", "sac", "adversarial"});
+      readLayer(t["irl"], t["sac"], t["adversarial"], where, c);
     }
   }
   if (c.iterations < 1) throw std::invalid_argument("irl.iterations must be >= 1");
@@ -421,25 +469,12 @@ IterationRecord IrlLearner::runIteration(const std::function<void(const std::str
       st.conservativeResize(cfg_.train.max_episode_steps, Eigen::NoChange);
       for (Eigen::Index t = n0; t < st.rows(); ++t) st.row(t) = st.row(n0 - 1);
     }
-    rec.return_gt_mean += r.return_gt / rolls.size();
-    rec.x_velocity_mean += r.mean_x_velocity / rolls.size();
   }
-  for (const auto& r : rolls)
-    rec.return_gt_std += (r.return_gt - rec.return_gt_mean) * (r.return_gt - rec.return_gt_mean) / rolls.size();
-  rec.return_gt_std = std::sqrt(rec.return_gt_std);
+  summariseRollouts(rolls, in_.expert_states, cfg_.wasserstein_states, model_.normalizer().scale(),
+                    cfg_.seed + static_cast<uint64_t>(it), rec);
   const Eigen::VectorXd mu_a = core::meanFeatureExpectation(model_.features(), model_.normalizer(), states,
                                                             cfg_.expectation, 2);
   rec.mu_a = mu_a;
-  if (cfg_.wasserstein_states > 0 && in_.expert_states.rows() > 0) {
-    std::vector<StateTrajectory> visited;  // without the absorbing padding
-    for (const auto& r : rolls) visited.push_back(r.states);
-    const RowMatrixXd learner = stackTrajectories(visited);
-    core::WassersteinOptions wo;
-    wo.n = cfg_.wasserstein_states;
-    wo.seed = cfg_.seed + static_cast<uint64_t>(it);
-    wo.scale = model_.normalizer().scale();
-    rec.wasserstein = core::wassersteinSubsampled(in_.expert_states, learner, wo).distance;
-  }
   const Eigen::VectorXd g = irlGradient(in_.mu_e, mu_a, cfg_, in_.expert_mean_length);
   rec.grad_norm = g.norm();
   const Eigen::VectorXd theta = irlScaledUpdate(model_.weights(), g, in_.feature_scale, cfg_, it, adam_);
@@ -467,16 +502,7 @@ void IrlLearner::writeOutputs(const IterationRecord& rec) {
   core::saveRewardModelYaml(model_, run_dir_ + "/reward_iter_" + iterName(rec.iteration) + ".yaml");
   core::saveRewardModelYaml(model_, run_dir_ + "/reward.yaml");
   trainer_->sac().savePolicy(run_dir_ + "/policy.bin");
-  std::ostringstream os;
-  os << "iteration,learning_rate,grad_norm,return_gt_mean,return_gt_std,x_velocity_mean,"
-        "env_steps_iteration,env_steps_total,wall_s_iteration,wall_s_total,wasserstein\n";
-  os.precision(10);
-  for (const auto& h : history_)
-    os << h.iteration << "," << h.learning_rate << "," << h.grad_norm << "," << h.return_gt_mean << ","
-       << h.return_gt_std << "," << h.x_velocity_mean << "," << h.env_steps_iteration << ","
-       << h.env_steps_total << "," << h.wall_s_iteration << "," << h.wall_s_total << ","
-       << (std::isfinite(h.wasserstein) ? std::to_string(h.wasserstein) : std::string("nan")) << "\n";
-  core::writeFileAtomic(run_dir_ + "/metrics.csv", os.str());
+  core::writeFileAtomic(run_dir_ + "/metrics.csv", metricsCsv(history_));
   // Per-term view of the feature matching (what the gradient is made of). Iterations resumed
   // from a checkpoint have no stored mu_a and are left out.
   std::ostringstream fe;

@@ -2,9 +2,12 @@
 
 #include <cmath>
 #include <random>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
+#include "binary_io.h"
+#include "treward/core/io.h"
 #include "treward/core/random.h"
 
 namespace treward::rl {
@@ -200,5 +203,73 @@ ClassifierLoss AirlDiscriminator::update(const AirlBatch& expert, const AirlBatc
 }
 
 Eigen::VectorXd AirlDiscriminator::reward(const AirlBatch& b) const { return logits(b); }
+
+// ---- file --------------------------------------------------------------------------------------
+
+namespace {
+constexpr char kDiscMagic[9] = "TRWDSC01";
+constexpr std::uint32_t kDiscVersion = 1;
+
+std::size_t expectedParams(const DiscriminatorFile& f) {
+  if (f.kind == "gail") return scalarNet(2 * f.state_dim, f.hidden, "GAIL discriminator").paramCount();
+  return 2 * scalarNet(f.state_dim, f.hidden, "AIRL discriminator").paramCount();
+}
+}  // namespace
+
+void DiscriminatorFile::save(const std::string& path) const {
+  if (kind != "gail" && kind != "airl") throw std::invalid_argument("discriminator file: kind must be gail or airl");
+  if (input_mean.size() != state_dim || input_scale.size() != state_dim)
+    throw std::invalid_argument("discriminator file: input_mean / input_scale must have state_dim values");
+  if (params.size() != expectedParams(*this))
+    throw std::invalid_argument("discriminator file: " + std::to_string(params.size()) +
+                                " parameters, the architecture has " + std::to_string(expectedParams(*this)));
+  std::ostringstream os;
+  bin::putHeader(os, kDiscMagic, kDiscVersion);
+  bin::putString(os, kind);
+  bin::put<std::int32_t>(os, state_dim);
+  bin::put<std::int32_t>(os, static_cast<std::int32_t>(hidden.size()));
+  for (int h : hidden) bin::put<std::int32_t>(os, h);
+  bin::put<double>(os, gamma);
+  bin::putArray(os, input_mean.data(), static_cast<std::size_t>(state_dim));
+  bin::putArray(os, input_scale.data(), static_cast<std::size_t>(state_dim));
+  bin::putVector(os, params);
+  bin::put<std::int64_t>(os, adam_steps);
+  bin::putVector(os, adam_m);
+  bin::putVector(os, adam_v);
+  bin::writeChecked(path, os.str());
+}
+
+DiscriminatorFile DiscriminatorFile::load(const std::string& path) {
+  const std::string data = core::readFile(path);
+  const std::string what = "discriminator file " + path;
+  std::istringstream is(data);
+  bin::checkFraming(data, is, what, kDiscMagic, kDiscVersion);
+  bin::Reader rd(is, what);
+  DiscriminatorFile f;
+  f.kind = rd.getString("kind", 16);
+  if (f.kind != "gail" && f.kind != "airl") rd.fail("unknown kind '" + f.kind + "' (gail or airl)");
+  f.state_dim = rd.get<std::int32_t>("state_dim");
+  if (f.state_dim < 1 || f.state_dim > (1 << 20)) rd.fail("implausible state_dim " + std::to_string(f.state_dim));
+  const auto nh = rd.get<std::int32_t>("number of hidden layers");
+  if (nh < 1 || nh > 64) rd.fail("implausible number of hidden layers " + std::to_string(nh));
+  for (int i = 0; i < nh; ++i) {
+    const int h = rd.get<std::int32_t>("hidden size");
+    if (h < 1 || h > (1 << 20)) rd.fail("implausible hidden size " + std::to_string(h));
+    f.hidden.push_back(h);
+  }
+  f.gamma = rd.get<double>("gamma");
+  f.input_mean.resize(f.state_dim);
+  f.input_scale.resize(f.state_dim);
+  rd.getArray(f.input_mean.data(), static_cast<std::size_t>(f.state_dim), "input_mean");
+  rd.getArray(f.input_scale.data(), static_cast<std::size_t>(f.state_dim), "input_scale");
+  rd.getVector(f.params, expectedParams(f), "parameters");
+  f.adam_steps = rd.get<std::int64_t>("adam_steps");
+  const auto nm = rd.get<std::uint64_t>("adam_m size");
+  if (nm != 0 && nm != f.params.size()) rd.fail("adam_m has " + std::to_string(nm) + " values");
+  f.adam_m.resize(nm);
+  rd.getArray(f.adam_m.data(), nm, "adam_m");
+  rd.getVector(f.adam_v, nm, "adam_v");
+  return f;
+}
 
 }  // namespace treward::rl

@@ -1,5 +1,6 @@
 #include "treward/rl/policy.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -122,6 +123,79 @@ void Policy::sample(const double* obs, double* action, std::mt19937_64& rng) con
   fillNormal(rng, eps.data(), static_cast<std::size_t>(A));
   actFloat(1, o.data(), eps.data(), a.data());
   for (int j = 0; j < A; ++j) action[j] = static_cast<double>(a[j]);
+}
+
+namespace {
+
+// Actor outputs (n x 2A: mean | log_std) of the float parameters, in double.
+RowMatrixXd actorOutputs(const MlpShape& shape, const std::vector<float>& params, const Eigen::Ref<const RowMatrixXd>& obs) {
+  const std::vector<double> p(params.begin(), params.end());
+  const RowMatrixXd o = obs;
+  MlpActivations<double> acts;
+  mlpForward(shape, p.data(), static_cast<int>(o.rows()), o.data(), static_cast<int>(o.cols()), acts);
+  return Eigen::Map<const RowMatrixXd>(acts.act.back().data(), o.rows(), shape.outputDim());
+}
+
+// log N(u; mean, sigma) - sum log(1 - tanh(u)^2), per element summed over a row (SacCore's form).
+double squashedLogProb(const double* mean, const double* log_std, const double* u, int A) {
+  constexpr double kHalfLog2Pi = 0.91893853320467274178;
+  double lp = 0;
+  for (int j = 0; j < A; ++j) {
+    const double e = (u[j] - mean[j]) / std::exp(log_std[j]);
+    const double x = -2.0 * u[j];
+    const double softplus = std::max(x, 0.0) + std::log1p(std::exp(-std::abs(x)));
+    lp += -0.5 * e * e - log_std[j] - kHalfLog2Pi - 2.0 * (std::log(2.0) - u[j] - softplus);
+  }
+  return lp;
+}
+
+}  // namespace
+
+Eigen::VectorXd Policy::logProb(const Eigen::Ref<const RowMatrixXd>& obs, const Eigen::Ref<const RowMatrixXd>& actions) const {
+  if (shape_.layers() == 0) throw std::runtime_error("Policy: empty policy (nothing loaded)");
+  const int A = actDim();
+  if (obs.cols() != obsDim() || actions.cols() != A || actions.rows() != obs.rows())
+    throw std::invalid_argument("Policy::logProb: " + std::to_string(obs.rows()) + " x " + std::to_string(obs.cols()) +
+                                " observations and " + std::to_string(actions.rows()) + " x " +
+                                std::to_string(actions.cols()) + " actions, the policy expects n x " +
+                                std::to_string(obsDim()) + " and n x " + std::to_string(A));
+  Eigen::VectorXd lp(obs.rows());
+  if (obs.rows() == 0) return lp;
+  const RowMatrixXd out = actorOutputs(shape_, params_, obs);
+  std::vector<double> log_std(A), u(A);
+  for (Eigen::Index i = 0; i < obs.rows(); ++i) {
+    for (int j = 0; j < A; ++j) {
+      const double lo = low_[j], hi = high_[j];
+      double a = (2.0 * actions(i, j) - (hi + lo)) / (hi - lo);
+      a = std::min(std::max(a, -1.0 + 1e-6), 1.0 - 1e-6);
+      u[j] = std::atanh(a);
+      log_std[j] = std::min(std::max(out(i, A + j), log_std_min_), log_std_max_);
+    }
+    lp[i] = squashedLogProb(out.row(i).data(), log_std.data(), u.data(), A);
+  }
+  return lp;
+}
+
+Eigen::VectorXd Policy::sampledLogProb(const Eigen::Ref<const RowMatrixXd>& obs, std::mt19937_64& rng) const {
+  if (shape_.layers() == 0) throw std::runtime_error("Policy: empty policy (nothing loaded)");
+  const int A = actDim();
+  if (obs.cols() != obsDim())
+    throw std::invalid_argument("Policy::sampledLogProb: observations have " + std::to_string(obs.cols()) +
+                                " columns, the policy expects " + std::to_string(obsDim()));
+  Eigen::VectorXd lp(obs.rows());
+  if (obs.rows() == 0) return lp;
+  const RowMatrixXd out = actorOutputs(shape_, params_, obs);
+  std::vector<double> log_std(A), u(A);
+  std::vector<float> eps(A);
+  for (Eigen::Index i = 0; i < obs.rows(); ++i) {
+    fillNormal(rng, eps.data(), static_cast<std::size_t>(A));
+    for (int j = 0; j < A; ++j) {
+      log_std[j] = std::min(std::max(out(i, A + j), log_std_min_), log_std_max_);
+      u[j] = out(i, j) + std::exp(log_std[j]) * eps[j];
+    }
+    lp[i] = squashedLogProb(out.row(i).data(), log_std.data(), u.data(), A);
+  }
+  return lp;
 }
 
 }  // namespace treward::rl

@@ -126,6 +126,7 @@ void ReplayBuffer::gather(const std::vector<std::size_t>& slots, Batch& out) con
     out.reward(r, 0) = rewardAt(i);
     out.done(r, 0) = done_[i] ? 1.0f : 0.0f;
   }
+  if (reward_fn_) reward_fn_(out);
 }
 
 void ReplayBuffer::sample(int batch, std::mt19937_64& rng, Batch& out) const {
@@ -146,6 +147,7 @@ void ReplayBuffer::sample(int batch, std::mt19937_64& rng, Batch& out) const {
     out.reward(r, 0) = relabel_ ? rewardAt(i) : reward_[i];
     out.done(r, 0) = done_[i] ? 1.0f : 0.0f;
   }
+  if (reward_fn_) reward_fn_(out);
 }
 
 void ReplayBuffer::save(std::ostream& os) const {
@@ -212,6 +214,7 @@ void ReplayBuffer::load(std::istream& is) {
   b.relabel_ = relabel;
   b.bias_ = relabel ? bias : 0.0;
   b.theta_ = theta;
+  b.reward_fn_ = std::move(reward_fn_);  // the owner's, not part of the dump
   *this = std::move(b);
 }
 

@@ -9,6 +9,7 @@
 #include <treward/RewardModel.h>
 
 #include "treward/ros/conversions.h"
+#include "treward/learn/adversarial.h"
 #include "treward/learn/learning_job.h"
 #include "treward/learn/run_dir.h"
 #include "treward/ros/params.h"
@@ -44,6 +45,9 @@ IrlLearnerNode::Params IrlLearnerNode::loadParams(ros::NodeHandle& pnh) {
   p.selection_file = r.getPath("selection_file");
   p.bag = r.getPath("bag");
   p.topic = r.getString("topic", "");
+  p.mode = r.getChoice("mode", "irl", {"irl", "gail", "airl"});
+  if (p.mode != "irl" && p.bag.empty())
+    r.fail("bag", "is required with ~mode " + p.mode + " (the expert's transitions for the discriminator)");
   p.resume = r.getBool("resume", false);
   p.overwrite = r.getBool("overwrite", false);
   if (p.resume && p.overwrite) r.fail("overwrite", "and ~resume are both true: choose one");
@@ -57,6 +61,7 @@ IrlLearnerNode::IrlLearnerNode(ros::NodeHandle& nh, ros::NodeHandle& pnh)
     : params_(loadParams(pnh)), run_id_(makeRunId()) {
   try {
     cfg_ = learn::IrlConfig::fromFile(params_.profile, params_.task, params_.config);
+    if (params_.mode != "irl") cfg_.adversarial.kind = learn::learnerKindNames().parse(params_.mode);
   } catch (const std::invalid_argument& e) {
     throw std::runtime_error(e.what());
   }
@@ -64,9 +69,10 @@ IrlLearnerNode::IrlLearnerNode(ros::NodeHandle& nh, ros::NodeHandle& pnh)
   if (params_.resume) {
     // The settings now; the selection when it arrives (start()). Until then nothing is written.
     const int done = learn::checkResume(params_.out, cfg_, nullptr);
-    ROS_INFO("irl_learner: resume: %s holds %d of %d iterations; the run continues once its "
-             "selection arrives and matches the checkpoint",
-             params_.out.c_str(), done, cfg_.iterations);
+    if (cfg_.adversarial.kind == learn::LearnerKind::Irl)
+      ROS_INFO("irl_learner: resume: %s holds %d of %d iterations; the run continues once its "
+               "selection arrives and matches the checkpoint",
+               params_.out.c_str(), done, cfg_.iterations);
   } else {
     learn::prepareRunDir(params_.out, params_.overwrite ? learn::RunDirPolicy::Overwrite : learn::RunDirPolicy::Fresh,
                          "resume:=true", "overwrite:=true");
@@ -76,7 +82,20 @@ IrlLearnerNode::IrlLearnerNode(ros::NodeHandle& nh, ros::NodeHandle& pnh)
   model_pub_ = nh.advertise<treward::RewardModel>("reward_model", 1, /*latch=*/true);
   progress_pub_ = nh.advertise<treward::IrlProgress>("irl_progress", 10, /*latch=*/true);
   abort_srv_ = pnh.advertiseService("abort_run", &IrlLearnerNode::onAbort, this);
-  if (!params_.selection_file.empty()) {
+  if (cfg_.adversarial.kind != learn::LearnerKind::Irl) {
+    // no selection: the baseline learns from the bag's expert transitions at once
+    if (!accepted_) {  // resume: the settings were checked above
+      completed_ = learn::checkResume(params_.out, cfg_, nullptr);
+      learn::prepareRunDir(params_.out, learn::RunDirPolicy::Resume, "resume:=true", "overwrite:=true");
+      accepted_ = true;
+      writeStatus("running", "resuming", completed_);
+    }
+    ROS_INFO("irl_learner: mode %s: a discriminator network, not a RewardModel (nothing is published on %s; "
+             "/reward is not served for this run)",
+             params_.mode.c_str(), model_pub_.getTopic().c_str());
+    started_ = true;
+    worker_ = std::thread([this] { runAdversarial(); });
+  } else if (!params_.selection_file.empty()) {
     try {
       start(core::loadSelectionYaml(params_.selection_file));
     } catch (const std::exception& e) {
@@ -259,22 +278,7 @@ void IrlLearnerNode::run(core::SelectionRecord sel) {
     };
     cb.iteration = [this](const learn::IterationRecord& r, const core::RewardModel& m) {
       model_pub_.publish(modelMsg(m));
-      treward::IrlProgress p;
-      p.header.stamp = ros::Time::now();
-      p.iteration = r.iteration;
-      p.iterations = cfg_.iterations;
-      p.grad_norm = r.grad_norm;
-      p.return_gt_mean = r.return_gt_mean;
-      p.return_gt_std = r.return_gt_std;
-      p.x_velocity_mean = r.x_velocity_mean;
-      p.wasserstein = r.wasserstein;
-      p.env_steps = static_cast<uint64_t>(r.env_steps_total);
-      p.wall_time_s = r.wall_s_total;
-      p.eta_s = r.eta_s;
-      p.expression = m.expression(3);
-      progress_pub_.publish(p);
-      completed_ = r.iteration;
-      writeStatus("running", "learning", r.iteration);
+      publishProgress(r, m.expression(3));
       std::istringstream lines(learn::iterationReport(r, m, cfg_.iterations));
       for (std::string line; std::getline(lines, line);) ROS_INFO("irl_learner: %s", line.c_str());
     };
@@ -299,6 +303,65 @@ void IrlLearnerNode::run(core::SelectionRecord sel) {
              "complete: resume:=true continues from it");
   } catch (const std::exception& e) {
     fail(std::string("IRL failed: ") + e.what());
+  }
+}
+
+void IrlLearnerNode::publishProgress(const learn::IterationRecord& r, const std::string& expression) {
+  treward::IrlProgress p;
+  p.header.stamp = ros::Time::now();
+  p.iteration = r.iteration;
+  p.iterations = cfg_.iterations;
+  p.grad_norm = r.grad_norm;
+  p.return_gt_mean = r.return_gt_mean;
+  p.return_gt_std = r.return_gt_std;
+  p.x_velocity_mean = r.x_velocity_mean;
+  p.wasserstein = r.wasserstein;
+  p.env_steps = static_cast<uint64_t>(r.env_steps_total);
+  p.wall_time_s = r.wall_s_total;
+  p.eta_s = r.eta_s;
+  p.expression = expression;
+  progress_pub_.publish(p);
+  completed_ = r.iteration;
+  writeStatus("running", "learning", r.iteration);
+}
+
+void IrlLearnerNode::runAdversarial() {
+  try {
+    pipeline::DemoSource src;
+    src.bag = params_.bag;
+    src.task = params_.task;
+    src.topic = params_.topic;
+    src.non_expert_topic = "none";
+    const pipeline::Demos demos = pipeline::loadDemos(src);
+    ROS_INFO("irl_learner: %s: %zu expert trajectories from %s (mode %s)", src.bag.c_str(),
+             demos.expert.trajectories.size(), demos.expert.topic.c_str(), params_.mode.c_str());
+    writeStatus("running", "learning", completed_);
+    learn::LearningCallbacks cb;
+    cb.stop_flag = &stop_;
+    cb.should_stop = [this] { return stop_ || !ros::ok(); };
+    cb.log = [](const std::string& line) { ROS_INFO("irl_learner: %s", line.c_str()); };
+    const learn::LearningOutcome res = learn::runAdversarialLearning(
+        cfg_, demos.expert.trajectories, params_.out, params_.resume, cb,
+        [this](const learn::IterationRecord& r, const learn::DiscriminatorRecord& d) {
+          // grad_norm carries the discriminator's loss; the expression names the network
+          publishProgress(r, params_.mode + " discriminator (" + params_.out + "/discriminator.yaml)");
+          ROS_INFO("irl_learner: %s", learn::adversarialSummary(r, d, cfg_.iterations).c_str());
+        });
+    if (res.finished) {
+      finished_ = true;
+      const std::string result = params_.out + "/policy.bin";
+      writeStatus("done", result, res.completed);
+      ROS_INFO("irl_learner: done: %s and %s/discriminator.bin (mode %s; no RewardModel: /reward is not served)",
+               result.c_str(), params_.out.c_str(), params_.mode.c_str());
+      if (!params_.keep_alive) ros::requestShutdown();
+    } else {
+      endEarly("stopped after iteration " + std::to_string(res.completed) + "; resume:=true continues it");
+    }
+  } catch (const learn::TrainingStopped&) {
+    endEarly("stopped during an iteration; its partial work is dropped, the last checkpoint is "
+             "complete: resume:=true continues from it");
+  } catch (const std::exception& e) {
+    fail(std::string(params_.mode) + " failed: " + e.what());
   }
 }
 

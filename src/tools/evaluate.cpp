@@ -10,6 +10,8 @@
 #include "cli.h"
 #include "treward/core/io.h"
 #include "treward/core/package_paths.h"
+#include "treward/core/config_io.h"
+#include "treward/learn/adversarial.h"
 #include "treward/learn/evaluate.h"
 #include "treward/sim/task.h"
 #include "treward/ros/bag_reader.h"
@@ -78,9 +80,17 @@ std::vector<double> matchReturns(const std::string& bag, const std::string& topi
   return out;
 }
 
+// The task an adversarial run recorded in its settings.yaml ("" when absent).
+std::string runTask(const std::string& settings) {
+  if (!core::fileExists(settings)) return "";
+  const YAML::Node n = core::config::loadFile(settings);
+  return n["task"] ? core::config::readString(n["task"], settings + ": task") : "";
+}
+
 int run(int argc, char** argv) {
   const std::map<std::string, std::string> spec = {
-      {"run", "IRL run directory (reads DIR/reward.yaml and DIR/policy.bin)"},
+      {"run", "run directory (reads DIR/reward.yaml, or an adversarial run's DIR/discriminator.bin, and "
+              "DIR/policy.bin)"},
       {"reward", "reward model YAML (instead of --run)"},
       {"policy", "learner policy file (instead of --run)"},
       {"bag", "demo bag: expert (and non-expert) trajectories and their EpisodeReturn topics"},
@@ -114,7 +124,10 @@ int run(int argc, char** argv) {
   if (a.has("run")) {
     if (a.has("reward") || a.has("policy")) throw std::invalid_argument("give either --run or --reward/--policy, not both");
     const std::string dir = a.required("run");
-    reward_file = requireFile(dir + "/reward.yaml", "reward model (--run " + dir + ")");
+    // an adversarial baseline's run has a network instead of a reward model
+    reward_file = !core::fileExists(dir + "/reward.yaml") && core::fileExists(dir + "/discriminator.bin")
+                      ? dir + "/discriminator.bin"
+                      : requireFile(dir + "/reward.yaml", "reward model (--run " + dir + ")");
     policy_file = requireFile(dir + "/policy.bin", "learner policy (--run " + dir + ")");
   } else {
     if (!a.has("reward") || !a.has("policy"))
@@ -126,10 +139,18 @@ int run(int argc, char** argv) {
   const std::string bag = requireFile(a.required("bag"), "bag (--bag)");
 
   learn::EvaluationInputs in;
-  in.reward = core::loadRewardModelYaml(reward_file);
+  const bool network = reward_file.size() > 4 && reward_file.compare(reward_file.size() - 4, 4, ".bin") == 0;
+  if (network) {
+    const std::string dir = reward_file.substr(0, reward_file.rfind('/'));
+    in.reward = learn::trajectoryReward(
+        std::make_shared<const learn::AdversarialReward>(learn::AdversarialReward::load(reward_file)),
+        runTask(dir + "/settings.yaml"));
+  } else {
+    in.reward = learn::TrajectoryReward::of(core::loadRewardModelYaml(reward_file));
+  }
   in.policy_file = policy_file;
   learn::EvaluationConfig cfg;
-  cfg.task = a.str("task", in.reward.task().empty() ? std::string(sim::kDefaultTask) : in.reward.task());
+  cfg.task = a.str("task", in.reward.task.empty() ? std::string(sim::kDefaultTask) : in.reward.task);
   cfg.setProtocol(a.str("protocol", "gymnasium"));  // the options below refine it
   cfg.episodes = static_cast<int>(a.integer("episodes", cfg.episodes, 1, 1000000));
   cfg.seeds = static_cast<int>(a.integer("seeds", cfg.seeds, 1, 10000));
@@ -169,8 +190,8 @@ int run(int argc, char** argv) {
   std::printf("[evaluate] %s: %zu expert trajectories from %s (returns: %s), %zu non-expert%s\n", bag.c_str(),
               in.expert.size(), demos.expert.topic.c_str(), note_e.c_str(), in.non_expert.size(),
               in.non_expert.empty() ? "" : (" from " + demos.non_expert.topic + " (returns: " + note_n + ")").c_str());
-  std::printf("[evaluate] reward %s (%d terms), learner %s, expert policy %s, non-expert policy %s\n",
-              reward_file.c_str(), in.reward.numTerms(), policy_file.c_str(),
+  std::printf("[evaluate] reward %s (%d %s), learner %s, expert policy %s, non-expert policy %s\n",
+              reward_file.c_str(), in.reward.parameters, network ? "network parameters" : "terms", policy_file.c_str(),
               in.expert_policy_file.empty() ? "none" : in.expert_policy_file.c_str(),
               in.non_expert_policy_file.empty() ? "none" : in.non_expert_policy_file.c_str());
   std::fflush(stdout);

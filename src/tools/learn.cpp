@@ -5,6 +5,7 @@
 
 #include "cli.h"
 #include "treward/core/io.h"
+#include "treward/learn/adversarial.h"
 #include "treward/learn/irl.h"
 #include "treward/learn/learning_job.h"
 #include "treward/learn/run_dir.h"
@@ -15,6 +16,38 @@ namespace treward::cli {
 namespace {
 
 using core::fileExists;
+
+// --mode gail | airl: the adversarial baselines on the bag's expert trajectories.
+int runAdversarial(const Args& a, const std::string& task, const learn::IrlConfig& cfg, const std::string& out,
+                   bool resume) {
+  const std::string kind = learn::learnerKindNames().name(cfg.adversarial.kind);
+  if (a.has("selection")) throw std::invalid_argument("--selection does not apply to --mode " + kind + " (no selection)");
+  pipeline::DemoSource src;
+  src.bag = a.str("bag", "");
+  src.task = task;
+  src.topic = a.str("topic", "");
+  src.non_expert_topic = "none";
+  if (src.bag.empty()) throw std::invalid_argument("--mode " + kind + " needs --bag (the expert's transitions)");
+  const pipeline::Demos demos = pipeline::loadDemos(src);
+  std::printf("[learn] %s: %zu expert trajectories from %s (mode %s)\n", src.bag.c_str(),
+              demos.expert.trajectories.size(), demos.expert.topic.c_str(), kind.c_str());
+  learn::LearningCallbacks cb;
+  cb.log = [](const std::string& line) {
+    std::printf("[learn] %s\n", line.c_str());
+    std::fflush(stdout);
+  };
+  const int iterations = cfg.iterations;
+  const auto res = learn::runAdversarialLearning(
+      cfg, demos.expert.trajectories, out, resume, cb,
+      [iterations](const learn::IterationRecord& r, const learn::DiscriminatorRecord& d) {
+        std::printf("[learn] %s\n", learn::adversarialSummary(r, d, iterations).c_str());
+        std::fflush(stdout);
+      });
+  if (res.resumed_from > 0) std::printf("[learn] resumed after %d iterations\n", res.resumed_from);
+  std::printf("[learn] done: %s/policy.bin, %s/discriminator.bin (%d iterations)\n", out.c_str(), out.c_str(),
+              res.completed);
+  return 0;
+}
 
 int run(int argc, char** argv) {
   const std::map<std::string, std::string> spec = {
@@ -27,7 +60,8 @@ int run(int argc, char** argv) {
       {"non-expert-topic", "non-expert topic (default /<task>/non_expert_state if present; none = off)"},
       {"selection", "use this selection YAML instead of selecting from the bag"},
       {"iterations", "override irl.iterations"},
-      {"mode", "selection mode: proposed | linear | random | manual (default: the config's)"}};
+      {"mode", "proposed | linear | random | manual (selection modes; default: the config's), or gail | airl "
+               "(the adversarial baselines: no selection, a discriminator network instead of a RewardModel)"}};
   for (int i = 0; i < argc; ++i)
     if (std::string(argv[i]) == "--help") {
       std::printf("usage: treward learn --bag B.bag --task T --profile quick --out DIR [--resume | --overwrite]\n");
@@ -48,6 +82,9 @@ int run(int argc, char** argv) {
                        : a.flag("overwrite") ? learn::RunDirPolicy::Overwrite
                                              : learn::RunDirPolicy::Fresh,
                        "--resume", "--overwrite");
+  const std::string mode = a.str("mode", "");
+  if (mode == "gail" || mode == "airl") cfg.adversarial.kind = learn::learnerKindNames().parse(mode);
+  if (cfg.adversarial.kind != learn::LearnerKind::Irl) return runAdversarial(a, task, cfg, out, resume);
   if (resume) learn::checkResume(out, cfg, nullptr);  // the settings now, the selection below
 
   core::SelectionRecord sel;

@@ -54,7 +54,7 @@ learn::EvaluationConfig tinyConfig() {
 
 learn::EvaluationInputs tinyInputs(const std::string& policy) {
   learn::EvaluationInputs in;
-  in.reward = twoTermModel();
+  in.reward = learn::TrajectoryReward::of(twoTermModel());
   in.policy_file = policy;
   for (int i = 0; i < 4; ++i) in.expert.push_back(StateTrajectory::Random(25 + i, 17));
   in.expert_returns = {100.0, std::nan(""), 140.0, 120.0};  // one unknown
@@ -71,7 +71,7 @@ TEST(Evaluate, TinySetupFieldsAreConsistent) {
   const learn::EvaluationResult r = learn::evaluatePolicy(cfg, in);
 
   EXPECT_EQ(r.reward_parameters, 2);
-  EXPECT_EQ(r.reward_parameters, in.reward.numTerms());
+  EXPECT_EQ(r.reward_parameters, twoTermModel().numTerms());
   // Returns: per seed and pooled.
   ASSERT_EQ(r.learner.per_seed.size(), 2u);
   std::vector<double> all;
@@ -108,8 +108,8 @@ TEST(Evaluate, TinySetupFieldsAreConsistent) {
   EXPECT_EQ(r.correlation_mix[2].trajectories, 4);
   // Demo samples: the given return, and the learned return = sum of R over the states.
   EXPECT_DOUBLE_EQ(r.correlation_samples[1].ground_truth_return, 140.0);
-  EXPECT_NEAR(r.correlation_samples[1].learned_return, in.reward.evaluateBatch(in.expert[2]).sum(), 1e-9);
-  EXPECT_NEAR(r.correlation_samples[3].learned_return, in.reward.evaluateBatch(in.non_expert[0]).sum(), 1e-9);
+  EXPECT_NEAR(r.correlation_samples[1].learned_return, twoTermModel().evaluateBatch(in.expert[2]).sum(), 1e-9);
+  EXPECT_NEAR(r.correlation_samples[3].learned_return, twoTermModel().evaluateBatch(in.non_expert[0]).sum(), 1e-9);
   Eigen::VectorXd gt(9), lr(9);
   for (int i = 0; i < 9; ++i) {
     EXPECT_TRUE(std::isfinite(r.correlation_samples[i].learned_return));

@@ -187,3 +187,32 @@ TEST(ReplayBuffer, SaveLoadRoundTrip) {
   std::stringstream trunc(s.substr(0, s.size() / 2));
   EXPECT_THROW(c.load(trunc), std::runtime_error);
 }
+
+// The adversarial baselines' reward: computed from the sampled transitions, for everything
+// stored, and kept across load() (the dump does not hold it).
+TEST(ReplayBuffer, RewardFunctionRewritesSampledRewardsAndSurvivesLoad) {
+  ReplayBuffer b(50, 2, 1);
+  for (int t = 0; t < 30; ++t) addNumbered(b, t);
+  b.setRewardFunction([](Batch& x) {
+    for (int r = 0; r < x.size(); ++r) x.reward(r, 0) = x.next_obs(r, 0) * 2.0f + x.done(r, 0);
+  });
+  EXPECT_TRUE(b.hasRewardFunction());
+  std::mt19937_64 rng(1);
+  Batch s;
+  b.sample(64, rng, s);
+  for (int r = 0; r < s.size(); ++r) EXPECT_EQ(s.reward(r, 0), s.next_obs(r, 0) * 2.0f + s.done(r, 0));
+  Batch g;
+  b.gather({0, 7, 8}, g);
+  EXPECT_EQ(g.reward(0, 0), 2.0f + 1.0f);   // t = 0: next_obs 1, terminal
+  EXPECT_EQ(g.reward(1, 0), 16.0f + 1.0f);  // t = 7: terminal
+  EXPECT_EQ(g.reward(2, 0), 18.0f);
+  EXPECT_EQ(b.rewardAt(8), 80.0f);  // the stored reward is untouched
+  std::stringstream dump;
+  b.save(dump);
+  b.load(dump);
+  b.gather({8}, g);
+  EXPECT_EQ(g.reward(0, 0), 18.0f);
+  b.setRewardFunction({});
+  b.gather({8}, g);
+  EXPECT_EQ(g.reward(0, 0), 80.0f);
+}

@@ -332,3 +332,39 @@ TEST(Policy, FileRoundTripMatchesSacActions) {
   std::remove(path.c_str());
   std::remove(bad.c_str());
 }
+
+// AIRL's log pi(a|s) of stored actions: Policy::logProb must give the log-probability the SAC
+// core computes for the same action when it samples it (actorPolicy's logp), and
+// sampledLogProb the same form for its own samples.
+TEST(Policy, LogProbOfAnActionEqualsTheLogpItWasSampledWith) {
+  const SacConfig c = config();
+  const ReplayBuffer buf = filledBuffer(c, 200, 7);
+  Sac s(c);
+  for (int i = 0; i < 5; ++i) s.update(buf);
+  const Policy p = s.policy();
+  const int n = 16, A = 3;
+  std::mt19937_64 rng(5);
+  std::normal_distribution<float> nd;
+  treward::RowMatrixXf obs(n, 5), eps(n, A), a_norm(n, A), sigma(n, A), work(n, A), a_env(n, A);
+  Eigen::VectorXf logp(n);
+  for (int i = 0; i < obs.size(); ++i) obs.data()[i] = nd(rng);
+  for (int i = 0; i < eps.size(); ++i) eps.data()[i] = 0.5f * nd(rng);  // keep away from the bounds
+  MlpActivations<float> acts;
+  actorPolicy<float>(p.shape(), p.params().data(), n, obs.data(), 5, eps.data(), static_cast<float>(p.logStdMin()),
+                     static_cast<float>(p.logStdMax()), acts, a_norm.data(), logp.data(), sigma.data(), work.data());
+  scaleActions(n, A, a_norm.data(), p.actionLow(), p.actionHigh(), a_env.data());
+  const Eigen::VectorXd lp = p.logProb(obs.cast<double>(), a_env.cast<double>());
+  ASSERT_EQ(lp.size(), n);
+  for (int i = 0; i < n; ++i) EXPECT_NEAR(lp[i], logp[i], 2e-3 * (1 + std::abs(logp[i]))) << i;
+  // a less likely action has a lower log-probability
+  treward::RowMatrixXd far = a_env.cast<double>();
+  far.col(0) = p.actionHigh().cast<double>()[0] * Eigen::VectorXd::Ones(n);
+  EXPECT_LT(p.logProb(obs.cast<double>(), far).mean(), lp.mean());
+  // sampled: finite, seeded, and on average the policy's own level
+  std::mt19937_64 r1(3), r2(3);
+  const Eigen::VectorXd s1 = p.sampledLogProb(obs.cast<double>(), r1), s2 = p.sampledLogProb(obs.cast<double>(), r2);
+  EXPECT_EQ(s1, s2);
+  EXPECT_TRUE(s1.allFinite());
+  EXPECT_THROW(p.logProb(obs.cast<double>(), treward::RowMatrixXd::Zero(n, 2)), std::invalid_argument);
+  EXPECT_THROW(p.sampledLogProb(treward::RowMatrixXd::Zero(n, 4), r1), std::invalid_argument);
+}

@@ -52,9 +52,26 @@ struct EvaluationConfig {
   std::string protocol() const;
 };
 
+/// @brief A learned reward as the evaluation sees it: the return it gives a state trajectory,
+///        and the scale of the Wasserstein distance. of() wraps a RewardModel (the transparent
+///        reward); the adversarial baselines wrap their network (adversarial.h).
+struct TrajectoryReward {
+  std::string task;         ///< the task it was learned for ("" = not recorded)
+  std::string description;  ///< the expression, or the network's description
+  int parameters = 0;       ///< reward terms (weights), or network parameters
+  int dim = 0;              ///< state dimension
+  std::function<double(const StateTrajectory&)> trajectory_return;  ///< sum over the trajectory
+  Eigen::VectorXd scale;    ///< per-dimension divisor of the Wasserstein distance
+  std::string scale_units;  ///< what scale is, for the results
+  std::string scale_label = "normalizer units";  ///< the same in two words, for the table
+  /// @brief The transparent reward: sum of RewardModel::evaluate over the states; the
+  ///        normalizer's scale for the Wasserstein distance.
+  static TrajectoryReward of(const core::RewardModel& model);
+};
+
 /// What is evaluated.
 struct EvaluationInputs {
-  core::RewardModel reward;          ///< learned reward (its normalizer scales the Wasserstein distance)
+  TrajectoryReward reward;           ///< learned reward (TrajectoryReward::of a RewardModel, or a network)
   std::string policy_file;           ///< learner policy (policy.bin of an IRL run)
   std::vector<StateTrajectory> expert;      ///< expert demonstrations (required, >= 1)
   /// Ground-truth return of each expert trajectory (empty = none known; NaN = this one unknown).
@@ -149,6 +166,7 @@ struct EvaluationResult {
   int expert_states = 0;
   int learner_states = 0;
   std::string wasserstein_units;  ///< e.g. "zscore (normalizer scale)"
+  std::string wasserstein_label = "normalizer units";  ///< TrajectoryReward::scale_label
 
   double wall_s = 0;
 

@@ -15,6 +15,8 @@
 
 #include "treward/core/feature_expectations.h"
 #include "treward/core/reward_model.h"
+#include "treward/learn/adversarial_config.h"
+#include "treward/learn/rollout.h"
 #include "treward/learn/sac_trainer.h"
 
 
@@ -85,9 +87,13 @@ struct IrlConfig {
   /// kind must equal it (learn::configForSelection() refuses otherwise).
   std::optional<core::ExpectationKind> profile_expectation;
   TrainConfig train = irlTrainDefaults();  ///< SAC and env settings
+  /// The learner (`adversarial.kind`: irl, or a baseline set by `treward learn --mode`) and the
+  /// adversarial baselines' discriminator settings (the `adversarial:` section; unused by IRL).
+  AdversarialConfig adversarial;
   uint64_t seed = 0;
 
-  /// @brief Read the `irl:` and `sac:` sections of a profile (unknown keys are errors).
+  /// @brief Read the `irl:`, `sac:` and `adversarial:` sections of a profile (unknown keys are
+  ///        errors).
   /// @throw std::invalid_argument naming the key and the problem.
   ///
   /// Layers, each overriding the one before: the defaults (the recipe); the `irl:` / `sac:`
@@ -212,6 +218,18 @@ int checkResume(const std::string& run_dir, const IrlConfig& cfg, const IrlInput
 /// @brief One-line summary of a finished iteration, as the node and `treward learn` log it:
 ///        "iteration i/M  |mu_e-mu_a| g  return(gt) m +- s  vx v  W1 w  env steps n (+k)  t s  ETA e s".
 std::string iterationSummary(const IterationRecord& r, int iterations);
+
+/// @brief metrics.csv of a run: one row per iteration (iteration, learning_rate, grad_norm,
+///        return_gt_mean, return_gt_std, x_velocity_mean, env_steps_iteration, env_steps_total,
+///        wall_s_iteration, wall_s_total, wasserstein), for IRL and the adversarial baselines.
+std::string metricsCsv(const std::vector<IterationRecord>& history);
+
+/// @brief The learner-rollout fields of @p rec from @p rolls: ground-truth return mean and
+///        (population) std, mean x-velocity; and, when @p expert_states has rows and
+///        @p wasserstein_states > 0, W1 between them and the rollouts' states (divided by
+///        @p scale, subsampled with @p seed).
+void summariseRollouts(const std::vector<Rollout>& rolls, const RowMatrixXd& expert_states,
+                       int wasserstein_states, const Eigen::VectorXd& scale, uint64_t seed, IterationRecord& rec);
 
 /// Parse "gradient" / "adam". @throw std::invalid_argument.
 IrlUpdate parseIrlUpdate(const std::string& s);

@@ -92,6 +92,11 @@ class SacTrainer {
   ///        theta . phi(next state). @throw std::invalid_argument on a size mismatch.
   void setRewardWeights(const Eigen::VectorXd& theta);
 
+  /// @brief A reward computed per sampled batch (rl::ReplayBuffer::setRewardFunction): every
+  ///        SAC update then trains on @p fn's rewards for the stored transitions, whatever was
+  ///        stored (the adversarial baselines' discriminator reward). Empty = off.
+  void setRewardFunction(std::function<void(rl::Batch&)> fn) { buffer_->setRewardFunction(std::move(fn)); }
+
   /// @brief Expert-state resets ("IRL without RL", Swamy et al. 2023): from now on each
   ///        training episode starts, with probability @p probability, from a random row of
   ///        @p observations (the task's observation layout) instead of the normal reset. The

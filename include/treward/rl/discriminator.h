@@ -10,6 +10,7 @@
 /// logits from running away once the classes separate (the stabiliser; a gradient penalty would
 /// need a second-order pass through the hand-written MLP).
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -63,6 +64,9 @@ class GailDiscriminator {
   const std::vector<double>& params() const { return params_; }
   const MlpShape& shape() const { return shape_; }
   int inputDim() const { return shape_.inputDim(); }
+  /// The optimiser (moments and step count, for checkpoints).
+  Adam<double>& optimiser() { return adam_; }
+  const Adam<double>& optimiser() const { return adam_; }
 
  private:
   MlpShape shape_;
@@ -103,6 +107,9 @@ class AirlDiscriminator {
   const std::vector<double>& params() const { return params_; }
   const MlpShape& gShape() const { return g_shape_; }
   const MlpShape& hShape() const { return h_shape_; }
+  double gamma() const { return gamma_; }
+  Adam<double>& optimiser() { return adam_; }
+  const Adam<double>& optimiser() const { return adam_; }
 
  private:
   Eigen::VectorXd logits(const AirlBatch& b) const;
@@ -110,6 +117,30 @@ class AirlDiscriminator {
   std::vector<double> params_;  ///< g's, then h's
   double gamma_, logit_penalty_;
   Adam<double> adam_;
+};
+
+/// @brief The discriminator file of an adversarial run (`discriminator.bin`; checkpoints use
+///        the same format with the optimiser state), little-endian: magic "TRWDSC01" | u32
+///        version = 1 | string kind ("gail" | "airl") | i32 state_dim | i32 n_hidden,
+///        hidden[n_hidden] | f64 gamma | f64 input_mean[state_dim], input_scale[state_dim] |
+///        vector f64 params | i64 adam_steps | vector f64 adam_m, adam_v | u64 checksum of all
+///        preceding bytes. Vectors are (u64 count, data); the Adam vectors are empty when no
+///        optimiser state is kept.
+struct DiscriminatorFile {
+  std::string kind;          ///< "gail" (params: D on (s, s')) or "airl" (params: g's, then h's)
+  int state_dim = 0;
+  std::vector<int> hidden;
+  double gamma = 0.99;       ///< AIRL's discount in f (recorded for GAIL too)
+  Eigen::VectorXd input_mean, input_scale;  ///< states enter the networks as (s - mean) / scale
+  std::vector<double> params;
+  long adam_steps = 0;
+  std::vector<double> adam_m, adam_v;
+
+  /// @brief Write atomically. @throw std::runtime_error naming the file.
+  void save(const std::string& path) const;
+  /// @brief Read and check a file (framing, checksum, sizes against the architecture).
+  /// @throw std::runtime_error naming the file and the problem.
+  static DiscriminatorFile load(const std::string& path);
 };
 
 }  // namespace treward::rl

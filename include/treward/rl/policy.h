@@ -55,6 +55,17 @@ class Policy {
   /// @brief Float interface: n observations -> n actions (eps null = deterministic).
   void actFloat(int n, const float* obs, const float* eps, float* actions) const;
 
+  /// @brief log pi(a | s) of given actions (env scale, n x actDim()) at the rows of @p obs
+  ///        (n x obsDim()), in the form of SacCore's logp (the tanh-squashed Gaussian on the
+  ///        normalised action; the constant Jacobian of the scaling to the bounds is left out).
+  ///        Actions on or beyond a bound are moved 1e-6 inside it. Computed in double from the
+  ///        float parameters.
+  /// @throw std::invalid_argument if the shapes differ from the policy's.
+  Eigen::VectorXd logProb(const Eigen::Ref<const RowMatrixXd>& obs, const Eigen::Ref<const RowMatrixXd>& actions) const;
+  /// @brief log pi(a~ | s) of one action a~ ~ pi(. | s) sampled per row of @p obs (noise from
+  ///        @p rng): a one-sample estimate of -H(pi(. | s)), the same form as logProb().
+  Eigen::VectorXd sampledLogProb(const Eigen::Ref<const RowMatrixXd>& obs, std::mt19937_64& rng) const;
+
  private:
   MlpShape shape_;
   std::vector<float> params_;

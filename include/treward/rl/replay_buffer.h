@@ -3,6 +3,7 @@
 /// @brief Ring-buffer replay memory (float32) with optional reward relabelling.
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <iosfwd>
 #include <random>
 #include <vector>
@@ -62,6 +63,15 @@ class ReplayBuffer {
   void setActionPenalty(double c);
   double actionPenalty() const { return action_penalty_; }
   const Eigen::VectorXd& rewardWeights() const { return theta_; }
+
+  /// @brief A reward computed from the transitions at sampling time: after sample() and
+  ///        gather() have filled a batch (obs, act, next_obs, done; reward as stored or
+  ///        relabelled), @p fn overwrites its reward column. The adversarial baselines use it
+  ///        to pay the learner by the discriminator of the moment, for every transition already
+  ///        stored. Empty = off. Not part of save()'s dump; load() keeps the function set;
+  ///        rewardAt() does not apply it.
+  void setRewardFunction(std::function<void(Batch&)> fn) { reward_fn_ = std::move(fn); }
+  bool hasRewardFunction() const { return static_cast<bool>(reward_fn_); }
   double rewardBias() const { return bias_; }
 
   /// @brief The reward a sample of slot i gets now (stored, or relabelled).
@@ -102,6 +112,7 @@ class ReplayBuffer {
   Eigen::VectorXd theta_;
   double bias_ = 0.0;
   double action_penalty_ = 0.0;
+  std::function<void(Batch&)> reward_fn_;
 };
 
 }  // namespace treward::rl

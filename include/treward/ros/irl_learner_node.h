@@ -29,7 +29,10 @@ namespace treward {
 /// holding a previous run is refused), `selection_file` (selection YAML; empty = wait for the
 /// latched `feature_selection` topic), `selection_timeout` (seconds to wait for it, default
 /// 600, 0 = for ever), `bag`/`topic` (expert states for the Wasserstein metric and the
-/// expert-state resets), `keep_alive` (default false: after the last iteration the node
+/// expert-state resets; with `mode` gail or airl, the expert's transitions, required), `mode`
+/// (irl, default: wait for the selection; gail | airl: the adversarial baselines, which start at
+/// once from the bag and publish no reward_model, see learn/adversarial.h), `keep_alive`
+/// (default false: after the last iteration the node
 /// stays up, so a launch whose node is required keeps running and serving; false ends it).
 /// Publishes `reward_model` (latched RewardModel, revision = iteration, `run_id` = this
 /// process's run id) and `irl_progress`, serves `~abort_run` (treward/AbortRun), and writes
@@ -59,6 +62,7 @@ class IrlLearnerNode {
   struct Params {
     std::string task, profile, config, out, selection_file;
     std::string bag, topic;  ///< expert states for the Wasserstein progress metric ("" = none)
+    std::string mode = "irl";  ///< irl | gail | airl
     bool resume = false;
     bool overwrite = false;
     bool keep_alive = false;
@@ -68,6 +72,8 @@ class IrlLearnerNode {
   void onSelection(const treward::FeatureSelection::ConstPtr& msg);
   void start(core::SelectionRecord sel);
   void run(core::SelectionRecord sel);
+  void runAdversarial();  ///< ~mode gail | airl: the worker's job
+  void publishProgress(const learn::IterationRecord& r, const std::string& expression);
   void onWaitTimer(const ros::WallTimerEvent&);
   bool onAbort(treward::AbortRun::Request& req, treward::AbortRun::Response& res);
   /// Log @p what as an ERROR, record it in status.yaml (once the run is accepted) and shut the

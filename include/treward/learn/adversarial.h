@@ -1,0 +1,180 @@
+#pragma once
+/// @file adversarial.h
+/// @brief The adversarial baselines of the results table: state-only GAIL and AIRL over the
+///        same SAC, replay, budget and demonstrations as the transparent reward's IRL. ROS-free;
+///        `treward learn --mode gail|airl` runs them (learn::runAdversarialLearning).
+///
+/// The loop: SAC collects irl.sac_steps_first, then irl.sac_steps_per_iteration env steps per
+/// iteration, as in IRL. Every adversarial.update_every env steps the discriminator takes
+/// adversarial.updates Adam steps on expert (s, s') pairs of the bag against learner
+/// transitions from the newest adversarial.learner_window of the replay buffer. SAC's reward
+/// is computed from the discriminator of the moment whenever a batch is sampled
+/// (rl::ReplayBuffer::setRewardFunction), so the whole buffer follows the discriminator, as
+/// the IRL's relabelled replay follows theta. Each iteration ends with the learner's rollouts
+/// (ground-truth return, x-velocity, W1), as in IRL.
+///
+/// Rewards (the network never sees actions):
+///  - GAIL: D(s, s') on the standardised pair, learner reward -log(1 - D) = softplus(logit).
+///  - AIRL: f(s, s') = g(s) + gamma h(s') - h(s); logit f - log pi(a|s). A learner transition
+///    uses log pi of its stored action under the current policy; the bag has no actions, so an
+///    expert transition uses log pi of an action sampled from the policy at s (a one-sample
+///    estimate of -H(pi(.|s))). SAC's reward is f(s, s'): SAC's own entropy bonus stands for
+///    the -log pi of the AIRL reward log D - log(1 - D). g(s) is the recovered reward.
+#include <atomic>
+#include <functional>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "treward/core/types.h"
+#include "treward/learn/evaluate.h"
+#include "treward/learn/irl.h"
+#include "treward/learn/learning_job.h"
+#include "treward/rl/discriminator.h"
+#include "treward/sim/vec_env.h"
+
+namespace treward::learn {
+
+/// The expert's (s, s') pairs of the demonstrations.
+struct ExpertTransitions {
+  RowMatrixXd s, s_next;
+  Eigen::VectorXd terminal;  ///< 1 on the last pair of a trajectory that ended before the time limit
+  /// @brief Consecutive pairs of every trajectory (one with fewer than 2 states gives none).
+  /// @param max_episode_steps a trajectory shorter than this ended by termination
+  /// @throw std::invalid_argument if there is no pair or the dimensions differ.
+  static ExpertTransitions of(const std::vector<StateTrajectory>& trajectories, int max_episode_steps);
+  Eigen::Index size() const { return s.rows(); }
+};
+
+/// @brief The reward of an adversarial run: a discriminator with its input standardisation.
+///        One code path computes it for SAC's batches (during learning) and for `treward
+///        evaluate` (from discriminator.bin).
+class AdversarialReward {
+ public:
+  /// @brief A new, untrained discriminator of @p cfg.kind (gail or airl).
+  /// @param mean, scale the states' standardisation (the expert's mean and std)
+  /// @throw std::invalid_argument for kind irl or bad settings.
+  AdversarialReward(const AdversarialConfig& cfg, double gamma, Eigen::VectorXd mean, Eigen::VectorXd scale,
+                    uint64_t seed);
+  /// @brief From a discriminator file (with its optimiser state when it has one).
+  /// @throw std::invalid_argument if the file's parameters do not fit its architecture.
+  explicit AdversarialReward(const rl::DiscriminatorFile& file);
+  /// @brief Read discriminator.bin. @throw std::runtime_error naming the file.
+  static AdversarialReward load(const std::string& path);
+  /// @brief Take the parameters, standardisation and (when present) optimiser state of @p file,
+  ///        keeping this object's training settings (a resumed run).
+  /// @throw std::invalid_argument for another kind or architecture.
+  void restore(const rl::DiscriminatorFile& file);
+  /// @brief The file contents (@p with_optimiser: the Adam state too, for checkpoints).
+  rl::DiscriminatorFile toFile(bool with_optimiser) const;
+
+  LearnerKind kind() const { return kind_; }
+  int stateDim() const { return static_cast<int>(mean_.size()); }
+  int parameterCount() const;
+  /// "GAIL discriminator D(s, s'), MLP 34-64-64-1, 6337 parameters" and the like.
+  std::string description() const;
+
+  /// @brief The learner's reward per transition (GAIL: softplus(logit(s, s')); AIRL: f(s, s')).
+  Eigen::VectorXd transitionReward(const RowMatrixXd& s, const RowMatrixXd& s_next,
+                                   const Eigen::VectorXd& terminal) const;
+  /// @brief What evaluate correlates with the ground truth: GAIL: the sum of the learner's
+  ///        reward over the trajectory's pairs; AIRL: the sum of g(s_t) over its states.
+  double trajectoryReturn(const StateTrajectory& t) const;
+  /// @brief The reward of a trajectory's states, one value per state (AIRL: g(s_t); GAIL:
+  ///        reward of (s_t, s_t+1), the last state 0): what `/reward` would serve.
+  Eigen::VectorXd stateRewards(const StateTrajectory& t) const;
+
+  /// @brief One discriminator step; @p expert and @p learner are raw states.
+  /// @param learner_log_pi, expert_log_pi AIRL only (ignored by GAIL)
+  rl::ClassifierLoss update(const ExpertTransitions& expert_batch, const ExpertTransitions& learner_batch,
+                            const Eigen::VectorXd& expert_log_pi, const Eigen::VectorXd& learner_log_pi);
+
+ private:
+  RowMatrixXd standardise(const RowMatrixXd& s) const;
+  LearnerKind kind_;
+  std::vector<int> hidden_;
+  double gamma_;
+  Eigen::VectorXd mean_, scale_;
+  std::unique_ptr<rl::GailDiscriminator> gail_;
+  std::unique_ptr<rl::AirlDiscriminator> airl_;
+};
+
+/// @brief The network's reward for `treward evaluate` (AdversarialReward::trajectoryReturn;
+///        the Wasserstein distance in units of the expert's per-dimension std).
+TrajectoryReward trajectoryReward(std::shared_ptr<const AdversarialReward> reward, const std::string& task);
+
+/// Discriminator statistics of one iteration (means over its steps).
+struct DiscriminatorRecord {
+  int iteration = 0;
+  int steps = 0;
+  double loss = 0;
+  double accuracy_expert = 0;
+  double accuracy_learner = 0;
+  double mean_reward_expert = 0;   ///< learner reward of the last step's expert rows
+  double mean_reward_learner = 0;  ///< ... and of its learner rows
+};
+
+/// @brief An adversarial baseline with its run directory.
+///
+/// Run directory: `metrics.csv` (IRL's columns; learning_rate is the discriminator's, grad_norm
+/// its loss), `policy.bin`, `discriminator.bin` (rl::DiscriminatorFile), `discriminator.yaml`
+/// (kind, architecture, parameter count, reward form, standardisation), `discriminator.csv`
+/// (one DiscriminatorRecord per iteration), `settings.yaml` and `checkpoint/` (state.yaml
+/// written last), so a kill loses at most the iteration in progress and resume() continues.
+class AdversarialLearner {
+ public:
+  /// @param expert the expert's trajectories (the bag's): the discriminator's class 1, the
+  ///        standardisation, the expert-state resets and W1
+  /// @throw std::invalid_argument if cfg.adversarial.kind is irl, there are no expert pairs or
+  ///        their dimension is not the task's.
+  AdversarialLearner(IrlConfig cfg, const std::vector<StateTrajectory>& expert, std::string run_dir);
+  ~AdversarialLearner();
+
+  /// @brief Continue from run_dir/checkpoint if it exists; @return completed iterations (0 = new).
+  /// @throw std::runtime_error for a checkpoint of other settings, unreadable files.
+  int resume();
+  bool finished() const { return iteration_ >= cfg_.iterations; }
+  int completedIterations() const { return iteration_; }
+  /// @brief SAC with discriminator rounds for one iteration's env steps, rollouts, outputs.
+  IterationRecord runIteration(const std::function<void(const std::string&)>& log = {});
+  const AdversarialReward& reward() const { return *reward_; }
+  const std::vector<DiscriminatorRecord>& discriminatorHistory() const { return disc_history_; }
+  /// Ctrl-C, as IrlLearner::setStopFlag.
+  void setStopFlag(const std::atomic<bool>* stop);
+
+ private:
+  void discriminatorRound(DiscriminatorRecord& acc);
+  void writeOutputs();
+  void writeCheckpoint();
+
+  IrlConfig cfg_;
+  std::string run_dir_;
+  ExpertTransitions expert_;
+  RowMatrixXd expert_states_;
+  std::unique_ptr<AdversarialReward> reward_;
+  std::unique_ptr<SacTrainer> trainer_;
+  std::unique_ptr<sim::VecEnv> rollout_env_;
+  std::mt19937_64 rng_;
+  int iteration_ = 0;
+  std::vector<IterationRecord> history_;
+  std::vector<DiscriminatorRecord> disc_history_;
+  double wall_total_ = 0;
+  const std::atomic<bool>* stop_ = nullptr;
+};
+
+/// @brief One-line summary of an adversarial iteration, as `treward learn` prints it:
+///        "iteration i/M  D loss l (accuracy expert a, learner b; reward expert x, learner y)
+///        return(gt) m +- s  vx v  W1 w  env steps n (+k)  t s  ETA e s".
+std::string adversarialSummary(const IterationRecord& r, const DiscriminatorRecord& d, int iterations);
+
+/// @brief The adversarial job into @p out (the counterpart of runLearning()): settings check on
+///        resume, the learner, iterations until done or @p cb asks to stop. @p cb.iteration is
+///        not called (there is no RewardModel); @p on_iteration gets each record and its
+///        discriminator statistics.
+LearningOutcome runAdversarialLearning(
+    const IrlConfig& cfg, const std::vector<StateTrajectory>& expert, const std::string& out, bool resume,
+    const LearningCallbacks& cb,
+    const std::function<void(const IterationRecord&, const DiscriminatorRecord&)>& on_iteration = {});
+
+}  // namespace treward::learn

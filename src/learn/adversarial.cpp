@@ -1,0 +1,552 @@
+#include "treward/learn/adversarial.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+#include <stdexcept>
+
+#include <yaml-cpp/yaml.h>
+
+#include "treward/core/config_io.h"
+#include "treward/core/io.h"
+#include "treward/core/random.h"
+#include "treward/core/strings.h"
+#include "treward/learn/rollout.h"
+
+namespace treward::learn {
+
+const core::EnumNames<LearnerKind>& learnerKindNames() {
+  static const core::EnumNames<LearnerKind> names{
+      "learner", {{"irl", LearnerKind::Irl}, {"gail", LearnerKind::Gail}, {"airl", LearnerKind::Airl}}};
+  return names;
+}
+
+namespace {
+
+// Seeds of the adversarial learner's own draws (the SAC trainer has its streams).
+constexpr uint64_t kDiscriminatorInit = 11;
+constexpr uint64_t kDiscriminatorBatches = 12;
+
+std::string iterName(int i) {
+  char b[16];
+  std::snprintf(b, sizeof b, "%03d", i);
+  return b;
+}
+
+RowMatrixXd rowsOf(const RowMatrixXd& m, const std::vector<Eigen::Index>& idx) {
+  RowMatrixXd out(static_cast<Eigen::Index>(idx.size()), m.cols());
+  for (std::size_t r = 0; r < idx.size(); ++r) out.row(static_cast<Eigen::Index>(r)) = m.row(idx[r]);
+  return out;
+}
+
+Eigen::VectorXd entriesOf(const Eigen::VectorXd& v, const std::vector<Eigen::Index>& idx) {
+  Eigen::VectorXd out(static_cast<Eigen::Index>(idx.size()));
+  for (std::size_t r = 0; r < idx.size(); ++r) out[static_cast<Eigen::Index>(r)] = v[idx[r]];
+  return out;
+}
+
+}  // namespace
+
+// ---- expert pairs ------------------------------------------------------------------------------
+
+ExpertTransitions ExpertTransitions::of(const std::vector<StateTrajectory>& trajectories, int max_episode_steps) {
+  Eigen::Index n = 0, dim = -1;
+  for (std::size_t k = 0; k < trajectories.size(); ++k) {
+    const StateTrajectory& t = trajectories[k];
+    if (dim < 0) dim = t.cols();
+    if (t.cols() != dim)
+      throw std::invalid_argument("expert trajectory " + std::to_string(k) + " has " + std::to_string(t.cols()) +
+                                  " state dimensions, trajectory 0 has " + std::to_string(dim));
+    n += std::max<Eigen::Index>(0, t.rows() - 1);
+  }
+  if (n == 0) throw std::invalid_argument("adversarial learning: the expert trajectories hold no (s, s') pair");
+  ExpertTransitions e;
+  e.s.resize(n, dim);
+  e.s_next.resize(n, dim);
+  e.terminal = Eigen::VectorXd::Zero(n);
+  Eigen::Index r = 0;
+  for (const StateTrajectory& t : trajectories) {
+    if (t.rows() < 2) continue;
+    const Eigen::Index m = t.rows() - 1;
+    e.s.middleRows(r, m) = t.topRows(m);
+    e.s_next.middleRows(r, m) = t.bottomRows(m);
+    // A demonstration that stopped before the time limit ended in a terminal state.
+    if (t.rows() < max_episode_steps) e.terminal[r + m - 1] = 1.0;
+    r += m;
+  }
+  return e;
+}
+
+// ---- the reward ----------------------------------------------------------------------------------
+
+AdversarialReward::AdversarialReward(const AdversarialConfig& cfg, double gamma, Eigen::VectorXd mean,
+                                     Eigen::VectorXd scale, uint64_t seed)
+    : kind_(cfg.kind), hidden_(cfg.hidden), gamma_(gamma), mean_(std::move(mean)), scale_(std::move(scale)) {
+  if (kind_ == LearnerKind::Irl) throw std::invalid_argument("AdversarialReward: kind must be gail or airl");
+  if (mean_.size() < 1 || scale_.size() != mean_.size() || !(scale_.array() > 0).all())
+    throw std::invalid_argument("AdversarialReward: the standardisation needs one mean and one positive scale per "
+                                "state dimension");
+  const int d = static_cast<int>(mean_.size());
+  const uint64_t s = core::mixedStream(seed, kDiscriminatorInit);
+  if (kind_ == LearnerKind::Gail)
+    gail_ = std::make_unique<rl::GailDiscriminator>(2 * d, hidden_, cfg.lr, cfg.logit_penalty, s);
+  else
+    airl_ = std::make_unique<rl::AirlDiscriminator>(d, hidden_, gamma_, cfg.lr, cfg.logit_penalty, s);
+}
+
+AdversarialReward::AdversarialReward(const rl::DiscriminatorFile& f)
+    : kind_(learnerKindNames().parse(f.kind)), hidden_(f.hidden), gamma_(f.gamma), mean_(f.input_mean),
+      scale_(f.input_scale) {
+  // lr and penalty only matter for training; a resumed learner sets its own via the config
+  AdversarialConfig c;
+  c.kind = kind_;
+  c.hidden = f.hidden;
+  if (kind_ == LearnerKind::Gail)
+    gail_ = std::make_unique<rl::GailDiscriminator>(2 * f.state_dim, hidden_, c.lr, c.logit_penalty, 0);
+  else if (kind_ == LearnerKind::Airl)
+    airl_ = std::make_unique<rl::AirlDiscriminator>(f.state_dim, hidden_, gamma_, c.lr, c.logit_penalty, 0);
+  else
+    throw std::invalid_argument("discriminator file: kind must be gail or airl");
+  restore(f);
+}
+
+void AdversarialReward::restore(const rl::DiscriminatorFile& f) {
+  if (learnerKindNames().parse(f.kind) != kind_ || f.state_dim != stateDim() || f.hidden != hidden_)
+    throw std::invalid_argument("discriminator file: a " + f.kind + " network of another architecture");
+  std::vector<double>& p = gail_ ? gail_->params() : airl_->params();
+  if (p.size() != f.params.size())
+    throw std::invalid_argument("discriminator file: " + std::to_string(f.params.size()) + " parameters, expected " +
+                                std::to_string(p.size()));
+  p = f.params;
+  mean_ = f.input_mean;
+  scale_ = f.input_scale;
+  if (!f.adam_m.empty()) {
+    rl::Adam<double>& a = gail_ ? gail_->optimiser() : airl_->optimiser();
+    a.m() = f.adam_m;
+    a.v() = f.adam_v;
+    a.setSteps(f.adam_steps);
+  }
+}
+
+AdversarialReward AdversarialReward::load(const std::string& path) {
+  const rl::DiscriminatorFile f = rl::DiscriminatorFile::load(path);
+  try {
+    return AdversarialReward(f);
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(path + ": " + e.what());
+  }
+}
+
+rl::DiscriminatorFile AdversarialReward::toFile(bool with_optimiser) const {
+  rl::DiscriminatorFile f;
+  f.kind = learnerKindNames().name(kind_);
+  f.state_dim = stateDim();
+  f.hidden = hidden_;
+  f.gamma = gamma_;
+  f.input_mean = mean_;
+  f.input_scale = scale_;
+  f.params = gail_ ? gail_->params() : airl_->params();
+  if (with_optimiser) {
+    const rl::Adam<double>& a = gail_ ? gail_->optimiser() : airl_->optimiser();
+    f.adam_steps = a.steps();
+    f.adam_m = a.m();
+    f.adam_v = a.v();
+  }
+  return f;
+}
+
+int AdversarialReward::parameterCount() const {
+  return static_cast<int>(gail_ ? gail_->params().size() : airl_->params().size());
+}
+
+std::string AdversarialReward::description() const {
+  const auto sizes = [&](int in) {
+    std::string s = std::to_string(in);
+    for (int h : hidden_) s += "-" + std::to_string(h);
+    return s + "-1";
+  };
+  if (gail_)
+    return "GAIL discriminator D(s, s'), MLP " + sizes(2 * stateDim()) + ", reward -log(1 - D), " +
+           std::to_string(parameterCount()) + " parameters";
+  return "AIRL f(s, s') = g(s) + " + core::formatNumber(gamma_) + " h(s') - h(s), g and h MLPs " + sizes(stateDim()) +
+         ", recovered reward g(s), " + std::to_string(parameterCount()) + " parameters";
+}
+
+RowMatrixXd AdversarialReward::standardise(const RowMatrixXd& s) const {
+  if (s.cols() != mean_.size())
+    throw std::invalid_argument("adversarial reward: states have " + std::to_string(s.cols()) +
+                                " dimensions, the discriminator " + std::to_string(mean_.size()));
+  RowMatrixXd z = (s.rowwise() - mean_.transpose()).array().rowwise() / scale_.transpose().array();
+  return z.cwiseMax(-10.0).cwiseMin(10.0);  // far-off learner states do not saturate the net
+}
+
+Eigen::VectorXd AdversarialReward::transitionReward(const RowMatrixXd& s, const RowMatrixXd& s_next,
+                                                    const Eigen::VectorXd& terminal) const {
+  if (s_next.rows() != s.rows() || terminal.size() != s.rows())
+    throw std::invalid_argument("adversarial reward: s, s_next and terminal differ in length");
+  if (gail_) {
+    RowMatrixXd x(s.rows(), 2 * stateDim());
+    x << standardise(s), standardise(s_next);
+    return gail_->reward(x);
+  }
+  rl::AirlBatch b{standardise(s), standardise(s_next), terminal, Eigen::VectorXd::Zero(s.rows())};
+  return airl_->f(b);
+}
+
+Eigen::VectorXd AdversarialReward::stateRewards(const StateTrajectory& t) const {
+  Eigen::VectorXd r = Eigen::VectorXd::Zero(t.rows());
+  if (t.rows() == 0) return r;
+  if (airl_) return airl_->g(standardise(t));
+  if (t.rows() < 2) return r;
+  const Eigen::Index m = t.rows() - 1;
+  r.head(m) = transitionReward(t.topRows(m), t.bottomRows(m), Eigen::VectorXd::Zero(m));
+  return r;
+}
+
+double AdversarialReward::trajectoryReturn(const StateTrajectory& t) const { return stateRewards(t).sum(); }
+
+rl::ClassifierLoss AdversarialReward::update(const ExpertTransitions& e, const ExpertTransitions& l,
+                                             const Eigen::VectorXd& expert_log_pi,
+                                             const Eigen::VectorXd& learner_log_pi) {
+  if (gail_) {
+    RowMatrixXd xe(e.size(), 2 * stateDim()), xl(l.size(), 2 * stateDim());
+    xe << standardise(e.s), standardise(e.s_next);
+    xl << standardise(l.s), standardise(l.s_next);
+    return gail_->update(xe, xl);
+  }
+  const rl::AirlBatch be{standardise(e.s), standardise(e.s_next), e.terminal, expert_log_pi};
+  const rl::AirlBatch bl{standardise(l.s), standardise(l.s_next), l.terminal, learner_log_pi};
+  return airl_->update(be, bl);
+}
+
+TrajectoryReward trajectoryReward(std::shared_ptr<const AdversarialReward> reward, const std::string& task) {
+  TrajectoryReward r;
+  r.task = task;
+  r.description = reward->description();
+  r.parameters = reward->parameterCount();
+  r.dim = reward->stateDim();
+  r.scale = reward->toFile(false).input_scale;
+  r.scale_units = "states divided by the expert's per-dimension std (the discriminator's standardisation)";
+  r.scale_label = "expert-std units";
+  r.trajectory_return = [reward](const StateTrajectory& t) { return reward->trajectoryReturn(t); };
+  return r;
+}
+
+// ---- the learner ---------------------------------------------------------------------------------
+
+AdversarialLearner::AdversarialLearner(IrlConfig cfg, const std::vector<StateTrajectory>& expert, std::string run_dir)
+    : cfg_(std::move(cfg)),
+      run_dir_(std::move(run_dir)),
+      expert_(ExpertTransitions::of(expert, cfg_.train.max_episode_steps)),
+      expert_states_(stackTrajectories(expert)),
+      rng_(core::mixedStream(cfg_.seed, kDiscriminatorBatches)) {
+  const AdversarialConfig& a = cfg_.adversarial;
+  if (a.kind == LearnerKind::Irl)
+    throw std::invalid_argument("AdversarialLearner: adversarial.kind is irl (use IrlLearner)");
+  if (a.hidden.empty()) throw std::invalid_argument("adversarial.hidden: needs at least one hidden layer");
+  TrainConfig t = cfg_.train;
+  t.seed = cfg_.seed;
+  trainer_ = std::make_unique<SacTrainer>(t);
+  if (expert_states_.cols() != trainer_->obsDim())
+    throw std::invalid_argument("the expert states have " + std::to_string(expert_states_.cols()) +
+                                " dimensions but task " + t.task + " observes " + std::to_string(trainer_->obsDim()));
+  if (cfg_.expert_reset_prob > 0) trainer_->setResetStates(expert_states_, cfg_.expert_reset_prob);
+  const Eigen::RowVectorXd mean = expert_states_.colwise().mean();
+  Eigen::VectorXd scale =
+      ((expert_states_.rowwise() - mean).array().square().colwise().sum() / static_cast<double>(expert_states_.rows()))
+          .sqrt()
+          .transpose();
+  for (Eigen::Index j = 0; j < scale.size(); ++j) scale[j] = std::max(scale[j], 1e-3);  // constant dimensions
+  reward_ = std::make_unique<AdversarialReward>(a, t.sac.gamma, mean.transpose(), scale, cfg_.seed);
+  // SAC trains on the discriminator of the moment, for every stored transition.
+  trainer_->setRewardFunction([this](rl::Batch& b) {
+    const RowMatrixXd s = b.obs.cast<double>(), sn = b.next_obs.cast<double>();
+    const Eigen::VectorXd term = b.done.col(0).cast<double>();
+    b.reward.col(0) = reward_->transitionReward(s, sn, term).cast<float>();
+  });
+  sim::EnvOptions topts;
+  topts.terminate_when_unhealthy = cfg_.train.terminate_when_unhealthy;
+  topts.max_episode_steps = cfg_.train.max_episode_steps;
+  rollout_env_ = std::make_unique<sim::VecEnv>(cfg_.train.task, std::min(cfg_.rollouts, 4), topts, 1);
+  core::makeDirectories(run_dir_ + "/checkpoint");
+  YAML::Emitter y;
+  y << YAML::Comment("treward adversarial run settings (IrlConfig::settings(): profile keys as the run used them)");
+  y << YAML::BeginMap;
+  for (const auto& [key, value] : cfg_.settings()) y << YAML::Key << key << YAML::Value << value;
+  y << YAML::EndMap;
+  core::writeFileAtomic(run_dir_ + "/settings.yaml", std::string(y.c_str()) + "\n");
+}
+
+AdversarialLearner::~AdversarialLearner() = default;
+
+void AdversarialLearner::setStopFlag(const std::atomic<bool>* stop) {
+  stop_ = stop;
+  trainer_->setStopFlag(stop);
+}
+
+void AdversarialLearner::discriminatorRound(DiscriminatorRecord& acc) {
+  const AdversarialConfig& a = cfg_.adversarial;
+  const rl::ReplayBuffer& buf = trainer_->buffer();
+  if (buf.size() == 0 || a.updates == 0) return;
+  const bool airl = a.kind == LearnerKind::Airl;
+  const rl::Policy policy = trainer_->sac().policy();
+  const std::size_t window = std::min<std::size_t>(buf.size(), static_cast<std::size_t>(a.learner_window));
+  const int n = a.batch_size;
+  rl::Batch lb;
+  for (int u = 0; u < a.updates; ++u) {
+    std::vector<Eigen::Index> ei(static_cast<std::size_t>(n));
+    for (auto& i : ei) i = static_cast<Eigen::Index>(core::uniformBelow(rng_, static_cast<uint64_t>(expert_.size())));
+    std::vector<std::size_t> slots(static_cast<std::size_t>(n));
+    for (auto& sl : slots) sl = buf.slotOfAge(buf.size() - 1 - core::uniformBelow(rng_, window));
+    buf.gather(slots, lb);  // (its reward column is the discriminator's; not used here)
+    ExpertTransitions e{rowsOf(expert_.s, ei), rowsOf(expert_.s_next, ei), entriesOf(expert_.terminal, ei)};
+    ExpertTransitions l{lb.obs.cast<double>(), lb.next_obs.cast<double>(), lb.done.col(0).cast<double>()};
+    Eigen::VectorXd elp, llp;
+    if (airl) {
+      llp = policy.logProb(l.s, lb.act.cast<double>());
+      elp = policy.sampledLogProb(e.s, rng_);
+    }
+    const rl::ClassifierLoss loss = reward_->update(e, l, elp, llp);
+    acc.loss += loss.loss;
+    acc.accuracy_expert += loss.accuracy_expert;
+    acc.accuracy_learner += loss.accuracy_learner;
+    ++acc.steps;
+    if (u + 1 == a.updates) {
+      acc.mean_reward_expert = reward_->transitionReward(e.s, e.s_next, e.terminal).mean();
+      acc.mean_reward_learner = reward_->transitionReward(l.s, l.s_next, l.terminal).mean();
+    }
+  }
+}
+
+IterationRecord AdversarialLearner::runIteration(const std::function<void(const std::string&)>& log) {
+  if (stop_ && stop_->load(std::memory_order_relaxed)) throw TrainingStopped("adversarial learning stopped");
+  if (finished()) throw std::logic_error("adversarial learning already finished");
+  const auto t0 = std::chrono::steady_clock::now();
+  const int it = iteration_ + 1;
+  const AdversarialConfig& a = cfg_.adversarial;
+  IterationRecord rec;
+  rec.iteration = it;
+  rec.learning_rate = a.lr;
+  DiscriminatorRecord d;
+  d.iteration = it;
+  const long steps = iteration_ == 0 ? cfg_.sac_steps_first : cfg_.sac_steps_per_iteration;
+  const long before = trainer_->envSteps(), target = before + steps;
+  auto t_log = std::chrono::steady_clock::now();
+  while (trainer_->envSteps() < target) {
+    // up to the next multiple of update_every, then a discriminator round
+    const long next = std::min(target, (trainer_->envSteps() / a.update_every + 1) * a.update_every);
+    trainer_->train(next - trainer_->envSteps());
+    if (trainer_->envSteps() >= a.warmup && trainer_->envSteps() % a.update_every == 0) discriminatorRound(d);
+    if (log && core::secondsSince(t_log) >= 20.0) {
+      t_log = std::chrono::steady_clock::now();
+      char buf[256];
+      const auto& ep = trainer_->episodes();
+      double recent = 0;
+      const int k = std::min<int>(10, static_cast<int>(ep.size()));
+      for (int j = 0; j < k; ++j) recent += ep[ep.size() - 1 - j].return_gt / k;
+      std::snprintf(buf, sizeof buf, "iteration %d: SAC %ld/%ld steps, return(gt) %.1f, D loss %.3f", it,
+                    trainer_->envSteps() - before, steps, recent, d.steps ? d.loss / d.steps : NAN);
+      log(buf);
+    }
+  }
+  if (d.steps > 0) {
+    d.loss /= d.steps;
+    d.accuracy_expert /= d.steps;
+    d.accuracy_learner /= d.steps;
+  }
+  rec.grad_norm = d.steps > 0 ? d.loss : std::nan("");
+  rec.env_steps_iteration = trainer_->envSteps() - before;
+  const BatchPolicy pol = [&](const Eigen::Ref<const RowMatrixXd>& o, RowMatrixXd& act) {
+    const Eigen::Index n = o.rows();
+    RowMatrixXf of = o.cast<float>(), af(n, trainer_->actDim());
+    trainer_->sac().act(of.data(), static_cast<int>(n), af.data(), cfg_.deterministic_rollouts);
+    act = af.cast<double>();
+  };
+  const auto rolls = collectRollouts(*rollout_env_, pol, cfg_.rollouts,
+                                     core::streams::kIrlRollouts.derive(0, static_cast<uint64_t>(it)));
+  summariseRollouts(rolls, expert_states_, cfg_.wasserstein_states, reward_->toFile(false).input_scale,
+                    cfg_.seed + static_cast<uint64_t>(it), rec);
+  iteration_ = it;
+  rec.wall_s_iteration = core::secondsSince(t0);
+  wall_total_ += rec.wall_s_iteration;
+  rec.wall_s_total = wall_total_;
+  rec.env_steps_total = trainer_->envSteps();
+  rec.eta_s = wall_total_ / it * (cfg_.iterations - it);
+  history_.push_back(rec);
+  disc_history_.push_back(d);
+  writeOutputs();
+  writeCheckpoint();
+  return rec;
+}
+
+void AdversarialLearner::writeOutputs() {
+  trainer_->sac().savePolicy(run_dir_ + "/policy.bin");
+  reward_->toFile(false).save(run_dir_ + "/discriminator.bin");
+  core::writeFileAtomic(run_dir_ + "/metrics.csv", metricsCsv(history_));
+  std::ostringstream os;
+  os.precision(10);
+  os << "iteration,steps,loss,accuracy_expert,accuracy_learner,mean_reward_expert,mean_reward_learner\n";
+  for (const auto& h : disc_history_)
+    os << h.iteration << "," << h.steps << "," << h.loss << "," << h.accuracy_expert << "," << h.accuracy_learner << ","
+       << h.mean_reward_expert << "," << h.mean_reward_learner << "\n";
+  core::writeFileAtomic(run_dir_ + "/discriminator.csv", os.str());
+  const rl::DiscriminatorFile f = reward_->toFile(false);
+  YAML::Emitter y;
+  y.SetDoublePrecision(10);
+  y << YAML::Comment("treward adversarial baseline: the network (discriminator.bin holds its parameters)");
+  y << YAML::BeginMap;
+  y << YAML::Key << "kind" << YAML::Value << f.kind;
+  y << YAML::Key << "task" << YAML::Value << cfg_.train.task;
+  y << YAML::Key << "description" << YAML::Value << reward_->description();
+  y << YAML::Key << "parameters" << YAML::Value << reward_->parameterCount();
+  y << YAML::Key << "hidden" << YAML::Value << YAML::Flow << f.hidden;
+  y << YAML::Key << "input" << YAML::Value
+    << (f.kind == "gail" ? "(s, s') standardised, 2 x state_dim" : "s (g, h) and s' (h) standardised");
+  y << YAML::Key << "learner_reward" << YAML::Value
+    << (f.kind == "gail" ? "-log(1 - D(s, s')) = softplus(logit)"
+                         : "f(s, s') = g(s) + gamma h(s') - h(s) (SAC's entropy bonus stands for -log pi)");
+  y << YAML::Key << "recovered_reward" << YAML::Value
+    << (f.kind == "gail" ? "the learner reward per (s, s')" : "g(s)");
+  y << YAML::Key << "gamma" << YAML::Value << f.gamma;
+  y << YAML::Key << "iterations" << YAML::Value << iteration_;
+  long disc_steps = 0;
+  for (const auto& h : disc_history_) disc_steps += h.steps;
+  y << YAML::Key << "discriminator_steps" << YAML::Value << disc_steps;
+  y << YAML::Key << "input_mean" << YAML::Value << YAML::Flow
+    << std::vector<double>(f.input_mean.data(), f.input_mean.data() + f.input_mean.size());
+  y << YAML::Key << "input_scale" << YAML::Value << YAML::Flow
+    << std::vector<double>(f.input_scale.data(), f.input_scale.data() + f.input_scale.size());
+  y << YAML::EndMap;
+  core::writeFileAtomic(run_dir_ + "/discriminator.yaml", std::string(y.c_str()) + "\n");
+}
+
+void AdversarialLearner::writeCheckpoint() {
+  const std::string dir = run_dir_ + "/checkpoint";
+  const std::string trainer_file = "trainer_" + iterName(iteration_);
+  const std::string disc_file = "discriminator_" + iterName(iteration_) + ".bin";
+  trainer_->saveCheckpoint(dir + "/" + trainer_file, cfg_.checkpoint_replay_buffer);
+  reward_->toFile(true).save(dir + "/" + disc_file);
+  std::ostringstream rng;
+  rng << rng_;
+  YAML::Emitter y;
+  y.SetDoublePrecision(17);
+  y << YAML::Comment("adversarial checkpoint (written last; names the files it needs)");
+  y << YAML::BeginMap;
+  y << YAML::Key << "completed_iterations" << YAML::Value << iteration_;
+  y << YAML::Key << "kind" << YAML::Value << learnerKindNames().name(cfg_.adversarial.kind);
+  y << YAML::Key << "trainer" << YAML::Value << trainer_file;
+  y << YAML::Key << "with_buffer" << YAML::Value << cfg_.checkpoint_replay_buffer;
+  y << YAML::Key << "discriminator" << YAML::Value << disc_file;
+  y << YAML::Key << "rng" << YAML::Value << rng.str();
+  y << YAML::Key << "wall_s_total" << YAML::Value << wall_total_;
+  y << YAML::Key << "config" << YAML::Value << YAML::BeginMap;
+  for (const auto& [key, value] : cfg_.settings()) y << YAML::Key << key << YAML::Value << YAML::DoubleQuoted << value;
+  y << YAML::EndMap;
+  y << YAML::Key << "history" << YAML::Value << YAML::BeginSeq;
+  for (std::size_t i = 0; i < history_.size(); ++i) {
+    const IterationRecord& h = history_[i];
+    const DiscriminatorRecord& d = disc_history_[i];
+    y << YAML::Flow << YAML::BeginSeq << h.iteration << h.learning_rate
+      << (std::isfinite(h.grad_norm) ? h.grad_norm : -1.0) << h.return_gt_mean
+      << h.return_gt_std << h.x_velocity_mean << h.env_steps_iteration << h.env_steps_total << h.wall_s_iteration
+      << h.wall_s_total << (std::isfinite(h.wasserstein) ? h.wasserstein : -1.0) << d.steps << d.loss
+      << d.accuracy_expert << d.accuracy_learner << d.mean_reward_expert << d.mean_reward_learner << YAML::EndSeq;
+  }
+  y << YAML::EndSeq << YAML::EndMap;
+  core::writeFileAtomic(dir + "/state.yaml", std::string(y.c_str()) + "\n");
+  if (iteration_ > 1) {
+    const std::string old = dir + "/trainer_" + iterName(iteration_ - 1);
+    std::remove(old.c_str());
+    std::remove((old + ".sac").c_str());
+    std::remove((dir + "/discriminator_" + iterName(iteration_ - 1) + ".bin").c_str());
+  }
+}
+
+int AdversarialLearner::resume() {
+  const std::string dir = run_dir_ + "/checkpoint", state = dir + "/state.yaml";
+  if (!core::fileExists(state)) return 0;
+  const int done = checkResume(run_dir_, cfg_, nullptr);  // the same settings (throws naming the first difference)
+  try {
+    const YAML::Node n = core::config::loadFile(state);
+    const std::string kind = core::config::readString(core::config::require(n, "kind", ""), "kind");
+    if (kind != learnerKindNames().name(cfg_.adversarial.kind))
+      throw std::runtime_error(state + ": the checkpoint is of a " + kind + " run, this run is " +
+                               learnerKindNames().name(cfg_.adversarial.kind));
+    const std::string tf = core::config::readString(core::config::require(n, "trainer", ""), "trainer");
+    const std::string df = core::config::readString(core::config::require(n, "discriminator", ""), "discriminator");
+    const bool with_buffer = core::config::readBool(core::config::require(n, "with_buffer", ""), "with_buffer");
+    trainer_->loadCheckpoint(dir + "/" + tf, with_buffer);
+    reward_->restore(rl::DiscriminatorFile::load(dir + "/" + df));
+    std::istringstream rng(core::config::readString(core::config::require(n, "rng", ""), "rng"));
+    rng >> rng_;
+    if (!rng) throw std::runtime_error(state + ": unreadable rng state");
+    wall_total_ = core::config::readNumber(core::config::require(n, "wall_s_total", ""), "wall_s_total");
+    history_.clear();
+    disc_history_.clear();
+    for (const YAML::Node& row : n["history"]) {
+      const std::vector<double> v = core::config::readNumbers(row, "history");
+      if (v.size() != 17) throw std::runtime_error(state + ": a history row has " + std::to_string(v.size()) + " values, expected 17");
+      IterationRecord h;
+      h.iteration = static_cast<int>(v[0]);
+      h.learning_rate = v[1];
+      h.grad_norm = v[2] < 0 ? std::nan("") : v[2];
+      h.return_gt_mean = v[3];
+      h.return_gt_std = v[4];
+      h.x_velocity_mean = v[5];
+      h.env_steps_iteration = static_cast<long>(v[6]);
+      h.env_steps_total = static_cast<long>(v[7]);
+      h.wall_s_iteration = v[8];
+      h.wall_s_total = v[9];
+      h.wasserstein = v[10] < 0 ? std::nan("") : v[10];
+      DiscriminatorRecord d;
+      d.iteration = h.iteration;
+      d.steps = static_cast<int>(v[11]);
+      d.loss = v[12];
+      d.accuracy_expert = v[13];
+      d.accuracy_learner = v[14];
+      d.mean_reward_expert = v[15];
+      d.mean_reward_learner = v[16];
+      history_.push_back(h);
+      disc_history_.push_back(d);
+    }
+    if (static_cast<int>(history_.size()) != done)
+      throw std::runtime_error(state + ": " + std::to_string(history_.size()) + " history rows for " +
+                               std::to_string(done) + " completed iterations");
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(state + ": unreadable checkpoint: " + e.what());
+  }
+  iteration_ = done;
+  return done;
+}
+
+std::string adversarialSummary(const IterationRecord& r, const DiscriminatorRecord& d, int iterations) {
+  char buf[400];
+  std::snprintf(buf, sizeof buf,
+                "iteration %d/%d  D loss %.4f (accuracy expert %.2f, learner %.2f; reward expert %.3f, learner %.3f)  "
+                "return(gt) %.1f +- %.1f  vx %.2f  W1 %.3g  env steps %ld (+%ld)  %.0f s  ETA %.0f s",
+                r.iteration, iterations, d.loss, d.accuracy_expert, d.accuracy_learner, d.mean_reward_expert,
+                d.mean_reward_learner, r.return_gt_mean, r.return_gt_std, r.x_velocity_mean, r.wasserstein,
+                r.env_steps_total, r.env_steps_iteration, r.wall_s_iteration, r.eta_s);
+  return buf;
+}
+
+LearningOutcome runAdversarialLearning(
+    const IrlConfig& cfg, const std::vector<StateTrajectory>& expert, const std::string& out, bool resume,
+    const LearningCallbacks& cb, const std::function<void(const IterationRecord&, const DiscriminatorRecord&)>& on_iteration) {
+  if (resume) checkResume(out, cfg, nullptr);  // before anything is written
+  AdversarialLearner learner(cfg, expert, out);
+  learner.setStopFlag(cb.stop_flag);
+  LearningOutcome outcome;
+  if (resume) outcome.resumed_from = learner.resume();
+  while (!learner.finished() && !(cb.should_stop && cb.should_stop())) {
+    const IterationRecord r = learner.runIteration(cb.log);
+    if (on_iteration) on_iteration(r, learner.discriminatorHistory().back());
+  }
+  outcome.finished = learner.finished();
+  outcome.completed = learner.completedIterations();
+  return outcome;
+}
+
+}  // namespace treward::learn

@@ -1,0 +1,259 @@
+// The adversarial baselines (learn/adversarial.h): expert pairs, the reward of a discriminator
+// (one code path for SAC and evaluate), its file, and the learner's run directory and resume.
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include "treward/core/io.h"
+#include "treward/learn/adversarial.h"
+#include "treward/rl/discriminator.h"
+
+using namespace treward;
+
+namespace {
+
+std::string tempDir(const std::string& name) {
+  const std::string d = ::testing::TempDir() + "treward_adv_" + name + "_" + std::to_string(::getpid());
+  std::filesystem::remove_all(d);
+  core::makeDirectories(d);
+  return d;
+}
+
+learn::IrlConfig tinyConfig(learn::LearnerKind kind) {
+  learn::IrlConfig c;
+  c.adversarial.kind = kind;
+  c.adversarial.hidden = {8};
+  c.adversarial.warmup = 100;
+  c.adversarial.update_every = 100;
+  c.adversarial.updates = 3;
+  c.adversarial.batch_size = 16;
+  c.expert_reset_prob = 0.5;
+  c.iterations = 2;
+  c.rollouts = 2;
+  c.sac_steps_first = 400;
+  c.sac_steps_per_iteration = 200;
+  c.wasserstein_states = 50;
+  c.train.task = "half_cheetah";
+  c.train.num_envs = 2;
+  c.train.learning_starts = 100;
+  c.train.updates_per_transition = 0.25;
+  c.train.buffer_capacity = 5000;
+  c.train.max_episode_steps = 100;
+  c.train.sac.hidden = {16, 16};
+  c.train.sac.batch_size = 32;
+  return c;
+}
+
+std::vector<StateTrajectory> expertTrajectories(int n, int length) {
+  std::vector<StateTrajectory> t;
+  for (int i = 0; i < n; ++i) t.push_back(StateTrajectory::Random(length, 17) * 0.3);
+  return t;
+}
+
+Eigen::VectorXd standardise(const Eigen::VectorXd& s, const rl::DiscriminatorFile& f) {
+  return ((s - f.input_mean).array() / f.input_scale.array()).cwiseMax(-10.0).cwiseMin(10.0).matrix();
+}
+
+int rows(const std::string& csv) {
+  std::ifstream is(csv);
+  int n = 0;
+  for (std::string l; std::getline(is, l);) ++n;
+  return n;
+}
+
+}  // namespace
+
+TEST(ExpertTransitions, ConsecutivePairsAndTheTerminalOfAnEarlyEnd) {
+  std::vector<StateTrajectory> t = {StateTrajectory::Random(5, 3), StateTrajectory::Random(1, 3),
+                                    StateTrajectory::Random(4, 3)};
+  const learn::ExpertTransitions e = learn::ExpertTransitions::of(t, 5);
+  ASSERT_EQ(e.size(), 4 + 0 + 3);
+  EXPECT_EQ(e.s.row(0), t[0].row(0));
+  EXPECT_EQ(e.s_next.row(3), t[0].row(4));
+  EXPECT_EQ(e.s.row(4), t[2].row(0));
+  EXPECT_EQ(e.s_next.row(6), t[2].row(3));
+  // the 5-state trajectory reached the limit; the 4-state one ended early
+  EXPECT_EQ(e.terminal.sum(), 1.0);
+  EXPECT_EQ(e.terminal[6], 1.0);
+  EXPECT_THROW(learn::ExpertTransitions::of({StateTrajectory::Random(1, 3)}, 5), std::invalid_argument);
+  EXPECT_THROW(learn::ExpertTransitions::of({StateTrajectory::Random(3, 3), StateTrajectory::Random(3, 2)}, 5),
+               std::invalid_argument);
+}
+
+TEST(AdversarialReward, GailRewardIsSoftplusOfTheLogitOnTheStandardisedPair) {
+  learn::AdversarialConfig c;
+  c.kind = learn::LearnerKind::Gail;
+  c.hidden = {6, 5};
+  const Eigen::VectorXd mean = Eigen::VectorXd::LinSpaced(4, -1, 1), scale = Eigen::VectorXd::Constant(4, 2.0);
+  const learn::AdversarialReward r(c, 0.99, mean, scale, 3);
+  EXPECT_EQ(r.parameterCount(), 8 * 6 + 6 + 6 * 5 + 5 + 5 + 1);
+  const rl::DiscriminatorFile f = r.toFile(false);
+  rl::GailDiscriminator d(8, c.hidden, 1e-3, 0.0, 0);
+  d.params() = f.params;
+  const RowMatrixXd s = RowMatrixXd::Random(5, 4), sn = RowMatrixXd::Random(5, 4) * 30.0;  // some clipped
+  const Eigen::VectorXd got = r.transitionReward(s, sn, Eigen::VectorXd::Zero(5));
+  for (int i = 0; i < 5; ++i) {
+    RowMatrixXd x(1, 8);
+    x << standardise(s.row(i).transpose(), f).transpose(), standardise(sn.row(i).transpose(), f).transpose();
+    EXPECT_NEAR(got[i], rl::softplus(d.logits(x)[0]), 1e-12) << i;
+    EXPECT_GT(got[i], 0.0);
+  }
+  // a trajectory's return is the sum over its pairs; the last state gets 0
+  const StateTrajectory t = RowMatrixXd::Random(6, 4);
+  const Eigen::VectorXd per_state = r.stateRewards(t);
+  EXPECT_EQ(per_state[5], 0.0);
+  EXPECT_NEAR(r.trajectoryReturn(t),
+              r.transitionReward(t.topRows(5), t.bottomRows(5), Eigen::VectorXd::Zero(5)).sum(), 1e-12);
+  EXPECT_THROW(r.transitionReward(RowMatrixXd::Random(2, 3), RowMatrixXd::Random(2, 3), Eigen::VectorXd::Zero(2)),
+               std::invalid_argument);
+}
+
+TEST(AdversarialReward, AirlRecoversGAndItsLearnerRewardIsF) {
+  learn::AdversarialConfig c;
+  c.kind = learn::LearnerKind::Airl;
+  c.hidden = {7};
+  const Eigen::VectorXd mean = Eigen::VectorXd::Zero(3), scale = Eigen::VectorXd::Ones(3);
+  const learn::AdversarialReward r(c, 0.9, mean, scale, 5);
+  const rl::DiscriminatorFile f = r.toFile(false);
+  rl::AirlDiscriminator d(3, c.hidden, 0.9, 1e-3, 0.0, 0);
+  d.params() = f.params;
+  const StateTrajectory t = RowMatrixXd::Random(4, 3);
+  EXPECT_NEAR(r.trajectoryReturn(t), d.g(t).sum(), 1e-12);  // the recovered reward g(s)
+  const RowMatrixXd s = RowMatrixXd::Random(3, 3), sn = RowMatrixXd::Random(3, 3);
+  Eigen::VectorXd term(3);
+  term << 0, 1, 0;
+  const rl::AirlBatch b{s, sn, term, Eigen::VectorXd::Zero(3)};
+  const Eigen::VectorXd want = d.f(b);
+  const Eigen::VectorXd got = r.transitionReward(s, sn, term);
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(got[i], want[i], 1e-12);
+  // at the terminal pair h(s') is dropped: f = g(s) - h(s) whatever s' is
+  const rl::AirlBatch b2{s, RowMatrixXd::Random(3, 3), term, Eigen::VectorXd::Zero(3)};
+  EXPECT_NEAR(d.f(b2)[1], got[1], 1e-12);
+}
+
+TEST(AdversarialReward, FileRoundTripGivesTheSameRewardAndBadFilesAreNamed) {
+  learn::AdversarialConfig c;
+  c.kind = learn::LearnerKind::Gail;
+  c.hidden = {5};
+  learn::AdversarialReward r(c, 0.99, Eigen::VectorXd::Zero(2), Eigen::VectorXd::Ones(2), 1);
+  // one training step so that the optimiser has a state
+  learn::ExpertTransitions e{RowMatrixXd::Random(8, 2), RowMatrixXd::Random(8, 2), Eigen::VectorXd::Zero(8)};
+  learn::ExpertTransitions l{RowMatrixXd::Random(8, 2) + RowMatrixXd::Ones(8, 2),
+                             RowMatrixXd::Random(8, 2), Eigen::VectorXd::Zero(8)};
+  r.update(e, l, {}, {});
+  const std::string dir = tempDir("file");
+  r.toFile(true).save(dir + "/d.bin");
+  const learn::AdversarialReward back = learn::AdversarialReward::load(dir + "/d.bin");
+  EXPECT_EQ(back.kind(), learn::LearnerKind::Gail);
+  EXPECT_EQ(back.transitionReward(e.s, e.s_next, e.terminal), r.transitionReward(e.s, e.s_next, e.terminal));
+  const rl::DiscriminatorFile f = rl::DiscriminatorFile::load(dir + "/d.bin");
+  EXPECT_EQ(f.adam_steps, 1);
+  EXPECT_EQ(f.adam_m.size(), f.params.size());
+  // restore() into a trainable reward keeps the optimiser state
+  learn::AdversarialReward fresh(c, 0.99, Eigen::VectorXd::Zero(2), Eigen::VectorXd::Ones(2), 9);
+  fresh.restore(f);
+  EXPECT_EQ(fresh.toFile(true).adam_m, f.adam_m);
+  learn::AdversarialConfig other = c;
+  other.hidden = {6};
+  learn::AdversarialReward wrong(other, 0.99, Eigen::VectorXd::Zero(2), Eigen::VectorXd::Ones(2), 9);
+  EXPECT_THROW(wrong.restore(f), std::invalid_argument);
+  // a truncated file: an error naming it
+  const std::string data = core::readFile(dir + "/d.bin");
+  core::writeFileAtomic(dir + "/cut.bin", data.substr(0, data.size() / 2));
+  try {
+    learn::AdversarialReward::load(dir + "/cut.bin");
+    ADD_FAILURE() << "no error";
+  } catch (const std::runtime_error& ex) {
+    EXPECT_NE(std::string(ex.what()).find("cut.bin"), std::string::npos) << ex.what();
+  }
+  std::filesystem::remove_all(dir);
+}
+
+TEST(AdversarialLearner, GailAndAirlWriteTheirRunDirectoryAndResume) {
+  for (const auto kind : {learn::LearnerKind::Gail, learn::LearnerKind::Airl}) {
+    const std::string name = learn::learnerKindNames().name(kind);
+    SCOPED_TRACE(name);
+    const std::string dir = tempDir("run_" + name);
+    const auto expert = expertTrajectories(3, 60);
+    {
+      learn::AdversarialLearner l(tinyConfig(kind), expert, dir);
+      EXPECT_EQ(l.resume(), 0);
+      const learn::IterationRecord r = l.runIteration();
+      EXPECT_EQ(r.iteration, 1);
+      EXPECT_EQ(r.env_steps_iteration, 400);
+      EXPECT_TRUE(std::isfinite(r.return_gt_mean));
+      EXPECT_TRUE(std::isfinite(r.wasserstein) && r.wasserstein > 0);
+      // rounds at 100, 200, 300 and 400 env steps, 3 steps each
+      EXPECT_EQ(l.discriminatorHistory().back().steps, 12);
+      EXPECT_TRUE(std::isfinite(r.grad_norm));  // the discriminator's loss
+    }
+    for (const char* f : {"policy.bin", "discriminator.bin", "discriminator.yaml", "discriminator.csv", "metrics.csv",
+                          "settings.yaml", "checkpoint/state.yaml"})
+      EXPECT_TRUE(core::fileExists(dir + "/" + f)) << f;
+    const YAML::Node y = YAML::LoadFile(dir + "/discriminator.yaml");
+    EXPECT_EQ(y["kind"].as<std::string>(), name);
+    EXPECT_EQ(y["parameters"].as<int>(), learn::AdversarialReward::load(dir + "/discriminator.bin").parameterCount());
+    EXPECT_EQ(YAML::LoadFile(dir + "/settings.yaml")["adversarial.kind"].as<std::string>(), name);
+    learn::AdversarialLearner l2(tinyConfig(kind), expert, dir);
+    ASSERT_EQ(l2.resume(), 1);
+    const learn::IterationRecord r2 = l2.runIteration();
+    EXPECT_EQ(r2.iteration, 2);
+    EXPECT_EQ(r2.env_steps_total, 600);
+    EXPECT_TRUE(l2.finished());
+    EXPECT_EQ(rows(dir + "/metrics.csv"), 3);        // header + 2 iterations, the first one kept
+    EXPECT_EQ(rows(dir + "/discriminator.csv"), 3);
+    EXPECT_EQ(l2.discriminatorHistory()[0].steps, 12);
+    // another discriminator setting must not resume this run
+    learn::IrlConfig other = tinyConfig(kind);
+    other.adversarial.lr = 1e-2;
+    learn::AdversarialLearner l3(other, expert, dir);
+    try {
+      l3.resume();
+      ADD_FAILURE() << "resumed with another adversarial.lr";
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find("adversarial.lr"), std::string::npos) << e.what();
+    }
+    std::filesystem::remove_all(dir);
+  }
+}
+
+TEST(AdversarialLearner, RefusesIrlKindAndExpertsOfAnotherTask) {
+  const std::string dir = tempDir("bad");
+  EXPECT_THROW(learn::AdversarialLearner(tinyConfig(learn::LearnerKind::Irl), expertTrajectories(2, 10), dir),
+               std::invalid_argument);
+  std::vector<StateTrajectory> wrong = {StateTrajectory::Random(10, 11)};
+  EXPECT_THROW(learn::AdversarialLearner(tinyConfig(learn::LearnerKind::Gail), wrong, dir), std::invalid_argument);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(AdversarialConfig, ProfileSectionParsesAndIsRecorded) {
+  const YAML::Node p = YAML::Load(
+      "irl: {iterations: 3}\nadversarial: {kind: airl, hidden: [32], updates: 7, lr: 0.001}\n"
+      "tasks: {hopper: {adversarial: {updates: 9}}}\n");
+  const learn::IrlConfig c = learn::IrlConfig::fromYaml(p, "half_cheetah");
+  EXPECT_EQ(c.adversarial.kind, learn::LearnerKind::Airl);
+  EXPECT_EQ(c.adversarial.hidden, std::vector<int>{32});
+  EXPECT_EQ(c.adversarial.updates, 7);
+  EXPECT_EQ(learn::IrlConfig::fromYaml(p, "hopper").adversarial.updates, 9);
+  bool recorded = false;
+  for (const auto& [k, v] : c.settings())
+    if (k == "adversarial.kind") recorded = v == "airl";
+  EXPECT_TRUE(recorded);
+  try {
+    learn::IrlConfig::fromYaml(YAML::Load("adversarial: {kind: gan}"), "half_cheetah");
+    ADD_FAILURE() << "accepted kind gan";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("adversarial.kind"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(learn::IrlConfig::fromYaml(YAML::Load("adversarial: {updates: -1}"), "half_cheetah"),
+               std::invalid_argument);
+  EXPECT_THROW(learn::IrlConfig::fromYaml(YAML::Load("adversarial: {batch: 3}"), "half_cheetah"),
+               std::invalid_argument);
+}
