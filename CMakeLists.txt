@@ -39,9 +39,9 @@ find_package(Boost REQUIRED)
 
 add_message_files(DIRECTORY msg FILES
   Monomial.msg RewardModel.msg RewardStamped.msg State.msg Trajectory.msg FeatureSelection.msg
-  EpisodeReturn.msg IrlProgress.msg)
+  EpisodeReturn.msg IrlProgress.msg SweepProgress.msg RunFile.msg)
 add_service_files(DIRECTORY srv FILES
-  SelectFeatures.srv AmendWeights.srv GetRewardModel.srv SaveRewardModel.srv AbortRun.srv)
+  SelectFeatures.srv AmendWeights.srv GetRewardModel.srv SaveRewardModel.srv AbortRun.srv DeliverRun.srv)
 generate_messages(DEPENDENCIES std_msgs)
 
 # yaml-cpp, MuJoCo, Threads and the TREWARD_ARCH_FLAGS reach users of treward through

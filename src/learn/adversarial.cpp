@@ -539,7 +539,12 @@ LearningOutcome runAdversarialLearning(
   AdversarialLearner learner(cfg, expert, out);
   learner.setStopFlag(cb.stop_flag);
   LearningOutcome outcome;
-  if (resume) outcome.resumed_from = learner.resume();
+  if (resume) {
+    outcome.resumed_from = learner.resume();
+    if (cb.log)
+      cb.log("resume: " + std::to_string(outcome.resumed_from) + " of " + std::to_string(cfg.iterations) +
+             " iterations already done");
+  }
   while (!learner.finished() && !(cb.should_stop && cb.should_stop())) {
     const IterationRecord r = learner.runIteration(cb.log);
     if (on_iteration) on_iteration(r, learner.discriminatorHistory().back());

@@ -43,7 +43,6 @@ int runAdversarial(const Args& a, const std::string& task, const learn::IrlConfi
         std::printf("[learn] %s\n", learn::adversarialSummary(r, d, iterations).c_str());
         std::fflush(stdout);
       });
-  if (res.resumed_from > 0) std::printf("[learn] resumed after %d iterations\n", res.resumed_from);
   std::printf("[learn] done: %s/policy.bin, %s/discriminator.bin (%d iterations)\n", out.c_str(), out.c_str(),
               res.completed);
   return 0;

@@ -108,7 +108,7 @@ class LearnAdversarial(unittest.TestCase):
         self.assertEqual(sorted(os.listdir(run_dir)), before)
         rc, log = run(base + ['--resume'], self.dir, 300)
         self.assertEqual(rc, 0, log)
-        self.assertIn('resumed after 1 iterations', log)
+        self.assertIn('resume: 1 of 2 iterations already done', log)
         disc = self.check_run_dir(run_dir, 'airl', 2)
         self.evaluate(run_dir, disc)
 

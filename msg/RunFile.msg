@@ -1,0 +1,3 @@
+# One file of a run directory, relative path and contents (treward sweep: results travel over ROS)
+string path
+uint8[] data

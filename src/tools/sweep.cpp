@@ -1,0 +1,46 @@
+// treward sweep: tasks x modes x IRL seeds as one command, on this machine or a lab's ROS machines
+// (docs/sweeps.md). The head is a rospy program (it drives roslaunch's multi-machine launching),
+// scripts/sweep.py, installed next to this executable; this sub-command runs it.
+#include <unistd.h>
+
+#include <climits>
+#include <cstdio>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "cli.h"
+#include "treward/core/io.h"
+
+namespace treward::cli {
+namespace {
+
+std::string scriptPath() {
+  char buf[PATH_MAX];
+  const ssize_t n = readlink("/proc/self/exe", buf, sizeof buf - 1);
+  if (n <= 0) throw std::runtime_error("cannot find this executable's directory (/proc/self/exe)");
+  std::string dir(buf, static_cast<std::size_t>(n));
+  dir = dir.substr(0, dir.rfind('/'));
+  const std::string script = dir + "/sweep.py";
+  if (!core::fileExists(script))
+    throw std::runtime_error("no " + script + " (the sweep head is installed next to treward; rebuild with "
+                             "./scripts/setup)");
+  return script;
+}
+
+int run(int argc, char** argv) {
+  std::vector<std::string> args{"/usr/bin/python3", scriptPath()};
+  for (int i = 0; i < argc; ++i) args.emplace_back(argv[i]);
+  std::vector<char*> cargs;
+  for (auto& a : args) cargs.push_back(a.data());
+  cargs.push_back(nullptr);
+  std::fflush(stdout);
+  execv(cargs[0], cargs.data());
+  throw std::runtime_error("cannot run /usr/bin/python3 " + args[1]);
+}
+
+const Register reg({"sweep", "tasks x modes x IRL seeds on this machine or ROS machines; --report DIR: tables",
+                    run});
+
+}  // namespace
+}  // namespace treward::cli
