@@ -22,7 +22,7 @@
   <arg name="profile" default="quick" doc="quick (15 min) | paper (appendix table), or a YAML path via profile_file"/>
   <arg name="profile_file" default="$(find treward)/config/profiles/$(arg profile).yaml"/>
   <arg name="config" default="$(find treward)/config/tasks/$(arg task).yaml" doc="task file: state names, selection, the task's IRL and SAC settings"/>
-  <arg name="mode" default="irl" doc="irl (the transparent reward) | gail | airl (adversarial baselines: no RewardModel, no /reward)"/>
+  <arg name="mode" default="irl" doc="irl (the transparent reward) | gail | airl (adversarial baselines: no RewardModel, no /reward) | ground_truth (the reference: SAC on the task reward)"/>
   <arg name="transparent" value="$(eval mode == 'irl')"/>
   <arg name="out" default="$(eval env('HOME') + '/.ros/treward/runs/' + task + '_' + profile + ('' if mode == 'irl' else '_' + mode))" doc="run directory"/>
   <arg name="topic" default="/$(arg task)/state" doc="expert State topic in the bag"/>

@@ -36,7 +36,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 import runs_table  # noqa: E402  (the results tables' row reader)
 
-MODES = ('proposed', 'linear', 'random', 'manual', 'gail', 'airl')
+MODES = ('proposed', 'linear', 'random', 'manual', 'gail', 'airl', 'ground_truth')
 TASKS = ('half_cheetah', 'hopper', 'walker2d', 'ant')
 PROTOCOLS = ('gymnasium', 'paper')
 SPEC_KEYS = {'name', 'tasks', 'modes', 'seeds', 'profile', 'bags', 'record', 'protocols', 'iterations',

@@ -19,7 +19,9 @@ namespace treward::learn {
 
 const core::EnumNames<LearnerKind>& learnerKindNames() {
   static const core::EnumNames<LearnerKind> names{
-      "learner", {{"irl", LearnerKind::Irl}, {"gail", LearnerKind::Gail}, {"airl", LearnerKind::Airl}}};
+      "learner",
+      {{"irl", LearnerKind::Irl}, {"gail", LearnerKind::Gail}, {"airl", LearnerKind::Airl},
+       {"ground_truth", LearnerKind::GroundTruth}}};
   return names;
 }
 
@@ -84,7 +86,8 @@ ExpertTransitions ExpertTransitions::of(const std::vector<StateTrajectory>& traj
 AdversarialReward::AdversarialReward(const AdversarialConfig& cfg, double gamma, Eigen::VectorXd mean,
                                      Eigen::VectorXd scale, uint64_t seed)
     : kind_(cfg.kind), hidden_(cfg.hidden), gamma_(gamma), mean_(std::move(mean)), scale_(std::move(scale)) {
-  if (kind_ == LearnerKind::Irl) throw std::invalid_argument("AdversarialReward: kind must be gail or airl");
+  if (kind_ != LearnerKind::Gail && kind_ != LearnerKind::Airl)
+    throw std::invalid_argument("AdversarialReward: kind must be gail or airl");
   if (mean_.size() < 1 || scale_.size() != mean_.size() || !(scale_.array() > 0).all())
     throw std::invalid_argument("AdversarialReward: the standardisation needs one mean and one positive scale per "
                                 "state dimension");
@@ -259,13 +262,16 @@ AdversarialLearner::AdversarialLearner(IrlConfig cfg, const std::vector<StateTra
           .sqrt()
           .transpose();
   for (Eigen::Index j = 0; j < scale.size(); ++j) scale[j] = std::max(scale[j], 1e-3);  // constant dimensions
-  reward_ = std::make_unique<AdversarialReward>(a, t.sac.gamma, mean.transpose(), scale, cfg_.seed);
-  // SAC trains on the discriminator of the moment, for every stored transition.
-  trainer_->setRewardFunction([this](rl::Batch& b) {
-    const RowMatrixXd s = b.obs.cast<double>(), sn = b.next_obs.cast<double>();
-    const Eigen::VectorXd term = b.done.col(0).cast<double>();
-    b.reward.col(0) = reward_->transitionReward(s, sn, term).cast<float>();
-  });
+  scale_ = scale;
+  if (a.kind != LearnerKind::GroundTruth) {
+    reward_ = std::make_unique<AdversarialReward>(a, t.sac.gamma, mean.transpose(), scale, cfg_.seed);
+    // SAC trains on the discriminator of the moment, for every stored transition.
+    trainer_->setRewardFunction([this](rl::Batch& b) {
+      const RowMatrixXd s = b.obs.cast<double>(), sn = b.next_obs.cast<double>();
+      const Eigen::VectorXd term = b.done.col(0).cast<double>();
+      b.reward.col(0) = reward_->transitionReward(s, sn, term).cast<float>();
+    });
+  }  // ground truth: the rewards the buffer stores are the task's
   sim::EnvOptions topts;
   topts.terminate_when_unhealthy = cfg_.train.terminate_when_unhealthy;
   topts.max_episode_steps = cfg_.train.max_episode_steps;
@@ -289,9 +295,9 @@ void AdversarialLearner::setStopFlag(const std::atomic<bool>* stop) {
 void AdversarialLearner::discriminatorRound(DiscriminatorRecord& acc) {
   const AdversarialConfig& a = cfg_.adversarial;
   const rl::ReplayBuffer& buf = trainer_->buffer();
-  if (buf.size() == 0 || a.updates == 0) return;
+  if (!reward_ || buf.size() == 0 || a.updates == 0) return;
   const bool airl = a.kind == LearnerKind::Airl;
-  const rl::Policy policy = trainer_->sac().policy();
+  const rl::Policy policy = airl ? trainer_->sac().policy() : rl::Policy();  // AIRL's log pi
   const std::size_t window = std::min<std::size_t>(buf.size(), static_cast<std::size_t>(a.learner_window));
   const int n = a.batch_size;
   rl::Batch lb;
@@ -328,17 +334,18 @@ IterationRecord AdversarialLearner::runIteration(const std::function<void(const 
   const AdversarialConfig& a = cfg_.adversarial;
   IterationRecord rec;
   rec.iteration = it;
-  rec.learning_rate = a.lr;
+  rec.learning_rate = reward_ ? a.lr : 0.0;
   DiscriminatorRecord d;
   d.iteration = it;
   const long steps = iteration_ == 0 ? cfg_.sac_steps_first : cfg_.sac_steps_per_iteration;
   const long before = trainer_->envSteps(), target = before + steps;
   auto t_log = std::chrono::steady_clock::now();
   while (trainer_->envSteps() < target) {
-    // up to the next multiple of update_every, then a discriminator round
-    const long next = std::min(target, (trainer_->envSteps() / a.update_every + 1) * a.update_every);
-    trainer_->train(next - trainer_->envSteps());
-    if (trainer_->envSteps() >= a.warmup && trainer_->envSteps() % a.update_every == 0) discriminatorRound(d);
+    // up to the next multiple of update_every (the vectorised envs may step past it), then a
+    // discriminator round once it is crossed
+    const long due = (trainer_->envSteps() / a.update_every + 1) * a.update_every;
+    trainer_->train(std::min(target, due) - trainer_->envSteps());
+    if (trainer_->envSteps() >= due && trainer_->envSteps() >= a.warmup) discriminatorRound(d);
     if (log && core::secondsSince(t_log) >= 20.0) {
       t_log = std::chrono::steady_clock::now();
       char buf[256];
@@ -366,7 +373,7 @@ IterationRecord AdversarialLearner::runIteration(const std::function<void(const 
   };
   const auto rolls = collectRollouts(*rollout_env_, pol, cfg_.rollouts,
                                      core::streams::kIrlRollouts.derive(0, static_cast<uint64_t>(it)));
-  summariseRollouts(rolls, expert_states_, cfg_.wasserstein_states, reward_->toFile(false).input_scale,
+  summariseRollouts(rolls, expert_states_, cfg_.wasserstein_states, scale_,
                     cfg_.seed + static_cast<uint64_t>(it), rec);
   iteration_ = it;
   rec.wall_s_iteration = core::secondsSince(t0);
@@ -383,8 +390,9 @@ IterationRecord AdversarialLearner::runIteration(const std::function<void(const 
 
 void AdversarialLearner::writeOutputs() {
   trainer_->sac().savePolicy(run_dir_ + "/policy.bin");
-  reward_->toFile(false).save(run_dir_ + "/discriminator.bin");
   core::writeFileAtomic(run_dir_ + "/metrics.csv", metricsCsv(history_));
+  if (!reward_) return;  // the ground-truth reference has no network
+  reward_->toFile(false).save(run_dir_ + "/discriminator.bin");
   std::ostringstream os;
   os.precision(10);
   os << "iteration,steps,loss,accuracy_expert,accuracy_learner,mean_reward_expert,mean_reward_learner\n";
@@ -427,7 +435,7 @@ void AdversarialLearner::writeCheckpoint() {
   const std::string trainer_file = "trainer_" + iterName(iteration_);
   const std::string disc_file = "discriminator_" + iterName(iteration_) + ".bin";
   trainer_->saveCheckpoint(dir + "/" + trainer_file, cfg_.checkpoint_replay_buffer);
-  reward_->toFile(true).save(dir + "/" + disc_file);
+  if (reward_) reward_->toFile(true).save(dir + "/" + disc_file);
   std::ostringstream rng;
   rng << rng_;
   YAML::Emitter y;
@@ -438,7 +446,7 @@ void AdversarialLearner::writeCheckpoint() {
   y << YAML::Key << "kind" << YAML::Value << learnerKindNames().name(cfg_.adversarial.kind);
   y << YAML::Key << "trainer" << YAML::Value << trainer_file;
   y << YAML::Key << "with_buffer" << YAML::Value << cfg_.checkpoint_replay_buffer;
-  y << YAML::Key << "discriminator" << YAML::Value << disc_file;
+  y << YAML::Key << "discriminator" << YAML::Value << (reward_ ? disc_file : std::string("none"));
   y << YAML::Key << "rng" << YAML::Value << rng.str();
   y << YAML::Key << "wall_s_total" << YAML::Value << wall_total_;
   y << YAML::Key << "config" << YAML::Value << YAML::BeginMap;
@@ -478,7 +486,7 @@ int AdversarialLearner::resume() {
     const std::string df = core::config::readString(core::config::require(n, "discriminator", ""), "discriminator");
     const bool with_buffer = core::config::readBool(core::config::require(n, "with_buffer", ""), "with_buffer");
     trainer_->loadCheckpoint(dir + "/" + tf, with_buffer);
-    reward_->restore(rl::DiscriminatorFile::load(dir + "/" + df));
+    if (reward_) reward_->restore(rl::DiscriminatorFile::load(dir + "/" + df));
     std::istringstream rng(core::config::readString(core::config::require(n, "rng", ""), "rng"));
     rng >> rng_;
     if (!rng) throw std::runtime_error(state + ": unreadable rng state");
@@ -523,6 +531,13 @@ int AdversarialLearner::resume() {
 
 std::string adversarialSummary(const IterationRecord& r, const DiscriminatorRecord& d, int iterations) {
   char buf[400];
+  if (d.steps == 0) {  // the ground-truth reference (or no round yet)
+    std::snprintf(buf, sizeof buf,
+                  "iteration %d/%d  return(gt) %.1f +- %.1f  vx %.2f  W1 %.3g  env steps %ld (+%ld)  %.0f s  ETA %.0f s",
+                  r.iteration, iterations, r.return_gt_mean, r.return_gt_std, r.x_velocity_mean, r.wasserstein,
+                  r.env_steps_total, r.env_steps_iteration, r.wall_s_iteration, r.eta_s);
+    return buf;
+  }
   std::snprintf(buf, sizeof buf,
                 "iteration %d/%d  D loss %.4f (accuracy expert %.2f, learner %.2f; reward expert %.3f, learner %.3f)  "
                 "return(gt) %.1f +- %.1f  vx %.2f  W1 %.3g  env steps %ld (+%ld)  %.0f s  ETA %.0f s",

@@ -255,12 +255,13 @@ EvaluationResult evaluatePolicy(const EvaluationConfig& c, const EvaluationInput
     if (log) log(s);
   };
   const TrajectoryReward& model = in.reward;
-  if (!model.trajectory_return) throw std::invalid_argument("evaluation: no learned reward given");
+  // no learned reward (the ground-truth reference run): returns and W1 only, no correlation
+  const bool has_reward = static_cast<bool>(model.trajectory_return);
   if (in.expert.empty()) throw std::invalid_argument("evaluation: no expert trajectories given");
   if (in.policy_file.empty()) throw std::invalid_argument("evaluation: no learner policy file given");
   Roller roller(c);
   const int od = roller.env().obsDim(), ad = roller.env().actDim();
-  if (model.dim != od)
+  if (has_reward && model.dim != od)
     throw std::invalid_argument("evaluation: the reward model has state dimension " + std::to_string(model.dim) +
                                 " but task " + c.task + " has " + std::to_string(od));
   checkTrajectories(in.expert, in.expert_returns, "expert", od);
@@ -312,7 +313,7 @@ EvaluationResult evaluatePolicy(const EvaluationConfig& c, const EvaluationInput
                          : kNaN;
 
   // 2. Correlation of learned and ground-truth returns.
-  const int total = c.correlation_trajectories, share = total / 3;
+  const int total = has_reward ? c.correlation_trajectories : 0, share = total / 3;
   int taken = 0;
   const uint64_t corr_base = c.seed_base + 1000000ULL;
   const auto addRollouts = [&](const rl::Policy& p, int n, int group, const std::string& source) {
@@ -362,6 +363,8 @@ EvaluationResult evaluatePolicy(const EvaluationConfig& c, const EvaluationInput
   };
   res.pearson = pearsonOf(true, res.pearson_note);
   res.pearson_without_learner = pearsonOf(false, res.pearson_without_learner_note);
+  if (!has_reward)
+    res.pearson_note = res.pearson_without_learner_note = "no learned reward (a run on the ground-truth reward)";
 
   // 3. Wasserstein distance between expert demo states and learner evaluation states.
   {
@@ -375,6 +378,13 @@ EvaluationResult evaluatePolicy(const EvaluationConfig& c, const EvaluationInput
     wo.n = c.wasserstein_states;
     wo.seed = c.wasserstein_seed;
     wo.scale = model.scale;
+    if (wo.scale.size() == 0) {  // no reward to take units from: the expert's per-dimension std
+      const Eigen::RowVectorXd mean = es.colwise().mean();
+      wo.scale = ((es.rowwise() - mean).array().square().colwise().sum() / std::max<double>(1, es.rows()))
+                     .sqrt()
+                     .max(1e-3)
+                     .transpose();
+    }
     say("wasserstein: " + std::to_string(std::min({wo.n, res.expert_states, res.learner_states})) +
         " states from each set");
     wo.p = 1;

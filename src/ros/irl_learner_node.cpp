@@ -45,7 +45,7 @@ IrlLearnerNode::Params IrlLearnerNode::loadParams(ros::NodeHandle& pnh) {
   p.selection_file = r.getPath("selection_file");
   p.bag = r.getPath("bag");
   p.topic = r.getString("topic", "");
-  p.mode = r.getChoice("mode", "irl", {"irl", "gail", "airl"});
+  p.mode = r.getChoice("mode", "irl", {"irl", "gail", "airl", "ground_truth"});
   if (p.mode != "irl" && p.bag.empty())
     r.fail("bag", "is required with ~mode " + p.mode + " (the expert's transitions for the discriminator)");
   p.resume = r.getBool("resume", false);
@@ -90,9 +90,11 @@ IrlLearnerNode::IrlLearnerNode(ros::NodeHandle& nh, ros::NodeHandle& pnh)
       accepted_ = true;
       writeStatus("running", "resuming", completed_);
     }
-    ROS_INFO("irl_learner: mode %s: a discriminator network, not a RewardModel (nothing is published on %s; "
-             "/reward is not served for this run)",
-             params_.mode.c_str(), model_pub_.getTopic().c_str());
+    ROS_INFO("irl_learner: mode %s: %s, not a RewardModel (nothing is published on %s; /reward is not served "
+             "for this run)",
+             params_.mode.c_str(),
+             params_.mode == "ground_truth" ? "SAC on the task's ground-truth reward" : "a discriminator network",
+             model_pub_.getTopic().c_str());
     started_ = true;
     worker_ = std::thread([this] { runAdversarial(); });
   } else if (!params_.selection_file.empty()) {

@@ -80,12 +80,14 @@ std::vector<double> matchReturns(const std::string& bag, const std::string& topi
   return out;
 }
 
-// The task an adversarial run recorded in its settings.yaml ("" when absent).
-std::string runTask(const std::string& settings) {
+// A key a run recorded in its settings.yaml ("" when absent): its task, its learner kind.
+std::string runSetting(const std::string& settings, const std::string& key) {
   if (!core::fileExists(settings)) return "";
   const YAML::Node n = core::config::loadFile(settings);
-  return n["task"] ? core::config::readString(n["task"], settings + ": task") : "";
+  return n[key] ? core::config::readString(n[key], settings + ": " + key) : "";
 }
+std::string runTask(const std::string& settings) { return runSetting(settings, "task"); }
+std::string runKind(const std::string& settings) { return runSetting(settings, "adversarial.kind"); }
 
 int run(int argc, char** argv) {
   const std::map<std::string, std::string> spec = {
@@ -124,10 +126,14 @@ int run(int argc, char** argv) {
   if (a.has("run")) {
     if (a.has("reward") || a.has("policy")) throw std::invalid_argument("give either --run or --reward/--policy, not both");
     const std::string dir = a.required("run");
-    // an adversarial baseline's run has a network instead of a reward model
-    reward_file = !core::fileExists(dir + "/reward.yaml") && core::fileExists(dir + "/discriminator.bin")
-                      ? dir + "/discriminator.bin"
-                      : requireFile(dir + "/reward.yaml", "reward model (--run " + dir + ")");
+    // an adversarial baseline's run has a network instead of a reward model, the ground-truth
+    // reference run neither
+    if (!core::fileExists(dir + "/reward.yaml") && core::fileExists(dir + "/discriminator.bin"))
+      reward_file = dir + "/discriminator.bin";
+    else if (!core::fileExists(dir + "/reward.yaml") && runKind(dir + "/settings.yaml") == "ground_truth")
+      reward_file = "none";
+    else
+      reward_file = requireFile(dir + "/reward.yaml", "reward model (--run " + dir + ")");
     policy_file = requireFile(dir + "/policy.bin", "learner policy (--run " + dir + ")");
   } else {
     if (!a.has("reward") || !a.has("policy"))
@@ -140,7 +146,13 @@ int run(int argc, char** argv) {
 
   learn::EvaluationInputs in;
   const bool network = reward_file.size() > 4 && reward_file.compare(reward_file.size() - 4, 4, ".bin") == 0;
-  if (network) {
+  if (reward_file == "none") {  // the ground-truth reference: returns and W1 (expert-std units)
+    const std::string dir = a.required("run");
+    in.reward.task = runTask(dir + "/settings.yaml");
+    in.reward.description = "none (SAC on the task's ground-truth reward)";
+    in.reward.scale_units = "states divided by the expert's per-dimension std";
+    in.reward.scale_label = "expert-std units";
+  } else if (network) {
     const std::string dir = reward_file.substr(0, reward_file.rfind('/'));
     in.reward = learn::trajectoryReward(
         std::make_shared<const learn::AdversarialReward>(learn::AdversarialReward::load(reward_file)),

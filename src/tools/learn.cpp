@@ -43,8 +43,11 @@ int runAdversarial(const Args& a, const std::string& task, const learn::IrlConfi
         std::printf("[learn] %s\n", learn::adversarialSummary(r, d, iterations).c_str());
         std::fflush(stdout);
       });
-  std::printf("[learn] done: %s/policy.bin, %s/discriminator.bin (%d iterations)\n", out.c_str(), out.c_str(),
-              res.completed);
+  if (cfg.adversarial.kind == learn::LearnerKind::GroundTruth)
+    std::printf("[learn] done: %s/policy.bin (%d iterations on the ground-truth reward)\n", out.c_str(), res.completed);
+  else
+    std::printf("[learn] done: %s/policy.bin, %s/discriminator.bin (%d iterations)\n", out.c_str(), out.c_str(),
+                res.completed);
   return 0;
 }
 
@@ -60,7 +63,8 @@ int run(int argc, char** argv) {
       {"selection", "use this selection YAML instead of selecting from the bag"},
       {"iterations", "override irl.iterations"},
       {"mode", "proposed | linear | random | manual (selection modes; default: the config's), or gail | airl "
-               "(the adversarial baselines: no selection, a discriminator network instead of a RewardModel)"}};
+               "(the adversarial baselines: no selection, a discriminator network instead of a RewardModel), or "
+               "ground_truth (the reference: the same SAC and budget on the task's own reward)"}};
   for (int i = 0; i < argc; ++i)
     if (std::string(argv[i]) == "--help") {
       std::printf("usage: treward learn --bag B.bag --task T --profile quick --out DIR [--resume | --overwrite]\n");
@@ -82,7 +86,8 @@ int run(int argc, char** argv) {
                                              : learn::RunDirPolicy::Fresh,
                        "--resume", "--overwrite");
   const std::string mode = a.str("mode", "");
-  if (mode == "gail" || mode == "airl") cfg.adversarial.kind = learn::learnerKindNames().parse(mode);
+  if (mode == "gail" || mode == "airl" || mode == "ground_truth")
+    cfg.adversarial.kind = learn::learnerKindNames().parse(mode);
   if (cfg.adversarial.kind != learn::LearnerKind::Irl) return runAdversarial(a, task, cfg, out, resume);
   if (resume) learn::checkResume(out, cfg, nullptr);  // the settings now, the selection below
 

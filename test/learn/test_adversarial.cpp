@@ -257,3 +257,37 @@ TEST(AdversarialConfig, ProfileSectionParsesAndIsRecorded) {
   EXPECT_THROW(learn::IrlConfig::fromYaml(YAML::Load("adversarial: {batch: 3}"), "half_cheetah"),
                std::invalid_argument);
 }
+
+// Rounds happen when the env-step count crosses a multiple of update_every, also when the
+// vectorised envs step past it (3 envs, rounds every 100 steps: at 102, 201, 300 and 402).
+TEST(AdversarialLearner, RoundsFollowTheEnvStepsWhateverTheEnvCount) {
+  const std::string dir = tempDir("rounds");
+  learn::IrlConfig c = tinyConfig(learn::LearnerKind::Gail);
+  c.train.num_envs = 3;
+  c.iterations = 1;
+  learn::AdversarialLearner l(c, expertTrajectories(2, 40), dir);
+  const learn::IterationRecord r = l.runIteration();
+  EXPECT_EQ(r.env_steps_iteration, 402);
+  EXPECT_EQ(l.discriminatorHistory().back().steps, 4 * c.adversarial.updates);
+  std::filesystem::remove_all(dir);
+}
+
+// The ground-truth reference: the same loop, SAC on the task's reward, no network.
+TEST(AdversarialLearner, GroundTruthReferenceRunsTheSameLoopWithoutANetwork) {
+  const std::string dir = tempDir("gt");
+  learn::IrlConfig c = tinyConfig(learn::LearnerKind::GroundTruth);
+  c.iterations = 1;
+  learn::AdversarialLearner l(c, expertTrajectories(2, 40), dir);
+  EXPECT_EQ(l.reward(), nullptr);
+  const learn::IterationRecord r = l.runIteration();
+  EXPECT_EQ(r.env_steps_iteration, 400);
+  EXPECT_EQ(l.discriminatorHistory().back().steps, 0);
+  EXPECT_TRUE(std::isnan(r.grad_norm));
+  EXPECT_TRUE(std::isfinite(r.wasserstein));
+  EXPECT_TRUE(core::fileExists(dir + "/policy.bin"));
+  EXPECT_TRUE(core::fileExists(dir + "/metrics.csv"));
+  EXPECT_FALSE(core::fileExists(dir + "/discriminator.bin"));
+  EXPECT_EQ(YAML::LoadFile(dir + "/settings.yaml")["adversarial.kind"].as<std::string>(), "ground_truth");
+  EXPECT_EQ(learn::AdversarialLearner(c, expertTrajectories(2, 40), dir).resume(), 1);
+  std::filesystem::remove_all(dir);
+}

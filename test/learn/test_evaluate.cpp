@@ -241,3 +241,18 @@ TEST(Evaluate, BothProtocolsAreReproducibleEpisodeByEpisode) {
     EXPECT_EQ(a.wasserstein1, b.wasserstein1) << protocol;
   }
 }
+
+// A run on the ground-truth reward has no learned reward: returns and W1 (in the expert's std
+// units), no correlation set, the correlation NaN with a note saying why.
+TEST(Evaluate, WithoutALearnedRewardReturnsAndWassersteinOnly) {
+  const learn::EvaluationConfig cfg = tinyConfig();
+  learn::EvaluationInputs in = tinyInputs(tempPolicy("learner_gt.bin", 1));
+  in.reward = learn::TrajectoryReward{};
+  in.reward.description = "none";
+  const learn::EvaluationResult r = learn::evaluatePolicy(cfg, in);
+  EXPECT_EQ(r.learner.pooled.episodes, cfg.seeds * cfg.episodes);
+  EXPECT_TRUE(r.correlation_samples.empty());
+  EXPECT_TRUE(std::isnan(r.pearson));
+  EXPECT_NE(r.pearson_note.find("no learned reward"), std::string::npos) << r.pearson_note;
+  EXPECT_TRUE(std::isfinite(r.wasserstein1) && r.wasserstein1 > 0);
+}

@@ -115,7 +115,8 @@ struct DiscriminatorRecord {
   double mean_reward_learner = 0;  ///< ... and of its learner rows
 };
 
-/// @brief An adversarial baseline with its run directory.
+/// @brief An adversarial baseline with its run directory; with kind ground_truth, the reference
+///        run of the same loop on the task's own reward (no network, no discriminator files).
 ///
 /// Run directory: `metrics.csv` (IRL's columns; learning_rate is the discriminator's, grad_norm
 /// its loss), `policy.bin`, `discriminator.bin` (rl::DiscriminatorFile), `discriminator.yaml`
@@ -138,7 +139,8 @@ class AdversarialLearner {
   int completedIterations() const { return iteration_; }
   /// @brief SAC with discriminator rounds for one iteration's env steps, rollouts, outputs.
   IterationRecord runIteration(const std::function<void(const std::string&)>& log = {});
-  const AdversarialReward& reward() const { return *reward_; }
+  /// The discriminator's reward (gail, airl); nullptr for the ground-truth reference.
+  const AdversarialReward* reward() const { return reward_.get(); }
   const std::vector<DiscriminatorRecord>& discriminatorHistory() const { return disc_history_; }
   /// Ctrl-C, as IrlLearner::setStopFlag.
   void setStopFlag(const std::atomic<bool>* stop);
@@ -152,6 +154,7 @@ class AdversarialLearner {
   std::string run_dir_;
   ExpertTransitions expert_;
   RowMatrixXd expert_states_;
+  Eigen::VectorXd scale_;  ///< the expert's per-dimension std (standardisation, W1 units)
   std::unique_ptr<AdversarialReward> reward_;
   std::unique_ptr<SacTrainer> trainer_;
   std::unique_ptr<sim::VecEnv> rollout_env_;

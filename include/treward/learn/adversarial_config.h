@@ -13,9 +13,12 @@ namespace treward::learn {
 enum class LearnerKind {
   Irl,   ///< max-ent IRL on the selected monomials (the proposed method and its baselines)
   Gail,  ///< state-only GAIL: discriminator D(s, s'), learner reward -log(1 - D)
-  Airl   ///< state-only AIRL: f(s, s') = g(s) + gamma h(s') - h(s), learner reward f
+  Airl,  ///< state-only AIRL: f(s, s') = g(s) + gamma h(s') - h(s), learner reward f
+  /// The reference: the same SAC, budget and expert-state resets on the task's ground-truth
+  /// reward (the ceiling of an imitation learner at this budget); nothing is learned but SAC.
+  GroundTruth
 };
-/// "irl", "gail", "airl".
+/// "irl", "gail", "airl", "ground_truth".
 const core::EnumNames<LearnerKind>& learnerKindNames();
 
 /// @brief The discriminator and its schedule. The SAC budget is the IRL's: irl.sac_steps_first

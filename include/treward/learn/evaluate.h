@@ -60,8 +60,11 @@ struct TrajectoryReward {
   std::string description;  ///< the expression, or the network's description
   int parameters = 0;       ///< reward terms (weights), or network parameters
   int dim = 0;              ///< state dimension
-  std::function<double(const StateTrajectory&)> trajectory_return;  ///< sum over the trajectory
-  Eigen::VectorXd scale;    ///< per-dimension divisor of the Wasserstein distance
+  /// Sum over the trajectory; empty = no learned reward (a run on the ground truth): the
+  /// evaluation then measures returns and W1 only, and the correlation is NaN with a note.
+  std::function<double(const StateTrajectory&)> trajectory_return;
+  Eigen::VectorXd scale;    ///< per-dimension divisor of the Wasserstein distance (empty: the
+                            ///< expert states' std, floored at 1e-3)
   std::string scale_units;  ///< what scale is, for the results
   std::string scale_label = "normalizer units";  ///< the same in two words, for the table
   /// @brief The transparent reward: sum of RewardModel::evaluate over the states; the
