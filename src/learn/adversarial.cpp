@@ -272,17 +272,9 @@ AdversarialLearner::AdversarialLearner(IrlConfig cfg, const std::vector<StateTra
       b.reward.col(0) = reward_->transitionReward(s, sn, term).cast<float>();
     });
   }  // ground truth: the rewards the buffer stores are the task's
-  sim::EnvOptions topts;
-  topts.terminate_when_unhealthy = cfg_.train.terminate_when_unhealthy;
-  topts.max_episode_steps = cfg_.train.max_episode_steps;
-  rollout_env_ = std::make_unique<sim::VecEnv>(cfg_.train.task, std::min(cfg_.rollouts, 4), topts, 1);
+  rollout_env_ = makeRolloutEnv(cfg_);
   core::makeDirectories(run_dir_ + "/checkpoint");
-  YAML::Emitter y;
-  y << YAML::Comment("treward adversarial run settings (IrlConfig::settings(): profile keys as the run used them)");
-  y << YAML::BeginMap;
-  for (const auto& [key, value] : cfg_.settings()) y << YAML::Key << key << YAML::Value << value;
-  y << YAML::EndMap;
-  core::writeFileAtomic(run_dir_ + "/settings.yaml", std::string(y.c_str()) + "\n");
+  writeRunSettings(run_dir_, cfg_);
 }
 
 AdversarialLearner::~AdversarialLearner() = default;

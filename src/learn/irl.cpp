@@ -368,10 +368,7 @@ IrlLearner::IrlLearner(IrlConfig cfg, IrlInputs inputs, std::string run_dir)
                                 "or set irl.expert_reset_prob: 0");
   core::makeDirectories(run_dir_ + "/checkpoint");
   model_.setRevision(0);
-  sim::EnvOptions topts;
-  topts.terminate_when_unhealthy = cfg_.train.terminate_when_unhealthy;
-  topts.max_episode_steps = cfg_.train.max_episode_steps;
-  rollout_env_ = std::make_unique<sim::VecEnv>(cfg_.train.task, std::min(cfg_.rollouts, 4), topts, 1);
+  rollout_env_ = makeRolloutEnv(cfg_);
   newTrainer(cfg_.seed);
   // inputs.yaml: what this run learns from (lets a resume check it is the same run).
   {
@@ -387,14 +384,23 @@ IrlLearner::IrlLearner(IrlConfig cfg, IrlInputs inputs, std::string run_dir)
     y << YAML::EndMap;
     core::writeFileAtomic(run_dir_ + "/inputs.yaml", std::string(y.c_str()) + "\n");
   }
-  // settings.yaml: every setting of this run (IrlConfig::settings(), the IRL seed among them),
-  // so a results table can be built from run directories alone (scripts/runs_table.py).
+  writeRunSettings(run_dir_, cfg_);
+}
+
+void writeRunSettings(const std::string& run_dir, const IrlConfig& cfg) {
   YAML::Emitter y;
-  y << YAML::Comment("treward IRL run settings (IrlConfig::settings(): profile keys as the run used them)");
+  y << YAML::Comment("treward run settings (IrlConfig::settings(): profile keys as the run used them)");
   y << YAML::BeginMap;
-  for (const auto& [key, value] : cfg_.settings()) y << YAML::Key << key << YAML::Value << value;
+  for (const auto& [key, value] : cfg.settings()) y << YAML::Key << key << YAML::Value << value;
   y << YAML::EndMap;
-  core::writeFileAtomic(run_dir_ + "/settings.yaml", std::string(y.c_str()) + "\n");
+  core::writeFileAtomic(run_dir + "/settings.yaml", std::string(y.c_str()) + "\n");
+}
+
+std::unique_ptr<sim::VecEnv> makeRolloutEnv(const IrlConfig& cfg) {
+  sim::EnvOptions topts;
+  topts.terminate_when_unhealthy = cfg.train.terminate_when_unhealthy;
+  topts.max_episode_steps = cfg.train.max_episode_steps;
+  return std::make_unique<sim::VecEnv>(cfg.train.task, std::min(cfg.rollouts, 4), topts, 1);
 }
 
 IrlLearner::~IrlLearner() = default;

@@ -32,6 +32,14 @@ std::string makeRunId() {
   return ros::this_node::getName() + "@" + host + ":" + std::to_string(getpid()) + ":" + when;
 }
 
+// How a stopped run is recorded in status.yaml (IRL and the adversarial modes alike).
+std::string stoppedAfter(int completed) {
+  return "stopped after iteration " + std::to_string(completed) + "; resume:=true continues it";
+}
+constexpr const char* kStoppedInIteration =
+    "stopped during an iteration; its partial work is dropped, the last checkpoint is complete: resume:=true "
+    "continues from it";
+
 }  // namespace
 
 IrlLearnerNode::Params IrlLearnerNode::loadParams(ros::NodeHandle& pnh) {
@@ -298,11 +306,10 @@ void IrlLearnerNode::run(core::SelectionRecord sel) {
       else
         ros::requestShutdown();
     } else {
-      endEarly("stopped after iteration " + std::to_string(res.completed) + "; resume:=true continues it");
+      endEarly(stoppedAfter(res.completed));
     }
   } catch (const learn::TrainingStopped&) {
-    endEarly("stopped during an iteration; its partial work is dropped, the last checkpoint is "
-             "complete: resume:=true continues from it");
+    endEarly(kStoppedInIteration);
   } catch (const std::exception& e) {
     fail(std::string("IRL failed: ") + e.what());
   }
@@ -353,15 +360,15 @@ void IrlLearnerNode::runAdversarial() {
       finished_ = true;
       const std::string result = params_.out + "/policy.bin";
       writeStatus("done", result, res.completed);
-      ROS_INFO("irl_learner: done: %s and %s/discriminator.bin (mode %s; no RewardModel: /reward is not served)",
-               result.c_str(), params_.out.c_str(), params_.mode.c_str());
+      ROS_INFO("irl_learner: done: %s%s (mode %s; no RewardModel: /reward is not served)", result.c_str(),
+               params_.mode == "ground_truth" ? "" : (" and " + params_.out + "/discriminator.bin").c_str(),
+               params_.mode.c_str());
       if (!params_.keep_alive) ros::requestShutdown();
     } else {
-      endEarly("stopped after iteration " + std::to_string(res.completed) + "; resume:=true continues it");
+      endEarly(stoppedAfter(res.completed));
     }
   } catch (const learn::TrainingStopped&) {
-    endEarly("stopped during an iteration; its partial work is dropped, the last checkpoint is "
-             "complete: resume:=true continues from it");
+    endEarly(kStoppedInIteration);
   } catch (const std::exception& e) {
     fail(std::string(params_.mode) + " failed: " + e.what());
   }

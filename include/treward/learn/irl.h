@@ -231,6 +231,14 @@ std::string metricsCsv(const std::vector<IterationRecord>& history);
 void summariseRollouts(const std::vector<Rollout>& rolls, const RowMatrixXd& expert_states,
                        int wasserstein_states, const Eigen::VectorXd& scale, uint64_t seed, IterationRecord& rec);
 
+/// @brief Write run_dir/settings.yaml: every setting of the run (IrlConfig::settings(), the IRL
+///        seed and the learner kind among them), so that results tables can be built from run
+///        directories alone (scripts/runs_table.py). Atomic.
+void writeRunSettings(const std::string& run_dir, const IrlConfig& cfg);
+
+/// The env of a run's per-iteration rollouts: the training termination rule, at most 4 copies.
+std::unique_ptr<sim::VecEnv> makeRolloutEnv(const IrlConfig& cfg);
+
 /// Parse "gradient" / "adam". @throw std::invalid_argument.
 IrlUpdate parseIrlUpdate(const std::string& s);
 
