@@ -457,7 +457,7 @@ class Sweep:
 
 # ---- report -----------------------------------------------------------------------------------
 
-def report(out, write=True):
+def report(out, write=True, cells=None):
     """Markdown tables from the run directories under out/<task>/<mode>/seed_<n>/: per task, mode
     and protocol the mean +- std over the seeds' mean returns (population std, as RESULTS' cells)
     and every seed's figure; then every run. Written to out/report.md, plots next to it."""
@@ -492,6 +492,8 @@ def report(out, write=True):
         every = ', '.join('%s: %.0f' % (r['irl_seed'], float(r['return_mean'])) for r in rs if r['return_mean'] != '')
         lines.append('| %s | %s | %s | %d | %s | **%.0f +- %.0f** | %.0f | %s |' % (
             task, mode, proto, len(means), steps, mean, std, min(means), every))
+    if cells is not None:  # curated cells of runs in any layout (docs/results/cells.yaml)
+        lines += ['', '## Cells (%s)' % cells[0], '', runs_table.cells_markdown(cells[1], rows)]
     lines += ['', '## Every run', '', runs_table.markdown(sorted(rows, key=lambda r: (r['task'], r['mode'],
                                                                                      r['run_dir'], r['protocol']))), '']
     text = '\n'.join(lines)
@@ -539,13 +541,23 @@ def main(argv):
     ap.add_argument('--machines', help='machines YAML (default: this machine, one slot per core)')
     ap.add_argument('--out', help='results directory on the head')
     ap.add_argument('--report', metavar='DIR', help='only write the tables of DIR (report.md) and print them')
+    ap.add_argument('--cells', metavar='FILE', help='with --report: also the pooled cells of FILE (default '
+                    'DIR/cells.yaml if present; the format of docs/results/cells.yaml)')
     ap.add_argument('--dry-run', action='store_true', help='print the runs and their launch files, start nothing')
     ap.add_argument('--print-every', type=float, default=30.0, help='seconds between progress tables (default 30)')
     a = ap.parse_args(argv)
     if a.report:
         if not os.path.isdir(a.report):
             fail('--report: no directory %s' % a.report)
-        print(report(os.path.abspath(a.report)))
+        root = os.path.abspath(a.report)
+        cells_file = a.cells or os.path.join(root, 'cells.yaml')
+        cells = None
+        if a.cells or os.path.isfile(cells_file):
+            data = yaml.safe_load(open(cells_file)) if os.path.isfile(cells_file) else None
+            if not isinstance(data, list):
+                fail('--cells %s: expected a list of cells (cell, runs)' % cells_file)
+            cells = (cells_file, data)
+        print(report(root, cells=cells))
         return 0
     if not a.spec or not a.out:
         ap.error('--spec and --out are required (or --report DIR)')
