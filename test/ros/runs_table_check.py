@@ -125,6 +125,27 @@ class RunsTable(unittest.TestCase):
         with open(self.md) as f:
             self.assertEqual(f.read(), 'no markers here\n')
 
+    def test_sweep_report_pools_only_the_sweep_layout_by_seed(self):
+        # a sweep's run: DIR/<task>/<mode>/seed_<n>; the other runs only in the cells and every-run tables
+        s = os.path.join(self.root, 'hopper', 'gail', 'seed_3')
+        write(os.path.join(s, 'evaluation.yaml'), evaluation('hopper_demo.bag', 1234.5, 10.0, 0.9, 'gymnasium'))
+        write(os.path.join(s, 'metrics.csv'), 'iteration,env_steps_total\n75,400000\n')
+        cells = os.path.join(self.root, 'cells.yaml')
+        write(cells, yaml.safe_dump([{'cell': 'Hopper pooled', 'runs': ['hopper/standard_seed2/irl_proposed',
+                                                                          'hopper/gail/seed_3']}]))
+        sweep = os.path.join(os.path.dirname(SCRIPT), 'sweep.py')
+        p = subprocess.run(['/usr/bin/python3', sweep, '--report', self.root, '--cells', cells],
+                           stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True)
+        self.assertEqual(p.returncode, 0, p.stdout)
+        seeds_table = p.stdout.split('## Cells')[0]
+        self.assertIn('| hopper | gail | gymnasium | 1 | 400000 | **1234 +- 0** | 1234 | 3: 1234 |', seeds_table)
+        # hopper/standard/irl_linear and hopper/standard_seed2/irl_proposed are not seeds of a mode "standard"
+        self.assertNotIn('| hopper | standard', seeds_table)
+        self.assertEqual(seeds_table.count('| hopper |'), 1, seeds_table)
+        # mean and population std of 2454.06 and 1234.5, in the cells part
+        self.assertIn('| Hopper pooled | gymnasium | 2 | **1844 +- 610** | 1234 |', p.stdout.split('## Cells')[1])
+        self.assertIn('`hopper/standard/irl_linear`', p.stdout.split('## Every run')[1])
+
 
 if __name__ == '__main__':
     rospy.init_node('runs_table_check', anonymous=True)
