@@ -234,6 +234,9 @@ TrajectoryReward trajectoryReward(std::shared_ptr<const AdversarialReward> rewar
   r.scale_units = "states divided by the expert's per-dimension std (the discriminator's standardisation)";
   r.scale_label = "expert-std units";
   r.trajectory_return = [reward](const StateTrajectory& t) { return reward->trajectoryReturn(t); };
+  r.return_form = reward->kind() == LearnerKind::Gail
+                      ? "sum over the trajectory's (s, s') pairs of the GAIL reward -log(1 - D(s, s'))"
+                      : "sum over the trajectory's states of the AIRL recovered reward g(s)";
   return r;
 }
 

@@ -278,6 +278,7 @@ EvaluationResult evaluatePolicy(const EvaluationConfig& c, const EvaluationInput
   res.task = c.task;
   res.config = c;
   res.reward_expression = model.description;
+  res.learned_return_form = model.trajectory_return ? model.return_form : "none (no learned reward)";
   res.reward_parameters = model.parameters;
 
   // 1. Ground-truth returns over seeds x episodes (learner, and the expert policy if given).
@@ -444,7 +445,7 @@ std::string EvaluationResult::toYaml() const {
   y << YAML::Key << "mix" << YAML::Value << YAML::BeginMap;
   for (const auto& p : correlation_mix) y << YAML::Key << p.source << YAML::Value << p.trajectories;
   y << YAML::EndMap;
-  y << YAML::Key << "learned_return" << YAML::Value << "sum over the trajectory's states of RewardModel::evaluate";
+  y << YAML::Key << "learned_return" << YAML::Value << learned_return_form;
   y << YAML::Key << "sample_columns" << YAML::Value << YAML::Flow
     << std::vector<std::string>{"source", "ground_truth_return", "learned_return", "length"};
   y << YAML::Key << "samples" << YAML::Value << YAML::BeginSeq;

@@ -120,12 +120,16 @@ TEST(AdversarialReward, AirlRecoversGAndItsLearnerRewardIsF) {
   c.kind = learn::LearnerKind::Airl;
   c.hidden = {7};
   const Eigen::VectorXd mean = Eigen::VectorXd::Zero(3), scale = Eigen::VectorXd::Ones(3);
-  const learn::AdversarialReward r(c, 0.9, mean, scale, 5);
+  const auto rp = std::make_shared<const learn::AdversarialReward>(c, 0.9, mean, scale, 5);
+  const learn::AdversarialReward& r = *rp;
   const rl::DiscriminatorFile f = r.toFile(false);
   rl::AirlDiscriminator d(3, c.hidden, 0.9, 1e-3, 0.0, 0);
   d.params() = f.params;
   const StateTrajectory t = RowMatrixXd::Random(4, 3);
   EXPECT_NEAR(r.trajectoryReturn(t), d.g(t).sum(), 1e-12);  // the recovered reward g(s)
+  const learn::TrajectoryReward tr = learn::trajectoryReward(rp, "hopper");
+  EXPECT_NEAR(tr.trajectory_return(t), d.g(t).sum(), 1e-12);
+  EXPECT_NE(tr.return_form.find("g(s)"), std::string::npos) << tr.return_form;  // named in evaluation.yaml
   const RowMatrixXd s = RowMatrixXd::Random(3, 3), sn = RowMatrixXd::Random(3, 3);
   Eigen::VectorXd term(3);
   term << 0, 1, 0;

@@ -139,6 +139,8 @@ TEST(Evaluate, TinySetupFieldsAreConsistent) {
   EXPECT_EQ(y["correlation"]["samples"].size(), 9u);
   EXPECT_EQ(y["correlation"]["mix"]["learner_rollouts"].as<int>(), 4);
   EXPECT_EQ(y["wasserstein"]["states_per_set"].as<int>(), 40);
+  EXPECT_EQ(y["correlation"]["learned_return"].as<std::string>(),
+            "sum over the trajectory's states of RewardModel::evaluate");
   EXPECT_NE(r.table().find("Pearson"), std::string::npos);
 }
 
@@ -255,4 +257,5 @@ TEST(Evaluate, WithoutALearnedRewardReturnsAndWassersteinOnly) {
   EXPECT_TRUE(std::isnan(r.pearson));
   EXPECT_NE(r.pearson_note.find("no learned reward"), std::string::npos) << r.pearson_note;
   EXPECT_TRUE(std::isfinite(r.wasserstein1) && r.wasserstein1 > 0);
+  EXPECT_EQ(YAML::Load(r.toYaml())["correlation"]["learned_return"].as<std::string>(), "none (no learned reward)");
 }

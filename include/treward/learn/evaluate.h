@@ -63,6 +63,8 @@ struct TrajectoryReward {
   /// Sum over the trajectory; empty = no learned reward (a run on the ground truth): the
   /// evaluation then measures returns and W1 only, and the correlation is NaN with a note.
   std::function<double(const StateTrajectory&)> trajectory_return;
+  /// What trajectory_return sums, for the results (the "learned_return" of evaluation.yaml).
+  std::string return_form = "sum over the trajectory's states of RewardModel::evaluate";
   Eigen::VectorXd scale;    ///< per-dimension divisor of the Wasserstein distance (empty: the
                             ///< expert states' std, floored at 1e-3)
   std::string scale_units;  ///< what scale is, for the results
@@ -134,6 +136,7 @@ struct EvaluationResult {
   std::string task;
   std::string reward_expression;
   int reward_parameters = 0;  ///< number of reward terms (weights)
+  std::string learned_return_form;  ///< TrajectoryReward::return_form ("none" without a learned reward)
   EvaluationConfig config;
 
   PolicyReturns learner;
