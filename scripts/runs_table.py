@@ -16,7 +16,8 @@ usage: /usr/bin/python3 scripts/runs_table.py [ROOT] [--csv FILE] [--results-md 
 
 A run directory is a folder holding evaluation.yaml (`treward evaluate --out`); each
 evaluation*.yaml in it is one row (e.g. evaluation_paper.yaml from `--protocol paper`). Read:
-evaluation.yaml (task, bag, protocol, learner return), metrics.csv (env steps of an IRL run),
+evaluation.yaml (task, bag, protocol, learner return), metrics.csv (env steps of an IRL run, and
+the learner's rollouts over its last 10 iterations: how steady the run ends),
 reward.yaml (terms), selection.yaml (mode), settings.yaml (the IRL settings, irl.seed among
 them; written by `treward learn` / irl_learner since 2026-12-18; `adversarial.kind` gail or airl
 is the mode of an adversarial baseline, whose size is discriminator.yaml's parameter count) and,
@@ -32,7 +33,9 @@ import sys
 import yaml
 
 COLUMNS = ["task", "mode", "bag", "irl_seed", "env_steps", "protocol", "return_mean", "return_std",
-           "x_velocity", "terms", "variant", "run_dir"]
+           "x_velocity", "terms", "variant", "run_dir", "last10_rollouts_mean", "last10_rollouts_min",
+           "last10_rollouts_max"]
+LAST = 10  # iterations of metrics.csv summarised: how steady the learner is at the end of the run
 BEGIN, END = "<!-- runs-table:begin -->", "<!-- runs-table:end -->"
 CELLS_BEGIN, CELLS_END = "<!-- cells-table:begin -->", "<!-- cells-table:end -->"
 
@@ -77,6 +80,19 @@ def env_steps(run):
         return ""
 
 
+def last_rollouts(run, n=LAST):
+    """Mean, min and max of metrics.csv's return_gt_mean (the learner's rollouts of an iteration)
+    over the run's last n iterations; empty when the run has no such column."""
+    try:
+        with open(os.path.join(run, "metrics.csv")) as f:
+            vals = [float(r["return_gt_mean"]) for r in csv.DictReader(f)][-n:]
+    except (OSError, KeyError, TypeError, ValueError):
+        return "", "", ""
+    if not vals:
+        return "", "", ""
+    return fmt(sum(vals) / len(vals), 0), fmt(min(vals), 0), fmt(max(vals), 0)
+
+
 def irl_seed(run):
     s = load_yaml(os.path.join(run, "settings.yaml"))
     if "irl.seed" in s:
@@ -114,6 +130,7 @@ def row(root, run, evaluation="evaluation.yaml"):
     pooled = (ev.get("learner") or {}).get("pooled") or {}
     reward = load_yaml(os.path.join(run, "reward.yaml"))
     rel = os.path.relpath(run, root)
+    last_mean, last_min, last_max = last_rollouts(run)
     return {
         "task": ev.get("task", ""),
         "mode": mode_of(run),
@@ -129,6 +146,9 @@ def row(root, run, evaluation="evaluation.yaml"):
                  load_yaml(os.path.join(run, "discriminator.yaml")).get("parameters", ""),
         "variant": rel.split(os.sep)[1] if len(rel.split(os.sep)) > 2 else "",
         "run_dir": rel,
+        "last10_rollouts_mean": last_mean,
+        "last10_rollouts_min": last_min,
+        "last10_rollouts_max": last_max,
     }
 
 
@@ -142,13 +162,16 @@ def find_runs(root):
 
 
 def markdown(rows):
-    head = ["task", "mode", "variant", "IRL seed", "env steps", "protocol", "return", "x-vel", "terms", "run directory"]
+    head = ["task", "mode", "variant", "IRL seed", "env steps", "protocol", "return", "x-vel", "terms",
+            "rollouts, last %d iterations: mean (min to max)" % LAST, "run directory"]
     out = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for r in rows:
         ret = "%s +- %s" % (r["return_mean"], r["return_std"]) if r["return_mean"] else ""
+        last = ("%s (%s to %s)" % (r["last10_rollouts_mean"], r["last10_rollouts_min"], r["last10_rollouts_max"])
+                if r.get("last10_rollouts_mean") else "")
         out.append("| " + " | ".join(str(v) for v in [
             r["task"], r["mode"], r["variant"], r["irl_seed"] or "not recorded", r["env_steps"], r["protocol"],
-            ret, r["x_velocity"], r["terms"], "`%s`" % r["run_dir"]]) + " |")
+            ret, r["x_velocity"], r["terms"], last, "`%s`" % r["run_dir"]]) + " |")
     return "\n".join(out)
 
 

@@ -42,7 +42,8 @@ class RunsTable(unittest.TestCase):
         write(os.path.join(a, 'evaluation.yaml'), evaluation('hopper_demo.bag', 2454.06, 637.45, 1.6222, 'gymnasium'))
         write(os.path.join(a, 'evaluation_paper.yaml'),
               evaluation('hopper_demo.bag', 2716.9, 35.0, 1.718, terminate=False, actions='stochastic'))
-        write(os.path.join(a, 'metrics.csv'), 'iteration,env_steps_total\n1,30000\n75,400000\n')
+        write(os.path.join(a, 'metrics.csv'), 'iteration,env_steps_total,return_gt_mean\n1,30000,100.4\n' +
+              ''.join('%d,%d,%d\n' % (i, 30000 + 5000 * (i - 1), 1000 + 10 * i) for i in range(2, 76)))
         write(os.path.join(a, 'reward.yaml'), yaml.safe_dump({'terms': [{'expr': 'rootz'}, {'expr': 'rootx_vel'}]}))
         write(os.path.join(a, 'selection.yaml'), yaml.safe_dump({'selection': {'mode': 'proposed'}}))
         write(os.path.join(a, 'settings.yaml'), 'irl.seed: 2\nirl.iterations: 75\n')
@@ -74,12 +75,17 @@ class RunsTable(unittest.TestCase):
         self.assertEqual(paper['return_mean'], '2716.9')  # protocol read from the rollout rules
         lin = by[(os.path.join('hopper', 'standard', 'irl_linear'), 'gymnasium')]
         self.assertEqual((lin['mode'], lin['irl_seed'], lin['env_steps']), ('linear', '0', ''))
+        # the learner's rollouts over the last 10 iterations (66..75: 1660..1750), empty without metrics
+        self.assertEqual((g['last10_rollouts_mean'], g['last10_rollouts_min'], g['last10_rollouts_max']),
+                         ('1705', '1660', '1750'))
+        self.assertEqual(lin['last10_rollouts_mean'], '')
         with open(self.md) as f:
             text = f.read()
         self.assertTrue(text.startswith('before\n<!-- runs-table:begin -->\n'), text)
         self.assertTrue(text.endswith('<!-- runs-table:end -->\nafter\n'), text)
         self.assertNotIn('old table', text)
         self.assertEqual(text.count('| hopper |'), 3, text)
+        self.assertIn('| 1705 (1660 to 1750) |', text)
 
     def test_cells_pool_the_listed_runs(self):
         c = os.path.join(self.root, 'hopper', 'standard', 'irl_proposed')
