@@ -292,7 +292,7 @@ void AdversarialLearner::discriminatorRound(DiscriminatorRecord& acc) {
   const rl::ReplayBuffer& buf = trainer_->buffer();
   if (!reward_ || buf.size() == 0 || a.updates == 0) return;
   const bool airl = a.kind == LearnerKind::Airl;
-  const rl::Policy policy = airl ? trainer_->sac().policy() : rl::Policy();  // AIRL's log pi
+  const rl::Policy policy = airl && a.airl_log_pi ? trainer_->sac().policy() : rl::Policy();  // AIRL's log pi
   const std::size_t window = std::min<std::size_t>(buf.size(), static_cast<std::size_t>(a.learner_window));
   const int n = a.batch_size;
   rl::Batch lb;
@@ -305,9 +305,12 @@ void AdversarialLearner::discriminatorRound(DiscriminatorRecord& acc) {
     ExpertTransitions e{rowsOf(expert_.s, ei), rowsOf(expert_.s_next, ei), entriesOf(expert_.terminal, ei)};
     ExpertTransitions l{lb.obs.cast<double>(), lb.next_obs.cast<double>(), lb.done.col(0).cast<double>()};
     Eigen::VectorXd elp, llp;
-    if (airl) {
+    if (airl && a.airl_log_pi) {
       llp = policy.logProb(l.s, lb.act.cast<double>());
       elp = policy.sampledLogProb(e.s, rng_);
+    } else if (airl) {  // the logit is f(s, s') alone
+      llp = Eigen::VectorXd::Zero(n);
+      elp = Eigen::VectorXd::Zero(n);
     }
     const rl::ClassifierLoss loss = reward_->update(e, l, elp, llp);
     acc.loss += loss.loss;

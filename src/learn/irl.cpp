@@ -104,7 +104,8 @@ const core::config::FieldTable<IrlConfig>& irlFields() {
         .integer<int>("adversarial.batch_size", [](C& c) -> int& { return c.adversarial.batch_size; }, 1, 10000000)
         .integer<long>("adversarial.learner_window", [](C& c) -> long& { return c.adversarial.learner_window; },
                        1, kSteps)
-        .integer<long>("adversarial.warmup", [](C& c) -> long& { return c.adversarial.warmup; }, 0, kSteps);
+        .integer<long>("adversarial.warmup", [](C& c) -> long& { return c.adversarial.warmup; }, 0, kSteps)
+        .flag("adversarial.airl_log_pi", [](C& c) -> bool& { return c.adversarial.airl_log_pi; });
     return t;
   }();
   return table;

@@ -239,12 +239,14 @@ TEST(AdversarialLearner, RefusesIrlKindAndExpertsOfAnotherTask) {
 
 TEST(AdversarialConfig, ProfileSectionParsesAndIsRecorded) {
   const YAML::Node p = YAML::Load(
-      "irl: {iterations: 3}\nadversarial: {kind: airl, hidden: [32], updates: 7, lr: 0.001}\n"
+      "irl: {iterations: 3}\nadversarial: {kind: airl, hidden: [32], updates: 7, lr: 0.001, airl_log_pi: false}\n"
       "tasks: {hopper: {adversarial: {updates: 9}}}\n");
   const learn::IrlConfig c = learn::IrlConfig::fromYaml(p, "half_cheetah");
   EXPECT_EQ(c.adversarial.kind, learn::LearnerKind::Airl);
   EXPECT_EQ(c.adversarial.hidden, std::vector<int>{32});
   EXPECT_EQ(c.adversarial.updates, 7);
+  EXPECT_FALSE(c.adversarial.airl_log_pi);
+  EXPECT_TRUE(learn::IrlConfig::fromYaml(YAML::Load("irl: {iterations: 3}"), "hopper").adversarial.airl_log_pi);
   EXPECT_EQ(learn::IrlConfig::fromYaml(p, "hopper").adversarial.updates, 9);
   bool recorded = false;
   for (const auto& [k, v] : c.settings())
@@ -294,4 +296,25 @@ TEST(AdversarialLearner, GroundTruthReferenceRunsTheSameLoopWithoutANetwork) {
   EXPECT_EQ(YAML::LoadFile(dir + "/settings.yaml")["adversarial.kind"].as<std::string>(), "ground_truth");
   EXPECT_EQ(learn::AdversarialLearner(c, expertTrajectories(2, 40), dir).resume(), 1);
   std::filesystem::remove_all(dir);
+}
+
+// AIRL with adversarial.airl_log_pi false: the logit is f(s, s') alone, so the discriminator's
+// steps and its recorded settings differ from the AIRL form's, and the run still learns.
+TEST(AdversarialLearner, AirlWithoutLogPiRunsOnFAloneAndIsRecorded) {
+  const auto expert = expertTrajectories(3, 60);
+  std::vector<double> losses;
+  for (const bool log_pi : {true, false}) {
+    const std::string dir = tempDir(log_pi ? "airl_logpi" : "airl_f_only");
+    learn::IrlConfig c = tinyConfig(learn::LearnerKind::Airl);
+    c.iterations = 1;
+    c.adversarial.airl_log_pi = log_pi;
+    learn::AdversarialLearner l(c, expert, dir);
+    const learn::IterationRecord r = l.runIteration();
+    EXPECT_TRUE(std::isfinite(r.grad_norm));
+    EXPECT_EQ(l.discriminatorHistory().back().steps, 12);
+    losses.push_back(l.discriminatorHistory().back().loss);
+    EXPECT_EQ(YAML::LoadFile(dir + "/settings.yaml")["adversarial.airl_log_pi"].as<bool>(), log_pi);
+    std::filesystem::remove_all(dir);
+  }
+  EXPECT_NE(losses[0], losses[1]);  // the log pi term changes the discriminator's loss
 }

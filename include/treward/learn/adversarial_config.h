@@ -39,6 +39,10 @@ struct AdversarialConfig {
   /// Random env steps before the first discriminator round (its reward is meaningless before;
   /// SAC's own learning_starts keeps the policy random meanwhile).
   long warmup = 5000;
+  /// AIRL: the discriminator's logit is f(s, s') - log pi(a | s) (true, the AIRL form) or f(s, s')
+  /// alone (false). Off-policy, log pi of a stored action under the current policy can be far
+  /// from its value when it was taken, and the expert's actions are unknown (docs/baselines.md).
+  bool airl_log_pi = true;
 };
 
 }  // namespace treward::learn
