@@ -1,0 +1,7 @@
+description: "adversarial trial: the standard budget with Gymnasium's termination off during learning (the authors' code's setting), for AIRL's signed reward"
+base: /work/main/config/profiles/standard.yaml
+adversarial: {updates: 50}
+tasks:
+  hopper: {sac: {terminate_when_unhealthy: false}}
+  walker2d: {sac: {terminate_when_unhealthy: false}}
+  ant: {sac: {terminate_when_unhealthy: false}}
