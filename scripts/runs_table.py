@@ -71,22 +71,28 @@ def bag_of(path):
     return os.path.basename(m.group(1)) if m else ""
 
 
-def env_steps(run):
+def metrics_rows(run):
+    """The rows of the run's metrics.csv ([] without one)."""
     try:
         with open(os.path.join(run, "metrics.csv")) as f:
-            rows = list(csv.DictReader(f))
-        return int(float(rows[-1]["env_steps_total"])) if rows else ""
-    except (OSError, KeyError, ValueError):
+            return list(csv.DictReader(f))
+    except OSError:
+        return []
+
+
+def env_steps(metrics):
+    try:
+        return int(float(metrics[-1]["env_steps_total"])) if metrics else ""
+    except (KeyError, TypeError, ValueError):
         return ""
 
 
-def last_rollouts(run, n=LAST):
+def last_rollouts(metrics, n=LAST):
     """Mean, min and max of metrics.csv's return_gt_mean (the learner's rollouts of an iteration)
     over the run's last n iterations; empty when the run has no such column."""
     try:
-        with open(os.path.join(run, "metrics.csv")) as f:
-            vals = [float(r["return_gt_mean"]) for r in csv.DictReader(f)][-n:]
-    except (OSError, KeyError, TypeError, ValueError):
+        vals = [float(r["return_gt_mean"]) for r in metrics][-n:]
+    except (KeyError, TypeError, ValueError):
         return "", "", ""
     if not vals:
         return "", "", ""
@@ -130,13 +136,14 @@ def row(root, run, evaluation="evaluation.yaml"):
     pooled = (ev.get("learner") or {}).get("pooled") or {}
     reward = load_yaml(os.path.join(run, "reward.yaml"))
     rel = os.path.relpath(run, root)
-    last_mean, last_min, last_max = last_rollouts(run)
+    metrics = metrics_rows(run)
+    last_mean, last_min, last_max = last_rollouts(metrics)
     return {
         "task": ev.get("task", ""),
         "mode": mode_of(run),
         "bag": bag_of(os.path.join(run, evaluation)),
         "irl_seed": irl_seed(run),
-        "env_steps": env_steps(run),
+        "env_steps": env_steps(metrics),
         "protocol": protocol(ev.get("config") or {}),
         "return_mean": fmt(pooled.get("return_mean"), 1),
         "return_std": fmt(pooled.get("return_std"), 1),

@@ -292,7 +292,8 @@ void AdversarialLearner::discriminatorRound(DiscriminatorRecord& acc) {
   const rl::ReplayBuffer& buf = trainer_->buffer();
   if (!reward_ || buf.size() == 0 || a.updates == 0) return;
   const bool airl = a.kind == LearnerKind::Airl;
-  const rl::Policy policy = airl && a.airl_log_pi ? trainer_->sac().policy() : rl::Policy();  // AIRL's log pi
+  const bool log_pi = airl && a.airl_log_pi;  // AIRL's logit f - log pi (else f alone)
+  const rl::Policy policy = log_pi ? trainer_->sac().policy() : rl::Policy();
   const std::size_t window = std::min<std::size_t>(buf.size(), static_cast<std::size_t>(a.learner_window));
   const int n = a.batch_size;
   rl::Batch lb;
@@ -305,10 +306,10 @@ void AdversarialLearner::discriminatorRound(DiscriminatorRecord& acc) {
     ExpertTransitions e{rowsOf(expert_.s, ei), rowsOf(expert_.s_next, ei), entriesOf(expert_.terminal, ei)};
     ExpertTransitions l{lb.obs.cast<double>(), lb.next_obs.cast<double>(), lb.done.col(0).cast<double>()};
     Eigen::VectorXd elp, llp;
-    if (airl && a.airl_log_pi) {
+    if (log_pi) {
       llp = policy.logProb(l.s, lb.act.cast<double>());
       elp = policy.sampledLogProb(e.s, rng_);
-    } else if (airl) {  // the logit is f(s, s') alone
+    } else if (airl) {
       llp = Eigen::VectorXd::Zero(n);
       elp = Eigen::VectorXd::Zero(n);
     }
