@@ -32,6 +32,10 @@ const core::EnumNames<IrlUpdate> kIrlUpdateNames{"IRL update",
 
 IrlUpdate parseIrlUpdate(const std::string& s) { return kIrlUpdateNames.parse(s); }
 
+const core::EnumNames<SacRewardNormalization> kSacRewardNormalizationNames{
+    "SAC reward normalization",
+    {{"none", SacRewardNormalization::None}, {"expert_std", SacRewardNormalization::ExpertStd}}};
+
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -91,6 +95,9 @@ const core::config::FieldTable<IrlConfig>& irlFields() {
         .integers("sac.hidden", [](C& c) -> std::vector<int>& { return c.train.sac.hidden; }, 1, 65536)
         .integer<int>("sac.threads", [](C& c) -> int& { return c.train.sac.threads; }, 0, 1024, true)
         .number("sac.action_penalty", [](C& c) -> double& { return c.train.action_penalty; }, 0.0, kBig)
+        .choice<SacRewardNormalization>("sac.reward_normalization",
+                                        [](C& c) -> SacRewardNormalization& { return c.sac_reward_normalization; },
+                                        kSacRewardNormalizationNames)
         .number("sac.target_entropy", [](C& c) -> double& { return c.train.sac.target_entropy; }, -kBig, kBig)
         .number("sac.init_alpha", [](C& c) -> double& { return c.train.sac.init_alpha; }, 0.0, kBig)
         .choice<LearnerKind>("adversarial.kind", [](C& c) -> LearnerKind& { return c.adversarial.kind; },
@@ -367,6 +374,9 @@ IrlLearner::IrlLearner(IrlConfig cfg, IrlInputs inputs, std::string run_dir)
     throw std::invalid_argument("irl.expert_reset_prob = " + std::to_string(cfg_.expert_reset_prob) +
                                 " needs the expert states: give treward learn --bag (irl_learner: ~bag), "
                                 "or set irl.expert_reset_prob: 0");
+  if (cfg_.sac_reward_normalization == SacRewardNormalization::ExpertStd && in_.expert_states.rows() < 2)
+    throw std::invalid_argument("sac.reward_normalization: expert_std needs the expert states: give treward learn "
+                                "--bag (irl_learner: ~bag), or set sac.reward_normalization: none");
   core::makeDirectories(run_dir_ + "/checkpoint");
   model_.setRevision(0);
   rollout_env_ = makeRolloutEnv(cfg_);
@@ -417,6 +427,23 @@ void IrlLearner::newTrainer(uint64_t seed) {
   trainer_ = std::make_unique<SacTrainer>(t, std::make_shared<core::RewardModel>(model_));
   trainer_->setStopFlag(stop_);
   if (cfg_.expert_reset_prob > 0) trainer_->setResetStates(in_.expert_states, cfg_.expert_reset_prob);
+  pushRewardToSac();
+}
+
+double sacRewardScale(const core::RewardModel& model, SacRewardNormalization how,
+                      const Eigen::Ref<const RowMatrixXd>& expert_states) {
+  if (how == SacRewardNormalization::None) return 1.0;
+  const Eigen::VectorXd r = model.evaluateBatch(expert_states);
+  if (r.size() < 2) return 1.0;
+  const double mean = r.mean();
+  const double sd = std::sqrt((r.array() - mean).square().sum() / static_cast<double>(r.size() - 1));
+  // A reward that is constant on the expert's states (the first, untrained one can be) has no
+  // spread to divide by: SAC then trains on it as it is.
+  return sd > 1e-12 && std::isfinite(sd) ? 1.0 / sd : 1.0;
+}
+
+void IrlLearner::pushRewardToSac() {
+  trainer_->setRewardWeights(model_.weights(), sacRewardScale(model_, cfg_.sac_reward_normalization, in_.expert_states));
 }
 
 IterationRecord IrlLearner::runIteration(const std::function<void(const std::string&)>& log) {
@@ -436,7 +463,13 @@ IterationRecord IrlLearner::runIteration(const std::function<void(const std::str
     newTrainer(cfg_.seed + 1000ULL * it);
     steps = cfg_.sac_steps_per_iteration;
   } else {
-    trainer_->setRewardWeights(model_.weights());
+    pushRewardToSac();
+    if (log && cfg_.sac_reward_normalization != SacRewardNormalization::None) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "iteration %d: SAC trains on the learned reward x %.4g (1 / its std on the expert's states)",
+                    it, trainer_->rewardScale());
+      log(buf);
+    }
     steps = iteration_ == 0 ? cfg_.sac_steps_first : cfg_.sac_steps_per_iteration;
     if (cfg_.sac_reset_every > 0 && it > 1 && (it - 1) % cfg_.sac_reset_every == 0) {
       trainer_->resetAgent(core::streams::kAgentReset.derive(cfg_.seed, static_cast<uint64_t>(it)), cfg_.sac_reset_updates);
@@ -683,7 +716,7 @@ int IrlLearner::resume() {
       newTrainer(cfg_.seed);
       trainer_->loadCheckpoint(dir + "/" + readString(require(n, "trainer", ""), "trainer"),
                                readBool(require(n, "with_buffer", ""), "with_buffer"));
-      trainer_->setRewardWeights(model_.weights());
+      pushRewardToSac();
     }
     return done;
   } catch (const std::invalid_argument& e) {

@@ -90,12 +90,16 @@ void SacTrainer::setResetStates(RowMatrixXd observations, double probability) {
   reset_prob_ = probability;
 }
 
-void SacTrainer::setRewardWeights(const Eigen::VectorXd& theta) {
+void SacTrainer::setRewardWeights(const Eigen::VectorXd& theta, double scale) {
   if (!reward_) throw std::invalid_argument("setRewardWeights: trainer uses the ground-truth reward");
+  if (!(scale > 0) || !std::isfinite(scale))
+    throw std::invalid_argument("setRewardWeights: the reward scale must be finite and > 0, got " +
+                                std::to_string(scale));
   auto m = std::make_shared<core::RewardModel>(*reward_);
   m->setWeights(theta);  // validates size and finiteness
   reward_ = m;
-  buffer_->setRewardWeights(theta);
+  reward_scale_ = scale;
+  buffer_->setRewardWeights(theta * scale);
 }
 
 void SacTrainer::resetAgent(uint64_t seed, long extra_updates) {
@@ -167,21 +171,23 @@ void SacTrainer::train(long env_steps, const std::function<void(const TrainProgr
     for (int i = 0; i < n; ++i) {
       const sim::StepInfo& inf = info_[i];
       const double* s_next = next_obs_.row(i).data();
-      double r;
+      double r, r_units;
       if (reward_) {
         reward_->featuresOf(s_next, phi.data());
         if (inf.terminated && cfg_.absorbing_termination)  // relabelled as theta . phi / (1 - gamma)
           for (double& v : phi) v *= absorbing_scale;
-        r = reward_->weights().dot(Eigen::Map<const Eigen::VectorXd>(phi.data(), feat));
-        if (cfg_.action_penalty > 0) r -= cfg_.action_penalty * actions_.row(i).squaredNorm();
+        const double learned = reward_->weights().dot(Eigen::Map<const Eigen::VectorXd>(phi.data(), feat));
+        const double penalty = cfg_.action_penalty > 0 ? cfg_.action_penalty * actions_.row(i).squaredNorm() : 0.0;
+        r = reward_scale_ * learned - penalty;  // what SAC trains on (as the relabelled buffer)
+        r_units = learned - penalty;             // the same in the learned reward's units
       } else {
-        r = inf.reward;
+        r = r_units = inf.reward;
       }
       for (int j = 0; j < od; ++j) next_f[j] = static_cast<float>(s_next[j]);
       buffer_->add(obs_f.row(i).data(), act_f.row(i).data(), static_cast<float>(r), next_f.data(),
                    inf.terminated, reward_ ? phi.data() : nullptr);
       ep_gt_[i] += inf.reward;
-      ep_train_[i] += r;
+      ep_train_[i] += r_units;
       ++ep_len_[i];
       ++env_steps_;
       if (inf.terminated || inf.truncated) {
@@ -235,7 +241,7 @@ void SacTrainer::loadCheckpoint(const std::string& path, bool with_buffer) {
   if (!is) throw std::runtime_error(path + ": truncated trainer checkpoint");
   sac_->loadCheckpoint(path + ".sac", with_buffer ? buffer_.get() : nullptr);
   if (reward_) {
-    buffer_->setRewardWeights(reward_->weights());
+    buffer_->setRewardWeights(reward_->weights() * reward_scale_);
     buffer_->setActionPenalty(cfg_.action_penalty);
   }
   for (int i = 0; i < cfg_.num_envs; ++i) resetEnv(i);

@@ -214,6 +214,94 @@ TEST(SacTrainer, RelabelledRewardsFollowTheta) {
   }
 }
 
+// sac.reward_normalization: SAC trains on scale * theta . phi; the episodes' return_train stays in
+// the learned reward's units, and the stored rewards follow the scale like the relabelled ones.
+TEST(SacTrainer, RewardScaleMultipliesWhatSacTrainsOnAndNotTheLearnedReturn) {
+  learn::TrainConfig tc = tinyConfig().train;
+  tc.learning_starts = 1000000;  // random actions only
+  tc.max_episode_steps = 20;
+  auto model = std::make_shared<core::RewardModel>(cheetahModel());
+  learn::SacTrainer plain(tc, model), scaled(tc, model);
+  scaled.setRewardWeights(model->weights(), 4.0);
+  EXPECT_DOUBLE_EQ(scaled.rewardScale(), 4.0);
+  plain.train(60);
+  scaled.train(60);
+  ASSERT_EQ(plain.buffer().size(), scaled.buffer().size());
+  for (std::size_t i = 0; i < plain.buffer().size(); ++i) {
+    EXPECT_NEAR(scaled.buffer().rewardAt(i), 4.0 * plain.buffer().rewardAt(i), 1e-4 * (1 + std::abs(plain.buffer().rewardAt(i))));
+    EXPECT_NEAR(scaled.buffer().storedRewardAt(i), 4.0 * plain.buffer().storedRewardAt(i),
+                1e-4 * (1 + std::abs(plain.buffer().storedRewardAt(i))));
+  }
+  ASSERT_FALSE(plain.episodes().empty());
+  ASSERT_EQ(plain.episodes().size(), scaled.episodes().size());
+  for (std::size_t e = 0; e < plain.episodes().size(); ++e)
+    EXPECT_NEAR(scaled.episodes()[e].return_train, plain.episodes()[e].return_train,
+                1e-9 * (1 + std::abs(plain.episodes()[e].return_train)));
+  for (double bad : {0.0, -1.0, std::numeric_limits<double>::infinity(), std::numeric_limits<double>::quiet_NaN()})
+    EXPECT_THROW(scaled.setRewardWeights(model->weights(), bad), std::invalid_argument) << bad;
+  EXPECT_DOUBLE_EQ(scaled.rewardScale(), 4.0);  // a refused scale changes nothing
+}
+
+TEST(IrlLearner, RewardNormalizationDividesSacRewardByItsStdOnTheExpertStates) {
+  EXPECT_EQ(learn::IrlConfig::fromYaml(YAML::Load("{}"), "ant").sac_reward_normalization,
+            learn::SacRewardNormalization::None);
+  EXPECT_EQ(learn::IrlConfig::fromYaml(YAML::Load("sac: {reward_normalization: expert_std}"), "ant")
+                .sac_reward_normalization,
+            learn::SacRewardNormalization::ExpertStd);
+  EXPECT_THROW(learn::IrlConfig::fromYaml(YAML::Load("sac: {reward_normalization: median}"), "ant"),
+               std::invalid_argument);
+
+  const core::RewardModel m = cheetahModel();
+  const RowMatrixXd states = RowMatrixXd::Random(50, 17);
+  std::vector<double> r;
+  for (Eigen::Index i = 0; i < states.rows(); ++i) r.push_back(m.evaluate(states.row(i).transpose().eval()));
+  double mean = 0, ss = 0;
+  for (double v : r) mean += v / r.size();
+  for (double v : r) ss += (v - mean) * (v - mean);
+  const double sd = std::sqrt(ss / (r.size() - 1));
+  EXPECT_NEAR(learn::sacRewardScale(m, learn::SacRewardNormalization::ExpertStd, states), 1.0 / sd, 1e-9 / sd);
+  EXPECT_DOUBLE_EQ(learn::sacRewardScale(m, learn::SacRewardNormalization::None, states), 1.0);
+  core::RewardModel flat = m;
+  flat.setWeights(Eigen::VectorXd::Zero(3));  // constant on every state: nothing to divide by
+  EXPECT_DOUBLE_EQ(learn::sacRewardScale(flat, learn::SacRewardNormalization::ExpertStd, states), 1.0);
+
+  learn::IrlConfig c = tinyConfig();
+  c.iterations = 2;
+  c.sac_reward_normalization = learn::SacRewardNormalization::ExpertStd;
+  const std::string dir = tempDir("reward_normalization");
+  learn::IrlInputs in{m, Eigen::VectorXd::Constant(3, 5.0), 100.0, states};
+  {
+    learn::IrlLearner l(c, in, dir);
+    l.runIteration();
+    // iteration 1 trained SAC on the initial weights
+    EXPECT_NEAR(l.trainer().rewardScale(), 1.0 / sd, 1e-9 / sd);
+    l.runIteration();
+    // iteration 2 on the weights after the first reward step: the factor follows them
+    core::RewardModel after = m;
+    after.setWeights(l.history()[0].theta);
+    const double s1 = learn::sacRewardScale(after, learn::SacRewardNormalization::ExpertStd, states);
+    ASSERT_GT(std::abs(s1 * sd - 1.0), 1e-6) << "the first reward step did not change the spread";
+    EXPECT_NEAR(l.trainer().rewardScale(), s1, 1e-9 * s1);
+    const auto& buf = l.trainer().buffer();
+    for (std::size_t i = 0; i < buf.size(); i += 97) {
+      const float* phi = buf.phiAt(i);
+      double learned = 0;
+      for (int k = 0; k < 3; ++k) learned += l.history()[0].theta[k] * phi[k];
+      EXPECT_NEAR(buf.rewardAt(i), s1 * learned, 1e-4 * (1 + std::abs(s1 * learned)));
+    }
+  }
+  // without the expert states it refuses, naming the setting and what to give
+  learn::IrlInputs bare{m, Eigen::VectorXd::Constant(3, 5.0), 100.0, {}};
+  try {
+    learn::IrlLearner l(c, bare, tempDir("reward_normalization_bare"));
+    FAIL() << "expected an error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("sac.reward_normalization"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("--bag"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove_all(dir);
+}
+
 TEST(IrlLearner, WritesRunDirectoryAndResumesAfterStop) {
   const std::string dir = tempDir("resume");
   // Expert states only feed the Wasserstein column of metrics.csv.

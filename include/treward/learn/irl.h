@@ -28,6 +28,15 @@ enum class IrlUpdate {
   Adam             ///< Adam on -g with g clipped to [-clip, clip] (authors' code)
 };
 
+/// What SAC's reward is divided by during IRL (`sac.reward_normalization`). Dividing by a
+/// positive number leaves the optimal policy of the learned reward unchanged; it only sets the
+/// size of the numbers SAC's critic has to fit.
+enum class SacRewardNormalization {
+  None,      ///< SAC trains on R(s') as learned (the shipped recipe)
+  ExpertStd  ///< R(s') / sigma, sigma = the std of R over the expert's demo states, recomputed
+             ///< at every reward step (needs IrlInputs::expert_states)
+};
+
 /// Adam moments of the theta update (unused by plain gradient ascent).
 struct IrlUpdateState {
   Eigen::VectorXd m, v;
@@ -76,6 +85,8 @@ struct IrlConfig {
   int sac_reset_every = 0;
   long sac_reset_updates = 0;
   bool checkpoint_replay_buffer = true;  ///< resume continues with the same replay data
+  /// `sac.reward_normalization`: none (default) or expert_std (SacRewardNormalization).
+  SacRewardNormalization sac_reward_normalization = SacRewardNormalization::None;
   /// States subsampled from the expert and from the learner's rollouts for the per-iteration
   /// Wasserstein distance (core::wassersteinSubsampled, W_1 in normalizer units); 0 = off.
   /// Only computed when IrlInputs::expert_states is given.
@@ -187,6 +198,8 @@ class IrlLearner {
 
  private:
   void newTrainer(uint64_t seed);
+  /// The current weights to SAC, with the factor of cfg_.sac_reward_normalization.
+  void pushRewardToSac();
   const std::atomic<bool>* stop_ = nullptr;
   void writeOutputs(const IterationRecord& rec);
   void writeCheckpoint();
@@ -202,6 +215,13 @@ class IrlLearner {
   std::vector<IterationRecord> history_;
   double wall_total_ = 0;
 };
+
+/// @brief The factor on the learned reward that SAC trains on (IrlConfig::sac_reward_normalization).
+/// @return 1 for None; for ExpertStd 1 / sigma, sigma the sample std of @p model over the rows
+///         of @p expert_states (1 when there are fewer than two rows or sigma is 0: a constant
+///         reward has no spread to divide by).
+double sacRewardScale(const core::RewardModel& model, SacRewardNormalization how,
+                      const Eigen::Ref<const RowMatrixXd>& expert_states);
 
 /// @brief Check, without writing anything, that the run in @p run_dir may be resumed: its
 ///        checkpoint (if any) was made with the same settings (IrlConfig::settings(), but for

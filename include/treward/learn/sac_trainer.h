@@ -89,8 +89,13 @@ class SacTrainer {
   explicit SacTrainer(const TrainConfig& cfg, std::shared_ptr<const core::RewardModel> reward = nullptr);
 
   /// @brief New reward weights (same monomials): every stored and future reward becomes
-  ///        theta . phi(next state). @throw std::invalid_argument on a size mismatch.
-  void setRewardWeights(const Eigen::VectorXd& theta);
+  ///        scale * theta . phi(next state) (minus TrainConfig::action_penalty * |a|^2).
+  /// @param scale positive factor on the learned reward SAC trains on (1 = as learned); the
+  ///        episodes' return_train stays in the learned reward's own units.
+  /// @throw std::invalid_argument on a size mismatch or a scale that is not finite and > 0.
+  void setRewardWeights(const Eigen::VectorXd& theta, double scale = 1.0);
+  /// The factor of the last setRewardWeights() (1 until then).
+  double rewardScale() const { return reward_scale_; }
 
   /// @brief A reward computed per sampled batch (rl::ReplayBuffer::setRewardFunction): every
   ///        SAC update then trains on @p fn's rewards for the stored transitions, whatever was
@@ -143,6 +148,7 @@ class SacTrainer {
   void resetEnv(int i);
   TrainConfig cfg_;
   std::shared_ptr<const core::RewardModel> reward_;
+  double reward_scale_ = 1.0;
   std::unique_ptr<sim::VecEnv> env_;
   std::unique_ptr<rl::Sac> sac_;
   std::unique_ptr<rl::ReplayBuffer> buffer_;
