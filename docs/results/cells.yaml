@@ -15,3 +15,5 @@
   runs: [ant/standard_ranking_mean/irl_proposed, ant/standard_seed1/irl_proposed]
 - cell: Ant, proposed, standard (400k), action penalty 0.5 (a prior on the learner)
   runs: [ant/standard_action_penalty_0.5/irl_proposed, ant/standard_action_penalty_0.5_seed1/irl_proposed]
+- cell: Walker2d, proposed, long (1e6), shipped bag (20 of 150 dropped)
+  runs: [walker2d/long/irl_proposed, walker2d/long_seed1/irl_proposed, walker2d/long_seed2/irl_proposed]
