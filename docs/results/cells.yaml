@@ -17,3 +17,5 @@
   runs: [ant/standard_action_penalty_0.5/irl_proposed, ant/standard_action_penalty_0.5_seed1/irl_proposed]
 - cell: Walker2d, proposed, long (1e6), shipped bag (20 of 150 dropped)
   runs: [walker2d/long/irl_proposed, walker2d/long_seed1/irl_proposed, walker2d/long_seed2/irl_proposed]
+- cell: HalfCheetah, proposed, long (1e6), shipped bag
+  runs: [half_cheetah/long/irl_proposed, half_cheetah/long_seed1/irl_proposed, half_cheetah/long_seed2/irl_proposed]
