@@ -1,0 +1,8 @@
+description: "AIRL trial: both changes (the logit f alone, termination off during learning), IRL seed 1"
+base: /work/main/config/profiles/standard.yaml
+adversarial: {updates: 50, airl_log_pi: false}
+tasks:
+  hopper: {sac: {terminate_when_unhealthy: false}}
+  walker2d: {sac: {terminate_when_unhealthy: false}}
+  ant: {sac: {terminate_when_unhealthy: false}}
+irl: {seed: 1}
