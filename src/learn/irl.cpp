@@ -464,12 +464,6 @@ IterationRecord IrlLearner::runIteration(const std::function<void(const std::str
     steps = cfg_.sac_steps_per_iteration;
   } else {
     pushRewardToSac();
-    if (log && cfg_.sac_reward_normalization != SacRewardNormalization::None) {
-      char buf[160];
-      std::snprintf(buf, sizeof buf, "iteration %d: SAC trains on the learned reward x %.4g (1 / its std on the expert's states)",
-                    it, trainer_->rewardScale());
-      log(buf);
-    }
     steps = iteration_ == 0 ? cfg_.sac_steps_first : cfg_.sac_steps_per_iteration;
     if (cfg_.sac_reset_every > 0 && it > 1 && (it - 1) % cfg_.sac_reset_every == 0) {
       trainer_->resetAgent(core::streams::kAgentReset.derive(cfg_.seed, static_cast<uint64_t>(it)), cfg_.sac_reset_updates);
@@ -477,6 +471,12 @@ IterationRecord IrlLearner::runIteration(const std::function<void(const std::str
         log("iteration " + std::to_string(it) + ": fresh SAC agent on the relabelled replay buffer (" +
             std::to_string(cfg_.sac_reset_updates) + " catch-up updates)");
     }
+  }
+  if (log && cfg_.sac_reward_normalization != SacRewardNormalization::None) {  // fresh or warm-started SAC alike
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "iteration %d: SAC trains on the learned reward x %.4g (1 / its std on the expert's states)",
+                  it, trainer_->rewardScale());
+    log(buf);
   }
   const long before = trainer_->envSteps();
   trainer_->train(steps, [&](const TrainProgress& p) {
