@@ -18,13 +18,31 @@ A run directory is a folder holding evaluation.yaml (`treward evaluate --out`); 
 evaluation*.yaml in it is one row (e.g. evaluation_paper.yaml from `--protocol paper`). Read:
 evaluation.yaml (task, bag, protocol, learner return), metrics.csv (env steps of an IRL run, and
 the learner's rollouts over its last 10 iterations: how steady the run ends),
-reward.yaml (terms), selection.yaml (mode), settings.yaml (the IRL settings, irl.seed among
-them; written by `treward learn` / irl_learner since 2026-12-18; `adversarial.kind` gail or airl
-is the mode of an adversarial baseline, whose size is discriminator.yaml's parameter count) and,
-for older runs,
+reward.yaml (terms), settings.yaml (the IRL settings, irl.seed among them; written by `treward
+learn` / irl_learner since 2026-12-18; `adversarial.kind` gail or airl is the mode of an
+adversarial baseline, whose size is discriminator.yaml's parameter count) and, for older runs,
 checkpoint/state.yaml or a `seed` file. A value a directory does not record is left empty.
+
+The mode of a run: `adversarial.kind` (gail, airl), else the directory name irl_<mode> (the
+layout of scripts/results, which runs `treward learn --mode <mode>` into OUT/irl_<mode>; a run fed
+its selection by hand has `mode: manual` in selection.yaml although it is a run of that mode),
+else selection.yaml's selection.mode, else selection_config_used.yaml's (the task file an older
+run was learned with), else rl_on_reward / rl_on_ground_truth for a train-policy directory
+(train_policy.yaml: RL from scratch on a recovered reward or on the task's own one), else the
+mode of another run directory whose evaluation file is byte for byte the same (a copy of that
+run, e.g. an ablation run copied in as OUT/irl_<mode>).
+
+A directory with train_policy.yaml but no evaluation*.yaml (RL from scratch, `treward
+train-policy`) is a row of the Markdown table only, with protocol "no evaluation file": its return
+is train_policy.yaml's own evaluation (eval_return_mean +- eval_return_std over eval_episodes
+deterministic episodes), its rollouts the last 10 training episodes of learning_curve.csv.
+
+Means and stds are rounded once, from the evaluation files' values: the cells pool the unrounded
+run means (return_mean_raw, not written to the CSV), and their std over the runs is the
+population std (divided by the number of runs n, not n - 1).
 """
 import csv
+import hashlib
 import math
 import os
 import re
@@ -117,11 +135,16 @@ def mode_of(run):
     kind = load_yaml(os.path.join(run, "settings.yaml")).get("adversarial.kind")
     if kind and kind != "irl":
         return kind  # gail | airl: the adversarial baselines
-    sel = load_yaml(os.path.join(run, "selection.yaml"))
-    if (sel.get("selection") or {}).get("mode"):
-        return sel["selection"]["mode"]
-    if os.path.exists(os.path.join(run, "train_policy.yaml")):
-        return "rl_on_reward"
+    m = re.fullmatch(r"irl_(\w+)", os.path.basename(os.path.normpath(run)))
+    if m:
+        return m.group(1)  # scripts/results' OUT/irl_<mode>, whatever selection.yaml says
+    for name in ("selection.yaml", "selection_config_used.yaml"):
+        sel = load_yaml(os.path.join(run, name))
+        if isinstance(sel, dict) and (sel.get("selection") or {}).get("mode"):
+            return sel["selection"]["mode"]
+    tp = load_yaml(os.path.join(run, "train_policy.yaml"))
+    if tp:
+        return "rl_on_ground_truth" if tp.get("reward") == "ground_truth" else "rl_on_reward"
     return ""
 
 
@@ -156,7 +179,72 @@ def row(root, run, evaluation="evaluation.yaml"):
         "last10_rollouts_mean": last_mean,
         "last10_rollouts_min": last_min,
         "last10_rollouts_max": last_max,
+        # the unrounded mean, for the cells, and the evaluation file (not CSV columns: DictWriter
+        # ignores them)
+        "return_mean_raw": pooled.get("return_mean"),
+        "evaluation_file": os.path.join(run, evaluation),
     }
+
+
+def modes_of_copies(rows):
+    """A row without a mode takes the mode of a row whose evaluation file has the same bytes: the
+    same evaluated run, copied into two directories."""
+    def digest(r):
+        try:
+            with open(r["evaluation_file"], "rb") as f:
+                return hashlib.sha1(f.read()).hexdigest()
+        except (KeyError, OSError):
+            return None
+    known = {}
+    for r in rows:
+        if r["mode"]:
+            known.setdefault(digest(r), set()).add(r["mode"])
+    for r in rows:
+        if not r["mode"]:
+            modes = known.get(digest(r)) or set()
+            if len(modes) == 1:
+                r["mode"] = next(iter(modes))
+
+
+def unevaluated_row(root, run):
+    """A train-policy directory without an evaluation file: train_policy.yaml's own evaluation and
+    the last LAST training episodes of learning_curve.csv (Markdown table only)."""
+    tp = load_yaml(os.path.join(run, "train_policy.yaml"))
+    summary = tp.get("summary") or {}
+    rel = os.path.relpath(run, root)
+    try:
+        with open(os.path.join(run, "learning_curve.csv")) as f:
+            vals = [float(r["return_gt"]) for r in csv.DictReader(f)][-LAST:]
+    except (OSError, KeyError, TypeError, ValueError):
+        vals = []
+    n = summary.get("eval_episodes")
+    return {
+        "task": tp.get("task", ""),
+        "mode": mode_of(run),
+        "irl_seed": "",
+        "env_steps": summary.get("env_steps", ""),
+        "protocol": "no evaluation file (train-policy's own %s deterministic episodes)" % n if n
+                    else "no evaluation file",
+        "return_mean": fmt(summary.get("eval_return_mean"), 1),
+        "return_std": fmt(summary.get("eval_return_std"), 1),
+        "x_velocity": "",
+        "terms": "",
+        "variant": rel.split(os.sep)[1] if len(rel.split(os.sep)) > 2 else "",
+        "run_dir": rel,
+        "last10_rollouts_mean": fmt(sum(vals) / len(vals), 0) if vals else "",
+        "last10_rollouts_min": fmt(min(vals), 0) if vals else "",
+        "last10_rollouts_max": fmt(max(vals), 0) if vals else "",
+    }
+
+
+def find_unevaluated(root):
+    """Train-policy directories (train_policy.yaml) that have no evaluation*.yaml."""
+    out = []
+    for base, dirs, files in os.walk(root):
+        dirs.sort()
+        if "train_policy.yaml" in files and not any(re.fullmatch(r"evaluation.*\.yaml", f) for f in files):
+            out.append(base)
+    return sorted(out)
 
 
 def find_runs(root):
@@ -187,7 +275,8 @@ def cells_markdown(cells, rows):
     by_run = {}
     for r in rows:
         by_run.setdefault(r["run_dir"], {})[r["protocol"]] = r
-    head = ["cell", "protocol", "runs", "mean +- std over the runs", "worst run", "every run (IRL seed: return)"]
+    head = ["cell", "protocol", "runs", "mean +- population std over the runs", "worst run",
+            "every run (IRL seed: return)"]
     out = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for c in cells:
         name, runs = c.get("cell"), c.get("runs") or []
@@ -204,9 +293,11 @@ def cells_markdown(cells, rows):
         protocols = sorted(set.intersection(*(set(by_run[run]) for run in runs)))
         for proto in protocols:
             picked = [by_run[run][proto] for run in runs]
-            means = [float(p["return_mean"]) for p in picked]
+            # the unrounded means where the row has them (rounding once, from the evaluation file)
+            means = [float(p["return_mean_raw"]) if p.get("return_mean_raw") is not None
+                     else float(p["return_mean"]) for p in picked]
             mean = sum(means) / len(means)
-            std = math.sqrt(sum((m - mean) ** 2 for m in means) / len(means))
+            std = math.sqrt(sum((m - mean) ** 2 for m in means) / len(means))  # population std (n)
             every = ", ".join("%s: %.0f" % (p["irl_seed"] or "?", m) for p, m in zip(picked, means))
             out.append("| %s | %s | %d | **%.0f +- %.0f** | %.0f | %s |" % (name, proto, len(means), mean, std,
                                                                           min(means), every))
@@ -254,18 +345,21 @@ def main(argv):
             sys.exit("runs_table: %s has no %s ... %s markers (for %s)" % (md, CELLS_BEGIN, CELLS_END, cells_file))
     rows = [row(root, r, e) for r in find_runs(root)
             for e in sorted(f for f in os.listdir(r) if re.fullmatch(r"evaluation.*\.yaml", f))]
+    modes_of_copies(rows)
     rows.sort(key=lambda r: (r["task"], r["mode"], r["variant"], r["irl_seed"], r["run_dir"]))
     cells_md = cells_markdown(cells, rows) if cells is not None else None  # checked before writing
     out_csv = opts.get("--csv", os.path.join(root, "runs.csv"))
     tmp = out_csv + ".tmp"
     with open(tmp, "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=COLUMNS)
+        w = csv.DictWriter(f, fieldnames=COLUMNS, extrasaction="ignore")
         w.writeheader()
         w.writerows(rows)
     os.replace(tmp, out_csv)
     print("runs_table: %d runs -> %s" % (len(rows), out_csv))
     if md:
-        text = replace_block(text, BEGIN, END, markdown(rows))
+        every = rows + [unevaluated_row(root, r) for r in find_unevaluated(root)]
+        every.sort(key=lambda r: (r["task"], r["mode"], r["variant"], r["irl_seed"], r["run_dir"]))
+        text = replace_block(text, BEGIN, END, markdown(every))
         if cells_md is not None:
             text = replace_block(text, CELLS_BEGIN, CELLS_END, cells_md)
         with open(md + ".tmp", "w") as f:
