@@ -17,6 +17,13 @@ selection:
                              # by how long its demonstrations last (19 of the shipped expert's
                              # 150 demos end early; docs/selection.md, "Ranking on per-state means")
 
+# The SAC schedule that lets SAC learn Ant within 400k env steps (docs/RESULTS.md, "Ground-truth
+# reference"): SAC on Ant's own reward gives 948 with the recipe's 0.5 updates per env step and
+# expert-state resets 0.5, 2241 with one update per env step and no resets. It overrides the
+# profile's values (a profile's tasks.ant block overrides it in turn).
 sac:
   terminate_when_unhealthy: true  # Gymnasium's termination on during IRL (authors' code: off):
                                   # a flipped ant cannot right itself
+  updates_per_transition: 1       # one SAC update per env step (recipe: 0.5)
+irl:
+  expert_reset_prob: 0            # SAC episodes start from the task's own reset (recipe: 0.5)

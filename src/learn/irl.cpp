@@ -1,5 +1,6 @@
 #include "treward/learn/irl.h"
 
+#include <algorithm>
 #include <charconv>
 #include <chrono>
 #include <cmath>
@@ -18,6 +19,7 @@
 #include "treward/core/package_paths.h"
 #include "treward/core/metrics.h"
 #include "treward/core/random.h"
+#include "treward/core/selection.h"
 #include "treward/learn/rollout.h"
 
 namespace treward::learn {
@@ -31,6 +33,9 @@ const core::EnumNames<IrlUpdate> kIrlUpdateNames{"IRL update",
 }  // namespace
 
 IrlUpdate parseIrlUpdate(const std::string& s) { return kIrlUpdateNames.parse(s); }
+
+const core::EnumNames<core::InductionGap> kInductionGapNames{
+    "induction gap", {{"expert_std", core::InductionGap::ExpertStd}, {"pooled_std", core::InductionGap::PooledStd}}};
 
 const core::EnumNames<SacRewardNormalization> kSacRewardNormalizationNames{
     "SAC reward normalization",
@@ -112,7 +117,16 @@ const core::config::FieldTable<IrlConfig>& irlFields() {
         .integer<long>("adversarial.learner_window", [](C& c) -> long& { return c.adversarial.learner_window; },
                        1, kSteps)
         .integer<long>("adversarial.warmup", [](C& c) -> long& { return c.adversarial.warmup; }, 0, kSteps)
-        .flag("adversarial.airl_log_pi", [](C& c) -> bool& { return c.adversarial.airl_log_pi; });
+        .flag("adversarial.airl_log_pi", [](C& c) -> bool& { return c.adversarial.airl_log_pi; })
+        .integer<int>("induction.every", [](C& c) -> int& { return c.induction.every; }, 0, 1000000)
+        .integer<int>("induction.start", [](C& c) -> int& { return c.induction.start; }, 1, 1000000)
+        .integer<int>("induction.per_step", [](C& c) -> int& { return c.induction.per_step; }, 1, 1000)
+        .number("induction.min_gap", [](C& c) -> double& { return c.induction.min_gap; }, 0.0, kBig)
+        .integer<int>("induction.max_added", [](C& c) -> int& { return c.induction.max_added; }, 0, 1000)
+        .integer<int>("induction.max_terms", [](C& c) -> int& { return c.induction.max_terms; }, 1, 10000)
+        .choice<core::InductionGap>("induction.gap", [](C& c) -> core::InductionGap& { return c.induction.gap; },
+                                    kInductionGapNames)
+        .integer<int>("induction.max_degree", [](C& c) -> int& { return c.induction.max_degree; }, 1, 5);
     return t;
   }();
   return table;
@@ -147,16 +161,23 @@ std::string iterationSummary(const IterationRecord& r, int iterations) {
   return buf;
 }
 
-std::string metricsCsv(const std::vector<IterationRecord>& history) {
+std::string metricsCsv(const std::vector<IterationRecord>& history, bool with_terms) {
   std::ostringstream os;
   os << "iteration,learning_rate,grad_norm,return_gt_mean,return_gt_std,x_velocity_mean,"
-        "env_steps_iteration,env_steps_total,wall_s_iteration,wall_s_total,wasserstein\n";
+        "env_steps_iteration,env_steps_total,wall_s_iteration,wall_s_total,wasserstein"
+     << (with_terms ? ",terms,induced" : "") << "\n";
   os.precision(10);
-  for (const auto& h : history)
+  for (const auto& h : history) {
     os << h.iteration << "," << h.learning_rate << "," << h.grad_norm << "," << h.return_gt_mean << ","
        << h.return_gt_std << "," << h.x_velocity_mean << "," << h.env_steps_iteration << ","
        << h.env_steps_total << "," << h.wall_s_iteration << "," << h.wall_s_total << ","
-       << (std::isfinite(h.wasserstein) ? std::to_string(h.wasserstein) : std::string("nan")) << "\n";
+       << (std::isfinite(h.wasserstein) ? std::to_string(h.wasserstein) : std::string("nan"));
+    if (with_terms) {
+      os << "," << h.terms << ",";
+      for (std::size_t i = 0; i < h.induced.size(); ++i) os << (i ? " " : "") << h.induced[i];
+    }
+    os << "\n";
+  }
   return os.str();
 }
 
@@ -243,8 +264,8 @@ TrainConfig irlTrainDefaults() {
 namespace {
 
 // One layer's `irl:` and `sac:` sections (where: "irl", "tasks.ant" + ".irl", "task file" ...).
-void readLayer(const YAML::Node& irl, const YAML::Node& sac, const YAML::Node& adversarial, const std::string& where,
-               IrlConfig& c) {
+void readLayer(const YAML::Node& irl, const YAML::Node& sac, const YAML::Node& adversarial,
+               const YAML::Node& induction, const std::string& where, IrlConfig& c) {
   YAML::Node rest = irl;
   if (irl && irl.IsMap() && (irl["expectation"] || irl["expectation_gamma"])) {
     // Older profiles name the expectation; the IRL now takes the selection's, and an explicit
@@ -259,6 +280,7 @@ void readLayer(const YAML::Node& irl, const YAML::Node& sac, const YAML::Node& a
   irlFields().read(rest, "irl", where + "irl", c);
   irlFields().read(sac, "sac", where + "sac", c);
   irlFields().read(adversarial, "adversarial", where + "adversarial", c);
+  irlFields().read(induction, "induction", where + "induction", c);
 }
 
 }  // namespace
@@ -267,18 +289,19 @@ IrlConfig IrlConfig::fromYaml(const YAML::Node& profile, const std::string& task
   IrlConfig c;
   c.train.task = task;
   if (!profile || !profile.IsMap()) throw std::invalid_argument("profile: expected a mapping");
-  core::config::checkKeys(profile, "profile", {"description", "base", "irl", "sac", "adversarial", "tasks"});
-  readLayer(profile["irl"], profile["sac"], profile["adversarial"], "", c);
+  core::config::checkKeys(profile, "profile",
+                          {"description", "base", "irl", "sac", "adversarial", "induction", "tasks"});
+  readLayer(profile["irl"], profile["sac"], profile["adversarial"], profile["induction"], "", c);
   if (task_file && !task_file.IsNull()) {
     core::config::requireMap(task_file, "task file");
-    readLayer(task_file["irl"], task_file["sac"], task_file["adversarial"], "task file: ", c);
+    readLayer(task_file["irl"], task_file["sac"], task_file["adversarial"], task_file["induction"], "task file: ", c);
   }
   if (const YAML::Node tasks = profile["tasks"]) {
     core::config::requireMap(tasks, "tasks");
     if (const YAML::Node t = tasks[task]) {
       const std::string where = "tasks." + task + ".";
-      core::config::checkKeys(t, "tasks." + task, {"irl", "sac", "adversarial"});
-      readLayer(t["irl"], t["sac"], t["adversarial"], where, c);
+      core::config::checkKeys(t, "tasks." + task, {"irl", "sac", "adversarial", "induction"});
+      readLayer(t["irl"], t["sac"], t["adversarial"], t["induction"], where, c);
     }
   }
   if (c.iterations < 1) throw std::invalid_argument("irl.iterations must be >= 1");
@@ -377,6 +400,29 @@ IrlLearner::IrlLearner(IrlConfig cfg, IrlInputs inputs, std::string run_dir)
   if (cfg_.sac_reward_normalization == SacRewardNormalization::ExpertStd && in_.expert_states.rows() < 2)
     throw std::invalid_argument("sac.reward_normalization: expert_std needs the expert states: give treward learn "
                                 "--bag (irl_learner: ~bag), or set sac.reward_normalization: none");
+  mu_e_ = in_.mu_e;
+  scale_ = in_.feature_scale;
+  if (cfg_.induction.enabled()) {
+    if (in_.expert_states.rows() == 0)
+      throw std::invalid_argument("induction.every = " + std::to_string(cfg_.induction.every) +
+                                  " needs the expert states: give treward learn --bag (irl_learner: ~bag), or set "
+                                  "induction.every: 0");
+    Eigen::Index total = 0;
+    for (Eigen::Index n : in_.expert_lengths) {
+      if (n < 1) throw std::invalid_argument("expert_lengths: a trajectory length must be >= 1");
+      total += n;
+    }
+    if (in_.expert_lengths.empty() || total != in_.expert_states.rows())
+      throw std::invalid_argument("induction needs the expert trajectories' lengths (IrlInputs::expert_lengths: " +
+                                  std::to_string(in_.expert_lengths.size()) + " lengths summing to " +
+                                  std::to_string(total) + " for " + std::to_string(in_.expert_states.rows()) +
+                                  " expert states)");
+    Eigen::Index row = 0;
+    for (Eigen::Index n : in_.expert_lengths) {
+      expert_trajs_.push_back(in_.expert_states.middleRows(row, n));
+      row += n;
+    }
+  }
   core::makeDirectories(run_dir_ + "/checkpoint");
   model_.setRevision(0);
   rollout_env_ = makeRolloutEnv(cfg_);
@@ -443,7 +489,78 @@ double sacRewardScale(const core::RewardModel& model, SacRewardNormalization how
 }
 
 void IrlLearner::pushRewardToSac() {
-  trainer_->setRewardWeights(model_.weights(), sacRewardScale(model_, cfg_.sac_reward_normalization, in_.expert_states));
+  const double scale = sacRewardScale(model_, cfg_.sac_reward_normalization, in_.expert_states);
+  if (trainer_->rewardTerms() != model_.numTerms())
+    trainer_->setRewardModel(std::make_shared<core::RewardModel>(model_), scale);  // induced terms
+  else
+    trainer_->setRewardWeights(model_.weights(), scale);
+}
+
+void IrlLearner::appendTerm(const core::Monomial& m, const InducedTerm& t) {
+  std::vector<core::Monomial> mons = model_.monomials();
+  mons.push_back(m);
+  const Eigen::Index n = model_.numTerms();
+  Eigen::VectorXd w(n + 1);
+  w << model_.weights(), 0.0;
+  const uint32_t revision = model_.revision();
+  model_ = core::RewardModel(model_.task(), model_.stateNames(), model_.normalizer(), std::move(mons), w);
+  model_.setRevision(revision);
+  mu_e_.conservativeResize(n + 1);
+  mu_e_[n] = t.mu_e;
+  if (scale_.size() == n) {
+    scale_.conservativeResize(n + 1);
+    scale_[n] = t.scale;
+  }
+  if (adam_.m.size() == n) {  // Adam moments start at 0 for the new term
+    adam_.m.conservativeResizeLike(Eigen::VectorXd::Zero(n + 1));
+    adam_.v.conservativeResizeLike(Eigen::VectorXd::Zero(n + 1));
+  }
+  induced_.push_back(t);
+}
+
+std::vector<std::string> IrlLearner::induceTerms(int it, const std::vector<StateTrajectory>& learner,
+                                                 const std::function<void(const std::string&)>& log) {
+  const InductionConfig& ic = cfg_.induction;
+  if (!ic.enabled() || it < ic.start || (it - ic.start) % ic.every != 0) return {};
+  const int room = std::min({ic.per_step, ic.max_added - static_cast<int>(induced_.size()),
+                             ic.max_terms - model_.numTerms()});
+  if (room <= 0) return {};
+  if (!ranker_) ranker_ = std::make_unique<core::GapRanker>(model_.normalizer(), ic.max_degree, expert_trajs_);
+  const std::vector<core::CandidateGap> gaps = ranker_->rank(learner, model_.monomials(), ic.gap);
+  const char* unit = ic.gap == core::InductionGap::ExpertStd ? "expert std" : "pooled std";
+  std::vector<std::string> added;
+  for (const core::CandidateGap& g : gaps) {
+    if (static_cast<int>(added.size()) >= room || std::abs(g.gap) < ic.min_gap) break;
+    const core::FeatureEvaluator fe({g.term}, model_.dim());
+    InducedTerm t;
+    t.iteration = it;
+    t.term = g.term.expr(model_.stateNames());
+    t.gap = g.gap;
+    t.expert_mean = g.expert_mean;
+    t.learner_mean = g.learner_mean;
+    t.expert_std = g.expert_std;
+    t.mu_e = core::meanFeatureExpectation(fe, model_.normalizer(), expert_trajs_, cfg_.expectation, 2)[0];
+    t.scale = core::termStatistics(fe, model_.normalizer(), expert_trajs_, learner).pooled_std[0];
+    appendTerm(g.term, t);
+    added.push_back(t.term);
+    if (log) {
+      char buf[320];
+      std::snprintf(buf, sizeof buf,
+                    "iteration %d: induction added %s: gap %+.3g %s (per state: expert %.4g, learner %.4g); %d terms",
+                    it, t.term.c_str(), t.gap, unit, t.expert_mean, t.learner_mean, model_.numTerms());
+      log(buf);
+    }
+  }
+  if (added.empty() && log) {
+    char buf[320];
+    if (gaps.empty())
+      std::snprintf(buf, sizeof buf, "iteration %d: induction: no candidate left", it);
+    else
+      std::snprintf(buf, sizeof buf, "iteration %d: induction: no candidate with |gap| >= %.3g %s (largest: %s, %+.3g)",
+                    it, ic.min_gap, unit, gaps.front().term.expr(model_.stateNames()).c_str(), gaps.front().gap);
+    log(buf);
+  }
+  return added;
 }
 
 IterationRecord IrlLearner::runIteration(const std::function<void(const std::string&)>& log) {
@@ -512,16 +629,26 @@ IterationRecord IrlLearner::runIteration(const std::function<void(const std::str
   }
   summariseRollouts(rolls, in_.expert_states, cfg_.wasserstein_states, model_.normalizer().scale(),
                     cfg_.seed + static_cast<uint64_t>(it), rec);
+  if (cfg_.induction.enabled()) {
+    // Feature induction on the rollouts as visited (no absorbing padding); the new terms take
+    // this iteration's reward step with the others.
+    std::vector<StateTrajectory> visited;
+    for (const auto& r : rolls) visited.push_back(r.states);
+    rec.induced = induceTerms(it, visited, log);
+  }
   const Eigen::VectorXd mu_a = core::meanFeatureExpectation(model_.features(), model_.normalizer(), states,
                                                             cfg_.expectation, 2);
   rec.mu_a = mu_a;
-  const Eigen::VectorXd g = irlGradient(in_.mu_e, mu_a, cfg_, in_.expert_mean_length);
+  const Eigen::VectorXd g = irlGradient(mu_e_, mu_a, cfg_, in_.expert_mean_length);
   rec.grad_norm = g.norm();
-  const Eigen::VectorXd theta = irlScaledUpdate(model_.weights(), g, in_.feature_scale, cfg_, it, adam_);
+  const Eigen::VectorXd theta = irlScaledUpdate(model_.weights(), g, scale_, cfg_, it, adam_);
   model_.setWeights(theta);
   model_.setRevision(static_cast<uint32_t>(it));
   iteration_ = it;
   rec.theta = theta;
+  rec.terms = model_.numTerms();
+  // the trainer's buffer gains the new terms now, so the checkpoint holds them
+  if (!rec.induced.empty()) pushRewardToSac();
   rec.wall_s_iteration = core::secondsSince(t0);
   wall_total_ += rec.wall_s_iteration;
   rec.wall_s_total = wall_total_;
@@ -542,7 +669,7 @@ void IrlLearner::writeOutputs(const IterationRecord& rec) {
   core::saveRewardModelYaml(model_, run_dir_ + "/reward_iter_" + iterName(rec.iteration) + ".yaml");
   core::saveRewardModelYaml(model_, run_dir_ + "/reward.yaml");
   trainer_->sac().savePolicy(run_dir_ + "/policy.bin");
-  core::writeFileAtomic(run_dir_ + "/metrics.csv", metricsCsv(history_));
+  core::writeFileAtomic(run_dir_ + "/metrics.csv", metricsCsv(history_, cfg_.induction.enabled()));
   // Per-term view of the feature matching (what the gradient is made of). Iterations resumed
   // from a checkpoint have no stored mu_a and are left out.
   std::ostringstream fe;
@@ -550,17 +677,42 @@ void IrlLearner::writeOutputs(const IterationRecord& rec) {
   fe << "iteration,quantity";
   for (int k = 0; k < model_.numTerms(); ++k) fe << "," << model_.termExpr(k);
   fe << "\n0,mu_e";
-  for (int k = 0; k < in_.mu_e.size(); ++k) fe << "," << in_.mu_e[k];
+  for (int k = 0; k < mu_e_.size(); ++k) fe << "," << mu_e_[k];
   fe << "\n";
-  for (const auto& h : history_) {
-    if (h.mu_a.size() != in_.mu_e.size()) continue;
-    fe << h.iteration << ",mu_a";
-    for (int k = 0; k < h.mu_a.size(); ++k) fe << "," << h.mu_a[k];
-    fe << "\n" << h.iteration << ",theta";
-    for (int k = 0; k < h.theta.size(); ++k) fe << "," << h.theta[k];
+  // Rows of iterations before an induction have fewer terms: the later columns stay empty.
+  const auto row = [&](const Eigen::VectorXd& v) {
+    for (int k = 0; k < model_.numTerms(); ++k) {
+      fe << ",";
+      if (k < v.size()) fe << v[k];
+    }
     fe << "\n";
+  };
+  for (const auto& h : history_) {
+    if (h.mu_a.size() == 0 || h.mu_a.size() != h.theta.size()) continue;  // resumed: no stored mu_a
+    fe << h.iteration << ",mu_a";
+    row(h.mu_a);
+    fe << h.iteration << ",theta";
+    row(h.theta);
   }
   core::writeFileAtomic(run_dir_ + "/feature_expectations.csv", fe.str());
+  if (cfg_.induction.enabled()) {
+    YAML::Emitter y;
+    y.SetDoublePrecision(10);
+    y << YAML::Comment("Feature induction: the terms added during IRL to the selection's (selection.yaml), with the "
+                       "gap that chose each;\nreward.yaml holds the current set");
+    y << YAML::BeginMap;
+    y << YAML::Key << "gap" << YAML::Value << kInductionGapNames.name(cfg_.induction.gap);
+    y << YAML::Key << "selected_terms" << YAML::Value << in_.initial.numTerms();
+    y << YAML::Key << "terms" << YAML::Value << model_.numTerms();
+    y << YAML::Key << "induced" << YAML::Value << YAML::BeginSeq;
+    for (const InducedTerm& t : induced_)
+      y << YAML::Flow << YAML::BeginMap << YAML::Key << "iteration" << YAML::Value << t.iteration << YAML::Key << "term"
+        << YAML::Value << t.term << YAML::Key << "gap" << YAML::Value << t.gap << YAML::Key << "expert_mean"
+        << YAML::Value << t.expert_mean << YAML::Key << "learner_mean" << YAML::Value << t.learner_mean << YAML::Key
+        << "expert_std" << YAML::Value << t.expert_std << YAML::EndMap;
+    y << YAML::EndSeq << YAML::EndMap;
+    core::writeFileAtomic(run_dir_ + "/induction.yaml", std::string(y.c_str()) + "\n");
+  }
 }
 
 void IrlLearner::writeCheckpoint() {
@@ -582,6 +734,15 @@ void IrlLearner::writeCheckpoint() {
   y << YAML::Key << "terms" << YAML::Value << YAML::BeginSeq;
   for (int k = 0; k < in_.initial.numTerms(); ++k) y << in_.initial.termExpr(k);
   y << YAML::EndSeq;
+  // feature induction: the terms appended to the selection's, in order, with what resume needs
+  y << YAML::Key << "induced" << YAML::Value << YAML::BeginSeq;
+  for (const InducedTerm& t : induced_)
+    y << YAML::Flow << YAML::BeginMap << YAML::Key << "iteration" << YAML::Value << t.iteration << YAML::Key << "term"
+      << YAML::Value << t.term << YAML::Key << "gap" << YAML::Value << t.gap << YAML::Key << "expert_mean"
+      << YAML::Value << t.expert_mean << YAML::Key << "learner_mean" << YAML::Value << t.learner_mean << YAML::Key
+      << "expert_std" << YAML::Value << t.expert_std << YAML::Key << "mu_e" << YAML::Value << t.mu_e << YAML::Key
+      << "scale" << YAML::Value << t.scale << YAML::EndMap;
+  y << YAML::EndSeq;
   y << YAML::Key << "config" << YAML::Value << YAML::BeginMap;
   for (const auto& [key, value] : cfg_.settings()) y << YAML::Key << key << YAML::Value << YAML::DoubleQuoted << value;  // text, as compared
   y << YAML::EndMap;
@@ -589,7 +750,7 @@ void IrlLearner::writeCheckpoint() {
   for (const auto& h : history_)
     y << YAML::Flow << YAML::BeginSeq << h.iteration << h.learning_rate << h.grad_norm << h.return_gt_mean
       << h.return_gt_std << h.x_velocity_mean << h.env_steps_iteration << h.env_steps_total << h.wall_s_iteration
-      << h.wall_s_total << (std::isfinite(h.wasserstein) ? h.wasserstein : -1.0) << YAML::EndSeq;
+      << h.wall_s_total << (std::isfinite(h.wasserstein) ? h.wasserstein : -1.0) << h.terms << YAML::EndSeq;
   y << YAML::EndSeq << YAML::EndMap;
   core::writeFileAtomic(dir + "/state.yaml", std::string(y.c_str()) + "\n");
   // Remove the previous iteration's trainer files (the new state no longer names them).
@@ -684,6 +845,31 @@ int IrlLearner::resume() {
   try {
     using namespace core::config;
     const int done = readInt(require(n, "completed_iterations", ""), "completed_iterations", 0);
+    if (const YAML::Node ind = n["induced"]) {  // the induced terms, before the weights that include them
+      if (!ind.IsSequence()) throw std::invalid_argument("induced: expected a list");
+      if (!induced_.empty() || model_.numTerms() != in_.initial.numTerms())
+        throw std::logic_error("IrlLearner::resume() on a learner that has induced terms");
+      for (std::size_t i = 0; i < ind.size(); ++i) {
+        const std::string where = "induced[" + std::to_string(i) + "]";
+        const YAML::Node e = ind[i];
+        InducedTerm t;
+        t.iteration = readInt(require(e, "iteration", where), where + ".iteration", 1);
+        t.term = readString(require(e, "term", where), where + ".term");
+        t.gap = readNumber(require(e, "gap", where), where + ".gap");
+        t.expert_mean = readNumber(require(e, "expert_mean", where), where + ".expert_mean");
+        t.learner_mean = readNumber(require(e, "learner_mean", where), where + ".learner_mean");
+        t.expert_std = readNumber(require(e, "expert_std", where), where + ".expert_std");
+        t.mu_e = readNumber(require(e, "mu_e", where), where + ".mu_e");
+        t.scale = readNumber(require(e, "scale", where), where + ".scale");
+        core::Monomial m;
+        try {
+          m = core::parseMonomial(t.term, model_.stateNames());
+        } catch (const std::invalid_argument& err) {
+          throw std::invalid_argument(where + ".term: " + err.what());
+        }
+        appendTerm(m, t);
+      }
+    }
     const Eigen::VectorXd theta = yamlVec(n["theta"], state + ": theta");
     model_.setWeights(theta);
     model_.setRevision(static_cast<uint32_t>(done));
@@ -694,9 +880,10 @@ int IrlLearner::resume() {
     const YAML::Node rows = n["history"];
     for (std::size_t r = 0; rows && r < rows.size(); ++r) {
       const auto v = readNumbers(rows[r], "history[" + std::to_string(r) + "]");
-      // 11 values (10 in checkpoints written before the Wasserstein column; -1 = not measured)
-      if (v.size() != 10 && v.size() != 11)
-        throw std::runtime_error(state + ": history row has " + std::to_string(v.size()) + " values, expected 11");
+      // 12 values (10 in checkpoints written before the Wasserstein column, -1 = not measured;
+      // 11 before the term count)
+      if (v.size() < 10 || v.size() > 12)
+        throw std::runtime_error(state + ": history row has " + std::to_string(v.size()) + " values, expected 12");
       IterationRecord h;
       h.iteration = static_cast<int>(v[0]);
       h.learning_rate = v[1];
@@ -708,7 +895,10 @@ int IrlLearner::resume() {
       h.env_steps_total = static_cast<long>(v[7]);
       h.wall_s_iteration = v[8];
       h.wall_s_total = v[9];
-      if (v.size() == 11 && v[10] >= 0) h.wasserstein = v[10];
+      if (v.size() >= 11 && v[10] >= 0) h.wasserstein = v[10];
+      h.terms = v.size() == 12 ? static_cast<int>(v[11]) : in_.initial.numTerms();
+      for (const InducedTerm& t : induced_)
+        if (t.iteration == h.iteration) h.induced.push_back(t.term);
       history_.push_back(h);
     }
     iteration_ = done;

@@ -17,8 +17,11 @@ IrlConfig configForSelection(IrlConfig cfg, const core::SelectionRecord& sel) {
   return cfg;
 }
 
-IrlInputs irlInputsFromSelection(const core::SelectionRecord& sel, RowMatrixXd expert_states) {
-  return IrlInputs{sel.model, sel.mu_e, sel.expert_mean_length, std::move(expert_states), sel.feature_scale};
+IrlInputs irlInputsFromSelection(const core::SelectionRecord& sel, const std::vector<StateTrajectory>& expert) {
+  IrlInputs in{sel.model, sel.mu_e, sel.expert_mean_length, stackTrajectories(expert), sel.feature_scale};
+  for (const StateTrajectory& t : expert)
+    if (t.rows() > 0) in.expert_lengths.push_back(t.rows());
+  return in;
 }
 
 std::string iterationReport(const IterationRecord& r, const core::RewardModel& model, int iterations) {
@@ -27,10 +30,10 @@ std::string iterationReport(const IterationRecord& r, const core::RewardModel& m
 }
 
 LearningOutcome runLearning(const IrlConfig& profile_cfg, const core::SelectionRecord& sel,
-                            RowMatrixXd expert_states, const std::string& out, bool resume,
+                            const std::vector<StateTrajectory>& expert, const std::string& out, bool resume,
                             const LearningCallbacks& cb) {
   const IrlConfig cfg = configForSelection(profile_cfg, sel);
-  IrlInputs inputs = irlInputsFromSelection(sel, std::move(expert_states));
+  IrlInputs inputs = irlInputsFromSelection(sel, expert);
   // A refused resume (other settings or another selection) leaves every file as it was: the
   // check comes before IrlLearner and the selection writer touch the run directory.
   if (resume) checkResume(out, cfg, &inputs);

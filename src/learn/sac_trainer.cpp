@@ -102,6 +102,39 @@ void SacTrainer::setRewardWeights(const Eigen::VectorXd& theta, double scale) {
   buffer_->setRewardWeights(theta * scale);
 }
 
+void SacTrainer::setRewardModel(std::shared_ptr<const core::RewardModel> model, double scale) {
+  if (!reward_) throw std::invalid_argument("setRewardModel: trainer uses the ground-truth reward");
+  if (!model) throw std::invalid_argument("setRewardModel: no model");
+  const int old_terms = reward_->numTerms();
+  if (model->dim() != reward_->dim() || model->numTerms() < old_terms ||
+      model->normalizer().offset() != reward_->normalizer().offset() ||
+      model->normalizer().scale() != reward_->normalizer().scale())
+    throw std::invalid_argument("setRewardModel: the new model must keep the dimension, normalizer and terms of the current one");
+  for (int k = 0; k < old_terms; ++k)
+    if (!(model->monomials()[static_cast<std::size_t>(k)] == reward_->monomials()[static_cast<std::size_t>(k)]))
+      throw std::invalid_argument("setRewardModel: term " + std::to_string(k + 1) + " differs ('" + reward_->termExpr(k) +
+                                  "' now, '" + model->termExpr(k) + "' in the new model); terms may only be appended");
+  const int extra = model->numTerms() - old_terms;
+  if (extra > 0) {
+    const std::vector<core::Monomial> added(model->monomials().begin() + old_terms, model->monomials().end());
+    const core::FeatureEvaluator fe(added, model->dim());
+    const core::Normalizer& norm = model->normalizer();
+    const double absorbing_scale = 1.0 / (1.0 - cfg_.sac.gamma);
+    const int od = env_->obsDim();
+    std::vector<double> s(static_cast<std::size_t>(od)), z(static_cast<std::size_t>(od));
+    buffer_->appendFeatures(extra, [&](const float* next_obs, bool terminal, double* out) {
+      for (int j = 0; j < od; ++j) s[static_cast<std::size_t>(j)] = next_obs[j];
+      norm.apply(s.data(), z.data());
+      fe.evaluate(z.data(), out);
+      // the same scaling train() gives a terminal transition's features
+      if (terminal && cfg_.absorbing_termination)
+        for (int j = 0; j < extra; ++j) out[j] *= absorbing_scale;
+    });
+  }
+  reward_ = std::move(model);
+  setRewardWeights(reward_->weights(), scale);
+}
+
 void SacTrainer::resetAgent(uint64_t seed, long extra_updates) {
   rl::SacConfig c = cfg_.sac;
   c.seed = seed;

@@ -65,6 +65,25 @@ void ReplayBuffer::setRewardWeights(const Eigen::VectorXd& theta, double bias) {
   relabel_ = true;
 }
 
+void ReplayBuffer::appendFeatures(int extra,
+                                  const std::function<void(const float* next_obs, bool terminal, double* out)>& fn) {
+  if (extra < 0) throw std::invalid_argument("ReplayBuffer::appendFeatures: extra must be >= 0, got " + std::to_string(extra));
+  if (feature_dim_ == 0)
+    throw std::invalid_argument("ReplayBuffer::appendFeatures: buffer was built without features (feature_dim = 0)");
+  if (extra == 0) return;
+  const int nd = feature_dim_ + extra;
+  std::vector<float> phi(capacity_ * static_cast<std::size_t>(nd), 0.0f);
+  std::vector<double> fresh(static_cast<std::size_t>(extra));
+  for (std::size_t i = 0; i < size_; ++i) {
+    std::copy(&phi_[i * feature_dim_], &phi_[i * feature_dim_] + feature_dim_, &phi[i * nd]);
+    fn(&next_obs_[i * obs_dim_], done_[i] != 0, fresh.data());
+    for (int j = 0; j < extra; ++j) phi[i * nd + feature_dim_ + j] = static_cast<float>(fresh[static_cast<std::size_t>(j)]);
+  }
+  phi_ = std::move(phi);
+  feature_dim_ = nd;
+  if (relabel_) theta_.conservativeResizeLike(Eigen::VectorXd::Zero(nd));
+}
+
 void ReplayBuffer::setActionPenalty(double c) {
   if (!(c >= 0) || !std::isfinite(c))
     throw std::invalid_argument("ReplayBuffer::setActionPenalty: must be finite and >= 0, got " + std::to_string(c));

@@ -259,7 +259,7 @@ void IrlLearnerNode::start(core::SelectionRecord sel) {
 
 void IrlLearnerNode::run(core::SelectionRecord sel) {
   try {
-    RowMatrixXd expert_states;
+    std::vector<StateTrajectory> expert;
     if (!params_.bag.empty()) {
       // The progress metric and expert-state resets use the expert states: without resets a
       // bag problem is a warning (IrlLearner rejects resets without states).
@@ -268,7 +268,7 @@ void IrlLearnerNode::run(core::SelectionRecord sel) {
         src.bag = params_.bag;
         src.task = params_.task;
         src.topic = params_.topic;
-        expert_states = pipeline::loadExpertStates(src);
+        expert = pipeline::loadExpertTrajectories(src);
       } catch (const std::exception& e) {
         ROS_WARN("irl_learner: no Wasserstein metric and no expert-state resets (cannot read expert states: %s)",
                  e.what());
@@ -292,7 +292,7 @@ void IrlLearnerNode::run(core::SelectionRecord sel) {
       std::istringstream lines(learn::iterationReport(r, m, cfg_.iterations));
       for (std::string line; std::getline(lines, line);) ROS_INFO("irl_learner: %s", line.c_str());
     };
-    const learn::LearningOutcome res = learn::runLearning(cfg_, sel, std::move(expert_states), params_.out,
+    const learn::LearningOutcome res = learn::runLearning(cfg_, sel, expert, params_.out,
                                                           params_.resume, cb);
     if (res.finished) {
       const std::string result = params_.out + "/reward.yaml";

@@ -151,9 +151,9 @@ std::vector<std::string> resolveStateNames(const std::vector<std::string>& given
   return *chosen;
 }
 
-RowMatrixXd loadExpertStates(DemoSource source) {
+std::vector<StateTrajectory> loadExpertTrajectories(DemoSource source) {
   source.non_expert_topic = "none";
-  return stackTrajectories(loadDemos(source).expert.trajectories);
+  return loadDemos(source).expert.trajectories;
 }
 
 core::SelectionRecord makeRecord(const core::SelectionResult& result,

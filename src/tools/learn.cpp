@@ -92,7 +92,7 @@ int run(int argc, char** argv) {
   if (resume) learn::checkResume(out, cfg, nullptr);  // the settings now, the selection below
 
   core::SelectionRecord sel;
-  RowMatrixXd expert_states;  // for the Wasserstein progress metric (needs --bag)
+  std::vector<StateTrajectory> expert;  // progress metric, resets, induction (needs --bag)
   const std::string sel_file = out + "/selection.yaml";
   pipeline::DemoSource src;
   src.bag = a.str("bag", "");
@@ -103,7 +103,7 @@ int run(int argc, char** argv) {
   if (!select_now && a.has("mode"))
     std::printf("[learn] --mode is ignored: the selection comes from %s\n",
                 a.has("selection") ? a.required("selection").c_str() : sel_file.c_str());
-  if (!select_now && !src.bag.empty()) expert_states = pipeline::loadExpertStates(src);
+  if (!select_now && !src.bag.empty()) expert = pipeline::loadExpertTrajectories(src);
   if (a.has("selection")) {
     sel = core::loadSelectionYaml(a.required("selection"));
   } else if (!select_now) {
@@ -113,7 +113,7 @@ int run(int argc, char** argv) {
     if (src.bag.empty()) throw std::invalid_argument("missing required option --bag (or give --selection)");
     const pipeline::TaskFile ts = pipeline::loadTaskSettings(task, a.str("config", ""));
     const pipeline::Demos demos = pipeline::loadDemos(src);
-    expert_states = stackTrajectories(demos.expert.trajectories);
+    expert = demos.expert.trajectories;
     const auto names = pipeline::resolveStateNames({}, demos.expert.state_names, ts.state_names,
                                                    demos.expert.dim(), ts.config_path);
     std::printf("[learn] %s: %zu expert trajectories from %s, %zu non-expert\n", src.bag.c_str(),
@@ -131,7 +131,7 @@ int run(int argc, char** argv) {
     sel = res.record;
     std::printf("[select] %s\n", pipeline::describeSelection(sel).c_str());
   }
-  if (expert_states.rows() == 0) std::printf("[learn] no --bag: no Wasserstein metric per iteration\n");
+  if (expert.empty()) std::printf("[learn] no --bag: no Wasserstein metric per iteration\n");
   learn::LearningCallbacks cb;
   cb.log = [](const std::string& line) {
     std::printf("[learn] %s\n", line.c_str());
@@ -145,7 +145,7 @@ int run(int argc, char** argv) {
     for (std::string line; std::getline(lines, line);) std::printf("[learn] %s\n", line.c_str());
     std::fflush(stdout);
   };
-  const learn::LearningOutcome res = learn::runLearning(cfg, sel, std::move(expert_states), out, resume, cb);
+  const learn::LearningOutcome res = learn::runLearning(cfg, sel, expert, out, resume, cb);
   std::printf("[learn] done: %s/reward.yaml (%d terms)\n", out.c_str(), res.model.numTerms());
   return 0;
 }

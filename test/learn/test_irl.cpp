@@ -700,3 +700,170 @@ TEST(SacTrainer, AbsorbingTerminationScalesTheTerminalReward) {
   }
   EXPECT_GT(checked, 2);
 }
+
+namespace {
+// Expert trajectories on HalfCheetah's 17-dim state that hold bshin (s3) at 3 rad, beyond its
+// joint range, with a small spread: a learner cannot be there, so s3's gap is the largest.
+std::vector<StateTrajectory> bshinExpert() {
+  std::vector<StateTrajectory> t;
+  for (int e = 0; e < 3; ++e) {
+    StateTrajectory s = 0.3 * StateTrajectory::Random(60, 17);
+    s.col(3) = Eigen::VectorXd::Constant(60, 3.0) + 0.05 * Eigen::VectorXd::Random(60);
+    t.push_back(s);
+  }
+  return t;
+}
+}  // namespace
+
+TEST(IrlConfig, InductionSectionParsesAndValidates) {
+  const learn::IrlConfig off = learn::IrlConfig::fromYaml(YAML::Load("{}"), "ant");
+  EXPECT_FALSE(off.induction.enabled());
+  const learn::IrlConfig on = learn::IrlConfig::fromYaml(
+      YAML::Load("induction: {every: 5, start: 3, per_step: 1, min_gap: 2.5, max_added: 4, max_terms: 24, "
+                 "gap: pooled_std}"),
+      "ant");
+  EXPECT_TRUE(on.induction.enabled());
+  EXPECT_EQ(on.induction.every, 5);
+  EXPECT_EQ(on.induction.start, 3);
+  EXPECT_EQ(on.induction.per_step, 1);
+  EXPECT_DOUBLE_EQ(on.induction.min_gap, 2.5);
+  EXPECT_EQ(on.induction.max_added, 4);
+  EXPECT_EQ(on.induction.max_terms, 24);
+  EXPECT_EQ(on.induction.gap, core::InductionGap::PooledStd);
+  // the task file and the profile's tasks.<task> block may set it too
+  const learn::IrlConfig task = learn::IrlConfig::fromYaml(YAML::Load("tasks: {ant: {induction: {every: 2}}}"), "ant");
+  EXPECT_EQ(task.induction.every, 2);
+  for (const char* bad : {"induction: {every: -1}", "induction: {per_step: 0}", "induction: {gap: median}",
+                          "induction: {often: 3}"}) {
+    try {
+      learn::IrlConfig::fromYaml(YAML::Load(bad), "ant");
+      ADD_FAILURE() << "accepted " << bad;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("induction."), std::string::npos) << bad << ": " << e.what();
+    }
+  }
+  // recorded with the other settings (what a checkpoint compares on resume)
+  bool found = false;
+  for (const auto& [k, v] : on.settings())
+    if (k == "induction.every") found = (v == "5");
+  EXPECT_TRUE(found);
+}
+
+TEST(IrlLearner, InductionAddsTheTermTheLearnerLacksServesItAndResumeRestoresIt) {
+  const std::string dir = tempDir("induction");
+  learn::IrlConfig c = tinyConfig();
+  c.iterations = 2;
+  c.induction.every = 1;
+  c.induction.start = 1;
+  c.induction.per_step = 1;
+  c.induction.min_gap = 3.0;
+  const std::vector<StateTrajectory> expert = bshinExpert();
+  core::SelectionRecord sel;
+  sel.model = cheetahModel();
+  sel.expectation = c.expectation;
+  sel.mu_e = core::meanFeatureExpectation(sel.model.features(), sel.model.normalizer(), expert, sel.expectation);
+  sel.expert_mean_length = 60;
+  sel.scores.assign(3, 1.0);
+  sel.feature_scale = Eigen::VectorXd::Ones(3);
+  learn::IrlConfig c1 = c;
+  c1.iterations = 1;
+  std::vector<core::RewardModel> served;  // what the node publishes after each iteration
+  learn::LearningCallbacks cb;
+  std::vector<std::string> lines;
+  cb.log = [&](const std::string& l) { lines.push_back(l); };
+  cb.iteration = [&](const learn::IterationRecord&, const core::RewardModel& m) { served.push_back(m); };
+  const learn::LearningOutcome first = learn::runLearning(c1, sel, expert, dir, false, cb);
+  ASSERT_EQ(first.completed, 1);
+  // the term the expert has and the learner lacks: bshin (s3), appended to the selection's three
+  ASSERT_EQ(first.model.numTerms(), 4);
+  EXPECT_EQ(first.model.termExpr(3), "s3");
+  for (int k = 0; k < 3; ++k) EXPECT_EQ(first.model.termExpr(k), sel.model.termExpr(k));
+  // it took the iteration's reward step: the expert has more s3, so its weight is positive
+  EXPECT_GT(first.model.weights()[3], 0.0);
+  ASSERT_EQ(served.size(), 1u);
+  EXPECT_EQ(served[0].numTerms(), 4);
+  EXPECT_EQ(served[0].termExpr(3), "s3");
+  bool logged = false;
+  for (const auto& l : lines) logged = logged || l.find("induction added s3: gap +") != std::string::npos;
+  EXPECT_TRUE(logged) << "no 'induction added s3' line";
+  // recorded: reward.yaml, induction.yaml, metrics.csv
+  EXPECT_EQ(core::loadRewardModelYaml(dir + "/reward.yaml").numTerms(), 4);
+  const YAML::Node ind = YAML::LoadFile(dir + "/induction.yaml");
+  ASSERT_EQ(ind["induced"].size(), 1u);
+  EXPECT_EQ(ind["induced"][0]["term"].as<std::string>(), "s3");
+  EXPECT_EQ(ind["induced"][0]["iteration"].as<int>(), 1);
+  EXPECT_GT(ind["induced"][0]["gap"].as<double>(), 3.0);
+  {
+    std::ifstream m(dir + "/metrics.csv");
+    std::string header, row;
+    std::getline(m, header);
+    std::getline(m, row);
+    EXPECT_NE(header.find(",terms,induced"), std::string::npos) << header;
+    EXPECT_NE(row.find(",4,s3"), std::string::npos) << row;
+  }
+  // Resume: the induced term, its mu_e and weight come back, and the run continues with them.
+  served.clear();
+  const learn::LearningOutcome second = learn::runLearning(c, sel, expert, dir, true, cb);
+  EXPECT_EQ(second.resumed_from, 1);
+  EXPECT_EQ(second.completed, 2);
+  ASSERT_GE(second.model.numTerms(), 4);
+  EXPECT_EQ(second.model.termExpr(3), "s3");
+  ASSERT_FALSE(served.empty());
+  EXPECT_EQ(served.back().termExpr(3), "s3");
+  learn::IrlLearner again(c, learn::irlInputsFromSelection(sel, expert), dir);
+  ASSERT_EQ(again.resume(), 2);
+  EXPECT_EQ(again.model().numTerms(), second.model.numTerms());
+  EXPECT_EQ(again.model().weights(), second.model.weights());
+  ASSERT_EQ(again.muE().size(), again.model().numTerms());
+  const core::FeatureEvaluator s3({core::Monomial::fromFactors({3})}, 17);
+  EXPECT_NEAR(again.muE()[3], core::meanFeatureExpectation(s3, sel.model.normalizer(), expert, sel.expectation)[0],
+              1e-9);
+  EXPECT_EQ(again.trainer().buffer().featureDim(), again.model().numTerms());
+  ASSERT_FALSE(again.induced().empty());
+  EXPECT_EQ(again.induced()[0].term, "s3");
+  std::filesystem::remove_all(dir);
+}
+
+TEST(IrlLearner, InductionNeedsTheExpertTrajectoriesAndRespectsTheBudget) {
+  learn::IrlConfig c = tinyConfig();
+  c.induction.every = 1;
+  c.induction.start = 1;
+  learn::IrlInputs bare{cheetahModel(), Eigen::VectorXd::Constant(3, 5.0), 100.0, {}};
+  try {
+    learn::IrlLearner l(c, bare, tempDir("induction_bare"));
+    FAIL() << "expected an error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("induction.every"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("--bag"), std::string::npos) << e.what();
+  }
+  // the term budget: max_terms 4 on a 3-term model allows one term whatever per_step says
+  c.iterations = 1;
+  c.induction.per_step = 5;
+  c.induction.max_terms = 4;
+  c.induction.min_gap = 0.0;
+  core::SelectionRecord sel;
+  sel.model = cheetahModel();
+  sel.expectation = c.expectation;
+  const std::vector<StateTrajectory> expert = bshinExpert();
+  sel.mu_e = core::meanFeatureExpectation(sel.model.features(), sel.model.normalizer(), expert, sel.expectation);
+  sel.expert_mean_length = 60;
+  sel.scores.assign(3, 1.0);
+  const std::string dir = tempDir("induction_budget");
+  const learn::LearningOutcome out = learn::runLearning(c, sel, expert, dir, false);
+  EXPECT_EQ(out.model.numTerms(), 4);
+  // the buffer's relabelled rewards use the new term's features: theta . phi for every slot
+  learn::IrlLearner l(c, learn::irlInputsFromSelection(sel, expert), dir);
+  ASSERT_EQ(l.resume(), 1);
+  const auto& buf = l.trainer().buffer();
+  ASSERT_EQ(buf.featureDim(), 4);
+  const core::RewardModel& m = l.model();
+  for (std::size_t i = 0; i < buf.size(); i += 53) {
+    const float* next = buf.nextObsAt(i);
+    std::vector<double> s(next, next + 17), phi(4);
+    m.featuresOf(s.data(), phi.data());
+    EXPECT_NEAR(buf.phiAt(i)[3], phi[3], 1e-4 * (1 + std::abs(phi[3])));
+    EXPECT_NEAR(buf.rewardAt(i), m.weights().dot(Eigen::Map<Eigen::VectorXd>(phi.data(), 4)),
+                1e-3 * (1 + std::abs(buf.rewardAt(i))));
+  }
+  std::filesystem::remove_all(dir);
+}

@@ -14,6 +14,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "treward/core/feature_expectations.h"
+#include "treward/core/induction.h"
 #include "treward/core/reward_model.h"
 #include "treward/learn/adversarial_config.h"
 #include "treward/learn/rollout.h"
@@ -35,6 +36,37 @@ enum class SacRewardNormalization {
   None,      ///< SAC trains on R(s') as learned (the shipped recipe)
   ExpertStd  ///< R(s') / sigma, sigma = the std of R over the expert's demo states, recomputed
              ///< at every reward step (needs IrlInputs::expert_states)
+};
+
+/// @brief Feature induction during IRL (the `induction:` section of a profile or task file;
+///        docs/irl.md, "Feature induction"). Every `every` iterations from `start` on, each
+///        candidate monomial of the selection's set (degree <= max_degree of the normalised
+///        state) gets its gap between the expert's states and the learner's latest rollouts
+///        (core::GapRanker); the largest |gap| >= min_gap not yet in the model join it, at most
+///        per_step at a time, max_added over the run, never beyond max_terms terms. A new term
+///        starts at weight 0 and takes this iteration's reward step with the others.
+struct InductionConfig {
+  int every = 0;          ///< iterations between inductions; 0 = off (the selection's terms only)
+  int start = 10;         ///< first iteration that may induce (the learner needs time to show its gaps)
+  int per_step = 2;       ///< most terms added at one induction
+  double min_gap = 3.0;   ///< smallest |gap| that adds a term (in the gap's std units)
+  int max_added = 8;      ///< most terms added over the run (the term budget beyond the selection)
+  int max_terms = 32;     ///< the model never holds more terms than this
+  core::InductionGap gap = core::InductionGap::ExpertStd;  ///< the gap's normalisation
+  int max_degree = 3;     ///< the candidates' largest degree (the selection's)
+  bool enabled() const { return every > 0; }
+};
+
+/// One term added by induction.
+struct InducedTerm {
+  int iteration = 0;       ///< the iteration whose rollouts showed the gap
+  std::string term;        ///< the monomial with state names
+  double gap = 0;          ///< signed normalised gap (expert minus learner)
+  double expert_mean = 0;  ///< per-state means and the expert's std, normalizer units
+  double learner_mean = 0;
+  double expert_std = 0;
+  double mu_e = 0;         ///< its expert feature expectation (the selection's expectation)
+  double scale = 0;        ///< its per-feature scale (std over the expert's and learner's states)
 };
 
 /// Adam moments of the theta update (unused by plain gradient ascent).
@@ -101,10 +133,11 @@ struct IrlConfig {
   /// The learner (`adversarial.kind`: irl, or a baseline set by `treward learn --mode`) and the
   /// adversarial baselines' discriminator settings (the `adversarial:` section; unused by IRL).
   AdversarialConfig adversarial;
+  InductionConfig induction;  ///< the `induction:` section (off by default)
   uint64_t seed = 0;
 
-  /// @brief Read the `irl:`, `sac:` and `adversarial:` sections of a profile (unknown keys are
-  ///        errors).
+  /// @brief Read the `irl:`, `sac:`, `adversarial:` and `induction:` sections of a profile
+  ///        (unknown keys are errors).
   /// @throw std::invalid_argument naming the key and the problem.
   ///
   /// Layers, each overriding the one before: the defaults (the recipe); the `irl:` / `sac:`
@@ -140,6 +173,9 @@ struct IrlInputs {
   /// Pooled per-state std of each term (selection's feature_scale); empty = no per-feature
   /// scaling (IrlConfig::precondition and weight_bound are then ignored).
   Eigen::VectorXd feature_scale;
+  /// Lengths of the expert trajectories stacked in expert_states, in order (needed by feature
+  /// induction, which computes a new term's mu_e per trajectory; may be empty otherwise).
+  std::vector<Eigen::Index> expert_lengths;
 };
 
 /// One finished IRL iteration.
@@ -159,6 +195,8 @@ struct IterationRecord {
   double eta_s = 0;              ///< estimated time for the remaining iterations
   Eigen::VectorXd theta;         ///< weights after the update
   Eigen::VectorXd mu_a;          ///< learner feature expectations of this iteration's rollouts
+  int terms = 0;                 ///< terms of the model after this iteration
+  std::vector<std::string> induced;  ///< terms added at this iteration (feature induction)
 };
 
 /// @brief The IRL loop with its run directory.
@@ -189,6 +227,10 @@ class IrlLearner {
   /// Current reward (revision = completed iterations).
   const core::RewardModel& model() const { return model_; }
   const std::vector<IterationRecord>& history() const { return history_; }
+  /// The current expert feature expectations (the selection's, then the induced terms').
+  const Eigen::VectorXd& muE() const { return mu_e_; }
+  /// The terms feature induction added, in order.
+  const std::vector<InducedTerm>& induced() const { return induced_; }
   const std::string& runDir() const { return run_dir_; }
   SacTrainer& trainer() { return *trainer_; }
   /// @brief Ctrl-C: while @p stop is true runIteration() throws TrainingStopped within
@@ -203,6 +245,12 @@ class IrlLearner {
   const std::atomic<bool>* stop_ = nullptr;
   void writeOutputs(const IterationRecord& rec);
   void writeCheckpoint();
+  /// Feature induction at iteration @p it on the rollouts @p learner: adds terms to model_,
+  /// mu_e_, scale_ and adam_ (at weight 0); returns the names added.
+  std::vector<std::string> induceTerms(int it, const std::vector<StateTrajectory>& learner,
+                                       const std::function<void(const std::string&)>& log);
+  /// Append @p t (a parsed term with its statistics) to the model and the IRL state.
+  void appendTerm(const core::Monomial& m, const InducedTerm& t);
 
   IrlConfig cfg_;
   IrlInputs in_;
@@ -212,6 +260,11 @@ class IrlLearner {
   std::unique_ptr<sim::VecEnv> rollout_env_;
   int iteration_ = 0;
   IrlUpdateState adam_;
+  Eigen::VectorXd mu_e_;          ///< current mu_e (in_.mu_e, then the induced terms')
+  Eigen::VectorXd scale_;         ///< current per-feature scales (empty = none)
+  std::vector<StateTrajectory> expert_trajs_;   ///< expert_states split by expert_lengths (induction)
+  std::unique_ptr<core::GapRanker> ranker_;     ///< built on first use
+  std::vector<InducedTerm> induced_;
   std::vector<IterationRecord> history_;
   double wall_total_ = 0;
 };
@@ -241,8 +294,10 @@ std::string iterationSummary(const IterationRecord& r, int iterations);
 
 /// @brief metrics.csv of a run: one row per iteration (iteration, learning_rate, grad_norm,
 ///        return_gt_mean, return_gt_std, x_velocity_mean, env_steps_iteration, env_steps_total,
-///        wall_s_iteration, wall_s_total, wasserstein), for IRL and the adversarial baselines.
-std::string metricsCsv(const std::vector<IterationRecord>& history);
+///        wall_s_iteration, wall_s_total, wasserstein), for IRL and the adversarial baselines;
+///        with @p with_terms two more columns: terms (the model's term count) and induced (the
+///        terms added at that iteration, separated by spaces).
+std::string metricsCsv(const std::vector<IterationRecord>& history, bool with_terms = false);
 
 /// @brief The learner-rollout fields of @p rec from @p rolls: ground-truth return mean and
 ///        (population) std, mean x-velocity; and, when @p expert_states has rows and

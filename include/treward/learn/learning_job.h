@@ -19,9 +19,10 @@ namespace treward::learn {
 IrlConfig configForSelection(IrlConfig cfg, const core::SelectionRecord& sel);
 
 /// @brief The IRL inputs of a selection.
-/// @param expert_states the expert's states for the Wasserstein metric and the expert-state
-///        resets (may be empty)
-IrlInputs irlInputsFromSelection(const core::SelectionRecord& sel, RowMatrixXd expert_states);
+/// @param expert the expert's trajectories, for the Wasserstein metric, the expert-state resets
+///        and feature induction (may be empty); stacked into IrlInputs::expert_states, with
+///        their lengths in IrlInputs::expert_lengths
+IrlInputs irlInputsFromSelection(const core::SelectionRecord& sel, const std::vector<StateTrajectory>& expert);
 
 /// @brief The lines reported after an iteration: the summary (iterationSummary()), the reward
 ///        and its factored form, each on its own line.
@@ -60,7 +61,8 @@ struct LearningOutcome {
 /// @p cb asks to stop.
 /// @throw std::invalid_argument / std::runtime_error for a mismatched selection, a refused
 ///        resume or an IRL failure; TrainingStopped when stopped inside an iteration.
-LearningOutcome runLearning(const IrlConfig& cfg, const core::SelectionRecord& sel, RowMatrixXd expert_states,
+LearningOutcome runLearning(const IrlConfig& cfg, const core::SelectionRecord& sel,
+                            const std::vector<StateTrajectory>& expert,
                             const std::string& out, bool resume, const LearningCallbacks& cb = {});
 
 }  // namespace treward::learn

@@ -94,6 +94,15 @@ class SacTrainer {
   ///        episodes' return_train stays in the learned reward's own units.
   /// @throw std::invalid_argument on a size mismatch or a scale that is not finite and > 0.
   void setRewardWeights(const Eigen::VectorXd& theta, double scale = 1.0);
+  /// @brief A reward with more terms (feature induction): @p model holds the current terms
+  ///        first, in the same order, then new ones. The replay buffer keeps its transitions and
+  ///        gains the new terms' features, computed from the stored next states (scaled as
+  ///        absorbing terminal states are); then setRewardWeights(model->weights(), scale).
+  /// @throw std::invalid_argument with the ground-truth reward, or if @p model's first terms,
+  ///        dimension or normalizer are not the current model's.
+  void setRewardModel(std::shared_ptr<const core::RewardModel> model, double scale = 1.0);
+  /// Terms of the learned reward SAC trains on (0 with the ground-truth reward).
+  int rewardTerms() const { return reward_ ? reward_->numTerms() : 0; }
   /// The factor of the last setRewardWeights() (1 until then).
   double rewardScale() const { return reward_scale_; }
 

@@ -51,6 +51,13 @@ class ReplayBuffer {
   /// Total number of add() calls since construction (or since the state that was loaded).
   std::uint64_t added() const { return added_; }
 
+  /// @brief Append @p extra feature columns to every slot (feature induction: the reward gains
+  ///        terms while the buffer keeps its transitions). @p fn(next_obs, terminal, out) writes
+  ///        the @p extra new values of a stored transition; existing columns are kept as stored.
+  ///        Relabelling stays on with the new columns at weight 0 until setRewardWeights().
+  /// @throw std::invalid_argument if extra < 0, or the buffer was built without features.
+  void appendFeatures(int extra, const std::function<void(const float* next_obs, bool terminal, double* out)>& fn);
+
   /// @brief Relabel rewards as theta . phi + bias from now on.
   /// @throw std::invalid_argument if theta.size() != featureDim() or featureDim() == 0.
   void setRewardWeights(const Eigen::VectorXd& theta, double bias = 0.0);

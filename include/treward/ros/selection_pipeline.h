@@ -62,7 +62,7 @@ Demos loadDemos(const DemoSource& source);
 
 /// @brief All expert states of @p source (its non-expert topic is not read), one per row: the
 ///        reference set of the Wasserstein metrics. @throw as loadDemos().
-RowMatrixXd loadExpertStates(DemoSource source);
+std::vector<StateTrajectory> loadExpertTrajectories(DemoSource source);
 
 /// @brief State names for @p dim dimensions: @p given if non-empty, else @p from_messages
 ///        (JointState / Odometry), else @p from_config, else empty (the model uses s0, s1, ...).

@@ -1,0 +1,68 @@
+#pragma once
+/// @file induction.h
+/// @brief Feature induction for the max-ent reward (Della Pietra, Della Pietra and Lafferty
+///        1997): the candidate monomials ranked by their expectation gap between the expert's
+///        states and a learner's. At weight 0 a candidate's log-likelihood gradient is that
+///        gap, so the candidate with the largest normalised gap is the one whose addition
+///        raises the likelihood most. ROS-free; used by the IRL loop (learn::IrlLearner).
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "treward/core/monomial.h"
+#include "treward/core/normalizer.h"
+#include "treward/core/types.h"
+
+namespace treward::core {
+
+/// How a candidate's gap is normalised.
+enum class InductionGap {
+  ExpertStd,  ///< (expert mean - learner mean) / expert std (per-state means and std)
+  PooledStd   ///< the same over the std of the expert and learner states pooled
+};
+
+/// One candidate's gap (per-state statistics in normalizer units).
+struct CandidateGap {
+  Monomial term;
+  double gap = 0;           ///< signed normalised gap: > 0 when the expert has more of it
+  double expert_mean = 0;   ///< per-state mean over the expert's states
+  double learner_mean = 0;  ///< per-state mean over the learner's states
+  double expert_std = 0;    ///< per-state std over the expert's states
+  double pooled_std = 0;    ///< per-state std over the expert's and learner's states together
+};
+
+/// @brief The candidate set of the selection (every monomial of degree 1..max_degree of the
+///        normalised state) with the expert's per-state moments computed once.
+class GapRanker {
+ public:
+  /// @param normalizer  the reward model's (the selection's) normalizer
+  /// @param max_degree  the candidates' largest degree (the selection's, 3)
+  /// @param expert      the expert's demonstration states, one trajectory per entry
+  /// @throw std::invalid_argument if there are no expert states, a trajectory's dimension is not
+  ///        the normalizer's, or max_degree < 1.
+  GapRanker(Normalizer normalizer, int max_degree, const std::vector<StateTrajectory>& expert);
+
+  int numCandidates() const { return static_cast<int>(candidates_.size()); }
+  const std::vector<Monomial>& candidates() const { return candidates_; }
+  /// Per-state expert mean of candidate @p j.
+  double expertMean(int j) const { return mean_e_[j]; }
+  /// Per-state expert std of candidate @p j.
+  double expertStd(int j) const { return std_e_[j]; }
+
+  /// @brief Every candidate not in @p exclude, by |gap| descending (ties: candidate order).
+  ///        Candidates that are constant on the expert's states (std below 1e-9, e.g. a power
+  ///        of a clipped dimension) are skipped: their gap is not defined.
+  /// @param learner the learner's states (its latest rollouts), one trajectory per entry
+  /// @throw std::invalid_argument if @p learner holds no states or has the wrong dimension.
+  std::vector<CandidateGap> rank(const std::vector<StateTrajectory>& learner, const std::vector<Monomial>& exclude,
+                                 InductionGap how) const;
+
+ private:
+  Normalizer normalizer_;
+  std::vector<Monomial> candidates_;
+  FeatureEvaluator evaluator_;
+  Eigen::VectorXd mean_e_, std_e_, sq_e_;  ///< per-state mean, std, mean of squares
+  double n_e_ = 0;                         ///< expert states
+};
+
+}  // namespace treward::core

@@ -1,0 +1,76 @@
+// Feature induction's gap ranking (core::GapRanker).
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "treward/core/induction.h"
+
+using namespace treward;
+
+namespace {
+
+// @p n states of dimension 3: z ~ N(mean, sd) per dimension, seeded.
+StateTrajectory gaussianStates(int n, const Eigen::Vector3d& mean, const Eigen::Vector3d& sd, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> g(0.0, 1.0);
+  StateTrajectory s(n, 3);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < 3; ++j) s(i, j) = mean[j] + sd[j] * g(rng);
+  return s;
+}
+
+}  // namespace
+
+TEST(GapRanker, TheDimensionTheLearnerMissesRanksFirstWithItsSignedGap) {
+  // The expert holds z1 near 1 (std 0.1); the learner near 0. z0, z2 agree.
+  const std::vector<StateTrajectory> expert = {gaussianStates(400, {0, 1, 0}, {1, 0.1, 1}, 1),
+                                               gaussianStates(300, {0, 1, 0}, {1, 0.1, 1}, 2)};
+  const std::vector<StateTrajectory> learner = {gaussianStates(500, {0, 0, 0}, {1, 0.1, 1}, 3)};
+  const core::GapRanker r(core::Normalizer::identity(3), 3, expert);
+  EXPECT_EQ(r.numCandidates(), 19);  // 3 + 6 + 10 monomials of degree 1..3 in 3 dimensions
+  const auto gaps = r.rank(learner, {}, core::InductionGap::ExpertStd);
+  ASSERT_EQ(gaps.size(), 19u);
+  EXPECT_EQ(gaps[0].term, core::Monomial::fromFactors({1}));
+  // about (1 - 0) / 0.1 = 10 expert std, positive: the expert has more of it
+  EXPECT_NEAR(gaps[0].gap, 10.0, 1.0);
+  EXPECT_NEAR(gaps[0].expert_mean, 1.0, 0.02);
+  EXPECT_NEAR(gaps[0].learner_mean, 0.0, 0.02);
+  EXPECT_NEAR(gaps[0].expert_std, 0.1, 0.01);
+  for (std::size_t i = 1; i < gaps.size(); ++i) EXPECT_GE(std::abs(gaps[i - 1].gap), std::abs(gaps[i].gap));
+  // the gap normalised by the pooled std is smaller (the learner's states widen it)
+  const auto pooled = r.rank(learner, {}, core::InductionGap::PooledStd);
+  EXPECT_EQ(pooled[0].term, core::Monomial::fromFactors({1}));
+  EXPECT_LT(std::abs(pooled[0].gap), std::abs(gaps[0].gap));
+  EXPECT_NEAR(pooled[0].gap, gaps[0].gap * gaps[0].expert_std / gaps[0].pooled_std, 1e-9);
+  // terms already in the model are not candidates
+  const auto rest = r.rank(learner, {core::Monomial::fromFactors({1})}, core::InductionGap::ExpertStd);
+  ASSERT_EQ(rest.size(), 18u);
+  for (const auto& g : rest) EXPECT_FALSE(g.term == core::Monomial::fromFactors({1}));
+  // an expert that does what the learner does leaves no large gap
+  const auto none = r.rank(expert, {}, core::InductionGap::ExpertStd);
+  EXPECT_LT(std::abs(none[0].gap), 1e-9);
+}
+
+TEST(GapRanker, ConstantCandidatesAreSkippedAndBadInputNamed) {
+  // z2 is constant on the expert's states: no gap is defined for z2, z2^2, z2^3
+  StateTrajectory e = gaussianStates(200, {0, 0, 0}, {1, 1, 0}, 4);
+  const core::GapRanker r(core::Normalizer::identity(3), 3, {e});
+  const auto gaps = r.rank({gaussianStates(50, {0, 0, 2}, {1, 1, 0}, 5)}, {}, core::InductionGap::ExpertStd);
+  for (const auto& g : gaps) {
+    EXPECT_FALSE(g.term == core::Monomial::fromFactors({2}));
+    EXPECT_FALSE(g.term == core::Monomial::fromFactors({2, 2, 2}));
+    EXPECT_TRUE(std::isfinite(g.gap));
+  }
+  EXPECT_THROW(core::GapRanker(core::Normalizer::identity(3), 3, {}), std::invalid_argument);
+  EXPECT_THROW(core::GapRanker(core::Normalizer::identity(3), 0, {e}), std::invalid_argument);
+  EXPECT_THROW(r.rank({}, {}, core::InductionGap::ExpertStd), std::invalid_argument);
+  try {
+    r.rank({StateTrajectory::Zero(4, 5)}, {}, core::InductionGap::ExpertStd);
+    FAIL() << "expected an error";
+  } catch (const std::invalid_argument& err) {
+    EXPECT_NE(std::string(err.what()).find("learner trajectory 0 has 5 state dimensions"), std::string::npos)
+        << err.what();
+  }
+}
