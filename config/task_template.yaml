@@ -88,3 +88,21 @@ selection:
 # them. Empty here: the profile decides.
 irl: {}
 sac: {}
+
+# Feature induction during IRL (docs/irl.md, "Feature induction"): every `every` iterations
+# from `start` on, each degree <= max_degree monomial of the normalised state gets its gap
+# (expert mean - learner mean per state, over the gap's std) between the demos and the
+# learner's latest rollouts; the largest |gap| >= min_gap not yet in the reward join it at
+# weight 0. A profile may set the same section; induction.yaml in the run directory lists
+# what was added and why.
+induction:
+  every: 0                   # iterations between inductions (>= 0); 0 = off: the selection's
+                             # terms only (the paper)
+  start: 10                  # first iteration that may induce (>= 1)
+  per_step: 2                # most terms added at one induction (>= 1)
+  min_gap: 3.0               # smallest |gap| that adds a term (>= 0), in the gap's std units
+  max_added: 8               # most terms added over the run (>= 0)
+  max_terms: 32              # the reward never holds more terms (>= 1)
+  gap: expert_std            # expert_std: over the expert's per-state std | pooled_std: over the
+                             # std of expert and learner states together
+  max_degree: 3              # the candidates' largest degree (1-5), the selection's 3

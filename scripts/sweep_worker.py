@@ -15,7 +15,6 @@ accepted the run, 1 on any failure (with the reason in its last progress message
 """
 import fcntl
 import os
-import re
 import signal
 import subprocess
 import sys
@@ -26,7 +25,9 @@ import yaml
 from treward.msg import RunFile, SweepProgress
 from treward.srv import DeliverRun
 
-ITERATION = re.compile(r'iteration (\d+)/(\d+).*?return\(gt\) (-?[0-9.]+|nan).*?ETA (\d+) s')
+# What `treward learn` writes after each iteration (learn::run_files::kProgress): read instead
+# of parsing the log's progress lines.
+PROGRESS_FILE = 'progress.yaml'
 
 
 class Worker:
@@ -66,6 +67,25 @@ class Worker:
             m.return_gt_mean, m.eta_s = self.ret, self.eta
             self.pub.publish(m)
 
+    def read_progress(self):
+        """The run directory's progress.yaml, when it has changed: True if a new iteration was read."""
+        path = os.path.join(self.run_dir, PROGRESS_FILE)
+        try:
+            mtime = os.stat(path).st_mtime_ns
+        except OSError:
+            return False
+        if mtime == getattr(self, 'progress_mtime', None):
+            return False
+        self.progress_mtime = mtime
+        try:
+            with open(path) as f:
+                p = yaml.safe_load(f) or {}
+            self.iteration, self.iterations = int(p['iteration']), int(p['iterations'])
+            self.ret, self.eta = float(p['return_gt_mean']), float(p['eta_s'])
+        except (OSError, KeyError, TypeError, ValueError, yaml.YAMLError):
+            return False  # written atomically, so only a file of another version gets here
+        return True
+
     def treward(self):
         ws = os.environ.get('TREWARD_BIN')
         return [os.path.join(ws, 'treward')] if ws else ['rosrun', 'treward', 'treward']
@@ -82,11 +102,7 @@ class Worker:
                 log.write(line)
                 log.flush()
                 last = line.strip() or last
-                m = ITERATION.search(line)
-                if m:
-                    self.iteration, self.iterations = int(m.group(1)), int(m.group(2))
-                    self.ret = float(m.group(3))
-                    self.eta = float(m.group(4))
+                if self.read_progress():
                     self.say(state, last)
             rc = p.wait()
             self.child = None

@@ -27,12 +27,12 @@ namespace {
 
 // The selection's independent streams of its config seed (core::mixedStream).
 enum Stream : uint64_t {
-  kNoiseStream = 1,
-  kWeightStream = 2,
-  kKdeStream = 3,
-  kFoldStream = 4,
-  kRandomTermStream = 5,
-  kBootstrapStream = 6
+  kNoiseStream = streams::mixed::kSelectionNoise,
+  kWeightStream = streams::mixed::kSelectionWeights,
+  kKdeStream = streams::mixed::kSelectionKde,
+  kFoldStream = streams::mixed::kSelectionFolds,
+  kRandomTermStream = streams::mixed::kSelectionRandomTerms,
+  kBootstrapStream = streams::mixed::kSelectionBootstrap
 };
 uint64_t streamSeed(uint64_t seed, Stream s) { return mixedStream(seed, s); }
 

@@ -14,6 +14,7 @@
 #include "treward/core/random.h"
 #include "treward/core/strings.h"
 #include "treward/learn/rollout.h"
+#include "treward/learn/run_dir.h"
 
 namespace treward::learn {
 
@@ -27,15 +28,6 @@ const core::EnumNames<LearnerKind>& learnerKindNames() {
 
 namespace {
 
-// Seeds of the adversarial learner's own draws (the SAC trainer has its streams).
-constexpr uint64_t kDiscriminatorInit = 11;
-constexpr uint64_t kDiscriminatorBatches = 12;
-
-std::string iterName(int i) {
-  char b[16];
-  std::snprintf(b, sizeof b, "%03d", i);
-  return b;
-}
 
 RowMatrixXd rowsOf(const RowMatrixXd& m, const std::vector<Eigen::Index>& idx) {
   RowMatrixXd out(static_cast<Eigen::Index>(idx.size()), m.cols());
@@ -92,7 +84,7 @@ AdversarialReward::AdversarialReward(const AdversarialConfig& cfg, double gamma,
     throw std::invalid_argument("AdversarialReward: the standardisation needs one mean and one positive scale per "
                                 "state dimension");
   const int d = static_cast<int>(mean_.size());
-  const uint64_t s = core::mixedStream(seed, kDiscriminatorInit);
+  const uint64_t s = core::mixedStream(seed, core::streams::mixed::kDiscriminatorInit);
   if (kind_ == LearnerKind::Gail)
     gail_ = std::make_unique<rl::GailDiscriminator>(2 * d, hidden_, cfg.lr, cfg.logit_penalty, s);
   else
@@ -243,22 +235,18 @@ TrajectoryReward trajectoryReward(std::shared_ptr<const AdversarialReward> rewar
 // ---- the learner ---------------------------------------------------------------------------------
 
 AdversarialLearner::AdversarialLearner(IrlConfig cfg, const std::vector<StateTrajectory>& expert, std::string run_dir)
-    : cfg_(std::move(cfg)),
-      run_dir_(std::move(run_dir)),
+    : Learner(std::move(cfg), std::move(run_dir), stackTrajectories(expert)),
       expert_(ExpertTransitions::of(expert, cfg_.train.max_episode_steps)),
-      expert_states_(stackTrajectories(expert)),
-      rng_(core::mixedStream(cfg_.seed, kDiscriminatorBatches)) {
+      rng_(core::mixedStream(cfg_.seed, core::streams::mixed::kDiscriminatorBatches)) {
   const AdversarialConfig& a = cfg_.adversarial;
   if (a.kind == LearnerKind::Irl)
     throw std::invalid_argument("AdversarialLearner: adversarial.kind is irl (use IrlLearner)");
   if (a.hidden.empty()) throw std::invalid_argument("adversarial.hidden: needs at least one hidden layer");
-  TrainConfig t = cfg_.train;
-  t.seed = cfg_.seed;
-  trainer_ = std::make_unique<SacTrainer>(t);
+  newTrainer(cfg_.seed, nullptr);
   if (expert_states_.cols() != trainer_->obsDim())
     throw std::invalid_argument("the expert states have " + std::to_string(expert_states_.cols()) +
-                                " dimensions but task " + t.task + " observes " + std::to_string(trainer_->obsDim()));
-  if (cfg_.expert_reset_prob > 0) trainer_->setResetStates(expert_states_, cfg_.expert_reset_prob);
+                                " dimensions but task " + cfg_.train.task + " observes " +
+                                std::to_string(trainer_->obsDim()));
   const Eigen::RowVectorXd mean = expert_states_.colwise().mean();
   Eigen::VectorXd scale =
       ((expert_states_.rowwise() - mean).array().square().colwise().sum() / static_cast<double>(expert_states_.rows()))
@@ -267,7 +255,7 @@ AdversarialLearner::AdversarialLearner(IrlConfig cfg, const std::vector<StateTra
   for (Eigen::Index j = 0; j < scale.size(); ++j) scale[j] = std::max(scale[j], 1e-3);  // constant dimensions
   scale_ = scale;
   if (a.kind != LearnerKind::GroundTruth) {
-    reward_ = std::make_unique<AdversarialReward>(a, t.sac.gamma, mean.transpose(), scale, cfg_.seed);
+    reward_ = std::make_unique<AdversarialReward>(a, cfg_.train.sac.gamma, mean.transpose(), scale, cfg_.seed);
     // SAC trains on the discriminator of the moment, for every stored transition.
     trainer_->setRewardFunction([this](rl::Batch& b) {
       const RowMatrixXd s = b.obs.cast<double>(), sn = b.next_obs.cast<double>();
@@ -275,17 +263,10 @@ AdversarialLearner::AdversarialLearner(IrlConfig cfg, const std::vector<StateTra
       b.reward.col(0) = reward_->transitionReward(s, sn, term).cast<float>();
     });
   }  // ground truth: the rewards the buffer stores are the task's
-  rollout_env_ = makeRolloutEnv(cfg_);
-  core::makeDirectories(run_dir_ + "/checkpoint");
-  writeRunSettings(run_dir_, cfg_);
+  prepareRunDirectory();
 }
 
 AdversarialLearner::~AdversarialLearner() = default;
-
-void AdversarialLearner::setStopFlag(const std::atomic<bool>* stop) {
-  stop_ = stop;
-  trainer_->setStopFlag(stop);
-}
 
 void AdversarialLearner::discriminatorRound(DiscriminatorRecord& acc) {
   const AdversarialConfig& a = cfg_.adversarial;
@@ -325,18 +306,15 @@ void AdversarialLearner::discriminatorRound(DiscriminatorRecord& acc) {
   }
 }
 
-IterationRecord AdversarialLearner::runIteration(const std::function<void(const std::string&)>& log) {
-  if (stop_ && stop_->load(std::memory_order_relaxed)) throw TrainingStopped("adversarial learning stopped");
-  if (finished()) throw std::logic_error("adversarial learning already finished");
-  const auto t0 = std::chrono::steady_clock::now();
-  const int it = iteration_ + 1;
+void AdversarialLearner::beginIteration(int it, IterationRecord& rec, const LogFn&) {
+  rec.learning_rate = reward_ ? cfg_.adversarial.lr : 0.0;
+  current_ = DiscriminatorRecord{};
+  current_.iteration = it;
+}
+
+void AdversarialLearner::trainIteration(int it, long steps, const LogFn& log) {
   const AdversarialConfig& a = cfg_.adversarial;
-  IterationRecord rec;
-  rec.iteration = it;
-  rec.learning_rate = reward_ ? a.lr : 0.0;
-  DiscriminatorRecord d;
-  d.iteration = it;
-  const long steps = iteration_ == 0 ? cfg_.sac_steps_first : cfg_.sac_steps_per_iteration;
+  DiscriminatorRecord& d = current_;
   const long before = trainer_->envSteps(), target = before + steps;
   auto t_log = std::chrono::steady_clock::now();
   while (trainer_->envSteps() < target) {
@@ -362,43 +340,42 @@ IterationRecord AdversarialLearner::runIteration(const std::function<void(const 
     d.accuracy_expert /= d.steps;
     d.accuracy_learner /= d.steps;
   }
-  rec.grad_norm = d.steps > 0 ? d.loss : std::nan("");
-  rec.env_steps_iteration = trainer_->envSteps() - before;
-  const BatchPolicy pol = [&](const Eigen::Ref<const RowMatrixXd>& o, RowMatrixXd& act) {
-    const Eigen::Index n = o.rows();
-    RowMatrixXf of = o.cast<float>(), af(n, trainer_->actDim());
-    trainer_->sac().act(of.data(), static_cast<int>(n), af.data(), cfg_.deterministic_rollouts);
-    act = af.cast<double>();
-  };
-  const auto rolls = collectRollouts(*rollout_env_, pol, cfg_.rollouts,
-                                     core::streams::kIrlRollouts.derive(0, static_cast<uint64_t>(it)));
-  summariseRollouts(rolls, expert_states_, cfg_.wasserstein_states, scale_,
-                    cfg_.seed + static_cast<uint64_t>(it), rec);
-  iteration_ = it;
-  rec.wall_s_iteration = core::secondsSince(t0);
-  wall_total_ += rec.wall_s_iteration;
-  rec.wall_s_total = wall_total_;
-  rec.env_steps_total = trainer_->envSteps();
-  rec.eta_s = wall_total_ / it * (cfg_.iterations - it);
-  history_.push_back(rec);
-  disc_history_.push_back(d);
-  writeOutputs();
-  writeCheckpoint();
-  return rec;
 }
 
-void AdversarialLearner::writeOutputs() {
-  trainer_->sac().savePolicy(run_dir_ + "/policy.bin");
-  core::writeFileAtomic(run_dir_ + "/metrics.csv", metricsCsv(history_));
+void AdversarialLearner::endIteration(int, const std::vector<Rollout>&, IterationRecord& rec, const LogFn&) {
+  rec.grad_norm = current_.steps > 0 ? current_.loss : std::nan("");
+  disc_history_.push_back(current_);
+}
+
+std::string AdversarialLearner::report(const IterationRecord& r) const {
+  DiscriminatorRecord d;
+  for (const auto& h : disc_history_)
+    if (h.iteration == r.iteration) d = h;
+  return adversarialSummary(r, d, cfg_.iterations);
+}
+
+std::string AdversarialLearner::rewardDescription() const {
+  if (!reward_) return "the task's ground-truth reward";
+  return learnerKindNames().name(kind()) + " discriminator (" + run_dir_ + "/" + run_files::kDiscriminatorYaml + ")";
+}
+
+std::string AdversarialLearner::resultFiles() const {
+  const std::string policy = run_dir_ + "/" + run_files::kPolicy;
+  if (!reward_) return policy + " (" + std::to_string(completedIterations()) + " iterations on the ground-truth reward)";
+  return policy + ", " + run_dir_ + "/" + run_files::kDiscriminator + " (" + std::to_string(completedIterations()) +
+         " iterations)";
+}
+
+void AdversarialLearner::writeOwnOutputs(const IterationRecord&) {
   if (!reward_) return;  // the ground-truth reference has no network
-  reward_->toFile(false).save(run_dir_ + "/discriminator.bin");
+  reward_->toFile(false).save(run_dir_ + "/" + run_files::kDiscriminator);
   std::ostringstream os;
   os.precision(10);
   os << "iteration,steps,loss,accuracy_expert,accuracy_learner,mean_reward_expert,mean_reward_learner\n";
   for (const auto& h : disc_history_)
     os << h.iteration << "," << h.steps << "," << h.loss << "," << h.accuracy_expert << "," << h.accuracy_learner << ","
        << h.mean_reward_expert << "," << h.mean_reward_learner << "\n";
-  core::writeFileAtomic(run_dir_ + "/discriminator.csv", os.str());
+  core::writeFileAtomic(run_dir_ + "/" + run_files::kDiscriminatorCsv, os.str());
   const rl::DiscriminatorFile f = reward_->toFile(false);
   YAML::Emitter y;
   y.SetDoublePrecision(10);
@@ -417,7 +394,7 @@ void AdversarialLearner::writeOutputs() {
   y << YAML::Key << "recovered_reward" << YAML::Value
     << (f.kind == "gail" ? "the learner reward per (s, s')" : "g(s)");
   y << YAML::Key << "gamma" << YAML::Value << f.gamma;
-  y << YAML::Key << "iterations" << YAML::Value << iteration_;
+  y << YAML::Key << "iterations" << YAML::Value << completedIterations();
   long disc_steps = 0;
   for (const auto& h : disc_history_) disc_steps += h.steps;
   y << YAML::Key << "discriminator_steps" << YAML::Value << disc_steps;
@@ -426,106 +403,62 @@ void AdversarialLearner::writeOutputs() {
   y << YAML::Key << "input_scale" << YAML::Value << YAML::Flow
     << std::vector<double>(f.input_scale.data(), f.input_scale.data() + f.input_scale.size());
   y << YAML::EndMap;
-  core::writeFileAtomic(run_dir_ + "/discriminator.yaml", std::string(y.c_str()) + "\n");
+  core::writeFileAtomic(run_dir_ + "/" + run_files::kDiscriminatorYaml, std::string(y.c_str()) + "\n");
 }
 
-void AdversarialLearner::writeCheckpoint() {
-  const std::string dir = run_dir_ + "/checkpoint";
-  const std::string trainer_file = "trainer_" + iterName(iteration_);
-  const std::string disc_file = "discriminator_" + iterName(iteration_) + ".bin";
-  trainer_->saveCheckpoint(dir + "/" + trainer_file, cfg_.checkpoint_replay_buffer);
+std::vector<std::string> AdversarialLearner::ownColumns() const {
+  return {"discriminator_steps",          "discriminator_loss",          "discriminator_accuracy_expert",
+          "discriminator_accuracy_learner", "discriminator_reward_expert", "discriminator_reward_learner"};
+}
+
+std::vector<double> AdversarialLearner::ownValues(std::size_t i, const IterationRecord&) const {
+  const DiscriminatorRecord& d = disc_history_.at(i);
+  return {static_cast<double>(d.steps), d.loss, d.accuracy_expert, d.accuracy_learner, d.mean_reward_expert,
+          d.mean_reward_learner};
+}
+
+void AdversarialLearner::restoreOwnValues(IterationRecord& rec, const std::map<std::string, double>& row) {
+  const auto get = [&](const char* key) {
+    const auto it = row.find(key);
+    if (it == row.end()) throw std::invalid_argument(std::string("history_columns: no column '") + key + "'");
+    return it->second;
+  };
+  DiscriminatorRecord d;
+  d.iteration = rec.iteration;
+  d.steps = static_cast<int>(get("discriminator_steps"));
+  d.loss = get("discriminator_loss");
+  d.accuracy_expert = get("discriminator_accuracy_expert");
+  d.accuracy_learner = get("discriminator_accuracy_learner");
+  d.mean_reward_expert = get("discriminator_reward_expert");
+  d.mean_reward_learner = get("discriminator_reward_learner");
+  disc_history_.push_back(d);
+}
+
+void AdversarialLearner::saveOwnState(YAML::Emitter& y, const std::string& dir, const std::string& tag) {
+  const std::string disc_file = "discriminator_" + tag + ".bin";
   if (reward_) reward_->toFile(true).save(dir + "/" + disc_file);
   std::ostringstream rng;
   rng << rng_;
-  YAML::Emitter y;
-  y.SetDoublePrecision(17);
-  y << YAML::Comment("adversarial checkpoint (written last; names the files it needs)");
-  y << YAML::BeginMap;
-  y << YAML::Key << "completed_iterations" << YAML::Value << iteration_;
-  y << YAML::Key << "kind" << YAML::Value << learnerKindNames().name(cfg_.adversarial.kind);
-  y << YAML::Key << "trainer" << YAML::Value << trainer_file;
-  y << YAML::Key << "with_buffer" << YAML::Value << cfg_.checkpoint_replay_buffer;
   y << YAML::Key << "discriminator" << YAML::Value << (reward_ ? disc_file : std::string("none"));
   y << YAML::Key << "rng" << YAML::Value << rng.str();
-  y << YAML::Key << "wall_s_total" << YAML::Value << wall_total_;
-  y << YAML::Key << "config" << YAML::Value << YAML::BeginMap;
-  for (const auto& [key, value] : cfg_.settings()) y << YAML::Key << key << YAML::Value << YAML::DoubleQuoted << value;
-  y << YAML::EndMap;
-  y << YAML::Key << "history" << YAML::Value << YAML::BeginSeq;
-  for (std::size_t i = 0; i < history_.size(); ++i) {
-    const IterationRecord& h = history_[i];
-    const DiscriminatorRecord& d = disc_history_[i];
-    y << YAML::Flow << YAML::BeginSeq << h.iteration << h.learning_rate
-      << (std::isfinite(h.grad_norm) ? h.grad_norm : -1.0) << h.return_gt_mean
-      << h.return_gt_std << h.x_velocity_mean << h.env_steps_iteration << h.env_steps_total << h.wall_s_iteration
-      << h.wall_s_total << (std::isfinite(h.wasserstein) ? h.wasserstein : -1.0) << d.steps << d.loss
-      << d.accuracy_expert << d.accuracy_learner << d.mean_reward_expert << d.mean_reward_learner << YAML::EndSeq;
-  }
-  y << YAML::EndSeq << YAML::EndMap;
-  core::writeFileAtomic(dir + "/state.yaml", std::string(y.c_str()) + "\n");
-  if (iteration_ > 1) {
-    const std::string old = dir + "/trainer_" + iterName(iteration_ - 1);
-    std::remove(old.c_str());
-    std::remove((old + ".sac").c_str());
-    std::remove((dir + "/discriminator_" + iterName(iteration_ - 1) + ".bin").c_str());
-  }
 }
 
-int AdversarialLearner::resume() {
-  const std::string dir = run_dir_ + "/checkpoint", state = dir + "/state.yaml";
-  if (!core::fileExists(state)) return 0;
-  const int done = checkResume(run_dir_, cfg_, nullptr);  // the same settings (throws naming the first difference)
-  try {
-    const YAML::Node n = core::config::loadFile(state);
-    const std::string kind = core::config::readString(core::config::require(n, "kind", ""), "kind");
-    if (kind != learnerKindNames().name(cfg_.adversarial.kind))
-      throw std::runtime_error(state + ": the checkpoint is of a " + kind + " run, this run is " +
-                               learnerKindNames().name(cfg_.adversarial.kind));
-    const std::string tf = core::config::readString(core::config::require(n, "trainer", ""), "trainer");
-    const std::string df = core::config::readString(core::config::require(n, "discriminator", ""), "discriminator");
-    const bool with_buffer = core::config::readBool(core::config::require(n, "with_buffer", ""), "with_buffer");
-    trainer_->loadCheckpoint(dir + "/" + tf, with_buffer);
-    if (reward_) reward_->restore(rl::DiscriminatorFile::load(dir + "/" + df));
-    std::istringstream rng(core::config::readString(core::config::require(n, "rng", ""), "rng"));
-    rng >> rng_;
-    if (!rng) throw std::runtime_error(state + ": unreadable rng state");
-    wall_total_ = core::config::readNumber(core::config::require(n, "wall_s_total", ""), "wall_s_total");
-    history_.clear();
-    disc_history_.clear();
-    for (const YAML::Node& row : n["history"]) {
-      const std::vector<double> v = core::config::readNumbers(row, "history");
-      if (v.size() != 17) throw std::runtime_error(state + ": a history row has " + std::to_string(v.size()) + " values, expected 17");
-      IterationRecord h;
-      h.iteration = static_cast<int>(v[0]);
-      h.learning_rate = v[1];
-      h.grad_norm = v[2] < 0 ? std::nan("") : v[2];
-      h.return_gt_mean = v[3];
-      h.return_gt_std = v[4];
-      h.x_velocity_mean = v[5];
-      h.env_steps_iteration = static_cast<long>(v[6]);
-      h.env_steps_total = static_cast<long>(v[7]);
-      h.wall_s_iteration = v[8];
-      h.wall_s_total = v[9];
-      h.wasserstein = v[10] < 0 ? std::nan("") : v[10];
-      DiscriminatorRecord d;
-      d.iteration = h.iteration;
-      d.steps = static_cast<int>(v[11]);
-      d.loss = v[12];
-      d.accuracy_expert = v[13];
-      d.accuracy_learner = v[14];
-      d.mean_reward_expert = v[15];
-      d.mean_reward_learner = v[16];
-      history_.push_back(h);
-      disc_history_.push_back(d);
-    }
-    if (static_cast<int>(history_.size()) != done)
-      throw std::runtime_error(state + ": " + std::to_string(history_.size()) + " history rows for " +
-                               std::to_string(done) + " completed iterations");
-  } catch (const std::invalid_argument& e) {
-    throw std::runtime_error(state + ": unreadable checkpoint: " + e.what());
-  }
-  iteration_ = done;
-  return done;
+void AdversarialLearner::checkCheckpoint(const YAML::Node& n, const std::string& state) const {
+  checkCheckpointSettings(n, state, cfg_);
+}
+
+void AdversarialLearner::loadOwnState(const YAML::Node& n, const std::string& dir) {
+  const std::string state = dir + "/state.yaml";
+  const std::string df = core::config::readString(core::config::require(n, "discriminator", ""), "discriminator");
+  if (reward_) reward_->restore(rl::DiscriminatorFile::load(dir + "/" + df));
+  std::istringstream rng(core::config::readString(core::config::require(n, "rng", ""), "rng"));
+  rng >> rng_;
+  if (!rng) throw std::runtime_error(state + ": unreadable rng state");
+  disc_history_.clear();
+}
+
+void AdversarialLearner::removeOwnState(const std::string& dir, const std::string& old_tag) {
+  std::remove((dir + "/discriminator_" + old_tag + ".bin").c_str());
 }
 
 std::string adversarialSummary(const IterationRecord& r, const DiscriminatorRecord& d, int iterations) {
@@ -544,28 +477,6 @@ std::string adversarialSummary(const IterationRecord& r, const DiscriminatorReco
                 d.mean_reward_learner, r.return_gt_mean, r.return_gt_std, r.x_velocity_mean, r.wasserstein,
                 r.env_steps_total, r.env_steps_iteration, r.wall_s_iteration, r.eta_s);
   return buf;
-}
-
-LearningOutcome runAdversarialLearning(
-    const IrlConfig& cfg, const std::vector<StateTrajectory>& expert, const std::string& out, bool resume,
-    const LearningCallbacks& cb, const std::function<void(const IterationRecord&, const DiscriminatorRecord&)>& on_iteration) {
-  if (resume) checkResume(out, cfg, nullptr);  // before anything is written
-  AdversarialLearner learner(cfg, expert, out);
-  learner.setStopFlag(cb.stop_flag);
-  LearningOutcome outcome;
-  if (resume) {
-    outcome.resumed_from = learner.resume();
-    if (cb.log)
-      cb.log("resume: " + std::to_string(outcome.resumed_from) + " of " + std::to_string(cfg.iterations) +
-             " iterations already done");
-  }
-  while (!learner.finished() && !(cb.should_stop && cb.should_stop())) {
-    const IterationRecord r = learner.runIteration(cb.log);
-    if (on_iteration) on_iteration(r, learner.discriminatorHistory().back());
-  }
-  outcome.finished = learner.finished();
-  outcome.completed = learner.completedIterations();
-  return outcome;
 }
 
 }  // namespace treward::learn

@@ -15,12 +15,14 @@
 
 #include "treward/core/strings.h"
 #include "treward/core/config_io.h"
+#include "treward/core/factored.h"
 #include "treward/core/io.h"
 #include "treward/core/package_paths.h"
 #include "treward/core/metrics.h"
 #include "treward/core/random.h"
 #include "treward/core/selection.h"
 #include "treward/learn/rollout.h"
+#include "treward/learn/run_dir.h"
 
 namespace treward::learn {
 
@@ -132,12 +134,6 @@ const core::config::FieldTable<IrlConfig>& irlFields() {
   return table;
 }
 
-std::string iterName(int i) {
-  std::ostringstream os;
-  os << std::setw(3) << std::setfill('0') << i;
-  return os.str();
-}
-
 std::vector<double> toStd(const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
 
 // A checkpoint's list of numbers (a missing or malformed one is an unreadable checkpoint).
@@ -159,47 +155,6 @@ std::string iterationSummary(const IterationRecord& r, int iterations) {
                 r.iteration, iterations, r.grad_norm, r.return_gt_mean, r.return_gt_std, r.x_velocity_mean,
                 r.wasserstein, r.env_steps_total, r.env_steps_iteration, r.wall_s_iteration, r.eta_s);
   return buf;
-}
-
-std::string metricsCsv(const std::vector<IterationRecord>& history, bool with_terms) {
-  std::ostringstream os;
-  os << "iteration,learning_rate,grad_norm,return_gt_mean,return_gt_std,x_velocity_mean,"
-        "env_steps_iteration,env_steps_total,wall_s_iteration,wall_s_total,wasserstein"
-     << (with_terms ? ",terms,induced" : "") << "\n";
-  os.precision(10);
-  for (const auto& h : history) {
-    os << h.iteration << "," << h.learning_rate << "," << h.grad_norm << "," << h.return_gt_mean << ","
-       << h.return_gt_std << "," << h.x_velocity_mean << "," << h.env_steps_iteration << ","
-       << h.env_steps_total << "," << h.wall_s_iteration << "," << h.wall_s_total << ","
-       << (std::isfinite(h.wasserstein) ? std::to_string(h.wasserstein) : std::string("nan"));
-    if (with_terms) {
-      os << "," << h.terms << ",";
-      for (std::size_t i = 0; i < h.induced.size(); ++i) os << (i ? " " : "") << h.induced[i];
-    }
-    os << "\n";
-  }
-  return os.str();
-}
-
-void summariseRollouts(const std::vector<Rollout>& rolls, const RowMatrixXd& expert_states, int wasserstein_states,
-                       const Eigen::VectorXd& scale, uint64_t seed, IterationRecord& rec) {
-  const double n = static_cast<double>(rolls.size());
-  rec.return_gt_mean = rec.return_gt_std = rec.x_velocity_mean = 0;
-  for (const auto& r : rolls) {
-    rec.return_gt_mean += r.return_gt / n;
-    rec.x_velocity_mean += r.mean_x_velocity / n;
-  }
-  for (const auto& r : rolls) rec.return_gt_std += (r.return_gt - rec.return_gt_mean) * (r.return_gt - rec.return_gt_mean) / n;
-  rec.return_gt_std = std::sqrt(rec.return_gt_std);
-  if (wasserstein_states > 0 && expert_states.rows() > 0 && !rolls.empty()) {
-    std::vector<StateTrajectory> visited;
-    for (const auto& r : rolls) visited.push_back(r.states);
-    core::WassersteinOptions wo;
-    wo.n = wasserstein_states;
-    wo.seed = seed;
-    wo.scale = scale;
-    rec.wasserstein = core::wassersteinSubsampled(expert_states, stackTrajectories(visited), wo).distance;
-  }
 }
 
 double irlLearningRate(const IrlConfig& cfg, int iteration) {
@@ -380,8 +335,13 @@ IrlConfig IrlConfig::fromFile(const std::string& path, const std::string& task, 
   }
 }
 
+// ---- the IRL learner ---------------------------------------------------------------------------
+
 IrlLearner::IrlLearner(IrlConfig cfg, IrlInputs inputs, std::string run_dir)
-    : cfg_(std::move(cfg)), in_(std::move(inputs)), run_dir_(std::move(run_dir)), model_(in_.initial) {
+    : Learner(std::move(cfg), std::move(run_dir), std::move(inputs.expert_states)),
+      in_(std::move(inputs)),
+      model_(in_.initial) {
+  fresh_trainer_each_iteration_ = cfg_.fresh_sac_each_iteration;
   if (in_.mu_e.size() != model_.numTerms())
     throw std::invalid_argument("mu_e has " + std::to_string(in_.mu_e.size()) + " values but the model has " +
                                 std::to_string(model_.numTerms()) + " terms");
@@ -390,20 +350,20 @@ IrlLearner::IrlLearner(IrlConfig cfg, IrlInputs inputs, std::string run_dir)
   if (in_.feature_scale.size() != 0 && in_.feature_scale.size() != model_.numTerms())
     throw std::invalid_argument("feature_scale has " + std::to_string(in_.feature_scale.size()) +
                                 " values but the model has " + std::to_string(model_.numTerms()) + " terms");
-  if (in_.expert_states.rows() > 0 && in_.expert_states.cols() != model_.dim())
-    throw std::invalid_argument("expert states have dimension " + std::to_string(in_.expert_states.cols()) +
+  if (expert_states_.rows() > 0 && expert_states_.cols() != model_.dim())
+    throw std::invalid_argument("expert states have dimension " + std::to_string(expert_states_.cols()) +
                                 " but the model has " + std::to_string(model_.dim()));
-  if (cfg_.expert_reset_prob > 0 && in_.expert_states.rows() == 0)
+  if (cfg_.expert_reset_prob > 0 && expert_states_.rows() == 0)
     throw std::invalid_argument("irl.expert_reset_prob = " + std::to_string(cfg_.expert_reset_prob) +
                                 " needs the expert states: give treward learn --bag (irl_learner: ~bag), "
                                 "or set irl.expert_reset_prob: 0");
-  if (cfg_.sac_reward_normalization == SacRewardNormalization::ExpertStd && in_.expert_states.rows() < 2)
+  if (cfg_.sac_reward_normalization == SacRewardNormalization::ExpertStd && expert_states_.rows() < 2)
     throw std::invalid_argument("sac.reward_normalization: expert_std needs the expert states: give treward learn "
                                 "--bag (irl_learner: ~bag), or set sac.reward_normalization: none");
   mu_e_ = in_.mu_e;
   scale_ = in_.feature_scale;
   if (cfg_.induction.enabled()) {
-    if (in_.expert_states.rows() == 0)
+    if (expert_states_.rows() == 0)
       throw std::invalid_argument("induction.every = " + std::to_string(cfg_.induction.every) +
                                   " needs the expert states: give treward learn --bag (irl_learner: ~bag), or set "
                                   "induction.every: 0");
@@ -412,69 +372,36 @@ IrlLearner::IrlLearner(IrlConfig cfg, IrlInputs inputs, std::string run_dir)
       if (n < 1) throw std::invalid_argument("expert_lengths: a trajectory length must be >= 1");
       total += n;
     }
-    if (in_.expert_lengths.empty() || total != in_.expert_states.rows())
+    if (in_.expert_lengths.empty() || total != expert_states_.rows())
       throw std::invalid_argument("induction needs the expert trajectories' lengths (IrlInputs::expert_lengths: " +
                                   std::to_string(in_.expert_lengths.size()) + " lengths summing to " +
-                                  std::to_string(total) + " for " + std::to_string(in_.expert_states.rows()) +
+                                  std::to_string(total) + " for " + std::to_string(expert_states_.rows()) +
                                   " expert states)");
     Eigen::Index row = 0;
     for (Eigen::Index n : in_.expert_lengths) {
-      expert_trajs_.push_back(in_.expert_states.middleRows(row, n));
+      expert_trajs_.push_back(expert_states_.middleRows(row, n));
       row += n;
     }
   }
-  core::makeDirectories(run_dir_ + "/checkpoint");
   model_.setRevision(0);
-  rollout_env_ = makeRolloutEnv(cfg_);
-  newTrainer(cfg_.seed);
+  newTrainer(cfg_.seed, std::make_shared<core::RewardModel>(model_));
+  pushRewardToSac();
+  prepareRunDirectory();
   // inputs.yaml: what this run learns from (lets a resume check it is the same run).
-  {
-    YAML::Emitter y;
-    y.SetDoublePrecision(17);
-    y << YAML::Comment("IRL inputs: the initial model (selection) and the expert feature expectations");
-    y << YAML::BeginMap;
-    y << YAML::Key << "expert_mean_length" << YAML::Value << in_.expert_mean_length;
-    y << YAML::Key << "mu_e" << YAML::Value << YAML::Flow << toStd(in_.mu_e);
-    y << YAML::Key << "expectation" << YAML::Value << core::toString(cfg_.expectation.kind);
-    y << YAML::Key << "initial_model" << YAML::Value
-      << core::config::parseText(core::rewardModelToYaml(in_.initial), "initial model");
-    y << YAML::EndMap;
-    core::writeFileAtomic(run_dir_ + "/inputs.yaml", std::string(y.c_str()) + "\n");
-  }
-  writeRunSettings(run_dir_, cfg_);
-}
-
-void writeRunSettings(const std::string& run_dir, const IrlConfig& cfg) {
   YAML::Emitter y;
-  y << YAML::Comment("treward run settings (IrlConfig::settings(): profile keys as the run used them)");
+  y.SetDoublePrecision(17);
+  y << YAML::Comment("IRL inputs: the initial model (selection) and the expert feature expectations");
   y << YAML::BeginMap;
-  for (const auto& [key, value] : cfg.settings()) y << YAML::Key << key << YAML::Value << value;
+  y << YAML::Key << "expert_mean_length" << YAML::Value << in_.expert_mean_length;
+  y << YAML::Key << "mu_e" << YAML::Value << YAML::Flow << toStd(in_.mu_e);
+  y << YAML::Key << "expectation" << YAML::Value << core::toString(cfg_.expectation.kind);
+  y << YAML::Key << "initial_model" << YAML::Value
+    << core::config::parseText(core::rewardModelToYaml(in_.initial), "initial model");
   y << YAML::EndMap;
-  core::writeFileAtomic(run_dir + "/settings.yaml", std::string(y.c_str()) + "\n");
-}
-
-std::unique_ptr<sim::VecEnv> makeRolloutEnv(const IrlConfig& cfg) {
-  sim::EnvOptions topts;
-  topts.terminate_when_unhealthy = cfg.train.terminate_when_unhealthy;
-  topts.max_episode_steps = cfg.train.max_episode_steps;
-  return std::make_unique<sim::VecEnv>(cfg.train.task, std::min(cfg.rollouts, 4), topts, 1);
+  core::writeFileAtomic(run_dir_ + "/" + run_files::kInputs, std::string(y.c_str()) + "\n");
 }
 
 IrlLearner::~IrlLearner() = default;
-
-void IrlLearner::setStopFlag(const std::atomic<bool>* stop) {
-  stop_ = stop;
-  if (trainer_) trainer_->setStopFlag(stop);
-}
-
-void IrlLearner::newTrainer(uint64_t seed) {
-  TrainConfig t = cfg_.train;
-  t.seed = seed;
-  trainer_ = std::make_unique<SacTrainer>(t, std::make_shared<core::RewardModel>(model_));
-  trainer_->setStopFlag(stop_);
-  if (cfg_.expert_reset_prob > 0) trainer_->setResetStates(in_.expert_states, cfg_.expert_reset_prob);
-  pushRewardToSac();
-}
 
 double sacRewardScale(const core::RewardModel& model, SacRewardNormalization how,
                       const Eigen::Ref<const RowMatrixXd>& expert_states) {
@@ -489,7 +416,7 @@ double sacRewardScale(const core::RewardModel& model, SacRewardNormalization how
 }
 
 void IrlLearner::pushRewardToSac() {
-  const double scale = sacRewardScale(model_, cfg_.sac_reward_normalization, in_.expert_states);
+  const double scale = sacRewardScale(model_, cfg_.sac_reward_normalization, expert_states_);
   if (trainer_->rewardTerms() != model_.numTerms())
     trainer_->setRewardModel(std::make_shared<core::RewardModel>(model_), scale);  // induced terms
   else
@@ -518,8 +445,7 @@ void IrlLearner::appendTerm(const core::Monomial& m, const InducedTerm& t) {
   induced_.push_back(t);
 }
 
-std::vector<std::string> IrlLearner::induceTerms(int it, const std::vector<StateTrajectory>& learner,
-                                                 const std::function<void(const std::string&)>& log) {
+std::vector<std::string> IrlLearner::induceTerms(int it, const std::vector<StateTrajectory>& learner, const LogFn& log) {
   const InductionConfig& ic = cfg_.induction;
   if (!ic.enabled() || it < ic.start || (it - ic.start) % ic.every != 0) return {};
   const int room = std::min({ic.per_step, ic.max_added - static_cast<int>(induced_.size()),
@@ -563,25 +489,13 @@ std::vector<std::string> IrlLearner::induceTerms(int it, const std::vector<State
   return added;
 }
 
-IterationRecord IrlLearner::runIteration(const std::function<void(const std::string&)>& log) {
-  const auto check_stop = [this] {
-    if (stop_ && stop_->load(std::memory_order_relaxed)) throw TrainingStopped("IRL stopped");
-  };
-  check_stop();
-  if (finished()) throw std::logic_error("IRL already finished");
-  const auto t0 = Clock::now();
-  const int it = iteration_ + 1;
-  IterationRecord rec;
-  rec.iteration = it;
+void IrlLearner::beginIteration(int it, IterationRecord& rec, const LogFn& log) {
   rec.learning_rate = irlLearningRate(cfg_, it);
-
-  long steps;
   if (cfg_.fresh_sac_each_iteration) {
-    newTrainer(cfg_.seed + 1000ULL * it);
-    steps = cfg_.sac_steps_per_iteration;
+    newTrainer(cfg_.seed + 1000ULL * it, std::make_shared<core::RewardModel>(model_));
+    pushRewardToSac();
   } else {
     pushRewardToSac();
-    steps = iteration_ == 0 ? cfg_.sac_steps_first : cfg_.sac_steps_per_iteration;
     if (cfg_.sac_reset_every > 0 && it > 1 && (it - 1) % cfg_.sac_reset_every == 0) {
       trainer_->resetAgent(core::streams::kAgentReset.derive(cfg_.seed, static_cast<uint64_t>(it)), cfg_.sac_reset_updates);
       if (log)
@@ -595,26 +509,10 @@ IterationRecord IrlLearner::runIteration(const std::function<void(const std::str
                   it, trainer_->rewardScale());
     log(buf);
   }
-  const long before = trainer_->envSteps();
-  trainer_->train(steps, [&](const TrainProgress& p) {
-    if (!log) return;
-    char buf[256];
-    std::snprintf(buf, sizeof buf,
-                  "iteration %d: SAC %ld/%ld steps, return(gt) %.1f, updates/s %.0f", it,
-                  p.env_steps - before, steps, p.recent_return_gt, p.updates_per_s);
-    log(buf);
-  }, 20.0);
-  rec.env_steps_iteration = trainer_->envSteps() - before;
-  check_stop();
+}
 
-  // Learner rollouts -> mu_a, exactly as mu_e was computed.
-  const BatchPolicy pol = [&](const Eigen::Ref<const RowMatrixXd>& o, RowMatrixXd& a) {
-    const Eigen::Index n = o.rows();
-    RowMatrixXf of = o.cast<float>(), af(n, trainer_->actDim());
-    trainer_->sac().act(of.data(), static_cast<int>(n), af.data(), cfg_.deterministic_rollouts);
-    a = af.cast<double>();
-  };
-  const auto rolls = collectRollouts(*rollout_env_, pol, cfg_.rollouts, core::streams::kIrlRollouts.derive(0, static_cast<uint64_t>(it)));
+void IrlLearner::endIteration(int it, const std::vector<Rollout>& rolls, IterationRecord& rec, const LogFn& log) {
+  // mu_a from the learner's rollouts, exactly as mu_e was computed.
   std::vector<StateTrajectory> states;
   for (const auto& r : rolls) {
     states.push_back(r.states);
@@ -627,8 +525,6 @@ IterationRecord IrlLearner::runIteration(const std::function<void(const std::str
       for (Eigen::Index t = n0; t < st.rows(); ++t) st.row(t) = st.row(n0 - 1);
     }
   }
-  summariseRollouts(rolls, in_.expert_states, cfg_.wasserstein_states, model_.normalizer().scale(),
-                    cfg_.seed + static_cast<uint64_t>(it), rec);
   if (cfg_.induction.enabled()) {
     // Feature induction on the rollouts as visited (no absorbing padding); the new terms take
     // this iteration's reward step with the others.
@@ -644,32 +540,39 @@ IterationRecord IrlLearner::runIteration(const std::function<void(const std::str
   const Eigen::VectorXd theta = irlScaledUpdate(model_.weights(), g, scale_, cfg_, it, adam_);
   model_.setWeights(theta);
   model_.setRevision(static_cast<uint32_t>(it));
-  iteration_ = it;
   rec.theta = theta;
   rec.terms = model_.numTerms();
   // the trainer's buffer gains the new terms now, so the checkpoint holds them
   if (!rec.induced.empty()) pushRewardToSac();
-  rec.wall_s_iteration = core::secondsSince(t0);
-  wall_total_ += rec.wall_s_iteration;
-  rec.wall_s_total = wall_total_;
-  rec.env_steps_total = trainer_->envSteps();
-  if (cfg_.fresh_sac_each_iteration) {
-    rec.env_steps_total = 0;
-    for (const auto& h : history_) rec.env_steps_total += h.env_steps_iteration;
-    rec.env_steps_total += rec.env_steps_iteration;
-  }
-  rec.eta_s = wall_total_ / it * (cfg_.iterations - it);
-  history_.push_back(rec);
-  writeOutputs(rec);
-  writeCheckpoint();
-  return rec;
 }
 
-void IrlLearner::writeOutputs(const IterationRecord& rec) {
-  core::saveRewardModelYaml(model_, run_dir_ + "/reward_iter_" + iterName(rec.iteration) + ".yaml");
-  core::saveRewardModelYaml(model_, run_dir_ + "/reward.yaml");
-  trainer_->sac().savePolicy(run_dir_ + "/policy.bin");
-  core::writeFileAtomic(run_dir_ + "/metrics.csv", metricsCsv(history_, cfg_.induction.enabled()));
+std::string IrlLearner::report(const IterationRecord& r) const {
+  return iterationSummary(r, cfg_.iterations) + "\n  R = " + model_.expression(3) + "\n    = " +
+         core::factoredExpression(core::factorReward(model_), model_.stateNames());
+}
+
+std::string IrlLearner::resultFiles() const {
+  return run_dir_ + "/" + run_files::kReward + " (" + std::to_string(model_.numTerms()) + " terms)";
+}
+
+namespace {
+
+// One induced term as a flow map: what induction.yaml lists, and with @p for_resume the mu_e and
+// scale a checkpoint needs.
+void emitInducedTerm(YAML::Emitter& y, const InducedTerm& t, bool for_resume) {
+  y << YAML::Flow << YAML::BeginMap << YAML::Key << "iteration" << YAML::Value << t.iteration << YAML::Key << "term"
+    << YAML::Value << t.term << YAML::Key << "gap" << YAML::Value << t.gap << YAML::Key << "expert_mean"
+    << YAML::Value << t.expert_mean << YAML::Key << "learner_mean" << YAML::Value << t.learner_mean << YAML::Key
+    << "expert_std" << YAML::Value << t.expert_std;
+  if (for_resume) y << YAML::Key << "mu_e" << YAML::Value << t.mu_e << YAML::Key << "scale" << YAML::Value << t.scale;
+  y << YAML::EndMap;
+}
+
+}  // namespace
+
+void IrlLearner::writeOwnOutputs(const IterationRecord& rec) {
+  core::saveRewardModelYaml(model_, run_dir_ + "/" + run_files::rewardIter(rec.iteration));
+  core::saveRewardModelYaml(model_, run_dir_ + "/" + run_files::kReward);
   // Per-term view of the feature matching (what the gradient is made of). Iterations resumed
   // from a checkpoint have no stored mu_a and are left out.
   std::ostringstream fe;
@@ -687,14 +590,14 @@ void IrlLearner::writeOutputs(const IterationRecord& rec) {
     }
     fe << "\n";
   };
-  for (const auto& h : history_) {
+  for (const auto& h : history()) {
     if (h.mu_a.size() == 0 || h.mu_a.size() != h.theta.size()) continue;  // resumed: no stored mu_a
     fe << h.iteration << ",mu_a";
     row(h.mu_a);
     fe << h.iteration << ",theta";
     row(h.theta);
   }
-  core::writeFileAtomic(run_dir_ + "/feature_expectations.csv", fe.str());
+  core::writeFileAtomic(run_dir_ + "/" + run_files::kFeatureExpectations, fe.str());
   if (cfg_.induction.enabled()) {
     YAML::Emitter y;
     y.SetDoublePrecision(10);
@@ -705,123 +608,58 @@ void IrlLearner::writeOutputs(const IterationRecord& rec) {
     y << YAML::Key << "selected_terms" << YAML::Value << in_.initial.numTerms();
     y << YAML::Key << "terms" << YAML::Value << model_.numTerms();
     y << YAML::Key << "induced" << YAML::Value << YAML::BeginSeq;
-    for (const InducedTerm& t : induced_)
-      y << YAML::Flow << YAML::BeginMap << YAML::Key << "iteration" << YAML::Value << t.iteration << YAML::Key << "term"
-        << YAML::Value << t.term << YAML::Key << "gap" << YAML::Value << t.gap << YAML::Key << "expert_mean"
-        << YAML::Value << t.expert_mean << YAML::Key << "learner_mean" << YAML::Value << t.learner_mean << YAML::Key
-        << "expert_std" << YAML::Value << t.expert_std << YAML::EndMap;
+    for (const InducedTerm& t : induced_) emitInducedTerm(y, t, false);
     y << YAML::EndSeq << YAML::EndMap;
-    core::writeFileAtomic(run_dir_ + "/induction.yaml", std::string(y.c_str()) + "\n");
+    core::writeFileAtomic(run_dir_ + "/" + run_files::kInduction, std::string(y.c_str()) + "\n");
   }
 }
 
-void IrlLearner::writeCheckpoint() {
-  const std::string dir = run_dir_ + "/checkpoint";
-  const std::string trainer_file = "trainer_" + iterName(iteration_);
-  trainer_->saveCheckpoint(dir + "/" + trainer_file, cfg_.checkpoint_replay_buffer);
-  YAML::Emitter y;
-  y.SetDoublePrecision(17);
-  y << YAML::Comment("IRL checkpoint (written last; names the trainer files it needs)");
-  y << YAML::BeginMap;
-  y << YAML::Key << "completed_iterations" << YAML::Value << iteration_;
-  y << YAML::Key << "trainer" << YAML::Value << trainer_file;
-  y << YAML::Key << "with_buffer" << YAML::Value << cfg_.checkpoint_replay_buffer;
+std::vector<double> IrlLearner::ownValues(std::size_t, const IterationRecord& rec) const {
+  return {static_cast<double>(rec.terms)};
+}
+
+void IrlLearner::restoreOwnValues(IterationRecord& rec, const std::map<std::string, double>& row) {
+  const auto t = row.find("terms");
+  rec.terms = t != row.end() ? static_cast<int>(t->second) : in_.initial.numTerms();
+  for (const InducedTerm& it : induced_)
+    if (it.iteration == rec.iteration) rec.induced.push_back(it.term);
+}
+
+void IrlLearner::saveOwnState(YAML::Emitter& y, const std::string&, const std::string&) {
   y << YAML::Key << "theta" << YAML::Value << YAML::Flow << toStd(model_.weights());
   y << YAML::Key << "mu_e" << YAML::Value << YAML::Flow << toStd(in_.mu_e);
   y << YAML::Key << "adam_m" << YAML::Value << YAML::Flow << toStd(adam_.m);
   y << YAML::Key << "adam_v" << YAML::Value << YAML::Flow << toStd(adam_.v);
-  y << YAML::Key << "wall_s_total" << YAML::Value << wall_total_;
   y << YAML::Key << "terms" << YAML::Value << YAML::BeginSeq;
   for (int k = 0; k < in_.initial.numTerms(); ++k) y << in_.initial.termExpr(k);
   y << YAML::EndSeq;
   // feature induction: the terms appended to the selection's, in order, with what resume needs
   y << YAML::Key << "induced" << YAML::Value << YAML::BeginSeq;
-  for (const InducedTerm& t : induced_)
-    y << YAML::Flow << YAML::BeginMap << YAML::Key << "iteration" << YAML::Value << t.iteration << YAML::Key << "term"
-      << YAML::Value << t.term << YAML::Key << "gap" << YAML::Value << t.gap << YAML::Key << "expert_mean"
-      << YAML::Value << t.expert_mean << YAML::Key << "learner_mean" << YAML::Value << t.learner_mean << YAML::Key
-      << "expert_std" << YAML::Value << t.expert_std << YAML::Key << "mu_e" << YAML::Value << t.mu_e << YAML::Key
-      << "scale" << YAML::Value << t.scale << YAML::EndMap;
+  for (const InducedTerm& t : induced_) emitInducedTerm(y, t, true);
   y << YAML::EndSeq;
-  y << YAML::Key << "config" << YAML::Value << YAML::BeginMap;
-  for (const auto& [key, value] : cfg_.settings()) y << YAML::Key << key << YAML::Value << YAML::DoubleQuoted << value;  // text, as compared
-  y << YAML::EndMap;
-  y << YAML::Key << "history" << YAML::Value << YAML::BeginSeq;
-  for (const auto& h : history_)
-    y << YAML::Flow << YAML::BeginSeq << h.iteration << h.learning_rate << h.grad_norm << h.return_gt_mean
-      << h.return_gt_std << h.x_velocity_mean << h.env_steps_iteration << h.env_steps_total << h.wall_s_iteration
-      << h.wall_s_total << (std::isfinite(h.wasserstein) ? h.wasserstein : -1.0) << h.terms << YAML::EndSeq;
-  y << YAML::EndSeq << YAML::EndMap;
-  core::writeFileAtomic(dir + "/state.yaml", std::string(y.c_str()) + "\n");
-  // Remove the previous iteration's trainer files (the new state no longer names them).
-  if (iteration_ > 1) {
-    const std::string old = dir + "/trainer_" + iterName(iteration_ - 1);
-    std::remove(old.c_str());
-    std::remove((old + ".sac").c_str());
-  }
 }
 
 namespace {
 
-// The checkpoint's state.yaml, or a null node when there is none (nothing to resume).
-YAML::Node readCheckpointState(const std::string& state) {
-  std::string text;
+// The selection check of a checkpoint (its mu_e and terms against @p inputs).
+void checkSelection(const YAML::Node& n, const std::string& state, const IrlInputs& inputs) {
   try {
-    text = core::readFile(state);
-  } catch (const std::runtime_error&) {
-    return YAML::Node();
-  }
-  try {
-    return core::config::parseText(text, state);
-  } catch (const std::invalid_argument& e) {
-    throw std::runtime_error(std::string(e.what()) + " (unreadable checkpoint)");
-  }
-}
-
-// checkResume() on the state.yaml @p n (read from @p state) already loaded.
-int checkResumeState(const YAML::Node& n, const std::string& state, const IrlConfig& cfg, const IrlInputs* inputs) {
-  if (n.IsNull()) return 0;
-  try {
-    const int done = core::config::readInt(core::config::require(n, "completed_iterations", ""),
-                                           "completed_iterations", 0);
-    if (n["config"]) {
-      // A key an older checkpoint did not record was then at its default value.
-      const auto defaults = IrlConfig{}.settings();
-      for (const auto& [key, value] : cfg.settings()) {
-        if (IrlConfig::mayChangeOnResume(key)) continue;
-        const YAML::Node was = n["config"][key];
-        std::string was_s = "(not recorded)";
-        if (was) {
-          was_s = core::config::readString(was, "config." + key);
-        } else {
-          for (const auto& [dk, dv] : defaults)
-            if (dk == key) was_s = dv;
-        }
-        if (was_s != value)
-          throw std::runtime_error(state + ": the checkpoint was made with " + key + " = " + was_s +
-                                   " but this run has " + key + " = " + value +
-                                   "; resume with the profile of the original run, or start a new run");
+    const Eigen::VectorXd mu_e = yamlVec(n["mu_e"], state + ": mu_e");
+    if (mu_e.size() != inputs.mu_e.size() ||
+        (mu_e - inputs.mu_e).cwiseAbs().maxCoeff() > 1e-9 * (1 + inputs.mu_e.cwiseAbs().maxCoeff()))
+      throw std::runtime_error(state + ": belongs to another selection (mu_e differs); use a new run directory");
+    // Checkpoints record the selection's terms (older ones do not).
+    if (n["terms"]) {
+      const auto terms = core::config::readStrings(n["terms"], "terms");
+      const int now_terms = inputs.initial.numTerms();
+      for (int k = 0; k < std::max<int>(static_cast<int>(terms.size()), now_terms); ++k) {
+        const std::string was = k < static_cast<int>(terms.size()) ? terms[k] : "(none)";
+        const std::string now = k < now_terms ? inputs.initial.termExpr(k) : "(none)";
+        if (was != now)
+          throw std::runtime_error(state + ": belongs to another selection: term " + std::to_string(k + 1) + " is '" +
+                                   was + "' in the checkpoint but '" + now + "' now");
       }
     }
-    if (inputs) {
-      const Eigen::VectorXd mu_e = yamlVec(n["mu_e"], state + ": mu_e");
-      if (mu_e.size() != inputs->mu_e.size() ||
-          (mu_e - inputs->mu_e).cwiseAbs().maxCoeff() > 1e-9 * (1 + inputs->mu_e.cwiseAbs().maxCoeff()))
-        throw std::runtime_error(state + ": belongs to another selection (mu_e differs); use a new run directory");
-      // Checkpoints record the selection's terms (older ones do not).
-      if (n["terms"]) {
-        const auto terms = core::config::readStrings(n["terms"], "terms");
-        const int now_terms = inputs->initial.numTerms();
-        for (int k = 0; k < std::max<int>(static_cast<int>(terms.size()), now_terms); ++k) {
-          const std::string was = k < static_cast<int>(terms.size()) ? terms[k] : "(none)";
-          const std::string now = k < now_terms ? inputs->initial.termExpr(k) : "(none)";
-          if (was != now)
-            throw std::runtime_error(state + ": belongs to another selection: term " + std::to_string(k + 1) +
-                                     " is '" + was + "' in the checkpoint but '" + now + "' now");
-        }
-      }
-    }
-    return done;
   } catch (const std::invalid_argument& e) {
     throw std::runtime_error(state + ": unreadable checkpoint: " + e.what());
   } catch (const YAML::Exception& e) {
@@ -831,89 +669,57 @@ int checkResumeState(const YAML::Node& n, const std::string& state, const IrlCon
 
 }  // namespace
 
-int checkResume(const std::string& run_dir, const IrlConfig& cfg, const IrlInputs* inputs) {
-  const std::string state = run_dir + "/checkpoint/state.yaml";
-  return checkResumeState(readCheckpointState(state), state, cfg, inputs);
+void IrlLearner::checkCheckpoint(const YAML::Node& n, const std::string& state) const {
+  checkCheckpointSettings(n, state, cfg_);
+  if (n && !n.IsNull()) checkSelection(n, state, in_);
 }
 
-int IrlLearner::resume() {
-  const std::string dir = run_dir_ + "/checkpoint";
+int checkResume(const std::string& run_dir, const IrlConfig& cfg, const IrlInputs* inputs) {
+  const std::string state = run_dir + "/" + run_files::kCheckpointState;
+  const YAML::Node n = readCheckpointState(run_dir);
+  const int done = checkCheckpointSettings(n, state, cfg);
+  if (inputs && n && !n.IsNull()) checkSelection(n, state, *inputs);
+  return done;
+}
+
+void IrlLearner::loadOwnState(const YAML::Node& n, const std::string& dir) {
+  using namespace core::config;
   const std::string state = dir + "/state.yaml";
-  const YAML::Node n = readCheckpointState(state);  // read once, checked, then loaded
-  checkResumeState(n, state, cfg_, &in_);  // throws for another configuration or selection
-  if (n.IsNull()) return 0;  // nothing to resume
-  try {
-    using namespace core::config;
-    const int done = readInt(require(n, "completed_iterations", ""), "completed_iterations", 0);
-    if (const YAML::Node ind = n["induced"]) {  // the induced terms, before the weights that include them
-      if (!ind.IsSequence()) throw std::invalid_argument("induced: expected a list");
-      if (!induced_.empty() || model_.numTerms() != in_.initial.numTerms())
-        throw std::logic_error("IrlLearner::resume() on a learner that has induced terms");
-      for (std::size_t i = 0; i < ind.size(); ++i) {
-        const std::string where = "induced[" + std::to_string(i) + "]";
-        const YAML::Node e = ind[i];
-        InducedTerm t;
-        t.iteration = readInt(require(e, "iteration", where), where + ".iteration", 1);
-        t.term = readString(require(e, "term", where), where + ".term");
-        t.gap = readNumber(require(e, "gap", where), where + ".gap");
-        t.expert_mean = readNumber(require(e, "expert_mean", where), where + ".expert_mean");
-        t.learner_mean = readNumber(require(e, "learner_mean", where), where + ".learner_mean");
-        t.expert_std = readNumber(require(e, "expert_std", where), where + ".expert_std");
-        t.mu_e = readNumber(require(e, "mu_e", where), where + ".mu_e");
-        t.scale = readNumber(require(e, "scale", where), where + ".scale");
-        core::Monomial m;
-        try {
-          m = core::parseMonomial(t.term, model_.stateNames());
-        } catch (const std::invalid_argument& err) {
-          throw std::invalid_argument(where + ".term: " + err.what());
-        }
-        appendTerm(m, t);
+  if (const YAML::Node ind = n["induced"]) {  // the induced terms, before the weights that include them
+    if (!ind.IsSequence()) throw std::invalid_argument("induced: expected a list");
+    if (!induced_.empty() || model_.numTerms() != in_.initial.numTerms())
+      throw std::logic_error("IrlLearner::resume() on a learner that has induced terms");
+    for (std::size_t i = 0; i < ind.size(); ++i) {
+      const std::string where = "induced[" + std::to_string(i) + "]";
+      const YAML::Node e = ind[i];
+      InducedTerm t;
+      t.iteration = readInt(require(e, "iteration", where), where + ".iteration", 1);
+      t.term = readString(require(e, "term", where), where + ".term");
+      t.gap = readNumber(require(e, "gap", where), where + ".gap");
+      t.expert_mean = readNumber(require(e, "expert_mean", where), where + ".expert_mean");
+      t.learner_mean = readNumber(require(e, "learner_mean", where), where + ".learner_mean");
+      t.expert_std = readNumber(require(e, "expert_std", where), where + ".expert_std");
+      t.mu_e = readNumber(require(e, "mu_e", where), where + ".mu_e");
+      t.scale = readNumber(require(e, "scale", where), where + ".scale");
+      core::Monomial m;
+      try {
+        m = core::parseMonomial(t.term, model_.stateNames());
+      } catch (const std::invalid_argument& err) {
+        throw std::invalid_argument(where + ".term: " + err.what());
       }
+      appendTerm(m, t);
     }
-    const Eigen::VectorXd theta = yamlVec(n["theta"], state + ": theta");
-    model_.setWeights(theta);
-    model_.setRevision(static_cast<uint32_t>(done));
-    adam_.m = yamlVec(n["adam_m"], state + ": adam_m");
-    adam_.v = yamlVec(n["adam_v"], state + ": adam_v");
-    wall_total_ = readNumber(require(n, "wall_s_total", ""), "wall_s_total");
-    history_.clear();
-    const YAML::Node rows = n["history"];
-    for (std::size_t r = 0; rows && r < rows.size(); ++r) {
-      const auto v = readNumbers(rows[r], "history[" + std::to_string(r) + "]");
-      // 12 values (10 in checkpoints written before the Wasserstein column, -1 = not measured;
-      // 11 before the term count)
-      if (v.size() < 10 || v.size() > 12)
-        throw std::runtime_error(state + ": history row has " + std::to_string(v.size()) + " values, expected 12");
-      IterationRecord h;
-      h.iteration = static_cast<int>(v[0]);
-      h.learning_rate = v[1];
-      h.grad_norm = v[2];
-      h.return_gt_mean = v[3];
-      h.return_gt_std = v[4];
-      h.x_velocity_mean = v[5];
-      h.env_steps_iteration = static_cast<long>(v[6]);
-      h.env_steps_total = static_cast<long>(v[7]);
-      h.wall_s_iteration = v[8];
-      h.wall_s_total = v[9];
-      if (v.size() >= 11 && v[10] >= 0) h.wasserstein = v[10];
-      h.terms = v.size() == 12 ? static_cast<int>(v[11]) : in_.initial.numTerms();
-      for (const InducedTerm& t : induced_)
-        if (t.iteration == h.iteration) h.induced.push_back(t.term);
-      history_.push_back(h);
-    }
-    iteration_ = done;
-    if (!cfg_.fresh_sac_each_iteration) {
-      newTrainer(cfg_.seed);
-      trainer_->loadCheckpoint(dir + "/" + readString(require(n, "trainer", ""), "trainer"),
-                               readBool(require(n, "with_buffer", ""), "with_buffer"));
-      pushRewardToSac();
-    }
-    return done;
-  } catch (const std::invalid_argument& e) {
-    throw std::runtime_error(state + ": unreadable checkpoint: " + e.what());
-  } catch (const YAML::Exception& e) {
-    throw std::runtime_error(state + ": unreadable checkpoint: " + e.what());
   }
+  const int done = readInt(require(n, "completed_iterations", ""), "completed_iterations", 0);
+  model_.setWeights(yamlVec(n["theta"], state + ": theta"));
+  model_.setRevision(static_cast<uint32_t>(done));
+  adam_.m = yamlVec(n["adam_m"], state + ": adam_m");
+  adam_.v = yamlVec(n["adam_v"], state + ": adam_v");
+  if (!cfg_.fresh_sac_each_iteration) newTrainer(cfg_.seed, std::make_shared<core::RewardModel>(model_));
+}
+
+void IrlLearner::resumed() {
+  if (!cfg_.fresh_sac_each_iteration) pushRewardToSac();
 }
 
 }  // namespace treward::learn

@@ -2,7 +2,8 @@
 
 #include <stdexcept>
 
-#include "treward/core/factored.h"
+#include "treward/learn/adversarial.h"
+#include "treward/learn/run_dir.h"
 
 namespace treward::learn {
 
@@ -18,38 +19,45 @@ IrlConfig configForSelection(IrlConfig cfg, const core::SelectionRecord& sel) {
 }
 
 IrlInputs irlInputsFromSelection(const core::SelectionRecord& sel, const std::vector<StateTrajectory>& expert) {
-  IrlInputs in{sel.model, sel.mu_e, sel.expert_mean_length, stackTrajectories(expert), sel.feature_scale};
+  IrlInputs in{sel.model, sel.mu_e, sel.expert_mean_length, stackTrajectories(expert), sel.feature_scale, {}};
   for (const StateTrajectory& t : expert)
     if (t.rows() > 0) in.expert_lengths.push_back(t.rows());
   return in;
 }
 
-std::string iterationReport(const IterationRecord& r, const core::RewardModel& model, int iterations) {
-  return iterationSummary(r, iterations) + "\n  R = " + model.expression(3) + "\n    = " +
-         core::factoredExpression(core::factorReward(model), model.stateNames());
-}
-
-LearningOutcome runLearning(const IrlConfig& profile_cfg, const core::SelectionRecord& sel,
+LearningOutcome runLearning(const IrlConfig& profile_cfg, const core::SelectionRecord* sel,
                             const std::vector<StateTrajectory>& expert, const std::string& out, bool resume,
                             const LearningCallbacks& cb) {
-  const IrlConfig cfg = configForSelection(profile_cfg, sel);
-  IrlInputs inputs = irlInputsFromSelection(sel, expert);
-  // A refused resume (other settings or another selection) leaves every file as it was: the
-  // check comes before IrlLearner and the selection writer touch the run directory.
-  if (resume) checkResume(out, cfg, &inputs);
-  IrlLearner learner(cfg, std::move(inputs), out);
-  learner.setStopFlag(cb.stop_flag);
-  core::saveSelectionYaml(sel, out + "/selection.yaml");
-  LearningOutcome outcome;
-  if (resume) outcome.resumed_from = learner.resume();
-  if (cb.started) cb.started(learner.model(), learner.completedIterations());
-  while (!learner.finished() && !(cb.should_stop && cb.should_stop())) {
-    const IterationRecord r = learner.runIteration(cb.log);
-    if (cb.iteration) cb.iteration(r, learner.model());
+  const LearnerKind kind = profile_cfg.adversarial.kind;
+  std::unique_ptr<Learner> learner;
+  if (kind == LearnerKind::Irl) {
+    if (!sel) throw std::invalid_argument("IRL needs a feature selection (treward learn --bag, or --selection)");
+    const IrlConfig cfg = configForSelection(profile_cfg, *sel);
+    IrlInputs inputs = irlInputsFromSelection(*sel, expert);
+    // A refused resume (other settings or another selection) leaves every file as it was: the
+    // check comes before the learner and the selection writer touch the run directory.
+    if (resume) checkResume(out, cfg, &inputs);
+    learner = std::make_unique<IrlLearner>(cfg, std::move(inputs), out);
+    core::saveSelectionYaml(*sel, out + "/" + run_files::kSelection);
+  } else {
+    if (sel)
+      throw std::invalid_argument("a selection does not apply to the " + learnerKindNames().name(kind) +
+                                  " learner (it has no transparent reward)");
+    if (resume) checkResume(out, profile_cfg, nullptr);  // before anything is written
+    learner = std::make_unique<AdversarialLearner>(profile_cfg, expert, out);
   }
-  outcome.finished = learner.finished();
-  outcome.completed = learner.completedIterations();
-  outcome.model = learner.model();
+  learner->setStopFlag(cb.stop_flag);
+  LearningOutcome outcome;
+  if (resume) outcome.resumed_from = learner->resume();
+  if (cb.started) cb.started(*learner, learner->completedIterations());
+  while (!learner->finished() && !(cb.should_stop && cb.should_stop())) {
+    const IterationRecord r = learner->runIteration(cb.log);
+    if (cb.iteration) cb.iteration(r, *learner);
+  }
+  outcome.finished = learner->finished();
+  outcome.completed = learner->completedIterations();
+  if (const core::RewardModel* m = learner->rewardModel()) outcome.model = *m;
+  outcome.result = learner->resultFiles();
   return outcome;
 }
 

@@ -10,6 +10,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "treward/core/random.h"
 #include "treward/core/strings.h"
 #include "treward/core/io.h"
 #include "treward/learn/rollout.h"
@@ -158,7 +159,7 @@ PolicyTrainingSummary trainPolicy(const PolicyTrainingOptions& o,
     s.recent_return_learned += eps[eps.size() - 1 - j].return_train / last;
   }
   if (!learned) s.recent_return_learned = std::numeric_limits<double>::quiet_NaN();
-  s.evaluation = evaluateDeterministic(trainer, o.eval_episodes, 900000 + o.train.seed * 1000);
+  s.evaluation = evaluateDeterministic(trainer, o.eval_episodes, core::streams::kPolicyEvaluation.derive(o.train.seed));
   s.wall_s = core::secondsSince(t0);
   core::writeFileAtomic(dir + "train_policy.yaml", runYaml(o, trainer, &s));
   if (!s.evaluation.returns.empty()) {

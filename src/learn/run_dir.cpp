@@ -1,6 +1,7 @@
 #include "treward/learn/run_dir.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <ctime>
 #include <filesystem>
 #include <regex>
@@ -15,18 +16,22 @@
 namespace treward::learn {
 namespace fs = std::filesystem;
 
-namespace {
-
-bool isRunOutput(const std::string& name) {
-  static const std::vector<std::string> fixed = {
-      "reward.yaml", "metrics.csv", "feature_expectations.csv", "policy.bin", "inputs.yaml", "settings.yaml",
-      "selection.yaml", "status.yaml", "checkpoint", "evaluation.yaml"};
-  static const std::regex iter(R"(reward_iter_[0-9]+\.yaml)");
-  return std::find(fixed.begin(), fixed.end(), name) != fixed.end() || std::regex_match(name, iter);
+std::string run_files::rewardIter(int i) {
+  char b[32];
+  std::snprintf(b, sizeof b, "reward_iter_%03d.yaml", i);
+  return b;
 }
 
-
-}  // namespace
+bool run_files::isRunOutput(const std::string& name) {
+  static const std::vector<std::string> fixed = {
+      kReward,   kMetrics,    kFeatureExpectations, kPolicy,        kInputs,        kSettings,
+      kSelection, kInduction, kStatus,              kProgress,      kCheckpoint,    kDiscriminator,
+      kDiscriminatorYaml, kDiscriminatorCsv};
+  static const std::regex iter(R"(reward_iter_[0-9]+\.yaml)");
+  static const std::regex evaluation(R"(evaluation.*\.yaml)");
+  return std::find(fixed.begin(), fixed.end(), name) != fixed.end() || std::regex_match(name, iter) ||
+         std::regex_match(name, evaluation);
+}
 
 std::vector<std::string> previousRunOutputs(const std::string& dir) {
   std::vector<std::string> out;
@@ -34,7 +39,7 @@ std::vector<std::string> previousRunOutputs(const std::string& dir) {
   if (!fs::is_directory(dir, ec)) return out;
   for (const auto& e : fs::directory_iterator(dir, ec)) {
     const std::string name = e.path().filename().string();
-    if (isRunOutput(name)) out.push_back(name);
+    if (run_files::isRunOutput(name)) out.push_back(name);
   }
   std::sort(out.begin(), out.end());
   return out;
@@ -77,7 +82,7 @@ void writeRunStatus(const std::string& dir, const RunStatus& s) {
   gmtime_r(&now, &tm);
   std::strftime(when, sizeof when, "%Y-%m-%dT%H:%M:%SZ", &tm);
   YAML::Emitter y;
-  y << YAML::Comment("treward IRL run status (irl_learner)");
+  y << YAML::Comment("treward run status (irl_learner, treward learn)");
   y << YAML::BeginMap;
   y << YAML::Key << "state" << YAML::Value << s.state;
   y << YAML::Key << "message" << YAML::Value << YAML::DoubleQuoted << s.message;
@@ -87,11 +92,11 @@ void writeRunStatus(const std::string& dir, const RunStatus& s) {
   y << YAML::Key << "updated" << YAML::Value << when;
   y << YAML::EndMap;
   const std::string text = std::string(y.c_str()) + "\n";
-  core::writeFileAtomic(dir + "/status.yaml", text);
+  core::writeFileAtomic(dir + "/" + run_files::kStatus, text);
 }
 
 RunStatus readRunStatus(const std::string& dir) {
-  const std::string path = dir + "/status.yaml";
+  const std::string path = dir + "/" + run_files::kStatus;
   try {
     const YAML::Node n = core::config::parseText(core::readFile(path), path);
     RunStatus s;

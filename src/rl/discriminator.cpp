@@ -102,7 +102,7 @@ GailDiscriminator::GailDiscriminator(int input_dim, const std::vector<int>& hidd
                                      uint64_t seed)
     : shape_(scalarNet(input_dim, hidden, "GAIL discriminator")), logit_penalty_(logit_penalty) {
   checkOptimiser(lr, logit_penalty, "GAIL discriminator");
-  std::mt19937_64 rng(core::mixedStream(seed, 1));
+  std::mt19937_64 rng(core::mixedStream(seed, core::streams::mixed::kGailParameters));
   params_ = initialParams(shape_, rng);
   adam_ = Adam<double>(params_.size(), lr);
 }
@@ -145,7 +145,7 @@ AirlDiscriminator::AirlDiscriminator(int state_dim, const std::vector<int>& hidd
       logit_penalty_(logit_penalty) {
   checkOptimiser(lr, logit_penalty, "AIRL discriminator");
   if (!(gamma >= 0 && gamma <= 1)) throw std::invalid_argument("AIRL discriminator: gamma must be in [0, 1]");
-  std::mt19937_64 rng(core::mixedStream(seed, 2));
+  std::mt19937_64 rng(core::mixedStream(seed, core::streams::mixed::kAirlParameters));
   params_ = initialParams(g_shape_, rng);
   const std::vector<double> h = initialParams(h_shape_, rng);
   params_.insert(params_.end(), h.begin(), h.end());

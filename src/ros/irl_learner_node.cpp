@@ -53,8 +53,8 @@ IrlLearnerNode::Params IrlLearnerNode::loadParams(ros::NodeHandle& pnh) {
   p.selection_file = r.getPath("selection_file");
   p.bag = r.getPath("bag");
   p.topic = r.getString("topic", "");
-  p.mode = r.getChoice("mode", "irl", {"irl", "gail", "airl", "ground_truth"});
-  if (p.mode != "irl" && p.bag.empty())
+  p.mode = r.getChoice("mode", learn::learnerKindNames().name(learn::LearnerKind::Irl), learn::learnerKindNames().names());
+  if (learn::learnerKindNames().parse(p.mode) != learn::LearnerKind::Irl && p.bag.empty())
     r.fail("bag", "is required with ~mode " + p.mode + " (the expert's transitions for the discriminator)");
   p.resume = r.getBool("resume", false);
   p.overwrite = r.getBool("overwrite", false);
@@ -69,7 +69,8 @@ IrlLearnerNode::IrlLearnerNode(ros::NodeHandle& nh, ros::NodeHandle& pnh)
     : params_(loadParams(pnh)), run_id_(makeRunId()) {
   try {
     cfg_ = learn::IrlConfig::fromFile(params_.profile, params_.task, params_.config);
-    if (params_.mode != "irl") cfg_.adversarial.kind = learn::learnerKindNames().parse(params_.mode);
+    const learn::LearnerKind kind = learn::learnerKindNames().parse(params_.mode);
+    if (kind != learn::LearnerKind::Irl) cfg_.adversarial.kind = kind;  // ~mode irl: the profile's
   } catch (const std::invalid_argument& e) {
     throw std::runtime_error(e.what());
   }
@@ -101,10 +102,11 @@ IrlLearnerNode::IrlLearnerNode(ros::NodeHandle& nh, ros::NodeHandle& pnh)
     ROS_INFO("irl_learner: mode %s: %s, not a RewardModel (nothing is published on %s; /reward is not served "
              "for this run)",
              params_.mode.c_str(),
-             params_.mode == "ground_truth" ? "SAC on the task's ground-truth reward" : "a discriminator network",
+             cfg_.adversarial.kind == learn::LearnerKind::GroundTruth ? "SAC on the task's ground-truth reward"
+                                                                       : "a discriminator network",
              model_pub_.getTopic().c_str());
     started_ = true;
-    worker_ = std::thread([this] { runAdversarial(); });
+    worker_ = std::thread([this] { run(std::nullopt); });
   } else if (!params_.selection_file.empty()) {
     try {
       start(core::loadSelectionYaml(params_.selection_file));
@@ -257,53 +259,65 @@ void IrlLearnerNode::start(core::SelectionRecord sel) {
   worker_ = std::thread([this, s = std::move(sel)]() mutable { run(std::move(s)); });
 }
 
-void IrlLearnerNode::run(core::SelectionRecord sel) {
+void IrlLearnerNode::run(std::optional<core::SelectionRecord> sel) {
+  const bool irl = sel.has_value();
   try {
     std::vector<StateTrajectory> expert;
     if (!params_.bag.empty()) {
-      // The progress metric and expert-state resets use the expert states: without resets a
-      // bag problem is a warning (IrlLearner rejects resets without states).
-      try {
-        pipeline::DemoSource src;
-        src.bag = params_.bag;
-        src.task = params_.task;
-        src.topic = params_.topic;
-        expert = pipeline::loadExpertTrajectories(src);
-      } catch (const std::exception& e) {
-        ROS_WARN("irl_learner: no Wasserstein metric and no expert-state resets (cannot read expert states: %s)",
-                 e.what());
+      pipeline::DemoSource src;
+      src.bag = params_.bag;
+      src.task = params_.task;
+      src.topic = params_.topic;
+      if (irl) {
+        // IRL uses the expert states for the progress metric, expert-state resets and induction:
+        // without resets and induction a bag problem is a warning (IrlLearner rejects those
+        // without states).
+        try {
+          expert = pipeline::loadExpertTrajectories(src);
+        } catch (const std::exception& e) {
+          ROS_WARN("irl_learner: no Wasserstein metric and no expert-state resets (cannot read expert states: %s)",
+                   e.what());
+        }
+      } else {
+        expert = pipeline::loadExpertTrajectories(src);  // the baselines' data: a bag problem is an error
+        ROS_INFO("irl_learner: %s: %zu expert trajectories (mode %s)", src.bag.c_str(), expert.size(),
+                 params_.mode.c_str());
+        writeStatus("running", "learning", completed_);
       }
     }
     learn::LearningCallbacks cb;
     cb.stop_flag = &stop_;  // Ctrl-C: the iteration in progress ends within milliseconds
     cb.should_stop = [this] { return stop_ || !ros::ok(); };
     cb.log = [](const std::string& line) { ROS_INFO("irl_learner: %s", line.c_str()); };
-    cb.started = [this](const core::RewardModel& m, int done) {
+    cb.started = [this](const learn::Learner& l, int done) {
       if (params_.resume)
         ROS_INFO("irl_learner: resume: %d of %d iterations already done in %s", done, cfg_.iterations,
                  params_.out.c_str());
-      model_pub_.publish(modelMsg(m));  // the current model (the initial one, or the resumed one)
+      if (const core::RewardModel* m = l.rewardModel()) model_pub_.publish(modelMsg(*m));  // initial or resumed
       completed_ = done;
       writeStatus("running", "learning", done);
     };
-    cb.iteration = [this](const learn::IterationRecord& r, const core::RewardModel& m) {
-      model_pub_.publish(modelMsg(m));
-      publishProgress(r, m.expression(3));
-      std::istringstream lines(learn::iterationReport(r, m, cfg_.iterations));
+    cb.iteration = [this](const learn::IterationRecord& r, const learn::Learner& l) {
+      // a transparent reward is published; a baseline's progress names its network instead
+      if (const core::RewardModel* m = l.rewardModel()) model_pub_.publish(modelMsg(*m));
+      publishProgress(r, l.rewardDescription());
+      std::istringstream lines(l.report(r));
       for (std::string line; std::getline(lines, line);) ROS_INFO("irl_learner: %s", line.c_str());
     };
-    const learn::LearningOutcome res = learn::runLearning(cfg_, sel, expert, params_.out,
-                                                          params_.resume, cb);
+    const learn::LearningOutcome res =
+        learn::runLearning(cfg_, irl ? &*sel : nullptr, expert, params_.out, params_.resume, cb);
     if (res.finished) {
-      const std::string result = params_.out + "/reward.yaml";
       finished_ = true;
-      writeStatus("done", result, res.completed);
-      ROS_INFO("irl_learner: done: %s (%d terms): R = %s", result.c_str(), res.model.numTerms(),
-               res.model.expression(3).c_str());
-      if (params_.keep_alive)
+      writeStatus("done", irl ? params_.out + "/reward.yaml" : params_.out + "/policy.bin", res.completed);
+      if (irl)
+        ROS_INFO("irl_learner: done: %s: R = %s", res.result.c_str(), res.model.expression(3).c_str());
+      else
+        ROS_INFO("irl_learner: done: %s (mode %s; no RewardModel: /reward is not served)", res.result.c_str(),
+                 params_.mode.c_str());
+      if (irl && params_.keep_alive)
         ROS_INFO("irl_learner: keeping the final reward on %s (reward_server serves /reward); "
                  "Ctrl-C ends the launch", model_pub_.getTopic().c_str());
-      else
+      else if (!params_.keep_alive)
         ros::requestShutdown();
     } else {
       endEarly(stoppedAfter(res.completed));
@@ -311,7 +325,7 @@ void IrlLearnerNode::run(core::SelectionRecord sel) {
   } catch (const learn::TrainingStopped&) {
     endEarly(kStoppedInIteration);
   } catch (const std::exception& e) {
-    fail(std::string("IRL failed: ") + e.what());
+    fail(std::string(irl ? "IRL" : params_.mode) + " failed: " + e.what());
   }
 }
 
@@ -332,46 +346,6 @@ void IrlLearnerNode::publishProgress(const learn::IterationRecord& r, const std:
   progress_pub_.publish(p);
   completed_ = r.iteration;
   writeStatus("running", "learning", r.iteration);
-}
-
-void IrlLearnerNode::runAdversarial() {
-  try {
-    pipeline::DemoSource src;
-    src.bag = params_.bag;
-    src.task = params_.task;
-    src.topic = params_.topic;
-    src.non_expert_topic = "none";
-    const pipeline::Demos demos = pipeline::loadDemos(src);
-    ROS_INFO("irl_learner: %s: %zu expert trajectories from %s (mode %s)", src.bag.c_str(),
-             demos.expert.trajectories.size(), demos.expert.topic.c_str(), params_.mode.c_str());
-    writeStatus("running", "learning", completed_);
-    learn::LearningCallbacks cb;
-    cb.stop_flag = &stop_;
-    cb.should_stop = [this] { return stop_ || !ros::ok(); };
-    cb.log = [](const std::string& line) { ROS_INFO("irl_learner: %s", line.c_str()); };
-    const learn::LearningOutcome res = learn::runAdversarialLearning(
-        cfg_, demos.expert.trajectories, params_.out, params_.resume, cb,
-        [this](const learn::IterationRecord& r, const learn::DiscriminatorRecord& d) {
-          // grad_norm carries the discriminator's loss; the expression names the network
-          publishProgress(r, params_.mode + " discriminator (" + params_.out + "/discriminator.yaml)");
-          ROS_INFO("irl_learner: %s", learn::adversarialSummary(r, d, cfg_.iterations).c_str());
-        });
-    if (res.finished) {
-      finished_ = true;
-      const std::string result = params_.out + "/policy.bin";
-      writeStatus("done", result, res.completed);
-      ROS_INFO("irl_learner: done: %s%s (mode %s; no RewardModel: /reward is not served)", result.c_str(),
-               params_.mode == "ground_truth" ? "" : (" and " + params_.out + "/discriminator.bin").c_str(),
-               params_.mode.c_str());
-      if (!params_.keep_alive) ros::requestShutdown();
-    } else {
-      endEarly(stoppedAfter(res.completed));
-    }
-  } catch (const learn::TrainingStopped&) {
-    endEarly(kStoppedInIteration);
-  } catch (const std::exception& e) {
-    fail(std::string(params_.mode) + " failed: " + e.what());
-  }
 }
 
 }  // namespace treward

@@ -17,10 +17,9 @@ namespace {
 
 using core::fileExists;
 
-// --mode gail | airl: the adversarial baselines on the bag's expert trajectories.
-int runAdversarial(const Args& a, const std::string& task, const learn::IrlConfig& cfg, const std::string& out,
-                   bool resume) {
-  const std::string kind = learn::learnerKindNames().name(cfg.adversarial.kind);
+// The bag's expert trajectories for a learner without a selection (--mode gail | airl |
+// ground_truth): the discriminator's data, the W1 metric and the expert-state resets.
+std::vector<StateTrajectory> baselineExpert(const Args& a, const std::string& task, const std::string& kind) {
   if (a.has("selection")) throw std::invalid_argument("--selection does not apply to --mode " + kind + " (no selection)");
   pipeline::DemoSource src;
   src.bag = a.str("bag", "");
@@ -31,24 +30,7 @@ int runAdversarial(const Args& a, const std::string& task, const learn::IrlConfi
   const pipeline::Demos demos = pipeline::loadDemos(src);
   std::printf("[learn] %s: %zu expert trajectories from %s (mode %s)\n", src.bag.c_str(),
               demos.expert.trajectories.size(), demos.expert.topic.c_str(), kind.c_str());
-  learn::LearningCallbacks cb;
-  cb.log = [](const std::string& line) {
-    std::printf("[learn] %s\n", line.c_str());
-    std::fflush(stdout);
-  };
-  const int iterations = cfg.iterations;
-  const auto res = learn::runAdversarialLearning(
-      cfg, demos.expert.trajectories, out, resume, cb,
-      [iterations](const learn::IterationRecord& r, const learn::DiscriminatorRecord& d) {
-        std::printf("[learn] %s\n", learn::adversarialSummary(r, d, iterations).c_str());
-        std::fflush(stdout);
-      });
-  if (cfg.adversarial.kind == learn::LearnerKind::GroundTruth)
-    std::printf("[learn] done: %s/policy.bin (%d iterations on the ground-truth reward)\n", out.c_str(), res.completed);
-  else
-    std::printf("[learn] done: %s/policy.bin, %s/discriminator.bin (%d iterations)\n", out.c_str(), out.c_str(),
-                res.completed);
-  return 0;
+  return demos.expert.trajectories;
 }
 
 int run(int argc, char** argv) {
@@ -62,9 +44,11 @@ int run(int argc, char** argv) {
       {"non-expert-topic", "non-expert topic (default /<task>/non_expert_state if present; none = off)"},
       {"selection", "use this selection YAML instead of selecting from the bag"},
       {"iterations", "override irl.iterations"},
-      {"mode", "proposed | linear | random | manual (selection modes; default: the config's), or gail | airl "
-               "(the adversarial baselines: no selection, a discriminator network instead of a RewardModel), or "
-               "ground_truth (the reference: the same SAC and budget on the task's own reward)"}};
+      {"learner", "irl (default: the transparent reward) | gail | airl (the adversarial baselines: no selection, "
+                  "a discriminator network instead of a RewardModel) | ground_truth (the reference: the same SAC "
+                  "and budget on the task's own reward)"},
+      {"mode", "proposed | linear | random | manual (the selection mode; default: the config's); the older "
+               "--mode gail | airl | ground_truth still works and means --learner"}};
   for (int i = 0; i < argc; ++i)
     if (std::string(argv[i]) == "--help") {
       std::printf("usage: treward learn --bag B.bag --task T --profile quick --out DIR [--resume | --overwrite]\n");
@@ -85,68 +69,97 @@ int run(int argc, char** argv) {
                        : a.flag("overwrite") ? learn::RunDirPolicy::Overwrite
                                              : learn::RunDirPolicy::Fresh,
                        "--resume", "--overwrite");
+  // the learner kind: --learner, or a learner kind given as --mode (the older spelling)
   const std::string mode = a.str("mode", "");
-  if (mode == "gail" || mode == "airl" || mode == "ground_truth")
-    cfg.adversarial.kind = learn::learnerKindNames().parse(mode);
-  if (cfg.adversarial.kind != learn::LearnerKind::Irl) return runAdversarial(a, task, cfg, out, resume);
+  const auto& kinds = learn::learnerKindNames();
+  if (a.has("learner")) {
+    cfg.adversarial.kind = kinds.parse(a.str("learner", ""));
+    if (a.has("mode") && kinds.has(mode) && kinds.parse(mode) != cfg.adversarial.kind)
+      throw std::invalid_argument("--learner " + a.str("learner", "") + " and --mode " + mode + " disagree");
+  } else if (kinds.has(mode) && kinds.parse(mode) != learn::LearnerKind::Irl) {
+    cfg.adversarial.kind = kinds.parse(mode);
+    std::printf("[learn] --mode %s: read as --learner %s (the selection modes are proposed, linear, random, manual)\n",
+                mode.c_str(), kinds.name(cfg.adversarial.kind).c_str());
+  }
+  const bool learner_mode = kinds.has(mode);  // --mode named a learner, not a selection mode
+  const bool irl = cfg.adversarial.kind == learn::LearnerKind::Irl;
   if (resume) learn::checkResume(out, cfg, nullptr);  // the settings now, the selection below
 
   core::SelectionRecord sel;
-  std::vector<StateTrajectory> expert;  // progress metric, resets, induction (needs --bag)
-  const std::string sel_file = out + "/selection.yaml";
-  pipeline::DemoSource src;
-  src.bag = a.str("bag", "");
-  src.task = task;
-  src.topic = a.str("topic", "");
-  src.non_expert_topic = a.str("non-expert-topic", "");
-  const bool select_now = !a.has("selection") && !(resume && fileExists(sel_file));
-  if (!select_now && a.has("mode"))
-    std::printf("[learn] --mode is ignored: the selection comes from %s\n",
-                a.has("selection") ? a.required("selection").c_str() : sel_file.c_str());
-  if (!select_now && !src.bag.empty()) expert = pipeline::loadExpertTrajectories(src);
-  if (a.has("selection")) {
-    sel = core::loadSelectionYaml(a.required("selection"));
-  } else if (!select_now) {
-    sel = core::loadSelectionYaml(sel_file);
-    std::printf("[learn] resume: using %s\n", sel_file.c_str());
-  } else {
-    if (src.bag.empty()) throw std::invalid_argument("missing required option --bag (or give --selection)");
-    const pipeline::TaskFile ts = pipeline::loadTaskSettings(task, a.str("config", ""));
-    const pipeline::Demos demos = pipeline::loadDemos(src);
-    expert = demos.expert.trajectories;
-    const auto names = pipeline::resolveStateNames({}, demos.expert.state_names, ts.state_names,
-                                                   demos.expert.dim(), ts.config_path);
-    std::printf("[learn] %s: %zu expert trajectories from %s, %zu non-expert\n", src.bag.c_str(),
-                demos.expert.trajectories.size(), demos.expert.topic.c_str(),
-                demos.non_expert.trajectories.size());
-    std::fflush(stdout);
-    core::SelectionConfig scfg = ts.selection;
-    if (a.has("mode")) scfg.mode = core::parseSelectionMode(a.str("mode", ""));
-    const pipeline::SelectionOutput res = pipeline::runSelection(
-        demos.expert.trajectories, demos.non_expert.trajectories, names, task, scfg,
-        [](const std::string& line) {
-          std::printf("[select] %s\n", line.c_str());
-          std::fflush(stdout);
-        });
-    sel = res.record;
-    std::printf("[select] %s\n", pipeline::describeSelection(sel).c_str());
+  std::vector<StateTrajectory> expert;  // progress metric, resets, induction, discriminator (needs --bag)
+  if (!irl) expert = baselineExpert(a, task, kinds.name(cfg.adversarial.kind));
+  if (irl) {
+    const std::string sel_file = out + "/selection.yaml";
+    pipeline::DemoSource src;
+    src.bag = a.str("bag", "");
+    src.task = task;
+    src.topic = a.str("topic", "");
+    src.non_expert_topic = a.str("non-expert-topic", "");
+    const bool select_now = !a.has("selection") && !(resume && fileExists(sel_file));
+    if (!select_now && a.has("mode") && !learner_mode)
+      std::printf("[learn] --mode is ignored: the selection comes from %s\n",
+                  a.has("selection") ? a.required("selection").c_str() : sel_file.c_str());
+    if (!select_now && !src.bag.empty()) expert = pipeline::loadExpertTrajectories(src);
+    if (a.has("selection")) {
+      sel = core::loadSelectionYaml(a.required("selection"));
+    } else if (!select_now) {
+      sel = core::loadSelectionYaml(sel_file);
+      std::printf("[learn] resume: using %s\n", sel_file.c_str());
+    } else {
+      if (src.bag.empty()) throw std::invalid_argument("missing required option --bag (or give --selection)");
+      const pipeline::TaskFile ts = pipeline::loadTaskSettings(task, a.str("config", ""));
+      const pipeline::Demos demos = pipeline::loadDemos(src);
+      expert = demos.expert.trajectories;
+      const auto names = pipeline::resolveStateNames({}, demos.expert.state_names, ts.state_names,
+                                                     demos.expert.dim(), ts.config_path);
+      std::printf("[learn] %s: %zu expert trajectories from %s, %zu non-expert\n", src.bag.c_str(),
+                  demos.expert.trajectories.size(), demos.expert.topic.c_str(),
+                  demos.non_expert.trajectories.size());
+      std::fflush(stdout);
+      core::SelectionConfig scfg = ts.selection;
+      if (a.has("mode") && !learner_mode) scfg.mode = core::parseSelectionMode(mode);
+      const pipeline::SelectionOutput res = pipeline::runSelection(
+          demos.expert.trajectories, demos.non_expert.trajectories, names, task, scfg,
+          [](const std::string& line) {
+            std::printf("[select] %s\n", line.c_str());
+            std::fflush(stdout);
+          });
+      sel = res.record;
+      std::printf("[select] %s\n", pipeline::describeSelection(sel).c_str());
+    }
   }
-  if (expert.empty()) std::printf("[learn] no --bag: no Wasserstein metric per iteration\n");
+  if (irl && expert.empty()) std::printf("[learn] no --bag: no Wasserstein metric per iteration\n");
   learn::LearningCallbacks cb;
   cb.log = [](const std::string& line) {
     std::printf("[learn] %s\n", line.c_str());
     std::fflush(stdout);
   };
-  cb.started = [resume, &cfg](const core::RewardModel&, int done) {
+  // status.yaml, as irl_learner writes it: only once the run is accepted (every check passed),
+  // so a refused run leaves the directory as it was
+  bool started = false;
+  int completed = 0;
+  cb.started = [&](const learn::Learner&, int done) {
     if (resume) std::printf("[learn] resume: %d of %d iterations already done\n", done, cfg.iterations);
+    started = true;
+    completed = done;
+    learn::writeRunStatus(out, {"running", "learning (treward learn)", done, cfg.iterations, ""});
   };
-  cb.iteration = [&cfg](const learn::IterationRecord& r, const core::RewardModel& m) {
-    std::istringstream lines(learn::iterationReport(r, m, cfg.iterations));
+  cb.iteration = [&](const learn::IterationRecord& r, const learn::Learner& l) {
+    std::istringstream lines(l.report(r));
     for (std::string line; std::getline(lines, line);) std::printf("[learn] %s\n", line.c_str());
     std::fflush(stdout);
+    completed = r.iteration;
+    learn::writeRunStatus(out, {"running", "learning (treward learn)", completed, cfg.iterations, ""});
   };
-  const learn::LearningOutcome res = learn::runLearning(cfg, sel, expert, out, resume, cb);
-  std::printf("[learn] done: %s/reward.yaml (%d terms)\n", out.c_str(), res.model.numTerms());
+  try {
+    const learn::LearningOutcome res = learn::runLearning(cfg, irl ? &sel : nullptr, expert, out, resume, cb);
+    learn::writeRunStatus(out, {"done", res.result, res.completed, cfg.iterations, ""});
+    std::printf("[learn] done: %s\n", res.result.c_str());
+  } catch (const std::exception& e) {
+    if (started)
+      learn::writeRunStatus(out, {"failed", e.what(), completed, cfg.iterations, ""});
+    throw;
+  }
   return 0;
 }
 

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "cli.h"
+#include "treward/core/random.h"
 #include "treward/core/io.h"
 #include "treward/learn/policy_training.h"
 #include "treward/learn/sac_trainer.h"
@@ -129,7 +130,7 @@ int run(int argc, char** argv) {
   trainer.sac().savePolicy(out + "/policy.bin");
 
   // Deterministic evaluation from random initial states.
-  const learn::PolicyEvaluation ev = learn::evaluateDeterministic(trainer, eval_eps, 900000 + cfg.seed * 1000);
+  const learn::PolicyEvaluation ev = learn::evaluateDeterministic(trainer, eval_eps, core::streams::kPolicyEvaluation.derive(cfg.seed));
   std::ostringstream os;
   os << "task: " << cfg.task << "\nenv_steps: " << trainer.envSteps() << "\nupdates: "
      << trainer.sac().updates() << "\neval_episodes: " << ev.returns.size()

@@ -1,5 +1,6 @@
 // Tests of the learn layer: IRL update rule, feature-matching gradient, relabelled replay in
 // the trainer, run directory and resume.
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <thread>
@@ -522,6 +523,16 @@ TEST(RunDir, FreshRefusesAPreviousRunOverwriteRemovesOnlyItsOutputs) {
   EXPECT_EQ(st.completed_iterations, 3);
   EXPECT_EQ(st.iterations, 12);
   EXPECT_THROW(learn::readRunStatus(dir + "/new"), std::runtime_error);
+  // every kind's files count as a run's: an earlier GAIL run's network, an IRL run's induced
+  // terms, the progress file and any evaluation file; overwrite removes them all
+  for (const char* f : {"/discriminator.bin", "/discriminator.yaml", "/discriminator.csv", "/induction.yaml",
+                        "/progress.yaml", "/evaluation_paper.yaml"})
+    std::ofstream(dir + f) << "x\n";
+  EXPECT_EQ(learn::previousRunOutputs(dir).size(), 7u);  // the six and status.yaml
+  learn::prepareRunDir(dir, learn::RunDirPolicy::Overwrite, "--resume", "--overwrite");
+  EXPECT_TRUE(learn::previousRunOutputs(dir).empty());
+  EXPECT_TRUE(std::filesystem::exists(dir + "/notes.txt"));
+  EXPECT_EQ(learn::run_files::rewardIter(7), "reward_iter_007.yaml");
   std::filesystem::remove_all(dir);
 }
 
@@ -771,8 +782,11 @@ TEST(IrlLearner, InductionAddsTheTermTheLearnerLacksServesItAndResumeRestoresIt)
   learn::LearningCallbacks cb;
   std::vector<std::string> lines;
   cb.log = [&](const std::string& l) { lines.push_back(l); };
-  cb.iteration = [&](const learn::IterationRecord&, const core::RewardModel& m) { served.push_back(m); };
-  const learn::LearningOutcome first = learn::runLearning(c1, sel, expert, dir, false, cb);
+  cb.iteration = [&](const learn::IterationRecord&, const learn::Learner& l) {
+    ASSERT_NE(l.rewardModel(), nullptr);
+    served.push_back(*l.rewardModel());
+  };
+  const learn::LearningOutcome first = learn::runLearning(c1, &sel, expert, dir, false, cb);
   ASSERT_EQ(first.completed, 1);
   // the term the expert has and the learner lacks: bshin (s3), appended to the selection's three
   ASSERT_EQ(first.model.numTerms(), 4);
@@ -803,7 +817,7 @@ TEST(IrlLearner, InductionAddsTheTermTheLearnerLacksServesItAndResumeRestoresIt)
   }
   // Resume: the induced term, its mu_e and weight come back, and the run continues with them.
   served.clear();
-  const learn::LearningOutcome second = learn::runLearning(c, sel, expert, dir, true, cb);
+  const learn::LearningOutcome second = learn::runLearning(c, &sel, expert, dir, true, cb);
   EXPECT_EQ(second.resumed_from, 1);
   EXPECT_EQ(second.completed, 2);
   ASSERT_GE(second.model.numTerms(), 4);
@@ -849,7 +863,7 @@ TEST(IrlLearner, InductionNeedsTheExpertTrajectoriesAndRespectsTheBudget) {
   sel.expert_mean_length = 60;
   sel.scores.assign(3, 1.0);
   const std::string dir = tempDir("induction_budget");
-  const learn::LearningOutcome out = learn::runLearning(c, sel, expert, dir, false);
+  const learn::LearningOutcome out = learn::runLearning(c, &sel, expert, dir, false);
   EXPECT_EQ(out.model.numTerms(), 4);
   // the buffer's relabelled rewards use the new term's features: theta . phi for every slot
   learn::IrlLearner l(c, learn::irlInputsFromSelection(sel, expert), dir);
@@ -864,6 +878,52 @@ TEST(IrlLearner, InductionNeedsTheExpertTrajectoriesAndRespectsTheBudget) {
     EXPECT_NEAR(buf.phiAt(i)[3], phi[3], 1e-4 * (1 + std::abs(phi[3])));
     EXPECT_NEAR(buf.rewardAt(i), m.weights().dot(Eigen::Map<Eigen::VectorXd>(phi.data(), 4)),
                 1e-3 * (1 + std::abs(buf.rewardAt(i))));
+  }
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Learner, CheckpointHistoryHasNamedColumnsAndAnOlderCheckpointIsRefusedByName) {
+  const std::string dir = tempDir("named_columns");
+  learn::IrlInputs in{cheetahModel(), Eigen::VectorXd::Constant(3, 5.0), 100.0, {}};
+  {
+    learn::IrlLearner l(tinyConfig(), in, dir);
+    l.runIteration();
+  }
+  const YAML::Node st = YAML::LoadFile(dir + "/checkpoint/state.yaml");
+  EXPECT_EQ(st["kind"].as<std::string>(), "irl");
+  const auto cols = st["history_columns"].as<std::vector<std::string>>();
+  ASSERT_FALSE(cols.empty());
+  EXPECT_EQ(cols.front(), "iteration");
+  EXPECT_NE(std::find(cols.begin(), cols.end(), "return_gt_mean"), cols.end());
+  EXPECT_NE(std::find(cols.begin(), cols.end(), "terms"), cols.end());  // IRL's own column
+  ASSERT_EQ(st["history"].size(), 1u);
+  EXPECT_EQ(st["history"][0].size(), cols.size());
+  // progress.yaml: the last iteration, for scripts
+  const YAML::Node p = YAML::LoadFile(dir + "/progress.yaml");
+  EXPECT_EQ(p["iteration"].as<int>(), 1);
+  EXPECT_EQ(p["iterations"].as<int>(), 2);
+  EXPECT_EQ(p["learner"].as<std::string>(), "irl");
+  // a checkpoint of an older version (history rows without names) is refused, naming the way out
+  YAML::Node old = YAML::Clone(st);
+  old.remove("history_columns");
+  std::ofstream(dir + "/checkpoint/state.yaml") << old << "\n";
+  learn::IrlLearner l2(tinyConfig(), in, dir);
+  try {
+    l2.resume();
+    FAIL() << "an older checkpoint was resumed";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("history_columns"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("start a new run"), std::string::npos) << e.what();
+  }
+  // a checkpoint of another learner kind is refused naming both
+  YAML::Node other = YAML::Clone(st);
+  other["kind"] = "gail";
+  std::ofstream(dir + "/checkpoint/state.yaml") << other << "\n";
+  try {
+    learn::checkResume(dir, tinyConfig(), nullptr);
+    FAIL() << "a gail checkpoint was accepted for an IRL run";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("of a gail run, this run is irl"), std::string::npos) << e.what();
   }
   std::filesystem::remove_all(dir);
 }

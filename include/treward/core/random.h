@@ -49,6 +49,20 @@ inline constexpr SeedStream kEvaluationActions{"evaluation actions", 63641362238
                                                1442695040888963407ULL, 0, 0};
 /// Sampled actions while recording demonstrations.
 inline constexpr SeedStream kDemoActions{"demo actions", 7919ULL, 1, 0, 0};
+/// The deterministic evaluation episodes that close `treward train-expert` and `train-policy`:
+/// the reset seed base 900000 + seed * 1000 of a trainer seeded with @p seed.
+inline constexpr SeedStream kPolicyEvaluation{"policy evaluation", 1000ULL, 900000ULL, 0, 0};
+
+/// The mixedStream() indices, one per consumer of a seed (every one in this list).
+namespace mixed {
+/// The feature selection's streams of its config seed (selection.seed, bootstrap.seed).
+inline constexpr uint64_t kSelectionNoise = 1, kSelectionWeights = 2, kSelectionKde = 3, kSelectionFolds = 4,
+                          kSelectionRandomTerms = 5, kSelectionBootstrap = 6;
+/// A discriminator's parameter initialisation, of the seed its AdversarialReward derives.
+inline constexpr uint64_t kGailParameters = 1, kAirlParameters = 2;
+/// The adversarial learner's own draws of irl.seed: the discriminator's seed and its batches.
+inline constexpr uint64_t kDiscriminatorInit = 11, kDiscriminatorBatches = 12;
+}  // namespace mixed
 }  // namespace streams
 
 /// @brief Independent stream @p n (1, 2, ...) of a seed, mixed with splitmix64 (the selection's

@@ -53,17 +53,28 @@ class EnumNames {
     return "?";
   }
 
-  /// The canonical names, in table order, joined with ", ".
-  std::string accepted() const {
-    std::vector<std::string> names;
+  /// The canonical names, in table order.
+  std::vector<std::string> names() const {
+    std::vector<std::string> out;
     for (std::size_t i = 0; i < entries_.size(); ++i) {
       bool first = true;
       for (std::size_t j = 0; j < i; ++j)
         if (entries_[j].second == entries_[i].second) first = false;
-      if (first) names.emplace_back(entries_[i].first);
+      if (first) out.emplace_back(entries_[i].first);
     }
-    return join(names);
+    return out;
   }
+
+  /// Whether @p text names a value (parse() would accept it).
+  bool has(const std::string& text) const {
+    const std::string t = lower(text);
+    for (const auto& e : entries_)
+      if (t == e.first) return true;
+    return false;
+  }
+
+  /// The canonical names, in table order, joined with ", ".
+  std::string accepted() const { return join(names()); }
 
  private:
   std::string what_;

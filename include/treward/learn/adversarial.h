@@ -29,8 +29,8 @@
 
 #include "treward/core/types.h"
 #include "treward/learn/evaluate.h"
-#include "treward/learn/irl.h"
-#include "treward/learn/learning_job.h"
+#include "treward/learn/learner.h"
+#include "treward/learn/run_config.h"
 #include "treward/rl/discriminator.h"
 #include "treward/sim/vec_env.h"
 
@@ -115,69 +115,58 @@ struct DiscriminatorRecord {
   double mean_reward_learner = 0;  ///< ... and of its learner rows
 };
 
-/// @brief An adversarial baseline with its run directory; with kind ground_truth, the reference
-///        run of the same loop on the task's own reward (no network, no discriminator files).
+/// @brief An adversarial baseline on the one learner loop (learn::Learner); with kind
+///        ground_truth, the reference run of the same loop on the task's own reward (no
+///        network, no discriminator files).
 ///
-/// Run directory: `metrics.csv` (IRL's columns; learning_rate is the discriminator's, grad_norm
-/// its loss), `policy.bin`, `discriminator.bin` (rl::DiscriminatorFile), `discriminator.yaml`
-/// (kind, architecture, parameter count, reward form, standardisation), `discriminator.csv`
-/// (one DiscriminatorRecord per iteration), `settings.yaml` and `checkpoint/` (state.yaml
-/// written last), so a kill loses at most the iteration in progress and resume() continues.
-class AdversarialLearner {
+/// Run directory, beyond the loop's: `discriminator.bin` (rl::DiscriminatorFile),
+/// `discriminator.yaml` (kind, architecture, parameter count, reward form, standardisation),
+/// `discriminator.csv` (one DiscriminatorRecord per iteration). metrics.csv's learning_rate is
+/// the discriminator's, its grad_norm the discriminator's mean loss.
+class AdversarialLearner : public Learner {
  public:
   /// @param expert the expert's trajectories (the bag's): the discriminator's class 1, the
   ///        standardisation, the expert-state resets and W1
   /// @throw std::invalid_argument if cfg.adversarial.kind is irl, there are no expert pairs or
   ///        their dimension is not the task's.
   AdversarialLearner(IrlConfig cfg, const std::vector<StateTrajectory>& expert, std::string run_dir);
-  ~AdversarialLearner();
+  ~AdversarialLearner() override;
 
-  /// @brief Continue from run_dir/checkpoint if it exists; @return completed iterations (0 = new).
-  /// @throw std::runtime_error for a checkpoint of other settings, unreadable files.
-  int resume();
-  bool finished() const { return iteration_ >= cfg_.iterations; }
-  int completedIterations() const { return iteration_; }
-  /// @brief SAC with discriminator rounds for one iteration's env steps, rollouts, outputs.
-  IterationRecord runIteration(const std::function<void(const std::string&)>& log = {});
   /// The discriminator's reward (gail, airl); nullptr for the ground-truth reference.
   const AdversarialReward* reward() const { return reward_.get(); }
   const std::vector<DiscriminatorRecord>& discriminatorHistory() const { return disc_history_; }
-  /// Ctrl-C, as IrlLearner::setStopFlag.
-  void setStopFlag(const std::atomic<bool>* stop);
+  std::string report(const IterationRecord& r) const override;
+  std::string rewardDescription() const override;
+  std::string resultFiles() const override;
+
+ protected:
+  void beginIteration(int it, IterationRecord& rec, const LogFn& log) override;
+  void trainIteration(int it, long steps, const LogFn& log) override;
+  void endIteration(int it, const std::vector<Rollout>& rolls, IterationRecord& rec, const LogFn& log) override;
+  const Eigen::VectorXd& wassersteinScale() const override { return scale_; }
+  void writeOwnOutputs(const IterationRecord& rec) override;
+  std::vector<std::string> ownColumns() const override;
+  std::vector<double> ownValues(std::size_t i, const IterationRecord& rec) const override;
+  void restoreOwnValues(IterationRecord& rec, const std::map<std::string, double>& row) override;
+  void saveOwnState(YAML::Emitter& y, const std::string& dir, const std::string& tag) override;
+  void checkCheckpoint(const YAML::Node& n, const std::string& state) const override;
+  void loadOwnState(const YAML::Node& n, const std::string& dir) override;
+  void removeOwnState(const std::string& dir, const std::string& old_tag) override;
 
  private:
   void discriminatorRound(DiscriminatorRecord& acc);
-  void writeOutputs();
-  void writeCheckpoint();
 
-  IrlConfig cfg_;
-  std::string run_dir_;
   ExpertTransitions expert_;
-  RowMatrixXd expert_states_;
   Eigen::VectorXd scale_;  ///< the expert's per-dimension std (standardisation, W1 units)
   std::unique_ptr<AdversarialReward> reward_;
-  std::unique_ptr<SacTrainer> trainer_;
-  std::unique_ptr<sim::VecEnv> rollout_env_;
   std::mt19937_64 rng_;
-  int iteration_ = 0;
-  std::vector<IterationRecord> history_;
+  DiscriminatorRecord current_;  ///< the iteration in progress
   std::vector<DiscriminatorRecord> disc_history_;
-  double wall_total_ = 0;
-  const std::atomic<bool>* stop_ = nullptr;
 };
 
 /// @brief One-line summary of an adversarial iteration, as `treward learn` prints it:
 ///        "iteration i/M  D loss l (accuracy expert a, learner b; reward expert x, learner y)
 ///        return(gt) m +- s  vx v  W1 w  env steps n (+k)  t s  ETA e s".
 std::string adversarialSummary(const IterationRecord& r, const DiscriminatorRecord& d, int iterations);
-
-/// @brief The adversarial job into @p out (the counterpart of runLearning()): settings check on
-///        resume, the learner, iterations until done or @p cb asks to stop. @p cb.iteration is
-///        not called (there is no RewardModel); @p on_iteration gets each record and its
-///        discriminator statistics.
-LearningOutcome runAdversarialLearning(
-    const IrlConfig& cfg, const std::vector<StateTrajectory>& expert, const std::string& out, bool resume,
-    const LearningCallbacks& cb,
-    const std::function<void(const IterationRecord&, const DiscriminatorRecord&)>& on_iteration = {});
 
 }  // namespace treward::learn

@@ -10,6 +10,7 @@
 
 #include "treward/core/selection_io.h"
 #include "treward/learn/irl.h"
+#include "treward/learn/learner.h"
 
 namespace treward::learn {
 
@@ -24,45 +25,48 @@ IrlConfig configForSelection(IrlConfig cfg, const core::SelectionRecord& sel);
 ///        their lengths in IrlInputs::expert_lengths
 IrlInputs irlInputsFromSelection(const core::SelectionRecord& sel, const std::vector<StateTrajectory>& expert);
 
-/// @brief The lines reported after an iteration: the summary (iterationSummary()), the reward
-///        and its factored form, each on its own line.
-std::string iterationReport(const IterationRecord& r, const core::RewardModel& model, int iterations);
-
 /// Where runLearning() reports; every member is optional.
 struct LearningCallbacks {
-  /// Progress lines inside an iteration (SAC steps, resets).
+  /// Progress lines inside an iteration (SAC steps, resets, induction).
   std::function<void(const std::string&)> log;
-  /// The model before the first iteration of this call (the initial one, or the resumed one),
-  /// with the number of iterations already done.
-  std::function<void(const core::RewardModel&, int completed)> started;
-  /// After each iteration, with the updated model.
-  std::function<void(const IterationRecord&, const core::RewardModel&)> iteration;
+  /// The learner before the first iteration of this call (its initial or resumed state), with
+  /// the number of iterations already done.
+  std::function<void(const Learner&, int completed)> started;
+  /// After each iteration, with the learner (Learner::rewardModel() is the updated model for
+  /// IRL; Learner::report() the lines to print).
+  std::function<void(const IterationRecord&, const Learner&)> iteration;
   /// Polled between iterations: true ends the job after the current one.
   std::function<bool()> should_stop;
-  /// Ends an iteration in progress within milliseconds (IrlLearner::setStopFlag): runLearning()
+  /// Ends an iteration in progress within milliseconds (Learner::setStopFlag): runLearning()
   /// then throws TrainingStopped, and the last checkpoint is complete.
   const std::atomic<bool>* stop_flag = nullptr;
 };
 
 /// What runLearning() ended with.
 struct LearningOutcome {
-  bool finished = false;   ///< every iteration done (reward.yaml is the final reward)
+  bool finished = false;   ///< every iteration done
   int completed = 0;       ///< iterations done in the run directory
   int resumed_from = 0;    ///< iterations the checkpoint held (resume), else 0
-  core::RewardModel model; ///< the reward after the last completed iteration
+  core::RewardModel model; ///< IRL: the reward after the last completed iteration (empty otherwise)
+  std::string result;      ///< the files the run leaves (Learner::resultFiles())
 };
 
-/// @brief Run the IRL job of @p sel into @p out.
+/// @brief The learning job of every learner kind into @p out: IRL (cfg.adversarial.kind irl)
+///        from the selection @p sel, the adversarial baselines and the ground-truth reference
+///        from the expert trajectories alone.
 ///
-/// The IRL runs with configForSelection(cfg, sel). With @p resume the checkpoint is checked first (settings and selection,
-/// learn::checkResume()): a refused resume throws before anything in @p out is written. Then
-/// IrlLearner writes its inputs and settings, the selection is saved as out/selection.yaml, a
-/// resume loads the checkpoint, and iterations run until the profile's count is reached or
-/// @p cb asks to stop.
-/// @throw std::invalid_argument / std::runtime_error for a mismatched selection, a refused
-///        resume or an IRL failure; TrainingStopped when stopped inside an iteration.
-LearningOutcome runLearning(const IrlConfig& cfg, const core::SelectionRecord& sel,
-                            const std::vector<StateTrajectory>& expert,
-                            const std::string& out, bool resume, const LearningCallbacks& cb = {});
+/// IRL runs with configForSelection(cfg, *sel). With @p resume the checkpoint is checked first
+/// (settings, kind and, for IRL, the selection: learn::checkResume()): a refused resume throws
+/// before anything in @p out is written. Then the learner writes its inputs and settings, IRL's
+/// selection is saved as out/selection.yaml, a resume loads the checkpoint, and iterations run
+/// until the profile's count is reached or @p cb asks to stop.
+/// @param sel the selection (IRL: required; the other kinds: must be nullptr)
+/// @param expert the expert's trajectories: the discriminator's data, the W1 metric, the
+///        expert-state resets, feature induction (IRL: may be empty when none of these is used)
+/// @throw std::invalid_argument / std::runtime_error for a missing or mismatched selection, a
+///        refused resume or a learner failure; TrainingStopped when stopped inside an iteration.
+LearningOutcome runLearning(const IrlConfig& cfg, const core::SelectionRecord* sel,
+                            const std::vector<StateTrajectory>& expert, const std::string& out, bool resume,
+                            const LearningCallbacks& cb = {});
 
 }  // namespace treward::learn

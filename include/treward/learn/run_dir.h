@@ -7,6 +7,30 @@
 
 namespace treward::learn {
 
+/// The file names of a run directory, in one place (docs/architecture.md, "Run directories").
+namespace run_files {
+inline constexpr const char* kReward = "reward.yaml";            ///< IRL: the current reward
+inline constexpr const char* kMetrics = "metrics.csv";           ///< one row per iteration
+inline constexpr const char* kFeatureExpectations = "feature_expectations.csv";  ///< IRL
+inline constexpr const char* kPolicy = "policy.bin";             ///< the latest SAC actor
+inline constexpr const char* kInputs = "inputs.yaml";            ///< IRL: initial model and mu_e
+inline constexpr const char* kSettings = "settings.yaml";        ///< every setting of the run
+inline constexpr const char* kSelection = "selection.yaml";      ///< IRL: the selection
+inline constexpr const char* kInduction = "induction.yaml";      ///< IRL: the induced terms
+inline constexpr const char* kStatus = "status.yaml";            ///< how the run stands (RunStatus)
+inline constexpr const char* kProgress = "progress.yaml";        ///< the last iteration, for scripts
+inline constexpr const char* kCheckpoint = "checkpoint";         ///< folder; state.yaml names its files
+inline constexpr const char* kCheckpointState = "checkpoint/state.yaml";
+inline constexpr const char* kDiscriminator = "discriminator.bin";        ///< GAIL / AIRL network
+inline constexpr const char* kDiscriminatorYaml = "discriminator.yaml";
+inline constexpr const char* kDiscriminatorCsv = "discriminator.csv";
+inline constexpr const char* kEvaluation = "evaluation.yaml";    ///< `treward evaluate --out` (default name)
+/// "reward_iter_007.yaml": IRL's reward after iteration @p i.
+std::string rewardIter(int i);
+/// Every name above (evaluation*.yaml and reward_iter_*.yaml by pattern): what a run writes.
+bool isRunOutput(const std::string& name);
+}  // namespace run_files
+
 /// @brief What to do with a run directory that already holds a run's outputs.
 enum class RunDirPolicy {
   Fresh,      ///< refuse a directory that holds a previous run's outputs

@@ -71,8 +71,9 @@ class IrlLearnerNode {
   static Params loadParams(ros::NodeHandle& pnh);
   void onSelection(const treward::FeatureSelection::ConstPtr& msg);
   void start(core::SelectionRecord sel);
-  void run(core::SelectionRecord sel);
-  void runAdversarial();  ///< ~mode gail | airl: the worker's job
+  /// The worker's job: the learning run (learn::runLearning) of ~mode's learner; @p sel is the
+  /// selection for IRL and nullopt for gail / airl / ground_truth.
+  void run(std::optional<core::SelectionRecord> sel);
   void publishProgress(const learn::IterationRecord& r, const std::string& expression);
   void onWaitTimer(const ros::WallTimerEvent&);
   bool onAbort(treward::AbortRun::Request& req, treward::AbortRun::Response& res);

@@ -1,0 +1,164 @@
+#pragma once
+/// @file run_config.h
+/// @brief The settings of a learning run: the `irl:`, `sac:`, `adversarial:` and `induction:`
+///        sections of a profile and a task file, in one struct (IrlConfig) for every learner
+///        kind. Parsed by IrlConfig::fromYaml / fromFile (irl.cpp holds the one key table).
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Core>
+#include <yaml-cpp/yaml.h>
+
+#include "treward/core/feature_expectations.h"
+#include "treward/core/induction.h"
+#include "treward/learn/adversarial_config.h"
+#include "treward/learn/sac_trainer.h"
+
+namespace treward::learn {
+
+/// How theta follows the gradient mu_e - mu_a.
+enum class IrlUpdate {
+  GradientAscent,  ///< theta += lr * g (paper), lr decayed per iteration
+  Adam             ///< Adam on -g with g clipped to [-clip, clip] (authors' code)
+};
+
+/// What SAC's reward is divided by during IRL (`sac.reward_normalization`). Dividing by a
+/// positive number leaves the optimal policy of the learned reward unchanged; it only sets the
+/// size of the numbers SAC's critic has to fit.
+enum class SacRewardNormalization {
+  None,      ///< SAC trains on R(s') as learned (the shipped recipe)
+  ExpertStd  ///< R(s') / sigma, sigma = the std of R over the expert's demo states, recomputed
+             ///< at every reward step (needs IrlInputs::expert_states)
+};
+
+/// @brief Feature induction during IRL (the `induction:` section of a profile or task file;
+///        docs/irl.md, "Feature induction"). Every `every` iterations from `start` on, each
+///        candidate monomial of the selection's set (degree <= max_degree of the normalised
+///        state) gets its gap between the expert's states and the learner's latest rollouts
+///        (core::GapRanker); the largest |gap| >= min_gap not yet in the model join it, at most
+///        per_step at a time, max_added over the run, never beyond max_terms terms. A new term
+///        starts at weight 0 and takes this iteration's reward step with the others.
+struct InductionConfig {
+  int every = 0;          ///< iterations between inductions; 0 = off (the selection's terms only)
+  int start = 10;         ///< first iteration that may induce (the learner needs time to show its gaps)
+  int per_step = 2;       ///< most terms added at one induction
+  double min_gap = 3.0;   ///< smallest |gap| that adds a term (in the gap's std units)
+  int max_added = 8;      ///< most terms added over the run (the term budget beyond the selection)
+  int max_terms = 32;     ///< the model never holds more terms than this
+  core::InductionGap gap = core::InductionGap::ExpertStd;  ///< the gap's normalisation
+  int max_degree = 3;     ///< the candidates' largest degree (the selection's)
+  bool enabled() const { return every > 0; }
+};
+
+/// One term added by induction.
+struct InducedTerm {
+  int iteration = 0;       ///< the iteration whose rollouts showed the gap
+  std::string term;        ///< the monomial with state names
+  double gap = 0;          ///< signed normalised gap (expert minus learner)
+  double expert_mean = 0;  ///< per-state means and the expert's std, normalizer units
+  double learner_mean = 0;
+  double expert_std = 0;
+  double mu_e = 0;         ///< its expert feature expectation (the selection's expectation)
+  double scale = 0;        ///< its per-feature scale (std over the expert's and learner's states)
+};
+
+/// Adam moments of the theta update (unused by plain gradient ascent).
+struct IrlUpdateState {
+  Eigen::VectorXd m, v;
+};
+
+/// @brief SAC settings of the shipped IRL recipe (IrlConfig::train's defaults): 4 envs,
+///        5000 random-action steps, 0.5 updates per transition, a 400k buffer, Gymnasium's
+///        termination off (a task file turns it on for the tasks that fall).
+TrainConfig irlTrainDefaults();
+
+/// @brief IRL configuration: the `irl:` and `sac:` sections of a profile and a task file.
+///        The defaults are the shipped recipe (the `standard` profile's budget, 400k env
+///        steps); config/profiles/paper.yaml holds the paper's settings.
+struct IrlConfig {
+  int iterations = 75;          ///< M (paper: 50)
+  double learning_rate = 0.2;   ///< alpha, in feature-std units with precondition (paper: 0.05)
+  double lr_decay = 0.99;       ///< alpha_i = alpha * decay^i
+  IrlUpdate update = IrlUpdate::GradientAscent;
+  double adam_beta1 = 0.9, adam_beta2 = 0.999, adam_eps = 5e-8;
+  double grad_clip = 1.0;       ///< Adam only: g clipped element-wise to [-clip, clip]
+  int rollouts = 4;             ///< N learner trajectories per iteration for mu_a (paper: 10)
+  bool deterministic_rollouts = false;  ///< true: rollouts use the policy mean; false: sampled,
+                                        ///< as the shipped demos were recorded
+  long sac_steps_first = 30000;        ///< env transitions in iteration 1 (warm start)
+  long sac_steps_per_iteration = 5000; ///< env transitions added per later iteration
+  bool fresh_sac_each_iteration = false;  ///< authors: new SAC from scratch every iteration
+  /// Gradient scale: with `expectation: sum`, true divides mu_e - mu_a by the expert's mean
+  /// trajectory length, i.e. uses per-state feature averages (what the paper's alpha = 0.05 is
+  /// sized for); false uses the summed form as is. mean and discounted expectations are
+  /// per-state averages already and are never divided.
+  bool gradient_per_state = true;
+  /// Per-feature step scale: true divides g_k by s_k^2 (s = IrlInputs::feature_scale, the
+  /// pooled per-state std), a diagonal Newton step on the max-ent objective whose Hessian is
+  /// Cov[phi]; the step is then the same whatever units a feature has. Ignored without scales.
+  bool precondition = true;
+  /// Keep |theta_k| s_k <= weight_bound (reward per feature std); 0 = unbounded. With
+  /// feature scales only.
+  double weight_bound = 0.0;
+  /// Expert-state resets: probability that a SAC training episode starts from a random expert
+  /// state (IrlInputs::expert_states) instead of the task's reset; 0 = off. The rollouts that
+  /// estimate mu_a always use the task's own initial states.
+  double expert_reset_prob = 0.5;
+  /// Agent resets (warm-started SAC only): at iterations 1 + n * sac_reset_every (n >= 1) the
+  /// SAC agent is replaced by a fresh one that keeps the relabelled replay buffer
+  /// (SacTrainer::resetAgent), followed by sac_reset_updates updates on the buffer; 0 = off.
+  int sac_reset_every = 0;
+  long sac_reset_updates = 0;
+  bool checkpoint_replay_buffer = true;  ///< resume continues with the same replay data
+  /// `sac.reward_normalization`: none (default) or expert_std (SacRewardNormalization).
+  SacRewardNormalization sac_reward_normalization = SacRewardNormalization::None;
+  /// States subsampled from the expert and from the learner's rollouts for the per-iteration
+  /// Wasserstein distance (core::wassersteinSubsampled, W_1 in normalizer units); 0 = off.
+  /// Only computed when IrlInputs::expert_states is given.
+  int wasserstein_states = 1000;
+  /// mu_a's feature expectation: always the selection's (runLearning() sets it from the
+  ///        selection record; a profile cannot set it, so mu_e and mu_a cannot disagree)
+  core::ExpectationOptions expectation;
+  /// `irl.expectation` of an older profile: no longer a setting, but when given the selection's
+  /// kind must equal it (learn::configForSelection() refuses otherwise).
+  std::optional<core::ExpectationKind> profile_expectation;
+  TrainConfig train = irlTrainDefaults();  ///< SAC and env settings
+  /// The learner (`adversarial.kind`: irl, or a baseline set by `treward learn --mode`) and the
+  /// adversarial baselines' discriminator settings (the `adversarial:` section; unused by IRL).
+  AdversarialConfig adversarial;
+  InductionConfig induction;  ///< the `induction:` section (off by default)
+  uint64_t seed = 0;
+
+  /// @brief Read the `irl:`, `sac:`, `adversarial:` and `induction:` sections of a profile
+  ///        (unknown keys are errors).
+  /// @throw std::invalid_argument naming the key and the problem.
+  ///
+  /// Layers, each overriding the one before: the defaults (the recipe); the `irl:` / `sac:`
+  /// sections of @p profile; those of @p task_file (what the task needs whatever the budget,
+  /// e.g. termination for a robot that falls); the profile's `tasks.<task>:` block (a preset's
+  /// per-task values, e.g. the paper's learning rates).
+  static IrlConfig fromYaml(const YAML::Node& profile, const std::string& task,
+                            const YAML::Node& task_file = YAML::Node());
+  /// @brief Read the profile file @p path for @p task, with its `base:` chain (a profile may
+  ///        extend another: `base: standard`, a name in the same folder or config/profiles/,
+  ///        or a path relative to the profile), then @p task_file_path's `irl:` / `sac:`
+  ///        sections ("" = none).
+  /// @throw std::invalid_argument "<path>: <key>: <problem>" (unreadable file, YAML error, bad
+  ///        key, a base cycle).
+  static IrlConfig fromFile(const std::string& path, const std::string& task, const std::string& task_file_path = "");
+
+  /// @brief Every setting as (profile key, value text), e.g. ("irl.learning_rate", "0.2"):
+  ///        what a checkpoint records so that a resume can refuse a different configuration.
+  std::vector<std::pair<std::string, std::string>> settings() const;
+  /// @brief Settings a resumed run may change: irl.iterations (extend or shorten a run) and
+  ///        the thread counts (speed only).
+  static bool mayChangeOnResume(const std::string& key);
+};
+
+/// Parse "gradient" / "adam". @throw std::invalid_argument.
+IrlUpdate parseIrlUpdate(const std::string& s);
+
+}  // namespace treward::learn

@@ -1,0 +1,379 @@
+#include "treward/learn/learner.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iomanip>
+#include <sstream>
+#include <stdexcept>
+
+#include "treward/core/config_io.h"
+#include "treward/core/io.h"
+#include "treward/core/metrics.h"
+#include "treward/core/random.h"
+#include "treward/core/strings.h"
+#include "treward/learn/run_dir.h"
+
+namespace treward::learn {
+
+namespace {
+
+std::string iterTag(int i) {
+  std::ostringstream os;
+  os << std::setw(3) << std::setfill('0') << i;
+  return os.str();
+}
+
+// The checkpoint's history columns every learner kind has, in order.
+const std::vector<std::string>& commonColumns() {
+  static const std::vector<std::string> c = {"iteration",        "learning_rate",       "grad_norm",
+                                             "return_gt_mean",   "return_gt_std",       "x_velocity_mean",
+                                             "env_steps_iteration", "env_steps_total", "wall_s_iteration",
+                                             "wall_s_total",     "wasserstein"};
+  return c;
+}
+
+std::vector<double> commonValues(const IterationRecord& h) {
+  return {static_cast<double>(h.iteration), h.learning_rate, h.grad_norm, h.return_gt_mean, h.return_gt_std,
+          h.x_velocity_mean, static_cast<double>(h.env_steps_iteration), static_cast<double>(h.env_steps_total),
+          h.wall_s_iteration, h.wall_s_total, h.wasserstein};
+}
+
+// A history value: a number, or .nan (a quantity that was not measured).
+double historyValue(const YAML::Node& v, const std::string& where) {
+  if (v.IsScalar()) {
+    const std::string s = v.Scalar();
+    if (s == ".nan" || s == "nan" || s == ".NaN" || s == "NaN") return std::nan("");
+  }
+  return core::config::readNumber(v, where);
+}
+
+}  // namespace
+
+// ---- free functions of every learner ---------------------------------------------------------
+
+std::string metricsCsv(const std::vector<IterationRecord>& history, bool with_terms) {
+  std::ostringstream os;
+  os << "iteration,learning_rate,grad_norm,return_gt_mean,return_gt_std,x_velocity_mean,"
+        "env_steps_iteration,env_steps_total,wall_s_iteration,wall_s_total,wasserstein"
+     << (with_terms ? ",terms,induced" : "") << "\n";
+  os.precision(10);
+  for (const auto& h : history) {
+    os << h.iteration << "," << h.learning_rate << "," << h.grad_norm << "," << h.return_gt_mean << ","
+       << h.return_gt_std << "," << h.x_velocity_mean << "," << h.env_steps_iteration << ","
+       << h.env_steps_total << "," << h.wall_s_iteration << "," << h.wall_s_total << ","
+       << (std::isfinite(h.wasserstein) ? std::to_string(h.wasserstein) : std::string("nan"));
+    if (with_terms) {
+      os << "," << h.terms << ",";
+      for (std::size_t i = 0; i < h.induced.size(); ++i) os << (i ? " " : "") << h.induced[i];
+    }
+    os << "\n";
+  }
+  return os.str();
+}
+
+void summariseRollouts(const std::vector<Rollout>& rolls, const RowMatrixXd& expert_states, int wasserstein_states,
+                       const Eigen::VectorXd& scale, uint64_t seed, IterationRecord& rec) {
+  const double n = static_cast<double>(rolls.size());
+  rec.return_gt_mean = rec.return_gt_std = rec.x_velocity_mean = 0;
+  for (const auto& r : rolls) {
+    rec.return_gt_mean += r.return_gt / n;
+    rec.x_velocity_mean += r.mean_x_velocity / n;
+  }
+  for (const auto& r : rolls) rec.return_gt_std += (r.return_gt - rec.return_gt_mean) * (r.return_gt - rec.return_gt_mean) / n;
+  rec.return_gt_std = std::sqrt(rec.return_gt_std);
+  if (wasserstein_states > 0 && expert_states.rows() > 0 && !rolls.empty()) {
+    std::vector<StateTrajectory> visited;
+    for (const auto& r : rolls) visited.push_back(r.states);
+    core::WassersteinOptions wo;
+    wo.n = wasserstein_states;
+    wo.seed = seed;
+    wo.scale = scale;
+    rec.wasserstein = core::wassersteinSubsampled(expert_states, stackTrajectories(visited), wo).distance;
+  }
+}
+
+void writeRunSettings(const std::string& run_dir, const IrlConfig& cfg) {
+  YAML::Emitter y;
+  y << YAML::Comment("treward run settings (IrlConfig::settings(): profile keys as the run used them)");
+  y << YAML::BeginMap;
+  for (const auto& [key, value] : cfg.settings()) y << YAML::Key << key << YAML::Value << value;
+  y << YAML::EndMap;
+  core::writeFileAtomic(run_dir + "/" + run_files::kSettings, std::string(y.c_str()) + "\n");
+}
+
+std::unique_ptr<sim::VecEnv> makeRolloutEnv(const IrlConfig& cfg) {
+  sim::EnvOptions topts;
+  topts.terminate_when_unhealthy = cfg.train.terminate_when_unhealthy;
+  topts.max_episode_steps = cfg.train.max_episode_steps;
+  return std::make_unique<sim::VecEnv>(cfg.train.task, std::min(cfg.rollouts, 4), topts, 1);
+}
+
+YAML::Node readCheckpointState(const std::string& run_dir) {
+  const std::string state = run_dir + "/" + run_files::kCheckpointState;
+  std::string text;
+  try {
+    text = core::readFile(state);
+  } catch (const std::runtime_error&) {
+    return YAML::Node();
+  }
+  try {
+    return core::config::parseText(text, state);
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(std::string(e.what()) + " (unreadable checkpoint)");
+  }
+}
+
+int checkCheckpointSettings(const YAML::Node& n, const std::string& state, const IrlConfig& cfg) {
+  if (!n || n.IsNull()) return 0;
+  try {
+    const int done = core::config::readInt(core::config::require(n, "completed_iterations", ""),
+                                           "completed_iterations", 0);
+    const std::string kind = learnerKindNames().name(cfg.adversarial.kind);
+    if (n["kind"]) {
+      const std::string was = core::config::readString(n["kind"], "kind");
+      if (was != kind)
+        throw std::runtime_error(state + ": the checkpoint is of a " + was + " run, this run is " + kind +
+                                 "; resume with --mode " + was + ", or start a new run");
+    }
+    if (n["config"]) {
+      // A key an older checkpoint did not record was then at its default value.
+      const auto defaults = IrlConfig{}.settings();
+      for (const auto& [key, value] : cfg.settings()) {
+        if (IrlConfig::mayChangeOnResume(key)) continue;
+        const YAML::Node was = n["config"][key];
+        std::string was_s = "(not recorded)";
+        if (was) {
+          was_s = core::config::readString(was, "config." + key);
+        } else {
+          for (const auto& [dk, dv] : defaults)
+            if (dk == key) was_s = dv;
+        }
+        if (was_s != value)
+          throw std::runtime_error(state + ": the checkpoint was made with " + key + " = " + was_s +
+                                   " but this run has " + key + " = " + value +
+                                   "; resume with the profile of the original run, or start a new run");
+      }
+    }
+    return done;
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(state + ": unreadable checkpoint: " + e.what());
+  } catch (const YAML::Exception& e) {
+    throw std::runtime_error(state + ": unreadable checkpoint: " + e.what());
+  }
+}
+
+// ---- the loop ---------------------------------------------------------------------------------
+
+Learner::Learner(IrlConfig cfg, std::string run_dir, RowMatrixXd expert_states)
+    : cfg_(std::move(cfg)), run_dir_(std::move(run_dir)), expert_states_(std::move(expert_states)) {}
+
+Learner::~Learner() = default;
+
+void Learner::prepareRunDirectory() {
+  core::makeDirectories(run_dir_ + "/" + run_files::kCheckpoint);
+  rollout_env_ = makeRolloutEnv(cfg_);
+  writeRunSettings(run_dir_, cfg_);
+}
+
+void Learner::setStopFlag(const std::atomic<bool>* stop) {
+  stop_ = stop;
+  if (trainer_) trainer_->setStopFlag(stop);
+}
+
+void Learner::checkStop() const {
+  if (stop_ && stop_->load(std::memory_order_relaxed))
+    throw TrainingStopped(learnerKindNames().name(kind()) + " learning stopped");
+}
+
+void Learner::newTrainer(uint64_t seed, std::shared_ptr<const core::RewardModel> reward) {
+  TrainConfig t = cfg_.train;
+  t.seed = seed;
+  trainer_ = std::make_unique<SacTrainer>(t, std::move(reward));
+  trainer_->setStopFlag(stop_);
+  if (cfg_.expert_reset_prob > 0) trainer_->setResetStates(expert_states_, cfg_.expert_reset_prob);
+}
+
+void Learner::trainIteration(int it, long steps, const LogFn& log) {
+  const long before = trainer_->envSteps();
+  trainer_->train(steps, [&](const TrainProgress& p) {
+    if (!log) return;
+    char buf[256];
+    std::snprintf(buf, sizeof buf, "iteration %d: SAC %ld/%ld steps, return(gt) %.1f, updates/s %.0f", it,
+                  p.env_steps - before, steps, p.recent_return_gt, p.updates_per_s);
+    log(buf);
+  }, 20.0);
+}
+
+IterationRecord Learner::runIteration(const LogFn& log) {
+  checkStop();
+  if (finished()) throw std::logic_error(learnerKindNames().name(kind()) + " learning already finished");
+  const auto t0 = std::chrono::steady_clock::now();
+  const int it = iteration_ + 1;
+  IterationRecord rec;
+  rec.iteration = it;
+  beginIteration(it, rec, log);
+  // a warm-started SAC's first iteration warms up; a fresh SAC per iteration gets the same steps each time
+  const long steps = iteration_ == 0 && !fresh_trainer_each_iteration_ ? cfg_.sac_steps_first : cfg_.sac_steps_per_iteration;
+  const long before = trainer_->envSteps();
+  trainIteration(it, steps, log);
+  rec.env_steps_iteration = trainer_->envSteps() - before;
+  checkStop();
+
+  // The learner's rollouts: its ground-truth return, and what the reward update compares.
+  const BatchPolicy pol = [&](const Eigen::Ref<const RowMatrixXd>& o, RowMatrixXd& a) {
+    const Eigen::Index n = o.rows();
+    RowMatrixXf of = o.cast<float>(), af(n, trainer_->actDim());
+    trainer_->sac().act(of.data(), static_cast<int>(n), af.data(), cfg_.deterministic_rollouts);
+    a = af.cast<double>();
+  };
+  const auto rolls =
+      collectRollouts(*rollout_env_, pol, cfg_.rollouts, core::streams::kIrlRollouts.derive(0, static_cast<uint64_t>(it)));
+  summariseRollouts(rolls, expert_states_, cfg_.wasserstein_states, wassersteinScale(),
+                    cfg_.seed + static_cast<uint64_t>(it), rec);
+  endIteration(it, rolls, rec, log);
+  iteration_ = it;
+  rec.wall_s_iteration = core::secondsSince(t0);
+  wall_total_ += rec.wall_s_iteration;
+  rec.wall_s_total = wall_total_;
+  if (fresh_trainer_each_iteration_) {
+    rec.env_steps_total = rec.env_steps_iteration;
+    for (const auto& h : history_) rec.env_steps_total += h.env_steps_iteration;
+  } else {
+    rec.env_steps_total = trainer_->envSteps();
+  }
+  rec.eta_s = wall_total_ / it * (cfg_.iterations - it);
+  history_.push_back(rec);
+  writeOutputs(rec);
+  writeCheckpoint();
+  return rec;
+}
+
+void Learner::writeOutputs(const IterationRecord& rec) {
+  trainer_->sac().savePolicy(run_dir_ + "/" + run_files::kPolicy);
+  core::writeFileAtomic(run_dir_ + "/" + run_files::kMetrics, metricsCsv(history_, termColumns()));
+  writeOwnOutputs(rec);
+  // progress.yaml: the last iteration for scripts (scripts/sweep_worker.py), not a log line
+  YAML::Emitter y;
+  y.SetDoublePrecision(10);
+  y << YAML::Comment("treward run progress: the last finished iteration (written after it)");
+  y << YAML::BeginMap;
+  y << YAML::Key << "learner" << YAML::Value << learnerKindNames().name(kind());
+  y << YAML::Key << "iteration" << YAML::Value << rec.iteration;
+  y << YAML::Key << "iterations" << YAML::Value << cfg_.iterations;
+  y << YAML::Key << "return_gt_mean" << YAML::Value << rec.return_gt_mean;
+  y << YAML::Key << "return_gt_std" << YAML::Value << rec.return_gt_std;
+  y << YAML::Key << "x_velocity_mean" << YAML::Value << rec.x_velocity_mean;
+  y << YAML::Key << "wasserstein" << YAML::Value << rec.wasserstein;
+  y << YAML::Key << "env_steps_total" << YAML::Value << rec.env_steps_total;
+  y << YAML::Key << "wall_s_total" << YAML::Value << rec.wall_s_total;
+  y << YAML::Key << "eta_s" << YAML::Value << rec.eta_s;
+  y << YAML::EndMap;
+  core::writeFileAtomic(run_dir_ + "/" + run_files::kProgress, std::string(y.c_str()) + "\n");
+}
+
+void Learner::writeCheckpoint() {
+  const std::string dir = run_dir_ + "/" + run_files::kCheckpoint;
+  const std::string tag = iterTag(iteration_);
+  const std::string trainer_file = "trainer_" + tag;
+  trainer_->saveCheckpoint(dir + "/" + trainer_file, cfg_.checkpoint_replay_buffer);
+  YAML::Emitter y;
+  y.SetDoublePrecision(17);
+  y << YAML::Comment("treward checkpoint (written last; names the files it needs)");
+  y << YAML::BeginMap;
+  y << YAML::Key << "completed_iterations" << YAML::Value << iteration_;
+  y << YAML::Key << "kind" << YAML::Value << learnerKindNames().name(kind());
+  y << YAML::Key << "trainer" << YAML::Value << trainer_file;
+  y << YAML::Key << "with_buffer" << YAML::Value << cfg_.checkpoint_replay_buffer;
+  y << YAML::Key << "wall_s_total" << YAML::Value << wall_total_;
+  saveOwnState(y, dir, tag);
+  y << YAML::Key << "config" << YAML::Value << YAML::BeginMap;
+  for (const auto& [key, value] : cfg_.settings()) y << YAML::Key << key << YAML::Value << YAML::DoubleQuoted << value;  // text, as compared
+  y << YAML::EndMap;
+  std::vector<std::string> columns = commonColumns();
+  for (const std::string& c : ownColumns()) columns.push_back(c);
+  y << YAML::Key << "history_columns" << YAML::Value << YAML::Flow << columns;
+  y << YAML::Key << "history" << YAML::Value << YAML::BeginSeq;
+  for (std::size_t i = 0; i < history_.size(); ++i) {
+    std::vector<double> v = commonValues(history_[i]);
+    for (double x : ownValues(i, history_[i])) v.push_back(x);
+    y << YAML::Flow << v;
+  }
+  y << YAML::EndSeq << YAML::EndMap;
+  core::writeFileAtomic(dir + "/state.yaml", std::string(y.c_str()) + "\n");
+  // Remove the previous iteration's files (the new state no longer names them).
+  if (iteration_ > 1) {
+    const std::string old_tag = iterTag(iteration_ - 1);
+    const std::string old = dir + "/trainer_" + old_tag;
+    std::remove(old.c_str());
+    std::remove((old + ".sac").c_str());
+    removeOwnState(dir, old_tag);
+  }
+}
+
+int Learner::resume() {
+  const std::string dir = run_dir_ + "/" + run_files::kCheckpoint;
+  const std::string state = dir + "/state.yaml";
+  const YAML::Node n = readCheckpointState(run_dir_);  // read once, checked, then loaded
+  checkCheckpoint(n, state);  // throws for another kind, configuration or selection
+  if (!n || n.IsNull()) return 0;  // nothing to resume
+  try {
+    using namespace core::config;
+    const int done = readInt(require(n, "completed_iterations", ""), "completed_iterations", 0);
+    const YAML::Node cols = n["history_columns"];
+    if (!cols)
+      throw std::runtime_error(state + ": a checkpoint without history_columns (written by an older treward): "
+                               "continue it with that version, or start a new run");
+    const std::vector<std::string> columns = readStrings(cols, "history_columns");
+    for (const std::string& c : commonColumns())
+      if (std::find(columns.begin(), columns.end(), c) == columns.end())
+        throw std::invalid_argument("history_columns: no column '" + c + "'");
+    std::vector<std::map<std::string, double>> rows;
+    const YAML::Node h = n["history"];
+    for (std::size_t r = 0; h && r < h.size(); ++r) {
+      const std::string where = "history[" + std::to_string(r) + "]";
+      if (!h[r].IsSequence() || h[r].size() != columns.size())
+        throw std::invalid_argument(where + ": expected " + std::to_string(columns.size()) + " values (history_columns)");
+      std::map<std::string, double> row;
+      for (std::size_t c = 0; c < columns.size(); ++c)
+        row[columns[c]] = historyValue(h[r][c], where + "[" + std::to_string(c) + "]");
+      rows.push_back(std::move(row));
+    }
+    if (static_cast<int>(rows.size()) != done)
+      throw std::runtime_error(state + ": " + std::to_string(rows.size()) + " history rows for " +
+                               std::to_string(done) + " completed iterations");
+    const double wall = readNumber(require(n, "wall_s_total", ""), "wall_s_total");
+    loadOwnState(n, dir);
+    history_.clear();
+    for (auto& row : rows) {
+      IterationRecord rec;
+      rec.iteration = static_cast<int>(row["iteration"]);
+      rec.learning_rate = row["learning_rate"];
+      rec.grad_norm = row["grad_norm"];
+      rec.return_gt_mean = row["return_gt_mean"];
+      rec.return_gt_std = row["return_gt_std"];
+      rec.x_velocity_mean = row["x_velocity_mean"];
+      rec.env_steps_iteration = static_cast<long>(row["env_steps_iteration"]);
+      rec.env_steps_total = static_cast<long>(row["env_steps_total"]);
+      rec.wall_s_iteration = row["wall_s_iteration"];
+      rec.wall_s_total = row["wall_s_total"];
+      rec.wasserstein = row["wasserstein"];
+      restoreOwnValues(rec, row);
+      history_.push_back(rec);
+    }
+    wall_total_ = wall;
+    iteration_ = done;
+    if (!fresh_trainer_each_iteration_)
+      trainer_->loadCheckpoint(dir + "/" + readString(require(n, "trainer", ""), "trainer"),
+                               readBool(require(n, "with_buffer", ""), "with_buffer"));
+    resumed();
+    return done;
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(state + ": unreadable checkpoint: " + e.what());
+  } catch (const YAML::Exception& e) {
+    throw std::runtime_error(state + ": unreadable checkpoint: " + e.what());
+  }
+}
+
+}  // namespace treward::learn
