@@ -49,6 +49,29 @@ double historyValue(const YAML::Node& v, const std::string& where) {
   return core::config::readNumber(v, where);
 }
 
+// The history columns of a checkpoint written before they were named (treward until
+// 2026-12-23): IRL rows held 10, 11 (+ wasserstein) or 12 (+ terms) values, the adversarial
+// learners' 17 (the common 11 and the discriminator's 6).
+std::vector<std::string> olderHistoryColumns(const YAML::Node& rows, LearnerKind kind, const std::string& state) {
+  const std::size_t n = rows && rows.IsSequence() && rows.size() > 0 ? rows[0].size() : commonColumns().size();
+  std::vector<std::string> c = commonColumns();
+  if (kind == LearnerKind::Irl && (n == 10 || n == 11 || n == 12)) {
+    c.resize(n == 12 ? 11 : n);
+    if (n == 12) c.push_back("terms");
+    return c;
+  }
+  if (kind != LearnerKind::Irl && n == 17) {
+    for (const char* k : {"discriminator_steps", "discriminator_loss", "discriminator_accuracy_expert",
+                          "discriminator_accuracy_learner", "discriminator_reward_expert",
+                          "discriminator_reward_learner"})
+      c.push_back(k);
+    return c;
+  }
+  throw std::runtime_error(state + ": a checkpoint without history_columns whose history rows hold " +
+                           std::to_string(n) + " values, which no treward version wrote for a " +
+                           learnerKindNames().name(kind) + " run; start a new run");
+}
+
 }  // namespace
 
 // ---- free functions of every learner ---------------------------------------------------------
@@ -322,12 +345,11 @@ int Learner::resume() {
     using namespace core::config;
     const int done = readInt(require(n, "completed_iterations", ""), "completed_iterations", 0);
     const YAML::Node cols = n["history_columns"];
-    if (!cols)
-      throw std::runtime_error(state + ": a checkpoint without history_columns (written by an older treward): "
-                               "continue it with that version, or start a new run");
-    const std::vector<std::string> columns = readStrings(cols, "history_columns");
+    const bool positional = !cols;  // a checkpoint of an older treward: its rows' meaning by position
+    const std::vector<std::string> columns =
+        positional ? olderHistoryColumns(n["history"], kind(), state) : readStrings(cols, "history_columns");
     for (const std::string& c : commonColumns())
-      if (std::find(columns.begin(), columns.end(), c) == columns.end())
+      if (c != "wasserstein" && std::find(columns.begin(), columns.end(), c) == columns.end())
         throw std::invalid_argument("history_columns: no column '" + c + "'");
     std::vector<std::map<std::string, double>> rows;
     const YAML::Node h = n["history"];
@@ -338,6 +360,10 @@ int Learner::resume() {
       std::map<std::string, double> row;
       for (std::size_t c = 0; c < columns.size(); ++c)
         row[columns[c]] = historyValue(h[r][c], where + "[" + std::to_string(c) + "]");
+      if (positional) {  // older checkpoints wrote -1 for a quantity that was not measured
+        for (const char* k : {"wasserstein", "grad_norm"})
+          if (row[k] < 0) row[k] = std::nan("");
+      }
       rows.push_back(std::move(row));
     }
     if (static_cast<int>(rows.size()) != done)
@@ -358,7 +384,7 @@ int Learner::resume() {
       rec.env_steps_total = static_cast<long>(row["env_steps_total"]);
       rec.wall_s_iteration = row["wall_s_iteration"];
       rec.wall_s_total = row["wall_s_total"];
-      rec.wasserstein = row["wasserstein"];
+      rec.wasserstein = row.count("wasserstein") ? row["wasserstein"] : std::nan("");
       restoreOwnValues(rec, row);
       history_.push_back(rec);
     }

@@ -882,7 +882,7 @@ TEST(IrlLearner, InductionNeedsTheExpertTrajectoriesAndRespectsTheBudget) {
   std::filesystem::remove_all(dir);
 }
 
-TEST(Learner, CheckpointHistoryHasNamedColumnsAndAnOlderCheckpointIsRefusedByName) {
+TEST(Learner, CheckpointHistoryHasNamedColumnsAndOlderPositionalCheckpointsResume) {
   const std::string dir = tempDir("named_columns");
   learn::IrlInputs in{cheetahModel(), Eigen::VectorXd::Constant(3, 5.0), 100.0, {}};
   {
@@ -903,16 +903,31 @@ TEST(Learner, CheckpointHistoryHasNamedColumnsAndAnOlderCheckpointIsRefusedByNam
   EXPECT_EQ(p["iteration"].as<int>(), 1);
   EXPECT_EQ(p["iterations"].as<int>(), 2);
   EXPECT_EQ(p["learner"].as<std::string>(), "irl");
-  // a checkpoint of an older version (history rows without names) is refused, naming the way out
+  // a checkpoint of an older version (history rows by position, -1 = not measured) resumes
   YAML::Node old = YAML::Clone(st);
   old.remove("history_columns");
+  old.remove("kind");
+  old["history"][0][10] = -1.0;  // the Wasserstein column, not measured
   std::ofstream(dir + "/checkpoint/state.yaml") << old << "\n";
-  learn::IrlLearner l2(tinyConfig(), in, dir);
+  {
+    learn::IrlLearner l2(tinyConfig(), in, dir);
+    ASSERT_EQ(l2.resume(), 1);
+    EXPECT_EQ(l2.history()[0].iteration, 1);
+    EXPECT_EQ(l2.history()[0].terms, 3);
+    EXPECT_TRUE(std::isnan(l2.history()[0].wasserstein));
+    EXPECT_DOUBLE_EQ(l2.history()[0].return_gt_mean, st["history"][0][3].as<double>());
+  }
+  // ... but rows of a length no version wrote are refused, naming the way out
+  YAML::Node odd = YAML::Clone(old);
+  odd["history"][0].push_back(1.0);
+  odd["history"][0].push_back(2.0);
+  std::ofstream(dir + "/checkpoint/state.yaml") << odd << "\n";
+  learn::IrlLearner l3(tinyConfig(), in, dir);
   try {
-    l2.resume();
-    FAIL() << "an older checkpoint was resumed";
+    l3.resume();
+    FAIL() << "a checkpoint with 14-value rows was resumed";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("history_columns"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("14 values"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("start a new run"), std::string::npos) << e.what();
   }
   // a checkpoint of another learner kind is refused naming both
