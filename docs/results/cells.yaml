@@ -19,3 +19,5 @@
   runs: [walker2d/long/irl_proposed, walker2d/long_seed1/irl_proposed, walker2d/long_seed2/irl_proposed]
 - cell: HalfCheetah, proposed, long (1e6), shipped bag
   runs: [half_cheetah/long/irl_proposed, half_cheetah/long_seed1/irl_proposed, half_cheetah/long_seed2/irl_proposed]
+- cell: Ant, ground-truth reference, standard (400k), Ant's task schedule (1 update per env step, no expert resets)
+  runs: [ant/ground_truth_task_schedule/seed0, ant/ground_truth_task_schedule/seed1]
