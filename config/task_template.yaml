@@ -103,6 +103,8 @@ induction:
   min_gap: 3.0               # smallest |gap| that adds a term (>= 0), in the gap's std units
   max_added: 8               # most terms added over the run (>= 0)
   max_terms: 32              # the reward never holds more terms (>= 1)
-  gap: expert_std            # expert_std: over the expert's per-state std | pooled_std: over the
-                             # std of expert and learner states together
+  gap: expert_std            # expert_std: per-state means over the expert's per-state std |
+                             # pooled_std: over the std of expert and learner states together |
+                             # trajectory: mu_e - mu_a with the IRL's own expectation, over the
+                             # spread of mu_e across the demos (sees episodes that end early)
   max_degree: 3              # the candidates' largest degree (1-5), the selection's 3

@@ -41,8 +41,9 @@ void moments(const FeatureEvaluator& f, const Normalizer& norm, const std::vecto
 
 }  // namespace
 
-GapRanker::GapRanker(Normalizer normalizer, int max_degree, const std::vector<StateTrajectory>& expert)
-    : normalizer_(std::move(normalizer)) {
+GapRanker::GapRanker(Normalizer normalizer, int max_degree, const std::vector<StateTrajectory>& expert,
+                     ExpectationOptions expectation)
+    : normalizer_(std::move(normalizer)), expectation_(expectation) {
   if (max_degree < 1) throw std::invalid_argument("induction: max_degree must be >= 1, got " + std::to_string(max_degree));
   candidates_ = candidateMonomials(normalizer_.dim(), max_degree);
   evaluator_ = FeatureEvaluator(candidates_, normalizer_.dim());
@@ -52,6 +53,15 @@ GapRanker::GapRanker(Normalizer normalizer, int max_degree, const std::vector<St
   mean_e_ = sum / n_e_;
   sq_e_ /= n_e_;
   std_e_ = (sq_e_.array() - mean_e_.array().square()).cwiseMax(0.0).sqrt().matrix();
+  std::vector<StateTrajectory> nonempty;
+  for (const auto& t : expert)
+    if (t.rows() > 0) nonempty.push_back(t);
+  const Eigen::MatrixXd phi = featureExpectations(evaluator_, normalizer_, nonempty, expectation_, 2);
+  traj_mean_e_ = phi.colwise().mean().transpose();
+  traj_std_e_ = ((phi.rowwise() - traj_mean_e_.transpose()).array().square().colwise().sum() /
+                 static_cast<double>(phi.rows()))
+                    .sqrt()
+                    .transpose();
 }
 
 std::vector<CandidateGap> GapRanker::rank(const std::vector<StateTrajectory>& learner,
@@ -62,6 +72,13 @@ std::vector<CandidateGap> GapRanker::rank(const std::vector<StateTrajectory>& le
   if (n <= 0) throw std::invalid_argument("induction: the learner's rollouts hold no states");
   const Eigen::VectorXd mean_a = sum / n;
   const Eigen::VectorXd sq_a = sq / n;
+  Eigen::VectorXd traj_mean_a;
+  if (how == InductionGap::Trajectory) {
+    std::vector<StateTrajectory> nonempty;
+    for (const auto& t : learner)
+      if (t.rows() > 0) nonempty.push_back(t);
+    traj_mean_a = featureExpectations(evaluator_, normalizer_, nonempty, expectation_, 2).colwise().mean().transpose();
+  }
   std::vector<CandidateGap> out;
   out.reserve(candidates_.size());
   for (int j = 0; j < numCandidates(); ++j) {
@@ -75,8 +92,16 @@ std::vector<CandidateGap> GapRanker::rank(const std::vector<StateTrajectory>& le
     const double pooled_mean = (n_e_ * mean_e_[j] + n * mean_a[j]) / (n_e_ + n);
     const double pooled_sq = (n_e_ * sq_e_[j] + n * sq_a[j]) / (n_e_ + n);
     g.pooled_std = std::sqrt(std::max(0.0, pooled_sq - pooled_mean * pooled_mean));
-    const double denom = how == InductionGap::ExpertStd ? g.expert_std : std::max(g.pooled_std, kConstantStd);
-    g.gap = (g.expert_mean - g.learner_mean) / denom;
+    if (how == InductionGap::Trajectory) {
+      if (!(traj_std_e_[j] > kConstantStd)) continue;  // the same on every demo: no spread to measure by
+      g.expert_mean = traj_mean_e_[j];
+      g.learner_mean = traj_mean_a[j];
+      g.expert_std = traj_std_e_[j];
+      g.gap = (g.expert_mean - g.learner_mean) / g.expert_std;
+    } else {
+      const double denom = how == InductionGap::ExpertStd ? g.expert_std : std::max(g.pooled_std, kConstantStd);
+      g.gap = (g.expert_mean - g.learner_mean) / denom;
+    }
     if (!std::isfinite(g.gap)) continue;
     out.push_back(std::move(g));
   }

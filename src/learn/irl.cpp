@@ -37,7 +37,10 @@ const core::EnumNames<IrlUpdate> kIrlUpdateNames{"IRL update",
 IrlUpdate parseIrlUpdate(const std::string& s) { return kIrlUpdateNames.parse(s); }
 
 const core::EnumNames<core::InductionGap> kInductionGapNames{
-    "induction gap", {{"expert_std", core::InductionGap::ExpertStd}, {"pooled_std", core::InductionGap::PooledStd}}};
+    "induction gap",
+    {{"expert_std", core::InductionGap::ExpertStd},
+     {"pooled_std", core::InductionGap::PooledStd},
+     {"trajectory", core::InductionGap::Trajectory}}};
 
 const core::EnumNames<SacRewardNormalization> kSacRewardNormalizationNames{
     "SAC reward normalization",
@@ -451,9 +454,12 @@ std::vector<std::string> IrlLearner::induceTerms(int it, const std::vector<State
   const int room = std::min({ic.per_step, ic.max_added - static_cast<int>(induced_.size()),
                              ic.max_terms - model_.numTerms()});
   if (room <= 0) return {};
-  if (!ranker_) ranker_ = std::make_unique<core::GapRanker>(model_.normalizer(), ic.max_degree, expert_trajs_);
+  if (!ranker_)
+    ranker_ = std::make_unique<core::GapRanker>(model_.normalizer(), ic.max_degree, expert_trajs_, cfg_.expectation);
   const std::vector<core::CandidateGap> gaps = ranker_->rank(learner, model_.monomials(), ic.gap);
-  const char* unit = ic.gap == core::InductionGap::ExpertStd ? "expert std" : "pooled std";
+  const char* unit = ic.gap == core::InductionGap::ExpertStd   ? "expert std"
+                     : ic.gap == core::InductionGap::PooledStd ? "pooled std"
+                                                               : "std of mu_e over the demos";
   std::vector<std::string> added;
   for (const core::CandidateGap& g : gaps) {
     if (static_cast<int>(added.size()) >= room || std::abs(g.gap) < ic.min_gap) break;
@@ -472,7 +478,7 @@ std::vector<std::string> IrlLearner::induceTerms(int it, const std::vector<State
     if (log) {
       char buf[320];
       std::snprintf(buf, sizeof buf,
-                    "iteration %d: induction added %s: gap %+.3g %s (per state: expert %.4g, learner %.4g); %d terms",
+                    "iteration %d: induction added %s: gap %+.3g %s (expert %.4g, learner %.4g); %d terms",
                     it, t.term.c_str(), t.gap, unit, t.expert_mean, t.learner_mean, model_.numTerms());
       log(buf);
     }
@@ -526,11 +532,11 @@ void IrlLearner::endIteration(int it, const std::vector<Rollout>& rolls, Iterati
     }
   }
   if (cfg_.induction.enabled()) {
-    // Feature induction on the rollouts as visited (no absorbing padding); the new terms take
-    // this iteration's reward step with the others.
+    // Feature induction on the rollouts: per-state gaps on the states as visited, the trajectory
+    // gap on the states mu_a is computed from; the new terms take this iteration's reward step.
     std::vector<StateTrajectory> visited;
     for (const auto& r : rolls) visited.push_back(r.states);
-    rec.induced = induceTerms(it, visited, log);
+    rec.induced = induceTerms(it, cfg_.induction.gap == core::InductionGap::Trajectory ? states : visited, log);
   }
   const Eigen::VectorXd mu_a = core::meanFeatureExpectation(model_.features(), model_.normalizer(), states,
                                                             cfg_.expectation, 2);

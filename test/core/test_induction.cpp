@@ -74,3 +74,28 @@ TEST(GapRanker, ConstantCandidatesAreSkippedAndBadInputNamed) {
         << err.what();
   }
 }
+
+TEST(GapRanker, TheTrajectoryGapSeesALearnerWhoseEpisodesEndEarly) {
+  // The learner visits the expert's states (per-state gaps near 0) but its episodes last 20
+  // states, the expert's 100: with summed expectations its mu_a of a term the expert holds
+  // near 1 (z1, a height) is a fifth of mu_e. Only the trajectory gap sees it.
+  std::vector<StateTrajectory> expert, learner;
+  for (unsigned e = 0; e < 8; ++e) expert.push_back(gaussianStates(100, {0, 1, 0}, {1, 0.1, 1}, 10 + e));
+  for (unsigned e = 0; e < 8; ++e) learner.push_back(gaussianStates(20, {0, 1, 0}, {1, 0.1, 1}, 30 + e));
+  core::ExpectationOptions sum;  // the IRL's default
+  const core::GapRanker r(core::Normalizer::identity(3), 2, expert, sum);
+  const auto per_state = r.rank(learner, {}, core::InductionGap::ExpertStd);
+  EXPECT_LT(std::abs(per_state[0].gap), 3.0) << "per-state gaps should be small";
+  const auto traj = r.rank(learner, {}, core::InductionGap::Trajectory);
+  ASSERT_FALSE(traj.empty());
+  // z1 or z1^2 (both about 1 per state, tight): mu_e about 100, mu_a about 20
+  EXPECT_TRUE(traj[0].term == core::Monomial::fromFactors({1}) || traj[0].term == core::Monomial::fromFactors({1, 1}))
+      << traj[0].term.expr({});
+  EXPECT_GT(traj[0].gap, 20.0);
+  EXPECT_NEAR(traj[0].learner_mean / traj[0].expert_mean, 0.2, 0.03);
+  // with mean expectations the length no longer counts
+  core::ExpectationOptions mean;
+  mean.kind = core::ExpectationKind::Mean;
+  const core::GapRanker rm(core::Normalizer::identity(3), 2, expert, mean);
+  EXPECT_LT(std::abs(rm.rank(learner, {}, core::InductionGap::Trajectory)[0].gap), 6.0);
+}

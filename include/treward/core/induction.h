@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 
+#include "treward/core/feature_expectations.h"
 #include "treward/core/monomial.h"
 #include "treward/core/normalizer.h"
 #include "treward/core/types.h"
@@ -18,16 +19,24 @@ namespace treward::core {
 /// How a candidate's gap is normalised.
 enum class InductionGap {
   ExpertStd,  ///< (expert mean - learner mean) / expert std (per-state means and std)
-  PooledStd   ///< the same over the std of the expert and learner states pooled
+  PooledStd,  ///< the same over the std of the expert and learner states pooled
+  /// (mu_e - mu_a) / the std over the expert's trajectories of their feature expectation, with
+  /// the IRL's own expectation (sum, mean, discounted): the log-likelihood gradient of the
+  /// candidate at weight 0 over its spread across demos. Unlike the per-state gaps it sees how
+  /// long the learner's episodes last (a walker that falls early has the expert's early states,
+  /// but a smaller sum of its height).
+  Trajectory
 };
 
 /// One candidate's gap (per-state statistics in normalizer units).
 struct CandidateGap {
   Monomial term;
   double gap = 0;           ///< signed normalised gap: > 0 when the expert has more of it
-  double expert_mean = 0;   ///< per-state mean over the expert's states
-  double learner_mean = 0;  ///< per-state mean over the learner's states
-  double expert_std = 0;    ///< per-state std over the expert's states
+  /// per-state mean over the expert's states (InductionGap::Trajectory: the mean over the
+  /// expert's trajectories of their feature expectation, mu_e)
+  double expert_mean = 0;
+  double learner_mean = 0;  ///< the same over the learner's states (trajectories: mu_a)
+  double expert_std = 0;    ///< per-state std over the expert's states (trajectories: across them)
   double pooled_std = 0;    ///< per-state std over the expert's and learner's states together
 };
 
@@ -38,9 +47,11 @@ class GapRanker {
   /// @param normalizer  the reward model's (the selection's) normalizer
   /// @param max_degree  the candidates' largest degree (the selection's, 3)
   /// @param expert      the expert's demonstration states, one trajectory per entry
+  /// @param expectation the IRL's feature expectation (InductionGap::Trajectory)
   /// @throw std::invalid_argument if there are no expert states, a trajectory's dimension is not
   ///        the normalizer's, or max_degree < 1.
-  GapRanker(Normalizer normalizer, int max_degree, const std::vector<StateTrajectory>& expert);
+  GapRanker(Normalizer normalizer, int max_degree, const std::vector<StateTrajectory>& expert,
+            ExpectationOptions expectation = {});
 
   int numCandidates() const { return static_cast<int>(candidates_.size()); }
   const std::vector<Monomial>& candidates() const { return candidates_; }
@@ -63,6 +74,8 @@ class GapRanker {
   FeatureEvaluator evaluator_;
   Eigen::VectorXd mean_e_, std_e_, sq_e_;  ///< per-state mean, std, mean of squares
   double n_e_ = 0;                         ///< expert states
+  ExpectationOptions expectation_;
+  Eigen::VectorXd traj_mean_e_, traj_std_e_;  ///< mu_e and its std over the expert's trajectories
 };
 
 }  // namespace treward::core
