@@ -104,7 +104,7 @@ YAML::Node require(const YAML::Node& map, const std::string& key, const std::str
 ///        replaces); a new node, neither input is changed.
 YAML::Node merge(const YAML::Node& under, const YAML::Node& over);
 
-/// Shortest decimal text that reads back as the same double ("0.1", "3e-05", "400000").
+/// Shortest decimal text that reads back as the same double ("0.1", "3e-05", "4e+05").
 std::string numberText(double v);
 
 /// @brief A config struct's keys, in one table: reading a YAML section into it, its settings as
