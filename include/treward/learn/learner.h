@@ -53,7 +53,8 @@ struct IterationRecord {
 
 /// @brief The learner loop with its run directory.
 ///
-/// Run directory (every kind): `policy.bin` (latest SAC actor), `metrics.csv` (metricsCsv()),
+/// Run directory (every kind; names in learn::run_files): `policy.bin` (latest SAC actor),
+/// `metrics.csv` (metricsCsv()), `progress.yaml` (the last iteration, for scripts),
 /// `settings.yaml` (IrlConfig::settings()) and `checkpoint/` (`state.yaml` written last and
 /// atomically, naming the files it needs; its history has named columns), so a kill at any
 /// moment loses at most the iteration in progress. Each kind adds its own files.

@@ -60,8 +60,9 @@ struct Demos {
 ///        non-expert dimension differs.
 Demos loadDemos(const DemoSource& source);
 
-/// @brief All expert states of @p source (its non-expert topic is not read), one per row: the
-///        reference set of the Wasserstein metrics. @throw as loadDemos().
+/// @brief The expert trajectories of @p source (its non-expert topic is not read): the W1
+///        reference set, the expert-state resets, feature induction and the adversarial
+///        baselines' data. @throw as loadDemos().
 std::vector<StateTrajectory> loadExpertTrajectories(DemoSource source);
 
 /// @brief State names for @p dim dimensions: @p given if non-empty, else @p from_messages
