@@ -64,11 +64,6 @@ int run(int argc, char** argv) {
   if (a.has("iterations")) cfg.iterations = static_cast<int>(a.integer("iterations", cfg.iterations, 1, 1000000));
   const bool resume = a.flag("resume");
   if (resume && a.flag("overwrite")) throw std::invalid_argument("--resume and --overwrite exclude each other");
-  learn::prepareRunDir(out,
-                       resume                ? learn::RunDirPolicy::Resume
-                       : a.flag("overwrite") ? learn::RunDirPolicy::Overwrite
-                                             : learn::RunDirPolicy::Fresh,
-                       "--resume", "--overwrite");
   // the learner kind: --learner, or a learner kind given as --mode (the older spelling)
   const std::string mode = a.str("mode", "");
   const auto& kinds = learn::learnerKindNames();
@@ -82,13 +77,22 @@ int run(int argc, char** argv) {
                 mode.c_str(), kinds.name(cfg.adversarial.kind).c_str());
   }
   const bool learner_mode = kinds.has(mode);  // --mode named a learner, not a selection mode
+  learn::prepareRunDir(out,
+                       resume                ? learn::RunDirPolicy::Resume
+                       : a.flag("overwrite") ? learn::RunDirPolicy::Overwrite
+                                             : learn::RunDirPolicy::Fresh,
+                       "--resume", "--overwrite");
   const bool irl = cfg.adversarial.kind == learn::LearnerKind::Irl;
   if (resume) learn::checkResume(out, cfg, nullptr);  // the settings now, the selection below
 
   core::SelectionRecord sel;
   std::vector<StateTrajectory> expert;  // progress metric, resets, induction, discriminator (needs --bag)
-  if (!irl) expert = baselineExpert(a, task, kinds.name(cfg.adversarial.kind));
-  if (irl) {
+  if (!irl) {
+    if (a.has("mode") && !learner_mode)
+      std::printf("[learn] --mode %s is ignored: the %s learner has no selection\n", mode.c_str(),
+                  kinds.name(cfg.adversarial.kind).c_str());
+    expert = baselineExpert(a, task, kinds.name(cfg.adversarial.kind));
+  } else {
     const std::string sel_file = out + "/selection.yaml";
     pipeline::DemoSource src;
     src.bag = a.str("bag", "");
