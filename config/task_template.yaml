@@ -7,6 +7,56 @@
 # files list only what differs from these defaults. Profiles (config/profiles/) hold budgets.
 # More on each key: docs/selection.md ("Configuration") and docs/irl.md ("Profiles").
 
+# The robot (docs/robots.md): its model and everything a simulation of it needs. Every task
+# file has one; the four paper tasks' are in config/tasks/*.yaml. Names of state entries: a hinge
+# or slide joint's position is its joint name, its velocity <joint>_vel; a free joint's pose is
+# <body>_x, _y, _z, _qw, _qx, _qy, _qz and its twist <body>_vx, _vy, _vz, _wx, _wy, _wz.
+robot:
+  name: ""                   # the task's name in logs and run directories; "" = this file's stem
+  model: ""                  # required: an MJCF (.xml) or a URDF (.urdf) file, found beside this
+                             # file, as package://<pkg>/<path> (ROS_PACKAGE_PATH), as an absolute
+                             # path, or in the model search path (TREWARD_MODEL_DIR, models/)
+  urdf:                      # what a URDF cannot say (MuJoCo compiles the URDF, treward adds these)
+    actuators: []            # required for a URDF: [{joint: J, type: motor | position,
+                             # gear: 1 (motor), kp: (position, > 0), ctrl_range: [-1, 1]}, ...]
+    floor: true              # add a ground plane at z = 0
+    timestep: 0              # simulation timestep (s); 0 = MuJoCo's 0.002
+    joint_damping: 0         # damping of every joint that has none of its own
+    joint_armature: 0        # armature of every joint
+  frame_skip: 1              # simulation steps per control step; or instead:
+  # control_rate: 20         # Hz; must be a whole number of timesteps (the error names both)
+  episode_steps: 1000        # control steps of an episode (the default of sac.max_episode_steps
+                             # and of evaluate's episodes)
+  observation:               # the state the reward sees, by name
+    positions: []            # position entries in order; empty = every one but a free joint's x, y
+    velocities: []           # velocity entries in order; empty = every one
+    exclude: []              # entries removed from the defaults (e.g. [rootx] for a planar robot)
+    velocity_clip: 0         # > 0: observed velocities clipped to [-c, c]
+  health:                    # when the robot is unhealthy (no bounds and finite false: never)
+    terminate: true          # an unhealthy state ends the episode (sac.terminate_when_unhealthy
+                             # can still switch termination off)
+    finite: false            # unhealthy when any position or velocity is NaN or infinite
+    bounds: []               # [{entries: [names or shell patterns, e.g. "*_vel"], except: [],
+                             # low: -inf, high: inf, closed: false (strict)}, ...]
+  reset:
+    keyframe: ""             # start from this model keyframe; "" = qpos0
+    noise: 0                 # every position += U(-s, s); every velocity += noise below
+    velocity_noise: uniform  # uniform: U(-s, s) | normal: s N(0, 1)
+  ground_truth:              # optional: the true reward, for train-expert, evaluate's return and
+                             # the correlation. Without it, evaluate reports W1 and the
+                             # feature-expectation gap only. reward = forward_weight * x velocity
+                             # + healthy_reward - ctrl_cost_weight |a|^2 + sum of the terms
+    forward: {}              # {body: B} (its frame's x) or {joint: J} (a slide joint's position)
+    forward_weight: 1.0
+    ctrl_cost_weight: 0
+    healthy_reward: 0        # paid while healthy (or on every step when unhealthy terminates)
+    terms: []                # [{monomial: "rooty^2", weight: -0.5}, ...] of raw named entries
+  bag:                       # a bag of the robot's own topics (when it has no treward/State topic)
+    joint_states: /joint_states  # sensor_msgs/JointState: the hinge and slide joints by name
+    odometry: ""             # nav_msgs/Odometry of the base (pose and twist), or instead:
+    base_frames: {}          # {parent: world, child: <base body>}: the base pose from /tf
+    ignore_joints: []        # joint-state names that are not the model's
+
 state_names: []              # one name per state dimension, in the message's order; empty: the
                              # names in the bag, else s0, s1, ...
 

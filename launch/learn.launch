@@ -1,5 +1,6 @@
 <!-- Learn a transparent reward from an expert bag:
        roslaunch treward learn.launch bag:=demo.bag [task:=half_cheetah] [profile:=quick]
+       roslaunch treward learn.launch bag:=my.bag config:=my_robot.yaml joint_states:=true   (your own robot, docs/robots.md)
                                       [out:=run/dir] [resume:=true | overwrite:=true]
                                       [keep_serving:=false] [rviz:=true] [mode:=gail | airl]
      demo_replayer reads the bag and calls feature_selector; irl_learner waits for the latched
@@ -24,9 +25,10 @@
   <arg name="config" default="$(find treward)/config/tasks/$(arg task).yaml" doc="task file: state names, selection, the task's IRL and SAC settings"/>
   <arg name="mode" default="irl" doc="irl (the transparent reward) | gail | airl (adversarial baselines: no RewardModel, no /reward) | ground_truth (the reference: SAC on the task reward)"/>
   <arg name="transparent" value="$(eval mode == 'irl')"/>
-  <arg name="out" default="$(eval env('HOME') + '/.ros/treward/runs/' + task + '_' + profile + ('' if mode == 'irl' else '_' + mode))" doc="run directory"/>
-  <arg name="topic" default="/$(arg task)/state" doc="expert State topic in the bag"/>
-  <arg name="non_expert_topic" default="/$(arg task)/non_expert_state"/>
+  <arg name="out" default="$(eval env('HOME') + '/.ros/treward/runs/' + (task if config == find('treward') + '/config/tasks/' + task + '.yaml' else config.split('/')[-1].rsplit('.', 1)[0]) + '_' + profile + ('' if mode == 'irl' else '_' + mode))" doc="run directory (its name: the task, or the task file's stem)"/>
+  <arg name="topic" default="" doc="expert State topic in the bag; empty: /TASK/state, else the bag's only treward/State topic, else the robot's /joint_states (a robot of your own)"/>
+  <arg name="non_expert_topic" default="" doc="empty: /TASK/non_expert_state when in the bag"/>
+  <arg name="non_expert_bag" default="" doc="a robot of your own: a second bag of /joint_states and /tf with non-expert states"/>
   <arg name="resume" default="false" doc="continue the run in out after a stop"/>
   <arg name="overwrite" default="false" doc="replace a previous run's outputs in out (without resume or overwrite, a used out is refused)"/>
   <arg name="keep_serving" default="true" doc="after the last iteration keep serving /reward (true) or end the launch (false)"/>
@@ -34,6 +36,7 @@
   <arg name="selection_timeout" default="600" doc="seconds irl_learner waits for the feature selection (0 = for ever)"/>
   <arg name="rviz" default="false" doc="also run the sim playing the learner's policy, with RViz"/>
   <arg name="state_topic" default="state" doc="State topic reward_server evaluates"/>
+  <arg name="joint_states" default="false" doc="a robot of your own: serve /reward from its /joint_states (and tf), through joint_state_observer publishing state_topic"/>
 
   <!-- required: if a step's node fails, the launch ends (instead of waiting for ever) -->
   <node if="$(arg transparent)" pkg="treward" type="feature_selector" name="feature_selector" output="screen" required="true">
@@ -48,7 +51,9 @@
     <param name="max_trajectories" value="$(arg max_trajectories)"/>
     <param name="topic" value="$(arg topic)"/>
     <param name="non_expert_topic" value="$(arg non_expert_topic)"/>
+    <param name="non_expert_bag" value="$(arg non_expert_bag)"/>
     <param name="task" value="$(arg task)"/>
+    <param name="config" value="$(arg config)"/>  <!-- a robot of your own: its task file -->
     <param name="abort_service" value="irl_learner/abort_run"/>  <!-- a failed step is recorded in out/status.yaml -->
   </node>
   <node pkg="treward" type="irl_learner" name="irl_learner" output="screen" required="true">
@@ -69,9 +74,14 @@
     <param name="model_topic" value="reward_model"/>
     <param name="save_directory" value="$(arg out)"/>  <!-- ~save_reward_model writes only here -->
   </node>
+  <node if="$(eval transparent and joint_states)" pkg="treward" type="joint_state_observer" name="joint_state_observer" output="screen">
+    <param name="config" value="$(arg config)"/>
+    <param name="state_topic" value="$(arg state_topic)"/>
+  </node>
   <group if="$(arg rviz)">
     <include file="$(find treward)/launch/sim.launch">
       <arg name="task" value="$(arg task)"/>
+      <arg name="config" value="$(arg config)"/>
       <arg name="policy" value="$(arg out)/policy.bin"/>
       <arg name="reload_policy" value="true"/>
       <arg name="action_mode" value="zero"/>

@@ -1,6 +1,17 @@
 # Ant-v4 task file for treward: what differs from the defaults of config/task_template.yaml
 # (the template lists every key, its default and its range).
 
+robot:                       # the robot (Gymnasium Ant-v4; docs/tasks.md)
+  model: ant.xml
+  frame_skip: 5              # 20 Hz
+  # observation: the default, every joint with the free joint's x and y left out
+  health:                    # Gymnasium: every qpos / qvel entry finite and 0.2 <= z <= 1
+    finite: true
+    bounds:
+      - {entries: [torso_z], low: 0.2, high: 1.0, closed: true}
+  reset: {noise: 0.1, velocity_noise: normal}
+  ground_truth: {forward: {body: torso}, ctrl_cost_weight: 0.5, healthy_reward: 1.0}
+
 # 27 observation dimensions -> 4059 candidate monomials of degree 1..3
 state_names: [torso_z, torso_qw, torso_qx, torso_qy, torso_qz, hip_1, ankle_1, hip_2, ankle_2, hip_3, ankle_3, hip_4, ankle_4, torso_vx, torso_vy, torso_vz, torso_wx, torso_wy, torso_wz, hip_1_vel, ankle_1_vel, hip_2_vel, ankle_2_vel, hip_3_vel, ankle_3_vel, hip_4_vel, ankle_4_vel]
 

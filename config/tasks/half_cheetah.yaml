@@ -1,6 +1,14 @@
 # HalfCheetah-v4 task file for treward: what differs from the defaults of config/task_template.yaml
 # (the template lists every key, its default and its range).
 
+robot:                       # the robot (Gymnasium HalfCheetah-v4; docs/tasks.md)
+  model: half_cheetah.xml
+  frame_skip: 5              # 5 x 0.01 s: 20 Hz
+  observation:
+    exclude: [rootx]
+  reset: {noise: 0.1, velocity_noise: normal}
+  ground_truth: {forward: {joint: rootx}, ctrl_cost_weight: 0.1}   # never unhealthy
+
 # 17 observation dimensions -> 1139 candidate monomials of degree 1..3
 state_names: [rootz, rooty, bthigh, bshin, bfoot, fthigh, fshin, ffoot, rootx_vel, rootz_vel, rooty_vel, bthigh_vel, bshin_vel, bfoot_vel, fthigh_vel, fshin_vel, ffoot_vel]
 

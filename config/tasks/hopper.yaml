@@ -1,6 +1,20 @@
 # Hopper-v4 task file for treward: what differs from the defaults of config/task_template.yaml
 # (the template lists every key, its default and its range).
 
+robot:                       # the robot (Gymnasium Hopper-v4; docs/tasks.md)
+  model: hopper.xml          # found beside this file, else in the model search path (models/)
+  frame_skip: 4              # 4 x 0.002 s: 125 Hz
+  observation:
+    exclude: [rootx]         # every joint but the x position
+    velocity_clip: 10
+  health:                    # Gymnasium: state_vector[2:] in (-100, 100), z > 0.7, |angle| < 0.2
+    bounds:
+      - {entries: ["*"], except: [rootx, rootz], low: -100, high: 100}
+      - {entries: [rootz], low: 0.7}
+      - {entries: [rooty], low: -0.2, high: 0.2}
+  reset: {noise: 5.0e-3, velocity_noise: uniform}
+  ground_truth: {forward: {joint: rootx}, ctrl_cost_weight: 1.0e-3, healthy_reward: 1.0}
+
 # 11 observation dimensions -> 363 candidate monomials of degree 1..3
 state_names: [rootz, rooty, thigh_joint, leg_joint, foot_joint, rootx_vel, rootz_vel, rooty_vel, thigh_joint_vel, leg_joint_vel, foot_joint_vel]
 

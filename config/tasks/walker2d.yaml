@@ -1,6 +1,19 @@
 # Walker2d-v4 task file for treward: what differs from the defaults of config/task_template.yaml
 # (the template lists every key, its default and its range).
 
+robot:                       # the robot (Gymnasium Walker2d-v4; docs/tasks.md)
+  model: walker2d.xml
+  frame_skip: 4              # 125 Hz
+  observation:
+    exclude: [rootx]
+    velocity_clip: 10
+  health:                    # Gymnasium: 0.8 < z < 2, -1 < angle < 1
+    bounds:
+      - {entries: [rootz], low: 0.8, high: 2.0}
+      - {entries: [rooty], low: -1.0, high: 1.0}
+  reset: {noise: 5.0e-3, velocity_noise: uniform}
+  ground_truth: {forward: {joint: rootx}, ctrl_cost_weight: 1.0e-3, healthy_reward: 1.0}
+
 # 17 observation dimensions -> 1139 candidate monomials of degree 1..3
 state_names: [rootz, rooty, thigh_joint, leg_joint, foot_joint, thigh_left_joint, leg_left_joint, foot_left_joint, rootx_vel, rootz_vel, rooty_vel, thigh_joint_vel, leg_joint_vel, foot_joint_vel, thigh_left_joint_vel, leg_left_joint_vel, foot_left_joint_vel]
 

@@ -313,7 +313,7 @@ SelectionConfig SelectionConfig::fromTaskFile(const std::string& path) {
   const YAML::Node root = config::loadFile(path);
   return config::withFile(path, [&] {
     if (!root || root.IsNull()) return SelectionConfig{};
-    config::checkKeys(root, "the top level", {"state_names", "selection", "irl", "sac", "adversarial", "induction"});
+    config::checkKeys(root, "the top level", {"state_names", "selection", "irl", "sac", "adversarial", "induction", "robot"});
     return fromYaml(root["selection"]);
   });
 }

@@ -246,6 +246,11 @@ void readLayer(const YAML::Node& irl, const YAML::Node& sac, const YAML::Node& a
 IrlConfig IrlConfig::fromYaml(const YAML::Node& profile, const std::string& task, const YAML::Node& task_file) {
   IrlConfig c;
   c.train.task = task;
+  // A robot's episode length is the default of sac.max_episode_steps (a layer below may set it).
+  if (task_file && task_file.IsMap() && task_file["robot"] && task_file["robot"].IsMap() &&
+      task_file["robot"]["episode_steps"])
+    c.train.max_episode_steps =
+        core::config::readInt(task_file["robot"]["episode_steps"], "task file: robot.episode_steps", 1);
   if (!profile || !profile.IsMap()) throw std::invalid_argument("profile: expected a mapping");
   core::config::checkKeys(profile, "profile",
                           {"description", "base", "irl", "sac", "adversarial", "induction", "tasks"});

@@ -60,14 +60,7 @@ void SacTrainer::resetEnv(int i) {
     if (u < reset_prob_) {
       const auto row = static_cast<Eigen::Index>(r() % static_cast<uint64_t>(reset_states_.rows()));
       sim::Task& task = env_->env(i);
-      const mjModel* m = task.model();
-      const int start = task.spec().obs_qpos_start;
-      std::vector<double> qpos(task.data()->qpos, task.data()->qpos + m->nq);
-      std::vector<double> qvel(static_cast<std::size_t>(m->nv));
-      const double* o = reset_states_.row(row).data();
-      for (int j = start; j < m->nq; ++j) qpos[static_cast<std::size_t>(j)] = o[j - start];
-      for (int j = 0; j < m->nv; ++j) qvel[static_cast<std::size_t>(j)] = o[m->nq - start + j];
-      task.setState(qpos.data(), qvel.data());
+      task.setStateFromObservation(reset_states_.row(row).data());
       task.observe(obs_.row(i).data());
     }
   }
@@ -83,9 +76,6 @@ void SacTrainer::setResetStates(RowMatrixXd observations, double probability) {
   if (observations.rows() > 0 && observations.cols() != env_->obsDim())
     throw std::invalid_argument("expert states have " + std::to_string(observations.cols()) +
                                 " dimensions but task " + cfg_.task + " observes " + std::to_string(env_->obsDim()));
-  const sim::Task& t = env_->env(0);
-  if (observations.rows() > 0 && t.model()->nq - t.spec().obs_qpos_start + t.model()->nv > env_->obsDim())
-    throw std::invalid_argument("task " + cfg_.task + ": its observation does not hold the whole qpos/qvel");
   reset_states_ = std::move(observations);
   reset_prob_ = probability;
 }

@@ -1,4 +1,5 @@
 #include "treward/ros/demo_replayer_node.h"
+#include "treward/sim/robot.h"
 
 #include "treward/ros/params.h"
 
@@ -16,8 +17,16 @@ DemoReplayerNode::Params DemoReplayerNode::loadParams(ros::NodeHandle& pnh) {
   auto& src = p.source;
   src.bag = r.getPath("bag", "", /*required=*/true);
   src.task = r.getString("task", "");
+  // ~config: a task file; one with a robot: section defines the robot whose bag this is
+  const std::string config = r.getPath("config");
+  try {
+    src.task = sim::resolveTask(src.task, config);
+  } catch (const std::exception& e) {
+    r.fail("config", std::string(": ") + e.what());
+  }
   src.topic = r.getString("topic", "");
   src.non_expert_topic = r.getString("non_expert_topic", "");
+  src.non_expert_bag = r.getPath("non_expert_bag");  // robot bags: the non-expert states' own bag
   const std::string type = r.getString("type", "auto");
   const std::string stamp = r.getString("stamp_source", "auto");
   try {
@@ -60,6 +69,7 @@ DemoReplayerNode::DemoReplayerNode(ros::NodeHandle& nh, ros::NodeHandle& pnh)
 const pipeline::Demos& DemoReplayerNode::readDemos() {
   if (read_) return demos_;
   demos_ = pipeline::loadDemos(params_.source);
+  if (!demos_.warning.empty()) ROS_WARN("demo_replayer: %s", demos_.warning.c_str());
   read_ = true;
   const auto& e = demos_.expert;
   ROS_INFO(

@@ -1,4 +1,5 @@
 #include "treward/ros/feature_selector_node.h"
+#include "treward/sim/robot.h"
 
 #include "treward/core/strings.h"
 #include "treward/ros/params.h"
@@ -18,6 +19,11 @@ FeatureSelectorNode::Params FeatureSelectorNode::loadParams(ros::NodeHandle& pnh
   Params p;
   const std::string config = r.getPath("config");
   p.task = r.getString("task", "");
+  try {
+    p.task = sim::resolveTask(p.task, config);  // a task file with robot: is the task
+  } catch (const std::exception& e) {
+    throw std::runtime_error(pnh.getNamespace() + "/config: " + e.what());
+  }
   p.threads = r.getInt("threads", -1, -1);  // -1 = the config's, 0 = all cores
   p.spinner_threads = r.getInt("spinner_threads", 4, 2);  // one waits for the worker
   p.max_candidates = r.getInt("max_candidates", 200000, 1);

@@ -1,4 +1,5 @@
 #include "treward/ros/irl_learner_node.h"
+#include "treward/sim/robot.h"
 
 #include <unistd.h>
 
@@ -45,10 +46,17 @@ constexpr const char* kStoppedInIteration =
 IrlLearnerNode::Params IrlLearnerNode::loadParams(ros::NodeHandle& pnh) {
   rosparam::ParamReader r(pnh, "irl_learner");
   Params p;
-  p.task = r.getChoice("task", sim::kDefaultTask, sim::Task::names());
+  p.task = r.getString("task", sim::kDefaultTask);
   p.profile = r.getPath("profile", "", /*required=*/true);
-  // the task file's irl: / sac: sections (default: the package's config/tasks/<task>.yaml)
+  // the task file's irl: / sac: sections (default: the package's config/tasks/<task>.yaml);
+  // a task file with a robot: section also defines the robot (a robot of your own)
   p.config = r.getPath("config", pipeline::defaultTaskConfigPath(p.task));
+  try {
+    p.task = sim::resolveTask(p.task, p.config);
+    sim::loadRobot(p.task);
+  } catch (const std::exception& e) {
+    r.fail(p.config.empty() ? "task" : "config", std::string(": ") + e.what());
+  }
   p.out = r.getPath("out", "", /*required=*/true);
   p.selection_file = r.getPath("selection_file");
   p.bag = r.getPath("bag");

@@ -1,4 +1,6 @@
 #include "treward/ros/selection_pipeline.h"
+#include "treward/ros/robot_bag.h"
+#include "treward/sim/robot.h"
 
 #include "treward/core/io.h"
 #include "treward/core/package_paths.h"
@@ -43,7 +45,8 @@ std::string num(double v) {
 }  // namespace
 
 std::string defaultTaskConfigPath(const std::string& task) {
-  if (!plainName(task)) return "";
+  // A task given as a task file's path is its own task file.
+  if (!plainName(task)) return fileExists(task) ? task : "";
   return core::findPackageFile("config/tasks/" + task + ".yaml");
 }
 
@@ -65,6 +68,27 @@ Demos loadDemos(const DemoSource& source) {
   d.topics = bagio::listTopics(source.bag);
   if (d.topics.empty()) throw std::runtime_error(source.bag + ": the bag is empty (no messages)");
   std::string topic = source.topic;
+  if (topic.empty() && !source.task.empty() && !hasTopic(d.topics, "/" + source.task + "/state")) {
+    // A bag of the robot's own topics (JointState + tf / odometry), mapped onto its model.
+    const auto robot = sim::loadRobot(source.task);
+    const bool has_states = std::any_of(d.topics.begin(), d.topics.end(), [](const bagio::BagTopic& t) {
+      return t.datatype == "treward/State" && t.topic.find("non_expert") == std::string::npos;
+    });
+    if (!has_states && hasTopic(d.topics, robot->bag.joint_states)) {
+      bagio::RobotBagOptions ro;
+      ro.max_trajectories = source.read.max_trajectories;
+      ro.min_trajectories = 3;
+      d.expert = bagio::readRobotTrajectories(source.bag, source.task, ro, &d.warning);
+      if (!source.non_expert_bag.empty()) {
+        bagio::RobotBagOptions no;
+        no.min_trajectories = 1;
+        std::string w;
+        d.non_expert = bagio::readRobotTrajectories(source.non_expert_bag, source.task, no, &w);
+        if (!w.empty()) d.warning += (d.warning.empty() ? "" : "; ") + w;
+      }
+      return d;  // a robot's own bag has one /joint_states: non-expert states come from a second bag
+    }
+  }
   if (topic.empty()) {
     const std::string task_topic = "/" + source.task + "/state";
     if (!source.task.empty() && hasTopic(d.topics, task_topic)) {
@@ -84,6 +108,9 @@ Demos loadDemos(const DemoSource& source) {
       topic = state_topics.front();
     }
   }
+  if (!source.non_expert_bag.empty())
+    throw std::invalid_argument("a non-expert bag (" + source.non_expert_bag + ") is for robot bags of /joint_states; "
+                                "the expert topic " + topic + " is not one: give the non-expert topic instead");
   bagio::BagReadOptions opt = source.read;
   opt.topic = topic;
   opt.min_trajectories = 3;

@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include <geometry_msgs/TransformStamped.h>
+#include <sensor_msgs/JointState.h>
 #include <treward/State.h>
 
 #include "treward/ros/body_transforms.h"
@@ -29,7 +30,14 @@ std::string str(double v) {
 SimNodeParams SimNode::loadParams(const ::ros::NodeHandle& pnh) {
   rosparam::ParamReader r(pnh, "sim");
   SimNodeParams p;
-  p.task = r.getChoice("task", p.task, sim::Task::names());
+  p.task = r.getString("task", p.task);
+  p.config = r.getPath("config", p.config);
+  try {
+    p.task = sim::resolveTask(p.task, p.config);
+    sim::loadRobot(p.task);
+  } catch (const std::exception& e) {
+    r.fail(p.config.empty() ? "task" : "config", std::string(": ") + e.what());
+  }
   p.rate = r.getDouble("rate", p.rate);  // < 0 real time, 0 as fast as possible
   if (p.rate < 0) p.rate = -1.0;         // real time, resolved to 1/dt by the constructor
   p.policy = r.getPath("policy", p.policy);
@@ -43,9 +51,12 @@ SimNodeParams SimNode::loadParams(const ::ros::NodeHandle& pnh) {
   p.seed = r.getInt("seed", p.seed, 0);
   p.episodes = r.getInt("episodes", p.episodes, 0);  // 0 = for ever
   p.terminate_when_unhealthy = r.getBool("terminate_when_unhealthy", p.terminate_when_unhealthy);
-  p.max_episode_steps = r.getInt("max_episode_steps", p.max_episode_steps, 1);
+  p.max_episode_steps = r.getInt("max_episode_steps", p.max_episode_steps, -1);
   p.viz_rate = r.getDouble("viz_rate", p.viz_rate, 0.0);  // 0 = every step
   p.world_frame = r.getString("world_frame", p.world_frame, /*required=*/true);
+  p.stamps = r.getChoice("stamps", p.stamps, {"wall", "sim"});
+  p.episode_gap = r.getDouble("episode_gap", p.episode_gap, 0.0);
+  p.joint_states_topic = r.getString("joint_states_topic", p.joint_states_topic);
   r.warnUnread();
   return p;
 }
@@ -63,11 +74,14 @@ SimNode::SimNode(::ros::NodeHandle& nh, ::ros::NodeHandle& pnh) : params_(loadPa
   action_rng_.seed(static_cast<uint64_t>(params_.seed));
 
   state_pub_ = nh.advertise<treward::State>("state", 100);
+  if (!params_.joint_states_topic.empty())
+    joint_state_pub_ = nh.advertise<sensor_msgs::JointState>(params_.joint_states_topic, 100);
+  start_ = ::ros::Time::now();
   marker_pub_ = pnh.advertise<visualization_msgs::MarkerArray>("markers", 1, /*latch=*/true);
   const std::string actions =
       policy_ ? "policy " + params_.policy + " (deterministic)" : params_.action_mode;
   ROS_INFO("sim: task %s (obs %d, act %d, dt %.3f s), rate %s, actions %s, seed %d, episodes %d",
-           params_.task.c_str(), task_->obsDim(), task_->actDim(), task_->dt(),
+           sim::taskDisplayName(params_.task).c_str(), task_->obsDim(), task_->actDim(), task_->dt(),
            params_.rate > 0 ? (str(params_.rate) + " Hz").c_str() : "as fast as possible",
            actions.c_str(), params_.seed, params_.episodes);
   resetEpisode();
@@ -104,9 +118,34 @@ void SimNode::resetEpisode() {
   task_->reset(static_cast<uint64_t>(params_.seed) + episode_, obs_.data());
   step_ = 0;
   episode_over_ = false;
-  const ::ros::Time now = ::ros::Time::now();
+  if (episode_ > 0) {
+    if (params_.stamps == "sim") sim_clock_ += params_.episode_gap;
+    else if (params_.episode_gap > 0) ::ros::WallDuration(params_.episode_gap).sleep();
+  }
+  const ::ros::Time now = stamp();
   publishState(now);
+  publishJointStates(now);
   publishTf(now);
+}
+
+::ros::Time SimNode::stamp() const {
+  if (params_.stamps == "sim") return start_ + ::ros::Duration(sim_clock_);
+  return ::ros::Time::now();
+}
+
+void SimNode::publishJointStates(const ::ros::Time& stamp) {
+  if (params_.joint_states_topic.empty()) return;
+  const mjModel* m = task_->model();
+  const mjData* d = task_->data();
+  sensor_msgs::JointState js;
+  js.header.stamp = stamp;
+  for (int j : task_->jointStateJoints()) {
+    const char* n = mj_id2name(m, mjOBJ_JOINT, j);
+    js.name.emplace_back(n ? n : "joint" + std::to_string(j));
+    js.position.push_back(d->qpos[m->jnt_qposadr[j]]);
+    js.velocity.push_back(d->qvel[m->jnt_dofadr[j]]);
+  }
+  joint_state_pub_.publish(js);
 }
 
 void SimNode::chooseAction() {
@@ -136,9 +175,11 @@ bool SimNode::stepOnce() {
   chooseAction();
   const sim::StepInfo info = task_->step(action_.data(), obs_.data());
   ++step_;
+  sim_clock_ += task_->dt();
   episode_over_ = info.terminated || info.truncated;
-  const ::ros::Time now = ::ros::Time::now();
+  const ::ros::Time now = stamp();
   publishState(now);
+  publishJointStates(now);
   publishTf(now);
   if (episode_over_) {
     ROS_DEBUG("sim: episode %u ended after %u steps (%s)", episode_, step_,
@@ -177,7 +218,8 @@ void SimNode::publishTf(const ::ros::Time& stamp) {
     return;
   }
   last_tf_ = now;
-  treward::bodyTransforms(task_->model(), task_->data(), frames_, stamp, tf_msgs_);
+  // Poses of the current state (data() holds those before the last substep).
+  treward::bodyTransforms(task_->model(), task_->kinematics(), frames_, stamp, tf_msgs_);
   tf_.sendTransform(tf_msgs_);
 }
 
@@ -194,7 +236,7 @@ visualization_msgs::MarkerArray SimNode::buildMarkers() const {
     Marker mk;
     mk.header.frame_id = frames_[m->geom_bodyid[g]];
     mk.header.stamp = ::ros::Time(0);  // latest available transform
-    mk.ns = params_.task;
+    mk.ns = sim::taskDisplayName(params_.task);
     mk.id = 3 * g + sub;
     mk.action = Marker::ADD;
     mk.frame_locked = true;

@@ -1,9 +1,11 @@
 /// @file task.cpp
-/// @brief Gymnasium-v4 semantics of the four locomotion tasks.
+/// @brief A task from its task file's robot: section; the paper tasks keep Gymnasium-v4 semantics.
 #include "treward/sim/task.h"
 
 #include "treward/core/random.h"
 #include "treward/core/strings.h"
+
+#include <fnmatch.h>
 
 #include <algorithm>
 #include <cmath>
@@ -72,69 +74,177 @@ void coordinateNames(const mjModel* m, std::vector<std::string>& qpos_names,
 
 }  // namespace
 
-// The tasks' constants (Gymnasium v4, docs/tasks.md), one row per task, in TaskConstants'
-// field order. The health columns of a task without a health rule are unused.
-const std::vector<TaskConstants>& taskTable() {
-  static const std::vector<TaskConstants> table = {
-      //  name           model file           skip qpos0 vclip  fwd  ctrl   healthy x_body
-      //  health               z  angle  z_lo z_hi  angle_lo angle_hi state_lo state_hi  noise  normal qvel noise
-      {"hopper", "hopper.xml", 4, 1, 10.0, 1.0, 1e-3, 1.0, "",
-       HealthRule::Hopper, 1, 2, 0.7, kInf, -0.2, 0.2, -100.0, 100.0, 5e-3, false},
-      {"walker2d", "walker2d.xml", 4, 1, 10.0, 1.0, 1e-3, 1.0, "",
-       HealthRule::Walker, 1, 2, 0.8, 2.0, -1.0, 1.0, 0.0, 0.0, 5e-3, false},
-      {"half_cheetah", "half_cheetah.xml", 5, 1, 0.0, 1.0, 0.1, 0.0, "",
-       HealthRule::None, 1, 2, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.1, true},
-      {"ant", "ant.xml", 5, 2, 0.0, 1.0, 0.5, 1.0, "torso",
-       HealthRule::Ant, 2, 2, 0.2, 1.0, 0.0, 0.0, 0.0, 0.0, 0.1, true},
-  };
-  return table;
-}
+std::vector<std::string> Task::names() { return shippedTaskNames(); }
 
-std::vector<std::string> Task::names() {
-  std::vector<std::string> out;
-  for (const TaskConstants& t : taskTable()) out.push_back(t.name);
-  return out;
-}
-
-TaskConstants Task::specFor(const std::string& name) {
-  for (const TaskConstants& t : taskTable())
-    if (t.name == name) return t;
-  throw std::invalid_argument("treward::sim: unknown task '" + name + "'; valid names: " + core::join(names()));
-}
-
-std::unique_ptr<Task> Task::make(const std::string& name, const EnvOptions& opts) {
-  TaskConstants spec = specFor(name);  // throws invalid_argument first
-  const std::string path = findModelFile(spec.model_file, opts.model_dir);
-  ModelPtr model = loadModel(path);
+std::unique_ptr<Task> Task::make(const std::string& task, const EnvOptions& opts) {
+  std::shared_ptr<const RobotSpec> spec = loadRobot(task);  // throws invalid_argument first
+  ModelPtr model;
+  if (!opts.model_dir.empty()) {
+    RobotSpec moved = *spec;
+    const std::string file = spec->model.substr(spec->model.rfind('/') == std::string::npos ? 0 : spec->model.rfind('/') + 1);
+    moved.model_path = findModelFile(file, opts.model_dir);
+    model = compileRobotModel(moved);
+  } else {
+    model = compileRobotModel(*spec);
+  }
   return std::make_unique<Task>(std::move(spec), std::move(model), opts);
 }
 
-Task::Task(TaskConstants spec, ModelPtr model, const EnvOptions& opts)
-    : spec_(std::move(spec)), model_(std::move(model)), opts_(opts) {
-  if (!model_) throw std::runtime_error("treward::sim: Task '" + spec_.name + "' got no model");
-  const mjModel* m = model_.get();
-  auto fail = [&](const std::string& what) {
-    throw std::runtime_error("treward::sim: model for task '" + spec_.name +
-                             "' does not fit: " + what);
-  };
-  if (spec_.frame_skip < 1) fail("frame_skip < 1");
-  if (m->nu < 1) fail("no actuators");
-  if (spec_.obs_qpos_start < 0 || spec_.obs_qpos_start > m->nq) fail("obs_qpos_start > nq");
-  if (spec_.health != HealthRule::None && (spec_.z_index >= m->nq || spec_.angle_index >= m->nq)) {
-    fail("health indices outside qpos");
-  }
-  if (spec_.x_body.empty()) {
-    if (m->njnt < 1 || m->jnt_type[0] != mjJNT_SLIDE) fail("qpos[0] is not a slide joint");
-  } else {
-    x_body_id_ = mj_name2id(m, mjOBJ_BODY, spec_.x_body.c_str());
-    if (x_body_id_ < 0) fail("no body named '" + spec_.x_body + "'");
-  }
-  obs_dim_ = (m->nq - spec_.obs_qpos_start) + m->nv;
+Task::Entry Task::entryNamed(const std::string& name, const std::string& where) const {
+  for (std::size_t i = 0; i < qpos_names_.size(); ++i)
+    if (qpos_names_[i] == name) return Entry{false, static_cast<int>(i)};
+  for (std::size_t i = 0; i < qvel_names_.size(); ++i)
+    if (qvel_names_[i] == name) return Entry{true, static_cast<int>(i)};
+  throw std::invalid_argument(spec_->task_file + ": " + where + ": '" + name + "' is no state entry of the model '" +
+                              spec_->model + "' (positions: " + core::join(qpos_names_) +
+                              "; velocities: " + core::join(qvel_names_) + ")");
+}
 
-  std::vector<std::string> qn, vn;
-  coordinateNames(m, qn, vn);
-  state_names_.assign(qn.begin() + spec_.obs_qpos_start, qn.end());
-  state_names_.insert(state_names_.end(), vn.begin(), vn.end());
+Task::Task(std::shared_ptr<const RobotSpec> spec, ModelPtr model, const EnvOptions& opts)
+    : spec_(std::move(spec)), model_(std::move(model)), opts_(opts) {
+  if (!spec_) throw std::invalid_argument("treward::sim: Task got no robot spec");
+  if (!model_) throw std::runtime_error("treward::sim: Task '" + spec_->name + "' got no model");
+  const mjModel* m = model_.get();
+  const RobotSpec& s = *spec_;
+  const std::string file = s.task_file.empty() ? "robot '" + s.name + "'" : s.task_file;
+  auto bad = [&](const std::string& key, const std::string& what) {
+    throw std::invalid_argument(file + ": robot." + key + ": " + what);
+  };
+  if (m->nu < 1) bad("model", "the model '" + s.model + "' has no actuators");
+  if (opts_.max_episode_steps < 0) opts_.max_episode_steps = s.episode_steps;
+
+  frame_skip_ = s.frame_skip;
+  if (s.control_rate > 0) {
+    const double steps = 1.0 / (s.control_rate * m->opt.timestep);
+    frame_skip_ = static_cast<int>(std::lround(steps));
+    if (frame_skip_ < 1 || std::abs(steps - frame_skip_) > 1e-6 * std::max(1.0, steps))
+      bad("control_rate", "a control rate of " + core::formatNumber(s.control_rate, 8) + " Hz is not a whole number of " +
+                              "the model's timesteps of " + core::formatNumber(m->opt.timestep, 8) + " s (" +
+                              core::formatNumber(steps, 8) + " steps per control period); give a rate that divides " +
+                              core::formatNumber(1.0 / m->opt.timestep, 8) + " Hz, or frame_skip");
+  }
+  if (frame_skip_ < 1) bad("frame_skip", "must be >= 1");
+
+  coordinateNames(m, qpos_names_, qvel_names_);
+  auto pick = [&](const std::vector<std::string>& names, bool velocity, const std::string& key) {
+    std::vector<int> idx;
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      const Entry e = entryNamed(names[i], "observation." + key + "[" + std::to_string(i) + "]");
+      if (e.velocity != velocity)
+        bad("observation." + key + "[" + std::to_string(i) + "]",
+            "'" + names[i] + "' is a " + (e.velocity ? "velocity" : "position") + " entry; list it under " +
+                (e.velocity ? "velocities" : "positions"));
+      idx.push_back(e.index);
+    }
+    return idx;
+  };
+  for (std::size_t i = 0; i < s.obs_exclude.size(); ++i)
+    entryNamed(s.obs_exclude[i], "observation.exclude[" + std::to_string(i) + "]");
+  auto excluded = [&](const std::string& n) {
+    return std::find(s.obs_exclude.begin(), s.obs_exclude.end(), n) != s.obs_exclude.end();
+  };
+  if (!s.obs_positions.empty()) {
+    obs_qpos_ = pick(s.obs_positions, false, "positions");
+  } else {
+    // Default: every position entry except a free joint's x and y (as in the paper's tasks).
+    std::vector<bool> planar_free(m->nq, false);
+    for (int j = 0; j < m->njnt; ++j)
+      if (m->jnt_type[j] == mjJNT_FREE) planar_free[m->jnt_qposadr[j]] = planar_free[m->jnt_qposadr[j] + 1] = true;
+    for (int i = 0; i < m->nq; ++i)
+      if (!planar_free[i] && !excluded(qpos_names_[i])) obs_qpos_.push_back(i);
+  }
+  if (!s.obs_velocities.empty()) {
+    obs_qvel_ = pick(s.obs_velocities, true, "velocities");
+  } else {
+    for (int i = 0; i < m->nv; ++i)
+      if (!excluded(qvel_names_[i])) obs_qvel_.push_back(i);
+  }
+  obs_dim_ = static_cast<int>(obs_qpos_.size() + obs_qvel_.size());
+  if (obs_dim_ == 0) bad("observation", "observes nothing");
+  for (int i : obs_qpos_) state_names_.push_back(qpos_names_[i]);
+  for (int i : obs_qvel_) state_names_.push_back(qvel_names_[i]);
+
+  for (std::size_t b = 0; b < s.bounds.size(); ++b) {
+    const BoundSpec& bs = s.bounds[b];
+    const std::string where = "health.bounds[" + std::to_string(b) + "]";
+    auto matches = [](const std::vector<std::string>& patterns, const std::string& n) {
+      for (const auto& p : patterns)
+        if (::fnmatch(p.c_str(), n.c_str(), 0) == 0) return true;
+      return false;
+    };
+    std::vector<Entry> hit;
+    for (std::size_t k = 0; k < bs.entries.size(); ++k) {
+      const std::string& pat = bs.entries[k];
+      if (pat.find_first_of("*?[") == std::string::npos) {
+        entryNamed(pat, where + ".entries[" + std::to_string(k) + "]");  // a plain name must exist
+      }
+    }
+    for (int i = 0; i < m->nq; ++i)
+      if (matches(bs.entries, qpos_names_[i]) && !matches(bs.except, qpos_names_[i])) hit.push_back({false, i});
+    for (int i = 0; i < m->nv; ++i)
+      if (matches(bs.entries, qvel_names_[i]) && !matches(bs.except, qvel_names_[i])) hit.push_back({true, i});
+    if (hit.empty()) bad(where + ".entries", "matches no state entry of the model '" + s.model + "'");
+    for (const Entry& e : hit) bounds_.push_back(Bound{e, bs.low, bs.high, bs.closed});
+  }
+  terminate_ = s.terminate;
+
+  if (!s.reset_keyframe.empty()) {
+    keyframe_ = mj_name2id(m, mjOBJ_KEY, s.reset_keyframe.c_str());
+    if (keyframe_ < 0) bad("reset.keyframe", "the model '" + s.model + "' has no keyframe '" + s.reset_keyframe + "'");
+  }
+  if (!s.forward_body.empty()) {
+    x_body_id_ = mj_name2id(m, mjOBJ_BODY, s.forward_body.c_str());
+    if (x_body_id_ < 0) bad("ground_truth.forward.body", "the model '" + s.model + "' has no body '" + s.forward_body + "'");
+  } else if (!s.forward_entry.empty()) {
+    const int j = mj_name2id(m, mjOBJ_JOINT, s.forward_entry.c_str());
+    if (j < 0 || m->jnt_type[j] != mjJNT_SLIDE)
+      bad("ground_truth.forward.joint", "'" + s.forward_entry + "' is not a slide joint of the model '" + s.model + "'");
+    x_qpos_ = m->jnt_qposadr[j];
+  }
+  for (std::size_t t = 0; t < s.terms.size(); ++t) {
+    const std::string where = "ground_truth.terms[" + std::to_string(t) + "].monomial";
+    Term term;
+    term.weight = s.terms[t].weight;
+    std::stringstream ss(s.terms[t].monomial);
+    std::string factor;
+    while (std::getline(ss, factor, '*')) {
+      std::string name = factor;
+      int power = 1;
+      if (const auto caret = factor.find('^'); caret != std::string::npos) {
+        name = factor.substr(0, caret);
+        try {
+          std::size_t used = 0;
+          power = std::stoi(factor.substr(caret + 1), &used);
+          if (used != factor.size() - caret - 1 || power < 1) throw std::invalid_argument("");
+        } catch (const std::exception&) {
+          bad(where, "bad power in '" + factor + "' (expected name^k with k >= 1)");
+        }
+      }
+      name.erase(0, name.find_first_not_of(' '));
+      name.erase(name.find_last_not_of(' ') + 1);
+      term.factors.emplace_back(entryNamed(name, where), power);
+    }
+    if (term.factors.empty()) bad(where, "empty monomial");
+    terms_.push_back(term);
+  }
+
+  if (!s.bag.base_child.empty()) {
+    base_body_ = mj_name2id(m, mjOBJ_BODY, s.bag.base_child.c_str());
+    if (base_body_ < 0)
+      bad("bag.base_frames.child", "the model '" + s.model + "' has no body '" + s.bag.base_child +
+                                       "' (the base frame must be a body's name)");
+  } else if (m->njnt > 0 && (m->jnt_type[0] == mjJNT_FREE || m->jnt_type[0] == mjJNT_SLIDE)) {
+    base_body_ = m->jnt_bodyid[0];
+  }
+  std::vector<bool> is_base(m->njnt, false);
+  for (int b = base_body_; b > 0; b = m->body_parentid[b])
+    for (int j = 0; j < m->njnt; ++j)
+      if (m->jnt_bodyid[j] == b) is_base[j] = true;
+  for (int j = 0; j < m->njnt; ++j) {
+    if (is_base[j]) base_joints_.push_back(j);
+    else if (m->jnt_type[j] == mjJNT_HINGE || m->jnt_type[j] == mjJNT_SLIDE) joint_state_joints_.push_back(j);
+  }
+  std::sort(base_joints_.begin(), base_joints_.end());
 
   act_low_.resize(m->nu);
   act_high_.resize(m->nu);
@@ -151,7 +261,7 @@ Task::Task(TaskConstants spec, ModelPtr model, const EnvOptions& opts)
   ctrl_.assign(m->nu, 0.0);
 
   data_ = mj_makeData(m);
-  if (!data_) fail("could not allocate mjData");
+  if (!data_) throw std::runtime_error("treward::sim: task '" + s.name + "': could not allocate mjData");
   mj_forward(m, data_);
 }
 
@@ -160,7 +270,7 @@ Task::~Task() {
 }
 
 std::unique_ptr<Task> Task::clone() const {
-  auto t = std::make_unique<Task>(spec_, model_, opts_);
+  auto t = std::make_unique<Task>(spec_, model_, opts_);  // opts_ holds the resolved episode length
   mj_copyData(t->data_, model_.get(), data_);
   t->episode_step_ = episode_step_;
   t->rng_ = rng_;
@@ -170,12 +280,16 @@ std::unique_ptr<Task> Task::clone() const {
 void Task::reset(uint64_t seed, double* obs) {
   const mjModel* m = model_.get();
   rng_.seed(seed);
-  mj_resetData(m, data_);
-  const double s = spec_.reset_noise_scale;
+  if (keyframe_ >= 0) mj_resetDataKeyframe(m, data_, keyframe_);
+  else mj_resetData(m, data_);
+  const double s = spec_->reset_noise;
+  const double* qpos0 = keyframe_ >= 0 ? m->key_qpos + keyframe_ * m->nq : m->qpos0;
+  const double* qvel0 = keyframe_ >= 0 ? m->key_qvel + keyframe_ * m->nv : nullptr;
   // Order as in v4: all qpos noise first, then all qvel noise.
-  for (int i = 0; i < m->nq; ++i) data_->qpos[i] = m->qpos0[i] + uniform(rng_, -s, s);
+  for (int i = 0; i < m->nq; ++i) data_->qpos[i] = qpos0[i] + uniform(rng_, -s, s);
   for (int i = 0; i < m->nv; ++i) {
-    data_->qvel[i] = spec_.qvel_noise_normal ? s * standardNormal(rng_) : uniform(rng_, -s, s);
+    const double noise = spec_->velocity_noise_normal ? s * standardNormal(rng_) : uniform(rng_, -s, s);
+    data_->qvel[i] = (qvel0 ? qvel0[i] : 0.0) + noise;
   }
   mj_forward(m, data_);
   episode_step_ = 0;
@@ -184,7 +298,8 @@ void Task::reset(uint64_t seed, double* obs) {
 
 void Task::resetWithoutNoise(double* obs) {
   const mjModel* m = model_.get();
-  mj_resetData(m, data_);  // qpos = qpos0, qvel = 0
+  if (keyframe_ >= 0) mj_resetDataKeyframe(m, data_, keyframe_);
+  else mj_resetData(m, data_);  // qpos = qpos0, qvel = 0
   mj_forward(m, data_);
   episode_step_ = 0;
   if (obs) observe(obs);
@@ -195,12 +310,13 @@ StepInfo Task::step(const double* action, double* obs) {
   for (int a = 0; a < m->nu; ++a) {
     if (!std::isfinite(action[a])) {
       std::ostringstream os;
-      os << "treward::sim: task '" << spec_.name << "': action[" << a << "] (" << action_names_[a]
+      os << "treward::sim: task '" << spec_->name << "': action[" << a << "] (" << action_names_[a]
          << ") is not finite: " << action[a];
       throw std::invalid_argument(os.str());
     }
     ctrl_[a] = std::min(std::max(action[a], act_low_[a]), act_high_[a]);
   }
+  const RobotSpec& spec = *spec_;
 
   const double x_before = xPosition();
   double ctrl_sq = 0.0;
@@ -208,21 +324,27 @@ StepInfo Task::step(const double* action, double* obs) {
     data_->ctrl[a] = ctrl_[a];
     ctrl_sq += ctrl_[a] * ctrl_[a];
   }
-  for (int k = 0; k < spec_.frame_skip; ++k) mj_step(m, data_);
+  for (int k = 0; k < frame_skip_; ++k) mj_step(m, data_);
   mj_rnePostConstraint(m, data_);
   const double x_after = xPosition();
 
   StepInfo info;
   info.x_position = x_after;
   info.x_velocity = (x_after - x_before) / dt();
-  info.forward_reward = spec_.forward_reward_weight * info.x_velocity;
-  info.ctrl_cost = spec_.ctrl_cost_weight * ctrl_sq;
   const bool healthy = isHealthy();
-  if (spec_.health != HealthRule::None) {
-    info.healthy_reward = (healthy || opts_.terminate_when_unhealthy) ? spec_.healthy_reward : 0.0;
-    info.terminated = opts_.terminate_when_unhealthy && !healthy;
+  const bool terminate = opts_.terminate_when_unhealthy && terminate_;
+  info.terminated = terminate && !healthy;
+  if (spec.has_ground_truth) {
+    info.forward_reward = spec.forward_weight * info.x_velocity;
+    info.ctrl_cost = spec.ctrl_cost_weight * ctrl_sq;
+    info.healthy_reward = (healthy || terminate) ? spec.healthy_reward : 0.0;
+    for (const Term& t : terms_) {
+      double v = t.weight;
+      for (const auto& [e, p] : t.factors) v *= p == 1 ? value(e) : std::pow(value(e), p);
+      info.terms_reward += v;
+    }
+    info.reward = info.forward_reward + info.healthy_reward - info.ctrl_cost + info.terms_reward;
   }
-  info.reward = info.forward_reward + info.healthy_reward - info.ctrl_cost;
   ++episode_step_;
   info.truncated = opts_.max_episode_steps > 0 && episode_step_ >= opts_.max_episode_steps;
   if (obs) observe(obs);
@@ -231,36 +353,15 @@ StepInfo Task::step(const double* action, double* obs) {
 
 bool Task::isHealthy() const {
   const mjModel* m = model_.get();
-  const double* qpos = data_->qpos;
-  const double* qvel = data_->qvel;
-  switch (spec_.health) {
-    case HealthRule::None:
-      return true;
-    case HealthRule::Hopper: {
-      // state_vector()[2:] = qpos[2:] and all of qvel, strictly inside (state_lo, state_hi).
-      for (int i = 2; i < m->nq; ++i) {
-        if (!(qpos[i] > spec_.state_lo && qpos[i] < spec_.state_hi)) return false;
-      }
-      for (int i = 0; i < m->nv; ++i) {
-        if (!(qvel[i] > spec_.state_lo && qvel[i] < spec_.state_hi)) return false;
-      }
-      const double z = qpos[spec_.z_index], ang = qpos[spec_.angle_index];
-      return z > spec_.z_lo && z < spec_.z_hi && ang > spec_.angle_lo && ang < spec_.angle_hi;
-    }
-    case HealthRule::Walker: {
-      const double z = qpos[spec_.z_index], ang = qpos[spec_.angle_index];
-      return z > spec_.z_lo && z < spec_.z_hi && ang > spec_.angle_lo && ang < spec_.angle_hi;
-    }
-    case HealthRule::Ant: {
-      for (int i = 0; i < m->nq; ++i) {
-        if (!std::isfinite(qpos[i])) return false;
-      }
-      for (int i = 0; i < m->nv; ++i) {
-        if (!std::isfinite(qvel[i])) return false;
-      }
-      const double z = qpos[spec_.z_index];
-      return z >= spec_.z_lo && z <= spec_.z_hi;
-    }
+  if (spec_->require_finite) {
+    for (int i = 0; i < m->nq; ++i)
+      if (!std::isfinite(data_->qpos[i])) return false;
+    for (int i = 0; i < m->nv; ++i)
+      if (!std::isfinite(data_->qvel[i])) return false;
+  }
+  for (const Bound& b : bounds_) {
+    const double v = value(b.entry);
+    if (b.closed ? !(v >= b.low && v <= b.high) : !(v > b.low && v < b.high)) return false;
   }
   return true;
 }
@@ -272,16 +373,30 @@ void Task::setState(const double* qpos, const double* qvel) {
   mj_forward(m, data_);
 }
 
+void Task::setStateFromObservation(const double* obs) {
+  std::size_t k = 0;
+  for (int i : obs_qpos_) data_->qpos[i] = obs[k++];
+  for (int i : obs_qvel_) data_->qvel[i] = obs[k++];
+  mj_forward(model_.get(), data_);
+}
+
 void Task::observe(double* obs) const {
-  const mjModel* m = model_.get();
   int k = 0;
-  for (int i = spec_.obs_qpos_start; i < m->nq; ++i) obs[k++] = data_->qpos[i];
-  const double c = spec_.obs_vel_clip;
+  for (int i : obs_qpos_) obs[k++] = data_->qpos[i];
+  const double c = spec_->velocity_clip;
   if (c > 0) {
-    for (int i = 0; i < m->nv; ++i) obs[k++] = std::min(std::max(data_->qvel[i], -c), c);
+    for (int i : obs_qvel_) obs[k++] = std::min(std::max(data_->qvel[i], -c), c);
   } else {
-    for (int i = 0; i < m->nv; ++i) obs[k++] = data_->qvel[i];
+    for (int i : obs_qvel_) obs[k++] = data_->qvel[i];
   }
+}
+
+const mjData* Task::kinematics() const {
+  const mjModel* m = model_.get();
+  if (!scratch_) scratch_.reset(mj_makeData(m), [](mjData* d) { mj_deleteData(d); });
+  std::copy(data_->qpos, data_->qpos + m->nq, scratch_->qpos);
+  mj_kinematics(m, scratch_.get());
+  return scratch_.get();
 }
 
 Eigen::VectorXd Task::observation() const {
@@ -291,7 +406,8 @@ Eigen::VectorXd Task::observation() const {
 }
 
 double Task::xPosition() const {
-  return x_body_id_ >= 0 ? data_->xpos[3 * x_body_id_] : data_->qpos[0];
+  if (x_body_id_ >= 0) return data_->xpos[3 * x_body_id_];
+  return x_qpos_ >= 0 ? data_->qpos[x_qpos_] : 0.0;
 }
 
 }  // namespace treward::sim

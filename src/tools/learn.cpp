@@ -9,6 +9,7 @@
 #include "treward/learn/irl.h"
 #include "treward/learn/learning_job.h"
 #include "treward/learn/run_dir.h"
+#include "treward/sim/robot.h"
 #include "treward/sim/task.h"
 #include "treward/ros/selection_pipeline.h"
 
@@ -36,12 +37,13 @@ std::vector<StateTrajectory> baselineExpert(const Args& a, const std::string& ta
 int run(int argc, char** argv) {
   const std::map<std::string, std::string> spec = {
       {"bag", "expert demonstration bag (with --selection: only for the Wasserstein metric)"},
-      {"task", "half_cheetah | hopper | walker2d | ant (default half_cheetah)"},
+      {"task", "half_cheetah | hopper | walker2d | ant, or a task file (default half_cheetah)"},
       {"profile", "quick (default) | paper | path to a profile YAML"},
       {"out", "run directory"},
-      {"config", "selection config (default config/tasks/<task>.yaml)"},
+      {"config", "task file (default config/tasks/<task>.yaml); one with robot: defines the robot"},
       {"topic", "expert State topic (default /<task>/state)"},
       {"non-expert-topic", "non-expert topic (default /<task>/non_expert_state if present; none = off)"},
+      {"non-expert-bag", "robot bags: a second bag of the robot's /joint_states and /tf with non-expert states"},
       {"selection", "use this selection YAML instead of selecting from the bag"},
       {"iterations", "override irl.iterations"},
       {"learner", "irl (default: the transparent reward) | gail | airl (the adversarial baselines: no selection, "
@@ -59,7 +61,9 @@ int run(int argc, char** argv) {
       return 0;
     }
   Args a(argc, argv, 0, spec, {"resume", "overwrite"});
-  const std::string task = a.str("task", sim::kDefaultTask), out = a.required("out");
+  // --config with a robot: section is the task (a robot of your own, docs/robots.md).
+  const std::string task = sim::resolveTask(a.str("task", sim::kDefaultTask), a.str("config", "")),
+                    out = a.required("out");
   learn::IrlConfig cfg = loadProfile(findProfile(a.str("profile", "quick")), task, a.str("config", ""));
   if (a.has("iterations")) cfg.iterations = static_cast<int>(a.integer("iterations", cfg.iterations, 1, 1000000));
   const bool resume = a.flag("resume");
@@ -99,6 +103,7 @@ int run(int argc, char** argv) {
     src.task = task;
     src.topic = a.str("topic", "");
     src.non_expert_topic = a.str("non-expert-topic", "");
+    src.non_expert_bag = a.str("non-expert-bag", "");
     const bool select_now = !a.has("selection") && !(resume && fileExists(sel_file));
     if (!select_now && a.has("mode") && !learner_mode)
       std::printf("[learn] --mode is ignored: the selection comes from %s\n",
@@ -113,6 +118,7 @@ int run(int argc, char** argv) {
       if (src.bag.empty()) throw std::invalid_argument("missing required option --bag (or give --selection)");
       const pipeline::TaskFile ts = pipeline::loadTaskSettings(task, a.str("config", ""));
       const pipeline::Demos demos = pipeline::loadDemos(src);
+      if (!demos.warning.empty()) std::printf("[learn] warning: %s\n", demos.warning.c_str());
       expert = demos.expert.trajectories;
       const auto names = pipeline::resolveStateNames({}, demos.expert.state_names, ts.state_names,
                                                      demos.expert.dim(), ts.config_path);

@@ -40,7 +40,7 @@ int run(int argc, char** argv) {
   if (a.has("task")) {
     const std::string task = a.required("task");
     std::printf("task config: %s\n", orNone(pipeline::defaultTaskConfigPath(task)).c_str());
-    std::printf("model: %s\n", sim::findModelFile(sim::Task::specFor(task).model_file).c_str());
+    std::printf("model: %s\n", sim::loadRobot(task)->model_path.c_str());
     std::printf("expert policy: %s\n",
                 orNone(core::findPackageFile("data/policies/" + task + "_expert.bin")).c_str());
   }

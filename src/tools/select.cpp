@@ -6,6 +6,7 @@
 #include "cli.h"
 #include "treward/core/io.h"
 #include "treward/ros/selection_pipeline.h"
+#include "treward/sim/robot.h"
 
 namespace treward::cli {
 namespace {
@@ -24,6 +25,7 @@ int run(int argc, char** argv) {
   const std::map<std::string, std::string> spec = {
       {"bag", "demonstration bag (required)"},
       {"topic", "expert state topic (default /<task>/state or the bag's only treward/State topic)"},
+      {"non-expert-bag", "robot bags: a second bag of the robot's /joint_states and /tf with non-expert states"},
       {"non-expert-topic",
        "non-expert topic (default /<task>/non_expert_state if present; 'none' = no)"},
       {"task", "task name, e.g. half_cheetah (finds config/tasks/<task>.yaml)"},
@@ -65,9 +67,10 @@ int run(int argc, char** argv) {
   const std::string out = a.required("out");
   pipeline::DemoSource src;
   src.bag = a.required("bag");
-  src.task = a.str("task", "");
+  src.task = sim::resolveTask(a.str("task", ""), a.str("config", ""));
   src.topic = a.str("topic", "");
   src.non_expert_topic = a.str("non-expert-topic", "");
+  src.non_expert_bag = a.str("non-expert-bag", "");
   src.read.type = bagio::parseInputType(a.str("type", "auto"));
   src.read.stamp_source = bagio::parseStampSource(a.str("stamp-source", "auto"));
   src.read.joints = splitList(a.str("joints", ""));
@@ -107,6 +110,7 @@ int run(int argc, char** argv) {
                 task.config_path.empty() ? "(built-in defaults)" : task.config_path.c_str());
 
   const pipeline::Demos demos = pipeline::loadDemos(src);
+  if (!demos.warning.empty()) std::printf("[select] warning: %s\n", demos.warning.c_str());
   const auto& e = demos.expert;
   const std::vector<std::string> names =
       pipeline::resolveStateNames(splitList(a.str("state-names", "")), e.state_names,

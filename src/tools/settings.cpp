@@ -5,6 +5,7 @@
 
 #include "cli.h"
 #include "treward/learn/irl.h"
+#include "treward/sim/robot.h"
 #include "treward/sim/task.h"
 
 namespace treward::cli {
@@ -27,8 +28,8 @@ int run(int argc, char** argv) {
       return 0;
     }
   Args a(argc, argv, 0, spec);
-  const std::string task = a.str("task", sim::kDefaultTask);
-  sim::Task::specFor(task);  // an unknown task is refused with the valid names
+  const std::string task = sim::resolveTask(a.str("task", sim::kDefaultTask), a.str("config", ""));
+  sim::loadRobot(task);  // an unknown task or a bad robot: section is refused, naming it
   const std::string profile = findProfile(a.str("profile", "quick"));
   const learn::IrlConfig cfg = loadProfile(profile, task, a.str("config", ""));
   std::printf("# treward settings --task %s --profile %s\n", task.c_str(), profile.c_str());

@@ -11,6 +11,7 @@
 #include "treward/core/io.h"
 #include "treward/learn/policy_training.h"
 #include "treward/learn/sac_trainer.h"
+#include "treward/sim/robot.h"
 #include "treward/sim/task.h"
 
 namespace treward::cli {
@@ -18,7 +19,8 @@ namespace {
 
 int run(int argc, char** argv) {
   const std::map<std::string, std::string> spec = {
-      {"task", "half_cheetah | hopper | walker2d | ant"},
+      {"task", "half_cheetah | hopper | walker2d | ant, or a task file"},
+      {"config", "task file with a robot: section (a robot of your own; instead of --task)"},
       {"steps", "env transitions (default 300000)"},
       {"out", "output directory"},
       {"seed", "seed (default 0)"},
@@ -41,7 +43,10 @@ int run(int argc, char** argv) {
     }
   Args a(argc, argv, 0, spec, {"resume"});
   learn::TrainConfig cfg;
-  cfg.task = a.str("task", sim::kDefaultTask);
+  cfg.task = sim::resolveTask(a.str("task", sim::kDefaultTask), a.str("config", ""));
+  if (!sim::loadRobot(cfg.task)->has_ground_truth)
+    throw std::invalid_argument(cfg.task + ": the task file gives no robot.ground_truth reward, so there is no expert to "
+                                "train; record demonstrations of the robot instead (docs/robots.md)");
   const long steps = a.integer("steps", 300000, 1, 1000000000000L);
   const std::string out = a.required("out");
   cfg.seed = a.seed("seed", 0);

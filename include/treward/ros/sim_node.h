@@ -21,6 +21,8 @@ namespace treward {
 /// Parameters of the sim node (private namespace ~).
 struct SimNodeParams {
   std::string task = sim::kDefaultTask;  ///< ~task: hopper, walker2d, half_cheetah, ant
+  /// ~config: a task file; when it has a robot: section it defines the robot (~task unused)
+  std::string config;
   /// ~rate: env steps per wall-clock second; unset or negative = 1/dt = real time;
   /// 0 = as fast as possible. After construction it holds the rate in use.
   double rate = -1.0;
@@ -33,10 +35,17 @@ struct SimNodeParams {
   int seed = 0;      ///< ~seed: episode e is reset with seed + e; also seeds random actions
   int episodes = 0;  ///< ~episodes: stop after this many episodes (0 = forever)
   bool terminate_when_unhealthy = true;  ///< ~terminate_when_unhealthy
-  int max_episode_steps = 1000;          ///< ~max_episode_steps
+  int max_episode_steps = -1;  ///< ~max_episode_steps (-1: the task file's robot.episode_steps)
   /// ~viz_rate: max wall-clock Hz of tf broadcasts (0 = every step); markers go out at 1 Hz.
   double viz_rate = 50.0;
   std::string world_frame = "world";  ///< ~world_frame: parent frame of every body
+  /// ~stamps: wall (ros::Time::now()) or sim (node start + simulated time: a recording made
+  /// faster than real time keeps the control period between its stamps)
+  std::string stamps = "wall";
+  /// ~episode_gap: seconds between one episode's last message and the next one's first (sim
+  /// stamps: the clock jumps; wall stamps: the node pauses), so a bag splits into episodes
+  double episode_gap = 1.0;
+  std::string joint_states_topic = "joint_states";  ///< ~joint_states_topic ("" = none)
 };
 
 /// @brief The `sim` node: steps a treward::sim::Task and publishes what it does.
@@ -45,6 +54,8 @@ struct SimNodeParams {
 /// ros::Time::now(), episode, step, data = observation in Task::stateNames() order),
 /// `/tf` (world -> every body, frame names from treward::bodyFrameNames(): unnamed bodies are
 /// `<parent>_child<k>`),
+/// `joint_states` (sensor_msgs/JointState of every hinge / slide joint that is not the base's,
+/// position and velocity, as a robot driver publishes them; the same stamps),
 /// `~markers` (visualization_msgs/MarkerArray of the geoms, in the body frames; latched).
 class SimNode {
  public:
@@ -68,6 +79,8 @@ class SimNode {
   const sim::Task& task() const { return *task_; }
   /// tf child frame name of every body (index = body id; entry 0 is the world frame).
   const std::vector<std::string>& frameNames() const { return frames_; }
+  /// The task the node runs: ~task, or ~config when that defines a robot.
+  const std::string& taskName() const { return params_.task; }
 
  private:
   void resetEpisode();
@@ -76,6 +89,9 @@ class SimNode {
   void chooseAction();
   void publishState(const ::ros::Time& stamp);
   void publishTf(const ::ros::Time& stamp);
+  void publishJointStates(const ::ros::Time& stamp);
+  /// The stamp of the current state (~stamps).
+  ::ros::Time stamp() const;
   void publishMarkers();
   std::vector<geometry_msgs::TransformStamped> tf_msgs_;
   visualization_msgs::MarkerArray buildMarkers() const;
@@ -84,7 +100,9 @@ class SimNode {
   std::unique_ptr<sim::Task> task_;
   std::unique_ptr<rl::Policy> policy_;
   long long policy_mtime_ns_ = -1;  ///< modification time of the loaded policy file
-  ::ros::Publisher state_pub_, marker_pub_;
+  ::ros::Publisher state_pub_, marker_pub_, joint_state_pub_;
+  ::ros::Time start_;
+  double sim_clock_ = 0;  ///< simulated seconds since start_, with the episode gaps
   tf2_ros::TransformBroadcaster tf_;
   std::vector<std::string> frames_;
   std::vector<double> obs_, action_;

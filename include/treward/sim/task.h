@@ -1,9 +1,11 @@
 #pragma once
 /// @file task.h
-/// @brief MuJoCo locomotion tasks (Hopper, Walker2d, HalfCheetah, Ant) with Gymnasium-v4
-///        semantics: observation layout, ground-truth reward, termination and reset noise.
+/// @brief A MuJoCo task defined by a task file's `robot:` section (sim/robot.h): observation,
+///        ground-truth reward, health, termination and reset noise. The four paper tasks
+///        (Hopper, Walker2d, HalfCheetah, Ant) are four shipped task files with Gymnasium-v4
+///        semantics.
 ///
-/// ROS-free. See docs/tasks.md for the per-task tables (state names, reward, termination).
+/// ROS-free. See docs/tasks.md for the paper tasks and docs/robots.md for a robot of your own.
 #include <cstdint>
 #include <memory>
 #include <random>
@@ -14,6 +16,7 @@
 #include <Eigen/Core>
 
 #include "treward/sim/model.h"
+#include "treward/sim/robot.h"
 
 namespace treward::sim {
 
@@ -25,51 +28,25 @@ struct EnvOptions {
   /// Terminate (and pay the healthy reward on every step) when the robot becomes unhealthy.
   /// With false the episode never terminates and the healthy reward is paid only while healthy.
   bool terminate_when_unhealthy = true;
-  /// StepInfo::truncated becomes true on this step of an episode (<= 0: never truncate).
-  int max_episode_steps = 1000;
-  /// Directory holding the model files. Empty = search TREWARD_MODEL_DIR (environment), then
-  /// the package directories of core::packageDirs() (see modelSearchPath()).
+  /// StepInfo::truncated becomes true on this step of an episode (0: never truncate; < 0: the
+  /// robot's episode_steps, 1000 for the paper tasks).
+  int max_episode_steps = -1;
+  /// Directory holding the model file. Empty = the task file's own lookup (beside the task
+  /// file, then TREWARD_MODEL_DIR, then the package directories; see RobotSpec::fromYaml()).
   std::string model_dir;
 };
 
 /// Result of one environment step (one frame-skipped step).
 struct StepInfo {
-  double reward = 0;          ///< forward_reward + healthy_reward - ctrl_cost
-  double forward_reward = 0;  ///< forward_reward_weight * x_velocity
+  double reward = 0;          ///< forward_reward + healthy_reward - ctrl_cost + terms_reward (0 without a ground truth)
+  double forward_reward = 0;  ///< forward_weight * x_velocity
   double ctrl_cost = 0;       ///< ctrl_cost_weight * sum(clipped action^2), >= 0
   double healthy_reward = 0;  ///< healthy term (0 for HalfCheetah)
+  double terms_reward = 0;    ///< the ground truth's named terms on the post-step state
   double x_velocity = 0;      ///< (x_after - x_before) / dt
   double x_position = 0;      ///< x after the step
   bool terminated = false;    ///< unhealthy and terminate_when_unhealthy
   bool truncated = false;     ///< episodeStep() reached max_episode_steps
-};
-
-/// Which health rule a task uses (see docs/tasks.md).
-enum class HealthRule {
-  None,    ///< always healthy (HalfCheetah)
-  Hopper,  ///< state_vector[2:] in (lo,hi), z in (z_lo,z_hi), angle in (a_lo,a_hi): strict
-  Walker,  ///< z in (z_lo,z_hi), angle in (a_lo,a_hi): strict
-  Ant      ///< all of qpos/qvel finite and z in [z_lo,z_hi]: closed
-};
-
-/// The constants of one task (Gymnasium v4 defaults): model, frame skip, reward weights,
-/// health rule, reset noise. One row per task in src/sim/task.cpp's table.
-struct TaskConstants {
-  std::string name;         ///< "hopper", "walker2d", "half_cheetah", "ant"
-  std::string model_file;   ///< e.g. "hopper.xml"
-  int frame_skip = 1;       ///< mj_step calls per env step
-  int obs_qpos_start = 1;   ///< observation = qpos[obs_qpos_start:], then qvel
-  double obs_vel_clip = 0;  ///< > 0: qvel in the observation clipped to [-c, c]
-  double forward_reward_weight = 1.0;
-  double ctrl_cost_weight = 0.0;
-  double healthy_reward = 0.0;  ///< 0 = the task has no healthy term
-  std::string x_body;           ///< empty: x = qpos[0]; otherwise x = data.xpos of this body
-  HealthRule health = HealthRule::None;
-  int z_index = 1;      ///< qpos index of the height tested by the health rule
-  int angle_index = 2;  ///< qpos index of the pitch tested by the health rule
-  double z_lo = 0, z_hi = 0, angle_lo = 0, angle_hi = 0, state_lo = 0, state_hi = 0;
-  double reset_noise_scale = 0;    ///< qpos += U(-s, s); qvel += U(-s, s) or s * N(0,1)
-  bool qvel_noise_normal = false;  ///< true: qvel noise s * N(0,1); false: U(-s, s)
 };
 
 /// @brief One MuJoCo task with Gymnasium-v4 step/reset semantics.
@@ -82,22 +59,22 @@ struct TaskConstants {
 /// Not thread-safe; use one Task per thread (VecEnv does).
 class Task {
  public:
-  /// @brief Create a task by name.
-  /// @param name "hopper", "walker2d", "half_cheetah" or "ant"
-  /// @param opts options; the model file is looked up with findModelFile()
-  /// @throw std::invalid_argument for an unknown name (the message lists the valid names)
+  /// @brief Create a task from its task file.
+  /// @param task a shipped task name ("hopper", "walker2d", "half_cheetah", "ant": its
+  ///        config/tasks/<task>.yaml) or the path of a task file with a `robot:` section
+  /// @param opts options
+  /// @throw std::invalid_argument for an unknown task (the message lists the shipped names) or
+  ///        a bad task file (names the file and the key)
   /// @throw std::runtime_error when the model file is missing or invalid (names the file and
-  ///        carries MuJoCo's message), or the model does not fit the task (sizes).
-  static std::unique_ptr<Task> make(const std::string& name, const EnvOptions& opts = {});
-  /// Valid task names, in a fixed order.
+  ///        carries MuJoCo's message), or the model does not fit the task file (names the entry).
+  static std::unique_ptr<Task> make(const std::string& task, const EnvOptions& opts = {});
+  /// The shipped task names (config/tasks/*.yaml), sorted.
   static std::vector<std::string> names();
-  /// @brief The constants of a task.
-  /// @throw std::invalid_argument for an unknown name.
-  static TaskConstants specFor(const std::string& name);
 
-  /// @brief Task on an already loaded model (used by make() and clone()).
-  /// @throw std::runtime_error if the model does not fit the spec.
-  Task(TaskConstants spec, ModelPtr model, const EnvOptions& opts);
+  /// @brief Task on an already compiled model (used by make() and clone()).
+  /// @throw std::invalid_argument if the task file names an entry, body or keyframe the model
+  ///        lacks, or its control rate does not divide the model's timestep.
+  Task(std::shared_ptr<const RobotSpec> spec, ModelPtr model, const EnvOptions& opts);
   ~Task();
   Task(const Task&) = delete;
   Task& operator=(const Task&) = delete;
@@ -106,23 +83,41 @@ class Task {
   ///        of the current simulation state, episode step and options.
   std::unique_ptr<Task> clone() const;
 
-  const std::string& name() const { return spec_.name; }
-  const TaskConstants& spec() const { return spec_; }
+  const std::string& name() const { return spec_->name; }
+  const RobotSpec& spec() const { return *spec_; }
+  /// True when the task file gives a ground-truth reward (StepInfo::reward is 0 otherwise).
+  bool hasGroundTruth() const { return spec_->has_ground_truth; }
   int obsDim() const { return obs_dim_; }
   int actDim() const { return model_->nu; }
   /// Duration of one env step: timestep * frame_skip (s).
-  double dt() const { return model_->opt.timestep * spec_.frame_skip; }
-  int frameSkip() const { return spec_.frame_skip; }
+  double dt() const { return model_->opt.timestep * frame_skip_; }
+  int frameSkip() const { return frame_skip_; }
   /// Name of every observation dimension, from the model's joint names (e.g. "rootz", "rooty",
   /// "thigh_joint", ..., "rootx_vel"; for a free joint the body name with _z, _qw, .., _vx, _wx).
   const std::vector<std::string>& stateNames() const { return state_names_; }
+  /// Name of every qpos entry and of every qvel entry of the model (observed or not).
+  const std::vector<std::string>& qposNames() const { return qpos_names_; }
+  const std::vector<std::string>& qvelNames() const { return qvel_names_; }
+  /// qpos index of each observed position, then (after them in the observation) the qvel index
+  /// of each observed velocity.
+  const std::vector<int>& observedQpos() const { return obs_qpos_; }
+  const std::vector<int>& observedQvel() const { return obs_qvel_; }
+  /// @brief The base body: robot.bag.base_frames.child when the model has such a body, else the
+  ///        body of the model's first joint when that is a free or slide joint; -1 = a fixed
+  ///        base. Its pose is what a bag gives through tf or odometry.
+  int baseBody() const { return base_body_; }
+  /// Joints of the base body and of its ancestors (the base's degrees of freedom).
+  const std::vector<int>& baseJoints() const { return base_joints_; }
+  /// Hinge and slide joints that are not base joints: what a robot's /joint_states names.
+  const std::vector<int>& jointStateJoints() const { return joint_state_joints_; }
   /// Name of every action dimension: the joint each actuator drives.
   const std::vector<std::string>& actionNames() const { return action_names_; }
   const Eigen::VectorXd& actionLow() const { return act_low_; }
   const Eigen::VectorXd& actionHigh() const { return act_high_; }
   const EnvOptions& options() const { return opts_; }
 
-  /// @brief Reset: qpos = qpos0 + noise, qvel = noise (see TaskConstants), mj_forward, step 0.
+  /// @brief Reset: qpos = qpos0 (or the keyframe's) + noise, qvel = noise (see RobotSpec),
+  ///        mj_forward, step 0.
   /// @param seed seeds the task's RNG; the same seed gives a bit-identical reset
   /// @param obs output, obsDim() values (may be nullptr)
   void reset(uint64_t seed, double* obs);
@@ -147,28 +142,66 @@ class Task {
   /// @brief Set qpos (nq values) and qvel (nv values) and run mj_forward. The episode step is
   ///        kept. Quaternions are normalised by MuJoCo.
   void setState(const double* qpos, const double* qvel);
+  /// @brief Set the observed entries of the state from an observation (obsDim() values); the
+  ///        entries it does not observe keep their current values. mj_forward runs.
+  void setStateFromObservation(const double* obs);
   /// @brief Write the observation of the current state (obsDim() values).
   void observe(double* obs) const;
   /// Observation of the current state.
   Eigen::VectorXd observation() const;
-  /// The x position the forward reward is computed from (qpos[0], or Ant's torso xpos).
+  /// The x position the forward reward is computed from (the forward joint's qpos, or the
+  /// forward body's xpos; 0 without one).
   double xPosition() const;
 
   const mjModel* model() const { return model_.get(); }
+  /// The simulation data. After step(), its body poses (xpos, xquat) are those MuJoCo computed
+  /// before the last substep's integration, as Gymnasium reads them; see kinematics().
   const mjData* data() const { return data_; }
+  /// @brief Scratch data whose body poses are computed from the current qpos (mj_kinematics):
+  ///        the pose a robot's tf would report for this state. Valid until the next call.
+  const mjData* kinematics() const;
 
  private:
-  TaskConstants spec_;
+  /// One compiled health bound or term factor: a qpos (or qvel) index.
+  struct Entry {
+    bool velocity = false;
+    int index = 0;
+  };
+  struct Bound {
+    Entry entry;
+    double low, high;
+    bool closed;
+  };
+  struct Term {
+    std::vector<std::pair<Entry, int>> factors;  // entry, power
+    double weight;
+  };
+  double value(const Entry& e) const { return e.velocity ? data_->qvel[e.index] : data_->qpos[e.index]; }
+  /// The qpos / qvel entry named @p name; throws invalid_argument naming @p where and the names.
+  Entry entryNamed(const std::string& name, const std::string& where) const;
+
+  std::shared_ptr<const RobotSpec> spec_;
   ModelPtr model_;
   mjData* data_ = nullptr;
   EnvOptions opts_;
+  int frame_skip_ = 1;
   int obs_dim_ = 0;
   int x_body_id_ = -1;
+  int x_qpos_ = -1;
+  int keyframe_ = -1;
+  bool terminate_ = true;
+  std::vector<int> obs_qpos_, obs_qvel_;
+  int base_body_ = -1;
+  std::vector<int> base_joints_, joint_state_joints_;
+  std::vector<Bound> bounds_;
+  std::vector<Term> terms_;
+  std::vector<std::string> qpos_names_, qvel_names_;
   int episode_step_ = 0;
   std::vector<std::string> state_names_;
   std::vector<std::string> action_names_;
   Eigen::VectorXd act_low_, act_high_;
   std::vector<double> ctrl_;  // clipped action scratch
+  mutable std::shared_ptr<mjData> scratch_;  // kinematics()
   std::mt19937_64 rng_;
 };
 

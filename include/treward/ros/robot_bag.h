@@ -1,0 +1,42 @@
+#pragma once
+/// @file robot_bag.h
+/// @brief Read a bag of a robot's own topics (sensor_msgs/JointState, with the base pose from
+///        tf or nav_msgs/Odometry) into trajectories of a task's observation, mapping every
+///        name onto the model (robot.bag of the task file; docs/robots.md).
+#include <string>
+
+#include "treward/ros/bag_reader.h"
+
+namespace treward::bagio {
+
+/// How a robot bag is split and checked.
+struct RobotBagOptions {
+  /// Split where consecutive joint states are more than this many seconds apart (or time goes
+  /// back); <= 0: 10 control periods.
+  double time_gap = 0.0;
+  std::size_t max_trajectories = 0;  ///< keep the first N trajectories; 0 = all
+  std::size_t min_trajectories = 0;  ///< fail with fewer (0 = no check)
+};
+
+/// @brief The states of @p task (a shipped name or a task file) recorded in @p bag_path.
+///
+/// Each JointState message is one state: its joints (by name) give the model's hinge and slide
+/// joints' positions and velocities (velocities by differences when the message has none);
+/// the base body's pose comes from the tf frame pair robot.bag.base_frames (looked up in a tf2
+/// buffer of the bag's /tf and /tf_static at the message's stamp) or from robot.bag.odometry,
+/// and the base joints (a free joint, or slide and hinge joints along world axes) are solved
+/// from it, their velocities by differences of poses (odometry: its twist). A bag whose rate
+/// differs from the control rate by more than 5 % is resampled to the control rate (linear
+/// interpolation), and @p warning says so, naming both rates. The observation is then the
+/// task's own (Task::observe()), so the reward sees the same state names as in simulation.
+/// @param warning set to a resampling note, or "" (may be nullptr)
+/// @throw std::invalid_argument for an unknown task; std::runtime_error naming the bag, topic
+///        and message for: no such topic (the bag's topics listed), a wrong type; bag-side
+///        joint names without a model joint and observed model joints the bag lacks (all
+///        named in one message, before any state is read); base joints with no base source;
+///        a tf lookup that fails (frames named, with tf2's reason); a non-finite value; fewer
+///        than min_trajectories trajectories.
+TrajectorySet readRobotTrajectories(const std::string& bag_path, const std::string& task,
+                                    const RobotBagOptions& options = {}, std::string* warning = nullptr);
+
+}  // namespace treward::bagio

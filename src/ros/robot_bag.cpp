@@ -1,0 +1,224 @@
+/// @file robot_bag.cpp
+/// @brief A robot's own bag (JointState + tf / Odometry) onto a task's model, by name.
+#include "treward/ros/robot_bag.h"
+#include "treward/ros/robot_state.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include <nav_msgs/Odometry.h>
+#include <rosbag/bag.h>
+#include <rosbag/view.h>
+#include <sensor_msgs/JointState.h>
+#include <tf2/buffer_core.h>
+#include <tf2/exceptions.h>
+#include <tf2_msgs/TFMessage.h>
+
+#include "treward/core/strings.h"
+#include "treward/sim/task.h"
+
+namespace treward::bagio {
+namespace {
+
+std::string fmt(double v) { return core::formatNumber(v, 6); }
+
+}  // namespace
+
+TrajectorySet readRobotTrajectories(const std::string& bag_path, const std::string& task_name,
+                                    const RobotBagOptions& options, std::string* warning) {
+  if (warning) warning->clear();
+  robot::RobotStateMapper mapper(task_name);
+  const sim::Task& task = mapper.task();
+  const sim::RobotSpec& spec = task.spec();
+  const sim::BagMapping& map = spec.bag;
+  const std::string where = bag_path + ": topic " + map.joint_states;
+
+  rosbag::Bag bag;
+  try {
+    bag.open(bag_path, rosbag::bagmode::Read);
+  } catch (const rosbag::BagException& e) {
+    throw std::runtime_error(bag_path + ": cannot open the bag: " + e.what());
+  }
+  const std::vector<BagTopic> topics = listTopics(bag_path);
+  auto topicType = [&](const std::string& t) -> std::string {
+    for (const auto& b : topics)
+      if (b.topic == t) return b.datatype;
+    return "";
+  };
+  const std::string js_type = topicType(map.joint_states);
+  if (js_type.empty())
+    throw std::runtime_error(bag_path + ": no topic " + map.joint_states + " (robot.bag.joint_states of " +
+                             spec.task_file + "); the bag's topics:\n" + describeTopics(topics));
+  if (js_type != "sensor_msgs/JointState")
+    throw std::runtime_error(where + " has type " + js_type + ", not sensor_msgs/JointState");
+  const bool base_from_tf = !map.base_child.empty();
+  if (!map.odometry.empty()) {
+    const std::string t = topicType(map.odometry);
+    if (t.empty())
+      throw std::runtime_error(bag_path + ": no topic " + map.odometry + " (robot.bag.odometry of " + spec.task_file +
+                               "); the bag's topics:\n" + describeTopics(topics));
+    if (t != "nav_msgs/Odometry")
+      throw std::runtime_error(bag_path + ": topic " + map.odometry + " has type " + t + ", not nav_msgs/Odometry");
+  }
+
+  // The first message decides the name mapping; every problem is named at once.
+  {
+    rosbag::View view(bag, rosbag::TopicQuery(map.joint_states));
+    for (const rosbag::MessageInstance& mi : view) {
+      const auto js = mi.instantiate<sensor_msgs::JointState>();
+      mapper.bind(js ? js->name : std::vector<std::string>{}, where);
+      break;
+    }
+  }
+
+  // Base poses: a tf buffer of the whole bag, or the odometry messages.
+  std::unique_ptr<tf2::BufferCore> tf;
+  std::vector<std::pair<double, robot::BasePose>> odom;
+  if (mapper.needsBasePose() && base_from_tf) {
+    if (topicType("/tf").empty() && topicType("/tf_static").empty())
+      throw std::runtime_error(bag_path + ": no /tf or /tf_static topic, but robot.bag.base_frames (" +
+                               map.base_parent + " -> " + map.base_child + ") asks for the base pose from tf; "
+                               "record /tf too (rosbag record /joint_states /tf)");
+    // Keep every transform of the bag: stamps may span more than the recording (sim stamps).
+    tf = std::make_unique<tf2::BufferCore>(ros::Duration(1.0e9));
+    for (const char* topic : {"/tf", "/tf_static"}) {
+      if (topicType(topic).empty()) continue;
+      rosbag::View view(bag, rosbag::TopicQuery(topic));
+      for (const rosbag::MessageInstance& mi : view) {
+        const auto msg = mi.instantiate<tf2_msgs::TFMessage>();
+        if (!msg) throw std::runtime_error(bag_path + ": topic " + topic + " is not tf2_msgs/TFMessage");
+        for (const auto& t : msg->transforms) tf->setTransform(t, "bag", std::string(topic) == "/tf_static");
+      }
+    }
+  } else if (mapper.needsBasePose()) {
+    rosbag::View view(bag, rosbag::TopicQuery(map.odometry));
+    for (const rosbag::MessageInstance& mi : view) {
+      const auto o = mi.instantiate<nav_msgs::Odometry>();
+      if (!o) continue;
+      odom.emplace_back(o->header.stamp.isZero() ? mi.getTime().toSec() : o->header.stamp.toSec(), robot::fromOdometry(*o));
+    }
+    std::sort(odom.begin(), odom.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    if (odom.empty()) throw std::runtime_error(bag_path + ": topic " + map.odometry + " has no messages");
+  }
+  auto poseAt = [&](const ros::Time& stamp, std::size_t message) {
+    if (tf) {
+      try {
+        return robot::fromTransform(tf->lookupTransform(map.base_parent, map.base_child, stamp));
+      } catch (const tf2::TransformException& e) {
+        throw std::runtime_error(where + ": message " + std::to_string(message) + " (stamp " + fmt(stamp.toSec()) +
+                                 " s): no transform " + map.base_parent + " -> " + map.base_child +
+                                 " in the bag's tf at that time: " + e.what());
+      }
+    }
+    // Odometry: the message nearest in time.
+    const double t = stamp.toSec();
+    const auto it = std::lower_bound(odom.begin(), odom.end(), t, [](const auto& a, double v) { return a.first < v; });
+    if (it == odom.end()) return std::prev(it)->second;
+    if (it == odom.begin() || std::abs(it->first - t) < std::abs(std::prev(it)->first - t)) return it->second;
+    return std::prev(it)->second;
+  };
+
+  // Every joint-state message as a model state.
+  std::vector<robot::RobotSample> samples;
+  {
+    rosbag::View view(bag, rosbag::TopicQuery(map.joint_states));
+    std::size_t index = 0;
+    for (const rosbag::MessageInstance& mi : view) {
+      const std::string at = where + ": message " + std::to_string(index);
+      const auto js = mi.instantiate<sensor_msgs::JointState>();
+      if (!js) throw std::runtime_error(at + " cannot be read as sensor_msgs/JointState");
+      const ros::Time stamp = js->header.stamp.isZero() ? mi.getTime() : js->header.stamp;
+      robot::BasePose pose;
+      if (mapper.needsBasePose()) pose = poseAt(stamp, index);
+      samples.push_back(mapper.map(*js, mapper.needsBasePose() ? &pose : nullptr, stamp.toSec(), at));
+      ++index;
+    }
+  }
+  if (samples.empty()) throw std::runtime_error(where + " has no messages");
+  const double dt = task.dt();
+  const int od = task.obsDim();
+
+  // Split into trajectories.
+  const double gap = options.time_gap > 0 ? options.time_gap : 10 * dt;
+  std::vector<std::pair<std::size_t, std::size_t>> spans;
+  std::size_t b = 0;
+  for (std::size_t i = 1; i <= samples.size(); ++i) {
+    if (i == samples.size() || samples[i].t - samples[i - 1].t > gap || samples[i].t < samples[i - 1].t) {
+      spans.emplace_back(b, i);
+      b = i;
+    }
+  }
+  if (options.max_trajectories > 0 && spans.size() > options.max_trajectories) spans.resize(options.max_trajectories);
+
+  for (const auto& [s0, s1] : spans)
+    for (std::size_t i = s0 + 1; i < s1; ++i) mapper.unwrap(samples[i - 1], samples[i]);
+
+  // The bag's rate against the control rate.
+  std::vector<double> periods;
+  for (const auto& [s0, s1] : spans)
+    for (std::size_t i = s0 + 1; i < s1; ++i) periods.push_back(samples[i].t - samples[i - 1].t);
+  double period = dt;
+  if (!periods.empty()) {
+    std::nth_element(periods.begin(), periods.begin() + periods.size() / 2, periods.end());
+    period = periods[periods.size() / 2];
+  }
+  const bool resample = period > 0 && std::abs(period - dt) > 0.05 * dt;
+  if (resample && warning)
+    *warning = where + ": the bag's rate (" + fmt(1.0 / period) + " Hz) differs from the control rate of " +
+               spec.name + " (" + fmt(1.0 / dt) + " Hz): the states were resampled to the control rate";
+
+  TrajectorySet out;
+  out.topic = map.joint_states;
+  out.datatype = js_type;
+  out.type = InputType::JointState;
+  out.stamp_source = StampSource::Header;
+  out.state_names = task.stateNames();
+  for (std::size_t k = 0; k < spans.size(); ++k) {
+    const auto [s0, s1] = spans[k];
+    // Velocities the messages did not give: differences of positions (backward; forward at the start).
+    for (std::size_t i = s0; i < s1; ++i) {
+      const std::size_t a = i > s0 ? i - 1 : i, c = i > s0 ? i : std::min(i + 1, s1 - 1);
+      mapper.fillVelocities(samples[a], samples[c], samples[i]);
+    }
+    std::vector<double> times;
+    if (resample) {
+      for (double t = samples[s0].t; t <= samples[s1 - 1].t + 1e-9; t += dt) times.push_back(t);
+    } else {
+      for (std::size_t i = s0; i < s1; ++i) times.push_back(samples[i].t);
+    }
+    StateTrajectory traj(static_cast<Eigen::Index>(times.size()), od);
+    std::size_t i = s0;
+    for (std::size_t r = 0; r < times.size(); ++r) {
+      const double t = times[r];
+      if (!resample) {
+        mapper.observe(samples[s0 + r], traj.row(static_cast<Eigen::Index>(r)).data());
+        continue;
+      }
+      while (i + 1 < s1 && samples[i + 1].t < t) ++i;
+      const std::size_t j = std::min(i + 1, s1 - 1);
+      const double span = samples[j].t - samples[i].t;
+      const double u = span > 0 ? std::clamp((t - samples[i].t) / span, 0.0, 1.0) : 0.0;
+      robot::RobotSample x = samples[i];
+      for (std::size_t q = 0; q < x.qpos.size(); ++q) x.qpos[q] = (1 - u) * samples[i].qpos[q] + u * samples[j].qpos[q];
+      for (std::size_t v = 0; v < x.qvel.size(); ++v) x.qvel[v] = (1 - u) * samples[i].qvel[v] + u * samples[j].qvel[v];
+      mapper.observe(x, traj.row(static_cast<Eigen::Index>(r)).data());
+    }
+    out.trajectories.push_back(std::move(traj));
+    out.episode_ids.push_back(-1);
+    out.start_times.push_back(samples[s0].t);
+    out.messages_read += s1 - s0;
+  }
+  if (options.min_trajectories > 0 && out.trajectories.size() < options.min_trajectories)
+    throw std::runtime_error(where + ": found " + std::to_string(out.trajectories.size()) +
+                             " trajectories (split on gaps over " + fmt(gap) + " s), at least " +
+                             std::to_string(options.min_trajectories) + " are needed");
+  return out;
+}
+
+}  // namespace treward::bagio

@@ -1,0 +1,485 @@
+/// @file robot.cpp
+/// @brief The `robot:` section of a task file, the task-file lookup and the model compiler
+///        (MJCF as is; URDF with the task file's actuators, floor and options added).
+#include "treward/sim/robot.h"
+
+#include <dirent.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <climits>
+#include <cstdlib>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <sstream>
+#include <stdexcept>
+
+#include <yaml-cpp/yaml.h>
+
+#include "treward/core/config_io.h"
+#include "treward/core/package_paths.h"
+#include "treward/core/strings.h"
+
+namespace treward::sim {
+namespace config = core::config;
+namespace {
+
+bool isFile(const std::string& path) {
+  struct stat st {};
+  return ::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode);
+}
+
+bool isDir(const std::string& path) {
+  struct stat st {};
+  return ::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode);
+}
+
+std::string dirOf(const std::string& path) {
+  const auto slash = path.rfind('/');
+  if (slash == std::string::npos) return ".";
+  return slash == 0 ? "/" : path.substr(0, slash);
+}
+
+std::string absolute(const std::string& path) {
+  if (!path.empty() && path.front() == '/') return path;
+  std::array<char, 4096> cwd{};
+  if (!::getcwd(cwd.data(), cwd.size())) return path;
+  return std::string(cwd.data()) + "/" + path;
+}
+
+bool endsWith(const std::string& s, const std::string& tail) {
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+std::string trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t\r\n");
+  if (b == std::string::npos) return "";
+  return s.substr(b, s.find_last_not_of(" \t\r\n") - b + 1);
+}
+
+std::vector<std::string> split(const std::string& s, char sep) {
+  std::vector<std::string> out;
+  std::string cur;
+  std::istringstream is(s);
+  while (std::getline(is, cur, sep)) out.push_back(cur);
+  return out;
+}
+
+/// The <name> of dir/package.xml, "" when there is none.
+std::string packageName(const std::string& dir) {
+  std::ifstream f(dir + "/package.xml");
+  if (!f) return "";
+  std::stringstream ss;
+  ss << f.rdbuf();
+  const std::string xml = ss.str();
+  const auto open = xml.find("<name>");
+  const auto close = xml.find("</name>", open);
+  if (open == std::string::npos || close == std::string::npos) return "";
+  return trim(xml.substr(open + 6, close - open - 6));
+}
+
+/// Depth-limited search for a package directory named @p pkg under @p dir (rospack's crawl).
+std::string findPackageUnder(const std::string& dir, const std::string& pkg, int depth) {
+  if (packageName(dir) == pkg) return dir;
+  if (depth <= 0 || isFile(dir + "/package.xml") || isFile(dir + "/CATKIN_IGNORE")) return "";
+  DIR* d = ::opendir(dir.c_str());
+  if (!d) return "";
+  std::vector<std::string> subdirs;
+  while (const dirent* e = ::readdir(d)) {
+    const std::string n = e->d_name;
+    if (n.empty() || n[0] == '.') continue;
+    if (isDir(dir + "/" + n)) subdirs.push_back(dir + "/" + n);
+  }
+  ::closedir(d);
+  std::sort(subdirs.begin(), subdirs.end());
+  for (const auto& s : subdirs) {
+    std::string found = findPackageUnder(s, pkg, depth - 1);
+    if (!found.empty()) return found;
+  }
+  return "";
+}
+
+std::string fmt(double v) { return config::numberText(v); }
+
+// ---- reading the section ----------------------------------------------------------------
+
+ActuatorSpec readActuator(const YAML::Node& n, const std::string& where) {
+  config::checkKeys(n, where, {"joint", "type", "gear", "kp", "ctrl_range"});
+  ActuatorSpec a;
+  a.joint = config::readString(config::require(n, "joint", where), where + ".joint");
+  if (n["type"]) {
+    const std::string t = config::readString(n["type"], where + ".type");
+    if (t == "position") a.position = true;
+    else if (t != "motor") config::fail(where + ".type", "expected motor or position, got '" + t + "'");
+  }
+  if (n["gear"]) a.gear = config::readNumber(n["gear"], where + ".gear", 1e-12);
+  if (n["kp"]) a.kp = config::readNumber(n["kp"], where + ".kp", 0.0);
+  if (a.position && !(a.kp > 0)) config::fail(where + ".kp", "a position actuator needs kp > 0");
+  if (n["ctrl_range"]) {
+    const auto r = config::readNumbers(n["ctrl_range"], where + ".ctrl_range");
+    if (r.size() != 2 || !(r[0] < r[1]))
+      config::fail(where + ".ctrl_range", "expected [low, high] with low < high");
+    a.ctrl_low = r[0];
+    a.ctrl_high = r[1];
+  }
+  return a;
+}
+
+BoundSpec readBound(const YAML::Node& n, const std::string& where) {
+  config::checkKeys(n, where, {"entries", "except", "low", "high", "closed"});
+  BoundSpec b;
+  const YAML::Node e = config::require(n, "entries", where);
+  b.entries = e.IsScalar() ? std::vector<std::string>{config::readString(e, where + ".entries")}
+                           : config::readStrings(e, where + ".entries");
+  if (b.entries.empty()) config::fail(where + ".entries", "expected at least one name");
+  b.except = config::readStrings(n["except"], where + ".except");
+  if (n["low"]) b.low = config::readNumber(n["low"], where + ".low");
+  if (n["high"]) b.high = config::readNumber(n["high"], where + ".high");
+  if (n["closed"]) b.closed = config::readBool(n["closed"], where + ".closed");
+  if (!n["low"] && !n["high"]) config::fail(where, "give low, high or both");
+  if (!(b.low < b.high) && !(b.closed && b.low == b.high)) config::fail(where, "low must be below high");
+  return b;
+}
+
+void readModelSection(const YAML::Node& r, const std::string& task_file, RobotSpec& s) {
+  s.model = config::readString(config::require(r, "model", "robot"), "robot.model");
+  if (s.model.empty()) config::fail("robot.model", "expected a file name");
+  const std::string base = dirOf(absolute(task_file));
+  std::vector<std::string> tried;
+  auto accept = [&](const std::string& p) {
+    tried.push_back(p);
+    if (!isFile(p)) return false;
+    s.model_path = p;
+    return true;
+  };
+  if (s.model.rfind("package://", 0) == 0) {
+    accept(resolvePackageUri(s.model));
+  } else if (s.model.front() == '/') {
+    accept(s.model);
+  } else if (!accept(base + "/" + s.model)) {
+    try {
+      s.model_path = findModelFile(s.model);
+    } catch (const std::runtime_error& e) {
+      tried.emplace_back(std::string("the model search path: ") + e.what());
+    }
+  }
+  if (s.model_path.empty())
+    config::fail("robot.model", "'" + s.model + "' not found; tried " + core::join(tried, "; "));
+  s.urdf = endsWith(core::lower(s.model_path), ".urdf");
+}
+
+}  // namespace
+
+RobotSpec RobotSpec::fromYaml(const YAML::Node& r, const std::string& task_file) {
+  return config::withFile(task_file, [&] {
+    config::requireMap(r, "robot");
+    config::checkKeys(r, "robot",
+                      {"name", "model", "urdf", "frame_skip", "control_rate", "episode_steps", "observation",
+                       "health", "reset", "ground_truth", "bag"});
+    RobotSpec s;
+    s.task_file = task_file;
+    std::string stem = task_file.substr(task_file.rfind('/') == std::string::npos ? 0 : task_file.rfind('/') + 1);
+    for (const char* ext : {".yaml", ".yml"})
+      if (endsWith(stem, ext)) stem.resize(stem.size() - std::string(ext).size());
+    s.name = r["name"] ? config::readString(r["name"], "robot.name") : "";
+    if (s.name.empty()) s.name = stem;
+    readModelSection(r, task_file, s);
+
+    if (const YAML::Node u = r["urdf"]) {
+      config::checkKeys(u, "robot.urdf", {"actuators", "floor", "timestep", "joint_damping", "joint_armature"});
+      if (const YAML::Node acts = u["actuators"]) {
+        if (!acts.IsSequence()) config::fail("robot.urdf.actuators", "expected a list");
+        for (std::size_t i = 0; i < acts.size(); ++i)
+          s.actuators.push_back(readActuator(acts[i], "robot.urdf.actuators[" + std::to_string(i) + "]"));
+      }
+      if (u["floor"]) s.floor = config::readBool(u["floor"], "robot.urdf.floor");
+      if (u["timestep"]) s.timestep = config::readNumber(u["timestep"], "robot.urdf.timestep", 0.0, 1.0);
+      if (u["joint_damping"]) s.joint_damping = config::readNumber(u["joint_damping"], "robot.urdf.joint_damping", 0.0);
+      if (u["joint_armature"])
+        s.joint_armature = config::readNumber(u["joint_armature"], "robot.urdf.joint_armature", 0.0);
+    }
+    if (s.urdf && s.actuators.empty())
+      config::fail("robot.urdf.actuators",
+                   "the model '" + s.model + "' is a URDF, which declares no actuators: list the driven joints "
+                   "(e.g. actuators: [{joint: hip, gear: 30, ctrl_range: [-1, 1]}])");
+
+    if (r["frame_skip"] && r["control_rate"])
+      config::fail("robot", "give frame_skip or control_rate, not both");
+    if (r["frame_skip"]) s.frame_skip = config::readInt(r["frame_skip"], "robot.frame_skip", 1, 100000);
+    if (r["control_rate"]) s.control_rate = config::readNumber(r["control_rate"], "robot.control_rate", 1e-6);
+    if (!r["frame_skip"] && !r["control_rate"]) s.frame_skip = 1;
+    if (r["episode_steps"]) s.episode_steps = config::readInt(r["episode_steps"], "robot.episode_steps", 1);
+
+    if (const YAML::Node o = r["observation"]) {
+      config::checkKeys(o, "robot.observation", {"positions", "velocities", "exclude", "velocity_clip"});
+      s.obs_positions = config::readStrings(o["positions"], "robot.observation.positions");
+      s.obs_velocities = config::readStrings(o["velocities"], "robot.observation.velocities");
+      s.obs_exclude = config::readStrings(o["exclude"], "robot.observation.exclude");
+      if (o["velocity_clip"]) s.velocity_clip = config::readNumber(o["velocity_clip"], "robot.observation.velocity_clip", 0.0);
+    }
+    if (const YAML::Node h = r["health"]) {
+      config::checkKeys(h, "robot.health", {"terminate", "finite", "bounds"});
+      if (h["terminate"]) s.terminate = config::readBool(h["terminate"], "robot.health.terminate");
+      if (h["finite"]) s.require_finite = config::readBool(h["finite"], "robot.health.finite");
+      if (const YAML::Node b = h["bounds"]) {
+        if (!b.IsSequence()) config::fail("robot.health.bounds", "expected a list");
+        for (std::size_t i = 0; i < b.size(); ++i)
+          s.bounds.push_back(readBound(b[i], "robot.health.bounds[" + std::to_string(i) + "]"));
+      }
+    }
+    if (const YAML::Node z = r["reset"]) {
+      config::checkKeys(z, "robot.reset", {"keyframe", "noise", "velocity_noise"});
+      if (z["keyframe"]) s.reset_keyframe = config::readString(z["keyframe"], "robot.reset.keyframe");
+      if (z["noise"]) s.reset_noise = config::readNumber(z["noise"], "robot.reset.noise", 0.0);
+      if (z["velocity_noise"]) {
+        const std::string v = config::readString(z["velocity_noise"], "robot.reset.velocity_noise");
+        if (v == "normal") s.velocity_noise_normal = true;
+        else if (v != "uniform") config::fail("robot.reset.velocity_noise", "expected uniform or normal, got '" + v + "'");
+      }
+    }
+    if (const YAML::Node g = r["ground_truth"]) {
+      config::checkKeys(g, "robot.ground_truth", {"forward", "forward_weight", "ctrl_cost_weight", "healthy_reward", "terms"});
+      s.has_ground_truth = true;
+      if (const YAML::Node f = g["forward"]; f && !(f.IsMap() && f.size() == 0)) {
+        config::checkKeys(f, "robot.ground_truth.forward", {"body", "joint"});
+        if (f["body"]) s.forward_body = config::readString(f["body"], "robot.ground_truth.forward.body");
+        if (f["joint"]) s.forward_entry = config::readString(f["joint"], "robot.ground_truth.forward.joint");
+        if (s.forward_body.empty() == s.forward_entry.empty())
+          config::fail("robot.ground_truth.forward", "give exactly one of body (its frame's x) or joint (a slide joint's position)");
+      }
+      if (g["forward_weight"]) s.forward_weight = config::readNumber(g["forward_weight"], "robot.ground_truth.forward_weight");
+      if (g["ctrl_cost_weight"])
+        s.ctrl_cost_weight = config::readNumber(g["ctrl_cost_weight"], "robot.ground_truth.ctrl_cost_weight", 0.0);
+      if (g["healthy_reward"]) s.healthy_reward = config::readNumber(g["healthy_reward"], "robot.ground_truth.healthy_reward");
+      if (const YAML::Node t = g["terms"]) {
+        if (!t.IsSequence()) config::fail("robot.ground_truth.terms", "expected a list of {monomial, weight}");
+        for (std::size_t i = 0; i < t.size(); ++i) {
+          const std::string w = "robot.ground_truth.terms[" + std::to_string(i) + "]";
+          config::checkKeys(t[i], w, {"monomial", "weight"});
+          GroundTruthTerm term;
+          term.monomial = config::readString(config::require(t[i], "monomial", w), w + ".monomial");
+          term.weight = config::readNumber(config::require(t[i], "weight", w), w + ".weight");
+          s.terms.push_back(term);
+        }
+      }
+    }
+    if (const YAML::Node b = r["bag"]) {
+      config::checkKeys(b, "robot.bag", {"joint_states", "odometry", "base_frames", "ignore_joints"});
+      if (b["joint_states"]) s.bag.joint_states = config::readString(b["joint_states"], "robot.bag.joint_states");
+      if (b["odometry"]) s.bag.odometry = config::readString(b["odometry"], "robot.bag.odometry");
+      if (const YAML::Node f = b["base_frames"]; f && !(f.IsMap() && f.size() == 0)) {
+        config::checkKeys(f, "robot.bag.base_frames", {"parent", "child"});
+        s.bag.base_parent = config::readString(config::require(f, "parent", "robot.bag.base_frames"), "robot.bag.base_frames.parent");
+        s.bag.base_child = config::readString(config::require(f, "child", "robot.bag.base_frames"), "robot.bag.base_frames.child");
+      }
+      s.bag.ignore_joints = config::readStrings(b["ignore_joints"], "robot.bag.ignore_joints");
+      if (!s.bag.odometry.empty() && !s.bag.base_child.empty())
+        config::fail("robot.bag", "give odometry or base_frames for the base, not both");
+    }
+    return s;
+  });
+}
+
+std::string resolvePackageUri(const std::string& uri) {
+  const std::string rest = uri.substr(std::string("package://").size());
+  const auto slash = rest.find('/');
+  const std::string pkg = rest.substr(0, slash);
+  const std::string tail = slash == std::string::npos ? "" : rest.substr(slash);
+  std::vector<std::string> roots;
+  if (pkg == "treward") roots = core::packageDirs();
+  if (const char* rpp = std::getenv("ROS_PACKAGE_PATH"); rpp && *rpp)
+    for (const auto& d : split(rpp, ':'))
+      if (!d.empty()) roots.push_back(d);
+  for (const auto& root : roots) {
+    const std::string dir = findPackageUnder(root, pkg, 4);
+    if (!dir.empty()) return dir + tail;
+  }
+  throw std::invalid_argument("'" + uri + "': package '" + pkg + "' not found under ROS_PACKAGE_PATH (" +
+                              (roots.empty() ? std::string("empty") : core::join(roots)) +
+                              "); source the workspace's devel/setup.bash or give the model's path");
+}
+
+std::string findTaskFile(const std::string& task) {
+  if (task.empty()) throw std::invalid_argument("no task given (a task name such as hopper, or a task file)");
+  const bool path = task.find('/') != std::string::npos || endsWith(task, ".yaml") || endsWith(task, ".yml");
+  if (path) {
+    if (!isFile(task)) throw std::invalid_argument("task file '" + task + "' does not exist");
+    return absolute(task);
+  }
+  const std::string found = core::findPackageFile("config/tasks/" + task + ".yaml");
+  if (found.empty())
+    throw std::invalid_argument("unknown task '" + task + "': no config/tasks/" + task +
+                                ".yaml; shipped tasks: " + core::join(shippedTaskNames()) +
+                                "; for your own robot give its task file's path (docs/robots.md)");
+  return found;
+}
+
+std::string resolveTask(const std::string& task, const std::string& config) {
+  if (config.empty()) return task;
+  const YAML::Node root = config::loadFile(config);
+  if (!root.IsMap() || !root["robot"]) return task;
+  const std::string path = absolute(config);
+  // A shipped task file stands for its task name (runs of `task: hopper` stay comparable).
+  for (const auto& name : shippedTaskNames()) {
+    const std::string shipped = core::findPackageFile("config/tasks/" + name + ".yaml");
+    char a[PATH_MAX], b[PATH_MAX];
+    if (!shipped.empty() && ::realpath(shipped.c_str(), a) && ::realpath(path.c_str(), b) && std::string(a) == b)
+      return name;
+  }
+  return path;
+}
+
+std::string taskDisplayName(const std::string& task) {
+  const bool path = task.find('/') != std::string::npos || endsWith(task, ".yaml") || endsWith(task, ".yml");
+  if (!path) return task;
+  try {
+    return loadRobot(task)->name;
+  } catch (const std::exception&) {
+    return task;
+  }
+}
+
+std::vector<std::string> shippedTaskNames() {
+  std::vector<std::string> names;
+  for (const auto& pkg : core::packageDirs()) {
+    DIR* d = ::opendir((pkg + "/config/tasks").c_str());
+    if (!d) continue;
+    while (const dirent* e = ::readdir(d)) {
+      const std::string n = e->d_name;
+      if (endsWith(n, ".yaml") && n[0] != '.') names.push_back(n.substr(0, n.size() - 5));
+    }
+    ::closedir(d);
+    if (!names.empty()) break;
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+std::shared_ptr<const RobotSpec> loadRobot(const std::string& task) {
+  static std::mutex mu;
+  static std::map<std::string, std::shared_ptr<const RobotSpec>> cache;
+  const std::string path = findTaskFile(task);
+  {
+    std::lock_guard<std::mutex> lock(mu);
+    if (auto it = cache.find(path); it != cache.end()) return it->second;
+  }
+  const YAML::Node root = config::loadFile(path);
+  if (!root.IsMap() || !root["robot"])
+    throw std::invalid_argument(path + ": no robot: section (a task file defines its robot there; "
+                                "see config/task_template.yaml and docs/robots.md)");
+  auto spec = std::make_shared<const RobotSpec>(RobotSpec::fromYaml(root["robot"], path));
+  std::lock_guard<std::mutex> lock(mu);
+  return cache.emplace(path, spec).first->second;
+}
+
+ModelPtr compileRobotModel(const RobotSpec& spec) {
+  const bool additions = spec.urdf || !spec.actuators.empty();
+  if (!additions) return loadModel(spec.model_path);
+  auto fail = [&](const std::string& what) {
+    throw std::runtime_error("treward::sim: robot '" + spec.name + "' (" + spec.task_file + "), model '" +
+                             spec.model_path + "': " + what);
+  };
+  // Let MuJoCo compile the file once, then export it as MJCF and add what the task file declares.
+  std::array<char, 2048> err{};
+  mjModel* raw = mj_loadXML(spec.model_path.c_str(), nullptr, err.data(), static_cast<int>(err.size()));
+  if (!raw) fail(std::string("MuJoCo could not load it: ") + (err[0] ? err.data() : "unknown error"));
+  ModelPtr first(raw, [](mjModel* m) { mj_deleteModel(m); });
+  if (first->nu > 0 && !spec.actuators.empty())
+    throw std::invalid_argument(spec.task_file + ": robot.urdf.actuators: the model '" + spec.model +
+                                "' has actuators of its own (" + std::to_string(first->nu) + "); remove one of the two");
+  for (std::size_t i = 0; i < spec.actuators.size(); ++i) {
+    const int j = mj_name2id(first.get(), mjOBJ_JOINT, spec.actuators[i].joint.c_str());
+    if (j < 0 || (first->jnt_type[j] != mjJNT_HINGE && first->jnt_type[j] != mjJNT_SLIDE)) {
+      std::vector<std::string> joints;
+      for (int k = 0; k < first->njnt; ++k)
+        if (first->jnt_type[k] == mjJNT_HINGE || first->jnt_type[k] == mjJNT_SLIDE)
+          joints.emplace_back(mj_id2name(first.get(), mjOBJ_JOINT, k) ? mj_id2name(first.get(), mjOBJ_JOINT, k) : "");
+      throw std::invalid_argument(spec.task_file + ": robot.urdf.actuators[" + std::to_string(i) + "].joint: '" +
+                                  spec.actuators[i].joint + "' is not a hinge or slide joint of '" + spec.model +
+                                  "' (its joints: " + core::join(joints) + ")");
+    }
+  }
+  char tmpl[] = "/tmp/treward_model_XXXXXX.xml";
+  const int fd = ::mkstemps(tmpl, 4);
+  if (fd < 0) fail("cannot create a temporary file in /tmp");
+  ::close(fd);
+  const std::string tmp = tmpl;
+  std::array<char, 1024> serr{};
+  if (!mj_saveLastXML(tmp.c_str(), first.get(), serr.data(), static_cast<int>(serr.size()))) {
+    ::unlink(tmp.c_str());
+    fail(std::string("MuJoCo could not export it as MJCF: ") + serr.data());
+  }
+  std::string xml;
+  {
+    std::ifstream f(tmp);
+    std::stringstream ss;
+    ss << f.rdbuf();
+    xml = ss.str();
+  }
+  auto insertAfterTag = [&](const std::string& tag, const std::string& text) {
+    const auto at = xml.find(tag);
+    if (at == std::string::npos) return false;
+    const auto end = xml.find('>', at);
+    xml.insert(end + 1, text);
+    return true;
+  };
+  // Meshes are looked up beside the original file, not beside the temporary export.
+  if (const auto c = xml.find("<compiler"); c != std::string::npos && xml.find("meshdir", c) > xml.find('>', c))
+    xml.insert(c + 9, " meshdir=\"" + dirOf(spec.model_path) + "/\"");
+  if (spec.urdf) {
+    std::ostringstream opt;
+    if (spec.timestep > 0) opt << "\n  <option timestep=\"" << fmt(spec.timestep) << "\"/>";
+    if (!opt.str().empty() && !insertAfterTag("<compiler", opt.str())) fail("the MJCF export has no <compiler>");
+    if (spec.joint_damping > 0 || spec.joint_armature > 0) {
+      std::ostringstream d;
+      d << "<default>\n    <joint";
+      if (spec.joint_damping > 0) d << " damping=\"" << fmt(spec.joint_damping) << "\"";
+      if (spec.joint_armature > 0) d << " armature=\"" << fmt(spec.joint_armature) << "\"";
+      d << "/>\n  </default>";
+      const auto at = xml.find("<default/>");
+      if (at == std::string::npos) fail("the MJCF export has default classes already; cannot add joint defaults");
+      xml.replace(at, 10, d.str());
+    }
+    if (spec.floor &&
+        !insertAfterTag("<worldbody", "\n    <light directional=\"true\" pos=\"0 0 3\" dir=\"0 0 -1\"/>"
+                                      "\n    <geom name=\"floor\" type=\"plane\" size=\"50 50 0.1\" condim=\"3\" "
+                                      "rgba=\"0.8 0.9 0.8 1\"/>"))
+      fail("the MJCF export has no <worldbody>");
+  }
+  if (!spec.actuators.empty()) {
+    std::ostringstream a;
+    a << "  <actuator>\n";
+    for (const auto& act : spec.actuators) {
+      a << "    <" << (act.position ? "position" : "motor") << " name=\"" << act.joint << "\" joint=\"" << act.joint
+        << "\" ctrllimited=\"true\" ctrlrange=\"" << fmt(act.ctrl_low) << " " << fmt(act.ctrl_high) << "\"";
+      if (act.position) a << " kp=\"" << fmt(act.kp) << "\"";
+      else a << " gear=\"" << fmt(act.gear) << "\"";
+      a << "/>\n";
+    }
+    a << "  </actuator>\n";
+    const auto end = xml.rfind("</mujoco>");
+    if (end == std::string::npos) fail("the MJCF export has no </mujoco>");
+    xml.insert(end, a.str());
+  }
+  {
+    std::ofstream f(tmp, std::ios::trunc);
+    f << xml;
+  }
+  try {
+    ModelPtr model = loadModel(tmp);
+    ::unlink(tmp.c_str());
+    return model;
+  } catch (const std::exception& e) {
+    ::unlink(tmp.c_str());
+    fail(std::string("after adding the task file's actuators/floor/options: ") + e.what());
+  }
+  return nullptr;
+}
+
+}  // namespace treward::sim

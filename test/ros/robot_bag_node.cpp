@@ -1,0 +1,185 @@
+// rostest of bagio::readRobotTrajectories(): the example robot is simulated here, its
+// /joint_states and /tf written into bags with the rosbag C++ API as a robot driver and
+// robot_state_publisher would, and read back onto the model by name: positions exact, base
+// velocities the differences of the base poses, a slower bag resampled with a warning, and
+// every mapping error named before anything is read.
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <ros/ros.h>
+#include <rosbag/bag.h>
+#include <sensor_msgs/JointState.h>
+#include <tf2_msgs/TFMessage.h>
+
+#include "treward/ros/robot_bag.h"
+#include "treward/sim/task.h"
+
+namespace {
+
+std::string readText(const std::string& path) {
+  std::ifstream f(path);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+struct Recording {
+  std::vector<std::vector<std::vector<double>>> obs;  // episode, step, observation
+};
+
+/// The example robot in a temporary directory (a robot given only by files outside the package).
+class RobotBag : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    char tmpl[] = "/tmp/treward_robot_bag_XXXXXX";
+    ASSERT_NE(::mkdtemp(tmpl), nullptr);
+    dir_ = tmpl;
+    const std::string src = std::string(TREWARD_SOURCE_DIR) + "/examples/robots/strider/";
+    std::ofstream(dir_ + "/strider.urdf") << readText(src + "strider.urdf");
+    std::ofstream(dir_ + "/strider.yaml") << readText(src + "strider.yaml");
+    task_ = dir_ + "/strider.yaml";
+  }
+  void TearDown() override { std::system(("rm -rf '" + dir_ + "'").c_str()); }
+
+  /// @p episodes episodes of @p steps steps with fixed sinusoidal actions; every @p every-th
+  /// state goes into the bag; @p extra_joint / @p drop_joint alter the joint names; @p tf off
+  /// leaves /tf out.
+  Recording record(const std::string& path, int episodes, int steps, int every = 1,
+                   const std::string& extra_joint = "", const std::string& drop_joint = "", bool with_tf = true) {
+    Recording rec;
+    auto t = treward::sim::Task::make(task_);
+    const mjModel* m = t->model();
+    const int torso = mj_name2id(m, mjOBJ_BODY, "torso");
+    rosbag::Bag bag(path, rosbag::bagmode::Write);
+    double clock = 100.0;
+    std::vector<double> obs(t->obsDim()), act(t->actDim());
+    for (int e = 0; e < episodes; ++e) {
+      rec.obs.emplace_back();
+      t->reset(static_cast<uint64_t>(e), obs.data());
+      for (int k = 0; k <= steps; ++k) {
+        if (k > 0) {
+          for (int a = 0; a < t->actDim(); ++a) act[a] = std::sin(0.3 * k + a + e);
+          t->step(act.data(), obs.data());
+          clock += t->dt();
+        }
+        rec.obs.back().push_back(obs);
+        if (k % every) continue;
+        const ros::Time stamp(clock);
+        sensor_msgs::JointState js;
+        js.header.stamp = stamp;
+        for (int j : t->jointStateJoints()) {
+          const std::string name = mj_id2name(m, mjOBJ_JOINT, j);
+          if (name == drop_joint) continue;
+          js.name.push_back(name);
+          js.position.push_back(t->data()->qpos[m->jnt_qposadr[j]]);
+          js.velocity.push_back(t->data()->qvel[m->jnt_dofadr[j]]);
+        }
+        if (!extra_joint.empty()) {
+          js.name.push_back(extra_joint);
+          js.position.push_back(0.0);
+          js.velocity.push_back(0.0);
+        }
+        bag.write("/joint_states", stamp, js);
+        if (!with_tf) continue;
+        tf2_msgs::TFMessage tf;
+        geometry_msgs::TransformStamped ts;
+        ts.header.stamp = stamp;
+        ts.header.frame_id = "world";
+        ts.child_frame_id = "torso";
+        const mjData* kin = t->kinematics();  // the pose of this state, as a robot's tf gives it
+        ts.transform.translation.x = kin->xpos[3 * torso];
+        ts.transform.translation.y = kin->xpos[3 * torso + 1];
+        ts.transform.translation.z = kin->xpos[3 * torso + 2];
+        ts.transform.rotation.w = kin->xquat[4 * torso];
+        ts.transform.rotation.x = kin->xquat[4 * torso + 1];
+        ts.transform.rotation.y = kin->xquat[4 * torso + 2];
+        ts.transform.rotation.z = kin->xquat[4 * torso + 3];
+        tf.transforms.push_back(ts);
+        bag.write("/tf", stamp, tf);
+      }
+      clock += 2.0;  // a gap between episodes
+    }
+    bag.close();
+    return rec;
+  }
+  std::string bagPath(const std::string& name) const { return dir_ + "/" + name + ".bag"; }
+
+  std::string dir_, task_;
+};
+
+}  // namespace
+
+TEST_F(RobotBag, JointStatesAndTfMapOntoTheModel) {
+  const Recording rec = record(bagPath("full"), 3, 40);
+  std::string warning = "unset";
+  const auto set = treward::bagio::readRobotTrajectories(bagPath("full"), task_, {}, &warning);
+  EXPECT_EQ(warning, "");  // recorded at the control rate
+  ASSERT_EQ(set.trajectories.size(), 3u);  // split on the 2 s gaps
+  auto t = treward::sim::Task::make(task_);
+  EXPECT_EQ(set.state_names, t->stateNames());
+  const double dt = t->dt();
+  for (std::size_t e = 0; e < 3; ++e) {
+    const auto& traj = set.trajectories[e];
+    ASSERT_EQ(traj.rows(), 41);
+    for (int k = 0; k <= 40; ++k) {
+      const auto& truth = rec.obs[e][k];
+      // positions (rootz, rooty from tf; the legs from /joint_states): exact
+      for (int i = 0; i < 6; ++i) EXPECT_NEAR(traj(k, i), truth[i], 1e-9) << set.state_names[i] << " step " << k;
+      // leg velocities from /joint_states: exact
+      for (int i = 10; i < 13; ++i) EXPECT_NEAR(traj(k, i), truth[i], 1e-9) << set.state_names[i] << " step " << k;
+      // base velocities: differences of the base poses (backward; forward on the first state)
+      const int a = k > 0 ? k - 1 : 0, b = k > 0 ? k : 1;
+      EXPECT_NEAR(traj(k, 7), (rec.obs[e][b][0] - rec.obs[e][a][0]) / dt, 1e-6) << "rootz_vel step " << k;
+      EXPECT_NEAR(traj(k, 8), (rec.obs[e][b][1] - rec.obs[e][a][1]) / dt, 1e-6) << "rooty_vel step " << k;
+    }
+  }
+}
+
+TEST_F(RobotBag, SlowerBagIsResampledWithAWarningNamingBothRates) {
+  record(bagPath("slow"), 3, 40, /*every=*/2);  // 10 Hz of a 20 Hz robot
+  std::string warning;
+  const auto set = treward::bagio::readRobotTrajectories(bagPath("slow"), task_, {}, &warning);
+  EXPECT_NE(warning.find("10 Hz"), std::string::npos) << warning;
+  EXPECT_NE(warning.find("20 Hz"), std::string::npos) << warning;
+  ASSERT_EQ(set.trajectories.size(), 3u);
+  EXPECT_EQ(set.trajectories[0].rows(), 41);  // 21 messages over 2 s -> 41 states at 20 Hz
+}
+
+TEST_F(RobotBag, EveryNameThatDoesNotMapIsNamedAtOnce) {
+  record(bagPath("names"), 3, 10, 1, /*extra=*/"gripper", /*drop=*/"front_knee");
+  try {
+    treward::bagio::readRobotTrajectories(bagPath("names"), task_);
+    FAIL() << "expected an error";
+  } catch (const std::runtime_error& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("gripper"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("ignore_joints"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("lack: front_knee"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("/joint_states"), std::string::npos) << msg;
+  }
+}
+
+TEST_F(RobotBag, MissingTfIsNamed) {
+  record(bagPath("notf"), 3, 10, 1, "", "", /*with_tf=*/false);
+  try {
+    treward::bagio::readRobotTrajectories(bagPath("notf"), task_);
+    FAIL() << "expected an error";
+  } catch (const std::runtime_error& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("no /tf"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("world -> torso"), std::string::npos) << msg;
+  }
+}
+
+int main(int argc, char** argv) {
+  ::testing::InitGoogleTest(&argc, argv);
+  ros::Time::init();
+  return RUN_ALL_TESTS();
+}
