@@ -280,6 +280,8 @@ EvaluationResult evaluatePolicy(const EvaluationConfig& c, const EvaluationInput
   res.reward_expression = model.description;
   res.learned_return_form = model.trajectory_return ? model.return_form : "none (no learned reward)";
   res.reward_parameters = model.parameters;
+  res.has_ground_truth = roller.env().env(0).hasGroundTruth();
+  if (!res.has_ground_truth) say("the task file gives no ground-truth reward: no return to report; W1 and the learned-return gap instead");
 
   // 1. Ground-truth returns over seeds x episodes (learner, and the expert policy if given).
   say("learner returns: " + std::to_string(c.seeds) + " seeds x " + std::to_string(c.episodes) + " episodes");
@@ -312,9 +314,20 @@ EvaluationResult evaluatePolicy(const EvaluationConfig& c, const EvaluationInput
   res.return_ratio = std::isfinite(res.expert_return) && res.expert_return != 0
                          ? res.learner.pooled.mean / res.expert_return
                          : kNaN;
+  if (!res.has_ground_truth) {
+    res.expert_reference = "none (no ground truth)";
+    res.expert_return = res.return_ratio = kNaN;
+  }
+  res.learned_return_gap = kNaN;
+  if (has_reward && !learner_rolls.empty()) {
+    double e = 0, l = 0;
+    for (const auto& t : in.expert) e += model.trajectory_return(t);
+    for (const auto& r : learner_rolls) l += model.trajectory_return(r.states);
+    res.learned_return_gap = e / static_cast<double>(in.expert.size()) - l / static_cast<double>(learner_rolls.size());
+  }
 
   // 2. Correlation of learned and ground-truth returns.
-  const int total = has_reward ? c.correlation_trajectories : 0, share = total / 3;
+  const int total = has_reward && res.has_ground_truth ? c.correlation_trajectories : 0, share = total / 3;
   int taken = 0;
   const uint64_t corr_base = c.seed_base + 1000000ULL;
   const auto addRollouts = [&](const rl::Policy& p, int n, int group, const std::string& source) {
@@ -408,6 +421,11 @@ std::string EvaluationResult::toYaml() const {
   y << YAML::Comment("treward evaluate: learned reward + policy (see include/treward/learn/evaluate.h)");
   y << YAML::BeginMap;
   y << YAML::Key << "task" << YAML::Value << task;
+  y << YAML::Key << "ground_truth" << YAML::Value << has_ground_truth;
+  if (!has_ground_truth)
+    y << YAML::Key << "note" << YAML::Value
+      << "the task file gives no ground-truth reward: the returns are 0 and mean nothing; judge by "
+         "wasserstein and learned_return_gap";
   y << YAML::Key << "reward_expression" << YAML::Value << reward_expression;
   y << YAML::Key << "reward_parameters" << YAML::Value << reward_parameters;
   y << YAML::Key << "config" << YAML::Value << YAML::BeginMap;
@@ -435,6 +453,7 @@ std::string EvaluationResult::toYaml() const {
   y << YAML::Key << "expert_reference" << YAML::Value << expert_reference;
   y << YAML::Key << "expert_return" << YAML::Value << expert_return;
   y << YAML::Key << "return_ratio" << YAML::Value << return_ratio;
+  y << YAML::Key << "learned_return_gap" << YAML::Value << learned_return_gap;
   y << YAML::Key << "correlation" << YAML::Value << YAML::BeginMap;
   y << YAML::Key << "pearson" << YAML::Value << pearson;
   if (!pearson_note.empty()) y << YAML::Key << "note" << YAML::Value << pearson_note;
@@ -477,6 +496,9 @@ std::string EvaluationResult::table() const {
   };
   const auto pm = [](const ReturnStats& s) { return fmt(s.mean) + " +- " + fmt(s.std); };
   os << "evaluation of " << task << " (" << reward_parameters << " reward parameters)\n";
+  if (!has_ground_truth)
+    os << "  no ground-truth reward in the task file: there is no return to report (the returns below are 0);\n"
+          "  judge by the Wasserstein distance to the demos and the learned-return gap\n";
   os << "  R = " << reward_expression << "\n";
   for (const auto& s : learner.per_seed)
     row("learner return, seed " + std::to_string(s.seed_index),
@@ -492,6 +514,7 @@ std::string EvaluationResult::table() const {
     row("expert return (policy rollouts)",
         pm(expert_policy.pooled) + "  (vx " + fmt(expert_policy.pooled.mean_x_velocity, 3) + ")");
   row("learner / expert (" + expert_reference + ")", fmt(return_ratio, 3));
+  row("learned return: expert demos - learner", fmt(learned_return_gap, 4));
   std::string mix;
   for (const auto& p : correlation_mix) mix += (mix.empty() ? "" : ", ") + std::to_string(p.trajectories) + " " + p.source;
   row("Pearson(learned, gt return)", fmt(pearson, 3) + "  over " + std::to_string(correlation_samples.size()) +

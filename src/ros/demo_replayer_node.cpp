@@ -22,7 +22,7 @@ DemoReplayerNode::Params DemoReplayerNode::loadParams(ros::NodeHandle& pnh) {
   try {
     src.task = sim::resolveTask(src.task, config);
   } catch (const std::exception& e) {
-    r.fail("config", std::string(": ") + e.what());
+    r.fail("config", std::string("is invalid: ") + e.what());
   }
   src.topic = r.getString("topic", "");
   src.non_expert_topic = r.getString("non_expert_topic", "");

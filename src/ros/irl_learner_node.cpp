@@ -55,7 +55,7 @@ IrlLearnerNode::Params IrlLearnerNode::loadParams(ros::NodeHandle& pnh) {
     p.task = sim::resolveTask(p.task, p.config);
     sim::loadRobot(p.task);
   } catch (const std::exception& e) {
-    r.fail(p.config.empty() ? "task" : "config", std::string(": ") + e.what());
+    r.fail(p.config.empty() ? "task" : "config", std::string("is invalid: ") + e.what());
   }
   p.out = r.getPath("out", "", /*required=*/true);
   p.selection_file = r.getPath("selection_file");

@@ -21,7 +21,7 @@ JointStateObserverParams JointStateObserverNode::loadParams(const ros::NodeHandl
     p.task = sim::resolveTask(task, config);
     sim::loadRobot(p.task);
   } catch (const std::exception& e) {
-    r.fail(config.empty() ? "task" : "config", std::string(": ") + e.what());
+    r.fail(config.empty() ? "task" : "config", std::string("is invalid: ") + e.what());
   }
   p.joint_states = r.getString("joint_states", sim::loadRobot(p.task)->bag.joint_states);
   p.state_topic = r.getString("state_topic", p.state_topic, /*required=*/true);

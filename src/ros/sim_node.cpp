@@ -36,7 +36,7 @@ SimNodeParams SimNode::loadParams(const ::ros::NodeHandle& pnh) {
     p.task = sim::resolveTask(p.task, p.config);
     sim::loadRobot(p.task);
   } catch (const std::exception& e) {
-    r.fail(p.config.empty() ? "task" : "config", std::string(": ") + e.what());
+    r.fail(p.config.empty() ? "task" : "config", std::string("is invalid: ") + e.what());
   }
   p.rate = r.getDouble("rate", p.rate);  // < 0 real time, 0 as fast as possible
   if (p.rate < 0) p.rate = -1.0;         // real time, resolved to 1/dt by the constructor

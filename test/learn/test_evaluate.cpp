@@ -259,3 +259,48 @@ TEST(Evaluate, WithoutALearnedRewardReturnsAndWassersteinOnly) {
   EXPECT_TRUE(std::isfinite(r.wasserstein1) && r.wasserstein1 > 0);
   EXPECT_EQ(YAML::Load(r.toYaml())["correlation"]["learned_return"].as<std::string>(), "none (no learned reward)");
 }
+
+// A task file without ground_truth: (a robot of your own with no true reward): no return,
+// no ratio, no correlation; the Wasserstein distance and the learned-return gap instead.
+TEST(Evaluate, WithoutGroundTruthReportsNoReturn) {
+  const std::string d = ::testing::TempDir() + "treward_eval_nogt_" + std::to_string(::getpid());
+  core::makeDirectories(d);
+  const std::string src = std::string(TREWARD_TEST_DIR) + "/../examples/robots/strider/";
+  core::writeFileAtomic(d + "/strider.urdf", core::readFile(src + "strider.urdf"));
+  std::string yaml = core::readFile(src + "strider.yaml");
+  const auto gt = yaml.find("  ground_truth:"), bag = yaml.find("  bag:");
+  ASSERT_NE(gt, std::string::npos);
+  ASSERT_NE(bag, std::string::npos);
+  yaml.erase(gt, bag - gt);  // no ground truth
+  core::writeFileAtomic(d + "/robot.yaml", yaml);
+
+  learn::EvaluationConfig cfg = tinyConfig();
+  cfg.task = d + "/robot.yaml";
+  rl::SacConfig sc;
+  sc.obs_dim = 13;
+  sc.act_dim = 4;
+  sc.hidden = {16, 16};
+  rl::Sac sac(sc);
+  sac.savePolicy(d + "/learner.bin");
+  learn::EvaluationInputs in;
+  std::vector<core::Monomial> m = {core::Monomial::fromFactors({6})};  // rootx_vel
+  in.reward = learn::TrajectoryReward::of(
+      core::RewardModel("robot", {}, core::Normalizer(Eigen::VectorXd::Zero(13), Eigen::VectorXd::Ones(13)), m,
+                        Eigen::VectorXd::Ones(1)));
+  in.policy_file = d + "/learner.bin";
+  for (int i = 0; i < 3; ++i) in.expert.push_back(StateTrajectory::Constant(30, 13, 1.0));  // rootx_vel 1 for 30 states
+  const learn::EvaluationResult r = learn::evaluatePolicy(cfg, in);
+  EXPECT_FALSE(r.has_ground_truth);
+  EXPECT_EQ(r.learner.pooled.mean, 0.0);  // no reward in the simulation
+  EXPECT_TRUE(std::isnan(r.return_ratio));
+  EXPECT_TRUE(r.correlation_samples.empty());
+  ASSERT_TRUE(std::isfinite(r.learned_return_gap));
+  // expert demos: 30 x 1; the learner's rollouts: sum of their rootx_vel (an untrained policy)
+  EXPECT_LT(r.learned_return_gap, 30.0 + 30 * 5.0);
+  EXPECT_GT(r.learned_return_gap, 30.0 - 30 * 5.0);
+  EXPECT_TRUE(std::isfinite(r.wasserstein1));
+  const YAML::Node y = YAML::Load(r.toYaml());
+  EXPECT_FALSE(y["ground_truth"].as<bool>());
+  EXPECT_NE(y["note"].as<std::string>().find("no ground-truth reward"), std::string::npos);
+  EXPECT_NE(r.table().find("there is no return to report"), std::string::npos);
+}

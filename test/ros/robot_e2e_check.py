@@ -21,6 +21,7 @@ import rosbag
 import rospy
 import rostest
 import yaml
+from sensor_msgs.msg import JointState
 from treward.msg import RewardModel, RewardStamped, State
 from treward.srv import GetRewardModel
 
@@ -145,7 +146,12 @@ class RobotEndToEnd(unittest.TestCase):
         rospy.Subscriber('reward', RewardStamped, rewards.append, queue_size=1000)
         rospy.Subscriber('sim_state', State, sim_states.append, queue_size=1000)
         rospy.Subscriber('state', State, observed.append, queue_size=1000)
+        # A message that does not map onto the robot is dropped; the observer keeps running.
+        bad = rospy.Publisher('joint_states', JointState, queue_size=1, latch=True)
         time.sleep(1.0)
+        bad.publish(JointState(name=['gripper'], position=[0.0], velocity=[0.0]))
+        time.sleep(1.0)
+        self.assertEqual(observed, [])
         sim = self.start(['roslaunch', 'treward', 'sim.launch', 'config:=' + self.config, 'episodes:=1',
                           'max_episode_steps:=%d' % EPISODE_STEPS, 'rate:=100', 'seed:=7', 'viz_rate:=0',
                           'state_topic:=/sim_state'], 'sim_serve')

@@ -32,3 +32,7 @@ robot:
 # 13 observation dimensions -> 559 candidate monomials of degree 1..3
 selection:
   num_features: 12
+  box:
+    symmetric: false         # the box centred on the states' midrange, as HalfCheetah's (with the
+                             # symmetric box the selection picks only knee terms, no forward
+                             # velocity, and the learner stands still: docs/RESULTS.md)

@@ -134,6 +134,12 @@ struct CorrelationPart {
 /// Everything an evaluation measured.
 struct EvaluationResult {
   std::string task;
+  /// The task file gives a ground-truth reward. Without one the returns below are 0 and mean
+  /// nothing (no ratio, no correlation): W1 and learned_return_gap are the measures.
+  bool has_ground_truth = true;
+  /// Learned return of the expert demos minus that of the learner's rollouts (means; the
+  /// feature-expectation gap seen through the learned weights; NaN without a learned reward).
+  double learned_return_gap = 0;
   std::string reward_expression;
   int reward_parameters = 0;  ///< number of reward terms (weights)
   std::string learned_return_form;  ///< TrajectoryReward::return_form ("none" without a learned reward)
