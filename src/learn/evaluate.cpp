@@ -275,7 +275,8 @@ EvaluationResult evaluatePolicy(const EvaluationConfig& c, const EvaluationInput
         std::make_unique<rl::Policy>(loadPolicy(in.non_expert_policy_file, "non-expert policy", od, ad, c.task));
 
   EvaluationResult res;
-  res.task = c.task;
+  res.task = sim::taskDisplayName(c.task);  // a robot's name, not its task file's path
+  if (res.task != c.task) res.task_file = c.task;
   res.config = c;
   res.reward_expression = model.description;
   res.learned_return_form = model.trajectory_return ? model.return_form : "none (no learned reward)";
@@ -421,6 +422,7 @@ std::string EvaluationResult::toYaml() const {
   y << YAML::Comment("treward evaluate: learned reward + policy (see include/treward/learn/evaluate.h)");
   y << YAML::BeginMap;
   y << YAML::Key << "task" << YAML::Value << task;
+  if (!task_file.empty()) y << YAML::Key << "task_file" << YAML::Value << task_file;
   y << YAML::Key << "ground_truth" << YAML::Value << has_ground_truth;
   if (!has_ground_truth)
     y << YAML::Key << "note" << YAML::Value

@@ -168,12 +168,13 @@ int run(int argc, char** argv) {
   cfg.seeds = static_cast<int>(a.integer("seeds", cfg.seeds, 1, 10000));
   cfg.correlation_trajectories = static_cast<int>(a.integer("correlation-trajectories", cfg.correlation_trajectories, 0, 1000000));
   cfg.wasserstein_states = static_cast<int>(a.integer("wasserstein-states", cfg.wasserstein_states, 0, 100000000));
-  cfg.max_episode_steps = sim::loadRobot(cfg.task)->episode_steps;  // the robot's, unless given
   cfg.max_episode_steps = static_cast<int>(a.integer("max-episode-steps", cfg.max_episode_steps, 1, 100000000));
   cfg.num_envs = static_cast<int>(a.integer("envs", cfg.num_envs, 1, 1024));
   cfg.seed_base = a.seed("seed", cfg.seed_base);
   if (a.flag("stochastic")) cfg.stochastic_actions = true;
   cfg.validate();
+  // Episodes last the robot's episode_steps unless --max-episode-steps says otherwise.
+  if (!a.has("max-episode-steps")) cfg.max_episode_steps = sim::loadRobot(cfg.task)->episode_steps;
 
   const std::string ep = a.str("expert-policy", "");
   if (ep == "none") {

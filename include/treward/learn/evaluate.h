@@ -137,6 +137,7 @@ struct EvaluationResult {
   /// The task file gives a ground-truth reward. Without one the returns below are 0 and mean
   /// nothing (no ratio, no correlation): W1 and learned_return_gap are the measures.
   bool has_ground_truth = true;
+  std::string task_file;  ///< the task file when the task was given as one ("" for a shipped name)
   /// Learned return of the expert demos minus that of the learner's rollouts (means; the
   /// feature-expectation gap seen through the learned weights; NaN without a learned reward).
   double learned_return_gap = 0;
