@@ -18,6 +18,7 @@
 #include <sensor_msgs/JointState.h>
 #include <tf2_msgs/TFMessage.h>
 
+#include "treward/ros/body_transforms.h"
 #include "treward/ros/robot_bag.h"
 #include "treward/sim/task.h"
 
@@ -56,7 +57,7 @@ class RobotBag : public ::testing::Test {
     Recording rec;
     auto t = treward::sim::Task::make(task_);
     const mjModel* m = t->model();
-    const int torso = mj_name2id(m, mjOBJ_BODY, "torso");
+    const std::vector<std::string> frames = treward::bodyFrameNames(m, "world");
     rosbag::Bag bag(path, rosbag::bagmode::Write);
     double clock = 100.0;
     std::vector<double> obs(t->obsDim()), act(t->actDim());
@@ -88,20 +89,8 @@ class RobotBag : public ::testing::Test {
         }
         bag.write("/joint_states", stamp, js);
         if (!with_tf) continue;
-        tf2_msgs::TFMessage tf;
-        geometry_msgs::TransformStamped ts;
-        ts.header.stamp = stamp;
-        ts.header.frame_id = "world";
-        ts.child_frame_id = "torso";
-        const mjData* kin = t->kinematics();  // the pose of this state, as a robot's tf gives it
-        ts.transform.translation.x = kin->xpos[3 * torso];
-        ts.transform.translation.y = kin->xpos[3 * torso + 1];
-        ts.transform.translation.z = kin->xpos[3 * torso + 2];
-        ts.transform.rotation.w = kin->xquat[4 * torso];
-        ts.transform.rotation.x = kin->xquat[4 * torso + 1];
-        ts.transform.rotation.y = kin->xquat[4 * torso + 2];
-        ts.transform.rotation.z = kin->xquat[4 * torso + 3];
-        tf.transforms.push_back(ts);
+        tf2_msgs::TFMessage tf;  // world -> every body at this state's pose, as the sim node sends it
+        treward::bodyTransforms(m, t->kinematics(), frames, stamp, tf.transforms);
         bag.write("/tf", stamp, tf);
       }
       clock += 2.0;  // a gap between episodes

@@ -9,11 +9,9 @@ served model evaluated on the simulator's own observation of the same step.
 import math
 import os
 import shutil
-import signal
 import subprocess
 import sys
 import tempfile
-import threading
 import time
 import unittest
 
@@ -25,37 +23,10 @@ from sensor_msgs.msg import JointState
 from treward.msg import RewardModel, RewardStamped, State
 from treward.srv import GetRewardModel
 
+from learn_launch_check import Proc  # a subprocess in its own process group, output to a file
+
 EPISODE_STEPS = 120
 EPISODES = 4
-
-
-class Proc:
-    """A subprocess (its own process group) whose output goes to a file."""
-
-    def __init__(self, cmd, cwd, name):
-        self.log_path = os.path.join(cwd, name + '.log')
-        self.log = open(self.log_path, 'w')
-        self.p = subprocess.Popen(cmd, cwd=cwd, env=dict(os.environ, PWD=cwd), stdout=self.log,
-                                  stderr=subprocess.STDOUT, start_new_session=True)
-
-    def wait(self, timeout):
-        try:
-            return self.p.wait(timeout=timeout)
-        except subprocess.TimeoutExpired:
-            return None
-
-    def stop(self):
-        if self.p.poll() is None:
-            os.killpg(self.p.pid, signal.SIGINT)
-            if self.wait(30) is None:
-                os.killpg(self.p.pid, signal.SIGKILL)
-                self.p.wait()
-        return self.p.returncode
-
-    def output(self):
-        self.log.flush()
-        with open(self.log_path, errors='replace') as f:
-            return f.read()
 
 
 def wait_for(pred, timeout, step=0.2):
@@ -89,7 +60,7 @@ class RobotEndToEnd(unittest.TestCase):
         shutil.rmtree(self.dir, ignore_errors=True)
 
     def start(self, cmd, name):
-        p = Proc(cmd, self.dir, name)
+        p = Proc(cmd, self.dir)
         self.procs.append(p)
         return p
 
