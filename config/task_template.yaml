@@ -42,6 +42,9 @@ robot:
     keyframe: ""             # start from this model keyframe; "" = qpos0
     noise: 0                 # every position += U(-s, s); every velocity += noise below
     velocity_noise: uniform  # uniform: U(-s, s) | normal: s N(0, 1)
+    # demos: 0.5             # share of learning episodes that start from a state of the demos
+                             # instead, in [0, 1]: the task file's irl.expert_reset_prob (not
+                             # given: the profile's)
   ground_truth:              # optional: the true reward, for train-expert, evaluate's return and
                              # the correlation. Without it, evaluate reports W1 and the
                              # feature-expectation gap only. reward = forward_weight * x velocity

@@ -246,17 +246,21 @@ void readLayer(const YAML::Node& irl, const YAML::Node& sac, const YAML::Node& a
 IrlConfig IrlConfig::fromYaml(const YAML::Node& profile, const std::string& task, const YAML::Node& task_file) {
   IrlConfig c;
   c.train.task = task;
-  // A robot's episode length is the default of sac.max_episode_steps (a layer below may set it).
-  if (task_file && task_file.IsMap() && task_file["robot"] && task_file["robot"].IsMap() &&
-      task_file["robot"]["episode_steps"])
-    c.train.max_episode_steps =
-        core::config::readInt(task_file["robot"]["episode_steps"], "task file: robot.episode_steps", 1);
   if (!profile || !profile.IsMap()) throw std::invalid_argument("profile: expected a mapping");
   core::config::checkKeys(profile, "profile",
                           {"description", "base", "irl", "sac", "adversarial", "induction", "tasks"});
   readLayer(profile["irl"], profile["sac"], profile["adversarial"], profile["induction"], "", c);
   if (task_file && !task_file.IsNull()) {
     core::config::requireMap(task_file, "task file");
+    // The robot's episode length and reset.demos are what the task file says of
+    // sac.max_episode_steps and irl.expert_reset_prob (its irl: / sac: sections still win).
+    if (const YAML::Node robot = task_file["robot"]; robot && robot.IsMap()) {
+      if (robot["episode_steps"])
+        c.train.max_episode_steps = core::config::readInt(robot["episode_steps"], "task file: robot.episode_steps", 1);
+      if (robot["reset"] && robot["reset"].IsMap() && robot["reset"]["demos"])
+        c.expert_reset_prob =
+            core::config::readNumber(robot["reset"]["demos"], "task file: robot.reset.demos", 0.0, 1.0);
+    }
     readLayer(task_file["irl"], task_file["sac"], task_file["adversarial"], task_file["induction"], "task file: ", c);
   }
   if (const YAML::Node tasks = profile["tasks"]) {

@@ -234,7 +234,8 @@ RobotSpec RobotSpec::fromYaml(const YAML::Node& r, const std::string& task_file)
       }
     }
     if (const YAML::Node z = r["reset"]) {
-      config::checkKeys(z, "robot.reset", {"keyframe", "noise", "velocity_noise"});
+      config::checkKeys(z, "robot.reset", {"keyframe", "noise", "velocity_noise", "demos"});
+      if (z["demos"]) s.reset_demos = config::readNumber(z["demos"], "robot.reset.demos", 0.0, 1.0);
       if (z["keyframe"]) s.reset_keyframe = config::readString(z["keyframe"], "robot.reset.keyframe");
       if (z["noise"]) s.reset_noise = config::readNumber(z["noise"], "robot.reset.noise", 0.0);
       if (z["velocity_noise"]) {

@@ -170,6 +170,20 @@ TEST(IrlConfig, LayersOfProfileBaseAndTaskFile) {
   EXPECT_EQ(learn::configForSelection(old, sel).expectation.kind, core::ExpectationKind::Mean);
 }
 
+TEST(IrlConfig, RobotEpisodeLengthAndDemoResetsAreTheTaskFilesDefaults) {
+  const YAML::Node profile = YAML::Load("irl: {expert_reset_prob: 0.5}\nsac: {max_episode_steps: 1000}");
+  const YAML::Node robot = YAML::Load("robot: {model: x.urdf, episode_steps: 120, reset: {demos: 0.25}}");
+  learn::IrlConfig c = learn::IrlConfig::fromYaml(profile, "my_robot", robot);
+  EXPECT_EQ(c.train.max_episode_steps, 120);  // the robot's episode over the profile's
+  EXPECT_DOUBLE_EQ(c.expert_reset_prob, 0.25);
+  const YAML::Node both =
+      YAML::Load("robot: {episode_steps: 120, reset: {demos: 0.25}}\nirl: {expert_reset_prob: 0.1}");
+  EXPECT_DOUBLE_EQ(learn::IrlConfig::fromYaml(profile, "my_robot", both).expert_reset_prob, 0.1);  // irl: wins
+  EXPECT_DOUBLE_EQ(learn::IrlConfig::fromYaml(profile, "my_robot").expert_reset_prob, 0.5);       // no robot
+  EXPECT_THROW(learn::IrlConfig::fromYaml(profile, "r", YAML::Load("robot: {reset: {demos: 2}}")),
+               std::invalid_argument);
+}
+
 TEST(IrlConfig, ProfileYamlAndErrors) {
   const YAML::Node p = YAML::Load(
       "irl: {iterations: 3, learning_rate: 0.1, update: adam}\n"

@@ -91,6 +91,9 @@ struct RobotSpec {
   std::string reset_keyframe;         ///< "" = qpos0; else the model keyframe of this name
   double reset_noise = 0;             ///< qpos += U(-s, s); qvel += U(-s, s) or s N(0, 1)
   bool velocity_noise_normal = false; ///< true: qvel noise s N(0, 1)
+  /// Share of training episodes that start from a state of the demos instead (the default of
+  /// irl.expert_reset_prob; the environment itself knows no demos); < 0 = not given.
+  double reset_demos = -1;
 
   bool has_ground_truth = false;  ///< a ground_truth: section was given
   std::string forward_body;       ///< x of this body's frame (data.xpos) gives the forward velocity
