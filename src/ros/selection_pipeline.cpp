@@ -70,11 +70,18 @@ Demos loadDemos(const DemoSource& source) {
   std::string topic = source.topic;
   if (topic.empty() && !source.task.empty() && !hasTopic(d.topics, "/" + source.task + "/state")) {
     // A bag of the robot's own topics (JointState + tf / odometry), mapped onto its model.
-    const auto robot = sim::loadRobot(source.task);
+    std::shared_ptr<const sim::RobotSpec> robot;
+    bool has_task_file = true;
+    try {
+      sim::findTaskFile(source.task);
+    } catch (const std::invalid_argument&) {
+      has_task_file = false;  // a task without a task file: its bag can only hold treward/State (below)
+    }
+    if (has_task_file) robot = sim::loadRobot(source.task);  // a bad robot: section is reported
     const bool has_states = std::any_of(d.topics.begin(), d.topics.end(), [](const bagio::BagTopic& t) {
       return t.datatype == "treward/State" && t.topic.find("non_expert") == std::string::npos;
     });
-    if (!has_states && hasTopic(d.topics, robot->bag.joint_states)) {
+    if (robot && !has_states && hasTopic(d.topics, robot->bag.joint_states)) {
       bagio::RobotBagOptions ro;
       ro.max_trajectories = source.read.max_trajectories;
       ro.min_trajectories = 3;
