@@ -79,6 +79,7 @@ TrajectorySet readRobotTrajectories(const std::string& bag_path, const std::stri
 
   // Base poses: a tf buffer of the whole bag, or the odometry messages.
   std::unique_ptr<tf2::BufferCore> tf;
+  std::vector<double> base_stamps;  // stamps of the base frame's own /tf messages
   std::vector<std::pair<double, robot::BasePose>> odom;
   if (mapper.needsBasePose() && base_from_tf) {
     if (topicType("/tf").empty() && topicType("/tf_static").empty())
@@ -93,9 +94,13 @@ TrajectorySet readRobotTrajectories(const std::string& bag_path, const std::stri
       for (const rosbag::MessageInstance& mi : view) {
         const auto msg = mi.instantiate<tf2_msgs::TFMessage>();
         if (!msg) throw std::runtime_error(bag_path + ": topic " + topic + " is not tf2_msgs/TFMessage");
-        for (const auto& t : msg->transforms) tf->setTransform(t, "bag", std::string(topic) == "/tf_static");
+        for (const auto& t : msg->transforms) {
+          tf->setTransform(t, "bag", std::string(topic) == "/tf_static");
+          if (std::string(topic) == "/tf" && t.child_frame_id == map.base_child) base_stamps.push_back(t.header.stamp.toSec());
+        }
       }
     }
+    std::sort(base_stamps.begin(), base_stamps.end());
   } else if (mapper.needsBasePose()) {
     rosbag::View view(bag, rosbag::TopicQuery(map.odometry));
     for (const rosbag::MessageInstance& mi : view) {
@@ -106,41 +111,76 @@ TrajectorySet readRobotTrajectories(const std::string& bag_path, const std::stri
     std::sort(odom.begin(), odom.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
     if (odom.empty()) throw std::runtime_error(bag_path + ": topic " + map.odometry + " has no messages");
   }
+  // A base pose is interpolated only between transforms close to the stamp: within two control
+  // periods on each side (tf2 would interpolate across an episode gap or a lost stretch).
+  const double near = 2.0 * task.dt();
   auto poseAt = [&](const ros::Time& stamp, std::size_t message) {
+    const std::string at = where + ": message " + std::to_string(message) + " (stamp " + fmt(stamp.toSec()) + " s)";
     if (tf) {
+      if (!base_stamps.empty()) {
+        const double t = stamp.toSec();
+        const auto hi = std::lower_bound(base_stamps.begin(), base_stamps.end(), t - 1e-9);
+        const bool after = hi != base_stamps.end() && *hi - t <= near;
+        const bool before = (hi != base_stamps.end() && std::abs(*hi - t) <= 1e-9) ||
+                            (hi != base_stamps.begin() && t - *std::prev(hi) <= near);
+        if (!after || !before)
+          throw std::runtime_error(at + ": no transform " + map.base_parent + " -> " + map.base_child +
+                                   " within " + fmt(near) + " s " + (after ? "before" : "after") +
+                                   " it in the bag's tf (a lost tf message, or the end of an episode)");
+      }
       try {
         return robot::fromTransform(tf->lookupTransform(map.base_parent, map.base_child, stamp));
       } catch (const tf2::TransformException& e) {
-        throw std::runtime_error(where + ": message " + std::to_string(message) + " (stamp " + fmt(stamp.toSec()) +
-                                 " s): no transform " + map.base_parent + " -> " + map.base_child +
+        throw std::runtime_error(at + ": no transform " + map.base_parent + " -> " + map.base_child +
                                  " in the bag's tf at that time: " + e.what());
       }
     }
-    // Odometry: the message nearest in time.
+    // Odometry: the message nearest in time, within two control periods.
     const double t = stamp.toSec();
-    const auto it = std::lower_bound(odom.begin(), odom.end(), t, [](const auto& a, double v) { return a.first < v; });
-    if (it == odom.end()) return std::prev(it)->second;
-    if (it == odom.begin() || std::abs(it->first - t) < std::abs(std::prev(it)->first - t)) return it->second;
-    return std::prev(it)->second;
+    auto it = std::lower_bound(odom.begin(), odom.end(), t, [](const auto& a, double v) { return a.first < v; });
+    if (it == odom.end() || (it != odom.begin() && std::abs(std::prev(it)->first - t) < std::abs(it->first - t)))
+      it = std::prev(it);
+    if (std::abs(it->first - t) > near)
+      throw std::runtime_error(at + ": no odometry on " + map.odometry + " within " + fmt(near) + " s of it");
+    return it->second;
   };
 
   // Every joint-state message as a model state.
+  // A message whose stamp has no base transform (tf lost in recording, or starting later than
+  // the joint states) is left out; the bag fails only when more than a tenth of them are.
   std::vector<robot::RobotSample> samples;
+  std::size_t index = 0, no_pose = 0;
+  std::string first_no_pose;
   {
     rosbag::View view(bag, rosbag::TopicQuery(map.joint_states));
-    std::size_t index = 0;
     for (const rosbag::MessageInstance& mi : view) {
       const std::string at = where + ": message " + std::to_string(index);
       const auto js = mi.instantiate<sensor_msgs::JointState>();
       if (!js) throw std::runtime_error(at + " cannot be read as sensor_msgs/JointState");
       const ros::Time stamp = js->header.stamp.isZero() ? mi.getTime() : js->header.stamp;
       robot::BasePose pose;
-      if (mapper.needsBasePose()) pose = poseAt(stamp, index);
+      if (mapper.needsBasePose()) {
+        try {
+          pose = poseAt(stamp, index);
+        } catch (const std::runtime_error& e) {
+          if (no_pose++ == 0) first_no_pose = e.what();
+          ++index;
+          continue;
+        }
+      }
       samples.push_back(mapper.map(*js, mapper.needsBasePose() ? &pose : nullptr, stamp.toSec(), at));
       ++index;
     }
   }
-  if (samples.empty()) throw std::runtime_error(where + " has no messages");
+  if (index == 0) throw std::runtime_error(where + " has no messages");
+  if (no_pose * 10 > index)
+    throw std::runtime_error(std::to_string(no_pose) + " of " + std::to_string(index) +
+                             " joint-state messages have no base transform at their stamp; the first: " + first_no_pose);
+  std::string notes;
+  if (no_pose > 0)
+    notes = std::to_string(no_pose) + " of " + std::to_string(index) +
+            " joint-state messages had no base transform at their stamp and were left out (the first: " +
+            first_no_pose + ")";
   const double dt = task.dt();
   const int od = task.obsDim();
 
@@ -169,8 +209,9 @@ TrajectorySet readRobotTrajectories(const std::string& bag_path, const std::stri
     period = periods[periods.size() / 2];
   }
   const bool resample = period > 0 && std::abs(period - dt) > 0.05 * dt;
+  if (warning) *warning = notes;
   if (resample && warning)
-    *warning = where + ": the bag's rate (" + fmt(1.0 / period) + " Hz) differs from the control rate of " +
+    *warning += (warning->empty() ? "" : "; ") + where + ": the bag's rate (" + fmt(1.0 / period) + " Hz) differs from the control rate of " +
                spec.name + " (" + fmt(1.0 / dt) + " Hz): the states were resampled to the control rate";
 
   TrajectorySet out;

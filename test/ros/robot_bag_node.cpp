@@ -53,7 +53,8 @@ class RobotBag : public ::testing::Test {
   /// state goes into the bag; @p extra_joint / @p drop_joint alter the joint names; @p tf off
   /// leaves /tf out.
   Recording record(const std::string& path, int episodes, int steps, int every = 1,
-                   const std::string& extra_joint = "", const std::string& drop_joint = "", bool with_tf = true) {
+                   const std::string& extra_joint = "", const std::string& drop_joint = "", bool with_tf = true,
+                   int lost_tf_step = -1) {
     Recording rec;
     auto t = treward::sim::Task::make(task_);
     const mjModel* m = t->model();
@@ -88,7 +89,8 @@ class RobotBag : public ::testing::Test {
           js.velocity.push_back(0.0);
         }
         bag.write("/joint_states", stamp, js);
-        if (!with_tf) continue;
+        // lost_tf_step: the /tf message of that step lost in recording; -2: tf only at the start
+        if (!with_tf || k == lost_tf_step || (lost_tf_step == -2 && k > 0)) continue;
         tf2_msgs::TFMessage tf;  // world -> every body at this state's pose, as the sim node sends it
         treward::bodyTransforms(m, t->kinematics(), frames, stamp, tf.transforms);
         bag.write("/tf", stamp, tf);
@@ -128,6 +130,25 @@ TEST_F(RobotBag, JointStatesAndTfMapOntoTheModel) {
       EXPECT_NEAR(traj(k, 7), (rec.obs[e][b][0] - rec.obs[e][a][0]) / dt, 1e-6) << "rootz_vel step " << k;
       EXPECT_NEAR(traj(k, 8), (rec.obs[e][b][1] - rec.obs[e][a][1]) / dt, 1e-6) << "rooty_vel step " << k;
     }
+  }
+}
+
+TEST_F(RobotBag, AJointStateWithoutItsTransformIsLeftOutWithAWarning) {
+  record(bagPath("lost"), 3, 40, 1, "", "", true, /*lost_tf_step=*/40);  // the last state of each episode
+  std::string warning;
+  const auto set = treward::bagio::readRobotTrajectories(bagPath("lost"), task_, {}, &warning);
+  EXPECT_NE(warning.find("3 of 123 joint-state messages had no base transform"), std::string::npos) << warning;
+  ASSERT_EQ(set.trajectories.size(), 3u);
+  EXPECT_EQ(set.trajectories[0].rows(), 40);
+  // With most transforms lost the bag is refused, naming tf2's reason.
+  record(bagPath("tf_at_start"), 3, 40, 1, "", "", true, /*lost_tf_step=*/-2);
+  try {
+    treward::bagio::readRobotTrajectories(bagPath("tf_at_start"), task_);
+    FAIL() << "expected an error";
+  } catch (const std::runtime_error& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("120 of 123 joint-state messages have no base transform"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("no transform world -> torso within 0.1 s after it"), std::string::npos) << msg;
   }
 }
 
