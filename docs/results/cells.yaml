@@ -21,3 +21,5 @@
   runs: [half_cheetah/long/irl_proposed, half_cheetah/long_seed1/irl_proposed, half_cheetah/long_seed2/irl_proposed]
 - cell: Ant, ground-truth reference, standard (400k), Ant's task schedule (1 update per env step, no expert resets)
   runs: [ant/ground_truth_task_schedule/seed0, ant/ground_truth_task_schedule/seed1]
+- cell: strider (your own robot), proposed, standard (400k), its robot bags
+  runs: [strider/standard/irl_proposed, strider/standard_seed1/irl_proposed, strider/standard_seed2/irl_proposed]
