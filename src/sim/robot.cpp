@@ -387,6 +387,9 @@ ModelPtr compileRobotModel(const RobotSpec& spec) {
                              spec.model_path + "': " + what);
   };
   // Let MuJoCo compile the file once, then export it as MJCF and add what the task file declares.
+  // mj_saveLastXML exports MuJoCo's global "last loaded" model: one load-and-export at a time.
+  static std::mutex export_mu;
+  std::unique_lock<std::mutex> export_lock(export_mu);
   std::array<char, 2048> err{};
   mjModel* raw = mj_loadXML(spec.model_path.c_str(), nullptr, err.data(), static_cast<int>(err.size()));
   if (!raw) fail(std::string("MuJoCo could not load it: ") + (err[0] ? err.data() : "unknown error"));
@@ -416,6 +419,7 @@ ModelPtr compileRobotModel(const RobotSpec& spec) {
     ::unlink(tmp.c_str());
     fail(std::string("MuJoCo could not export it as MJCF: ") + serr.data());
   }
+  export_lock.unlock();
   std::string xml;
   {
     std::ifstream f(tmp);
