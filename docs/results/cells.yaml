@@ -23,3 +23,5 @@
   runs: [ant/ground_truth_task_schedule/seed0, ant/ground_truth_task_schedule/seed1]
 - cell: strider (your own robot), proposed, standard (400k), its robot bags
   runs: [strider/standard/irl_proposed, strider/standard_seed1/irl_proposed, strider/standard_seed2/irl_proposed]
+- cell: Hopper, proposed + feature induction (trajectory gap), standard (400k), the Hopper bag
+  runs: [hopper/standard_induction_trajectory/irl_proposed, hopper/standard_induction_trajectory_seed1/irl_proposed, hopper/standard_induction_trajectory_seed2/irl_proposed]
