@@ -4,12 +4,8 @@
 #include "treward/ros/robot_state.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
-#include <map>
 #include <memory>
-#include <set>
-#include <sstream>
 #include <stdexcept>
 
 #include <nav_msgs/Odometry.h>

@@ -101,6 +101,15 @@ class RobotBag : public ::testing::Test {
     return rec;
   }
   std::string bagPath(const std::string& name) const { return dir_ + "/" + name + ".bag"; }
+  /// The std::runtime_error reading bag @p name throws ("" when it reads).
+  std::string readError(const std::string& name) const {
+    try {
+      treward::bagio::readRobotTrajectories(bagPath(name), task_);
+    } catch (const std::runtime_error& e) {
+      return e.what();
+    }
+    return "";
+  }
 
   std::string dir_, task_;
 };
@@ -142,14 +151,10 @@ TEST_F(RobotBag, AJointStateWithoutItsTransformIsLeftOutWithAWarning) {
   EXPECT_EQ(set.trajectories[0].rows(), 40);
   // With most transforms lost the bag is refused, naming tf2's reason.
   record(bagPath("tf_at_start"), 3, 40, 1, "", "", true, /*lost_tf_step=*/-2);
-  try {
-    treward::bagio::readRobotTrajectories(bagPath("tf_at_start"), task_);
-    FAIL() << "expected an error";
-  } catch (const std::runtime_error& e) {
-    const std::string msg = e.what();
-    EXPECT_NE(msg.find("120 of 123 joint-state messages have no base transform"), std::string::npos) << msg;
-    EXPECT_NE(msg.find("no transform world -> torso within 0.1 s after it"), std::string::npos) << msg;
-  }
+  const std::string msg = readError("tf_at_start");
+  ASSERT_FALSE(msg.empty()) << "expected an error";
+  EXPECT_NE(msg.find("120 of 123 joint-state messages have no base transform"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("no transform world -> torso within 0.1 s after it"), std::string::npos) << msg;
 }
 
 TEST_F(RobotBag, SlowerBagIsResampledWithAWarningNamingBothRates) {
@@ -164,28 +169,20 @@ TEST_F(RobotBag, SlowerBagIsResampledWithAWarningNamingBothRates) {
 
 TEST_F(RobotBag, EveryNameThatDoesNotMapIsNamedAtOnce) {
   record(bagPath("names"), 3, 10, 1, /*extra=*/"gripper", /*drop=*/"front_knee");
-  try {
-    treward::bagio::readRobotTrajectories(bagPath("names"), task_);
-    FAIL() << "expected an error";
-  } catch (const std::runtime_error& e) {
-    const std::string msg = e.what();
-    EXPECT_NE(msg.find("gripper"), std::string::npos) << msg;
-    EXPECT_NE(msg.find("ignore_joints"), std::string::npos) << msg;
-    EXPECT_NE(msg.find("lack: front_knee"), std::string::npos) << msg;
-    EXPECT_NE(msg.find("/joint_states"), std::string::npos) << msg;
-  }
+  const std::string msg = readError("names");
+  ASSERT_FALSE(msg.empty()) << "expected an error";
+  EXPECT_NE(msg.find("gripper"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("ignore_joints"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("lack: front_knee"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("/joint_states"), std::string::npos) << msg;
 }
 
 TEST_F(RobotBag, MissingTfIsNamed) {
   record(bagPath("notf"), 3, 10, 1, "", "", /*with_tf=*/false);
-  try {
-    treward::bagio::readRobotTrajectories(bagPath("notf"), task_);
-    FAIL() << "expected an error";
-  } catch (const std::runtime_error& e) {
-    const std::string msg = e.what();
-    EXPECT_NE(msg.find("no /tf"), std::string::npos) << msg;
-    EXPECT_NE(msg.find("world -> torso"), std::string::npos) << msg;
-  }
+  const std::string msg = readError("notf");
+  ASSERT_FALSE(msg.empty()) << "expected an error";
+  EXPECT_NE(msg.find("no /tf"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("world -> torso"), std::string::npos) << msg;
 }
 
 int main(int argc, char** argv) {
