@@ -1,11 +1,14 @@
 #!/usr/bin/env python3
-"""treward sweep: tasks x modes x IRL seeds as one command, on this machine or on a lab's ROS
-machines (docs/sweeps.md).
+"""treward sweep: tasks x modes x IRL seeds as one command, on this machine, on a lab's ROS
+machines, or on a Slurm cluster (docs/sweeps.md).
 
   treward sweep --spec sweep.yaml --out DIR [--machines machines.yaml]
+  treward sweep --spec sweep.yaml --backend slurm --out DIR [--wait] [Slurm options]
+  treward sweep --status DIR | --cancel DIR [--run RUN]
   treward sweep --report DIR
 
-The head (this process) keeps a queue of the spec's runs and hands the next one to a machine
+The Slurm backend (scripts/sweep_slurm.py) submits the runs as one job array and leaves queueing
+to Slurm. The ROS backend (the default) keeps a queue of its own: the head (this process) keeps a queue of the spec's runs and hands the next one to a machine
 with a free slot. Each run is a sweep_worker node in its own namespace, started by roslaunch
 from a generated launch file whose <machine> entry is the machine's (roslaunch's multi-machine
 mechanism: ssh and the env-loader). The worker learns and evaluates on its machine, publishes
@@ -40,7 +43,8 @@ MODES = ('proposed', 'linear', 'random', 'manual', 'gail', 'airl', 'ground_truth
 TASKS = ('half_cheetah', 'hopper', 'walker2d', 'ant')
 PROTOCOLS = ('gymnasium', 'paper')
 SPEC_KEYS = {'name', 'tasks', 'modes', 'seeds', 'profile', 'bags', 'record', 'protocols', 'iterations',
-             'evaluate', 'work_root'}
+             'evaluate', 'work_root', 'slurm'}
+BACKENDS = ('ros', 'slurm')
 MACHINE_KEYS = {'name', 'address', 'user', 'env_loader', 'slots', 'ssh_port', 'timeout'}
 # lines of a roslaunch log that say the machine, not the run, failed
 MACHINE_FAILURE = re.compile(r'Unable to establish ssh connection|failed to launch on|remote\[.*\] failed|'
@@ -545,9 +549,40 @@ def plot(out, groups):
         plt.close(fig)
 
 
+def slurm_cli(a):
+    """The Slurm options given on the command line (None where not given)."""
+    return {'partition': a.partition, 'time': a.time, 'cpus_per_task': a.cpus_per_task, 'mem': a.mem,
+            'account': a.account, 'qos': a.qos, 'max_running': a.max_running, 'sbatch': a.sbatch or [],
+            'prologue': a.prologue or []}
+
+
+def slurm_sweep(a):
+    import sweep_slurm
+    try:
+        if a.status or a.cancel:
+            sw = sweep_slurm.SlurmSweep(a.status or a.cancel, report=report)
+            return sw.status() if a.status else sw.cancel(a.run)
+        spec, runs = load_spec(a.spec)
+        opts = sweep_slurm.options(spec, a.spec, slurm_cli(a))
+        for r in runs:  # the array tasks read the bags from the shared filesystem
+            if r['bag'] and not os.path.isfile(r['bag']):
+                fail('%s: bags: %s: no bag %s (on a cluster it must be on the shared filesystem)' % (
+                    a.spec, r['task'], r['bag']))
+        for r in runs:
+            r.pop('work_root', None)  # the run directories are the workers' (shared filesystem)
+        sw = sweep_slurm.SlurmSweep(a.out, runs, opts, name=str(spec.get('name', 'sweep')), report=report,
+                                    env_loader=default_env_loader())
+        sw.submit({k: v for k, v in spec.items()})
+        return sw.wait(print_every=a.print_every) if a.wait else 0
+    except (sweep_slurm.SlurmError, ValueError) as e:
+        fail(str(e))
+
+
 def main(argv):
     ap = argparse.ArgumentParser(prog='treward sweep', description=__doc__.split('\n\n')[0])
-    ap.add_argument('--spec', help='sweep spec YAML (tasks, modes, seeds, profile, bags, protocols)')
+    ap.add_argument('--spec', help='sweep spec YAML (tasks, modes, seeds, profile, bags, protocols, slurm)')
+    ap.add_argument('--backend', choices=BACKENDS, default='ros',
+                    help='ros: this machine or the ROS machines of --machines (default); slurm: a Slurm job array')
     ap.add_argument('--machines', help='machines YAML (default: this machine, one slot per core)')
     ap.add_argument('--out', help='results directory on the head')
     ap.add_argument('--report', metavar='DIR', help='only write the tables of DIR (report.md) and print them')
@@ -555,6 +590,24 @@ def main(argv):
                     'DIR/cells.yaml if present; the format of docs/results/cells.yaml)')
     ap.add_argument('--dry-run', action='store_true', help='print the runs and their launch files, start nothing')
     ap.add_argument('--print-every', type=float, default=30.0, help='seconds between progress tables (default 30)')
+    sl = ap.add_argument_group('Slurm (--backend slurm; each also a key of the spec\'s slurm: mapping, which '
+                               'the command line overrides)')
+    sl.add_argument('--status', metavar='DIR', help='the runs of the Slurm sweep in DIR: state, job, last line')
+    sl.add_argument('--cancel', metavar='DIR', help='scancel the queued and running runs of the Slurm sweep in DIR')
+    sl.add_argument('--run', metavar='TASK/MODE/seed_N', help='with --cancel: only this run')
+    sl.add_argument('--wait', action='store_true', help='after submitting, wait for the runs and print the report')
+    sl.add_argument('--partition', help='sbatch --partition')
+    sl.add_argument('--time', help='sbatch --time, per run (default 04:00:00; a run stopped by it resumes in '
+                    'the next submission)')
+    sl.add_argument('--cpus-per-task', type=int, help='sbatch --cpus-per-task (default 2: one run)')
+    sl.add_argument('--mem', help='sbatch --mem (default 4G)')
+    sl.add_argument('--account', help='sbatch --account')
+    sl.add_argument('--qos', help='sbatch --qos')
+    sl.add_argument('--max-running', type=int, help='at most this many runs at a time (--array=...%%N)')
+    sl.add_argument('--sbatch', action='append', metavar='OPTION', help='an extra #SBATCH line, e.g. '
+                    '"--gres=gpu:0" (repeatable)')
+    sl.add_argument('--prologue', action='append', metavar='LINE', help='a shell line each array task runs first, '
+                    'e.g. "module load ros" (repeatable)')
     a = ap.parse_args(argv)
     if a.report:
         if not os.path.isdir(a.report):
@@ -569,8 +622,24 @@ def main(argv):
             cells = (cells_file, data)
         print(report(root, cells=cells))
         return 0
+    if a.status or a.cancel:
+        d = a.status or a.cancel
+        if not os.path.isdir(d):
+            fail('%s: no directory %s' % ('--status' if a.status else '--cancel', d))
+        if not os.path.isfile(os.path.join(d, '.sweep', 'slurm', 'sweep.yaml')):
+            fail('%s is not a Slurm sweep folder: --status and --cancel are for `--backend slurm`; a ROS-machine '
+                 'sweep shows its progress on the head\'s console and stops with Ctrl-C' % d)
+        return slurm_sweep(a)
+    if a.run:
+        ap.error('--run goes with --cancel DIR')
     if not a.spec or not a.out:
-        ap.error('--spec and --out are required (or --report DIR)')
+        ap.error('--spec and --out are required (or --report DIR, --status DIR, --cancel DIR)')
+    if a.backend == 'slurm':
+        if a.machines or a.dry_run:
+            ap.error('--machines and --dry-run are for the ROS backend; with --backend slurm, Slurm places the runs')
+        return slurm_sweep(a)
+    if a.wait or any(v not in (None, []) for v in slurm_cli(a).values()):
+        ap.error('--wait and the Slurm options go with --backend slurm')
     sweep = Sweep(a.spec, a.machines, a.out, print_every=a.print_every)
     if a.dry_run:
         for i, r in enumerate(sweep.runs):

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <climits>
+#include <cstdlib>
 #include <cstdio>
 #include <stdexcept>
 #include <string>
@@ -15,11 +16,15 @@
 namespace treward::cli {
 namespace {
 
-std::string scriptPath() {
+std::string executablePath() {
   char buf[PATH_MAX];
   const ssize_t n = readlink("/proc/self/exe", buf, sizeof buf - 1);
   if (n <= 0) throw std::runtime_error("cannot find this executable's directory (/proc/self/exe)");
-  std::string dir(buf, static_cast<std::size_t>(n));
+  return std::string(buf, static_cast<std::size_t>(n));
+}
+
+std::string scriptPath() {
+  std::string dir = executablePath();
   dir = dir.substr(0, dir.rfind('/'));
   const std::string script = dir + "/sweep.py";
   if (!core::fileExists(script))
@@ -30,6 +35,8 @@ std::string scriptPath() {
 
 int run(int argc, char** argv) {
   std::vector<std::string> args{"/usr/bin/python3", scriptPath()};
+  // the Slurm backend's array tasks run this same executable (TREWARD_BIN in the batch script)
+  setenv("TREWARD_EXECUTABLE", executablePath().c_str(), 1);
   for (int i = 0; i < argc; ++i) args.emplace_back(argv[i]);
   std::vector<char*> cargs;
   for (auto& a : args) cargs.push_back(a.data());
@@ -39,7 +46,7 @@ int run(int argc, char** argv) {
   throw std::runtime_error("cannot run /usr/bin/python3 " + args[1]);
 }
 
-const Register reg({"sweep", "tasks x modes x IRL seeds on this machine or ROS machines; --report DIR: tables",
+const Register reg({"sweep", "tasks x modes x IRL seeds on this machine, ROS machines or Slurm; --report DIR: tables",
                     run});
 
 }  // namespace

@@ -92,7 +92,7 @@ class Sweep(unittest.TestCase):
         with open(state) as f:
             completed = yaml.safe_load(f)['completed_iterations']
         self.assertGreaterEqual(completed, 1)
-        learned = os.path.exists(os.path.join(self.dir, 'work', first, 'run', 'sweep_learned'))
+        learned = os.path.exists(os.path.join(self.dir, 'work', first, 'learned'))  # RunSteps' marker
 
         p2 = subprocess.run(self.sweep(), stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                             universal_newlines=True, env=env, timeout=600)
