@@ -117,6 +117,9 @@ foreach(src ${TREWARD_BENCH_SRC})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
   target_link_libraries(${name} treward_learn)
+  if(name STREQUAL "bench_irl")  # reads the demo bag as `treward learn` does
+    target_link_libraries(${name} treward_ros)
+  endif()
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/lib/${PROJECT_NAME})
 endforeach()
 

@@ -237,12 +237,18 @@ IterationRecord Learner::runIteration(const LogFn& log) {
   IterationRecord rec;
   rec.iteration = it;
   beginIteration(it, rec, log);
+  const double t_begin = core::secondsSince(t0);
   // a warm-started SAC's first iteration warms up; a fresh SAC per iteration gets the same steps each time
   const long steps = iteration_ == 0 && !fresh_trainer_each_iteration_ ? cfg_.sac_steps_first : cfg_.sac_steps_per_iteration;
   const long before = trainer_->envSteps();
+  const TrainTiming timing_before = trainer_->timing();
   trainIteration(it, steps, log);
   rec.env_steps_iteration = trainer_->envSteps() - before;
+  rec.wall_s_updates = trainer_->timing().updates_s - timing_before.updates_s;
+  rec.wall_s_env = trainer_->timing().env_s - timing_before.env_s;
+  rec.updates_iteration = trainer_->timing().updates - timing_before.updates;
   checkStop();
+  const auto t_rollouts = std::chrono::steady_clock::now();
 
   // The learner's rollouts: its ground-truth return, and what the reward update compares.
   const BatchPolicy pol = [&](const Eigen::Ref<const RowMatrixXd>& o, RowMatrixXd& a) {
@@ -255,7 +261,10 @@ IterationRecord Learner::runIteration(const LogFn& log) {
       collectRollouts(*rollout_env_, pol, cfg_.rollouts, core::streams::kIrlRollouts.derive(0, static_cast<uint64_t>(it)));
   summariseRollouts(rolls, expert_states_, cfg_.wasserstein_states, wassersteinScale(),
                     cfg_.seed + static_cast<uint64_t>(it), rec);
+  rec.wall_s_rollouts = core::secondsSince(t_rollouts);
+  const auto t_end = std::chrono::steady_clock::now();
   endIteration(it, rolls, rec, log);
+  rec.wall_s_learner = t_begin + core::secondsSince(t_end);
   iteration_ = it;
   rec.wall_s_iteration = core::secondsSince(t0);
   wall_total_ += rec.wall_s_iteration;

@@ -130,10 +130,13 @@ void SacTrainer::resetAgent(uint64_t seed, long extra_updates) {
   c.seed = seed;
   sac_ = std::make_unique<rl::Sac>(c);
   if (buffer_->size() < static_cast<std::size_t>(c.batch_size)) return;
+  const auto t0 = Clock::now();
   for (long i = 0; i < extra_updates; ++i) {
     checkStop();
     sac_->update(*buffer_);
   }
+  timing_.updates_s += seconds(t0, Clock::now());
+  timing_.updates += extra_updates;
 }
 
 void SacTrainer::act(const Eigen::Ref<const RowMatrixXd>& obs, RowMatrixXd& actions) {
@@ -179,6 +182,18 @@ void SacTrainer::train(long env_steps, const std::function<void(const TrainProgr
     progress(p);
   };
 
+  // this call's time in updates; the rest of it is env_s (accounted also when a stop request
+  // ends the loop with an exception)
+  double update_s = 0;
+  long updates = 0;
+  struct AtExit {
+    std::function<void()> fn;
+    ~AtExit() { fn(); }
+  } account{[&] {
+    timing_.updates_s += update_s;
+    timing_.env_s += seconds(t_start, Clock::now()) - update_s;
+    timing_.updates += updates;
+  }};
   while (env_steps_ < target) {
     checkStop();
     obs_f = obs_.cast<float>();  // float copy of this step's observations (policy input, buffer)
@@ -222,9 +237,14 @@ void SacTrainer::train(long env_steps, const std::function<void(const TrainProgr
     }
     if (env_steps_ >= cfg_.learning_starts && buffer_->size() >= static_cast<std::size_t>(cfg_.sac.batch_size)) {
       update_debt_ += cfg_.updates_per_transition * n;
-      while (update_debt_ >= 1.0) {
-        sac_->update(*buffer_);
-        update_debt_ -= 1.0;
+      if (update_debt_ >= 1.0) {
+        const auto t_u = Clock::now();
+        while (update_debt_ >= 1.0) {
+          sac_->update(*buffer_);
+          update_debt_ -= 1.0;
+          ++updates;
+        }
+        update_s += seconds(t_u, Clock::now());
       }
     }
     const auto now = Clock::now();

@@ -45,6 +45,12 @@ struct IterationRecord {
   double wall_s_iteration = 0;
   double wall_s_total = 0;
   double eta_s = 0;              ///< estimated time for the remaining iterations
+  /// Where wall_s_iteration went (seconds; not in metrics.csv or the checkpoint): SAC updates,
+  /// the rest of SAC training (acting, env steps, rewards, buffer writes), the rollouts for the
+  /// learner's statistics (mu_a, return, W1), and the learner's own steps before and after
+  /// them (IRL: the reward step, induction, relabelling; adversarial: the discriminator).
+  double wall_s_updates = 0, wall_s_env = 0, wall_s_rollouts = 0, wall_s_learner = 0;
+  long updates_iteration = 0;  ///< SAC updates in wall_s_updates
   Eigen::VectorXd theta;         ///< IRL: weights after the update (not kept in the checkpoint)
   Eigen::VectorXd mu_a;          ///< IRL: learner feature expectations of this iteration's rollouts
   int terms = 0;                 ///< IRL: terms of the model after this iteration

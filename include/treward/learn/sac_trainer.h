@@ -68,6 +68,14 @@ struct TrainProgress {
   double eta_s = 0;
 };
 
+/// @brief Where SacTrainer::train()'s wall time went (seconds, summed since construction or
+///        the last resetTiming()).
+struct TrainTiming {
+  double updates_s = 0;  ///< SAC updates (Sac::update, incl. sampling the replay buffer)
+  double env_s = 0;      ///< the rest: acting, env steps, rewards and features, buffer writes
+  long updates = 0;      ///< updates counted in updates_s
+};
+
 /// @brief Thrown by SacTrainer::train() / resetAgent() when the stop flag is raised: the
 ///        trainer is then mid-way (use a checkpoint to continue, not this object).
 class TrainingStopped : public std::runtime_error {
@@ -144,6 +152,9 @@ class SacTrainer {
   const rl::ReplayBuffer& buffer() const { return *buffer_; }
   const std::vector<EpisodeRecord>& episodes() const { return episodes_; }
   long envSteps() const { return env_steps_; }
+  /// Wall time of train() and resetAgent() by phase, since construction or resetTiming().
+  const TrainTiming& timing() const { return timing_; }
+  void resetTiming() { timing_ = TrainTiming{}; }
   const TrainConfig& config() const { return cfg_; }
   int obsDim() const { return env_->obsDim(); }
   int actDim() const { return env_->actDim(); }
@@ -170,6 +181,7 @@ class SacTrainer {
   std::vector<int> ep_len_;
   std::vector<EpisodeRecord> episodes_;
   double update_debt_ = 0;
+  TrainTiming timing_;
   RowMatrixXd reset_states_;   // expert observations for expert-state resets
   double reset_prob_ = 0.0;
   const std::atomic<bool>* stop_ = nullptr;

@@ -1,0 +1,172 @@
+// bench_irl: the whole IRL iteration of `treward learn` (SAC training, the learner's rollouts,
+// the reward step, the run directory's files and checkpoint), timed by phase.
+//
+//   bench_irl --task T --bag B --selection S [--profile standard] [--steps 5000]
+//             [--iterations 3] [--utd 0.5,1] [--threads 1,2]
+//
+// For each updates-per-env-step value (--utd) and SAC thread count (--threads), one IRL learner
+// is built exactly as `treward learn --selection S` builds it (the profile, the task file, the
+// selection's model), with --steps env steps per iteration. Its first iteration is a warm-up
+// (it fills the replay buffer to the learning start); the next --iterations are timed. Reported:
+// env steps and SAC updates per wall second, each phase's share of the wall time (SAC updates;
+// the rest of SAC training: acting, env steps, rewards, buffer; the rollouts for mu_a; the
+// reward step; writing the run directory and checkpoint), and the updates' GFLOP/s as a
+// fraction of this machine's measured fp32 GEMM peak (bench_util.h). The last line printed is
+// one JSON object (bench/README.md).
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "bench_util.h"
+#include "treward/core/package_paths.h"
+#include "treward/core/selection_io.h"
+#include "treward/learn/irl.h"
+#include "treward/learn/learning_job.h"
+#include "treward/ros/selection_pipeline.h"
+#include "treward/rl/sac.h"
+#include "treward/sim/vec_env.h"
+
+namespace fs = std::filesystem;
+using namespace treward;         // NOLINT: a benchmark's main
+using namespace treward::bench;  // NOLINT
+
+namespace {
+
+std::vector<double> numbers(const std::string& s) {
+  std::vector<double> v;
+  std::size_t i = 0;
+  while (i < s.size()) {
+    const std::size_t j = s.find(',', i);
+    v.push_back(std::stod(s.substr(i, j == std::string::npos ? std::string::npos : j - i)));
+    if (j == std::string::npos) break;
+    i = j + 1;
+  }
+  return v;
+}
+
+std::string fmt(double x, int digits) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%.*f", digits, x);
+  return b;
+}
+
+struct Phases {
+  double wall = 0, updates = 0, env = 0, rollouts = 0, learner = 0, write = 0;
+  long env_steps = 0, updates_n = 0;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string task, bag, selection, profile = "standard";
+  long steps = 5000;
+  int iterations = 3;
+  std::vector<double> utds = {0.5, 1.0}, threads = {1, 2};
+  for (int i = 1; i < argc; ++i) {
+    const std::string k = argv[i];
+    const auto val = [&]() -> std::string {
+      if (i + 1 >= argc) throw std::invalid_argument(k + " needs a value");
+      return argv[++i];
+    };
+    if (k == "--task") task = val();
+    else if (k == "--bag") bag = val();
+    else if (k == "--selection") selection = val();
+    else if (k == "--profile") profile = val();
+    else if (k == "--steps") steps = std::stol(val());
+    else if (k == "--iterations") iterations = std::stoi(val());
+    else if (k == "--utd") utds = numbers(val());
+    else if (k == "--threads") threads = numbers(val());
+    else {
+      std::fprintf(stderr, "usage: bench_irl --task T --bag B --selection S [--profile P] [--steps N] "
+                           "[--iterations N] [--utd 0.5,1] [--threads 1,2]\n");
+      return 2;
+    }
+  }
+  if (task.empty() || bag.empty() || selection.empty()) {
+    std::fprintf(stderr, "bench_irl: --task, --bag and --selection are required\n");
+    return 2;
+  }
+  const std::string profile_file =
+      profile.find('/') != std::string::npos ? profile : core::findPackageFile("config/profiles/" + profile + ".yaml");
+  const core::SelectionRecord sel = core::loadSelectionYaml(selection);
+  pipeline::DemoSource src;
+  src.bag = bag;
+  src.task = task;
+  const std::vector<StateTrajectory> expert = pipeline::loadExpertTrajectories(src);
+  const learn::IrlConfig base =
+      learn::configForSelection(learn::IrlConfig::fromFile(profile_file, task, pipeline::defaultTaskConfigPath(task)), sel);
+
+  rl::SacConfig probe = base.train.sac;
+  {
+    sim::VecEnv env(task, 1, {}, 1);
+    probe.obs_dim = env.obsDim();
+    probe.act_dim = env.actDim();
+  }
+  const double flops = rl::Sac(probe).flopsPerUpdate();
+  const double peak = gemmPeak(6);
+  double la = -1;
+  if (FILE* f = std::fopen("/proc/loadavg", "r")) {
+    if (std::fscanf(f, "%lf", &la) != 1) la = -1;
+    std::fclose(f);
+  }
+  std::printf("bench_irl: %s, %ld env steps per iteration, %d timed iterations after a warm-up, profile %s; "
+              "%.3f GFLOP per update; fp32 GEMM peak %.1f GFLOP/s (1 thread); load %.2f\n",
+              task.c_str(), steps, iterations, profile.c_str(), flops * 1e-9, peak, la);
+  std::string json = "{\"bench\":\"irl\",\"task\":\"" + task + "\",\"steps_per_iteration\":" + std::to_string(steps) +
+                     ",\"gflop_per_update\":" + fmt(flops * 1e-9, 4) + ",\"gemm_peak_gflops\":" + fmt(peak, 1) +
+                     ",\"load_avg_1min\":" + fmt(la, 2);
+  for (double utd : utds) {
+    for (double th : threads) {
+      learn::IrlConfig cfg = base;
+      cfg.iterations = 1 + iterations;
+      cfg.sac_steps_first = steps;
+      cfg.sac_steps_per_iteration = steps;
+      cfg.train.learning_starts = std::min(cfg.train.learning_starts, steps);
+      cfg.train.updates_per_transition = utd;
+      cfg.train.sac.threads = static_cast<int>(th);
+      const std::string dir = (fs::temp_directory_path() / ("treward_bench_irl_" + std::to_string(getpid()))).string();
+      fs::remove_all(dir);
+      Phases p;
+      {
+        learn::IrlLearner learner(cfg, learn::irlInputsFromSelection(sel, expert), dir);
+        learner.runIteration(nullptr);  // warm-up: the replay buffer reaches the learning start
+        for (int it = 0; it < iterations; ++it) {
+          const auto t0 = Clock::now();
+          const learn::IterationRecord r = learner.runIteration(nullptr);
+          const double wall = seconds(t0, Clock::now());
+          p.wall += wall;
+          p.updates += r.wall_s_updates;
+          p.env += r.wall_s_env;
+          p.rollouts += r.wall_s_rollouts;
+          p.learner += r.wall_s_learner;
+          p.write += wall - r.wall_s_iteration;
+          p.env_steps += r.env_steps_iteration;
+          p.updates_n += r.updates_iteration;
+        }
+      }
+      fs::remove_all(dir);
+      const double ups = p.updates > 0 ? p.updates_n / p.updates : 0;
+      const double pct = 100.0 * ups * flops * 1e-9 / (peak * std::min(th, 2.0));
+      const std::string key = "utd" + fmt(utd, 2) + "_t" + std::to_string(static_cast<int>(th));
+      const auto share = [&](double x) { return 100.0 * x / p.wall; };
+      std::printf("[utd %.2f, %d thread(s)] %.0f env steps/s, %.0f updates/s in the updates (%.0f%% of %s%.0f "
+                  "GFLOP/s); wall %.1f s: updates %.0f%%, env steps %.0f%%, rollouts %.0f%%, reward step %.0f%%, "
+                  "files %.0f%%\n",
+                  utd, static_cast<int>(th), p.env_steps / p.wall, ups, pct, th > 1 ? "2 x " : "", peak, p.wall,
+                  share(p.updates), share(p.env), share(p.rollouts), share(p.learner), share(p.write));
+      std::fflush(stdout);
+      json += ",\"" + key + "_env_steps_per_s\":" + fmt(p.env_steps / p.wall, 1) + ",\"" + key +
+              "_updates_per_s\":" + fmt(ups, 1) + ",\"" + key + "_pct_gemm_peak\":" + fmt(pct, 1);
+      for (const auto& [name, x] : std::vector<std::pair<std::string, double>>{
+               {"updates", p.updates}, {"env", p.env}, {"rollouts", p.rollouts}, {"reward_step", p.learner},
+               {"files", p.write}})
+        json += ",\"" + key + "_share_" + name + "\":" + fmt(share(x) / 100.0, 3);
+    }
+  }
+  std::printf("%s}\n", json.c_str());
+  return 0;
+}
