@@ -90,47 +90,36 @@ def as_list(spec, key, path, default=None):
     return v if isinstance(v, list) else [v]
 
 
-def profile_path(name_or_path, relative_to):
-    """A profile file: a path (relative to the folder @relative_to), else a name in that folder,
-    then in config/profiles/ (the rule of IrlConfig::fromFile's base:)."""
-    if os.path.isabs(name_or_path):
-        return name_or_path if os.path.isfile(name_or_path) else None
-    cands = [os.path.join(relative_to, name_or_path)]
-    if '/' not in name_or_path and not name_or_path.endswith('.yaml'):
-        cands += [os.path.join(relative_to, name_or_path + '.yaml'),
-                  os.path.join(package_dir(), 'config', 'profiles', name_or_path + '.yaml')]
-    return next((c for c in cands if os.path.isfile(c)), None)
-
-
-def merge(base, over):
-    """Deep merge of two YAML mappings (the profile's keys override its base's), as
-    core::config::merge: mappings merge, everything else is replaced."""
-    out = dict(base)
-    for k, v in over.items():
-        out[k] = merge(out[k], v) if isinstance(v, dict) and isinstance(out.get(k), dict) else v
-    return out
+def treward_command():
+    """The treward executable: the one that started this script (TREWARD_EXECUTABLE, set by
+    `treward sweep`), else the one on PATH, else rosrun's."""
+    exe = os.environ.get('TREWARD_EXECUTABLE')
+    if exe and os.access(exe, os.X_OK):
+        return [exe]
+    import shutil
+    return [shutil.which('treward')] if shutil.which('treward') else ['rosrun', 'treward', 'treward']
 
 
 def read_profile(name_or_path, spec_path):
     """The profile with its base: chain merged in, as one YAML text (a worker on another machine
-    needs no file of the head), and the file it came from."""
-    first = profile_path(name_or_path, os.path.dirname(os.path.abspath(spec_path)))
-    if not first:
-        fail('%s: profile: no profile %r (a path relative to the spec, or a name in config/profiles/)' %
-             (spec_path, name_or_path))
-    chain, data = [first], load_yaml_file(first, 'profile')
-    merged = data
-    while 'base' in data:
-        nxt = profile_path(str(data['base']), os.path.dirname(chain[-1]))
-        if not nxt:
-            fail('%s: base: no profile %r next to it or in config/profiles/' % (chain[-1], data['base']))
-        if nxt in chain:
-            fail('%s: base: the profiles extend each other in a cycle' % first)
-        chain.append(nxt)
-        data = load_yaml_file(nxt, 'profile')
-        merged = merge(data, merged)
-    merged.pop('base', None)
-    return yaml.safe_dump(merged, sort_keys=False), first
+    needs no file of the head), and the file it came from. A path is relative to the spec's
+    folder, a name is looked up there, then in config/profiles/; the merge is treward's own
+    (`treward settings --merged-profile`, IrlConfig::mergedProfile)."""
+    here = os.path.dirname(os.path.abspath(spec_path))
+    p = name_or_path
+    if os.path.isabs(p) or '/' in p or p.endswith('.yaml'):
+        p = os.path.join(here, p)
+        if not os.path.isfile(p):
+            fail('%s: profile: no profile file %s' % (spec_path, p))
+    elif os.path.isfile(os.path.join(here, p + '.yaml')):
+        p = os.path.join(here, p + '.yaml')
+    r = subprocess.run(treward_command() + ['settings', '--merged-profile', '--profile', p], stdout=subprocess.PIPE,
+                       stderr=subprocess.PIPE, universal_newlines=True)
+    if r.returncode != 0:
+        fail('%s: profile: %s' % (spec_path, (r.stderr or r.stdout).strip().replace('treward settings: ', '')))
+    first = r.stdout.splitlines()[0].split('--profile ', 1)[-1].strip() if r.stdout else p
+    text = '\n'.join(line for line in r.stdout.splitlines() if not line.startswith('# treward settings')) + '\n'
+    return text, first
 
 
 def load_spec(path):

@@ -316,8 +316,7 @@ std::string baseProfilePath(const std::string& base, const std::string& from) {
 
 }  // namespace
 
-IrlConfig IrlConfig::fromFile(const std::string& path, const std::string& task, const std::string& task_file_path) {
-  // The profile with its base chain merged in (the base first, each file's keys override it).
+YAML::Node IrlConfig::mergedProfile(const std::string& path) {
   // (yaml-cpp nodes share their data on assignment: each file keeps its own node, and the merge
   // works on clones.)
   std::vector<std::string> chain{path};
@@ -335,6 +334,11 @@ IrlConfig IrlConfig::fromFile(const std::string& path, const std::string& task, 
   YAML::Node merged = YAML::Clone(files.back());
   for (std::size_t i = files.size() - 1; i-- > 0;) merged.reset(core::config::merge(merged, files[i]));
   if (merged.IsMap()) merged.remove("base");
+  return merged;
+}
+
+IrlConfig IrlConfig::fromFile(const std::string& path, const std::string& task, const std::string& task_file_path) {
+  const YAML::Node merged = mergedProfile(path);
   YAML::Node task_file;
   if (!task_file_path.empty()) task_file = core::config::loadFile(task_file_path);
   try {

@@ -3,6 +3,8 @@
 // anything. The same text as the run's settings.yaml.
 #include <cstdio>
 
+#include <yaml-cpp/yaml.h>
+
 #include "cli.h"
 #include "treward/learn/irl.h"
 #include "treward/sim/robot.h"
@@ -15,11 +17,12 @@ int run(int argc, char** argv) {
   const std::map<std::string, std::string> spec = {
       {"task", "half_cheetah | hopper | walker2d | ant (default half_cheetah)"},
       {"profile", "quick (default) | standard | long | paper | path to a profile YAML"},
-      {"config", "task file (default config/tasks/<task>.yaml)"}};
+      {"config", "task file (default config/tasks/<task>.yaml)"},
+      {"merged-profile", "print the profile with its base: chain merged in instead (YAML; what a sweep sends)"}};
   for (int i = 0; i < argc; ++i)
     if (std::string(argv[i]) == "--help") {
       std::printf(
-          "usage: treward settings [--task T] [--profile P] [--config TASK.yaml]\n"
+          "usage: treward settings [--task T] [--profile P] [--config TASK.yaml] [--merged-profile]\n"
           "Prints every IRL setting a run of `treward learn` / learn.launch would use, as YAML (the\n"
           "run's settings.yaml): the defaults, then the profile and the profiles it extends, then\n"
           "the task file, then the profile's tasks.<task> block. irl.expectation is the\n"
@@ -27,7 +30,14 @@ int run(int argc, char** argv) {
       for (const auto& kv : spec) std::printf("  --%-10s %s\n", kv.first.c_str(), kv.second.c_str());
       return 0;
     }
-  Args a(argc, argv, 0, spec);
+  Args a(argc, argv, 0, spec, {"merged-profile"});
+  if (a.flag("merged-profile")) {
+    const std::string profile = findProfile(a.str("profile", "quick"));
+    YAML::Emitter y;
+    y << learn::IrlConfig::mergedProfile(profile);
+    std::printf("# treward settings --merged-profile --profile %s\n%s\n", profile.c_str(), y.c_str());
+    return 0;
+  }
   const std::string task = sim::resolveTask(a.str("task", sim::kDefaultTask), a.str("config", ""));
   sim::loadRobot(task);  // an unknown task or a bad robot: section is refused, naming it
   const std::string profile = findProfile(a.str("profile", "quick"));

@@ -142,6 +142,15 @@ TEST(IrlConfig, LayersOfProfileBaseAndTaskFile) {
   EXPECT_EQ(c.rollouts, 9);                       // the profile's tasks.hopper over the task file
   EXPECT_TRUE(c.train.terminate_when_unhealthy);  // the task file
   EXPECT_EQ(c.train.buffer_capacity, 400000u);    // the recipe's default
+  // the merged profile alone (what a sweep sends its runs): the base's keys under the derived
+  // file's, no base: key
+  const YAML::Node m = learn::IrlConfig::mergedProfile(derived);
+  EXPECT_FALSE(m["base"]);
+  EXPECT_EQ(m["irl"]["iterations"].as<int>(), 7);
+  EXPECT_DOUBLE_EQ(m["irl"]["learning_rate"].as<double>(), 0.3);
+  EXPECT_DOUBLE_EQ(m["sac"]["lr"].as<double>(), 0.001);
+  EXPECT_EQ(m["tasks"]["hopper"]["irl"]["rollouts"].as<int>(), 9);
+  EXPECT_EQ(learn::IrlConfig::fromYaml(m, "hopper", YAML::LoadFile(task)).settings(), c.settings());
   // the recipe is the default: the shipped standard profile adds nothing to it
   const std::string root = std::string(TREWARD_TEST_DIR) + "/../config/";
   EXPECT_EQ(learn::IrlConfig::fromFile(root + "profiles/standard.yaml", "half_cheetah").settings(),

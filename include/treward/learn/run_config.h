@@ -149,6 +149,13 @@ struct IrlConfig {
   /// @throw std::invalid_argument "<path>: <key>: <problem>" (unreadable file, YAML error, bad
   ///        key, a base cycle).
   static IrlConfig fromFile(const std::string& path, const std::string& task, const std::string& task_file_path = "");
+  /// @brief The profile file @p path with its `base:` chain merged in (the base first, each
+  ///        file's keys override its base's; mappings merge, everything else is replaced),
+  ///        without `base:`: what fromFile() reads, and what a sweep sends to its runs
+  ///        (`treward settings --merged-profile`).
+  /// @throw std::invalid_argument "<path>: <key>: <problem>" (unreadable file, YAML error, a
+  ///        base that is not found, a base cycle).
+  static YAML::Node mergedProfile(const std::string& path);
 
   /// @brief Every setting as (profile key, value text), e.g. ("irl.learning_rate", "0.2"):
   ///        what a checkpoint records so that a resume can refuse a different configuration.
