@@ -1,3 +1,3 @@
 description: "standard (400k env steps), IRL seed 0"
-base: /work/main/config/profiles/standard.yaml
+base: standard
 irl: {seed: 0}

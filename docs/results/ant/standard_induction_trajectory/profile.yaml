@@ -1,4 +1,4 @@
 description: "standard (400k env steps), IRL seed 0, feature induction every 5 iterations from iteration 10, gap over the demos' feature expectations (gap: trajectory)"
-base: /work/main/config/profiles/standard.yaml
+base: standard
 irl: {seed: 0}
 induction: {every: 5, start: 10, gap: trajectory}

@@ -1,3 +1,3 @@
 description: "Ant lever (issue 24): the reward step at a quarter of the standard scale"
-base: /work/main/config/profiles/standard.yaml
+base: standard
 irl: {learning_rate: 0.05}

@@ -1,3 +1,3 @@
 description: "AIRL trial: the discriminator logit f(s, s') alone, without the policy's log pi"
-base: /work/main/config/profiles/standard.yaml
+base: standard
 adversarial: {updates: 50, airl_log_pi: false}

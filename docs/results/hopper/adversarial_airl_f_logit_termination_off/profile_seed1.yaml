@@ -1,5 +1,5 @@
 description: "AIRL trial: both changes (the logit f alone, termination off during learning), IRL seed 1"
-base: /work/main/config/profiles/standard.yaml
+base: standard
 adversarial: {updates: 50, airl_log_pi: false}
 tasks:
   hopper: {sac: {terminate_when_unhealthy: false}}

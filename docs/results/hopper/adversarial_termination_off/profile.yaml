@@ -1,5 +1,5 @@
 description: "adversarial trial: the standard budget with Gymnasium's termination off during learning (the authors' code's setting), for AIRL's signed reward"
-base: /work/main/config/profiles/standard.yaml
+base: standard
 adversarial: {updates: 50}
 tasks:
   hopper: {sac: {terminate_when_unhealthy: false}}

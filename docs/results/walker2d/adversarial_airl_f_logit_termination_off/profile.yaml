@@ -1,5 +1,5 @@
 description: "AIRL trial: both changes, the logit f(s, s') alone and Gymnasium's termination off during learning"
-base: /work/main/config/profiles/standard.yaml
+base: standard
 adversarial: {updates: 50, airl_log_pi: false}
 tasks:
   hopper: {sac: {terminate_when_unhealthy: false}}

@@ -1,3 +1,3 @@
 description: "long (1e6 env steps), IRL seed 2"
-base: /work/main/config/profiles/long.yaml
+base: long
 irl: {seed: 2}

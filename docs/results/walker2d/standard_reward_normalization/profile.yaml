@@ -1,3 +1,3 @@
 description: "standard (400k), SAC trains on the learned reward divided by its std on the expert states"
-base: /work/main/config/profiles/standard.yaml
+base: standard
 sac: {reward_normalization: expert_std}
