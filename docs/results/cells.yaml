@@ -25,5 +25,7 @@
   runs: [strider/standard/irl_proposed, strider/standard_seed1/irl_proposed, strider/standard_seed2/irl_proposed]
 - cell: Hopper, proposed + feature induction (trajectory gap), standard (400k), the Hopper bag
   runs: [hopper/standard_induction_trajectory/irl_proposed, hopper/standard_induction_trajectory_seed1/irl_proposed, hopper/standard_induction_trajectory_seed2/irl_proposed]
+- cell: Walker2d, proposed + feature induction (trajectory gap), standard (400k), shipped bag (20 of 150 dropped)
+  runs: [walker2d/standard_induction_trajectory/irl_proposed, walker2d/standard_induction_trajectory_seed1/irl_proposed, walker2d/standard_induction_trajectory_seed2/irl_proposed]
 - cell: HalfCheetah, proposed + feature induction (trajectory gap), standard (400k), the shipped bag
   runs: [half_cheetah/standard_induction_trajectory/irl_proposed, half_cheetah/standard_induction_trajectory_seed1/irl_proposed, half_cheetah/standard_induction_trajectory_seed2/irl_proposed]
