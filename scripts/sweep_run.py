@@ -250,8 +250,9 @@ def slurm_task(runs_file, index):
            'slurm_job_id': job_id, 'host': os.uname().nodename}
     where = 'Slurm job %s on %s' % (job['slurm_job'] or '(none)', job['host'])
     cpus = int(os.environ.get('SLURM_CPUS_PER_TASK') or data.get('cpus_per_task') or 1)
-    extra = {} if 'threads' in (yaml.safe_load(run['profile_text']).get('sac') or {}) else \
-        {'sac': {'threads': min(cpus, 2)}}
+    # the SAC update's two lanes on the task's CPUs, unless the profile says otherwise
+    profile = yaml.safe_load(run['profile_text']) or {}
+    extra = {} if 'threads' in (profile.get('sac') or {}) else {'sac': {'threads': min(cpus, 2)}}
     def hear(state, message, progress):
         if progress:
             print('[%s] %s: iteration %d/%d, return %.1f' % (now(), run['run'], progress['iteration'],

@@ -34,9 +34,6 @@ SLURM_KEYS = {'partition', 'time', 'cpus_per_task', 'mem', 'account', 'qos', 'sb
               'max_running', 'job_name'}
 # one run: the SAC update has two lanes (sac.threads 2), the environments one thread
 DEFAULTS = {'cpus_per_task': 2, 'mem': '4G', 'time': '04:00:00'}
-# Slurm's job states (squeue %T, sacct State): waiting or running, and ended
-ACTIVE = {'PENDING', 'CONFIGURING', 'RUNNING', 'COMPLETING', 'SUSPENDED', 'REQUEUED', 'REQUEUE_HOLD',
-          'REQUEUE_FED', 'RESIZING', 'SIGNALING', 'STAGE_OUT', 'STOPPED', 'RESV_DEL_HOLD'}
 TIME_RE = re.compile(r'(\d+-)?\d+(:\d+){0,2}|\d+-\d+|UNLIMITED|INFINITE')
 MEM_RE = re.compile(r'\d+[KMGT]?')
 
