@@ -113,12 +113,26 @@ if(TREWARD_TOOL_SRC)
 endif()
 
 file(GLOB TREWARD_BENCH_SRC CONFIGURE_DEPENDS bench/*.cpp)
+# bench_gemm compares treward's kernel with oneDNN's: built only where oneDNN is installed
+# (scripts/bench gemm installs libdnnl-dev); nothing else uses oneDNN.
+# (Debian's dnnl CMake package requires OpenCL's development files, so the library and header
+# are looked up directly.)
+find_library(TREWARD_DNNL_LIB dnnl)
+find_path(TREWARD_DNNL_INCLUDE dnnl.hpp)
+find_package(OpenMP QUIET)  # Debian's oneDNN runs on OpenMP; the bench sets its thread count
+if(NOT TREWARD_DNNL_LIB OR NOT TREWARD_DNNL_INCLUDE OR NOT OpenMP_CXX_FOUND)
+  list(FILTER TREWARD_BENCH_SRC EXCLUDE REGEX "bench_gemm\\.cpp$")
+endif()
 foreach(src ${TREWARD_BENCH_SRC})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
   target_link_libraries(${name} treward_learn)
   if(name STREQUAL "bench_irl")  # reads the demo bag as `treward learn` does
     target_link_libraries(${name} treward_ros)
+  endif()
+  if(name STREQUAL "bench_gemm")
+    target_include_directories(${name} PRIVATE ${TREWARD_DNNL_INCLUDE})
+    target_link_libraries(${name} ${TREWARD_DNNL_LIB} OpenMP::OpenMP_CXX)
   endif()
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/lib/${PROJECT_NAME})
 endforeach()

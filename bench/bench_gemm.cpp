@@ -1,0 +1,202 @@
+// bench_gemm: the matrix products of a SAC update (batch 256, widths 17-35 / 256 / 1-16) through
+// treward's fp32 kernel (rl::gemm, Eigen compiled for the CPU's ISA) and through oneDNN's matmul
+// (Debian's libdnnl) in fp32 and in bf16 (bf16 operands, fp32 accumulation and output), with the
+// register-only FMA and bf16 dot-product roofs of one core.
+//
+//   bench_gemm [--seconds S]
+//
+// Single thread (OMP_NUM_THREADS is set to 1 for oneDNN). The bf16 figures are given twice: with
+// the operands already in bf16, and with both operands rounded from fp32 before every product
+// (what a bf16 path with fp32 master weights and activations pays). Built only when oneDNN's
+// CMake package is found; scripts/bench gemm installs libdnnl-dev. The last line printed is one
+// JSON object (bench/README.md).
+#include <dnnl.hpp>
+#include <immintrin.h>
+#include <omp.h>
+
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "bench_util.h"
+#include "treward/rl/gemm.h"
+
+using namespace treward::bench;  // NOLINT: a benchmark's main
+namespace gemm = treward::rl::gemm;
+
+namespace {
+
+bool cpuHasBf16() {
+  __builtin_cpu_init();
+  return __builtin_cpu_supports("avx512bf16");
+}
+
+// fp32 -> bf16, round to nearest even (vcvtneps2bf16), n a multiple of 16 or with a scalar tail
+__attribute__((target("avx512f,avx512bf16"))) void toBf16(const float* x, uint16_t* y, std::size_t n) {
+  std::size_t i = 0;
+  for (; i + 16 <= n; i += 16) {
+    const __m256bh v = _mm512_cvtneps_pbh(_mm512_loadu_ps(x + i));
+    std::memcpy(y + i, &v, sizeof v);
+  }
+  for (; i < n; ++i) {
+    uint32_t b;
+    std::memcpy(&b, x + i, 4);
+    y[i] = static_cast<uint16_t>((b + 0x7fff + ((b >> 16) & 1)) >> 16);
+  }
+}
+
+// register-only roofs of one core: 12 independent chains
+__attribute__((target("avx512f"))) double fmaRoof(double secs) {
+  __m512 acc[12];
+  for (int i = 0; i < 12; ++i) acc[i] = _mm512_set1_ps(1.0f + 1e-7f * i);
+  const __m512 b = _mm512_set1_ps(0.9999999f), c = _mm512_set1_ps(1e-7f);
+  long iters = 0;
+  const double t0 = threadCpu();
+  double dt = 0;
+  do {
+    for (int r = 0; r < 100000; ++r)
+      for (int i = 0; i < 12; ++i) acc[i] = _mm512_fmadd_ps(acc[i], b, c);
+    iters += 100000;
+    dt = threadCpu() - t0;
+  } while (dt < secs);
+  for (int i = 1; i < 12; ++i) acc[0] = _mm512_add_ps(acc[0], acc[i]);
+  volatile float sink = _mm512_reduce_add_ps(acc[0]);
+  (void)sink;
+  return 12.0 * 16 * 2 * iters / dt * 1e-9;
+}
+
+__attribute__((target("avx512f,avx512bf16"))) double bf16Roof(double secs) {
+  __m512 acc[12];
+  for (int i = 0; i < 12; ++i) acc[i] = _mm512_set1_ps(1e-7f * i);
+  const __m512bh a = _mm512_cvtne2ps_pbh(_mm512_set1_ps(1e-3f), _mm512_set1_ps(1e-3f));
+  long iters = 0;
+  const double t0 = threadCpu();
+  double dt = 0;
+  do {
+    for (int r = 0; r < 100000; ++r)
+      for (int i = 0; i < 12; ++i) acc[i] = _mm512_dpbf16_ps(acc[i], a, a);
+    iters += 100000;
+    dt = threadCpu() - t0;
+  } while (dt < secs);
+  for (int i = 1; i < 12; ++i) acc[0] = _mm512_add_ps(acc[0], acc[i]);
+  volatile float sink = _mm512_reduce_add_ps(acc[0]);
+  (void)sink;
+  return 12.0 * 32 * 2 * iters / dt * 1e-9;  // 32 bf16 pairs per instruction, a multiply and an add each
+}
+
+struct Shape {
+  const char* what;
+  int m, n, k;
+  bool trans_a, trans_b;
+};
+
+// GFLOP/s of fn() doing 2mnk FLOP; best of 3 timings of `secs` (thread CPU time)
+template <class F>
+double rate(double flop, double secs, F&& fn) {
+  for (int i = 0; i < 20; ++i) fn();
+  double best = 0;
+  for (int r = 0; r < 3; ++r) {
+    long reps = 0;
+    const double t0 = threadCpu();
+    double dt = 0;
+    do {
+      for (int i = 0; i < 20; ++i) fn();
+      reps += 20;
+      dt = threadCpu() - t0;
+    } while (dt < secs);
+    best = std::max(best, flop * reps / dt * 1e-9);
+  }
+  return best;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  double secs = 0.3;
+  for (int i = 1; i + 1 < argc; ++i)
+    if (std::string(argv[i]) == "--seconds") secs = std::stod(argv[++i]);
+  omp_set_num_threads(1);
+  const bool bf16 = cpuHasBf16();
+  using dnnl::memory;
+  dnnl::engine eng(dnnl::engine::kind::cpu, 0);
+  dnnl::stream strm(eng);
+  // the products of a HalfCheetah SAC update (obs 17, act 6, 2x256, batch 256): forward Y = X W,
+  // weight gradient dW = X^T dY, input gradient dX = dY W^T (Ant: obs 27, act 8 -> 35 wide)
+  const std::vector<Shape> shapes = {
+      {"256^3 (reference)", 256, 256, 256, false, false},
+      {"critic in: 256x23 . 23x256", 256, 256, 23, false, false},
+      {"Ant critic in: 256x35 . 35x256", 256, 256, 35, false, false},
+      {"hidden: 256x256 . 256x256", 256, 256, 256, false, false},
+      {"actor head: 256x256 . 256x12", 256, 12, 256, false, false},
+      {"critic head: 256x256 . 256x1", 256, 1, 256, false, false},
+      {"dW hidden: (256x256)^T . 256x256", 256, 256, 256, true, false},
+      {"dW in: (256x23)^T . 256x256", 23, 256, 256, true, false},
+      {"dX hidden: 256x256 . (256x256)^T", 256, 256, 256, false, true},
+  };
+  const double peak_fma = fmaRoof(0.3), peak_bf16 = bf16 ? bf16Roof(0.3) : 0;
+  // vdpbf16ps does twice the multiply-adds of an fp32 FMA per instruction: the bf16 peak is twice
+  // the FMA roof (the dot-product loop, latency-bound with 12 chains, is shown beside it)
+  std::printf("bench_gemm: 1 thread; treward kernel %s; FMA roof %.1f GFLOP/s; bf16 peak %s\n",
+              gemm::name(gemm::active()).c_str(), peak_fma,
+              bf16 ? (std::to_string(static_cast<int>(2 * peak_fma)) + " GFLOP/s (2 x FMA roof; dot-product loop " +
+                      std::to_string(static_cast<int>(peak_bf16)) + ")").c_str()
+                   : "(no AVX512-BF16)");
+  std::string json = "{\"bench\":\"gemm\",\"isa\":\"" + gemm::name(gemm::active()) + "\",\"fma_roof_gflops\":" +
+                     std::to_string(peak_fma) + ",\"bf16_peak_gflops\":" + std::to_string(bf16 ? 2 * peak_fma : 0) +
+                     ",\"bf16_dot_loop_gflops\":" + std::to_string(peak_bf16);
+  std::printf("%-36s %10s %10s %10s %12s\n", "product (m x k . k x n)", "treward", "dnnl f32", "dnnl bf16",
+              "bf16+round");
+  int idx = 0;
+  for (const Shape& s : shapes) {
+    const int m = s.m, n = s.n, k = s.k;
+    const int ra = s.trans_a ? k : m, ca = s.trans_a ? m : k;  // A as stored
+    const int rb = s.trans_b ? n : k, cb = s.trans_b ? k : n;
+    std::vector<float> a(static_cast<std::size_t>(ra) * ca), b(static_cast<std::size_t>(rb) * cb), c(m * n);
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<float> u(-1, 1);
+    for (auto& x : a) x = u(rng);
+    for (auto& x : b) x = u(rng);
+    const double flop = 2.0 * m * n * k;
+    const double ours = rate(flop, secs, [&] {
+      gemm::matmul(m, n, k, a.data(), ca, s.trans_a, b.data(), cb, s.trans_b, c.data(), n, false);
+    });
+    // oneDNN: the same layouts through strides
+    const memory::dims as = s.trans_a ? memory::dims{1, ca} : memory::dims{ca, 1};
+    const memory::dims bs = s.trans_b ? memory::dims{1, cb} : memory::dims{cb, 1};
+    double df32 = 0, dbf16 = 0, dbf16r = 0;
+    {
+      memory::desc amd({m, k}, memory::data_type::f32, as), bmd({k, n}, memory::data_type::f32, bs),
+          cmd({m, n}, memory::data_type::f32, memory::dims{n, 1});
+      dnnl::matmul mm(dnnl::matmul::primitive_desc(dnnl::matmul::desc(amd, bmd, cmd), eng));
+      memory A(amd, eng, a.data()), B(bmd, eng, b.data()), C(cmd, eng, c.data());
+      std::unordered_map<int, memory> args{{DNNL_ARG_SRC, A}, {DNNL_ARG_WEIGHTS, B}, {DNNL_ARG_DST, C}};
+      df32 = rate(flop, secs, [&] { mm.execute(strm, args); });
+    }
+    if (bf16) {
+      std::vector<uint16_t> a16(a.size()), b16(b.size());
+      toBf16(a.data(), a16.data(), a.size());
+      toBf16(b.data(), b16.data(), b.size());
+      memory::desc amd({m, k}, memory::data_type::bf16, as), bmd({k, n}, memory::data_type::bf16, bs),
+          cmd({m, n}, memory::data_type::f32, memory::dims{n, 1});
+      dnnl::matmul mm(dnnl::matmul::primitive_desc(dnnl::matmul::desc(amd, bmd, cmd), eng));
+      memory A(amd, eng, a16.data()), B(bmd, eng, b16.data()), C(cmd, eng, c.data());
+      std::unordered_map<int, memory> args{{DNNL_ARG_SRC, A}, {DNNL_ARG_WEIGHTS, B}, {DNNL_ARG_DST, C}};
+      dbf16 = rate(flop, secs, [&] { mm.execute(strm, args); });
+      dbf16r = rate(flop, secs, [&] {
+        toBf16(a.data(), a16.data(), a.size());
+        toBf16(b.data(), b16.data(), b.size());
+        mm.execute(strm, args);
+      });
+    }
+    std::printf("%-36s %10.1f %10.1f %10.1f %12.1f\n", s.what, ours, df32, dbf16, dbf16r);
+    const std::string key = "p" + std::to_string(idx++);
+    json += ",\"" + key + "\":\"" + s.what + "\",\"" + key + "_treward\":" + std::to_string(ours) + ",\"" + key +
+            "_dnnl_f32\":" + std::to_string(df32) + ",\"" + key + "_dnnl_bf16\":" + std::to_string(dbf16) + ",\"" +
+            key + "_dnnl_bf16_round\":" + std::to_string(dbf16r);
+  }
+  std::printf("(GFLOP/s, best of 3 x %.1f s of thread CPU time)\n", secs);
+  std::printf("%s}\n", json.c_str());
+  return 0;
+}
