@@ -82,6 +82,22 @@ endmacro()
 treward_layer(core yaml-cpp Threads::Threads ${CMAKE_DL_LIBS})
 target_include_directories(treward_core SYSTEM ${VIS_core} ${EIGEN3_INCLUDE_DIR} ${Boost_INCLUDE_DIRS})
 treward_layer(rl treward_core)
+# bf16 products (sac.precision: bf16) through oneDNN, Debian's libdnnl-dev (scripts/setup).
+# Debian's dnnl CMake package requires OpenCL's development files, so the library and header
+# are looked up directly; its OpenMP runtime is linked, not -fopenmp (which would turn on
+# Eigen's own threading in the fp32 kernel). Without oneDNN, sac.precision: bf16 is refused.
+find_library(TREWARD_DNNL_LIB dnnl)
+find_path(TREWARD_DNNL_INCLUDE dnnl.hpp)
+find_package(OpenMP QUIET)
+if(TREWARD_DNNL_LIB AND TREWARD_DNNL_INCLUDE AND OpenMP_CXX_FOUND)
+  set(TREWARD_HAVE_DNNL ON)
+  target_compile_definitions(treward_rl PRIVATE TREWARD_HAVE_DNNL)
+  target_include_directories(treward_rl SYSTEM PRIVATE ${TREWARD_DNNL_INCLUDE})
+  target_link_libraries(treward_rl PRIVATE ${TREWARD_DNNL_LIB} ${OpenMP_CXX_LIBRARIES})
+else()
+  set(TREWARD_HAVE_DNNL OFF)
+  message(STATUS "treward: no oneDNN (libdnnl-dev): sac.precision bf16 is not available in this build")
+endif()
 treward_layer(sim treward_core mujoco::mujoco Threads::Threads)
 # learn: loops that join rl and sim (SAC training on a task, rollouts, IRL, evaluation)
 treward_layer(learn treward_core treward_rl treward_sim)
@@ -113,14 +129,8 @@ if(TREWARD_TOOL_SRC)
 endif()
 
 file(GLOB TREWARD_BENCH_SRC CONFIGURE_DEPENDS bench/*.cpp)
-# bench_gemm compares treward's kernel with oneDNN's: built only where oneDNN is installed
-# (scripts/bench gemm installs libdnnl-dev); nothing else uses oneDNN.
-# (Debian's dnnl CMake package requires OpenCL's development files, so the library and header
-# are looked up directly.)
-find_library(TREWARD_DNNL_LIB dnnl)
-find_path(TREWARD_DNNL_INCLUDE dnnl.hpp)
-find_package(OpenMP QUIET)  # Debian's oneDNN runs on OpenMP; the bench sets its thread count
-if(NOT TREWARD_DNNL_LIB OR NOT TREWARD_DNNL_INCLUDE OR NOT OpenMP_CXX_FOUND)
+# bench_gemm compares treward's kernel with oneDNN's: built only where oneDNN is installed.
+if(NOT TREWARD_HAVE_DNNL)
   list(FILTER TREWARD_BENCH_SRC EXCLUDE REGEX "bench_gemm\\.cpp$")
 endif()
 foreach(src ${TREWARD_BENCH_SRC})
@@ -132,7 +142,7 @@ foreach(src ${TREWARD_BENCH_SRC})
   endif()
   if(name STREQUAL "bench_gemm")
     target_include_directories(${name} PRIVATE ${TREWARD_DNNL_INCLUDE})
-    target_link_libraries(${name} ${TREWARD_DNNL_LIB} OpenMP::OpenMP_CXX)
+    target_link_libraries(${name} ${TREWARD_DNNL_LIB} ${OpenMP_CXX_LIBRARIES})
   endif()
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/lib/${PROJECT_NAME})
 endforeach()

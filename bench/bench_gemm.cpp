@@ -62,7 +62,9 @@ __attribute__((target("avx512f"))) double fmaRoof(double secs) {
     dt = threadCpu() - t0;
   } while (dt < secs);
   for (int i = 1; i < 12; ++i) acc[0] = _mm512_add_ps(acc[0], acc[i]);
-  volatile float sink = _mm512_reduce_add_ps(acc[0]);
+  float lanes[16];  // (not _mm512_reduce_add_ps: GCC 12 warns inside it)
+  _mm512_storeu_ps(lanes, acc[0]);
+  volatile float sink = lanes[0] + lanes[15];
   (void)sink;
   return 12.0 * 16 * 2 * iters / dt * 1e-9;
 }
@@ -81,7 +83,9 @@ __attribute__((target("avx512f,avx512bf16"))) double bf16Roof(double secs) {
     dt = threadCpu() - t0;
   } while (dt < secs);
   for (int i = 1; i < 12; ++i) acc[0] = _mm512_add_ps(acc[0], acc[i]);
-  volatile float sink = _mm512_reduce_add_ps(acc[0]);
+  float lanes[16];  // (not _mm512_reduce_add_ps: GCC 12 warns inside it)
+  _mm512_storeu_ps(lanes, acc[0]);
+  volatile float sink = lanes[0] + lanes[15];
   (void)sink;
   return 12.0 * 32 * 2 * iters / dt * 1e-9;  // 32 bf16 pairs per instruction, a multiply and an add each
 }

@@ -2,7 +2,7 @@
 // the reward step, the run directory's files and checkpoint), timed by phase.
 //
 //   bench_irl --task T --bag B --selection S [--profile standard] [--steps 5000]
-//             [--iterations 3] [--utd 0.5,1] [--threads 1,2]
+//             [--iterations 3] [--utd 0.5,1] [--threads 1,2] [--precision fp32[,bf16]]
 //
 // For each updates-per-env-step value (--utd) and SAC thread count (--threads), one IRL learner
 // is built exactly as `treward learn --selection S` builds it (the profile, the task file, the
@@ -66,6 +66,7 @@ int main(int argc, char** argv) {
   long steps = 5000;
   int iterations = 3;
   std::vector<double> utds = {0.5, 1.0}, threads = {1, 2};
+  std::vector<std::string> precisions = {"fp32"};
   for (int i = 1; i < argc; ++i) {
     const std::string k = argv[i];
     const auto val = [&]() -> std::string {
@@ -80,9 +81,15 @@ int main(int argc, char** argv) {
     else if (k == "--iterations") iterations = std::stoi(val());
     else if (k == "--utd") utds = numbers(val());
     else if (k == "--threads") threads = numbers(val());
+    else if (k == "--precision") {
+      precisions.clear();
+      std::string v = val() + ",";
+      for (std::size_t p = 0, q; (q = v.find(',', p)) != std::string::npos; p = q + 1)
+        if (q > p) precisions.push_back(v.substr(p, q - p));
+    }
     else {
       std::fprintf(stderr, "usage: bench_irl --task T --bag B --selection S [--profile P] [--steps N] "
-                           "[--iterations N] [--utd 0.5,1] [--threads 1,2]\n");
+                           "[--iterations N] [--utd 0.5,1] [--threads 1,2] [--precision fp32,bf16]\n");
       return 2;
     }
   }
@@ -119,9 +126,12 @@ int main(int argc, char** argv) {
   std::string json = "{\"bench\":\"irl\",\"task\":\"" + task + "\",\"steps_per_iteration\":" + std::to_string(steps) +
                      ",\"gflop_per_update\":" + fmt(flops * 1e-9, 4) + ",\"gemm_peak_gflops\":" + fmt(peak, 1) +
                      ",\"load_avg_1min\":" + fmt(la, 2);
+  for (const std::string& prec : precisions) {
+  if (prec != "fp32" && prec != "bf16") throw std::invalid_argument("--precision: fp32 or bf16, not " + prec);
   for (double utd : utds) {
     for (double th : threads) {
       learn::IrlConfig cfg = base;
+      cfg.train.sac.precision = prec == "bf16" ? rl::gemm::Precision::Bf16 : rl::gemm::Precision::Fp32;
       cfg.iterations = 1 + iterations;
       cfg.sac_steps_first = steps;
       cfg.sac_steps_per_iteration = steps;
@@ -150,13 +160,17 @@ int main(int argc, char** argv) {
       }
       fs::remove_all(dir);
       const double ups = p.updates > 0 ? p.updates_n / p.updates : 0;
-      const double pct = 100.0 * ups * flops * 1e-9 / (peak * std::min(th, 2.0));
-      const std::string key = "utd" + fmt(utd, 2) + "_t" + std::to_string(static_cast<int>(th));
+      // against the precision's peak: bf16's is twice fp32's (vdpbf16ps, bench/README.md)
+      const double prec_peak = (prec == "bf16" ? 2.0 : 1.0) * peak;
+      const double pct = 100.0 * ups * flops * 1e-9 / (prec_peak * std::min(th, 2.0));
+      const std::string key = "utd" + fmt(utd, 2) + "_t" + std::to_string(static_cast<int>(th)) +
+                              (prec == "fp32" ? "" : "_" + prec);
       const auto share = [&](double x) { return 100.0 * x / p.wall; };
-      std::printf("[utd %.2f, %d thread(s)] %.0f env steps/s, %.0f updates/s in the updates (%.0f%% of %s%.0f "
+      std::printf("[%s, utd %.2f, %d thread(s)] %.0f env steps/s, %.0f updates/s in the updates (%.0f%% of %s%.0f "
                   "GFLOP/s); wall %.1f s: updates %.0f%%, env steps %.0f%%, rollouts %.0f%%, reward step %.0f%%, "
                   "files %.0f%%\n",
-                  utd, static_cast<int>(th), p.env_steps / p.wall, ups, pct, th > 1 ? "2 x " : "", peak, p.wall,
+                  prec.c_str(), utd, static_cast<int>(th), p.env_steps / p.wall, ups, pct, th > 1 ? "2 x " : "", prec_peak,
+                  p.wall,
                   share(p.updates), share(p.env), share(p.rollouts), share(p.learner), share(p.write));
       std::fflush(stdout);
       json += ",\"" + key + "_env_steps_per_s\":" + fmt(p.env_steps / p.wall, 1) + ",\"" + key +
@@ -166,6 +180,7 @@ int main(int argc, char** argv) {
                {"files", p.write}})
         json += ",\"" + key + "_share_" + name + "\":" + fmt(share(x) / 100.0, 3);
     }
+  }
   }
   std::printf("%s}\n", json.c_str());
   return 0;

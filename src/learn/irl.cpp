@@ -42,6 +42,9 @@ const core::EnumNames<core::InductionGap> kInductionGapNames{
      {"pooled_std", core::InductionGap::PooledStd},
      {"trajectory", core::InductionGap::Trajectory}}};
 
+const core::EnumNames<rl::gemm::Precision> kPrecisionNames{
+    "SAC precision", {{"fp32", rl::gemm::Precision::Fp32}, {"bf16", rl::gemm::Precision::Bf16}}};
+
 const core::EnumNames<SacRewardNormalization> kSacRewardNormalizationNames{
     "SAC reward normalization",
     {{"none", SacRewardNormalization::None}, {"expert_std", SacRewardNormalization::ExpertStd}}};
@@ -104,6 +107,8 @@ const core::config::FieldTable<IrlConfig>& irlFields() {
         .number("sac.tau", [](C& c) -> double& { return c.train.sac.tau; }, 0.0, 1.0)
         .integers("sac.hidden", [](C& c) -> std::vector<int>& { return c.train.sac.hidden; }, 1, 65536)
         .integer<int>("sac.threads", [](C& c) -> int& { return c.train.sac.threads; }, 0, 1024, true)
+        .choice<rl::gemm::Precision>("sac.precision", [](C& c) -> rl::gemm::Precision& { return c.train.sac.precision; },
+                                     kPrecisionNames)
         .number("sac.action_penalty", [](C& c) -> double& { return c.train.action_penalty; }, 0.0, kBig)
         .choice<SacRewardNormalization>("sac.reward_normalization",
                                         [](C& c) -> SacRewardNormalization& { return c.sac_reward_normalization; },

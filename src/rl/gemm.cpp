@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <cstdlib>
 #include <stdexcept>
+#include <string>
 
 // Eigen's GEMM takes its packing buffers from the heap when they exceed
 // EIGEN_STACK_ALLOCATION_LIMIT (128 KiB by default). At 256x256x256 they do, and glibc then
@@ -62,9 +63,32 @@ void setActive(Isa isa) {
   g_isa.store(static_cast<int>(isa));
 }
 
+namespace {
+thread_local Precision t_precision = Precision::Fp32;
+}  // namespace
+
+bool bf16Available() {
+  static const bool ok = detail::bf16Compiled() && detail::cpuHasBf16();
+  return ok;
+}
+
+Precision threadPrecision() { return t_precision; }
+
+void setThreadPrecision(Precision p) {
+  if (p == Precision::Bf16 && !bf16Available())
+    throw std::runtime_error(std::string("bf16 products need ") +
+                             (detail::bf16Compiled() ? "a CPU with AVX512-BF16 (this one has none)"
+                                                     : "a build with oneDNN (Debian's libdnnl-dev; ./scripts/setup "
+                                                       "installs it)") +
+                             "; use fp32");
+  t_precision = p;
+}
+
 void matmul(int m, int n, int k, const float* a, int lda, bool trans_a, const float* b, int ldb,
             bool trans_b, float* c, int ldc, bool accumulate) {
-  if (active() == Isa::Avx512) {
+  if (t_precision == Precision::Bf16 && n > 1) {
+    detail::matmulBf16(m, n, k, a, lda, trans_a, b, ldb, trans_b, c, ldc, accumulate);
+  } else if (active() == Isa::Avx512) {
     detail::matmulAvx512(m, n, k, a, lda, trans_a, b, ldb, trans_b, c, ldc, accumulate);
   } else {
     matmulEigen<float>(m, n, k, a, lda, trans_a, b, ldb, trans_b, c, ldc, accumulate);

@@ -1,5 +1,7 @@
 #include "treward/rl/parallel.h"
 
+#include "treward/rl/gemm.h"
+
 #include <chrono>
 
 #if defined(__x86_64__) || defined(__i386__)
@@ -36,6 +38,7 @@ unsigned long LanePair::post(void (*fn)(void*), void* arg) {
   const unsigned long seq = ++seq_;
   fn_ = fn;
   arg_ = arg;
+  precision_ = static_cast<int>(gemm::threadPrecision());
   error_ = nullptr;
   {
     // The mutex orders the store against a worker that is just going to sleep.
@@ -92,6 +95,8 @@ void LanePair::loop() {
       continue;  // the caller took it (or already posted the next one): look again
     seen = st + 1;
     try {
+      if (gemm::threadPrecision() != static_cast<gemm::Precision>(precision_))
+        gemm::setThreadPrecision(static_cast<gemm::Precision>(precision_));
       fn_(arg_);
     } catch (...) {
       error_ = std::current_exception();

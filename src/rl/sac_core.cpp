@@ -40,6 +40,11 @@ void SacConfig::validate() const {
                                              std::to_string(log_std_min) + ", " +
                                              std::to_string(log_std_max));
   if (threads < 1) badConfig("threads", "must be >= 1, got " + std::to_string(threads));
+  if (precision == gemm::Precision::Bf16 && !gemm::bf16Available())
+    badConfig("precision", std::string("bf16 needs ") +
+                               (gemm::detail::bf16Compiled() ? "a CPU with AVX512-BF16, which this one has not"
+                                                             : "a build with oneDNN (libdnnl-dev; ./scripts/setup)") +
+                               ": use fp32");
   if (action_low.size() != action_high.size())
     badConfig("action_low/action_high", "sizes differ (" + std::to_string(action_low.size()) +
                                             " vs " + std::to_string(action_high.size()) + ")");
@@ -423,6 +428,8 @@ void SacCore<S>::polyakRange(int k) {
 
 template <class S>
 UpdateStats SacCore<S>::update(const BatchRef<S>& b, const S* eps_next, const S* eps_cur) {
+  // the update's products in the configured precision (the lanes' tasks take it too)
+  const gemm::PrecisionScope precision(cfg_.precision);
   loadBatch(b);
   const int n = n_;
   std::copy_n(eps_cur, static_cast<std::size_t>(n) * A_, eps_cur_.data());

@@ -26,7 +26,34 @@ bool avx512Available();
 /// @throw std::runtime_error when AVX-512 is requested but not available.
 void setActive(Isa isa);
 
+/// Arithmetic of the float products: fp32 throughout, or bf16 operands (rounded to nearest even
+/// from the fp32 inputs at every product) with fp32 accumulation and output.
+enum class Precision { Fp32, Bf16 };
+
+/// @brief Whether bf16 products can run: this build has oneDNN (Debian's libdnnl) and the CPU
+///        has AVX512-BF16.
+bool bf16Available();
+/// @brief The precision of the calling thread's float products (each thread starts at Fp32).
+Precision threadPrecision();
+/// @brief Set the calling thread's precision (LanePair tasks take the poster's).
+/// @throw std::runtime_error for Bf16 when bf16Available() is false.
+void setThreadPrecision(Precision p);
+/// @brief Sets the calling thread's precision for its lifetime, then restores the previous one.
+class PrecisionScope {
+ public:
+  explicit PrecisionScope(Precision p) : previous_(threadPrecision()) { setThreadPrecision(p); }
+  ~PrecisionScope() { setThreadPrecision(previous_); }
+  PrecisionScope(const PrecisionScope&) = delete;
+  PrecisionScope& operator=(const PrecisionScope&) = delete;
+
+ private:
+  Precision previous_;
+};
+
 /// @brief C (m x n) = op(A) * op(B) (+ C when @p accumulate).
+///
+/// In the thread's Bf16 precision the product runs in bf16 through oneDNN, except a product
+/// with n = 1 (the critic's head, where the fp32 kernel is faster; bench/README.md).
 ///
 /// op(A) is m x k: A is stored m x k (lda >= k) or, when @p trans_a, k x m (lda >= m) and
 /// used transposed. Likewise op(B) is k x n: stored k x n (ldb >= n) or, when @p trans_b,
@@ -45,6 +72,13 @@ void matmulAvx512(int m, int n, int k, const float* a, int lda, bool trans_a, co
                   int ldb, bool trans_b, float* c, int ldc, bool accumulate);
 /// True when gemm_avx512.cpp was compiled with the AVX-512 kernel (x86-64 GCC/Clang).
 bool avx512Compiled();
+/// bf16 product through oneDNN (gemm_bf16.cpp; only call when bf16Available()).
+void matmulBf16(int m, int n, int k, const float* a, int lda, bool trans_a, const float* b, int ldb,
+                bool trans_b, float* c, int ldc, bool accumulate);
+/// True when gemm_bf16.cpp was compiled with oneDNN.
+bool bf16Compiled();
+/// True when the CPU has AVX512-BF16 (and AVX-512 F/BW for the rounding).
+bool cpuHasBf16();
 }  // namespace detail
 
 }  // namespace treward::rl::gemm

@@ -85,6 +85,7 @@ class LanePair {
   unsigned long seq_ = 0;
   unsigned long stolen_ = 0;
   void (*fn_)(void*) = nullptr;
+  int precision_ = 0;  // the poster's gemm precision (a task runs in it on either thread)
   void* arg_ = nullptr;
   std::exception_ptr error_;
 };

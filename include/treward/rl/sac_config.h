@@ -7,6 +7,8 @@
 
 #include <Eigen/Core>
 
+#include "treward/rl/gemm.h"
+
 namespace treward::rl {
 
 /// @brief SAC hyper-parameters (defaults: SB3 / the paper's appendix).
@@ -25,6 +27,10 @@ struct SacConfig {
   double log_std_max = 2.0;
   std::uint64_t seed = 0;      ///< seeds initialisation, sampling and exploration noise
   int threads = 1;             ///< 1, or 2 (the update has two lanes; more counts as 2)
+  /// Arithmetic of the update's matrix products: fp32, or bf16 operands with fp32 accumulation,
+  /// fp32 master weights and fp32 Adam (gemm::Precision; needs gemm::bf16Available()). The
+  /// policy's actions (act()) stay fp32.
+  gemm::Precision precision = gemm::Precision::Fp32;
   Eigen::VectorXf action_low;  ///< per-dimension action bounds; empty = [-1, 1]
   Eigen::VectorXf action_high;
 
