@@ -29,3 +29,7 @@
   runs: [walker2d/standard_induction_trajectory/irl_proposed, walker2d/standard_induction_trajectory_seed1/irl_proposed, walker2d/standard_induction_trajectory_seed2/irl_proposed]
 - cell: HalfCheetah, proposed + feature induction (trajectory gap), standard (400k), the shipped bag
   runs: [half_cheetah/standard_induction_trajectory/irl_proposed, half_cheetah/standard_induction_trajectory_seed1/irl_proposed, half_cheetah/standard_induction_trajectory_seed2/irl_proposed]
+- cell: HalfCheetah, proposed, standard (400k), SAC update in bf16 (sac.precision bf16, 2 threads)
+  runs: [half_cheetah/standard_bf16/irl_proposed, half_cheetah/standard_bf16_seed1/irl_proposed, half_cheetah/standard_bf16_seed2/irl_proposed]
+- cell: Hopper, proposed, standard (400k), SAC update in bf16 (sac.precision bf16, 2 threads)
+  runs: [hopper/standard_bf16/irl_proposed, hopper/standard_bf16_seed1/irl_proposed, hopper/standard_bf16_seed2/irl_proposed]
