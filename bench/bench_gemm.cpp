@@ -47,48 +47,50 @@ __attribute__((target("avx512f,avx512bf16"))) void toBf16(const float* x, uint16
   }
 }
 
-// register-only roofs of one core: 12 independent chains
-__attribute__((target("avx512f"))) double fmaRoof(double secs) {
+// Register-only roofs of one core: a burst is 100000 rounds of 12 independent chains of one
+// instruction; the value returned depends on every chain (so none is optimised away).
+constexpr int kRounds = 100000;
+
+__attribute__((target("avx512f"))) float fmaBurst() {
   __m512 acc[12];
   for (int i = 0; i < 12; ++i) acc[i] = _mm512_set1_ps(1.0f + 1e-7f * i);
   const __m512 b = _mm512_set1_ps(0.9999999f), c = _mm512_set1_ps(1e-7f);
-  long iters = 0;
-  const double t0 = threadCpu();
-  double dt = 0;
-  do {
-    for (int r = 0; r < 100000; ++r)
-      for (int i = 0; i < 12; ++i) acc[i] = _mm512_fmadd_ps(acc[i], b, c);
-    iters += 100000;
-    dt = threadCpu() - t0;
-  } while (dt < secs);
+  for (int r = 0; r < kRounds; ++r)
+    for (int i = 0; i < 12; ++i) acc[i] = _mm512_fmadd_ps(acc[i], b, c);
   for (int i = 1; i < 12; ++i) acc[0] = _mm512_add_ps(acc[0], acc[i]);
   float lanes[16];  // (not _mm512_reduce_add_ps: GCC 12 warns inside it)
   _mm512_storeu_ps(lanes, acc[0]);
-  volatile float sink = lanes[0] + lanes[15];
-  (void)sink;
-  return 12.0 * 16 * 2 * iters / dt * 1e-9;
+  return lanes[0] + lanes[15];
 }
 
-__attribute__((target("avx512f,avx512bf16"))) double bf16Roof(double secs) {
+__attribute__((target("avx512f,avx512bf16"))) float bf16Burst() {
   __m512 acc[12];
   for (int i = 0; i < 12; ++i) acc[i] = _mm512_set1_ps(1e-7f * i);
   const __m512bh a = _mm512_cvtne2ps_pbh(_mm512_set1_ps(1e-3f), _mm512_set1_ps(1e-3f));
-  long iters = 0;
+  for (int r = 0; r < kRounds; ++r)
+    for (int i = 0; i < 12; ++i) acc[i] = _mm512_dpbf16_ps(acc[i], a, a);
+  for (int i = 1; i < 12; ++i) acc[0] = _mm512_add_ps(acc[0], acc[i]);
+  float lanes[16];
+  _mm512_storeu_ps(lanes, acc[0]);
+  return lanes[0] + lanes[15];
+}
+
+// GFLOP/s of bursts of @p flop_per_burst, run for @p secs of thread CPU time
+double roof(float (*burst)(), double flop_per_burst, double secs) {
+  long bursts = 0;
+  volatile float sink = 0;
   const double t0 = threadCpu();
   double dt = 0;
   do {
-    for (int r = 0; r < 100000; ++r)
-      for (int i = 0; i < 12; ++i) acc[i] = _mm512_dpbf16_ps(acc[i], a, a);
-    iters += 100000;
+    sink = sink + burst();
+    ++bursts;
     dt = threadCpu() - t0;
   } while (dt < secs);
-  for (int i = 1; i < 12; ++i) acc[0] = _mm512_add_ps(acc[0], acc[i]);
-  float lanes[16];  // (not _mm512_reduce_add_ps: GCC 12 warns inside it)
-  _mm512_storeu_ps(lanes, acc[0]);
-  volatile float sink = lanes[0] + lanes[15];
-  (void)sink;
-  return 12.0 * 32 * 2 * iters / dt * 1e-9;  // 32 bf16 pairs per instruction, a multiply and an add each
+  return flop_per_burst * bursts / dt * 1e-9;
 }
+// 16 lanes x (multiply + add); vdpbf16ps: 32 bf16 pairs, a multiply and an add each
+double fmaRoof(double secs) { return roof(fmaBurst, 12.0 * kRounds * 16 * 2, secs); }
+double bf16Roof(double secs) { return roof(bf16Burst, 12.0 * kRounds * 32 * 2, secs); }
 
 struct Shape {
   const char* what;
