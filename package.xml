@@ -29,6 +29,10 @@
        installs it; a rosdep user maps the key in a local rosdep source). The headers are in
        treward's public API (treward/sim/model.h), hence build, build-export and exec (depend). -->
   <depend>libmujoco-dev</depend>
+  <!-- oneDNN: the bf16 matrix products of sac.precision: bf16 (optional at build time; linked
+       privately into treward_rl) -->
+  <build_depend>libdnnl-dev</build_depend>
+  <exec_depend>libdnnl2</exec_depend>
 
   <depend>roscpp</depend>
   <!-- roslib: ros::package::getPath("treward") finds config/, models/ and data/. -->
@@ -53,6 +57,11 @@
   <exec_depend>python3-matplotlib</exec_depend>
 
   <test_depend>rostest</test_depend>
+  <!-- the Slurm sweep test's single-node cluster (skipped, with the reason, without them) -->
+  <test_depend>munge</test_depend>
+  <test_depend>slurmctld</test_depend>
+  <test_depend>slurmd</test_depend>
+  <test_depend>slurm-client</test_depend>
   <test_depend>rosunit</test_depend>
   <test_depend>python3-numpy</test_depend>
   <test_depend>python3-yaml</test_depend>
