@@ -7,9 +7,9 @@
 //
 // Single thread (OMP_NUM_THREADS is set to 1 for oneDNN). The bf16 figures are given twice: with
 // the operands already in bf16, and with both operands rounded from fp32 before every product
-// (what a bf16 path with fp32 master weights and activations pays). Built only when oneDNN's
-// CMake package is found; scripts/bench gemm installs libdnnl-dev. The last line printed is one
-// JSON object (bench/README.md).
+// (sac.precision: bf16's rounding, gemm::detail::roundToBf16). Built where oneDNN is installed
+// (scripts/setup installs libdnnl-dev). The last line printed is one JSON object
+// (bench/README.md).
 #include <dnnl.hpp>
 #include <immintrin.h>
 #include <omp.h>
@@ -27,25 +27,6 @@ using namespace treward::bench;  // NOLINT: a benchmark's main
 namespace gemm = treward::rl::gemm;
 
 namespace {
-
-bool cpuHasBf16() {
-  __builtin_cpu_init();
-  return __builtin_cpu_supports("avx512bf16");
-}
-
-// fp32 -> bf16, round to nearest even (vcvtneps2bf16), n a multiple of 16 or with a scalar tail
-__attribute__((target("avx512f,avx512bf16"))) void toBf16(const float* x, uint16_t* y, std::size_t n) {
-  std::size_t i = 0;
-  for (; i + 16 <= n; i += 16) {
-    const __m256bh v = _mm512_cvtneps_pbh(_mm512_loadu_ps(x + i));
-    std::memcpy(y + i, &v, sizeof v);
-  }
-  for (; i < n; ++i) {
-    uint32_t b;
-    std::memcpy(&b, x + i, 4);
-    y[i] = static_cast<uint16_t>((b + 0x7fff + ((b >> 16) & 1)) >> 16);
-  }
-}
 
 // Register-only roofs of one core: a burst is 100000 rounds of 12 independent chains of one
 // instruction; the value returned depends on every chain (so none is optimised away).
@@ -124,7 +105,7 @@ int main(int argc, char** argv) {
   for (int i = 1; i + 1 < argc; ++i)
     if (std::string(argv[i]) == "--seconds") secs = std::stod(argv[++i]);
   omp_set_num_threads(1);
-  const bool bf16 = cpuHasBf16();
+  const bool bf16 = gemm::bf16Available();
   using dnnl::memory;
   dnnl::engine eng(dnnl::engine::kind::cpu, 0);
   dnnl::stream strm(eng);
@@ -182,8 +163,8 @@ int main(int argc, char** argv) {
     }
     if (bf16) {
       std::vector<uint16_t> a16(a.size()), b16(b.size());
-      toBf16(a.data(), a16.data(), a.size());
-      toBf16(b.data(), b16.data(), b.size());
+      gemm::detail::roundToBf16(a.data(), ra, ca, ca, a16.data());  // the rounding of sac.precision: bf16
+      gemm::detail::roundToBf16(b.data(), rb, cb, cb, b16.data());
       memory::desc amd({m, k}, memory::data_type::bf16, as), bmd({k, n}, memory::data_type::bf16, bs),
           cmd({m, n}, memory::data_type::f32, memory::dims{n, 1});
       dnnl::matmul mm(dnnl::matmul::primitive_desc(dnnl::matmul::desc(amd, bmd, cmd), eng));
@@ -191,8 +172,8 @@ int main(int argc, char** argv) {
       std::unordered_map<int, memory> args{{DNNL_ARG_SRC, A}, {DNNL_ARG_WEIGHTS, B}, {DNNL_ARG_DST, C}};
       dbf16 = rate(flop, secs, [&] { mm.execute(strm, args); });
       dbf16r = rate(flop, secs, [&] {
-        toBf16(a.data(), a16.data(), a.size());
-        toBf16(b.data(), b16.data(), b.size());
+        gemm::detail::roundToBf16(a.data(), ra, ca, ca, a16.data());
+        gemm::detail::roundToBf16(b.data(), rb, cb, cb, b16.data());
         mm.execute(strm, args);
       });
     }

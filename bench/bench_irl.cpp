@@ -48,12 +48,6 @@ std::vector<double> numbers(const std::string& s) {
   return v;
 }
 
-std::string fmt(double x, int digits) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.*f", digits, x);
-  return b;
-}
-
 struct Phases {
   double wall = 0, updates = 0, env = 0, rollouts = 0, learner = 0, write = 0;
   long env_steps = 0, updates_n = 0;
@@ -115,11 +109,7 @@ int main(int argc, char** argv) {
   }
   const double flops = rl::Sac(probe).flopsPerUpdate();
   const double peak = gemmPeak(6);
-  double la = -1;
-  if (FILE* f = std::fopen("/proc/loadavg", "r")) {
-    if (std::fscanf(f, "%lf", &la) != 1) la = -1;
-    std::fclose(f);
-  }
+  const double la = loadAverage();
   std::printf("bench_irl: %s, %ld env steps per iteration, %d timed iterations after a warm-up, profile %s; "
               "%.3f GFLOP per update; fp32 GEMM peak %.1f GFLOP/s (1 thread); load %.2f\n",
               task.c_str(), steps, iterations, profile.c_str(), flops * 1e-9, peak, la);

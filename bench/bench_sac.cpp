@@ -112,12 +112,6 @@ Result benchSac(int threads, double secs, int repeats) {
   return res;
 }
 
-std::string fmt(double v, int prec = 2) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.*f", prec, v);
-  return b;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -181,11 +175,7 @@ int main(int argc, char** argv) {
               std::thread::hardware_concurrency());
   std::printf("matrix-product work per update: %.3f GFLOP (2mnk summed over every product)\n",
               flops * 1e-9);
-  double load1 = -1;
-  if (FILE* f = std::fopen("/proc/loadavg", "r")) {
-    if (std::fscanf(f, "%lf", &load1) != 1) load1 = -1;
-    std::fclose(f);
-  }
+  const double load1 = loadAverage();
   std::printf("load average (1 min) at start: %.2f on %u hardware threads%s\n", load1,
               std::thread::hardware_concurrency(),
               load1 > 0.5 ? " -- the machine is busy, wall-clock rates are lowered" : "");

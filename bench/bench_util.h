@@ -3,8 +3,10 @@
 /// @brief What the benchmarks share: clocks, the median, and the measured GEMM peak.
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <ctime>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "treward/rl/gemm.h"
@@ -60,6 +62,23 @@ inline double gemmPeak(int rounds) {
     best = std::max(best, 2.0 * n * n * n * reps / dt * 1e-9);
   }
   return best;
+}
+
+/// @p v with @p prec decimals (the JSON lines).
+inline std::string fmt(double v, int prec = 2) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%.*f", prec, v);
+  return b;
+}
+
+/// The 1-minute load average (/proc/loadavg), -1 when it cannot be read.
+inline double loadAverage() {
+  double load = -1;
+  if (FILE* f = std::fopen("/proc/loadavg", "r")) {
+    if (std::fscanf(f, "%lf", &load) != 1) load = -1;
+    std::fclose(f);
+  }
+  return load;
 }
 
 }  // namespace treward::bench

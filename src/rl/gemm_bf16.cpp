@@ -63,9 +63,10 @@ ThreadState& state() {
   return s;
 }
 
-// rows x cols of x (row stride ld) -> y, compact (row stride cols), rounded to nearest even
-__attribute__((target("avx512f,avx512bw,avx512bf16"))) void roundRows(const float* x, int rows, int cols, int ld,
-                                                                        uint16_t* y) {
+}  // namespace
+
+__attribute__((target("avx512f,avx512bw,avx512bf16"))) void roundToBf16(const float* x, int rows, int cols, int ld,
+                                                                          uint16_t* y) {
   for (int r = 0; r < rows; ++r) {
     const float* xr = x + static_cast<std::ptrdiff_t>(r) * ld;
     uint16_t* yr = y + static_cast<std::ptrdiff_t>(r) * cols;
@@ -83,8 +84,6 @@ __attribute__((target("avx512f,avx512bw,avx512bf16"))) void roundRows(const floa
     }
   }
 }
-
-}  // namespace
 
 bool bf16Compiled() { return true; }
 
@@ -107,8 +106,8 @@ void matmulBf16(int m, int n, int k, const float* a, int lda, bool trans_a, cons
   const int rb = trans_b ? n : k, cb = trans_b ? k : n;
   t.a16.resize(static_cast<std::size_t>(ra) * ca);
   t.b16.resize(static_cast<std::size_t>(rb) * cb);
-  roundRows(a, ra, ca, lda, t.a16.data());
-  roundRows(b, rb, cb, ldb, t.b16.data());
+  roundToBf16(a, ra, ca, lda, t.a16.data());
+  roundToBf16(b, rb, cb, ldb, t.b16.data());
   const Key key{m, n, k, ca, cb, ldc, trans_a, trans_b, accumulate};
   auto it = t.cache.find(key);
   if (it == t.cache.end()) {
@@ -138,6 +137,9 @@ void matmulBf16(int m, int n, int k, const float* a, int lda, bool trans_a, cons
 
 bool bf16Compiled() { return false; }
 bool cpuHasBf16() { return false; }
+void roundToBf16(const float*, int, int, int, std::uint16_t*) {
+  throw std::logic_error("gemm::roundToBf16: this build has no oneDNN (bf16Available() is false)");
+}
 void matmulBf16(int, int, int, const float*, int, bool, const float*, int, bool, float*, int, bool) {
   throw std::logic_error("gemm::matmulBf16: this build has no oneDNN (bf16Available() is false)");
 }

@@ -8,6 +8,7 @@
 /// AVX-512 is used instead; it lives in its own namespace so it never mixes with the default
 /// code. Both give results that differ only by rounding; within one process the choice is
 /// fixed, so runs stay reproducible.
+#include <cstdint>
 #include <string>
 
 namespace treward::rl::gemm {
@@ -77,6 +78,9 @@ void matmulBf16(int m, int n, int k, const float* a, int lda, bool trans_a, cons
                 bool trans_b, float* c, int ldc, bool accumulate);
 /// True when gemm_bf16.cpp was compiled with oneDNN.
 bool bf16Compiled();
+/// rows x cols of @p x (row stride @p ld) rounded to bf16 (nearest even) into @p y, compact
+/// (row stride cols): the rounding of matmulBf16's operands (only call when bf16Available()).
+void roundToBf16(const float* x, int rows, int cols, int ld, std::uint16_t* y);
 /// True when the CPU has AVX512-BF16 (and AVX-512 F/BW for the rounding).
 bool cpuHasBf16();
 }  // namespace detail
