@@ -29,7 +29,6 @@ import re
 import signal
 import subprocess
 import sys
-import tempfile
 import threading
 import time
 
@@ -38,6 +37,7 @@ import yaml
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 import runs_table  # noqa: E402  (the results tables' row reader)
+from sweep_run import treward_command, write_atomic  # noqa: E402  (shared with the runs' side)
 
 MODES = ('proposed', 'linear', 'random', 'manual', 'gail', 'airl', 'ground_truth')
 TASKS = ('half_cheetah', 'hopper', 'walker2d', 'ant')
@@ -88,16 +88,6 @@ def as_list(spec, key, path, default=None):
     if v is None:
         fail('%s: %s is required' % (path, key))
     return v if isinstance(v, list) else [v]
-
-
-def treward_command():
-    """The treward executable: the one that started this script (TREWARD_EXECUTABLE, set by
-    `treward sweep`), else the one on PATH, else rosrun's."""
-    exe = os.environ.get('TREWARD_EXECUTABLE')
-    if exe and os.access(exe, os.X_OK):
-        return [exe]
-    import shutil
-    return [shutil.which('treward')] if shutil.which('treward') else ['rosrun', 'treward', 'treward']
 
 
 def read_profile(name_or_path, spec_path):
@@ -256,14 +246,6 @@ def ensure_master():
         time.sleep(0.1)
     p.terminate()
     fail('no ROS master at %s and roscore did not start' % uri)
-
-
-def write_atomic(path, data):
-    os.makedirs(os.path.dirname(path), exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=os.path.dirname(path), prefix='.' + os.path.basename(path) + '.')
-    with os.fdopen(fd, 'wb') as f:
-        f.write(data)
-    os.replace(tmp, path)
 
 
 class Sweep:

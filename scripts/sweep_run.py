@@ -64,6 +64,19 @@ def package_root():
     return os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
+def treward_command():
+    """The treward executable: TREWARD_BIN's (a Slurm batch script sets it to the submitter's),
+    else the one that started this process (TREWARD_EXECUTABLE, set by `treward sweep`), else
+    the one on PATH, else rosrun's."""
+    if os.environ.get('TREWARD_BIN'):
+        return [os.path.join(os.environ['TREWARD_BIN'], 'treward')]
+    exe = os.environ.get('TREWARD_EXECUTABLE')
+    if exe and os.access(exe, os.X_OK):
+        return [exe]
+    import shutil
+    return [shutil.which('treward')] if shutil.which('treward') else ['rosrun', 'treward', 'treward']
+
+
 class Stopped(RuntimeError):
     """The run was stopped from outside (a signal); its checkpoint is complete."""
 
@@ -91,10 +104,6 @@ class RunSteps:
         self.child = None
         self.stopped = False
         self.progress_mtime = None
-
-    def treward(self):
-        ws = os.environ.get('TREWARD_BIN')
-        return [os.path.join(ws, 'treward')] if ws else ['rosrun', 'treward', 'treward']
 
     def stop(self):
         """End the running command with Ctrl-C semantics: `treward learn` writes its checkpoints
@@ -201,7 +210,7 @@ class RunSteps:
         learned = os.path.join(self.work, 'learned')
         if not os.path.exists(learned):
             resume = os.path.isfile(os.path.join(self.run_dir, 'checkpoint', 'state.yaml'))
-            cmd = self.treward() + ['learn', '--bag', bag, '--task', self.run['task'], '--profile',
+            cmd = treward_command() + ['learn', '--bag', bag, '--task', self.run['task'], '--profile',
                                     os.path.join(self.work, 'profile.yaml'), '--mode', self.run['mode'],
                                     '--out', self.run_dir, '--resume' if resume else '--overwrite']
             if self.run.get('iterations'):
@@ -213,7 +222,7 @@ class RunSteps:
         for protocol in self.run.get('protocols') or ['gymnasium']:
             name = 'evaluation.yaml' if protocol == 'gymnasium' else 'evaluation_%s.yaml' % protocol
             if not os.path.isfile(os.path.join(self.run_dir, name)):
-                cmd = self.treward() + ['evaluate', '--run', self.run_dir, '--bag', bag, '--protocol', protocol,
+                cmd = treward_command() + ['evaluate', '--run', self.run_dir, '--bag', bag, '--protocol', protocol,
                                         '--out', os.path.join(self.run_dir, name)]
                 for k, v in (self.run.get('evaluate') or {}).items():
                     cmd += ['--' + k, str(v)]

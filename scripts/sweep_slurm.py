@@ -28,7 +28,7 @@ import yaml
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
-from sweep_run import DONE_FILE, STATUS_FILE, PROGRESS_FILE, read_yaml, write_atomic, write_status  # noqa: E402
+from sweep_run import DONE_FILE, STATUS_FILE, PROGRESS_FILE, now, read_yaml, treward_command, write_atomic, write_status  # noqa: E402
 
 SLURM_KEYS = {'partition', 'time', 'cpus_per_task', 'mem', 'account', 'qos', 'sbatch', 'prologue', 'env_loader',
               'max_running', 'job_name'}
@@ -40,10 +40,6 @@ MEM_RE = re.compile(r'\d+[KMGT]?')
 
 class SlurmError(RuntimeError):
     """A Slurm command failed or is missing; the message says which and what to do."""
-
-
-def now():
-    return datetime.datetime.utcnow().strftime('%Y-%m-%dT%H:%M:%SZ')
 
 
 def slurm_command(name):
@@ -302,10 +298,9 @@ class SlurmSweep:
                   '# Written by `treward sweep --backend slurm`; submit the sweep again rather than this file.',
                   '# (sbatch reads the #SBATCH lines above; a line after the first command is not read.)']
         lines += ['# prologue (the spec\'s slurm.prologue)'] + list(o.get('prologue') or []) if o.get('prologue') else []
-        treward_bin = os.environ.get('TREWARD_BIN') or (os.path.dirname(os.environ['TREWARD_EXECUTABLE'])
-                                                        if os.environ.get('TREWARD_EXECUTABLE') else '')
-        if treward_bin:
-            lines.append('export TREWARD_BIN=%s' % shlex.quote(treward_bin))
+        exe = treward_command()[0]  # the array tasks run the executable that submitted them
+        if os.path.isabs(exe):
+            lines.append('export TREWARD_BIN=%s' % shlex.quote(os.path.dirname(exe)))
         loader = o.get('env_loader') or self.env_loader
         cmd = [sys.executable if os.path.isabs(sys.executable) else '/usr/bin/python3',
                os.path.join(HERE, 'sweep_run.py'), '--runs', runs_file, '--index']
