@@ -33,3 +33,5 @@
   runs: [half_cheetah/standard_bf16/irl_proposed, half_cheetah/standard_bf16_seed1/irl_proposed, half_cheetah/standard_bf16_seed2/irl_proposed]
 - cell: Hopper, proposed, standard (400k), SAC update in bf16 (sac.precision bf16, 2 threads)
   runs: [hopper/standard_bf16/irl_proposed, hopper/standard_bf16_seed1/irl_proposed, hopper/standard_bf16_seed2/irl_proposed]
+- cell: Ant, proposed + feature induction (trajectory gap), standard (400k), Ant's task schedule
+  runs: [ant/standard_induction_trajectory/irl_proposed, ant/standard_induction_trajectory_seed1/irl_proposed]
