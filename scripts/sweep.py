@@ -221,12 +221,14 @@ def launch_xml(run, machine, head):
             '  <group ns="%s">\n'
             '    <node machine="%s" pkg="treward" type="sweep_worker.py" name="worker" required="true" output="screen">\n'
             '      <param name="machine" value="%s"/>\n'
+            '      <param name="slots" value="%d"/>\n'
             '      <param name="progress_topic" value="%s/progress"/>\n'
             '      <param name="deliver_service" value="%s/deliver"/>\n'
             '      <rosparam param="run">%s</rosparam>\n'
             '    </node>\n'
             '  </group>\n'
-            '</launch>\n') % (attrs, ns, xml_escape(machine['name']), xml_escape(machine['name']), head, head,
+            '</launch>\n') % (attrs, ns, xml_escape(machine['name']), xml_escape(machine['name']), machine['slots'],
+                              head, head,
                               xml_escape(yaml.safe_dump(payload, default_flow_style=True, width=1 << 20).strip()))
 
 

@@ -242,6 +242,17 @@ def write_status(run_dir, state, message, job):
     write_atomic(os.path.join(run_dir, STATUS_FILE), text + yaml.safe_dump(s, sort_keys=False))
 
 
+def threads_extra(run, cpus):
+    """The profile keys that give a run's SAC update the CPUs it has (@p cpus: a Slurm task's, or
+    a machine's share per slot): its two lanes on two CPUs, one thread on one. Empty when the
+    run's profile sets sac.threads itself. (Left to itself a run takes both lanes whenever its
+    process may use two CPUs, which two runs sharing two cores should not.)"""
+    profile = yaml.safe_load(run['profile_text']) or {}
+    if 'threads' in (profile.get('sac') or {}):
+        return {}
+    return {'sac': {'threads': max(1, min(int(cpus), 2))}}
+
+
 def slurm_task(runs_file, index):
     """Run entry @p index of @p runs_file (written by `treward sweep --backend slurm`)."""
     data = read_yaml(runs_file)
@@ -259,9 +270,7 @@ def slurm_task(runs_file, index):
            'slurm_job_id': job_id, 'host': os.uname().nodename}
     where = 'Slurm job %s on %s' % (job['slurm_job'] or '(none)', job['host'])
     cpus = int(os.environ.get('SLURM_CPUS_PER_TASK') or data.get('cpus_per_task') or 1)
-    # the SAC update's two lanes on the task's CPUs, unless the profile says otherwise
-    profile = yaml.safe_load(run['profile_text']) or {}
-    extra = {} if 'threads' in (profile.get('sac') or {}) else {'sac': {'threads': min(cpus, 2)}}
+    extra = threads_extra(run, cpus)
     def hear(state, message, progress):
         if progress:
             print('[%s] %s: iteration %d/%d, return %.1f' % (now(), run['run'], progress['iteration'],

@@ -23,7 +23,7 @@ from treward.msg import RunFile, SweepProgress
 from treward.srv import DeliverRun
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from sweep_run import RunSteps  # noqa: E402  (the steps of a run, the same for every backend)
+from sweep_run import RunSteps, threads_extra  # noqa: E402  (the steps of a run, the same for every backend)
 
 
 class Worker:
@@ -39,8 +39,11 @@ class Worker:
         self.iteration, self.iterations = 0, int(self.run.get('iterations') or 0)
         self.ret, self.eta = float('nan'), float('nan')
         self.lock = threading.Lock()
+        # the machine's CPUs shared by the runs it holds at once (its slots)
+        slots = max(1, int(rospy.get_param('~slots', 1)))
+        cpus = len(os.sched_getaffinity(0)) // slots
         self.steps = RunSteps(self.run, self.work, self.run_dir, os.path.join(root, 'bags'),
-                              'machine ' + self.machine, self.hear)
+                              'machine ' + self.machine, self.hear, threads_extra(self.run, cpus))
         rospy.on_shutdown(self.stop_child)
 
     def stop_child(self):

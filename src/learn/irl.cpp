@@ -221,6 +221,7 @@ TrainConfig irlTrainDefaults() {
   t.updates_per_transition = 0.5;
   t.buffer_capacity = 400000;
   t.terminate_when_unhealthy = false;
+  t.sac.threads = 0;  // auto: both lanes of the update where the process has two CPUs
   return t;
 }
 

@@ -190,7 +190,10 @@ int checkCheckpointSettings(const YAML::Node& n, const std::string& state, const
 // ---- the loop ---------------------------------------------------------------------------------
 
 Learner::Learner(IrlConfig cfg, std::string run_dir, RowMatrixXd expert_states)
-    : cfg_(std::move(cfg)), run_dir_(std::move(run_dir)), expert_states_(std::move(expert_states)) {}
+    : cfg_(std::move(cfg)), run_dir_(std::move(run_dir)), expert_states_(std::move(expert_states)) {
+  // sac.threads 0 (auto): the count this machine gives, recorded as such in settings.yaml
+  cfg_.train.sac.threads = cfg_.train.sac.resolvedThreads();
+}
 
 Learner::~Learner() = default;
 
@@ -335,6 +338,7 @@ void Learner::writeCheckpoint() {
   y << YAML::EndSeq << YAML::EndMap;
   core::writeFileAtomic(dir + "/state.yaml", std::string(y.c_str()) + "\n");
   // Remove the previous iteration's files (the new state no longer names them).
+  trainer_->removeUnlistedBufferFiles();
   if (iteration_ > 1) {
     const std::string old_tag = iterTag(iteration_ - 1);
     const std::string old = dir + "/trainer_" + old_tag;

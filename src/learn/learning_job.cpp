@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "treward/core/parallel.h"
 #include "treward/learn/adversarial.h"
 #include "treward/learn/run_dir.h"
 
@@ -47,6 +48,14 @@ LearningOutcome runLearning(const IrlConfig& profile_cfg, const core::SelectionR
     learner = std::make_unique<AdversarialLearner>(profile_cfg, expert, out);
   }
   learner->setStopFlag(cb.stop_flag);
+  if (cb.log) {
+    const rl::SacConfig& sac = learner->config().train.sac;
+    cb.log("SAC update on " + std::to_string(sac.threads) + (sac.threads == 1 ? " thread" : " threads") +
+           (profile_cfg.train.sac.threads == 0 ? " (sac.threads auto: " + std::to_string(core::availableCpus()) +
+                                                     " CPU(s) for this process)"
+                                               : " (sac.threads)") +
+           ", " + (sac.precision == rl::gemm::Precision::Bf16 ? "bf16" : "fp32") + " products");
+  }
   LearningOutcome outcome;
   if (resume) outcome.resumed_from = learner->resume();
   if (cb.started) cb.started(*learner, learner->completedIterations());

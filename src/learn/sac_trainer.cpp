@@ -1,7 +1,11 @@
 #include "treward/learn/sac_trainer.h"
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <optional>
+#include <regex>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -256,17 +260,57 @@ void SacTrainer::train(long env_steps, const std::function<void(const TrainProgr
   report(Clock::now());
 }
 
+namespace {
+constexpr char kBufferFileTag[] = ".buffer.";  // <trainer file>.buffer.<whole|from-to>
+}  // namespace
+
 void SacTrainer::saveCheckpoint(const std::string& path, bool with_buffer) const {
-  sac_->saveCheckpoint(path + ".sac", with_buffer ? buffer_.get() : nullptr);
+  sac_->saveCheckpoint(path + ".sac", nullptr);
+  BufferFiles& f = buffer_files_;
+  if (!with_buffer) {
+    f = BufferFiles{std::filesystem::path(path).parent_path().string(), {}, 0, 0, 0};
+  } else {
+    const std::filesystem::path p(path);
+    const std::string dir = p.parent_path().string();
+    const std::uint64_t added = buffer_->added();
+    const bool whole = f.names.empty() || f.dir != dir || f.layout != buffer_->layoutRevision() ||
+                       added < f.saved_to || added - f.whole_at > buffer_->capacity();
+    if (whole) {
+      const std::string name = p.filename().string() + kBufferFileTag + "whole." + std::to_string(added);
+      rl::saveBufferFile(*buffer_, dir + "/" + name, std::nullopt);
+      f = BufferFiles{dir, {name}, added, added, buffer_->layoutRevision()};
+    } else if (added > f.saved_to) {
+      const std::string name = p.filename().string() + kBufferFileTag + std::to_string(f.saved_to) + "-" +
+                               std::to_string(added);
+      rl::saveBufferFile(*buffer_, dir + "/" + name, f.saved_to);
+      f.names.push_back(name);
+      f.saved_to = added;
+    }
+  }
   std::ostringstream os;
-  os << "treward-trainer 1\n"
+  os << "treward-trainer 2\n"
      << env_steps_ << " " << episode_counter_ << " " << update_debt_ << " " << episodes_.size() << "\n";
   os.precision(17);
   for (const auto& e : episodes_)
     os << e.env_steps << " " << e.length << " " << e.return_gt << " " << e.return_train << " "
        << e.terminated << "\n";
   os << rng_ << "\n";
+  os << "buffer_files " << f.names.size();
+  for (const std::string& n : f.names) os << " " << n;
+  os << "\n";
   core::writeFileAtomic(path, os.str());
+}
+
+void SacTrainer::removeUnlistedBufferFiles() const {
+  const BufferFiles& f = buffer_files_;
+  if (f.dir.empty()) return;
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(f.dir, ec)) {
+    const std::string name = e.path().filename().string();
+    static const std::regex ours(R"(.+\.buffer\.(whole\.[0-9]+|[0-9]+-[0-9]+))");
+    if (!std::regex_match(name, ours)) continue;
+    if (std::find(f.names.begin(), f.names.end(), name) == f.names.end()) std::filesystem::remove(e.path(), ec);
+  }
 }
 
 void SacTrainer::loadCheckpoint(const std::string& path, bool with_buffer) {
@@ -274,15 +318,44 @@ void SacTrainer::loadCheckpoint(const std::string& path, bool with_buffer) {
   std::string magic;
   int version = 0;
   is >> magic >> version;
-  if (magic != "treward-trainer" || version != 1)
+  if (magic != "treward-trainer" || (version != 1 && version != 2))
     throw std::runtime_error(path + ": not a treward trainer checkpoint");
   std::size_t n_ep = 0;
   is >> env_steps_ >> episode_counter_ >> update_debt_ >> n_ep;
   episodes_.resize(n_ep);
   for (auto& e : episodes_) is >> e.env_steps >> e.length >> e.return_gt >> e.return_train >> e.terminated;
   is >> rng_;
+  std::vector<std::string> names;
+  if (version == 2) {
+    std::string tag;
+    std::size_t n = 0;
+    is >> tag >> n;
+    if (tag != "buffer_files") throw std::runtime_error(path + ": no buffer_files line (truncated trainer checkpoint)");
+    names.resize(n);
+    for (std::string& name : names) is >> name;
+  }
   if (!is) throw std::runtime_error(path + ": truncated trainer checkpoint");
-  sac_->loadCheckpoint(path + ".sac", with_buffer ? buffer_.get() : nullptr);
+  const std::string dir = std::filesystem::path(path).parent_path().string();
+  if (version == 1) {  // the buffer inside the SAC file
+    sac_->loadCheckpoint(path + ".sac", with_buffer ? buffer_.get() : nullptr);
+    buffer_files_ = BufferFiles{dir, {}, 0, 0, 0};
+  } else {
+    sac_->loadCheckpoint(path + ".sac", nullptr);
+    if (with_buffer) {
+      if (names.empty()) throw std::runtime_error(path + ": the checkpoint lists no replay-buffer files");
+      std::uint64_t whole_at = 0;
+      for (std::size_t i = 0; i < names.size(); ++i) {
+        const bool whole = rl::loadBufferFile(*buffer_, dir + "/" + names[i]);
+        if (whole != (i == 0))
+          throw std::runtime_error(dir + "/" + names[i] + ": expected " + (i == 0 ? "a whole replay buffer" : "a chunk") +
+                                   " at position " + std::to_string(i + 1) + " of the files " + path + " lists");
+        if (whole) whole_at = buffer_->added();
+      }
+      buffer_files_ = BufferFiles{dir, names, buffer_->added(), whole_at, buffer_->layoutRevision()};
+    } else {
+      buffer_files_ = BufferFiles{dir, {}, 0, 0, 0};
+    }
+  }
   if (reward_) {
     buffer_->setRewardWeights(reward_->weights() * reward_scale_);
     buffer_->setActionPenalty(cfg_.action_penalty);

@@ -5,6 +5,7 @@
 #include <istream>
 #include <ostream>
 #include <stdexcept>
+#include <sstream>
 #include <string>
 
 #include "binary_io.h"
@@ -15,6 +16,10 @@ namespace treward::rl {
 namespace {
 constexpr char kMagic[9] = "TRWRBUF1";
 constexpr std::uint32_t kVersion = 1;
+constexpr char kChunkMagic[9] = "TRWRCHK1";
+constexpr std::uint32_t kChunkVersion = 1;
+constexpr char kFileMagic[9] = "TRWRFIL1";  // saveBufferFile(): framing, kind, then the dump
+constexpr std::uint32_t kFileVersion = 1;
 }  // namespace
 
 ReplayBuffer::ReplayBuffer(std::size_t capacity, int obs_dim, int act_dim, int feature_dim)
@@ -81,6 +86,7 @@ void ReplayBuffer::appendFeatures(int extra,
   }
   phi_ = std::move(phi);
   feature_dim_ = nd;
+  ++layout_revision_;
   if (relabel_) theta_.conservativeResizeLike(Eigen::VectorXd::Zero(nd));
 }
 
@@ -234,7 +240,118 @@ void ReplayBuffer::load(std::istream& is) {
   b.bias_ = relabel ? bias : 0.0;
   b.theta_ = theta;
   b.reward_fn_ = std::move(reward_fn_);  // the owner's, not part of the dump
+  b.layout_revision_ = layout_revision_ + 1;
   *this = std::move(b);
+}
+
+void ReplayBuffer::saveChunk(std::ostream& os, std::uint64_t from) const {
+  if (from > added_ || added_ - from > size_)
+    throw std::invalid_argument("ReplayBuffer::saveChunk: transitions from add() call " + std::to_string(from) +
+                                " are not all stored (" + std::to_string(added_) + " added, " +
+                                std::to_string(size_) + " kept)");
+  const std::uint64_t n = added_ - from;
+  os.write(kChunkMagic, 8);
+  bin::put<std::uint32_t>(os, kChunkVersion);
+  bin::put<std::int32_t>(os, obs_dim_);
+  bin::put<std::int32_t>(os, act_dim_);
+  bin::put<std::int32_t>(os, feature_dim_);
+  bin::put<std::uint64_t>(os, from);
+  bin::put<std::uint64_t>(os, n);
+  // Transition from + k is the (size - n + k)-th oldest; the ring may wrap inside the chunk.
+  for (std::uint64_t k = 0; k < n; ++k) {
+    const std::size_t i = slotOfAge(static_cast<std::size_t>(size_ - n + k));
+    bin::putArray(os, &obs_[i * obs_dim_], obs_dim_);
+    bin::putArray(os, &act_[i * act_dim_], act_dim_);
+    bin::put<float>(os, reward_[i]);
+    bin::putArray(os, &next_obs_[i * obs_dim_], obs_dim_);
+    bin::put<std::uint8_t>(os, done_[i]);
+    bin::putArray(os, &phi_[i * feature_dim_], static_cast<std::size_t>(feature_dim_));
+  }
+  if (!os) throw std::runtime_error("ReplayBuffer::saveChunk: write failed");
+}
+
+void ReplayBuffer::appendChunk(std::istream& is) {
+  bin::Reader rd(is, "replay buffer chunk");
+  rd.expectMagic(kChunkMagic);
+  const auto version = rd.get<std::uint32_t>("version");
+  if (version != kChunkVersion)
+    rd.fail("unsupported version " + std::to_string(version) + " (expected " + std::to_string(kChunkVersion) + ")");
+  const auto obs_dim = rd.get<std::int32_t>("obs_dim");
+  const auto act_dim = rd.get<std::int32_t>("act_dim");
+  const auto feature_dim = rd.get<std::int32_t>("feature_dim");
+  if (obs_dim != obs_dim_ || act_dim != act_dim_ || feature_dim != feature_dim_)
+    rd.fail("dimensions (obs " + std::to_string(obs_dim) + ", act " + std::to_string(act_dim) + ", features " +
+            std::to_string(feature_dim) + ") differ from the buffer's (" + std::to_string(obs_dim_) + ", " +
+            std::to_string(act_dim_) + ", " + std::to_string(feature_dim_) + ")");
+  const auto from = rd.get<std::uint64_t>("first transition");
+  const auto n = rd.get<std::uint64_t>("transition count");
+  if (n > capacity_)
+    rd.fail(std::to_string(n) + " transitions, more than the capacity " + std::to_string(capacity_));
+  if (from != added_)
+    rd.fail("starts at transition " + std::to_string(from) + " but the buffer holds " + std::to_string(added_) +
+            " (a chunk is missing or repeated)");
+  // Read the whole chunk before changing anything: a truncated one leaves the buffer as it was.
+  std::vector<float> obs(n * obs_dim_), act(n * act_dim_), reward(n), next_obs(n * obs_dim_),
+      phi(n * static_cast<std::size_t>(feature_dim_));
+  std::vector<std::uint8_t> done(n);
+  for (std::uint64_t k = 0; k < n; ++k) {
+    rd.getArray(&obs[k * obs_dim_], obs_dim_, "obs");
+    rd.getArray(&act[k * act_dim_], act_dim_, "act");
+    reward[k] = rd.get<float>("reward");
+    rd.getArray(&next_obs[k * obs_dim_], obs_dim_, "next_obs");
+    done[k] = rd.get<std::uint8_t>("terminal flag");
+    rd.getArray(&phi[k * feature_dim_], static_cast<std::size_t>(feature_dim_), "phi");
+  }
+  for (std::uint64_t k = 0; k < n; ++k) {
+    const std::size_t i = head_;
+    std::copy(&obs[k * obs_dim_], &obs[k * obs_dim_] + obs_dim_, &obs_[i * obs_dim_]);
+    std::copy(&next_obs[k * obs_dim_], &next_obs[k * obs_dim_] + obs_dim_, &next_obs_[i * obs_dim_]);
+    std::copy(&act[k * act_dim_], &act[k * act_dim_] + act_dim_, &act_[i * act_dim_]);
+    reward_[i] = reward[k];
+    done_[i] = done[k];
+    std::copy(&phi[k * feature_dim_], &phi[k * feature_dim_] + feature_dim_, &phi_[i * feature_dim_]);
+    head_ = (head_ + 1) % capacity_;
+    size_ = std::min(size_ + 1, capacity_);
+    ++added_;
+  }
+}
+
+void saveBufferFile(const ReplayBuffer& b, const std::string& path, std::optional<std::uint64_t> chunk_from) {
+  std::ostringstream os;
+  bin::putHeader(os, kFileMagic, kFileVersion);
+  bin::put<std::uint8_t>(os, chunk_from ? 1 : 0);
+  if (chunk_from)
+    b.saveChunk(os, *chunk_from);
+  else
+    b.save(os);
+  if (!os) throw std::runtime_error(path + ": could not serialise the replay buffer");
+  bin::writeChecked(path, os.str());
+}
+
+bool loadBufferFile(ReplayBuffer& b, const std::string& path) {
+  const std::string data = core::readFile(path);
+  const std::string what = "replay buffer file " + path;
+  std::istringstream is(data);
+  bin::checkFraming(data, is, what, kFileMagic, kFileVersion);
+  bin::Reader rd(is, what);
+  const bool chunk = rd.get<std::uint8_t>("kind") != 0;
+  ReplayBuffer loaded(1, 1, 1);
+  try {
+    if (chunk)
+      b.appendChunk(is);  // reads the whole chunk before it changes b
+    else
+      loaded.load(is);
+  } catch (const std::runtime_error& e) {
+    rd.fail(e.what());
+  }
+  if (chunk) return false;
+  if (loaded.obsDim() != b.obsDim() || loaded.actDim() != b.actDim())
+    rd.fail("size mismatch: the stored buffer has obs_dim " + std::to_string(loaded.obsDim()) + ", act_dim " +
+            std::to_string(loaded.actDim()) + ", this one " + std::to_string(b.obsDim()) + ", " +
+            std::to_string(b.actDim()));
+  loaded.layout_revision_ = b.layout_revision_ + 1;
+  b = std::move(loaded);  // as Sac::loadCheckpoint(): the owner sets relabelling and penalty again
+  return true;
 }
 
 }  // namespace treward::rl

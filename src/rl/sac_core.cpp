@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "treward/core/parallel.h"
 #include "treward/rl/gemm.h"
 
 namespace treward::rl {
@@ -17,6 +18,10 @@ namespace {
   throw std::invalid_argument("SacConfig." + field + ": " + msg);
 }
 }  // namespace
+
+int SacConfig::autoThreads() { return core::availableCpus() >= 2 ? 2 : 1; }
+
+int SacConfig::resolvedThreads() const { return threads == 0 ? autoThreads() : std::min(threads, 2); }
 
 void SacConfig::validate() const {
   if (obs_dim < 1) badConfig("obs_dim", "must be >= 1, got " + std::to_string(obs_dim));
@@ -39,7 +44,7 @@ void SacConfig::validate() const {
     badConfig("log_std_min/log_std_max", "need finite log_std_min < log_std_max, got " +
                                              std::to_string(log_std_min) + ", " +
                                              std::to_string(log_std_max));
-  if (threads < 1) badConfig("threads", "must be >= 1, got " + std::to_string(threads));
+  if (threads < 0) badConfig("threads", "must be >= 0 (0 = auto), got " + std::to_string(threads));
   if (precision == gemm::Precision::Bf16 && !gemm::bf16Available())
     badConfig("precision", std::string("bf16 needs ") +
                                (gemm::detail::bf16Compiled() ? "a CPU with AVX512-BF16, which this one has not"
@@ -202,7 +207,7 @@ SacCore<S>::SacCore(const SacConfig& cfg) : cfg_(cfg) {
   critic_adam_ = Adam<S>(critics_.size(), cfg_.lr);
   alpha_adam_ = Adam<S>(1, cfg_.lr);
   log_alpha_ = static_cast<S>(std::log(cfg_.init_alpha));
-  lanes_ = std::make_unique<LanePair>(std::min(cfg_.threads, 2));
+  lanes_ = std::make_unique<LanePair>(cfg_.resolvedThreads());
   lane_.push_back(std::make_unique<Lane>());
   lane_.push_back(std::make_unique<Lane>());
   resize(cfg_.batch_size);

@@ -2,6 +2,8 @@
 /// @brief VecEnv and its persistent worker pool.
 #include "treward/sim/vec_env.h"
 
+#include "treward/core/parallel.h"
+
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -124,9 +126,7 @@ VecEnv::VecEnv(const std::string& task, int n, const EnvOptions& opts, int threa
   envs_.reserve(n);
   envs_.push_back(Task::make(task, opts));
   for (int i = 1; i < n; ++i) envs_.push_back(envs_.front()->clone());
-  int t = threads;
-  if (t == 0) t = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  t = std::min(t, n);
+  const int t = std::min(core::resolveThreads(threads), n);
   pool_ = std::make_unique<Pool>(t);
 }
 

@@ -57,6 +57,10 @@ struct Register {
 /// Progress line helper: "12.3 min" / "45 s".
 std::string duration(double seconds);
 
+/// The profile of a command given no --profile (launch/learn.launch's `profile` default says
+/// the same for roslaunch).
+inline constexpr char kDefaultProfile[] = "quick";
+
 /// @brief The file of a profile: a name ("quick", "paper") is config/profiles/<name>.yaml of
 ///        the first package directory holding it (core::findPackageFile()); a value with a '/'
 ///        or ending in ".yaml" is a path. @throw std::invalid_argument for an unknown name,

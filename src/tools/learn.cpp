@@ -38,7 +38,7 @@ int run(int argc, char** argv) {
   const std::map<std::string, std::string> spec = {
       {"bag", "expert demonstration bag (with --selection: only for the Wasserstein metric)"},
       {"task", "half_cheetah | hopper | walker2d | ant, or a task file (default half_cheetah)"},
-      {"profile", "quick (default) | paper | path to a profile YAML"},
+      {"profile", "quick | standard | long | paper, or a path to a profile YAML (default " + std::string(kDefaultProfile) + ")"},
       {"out", "run directory"},
       {"config", "task file (default config/tasks/<task>.yaml); one with robot: defines the robot"},
       {"topic", "expert State topic (default /<task>/state)"},
@@ -64,7 +64,7 @@ int run(int argc, char** argv) {
   // --config with a robot: section is the task (a robot of your own, docs/robots.md).
   const std::string task = sim::resolveTask(a.str("task", sim::kDefaultTask), a.str("config", "")),
                     out = a.required("out");
-  learn::IrlConfig cfg = loadProfile(findProfile(a.str("profile", "quick")), task, a.str("config", ""));
+  learn::IrlConfig cfg = loadProfile(findProfile(a.str("profile", kDefaultProfile)), task, a.str("config", ""));
   if (a.has("iterations")) cfg.iterations = static_cast<int>(a.integer("iterations", cfg.iterations, 1, 1000000));
   const bool resume = a.flag("resume");
   if (resume && a.flag("overwrite")) throw std::invalid_argument("--resume and --overwrite exclude each other");

@@ -16,7 +16,7 @@ namespace {
 int run(int argc, char** argv) {
   const std::map<std::string, std::string> spec = {
       {"task", "half_cheetah | hopper | walker2d | ant (default half_cheetah)"},
-      {"profile", "quick (default) | standard | long | paper | path to a profile YAML"},
+      {"profile", "quick | standard | long | paper, or a path to a profile YAML (default " + std::string(kDefaultProfile) + ")"},
       {"config", "task file (default config/tasks/<task>.yaml)"},
       {"merged-profile", "print the profile with its base: chain merged in instead (YAML; what a sweep sends)"}};
   for (int i = 0; i < argc; ++i)
@@ -32,7 +32,7 @@ int run(int argc, char** argv) {
     }
   Args a(argc, argv, 0, spec, {"merged-profile"});
   if (a.flag("merged-profile")) {
-    const std::string profile = findProfile(a.str("profile", "quick"));
+    const std::string profile = findProfile(a.str("profile", kDefaultProfile));
     YAML::Emitter y;
     y << learn::IrlConfig::mergedProfile(profile);
     std::printf("# treward settings --merged-profile --profile %s\n%s\n", profile.c_str(), y.c_str());
@@ -40,7 +40,7 @@ int run(int argc, char** argv) {
   }
   const std::string task = sim::resolveTask(a.str("task", sim::kDefaultTask), a.str("config", ""));
   sim::loadRobot(task);  // an unknown task or a bad robot: section is refused, naming it
-  const std::string profile = findProfile(a.str("profile", "quick"));
+  const std::string profile = findProfile(a.str("profile", kDefaultProfile));
   const learn::IrlConfig cfg = loadProfile(profile, task, a.str("config", ""));
   std::printf("# treward settings --task %s --profile %s\n", task.c_str(), profile.c_str());
   for (const auto& [key, value] : cfg.settings()) std::printf("%s: \"%s\"\n", key.c_str(), value.c_str());

@@ -123,6 +123,7 @@ int run(int argc, char** argv) {
     }
     if (ckpt_every > 0 && (m % ckpt_every == 0 || m == stop_at)) {
       trainer.saveCheckpoint(ckpt, true);
+      trainer.removeUnlistedBufferFiles();  // the trainer file, written last, names the buffer's files
       trainer.sac().savePolicy(out + "/policy.bin");  // latest policy, usable mid-run
     }
     core::writeFileAtomic(out + "/learning_curve.csv", learn::learningCurveCsv(trainer.episodes(), false));

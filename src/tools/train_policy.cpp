@@ -18,7 +18,7 @@ int run(int argc, char** argv) {
       {"steps", "env transitions (default 300000)"},
       {"seed", "seed (default 0)"},
       {"out", "output directory (required)"},
-      {"profile", "quick (default) | paper | path: SAC settings from its sac: section"},
+      {"profile", "a profile name or path: SAC settings from its sac: section (default " + std::string(kDefaultProfile) + ")"},
       {"eval-episodes", "deterministic evaluation episodes at the end (default 10; 0 = none)"},
       {"save-every", "write policy.bin and learning_curve.csv every N steps (default 50000; 0 = "
                      "at the end only)"}};
@@ -59,7 +59,7 @@ int run(int argc, char** argv) {
   if (model && !model->task().empty() && model->task() != task)
     throw std::invalid_argument(o.reward_source + " is a reward for task '" + model->task() +
                                 "', not '" + task + "'");
-  o.profile_source = findProfile(a.str("profile", "quick"));
+  o.profile_source = findProfile(a.str("profile", kDefaultProfile));
   o.train = loadProfile(o.profile_source, task).train;
   if (a.flag("terminate-when-unhealthy") && a.flag("no-terminate-when-unhealthy"))
     throw std::invalid_argument(

@@ -238,6 +238,111 @@ TEST(SacTrainer, RelabelledRewardsFollowTheta) {
   }
 }
 
+namespace {
+std::vector<std::string> bufferFilesIn(const std::string& dir) {
+  std::vector<std::string> out;
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    if (e.path().filename().string().find(".buffer.") != std::string::npos) out.push_back(e.path().filename().string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+void expectSameTransitions(const rl::ReplayBuffer& a, const rl::ReplayBuffer& b) {
+  ASSERT_EQ(a.added(), b.added());
+  ASSERT_EQ(a.size(), b.size());
+  ASSERT_EQ(a.featureDim(), b.featureDim());
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    const std::size_t i = a.slotOfAge(k);
+    ASSERT_EQ(i, b.slotOfAge(k));
+    for (int j = 0; j < a.obsDim(); ++j) ASSERT_EQ(a.nextObsAt(i)[j], b.nextObsAt(i)[j]) << "slot " << i;
+    for (int j = 0; j < a.actDim(); ++j) ASSERT_EQ(a.actAt(i)[j], b.actAt(i)[j]) << "slot " << i;
+    for (int j = 0; j < a.featureDim(); ++j) ASSERT_EQ(a.phiAt(i)[j], b.phiAt(i)[j]) << "slot " << i;
+    ASSERT_EQ(a.storedRewardAt(i), b.storedRewardAt(i));
+    ASSERT_EQ(a.rewardAt(i), b.rewardAt(i));
+  }
+}
+}  // namespace
+
+// Issue 37: the checkpoint writes the replay buffer incrementally. The first save writes it
+// whole, later ones only what was added since; a resume reads the files the trainer file lists
+// and has the same buffer; appended reward terms (induction) and a wrapped ring make the next
+// save whole again; files no checkpoint names are removed once asked.
+TEST(SacTrainer, CheckpointWritesTheReplayBufferIncrementally) {
+  const std::string dir = tempDir("incremental_buffer");
+  learn::TrainConfig tc = tinyConfig().train;
+  tc.buffer_capacity = 1000;
+  auto model = std::make_shared<core::RewardModel>(cheetahModel());
+  learn::SacTrainer a(tc, model);
+  a.train(300);
+  a.saveCheckpoint(dir + "/t1", true);
+  a.removeUnlistedBufferFiles();
+  EXPECT_EQ(bufferFilesIn(dir), std::vector<std::string>{"t1.buffer.whole.300"});
+  a.train(200);
+  a.saveCheckpoint(dir + "/t2", true);
+  a.removeUnlistedBufferFiles();  // t2 still needs t1's whole state
+  EXPECT_EQ(bufferFilesIn(dir), (std::vector<std::string>{"t1.buffer.whole.300", "t2.buffer.300-500"}));
+  EXPECT_LT(std::filesystem::file_size(dir + "/t2.buffer.300-500"),
+            std::filesystem::file_size(dir + "/t1.buffer.whole.300"));
+  {
+    learn::SacTrainer b(tc, model);
+    b.loadCheckpoint(dir + "/t2", true);
+    expectSameTransitions(a.buffer(), b.buffer());
+    EXPECT_EQ(b.envSteps(), a.envSteps());
+    // the resumed trainer goes on appending chunks to the same files
+    b.train(100);
+    b.saveCheckpoint(dir + "/t3", true);
+    b.removeUnlistedBufferFiles();
+    EXPECT_EQ(bufferFilesIn(dir),
+              (std::vector<std::string>{"t1.buffer.whole.300", "t2.buffer.300-500", "t3.buffer.500-600"}));
+    learn::SacTrainer c(tc, model);
+    c.loadCheckpoint(dir + "/t3", true);
+    expectSameTransitions(b.buffer(), c.buffer());
+  }
+  // a reward term appended (feature induction): the stored features change, so a whole state
+  core::RewardModel wider = cheetahModel();
+  std::vector<core::Monomial> mono = wider.monomials();
+  mono.push_back(core::Monomial::fromFactors({2}));
+  Eigen::VectorXd w(4);
+  w << wider.weights(), 0.5;
+  auto model4 = std::make_shared<core::RewardModel>(
+      core::RewardModel("half_cheetah", {}, wider.normalizer(), mono, w));
+  a.setRewardModel(model4);
+  a.saveCheckpoint(dir + "/t4", true);
+  a.removeUnlistedBufferFiles();
+  EXPECT_EQ(bufferFilesIn(dir), std::vector<std::string>{"t4.buffer.whole.500"});
+  learn::SacTrainer d(tc, model4);
+  d.loadCheckpoint(dir + "/t4", true);
+  expectSameTransitions(a.buffer(), d.buffer());
+  // past the capacity since the whole state: whole again (chunks would outgrow the buffer)
+  a.train(1100);
+  a.saveCheckpoint(dir + "/t5", true);
+  a.removeUnlistedBufferFiles();
+  EXPECT_EQ(bufferFilesIn(dir), std::vector<std::string>{"t5.buffer.whole.1600"});
+  // without the buffer: no buffer file, and a resume that wants one says so
+  a.saveCheckpoint(dir + "/t6", false);
+  a.removeUnlistedBufferFiles();
+  EXPECT_TRUE(bufferFilesIn(dir).empty());
+  learn::SacTrainer e(tc, model4);
+  try {
+    e.loadCheckpoint(dir + "/t6", true);
+    FAIL() << "a checkpoint without a buffer was loaded as one with it";
+  } catch (const std::runtime_error& err) {
+    EXPECT_NE(std::string(err.what()).find("lists no replay-buffer files"), std::string::npos) << err.what();
+  }
+  // a missing chunk is named
+  a.saveCheckpoint(dir + "/t7", true);
+  a.train(50);
+  a.saveCheckpoint(dir + "/t8", true);
+  std::filesystem::remove(dir + "/t8.buffer.1600-1650");
+  learn::SacTrainer f(tc, model4);
+  try {
+    f.loadCheckpoint(dir + "/t8", true);
+    FAIL() << "a checkpoint with a missing chunk was loaded";
+  } catch (const std::runtime_error& err) {
+    EXPECT_NE(std::string(err.what()).find("t8.buffer.1600-1650"), std::string::npos) << err.what();
+  }
+  std::filesystem::remove_all(dir);
+}
+
 // sac.reward_normalization: SAC trains on scale * theta . phi; the episodes' return_train stays in
 // the learned reward's units, and the stored rewards follow the scale like the relabelled ones.
 TEST(SacTrainer, RewardScaleMultipliesWhatSacTrainsOnAndNotTheLearnedReturn) {
@@ -351,6 +456,10 @@ TEST(IrlLearner, WritesRunDirectoryAndResumesAfterStop) {
   EXPECT_EQ(final_model.revision(), 2u);
   EXPECT_EQ(final_model.numTerms(), 3);
   EXPECT_NO_THROW(core::loadRewardModelYaml(dir + "/reward_iter_002.yaml"));
+  // sac.threads 0 (the default: auto) is recorded as the count the run used, never as 0
+  ASSERT_EQ(tinyConfig().train.sac.threads, 0);
+  const YAML::Node settings = YAML::LoadFile(dir + "/settings.yaml");
+  EXPECT_EQ(settings["sac.threads"].as<int>(), rl::SacConfig::autoThreads());
   std::ifstream metrics(dir + "/metrics.csv");
   std::vector<std::string> mrows;
   for (std::string l; std::getline(metrics, l);) mrows.push_back(l);

@@ -1,6 +1,8 @@
 // Replay buffer: ring semantics, sampling, relabelling, save/load.
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <iterator>
 #include <limits>
 #include <random>
 #include <set>
@@ -215,4 +217,136 @@ TEST(ReplayBuffer, RewardFunctionRewritesSampledRewardsAndSurvivesLoad) {
   b.setRewardFunction({});
   b.gather({8}, g);
   EXPECT_EQ(g.reward(0, 0), 80.0f);
+}
+
+namespace {
+// Every stored slot and counter of two buffers agrees, byte for byte.
+void expectSameBuffer(const ReplayBuffer& a, const ReplayBuffer& b) {
+  ASSERT_EQ(a.capacity(), b.capacity());
+  ASSERT_EQ(a.size(), b.size());
+  ASSERT_EQ(a.added(), b.added());
+  ASSERT_EQ(a.featureDim(), b.featureDim());
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    const std::size_t i = a.slotOfAge(k);
+    ASSERT_EQ(i, b.slotOfAge(k)) << "age " << k;
+    for (int j = 0; j < a.obsDim(); ++j) {
+      EXPECT_EQ(a.obsAt(i)[j], b.obsAt(i)[j]);
+      EXPECT_EQ(a.nextObsAt(i)[j], b.nextObsAt(i)[j]);
+    }
+    EXPECT_EQ(a.actAt(i)[0], b.actAt(i)[0]);
+    EXPECT_EQ(a.storedRewardAt(i), b.storedRewardAt(i));
+    EXPECT_EQ(a.terminalAt(i), b.terminalAt(i));
+    for (int j = 0; j < a.featureDim(); ++j) EXPECT_EQ(a.phiAt(i)[j], b.phiAt(i)[j]) << "slot " << i << " phi " << j;
+  }
+}
+}  // namespace
+
+// The incremental checkpoint: a whole dump, then chunks of what was added since, restore the
+// buffer exactly, also when the ring wraps inside a chunk; a gap, an overlap, other dimensions
+// and a truncated chunk are refused and leave the buffer as it was.
+TEST(ReplayBuffer, ChunksAfterADumpRestoreTheBufferExactly) {
+  ReplayBuffer b(16, 2, 1, 3);
+  for (int t = 0; t < 5; ++t) addNumbered(b, t);
+  std::stringstream whole;
+  b.save(whole);
+  for (int t = 5; t < 12; ++t) addNumbered(b, t);
+  std::stringstream c1;
+  b.saveChunk(c1, 5);
+  for (int t = 12; t < 26; ++t) addNumbered(b, t);  // wraps inside the chunk: 26 added, 16 kept
+  std::stringstream c2;
+  b.saveChunk(c2, 12);
+  ReplayBuffer r(1, 1, 1);
+  r.load(whole);
+  r.appendChunk(c1);
+  EXPECT_EQ(r.added(), 12u);
+  r.appendChunk(c2);
+  expectSameBuffer(b, r);
+  // An empty chunk (nothing new) is valid.
+  std::stringstream none;
+  b.saveChunk(none, 26);
+  r.appendChunk(none);
+  expectSameBuffer(b, r);
+
+  // Transitions no longer stored cannot be chunked; nor can the future.
+  std::stringstream x;
+  EXPECT_THROW(b.saveChunk(x, 9), std::invalid_argument);  // 26 - 9 = 17 > 16 kept
+  EXPECT_THROW(b.saveChunk(x, 27), std::invalid_argument);
+
+  // A chunk that does not start at added(): refused by name, the buffer unchanged.
+  auto expectRefused = [&](std::stringstream& chunk, ReplayBuffer& target, const std::string& what) {
+    const std::uint64_t before = target.added();
+    try {
+      target.appendChunk(chunk);
+      FAIL() << "expected an exception (" << what << ")";
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(target.added(), before);
+  };
+  ReplayBuffer gap(1, 1, 1);
+  whole.clear();
+  whole.seekg(0);
+  gap.load(whole);
+  c2.clear();
+  c2.seekg(0);
+  expectRefused(c2, gap, "starts at transition 12 but the buffer holds 5");
+  ReplayBuffer other(16, 3, 1, 3);
+  c1.clear();
+  c1.seekg(0);
+  expectRefused(c1, other, "dimensions");
+  std::stringstream full_c1;
+  b.saveChunk(full_c1, 20);  // transitions 20-25
+  const std::string bytes = full_c1.str();
+  std::stringstream truncated(bytes.substr(0, bytes.size() - 7));
+  ReplayBuffer at20(16, 2, 1, 3);
+  for (int t = 0; t < 20; ++t) addNumbered(at20, t);
+  expectRefused(truncated, at20, "");
+  for (std::size_t k = 0; k < at20.size(); ++k) EXPECT_EQ(at20.obsAt(at20.slotOfAge(k))[0], 4.0f + k);
+
+  // Feature induction changes stored transitions: the layout revision says so.
+  const std::uint64_t rev = b.layoutRevision();
+  addNumbered(b, 26);
+  EXPECT_EQ(b.layoutRevision(), rev);
+  b.appendFeatures(1, [](const float* next_obs, bool, double* out) { out[0] = next_obs[0] * 2; });
+  EXPECT_NE(b.layoutRevision(), rev);
+}
+
+// saveBufferFile / loadBufferFile: framed, checksummed files of a whole state or a chunk.
+TEST(ReplayBuffer, BufferFilesRoundTripAndRefuseCorruption) {
+  const std::string dir = ::testing::TempDir();
+  ReplayBuffer b(16, 2, 1, 3);
+  for (int t = 0; t < 9; ++t) addNumbered(b, t);
+  treward::rl::saveBufferFile(b, dir + "/rb_whole", std::nullopt);
+  for (int t = 9; t < 20; ++t) addNumbered(b, t);
+  treward::rl::saveBufferFile(b, dir + "/rb_chunk", 9);
+  ReplayBuffer r(16, 2, 1, 3);
+  EXPECT_TRUE(treward::rl::loadBufferFile(r, dir + "/rb_whole"));
+  EXPECT_FALSE(treward::rl::loadBufferFile(r, dir + "/rb_chunk"));
+  expectSameBuffer(b, r);
+  // a flipped byte: the checksum names it, the buffer is unchanged
+  std::string bytes;
+  {
+    std::ifstream in(dir + "/rb_chunk", std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  bytes[bytes.size() / 2] ^= 0x5a;
+  {
+    std::ofstream out(dir + "/rb_bad", std::ios::binary);
+    out << bytes;
+  }
+  ReplayBuffer s(16, 2, 1, 3);
+  EXPECT_TRUE(treward::rl::loadBufferFile(s, dir + "/rb_whole"));
+  try {
+    treward::rl::loadBufferFile(s, dir + "/rb_bad");
+    FAIL() << "a corrupted chunk was read";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("rb_bad"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("checksum"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(s.added(), 9u);
+  // a whole state of other dimensions is refused
+  ReplayBuffer wide(16, 3, 1, 3);
+  EXPECT_THROW(treward::rl::loadBufferFile(wide, dir + "/rb_whole"), std::runtime_error);
+  EXPECT_EQ(wide.added(), 0u);
+  EXPECT_THROW(treward::rl::loadBufferFile(wide, dir + "/rb_missing"), std::runtime_error);
 }

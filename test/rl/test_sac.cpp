@@ -7,9 +7,11 @@
 #include <string>
 #include <vector>
 
+#include <sched.h>
 #include <unistd.h>
 
 #include "treward/core/io.h"
+#include "treward/core/parallel.h"
 #include "treward/rl/policy.h"
 #include "treward/rl/replay_buffer.h"
 #include "treward/rl/sac.h"
@@ -115,6 +117,43 @@ TEST(Sac, SameSeedSameRunAndThreadCountDoesNotMatter) {
   Sac d(other);
   d.update(buf);
   EXPECT_NE(d.core().actorParams(), a.core().actorParams());
+}
+
+// sac.threads 0 (the IRL's default): two lanes where the process may use two CPUs, one where
+// its affinity mask leaves it one (taskset, a cpuset, a one-CPU Slurm task).
+TEST(Sac, AutoThreadsFollowTheCpusTheProcessMayUse) {
+  SacConfig c = config();
+  c.threads = -1;
+  EXPECT_THROW(Sac{c}, std::invalid_argument);
+  c.threads = 0;
+  const int cpus = treward::core::availableCpus();
+  ASSERT_GE(cpus, 1);
+  EXPECT_EQ(SacConfig::autoThreads(), cpus >= 2 ? 2 : 1);
+  EXPECT_EQ(c.resolvedThreads(), SacConfig::autoThreads());
+  EXPECT_EQ(Sac(c).threads(), SacConfig::autoThreads());
+  c.threads = 5;  // more than the two lanes counts as two
+  EXPECT_EQ(c.resolvedThreads(), 2);
+  // Restrict this thread to one CPU (the affinity mask is per thread on Linux, and
+  // sched_getaffinity(0) reads the caller's): auto is then one thread.
+  cpu_set_t before;
+  ASSERT_EQ(sched_getaffinity(0, sizeof(before), &before), 0);
+  int first = -1;
+  for (int i = 0; i < CPU_SETSIZE && first < 0; ++i)
+    if (CPU_ISSET(i, &before)) first = i;
+  ASSERT_GE(first, 0);
+  cpu_set_t one;
+  CPU_ZERO(&one);
+  CPU_SET(first, &one);
+  ASSERT_EQ(sched_setaffinity(0, sizeof(one), &one), 0);
+  const int cpus_one = treward::core::availableCpus();
+  const int auto_one = SacConfig::autoThreads();
+  c.threads = 0;
+  const int sac_one = Sac(c).threads();
+  ASSERT_EQ(sched_setaffinity(0, sizeof(before), &before), 0);
+  EXPECT_EQ(cpus_one, 1);
+  EXPECT_EQ(auto_one, 1);
+  EXPECT_EQ(sac_one, 1);
+  EXPECT_EQ(treward::core::availableCpus(), cpus);
 }
 
 TEST(Sac, UpdateChangesEverythingItShould) {

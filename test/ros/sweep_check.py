@@ -116,6 +116,8 @@ class Sweep(unittest.TestCase):
                 s = yaml.safe_load(f)
             self.assertEqual(s['irl.seed'], int(r[-1]))
             self.assertEqual(s['irl.iterations'], 2)
+            # the machine's CPUs over its slots (1 here), at most the update's two lanes
+            self.assertEqual(s['sac.threads'], max(1, min(2, len(os.sched_getaffinity(0)))))
             with open(os.path.join(d, 'sweep_done.yaml')) as f:
                 self.assertIn(yaml.safe_load(f)['machine'], ('a', 'b'))
 

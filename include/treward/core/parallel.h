@@ -10,6 +10,10 @@
 #include <thread>
 #include <vector>
 
+#ifdef __linux__
+#include <sched.h>
+#endif
+
 namespace treward::core {
 
 /// @brief Thrown by parallelFor() when the calling thread's cancel flag (CancelScope) is set.
@@ -44,13 +48,25 @@ inline void throwIfCancelled(const std::atomic<bool>* flag) {
   if (flag && flag->load(std::memory_order_relaxed)) throw OperationCancelled("cancelled");
 }
 
-/// @brief Number of worker threads to use for a request of @p requested threads:
-///        requested > 0 is taken as is, 0 (or negative) means std::thread::hardware_concurrency().
-inline int resolveThreads(int requested) {
-  if (requested > 0) return requested;
+/// @brief The CPUs this process may run on: the size of its affinity mask (what taskset, cgroup
+///        cpusets and Slurm's CPU binding leave it), else std::thread::hardware_concurrency();
+///        at least 1.
+inline int availableCpus() {
+#ifdef __linux__
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (sched_getaffinity(0, sizeof(set), &set) == 0) {
+    const int n = CPU_COUNT(&set);
+    if (n > 0) return n;
+  }
+#endif
   const unsigned hw = std::thread::hardware_concurrency();
   return hw == 0 ? 1 : static_cast<int>(hw);
 }
+
+/// @brief Number of worker threads to use for a request of @p requested threads:
+///        requested > 0 is taken as is, 0 (or negative) means availableCpus().
+inline int resolveThreads(int requested) { return requested > 0 ? requested : availableCpus(); }
 
 /// @brief Call fn(i, worker) for every i in [0, n) on up to @p threads threads
 ///        (0 = all cores). Items are handed out dynamically one at a time, so the items should be

@@ -159,9 +159,21 @@ class SacTrainer {
   int obsDim() const { return env_->obsDim(); }
   int actDim() const { return env_->actDim(); }
 
-  /// @brief Save SAC (+ replay buffer when @p with_buffer) and the trainer's counters.
+  /// @brief Save SAC (@p path + ".sac"), the trainer's counters (@p path, written last) and,
+  ///        when @p with_buffer, the replay buffer incrementally: a new file beside @p path holds
+  ///        the transitions added since this trainer's last save, and @p path lists the files
+  ///        that together hold the buffer (a whole state, then chunks in order). The whole state
+  ///        is written again on the first save, after stored transitions changed (feature
+  ///        induction appends columns) and once the chunks since it exceed the capacity.
+  /// @throw std::runtime_error naming the file that could not be written.
   void saveCheckpoint(const std::string& path, bool with_buffer) const;
-  /// @brief Restore what saveCheckpoint wrote. Episodes in progress restart from a reset.
+  /// @brief Remove the replay-buffer files in the folder of the last saveCheckpoint() that it
+  ///        does not list. Call it once that checkpoint is the one a resume reads (an earlier
+  ///        checkpoint names files of its own until then).
+  void removeUnlistedBufferFiles() const;
+  /// @brief Restore what saveCheckpoint wrote (also the format before the incremental buffer,
+  ///        the buffer inside the ".sac" file). Episodes in progress restart from a reset.
+  /// @throw std::runtime_error naming the file that is missing, corrupted or does not fit.
   void loadCheckpoint(const std::string& path, bool with_buffer);
 
  private:
@@ -182,6 +194,15 @@ class SacTrainer {
   std::vector<EpisodeRecord> episodes_;
   double update_debt_ = 0;
   TrainTiming timing_;
+  // The replay-buffer files of the last saveCheckpoint() (or of the loaded checkpoint).
+  struct BufferFiles {
+    std::string dir;                 // their folder
+    std::vector<std::string> names;  // a whole state, then chunks
+    std::uint64_t saved_to = 0;      // buffer_->added() at the newest
+    std::uint64_t whole_at = 0;      // buffer_->added() at the whole state
+    std::uint64_t layout = 0;        // buffer_->layoutRevision() then
+  };
+  mutable BufferFiles buffer_files_;
   RowMatrixXd reset_states_;   // expert observations for expert-state resets
   double reset_prob_ = 0.0;
   const std::atomic<bool>* stop_ = nullptr;

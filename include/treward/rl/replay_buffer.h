@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <functional>
 #include <iosfwd>
+#include <optional>
+#include <string>
 #include <random>
 #include <vector>
 
@@ -13,6 +15,9 @@
 #include "treward/core/types.h"
 
 namespace treward::rl {
+
+class ReplayBuffer;
+bool loadBufferFile(ReplayBuffer& b, const std::string& path);
 
 /// @brief A sampled minibatch: one transition per row.
 struct Batch {
@@ -108,11 +113,28 @@ class ReplayBuffer {
   /// @throw std::runtime_error on a wrong magic number, unsupported version or truncated data.
   void load(std::istream& is);
 
+  /// @brief Binary dump of the transitions added since the @p from-th add() call, oldest first
+  ///        (an incremental checkpoint: load() of a save() dump, then appendChunk() of the later
+  ///        chunks in order, restores the slots and counters of this buffer).
+  /// @throw std::invalid_argument if @p from > added(), or the oldest of them is no longer
+  ///        stored (from < added() - size()).
+  void saveChunk(std::ostream& os, std::uint64_t from) const;
+  /// @brief Add the transitions of a saveChunk() dump, as add() did (the relabelling state is
+  ///        left as it is).
+  /// @throw std::runtime_error on a wrong magic number or version, truncated data, other
+  ///        dimensions, or a chunk that does not start at added() (a gap or an overlap).
+  void appendChunk(std::istream& is);
+  /// Changes whenever stored transitions change other than by add() (appendFeatures(), load()):
+  /// chunks saved before the change no longer extend a dump saved after it.
+  std::uint64_t layoutRevision() const { return layout_revision_; }
+
  private:
+  friend bool loadBufferFile(ReplayBuffer& b, const std::string& path);
   std::size_t capacity_;
   int obs_dim_, act_dim_, feature_dim_;
   std::size_t size_ = 0, head_ = 0;  // head_: next slot to write
   std::uint64_t added_ = 0;
+  std::uint64_t layout_revision_ = 0;
   std::vector<float> obs_, act_, reward_, next_obs_, phi_;
   std::vector<std::uint8_t> done_;
   bool relabel_ = false;
@@ -121,5 +143,18 @@ class ReplayBuffer {
   double action_penalty_ = 0.0;
   std::function<void(Batch&)> reward_fn_;
 };
+
+/// @brief Write a file of the replay buffer @p b to @p path, atomically, with a checksum: its
+///        whole state (save()) when @p chunk_from is empty, else its transitions since add()
+///        call *chunk_from (saveChunk()).
+/// @throw std::invalid_argument from saveChunk(); std::runtime_error naming @p path when the
+///        write fails.
+void saveBufferFile(const ReplayBuffer& b, const std::string& path, std::optional<std::uint64_t> chunk_from);
+/// @brief Read a file of saveBufferFile(): a whole state replaces @p b's (load()), a chunk is
+///        appended to it (appendChunk()). A bad file leaves @p b as it was.
+/// @return true for a whole state, false for a chunk.
+/// @throw std::runtime_error naming @p path: unreadable, corrupted or truncated, or a chunk that
+///        does not continue @p b.
+bool loadBufferFile(ReplayBuffer& b, const std::string& path);
 
 }  // namespace treward::rl

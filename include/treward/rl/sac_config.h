@@ -26,7 +26,9 @@ struct SacConfig {
   double log_std_min = -20.0;  ///< clamp of the policy's log standard deviation
   double log_std_max = 2.0;
   std::uint64_t seed = 0;      ///< seeds initialisation, sampling and exploration noise
-  int threads = 1;             ///< 1, or 2 (the update has two lanes; more counts as 2)
+  /// Threads of update(): 1, or 2 (the update has two lanes; more counts as 2); 0 = auto, two
+  /// where this process may use two CPUs or more (autoThreads()). Results do not depend on it.
+  int threads = 1;
   /// Arithmetic of the update's matrix products: fp32, or bf16 operands with fp32 accumulation,
   /// fp32 master weights and fp32 Adam (gemm::Precision; needs gemm::bf16Available()). The
   /// policy's actions (act()) stay fp32.
@@ -34,6 +36,11 @@ struct SacConfig {
   Eigen::VectorXf action_low;  ///< per-dimension action bounds; empty = [-1, 1]
   Eigen::VectorXf action_high;
 
+  /// @brief The threads update() runs on: threads, or autoThreads() when it is 0; in {1, 2}.
+  int resolvedThreads() const;
+  /// @brief Two when this process may use two CPUs or more (its affinity mask:
+  ///        core::availableCpus()), else one.
+  static int autoThreads();
   /// @brief Check every field.
   /// @throw std::invalid_argument naming the field and the bad value.
   void validate() const;

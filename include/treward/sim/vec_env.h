@@ -22,7 +22,7 @@ namespace treward::sim {
 class VecEnv {
  public:
   /// @brief Create @p n copies of task @p task.
-  /// @param threads worker threads including the caller; 0 = min(n, hardware threads)
+  /// @param threads worker threads including the caller; 0 = min(n, the CPUs this process may use)
   /// @throw std::invalid_argument for n < 1, threads < 0 or an unknown task
   /// @throw std::runtime_error if the model cannot be loaded (see Task::make)
   VecEnv(const std::string& task, int n, const EnvOptions& opts = {}, int threads = 0);
