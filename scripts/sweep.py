@@ -22,6 +22,7 @@ iteration, return, ETA), and at the end the report (--report's tables).
 """
 import argparse
 import datetime
+import functools
 import math
 import multiprocessing
 import os
@@ -39,7 +40,6 @@ sys.path.insert(0, HERE)
 import runs_table  # noqa: E402  (the results tables' row reader)
 from sweep_run import treward_command, write_atomic  # noqa: E402  (shared with the runs' side)
 
-MODES = ('proposed', 'linear', 'random', 'manual', 'gail', 'airl', 'ground_truth')
 TASKS = ('half_cheetah', 'hopper', 'walker2d', 'ant')
 PROTOCOLS = ('gymnasium', 'paper')
 SPEC_KEYS = {'name', 'tasks', 'modes', 'seeds', 'profile', 'bags', 'record', 'protocols', 'iterations',
@@ -112,6 +112,17 @@ def read_profile(name_or_path, spec_path):
     return text, first
 
 
+@functools.lru_cache(maxsize=None)
+def accepted_modes():
+    """The modes `treward learn --mode` accepts (selection modes, then the learners without a
+    selection), from treward's own tables (`treward settings --modes`)."""
+    r = subprocess.run(treward_command() + ['settings', '--modes'], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                       universal_newlines=True)
+    if r.returncode != 0 or not r.stdout.split():
+        fail('treward settings --modes failed: %s' % (r.stderr or r.stdout).strip())
+    return tuple(r.stdout.split())
+
+
 def load_spec(path):
     spec = load_yaml_file(path, 'spec')
     unknown = set(spec) - SPEC_KEYS
@@ -125,8 +136,8 @@ def load_spec(path):
         if t not in TASKS:
             fail('%s: tasks: unknown task %r (one of %s)' % (path, t, ', '.join(TASKS)))
     for m in modes:
-        if m not in MODES:
-            fail('%s: modes: unknown mode %r (one of %s)' % (path, m, ', '.join(MODES)))
+        if m not in accepted_modes():
+            fail('%s: modes: unknown mode %r (one of %s)' % (path, m, ', '.join(accepted_modes())))
     for s in seeds:
         if not isinstance(s, int) or isinstance(s, bool) or s < 0:
             fail('%s: seeds: %r is not an integer >= 0' % (path, s))

@@ -86,6 +86,8 @@ NoiseMode parseNoiseMode(const std::string& name) { return kNoiseModeNames.parse
 
 std::string toString(NoiseMode mode) { return kNoiseModeNames.name(mode); }
 
+const EnumNames<SelectionMode>& selectionModeNames() { return kSelectionModeNames; }
+
 SelectionMode parseSelectionMode(const std::string& name) { return kSelectionModeNames.parse(name); }
 
 std::string toString(SelectionMode mode) { return kSelectionModeNames.name(mode); }

@@ -5,6 +5,8 @@
 
 #include "cli.h"
 #include "treward/core/io.h"
+#include "treward/core/selection.h"
+#include "treward/core/strings.h"
 #include "treward/learn/adversarial.h"
 #include "treward/learn/irl.h"
 #include "treward/learn/learning_job.h"
@@ -49,8 +51,9 @@ int run(int argc, char** argv) {
       {"learner", "irl (default: the transparent reward) | gail | airl (the adversarial baselines: no selection, "
                   "a discriminator network instead of a RewardModel) | ground_truth (the reference: the same SAC "
                   "and budget on the task's own reward)"},
-      {"mode", "proposed | linear | random | manual (the selection mode; default: the config's); the older "
-               "--mode gail | airl | ground_truth still works and means --learner"}};
+      {"mode", core::join(core::selectionModeNames().names(), " | ") +
+                   " (the selection mode; default: the config's); the older --mode gail | airl | ground_truth "
+                   "still works and means --learner"}};
   for (int i = 0; i < argc; ++i)
     if (std::string(argv[i]) == "--help") {
       std::printf("usage: treward learn --bag B.bag --task T --profile quick --out DIR [--resume | --overwrite]\n");

@@ -6,6 +6,8 @@
 #include <yaml-cpp/yaml.h>
 
 #include "cli.h"
+#include "treward/core/selection.h"
+#include "treward/learn/adversarial_config.h"
 #include "treward/learn/irl.h"
 #include "treward/sim/robot.h"
 #include "treward/sim/task.h"
@@ -18,11 +20,13 @@ int run(int argc, char** argv) {
       {"task", "half_cheetah | hopper | walker2d | ant (default half_cheetah)"},
       {"profile", "quick | standard | long | paper, or a path to a profile YAML (default " + std::string(kDefaultProfile) + ")"},
       {"config", "task file (default config/tasks/<task>.yaml)"},
-      {"merged-profile", "print the profile with its base: chain merged in instead (YAML; what a sweep sends)"}};
+      {"merged-profile", "print the profile with its base: chain merged in instead (YAML; what a sweep sends)"},
+      {"modes", "print the modes `treward learn --mode` accepts instead, one a line: the selection modes, then "
+                "the learners without a selection (what a sweep's modes: may list)"}};
   for (int i = 0; i < argc; ++i)
     if (std::string(argv[i]) == "--help") {
       std::printf(
-          "usage: treward settings [--task T] [--profile P] [--config TASK.yaml] [--merged-profile]\n"
+          "usage: treward settings [--task T] [--profile P] [--config TASK.yaml] [--merged-profile | --modes]\n"
           "Prints every IRL setting a run of `treward learn` / learn.launch would use, as YAML (the\n"
           "run's settings.yaml): the defaults, then the profile and the profiles it extends, then\n"
           "the task file, then the profile's tasks.<task> block. irl.expectation is the\n"
@@ -30,7 +34,13 @@ int run(int argc, char** argv) {
       for (const auto& kv : spec) std::printf("  --%-10s %s\n", kv.first.c_str(), kv.second.c_str());
       return 0;
     }
-  Args a(argc, argv, 0, spec, {"merged-profile"});
+  Args a(argc, argv, 0, spec, {"merged-profile", "modes"});
+  if (a.flag("modes")) {
+    for (const std::string& m : core::selectionModeNames().names()) std::printf("%s\n", m.c_str());
+    for (const std::string& k : learn::learnerKindNames().names())
+      if (learn::learnerKindNames().parse(k) != learn::LearnerKind::Irl) std::printf("%s\n", k.c_str());
+    return 0;
+  }
   if (a.flag("merged-profile")) {
     const std::string profile = findProfile(a.str("profile", kDefaultProfile));
     YAML::Emitter y;

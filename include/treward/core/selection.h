@@ -58,6 +58,8 @@ enum class SelectionMode {
   Manual     ///< the monomials listed in SelectionConfig::manual, in that order (k ignored)
 };
 
+/// The table of selection-mode names (parseSelectionMode(), toString()).
+const EnumNames<SelectionMode>& selectionModeNames();
 /// @brief Parse "proposed" / "linear" / "random" / "manual" (case-insensitive).
 /// @throw std::invalid_argument listing the accepted names.
 SelectionMode parseSelectionMode(const std::string& name);
