@@ -22,3 +22,10 @@ selection:
   box:
     symmetric: false         # the fitted box centred on the states' midrange (the HalfCheetah
                              # results were measured with it)
+
+sac:
+  precision: auto            # the SAC update's products in bf16 (fp32 accumulation) where the CPU
+                             # has AVX512-BF16, fp32 elsewhere: on HalfCheetah bf16 kept the
+                             # return over three IRL seeds (5386 +- 145 against fp32's
+                             # 5401 +- 851) at 2.3x the speed; Hopper's did not, so the other
+                             # tasks stay at fp32 (docs/RESULTS.md, "The SAC update in bf16")

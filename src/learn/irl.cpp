@@ -43,7 +43,8 @@ const core::EnumNames<core::InductionGap> kInductionGapNames{
      {"trajectory", core::InductionGap::Trajectory}}};
 
 const core::EnumNames<rl::gemm::Precision> kPrecisionNames{
-    "SAC precision", {{"fp32", rl::gemm::Precision::Fp32}, {"bf16", rl::gemm::Precision::Bf16}}};
+    "SAC precision",
+    {{"fp32", rl::gemm::Precision::Fp32}, {"bf16", rl::gemm::Precision::Bf16}, {"auto", rl::gemm::Precision::Auto}}};
 
 const core::EnumNames<SacRewardNormalization> kSacRewardNormalizationNames{
     "SAC reward normalization",

@@ -191,8 +191,10 @@ int checkCheckpointSettings(const YAML::Node& n, const std::string& state, const
 
 Learner::Learner(IrlConfig cfg, std::string run_dir, RowMatrixXd expert_states)
     : cfg_(std::move(cfg)), run_dir_(std::move(run_dir)), expert_states_(std::move(expert_states)) {
-  // sac.threads 0 (auto): the count this machine gives, recorded as such in settings.yaml
+  // sac.threads 0 and sac.precision auto: what this machine gives, recorded as such in
+  // settings.yaml (a resume on a machine that resolves the precision otherwise is refused)
   cfg_.train.sac.threads = cfg_.train.sac.resolvedThreads();
+  cfg_.train.sac.precision = cfg_.train.sac.resolvedPrecision();
 }
 
 Learner::~Learner() = default;

@@ -5,6 +5,7 @@
 #include "treward/core/parallel.h"
 #include "treward/learn/adversarial.h"
 #include "treward/learn/run_dir.h"
+#include "treward/rl/gemm.h"
 
 namespace treward::learn {
 
@@ -54,7 +55,11 @@ LearningOutcome runLearning(const IrlConfig& profile_cfg, const core::SelectionR
            (profile_cfg.train.sac.threads == 0 ? " (sac.threads auto: " + std::to_string(core::availableCpus()) +
                                                      " CPU(s) for this process)"
                                                : " (sac.threads)") +
-           ", " + (sac.precision == rl::gemm::Precision::Bf16 ? "bf16" : "fp32") + " products");
+           ", " + (sac.precision == rl::gemm::Precision::Bf16 ? "bf16" : "fp32") + " products" +
+           (profile_cfg.train.sac.precision == rl::gemm::Precision::Auto
+                ? std::string(" (sac.precision auto: ") +
+                      (rl::gemm::bf16Available() ? "this CPU and build have bf16)" : "no bf16 on this CPU or build)")
+                : std::string(" (sac.precision)")));
   }
   LearningOutcome outcome;
   if (resume) outcome.resumed_from = learner->resume();

@@ -75,6 +75,9 @@ bool bf16Available() {
 Precision threadPrecision() { return t_precision; }
 
 void setThreadPrecision(Precision p) {
+  if (p == Precision::Auto)
+    throw std::invalid_argument("gemm::setThreadPrecision: Auto is a configuration value; resolve it first "
+                                "(SacConfig::resolvedPrecision())");
   if (p == Precision::Bf16 && !bf16Available())
     throw std::runtime_error(std::string("bf16 products need ") +
                              (detail::bf16Compiled() ? "a CPU with AVX512-BF16 (this one has none)"

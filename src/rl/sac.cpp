@@ -36,6 +36,8 @@ void getAdam(bin::Reader& rd, Adam<float>& a, const char* name) {
 
 Sac::Sac(const SacConfig& cfg) : cfg_(cfg) {
   cfg_.validate();
+  cfg_.threads = cfg_.resolvedThreads();  // config() says what the agent runs with
+  cfg_.precision = cfg_.resolvedPrecision();
   core_ = std::make_unique<SacCore<float>>(cfg_);
   rng_.seed(cfg_.seed);
   core_->initParams(rng_);

@@ -21,6 +21,11 @@ namespace {
 
 int SacConfig::autoThreads() { return core::availableCpus() >= 2 ? 2 : 1; }
 
+gemm::Precision SacConfig::resolvedPrecision() const {
+  if (precision != gemm::Precision::Auto) return precision;
+  return gemm::bf16Available() ? gemm::Precision::Bf16 : gemm::Precision::Fp32;
+}
+
 int SacConfig::resolvedThreads() const { return threads == 0 ? autoThreads() : std::min(threads, 2); }
 
 void SacConfig::validate() const {
@@ -186,6 +191,7 @@ struct SacCore<S>::Lane {
 template <class S>
 SacCore<S>::SacCore(const SacConfig& cfg) : cfg_(cfg) {
   cfg_.validate();
+  cfg_.precision = cfg_.resolvedPrecision();  // the products run at Fp32 or Bf16, never at Auto
   O_ = cfg_.obs_dim;
   A_ = cfg_.act_dim;
   X_ = O_ + A_;

@@ -174,3 +174,24 @@ TEST(Bf16, SacUpdateFollowsFp32AndIgnoresTheThreadCount) {
   b1.act(obs.data(), 1, a16.data(), true);
   for (int j = 0; j < 6; ++j) EXPECT_NEAR(a16[j], a32[j], 0.05);
 }
+
+// sac.precision auto: bf16 where it can run, fp32 elsewhere; never refused, and no product runs
+// at "Auto" itself.
+TEST(Bf16, AutoIsBf16WhereAvailableAndFp32Elsewhere) {
+  SacConfig c = config(Precision::Auto, 1);
+  EXPECT_NO_THROW(c.validate());
+  const Precision want = gemm::bf16Available() ? Precision::Bf16 : Precision::Fp32;
+  EXPECT_EQ(c.resolvedPrecision(), want);
+  EXPECT_EQ(config(Precision::Fp32, 1).resolvedPrecision(), Precision::Fp32);
+  EXPECT_THROW(gemm::setThreadPrecision(Precision::Auto), std::invalid_argument);
+  EXPECT_EQ(gemm::threadPrecision(), Precision::Fp32);
+  // an Auto agent updates exactly like one configured with what Auto resolves to
+  const ReplayBuffer buf = buffer(config(Precision::Fp32, 1), 600);
+  Sac a(c), b(config(want, 1));
+  EXPECT_EQ(a.config().precision, want);  // the agent's own config records the resolved value
+  for (int i = 0; i < 20; ++i) {
+    const UpdateStats sa = a.update(buf), sb = b.update(buf);
+    EXPECT_EQ(sa.critic_loss, sb.critic_loss) << "update " << i;
+  }
+  EXPECT_EQ(a.core().criticParams(), b.core().criticParams());
+}

@@ -28,8 +28,10 @@ bool avx512Available();
 void setActive(Isa isa);
 
 /// Arithmetic of the float products: fp32 throughout, or bf16 operands (rounded to nearest even
-/// from the fp32 inputs at every product) with fp32 accumulation and output.
-enum class Precision { Fp32, Bf16 };
+/// from the fp32 inputs at every product) with fp32 accumulation and output. Auto is a
+/// configuration's value only (SacConfig::resolvedPrecision(): Bf16 where bf16Available(), else
+/// Fp32); no product runs at it.
+enum class Precision { Fp32, Bf16, Auto };
 
 /// @brief Whether bf16 products can run: this build has oneDNN (Debian's libdnnl) and the CPU
 ///        has AVX512-BF16.
@@ -37,7 +39,8 @@ bool bf16Available();
 /// @brief The precision of the calling thread's float products (each thread starts at Fp32).
 Precision threadPrecision();
 /// @brief Set the calling thread's precision (LanePair tasks take the poster's).
-/// @throw std::runtime_error for Bf16 when bf16Available() is false.
+/// @throw std::runtime_error for Bf16 when bf16Available() is false; std::invalid_argument for
+///        Auto (resolve it first).
 void setThreadPrecision(Precision p);
 /// @brief Sets the calling thread's precision for its lifetime, then restores the previous one.
 class PrecisionScope {

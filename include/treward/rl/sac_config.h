@@ -30,8 +30,8 @@ struct SacConfig {
   /// where this process may use two CPUs or more (autoThreads()). Results do not depend on it.
   int threads = 1;
   /// Arithmetic of the update's matrix products: fp32, or bf16 operands with fp32 accumulation,
-  /// fp32 master weights and fp32 Adam (gemm::Precision; needs gemm::bf16Available()). The
-  /// policy's actions (act()) stay fp32.
+  /// fp32 master weights and fp32 Adam (gemm::Precision; Bf16 needs gemm::bf16Available()), or
+  /// Auto: bf16 where it is available, else fp32. The policy's actions (act()) stay fp32.
   gemm::Precision precision = gemm::Precision::Fp32;
   Eigen::VectorXf action_low;  ///< per-dimension action bounds; empty = [-1, 1]
   Eigen::VectorXf action_high;
@@ -41,6 +41,9 @@ struct SacConfig {
   /// @brief Two when this process may use two CPUs or more (its affinity mask:
   ///        core::availableCpus()), else one.
   static int autoThreads();
+  /// @brief The precision update() runs at: precision, with Auto resolved (Bf16 where
+  ///        gemm::bf16Available(), else Fp32).
+  gemm::Precision resolvedPrecision() const;
   /// @brief Check every field.
   /// @throw std::invalid_argument naming the field and the bad value.
   void validate() const;
