@@ -20,7 +20,7 @@
 <launch>
   <arg name="bag" doc="expert demonstration bag (required; a relative path is taken from the directory roslaunch was started in)"/>
   <arg name="task" default="half_cheetah" doc="half_cheetah | hopper | walker2d | ant"/>
-  <arg name="profile" default="quick" doc="quick (15 min) | paper (appendix table), or a YAML path via profile_file"/>
+  <arg name="profile" default="quick" doc="quick (the demo, minutes) | standard | long | paper (appendix table), or a YAML path via profile_file"/>
   <arg name="profile_file" default="$(find treward)/config/profiles/$(arg profile).yaml"/>
   <arg name="config" default="$(find treward)/config/tasks/$(arg task).yaml" doc="task file: state names, selection, the task's IRL and SAC settings"/>
   <arg name="mode" default="irl" doc="irl (the transparent reward) | gail | airl (adversarial baselines: no RewardModel, no /reward) | ground_truth (the reference: SAC on the task reward)"/>

@@ -215,6 +215,13 @@ std::vector<std::pair<std::string, std::string>> IrlConfig::settings() const { r
 
 bool IrlConfig::mayChangeOnResume(const std::string& key) { return irlFields().resumable(key); }
 
+IrlConfig IrlConfig::resolvedHere() const {
+  IrlConfig c = *this;
+  c.train.sac.threads = c.train.sac.resolvedThreads();
+  c.train.sac.precision = c.train.sac.resolvedPrecision();
+  return c;
+}
+
 TrainConfig irlTrainDefaults() {
   TrainConfig t;
   t.num_envs = 4;

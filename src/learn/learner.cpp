@@ -148,8 +148,9 @@ YAML::Node readCheckpointState(const std::string& run_dir) {
   }
 }
 
-int checkCheckpointSettings(const YAML::Node& n, const std::string& state, const IrlConfig& cfg) {
+int checkCheckpointSettings(const YAML::Node& n, const std::string& state, const IrlConfig& given) {
   if (!n || n.IsNull()) return 0;
+  const IrlConfig cfg = given.resolvedHere();  // the checkpoint recorded resolved values
   try {
     const int done = core::config::readInt(core::config::require(n, "completed_iterations", ""),
                                            "completed_iterations", 0);
@@ -190,11 +191,9 @@ int checkCheckpointSettings(const YAML::Node& n, const std::string& state, const
 // ---- the loop ---------------------------------------------------------------------------------
 
 Learner::Learner(IrlConfig cfg, std::string run_dir, RowMatrixXd expert_states)
-    : cfg_(std::move(cfg)), run_dir_(std::move(run_dir)), expert_states_(std::move(expert_states)) {
-  // sac.threads 0 and sac.precision auto: what this machine gives, recorded as such in
+    : cfg_(cfg.resolvedHere()), run_dir_(std::move(run_dir)), expert_states_(std::move(expert_states)) {
+  // sac.threads 0 and sac.precision auto are what this machine gives, recorded as such in
   // settings.yaml (a resume on a machine that resolves the precision otherwise is refused)
-  cfg_.train.sac.threads = cfg_.train.sac.resolvedThreads();
-  cfg_.train.sac.precision = cfg_.train.sac.resolvedPrecision();
 }
 
 Learner::~Learner() = default;

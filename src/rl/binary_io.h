@@ -88,6 +88,14 @@ class Reader {
       fail(std::string("wrong magic number (not a ") + magic + " file)");
   }
 
+  /// Check an 8-byte magic string, then a u32 version that must be @p version.
+  void expectHeader(const char (&magic)[9], std::uint32_t version) {
+    expectMagic(magic);
+    const auto v = get<std::uint32_t>("version");
+    if (v != version)
+      fail("unsupported version " + std::to_string(v) + " (expected " + std::to_string(version) + ")");
+  }
+
   [[noreturn]] void fail(const std::string& msg) const {
     throw std::runtime_error(what_ + ": " + msg);
   }
@@ -133,10 +141,7 @@ inline void checkFraming(const std::string& data, std::istream& is, const std::s
   if (data.size() < 8 + sizeof(std::uint64_t))
     throw std::runtime_error(what + ": too short (" + std::to_string(data.size()) + " bytes)");
   Reader rd(is, what);
-  rd.expectMagic(magic);
-  const auto v = rd.get<std::uint32_t>("version");
-  if (v != version)
-    rd.fail("unsupported version " + std::to_string(v) + " (expected " + std::to_string(version) + ")");
+  rd.expectHeader(magic, version);
   std::uint64_t stored;
   std::memcpy(&stored, data.data() + data.size() - sizeof stored, sizeof stored);
   if (stored != checksum(data.data(), data.size() - sizeof stored))

@@ -201,11 +201,7 @@ void ReplayBuffer::save(std::ostream& os) const {
 
 void ReplayBuffer::load(std::istream& is) {
   bin::Reader rd(is, "replay buffer");
-  rd.expectMagic(kMagic);
-  const auto version = rd.get<std::uint32_t>("version");
-  if (version != kVersion)
-    rd.fail("unsupported version " + std::to_string(version) + " (expected " +
-            std::to_string(kVersion) + ")");
+  rd.expectHeader(kMagic, kVersion);
   const auto capacity = rd.get<std::uint64_t>("capacity");
   const auto obs_dim = rd.get<std::int32_t>("obs_dim");
   const auto act_dim = rd.get<std::int32_t>("act_dim");
@@ -272,10 +268,7 @@ void ReplayBuffer::saveChunk(std::ostream& os, std::uint64_t from) const {
 
 void ReplayBuffer::appendChunk(std::istream& is) {
   bin::Reader rd(is, "replay buffer chunk");
-  rd.expectMagic(kChunkMagic);
-  const auto version = rd.get<std::uint32_t>("version");
-  if (version != kChunkVersion)
-    rd.fail("unsupported version " + std::to_string(version) + " (expected " + std::to_string(kChunkVersion) + ")");
+  rd.expectHeader(kChunkMagic, kChunkVersion);
   const auto obs_dim = rd.get<std::int32_t>("obs_dim");
   const auto act_dim = rd.get<std::int32_t>("act_dim");
   const auto feature_dim = rd.get<std::int32_t>("feature_dim");

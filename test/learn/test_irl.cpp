@@ -534,6 +534,39 @@ TEST(IrlLearner, ResumeRefusesAnotherConfigurationNamingTheKey) {
   std::filesystem::remove_all(dir);
 }
 
+// settings.yaml and the checkpoint record sac.threads and sac.precision as resolved here; a
+// resume with the same profile (still auto) compares them resolved, and is not refused.
+TEST(IrlLearner, AutoThreadsAndPrecisionResumeAsTheyWereResolved) {
+  const std::string dir = tempDir("resume_auto");
+  learn::IrlInputs in{cheetahModel(), Eigen::VectorXd::Constant(3, 5.0), 100.0, {}};
+  learn::IrlConfig c = tinyConfig();
+  c.wasserstein_states = 0;
+  c.train.sac.threads = 0;
+  c.train.sac.precision = rl::gemm::Precision::Auto;
+  {
+    learn::IrlLearner l(c, in, dir);
+    l.runIteration();
+  }
+  const YAML::Node settings = YAML::LoadFile(dir + "/settings.yaml");
+  EXPECT_EQ(settings["sac.precision"].as<std::string>(), rl::gemm::bf16Available() ? "bf16" : "fp32");
+  EXPECT_EQ(settings["sac.threads"].as<int>(), rl::SacConfig::autoThreads());
+  EXPECT_EQ(learn::checkResume(dir, c, &in), 1);
+  learn::IrlLearner again(c, in, dir);
+  EXPECT_EQ(again.resume(), 1);
+  // the other precision, named, is refused
+  learn::IrlConfig other = c;
+  other.train.sac.precision = rl::gemm::bf16Available() ? rl::gemm::Precision::Fp32 : rl::gemm::Precision::Bf16;
+  if (other.train.sac.precision == rl::gemm::Precision::Fp32) {
+    try {
+      learn::checkResume(dir, other, &in);
+      FAIL() << "a resume in another precision was accepted";
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find("sac.precision"), std::string::npos) << e.what();
+    }
+  }
+  std::filesystem::remove_all(dir);
+}
+
 namespace {
 // Every file under dir with its bytes: "byte-identical" as a value.
 std::map<std::string, std::string> treeOf(const std::string& dir) {

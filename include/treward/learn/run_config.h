@@ -160,6 +160,11 @@ struct IrlConfig {
   /// @brief Every setting as (profile key, value text), e.g. ("irl.learning_rate", "0.2"):
   ///        what a checkpoint records so that a resume can refuse a different configuration.
   std::vector<std::pair<std::string, std::string>> settings() const;
+  /// @brief This configuration with its machine-dependent values resolved as a run here uses
+  ///        them: `sac.threads` 0 (auto) and `sac.precision` auto (rl::SacConfig::
+  ///        resolvedThreads(), resolvedPrecision()). What settings.yaml records and a resume
+  ///        compares.
+  IrlConfig resolvedHere() const;
   /// @brief Settings a resumed run may change: irl.iterations (extend or shorten a run) and
   ///        the thread counts (speed only).
   static bool mayChangeOnResume(const std::string& key);
