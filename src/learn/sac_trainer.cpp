@@ -267,11 +267,11 @@ constexpr char kBufferFileTag[] = ".buffer.";  // <trainer file>.buffer.<whole|f
 void SacTrainer::saveCheckpoint(const std::string& path, bool with_buffer) const {
   sac_->saveCheckpoint(path + ".sac", nullptr);
   BufferFiles& f = buffer_files_;
+  const std::filesystem::path p(path);
+  const std::string dir = p.has_parent_path() ? p.parent_path().string() : ".";
   if (!with_buffer) {
-    f = BufferFiles{std::filesystem::path(path).parent_path().string(), {}, 0, 0, 0};
+    f = BufferFiles{dir, {}, 0, 0, 0};
   } else {
-    const std::filesystem::path p(path);
-    const std::string dir = p.parent_path().string();
     const std::uint64_t added = buffer_->added();
     const bool whole = f.names.empty() || f.dir != dir || f.layout != buffer_->layoutRevision() ||
                        added < f.saved_to || added - f.whole_at > buffer_->capacity();
@@ -335,7 +335,8 @@ void SacTrainer::loadCheckpoint(const std::string& path, bool with_buffer) {
     for (std::string& name : names) is >> name;
   }
   if (!is) throw std::runtime_error(path + ": truncated trainer checkpoint");
-  const std::string dir = std::filesystem::path(path).parent_path().string();
+  const std::filesystem::path p(path);
+  const std::string dir = p.has_parent_path() ? p.parent_path().string() : ".";
   if (version == 1) {  // the buffer inside the SAC file
     sac_->loadCheckpoint(path + ".sac", with_buffer ? buffer_.get() : nullptr);
     buffer_files_ = BufferFiles{dir, {}, 0, 0, 0};

@@ -340,6 +340,16 @@ TEST(SacTrainer, CheckpointWritesTheReplayBufferIncrementally) {
   } catch (const std::runtime_error& err) {
     EXPECT_NE(std::string(err.what()).find("t8.buffer.1600-1650"), std::string::npos) << err.what();
   }
+  // a path without a folder: the files go beside it, in the working directory
+  const auto cwd = std::filesystem::current_path();
+  std::filesystem::create_directories(dir + "/rel");
+  std::filesystem::current_path(dir + "/rel");
+  a.saveCheckpoint("t9", true);
+  learn::SacTrainer g(tc, model4);
+  g.loadCheckpoint("t9", true);
+  std::filesystem::current_path(cwd);
+  EXPECT_EQ(bufferFilesIn(dir + "/rel"), std::vector<std::string>{"t9.buffer.whole.1650"});
+  expectSameTransitions(a.buffer(), g.buffer());
   std::filesystem::remove_all(dir);
 }
 
