@@ -26,6 +26,8 @@
 #include "treward/core/selection_io.h"
 #include "treward/learn/irl.h"
 #include "treward/learn/learning_job.h"
+#include "treward/core/selection_run.h"
+#include "treward/core/task_file.h"
 #include "treward/ros/selection_pipeline.h"
 #include "treward/rl/sac.h"
 #include "treward/sim/vec_env.h"
@@ -99,7 +101,7 @@ int main(int argc, char** argv) {
   src.task = task;
   const std::vector<StateTrajectory> expert = pipeline::loadExpertTrajectories(src);
   const learn::IrlConfig base =
-      learn::configForSelection(learn::IrlConfig::fromFile(profile_file, task, pipeline::defaultTaskConfigPath(task)), sel);
+      learn::configForSelection(learn::IrlConfig::fromFile(profile_file, task, core::taskFilePath(task)), sel);
 
   rl::SacConfig probe = base.train.sac;
   {

@@ -27,6 +27,7 @@
 #include "treward/core/f_test.h"
 #include "treward/core/io.h"
 #include "treward/core/kde.h"
+#include "treward/core/task_file.h"
 #include "treward/core/parallel.h"
 #include "treward/core/pseudo_labels.h"
 #include "treward/core/selection.h"
@@ -186,7 +187,7 @@ int main(int argc, char** argv) {
   const Args args = parseArgs(argc, argv);
   try {
     SelectionConfig cfg;
-    if (!args.config.empty()) cfg = SelectionConfig::fromTaskFile(args.config);
+    if (!args.config.empty()) cfg = TaskFile::load(args.config)->selection;
     cfg.num_features = args.k;
     cfg.threads = args.threads;
     const int threads = resolveThreads(args.threads);

@@ -83,6 +83,10 @@ double readNumber(const YAML::Node& n, const std::string& key, double lo, double
   return parseNumber(scalar(n, key, "a number"), key + ":", lo, hi);
 }
 
+double readNumber(const YAML::Node& n, const std::string& key, const Interval& range) {
+  return parseNumber(scalar(n, key, "a number"), key + ":", range);
+}
+
 bool readBool(const YAML::Node& n, const std::string& key) {
   const std::string& t = scalar(n, key, "true or false");
   bool v = false;

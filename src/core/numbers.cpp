@@ -66,8 +66,39 @@ std::int64_t parseInteger(const std::string& text, const std::string& what, std:
 }
 
 double parseNumber(const std::string& text, const std::string& what, double lo, double hi) {
+  return parseNumber(text, what, Interval{lo, hi});
+}
+
+bool Interval::contains(double v) const {
+  return std::isfinite(v) && (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
+}
+
+std::string Interval::text() const {
+  constexpr double kMax = std::numeric_limits<double>::max();
+  std::ostringstream os;
+  os.precision(6);
+  if (lo == -kMax && hi == kMax) return "";
+  if (hi == kMax) {
+    os << (lo_open ? "> " : ">= ") << lo;
+  } else if (lo == -kMax) {
+    os << (hi_open ? "< " : "<= ") << hi;
+  } else {
+    os << (lo_open ? "(" : "[") << lo << ", " << hi << (hi_open ? ")" : "]");
+  }
+  return os.str();
+}
+
+double parseNumber(const std::string& text, const std::string& what, const Interval& r) {
+  const double lo = r.lo, hi = r.hi;
   const bool full = lo == -std::numeric_limits<double>::max() && hi == std::numeric_limits<double>::max();
-  const std::string range = full ? "" : rangeText(lo, hi, false);
+  // the closed form keeps its old wording ("in [lo, hi]"); an open end is written as the interval
+  std::string range;
+  if (!full && !r.lo_open && !r.hi_open) {
+    range = rangeText(lo, hi, false);
+  } else if (!full) {
+    const std::string t = r.text();
+    range = (t[0] == '(' || t[0] == '[' ? " in " : " ") + t;
+  }
   if (!startsClean(text)) refuse(what, "a number", range, text);
   const char* s = text.c_str();
   char* end = nullptr;
@@ -75,7 +106,7 @@ double parseNumber(const std::string& text, const std::string& what, double lo, 
   if (end == s || *end != '\0') refuse(what, "a number", range, text);
   if (!std::isfinite(d)) refuse(what, "a finite number", range, text);
   if (!decimalOnly(text)) refuse(what, "a number", range, text, "decimal notation only");
-  if (d < lo || d > hi) refuse(what, "a number", range, text, "out of range");
+  if (!r.contains(d)) refuse(what, "a number", range, text, "out of range");
   return d;
 }
 

@@ -311,15 +311,6 @@ SelectionConfig SelectionConfig::fromYaml(const YAML::Node& node) {
   return c;
 }
 
-SelectionConfig SelectionConfig::fromTaskFile(const std::string& path) {
-  const YAML::Node root = config::loadFile(path);
-  return config::withFile(path, [&] {
-    if (!root || root.IsNull()) return SelectionConfig{};
-    config::checkKeys(root, "the top level", {"state_names", "selection", "irl", "sac", "adversarial", "induction", "robot"});
-    return fromYaml(root["selection"]);
-  });
-}
-
 ExpectationOptions SelectionConfig::rankingExpectation() const {
   ExpectationOptions options = expectation;
   if (ranking.expectation) options.kind = *ranking.expectation;
@@ -331,20 +322,6 @@ std::string SelectionConfig::toYaml() const {
   out.SetDoublePrecision(17);
   selectionFields().emit(out, *this);
   return std::string(out.c_str()) + "\n";
-}
-
-std::vector<std::string> loadTaskStateNames(const std::string& path) {
-  const YAML::Node root = config::loadFile(path);
-  return config::withFile(path, [&] {
-    std::vector<std::string> names;
-    if (!root || !root.IsMap() || !root["state_names"]) return names;
-    const YAML::Node n = root["state_names"];
-    if (!n.IsSequence()) config::fail("state_names", "expected a list");
-    names = config::readStrings(n, "state_names");
-    for (std::size_t i = 0; i < names.size(); ++i)
-      if (names[i].empty()) config::fail("state_names[" + std::to_string(i) + "]", "expected a non-empty string");
-    return names;
-  });
 }
 
 // ---- ranking -------------------------------------------------------------------------------

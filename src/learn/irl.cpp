@@ -21,6 +21,7 @@
 #include "treward/core/metrics.h"
 #include "treward/core/random.h"
 #include "treward/core/selection.h"
+#include "treward/sim/robot.h"
 #include "treward/learn/rollout.h"
 #include "treward/learn/run_dir.h"
 
@@ -63,8 +64,8 @@ const core::config::FieldTable<IrlConfig>& irlFields() {
     constexpr long kSteps = 1000000000000L;  // 1e12 env steps: any real budget
     core::config::FieldTable<C> t;
     t.integer<int>("irl.iterations", [](C& c) -> int& { return c.iterations; }, 1, 1000000, /*resumable=*/true)
-        .number("irl.learning_rate", [](C& c) -> double& { return c.learning_rate; }, 0.0, kBig)
-        .number("irl.lr_decay", [](C& c) -> double& { return c.lr_decay; }, 0.0, 1.0)
+        .number("irl.learning_rate", [](C& c) -> double& { return c.learning_rate; }, core::above(0.0))
+        .number("irl.lr_decay", [](C& c) -> double& { return c.lr_decay; }, core::Interval{0.0, 1.0, /*lo_open=*/true})
         .choice<IrlUpdate>("irl.update", [](C& c) -> IrlUpdate& { return c.update; }, kIrlUpdateNames)
         .number("irl.adam_beta1", [](C& c) -> double& { return c.adam_beta1; }, 0.0, 1.0)
         .number("irl.adam_beta2", [](C& c) -> double& { return c.adam_beta2; }, 0.0, 1.0)
@@ -103,9 +104,9 @@ const core::config::FieldTable<IrlConfig>& irlFields() {
         .integer<int>("sac.max_episode_steps", [](C& c) -> int& { return c.train.max_episode_steps; }, 1,
                       100000000)
         .integer<int>("sac.batch_size", [](C& c) -> int& { return c.train.sac.batch_size; }, 1, 10000000)
-        .number("sac.lr", [](C& c) -> double& { return c.train.sac.lr; }, 0.0, kBig)
-        .number("sac.gamma", [](C& c) -> double& { return c.train.sac.gamma; }, 0.0, 1.0)
-        .number("sac.tau", [](C& c) -> double& { return c.train.sac.tau; }, 0.0, 1.0)
+        .number("sac.lr", [](C& c) -> double& { return c.train.sac.lr; }, rl::SacConfig::kLrRange)
+        .number("sac.gamma", [](C& c) -> double& { return c.train.sac.gamma; }, rl::SacConfig::kGammaRange)
+        .number("sac.tau", [](C& c) -> double& { return c.train.sac.tau; }, rl::SacConfig::kTauRange)
         .integers("sac.hidden", [](C& c) -> std::vector<int>& { return c.train.sac.hidden; }, 1, 65536)
         .integer<int>("sac.threads", [](C& c) -> int& { return c.train.sac.threads; }, 0, 1024, true)
         .choice<rl::gemm::Precision>("sac.precision", [](C& c) -> rl::gemm::Precision& { return c.train.sac.precision; },
@@ -115,7 +116,7 @@ const core::config::FieldTable<IrlConfig>& irlFields() {
                                         [](C& c) -> SacRewardNormalization& { return c.sac_reward_normalization; },
                                         kSacRewardNormalizationNames)
         .number("sac.target_entropy", [](C& c) -> double& { return c.train.sac.target_entropy; }, -kBig, kBig)
-        .number("sac.init_alpha", [](C& c) -> double& { return c.train.sac.init_alpha; }, 0.0, kBig)
+        .number("sac.init_alpha", [](C& c) -> double& { return c.train.sac.init_alpha; }, rl::SacConfig::kInitAlphaRange)
         .choice<LearnerKind>("adversarial.kind", [](C& c) -> LearnerKind& { return c.adversarial.kind; },
                              learnerKindNames())
         .integers("adversarial.hidden", [](C& c) -> std::vector<int>& { return c.adversarial.hidden; }, 1, 65536)
@@ -257,25 +258,26 @@ void readLayer(const YAML::Node& irl, const YAML::Node& sac, const YAML::Node& a
 
 }  // namespace
 
-IrlConfig IrlConfig::fromYaml(const YAML::Node& profile, const std::string& task, const YAML::Node& task_file) {
+IrlConfig IrlConfig::fromYaml(const YAML::Node& profile, const std::string& task, const core::TaskFile* task_file) {
   IrlConfig c;
   c.train.task = task;
   if (!profile || !profile.IsMap()) throw std::invalid_argument("profile: expected a mapping");
   core::config::checkKeys(profile, "profile",
                           {"description", "base", "irl", "sac", "adversarial", "induction", "tasks"});
   readLayer(profile["irl"], profile["sac"], profile["adversarial"], profile["induction"], "", c);
-  if (task_file && !task_file.IsNull()) {
-    core::config::requireMap(task_file, "task file");
+  if (task_file) {
     // The robot's episode length and reset.demos are what the task file says of
     // sac.max_episode_steps and irl.expert_reset_prob (its irl: / sac: sections still win).
-    if (const YAML::Node robot = task_file["robot"]; robot && robot.IsMap()) {
-      if (robot["episode_steps"])
-        c.train.max_episode_steps = core::config::readInt(robot["episode_steps"], "task file: robot.episode_steps", 1);
-      if (robot["reset"] && robot["reset"].IsMap() && robot["reset"]["demos"])
-        c.expert_reset_prob =
-            core::config::readNumber(robot["reset"]["demos"], "task file: robot.reset.demos", 0.0, 1.0);
+    sim::RobotRunDefaults robot;
+    try {
+      robot = sim::RobotRunDefaults::fromYaml(task_file->robot);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(std::string("task file: ") + e.what());
     }
-    readLayer(task_file["irl"], task_file["sac"], task_file["adversarial"], task_file["induction"], "task file: ", c);
+    if (robot.episode_steps) c.train.max_episode_steps = *robot.episode_steps;
+    if (robot.reset_demos) c.expert_reset_prob = *robot.reset_demos;
+    const YAML::Node& t = task_file->settings;
+    readLayer(t["irl"], t["sac"], t["adversarial"], t["induction"], "task file: ", c);
   }
   if (const YAML::Node tasks = profile["tasks"]) {
     core::config::requireMap(tasks, "tasks");
@@ -285,29 +287,10 @@ IrlConfig IrlConfig::fromYaml(const YAML::Node& profile, const std::string& task
       readLayer(t["irl"], t["sac"], t["adversarial"], t["induction"], where, c);
     }
   }
-  if (c.iterations < 1) throw std::invalid_argument("irl.iterations must be >= 1");
-  if (!(c.learning_rate > 0)) throw std::invalid_argument("irl.learning_rate must be > 0");
-  if (!(c.lr_decay > 0 && c.lr_decay <= 1)) throw std::invalid_argument("irl.lr_decay must be in (0, 1]");
-  if (c.rollouts < 1) throw std::invalid_argument("irl.rollouts must be >= 1");
-  if (c.sac_steps_first < 1 || c.sac_steps_per_iteration < 1)
-    throw std::invalid_argument("irl.sac_steps_first and irl.sac_steps_per_iteration must be >= 1");
-  if (c.train.num_envs < 1) throw std::invalid_argument("sac.num_envs must be >= 1");
-  if (c.sac_reset_every < 0) throw std::invalid_argument("irl.sac_reset_every must be >= 0 (0 = off)");
-  if (c.sac_reset_updates < 0) throw std::invalid_argument("irl.sac_reset_updates must be >= 0");
-  if (!(c.expert_reset_prob >= 0 && c.expert_reset_prob <= 1))
-    throw std::invalid_argument("irl.expert_reset_prob must be in [0, 1] (0 = off)");
-  if (!(c.weight_bound >= 0) || !std::isfinite(c.weight_bound))
-    throw std::invalid_argument("irl.weight_bound must be >= 0 (0 = unbounded)");
-  if (c.wasserstein_states < 0) throw std::invalid_argument("irl.wasserstein_states must be >= 0 (0 = off)");
+  // Single-field ranges are the key table's (irlFields()); only rules across fields here.
   if (c.train.absorbing_termination && !c.train.terminate_when_unhealthy)
     throw std::invalid_argument("sac.absorbing_termination needs sac.terminate_when_unhealthy: true (without "
                                 "termination there is no terminal state)");
-  if (!(c.train.action_penalty >= 0) || !std::isfinite(c.train.action_penalty))
-    throw std::invalid_argument("sac.action_penalty must be >= 0 (0 = off, the pure learned reward)");
-  if (!(c.train.sac.init_alpha > 0) || !std::isfinite(c.train.sac.init_alpha))
-    throw std::invalid_argument("sac.init_alpha must be > 0");
-  if (std::isinf(c.train.sac.target_entropy))
-    throw std::invalid_argument("sac.target_entropy must be finite (omit it for -act_dim)");
   core::validateExpectationOptions(c.expectation);
   c.train.seed = c.seed;
   return c;
@@ -353,10 +336,10 @@ YAML::Node IrlConfig::mergedProfile(const std::string& path) {
 
 IrlConfig IrlConfig::fromFile(const std::string& path, const std::string& task, const std::string& task_file_path) {
   const YAML::Node merged = mergedProfile(path);
-  YAML::Node task_file;
-  if (!task_file_path.empty()) task_file = core::config::loadFile(task_file_path);
+  std::shared_ptr<const core::TaskFile> task_file;
+  if (!task_file_path.empty()) task_file = core::TaskFile::load(task_file_path);
   try {
-    return fromYaml(merged, task, task_file);
+    return fromYaml(merged, task, task_file.get());
   } catch (const std::invalid_argument& e) {
     const std::string what = e.what();
     // errors of the task file's layer name that file, the others the profile

@@ -36,13 +36,17 @@ void SacConfig::validate() const {
     if (hidden[i] < 1)
       badConfig("hidden[" + std::to_string(i) + "]",
                 "must be >= 1, got " + std::to_string(hidden[i]));
-  if (!(gamma >= 0 && gamma <= 1))
-    badConfig("gamma", "must be in [0, 1], got " + std::to_string(gamma));
-  if (!(tau > 0 && tau <= 1)) badConfig("tau", "must be in (0, 1], got " + std::to_string(tau));
-  if (!(lr > 0) || !std::isfinite(lr)) badConfig("lr", "must be > 0, got " + std::to_string(lr));
+  auto inside = [](const char* field, double v, const core::Interval& range) {
+    const std::string r = range.text();
+    if (!range.contains(v))
+      badConfig(field, "must be " + std::string(r[0] == '(' || r[0] == '[' ? "in " : "") + r + ", got " +
+                           std::to_string(v));
+  };
+  inside("gamma", gamma, kGammaRange);
+  inside("tau", tau, kTauRange);
+  inside("lr", lr, kLrRange);
   if (batch_size < 1) badConfig("batch_size", "must be >= 1, got " + std::to_string(batch_size));
-  if (!(init_alpha > 0) || !std::isfinite(init_alpha))
-    badConfig("init_alpha", "must be > 0, got " + std::to_string(init_alpha));
+  inside("init_alpha", init_alpha, kInitAlphaRange);
   if (!std::isnan(target_entropy) && !std::isfinite(target_entropy))
     badConfig("target_entropy", "must be finite or NaN (= -act_dim)");
   if (!(log_std_min < log_std_max) || !std::isfinite(log_std_min) || !std::isfinite(log_std_max))

@@ -15,6 +15,8 @@
 #include "treward/learn/run_dir.h"
 #include "treward/ros/params.h"
 #include "treward/sim/task.h"
+#include "treward/core/selection_run.h"
+#include "treward/core/task_file.h"
 #include "treward/ros/selection_pipeline.h"
 
 namespace treward {
@@ -50,7 +52,7 @@ IrlLearnerNode::Params IrlLearnerNode::loadParams(ros::NodeHandle& pnh) {
   p.profile = r.getPath("profile", "", /*required=*/true);
   // the task file's irl: / sac: sections (default: the package's config/tasks/<task>.yaml);
   // a task file with a robot: section also defines the robot (a robot of your own)
-  p.config = r.getPath("config", pipeline::defaultTaskConfigPath(p.task));
+  p.config = r.getPath("config", core::taskFilePath(p.task));
   try {
     p.task = sim::resolveTask(p.task, p.config);
     sim::loadRobot(p.task);

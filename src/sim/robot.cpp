@@ -25,6 +25,7 @@
 #include "treward/core/config_io.h"
 #include "treward/core/package_paths.h"
 #include "treward/core/strings.h"
+#include "treward/core/task_file.h"
 
 namespace treward::sim {
 namespace config = core::config;
@@ -176,6 +177,15 @@ void readModelSection(const YAML::Node& r, const std::string& task_file, RobotSp
 
 }  // namespace
 
+RobotRunDefaults RobotRunDefaults::fromYaml(const YAML::Node& robot) {
+  RobotRunDefaults d;
+  if (!robot || !robot.IsMap()) return d;
+  if (robot["episode_steps"]) d.episode_steps = config::readInt(robot["episode_steps"], "robot.episode_steps", 1);
+  if (const YAML::Node z = robot["reset"]; z && z.IsMap() && z["demos"])
+    d.reset_demos = config::readNumber(z["demos"], "robot.reset.demos", 0.0, 1.0);
+  return d;
+}
+
 RobotSpec RobotSpec::fromYaml(const YAML::Node& r, const std::string& task_file) {
   return config::withFile(task_file, [&] {
     config::requireMap(r, "robot");
@@ -214,7 +224,8 @@ RobotSpec RobotSpec::fromYaml(const YAML::Node& r, const std::string& task_file)
     if (r["frame_skip"]) s.frame_skip = config::readInt(r["frame_skip"], "robot.frame_skip", 1, 100000);
     if (r["control_rate"]) s.control_rate = config::readNumber(r["control_rate"], "robot.control_rate", 1e-6);
     if (!r["frame_skip"] && !r["control_rate"]) s.frame_skip = 1;
-    if (r["episode_steps"]) s.episode_steps = config::readInt(r["episode_steps"], "robot.episode_steps", 1);
+    const RobotRunDefaults run = RobotRunDefaults::fromYaml(r);
+    if (run.episode_steps) s.episode_steps = *run.episode_steps;
 
     if (const YAML::Node o = r["observation"]) {
       config::checkKeys(o, "robot.observation", {"positions", "velocities", "exclude", "velocity_clip"});
@@ -235,7 +246,7 @@ RobotSpec RobotSpec::fromYaml(const YAML::Node& r, const std::string& task_file)
     }
     if (const YAML::Node z = r["reset"]) {
       config::checkKeys(z, "robot.reset", {"keyframe", "noise", "velocity_noise", "demos"});
-      if (z["demos"]) s.reset_demos = config::readNumber(z["demos"], "robot.reset.demos", 0.0, 1.0);
+      if (run.reset_demos) s.reset_demos = *run.reset_demos;
       if (z["keyframe"]) s.reset_keyframe = config::readString(z["keyframe"], "robot.reset.keyframe");
       if (z["noise"]) s.reset_noise = config::readNumber(z["noise"], "robot.reset.noise", 0.0);
       if (z["velocity_noise"]) {
@@ -306,28 +317,12 @@ std::string resolvePackageUri(const std::string& uri) {
                               "); source the workspace's devel/setup.bash or give the model's path");
 }
 
-std::string findTaskFile(const std::string& task) {
-  if (task.empty()) throw std::invalid_argument("no task given (a task name such as hopper, or a task file)");
-  const bool path = task.find('/') != std::string::npos || endsWith(task, ".yaml") || endsWith(task, ".yml");
-  if (path) {
-    if (!isFile(task)) throw std::invalid_argument("task file '" + task + "' does not exist");
-    return absolute(task);
-  }
-  const std::string found = core::findPackageFile("config/tasks/" + task + ".yaml");
-  if (found.empty())
-    throw std::invalid_argument("unknown task '" + task + "': no config/tasks/" + task +
-                                ".yaml; shipped tasks: " + core::join(shippedTaskNames()) +
-                                "; for your own robot give its task file's path (docs/robots.md)");
-  return found;
-}
-
 std::string resolveTask(const std::string& task, const std::string& config) {
   if (config.empty()) return task;
-  const YAML::Node root = config::loadFile(config);
-  if (!root.IsMap() || !root["robot"]) return task;
+  if (!core::TaskFile::load(config)->hasRobot()) return task;
   const std::string path = absolute(config);
   // A shipped task file stands for its task name (runs of `task: hopper` stay comparable).
-  for (const auto& name : shippedTaskNames()) {
+  for (const auto& name : core::shippedTaskNames()) {
     const std::string shipped = core::findPackageFile("config/tasks/" + name + ".yaml");
     char a[PATH_MAX], b[PATH_MAX];
     if (!shipped.empty() && ::realpath(shipped.c_str(), a) && ::realpath(path.c_str(), b) && std::string(a) == b)
@@ -346,35 +341,19 @@ std::string taskDisplayName(const std::string& task) {
   }
 }
 
-std::vector<std::string> shippedTaskNames() {
-  std::vector<std::string> names;
-  for (const auto& pkg : core::packageDirs()) {
-    DIR* d = ::opendir((pkg + "/config/tasks").c_str());
-    if (!d) continue;
-    while (const dirent* e = ::readdir(d)) {
-      const std::string n = e->d_name;
-      if (endsWith(n, ".yaml") && n[0] != '.') names.push_back(n.substr(0, n.size() - 5));
-    }
-    ::closedir(d);
-    if (!names.empty()) break;
-  }
-  std::sort(names.begin(), names.end());
-  return names;
-}
-
 std::shared_ptr<const RobotSpec> loadRobot(const std::string& task) {
   static std::mutex mu;
   static std::map<std::string, std::shared_ptr<const RobotSpec>> cache;
-  const std::string path = findTaskFile(task);
+  const std::string path = core::findTaskFile(task);
   {
     std::lock_guard<std::mutex> lock(mu);
     if (auto it = cache.find(path); it != cache.end()) return it->second;
   }
-  const YAML::Node root = config::loadFile(path);
-  if (!root.IsMap() || !root["robot"])
+  const std::shared_ptr<const core::TaskFile> file = core::TaskFile::load(path);
+  if (!file->hasRobot())
     throw std::invalid_argument(path + ": no robot: section (a task file defines its robot there; "
                                 "see config/task_template.yaml and docs/robots.md)");
-  auto spec = std::make_shared<const RobotSpec>(RobotSpec::fromYaml(root["robot"], path));
+  auto spec = std::make_shared<const RobotSpec>(RobotSpec::fromYaml(file->robot, path));
   std::lock_guard<std::mutex> lock(mu);
   return cache.emplace(path, spec).first->second;
 }

@@ -10,7 +10,7 @@
 
 #include "treward/core/numbers.h"
 #include "treward/core/package_paths.h"
-#include "treward/ros/selection_pipeline.h"
+#include "treward/core/task_file.h"
 
 namespace treward::cli {
 
@@ -99,7 +99,7 @@ std::string findProfile(const std::string& p) {
 }
 
 learn::IrlConfig loadProfile(const std::string& path, const std::string& task, const std::string& task_file) {
-  return learn::IrlConfig::fromFile(path, task, task_file.empty() ? pipeline::defaultTaskConfigPath(task) : task_file);
+  return learn::IrlConfig::fromFile(path, task, task_file.empty() ? core::taskFilePath(task) : task_file);
 }
 
 std::string trainProgressLine(const std::string& tag, const learn::TrainProgress& p,

@@ -13,6 +13,8 @@
 #include "treward/learn/run_dir.h"
 #include "treward/sim/robot.h"
 #include "treward/sim/task.h"
+#include "treward/core/selection_run.h"
+#include "treward/core/task_file.h"
 #include "treward/ros/selection_pipeline.h"
 
 namespace treward::cli {
@@ -119,26 +121,26 @@ int run(int argc, char** argv) {
       std::printf("[learn] resume: using %s\n", sel_file.c_str());
     } else {
       if (src.bag.empty()) throw std::invalid_argument("missing required option --bag (or give --selection)");
-      const pipeline::TaskFile ts = pipeline::loadTaskSettings(task, a.str("config", ""));
+      const std::shared_ptr<const core::TaskFile> ts = core::loadTaskFile(task, a.str("config", ""));
       const pipeline::Demos demos = pipeline::loadDemos(src);
       if (!demos.warning.empty()) std::printf("[learn] warning: %s\n", demos.warning.c_str());
       expert = demos.expert.trajectories;
-      const auto names = pipeline::resolveStateNames({}, demos.expert.state_names, ts.state_names,
-                                                     demos.expert.dim(), ts.config_path);
+      const auto names = core::resolveStateNames({}, demos.expert.state_names, ts->state_names,
+                                                     demos.expert.dim(), ts->path);
       std::printf("[learn] %s: %zu expert trajectories from %s, %zu non-expert\n", src.bag.c_str(),
                   demos.expert.trajectories.size(), demos.expert.topic.c_str(),
                   demos.non_expert.trajectories.size());
       std::fflush(stdout);
-      core::SelectionConfig scfg = ts.selection;
+      core::SelectionConfig scfg = ts->selection;
       if (a.has("mode") && !learner_mode) scfg.mode = core::parseSelectionMode(mode);
-      const pipeline::SelectionOutput res = pipeline::runSelection(
+      const core::SelectionOutput res = core::runSelection(
           demos.expert.trajectories, demos.non_expert.trajectories, names, task, scfg,
           [](const std::string& line) {
             std::printf("[select] %s\n", line.c_str());
             std::fflush(stdout);
           });
       sel = res.record;
-      std::printf("[select] %s\n", pipeline::describeSelection(sel).c_str());
+      std::printf("[select] %s\n", core::describeSelection(sel).c_str());
     }
   }
   if (irl && expert.empty()) std::printf("[learn] no --bag: no Wasserstein metric per iteration\n");

@@ -6,7 +6,7 @@
 
 #include "cli.h"
 #include "treward/core/package_paths.h"
-#include "treward/ros/selection_pipeline.h"
+#include "treward/core/task_file.h"
 #include "treward/sim/model.h"
 #include "treward/sim/task.h"
 
@@ -39,7 +39,7 @@ int run(int argc, char** argv) {
                 orNone(core::findPackageFile(std::string("config/profiles/") + p + ".yaml")).c_str());
   if (a.has("task")) {
     const std::string task = a.required("task");
-    std::printf("task config: %s\n", orNone(pipeline::defaultTaskConfigPath(task)).c_str());
+    std::printf("task config: %s\n", orNone(core::taskFilePath(task)).c_str());
     std::printf("model: %s\n", sim::loadRobot(task)->model_path.c_str());
     std::printf("expert policy: %s\n",
                 orNone(core::findPackageFile("data/policies/" + task + "_expert.bin")).c_str());

@@ -5,6 +5,8 @@
 
 #include "cli.h"
 #include "treward/core/io.h"
+#include "treward/core/selection_run.h"
+#include "treward/core/task_file.h"
 #include "treward/ros/selection_pipeline.h"
 #include "treward/sim/robot.h"
 
@@ -83,7 +85,7 @@ int run(int argc, char** argv) {
   src.read.max_trajectories = static_cast<std::size_t>(max_traj);
   const bool quiet = a.flag("quiet");
 
-  pipeline::TaskFile task = pipeline::loadTaskSettings(src.task, a.str("config", ""));
+  const core::TaskFile& task = *core::loadTaskFile(src.task, a.str("config", ""));
   core::SelectionConfig cfg = task.selection;
   if (a.has("k")) {
     const long k = a.integer("k", 0, 1, 1000000);
@@ -107,14 +109,14 @@ int run(int argc, char** argv) {
   cfg.validate();
   if (!quiet)
     std::printf("[select] config %s\n",
-                task.config_path.empty() ? "(built-in defaults)" : task.config_path.c_str());
+                task.path.empty() ? "(built-in defaults)" : task.path.c_str());
 
   const pipeline::Demos demos = pipeline::loadDemos(src);
   if (!demos.warning.empty()) std::printf("[select] warning: %s\n", demos.warning.c_str());
   const auto& e = demos.expert;
   const std::vector<std::string> names =
-      pipeline::resolveStateNames(splitList(a.str("state-names", "")), e.state_names,
-                                  task.state_names, e.dim(), task.config_path);
+      core::resolveStateNames(splitList(a.str("state-names", "")), e.state_names,
+                                  task.state_names, e.dim(), task.path);
   if (!quiet) {
     std::printf("[select] %s: %zu expert trajectories (%zu states, dim %zu) from %s (%s)\n",
                 src.bag.c_str(), e.trajectories.size(), e.messages_read, e.dim(), e.topic.c_str(),
@@ -124,8 +126,8 @@ int run(int argc, char** argv) {
                   demos.non_expert.trajectories.size(), demos.non_expert.topic.c_str());
     std::fflush(stdout);
   }
-  const pipeline::SelectionOutput res =
-      pipeline::runSelection(e.trajectories, demos.non_expert.trajectories, names, src.task, cfg,
+  const core::SelectionOutput res =
+      core::runSelection(e.trajectories, demos.non_expert.trajectories, names, src.task, cfg,
                              [&](const std::string& line) {
                                if (quiet) return;
                                std::printf("[select] %s\n", line.c_str());
@@ -134,14 +136,14 @@ int run(int argc, char** argv) {
   // Everything is computed before anything is written.
   std::vector<std::pair<std::string, std::string>> files;
   if (a.has("dump-scores"))
-    files.emplace_back(a.required("dump-scores"), pipeline::scoresCsv(res.result));
+    files.emplace_back(a.required("dump-scores"), core::scoresCsv(res.result));
   if (a.has("dump-labels"))
-    files.emplace_back(a.required("dump-labels"), pipeline::labelsCsv(res.result));
+    files.emplace_back(a.required("dump-labels"), core::labelsCsv(res.result));
   if (a.has("dump-features"))
-    files.emplace_back(a.required("dump-features"), pipeline::featuresCsv(res.result));
+    files.emplace_back(a.required("dump-features"), core::featuresCsv(res.result));
   for (const auto& f : files) core::writeFileAtomic(f.first, f.second);
   core::saveSelectionYaml(res.record, out);
-  std::printf("[select] %s\n[select] wrote %s", pipeline::describeSelection(res.record).c_str(),
+  std::printf("[select] %s\n[select] wrote %s", core::describeSelection(res.record).c_str(),
               out.c_str());
   for (const auto& f : files) std::printf(", %s", f.first.c_str());
   std::printf("\n");

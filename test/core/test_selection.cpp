@@ -13,6 +13,7 @@
 #include "selection_test_util.h"
 #include "treward/core/f_test.h"
 #include "treward/core/selection.h"
+#include "treward/core/task_file.h"
 
 using namespace treward;
 using namespace treward::core;
@@ -540,7 +541,7 @@ threads: 1
 // config/task_template.yaml lists every selection key at its default: it cannot drift from the code.
 TEST(SelectionConfig, TemplateListsEveryKeyAtItsDefault) {
   const std::string path = std::string(TREWARD_TEST_DIR) + "/../config/task_template.yaml";
-  EXPECT_EQ(SelectionConfig::fromTaskFile(path).toYaml(), SelectionConfig{}.toYaml());
+  EXPECT_EQ(TaskFile::load(path)->selection.toYaml(), SelectionConfig{}.toYaml());
   const YAML::Node tmpl = YAML::LoadFile(path)["selection"];
   const YAML::Node all = YAML::Load(SelectionConfig{}.toYaml());
   for (const auto& kv : all) {
@@ -551,17 +552,7 @@ TEST(SelectionConfig, TemplateListsEveryKeyAtItsDefault) {
         EXPECT_TRUE(tmpl[key][sub.first.as<std::string>()])
             << "config/task_template.yaml lacks selection." << key << "." << sub.first.as<std::string>();
   }
-  EXPECT_TRUE(loadTaskStateNames(path).empty());
-  // a task file's top-level keys are checked too
-  const std::string bad = std::string(testing::TempDir()) + "/treward_bad_task.yaml";
-  { std::ofstream(bad) << "selection: {}\nsellection: {num_features: 3}\n"; }
-  try {
-    SelectionConfig::fromTaskFile(bad);
-    ADD_FAILURE() << "an unknown top-level key was accepted";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("sellection: unknown key"), std::string::npos) << e.what();
-  }
-  std::remove(bad.c_str());
+  EXPECT_TRUE(TaskFile::load(path)->state_names.empty());
 }
 
 TEST(SelectionConfig, ShippedTaskFiles) {
@@ -573,7 +564,7 @@ TEST(SelectionConfig, ShippedTaskFiles) {
   } tasks[] = {{"half_cheetah", 12, 17}, {"walker2d", 16, 17}, {"hopper", 12, 11}, {"ant", 20, 27}};
   for (const auto& t : tasks) {
     const std::string path = dir + t.task + ".yaml";
-    const SelectionConfig c = SelectionConfig::fromTaskFile(path);
+    const SelectionConfig c = TaskFile::load(path)->selection;
     EXPECT_EQ(c.num_features, t.k) << t.task;
     EXPECT_EQ(c.max_degree, 3) << t.task;
     // everything else is the recipe (the defaults), except what the task file says it changes;
@@ -590,7 +581,7 @@ TEST(SelectionConfig, ShippedTaskFiles) {
     }
     if (task == "ant") expected.ranking.expectation = ExpectationKind::Mean;  // docs/RESULTS.md, Ant
     EXPECT_EQ(c.toYaml(), expected.toYaml()) << t.task;
-    const auto names = loadTaskStateNames(path);
+    const auto names = TaskFile::load(path)->state_names;
     EXPECT_EQ(names.size(), t.dim) << t.task;
     EXPECT_FALSE(c.manual.empty()) << t.task;
     EXPECT_EQ(parseManualTerms(c.manual, names, static_cast<int>(t.dim)).size(), c.manual.size())
@@ -599,7 +590,7 @@ TEST(SelectionConfig, ShippedTaskFiles) {
                                                                             : t.dim == 17 ? 1139u
                                                                                           : 4059u);
   }
-  EXPECT_THROW(SelectionConfig::fromTaskFile(dir + "no_such_task.yaml"), std::invalid_argument);
+  EXPECT_THROW(TaskFile::load(dir + "no_such_task.yaml"), std::invalid_argument);
 }
 
 // Bootstrap stability (selection.bootstrap): every candidate's selection frequency under

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -150,7 +151,7 @@ TEST(IrlConfig, LayersOfProfileBaseAndTaskFile) {
   EXPECT_DOUBLE_EQ(m["irl"]["learning_rate"].as<double>(), 0.3);
   EXPECT_DOUBLE_EQ(m["sac"]["lr"].as<double>(), 0.001);
   EXPECT_EQ(m["tasks"]["hopper"]["irl"]["rollouts"].as<int>(), 9);
-  EXPECT_EQ(learn::IrlConfig::fromYaml(m, "hopper", YAML::LoadFile(task)).settings(), c.settings());
+  EXPECT_EQ(learn::IrlConfig::fromYaml(m, "hopper", core::TaskFile::load(task).get()).settings(), c.settings());
   // the recipe is the default: the shipped standard profile adds nothing to it
   const std::string root = std::string(TREWARD_TEST_DIR) + "/../config/";
   EXPECT_EQ(learn::IrlConfig::fromFile(root + "profiles/standard.yaml", "half_cheetah").settings(),
@@ -182,15 +183,59 @@ TEST(IrlConfig, LayersOfProfileBaseAndTaskFile) {
 TEST(IrlConfig, RobotEpisodeLengthAndDemoResetsAreTheTaskFilesDefaults) {
   const YAML::Node profile = YAML::Load("irl: {expert_reset_prob: 0.5}\nsac: {max_episode_steps: 1000}");
   const YAML::Node robot = YAML::Load("robot: {model: x.urdf, episode_steps: 120, reset: {demos: 0.25}}");
-  learn::IrlConfig c = learn::IrlConfig::fromYaml(profile, "my_robot", robot);
+  const core::TaskFile robot_file = core::TaskFile::fromYaml(robot, "");
+  learn::IrlConfig c = learn::IrlConfig::fromYaml(profile, "my_robot", &robot_file);
   EXPECT_EQ(c.train.max_episode_steps, 120);  // the robot's episode over the profile's
   EXPECT_DOUBLE_EQ(c.expert_reset_prob, 0.25);
   const YAML::Node both =
       YAML::Load("robot: {episode_steps: 120, reset: {demos: 0.25}}\nirl: {expert_reset_prob: 0.1}");
-  EXPECT_DOUBLE_EQ(learn::IrlConfig::fromYaml(profile, "my_robot", both).expert_reset_prob, 0.1);  // irl: wins
+  const core::TaskFile both_file = core::TaskFile::fromYaml(both, "");
+  EXPECT_DOUBLE_EQ(learn::IrlConfig::fromYaml(profile, "my_robot", &both_file).expert_reset_prob, 0.1);  // irl: wins
   EXPECT_DOUBLE_EQ(learn::IrlConfig::fromYaml(profile, "my_robot").expert_reset_prob, 0.5);       // no robot
-  EXPECT_THROW(learn::IrlConfig::fromYaml(profile, "r", YAML::Load("robot: {reset: {demos: 2}}")),
-               std::invalid_argument);
+  const core::TaskFile bad = core::TaskFile::fromYaml(YAML::Load("robot: {reset: {demos: 2}}"), "");
+  EXPECT_THROW(learn::IrlConfig::fromYaml(profile, "r", &bad), std::invalid_argument);
+}
+
+// A field's range is written once (rl::SacConfig's kTauRange ...): a profile and a config built
+// in code refuse the same values with the same range.
+TEST(IrlConfig, RangesAreWrittenOnceForProfilesAndCode) {
+  auto profileError = [](const std::string& yaml) {
+    try {
+      learn::IrlConfig::fromYaml(YAML::Load(yaml), "hopper");
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  auto codeError = [](const std::function<void(rl::SacConfig&)>& set) {
+    rl::SacConfig c;
+    c.obs_dim = 3;
+    c.act_dim = 1;
+    set(c);
+    try {
+      c.validate();
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(profileError("sac: {tau: 0}").find("sac.tau: expects a number in (0, 1], got '0'"), std::string::npos)
+      << profileError("sac: {tau: 0}");
+  EXPECT_NE(codeError([](rl::SacConfig& c) { c.tau = 0; }).find("in (0, 1]"), std::string::npos);
+  EXPECT_EQ(profileError("sac: {tau: 1}"), "");
+  EXPECT_NE(profileError("sac: {lr: 0}").find("sac.lr: expects a number > 0"), std::string::npos)
+      << profileError("sac: {lr: 0}");
+  EXPECT_NE(codeError([](rl::SacConfig& c) { c.lr = 0; }).find("> 0"), std::string::npos);
+  EXPECT_NE(profileError("sac: {init_alpha: 0}").find("sac.init_alpha: expects a number > 0"), std::string::npos);
+  EXPECT_NE(codeError([](rl::SacConfig& c) { c.init_alpha = 0; }).find("> 0"), std::string::npos);
+  EXPECT_NE(profileError("sac: {gamma: 1.5}").find("sac.gamma: expects a number in [0, 1]"), std::string::npos);
+  EXPECT_NE(codeError([](rl::SacConfig& c) { c.gamma = 1.5; }).find("in [0, 1]"), std::string::npos);
+  EXPECT_EQ(codeError([](rl::SacConfig&) {}), "");
+  // the IRL's own: the key table alone
+  EXPECT_NE(profileError("irl: {learning_rate: 0}").find("irl.learning_rate: expects a number > 0"), std::string::npos);
+  EXPECT_NE(profileError("irl: {lr_decay: 0}").find("irl.lr_decay: expects a number in (0, 1]"), std::string::npos);
+  EXPECT_EQ(profileError("irl: {lr_decay: 1}"), "");
+  EXPECT_NE(profileError("irl: {iterations: 0}").find("irl.iterations: expects an integer in [1, "), std::string::npos);
 }
 
 TEST(IrlConfig, ProfileYamlAndErrors) {

@@ -18,6 +18,7 @@
 
 #include "treward/core/pseudo_labels.h"
 #include "treward/core/selection.h"
+#include "treward/core/task_file.h"
 #include "treward/ros/paths.h"
 #include "treward/ros/selection_pipeline.h"
 
@@ -82,10 +83,9 @@ TEST(DemoLabels, ShippedConfigLabelsPointTheRightWay) {
   const auto& non = demos.non_expert.trajectories;
   ASSERT_GE(expert.size(), 50u);
   ASSERT_GE(non.size(), 10u);
-  core::SelectionConfig cfg = core::SelectionConfig::fromTaskFile(root + "/config/tasks/half_cheetah.yaml");
-  const core::SelectionResult res =
-      core::selectFeatures(expert, non, core::loadTaskStateNames(root + "/config/tasks/half_cheetah.yaml"),
-                           "half_cheetah", cfg);
+  const auto task = core::TaskFile::load(root + "/config/tasks/half_cheetah.yaml");
+  const core::SelectionConfig& cfg = task->selection;
+  const core::SelectionResult res = core::selectFeatures(expert, non, task->state_names, "half_cheetah", cfg);
   const core::Normalizer& norm = res.model.normalizer();
   std::vector<StateTrajectory> ze(expert.size()), zn(non.size());
   for (std::size_t i = 0; i < expert.size(); ++i) norm.applyRows(expert[i], ze[i]);

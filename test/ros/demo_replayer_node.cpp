@@ -24,7 +24,11 @@
 #include "treward/ros/bag_reader.h"
 #include "treward/ros/conversions.h"
 #include "treward/ros/demo_replayer_node.h"
+#include "treward/core/selection_run.h"
+#include "treward/core/task_file.h"
 #include "treward/ros/selection_pipeline.h"
+#include "treward/core/selection_run.h"
+#include "treward/core/task_file.h"
 #include "treward/ros/selection_pipeline.h"
 
 namespace {
@@ -389,12 +393,12 @@ TEST_F(ReplayerTest, JointStateBagThroughTheService) {
   std::string config;
   ASSERT_TRUE(ros::NodeHandle("~").getParam("config", config))
       << "~config (the selector's config) not set";
-  const auto task = treward::pipeline::loadTaskSettings("", config);
+  const auto task = treward::core::loadTaskFile("", config);
   const auto d = treward::pipeline::loadDemos(src);
-  const auto names = treward::pipeline::resolveStateNames(
-      {}, d.expert.state_names, task.state_names, d.expert.dim(), task.config_path);
+  const auto names = treward::core::resolveStateNames(
+      {}, d.expert.state_names, task->state_names, d.expert.dim(), task->path);
   const auto out =
-      treward::pipeline::runSelection(d.expert.trajectories, {}, names, "", task.selection);
+      treward::core::runSelection(d.expert.trajectories, {}, names, "", task->selection);
   ASSERT_EQ(out.record.model.numTerms(), 4);
   for (int k = 0; k < 4; ++k) {
     EXPECT_EQ(out.record.model.termExpr(k), r.model.terms[k].expr);
@@ -509,10 +513,10 @@ TEST_F(ReplayerTest, BadParamsBagsAndServiceFailures) {
 
 // A robot without a task file gets the shipped recipe, not the paper's text settings.
 TEST(TaskFile, NoTaskFileGivesTheRecipe) {
-  const auto none = treward::pipeline::loadTaskSettings("robot_without_a_task_file", "");
-  EXPECT_TRUE(none.config_path.empty());
-  EXPECT_TRUE(none.state_names.empty());
-  const treward::core::SelectionConfig& c = none.selection;
+  const auto none = treward::core::loadTaskFile("robot_without_a_task_file", "");
+  EXPECT_TRUE(none->path.empty());
+  EXPECT_TRUE(none->state_names.empty());
+  const treward::core::SelectionConfig& c = none->selection;
   EXPECT_EQ(c.normalizer, treward::core::NormalizerKind::Box);
   EXPECT_TRUE(c.box_symmetric);
   EXPECT_TRUE(c.ranking.heredity);

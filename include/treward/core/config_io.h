@@ -17,6 +17,7 @@
 #include <Eigen/Core>
 #include <yaml-cpp/yaml.h>
 
+#include "treward/core/numbers.h"
 #include "treward/core/strings.h"
 
 namespace treward::core::config {
@@ -65,6 +66,8 @@ int readInt(const YAML::Node& n, const std::string& key, int lo = std::numeric_l
 uint64_t readSeed(const YAML::Node& n, const std::string& key);
 double readNumber(const YAML::Node& n, const std::string& key, double lo = -std::numeric_limits<double>::max(),
                   double hi = std::numeric_limits<double>::max());
+/// @brief readNumber() in @p range (either end may be open).
+double readNumber(const YAML::Node& n, const std::string& key, const Interval& range);
 bool readBool(const YAML::Node& n, const std::string& key);
 std::string readString(const YAML::Node& n, const std::string& key);
 /// A list of numbers (finite), of strings, of integers; an absent or null node is an empty list.
@@ -137,6 +140,15 @@ class FieldTable {
                      double hi = std::numeric_limits<double>::max(), bool resumable = false) {
     add(std::move(key), resumable,
         [ref, lo, hi](C& c, const YAML::Node& n, const std::string& at) { ref(c) = readNumber(n, at, lo, hi); },
+        [ref](YAML::Emitter& y, const C& c) { y << ref(const_cast<C&>(c)); },
+        [ref](const C& c) { return numberText(ref(const_cast<C&>(c))); });
+    return *this;
+  }
+  /// A finite number in @p range (an Interval: either end may be open), the range the struct
+  /// itself declares for the field.
+  FieldTable& number(std::string key, std::function<double&(C&)> ref, Interval range, bool resumable = false) {
+    add(std::move(key), resumable,
+        [ref, range](C& c, const YAML::Node& n, const std::string& at) { ref(c) = readNumber(n, at, range); },
         [ref](YAML::Emitter& y, const C& c) { y << ref(const_cast<C&>(c)); },
         [ref](const C& c) { return numberText(ref(const_cast<C&>(c))); });
     return *this;

@@ -29,4 +29,24 @@ double parseNumber(const std::string& text, const std::string& what,
                    double lo = -std::numeric_limits<double>::max(),
                    double hi = std::numeric_limits<double>::max());
 
+/// A setting's range of numbers: [lo, hi], with either end open. The one place a setting's
+/// range is written, read both by its YAML key table (core::config::FieldTable) and by the
+/// struct's validate() for a config built in code.
+struct Interval {
+  double lo = -std::numeric_limits<double>::max();
+  double hi = std::numeric_limits<double>::max();
+  bool lo_open = false;  ///< lo itself is outside
+  bool hi_open = false;  ///< hi itself is outside
+  /// @brief Whether @p v is finite and inside.
+  bool contains(double v) const;
+  /// @brief "[0, 1]", "(0, 1]", "> 0" (an open end at +-max is left out), "" for everything.
+  std::string text() const;
+};
+
+/// @brief An interval (lo, +max]: "> lo".
+constexpr Interval above(double lo) { return Interval{lo, std::numeric_limits<double>::max(), true, false}; }
+
+/// @brief parseNumber() checking @p range: "<what> expects a number in (0, 1], got '<text>'".
+double parseNumber(const std::string& text, const std::string& what, const Interval& range);
+
 }  // namespace treward::core

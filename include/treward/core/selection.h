@@ -197,9 +197,6 @@ struct SelectionConfig {
   /// @throw std::invalid_argument "selection.<key>: <problem>" for an unknown key, a wrong
   ///        type or a bad value (the accepted values are listed).
   static SelectionConfig fromYaml(const YAML::Node& node);
-  /// @brief Read the `selection:` section of a task YAML file (defaults if the file has none).
-  /// @throw std::invalid_argument "<path>: ..." for a parse error or a bad value.
-  static SelectionConfig fromTaskFile(const std::string& path);
   /// The expectation options of the ranking: ranking.expectation's kind if set (with
   /// expectation's gamma), else @c expectation.
   ExpectationOptions rankingExpectation() const;
@@ -210,10 +207,6 @@ struct SelectionConfig {
   /// @throw std::invalid_argument naming the field.
   void validate() const;
 };
-
-/// @brief `state_names:` of a task YAML file (empty if the file has none).
-/// @throw std::invalid_argument "<path>: ..." on a parse error or a non-string entry.
-std::vector<std::string> loadTaskStateNames(const std::string& path);
 
 /// Result of selectFeatures().
 struct SelectionResult {

@@ -14,6 +14,7 @@
 
 #include "treward/core/feature_expectations.h"
 #include "treward/core/induction.h"
+#include "treward/core/task_file.h"
 #include "treward/learn/adversarial_config.h"
 #include "treward/learn/sac_trainer.h"
 
@@ -140,8 +141,11 @@ struct IrlConfig {
   /// sections of @p profile; those of @p task_file (what the task needs whatever the budget,
   /// e.g. termination for a robot that falls); the profile's `tasks.<task>:` block (a preset's
   /// per-task values, e.g. the paper's learning rates).
+  ///
+  /// From @p task_file (core::TaskFile, read once) come its run-setting sections and the robot's
+  /// `episode_steps` / `reset.demos` (sim::RobotRunDefaults); nullptr = no task file.
   static IrlConfig fromYaml(const YAML::Node& profile, const std::string& task,
-                            const YAML::Node& task_file = YAML::Node());
+                            const core::TaskFile* task_file = nullptr);
   /// @brief Read the profile file @p path for @p task, with its `base:` chain (a profile may
   ///        extend another: `base: standard`, a name in the same folder or config/profiles/,
   ///        or a path relative to the profile), then @p task_file_path's `irl:` / `sac:`

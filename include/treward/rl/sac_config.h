@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 
+#include "treward/core/numbers.h"
 #include "treward/rl/gemm.h"
 
 namespace treward::rl {
@@ -35,6 +36,13 @@ struct SacConfig {
   gemm::Precision precision = gemm::Precision::Fp32;
   Eigen::VectorXf action_low;  ///< per-dimension action bounds; empty = [-1, 1]
   Eigen::VectorXf action_high;
+
+  /// The ranges of the numeric fields, written once: validate() checks them, and the profile
+  /// key table (learn::IrlConfig's sac.* keys) reads them.
+  static constexpr core::Interval kGammaRange{0.0, 1.0};
+  static constexpr core::Interval kTauRange{0.0, 1.0, /*lo_open=*/true};
+  static constexpr core::Interval kLrRange = core::above(0.0);
+  static constexpr core::Interval kInitAlphaRange = core::above(0.0);
 
   /// @brief The threads update() runs on: threads, or autoThreads() when it is 0; in {1, 2}.
   int resolvedThreads() const;

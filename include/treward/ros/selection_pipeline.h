@@ -1,35 +1,16 @@
 #pragma once
 /// @file selection_pipeline.h
-/// @brief The one code path "bag -> trajectories -> selectFeatures -> SelectionRecord" shared
-///        by the `treward select` command, the demo_replayer node (bag side) and the
-///        feature_selector node (selection side). See docs/selection_ros.md.
-#include <functional>
+/// @brief The bag side of the one selection path "bag -> trajectories -> selectFeatures ->
+///        SelectionRecord": which topics of a bag hold the demos, and reading them. Shared by
+///        `treward select` / `treward learn` and the demo_replayer node; the selection side
+///        (ROS-free) is treward/core/selection_run.h. See docs/selection_ros.md.
 #include <string>
 #include <vector>
 
-#include "treward/core/selection.h"
-#include "treward/core/selection_io.h"
+#include "treward/core/types.h"
 #include "treward/ros/bag_reader.h"
 
 namespace treward::pipeline {
-
-/// What a task file (config/tasks/<task>.yaml) holds for the selection.
-struct TaskFile {
-  std::string task;
-  std::string config_path;          ///< file the settings came from; "" = none found, defaults used
-  core::SelectionConfig selection;  ///< the file's `selection:` section
-  std::vector<std::string> state_names;  ///< the file's `state_names:` (may be empty)
-};
-
-/// @brief config/tasks/<task>.yaml in the first package directory holding it
-///        (core::findPackageFile()); "" when @p task is empty, not a plain name
-///        ([A-Za-z0-9_]) or has no file.
-std::string defaultTaskConfigPath(const std::string& task);
-
-/// @brief Read the task settings from @p config_path, or from defaultTaskConfigPath(task)
-///        when @p config_path is empty (defaults when there is none).
-/// @throw std::invalid_argument "<path>: ..." when the file cannot be read or has a bad value.
-TaskFile loadTaskSettings(const std::string& task, const std::string& config_path);
 
 /// What to read from a bag.
 struct DemoSource {
@@ -70,49 +51,5 @@ Demos loadDemos(const DemoSource& source);
 ///        reference set, the expert-state resets, feature induction and the adversarial
 ///        baselines' data. @throw as loadDemos().
 std::vector<StateTrajectory> loadExpertTrajectories(DemoSource source);
-
-/// @brief State names for @p dim dimensions: @p given if non-empty, else @p from_messages
-///        (JointState / Odometry), else @p from_config, else empty (the model uses s0, s1, ...).
-/// @param config_source  named in the error, e.g. the config file path
-/// @throw std::invalid_argument when the chosen list does not have @p dim names, naming where
-///        it came from.
-std::vector<std::string> resolveStateNames(const std::vector<std::string>& given,
-                                           const std::vector<std::string>& from_messages,
-                                           const std::vector<std::string>& from_config,
-                                           std::size_t dim, const std::string& config_source);
-
-/// A selection and its exchange form.
-struct SelectionOutput {
-  core::SelectionResult result;
-  core::SelectionRecord record;
-};
-
-/// @brief The record of a selection: model, scores, mu_e, candidates evaluated, the
-///        expectation options and the mean length of the expert trajectories kept (not
-///        dropped as outliers).
-core::SelectionRecord makeRecord(const core::SelectionResult& result,
-                                 const std::vector<StateTrajectory>& expert,
-                                 const core::SelectionConfig& config);
-
-/// @brief core::selectFeatures() + makeRecord(): the selection step of every front end
-///        (feature_selector's service handler and `treward select` both call this).
-/// @throw std::invalid_argument as core::selectFeatures() (fewer than 3 trajectories, ragged
-///        dimensions, NaN/Inf, bad names or config).
-SelectionOutput runSelection(const std::vector<StateTrajectory>& expert,
-                             const std::vector<StateTrajectory>& non_expert,
-                             const std::vector<std::string>& state_names, const std::string& task,
-                             const core::SelectionConfig& config,
-                             const std::function<void(const std::string&)>& progress = {});
-
-/// CSV of all candidates: `expr,F,p_value,selected` (selected 1/0), candidate order.
-std::string scoresCsv(const core::SelectionResult& result);
-/// CSV of the ranked rows: `trajectory,expert,log_p` (trajectory = index in its input set,
-/// expert 1/0), in the row order of the matrix X.
-std::string labelsCsv(const core::SelectionResult& result);
-/// CSV of the matrix X: header = candidate exprs, one row per ranked trajectory (as labelsCsv()).
-std::string featuresCsv(const core::SelectionResult& result);
-
-/// Multi-line summary: the selected terms with their F-scores, best first.
-std::string describeSelection(const core::SelectionRecord& record);
 
 }  // namespace treward::pipeline

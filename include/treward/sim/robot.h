@@ -9,6 +9,7 @@
 /// docs/robots.md.
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -113,10 +114,16 @@ struct RobotSpec {
   static RobotSpec fromYaml(const YAML::Node& robot, const std::string& task_file);
 };
 
-/// @brief The task file of @p task: @p task itself when it is a path (holds a '/' or ends in
-///        .yaml / .yml), else config/tasks/<task>.yaml of the first package directory holding it.
-/// @throw std::invalid_argument naming the path, or the task and the shipped task names.
-std::string findTaskFile(const std::string& task);
+/// @brief The robot keys that are also the defaults of run settings: `robot.episode_steps`
+///        (sac.max_episode_steps) and `robot.reset.demos` (irl.expert_reset_prob). Read here for
+///        RobotSpec::fromYaml() and learn::IrlConfig alike; absent keys are empty.
+struct RobotRunDefaults {
+  std::optional<int> episode_steps;
+  std::optional<double> reset_demos;
+  /// @throw std::invalid_argument "robot.episode_steps: ..." / "robot.reset.demos: ..." for a
+  ///        value out of range.
+  static RobotRunDefaults fromYaml(const YAML::Node& robot);
+};
 
 /// @brief The task a front end runs, from its task and task-file (config) arguments: the task
 ///        file itself when @p config has a `robot:` section (a robot of your own; its shipped
@@ -129,10 +136,8 @@ std::string resolveTask(const std::string& task, const std::string& config);
 ///        name of a task file (its `robot.name`, else the file's stem).
 std::string taskDisplayName(const std::string& task);
 
-/// @brief Names of the task files shipped in config/tasks (without .yaml), sorted.
-std::vector<std::string> shippedTaskNames();
-
-/// @brief The robot of @p task (a name or a task file path; see findTaskFile()).
+/// @brief The robot of @p task (a name or a task file path; see core::findTaskFile()), from
+///        the task file's `robot:` section (core::TaskFile).
 ///
 /// Cached per resolved path (files are read once per process).
 /// @throw std::invalid_argument for an unknown task, a task file without a `robot:` section,
