@@ -17,6 +17,7 @@
 #include <treward/EpisodeReturn.h>
 #include <treward/State.h>
 
+#include "treward/core/episodes.h"
 #include "treward/core/strings.h"
 
 namespace treward::bagio {
@@ -55,13 +56,10 @@ std::vector<BagTopic> topicsOf(const rosbag::Bag& bag) {
   return out;
 }
 
-/// One message of the state topic, before splitting.
-struct Sample {
-  std::size_t offset = 0, size = 0;  ///< into the flat value buffer
+/// The two times of a message of the state topic (the stamp source is chosen once all are read).
+struct Stamps {
   double header_t = 0.0, receipt_t = 0.0;
   bool header_zero = true;
-  bool marker_before = false;  ///< an episode-topic message arrived since the previous sample
-  int64_t episode = -1, step = -1;
 };
 
 /// Resolves configured joint names against each JointState message.
@@ -136,10 +134,6 @@ double odomValue(const nav_msgs::Odometry& m, const OdometryField& f) {
     }
   }
   return 0.0;
-}
-
-std::string stateName(const std::vector<std::string>& names, std::size_t j) {
-  return j < names.size() ? " (" + names[j] + ")" : "";
 }
 
 }  // namespace
@@ -333,9 +327,12 @@ TrajectorySet readTrajectories(const std::string& bag_path, const BagReadOptions
         "has no header");
 
   // Pass 1: every message of the topic (and the episode markers), in bag time order.
-  std::vector<Sample> samples;
+  core::StateSamples decoded;
+  std::vector<core::StateSample>& samples = decoded.samples;
+  std::vector<double>& values = decoded.values;
+  std::vector<Stamps> stamps;
   samples.reserve(it->messages);
-  std::vector<double> values;
+  stamps.reserve(it->messages);
   JointMapper joints(options.joints, options.joint_velocities);
   std::vector<std::string> topic_list{options.topic};
   if (!options.episode_topic.empty()) topic_list.push_back(options.episode_topic);
@@ -347,9 +344,10 @@ TrajectorySet readTrajectories(const std::string& bag_path, const BagReadOptions
       marker = true;
       continue;
     }
-    Sample s;
+    core::StateSample s;
+    Stamps st;
     s.offset = values.size();
-    s.receipt_t = mi.getTime().toSec();
+    st.receipt_t = mi.getTime().toSec();
     s.marker_before = marker;
     marker = false;
     const auto wrongType = [&]() {
@@ -361,8 +359,8 @@ TrajectorySet readTrajectories(const std::string& bag_path, const BagReadOptions
                                 " cannot be read as " + rosDataType(type) + " (" + why + ")");
     };
     const auto setHeader = [&](const std_msgs::Header& h) {
-      s.header_t = h.stamp.toSec();
-      s.header_zero = h.stamp.isZero();
+      st.header_t = h.stamp.toSec();
+      st.header_zero = h.stamp.isZero();
     };
     try {
       switch (type) {
@@ -412,6 +410,7 @@ TrajectorySet readTrajectories(const std::string& bag_path, const BagReadOptions
     }
     s.size = values.size() - s.offset;
     samples.push_back(s);
+    stamps.push_back(st);
     ++index;
   }
   if (samples.empty()) throw std::runtime_error(where + " has no messages");
@@ -423,76 +422,27 @@ TrajectorySet readTrajectories(const std::string& bag_path, const BagReadOptions
   if (type == InputType::Float64MultiArray) {
     src = StampSource::Receipt;
   } else if (src == StampSource::Auto) {
-    const bool all_stamped =
-        std::none_of(samples.begin(), samples.end(), [](const Sample& s) { return s.header_zero; });
+    const bool all_stamped = std::none_of(stamps.begin(), stamps.end(), [](const Stamps& t) { return t.header_zero; });
     src = all_stamped ? StampSource::Header : StampSource::Receipt;
   }
   out.stamp_source = src;
-  const auto timeOf = [&](const Sample& s) {
-    return src == StampSource::Header ? s.header_t : s.receipt_t;
-  };
+  for (std::size_t i = 0; i < samples.size(); ++i)
+    samples[i].time = src == StampSource::Header ? stamps[i].header_t : stamps[i].receipt_t;
 
-  // Pass 2: split, check and copy.
-  const std::size_t d = samples.front().size;
-  if (d == 0)
-    throw std::runtime_error(where + ": trajectory 0, step 0 (message 0): the state has no values");
-  std::vector<std::size_t> starts;  // first sample of each trajectory
-  for (std::size_t i = 0; i < samples.size(); ++i) {
-    bool split = i == 0 || samples[i].marker_before;
-    if (i > 0) {
-      if (type == InputType::State) {
-        split = split || samples[i].episode != samples[i - 1].episode || samples[i].step == 0;
-      } else if (options.time_gap > 0) {
-        const double dt = timeOf(samples[i]) - timeOf(samples[i - 1]);
-        split = split || std::abs(dt) > options.time_gap;
-      }
-    }
-    if (split) starts.push_back(i);
-  }
-  std::size_t end_sample = samples.size();
-  if (options.max_trajectories > 0 && starts.size() > options.max_trajectories) {
-    end_sample = starts[options.max_trajectories];
-    starts.resize(options.max_trajectories);
-  }
-  if (options.min_trajectories > 0 && starts.size() < options.min_trajectories) {
-    std::string how =
-        type == InputType::State
-            ? "episode field changes or step returns to 0"
-            : (options.time_gap > 0 ? "gaps over " + std::to_string(options.time_gap) + " s"
-                                    : std::string("(time-gap splitting disabled)"));
-    if (!options.episode_topic.empty()) how += " or messages on " + options.episode_topic;
-    if (options.max_trajectories > 0)
-      how += "; max_trajectories " + std::to_string(options.max_trajectories);
-    throw std::runtime_error(where + ": found " + std::to_string(starts.size()) +
-                             " trajectories (split on " + how + "), at least " +
-                             std::to_string(options.min_trajectories) + " are needed");
-  }
-  for (std::size_t k = 0; k < starts.size(); ++k) {
-    const std::size_t b = starts[k];
-    const std::size_t e = k + 1 < starts.size() ? starts[k + 1] : end_sample;
-    StateTrajectory traj(static_cast<Eigen::Index>(e - b), static_cast<Eigen::Index>(d));
-    for (std::size_t i = b; i < e; ++i) {
-      const Sample& s = samples[i];
-      const std::string at = where + ": trajectory " + std::to_string(k) + ", step " +
-                             std::to_string(i - b) + " (message " + std::to_string(i) +
-                             (s.episode >= 0 ? ", episode " + std::to_string(s.episode) : "") + ")";
-      if (s.size != d)
-        throw std::runtime_error(at + ": the state has " + std::to_string(s.size) +
-                                 " values, but the first state of the topic has " +
-                                 std::to_string(d) + " (ragged dimensions)");
-      for (std::size_t j = 0; j < d; ++j) {
-        const double v = values[s.offset + j];
-        if (!std::isfinite(v))
-          throw std::runtime_error(at + ": dimension " + std::to_string(j) +
-                                   stateName(out.state_names, j) + " is " + std::to_string(v));
-        traj(static_cast<Eigen::Index>(i - b), static_cast<Eigen::Index>(j)) = v;
-      }
-    }
-    out.trajectories.push_back(std::move(traj));
-    out.episode_ids.push_back(samples[b].episode);
-    out.start_times.push_back(timeOf(samples[b]));
-    out.messages_read += e - b;
-  }
+  // Pass 2: split, check and copy (core::splitTrajectories).
+  core::SplitOptions split;
+  split.rule.episode_field = type == InputType::State;
+  split.rule.time_gap = options.time_gap;
+  split.max_trajectories = options.max_trajectories;
+  split.min_trajectories = options.min_trajectories;
+  split.where = where;
+  if (!options.episode_topic.empty()) split.marker_source = "messages on " + options.episode_topic;
+  split.state_names = out.state_names;
+  core::SplitTrajectories t = core::splitTrajectories(decoded, split);
+  out.trajectories = std::move(t.trajectories);
+  out.episode_ids = std::move(t.episode_ids);
+  out.start_times = std::move(t.start_times);
+  out.messages_read = t.samples_used;
   return out;
 }
 

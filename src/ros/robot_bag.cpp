@@ -3,6 +3,8 @@
 #include "treward/ros/robot_bag.h"
 #include "treward/ros/robot_state.h"
 
+#include "treward/core/episodes.h"
+
 #include <algorithm>
 #include <cmath>
 #include <memory>
@@ -182,14 +184,15 @@ TrajectorySet readRobotTrajectories(const std::string& bag_path, const std::stri
 
   // Split into trajectories.
   const double gap = options.time_gap > 0 ? options.time_gap : 10 * dt;
+  std::vector<core::StateSample> times(samples.size());
+  for (std::size_t i = 0; i < samples.size(); ++i) times[i].time = samples[i].t;
+  core::SplitRule rule;
+  rule.time_gap = gap;
+  rule.split_when_time_goes_back = true;
+  const std::vector<std::size_t> starts = core::episodeStarts(times, rule);
   std::vector<std::pair<std::size_t, std::size_t>> spans;
-  std::size_t b = 0;
-  for (std::size_t i = 1; i <= samples.size(); ++i) {
-    if (i == samples.size() || samples[i].t - samples[i - 1].t > gap || samples[i].t < samples[i - 1].t) {
-      spans.emplace_back(b, i);
-      b = i;
-    }
-  }
+  for (std::size_t k = 0; k < starts.size(); ++k)
+    spans.emplace_back(starts[k], k + 1 < starts.size() ? starts[k + 1] : samples.size());
   if (options.max_trajectories > 0 && spans.size() > options.max_trajectories) spans.resize(options.max_trajectories);
 
   for (const auto& [s0, s1] : spans)
