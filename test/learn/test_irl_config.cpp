@@ -1,0 +1,227 @@
+// Tests of learn::IrlConfig: profiles, their base chain, the task file's layer, ranges and the levers.
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <thread>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+#include "treward/core/feature_expectations.h"
+#include "treward/core/io.h"
+#include "treward/learn/irl.h"
+#include "treward/learn/learning_job.h"
+#include "treward/learn/rollout.h"
+#include "treward/learn/run_dir.h"
+#include "treward/learn/sac_trainer.h"
+
+#include "learn_test_util.h"
+
+using namespace treward;
+using namespace treward::learn_test;
+
+// Defaults (the recipe) < profile (with its base chain) < task file < the profile's tasks.<task>.
+TEST(IrlConfig, LayersOfProfileBaseAndTaskFile) {
+  const std::string base = writeTemp("base_profile.yaml", "irl: {iterations: 5, learning_rate: 0.3}\nsac: {lr: 0.001}\n");
+  const std::string derived = writeTemp(
+      "derived_profile.yaml",
+      "base: treward_base_profile.yaml\nirl: {iterations: 7}\ntasks: {hopper: {irl: {rollouts: 9}}}\n");
+  const std::string task = writeTemp("task.yaml", "irl: {learning_rate: 0.35, rollouts: 3}\nsac: {terminate_when_unhealthy: true}\n");
+  const learn::IrlConfig c = learn::IrlConfig::fromFile(derived, "hopper", task);
+  EXPECT_EQ(c.iterations, 7);                     // the derived profile over its base
+  EXPECT_DOUBLE_EQ(c.train.sac.lr, 0.001);        // from the base
+  EXPECT_DOUBLE_EQ(c.learning_rate, 0.35);        // the task file over the profiles
+  EXPECT_EQ(c.rollouts, 9);                       // the profile's tasks.hopper over the task file
+  EXPECT_TRUE(c.train.terminate_when_unhealthy);  // the task file
+  EXPECT_EQ(c.train.buffer_capacity, 400000u);    // the recipe's default
+  // the merged profile alone (what a sweep sends its runs): the base's keys under the derived
+  // file's, no base: key
+  const YAML::Node m = learn::IrlConfig::mergedProfile(derived);
+  EXPECT_FALSE(m["base"]);
+  EXPECT_EQ(m["irl"]["iterations"].as<int>(), 7);
+  EXPECT_DOUBLE_EQ(m["irl"]["learning_rate"].as<double>(), 0.3);
+  EXPECT_DOUBLE_EQ(m["sac"]["lr"].as<double>(), 0.001);
+  EXPECT_EQ(m["tasks"]["hopper"]["irl"]["rollouts"].as<int>(), 9);
+  EXPECT_EQ(learn::IrlConfig::fromYaml(m, "hopper", core::TaskFile::load(task).get()).settings(), c.settings());
+  // the recipe is the default: the shipped standard profile adds nothing to it
+  const std::string root = std::string(TREWARD_TEST_DIR) + "/../config/";
+  EXPECT_EQ(learn::IrlConfig::fromFile(root + "profiles/standard.yaml", "half_cheetah").settings(),
+            [] {
+              learn::IrlConfig d;
+              d.train.task = "half_cheetah";
+              return d.settings();
+            }());
+  // a task file's bad key names that file; a base cycle is refused
+  const std::string bad_task = writeTemp("bad_task.yaml", "sac: {lr: fast}\n");
+  try {
+    learn::IrlConfig::fromFile(base, "hopper", bad_task);
+    ADD_FAILURE() << "a bad task-file value was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find(bad_task + ": sac.lr: expects a number"), std::string::npos) << e.what();
+  }
+  const std::string a = writeTemp("cycle_a.yaml", "base: treward_cycle_b.yaml\n");
+  writeTemp("cycle_b.yaml", "base: treward_cycle_a.yaml\n");
+  EXPECT_THROW(learn::IrlConfig::fromFile(a, "hopper"), std::invalid_argument);
+  // an older profile's irl.expectation must agree with the selection's
+  const learn::IrlConfig old = learn::IrlConfig::fromYaml(YAML::Load("irl: {expectation: mean}"), "hopper");
+  core::SelectionRecord sel;
+  sel.expectation.kind = core::ExpectationKind::Sum;
+  EXPECT_THROW(learn::configForSelection(old, sel), std::invalid_argument);
+  sel.expectation.kind = core::ExpectationKind::Mean;
+  EXPECT_EQ(learn::configForSelection(old, sel).expectation.kind, core::ExpectationKind::Mean);
+}
+
+TEST(IrlConfig, RobotEpisodeLengthAndDemoResetsAreTheTaskFilesDefaults) {
+  const YAML::Node profile = YAML::Load("irl: {expert_reset_prob: 0.5}\nsac: {max_episode_steps: 1000}");
+  const YAML::Node robot = YAML::Load("robot: {model: x.urdf, episode_steps: 120, reset: {demos: 0.25}}");
+  const core::TaskFile robot_file = core::TaskFile::fromYaml(robot, "");
+  learn::IrlConfig c = learn::IrlConfig::fromYaml(profile, "my_robot", &robot_file);
+  EXPECT_EQ(c.train.max_episode_steps, 120);  // the robot's episode over the profile's
+  EXPECT_DOUBLE_EQ(c.expert_reset_prob, 0.25);
+  const YAML::Node both =
+      YAML::Load("robot: {episode_steps: 120, reset: {demos: 0.25}}\nirl: {expert_reset_prob: 0.1}");
+  const core::TaskFile both_file = core::TaskFile::fromYaml(both, "");
+  EXPECT_DOUBLE_EQ(learn::IrlConfig::fromYaml(profile, "my_robot", &both_file).expert_reset_prob, 0.1);  // irl: wins
+  EXPECT_DOUBLE_EQ(learn::IrlConfig::fromYaml(profile, "my_robot").expert_reset_prob, 0.5);       // no robot
+  const core::TaskFile bad = core::TaskFile::fromYaml(YAML::Load("robot: {reset: {demos: 2}}"), "");
+  EXPECT_THROW(learn::IrlConfig::fromYaml(profile, "r", &bad), std::invalid_argument);
+}
+
+// A field's range is written once (rl::SacConfig's kTauRange ...): a profile and a config built
+// in code refuse the same values with the same range.
+TEST(IrlConfig, RangesAreWrittenOnceForProfilesAndCode) {
+  auto profileError = [](const std::string& yaml) {
+    try {
+      learn::IrlConfig::fromYaml(YAML::Load(yaml), "hopper");
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  auto codeError = [](const std::function<void(rl::SacConfig&)>& set) {
+    rl::SacConfig c;
+    c.obs_dim = 3;
+    c.act_dim = 1;
+    set(c);
+    try {
+      c.validate();
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(profileError("sac: {tau: 0}").find("sac.tau: expects a number in (0, 1], got '0'"), std::string::npos)
+      << profileError("sac: {tau: 0}");
+  EXPECT_NE(codeError([](rl::SacConfig& c) { c.tau = 0; }).find("in (0, 1]"), std::string::npos);
+  EXPECT_EQ(profileError("sac: {tau: 1}"), "");
+  EXPECT_NE(profileError("sac: {lr: 0}").find("sac.lr: expects a number > 0"), std::string::npos)
+      << profileError("sac: {lr: 0}");
+  EXPECT_NE(codeError([](rl::SacConfig& c) { c.lr = 0; }).find("> 0"), std::string::npos);
+  EXPECT_NE(profileError("sac: {init_alpha: 0}").find("sac.init_alpha: expects a number > 0"), std::string::npos);
+  EXPECT_NE(codeError([](rl::SacConfig& c) { c.init_alpha = 0; }).find("> 0"), std::string::npos);
+  EXPECT_NE(profileError("sac: {gamma: 1.5}").find("sac.gamma: expects a number in [0, 1]"), std::string::npos);
+  EXPECT_NE(codeError([](rl::SacConfig& c) { c.gamma = 1.5; }).find("in [0, 1]"), std::string::npos);
+  EXPECT_EQ(codeError([](rl::SacConfig&) {}), "");
+  // the IRL's own: the key table alone
+  EXPECT_NE(profileError("irl: {learning_rate: 0}").find("irl.learning_rate: expects a number > 0"), std::string::npos);
+  EXPECT_NE(profileError("irl: {lr_decay: 0}").find("irl.lr_decay: expects a number in (0, 1]"), std::string::npos);
+  EXPECT_EQ(profileError("irl: {lr_decay: 1}"), "");
+  EXPECT_NE(profileError("irl: {iterations: 0}").find("irl.iterations: expects an integer in [1, "), std::string::npos);
+}
+
+TEST(IrlConfig, ProfileYamlAndErrors) {
+  const YAML::Node p = YAML::Load(
+      "irl: {iterations: 3, learning_rate: 0.1, update: adam}\n"
+      "sac: {batch_size: 64, num_envs: 2}\n"
+      "tasks: {hopper: {irl: {learning_rate: 0.2}}}\n");
+  const learn::IrlConfig c = learn::IrlConfig::fromYaml(p, "hopper");
+  EXPECT_EQ(c.iterations, 3);
+  EXPECT_DOUBLE_EQ(c.learning_rate, 0.2);
+  EXPECT_EQ(c.update, learn::IrlUpdate::Adam);
+  EXPECT_EQ(c.train.sac.batch_size, 64);
+  EXPECT_FALSE(c.train.terminate_when_unhealthy);
+  EXPECT_THROW(learn::IrlConfig::fromYaml(YAML::Load("irl: {iteratons: 3}"), "hopper"), std::invalid_argument);
+  EXPECT_THROW(learn::IrlConfig::fromYaml(YAML::Load("irl: {update: newton}"), "hopper"), std::invalid_argument);
+  EXPECT_THROW(learn::IrlConfig::fromYaml(YAML::Load("irl: {iterations: 0}"), "hopper"), std::invalid_argument);
+  const std::string root = std::string(TREWARD_TEST_DIR) + "/../config/";
+  for (const char* f : {"quick.yaml", "paper.yaml", "standard.yaml", "long.yaml", "experiments/quick_adam_30x5k.yaml",
+                        "experiments/standard_775k.yaml"})
+    for (const char* t : {"half_cheetah", "hopper", "walker2d", "ant"})
+      EXPECT_NO_THROW(learn::IrlConfig::fromFile(root + "profiles/" + f, t, root + "tasks/" + t + ".yaml"))
+          << f << " " << t;
+}
+
+TEST(IrlConfig, NewLeversParseAndValidate) {
+  const YAML::Node p = YAML::Load(
+      "irl: {precondition: true, weight_bound: 3, expert_reset_prob: 0.5, sac_reset_every: 10, "
+      "sac_reset_updates: 2000}\n");
+  const learn::IrlConfig c = learn::IrlConfig::fromYaml(p, "half_cheetah");
+  EXPECT_TRUE(c.precondition);
+  EXPECT_DOUBLE_EQ(c.weight_bound, 3.0);
+  EXPECT_DOUBLE_EQ(c.expert_reset_prob, 0.5);
+  EXPECT_EQ(c.sac_reset_every, 10);
+  EXPECT_EQ(c.sac_reset_updates, 2000);
+  const learn::IrlConfig a = learn::IrlConfig::fromYaml(
+      YAML::Load("sac: {terminate_when_unhealthy: true, absorbing_termination: true}"), "hopper");
+  EXPECT_TRUE(a.train.terminate_when_unhealthy && a.train.absorbing_termination);
+  const learn::IrlConfig s = learn::IrlConfig::fromYaml(
+      YAML::Load("sac: {action_penalty: 0.5, target_entropy: -16, init_alpha: 0.1}"), "ant");
+  EXPECT_DOUBLE_EQ(s.train.action_penalty, 0.5);
+  EXPECT_DOUBLE_EQ(s.train.sac.target_entropy, -16.0);
+  EXPECT_DOUBLE_EQ(s.train.sac.init_alpha, 0.1);
+  EXPECT_TRUE(std::isnan(learn::IrlConfig::fromYaml(YAML::Load("{}"), "ant").train.sac.target_entropy));
+  for (const char* bad : {"irl: {expert_reset_prob: 1.5}", "irl: {weight_bound: -1}", "irl: {sac_reset_every: -2}",
+                          "sac: {absorbing_termination: true}", "sac: {action_penalty: -0.1}",
+                          "sac: {init_alpha: 0}", "sac: {target_entropy: .inf}"})
+    EXPECT_THROW(learn::IrlConfig::fromYaml(YAML::Load(bad), "half_cheetah"), std::invalid_argument) << bad;
+  // resets need the expert states
+  learn::IrlConfig r = tinyConfig();
+  r.expert_reset_prob = 0.5;
+  learn::IrlInputs in{cheetahModel(), Eigen::VectorXd::Constant(3, 5.0), 100.0, {}};
+  try {
+    learn::IrlLearner l(r, in, tempDir("noexpert"));
+    FAIL() << "expected an error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("--bag"), std::string::npos) << e.what();
+  }
+}
+
+TEST(IrlConfig, InductionSectionParsesAndValidates) {
+  const learn::IrlConfig off = learn::IrlConfig::fromYaml(YAML::Load("{}"), "ant");
+  EXPECT_FALSE(off.induction.enabled());
+  const learn::IrlConfig on = learn::IrlConfig::fromYaml(
+      YAML::Load("induction: {every: 5, start: 3, per_step: 1, min_gap: 2.5, max_added: 4, max_terms: 24, "
+                 "gap: pooled_std}"),
+      "ant");
+  EXPECT_TRUE(on.induction.enabled());
+  EXPECT_EQ(on.induction.every, 5);
+  EXPECT_EQ(on.induction.start, 3);
+  EXPECT_EQ(on.induction.per_step, 1);
+  EXPECT_DOUBLE_EQ(on.induction.min_gap, 2.5);
+  EXPECT_EQ(on.induction.max_added, 4);
+  EXPECT_EQ(on.induction.max_terms, 24);
+  EXPECT_EQ(on.induction.gap, core::InductionGap::PooledStd);
+  // the task file and the profile's tasks.<task> block may set it too
+  const learn::IrlConfig task = learn::IrlConfig::fromYaml(YAML::Load("tasks: {ant: {induction: {every: 2}}}"), "ant");
+  EXPECT_EQ(task.induction.every, 2);
+  for (const char* bad : {"induction: {every: -1}", "induction: {per_step: 0}", "induction: {gap: median}",
+                          "induction: {often: 3}"}) {
+    try {
+      learn::IrlConfig::fromYaml(YAML::Load(bad), "ant");
+      ADD_FAILURE() << "accepted " << bad;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("induction."), std::string::npos) << bad << ": " << e.what();
+    }
+  }
+  // recorded with the other settings (what a checkpoint compares on resume)
+  bool found = false;
+  for (const auto& [k, v] : on.settings())
+    if (k == "induction.every") found = (v == "5");
+  EXPECT_TRUE(found);
+}
