@@ -159,7 +159,8 @@ catkin_install_python(PROGRAMS ${TREWARD_PY_SCRIPTS} DESTINATION ${CATKIN_PACKAG
 catkin_install_python(PROGRAMS examples/reward_listener.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # ---------------------------------------------------------------------------------------------
-# Tests: one gtest binary per ROS-free layer (every .cpp in test/<layer>), rostests for nodes.
+# Tests: one gtest binary per ROS-free layer (every .cpp in test/<layer>), rostests for nodes,
+# plain Python tests for scripts that need no ROS graph.
 # ---------------------------------------------------------------------------------------------
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
@@ -198,6 +199,15 @@ if(CATKIN_ENABLE_TESTING)
   foreach(t ${ROSTEST_PY})
     file(RELATIVE_PATH rel ${PROJECT_SOURCE_DIR} ${t})
     add_rostest(${rel} DEPENDENCIES ${TREWARD_NODES} ${PROJECT_NAME}_generate_messages)
+  endforeach()
+  # Python tests that need no ROS graph (test/python/test_*.py): plain unittest, no roscore,
+  # through rosunit for the JUnit file catkin_test_results reads (test/python/unit_main.py).
+  file(GLOB PY_UNIT_TESTS CONFIGURE_DEPENDS test/python/test_*.py)
+  foreach(t ${PY_UNIT_TESTS})
+    get_filename_component(name ${t} NAME_WE)
+    catkin_run_tests_target(python ${name} python-${name}.xml
+      COMMAND "${PYTHON_EXECUTABLE} ${t} --gtest_output=xml:${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/python-${name}.xml"
+      DEPENDENCIES ${TREWARD_NODES} treward_tool ${PROJECT_NAME}_generate_messages)
   endforeach()
   # Install test (run_tests_treward_install): installs into the configured prefix and builds a
   # downstream package against it. A prefix inside the package directory would put a second copy

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""treward sweep --backend slurm on a real single-node Slurm (test/ros/local_slurm.py: munged,
+"""treward sweep --backend slurm on a real single-node Slurm (test/python/local_slurm.py: munged,
 slurmctld and slurmd started here, stopped after).
 
 A sweep of half_cheetah (shipped bag) and hopper (bag recorded by the first array task that needs
@@ -24,12 +24,14 @@ import tempfile
 import time
 import unittest
 
-import rospy
-import rostest
 import yaml
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
 from local_slurm import LocalSlurm, Unavailable  # noqa: E402
+from unit_main import main  # noqa: E402
+
+TINY_PROFILE = os.path.join(HERE, '..', 'fixtures', 'tiny_profile.yaml')
 
 RUNS = ['%s/proposed/seed_%d' % (t, s) for t in ('half_cheetah', 'hopper') for s in (0, 1)]
 
@@ -45,7 +47,7 @@ class SlurmSweep(unittest.TestCase):
             cls.why = str(e)
         profile = os.path.join(cls.dir, 'profile.yaml')
         with open(profile, 'w') as f:  # the tiny budget with a longer second iteration to cancel inside
-            yaml.safe_dump({'base': rospy.get_param('~profile'), 'irl': {'sac_steps_per_iteration': 40000}}, f)
+            yaml.safe_dump({'base': TINY_PROFILE, 'irl': {'sac_steps_per_iteration': 40000}}, f)
         cls.spec = os.path.join(cls.dir, 'spec.yaml')
         base = {'name': 'slurm_rostest', 'modes': ['proposed'], 'seeds': [0, 1], 'profile': profile, 'iterations': 2,
                 'protocols': ['gymnasium'],
@@ -213,5 +215,4 @@ class SlurmSweep(unittest.TestCase):
 
 
 if __name__ == '__main__':
-    rospy.init_node('slurm_sweep_check')
-    rostest.rosrun('treward', 'slurm_sweep', SlurmSweep, sys.argv)
+    main('slurm_sweep', SlurmSweep)

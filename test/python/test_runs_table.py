@@ -11,12 +11,13 @@ import sys
 import tempfile
 import unittest
 
-import rospkg
-import rospy
-import rostest
 import yaml
 
-SCRIPT = os.path.join(rospkg.RosPack().get_path('treward'), 'scripts', 'runs_table.py')
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+from unit_main import main  # noqa: E402
+
+SCRIPT = os.path.join(HERE, '..', '..', 'scripts', 'runs_table.py')
 
 
 def write(path, text):
@@ -154,5 +155,4 @@ class RunsTable(unittest.TestCase):
 
 
 if __name__ == '__main__':
-    rospy.init_node('runs_table_check', anonymous=True)
-    rostest.rosrun('treward', 'runs_table', RunsTable, sys.argv)
+    main('runs_table', RunsTable)
