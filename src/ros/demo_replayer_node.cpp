@@ -12,6 +12,26 @@
 
 namespace treward {
 
+namespace {
+
+// The DemoSource options (pipeline::demoOptions()) as ROS parameters: ~topic, ~time_gap, ...
+class ParamOptions : public pipeline::DemoOptionReader {
+ public:
+  explicit ParamOptions(rosparam::ParamReader& r) : r_(r) {}
+  std::string text(const pipeline::DemoOption& o, const std::string& def) override { return r_.getString(o.param, def); }
+  std::string path(const pipeline::DemoOption& o) override { return r_.getPath(o.param); }
+  std::vector<std::string> list(const pipeline::DemoOption& o) override { return r_.getStringList(o.param); }
+  bool enabled(const pipeline::DemoOption& o, bool def) override { return r_.getBool(o.param, def); }
+  double number(const pipeline::DemoOption& o, double def) override { return r_.getDouble(o.param, def); }
+  long count(const pipeline::DemoOption& o) override { return r_.getInt(o.param, 0, 0); }
+  [[noreturn]] void fail(const pipeline::DemoOption& o, const std::string& why) override { r_.fail(o.param, why); }
+
+ private:
+  rosparam::ParamReader& r_;
+};
+
+}  // namespace
+
 DemoReplayerNode::Params DemoReplayerNode::loadParams(ros::NodeHandle& pnh) {
   rosparam::ParamReader r(pnh, "demo_replayer");
   Params p;
@@ -25,34 +45,8 @@ DemoReplayerNode::Params DemoReplayerNode::loadParams(ros::NodeHandle& pnh) {
   } catch (const std::exception& e) {
     r.fail("config", std::string("is invalid: ") + e.what());
   }
-  src.topic = r.getString("topic", "");
-  src.non_expert_topic = r.getString("non_expert_topic", "");
-  src.non_expert_bag = r.getPath("non_expert_bag");  // robot bags: the non-expert states' own bag
-  const std::string type = r.getString("type", "auto");
-  const std::string stamp = r.getString("stamp_source", "auto");
-  try {
-    src.read.type = bagio::parseInputType(type);
-  } catch (const std::invalid_argument& e) {
-    r.fail("type", e.what());
-  }
-  try {
-    src.read.stamp_source = bagio::parseStampSource(stamp);
-  } catch (const std::invalid_argument& e) {
-    r.fail("stamp_source", e.what());
-  }
-  src.read.joints = r.getStringList("joints");
-  src.read.joint_velocities = r.getBool("joint_velocities", true);
-  src.read.odom_fields = r.getStringList("odom_fields");
-  for (const auto& f : src.read.odom_fields) {
-    try {
-      bagio::parseOdometryField(f);
-    } catch (const std::invalid_argument& e) {
-      r.fail("odom_fields", e.what());
-    }
-  }
-  src.read.episode_topic = r.getString("episode_topic", "");
-  src.read.time_gap = r.getDouble("time_gap", 0.5);  // <= 0 disables
-  src.read.max_trajectories = static_cast<std::size_t>(r.getInt("max_trajectories", 0, 0));  // 0 = all
+  ParamOptions options(r);
+  pipeline::readDemoOptions(options, src);
   p.state_names = r.getStringList("state_names");
   p.max_degree = r.getInt("max_degree", 0, 0);      // 0 = the selector's config
   p.num_features = r.getInt("num_features", 0, 0);  // 0 = the selector's config

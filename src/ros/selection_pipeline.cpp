@@ -17,6 +17,65 @@ bool hasTopic(const std::vector<bagio::BagTopic>& topics, const std::string& t) 
 
 }  // namespace
 
+const std::vector<DemoOption>& demoOptions() {
+  static const std::vector<DemoOption> table{
+      {"topic", "topic", "expert state topic (default /<task>/state or the bag's only treward/State topic)"},
+      {"non_expert_topic", "non-expert-topic", "non-expert topic (default /<task>/non_expert_state if present; 'none' = no)"},
+      {"non_expert_bag", "non-expert-bag",
+       "robot bags: a second bag of the robot's /joint_states and /tf with non-expert states"},
+      {"type", "type", "auto | state | float64_multi_array | joint_state | odometry (default auto)"},
+      {"joints", "joints", "JointState joints in order, comma-separated (default: the first message's)"},
+      {"joint_velocities", "no-velocities", "JointState: positions only (the velocities are left out)"},
+      {"odom_fields", "odom-fields", "Odometry fields, comma-separated, e.g. position.z,orientation,linear.x"},
+      {"episode_topic", "episode-topic", "topic whose messages each start a new trajectory"},
+      {"time_gap", "time-gap", "split on gaps longer than this (s, default 0.5; <= 0 disables)"},
+      {"stamp_source", "stamp-source", "auto | header | receipt (default auto)"},
+      {"max_trajectories", "max-trajectories", "use the first N trajectories of each topic (default 0 = all)"},
+  };
+  return table;
+}
+
+namespace {
+const DemoOption& demoOption(const std::string& param) {
+  for (const DemoOption& o : demoOptions())
+    if (param == o.param) return o;
+  throw std::logic_error("no demo option " + param);
+}
+}  // namespace
+
+void readDemoOptions(DemoOptionReader& r, DemoSource& src) {
+  src.topic = r.text(demoOption("topic"), "");
+  src.non_expert_topic = r.text(demoOption("non_expert_topic"), "");
+  src.non_expert_bag = r.path(demoOption("non_expert_bag"));
+  bagio::BagReadOptions& read = src.read;
+  const DemoOption& type = demoOption("type");
+  try {
+    read.type = bagio::parseInputType(r.text(type, "auto"));
+  } catch (const std::invalid_argument& e) {
+    r.fail(type, e.what());
+  }
+  const DemoOption& stamp = demoOption("stamp_source");
+  try {
+    read.stamp_source = bagio::parseStampSource(r.text(stamp, "auto"));
+  } catch (const std::invalid_argument& e) {
+    r.fail(stamp, e.what());
+  }
+  read.joints = r.list(demoOption("joints"));
+  read.joint_velocities = r.enabled(demoOption("joint_velocities"), true);
+  const DemoOption& odom = demoOption("odom_fields");
+  read.odom_fields = r.list(odom);
+  for (const auto& f : read.odom_fields) {
+    try {
+      bagio::parseOdometryField(f);
+    } catch (const std::invalid_argument& e) {
+      r.fail(odom, e.what());
+    }
+  }
+  read.episode_topic = r.text(demoOption("episode_topic"), "");
+  read.time_gap = r.number(demoOption("time_gap"), 0.5);
+  read.max_trajectories = static_cast<std::size_t>(r.count(demoOption("max_trajectories")));
+}
+
 Demos loadDemos(const DemoSource& source) {
   if (source.bag.empty()) throw std::invalid_argument("no bag given");
   Demos d;

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <algorithm>
 #include <cstring>
+#include <sstream>
 #include <filesystem>
 #include <fstream>
 
@@ -115,6 +116,65 @@ std::string trainProgressLine(const std::string& tag, const learn::TrainProgress
                 tag.c_str(), p.env_steps, total_steps, p.episodes, p.recent_return_gt, learned,
                 p.updates_per_s, p.env_steps_per_s, duration(eta).c_str());
   return buf;
+}
+
+std::vector<std::string> splitList(const std::string& s) {
+  std::string t = s;
+  for (char& c : t)
+    if (c == ',') c = ' ';
+  std::istringstream is(t);
+  std::vector<std::string> out;
+  for (std::string w; is >> w;) out.push_back(w);
+  return out;
+}
+
+namespace {
+
+// The DemoSource options as command-line flags.
+class FlagOptions : public pipeline::DemoOptionReader {
+ public:
+  explicit FlagOptions(const Args& a) : a_(a) {}
+  std::string text(const pipeline::DemoOption& o, const std::string& def) override { return a_.str(o.flag, def); }
+  std::string path(const pipeline::DemoOption& o) override { return a_.str(o.flag, ""); }
+  std::vector<std::string> list(const pipeline::DemoOption& o) override { return splitList(a_.str(o.flag, "")); }
+  bool enabled(const pipeline::DemoOption& o, bool def) override { return a_.flag(o.flag) ? !def : def; }
+  double number(const pipeline::DemoOption& o, double def) override { return a_.number(o.flag, def); }
+  long count(const pipeline::DemoOption& o) override { return a_.integer(o.flag, 0, 0, std::numeric_limits<int>::max()); }
+  [[noreturn]] void fail(const pipeline::DemoOption& o, const std::string& why) override {
+    throw std::invalid_argument("--" + std::string(o.flag) + ": " + why);
+  }
+
+ private:
+  const Args& a_;
+};
+
+bool isValueless(const pipeline::DemoOption& o) { return std::string(o.param) == "joint_velocities"; }
+
+}  // namespace
+
+void addDemoOptionFlags(std::map<std::string, std::string>& spec, std::vector<std::string>& flags) {
+  for (const pipeline::DemoOption& o : pipeline::demoOptions()) {
+    if (isValueless(o))
+      flags.push_back(o.flag);
+    else
+      spec[o.flag] = o.help;
+  }
+}
+
+bool isDemoOptionFlag(const std::string& flag) {
+  for (const pipeline::DemoOption& o : pipeline::demoOptions())
+    if (flag == o.flag) return true;
+  return false;
+}
+
+void printDemoOptionFlags() {
+  std::printf("reading the bag:\n");
+  for (const pipeline::DemoOption& o : pipeline::demoOptions()) std::printf("  --%-18s %s\n", o.flag, o.help);
+}
+
+void readDemoOptionFlags(const Args& a, pipeline::DemoSource& src) {
+  FlagOptions options(a);
+  pipeline::readDemoOptions(options, src);
 }
 
 }  // namespace treward::cli

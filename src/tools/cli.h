@@ -10,6 +10,7 @@
 
 #include "treward/learn/irl.h"
 #include "treward/learn/sac_trainer.h"
+#include "treward/ros/selection_pipeline.h"
 
 namespace treward::cli {
 
@@ -75,5 +76,19 @@ learn::IrlConfig loadProfile(const std::string& path, const std::string& task, c
 ///        return(last 10) R [learned L]  updates/s U  env steps/s E  ETA T".
 std::string trainProgressLine(const std::string& tag, const learn::TrainProgress& p,
                               long total_steps, bool with_learned);
+
+/// @brief Words of a list option: split on commas and white space ("a,b c" = a, b, c).
+std::vector<std::string> splitList(const std::string& s);
+
+/// @brief Add the bag-reading options of a DemoSource (pipeline::demoOptions(): --topic,
+///        --time-gap, ...; --no-velocities as a flag) to a command's @p spec and @p flags.
+void addDemoOptionFlags(std::map<std::string, std::string>& spec, std::vector<std::string>& flags);
+/// @brief Whether --@p flag is one of them (a help text lists them apart).
+bool isDemoOptionFlag(const std::string& flag);
+/// @brief Print them as a help section ("reading the bag:").
+void printDemoOptionFlags();
+/// @brief Fill @p src from them (pipeline::readDemoOptions()).
+/// @throw std::invalid_argument "--<flag>: ..." for a bad value.
+void readDemoOptionFlags(const Args& a, pipeline::DemoSource& src);
 
 }  // namespace treward::cli

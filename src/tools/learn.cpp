@@ -29,7 +29,7 @@ std::vector<StateTrajectory> baselineExpert(const Args& a, const std::string& ta
   pipeline::DemoSource src;
   src.bag = a.str("bag", "");
   src.task = task;
-  src.topic = a.str("topic", "");
+  readDemoOptionFlags(a, src);
   src.non_expert_topic = "none";
   if (src.bag.empty()) throw std::invalid_argument("--mode " + kind + " needs --bag (the expert's transitions)");
   const pipeline::Demos demos = pipeline::loadDemos(src);
@@ -39,15 +39,12 @@ std::vector<StateTrajectory> baselineExpert(const Args& a, const std::string& ta
 }
 
 int run(int argc, char** argv) {
-  const std::map<std::string, std::string> spec = {
+  std::map<std::string, std::string> spec = {
       {"bag", "expert demonstration bag (with --selection: only for the Wasserstein metric)"},
       {"task", "half_cheetah | hopper | walker2d | ant, or a task file (default half_cheetah)"},
       {"profile", "quick | standard | long | paper, or a path to a profile YAML (default " + std::string(kDefaultProfile) + ")"},
       {"out", "run directory"},
       {"config", "task file (default config/tasks/<task>.yaml); one with robot: defines the robot"},
-      {"topic", "expert State topic (default /<task>/state)"},
-      {"non-expert-topic", "non-expert topic (default /<task>/non_expert_state if present; none = off)"},
-      {"non-expert-bag", "robot bags: a second bag of the robot's /joint_states and /tf with non-expert states"},
       {"selection", "use this selection YAML instead of selecting from the bag"},
       {"iterations", "override irl.iterations"},
       {"learner", "irl (default: the transparent reward) | gail | airl (the adversarial baselines: no selection, "
@@ -56,16 +53,20 @@ int run(int argc, char** argv) {
       {"mode", core::join(core::selectionModeNames().names(), " | ") +
                    " (the selection mode; default: the config's); the older --mode gail | airl | ground_truth "
                    "still works and means --learner"}};
+  std::vector<std::string> flags = {"resume", "overwrite"};
+  addDemoOptionFlags(spec, flags);
   for (int i = 0; i < argc; ++i)
     if (std::string(argv[i]) == "--help") {
       std::printf("usage: treward learn --bag B.bag --task T --profile quick --out DIR [--resume | --overwrite]\n");
-      for (const auto& kv : spec) std::printf("  --%-18s %s\n", kv.first.c_str(), kv.second.c_str());
+      for (const auto& kv : spec)
+        if (!isDemoOptionFlag(kv.first)) std::printf("  --%-18s %s\n", kv.first.c_str(), kv.second.c_str());
       std::printf("  --%-18s %s\n", "resume", "continue the run in --out after a stop");
       std::printf("  --%-18s %s\n", "overwrite", "replace a previous run's outputs in --out (without --resume or");
       std::printf("  %-20s %s\n", "", "--overwrite, a directory holding a previous run is refused)");
+      printDemoOptionFlags();
       return 0;
     }
-  Args a(argc, argv, 0, spec, {"resume", "overwrite"});
+  Args a(argc, argv, 0, spec, flags);
   // --config with a robot: section is the task (a robot of your own, docs/robots.md).
   const std::string task = sim::resolveTask(a.str("task", sim::kDefaultTask), a.str("config", "")),
                     out = a.required("out");
@@ -106,9 +107,7 @@ int run(int argc, char** argv) {
     pipeline::DemoSource src;
     src.bag = a.str("bag", "");
     src.task = task;
-    src.topic = a.str("topic", "");
-    src.non_expert_topic = a.str("non-expert-topic", "");
-    src.non_expert_bag = a.str("non-expert-bag", "");
+    readDemoOptionFlags(a, src);
     const bool select_now = !a.has("selection") && !(resume && fileExists(sel_file));
     if (!select_now && a.has("mode") && !learner_mode)
       std::printf("[learn] --mode is ignored: the selection comes from %s\n",

@@ -13,23 +13,10 @@
 namespace treward::cli {
 namespace {
 
-std::vector<std::string> splitList(const std::string& s) {
-  std::string t = s;
-  for (char& c : t)
-    if (c == ',') c = ' ';
-  std::istringstream is(t);
-  std::vector<std::string> out;
-  for (std::string w; is >> w;) out.push_back(w);
-  return out;
-}
 
 int run(int argc, char** argv) {
-  const std::map<std::string, std::string> spec = {
+  std::map<std::string, std::string> spec = {
       {"bag", "demonstration bag (required)"},
-      {"topic", "expert state topic (default /<task>/state or the bag's only treward/State topic)"},
-      {"non-expert-bag", "robot bags: a second bag of the robot's /joint_states and /tf with non-expert states"},
-      {"non-expert-topic",
-       "non-expert topic (default /<task>/non_expert_state if present; 'none' = no)"},
       {"task", "task name, e.g. half_cheetah (finds config/tasks/<task>.yaml)"},
       {"config",
        "task config YAML with selection: and state_names: (default config/tasks/<task>.yaml)"},
@@ -46,23 +33,18 @@ int run(int argc, char** argv) {
       {"dump-scores", "CSV of every candidate: expr,F,p_value,selected"},
       {"dump-labels", "CSV of the ranked trajectories: trajectory,expert,log_p"},
       {"dump-features", "CSV of the matrix X (header = candidate exprs)"},
-      {"type", "auto | state | float64_multi_array | joint_state | odometry (default auto)"},
-      {"joints", "JointState joints in order, comma-separated (default: the first message's)"},
-      {"odom-fields", "Odometry fields, comma-separated, e.g. position.z,orientation,linear.x"},
       {"state-names", "state names, comma-separated (default: message names, then the config's)"},
-      {"episode-topic", "topic whose messages each start a new trajectory"},
-      {"time-gap", "split on gaps longer than this (s, default 0.5; <= 0 disables)"},
-      {"stamp-source", "auto | header | receipt (default auto)"},
-      {"max-trajectories", "use the first N trajectories of each topic (default 0 = all)"}};
-  const std::vector<std::string> flags = {"no-velocities", "quiet"};
+  };
+  std::vector<std::string> flags = {"quiet"};
+  addDemoOptionFlags(spec, flags);
   for (int i = 0; i < argc; ++i)
     if (std::string(argv[i]) == "--help") {
       std::printf(
           "usage: treward select --bag B --out selection.yaml [--task T] [--topic T] [options]\n");
       for (const auto& kv : spec)
-        std::printf("  --%-18s %s\n", kv.first.c_str(), kv.second.c_str());
-      std::printf("  --%-18s %s\n  --%-18s %s\n", "no-velocities", "JointState: positions only",
-                  "quiet", "no progress lines");
+        if (!isDemoOptionFlag(kv.first)) std::printf("  --%-18s %s\n", kv.first.c_str(), kv.second.c_str());
+      std::printf("  --%-18s %s\n", "quiet", "no progress lines");
+      printDemoOptionFlags();
       return 0;
     }
   Args a(argc, argv, 0, spec, flags);
@@ -70,19 +52,7 @@ int run(int argc, char** argv) {
   pipeline::DemoSource src;
   src.bag = a.required("bag");
   src.task = sim::resolveTask(a.str("task", ""), a.str("config", ""));
-  src.topic = a.str("topic", "");
-  src.non_expert_topic = a.str("non-expert-topic", "");
-  src.non_expert_bag = a.str("non-expert-bag", "");
-  src.read.type = bagio::parseInputType(a.str("type", "auto"));
-  src.read.stamp_source = bagio::parseStampSource(a.str("stamp-source", "auto"));
-  src.read.joints = splitList(a.str("joints", ""));
-  src.read.joint_velocities = !a.flag("no-velocities");
-  src.read.odom_fields = splitList(a.str("odom-fields", ""));
-  src.read.episode_topic = a.str("episode-topic", "");
-  src.read.time_gap = a.number("time-gap", 0.5);
-  const long max_traj = a.integer("max-trajectories", 0, 0, std::numeric_limits<int>::max());
-  if (max_traj < 0) throw std::invalid_argument("--max-trajectories must be >= 0");
-  src.read.max_trajectories = static_cast<std::size_t>(max_traj);
+  readDemoOptionFlags(a, src);
   const bool quiet = a.flag("quiet");
 
   const core::TaskFile& task = *core::loadTaskFile(src.task, a.str("config", ""));

@@ -63,6 +63,22 @@ TEST(Cli, OtherCommandsRefuseBadNumbers) {
   expectRefused("box --task hopper --margin inf", "--margin", "inf");
 }
 
+// The bag options of `treward select` and `treward learn` come from one table
+// (pipeline::demoOptions(), also demo_replayer's ROS parameters): both commands take and check them.
+TEST(Cli, SelectAndLearnShareTheBagOptions) {
+  for (const std::string cmd : {"select --out /nonexistent/s.yaml", "learn --out /nonexistent/x"}) {
+    expectRefused(cmd + " --bag x.bag --max-trajectories -1", "--max-trajectories", "-1");
+    const Result t = runCli(cmd + " --bag x.bag --type bogus");
+    EXPECT_EQ(t.status, 1) << cmd << "\n" << t.output;
+    EXPECT_NE(t.output.find("--type: "), std::string::npos) << cmd << "\n" << t.output;
+    const Result o = runCli(cmd + " --bag x.bag --odom-fields position.q");
+    EXPECT_NE(o.output.find("--odom-fields: "), std::string::npos) << cmd << "\n" << o.output;
+    const Result h = runCli(cmd + " --help");
+    for (const char* flag : {"--time-gap", "--joints", "--no-velocities", "--episode-topic", "--stamp-source"})
+      EXPECT_NE(h.output.find(flag), std::string::npos) << cmd << " --help lacks " << flag;
+  }
+}
+
 TEST(Cli, AGoodNumberGetsPastTheParser) {
   // --precision 3 is valid: export runs and prints the reward (the only failing check would be
   // the number's).

@@ -30,6 +30,44 @@ struct DemoSource {
   bagio::BagReadOptions read;
 };
 
+/// One option of a DemoSource as every front end names it: the ROS parameter of the nodes that
+/// read a bag (demo_replayer's `~time_gap`) and the flag of `treward select` (`--time-gap`).
+struct DemoOption {
+  const char* param;  ///< ROS parameter name, e.g. "time_gap"
+  const char* flag;   ///< command-line flag without "--", e.g. "time-gap"
+  const char* help;   ///< one line, with the default
+};
+
+/// @brief The table of a DemoSource's options (topics, message type, joints, odometry fields,
+///        splitting, how many trajectories), in the order a help text lists them. The bag path
+///        itself and the task are each front end's own.
+const std::vector<DemoOption>& demoOptions();
+
+/// A front end's access to its options (ROS parameters or command-line flags), by table entry.
+class DemoOptionReader {
+ public:
+  virtual ~DemoOptionReader() = default;
+  /// The option's text, or @p def when it is not given.
+  virtual std::string text(const DemoOption& o, const std::string& def) = 0;
+  /// A path as the user typed it ("" when not given).
+  virtual std::string path(const DemoOption& o) = 0;
+  /// A list ("a,b" on the command line; a YAML list or "a, b" as a ROS parameter).
+  virtual std::vector<std::string> list(const DemoOption& o) = 0;
+  /// A yes/no option: the ROS parameter's value, or on the command line the absence of the flag
+  /// (`--no-velocities` turns `joint_velocities` off).
+  virtual bool enabled(const DemoOption& o, bool def) = 0;
+  /// A finite number (@p def when not given).
+  virtual double number(const DemoOption& o, double def) = 0;
+  /// A count >= 0 (0 when not given).
+  virtual long count(const DemoOption& o) = 0;
+  /// @brief Refuse the option's value, naming it as this front end does.
+  [[noreturn]] virtual void fail(const DemoOption& o, const std::string& why) = 0;
+};
+
+/// @brief Fill @p src's topics and read options from @p r through demoOptions(), checking the
+///        message type, stamp source and odometry fields (r.fail() names the bad option).
+void readDemoOptions(DemoOptionReader& r, DemoSource& src);
+
 /// Trajectories read from a bag.
 struct Demos {
   bagio::TrajectorySet expert;          ///< at least 3 trajectories
