@@ -185,6 +185,8 @@ const config::FieldTable<SelectionConfig>& selectionFields() {
     using C = SelectionConfig;
     using config::FieldTable;
     constexpr long kMax = std::numeric_limits<int>::max(), kMin = std::numeric_limits<int>::min();
+    // The keys and types only: every range is SelectionConfig::validate()'s (fromYaml() calls
+    // it), so a config built in code and one read from a file are checked alike.
     FieldTable<C> t;
     t.choice<SelectionMode>("mode", [](C& c) -> SelectionMode& { return c.mode; }, kSelectionModeNames)
         .strings("manual", [](C& c) -> std::vector<std::string>& { return c.manual; })
@@ -256,9 +258,9 @@ const config::FieldTable<SelectionConfig>& selectionFields() {
         .integer<int>("stability.folds", [](C& c) -> int& { return c.stability.folds; }, kMin, kMax)
         .seed("stability.seed", [](C& c) -> uint64_t& { return c.stability.seed; })
         .number("stability.threshold", [](C& c) -> double& { return c.stability.threshold; })
-        .integer<int>("bootstrap.resamples", [](C& c) -> int& { return c.bootstrap.resamples; }, 0, 100000)
+        .integer<int>("bootstrap.resamples", [](C& c) -> int& { return c.bootstrap.resamples; }, kMin, kMax)
         .seed("bootstrap.seed", [](C& c) -> uint64_t& { return c.bootstrap.seed; })
-        .number("bootstrap.warn_below", [](C& c) -> double& { return c.bootstrap.warn_below; }, 0.0, 1.0)
+        .number("bootstrap.warn_below", [](C& c) -> double& { return c.bootstrap.warn_below; })
         .flag("bootstrap.prefer", [](C& c) -> bool& { return c.bootstrap.prefer; })
         .integer<int>("drop_top_outliers", [](C& c) -> int& { return c.drop_top_outliers; }, kMin, kMax)
         .number("drop_top_fraction", [](C& c) -> double& { return c.drop_top_fraction; })
