@@ -15,6 +15,8 @@
 #include "treward/learn/adversarial.h"
 #include "treward/rl/discriminator.h"
 
+#include "learn_test_util.h"
+
 using namespace treward;
 
 namespace {
@@ -26,8 +28,15 @@ std::string tempDir(const std::string& name) {
   return d;
 }
 
+// The IRL tests' tiny budget (learn_test::tinyConfig()) with the recipe's rollouts and resets and
+// a small discriminator.
 learn::IrlConfig tinyConfig(learn::LearnerKind kind) {
-  learn::IrlConfig c;
+  learn::IrlConfig c = learn_test::tinyConfig();
+  const learn::IrlConfig recipe;
+  c.learning_rate = recipe.learning_rate;  // (the IRL's step; not used by these learners)
+  c.lr_decay = recipe.lr_decay;
+  c.deterministic_rollouts = recipe.deterministic_rollouts;
+  c.precondition = recipe.precondition;
   c.adversarial.kind = kind;
   c.adversarial.hidden = {8};
   c.adversarial.warmup = 100;
@@ -35,19 +44,7 @@ learn::IrlConfig tinyConfig(learn::LearnerKind kind) {
   c.adversarial.updates = 3;
   c.adversarial.batch_size = 16;
   c.expert_reset_prob = 0.5;
-  c.iterations = 2;
-  c.rollouts = 2;
-  c.sac_steps_first = 400;
-  c.sac_steps_per_iteration = 200;
   c.wasserstein_states = 50;
-  c.train.task = "half_cheetah";
-  c.train.num_envs = 2;
-  c.train.learning_starts = 100;
-  c.train.updates_per_transition = 0.25;
-  c.train.buffer_capacity = 5000;
-  c.train.max_episode_steps = 100;
-  c.train.sac.hidden = {16, 16};
-  c.train.sac.batch_size = 32;
   return c;
 }
 
