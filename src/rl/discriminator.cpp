@@ -66,6 +66,15 @@ std::vector<double> initialParams(const MlpShape& shape, std::mt19937_64& rng) {
   return p;
 }
 
+// One Adam step of a discriminator (GAIL's or AIRL's) on its classifier loss.
+template <class Discriminator, class Batch>
+ClassifierLoss adamStep(Discriminator& d, const Batch& expert, const Batch& learner) {
+  std::vector<double> grad;
+  const ClassifierLoss l = d.lossAndGradient(expert, learner, &grad);
+  d.optimiser().step(d.params().data(), grad.data());
+  return l;
+}
+
 }  // namespace
 
 ClassifierLoss classifierLoss(const Eigen::VectorXd& le, const Eigen::VectorXd& la, double logit_penalty,
@@ -123,10 +132,7 @@ ClassifierLoss GailDiscriminator::lossAndGradient(const RowMatrixXd& expert, con
 }
 
 ClassifierLoss GailDiscriminator::update(const RowMatrixXd& expert, const RowMatrixXd& learner) {
-  std::vector<double> grad;
-  const ClassifierLoss l = lossAndGradient(expert, learner, &grad);
-  adam_.step(params_.data(), grad.data());
-  return l;
+  return adamStep(*this, expert, learner);
 }
 
 Eigen::VectorXd GailDiscriminator::reward(const RowMatrixXd& x) const {
@@ -196,10 +202,7 @@ ClassifierLoss AirlDiscriminator::lossAndGradient(const AirlBatch& expert, const
 }
 
 ClassifierLoss AirlDiscriminator::update(const AirlBatch& expert, const AirlBatch& learner) {
-  std::vector<double> grad;
-  const ClassifierLoss l = lossAndGradient(expert, learner, &grad);
-  adam_.step(params_.data(), grad.data());
-  return l;
+  return adamStep(*this, expert, learner);
 }
 
 Eigen::VectorXd AirlDiscriminator::reward(const AirlBatch& b) const { return logits(b); }
