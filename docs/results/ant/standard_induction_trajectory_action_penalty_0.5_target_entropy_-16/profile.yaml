@@ -1,0 +1,4 @@
+description: "standard (400k env steps), IRL seed 0, feature induction every 5 iterations from iteration 10 (gap: trajectory), sac.action_penalty 0.5, sac.target_entropy -16 (default -act_dim = -8)"
+base: standard
+induction: {every: 5, start: 10, gap: trajectory}
+sac: {action_penalty: 0.5, target_entropy: -16, threads: 1}
