@@ -83,8 +83,9 @@ TaskFile TaskFile::fromYaml(const YAML::Node& root, const std::string& path) {
 
 std::shared_ptr<const TaskFile> TaskFile::load(const std::string& path) {
   struct stat st {};
-  if (path.empty() || ::stat(path.c_str(), &st) != 0 || !S_ISREG(st.st_mode))
+  if (path.empty() || ::stat(path.c_str(), &st) != 0)
     throw std::invalid_argument(path + ": cannot read the task file (no such file)");
+  if (!S_ISREG(st.st_mode)) throw std::invalid_argument(path + ": cannot read the task file (not a regular file)");
   char real[PATH_MAX];
   const std::string key = ::realpath(path.c_str(), real) ? std::string(real) : absolute(path);
   using Stamp = std::tuple<std::string, long long, long long, long long>;

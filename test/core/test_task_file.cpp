@@ -79,6 +79,8 @@ TEST(TaskFile, ErrorsNameTheFileAndTheKey) {
   EXPECT_NE(errorOf(list).find("expected a mapping"), std::string::npos) << errorOf(list);
   const std::string missing = std::string(testing::TempDir()) + "/treward_task_no_such_file.yaml";
   EXPECT_NE(errorOf(missing).find(missing + ": cannot read the task file"), std::string::npos) << errorOf(missing);
+  const std::string dir = std::string(testing::TempDir());
+  EXPECT_NE(errorOf(dir).find("cannot read the task file (not a regular file)"), std::string::npos) << errorOf(dir);
   for (const auto& p : {unknown, names, names_map, sel, list}) std::remove(p.c_str());
 }
 
