@@ -78,4 +78,16 @@ void makeDirectories(const std::string& path) {
 
 bool fileExists(const std::string& path) { return std::ifstream(path).good(); }
 
+bool isRegularFile(const std::string& path) {
+  struct stat st {};
+  return ::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode);
+}
+
+std::string absolutePath(const std::string& path) {
+  if (!path.empty() && path.front() == '/') return path;
+  char cwd[4096];
+  if (!::getcwd(cwd, sizeof cwd)) return path;
+  return std::string(cwd) + "/" + path;
+}
+
 }  // namespace treward::core

@@ -15,30 +15,15 @@
 #include <tuple>
 
 #include "treward/core/config_io.h"
+#include "treward/core/io.h"
 #include "treward/core/package_paths.h"
 #include "treward/core/strings.h"
 
 namespace treward::core {
 namespace {
 
-bool endsWith(const std::string& s, const std::string& tail) {
-  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
-}
-
-bool isFile(const std::string& path) {
-  struct stat st {};
-  return ::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode);
-}
-
-std::string absolute(const std::string& path) {
-  if (!path.empty() && path.front() == '/') return path;
-  std::array<char, 4096> cwd{};
-  if (!::getcwd(cwd.data(), cwd.size())) return path;
-  return std::string(cwd.data()) + "/" + path;
-}
-
 bool looksLikePath(const std::string& task) {
-  return task.find('/') != std::string::npos || endsWith(task, ".yaml") || endsWith(task, ".yml");
+  return task.find('/') != std::string::npos || core::endsWith(task, ".yaml") || core::endsWith(task, ".yml");
 }
 
 std::vector<std::string> readStateNames(const YAML::Node& n) {
@@ -87,7 +72,7 @@ std::shared_ptr<const TaskFile> TaskFile::load(const std::string& path) {
     throw std::invalid_argument(path + ": cannot read the task file (no such file)");
   if (!S_ISREG(st.st_mode)) throw std::invalid_argument(path + ": cannot read the task file (not a regular file)");
   char real[PATH_MAX];
-  const std::string key = ::realpath(path.c_str(), real) ? std::string(real) : absolute(path);
+  const std::string key = ::realpath(path.c_str(), real) ? std::string(real) : core::absolutePath(path);
   using Stamp = std::tuple<std::string, long long, long long, long long>;
   const Stamp stamp{key, static_cast<long long>(st.st_size), static_cast<long long>(st.st_mtim.tv_sec),
                     static_cast<long long>(st.st_mtim.tv_nsec)};
@@ -105,8 +90,8 @@ std::shared_ptr<const TaskFile> TaskFile::load(const std::string& path) {
 std::string findTaskFile(const std::string& task) {
   if (task.empty()) throw std::invalid_argument("no task given (a task name such as hopper, or a task file)");
   if (looksLikePath(task)) {
-    if (!isFile(task)) throw std::invalid_argument("task file '" + task + "' does not exist");
-    return absolute(task);
+    if (!core::isRegularFile(task)) throw std::invalid_argument("task file '" + task + "' does not exist");
+    return core::absolutePath(task);
   }
   const std::string found = findPackageFile("config/tasks/" + task + ".yaml");
   if (found.empty())
@@ -118,7 +103,7 @@ std::string findTaskFile(const std::string& task) {
 
 std::string taskFilePath(const std::string& task) {
   if (task.empty()) return "";
-  if (looksLikePath(task)) return isFile(task) ? task : "";
+  if (looksLikePath(task)) return core::isRegularFile(task) ? task : "";
   const bool plain = std::all_of(task.begin(), task.end(), [](unsigned char c) { return std::isalnum(c) || c == '_'; });
   return plain ? findPackageFile("config/tasks/" + task + ".yaml") : "";
 }
@@ -130,7 +115,7 @@ std::vector<std::string> shippedTaskNames() {
     if (!d) continue;
     while (const dirent* e = ::readdir(d)) {
       const std::string n = e->d_name;
-      if (endsWith(n, ".yaml") && n[0] != '.') names.push_back(n.substr(0, n.size() - 5));
+      if (core::endsWith(n, ".yaml") && n[0] != '.') names.push_back(n.substr(0, n.size() - 5));
     }
     ::closedir(d);
     if (!names.empty()) break;

@@ -23,6 +23,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "treward/core/config_io.h"
+#include "treward/core/io.h"
 #include "treward/core/package_paths.h"
 #include "treward/core/strings.h"
 #include "treward/core/task_file.h"
@@ -30,11 +31,6 @@
 namespace treward::sim {
 namespace config = core::config;
 namespace {
-
-bool isFile(const std::string& path) {
-  struct stat st {};
-  return ::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode);
-}
 
 bool isDir(const std::string& path) {
   struct stat st {};
@@ -45,17 +41,6 @@ std::string dirOf(const std::string& path) {
   const auto slash = path.rfind('/');
   if (slash == std::string::npos) return ".";
   return slash == 0 ? "/" : path.substr(0, slash);
-}
-
-std::string absolute(const std::string& path) {
-  if (!path.empty() && path.front() == '/') return path;
-  std::array<char, 4096> cwd{};
-  if (!::getcwd(cwd.data(), cwd.size())) return path;
-  return std::string(cwd.data()) + "/" + path;
-}
-
-bool endsWith(const std::string& s, const std::string& tail) {
-  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
 }
 
 std::string trim(const std::string& s) {
@@ -88,7 +73,7 @@ std::string packageName(const std::string& dir) {
 /// Depth-limited search for a package directory named @p pkg under @p dir (rospack's crawl).
 std::string findPackageUnder(const std::string& dir, const std::string& pkg, int depth) {
   if (packageName(dir) == pkg) return dir;
-  if (depth <= 0 || isFile(dir + "/package.xml") || isFile(dir + "/CATKIN_IGNORE")) return "";
+  if (depth <= 0 || core::isRegularFile(dir + "/package.xml") || core::isRegularFile(dir + "/CATKIN_IGNORE")) return "";
   DIR* d = ::opendir(dir.c_str());
   if (!d) return "";
   std::vector<std::string> subdirs;
@@ -151,11 +136,11 @@ BoundSpec readBound(const YAML::Node& n, const std::string& where) {
 void readModelSection(const YAML::Node& r, const std::string& task_file, RobotSpec& s) {
   s.model = config::readString(config::require(r, "model", "robot"), "robot.model");
   if (s.model.empty()) config::fail("robot.model", "expected a file name");
-  const std::string base = dirOf(absolute(task_file));
+  const std::string base = dirOf(core::absolutePath(task_file));
   std::vector<std::string> tried;
   auto accept = [&](const std::string& p) {
     tried.push_back(p);
-    if (!isFile(p)) return false;
+    if (!core::isRegularFile(p)) return false;
     s.model_path = p;
     return true;
   };
@@ -172,7 +157,7 @@ void readModelSection(const YAML::Node& r, const std::string& task_file, RobotSp
   }
   if (s.model_path.empty())
     config::fail("robot.model", "'" + s.model + "' not found; tried " + core::join(tried, "; "));
-  s.urdf = endsWith(core::lower(s.model_path), ".urdf");
+  s.urdf = core::endsWith(core::lower(s.model_path), ".urdf");
 }
 
 }  // namespace
@@ -196,7 +181,7 @@ RobotSpec RobotSpec::fromYaml(const YAML::Node& r, const std::string& task_file)
     s.task_file = task_file;
     std::string stem = task_file.substr(task_file.rfind('/') == std::string::npos ? 0 : task_file.rfind('/') + 1);
     for (const char* ext : {".yaml", ".yml"})
-      if (endsWith(stem, ext)) stem.resize(stem.size() - std::string(ext).size());
+      if (core::endsWith(stem, ext)) stem.resize(stem.size() - std::string(ext).size());
     s.name = r["name"] ? config::readString(r["name"], "robot.name") : "";
     if (s.name.empty()) s.name = stem;
     readModelSection(r, task_file, s);
@@ -320,7 +305,7 @@ std::string resolvePackageUri(const std::string& uri) {
 std::string resolveTask(const std::string& task, const std::string& config) {
   if (config.empty()) return task;
   if (!core::TaskFile::load(config)->hasRobot()) return task;
-  const std::string path = absolute(config);
+  const std::string path = core::absolutePath(config);
   // A shipped task file stands for its task name (runs of `task: hopper` stay comparable).
   for (const auto& name : core::shippedTaskNames()) {
     const std::string shipped = core::findPackageFile("config/tasks/" + name + ".yaml");
@@ -332,7 +317,7 @@ std::string resolveTask(const std::string& task, const std::string& config) {
 }
 
 std::string taskDisplayName(const std::string& task) {
-  const bool path = task.find('/') != std::string::npos || endsWith(task, ".yaml") || endsWith(task, ".yml");
+  const bool path = task.find('/') != std::string::npos || core::endsWith(task, ".yaml") || core::endsWith(task, ".yml");
   if (!path) return task;
   try {
     return loadRobot(task)->name;

@@ -23,4 +23,10 @@ void makeDirectories(const std::string& path);
 /// Whether @p path names a file (or directory) this process can open for reading.
 bool fileExists(const std::string& path);
 
+/// @brief Whether @p path is a regular file (not a directory).
+bool isRegularFile(const std::string& path);
+
+/// @brief @p path made absolute against the working directory (as is when it already is).
+std::string absolutePath(const std::string& path);
+
 }  // namespace treward::core

@@ -14,6 +14,11 @@ namespace treward::core {
 /// ASCII lower case (locale-independent).
 std::string lower(std::string s);
 
+/// Whether @p s ends with @p tail.
+inline bool endsWith(const std::string& s, const std::string& tail) {
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
 /// @p parts joined with @p sep ("a, b, c").
 std::string join(const std::vector<std::string>& parts, const std::string& sep = ", ");
 
