@@ -48,20 +48,21 @@ generate_messages(DEPENDENCIES std_msgs)
 # cmake/treward-extras.cmake.in (their CMake configs export targets, which DEPENDS cannot pass on).
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES treward_core treward_rl treward_sim treward_learn treward_ros
+  LIBRARIES treward_core treward_io treward_rl treward_sim treward_learn treward_ros
   CATKIN_DEPENDS roscpp roslib rosbag std_msgs sensor_msgs nav_msgs geometry_msgs visualization_msgs tf2 tf2_msgs tf2_ros message_runtime
   DEPENDS EIGEN3
   CFG_EXTRAS treward-extras.cmake)
 
-# Package directories the ROS-free layers fall back on (core::packageDirs(), after the
+# Package directories the ROS-free layers fall back on (io::packageDirs(), after the
 # environment, the ROS package path and the install beside the library): the source tree, then
 # the configured install prefix. Defined for this one file so a new prefix rebuilds only it.
-set_source_files_properties(src/core/package_paths.cpp PROPERTIES COMPILE_DEFINITIONS
+set_source_files_properties(src/io/package_paths.cpp PROPERTIES COMPILE_DEFINITIONS
   "TREWARD_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\";TREWARD_INSTALL_SHARE_DIR=\"${CMAKE_INSTALL_PREFIX}/${CATKIN_PACKAGE_SHARE_DESTINATION}\"")
 
 # ---------------------------------------------------------------------------------------------
 # Layers. Each layer is one library built from every .cpp in its folder.
-#   core: Eigen + std only.  rl: core.  sim: MuJoCo.  ros: roscpp/rosbag/tf2 + the others.
+#   core: the math (Eigen, Boost.Math headers, std).  io: files, YAML, the task file, export.
+#   rl: core, io.  sim: MuJoCo.  ros: roscpp/rosbag/tf2 + the others.
 # ---------------------------------------------------------------------------------------------
 # treward_layer(NAME DEPS...): library treward_NAME from every .cpp in src/NAME.
 set(TREWARD_LIBS "")
@@ -79,9 +80,12 @@ macro(treward_layer name)
   list(APPEND TREWARD_LIBS treward_${name})
 endmacro()
 
-treward_layer(core yaml-cpp Threads::Threads ${CMAKE_DL_LIBS})
+treward_layer(core Threads::Threads)
 target_include_directories(treward_core SYSTEM ${VIS_core} ${EIGEN3_INCLUDE_DIR} ${Boost_INCLUDE_DIRS})
-treward_layer(rl treward_core)
+# io: every file treward reads or writes (YAML configs, reward and selection files, the task
+# file, package paths, the exported code) and the ROS-free selection step that writes them.
+treward_layer(io treward_core yaml-cpp ${CMAKE_DL_LIBS})
+treward_layer(rl treward_core treward_io)
 # bf16 products (sac.precision: bf16) through oneDNN, Debian's libdnnl-dev (scripts/setup).
 # Debian's dnnl CMake package requires OpenCL's development files, so the library and header
 # are looked up directly; its OpenMP runtime is linked, not -fopenmp (which would turn on
@@ -98,9 +102,9 @@ else()
   set(TREWARD_HAVE_DNNL OFF)
   message(STATUS "treward: no oneDNN (libdnnl-dev): sac.precision bf16 is not available in this build")
 endif()
-treward_layer(sim treward_core mujoco::mujoco Threads::Threads)
+treward_layer(sim treward_core treward_io mujoco::mujoco Threads::Threads)
 # learn: loops that join rl and sim (SAC training on a task, rollouts, IRL, evaluation)
-treward_layer(learn treward_core treward_rl treward_sim)
+treward_layer(learn treward_core treward_io treward_rl treward_sim)
 treward_layer(ros treward_learn ${catkin_LIBRARIES})
 target_include_directories(treward_ros SYSTEM ${VIS_ros} ${catkin_INCLUDE_DIRS})
 add_dependencies(treward_ros ${PROJECT_NAME}_generate_messages_cpp)
@@ -164,7 +168,7 @@ catkin_install_python(PROGRAMS examples/reward_listener.py DESTINATION ${CATKIN_
 # ---------------------------------------------------------------------------------------------
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
-  foreach(layer core rl sim learn)
+  foreach(layer core io rl sim learn)
     file(GLOB TEST_SRC CONFIGURE_DEPENDS test/${layer}/*.cpp)
     if(TEST_SRC)
       catkin_add_gtest(test_${layer} ${TEST_SRC} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/test)
@@ -173,9 +177,9 @@ if(CATKIN_ENABLE_TESTING)
         TREWARD_TEST_DIR="${PROJECT_SOURCE_DIR}/test")
     endif()
   endforeach()
-  # test_core compiles the header of `treward export --format cpp` with the build's compiler.
-  if(TARGET test_core)
-    target_compile_definitions(test_core PRIVATE TREWARD_CXX_COMPILER="${CMAKE_CXX_COMPILER}")
+  # test_io compiles the header of `treward export --format cpp` with the build's compiler.
+  if(TARGET test_io)
+    target_compile_definitions(test_io PRIVATE TREWARD_CXX_COMPILER="${CMAKE_CXX_COMPILER}")
   endif()
   # test_tools: the `treward` command run as a subprocess (its options as a user types them).
   file(GLOB TOOLS_TEST_SRC CONFIGURE_DEPENDS test/tools/*.cpp)

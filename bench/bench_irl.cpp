@@ -22,12 +22,12 @@
 #include <vector>
 
 #include "bench_util.h"
-#include "treward/core/package_paths.h"
-#include "treward/core/selection_io.h"
+#include "treward/io/package_paths.h"
+#include "treward/io/selection_file.h"
 #include "treward/learn/irl.h"
 #include "treward/learn/learning_job.h"
-#include "treward/core/selection_run.h"
-#include "treward/core/task_file.h"
+#include "treward/io/selection_run.h"
+#include "treward/io/task_file.h"
 #include "treward/ros/selection_pipeline.h"
 #include "treward/rl/sac.h"
 #include "treward/sim/vec_env.h"
@@ -94,14 +94,14 @@ int main(int argc, char** argv) {
     return 2;
   }
   const std::string profile_file =
-      profile.find('/') != std::string::npos ? profile : core::findPackageFile("config/profiles/" + profile + ".yaml");
-  const core::SelectionRecord sel = core::loadSelectionYaml(selection);
+      profile.find('/') != std::string::npos ? profile : io::findPackageFile("config/profiles/" + profile + ".yaml");
+  const io::SelectionRecord sel = io::loadSelectionYaml(selection);
   pipeline::DemoSource src;
   src.bag = bag;
   src.task = task;
   const std::vector<StateTrajectory> expert = pipeline::loadExpertTrajectories(src);
   const learn::IrlConfig base =
-      learn::configForSelection(learn::IrlConfig::fromFile(profile_file, task, core::taskFilePath(task)), sel);
+      learn::configForSelection(learn::IrlConfig::fromFile(profile_file, task, io::taskFilePath(task)), sel);
 
   rl::SacConfig probe = base.train.sac;
   {

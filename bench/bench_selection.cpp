@@ -25,15 +25,16 @@
 #include <vector>
 
 #include "treward/core/f_test.h"
-#include "treward/core/io.h"
+#include "treward/io/files.h"
 #include "treward/core/kde.h"
-#include "treward/core/task_file.h"
+#include "treward/io/task_file.h"
 #include "treward/core/parallel.h"
 #include "treward/core/pseudo_labels.h"
 #include "treward/core/selection.h"
 
 using namespace treward;
 using namespace treward::core;
+using namespace treward::io;
 
 namespace {
 

@@ -9,8 +9,8 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "treward/core/config_io.h"
-#include "treward/core/io.h"
+#include "treward/io/config.h"
+#include "treward/io/files.h"
 #include "treward/core/random.h"
 #include "treward/core/strings.h"
 #include "treward/learn/rollout.h"
@@ -375,7 +375,7 @@ void AdversarialLearner::writeOwnOutputs(const IterationRecord&) {
   for (const auto& h : disc_history_)
     os << h.iteration << "," << h.steps << "," << h.loss << "," << h.accuracy_expert << "," << h.accuracy_learner << ","
        << h.mean_reward_expert << "," << h.mean_reward_learner << "\n";
-  core::writeFileAtomic(run_dir_ + "/" + run_files::kDiscriminatorCsv, os.str());
+  io::writeFileAtomic(run_dir_ + "/" + run_files::kDiscriminatorCsv, os.str());
   const rl::DiscriminatorFile f = reward_->toFile(false);
   YAML::Emitter y;
   y.SetDoublePrecision(10);
@@ -403,7 +403,7 @@ void AdversarialLearner::writeOwnOutputs(const IterationRecord&) {
   y << YAML::Key << "input_scale" << YAML::Value << YAML::Flow
     << std::vector<double>(f.input_scale.data(), f.input_scale.data() + f.input_scale.size());
   y << YAML::EndMap;
-  core::writeFileAtomic(run_dir_ + "/" + run_files::kDiscriminatorYaml, std::string(y.c_str()) + "\n");
+  io::writeFileAtomic(run_dir_ + "/" + run_files::kDiscriminatorYaml, std::string(y.c_str()) + "\n");
 }
 
 std::vector<std::string> AdversarialLearner::ownColumns() const {
@@ -449,9 +449,9 @@ void AdversarialLearner::checkCheckpoint(const YAML::Node& n, const std::string&
 
 void AdversarialLearner::loadOwnState(const YAML::Node& n, const std::string& dir) {
   const std::string state = dir + "/state.yaml";
-  const std::string df = core::config::readString(core::config::require(n, "discriminator", ""), "discriminator");
+  const std::string df = io::config::readString(io::config::require(n, "discriminator", ""), "discriminator");
   if (reward_) reward_->restore(rl::DiscriminatorFile::load(dir + "/" + df));
-  std::istringstream rng(core::config::readString(core::config::require(n, "rng", ""), "rng"));
+  std::istringstream rng(io::config::readString(io::config::require(n, "rng", ""), "rng"));
   rng >> rng_;
   if (!rng) throw std::runtime_error(state + ": unreadable rng state");
   disc_history_.clear();

@@ -14,16 +14,17 @@
 #include <yaml-cpp/yaml.h>
 
 #include "treward/core/strings.h"
-#include "treward/core/config_io.h"
+#include "treward/io/config.h"
 #include "treward/core/factored.h"
-#include "treward/core/io.h"
-#include "treward/core/package_paths.h"
+#include "treward/io/files.h"
+#include "treward/io/package_paths.h"
 #include "treward/core/metrics.h"
 #include "treward/core/random.h"
 #include "treward/core/selection.h"
 #include "treward/sim/robot.h"
 #include "treward/learn/rollout.h"
 #include "treward/learn/run_dir.h"
+#include "treward/io/reward_model_file.h"
 
 namespace treward::learn {
 
@@ -57,12 +58,12 @@ using Clock = std::chrono::steady_clock;
 
 // The profile keys of IrlConfig, in one table: what a profile may set (with its range), what
 // settings.yaml and a checkpoint record, and what a resume may change.
-const core::config::FieldTable<IrlConfig>& irlFields() {
-  static const core::config::FieldTable<IrlConfig> table = [] {
+const io::config::FieldTable<IrlConfig>& irlFields() {
+  static const io::config::FieldTable<IrlConfig> table = [] {
     using C = IrlConfig;
     constexpr double kBig = std::numeric_limits<double>::max();
     constexpr long kSteps = 1000000000000L;  // 1e12 env steps: any real budget
-    core::config::FieldTable<C> t;
+    io::config::FieldTable<C> t;
     t.integer<int>("irl.iterations", [](C& c) -> int& { return c.iterations; }, 1, 1000000, /*resumable=*/true)
         .number("irl.learning_rate", [](C& c) -> double& { return c.learning_rate; }, core::above(0.0))
         .number("irl.lr_decay", [](C& c) -> double& { return c.lr_decay; }, core::Interval{0.0, 1.0, /*lo_open=*/true})
@@ -88,7 +89,7 @@ const core::config::FieldTable<IrlConfig>& irlFields() {
         // the selection's, set by runLearning(): recorded, not read, and checked on resume
         // through the selection (mu_e), so not compared as settings
         .recorded("irl.expectation", [](const C& c) { return core::toString(c.expectation.kind); }, true)
-        .recorded("irl.expectation_gamma", [](const C& c) { return core::config::numberText(c.expectation.gamma); },
+        .recorded("irl.expectation_gamma", [](const C& c) { return io::config::numberText(c.expectation.gamma); },
                   true)
         .seed("irl.seed", [](C& c) -> uint64_t& { return c.seed; })
         .recorded("task", [](const C& c) { return c.train.task; })
@@ -149,7 +150,7 @@ std::vector<double> toStd(const Eigen::VectorXd& v) { return std::vector<double>
 // A checkpoint's list of numbers (a missing or malformed one is an unreadable checkpoint).
 Eigen::VectorXd yamlVec(const YAML::Node& n, const std::string& where) {
   try {
-    return core::config::readVector(n, where);
+    return io::config::readVector(n, where);
   } catch (const std::invalid_argument& e) {
     throw std::runtime_error(e.what());
   }
@@ -245,7 +246,7 @@ void readLayer(const YAML::Node& irl, const YAML::Node& sac, const YAML::Node& a
     // one must agree with it (configForSelection()).
     if (irl["expectation"])
       c.profile_expectation =
-          core::config::readEnum(irl["expectation"], where + "irl.expectation", core::expectationNames());
+          io::config::readEnum(irl["expectation"], where + "irl.expectation", core::expectationNames());
     rest = YAML::Clone(irl);
     rest.remove("expectation");
     rest.remove("expectation_gamma");
@@ -258,11 +259,11 @@ void readLayer(const YAML::Node& irl, const YAML::Node& sac, const YAML::Node& a
 
 }  // namespace
 
-IrlConfig IrlConfig::fromYaml(const YAML::Node& profile, const std::string& task, const core::TaskFile* task_file) {
+IrlConfig IrlConfig::fromYaml(const YAML::Node& profile, const std::string& task, const io::TaskFile* task_file) {
   IrlConfig c;
   c.train.task = task;
   if (!profile || !profile.IsMap()) throw std::invalid_argument("profile: expected a mapping");
-  core::config::checkKeys(profile, "profile",
+  io::config::checkKeys(profile, "profile",
                           {"description", "base", "irl", "sac", "adversarial", "induction", "tasks"});
   readLayer(profile["irl"], profile["sac"], profile["adversarial"], profile["induction"], "", c);
   if (task_file) {
@@ -280,10 +281,10 @@ IrlConfig IrlConfig::fromYaml(const YAML::Node& profile, const std::string& task
     readLayer(t["irl"], t["sac"], t["adversarial"], t["induction"], "task file: ", c);
   }
   if (const YAML::Node tasks = profile["tasks"]) {
-    core::config::requireMap(tasks, "tasks");
+    io::config::requireMap(tasks, "tasks");
     if (const YAML::Node t = tasks[task]) {
       const std::string where = "tasks." + task + ".";
-      core::config::checkKeys(t, "tasks." + task, {"irl", "sac", "adversarial", "induction"});
+      io::config::checkKeys(t, "tasks." + task, {"irl", "sac", "adversarial", "induction"});
       readLayer(t["irl"], t["sac"], t["adversarial"], t["induction"], where, c);
     }
   }
@@ -305,9 +306,9 @@ std::string baseProfilePath(const std::string& base, const std::string& from) {
   const bool is_path = base.find('/') != std::string::npos ||
                        (base.size() > 5 && base.compare(base.size() - 5, 5, ".yaml") == 0);
   if (is_path) return base[0] == '/' ? base : dir + "/" + base;
-  if (core::fileExists(dir + "/" + base + ".yaml")) return dir + "/" + base + ".yaml";
-  const std::string shipped = core::findPackageFile("config/profiles/" + base + ".yaml");
-  if (shipped.empty()) core::config::fail("base", "no profile '" + base + "' next to " + from + " or in config/profiles/");
+  if (io::fileExists(dir + "/" + base + ".yaml")) return dir + "/" + base + ".yaml";
+  const std::string shipped = io::findPackageFile("config/profiles/" + base + ".yaml");
+  if (shipped.empty()) io::config::fail("base", "no profile '" + base + "' next to " + from + " or in config/profiles/");
   return shipped;
 }
 
@@ -317,27 +318,27 @@ YAML::Node IrlConfig::mergedProfile(const std::string& path) {
   // (yaml-cpp nodes share their data on assignment: each file keeps its own node, and the merge
   // works on clones.)
   std::vector<std::string> chain{path};
-  std::vector<YAML::Node> files{core::config::loadFile(path)};
+  std::vector<YAML::Node> files{io::config::loadFile(path)};
   while (files.back().IsMap() && files.back()["base"]) {
     const YAML::Node& cur = files.back();
-    const std::string base = core::config::withFile(chain.back(), [&] {
-      return baseProfilePath(core::config::readString(cur["base"], "base"), chain.back());
+    const std::string base = io::config::withFile(chain.back(), [&] {
+      return baseProfilePath(io::config::readString(cur["base"], "base"), chain.back());
     });
     for (const std::string& seen : chain)
       if (seen == base) throw std::invalid_argument(path + ": base: the profiles extend each other in a cycle");
     chain.push_back(base);
-    files.push_back(core::config::loadFile(base));
+    files.push_back(io::config::loadFile(base));
   }
   YAML::Node merged = YAML::Clone(files.back());
-  for (std::size_t i = files.size() - 1; i-- > 0;) merged.reset(core::config::merge(merged, files[i]));
+  for (std::size_t i = files.size() - 1; i-- > 0;) merged.reset(io::config::merge(merged, files[i]));
   if (merged.IsMap()) merged.remove("base");
   return merged;
 }
 
 IrlConfig IrlConfig::fromFile(const std::string& path, const std::string& task, const std::string& task_file_path) {
   const YAML::Node merged = mergedProfile(path);
-  std::shared_ptr<const core::TaskFile> task_file;
-  if (!task_file_path.empty()) task_file = core::TaskFile::load(task_file_path);
+  std::shared_ptr<const io::TaskFile> task_file;
+  if (!task_file_path.empty()) task_file = io::TaskFile::load(task_file_path);
   try {
     return fromYaml(merged, task, task_file.get());
   } catch (const std::invalid_argument& e) {
@@ -409,9 +410,9 @@ IrlLearner::IrlLearner(IrlConfig cfg, IrlInputs inputs, std::string run_dir)
   y << YAML::Key << "mu_e" << YAML::Value << YAML::Flow << toStd(in_.mu_e);
   y << YAML::Key << "expectation" << YAML::Value << core::toString(cfg_.expectation.kind);
   y << YAML::Key << "initial_model" << YAML::Value
-    << core::config::parseText(core::rewardModelToYaml(in_.initial), "initial model");
+    << io::config::parseText(io::rewardModelToYaml(in_.initial), "initial model");
   y << YAML::EndMap;
-  core::writeFileAtomic(run_dir_ + "/" + run_files::kInputs, std::string(y.c_str()) + "\n");
+  io::writeFileAtomic(run_dir_ + "/" + run_files::kInputs, std::string(y.c_str()) + "\n");
 }
 
 IrlLearner::~IrlLearner() = default;
@@ -587,8 +588,8 @@ void emitInducedTerm(YAML::Emitter& y, const InducedTerm& t, bool for_resume) {
 }  // namespace
 
 void IrlLearner::writeOwnOutputs(const IterationRecord& rec) {
-  core::saveRewardModelYaml(model_, run_dir_ + "/" + run_files::rewardIter(rec.iteration));
-  core::saveRewardModelYaml(model_, run_dir_ + "/" + run_files::kReward);
+  io::saveRewardModelYaml(model_, run_dir_ + "/" + run_files::rewardIter(rec.iteration));
+  io::saveRewardModelYaml(model_, run_dir_ + "/" + run_files::kReward);
   // Per-term view of the feature matching (what the gradient is made of). Iterations resumed
   // from a checkpoint have no stored mu_a and are left out.
   std::ostringstream fe;
@@ -613,7 +614,7 @@ void IrlLearner::writeOwnOutputs(const IterationRecord& rec) {
     fe << h.iteration << ",theta";
     row(h.theta);
   }
-  core::writeFileAtomic(run_dir_ + "/" + run_files::kFeatureExpectations, fe.str());
+  io::writeFileAtomic(run_dir_ + "/" + run_files::kFeatureExpectations, fe.str());
   if (cfg_.induction.enabled()) {
     YAML::Emitter y;
     y.SetDoublePrecision(10);
@@ -626,7 +627,7 @@ void IrlLearner::writeOwnOutputs(const IterationRecord& rec) {
     y << YAML::Key << "induced" << YAML::Value << YAML::BeginSeq;
     for (const InducedTerm& t : induced_) emitInducedTerm(y, t, false);
     y << YAML::EndSeq << YAML::EndMap;
-    core::writeFileAtomic(run_dir_ + "/" + run_files::kInduction, std::string(y.c_str()) + "\n");
+    io::writeFileAtomic(run_dir_ + "/" + run_files::kInduction, std::string(y.c_str()) + "\n");
   }
 }
 
@@ -666,7 +667,7 @@ void checkSelection(const YAML::Node& n, const std::string& state, const IrlInpu
       throw std::runtime_error(state + ": belongs to another selection (mu_e differs); use a new run directory");
     // Checkpoints record the selection's terms (older ones do not).
     if (n["terms"]) {
-      const auto terms = core::config::readStrings(n["terms"], "terms");
+      const auto terms = io::config::readStrings(n["terms"], "terms");
       const int now_terms = inputs.initial.numTerms();
       for (int k = 0; k < std::max<int>(static_cast<int>(terms.size()), now_terms); ++k) {
         const std::string was = k < static_cast<int>(terms.size()) ? terms[k] : "(none)";
@@ -699,7 +700,7 @@ int checkResume(const std::string& run_dir, const IrlConfig& cfg, const IrlInput
 }
 
 void IrlLearner::loadOwnState(const YAML::Node& n, const std::string& dir) {
-  using namespace core::config;
+  using namespace io::config;
   const std::string state = dir + "/state.yaml";
   if (const YAML::Node ind = n["induced"]) {  // the induced terms, before the weights that include them
     if (!ind.IsSequence()) throw std::invalid_argument("induced: expected a list");

@@ -8,8 +8,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "treward/core/config_io.h"
-#include "treward/core/io.h"
+#include "treward/io/config.h"
+#include "treward/io/files.h"
 #include "treward/core/metrics.h"
 #include "treward/core/random.h"
 #include "treward/core/strings.h"
@@ -46,7 +46,7 @@ double historyValue(const YAML::Node& v, const std::string& where) {
     const std::string s = v.Scalar();
     if (s == ".nan" || s == "nan" || s == ".NaN" || s == "NaN") return std::nan("");
   }
-  return core::config::readNumber(v, where);
+  return io::config::readNumber(v, where);
 }
 
 // The history columns of a checkpoint written before they were named (treward until
@@ -123,7 +123,7 @@ void writeRunSettings(const std::string& run_dir, const IrlConfig& cfg) {
   y << YAML::BeginMap;
   for (const auto& [key, value] : cfg.settings()) y << YAML::Key << key << YAML::Value << value;
   y << YAML::EndMap;
-  core::writeFileAtomic(run_dir + "/" + run_files::kSettings, std::string(y.c_str()) + "\n");
+  io::writeFileAtomic(run_dir + "/" + run_files::kSettings, std::string(y.c_str()) + "\n");
 }
 
 std::unique_ptr<sim::VecEnv> makeRolloutEnv(const IrlConfig& cfg) {
@@ -137,12 +137,12 @@ YAML::Node readCheckpointState(const std::string& run_dir) {
   const std::string state = run_dir + "/" + run_files::kCheckpointState;
   std::string text;
   try {
-    text = core::readFile(state);
+    text = io::readFile(state);
   } catch (const std::runtime_error&) {
     return YAML::Node();
   }
   try {
-    return core::config::parseText(text, state);
+    return io::config::parseText(text, state);
   } catch (const std::invalid_argument& e) {
     throw std::runtime_error(std::string(e.what()) + " (unreadable checkpoint)");
   }
@@ -152,11 +152,11 @@ int checkCheckpointSettings(const YAML::Node& n, const std::string& state, const
   if (!n || n.IsNull()) return 0;
   const IrlConfig cfg = given.resolvedHere();  // the checkpoint recorded resolved values
   try {
-    const int done = core::config::readInt(core::config::require(n, "completed_iterations", ""),
+    const int done = io::config::readInt(io::config::require(n, "completed_iterations", ""),
                                            "completed_iterations", 0);
     const std::string kind = learnerKindNames().name(cfg.adversarial.kind);
     if (n["kind"]) {
-      const std::string was = core::config::readString(n["kind"], "kind");
+      const std::string was = io::config::readString(n["kind"], "kind");
       if (was != kind)
         throw std::runtime_error(state + ": the checkpoint is of a " + was + " run, this run is " + kind +
                                  "; resume with --mode " + was + ", or start a new run");
@@ -169,7 +169,7 @@ int checkCheckpointSettings(const YAML::Node& n, const std::string& state, const
         const YAML::Node was = n["config"][key];
         std::string was_s = "(not recorded)";
         if (was) {
-          was_s = core::config::readString(was, "config." + key);
+          was_s = io::config::readString(was, "config." + key);
         } else {
           for (const auto& [dk, dv] : defaults)
             if (dk == key) was_s = dv;
@@ -199,7 +199,7 @@ Learner::Learner(IrlConfig cfg, std::string run_dir, RowMatrixXd expert_states)
 Learner::~Learner() = default;
 
 void Learner::prepareRunDirectory() {
-  core::makeDirectories(run_dir_ + "/" + run_files::kCheckpoint);
+  io::makeDirectories(run_dir_ + "/" + run_files::kCheckpoint);
   rollout_env_ = makeRolloutEnv(cfg_);
   writeRunSettings(run_dir_, cfg_);
 }
@@ -288,7 +288,7 @@ IterationRecord Learner::runIteration(const LogFn& log) {
 
 void Learner::writeOutputs(const IterationRecord& rec) {
   trainer_->sac().savePolicy(run_dir_ + "/" + run_files::kPolicy);
-  core::writeFileAtomic(run_dir_ + "/" + run_files::kMetrics, metricsCsv(history_, termColumns()));
+  io::writeFileAtomic(run_dir_ + "/" + run_files::kMetrics, metricsCsv(history_, termColumns()));
   writeOwnOutputs(rec);
   // progress.yaml: the last iteration for scripts (scripts/sweep_worker.py), not a log line
   YAML::Emitter y;
@@ -306,7 +306,7 @@ void Learner::writeOutputs(const IterationRecord& rec) {
   y << YAML::Key << "wall_s_total" << YAML::Value << rec.wall_s_total;
   y << YAML::Key << "eta_s" << YAML::Value << rec.eta_s;
   y << YAML::EndMap;
-  core::writeFileAtomic(run_dir_ + "/" + run_files::kProgress, std::string(y.c_str()) + "\n");
+  io::writeFileAtomic(run_dir_ + "/" + run_files::kProgress, std::string(y.c_str()) + "\n");
 }
 
 void Learner::writeCheckpoint() {
@@ -337,7 +337,7 @@ void Learner::writeCheckpoint() {
     y << YAML::Flow << v;
   }
   y << YAML::EndSeq << YAML::EndMap;
-  core::writeFileAtomic(dir + "/state.yaml", std::string(y.c_str()) + "\n");
+  io::writeFileAtomic(dir + "/state.yaml", std::string(y.c_str()) + "\n");
   // Remove the previous iteration's files (the new state no longer names them).
   trainer_->removeUnlistedBufferFiles();
   if (iteration_ > 1) {
@@ -356,7 +356,7 @@ int Learner::resume() {
   checkCheckpoint(n, state);  // throws for another kind, configuration or selection
   if (!n || n.IsNull()) return 0;  // nothing to resume
   try {
-    using namespace core::config;
+    using namespace io::config;
     const int done = readInt(require(n, "completed_iterations", ""), "completed_iterations", 0);
     const YAML::Node cols = n["history_columns"];
     const bool positional = !cols;  // a checkpoint of an older treward: its rows' meaning by position

@@ -9,7 +9,7 @@
 
 namespace treward::learn {
 
-IrlConfig configForSelection(IrlConfig cfg, const core::SelectionRecord& sel) {
+IrlConfig configForSelection(IrlConfig cfg, const io::SelectionRecord& sel) {
   if (cfg.profile_expectation && *cfg.profile_expectation != sel.expectation.kind)
     throw std::invalid_argument("the selection's mu_e was computed with expectation '" +
                                 core::toString(sel.expectation.kind) + "' but the profile's irl.expectation says '" +
@@ -20,14 +20,14 @@ IrlConfig configForSelection(IrlConfig cfg, const core::SelectionRecord& sel) {
   return cfg;
 }
 
-IrlInputs irlInputsFromSelection(const core::SelectionRecord& sel, const std::vector<StateTrajectory>& expert) {
+IrlInputs irlInputsFromSelection(const io::SelectionRecord& sel, const std::vector<StateTrajectory>& expert) {
   IrlInputs in{sel.model, sel.mu_e, sel.expert_mean_length, stackTrajectories(expert), sel.feature_scale, {}};
   for (const StateTrajectory& t : expert)
     if (t.rows() > 0) in.expert_lengths.push_back(t.rows());
   return in;
 }
 
-LearningOutcome runLearning(const IrlConfig& profile_cfg, const core::SelectionRecord* sel,
+LearningOutcome runLearning(const IrlConfig& profile_cfg, const io::SelectionRecord* sel,
                             const std::vector<StateTrajectory>& expert, const std::string& out, bool resume,
                             const LearningCallbacks& cb) {
   const LearnerKind kind = profile_cfg.adversarial.kind;
@@ -40,7 +40,7 @@ LearningOutcome runLearning(const IrlConfig& profile_cfg, const core::SelectionR
     // check comes before the learner and the selection writer touch the run directory.
     if (resume) checkResume(out, cfg, &inputs);
     learner = std::make_unique<IrlLearner>(cfg, std::move(inputs), out);
-    core::saveSelectionYaml(*sel, out + "/" + run_files::kSelection);
+    io::saveSelectionYaml(*sel, out + "/" + run_files::kSelection);
   } else {
     if (sel)
       throw std::invalid_argument("a selection does not apply to the " + learnerKindNames().name(kind) +

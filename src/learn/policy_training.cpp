@@ -12,7 +12,7 @@
 
 #include "treward/core/random.h"
 #include "treward/core/strings.h"
-#include "treward/core/io.h"
+#include "treward/io/files.h"
 #include "treward/learn/rollout.h"
 
 namespace treward::learn {
@@ -128,10 +128,10 @@ PolicyTrainingSummary trainPolicy(const PolicyTrainingOptions& o,
   if (o.out_dir.empty()) throw std::invalid_argument("train-policy: no output directory");
   if (o.save_every < 0) throw std::invalid_argument("train-policy: save_every must be >= 0");
   SacTrainer trainer(o.train, o.reward);  // throws on a dimension mismatch
-  core::makeDirectories(o.out_dir);
+  io::makeDirectories(o.out_dir);
   const std::string dir = o.out_dir + "/";
   const bool learned = o.reward != nullptr;
-  core::writeFileAtomic(dir + "train_policy.yaml", runYaml(o, trainer, nullptr));
+  io::writeFileAtomic(dir + "train_policy.yaml", runYaml(o, trainer, nullptr));
   say("task " + o.train.task + ", " + std::to_string(o.steps) + " steps, " +
       std::to_string(o.train.num_envs) + " envs, reward " +
       (learned ? o.reward->expression(3) : std::string("ground truth")) + ", out " + o.out_dir);
@@ -141,7 +141,7 @@ PolicyTrainingSummary trainPolicy(const PolicyTrainingOptions& o,
     std::vector<EpisodeRecord> eps = trainer.episodes();
     if (!learned)  // no learned reward: the column is there but empty (nan)
       for (auto& e : eps) e.return_train = std::numeric_limits<double>::quiet_NaN();
-    core::writeFileAtomic(dir + "learning_curve.csv", learningCurveCsv(eps, true));
+    io::writeFileAtomic(dir + "learning_curve.csv", learningCurveCsv(eps, true));
   };
   std::vector<long> marks;
   if (o.save_every > 0)
@@ -161,7 +161,7 @@ PolicyTrainingSummary trainPolicy(const PolicyTrainingOptions& o,
   if (!learned) s.recent_return_learned = std::numeric_limits<double>::quiet_NaN();
   s.evaluation = evaluateDeterministic(trainer, o.eval_episodes, core::streams::kPolicyEvaluation.derive(o.train.seed));
   s.wall_s = core::secondsSince(t0);
-  core::writeFileAtomic(dir + "train_policy.yaml", runYaml(o, trainer, &s));
+  io::writeFileAtomic(dir + "train_policy.yaml", runYaml(o, trainer, &s));
   if (!s.evaluation.returns.empty()) {
     char buf[160];
     std::snprintf(buf, sizeof buf, "deterministic ground-truth return over %zu episodes: %.1f +- %.1f",

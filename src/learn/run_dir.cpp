@@ -10,8 +10,8 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "treward/core/config_io.h"
-#include "treward/core/io.h"
+#include "treward/io/config.h"
+#include "treward/io/files.h"
 
 namespace treward::learn {
 namespace fs = std::filesystem;
@@ -72,7 +72,7 @@ void prepareRunDir(const std::string& dir, RunDirPolicy policy, const std::strin
                                  " of the previous run: " + ec.message());
     }
   }
-  core::makeDirectories(dir);
+  io::makeDirectories(dir);
 }
 
 void writeRunStatus(const std::string& dir, const RunStatus& s) {
@@ -92,20 +92,20 @@ void writeRunStatus(const std::string& dir, const RunStatus& s) {
   y << YAML::Key << "updated" << YAML::Value << when;
   y << YAML::EndMap;
   const std::string text = std::string(y.c_str()) + "\n";
-  core::writeFileAtomic(dir + "/" + run_files::kStatus, text);
+  io::writeFileAtomic(dir + "/" + run_files::kStatus, text);
 }
 
 RunStatus readRunStatus(const std::string& dir) {
   const std::string path = dir + "/" + run_files::kStatus;
   try {
-    const YAML::Node n = core::config::parseText(core::readFile(path), path);
+    const YAML::Node n = io::config::parseText(io::readFile(path), path);
     RunStatus s;
-    s.state = core::config::readString(core::config::require(n, "state", ""), "state");
-    if (n["message"]) s.message = core::config::readString(n["message"], "message");
+    s.state = io::config::readString(io::config::require(n, "state", ""), "state");
+    if (n["message"]) s.message = io::config::readString(n["message"], "message");
     if (n["completed_iterations"])
-      s.completed_iterations = core::config::readInt(n["completed_iterations"], "completed_iterations", 0);
-    if (n["iterations"]) s.iterations = core::config::readInt(n["iterations"], "iterations", 0);
-    if (n["run_id"]) s.run_id = core::config::readString(n["run_id"], "run_id");
+      s.completed_iterations = io::config::readInt(n["completed_iterations"], "completed_iterations", 0);
+    if (n["iterations"]) s.iterations = io::config::readInt(n["iterations"], "iterations", 0);
+    if (n["run_id"]) s.run_id = io::config::readString(n["run_id"], "run_id");
     return s;
   } catch (const std::invalid_argument& e) {
     throw std::runtime_error(path + ": malformed run status: " + e.what());

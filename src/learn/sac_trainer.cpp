@@ -13,7 +13,7 @@
 #include <mujoco/mujoco.h>
 
 #include "treward/core/random.h"
-#include "treward/core/io.h"
+#include "treward/io/files.h"
 
 namespace treward::learn {
 
@@ -298,7 +298,7 @@ void SacTrainer::saveCheckpoint(const std::string& path, bool with_buffer) const
   os << "buffer_files " << f.names.size();
   for (const std::string& n : f.names) os << " " << n;
   os << "\n";
-  core::writeFileAtomic(path, os.str());
+  io::writeFileAtomic(path, os.str());
 }
 
 void SacTrainer::removeUnlistedBufferFiles() const {
@@ -314,7 +314,7 @@ void SacTrainer::removeUnlistedBufferFiles() const {
 }
 
 void SacTrainer::loadCheckpoint(const std::string& path, bool with_buffer) {
-  std::istringstream is(core::readFile(path));
+  std::istringstream is(io::readFile(path));
   std::string magic;
   int version = 0;
   is >> magic >> version;

@@ -11,7 +11,7 @@
 #include <type_traits>
 #include <vector>
 
-#include "treward/core/io.h"
+#include "treward/io/files.h"
 
 namespace treward::rl::bin {
 
@@ -130,7 +130,7 @@ inline void putHeader(std::ostream& os, const char (&magic)[9], std::uint32_t ve
 inline void writeChecked(const std::string& path, std::string data) {
   const std::uint64_t sum = checksum(data.data(), data.size());
   data.append(reinterpret_cast<const char*>(&sum), sizeof sum);
-  core::writeFileAtomic(path, data);
+  io::writeFileAtomic(path, data);
 }
 
 /// @brief Check the framing of a file's bytes @p data read through @p is (an istringstream of

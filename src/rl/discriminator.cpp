@@ -7,7 +7,7 @@
 #include <string>
 
 #include "binary_io.h"
-#include "treward/core/io.h"
+#include "treward/io/files.h"
 #include "treward/core/random.h"
 
 namespace treward::rl {
@@ -243,7 +243,7 @@ void DiscriminatorFile::save(const std::string& path) const {
 }
 
 DiscriminatorFile DiscriminatorFile::load(const std::string& path) {
-  const std::string data = core::readFile(path);
+  const std::string data = io::readFile(path);
   const std::string what = "discriminator file " + path;
   std::istringstream is(data);
   bin::checkFraming(data, is, what, kDiscMagic, kDiscVersion);

@@ -6,7 +6,7 @@
 #include <stdexcept>
 
 #include "binary_io.h"
-#include "treward/core/io.h"
+#include "treward/io/files.h"
 #include "treward/rl/random.h"
 #include "treward/rl/sac_core.h"
 
@@ -56,7 +56,7 @@ void Policy::save(const std::string& path) const {
 }
 
 Policy Policy::load(const std::string& path) {
-  const std::string data = core::readFile(path);
+  const std::string data = io::readFile(path);
   const std::string what = "policy file " + path;
   std::istringstream is(data);
   bin::checkFraming(data, is, what, kMagic, kVersion);

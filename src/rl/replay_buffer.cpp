@@ -322,7 +322,7 @@ void saveBufferFile(const ReplayBuffer& b, const std::string& path, std::optiona
 }
 
 bool loadBufferFile(ReplayBuffer& b, const std::string& path) {
-  const std::string data = core::readFile(path);
+  const std::string data = io::readFile(path);
   const std::string what = "replay buffer file " + path;
   std::istringstream is(data);
   bin::checkFraming(data, is, what, kFileMagic, kFileVersion);

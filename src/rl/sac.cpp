@@ -6,7 +6,7 @@
 #include <stdexcept>
 
 #include "binary_io.h"
-#include "treward/core/io.h"
+#include "treward/io/files.h"
 #include "treward/rl/random.h"
 #include "treward/rl/sac_core.h"
 
@@ -142,7 +142,7 @@ void Sac::saveCheckpoint(const std::string& path, const ReplayBuffer* buffer) co
 }
 
 void Sac::loadCheckpoint(const std::string& path, ReplayBuffer* buffer) {
-  const std::string data = core::readFile(path);
+  const std::string data = io::readFile(path);
   const std::string what = "SAC checkpoint " + path;
   std::istringstream is(data);
   bin::checkFraming(data, is, what, kMagic, kVersion);

@@ -83,7 +83,7 @@ StateTrajectory fromMsg(const treward::Trajectory& msg) {
   return Eigen::Map<const StateTrajectory>(msg.data.data(), rows, msg.dim);
 }
 
-treward::FeatureSelection toMsg(const core::SelectionRecord& s) {
+treward::FeatureSelection toMsg(const io::SelectionRecord& s) {
   treward::FeatureSelection msg;
   msg.header.stamp = ros::Time::isValid() ? ros::Time::now() : ros::Time(0);
   msg.model = toMsg(s.model);
@@ -97,8 +97,8 @@ treward::FeatureSelection toMsg(const core::SelectionRecord& s) {
   return msg;
 }
 
-core::SelectionRecord fromMsg(const treward::FeatureSelection& msg) {
-  core::SelectionRecord s;
+io::SelectionRecord fromMsg(const treward::FeatureSelection& msg) {
+  io::SelectionRecord s;
   s.model = fromMsg(msg.model);
   s.scores = msg.scores;
   s.mu_e = Eigen::Map<const Eigen::VectorXd>(
@@ -116,7 +116,7 @@ core::SelectionRecord fromMsg(const treward::FeatureSelection& msg) {
                                                       static_cast<Eigen::Index>(msg.feature_scale.size()));
   s.selection_frequency = msg.selection_frequency;
   try {
-    core::validateSelection(s);
+    io::validateSelection(s);
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(std::string("FeatureSelection: ") + e.what());
   }

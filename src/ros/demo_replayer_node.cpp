@@ -8,7 +8,7 @@
 #include <stdexcept>
 
 #include "treward/ros/conversions.h"
-#include "treward/core/selection_run.h"
+#include "treward/io/selection_run.h"
 
 namespace treward {
 
@@ -84,7 +84,7 @@ treward::SelectFeatures::Request DemoReplayerNode::makeRequest() {
   treward::SelectFeatures::Request req;
   for (const auto& t : d.expert.trajectories) req.expert.push_back(msgconv::toMsg(t));
   for (const auto& t : d.non_expert.trajectories) req.non_expert.push_back(msgconv::toMsg(t));
-  req.state_names = core::resolveStateNames(params_.state_names, d.expert.state_names, {},
+  req.state_names = io::resolveStateNames(params_.state_names, d.expert.state_names, {},
                                                 d.expert.dim(), "");
   req.max_degree = static_cast<uint32_t>(params_.max_degree);
   req.num_features = static_cast<uint32_t>(params_.num_features);

@@ -10,8 +10,8 @@
 
 #include "treward/core/parallel.h"
 #include "treward/ros/conversions.h"
-#include "treward/core/selection_run.h"
-#include "treward/core/task_file.h"
+#include "treward/io/selection_run.h"
+#include "treward/io/task_file.h"
 #include "treward/ros/selection_pipeline.h"
 
 namespace treward {
@@ -33,7 +33,7 @@ FeatureSelectorNode::Params FeatureSelectorNode::loadParams(ros::NodeHandle& pnh
   r.warnUnread();
   const std::string ns = pnh.getNamespace();
   try {
-    const std::shared_ptr<const core::TaskFile> s = core::loadTaskFile(p.task, config);
+    const std::shared_ptr<const io::TaskFile> s = io::loadTaskFile(p.task, config);
     p.config_path = s->path;
     p.selection = s->selection;
     p.state_names = s->state_names;
@@ -162,14 +162,14 @@ void FeatureSelectorNode::select(const treward::SelectFeatures::Request& req,
         "max_degree " + std::to_string(cfg.max_degree) + " on " + std::to_string(dim) +
         " dimensions gives " + std::to_string(count) +
         " candidates, more than ~max_candidates = " + std::to_string(params_.max_candidates));
-  const std::vector<std::string> names = core::resolveStateNames(
+  const std::vector<std::string> names = io::resolveStateNames(
       req.state_names, {}, params_.state_names, dim, params_.config_path);
   ROS_INFO(
       "feature_selector: selecting %d of %zu candidates (degree <= %d) from %zu expert and %zu "
       "non-expert "
       "trajectories of dimension %zu",
       cfg.num_features, count, cfg.max_degree, expert.size(), non_expert.size(), dim);
-  const core::SelectionOutput out = core::runSelection(
+  const io::SelectionOutput out = io::runSelection(
       expert, non_expert, names, params_.task, cfg,
       [](const std::string& line) { ROS_INFO("feature_selector: %s", line.c_str()); });
   const treward::FeatureSelection msg = msgconv::toMsg(out.record);
@@ -188,7 +188,7 @@ void FeatureSelectorNode::select(const treward::SelectFeatures::Request& req,
   res.message = buf;
   selection_pub_.publish(msg);
   ROS_INFO("feature_selector: %s; published on %s\n%s", res.message.c_str(),
-           selection_pub_.getTopic().c_str(), core::describeSelection(out.record).c_str());
+           selection_pub_.getTopic().c_str(), io::describeSelection(out.record).c_str());
 }
 
 }  // namespace treward

@@ -15,8 +15,8 @@
 #include "treward/learn/run_dir.h"
 #include "treward/ros/params.h"
 #include "treward/sim/task.h"
-#include "treward/core/selection_run.h"
-#include "treward/core/task_file.h"
+#include "treward/io/selection_run.h"
+#include "treward/io/task_file.h"
 #include "treward/ros/selection_pipeline.h"
 
 namespace treward {
@@ -52,7 +52,7 @@ IrlLearnerNode::Params IrlLearnerNode::loadParams(ros::NodeHandle& pnh) {
   p.profile = r.getPath("profile", "", /*required=*/true);
   // the task file's irl: / sac: sections (default: the package's config/tasks/<task>.yaml);
   // a task file with a robot: section also defines the robot (a robot of your own)
-  p.config = r.getPath("config", core::taskFilePath(p.task));
+  p.config = r.getPath("config", io::taskFilePath(p.task));
   try {
     p.task = sim::resolveTask(p.task, p.config);
     sim::loadRobot(p.task);
@@ -119,7 +119,7 @@ IrlLearnerNode::IrlLearnerNode(ros::NodeHandle& nh, ros::NodeHandle& pnh)
     worker_ = std::thread([this] { run(std::nullopt); });
   } else if (!params_.selection_file.empty()) {
     try {
-      start(core::loadSelectionYaml(params_.selection_file));
+      start(io::loadSelectionYaml(params_.selection_file));
     } catch (const std::exception& e) {
       fail("selection_file " + params_.selection_file + ": " + e.what());
     }
@@ -254,8 +254,8 @@ void IrlLearnerNode::onSelection(const treward::FeatureSelection::ConstPtr& msg)
   }
 }
 
-void IrlLearnerNode::start(core::SelectionRecord sel) {
-  core::validateSelection(sel);
+void IrlLearnerNode::start(io::SelectionRecord sel) {
+  io::validateSelection(sel);
   cfg_ = learn::configForSelection(cfg_, sel);  // mu_a as mu_e
   const learn::IrlInputs probe = learn::irlInputsFromSelection(sel, {});
   if (!accepted_) {
@@ -269,7 +269,7 @@ void IrlLearnerNode::start(core::SelectionRecord sel) {
   worker_ = std::thread([this, s = std::move(sel)]() mutable { run(std::move(s)); });
 }
 
-void IrlLearnerNode::run(std::optional<core::SelectionRecord> sel) {
+void IrlLearnerNode::run(std::optional<io::SelectionRecord> sel) {
   const bool irl = sel.has_value();
   try {
     std::vector<StateTrajectory> expert;

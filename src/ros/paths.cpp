@@ -7,7 +7,7 @@
 
 #include <ros/package.h>
 
-#include "treward/core/package_paths.h"
+#include "treward/io/package_paths.h"
 
 namespace treward::rospath {
 
@@ -126,7 +126,7 @@ std::string confinedSavePath(const std::string& directory, const std::string& re
 }
 
 void usePackagePath() {
-  core::setPackageDirResolver([]() -> std::string {
+  io::setPackageDirResolver([]() -> std::string {
     // Without a ROS environment rospack has nowhere to look (and would print an error).
     const char* rpp = std::getenv("ROS_PACKAGE_PATH");
     if (!rpp || !*rpp) return "";

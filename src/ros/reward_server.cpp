@@ -7,6 +7,7 @@
 #include "treward/ros/conversions.h"
 #include "treward/ros/params.h"
 #include "treward/ros/paths.h"
+#include "treward/io/reward_model_file.h"
 
 namespace treward {
 
@@ -30,7 +31,7 @@ RewardServer::RewardServer(ros::NodeHandle& nh, ros::NodeHandle& pnh) : params_(
   // amendment) still reaches every subscriber, so each /reward model_revision can be looked up.
   model_pub_ = pnh.advertise<treward::RewardModel>("reward_model", 10, /*latch=*/true);
   if (!params_.model_file.empty()) {
-    core::RewardModel m = core::loadRewardModelYaml(params_.model_file);  // throws with the path
+    core::RewardModel m = io::loadRewardModelYaml(params_.model_file);  // throws with the path
     serve(std::move(m), "loaded " + params_.model_file);
   }
   state_sub_ = nh.subscribe(params_.state_topic, static_cast<uint32_t>(params_.queue_size),
@@ -212,7 +213,7 @@ bool RewardServer::onSave(treward::SaveRewardModel::Request& req,
     return true;
   }
   try {
-    core::saveRewardModelYaml(*model_, path);  // temp file in the same directory + rename
+    io::saveRewardModelYaml(*model_, path);  // temp file in the same directory + rename
     res.success = true;
     res.message = "saved revision " + std::to_string(model_->revision()) + " to " + path;
     ROS_INFO("reward_server: %s", res.message.c_str());

@@ -2,7 +2,7 @@
 #include "treward/ros/robot_bag.h"
 #include "treward/sim/robot.h"
 
-#include "treward/core/task_file.h"
+#include "treward/io/task_file.h"
 
 #include <algorithm>
 #include <stdexcept>
@@ -87,7 +87,7 @@ Demos loadDemos(const DemoSource& source) {
     std::shared_ptr<const sim::RobotSpec> robot;
     bool has_task_file = true;
     try {
-      core::findTaskFile(source.task);
+      io::findTaskFile(source.task);
     } catch (const std::invalid_argument&) {
       has_task_file = false;  // a task without a task file: its bag can only hold treward/State (below)
     }

@@ -7,7 +7,7 @@
 #include <cstdlib>
 #include <stdexcept>
 
-#include "treward/core/package_paths.h"
+#include "treward/io/package_paths.h"
 
 
 namespace treward::sim {
@@ -37,7 +37,7 @@ std::vector<std::string> modelSearchPath(const std::string& model_dir) {
   if (!model_dir.empty()) return {model_dir};
   std::vector<std::string> dirs;
   if (const char* env = std::getenv("TREWARD_MODEL_DIR"); env && *env) dirs.emplace_back(env);
-  for (const auto& pkg : core::packageDirs()) dirs.push_back(pkg + "/models");
+  for (const auto& pkg : io::packageDirs()) dirs.push_back(pkg + "/models");
   return dirs;
 }
 

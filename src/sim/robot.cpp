@@ -22,14 +22,14 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "treward/core/config_io.h"
-#include "treward/core/io.h"
-#include "treward/core/package_paths.h"
+#include "treward/io/config.h"
+#include "treward/io/files.h"
+#include "treward/io/package_paths.h"
 #include "treward/core/strings.h"
-#include "treward/core/task_file.h"
+#include "treward/io/task_file.h"
 
 namespace treward::sim {
-namespace config = core::config;
+namespace config = io::config;
 namespace {
 
 bool isDir(const std::string& path) {
@@ -73,7 +73,7 @@ std::string packageName(const std::string& dir) {
 /// Depth-limited search for a package directory named @p pkg under @p dir (rospack's crawl).
 std::string findPackageUnder(const std::string& dir, const std::string& pkg, int depth) {
   if (packageName(dir) == pkg) return dir;
-  if (depth <= 0 || core::isRegularFile(dir + "/package.xml") || core::isRegularFile(dir + "/CATKIN_IGNORE")) return "";
+  if (depth <= 0 || io::isRegularFile(dir + "/package.xml") || io::isRegularFile(dir + "/CATKIN_IGNORE")) return "";
   DIR* d = ::opendir(dir.c_str());
   if (!d) return "";
   std::vector<std::string> subdirs;
@@ -136,11 +136,11 @@ BoundSpec readBound(const YAML::Node& n, const std::string& where) {
 void readModelSection(const YAML::Node& r, const std::string& task_file, RobotSpec& s) {
   s.model = config::readString(config::require(r, "model", "robot"), "robot.model");
   if (s.model.empty()) config::fail("robot.model", "expected a file name");
-  const std::string base = dirOf(core::absolutePath(task_file));
+  const std::string base = dirOf(io::absolutePath(task_file));
   std::vector<std::string> tried;
   auto accept = [&](const std::string& p) {
     tried.push_back(p);
-    if (!core::isRegularFile(p)) return false;
+    if (!io::isRegularFile(p)) return false;
     s.model_path = p;
     return true;
   };
@@ -289,7 +289,7 @@ std::string resolvePackageUri(const std::string& uri) {
   const std::string pkg = rest.substr(0, slash);
   const std::string tail = slash == std::string::npos ? "" : rest.substr(slash);
   std::vector<std::string> roots;
-  if (pkg == "treward") roots = core::packageDirs();
+  if (pkg == "treward") roots = io::packageDirs();
   if (const char* rpp = std::getenv("ROS_PACKAGE_PATH"); rpp && *rpp)
     for (const auto& d : split(rpp, ':'))
       if (!d.empty()) roots.push_back(d);
@@ -304,11 +304,11 @@ std::string resolvePackageUri(const std::string& uri) {
 
 std::string resolveTask(const std::string& task, const std::string& config) {
   if (config.empty()) return task;
-  if (!core::TaskFile::load(config)->hasRobot()) return task;
-  const std::string path = core::absolutePath(config);
+  if (!io::TaskFile::load(config)->hasRobot()) return task;
+  const std::string path = io::absolutePath(config);
   // A shipped task file stands for its task name (runs of `task: hopper` stay comparable).
-  for (const auto& name : core::shippedTaskNames()) {
-    const std::string shipped = core::findPackageFile("config/tasks/" + name + ".yaml");
+  for (const auto& name : io::shippedTaskNames()) {
+    const std::string shipped = io::findPackageFile("config/tasks/" + name + ".yaml");
     char a[PATH_MAX], b[PATH_MAX];
     if (!shipped.empty() && ::realpath(shipped.c_str(), a) && ::realpath(path.c_str(), b) && std::string(a) == b)
       return name;
@@ -329,12 +329,12 @@ std::string taskDisplayName(const std::string& task) {
 std::shared_ptr<const RobotSpec> loadRobot(const std::string& task) {
   static std::mutex mu;
   static std::map<std::string, std::shared_ptr<const RobotSpec>> cache;
-  const std::string path = core::findTaskFile(task);
+  const std::string path = io::findTaskFile(task);
   {
     std::lock_guard<std::mutex> lock(mu);
     if (auto it = cache.find(path); it != cache.end()) return it->second;
   }
-  const std::shared_ptr<const core::TaskFile> file = core::TaskFile::load(path);
+  const std::shared_ptr<const io::TaskFile> file = io::TaskFile::load(path);
   if (!file->hasRobot())
     throw std::invalid_argument(path + ": no robot: section (a task file defines its robot there; "
                                 "see config/task_template.yaml and docs/robots.md)");

@@ -4,7 +4,7 @@
 
 #include "treward/core/random.h"
 #include "treward/core/strings.h"
-#include "treward/core/task_file.h"
+#include "treward/io/task_file.h"
 
 #include <fnmatch.h>
 
@@ -75,7 +75,7 @@ void coordinateNames(const mjModel* m, std::vector<std::string>& qpos_names,
 
 }  // namespace
 
-std::vector<std::string> Task::names() { return core::shippedTaskNames(); }
+std::vector<std::string> Task::names() { return io::shippedTaskNames(); }
 
 std::unique_ptr<Task> Task::make(const std::string& task, const EnvOptions& opts) {
   std::shared_ptr<const RobotSpec> spec = loadRobot(task);  // throws invalid_argument first

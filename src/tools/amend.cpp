@@ -5,6 +5,7 @@
 
 #include "cli.h"
 #include "treward/core/reward_model.h"
+#include "treward/io/reward_model_file.h"
 
 namespace treward::cli {
 namespace {
@@ -43,7 +44,7 @@ int run(int argc, char** argv) {
   const std::string term = a.required("term");
   if (a.has("scale") == a.has("weight"))
     throw std::invalid_argument("give --scale F or --weight W (exactly one)");
-  core::RewardModel model = core::loadRewardModelYaml(in);
+  core::RewardModel model = io::loadRewardModelYaml(in);
   core::Amendment req;
   if (isIndex(term)) {
     if (std::stoul(term) >= static_cast<unsigned long>(model.numTerms()))  // isIndex: <= 9 digits
@@ -65,7 +66,7 @@ int run(int argc, char** argv) {
     throw std::invalid_argument(in + ": --term " + term + ": " + e.what());
   }
   model.setRevision(model.revision() + 1);
-  core::saveRewardModelYaml(model, out);
+  io::saveRewardModelYaml(model, out);
   std::printf("[amend] %s\n[amend] old: R = %s\n[amend] new: R = %s\n[amend] wrote %s (revision %u)\n",
               what.c_str(), before.c_str(), model.expression(6).c_str(), out.c_str(),
               model.revision());

@@ -10,8 +10,8 @@
 
 
 #include "treward/core/numbers.h"
-#include "treward/core/package_paths.h"
-#include "treward/core/task_file.h"
+#include "treward/io/package_paths.h"
+#include "treward/io/task_file.h"
 
 namespace treward::cli {
 
@@ -92,15 +92,15 @@ std::string findProfile(const std::string& p) {
   const bool is_path =
       p.find('/') != std::string::npos || (p.size() > 5 && p.compare(p.size() - 5, 5, ".yaml") == 0);
   if (is_path) return p;
-  const std::string file = core::findPackageFile("config/profiles/" + p + ".yaml");
+  const std::string file = io::findPackageFile("config/profiles/" + p + ".yaml");
   if (!file.empty()) return file;
   throw std::invalid_argument("unknown profile '" + p +
                               "' (quick, paper, or a YAML file path); config/profiles/" + p +
-                              ".yaml " + core::packageSearchDescription());
+                              ".yaml " + io::packageSearchDescription());
 }
 
 learn::IrlConfig loadProfile(const std::string& path, const std::string& task, const std::string& task_file) {
-  return learn::IrlConfig::fromFile(path, task, task_file.empty() ? core::taskFilePath(task) : task_file);
+  return learn::IrlConfig::fromFile(path, task, task_file.empty() ? io::taskFilePath(task) : task_file);
 }
 
 std::string trainProgressLine(const std::string& tag, const learn::TrainProgress& p,

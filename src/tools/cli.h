@@ -63,7 +63,7 @@ std::string duration(double seconds);
 inline constexpr char kDefaultProfile[] = "quick";
 
 /// @brief The file of a profile: a name ("quick", "paper") is config/profiles/<name>.yaml of
-///        the first package directory holding it (core::findPackageFile()); a value with a '/'
+///        the first package directory holding it (io::findPackageFile()); a value with a '/'
 ///        or ending in ".yaml" is a path. @throw std::invalid_argument for an unknown name,
 ///        listing the directories searched.
 std::string findProfile(const std::string& name_or_path);

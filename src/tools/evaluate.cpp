@@ -8,28 +8,29 @@
 #include <map>
 
 #include "cli.h"
-#include "treward/core/io.h"
-#include "treward/core/package_paths.h"
-#include "treward/core/config_io.h"
+#include "treward/io/files.h"
+#include "treward/io/package_paths.h"
+#include "treward/io/config.h"
 #include "treward/learn/adversarial.h"
 #include "treward/learn/evaluate.h"
 #include "treward/sim/task.h"
 #include "treward/ros/bag_reader.h"
 #include "treward/ros/selection_pipeline.h"
+#include "treward/io/reward_model_file.h"
 
 namespace treward::cli {
 namespace {
 
-using core::fileExists;
+using io::fileExists;
 
 std::string requireFile(const std::string& path, const std::string& what) {
   if (!fileExists(path)) throw std::invalid_argument(what + " not found: " + path);
   return path;
 }
 
-// data/policies/<task>_expert.bin of the package (core::packageDirs()); "" if none.
+// data/policies/<task>_expert.bin of the package (io::packageDirs()); "" if none.
 std::string defaultExpertPolicy(const std::string& task) {
-  return core::findPackageFile("data/policies/" + task + "_expert.bin");
+  return io::findPackageFile("data/policies/" + task + "_expert.bin");
 }
 
 // The EpisodeReturn topic recorded next to a State topic: ".../state" -> ".../episode_return",
@@ -82,9 +83,9 @@ std::vector<double> matchReturns(const std::string& bag, const std::string& topi
 
 // A key a run recorded in its settings.yaml ("" when absent): its task, its learner kind.
 std::string runSetting(const std::string& settings, const std::string& key) {
-  if (!core::fileExists(settings)) return "";
-  const YAML::Node n = core::config::loadFile(settings);
-  return n[key] ? core::config::readString(n[key], settings + ": " + key) : "";
+  if (!io::fileExists(settings)) return "";
+  const YAML::Node n = io::config::loadFile(settings);
+  return n[key] ? io::config::readString(n[key], settings + ": " + key) : "";
 }
 std::string runTask(const std::string& settings) { return runSetting(settings, "task"); }
 std::string runKind(const std::string& settings) { return runSetting(settings, "adversarial.kind"); }
@@ -128,9 +129,9 @@ int run(int argc, char** argv) {
     const std::string dir = a.required("run");
     // an adversarial baseline's run has a network instead of a reward model, the ground-truth
     // reference run neither
-    if (!core::fileExists(dir + "/reward.yaml") && core::fileExists(dir + "/discriminator.bin"))
+    if (!io::fileExists(dir + "/reward.yaml") && io::fileExists(dir + "/discriminator.bin"))
       reward_file = dir + "/discriminator.bin";
-    else if (!core::fileExists(dir + "/reward.yaml") && runKind(dir + "/settings.yaml") == "ground_truth")
+    else if (!io::fileExists(dir + "/reward.yaml") && runKind(dir + "/settings.yaml") == "ground_truth")
       reward_file = "none";
     else
       reward_file = requireFile(dir + "/reward.yaml", "reward model (--run " + dir + ")");
@@ -158,7 +159,7 @@ int run(int argc, char** argv) {
         std::make_shared<const learn::AdversarialReward>(learn::AdversarialReward::load(reward_file)),
         runTask(dir + "/settings.yaml"));
   } else {
-    in.reward = learn::TrajectoryReward::of(core::loadRewardModelYaml(reward_file));
+    in.reward = learn::TrajectoryReward::of(io::loadRewardModelYaml(reward_file));
   }
   in.policy_file = policy_file;
   learn::EvaluationConfig cfg;
@@ -219,7 +220,7 @@ int run(int argc, char** argv) {
     const std::string out = a.required("out");
     std::string yaml = "# treward evaluate --reward " + reward_file + " --policy " + policy_file + " --bag " + bag + "\n";
     yaml += res.toYaml();
-    core::writeFileAtomic(out, yaml);
+    io::writeFileAtomic(out, yaml);
     std::printf("[evaluate] wrote %s\n", out.c_str());
   }
   return 0;

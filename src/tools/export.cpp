@@ -1,13 +1,14 @@
 // treward export: take a learned reward anywhere — a self-contained C++ header, a Python module,
-// LaTeX, Markdown or the factored text form (core::exportReward(), docs/export.md). Offline, no
+// LaTeX, Markdown or the factored text form (io::exportReward(), docs/export.md). Offline, no
 // roscore; the Markdown "mean contribution on the demo" column reads a bag (bagio).
 #include <cstdio>
 
 #include "cli.h"
-#include "treward/core/export.h"
-#include "treward/core/io.h"
+#include "treward/io/export.h"
+#include "treward/io/files.h"
 #include "treward/ros/bag_reader.h"
 #include "treward/ros/selection_pipeline.h"
+#include "treward/io/reward_model_file.h"
 
 namespace treward::cli {
 namespace {
@@ -44,9 +45,9 @@ int run(int argc, char** argv) {
     }
   Args a(argc, argv, 0, spec, flags);
   const std::string in = a.required("reward");
-  const core::ExportFormat format = core::parseExportFormat(a.required("format"));
-  const core::RewardModel model = core::loadRewardModelYaml(in);
-  core::ExportOptions opt;
+  const io::ExportFormat format = io::parseExportFormat(a.required("format"));
+  const core::RewardModel model = io::loadRewardModelYaml(in);
+  io::ExportOptions opt;
   opt.symbols = a.flag("symbols");
   opt.latex_document = a.flag("standalone");
   opt.precision = static_cast<int>(a.integer("precision", 4, 1, 17));
@@ -54,7 +55,7 @@ int run(int argc, char** argv) {
   if (a.has("topic") && !a.has("bag")) throw std::invalid_argument("--topic needs --bag");
   RowMatrixXd demo;
   if (a.has("bag")) {
-    if (format != core::ExportFormat::Markdown)
+    if (format != io::ExportFormat::Markdown)
       throw std::invalid_argument("--bag is only used by --format markdown");
     const std::string bag = a.required("bag");
     std::string topic = a.str("topic", "");
@@ -77,12 +78,12 @@ int run(int argc, char** argv) {
     opt.demo_states = &demo;
     opt.demo_label = bag + " " + topic;
   }
-  const std::string text = core::exportReward(model, format, opt);
+  const std::string text = io::exportReward(model, format, opt);
   if (a.has("out")) {
     const std::string out = a.required("out");
-    core::writeFileAtomic(out, text);
+    io::writeFileAtomic(out, text);
     std::fprintf(stderr, "[export] %s -> %s (%s, %d terms)\n", in.c_str(), out.c_str(),
-                 core::toString(format).c_str(), model.numTerms());
+                 io::toString(format).c_str(), model.numTerms());
   } else {
     std::fwrite(text.data(), 1, text.size(), stdout);
   }

@@ -4,7 +4,7 @@
 #include <sstream>
 
 #include "cli.h"
-#include "treward/core/io.h"
+#include "treward/io/files.h"
 #include "treward/core/selection.h"
 #include "treward/core/strings.h"
 #include "treward/learn/adversarial.h"
@@ -13,14 +13,14 @@
 #include "treward/learn/run_dir.h"
 #include "treward/sim/robot.h"
 #include "treward/sim/task.h"
-#include "treward/core/selection_run.h"
-#include "treward/core/task_file.h"
+#include "treward/io/selection_run.h"
+#include "treward/io/task_file.h"
 #include "treward/ros/selection_pipeline.h"
 
 namespace treward::cli {
 namespace {
 
-using core::fileExists;
+using io::fileExists;
 
 // The bag's expert trajectories for a learner without a selection (--mode gail | airl |
 // ground_truth): the discriminator's data, the W1 metric and the expert-state resets.
@@ -95,7 +95,7 @@ int run(int argc, char** argv) {
   const bool irl = cfg.adversarial.kind == learn::LearnerKind::Irl;
   if (resume) learn::checkResume(out, cfg, nullptr);  // the settings now, the selection below
 
-  core::SelectionRecord sel;
+  io::SelectionRecord sel;
   std::vector<StateTrajectory> expert;  // progress metric, resets, induction, discriminator (needs --bag)
   if (!irl) {
     if (a.has("mode") && !learner_mode)
@@ -114,17 +114,17 @@ int run(int argc, char** argv) {
                   a.has("selection") ? a.required("selection").c_str() : sel_file.c_str());
     if (!select_now && !src.bag.empty()) expert = pipeline::loadExpertTrajectories(src);
     if (a.has("selection")) {
-      sel = core::loadSelectionYaml(a.required("selection"));
+      sel = io::loadSelectionYaml(a.required("selection"));
     } else if (!select_now) {
-      sel = core::loadSelectionYaml(sel_file);
+      sel = io::loadSelectionYaml(sel_file);
       std::printf("[learn] resume: using %s\n", sel_file.c_str());
     } else {
       if (src.bag.empty()) throw std::invalid_argument("missing required option --bag (or give --selection)");
-      const std::shared_ptr<const core::TaskFile> ts = core::loadTaskFile(task, a.str("config", ""));
+      const std::shared_ptr<const io::TaskFile> ts = io::loadTaskFile(task, a.str("config", ""));
       const pipeline::Demos demos = pipeline::loadDemos(src);
       if (!demos.warning.empty()) std::printf("[learn] warning: %s\n", demos.warning.c_str());
       expert = demos.expert.trajectories;
-      const auto names = core::resolveStateNames({}, demos.expert.state_names, ts->state_names,
+      const auto names = io::resolveStateNames({}, demos.expert.state_names, ts->state_names,
                                                      demos.expert.dim(), ts->path);
       std::printf("[learn] %s: %zu expert trajectories from %s, %zu non-expert\n", src.bag.c_str(),
                   demos.expert.trajectories.size(), demos.expert.topic.c_str(),
@@ -132,14 +132,14 @@ int run(int argc, char** argv) {
       std::fflush(stdout);
       core::SelectionConfig scfg = ts->selection;
       if (a.has("mode") && !learner_mode) scfg.mode = core::parseSelectionMode(mode);
-      const core::SelectionOutput res = core::runSelection(
+      const io::SelectionOutput res = io::runSelection(
           demos.expert.trajectories, demos.non_expert.trajectories, names, task, scfg,
           [](const std::string& line) {
             std::printf("[select] %s\n", line.c_str());
             std::fflush(stdout);
           });
       sel = res.record;
-      std::printf("[select] %s\n", core::describeSelection(sel).c_str());
+      std::printf("[select] %s\n", io::describeSelection(sel).c_str());
     }
   }
   if (irl && expert.empty()) std::printf("[learn] no --bag: no Wasserstein metric per iteration\n");

@@ -5,8 +5,8 @@
 #include <cstdlib>
 
 #include "cli.h"
-#include "treward/core/package_paths.h"
-#include "treward/core/task_file.h"
+#include "treward/io/package_paths.h"
+#include "treward/io/task_file.h"
 #include "treward/sim/model.h"
 #include "treward/sim/task.h"
 
@@ -31,18 +31,18 @@ int run(int argc, char** argv) {
     }
   Args a(argc, argv, 0, spec);
   std::printf("package directories:\n");
-  for (const auto& d : core::packageDirs()) std::printf("  %s\n", d.c_str());
+  for (const auto& d : io::packageDirs()) std::printf("  %s\n", d.c_str());
   std::printf("model directories:\n");
   for (const auto& d : sim::modelSearchPath()) std::printf("  %s\n", d.c_str());
   for (const char* p : {"quick", "standard", "paper"})
     std::printf("profile %s: %s\n", p,
-                orNone(core::findPackageFile(std::string("config/profiles/") + p + ".yaml")).c_str());
+                orNone(io::findPackageFile(std::string("config/profiles/") + p + ".yaml")).c_str());
   if (a.has("task")) {
     const std::string task = a.required("task");
-    std::printf("task config: %s\n", orNone(core::taskFilePath(task)).c_str());
+    std::printf("task config: %s\n", orNone(io::taskFilePath(task)).c_str());
     std::printf("model: %s\n", sim::loadRobot(task)->model_path.c_str());
     std::printf("expert policy: %s\n",
-                orNone(core::findPackageFile("data/policies/" + task + "_expert.bin")).c_str());
+                orNone(io::findPackageFile("data/policies/" + task + "_expert.bin")).c_str());
   }
   return 0;
 }

@@ -4,9 +4,9 @@
 #include <sstream>
 
 #include "cli.h"
-#include "treward/core/io.h"
-#include "treward/core/selection_run.h"
-#include "treward/core/task_file.h"
+#include "treward/io/files.h"
+#include "treward/io/selection_run.h"
+#include "treward/io/task_file.h"
 #include "treward/ros/selection_pipeline.h"
 #include "treward/sim/robot.h"
 
@@ -55,7 +55,7 @@ int run(int argc, char** argv) {
   readDemoOptionFlags(a, src);
   const bool quiet = a.flag("quiet");
 
-  const core::TaskFile& task = *core::loadTaskFile(src.task, a.str("config", ""));
+  const io::TaskFile& task = *io::loadTaskFile(src.task, a.str("config", ""));
   core::SelectionConfig cfg = task.selection;
   if (a.has("k")) {
     const long k = a.integer("k", 0, 1, 1000000);
@@ -85,7 +85,7 @@ int run(int argc, char** argv) {
   if (!demos.warning.empty()) std::printf("[select] warning: %s\n", demos.warning.c_str());
   const auto& e = demos.expert;
   const std::vector<std::string> names =
-      core::resolveStateNames(splitList(a.str("state-names", "")), e.state_names,
+      io::resolveStateNames(splitList(a.str("state-names", "")), e.state_names,
                                   task.state_names, e.dim(), task.path);
   if (!quiet) {
     std::printf("[select] %s: %zu expert trajectories (%zu states, dim %zu) from %s (%s)\n",
@@ -96,8 +96,8 @@ int run(int argc, char** argv) {
                   demos.non_expert.trajectories.size(), demos.non_expert.topic.c_str());
     std::fflush(stdout);
   }
-  const core::SelectionOutput res =
-      core::runSelection(e.trajectories, demos.non_expert.trajectories, names, src.task, cfg,
+  const io::SelectionOutput res =
+      io::runSelection(e.trajectories, demos.non_expert.trajectories, names, src.task, cfg,
                              [&](const std::string& line) {
                                if (quiet) return;
                                std::printf("[select] %s\n", line.c_str());
@@ -106,14 +106,14 @@ int run(int argc, char** argv) {
   // Everything is computed before anything is written.
   std::vector<std::pair<std::string, std::string>> files;
   if (a.has("dump-scores"))
-    files.emplace_back(a.required("dump-scores"), core::scoresCsv(res.result));
+    files.emplace_back(a.required("dump-scores"), io::scoresCsv(res.result));
   if (a.has("dump-labels"))
-    files.emplace_back(a.required("dump-labels"), core::labelsCsv(res.result));
+    files.emplace_back(a.required("dump-labels"), io::labelsCsv(res.result));
   if (a.has("dump-features"))
-    files.emplace_back(a.required("dump-features"), core::featuresCsv(res.result));
-  for (const auto& f : files) core::writeFileAtomic(f.first, f.second);
-  core::saveSelectionYaml(res.record, out);
-  std::printf("[select] %s\n[select] wrote %s", core::describeSelection(res.record).c_str(),
+    files.emplace_back(a.required("dump-features"), io::featuresCsv(res.result));
+  for (const auto& f : files) io::writeFileAtomic(f.first, f.second);
+  io::saveSelectionYaml(res.record, out);
+  std::printf("[select] %s\n[select] wrote %s", io::describeSelection(res.record).c_str(),
               out.c_str());
   for (const auto& f : files) std::printf(", %s", f.first.c_str());
   std::printf("\n");

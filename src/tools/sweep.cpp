@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "cli.h"
-#include "treward/core/io.h"
+#include "treward/io/files.h"
 
 namespace treward::cli {
 namespace {
@@ -27,7 +27,7 @@ std::string scriptPath() {
   std::string dir = executablePath();
   dir = dir.substr(0, dir.rfind('/'));
   const std::string script = dir + "/sweep.py";
-  if (!core::fileExists(script))
+  if (!io::fileExists(script))
     throw std::runtime_error("no " + script + " (the sweep head is installed next to treward; rebuild with "
                              "./scripts/setup)");
   return script;

@@ -8,7 +8,7 @@
 
 #include "cli.h"
 #include "treward/core/random.h"
-#include "treward/core/io.h"
+#include "treward/io/files.h"
 #include "treward/learn/policy_training.h"
 #include "treward/learn/sac_trainer.h"
 #include "treward/sim/robot.h"
@@ -65,7 +65,7 @@ int run(int argc, char** argv) {
   if (chunk < 0) throw std::invalid_argument("--chunk-steps must be >= 0");
   if (chunk > 0 && ckpt_every <= 0)
     throw std::invalid_argument("--chunk-steps needs checkpoints (--checkpoint-every > 0) to resume from");
-  core::makeDirectories(out);
+  io::makeDirectories(out);
 
   // What a resume must share with the run it continues (steps may grow, threads may change).
   std::ostringstream settings;
@@ -78,7 +78,7 @@ int run(int argc, char** argv) {
   const std::string ckpt = out + "/checkpoint";
   learn::SacTrainer trainer(cfg);
   if (resume && std::filesystem::exists(ckpt)) {
-    const std::string saved = std::filesystem::exists(settings_path) ? core::readFile(settings_path) : "";
+    const std::string saved = std::filesystem::exists(settings_path) ? io::readFile(settings_path) : "";
     if (saved != settings.str()) {
       std::istringstream want(settings.str()), have(saved);
       std::string w, h;
@@ -95,7 +95,7 @@ int run(int argc, char** argv) {
   } else {
     if (!resume && std::filesystem::exists(ckpt))
       throw std::runtime_error(out + " holds a checkpoint: pass --resume to continue it, or use a new --out");
-    core::writeFileAtomic(settings_path, settings.str());
+    io::writeFileAtomic(settings_path, settings.str());
   }
   const long start = trainer.envSteps();
   const long stop_at = chunk > 0 ? std::min(steps, start + chunk) : steps;
@@ -126,7 +126,7 @@ int run(int argc, char** argv) {
       trainer.removeUnlistedBufferFiles();  // the trainer file, written last, names the buffer's files
       trainer.sac().savePolicy(out + "/policy.bin");  // latest policy, usable mid-run
     }
-    core::writeFileAtomic(out + "/learning_curve.csv", learn::learningCurveCsv(trainer.episodes(), false));
+    io::writeFileAtomic(out + "/learning_curve.csv", learn::learningCurveCsv(trainer.episodes(), false));
   }, progress, 15.0);
   if (trainer.envSteps() < steps) {
     std::printf("[train-expert] chunk done at %ld of %ld env steps (checkpoint %s); continue with the "
@@ -143,7 +143,7 @@ int run(int argc, char** argv) {
      << "\nreturn_mean: " << ev.mean << "\nreturn_std: " << ev.std << "\nreturns: [";
   for (std::size_t i = 0; i < ev.returns.size(); ++i) os << (i ? ", " : "") << ev.returns[i];
   os << "]\n";
-  core::writeFileAtomic(out + "/eval.yaml", os.str());
+  io::writeFileAtomic(out + "/eval.yaml", os.str());
   std::printf("[train-expert] done: %ld steps; deterministic return over %zu episodes: %.1f +- %.1f\n"
               "[train-expert] wrote %s/policy.bin, learning_curve.csv, eval.yaml\n",
               trainer.envSteps(), ev.returns.size(), ev.mean, ev.std, out.c_str());

@@ -7,6 +7,7 @@
 #include "cli.h"
 #include "treward/core/reward_model.h"
 #include "treward/learn/policy_training.h"
+#include "treward/io/reward_model_file.h"
 
 namespace treward::cli {
 namespace {
@@ -50,7 +51,7 @@ int run(int argc, char** argv) {
   std::shared_ptr<core::RewardModel> model;
   if (a.has("reward") || !ground_truth) {
     o.reward_source = a.required("reward");
-    model = std::make_shared<core::RewardModel>(core::loadRewardModelYaml(o.reward_source));
+    model = std::make_shared<core::RewardModel>(io::loadRewardModelYaml(o.reward_source));
   }
   std::string task = a.str("task", model ? model->task() : "");
   if (task.empty())

@@ -7,7 +7,6 @@
 #include <random>
 #include <set>
 
-#include <yaml-cpp/yaml.h>
 
 #include "selection_test_util.h"
 #include "treward/core/kde.h"
@@ -86,42 +85,6 @@ TEST(BoxNormalizer, SymmetricBoxIsCentredOnZeroAndKeepsTheSign) {
   // a data-centred box ([0.5, 3.5] in dim 0) puts a state at rest on its lower edge
   Normalizer::fitBox(s, 1.5).apply(zero, z);
   EXPECT_DOUBLE_EQ(z[0], -1.0);
-}
-
-TEST(BoxNormalizer, RewardModelEvaluatesAndRoundTripsTheBounds) {
-  const Normalizer n = Normalizer::box(vec({-2, -1}), vec({2, 1}));
-  std::vector<Monomial> m{Monomial::fromFactors({0}), Monomial::fromFactors({0, 0, 1})};
-  const RewardModel model("toy", {"vx", "pitch"}, n, m, vec({1.5, -2.0}));
-  // s = (10, 0.5): vx clipped to 2 -> z0 = 1; z1 = 0.5 -> R = 1.5 - 2 * 1 * 0.5 = 0.5
-  const Eigen::VectorXd s = vec({10, 0.5});
-  EXPECT_DOUBLE_EQ(model.evaluate(s), 0.5);
-  const std::string text = rewardModelToYaml(model);
-  EXPECT_NE(text.find("low:"), std::string::npos);
-  const RewardModel back = rewardModelFromYaml(text, "mem.yaml");
-  ASSERT_TRUE(back.normalizer().clipped());
-  EXPECT_EQ(back.normalizer().low(), n.low());
-  EXPECT_EQ(back.normalizer().high(), n.high());
-  EXPECT_DOUBLE_EQ(back.evaluate(s), 0.5);
-  // a model without bounds writes none (older files stay as they are)
-  const RewardModel plain("toy", {"vx", "pitch"}, Normalizer::identity(2), m, vec({1, 1}));
-  EXPECT_EQ(rewardModelToYaml(plain).find("low:"), std::string::npos);
-}
-
-TEST(BoxNormalizer, BadBoundsInYamlNameTheField) {
-  const std::string head = "task: t\nstate_names: [a, b]\nnormalizer:\n  offset: [0, 0]\n  scale: [1, 1]\n";
-  const std::string terms = "terms:\n  - {expr: a, weight: 1}\n";
-  const auto error = [&](const std::string& bounds) {
-    try {
-      rewardModelFromYaml(head + bounds + terms, "r.yaml");
-    } catch (const std::runtime_error& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
-  EXPECT_NE(error("  low: [0, 0]\n").find("r.yaml: normalizer: has low but not high"), std::string::npos);
-  EXPECT_NE(error("  low: [0, 0]\n  high: [1]\n").find("normalizer.high"), std::string::npos);
-  EXPECT_NE(error("  low: [0, 2]\n  high: [1, 1]\n").find("normalizer.low[1]"), std::string::npos);
-  EXPECT_EQ(error("  low: [0, 0]\n  high: [1, 1]\n"), "no error");
 }
 
 TEST(LeaveOneOut, KdeMatchesBruteForceOverTheOtherGroups) {
@@ -269,38 +232,4 @@ TEST(InformedWeights, SelectionUsesThemAndReportsFeatureScales) {
   // no non-expert trajectories: falls back to Unif[-1, 1]
   const SelectionResult u = selectFeatures(expert, {}, {"vx", "a", "b"}, "toy", cfg);
   EXPECT_LE(u.model.weights().cwiseAbs().maxCoeff(), 1.0);
-}
-
-TEST(SelectionConfig, NewKeysRoundTripAndErrors) {
-  const YAML::Node n = YAML::Load(
-      "normalizer: box\nbox: {low: [-1, 0], high: [1, 2], margin: 1.3}\n"
-      "ranking: {heredity: strong, max_correlation: 0.95}\ninit_weights: informed\ninit_gap: 3\n"
-      "kde: {leave_one_out: true}\n");
-  const SelectionConfig c = SelectionConfig::fromYaml(n);
-  EXPECT_EQ(c.normalizer, NormalizerKind::Box);
-  EXPECT_EQ(c.box_low, (std::vector<double>{-1, 0}));
-  EXPECT_DOUBLE_EQ(c.box_margin, 1.3);
-  EXPECT_TRUE(c.ranking.heredity);
-  EXPECT_DOUBLE_EQ(c.ranking.max_correlation, 0.95);
-  EXPECT_EQ(c.init_weights, InitWeightsMode::Informed);
-  EXPECT_TRUE(c.leave_one_out);
-  EXPECT_TRUE(c.box_symmetric);  // the recipe's default
-  EXPECT_FALSE(SelectionConfig::fromYaml(YAML::Load("box: {symmetric: false}")).box_symmetric);
-  const SelectionConfig back = SelectionConfig::fromYaml(YAML::Load(c.toYaml()));
-  EXPECT_EQ(back.toYaml(), c.toYaml());
-  const auto error = [](const std::string& y) {
-    try {
-      SelectionConfig::fromYaml(YAML::Load(y));
-    } catch (const std::invalid_argument& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
-  EXPECT_NE(error("ranking: {heredity: weak}").find("selection.ranking.heredity"), std::string::npos);
-  EXPECT_NE(error("ranking: {max_correlation: 0}").find("ranking.max_correlation"), std::string::npos);
-  EXPECT_NE(error("box: {low: [0], high: [0]}").find("box.low[0]"), std::string::npos);
-  EXPECT_NE(error("box: {low: [0, 1], high: [2]}").find("box"), std::string::npos);
-  EXPECT_NE(error("init_weights: clever").find("selection.init_weights"), std::string::npos);
-  EXPECT_NE(error("box: {size: 3}").find("selection.box.size"), std::string::npos);
-  EXPECT_NE(error("box: {symmetric: maybe}").find("selection.box.symmetric"), std::string::npos);
 }

@@ -181,31 +181,3 @@ TEST(ValidateRewardModel, TermsAreNotRepeated) {
   p.exprs[2] = "x";
   expectRefused(p, 2, "", {"term 2 (x) is repeated (same monomial as term 0)"});
 }
-
-// The YAML loader runs the same check and turns its term/field into the place in the file.
-TEST(ValidateRewardModel, YamlLoaderUsesItWithFilePaths) {
-  const std::string head =
-      "task: toy\nstate_names: [x, vx, theta]\nnormalizer: {offset: [0, 0, 0], scale: [1, 1, 1]}\n";
-  const auto yamlError = [&](const std::string& terms) {
-    try {
-      rewardModelFromYaml(head + terms, "r.yaml");
-    } catch (const std::runtime_error& e) {
-      return std::string(e.what());
-    }
-    return std::string("(accepted)");
-  };
-  std::string msg = yamlError("terms:\n  - {weight: 1, index: [0], power: [65535], expr: x^2}\n");
-  EXPECT_NE(msg.find("r.yaml: terms[0].power[0]: "), std::string::npos) << msg;
-  EXPECT_NE(msg.find("power[0] = 65535 is out of range 1..64"), std::string::npos) << msg;
-  msg = yamlError("terms:\n  - {weight: 1, index: [0], power: [70000]}\n");  // beyond uint16
-  EXPECT_NE(msg.find("r.yaml: terms[0].power[0]: 70000 is out of range 1..64"), std::string::npos) << msg;
-  msg = yamlError("terms:\n  - {weight: 1, index: [0, 2], power: [1, 40]}\n  - {weight: 1, index: [1, 2], power: [30, 40]}\n");
-  EXPECT_NE(msg.find("r.yaml: terms[1].power: "), std::string::npos) << msg;
-  EXPECT_NE(msg.find("total degree 70"), std::string::npos) << msg;
-  msg = yamlError("terms:\n  - {weight: 1, index: [1], power: [1], expr: theta}\n");
-  EXPECT_NE(msg.find("r.yaml: terms[0].expr: "), std::string::npos) << msg;
-  EXPECT_NE(msg.find("does not match index/power (vx)"), std::string::npos) << msg;
-  msg = yamlError("terms:\n  - {weight: 1, index: [1, 1], power: [1, 1]}\n");
-  EXPECT_NE(msg.find("r.yaml: terms[0].index[1]: "), std::string::npos) << msg;
-  EXPECT_NE(msg.find("repeats index[0]"), std::string::npos) << msg;
-}

@@ -1,4 +1,5 @@
-// Tests of the ROS-free reward model: normalizer, monomials, evaluator, amendment, YAML.
+// Tests of the ROS-free reward model: normalizer, monomials, evaluator, amendment (its YAML
+// form: test/io/test_reward_model_file.cpp).
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -7,35 +8,13 @@
 
 #include <gtest/gtest.h>
 
-#include "treward/core/io.h"
 #include "treward/core/monomial.h"
 #include "treward/core/reward_model.h"
+#include "model_helpers.h"
 
 using namespace treward;
 using namespace treward::core;
-
-namespace {
-
-// 3-dim model: R = 2*z0 - 0.5*z1*z2^2 + 1.5*z0^2,  z = (s - [1, 0, -1]) / [2, 1, 0.5]
-RewardModel smallModel() {
-  Eigen::VectorXd off(3), sc(3), w(3);
-  off << 1.0, 0.0, -1.0;
-  sc << 2.0, 1.0, 0.5;
-  w << 2.0, -0.5, 1.5;
-  std::vector<Monomial> m = {Monomial::fromFactors({0}), Monomial::fromFactors({1, 2, 2}),
-                             Monomial::fromFactors({0, 0})};
-  return RewardModel("toy", {"x", "vx", "theta"}, Normalizer(off, sc), m, w);
-}
-
-std::string tempPath(const std::string& name) {
-  return ::testing::TempDir() + "treward_" + name + "_" + std::to_string(::getpid()) + ".yaml";
-}
-
-void writeText(const std::string& path, const std::string& text) {
-  std::ofstream(path) << text;
-}
-
-}  // namespace
+using treward::test::smallModel;
 
 TEST(Normalizer, ZScoreAndMinMaxFit) {
   RowMatrixXd s(4, 2);
@@ -182,69 +161,4 @@ TEST(RewardModel, BadAmendmentsLeaveModelUntouched) {
   bad({{1, 1}, {}, {1.0, 2.0}, {}}, "addressed twice");
   // second entry is bad: the first must not be applied either
   bad({{0, 9}, {}, {7.0, 1.0}, {}}, "out of range");
-}
-
-TEST(RewardModelYaml, RoundTripIsExact) {
-  RewardModel m = smallModel();
-  m.setRevision(7);
-  const std::string path = tempPath("roundtrip");
-  saveRewardModelYaml(m, path);
-  const RewardModel r = loadRewardModelYaml(path);
-  EXPECT_EQ(r.task(), "toy");
-  EXPECT_EQ(r.revision(), 7u);
-  EXPECT_EQ(r.stateNames(), m.stateNames());
-  EXPECT_EQ(r.monomials(), m.monomials());
-  EXPECT_EQ(r.weights(), m.weights());
-  EXPECT_EQ(r.normalizer().offset(), m.normalizer().offset());
-  EXPECT_EQ(r.normalizer().scale(), m.normalizer().scale());
-  std::remove(path.c_str());
-}
-
-TEST(RewardModelYaml, MalformedFilesAreRejectedWithTheirPath) {
-  const std::string good = rewardModelToYaml(smallModel());
-  const std::string path = tempPath("bad");
-  const auto expectError = [&](const std::string& text, const std::string& needle) {
-    writeText(path, text);
-    try {
-      loadRewardModelYaml(path);
-      ADD_FAILURE() << "accepted a bad file, expected '" << needle << "'";
-    } catch (const std::runtime_error& e) {
-      const std::string msg = e.what();
-      EXPECT_NE(msg.find(needle), std::string::npos) << msg;
-      EXPECT_NE(msg.find(path), std::string::npos) << msg;
-    }
-  };
-  const std::string base =
-      "task: toy\nstate_names: [x, vx, theta]\nnormalizer: {offset: [1, 0, -1], scale: [2, 1, 0.5]}\n";
-  expectError(base + "terms:\n  - {weight: 1, index: [0], power: [0]}\n", "terms[0].power[0]");
-  expectError(base + "terms:\n  - {weight: 1, index: [3], power: [1]}\n", "terms[0].index[0]");
-  expectError(base + "terms:\n  - {weight: .nan, index: [0], power: [1]}\n", "terms[0].weight");
-  expectError(base + "terms:\n  - {weight: 1, index: [0, 1], power: [1]}\n", "terms[0]");
-  expectError(base + "terms:\n  - {weight: 1, index: [1, 0], power: [1, 1]}\n", "strictly increasing");
-  expectError(base + "terms:\n  - {weight: 1, expr: vy}\n", "terms[0].expr");
-  expectError(base + "terms:\n  - {weight: 1, index: [0], power: [1], expr: vx}\n", "does not match");
-  expectError(base + "terms:\n  - {weight: 1, index: [0], power: [1]}\n  - {weight: 2, expr: x}\n",
-              "repeated");
-  expectError("task: toy\nstate_names: [x, vx]\nnormalizer: {offset: [1, 0, -1], scale: [2, 1, 0.5]}\nterms: []\n",
-              "state_names");
-  expectError("task: toy\nnormalizer: {offset: [1, 0, -1], scale: [2, 0, 0.5]}\nterms: []\n",
-              "normalizer.scale[1]");
-  expectError("task: toy\nnormalizer: {offset: [1, 0], scale: [2, 1, 0.5]}\nterms: []\n",
-              "normalizer.scale");
-  expectError("task: toy\nterms: []\n", "normalizer");
-  expectError(base, "terms: missing");
-  expectError("[1, 2", "not valid YAML");
-  expectError(good.substr(0, good.find("terms:")) + "terms:\n  - {weight: abc, index: [0], power: [1]}\n",
-              "terms[0].weight: expects a number, got 'abc'");
-  std::remove(path.c_str());
-  EXPECT_THROW(loadRewardModelYaml(path), std::runtime_error);  // missing file
-}
-
-TEST(Io, AtomicWriteReplacesWholeFile) {
-  const std::string path = tempPath("atomic");
-  writeFileAtomic(path, "first");
-  writeFileAtomic(path, "second");
-  EXPECT_EQ(readFile(path), "second");
-  EXPECT_THROW(writeFileAtomic("/nonexistent-dir/x.yaml", "x"), std::runtime_error);
-  std::remove(path.c_str());
 }

@@ -8,12 +8,10 @@
 #include <algorithm>
 #include <random>
 
-#include <yaml-cpp/yaml.h>
 
 #include "selection_test_util.h"
 #include "treward/core/f_test.h"
 #include "treward/core/selection.h"
-#include "treward/core/task_file.h"
 
 using namespace treward;
 using namespace treward::core;
@@ -306,11 +304,6 @@ TEST(Selection, DropTopOutliers) {
   }
   EXPECT_GE(lo.Y.minCoeff(), highest_dropped);
   EXPECT_NE(msgs.find("with the lowest log-probability"), std::string::npos) << msgs;
-  // the YAML key and its round trip
-  const SelectionConfig y = SelectionConfig::fromYaml(YAML::Load("{drop_top_outliers: 20, drop_side: Lowest}"));
-  EXPECT_TRUE(y.drop_lowest);
-  EXPECT_FALSE(SelectionConfig::fromYaml(YAML::Load("{drop_side: highest}")).drop_lowest);
-  EXPECT_THROW(SelectionConfig::fromYaml(YAML::Load("{drop_side: middle}")), std::invalid_argument);
 }
 
 // ranking.expectation: mean. Experts whose states are iid draws of one distribution and whose
@@ -425,174 +418,6 @@ TEST(Selection, BadInputIsRejected) {
   EXPECT_NE(message(experts, {}, cfg, {"a", "b"}).find("2 state names for 4"), std::string::npos);
 }
 
-TEST(SelectionConfig, YamlRoundTripAndErrors) {
-  const YAML::Node node = YAML::Load(R"(
-max_degree: 2
-num_features: 7
-normalizer: minmax
-expectation: discounted
-gamma: 0.95
-labels: marginal
-kde: {bandwidth: silverman, convention: sklearn, max_reference_points: 5000}
-noise: {mode: code, percentile: 20, num_trajectories: 50}
-stability: {enabled: true, folds: 5, seed: 7, threshold: 0.3}
-drop_top_outliers: 20
-drop_top_fraction: 0
-seed: 99
-init_weights: [0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7]
-threads: 1
-)");
-  const SelectionConfig c = SelectionConfig::fromYaml(node);
-  EXPECT_EQ(c.max_degree, 2);
-  EXPECT_EQ(c.num_features, 7);
-  EXPECT_EQ(c.normalizer, NormalizerKind::MinMax);
-  EXPECT_EQ(c.expectation.kind, ExpectationKind::Discounted);
-  EXPECT_EQ(c.expectation.gamma, 0.95);
-  EXPECT_EQ(c.label_mode, LabelMode::Marginal);
-  EXPECT_EQ(c.kde.rule, BandwidthRule::Silverman);
-  EXPECT_EQ(c.kde.convention, KdeConvention::Sklearn);
-  EXPECT_EQ(c.kde.max_reference_points, 5000u);
-  EXPECT_EQ(c.noise_mode, NoiseMode::Code);
-  EXPECT_EQ(c.noise_percentile, 20.0);
-  EXPECT_EQ(c.num_non_expert, 50);
-  EXPECT_TRUE(c.stability.enabled);
-  EXPECT_EQ(c.stability.folds, 5);
-  EXPECT_EQ(c.stability.seed, 7u);
-  EXPECT_EQ(c.stability.threshold, 0.3);
-  EXPECT_EQ(c.drop_top_outliers, 20);
-  EXPECT_EQ(c.seed, 99u);
-  EXPECT_EQ(c.init_weights, InitWeightsMode::Given);
-  EXPECT_EQ(c.initial_weights.size(), 7u);
-  EXPECT_EQ(c.threads, 1);
-  // round trip through toYaml()
-  const SelectionConfig back = SelectionConfig::fromYaml(YAML::Load(c.toYaml()));
-  EXPECT_EQ(back.toYaml(), c.toYaml());
-  EXPECT_EQ(back.initial_weights, c.initial_weights);
-  EXPECT_FALSE(c.ranking.expectation.has_value());  // same as selection.expectation
-  const SelectionConfig ranked = SelectionConfig::fromYaml(YAML::Load("ranking: {expectation: mean}"));
-  ASSERT_TRUE(ranked.ranking.expectation.has_value());
-  EXPECT_EQ(*ranked.ranking.expectation, ExpectationKind::Mean);
-  EXPECT_EQ(ranked.rankingExpectation().kind, ExpectationKind::Mean);
-  EXPECT_EQ(ranked.expectation.kind, ExpectationKind::Sum);
-  EXPECT_EQ(SelectionConfig::fromYaml(YAML::Load(ranked.toYaml())).toYaml(), ranked.toYaml());
-  EXPECT_FALSE(SelectionConfig::fromYaml(YAML::Load("ranking: {expectation: same}")).ranking.expectation);
-  // a discounted ranking checks the (otherwise unused) gamma
-  EXPECT_NO_THROW(SelectionConfig::fromYaml(YAML::Load("gamma: 1.5")));
-  EXPECT_THROW(SelectionConfig::fromYaml(YAML::Load("gamma: 1.5\nranking: {expectation: discounted}")),
-               std::invalid_argument);
-  const SelectionConfig numeric = SelectionConfig::fromYaml(YAML::Load("kde: {bandwidth: 0.25}"));
-  EXPECT_EQ(numeric.kde.bandwidth, 0.25);
-  EXPECT_EQ(SelectionConfig::fromYaml(YAML::Load(numeric.toYaml())).kde.bandwidth, 0.25);
-  // defaults: the shipped recipe
-  const SelectionConfig d = SelectionConfig::fromYaml(YAML::Node());
-  EXPECT_EQ(d.num_features, 12);
-  EXPECT_EQ(d.label_mode, LabelMode::Marginal);
-  EXPECT_EQ(d.normalizer, NormalizerKind::Box);
-  EXPECT_TRUE(d.box_symmetric);
-  EXPECT_TRUE(d.ranking.heredity);
-  EXPECT_EQ(d.init_weights, InitWeightsMode::Informed);
-  EXPECT_EQ(d.kde.convention, KdeConvention::Scipy);
-  EXPECT_FALSE(d.stability.enabled);
-  // the paper's text as a preset; later keys override it
-  const SelectionConfig p = SelectionConfig::fromYaml(YAML::Load("preset: paper\nnum_features: 7"));
-  EXPECT_EQ(p.label_mode, LabelMode::Joint);
-  EXPECT_EQ(p.normalizer, NormalizerKind::ZScore);
-  EXPECT_FALSE(p.ranking.heredity);
-  EXPECT_EQ(p.init_weights, InitWeightsMode::Uniform);
-  EXPECT_EQ(p.num_features, 7);
-  EXPECT_EQ(p.toYaml(), [] {
-    SelectionConfig e = SelectionConfig::preset(SelectionPreset::Paper);
-    e.num_features = 7;
-    return e.toYaml();
-  }());
-  EXPECT_EQ(SelectionConfig::fromYaml(YAML::Load("preset: paper\nlabels: marginal")).label_mode, LabelMode::Marginal);
-  EXPECT_EQ(SelectionConfig::fromYaml(YAML::Load("preset: recipe")).toYaml(), SelectionConfig{}.toYaml());
-
-  auto error = [](const std::string& text) {
-    try {
-      SelectionConfig::fromYaml(YAML::Load(text));
-    } catch (const std::invalid_argument& e) {
-      return std::string(e.what());
-    }
-    return std::string("<no error>");
-  };
-  EXPECT_NE(error("kde: {bandwith: scott}").find("selection.kde.bandwith: unknown key"),
-            std::string::npos);
-  EXPECT_NE(error("num_feature: 3").find("selection.num_feature: unknown key"), std::string::npos);
-  EXPECT_NE(error("num_features: many").find("selection.num_features: expects an integer"),
-            std::string::npos);
-  EXPECT_NE(error("labels: conditional").find("selection.labels"), std::string::npos);
-  EXPECT_NE(error("kde: {bandwidth: -1}").find("selection.kde.bandwidth"), std::string::npos);
-  EXPECT_NE(error("kde: {bandwidth: wide}").find("scott, silverman or a number"),
-            std::string::npos);
-  EXPECT_NE(error("num_features: 0").find("num_features"), std::string::npos);
-  EXPECT_NE(error("noise: {percentile: 0}").find("noise.percentile"), std::string::npos);
-  EXPECT_NE(error("init_weights: random").find("selection.init_weights"), std::string::npos);
-  EXPECT_NE(error("seed: -3").find("selection.seed"), std::string::npos);
-  EXPECT_NE(error("stability: {enabled: maybe}").find("selection.stability.enabled"),
-            std::string::npos);
-  EXPECT_NE(error("[1, 2]").find("expected a mapping"), std::string::npos);
-  EXPECT_NE(error("ranking: {expectation: median}")
-                .find("selection.ranking.expectation: expected same (as selection.expectation), sum, mean or discounted, got 'median'"),
-            std::string::npos)
-      << error("ranking: {expectation: median}");
-}
-
-// config/task_template.yaml lists every selection key at its default: it cannot drift from the code.
-TEST(SelectionConfig, TemplateListsEveryKeyAtItsDefault) {
-  const std::string path = std::string(TREWARD_TEST_DIR) + "/../config/task_template.yaml";
-  EXPECT_EQ(TaskFile::load(path)->selection.toYaml(), SelectionConfig{}.toYaml());
-  const YAML::Node tmpl = YAML::LoadFile(path)["selection"];
-  const YAML::Node all = YAML::Load(SelectionConfig{}.toYaml());
-  for (const auto& kv : all) {
-    const std::string key = kv.first.as<std::string>();
-    ASSERT_TRUE(tmpl[key]) << "config/task_template.yaml lacks selection." << key;
-    if (kv.second.IsMap())
-      for (const auto& sub : kv.second)
-        EXPECT_TRUE(tmpl[key][sub.first.as<std::string>()])
-            << "config/task_template.yaml lacks selection." << key << "." << sub.first.as<std::string>();
-  }
-  EXPECT_TRUE(TaskFile::load(path)->state_names.empty());
-}
-
-TEST(SelectionConfig, ShippedTaskFiles) {
-  const std::string dir = std::string(TREWARD_TEST_DIR) + "/../config/tasks/";
-  const struct {
-    const char* task;
-    int k;
-    std::size_t dim;
-  } tasks[] = {{"half_cheetah", 12, 17}, {"walker2d", 16, 17}, {"hopper", 12, 11}, {"ant", 20, 27}};
-  for (const auto& t : tasks) {
-    const std::string path = dir + t.task + ".yaml";
-    const SelectionConfig c = TaskFile::load(path)->selection;
-    EXPECT_EQ(c.num_features, t.k) << t.task;
-    EXPECT_EQ(c.max_degree, 3) << t.task;
-    // everything else is the recipe (the defaults), except what the task file says it changes;
-    // the manual list parses
-    EXPECT_EQ(c.mode, SelectionMode::Proposed) << t.task;
-    SelectionConfig expected;
-    expected.num_features = t.k;
-    expected.manual = c.manual;
-    const std::string task = t.task;
-    if (task == "half_cheetah") expected.box_symmetric = false;  // as its results were measured
-    if (task == "walker2d") {
-      expected.drop_top_fraction = 0.1333;  // the authors' 20 of 150 (docs/RESULTS.md)
-      expected.stability.threshold = 0.3;   // the authors' Walker2d threshold
-    }
-    if (task == "ant") expected.ranking.expectation = ExpectationKind::Mean;  // docs/RESULTS.md, Ant
-    EXPECT_EQ(c.toYaml(), expected.toYaml()) << t.task;
-    const auto names = TaskFile::load(path)->state_names;
-    EXPECT_EQ(names.size(), t.dim) << t.task;
-    EXPECT_FALSE(c.manual.empty()) << t.task;
-    EXPECT_EQ(parseManualTerms(c.manual, names, static_cast<int>(t.dim)).size(), c.manual.size())
-        << t.task;
-    EXPECT_EQ(candidateCount(static_cast<int>(names.size()), c.max_degree), t.dim == 11   ? 363u
-                                                                            : t.dim == 17 ? 1139u
-                                                                                          : 4059u);
-  }
-  EXPECT_THROW(TaskFile::load(dir + "no_such_task.yaml"), std::invalid_argument);
-}
-
 // Bootstrap stability (selection.bootstrap): every candidate's selection frequency under
 // resampling of the ranked trajectories, reported per term, reproducible for a seed, and the
 // stable set on request.
@@ -639,10 +464,4 @@ TEST(Selection, BootstrapFrequenciesArePerTermReproducibleAndPreferable) {
   EXPECT_EQ(selectFeatures(experts, {}, kNames, "planted", off).selection_frequency.size(), 0);
   off.bootstrap.prefer = true;
   EXPECT_THROW(off.validate(), std::invalid_argument);
-  EXPECT_THROW(SelectionConfig::fromYaml(YAML::Load("bootstrap: {resamples: -1}")), std::invalid_argument);
-  EXPECT_THROW(SelectionConfig::fromYaml(YAML::Load("bootstrap: {warn_below: 2}")), std::invalid_argument);
-  const SelectionConfig y = SelectionConfig::fromYaml(YAML::Load("bootstrap: {resamples: 7, prefer: true, seed: 3}"));
-  EXPECT_EQ(y.bootstrap.resamples, 7);
-  EXPECT_TRUE(y.bootstrap.prefer);
-  EXPECT_EQ(SelectionConfig::fromYaml(YAML::Load(y.toYaml())).toYaml(), y.toYaml());
 }

@@ -10,15 +10,15 @@
 #include <string>
 #include <unistd.h>
 
-#include <yaml-cpp/yaml.h>
 
+#include "model_helpers.h"
 #include "selection_test_util.h"
 #include "treward/core/f_test.h"
 #include "treward/core/selection.h"
-#include "treward/core/selection_io.h"
 
 using namespace treward;
 using namespace treward::core;
+using treward::test::errorOf;
 
 namespace {
 
@@ -56,15 +56,6 @@ void expectMuEFromX(const SelectionResult& r, std::size_t n_expert) {
     EXPECT_NEAR(r.expert_feature_expectations[t], want, 1e-12 * std::max(1.0, std::abs(want)))
         << "term " << t;
   }
-}
-
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "<no error>";
 }
 
 }  // namespace
@@ -244,67 +235,4 @@ TEST(SelectionModes, ProposedIsUnchangedAndThePipelineIsShared) {
     EXPECT_EQ(r.model.weights(), p.model.weights()) << m;  // k = 4 Unif[-1, 1] draws, same seed
     EXPECT_EQ(r.model.numTerms(), kDim) << m;
   }
-}
-
-TEST(SelectionModes, YamlRoundTripAndErrors) {
-  const SelectionConfig c = SelectionConfig::fromYaml(
-      YAML::Load("mode: manual\nmanual: [rootx_vel, rooty^2, 'rootz*rootx_vel']\n"));
-  EXPECT_EQ(c.mode, SelectionMode::Manual);
-  EXPECT_EQ(c.manual, (std::vector<std::string>{"rootx_vel", "rooty^2", "rootz*rootx_vel"}));
-  const SelectionConfig back = SelectionConfig::fromYaml(YAML::Load(c.toYaml()));
-  EXPECT_EQ(back.mode, SelectionMode::Manual);
-  EXPECT_EQ(back.manual, c.manual);
-  EXPECT_EQ(back.toYaml(), c.toYaml());
-  for (const char* m : {"proposed", "linear", "random"}) {
-    const SelectionConfig x = SelectionConfig::fromYaml(YAML::Load(std::string("mode: ") + m));
-    EXPECT_EQ(toString(x.mode), m);
-    EXPECT_EQ(SelectionConfig::fromYaml(YAML::Load(x.toYaml())).mode, x.mode);
-  }
-  const SelectionConfig d = SelectionConfig::fromYaml(YAML::Load(SelectionConfig().toYaml()));
-  EXPECT_EQ(d.mode, SelectionMode::Proposed);
-  EXPECT_TRUE(d.manual.empty());
-
-  auto error = [](const std::string& text) {
-    return errorOf([&] { SelectionConfig::fromYaml(YAML::Load(text)); });
-  };
-  std::string e = error("mode: greedy");
-  EXPECT_NE(e.find("selection.mode"), std::string::npos) << e;
-  EXPECT_NE(e.find("proposed, linear, random, manual"), std::string::npos) << e;
-  e = error("mode: manual");
-  EXPECT_NE(e.find("manual"), std::string::npos) << e;
-  e = error("manual: rootx_vel");
-  EXPECT_NE(e.find("selection.manual: expected a list"), std::string::npos) << e;
-  e = error("manual: [a, [b]]");
-  EXPECT_NE(e.find("selection.manual[1]"), std::string::npos) << e;
-  e = error("manual: [a, '  ']");
-  EXPECT_NE(e.find("manual[1]"), std::string::npos) << e;
-}
-
-TEST(SelectionModes, RecordKeepsTheMode) {
-  const auto ex = experts(5, 20);
-  SelectionConfig cfg = modeConfig(SelectionMode::Linear);
-  const SelectionResult r = selectFeatures(ex, {}, kNames, "record", cfg);
-  SelectionRecord rec;
-  rec.model = r.model;
-  rec.scores = r.scores;
-  rec.mu_e = r.expert_feature_expectations;
-  rec.expert_mean_length = 20;
-  rec.mode = cfg.mode;
-  const std::string path =
-      ::testing::TempDir() + "treward_selection_mode_" + std::to_string(::getpid()) + ".yaml";
-  saveSelectionYaml(rec, path);
-  const SelectionRecord back = loadSelectionYaml(path);
-  EXPECT_EQ(back.mode, SelectionMode::Linear);
-  EXPECT_EQ(back.scores, rec.scores);
-  EXPECT_TRUE(back.selection_frequency.empty());  // not measured: not written
-  // the bootstrap frequencies travel with the selection file, and bad ones are refused
-  rec.selection_frequency.assign(static_cast<std::size_t>(rec.model.numTerms()), 0.25);
-  rec.selection_frequency[0] = 1.0;
-  saveSelectionYaml(rec, path);
-  EXPECT_EQ(loadSelectionYaml(path).selection_frequency, rec.selection_frequency);
-  rec.selection_frequency[0] = 1.5;
-  EXPECT_THROW(saveSelectionYaml(rec, path), std::invalid_argument);
-  rec.selection_frequency.pop_back();
-  EXPECT_THROW(validateSelection(rec), std::invalid_argument);
-  std::remove(path.c_str());
 }

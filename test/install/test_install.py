@@ -111,13 +111,13 @@ class InstallTest:
         out = run(["cmake", "--install", self.build])
         need = [
             "setup.bash",
-            "lib/libtreward_core.so", "lib/libtreward_rl.so", "lib/libtreward_sim.so",
+            "lib/libtreward_core.so", "lib/libtreward_io.so", "lib/libtreward_rl.so", "lib/libtreward_sim.so",
             "lib/libtreward_learn.so", "lib/libtreward_ros.so",
             "lib/treward/treward", "lib/treward/sim", "lib/treward/reward_server",
             "lib/treward/irl_learner", "lib/treward/feature_selector", "lib/treward/demo_replayer",
             "lib/treward/reward_listener.py", "lib/treward/plot_results.py",
             "include/treward/core/reward_model.h", "include/treward/sim/model.h",
-            "include/treward/ros/conversions.h", "include/treward/core/package_paths.h",
+            "include/treward/ros/conversions.h", "include/treward/io/package_paths.h",
             "include/treward/RewardModel.h", "include/treward/SelectFeatures.h",
             "share/treward/package.xml",
             "share/treward/cmake/trewardConfig.cmake", "share/treward/cmake/treward-extras.cmake",

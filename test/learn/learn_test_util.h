@@ -17,7 +17,7 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 #include "treward/core/feature_expectations.h"
-#include "treward/core/io.h"
+#include "treward/io/files.h"
 #include "treward/learn/irl.h"
 #include "treward/learn/learning_job.h"
 #include "treward/learn/rollout.h"
@@ -28,7 +28,7 @@ namespace treward::learn_test {
 
 inline std::string tempDir(const std::string& name) {
   const std::string d = ::testing::TempDir() + "treward_learn_" + name + "_" + std::to_string(::getpid());
-  core::makeDirectories(d);
+  io::makeDirectories(d);
   return d;
 }
 

@@ -11,7 +11,7 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
-#include "treward/core/io.h"
+#include "treward/io/files.h"
 #include "treward/learn/adversarial.h"
 #include "treward/rl/discriminator.h"
 
@@ -24,7 +24,7 @@ namespace {
 std::string tempDir(const std::string& name) {
   const std::string d = ::testing::TempDir() + "treward_adv_" + name + "_" + std::to_string(::getpid());
   std::filesystem::remove_all(d);
-  core::makeDirectories(d);
+  io::makeDirectories(d);
   return d;
 }
 
@@ -166,8 +166,8 @@ TEST(AdversarialReward, FileRoundTripGivesTheSameRewardAndBadFilesAreNamed) {
   learn::AdversarialReward wrong(other, 0.99, Eigen::VectorXd::Zero(2), Eigen::VectorXd::Ones(2), 9);
   EXPECT_THROW(wrong.restore(f), std::invalid_argument);
   // a truncated file: an error naming it
-  const std::string data = core::readFile(dir + "/d.bin");
-  core::writeFileAtomic(dir + "/cut.bin", data.substr(0, data.size() / 2));
+  const std::string data = io::readFile(dir + "/d.bin");
+  io::writeFileAtomic(dir + "/cut.bin", data.substr(0, data.size() / 2));
   try {
     learn::AdversarialReward::load(dir + "/cut.bin");
     ADD_FAILURE() << "no error";
@@ -197,7 +197,7 @@ TEST(AdversarialLearner, GailAndAirlWriteTheirRunDirectoryAndResume) {
     }
     for (const char* f : {"policy.bin", "discriminator.bin", "discriminator.yaml", "discriminator.csv", "metrics.csv",
                           "settings.yaml", "checkpoint/state.yaml"})
-      EXPECT_TRUE(core::fileExists(dir + "/" + f)) << f;
+      EXPECT_TRUE(io::fileExists(dir + "/" + f)) << f;
     const YAML::Node y = YAML::LoadFile(dir + "/discriminator.yaml");
     EXPECT_EQ(y["kind"].as<std::string>(), name);
     EXPECT_EQ(y["parameters"].as<int>(), learn::AdversarialReward::load(dir + "/discriminator.bin").parameterCount());
@@ -287,9 +287,9 @@ TEST(AdversarialLearner, GroundTruthReferenceRunsTheSameLoopWithoutANetwork) {
   EXPECT_EQ(l.discriminatorHistory().back().steps, 0);
   EXPECT_TRUE(std::isnan(r.grad_norm));
   EXPECT_TRUE(std::isfinite(r.wasserstein));
-  EXPECT_TRUE(core::fileExists(dir + "/policy.bin"));
-  EXPECT_TRUE(core::fileExists(dir + "/metrics.csv"));
-  EXPECT_FALSE(core::fileExists(dir + "/discriminator.bin"));
+  EXPECT_TRUE(io::fileExists(dir + "/policy.bin"));
+  EXPECT_TRUE(io::fileExists(dir + "/metrics.csv"));
+  EXPECT_FALSE(io::fileExists(dir + "/discriminator.bin"));
   EXPECT_EQ(YAML::LoadFile(dir + "/settings.yaml")["adversarial.kind"].as<std::string>(), "ground_truth");
   EXPECT_EQ(learn::AdversarialLearner(c, expertTrajectories(2, 40), dir).resume(), 1);
   std::filesystem::remove_all(dir);

@@ -9,7 +9,7 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
-#include "treward/core/io.h"
+#include "treward/io/files.h"
 #include "treward/learn/evaluate.h"
 #include "treward/rl/sac.h"
 
@@ -19,7 +19,7 @@ namespace {
 
 std::string tempPolicy(const std::string& name, uint64_t seed) {
   const std::string d = ::testing::TempDir() + "treward_eval_" + std::to_string(::getpid());
-  core::makeDirectories(d);
+  io::makeDirectories(d);
   rl::SacConfig c;
   c.obs_dim = 17;  // HalfCheetah
   c.act_dim = 6;
@@ -264,15 +264,15 @@ TEST(Evaluate, WithoutALearnedRewardReturnsAndWassersteinOnly) {
 // no ratio, no correlation; the Wasserstein distance and the learned-return gap instead.
 TEST(Evaluate, WithoutGroundTruthReportsNoReturn) {
   const std::string d = ::testing::TempDir() + "treward_eval_nogt_" + std::to_string(::getpid());
-  core::makeDirectories(d);
+  io::makeDirectories(d);
   const std::string src = std::string(TREWARD_TEST_DIR) + "/../examples/robots/strider/";
-  core::writeFileAtomic(d + "/strider.urdf", core::readFile(src + "strider.urdf"));
-  std::string yaml = core::readFile(src + "strider.yaml");
+  io::writeFileAtomic(d + "/strider.urdf", io::readFile(src + "strider.urdf"));
+  std::string yaml = io::readFile(src + "strider.yaml");
   const auto gt = yaml.find("  ground_truth:"), bag = yaml.find("  bag:");
   ASSERT_NE(gt, std::string::npos);
   ASSERT_NE(bag, std::string::npos);
   yaml.erase(gt, bag - gt);  // no ground truth
-  core::writeFileAtomic(d + "/robot.yaml", yaml);
+  io::writeFileAtomic(d + "/robot.yaml", yaml);
 
   learn::EvaluationConfig cfg = tinyConfig();
   cfg.task = d + "/robot.yaml";

@@ -14,12 +14,13 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 #include "treward/core/feature_expectations.h"
-#include "treward/core/io.h"
+#include "treward/io/files.h"
 #include "treward/learn/irl.h"
 #include "treward/learn/learning_job.h"
 #include "treward/learn/rollout.h"
 #include "treward/learn/run_dir.h"
 #include "treward/learn/sac_trainer.h"
+#include "treward/io/reward_model_file.h"
 
 #include "learn_test_util.h"
 
@@ -154,17 +155,17 @@ TEST(IrlLearner, WritesRunDirectoryAndResumesAfterStop) {
     EXPECT_EQ(l.model().revision(), 1u);
     EXPECT_TRUE(std::isfinite(r.wasserstein) && r.wasserstein > 0) << r.wasserstein;
   }  // "stopped" after iteration 1
-  const core::RewardModel after1 = core::loadRewardModelYaml(dir + "/reward_iter_001.yaml");
+  const core::RewardModel after1 = io::loadRewardModelYaml(dir + "/reward_iter_001.yaml");
   learn::IrlLearner l2(tinyConfig(), in, dir);
   ASSERT_EQ(l2.resume(), 1);
   EXPECT_EQ(l2.model().weights(), after1.weights());
   const learn::IterationRecord r2 = l2.runIteration();
   EXPECT_EQ(r2.iteration, 2);
   EXPECT_TRUE(l2.finished());
-  const core::RewardModel final_model = core::loadRewardModelYaml(dir + "/reward.yaml");
+  const core::RewardModel final_model = io::loadRewardModelYaml(dir + "/reward.yaml");
   EXPECT_EQ(final_model.revision(), 2u);
   EXPECT_EQ(final_model.numTerms(), 3);
-  EXPECT_NO_THROW(core::loadRewardModelYaml(dir + "/reward_iter_002.yaml"));
+  EXPECT_NO_THROW(io::loadRewardModelYaml(dir + "/reward_iter_002.yaml"));
   // sac.threads 0 (the default: auto) is recorded as the count the run used, never as 0
   ASSERT_EQ(tinyConfig().train.sac.threads, 0);
   const YAML::Node settings = YAML::LoadFile(dir + "/settings.yaml");
@@ -281,7 +282,7 @@ namespace {
 std::map<std::string, std::string> treeOf(const std::string& dir) {
   std::map<std::string, std::string> out;
   for (const auto& e : std::filesystem::recursive_directory_iterator(dir))
-    if (e.is_regular_file()) out[e.path().string()] = core::readFile(e.path().string());
+    if (e.is_regular_file()) out[e.path().string()] = io::readFile(e.path().string());
   return out;
 }
 }  // namespace
@@ -398,7 +399,7 @@ TEST(IrlLearner, InductionAddsTheTermTheLearnerLacksServesItAndResumeRestoresIt)
   c.induction.per_step = 1;
   c.induction.min_gap = 3.0;
   const std::vector<StateTrajectory> expert = bshinExpert();
-  core::SelectionRecord sel;
+  io::SelectionRecord sel;
   sel.model = cheetahModel();
   sel.expectation = c.expectation;
   sel.mu_e = core::meanFeatureExpectation(sel.model.features(), sel.model.normalizer(), expert, sel.expectation);
@@ -430,7 +431,7 @@ TEST(IrlLearner, InductionAddsTheTermTheLearnerLacksServesItAndResumeRestoresIt)
   for (const auto& l : lines) logged = logged || l.find("induction added s3: gap +") != std::string::npos;
   EXPECT_TRUE(logged) << "no 'induction added s3' line";
   // recorded: reward.yaml, induction.yaml, metrics.csv
-  EXPECT_EQ(core::loadRewardModelYaml(dir + "/reward.yaml").numTerms(), 4);
+  EXPECT_EQ(io::loadRewardModelYaml(dir + "/reward.yaml").numTerms(), 4);
   const YAML::Node ind = YAML::LoadFile(dir + "/induction.yaml");
   ASSERT_EQ(ind["induced"].size(), 1u);
   EXPECT_EQ(ind["induced"][0]["term"].as<std::string>(), "s3");
@@ -484,7 +485,7 @@ TEST(IrlLearner, InductionNeedsTheExpertTrajectoriesAndRespectsTheBudget) {
   c.induction.per_step = 5;
   c.induction.max_terms = 4;
   c.induction.min_gap = 0.0;
-  core::SelectionRecord sel;
+  io::SelectionRecord sel;
   sel.model = cheetahModel();
   sel.expectation = c.expectation;
   const std::vector<StateTrajectory> expert = bshinExpert();

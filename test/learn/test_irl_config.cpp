@@ -14,7 +14,7 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 #include "treward/core/feature_expectations.h"
-#include "treward/core/io.h"
+#include "treward/io/files.h"
 #include "treward/learn/irl.h"
 #include "treward/learn/learning_job.h"
 #include "treward/learn/rollout.h"
@@ -48,7 +48,7 @@ TEST(IrlConfig, LayersOfProfileBaseAndTaskFile) {
   EXPECT_DOUBLE_EQ(m["irl"]["learning_rate"].as<double>(), 0.3);
   EXPECT_DOUBLE_EQ(m["sac"]["lr"].as<double>(), 0.001);
   EXPECT_EQ(m["tasks"]["hopper"]["irl"]["rollouts"].as<int>(), 9);
-  EXPECT_EQ(learn::IrlConfig::fromYaml(m, "hopper", core::TaskFile::load(task).get()).settings(), c.settings());
+  EXPECT_EQ(learn::IrlConfig::fromYaml(m, "hopper", io::TaskFile::load(task).get()).settings(), c.settings());
   // the recipe is the default: the shipped standard profile adds nothing to it
   const std::string root = std::string(TREWARD_TEST_DIR) + "/../config/";
   EXPECT_EQ(learn::IrlConfig::fromFile(root + "profiles/standard.yaml", "half_cheetah").settings(),
@@ -70,7 +70,7 @@ TEST(IrlConfig, LayersOfProfileBaseAndTaskFile) {
   EXPECT_THROW(learn::IrlConfig::fromFile(a, "hopper"), std::invalid_argument);
   // an older profile's irl.expectation must agree with the selection's
   const learn::IrlConfig old = learn::IrlConfig::fromYaml(YAML::Load("irl: {expectation: mean}"), "hopper");
-  core::SelectionRecord sel;
+  io::SelectionRecord sel;
   sel.expectation.kind = core::ExpectationKind::Sum;
   EXPECT_THROW(learn::configForSelection(old, sel), std::invalid_argument);
   sel.expectation.kind = core::ExpectationKind::Mean;
@@ -80,16 +80,16 @@ TEST(IrlConfig, LayersOfProfileBaseAndTaskFile) {
 TEST(IrlConfig, RobotEpisodeLengthAndDemoResetsAreTheTaskFilesDefaults) {
   const YAML::Node profile = YAML::Load("irl: {expert_reset_prob: 0.5}\nsac: {max_episode_steps: 1000}");
   const YAML::Node robot = YAML::Load("robot: {model: x.urdf, episode_steps: 120, reset: {demos: 0.25}}");
-  const core::TaskFile robot_file = core::TaskFile::fromYaml(robot, "");
+  const io::TaskFile robot_file = io::TaskFile::fromYaml(robot, "");
   learn::IrlConfig c = learn::IrlConfig::fromYaml(profile, "my_robot", &robot_file);
   EXPECT_EQ(c.train.max_episode_steps, 120);  // the robot's episode over the profile's
   EXPECT_DOUBLE_EQ(c.expert_reset_prob, 0.25);
   const YAML::Node both =
       YAML::Load("robot: {episode_steps: 120, reset: {demos: 0.25}}\nirl: {expert_reset_prob: 0.1}");
-  const core::TaskFile both_file = core::TaskFile::fromYaml(both, "");
+  const io::TaskFile both_file = io::TaskFile::fromYaml(both, "");
   EXPECT_DOUBLE_EQ(learn::IrlConfig::fromYaml(profile, "my_robot", &both_file).expert_reset_prob, 0.1);  // irl: wins
   EXPECT_DOUBLE_EQ(learn::IrlConfig::fromYaml(profile, "my_robot").expert_reset_prob, 0.5);       // no robot
-  const core::TaskFile bad = core::TaskFile::fromYaml(YAML::Load("robot: {reset: {demos: 2}}"), "");
+  const io::TaskFile bad = io::TaskFile::fromYaml(YAML::Load("robot: {reset: {demos: 2}}"), "");
   EXPECT_THROW(learn::IrlConfig::fromYaml(profile, "r", &bad), std::invalid_argument);
 }
 

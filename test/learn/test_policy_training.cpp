@@ -12,7 +12,7 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
-#include "treward/core/io.h"
+#include "treward/io/files.h"
 #include "treward/learn/policy_training.h"
 #include "treward/rl/policy.h"
 
@@ -56,7 +56,7 @@ struct CurveRow {
 };
 
 std::vector<CurveRow> readCurve(const std::string& path, std::string* header) {
-  std::istringstream in(core::readFile(path));
+  std::istringstream in(io::readFile(path));
   std::string line;
   std::getline(in, line);
   *header = line;

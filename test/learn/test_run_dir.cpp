@@ -14,7 +14,7 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 #include "treward/core/feature_expectations.h"
-#include "treward/core/io.h"
+#include "treward/io/files.h"
 #include "treward/learn/irl.h"
 #include "treward/learn/learning_job.h"
 #include "treward/learn/rollout.h"
@@ -33,7 +33,7 @@ TEST(RunDir, FreshRefusesAPreviousRunOverwriteRemovesOnlyItsOutputs) {
   for (const char* f : {"/reward.yaml", "/reward_iter_001.yaml", "/reward_iter_002.yaml", "/metrics.csv", "/demo.log",
                         "/notes.txt"})
     std::ofstream(dir + f) << "x\n";
-  core::makeDirectories(dir + "/checkpoint");
+  io::makeDirectories(dir + "/checkpoint");
   std::ofstream(dir + "/checkpoint/state.yaml") << "x\n";
   EXPECT_EQ(learn::previousRunOutputs(dir),
             (std::vector<std::string>{"checkpoint", "metrics.csv", "reward.yaml", "reward_iter_001.yaml",

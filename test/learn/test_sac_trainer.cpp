@@ -14,7 +14,7 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 #include "treward/core/feature_expectations.h"
-#include "treward/core/io.h"
+#include "treward/io/files.h"
 #include "treward/learn/irl.h"
 #include "treward/learn/learning_job.h"
 #include "treward/learn/rollout.h"

@@ -10,7 +10,7 @@
 #include <sched.h>
 #include <unistd.h>
 
-#include "treward/core/io.h"
+#include "treward/io/files.h"
 #include "treward/core/parallel.h"
 #include "treward/rl/policy.h"
 #include "treward/rl/replay_buffer.h"
@@ -291,13 +291,13 @@ TEST(Sac, CheckpointWithoutBufferAndBadFiles) {
   a.savePolicy(pol);
   expectError([&] { b.loadCheckpoint(pol); }, "wrong magic", pol);
   // corrupted byte
-  std::string data = treward::core::readFile(path);
+  std::string data = treward::io::readFile(path);
   data[data.size() / 2] ^= 0x55;
   const std::string bad = tmpPath("bad.bin");
-  treward::core::writeFileAtomic(bad, data);
+  treward::io::writeFileAtomic(bad, data);
   expectError([&] { b.loadCheckpoint(bad); }, "checksum", bad);
   // truncated
-  treward::core::writeFileAtomic(bad, data.substr(0, 100));
+  treward::io::writeFileAtomic(bad, data.substr(0, 100));
   expectError([&] { b.loadCheckpoint(bad); }, "", bad);
   expectError([&] { b.loadCheckpoint(tmpPath("missing")); }, "missing", "missing");
   // b is still usable and unchanged after the failures
@@ -355,10 +355,10 @@ TEST(Policy, FileRoundTripMatchesSacActions) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("nope.policy"), std::string::npos);
   }
-  std::string data = treward::core::readFile(path);
+  std::string data = treward::io::readFile(path);
   data[0] = 'X';
   const std::string bad = tmpPath("bad.policy");
-  treward::core::writeFileAtomic(bad, data);
+  treward::io::writeFileAtomic(bad, data);
   try {
     Policy::load(bad);
     FAIL();

@@ -18,7 +18,7 @@
 
 #include "treward/core/pseudo_labels.h"
 #include "treward/core/selection.h"
-#include "treward/core/task_file.h"
+#include "treward/io/task_file.h"
 #include "treward/ros/paths.h"
 #include "treward/ros/selection_pipeline.h"
 
@@ -83,7 +83,7 @@ TEST(DemoLabels, ShippedConfigLabelsPointTheRightWay) {
   const auto& non = demos.non_expert.trajectories;
   ASSERT_GE(expert.size(), 50u);
   ASSERT_GE(non.size(), 10u);
-  const auto task = core::TaskFile::load(root + "/config/tasks/half_cheetah.yaml");
+  const auto task = io::TaskFile::load(root + "/config/tasks/half_cheetah.yaml");
   const core::SelectionConfig& cfg = task->selection;
   const core::SelectionResult res = core::selectFeatures(expert, non, task->state_names, "half_cheetah", cfg);
   const core::Normalizer& norm = res.model.normalizer();

@@ -24,12 +24,13 @@
 #include "treward/ros/bag_reader.h"
 #include "treward/ros/conversions.h"
 #include "treward/ros/demo_replayer_node.h"
-#include "treward/core/selection_run.h"
-#include "treward/core/task_file.h"
+#include "treward/io/selection_run.h"
+#include "treward/io/task_file.h"
 #include "treward/ros/selection_pipeline.h"
-#include "treward/core/selection_run.h"
-#include "treward/core/task_file.h"
+#include "treward/io/selection_run.h"
+#include "treward/io/task_file.h"
 #include "treward/ros/selection_pipeline.h"
+#include "treward/io/selection_config.h"
 
 namespace {
 
@@ -393,12 +394,12 @@ TEST_F(ReplayerTest, JointStateBagThroughTheService) {
   std::string config;
   ASSERT_TRUE(ros::NodeHandle("~").getParam("config", config))
       << "~config (the selector's config) not set";
-  const auto task = treward::core::loadTaskFile("", config);
+  const auto task = treward::io::loadTaskFile("", config);
   const auto d = treward::pipeline::loadDemos(src);
-  const auto names = treward::core::resolveStateNames(
+  const auto names = treward::io::resolveStateNames(
       {}, d.expert.state_names, task->state_names, d.expert.dim(), task->path);
   const auto out =
-      treward::core::runSelection(d.expert.trajectories, {}, names, "", task->selection);
+      treward::io::runSelection(d.expert.trajectories, {}, names, "", task->selection);
   ASSERT_EQ(out.record.model.numTerms(), 4);
   for (int k = 0; k < 4; ++k) {
     EXPECT_EQ(out.record.model.termExpr(k), r.model.terms[k].expr);
@@ -409,7 +410,7 @@ TEST_F(ReplayerTest, JointStateBagThroughTheService) {
   EXPECT_EQ(msg.expectation, "sum");
   EXPECT_DOUBLE_EQ(msg.expert_mean_length, 40.0);
   EXPECT_EQ(msg.candidates_evaluated, 14u);
-  const treward::core::SelectionRecord back = treward::msgconv::fromMsg(msg);
+  const treward::io::SelectionRecord back = treward::msgconv::fromMsg(msg);
   ASSERT_EQ(back.model.numTerms(), 4);
   for (int k = 0; k < 4; ++k) {
     EXPECT_EQ(back.model.monomials()[k], out.record.model.monomials()[k]);
@@ -513,7 +514,7 @@ TEST_F(ReplayerTest, BadParamsBagsAndServiceFailures) {
 
 // A robot without a task file gets the shipped recipe, not the paper's text settings.
 TEST(TaskFile, NoTaskFileGivesTheRecipe) {
-  const auto none = treward::core::loadTaskFile("robot_without_a_task_file", "");
+  const auto none = treward::io::loadTaskFile("robot_without_a_task_file", "");
   EXPECT_TRUE(none->path.empty());
   EXPECT_TRUE(none->state_names.empty());
   const treward::core::SelectionConfig& c = none->selection;
@@ -522,7 +523,7 @@ TEST(TaskFile, NoTaskFileGivesTheRecipe) {
   EXPECT_TRUE(c.ranking.heredity);
   EXPECT_EQ(c.label_mode, treward::core::LabelMode::Marginal);
   EXPECT_EQ(c.init_weights, treward::core::InitWeightsMode::Informed);
-  EXPECT_EQ(c.toYaml(), treward::core::SelectionConfig::preset(treward::core::SelectionPreset::Recipe).toYaml());
+  EXPECT_EQ(treward::io::selectionConfigToYaml(c), treward::io::selectionConfigToYaml(treward::core::SelectionConfig::preset(treward::core::SelectionPreset::Recipe)));
 }
 
 int main(int argc, char** argv) {

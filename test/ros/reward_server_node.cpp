@@ -27,6 +27,7 @@
 
 #include "treward/core/reward_model.h"
 #include "treward/ros/paths.h"
+#include "treward/io/reward_model_file.h"
 
 namespace {
 
@@ -268,7 +269,7 @@ TEST_F(RewardServerTest, SaveWritesLoadableModelInsideSaveDirectory) {
     ASSERT_TRUE(s.response.success) << request << ": " << s.response.message;
     EXPECT_NE(s.response.message.find(file.string()), std::string::npos) << s.response.message;
     ASSERT_TRUE(fs::is_regular_file(file)) << file;
-    const auto m = treward::core::loadRewardModelYaml(file.string());
+    const auto m = treward::io::loadRewardModelYaml(file.string());
     ASSERT_EQ(m.numTerms(), 3);
     for (int k = 0; k < 3; ++k) EXPECT_EQ(m.weights()[k], w[k]) << request;
   };

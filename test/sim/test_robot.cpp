@@ -12,7 +12,7 @@
 
 #include "treward/sim/robot.h"
 #include "treward/sim/task.h"
-#include "treward/core/task_file.h"
+#include "treward/io/task_file.h"
 
 using treward::sim::Task;
 
@@ -197,7 +197,7 @@ TEST(SimRobot, ShippedTaskFilesResolveToTheirNames) {
   const auto names = Task::names();
   for (const char* n : {"ant", "half_cheetah", "hopper", "walker2d"})
     EXPECT_NE(std::find(names.begin(), names.end(), n), names.end()) << n;
-  const std::string hopper = treward::core::findTaskFile("hopper");
+  const std::string hopper = treward::io::findTaskFile("hopper");
   EXPECT_EQ(treward::sim::resolveTask("half_cheetah", hopper), "hopper");  // its robot: wins
   EXPECT_EQ(treward::sim::resolveTask("walker2d", ""), "walker2d");
   EXPECT_EQ(treward::sim::taskDisplayName(kStrider + "strider.yaml"), "strider");

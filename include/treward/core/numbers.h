@@ -30,7 +30,7 @@ double parseNumber(const std::string& text, const std::string& what,
                    double hi = std::numeric_limits<double>::max());
 
 /// A setting's range of numbers: [lo, hi], with either end open. The one place a setting's
-/// range is written, read both by its YAML key table (core::config::FieldTable) and by the
+/// range is written, read both by its YAML key table (io::config::FieldTable) and by the
 /// struct's validate() for a config built in code.
 struct Interval {
   double lo = -std::numeric_limits<double>::max();

@@ -1,7 +1,8 @@
 #pragma once
 /// @file reward_model.h
 /// @brief The transparent reward R(s) = sum_k theta_k * phi_k(z(s)): evaluation, per-term
-///        contributions, readable expressions, amendment, YAML persistence.
+///        contributions, readable expressions, amendment. Its YAML form is
+///        io/reward_model_file.h.
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -133,20 +134,5 @@ class RewardModel {
   FeatureEvaluator evaluator_;
   uint32_t revision_ = 0;
 };
-
-/// @brief Save as YAML (atomic write: temp file + rename).
-/// @throw std::runtime_error naming the path on I/O failure.
-void saveRewardModelYaml(const RewardModel& model, const std::string& path);
-/// YAML text of a model (what saveRewardModelYaml writes).
-std::string rewardModelToYaml(const RewardModel& model);
-/// @brief Load and validate a YAML reward model (validateRewardModelParts(), with each term's
-///        `expr` checked against its index/power when both are given).
-/// @throw std::runtime_error "<path>: <yaml path>: <problem>" for the first problem found
-///        (missing key, wrong type, dimension mismatch, non-finite number, power out of
-///        1..64, index out of range, expr not matching index/power, repeated name, bad scale,
-///        revision out of 0..4294967295).
-RewardModel loadRewardModelYaml(const std::string& path);
-/// Same as loadRewardModelYaml on YAML text; @p source names the text in messages.
-RewardModel rewardModelFromYaml(const std::string& text, const std::string& source);
 
 }  // namespace treward::core

@@ -24,10 +24,6 @@
 #include "treward/core/reward_model.h"
 #include "treward/core/types.h"
 
-namespace YAML {
-class Node;
-}
-
 namespace treward::core {
 
 /// How non-expert trajectories are labelled.
@@ -47,6 +43,8 @@ enum class NoiseMode {
 NoiseMode parseNoiseMode(const std::string& name);
 /// Name as accepted by parseNoiseMode().
 std::string toString(NoiseMode mode);
+/// The table of noise-mode names (parseNoiseMode(), toString()).
+const EnumNames<NoiseMode>& noiseModeNames();
 
 /// @brief Which terms the selection returns (docs/selection.md, "Baselines"). Every mode runs
 ///        the same normalizer, labels, F-test, mu_e and initial weights; only the choice of
@@ -135,6 +133,8 @@ enum class SelectionPreset {
 /// @throw std::invalid_argument naming the accepted presets.
 SelectionPreset parseSelectionPreset(const std::string& name);
 std::string toString(SelectionPreset preset);
+/// The table of preset names (parseSelectionPreset(), toString()).
+const EnumNames<SelectionPreset>& selectionPresetNames();
 
 /// @brief Everything that controls a selection. Defaults are the shipped recipe
 ///        (SelectionPreset::Recipe); preset(SelectionPreset::Paper) gives the paper's text; every
@@ -191,17 +191,9 @@ struct SelectionConfig {
   ///        text settings (Paper: z-score, no heredity, joint labels, uniform initial weights,
   ///        an unsymmetric fitted box).
   static SelectionConfig preset(SelectionPreset p);
-  /// @brief Read the `selection:` mapping of a task file (pass that node, not the root).
-  ///        `preset:` (recipe | paper, default recipe) gives the starting values; other keys
-  ///        override them. Absent keys keep the preset's values; a null node gives the recipe.
-  /// @throw std::invalid_argument "selection.<key>: <problem>" for an unknown key, a wrong
-  ///        type or a bad value (the accepted values are listed).
-  static SelectionConfig fromYaml(const YAML::Node& node);
   /// The expectation options of the ranking: ranking.expectation's kind if set (with
   /// expectation's gamma), else @c expectation.
   ExpectationOptions rankingExpectation() const;
-  /// YAML text of the `selection:` mapping with every key (fromYaml() reads it back).
-  std::string toYaml() const;
   /// @brief Check ranges (k >= 1, degree >= 1, percentile in (0, 100], folds >= 2, a
   ///        non-empty manual list in manual mode, ...).
   /// @throw std::invalid_argument naming the field.

@@ -8,7 +8,7 @@
 #include <functional>
 #include <string>
 
-#include "treward/core/selection_io.h"
+#include "treward/io/selection_file.h"
 #include "treward/learn/irl.h"
 #include "treward/learn/learner.h"
 
@@ -17,13 +17,13 @@ namespace treward::learn {
 /// @brief @p cfg for the selection @p sel: mu_a uses the feature expectation mu_e was computed
 ///        with (the task file's selection.expectation is its one source).
 /// @throw std::invalid_argument when an older profile's irl.expectation names another kind.
-IrlConfig configForSelection(IrlConfig cfg, const core::SelectionRecord& sel);
+IrlConfig configForSelection(IrlConfig cfg, const io::SelectionRecord& sel);
 
 /// @brief The IRL inputs of a selection.
 /// @param expert the expert's trajectories, for the Wasserstein metric, the expert-state resets
 ///        and feature induction (may be empty); stacked into IrlInputs::expert_states, with
 ///        their lengths in IrlInputs::expert_lengths
-IrlInputs irlInputsFromSelection(const core::SelectionRecord& sel, const std::vector<StateTrajectory>& expert);
+IrlInputs irlInputsFromSelection(const io::SelectionRecord& sel, const std::vector<StateTrajectory>& expert);
 
 /// Where runLearning() reports; every member is optional.
 struct LearningCallbacks {
@@ -65,7 +65,7 @@ struct LearningOutcome {
 ///        expert-state resets, feature induction (IRL: may be empty when none of these is used)
 /// @throw std::invalid_argument / std::runtime_error for a missing or mismatched selection, a
 ///        refused resume or a learner failure; TrainingStopped when stopped inside an iteration.
-LearningOutcome runLearning(const IrlConfig& cfg, const core::SelectionRecord* sel,
+LearningOutcome runLearning(const IrlConfig& cfg, const io::SelectionRecord* sel,
                             const std::vector<StateTrajectory>& expert, const std::string& out, bool resume,
                             const LearningCallbacks& cb = {});
 

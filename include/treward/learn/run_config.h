@@ -14,7 +14,7 @@
 
 #include "treward/core/feature_expectations.h"
 #include "treward/core/induction.h"
-#include "treward/core/task_file.h"
+#include "treward/io/task_file.h"
 #include "treward/learn/adversarial_config.h"
 #include "treward/learn/sac_trainer.h"
 
@@ -142,10 +142,10 @@ struct IrlConfig {
   /// e.g. termination for a robot that falls); the profile's `tasks.<task>:` block (a preset's
   /// per-task values, e.g. the paper's learning rates).
   ///
-  /// From @p task_file (core::TaskFile, read once) come its run-setting sections and the robot's
+  /// From @p task_file (io::TaskFile, read once) come its run-setting sections and the robot's
   /// `episode_steps` / `reset.demos` (sim::RobotRunDefaults); nullptr = no task file.
   static IrlConfig fromYaml(const YAML::Node& profile, const std::string& task,
-                            const core::TaskFile* task_file = nullptr);
+                            const io::TaskFile* task_file = nullptr);
   /// @brief Read the profile file @p path for @p task, with its `base:` chain (a profile may
   ///        extend another: `base: standard`, a name in the same folder or config/profiles/,
   ///        or a path relative to the profile), then @p task_file_path's `irl:` / `sac:`

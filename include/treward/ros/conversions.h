@@ -9,7 +9,7 @@
 #include <treward/Trajectory.h>
 
 #include "treward/core/reward_model.h"
-#include "treward/core/selection_io.h"
+#include "treward/io/selection_file.h"
 #include "treward/core/types.h"
 
 namespace treward::msgconv {
@@ -31,9 +31,9 @@ StateTrajectory fromMsg(const treward::Trajectory& msg);
 
 /// @brief Selection record -> message (header.stamp = now when ROS time is available).
 ///        The message carries the expectation kind only; its gamma is not transmitted.
-treward::FeatureSelection toMsg(const core::SelectionRecord& selection);
+treward::FeatureSelection toMsg(const io::SelectionRecord& selection);
 /// @brief Message -> validated record (expectation gamma = the core default, 0.99).
 /// @throw std::invalid_argument naming the offending field (model, sizes, expectation).
-core::SelectionRecord fromMsg(const treward::FeatureSelection& msg);
+io::SelectionRecord fromMsg(const treward::FeatureSelection& msg);
 
 }  // namespace treward::msgconv

@@ -14,7 +14,7 @@
 #include <treward/FeatureSelection.h>
 #include <treward/RewardModel.h>
 
-#include "treward/core/selection_io.h"
+#include "treward/io/selection_file.h"
 #include "treward/learn/irl.h"
 
 namespace treward {
@@ -70,10 +70,10 @@ class IrlLearnerNode {
   };
   static Params loadParams(ros::NodeHandle& pnh);
   void onSelection(const treward::FeatureSelection::ConstPtr& msg);
-  void start(core::SelectionRecord sel);
+  void start(io::SelectionRecord sel);
   /// The worker's job: the learning run (learn::runLearning) of ~mode's learner; @p sel is the
   /// selection for IRL and nullopt for gail / airl / ground_truth.
-  void run(std::optional<core::SelectionRecord> sel);
+  void run(std::optional<io::SelectionRecord> sel);
   void publishProgress(const learn::IterationRecord& r, const std::string& expression);
   void onWaitTimer(const ros::WallTimerEvent&);
   bool onAbort(treward::AbortRun::Request& req, treward::AbortRun::Response& res);

@@ -41,7 +41,7 @@ std::string confinedSavePath(const std::string& directory, const std::string& re
 /// @brief Make the ROS-free layers find config/, models/ and data/ where ROS finds the
 ///        package: registers `ros::package::getPath("treward")` (asked once, on the first
 ///        lookup; skipped when ROS_PACKAGE_PATH is unset) as the package directory of
-///        core::packageDirs(), after TREWARD_PACKAGE_DIR.
+///        io::packageDirs(), after TREWARD_PACKAGE_DIR.
 ///        Every node and the `treward` tool call this first thing in main().
 void usePackagePath();
 

@@ -34,7 +34,7 @@ namespace treward {
 /// symbolic link is refused (rospath::confinedSavePath()) with success false and a message
 /// naming the reason and the directory, and nothing is written. The directory and the
 /// request's subdirectories in it are created on demand; the file is written atomically
-/// (core::saveRewardModelYaml(): temporary file in the same directory, then rename).
+/// (io::saveRewardModelYaml(): temporary file in the same directory, then rename).
 ///
 /// Model updates: the followed `model_topic` is the trust boundary (ROS 1 has no
 /// authentication: whoever can publish there is trusted to set the reward). On it the newest

@@ -3,7 +3,7 @@
 /// @brief The bag side of the one selection path "bag -> trajectories -> selectFeatures ->
 ///        SelectionRecord": which topics of a bag hold the demos, and reading them. Shared by
 ///        `treward select` / `treward learn` and the demo_replayer node; the selection side
-///        (ROS-free) is treward/core/selection_run.h. See docs/selection_ros.md.
+///        (ROS-free) is treward/io/selection_run.h. See docs/selection_ros.md.
 #include <string>
 #include <vector>
 

@@ -16,7 +16,7 @@ using ModelPtr = std::shared_ptr<mjModel>;
 ///
 /// If @p model_dir is non-empty it is the only entry. Otherwise: the environment variable
 /// TREWARD_MODEL_DIR (if set and non-empty), then the models/ directory of every package
-/// directory core::packageDirs() finds (TREWARD_PACKAGE_DIR, the ROS package path, the
+/// directory io::packageDirs() finds (TREWARD_PACKAGE_DIR, the ROS package path, the
 /// install beside the library, the source tree built from, the configured install prefix).
 /// @param model_dir explicit directory, or empty for the search path above
 std::vector<std::string> modelSearchPath(const std::string& model_dir = "");

@@ -136,8 +136,8 @@ std::string resolveTask(const std::string& task, const std::string& config);
 ///        name of a task file (its `robot.name`, else the file's stem).
 std::string taskDisplayName(const std::string& task);
 
-/// @brief The robot of @p task (a name or a task file path; see core::findTaskFile()), from
-///        the task file's `robot:` section (core::TaskFile).
+/// @brief The robot of @p task (a name or a task file path; see io::findTaskFile()), from
+///        the task file's `robot:` section (io::TaskFile).
 ///
 /// Cached per resolved path (files are read once per process).
 /// @throw std::invalid_argument for an unknown task, a task file without a `robot:` section,

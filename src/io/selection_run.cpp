@@ -1,11 +1,14 @@
-#include "treward/core/selection_run.h"
+#include "treward/io/selection_run.h"
 
 #include <cstdio>
 #include <set>
 #include <sstream>
 #include <stdexcept>
 
-namespace treward::core {
+namespace treward::io {
+
+// The math this layer reads and writes.
+using namespace core;
 namespace {
 
 std::string csvField(const std::string& s) {
@@ -149,4 +152,4 @@ std::string describeSelection(const SelectionRecord& rec) {
   return os.str();
 }
 
-}  // namespace treward::core
+}  // namespace treward::io

@@ -1,4 +1,4 @@
-#include "treward/core/selection_io.h"
+#include "treward/io/selection_file.h"
 
 #include <cmath>
 #include <sstream>
@@ -6,10 +6,14 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "treward/core/config_io.h"
-#include "treward/core/io.h"
+#include "treward/io/config.h"
+#include "treward/io/files.h"
+#include "treward/io/reward_model_file.h"
 
-namespace treward::core {
+namespace treward::io {
+
+// The math this layer reads and writes.
+using namespace core;
 
 void validateSelection(const SelectionRecord& s) {
   const std::size_t k = static_cast<std::size_t>(s.model.numTerms());
@@ -107,4 +111,4 @@ SelectionRecord loadSelectionYaml(const std::string& path) {
   return s;
 }
 
-}  // namespace treward::core
+}  // namespace treward::io

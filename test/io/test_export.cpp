@@ -17,10 +17,10 @@
 
 #include <gtest/gtest.h>
 
-#include "treward/core/export.h"
+#include "treward/io/export.h"
 #include "treward/core/factored.h"
 #include "treward/core/reward_model.h"
-#include "model_helpers.h"
+#include "../core/model_helpers.h"
 
 #ifndef TREWARD_CXX_COMPILER
 #define TREWARD_CXX_COMPILER "c++"
@@ -28,6 +28,7 @@
 
 using namespace treward;
 using namespace treward::core;
+using namespace treward::io;
 
 namespace {
 

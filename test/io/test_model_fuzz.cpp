@@ -1,4 +1,4 @@
-// Fuzz test of the reward YAML loader (core::loadRewardModelYaml): random and hostile files,
+// Fuzz test of the reward YAML loader (io::loadRewardModelYaml): random and hostile files,
 // seeded so every run sees the same ones. Each file is refused with a std::runtime_error that
 // names the file, or, when valid, loaded as written (and the loaded model evaluates and
 // round-trips); no other exception, no crash, no hang. The same defects as the reward_server's
@@ -20,10 +20,13 @@
 
 #include <gtest/gtest.h>
 
-#include "treward/core/io.h"
+#include "treward/io/files.h"
 #include "treward/core/reward_model.h"
+#include "treward/io/reward_model_file.h"
 
+using namespace treward;
 using namespace treward::core;
+using namespace treward::io;
 
 namespace {
 

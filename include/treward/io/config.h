@@ -1,5 +1,5 @@
 #pragma once
-/// @file config_io.h
+/// @file config.h
 /// @brief The one configuration layer: every YAML file treward reads goes through these checked
 ///        readers, so every error names the file and the key, and every config struct is described
 ///        by one FieldTable that drives its parsing, its emitted settings and its resume check.
@@ -20,7 +20,7 @@
 #include "treward/core/numbers.h"
 #include "treward/core/strings.h"
 
-namespace treward::core::config {
+namespace treward::io::config {
 
 /// @brief Throw std::invalid_argument("<key>: <problem>").
 [[noreturn]] void fail(const std::string& key, const std::string& problem);
@@ -67,7 +67,7 @@ uint64_t readSeed(const YAML::Node& n, const std::string& key);
 double readNumber(const YAML::Node& n, const std::string& key, double lo = -std::numeric_limits<double>::max(),
                   double hi = std::numeric_limits<double>::max());
 /// @brief readNumber() in @p range (either end may be open).
-double readNumber(const YAML::Node& n, const std::string& key, const Interval& range);
+double readNumber(const YAML::Node& n, const std::string& key, const core::Interval& range);
 bool readBool(const YAML::Node& n, const std::string& key);
 std::string readString(const YAML::Node& n, const std::string& key);
 /// A list of numbers (finite), of strings, of integers; an absent or null node is an empty list.
@@ -79,7 +79,7 @@ Eigen::VectorXd readVector(const YAML::Node& n, const std::string& key);
 /// @brief The enum named by the scalar (EnumNames::parse).
 /// @throw "<key>: unknown <what> '<text>' (accepted: ...)".
 template <class E>
-E readEnum(const YAML::Node& n, const std::string& key, const EnumNames<E>& names) {
+E readEnum(const YAML::Node& n, const std::string& key, const core::EnumNames<E>& names) {
   const std::string s = readString(n, key);
   try {
     return names.parse(s);
@@ -146,7 +146,7 @@ class FieldTable {
   }
   /// A finite number in @p range (an Interval: either end may be open), the range the struct
   /// itself declares for the field.
-  FieldTable& number(std::string key, std::function<double&(C&)> ref, Interval range, bool resumable = false) {
+  FieldTable& number(std::string key, std::function<double&(C&)> ref, core::Interval range, bool resumable = false) {
     add(std::move(key), resumable,
         [ref, range](C& c, const YAML::Node& n, const std::string& at) { ref(c) = readNumber(n, at, range); },
         [ref](YAML::Emitter& y, const C& c) { y << ref(const_cast<C&>(c)); },
@@ -168,7 +168,7 @@ class FieldTable {
     return *this;
   }
   template <class E>
-  FieldTable& choice(std::string key, std::function<E&(C&)> ref, const EnumNames<E>& names) {
+  FieldTable& choice(std::string key, std::function<E&(C&)> ref, const core::EnumNames<E>& names) {
     add(std::move(key), false,
         [ref, &names](C& c, const YAML::Node& n, const std::string& at) { ref(c) = readEnum(n, at, names); },
         [ref, &names](YAML::Emitter& y, const C& c) { y << names.name(ref(const_cast<C&>(c))); },
@@ -183,7 +183,7 @@ class FieldTable {
         [ref](const C& c) {
           std::vector<std::string> parts;
           for (int v : ref(const_cast<C&>(c))) parts.push_back(std::to_string(v));
-          return "[" + join(parts, " ") + "]";
+          return "[" + core::join(parts, " ") + "]";
         });
     return *this;
   }
@@ -195,7 +195,7 @@ class FieldTable {
         [ref](const C& c) {
           std::vector<std::string> parts;
           for (double v : ref(const_cast<C&>(c))) parts.push_back(numberText(v));
-          return "[" + join(parts, " ") + "]";
+          return "[" + core::join(parts, " ") + "]";
         });
     return *this;
   }
@@ -204,7 +204,7 @@ class FieldTable {
     add(std::move(key), false,
         [ref](C& c, const YAML::Node& n, const std::string& at) { ref(c) = readStrings(n, at); },
         [ref](YAML::Emitter& y, const C& c) { y << YAML::Flow << ref(const_cast<C&>(c)); },
-        [ref](const C& c) { return "[" + join(ref(const_cast<C&>(c)), ", ") + "]"; });
+        [ref](const C& c) { return "[" + core::join(ref(const_cast<C&>(c)), ", ") + "]"; });
     return *this;
   }
   /// A field with its own reader and writer (a value of several forms, e.g. a rule or a number).
@@ -228,7 +228,7 @@ class FieldTable {
     for (const auto& kv : section) {
       const std::string k = kv.first.as<std::string>();
       const Entry* e = find(prefix + "." + k);
-      if (!e || !e->read) fail(where + "." + k, "unknown key (known keys: " + join(keysUnder(prefix)) + ")");
+      if (!e || !e->read) fail(where + "." + k, "unknown key (known keys: " + core::join(keysUnder(prefix)) + ")");
       e->read(c, kv.second, where + "." + k);
     }
   }
@@ -250,7 +250,7 @@ class FieldTable {
       } else {
         std::vector<std::string> known = skip;
         for (const std::string& t : topKeys()) known.push_back(t);
-        fail(where + "." + k, "unknown key (known keys: " + join(known) + ")");
+        fail(where + "." + k, "unknown key (known keys: " + core::join(known) + ")");
       }
     }
   }
@@ -328,4 +328,4 @@ class FieldTable {
   std::vector<Entry> entries_;
 };
 
-}  // namespace treward::core::config
+}  // namespace treward::io::config

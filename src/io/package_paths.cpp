@@ -1,6 +1,6 @@
 /// @file package_paths.cpp
 /// @brief Search order for the package's shared files (see package_paths.h).
-#include "treward/core/package_paths.h"
+#include "treward/io/package_paths.h"
 
 #include "treward/core/strings.h"
 
@@ -22,7 +22,10 @@
 #define TREWARD_INSTALL_SHARE_DIR ""
 #endif
 
-namespace treward::core {
+namespace treward::io {
+
+// The math this layer reads and writes.
+using namespace core;
 namespace {
 
 struct Resolver {
@@ -141,4 +144,4 @@ std::string packageSearchDescription() {
          " (set TREWARD_PACKAGE_DIR to the treward package directory)";
 }
 
-}  // namespace treward::core
+}  // namespace treward::io

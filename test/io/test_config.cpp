@@ -1,4 +1,4 @@
-// The configuration layer (core/config_io.h): FieldTable's reading with ranges, its settings
+// The configuration layer (io/config.h): FieldTable's reading with ranges, its settings
 // text, the keys a resume may change, and merge().
 #include <string>
 #include <vector>
@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
-#include "treward/core/config_io.h"
+#include "treward/io/config.h"
 #include "treward/core/strings.h"
 
 using namespace treward;
@@ -25,9 +25,9 @@ struct Demo {
   uint64_t seed = 0;
 };
 
-const core::config::FieldTable<Demo>& table() {
-  static const core::config::FieldTable<Demo> t = [] {
-    core::config::FieldTable<Demo> f;
+const io::config::FieldTable<Demo>& table() {
+  static const io::config::FieldTable<Demo> t = [] {
+    io::config::FieldTable<Demo> f;
     f.integer<int>("run.count", [](Demo& d) -> int& { return d.count; }, 1, 10, /*resumable=*/true)
         .number("run.rate", [](Demo& d) -> double& { return d.rate; }, 0.0, 1.0)
         .flag("run.on", [](Demo& d) -> bool& { return d.on; })
@@ -103,17 +103,17 @@ TEST(FieldTable, SettingsTextAndResumableKeys) {
   EXPECT_TRUE(table().resumable("run.count"));
   EXPECT_FALSE(table().resumable("run.rate"));
   EXPECT_FALSE(table().resumable("no.such"));
-  EXPECT_EQ(core::config::numberText(3e-5), "3e-05");
+  EXPECT_EQ(io::config::numberText(3e-5), "3e-05");
   // shortest: 4e+05 (5 characters) rather than 400000; every text reads back as the same double
-  EXPECT_EQ(core::config::numberText(400000), "4e+05");
+  EXPECT_EQ(io::config::numberText(400000), "4e+05");
   for (double v : {0.1, 1.0 / 3.0, 3e-5, 400000.0, -2.5, 1e300})
-    EXPECT_EQ(std::stod(core::config::numberText(v)), v) << core::config::numberText(v);
+    EXPECT_EQ(std::stod(io::config::numberText(v)), v) << io::config::numberText(v);
 }
 
 TEST(ConfigMerge, OverReplacesScalarsAndListsMappingByMapping) {
   const YAML::Node under = YAML::Load("{a: 1, m: {x: 1, y: 2}, l: [1, 2]}");
   const YAML::Node over = YAML::Load("{m: {y: 3}, l: [9], b: 2}");
-  const YAML::Node m = core::config::merge(under, over);
+  const YAML::Node m = io::config::merge(under, over);
   EXPECT_EQ(m["a"].as<int>(), 1);
   EXPECT_EQ(m["m"]["x"].as<int>(), 1);
   EXPECT_EQ(m["m"]["y"].as<int>(), 3);

@@ -1,9 +1,9 @@
 #pragma once
-/// @file io.h
+/// @file files.h
 /// @brief Small file helpers shared by every layer.
 #include <string>
 
-namespace treward::core {
+namespace treward::io {
 
 /// @brief Write @p content to @p path atomically: a temporary file in the same directory is
 ///        written, flushed and renamed over @p path, so readers see the old or the new file,
@@ -29,4 +29,4 @@ bool isRegularFile(const std::string& path);
 /// @brief @p path made absolute against the working directory (as is when it already is).
 std::string absolutePath(const std::string& path);
 
-}  // namespace treward::core
+}  // namespace treward::io

@@ -1,14 +1,16 @@
-#include "treward/core/config_io.h"
+#include "treward/io/config.h"
 
 #include <algorithm>
 #include <charconv>
 #include <fstream>
 #include <stdexcept>
 
-#include "treward/core/io.h"
+#include "treward/io/files.h"
 #include "treward/core/numbers.h"
 
-namespace treward::core::config {
+namespace treward::io::config {
+
+using namespace core;
 
 void fail(const std::string& key, const std::string& problem) {
   throw std::invalid_argument(key + ": " + problem);
@@ -148,4 +150,4 @@ std::string numberText(double v) {
   return std::string(buf, r.ptr);
 }
 
-}  // namespace treward::core::config
+}  // namespace treward::io::config

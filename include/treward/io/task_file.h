@@ -15,7 +15,7 @@
 
 #include "treward/core/selection.h"
 
-namespace treward::core {
+namespace treward::io {
 
 /// One task file, parsed.
 struct TaskFile {
@@ -24,7 +24,7 @@ struct TaskFile {
   /// `state_names:` (empty when absent; every name non-empty).
   std::vector<std::string> state_names;
   /// `selection:` (the defaults when absent).
-  SelectionConfig selection;
+  core::SelectionConfig selection;
   /// `robot:` (a null node when absent), for sim::RobotSpec::fromYaml().
   YAML::Node robot;
   /// @brief Whether the file has a `robot:` section (a value other than null).
@@ -65,4 +65,4 @@ std::vector<std::string> shippedTaskNames();
 /// @throw std::invalid_argument as TaskFile::load().
 std::shared_ptr<const TaskFile> loadTaskFile(const std::string& task, const std::string& path = "");
 
-}  // namespace treward::core
+}  // namespace treward::io

@@ -1,4 +1,4 @@
-#include "treward/core/export.h"
+#include "treward/io/export.h"
 
 #include "treward/core/strings.h"
 
@@ -12,7 +12,10 @@
 
 #include "treward/core/factored.h"
 
-namespace treward::core {
+namespace treward::io {
+
+// The math this layer reads and writes.
+using namespace core;
 
 namespace {
 
@@ -659,4 +662,4 @@ std::string exportReward(const RewardModel& m, ExportFormat format, const Export
   throw std::invalid_argument("export: unknown format");
 }
 
-}  // namespace treward::core
+}  // namespace treward::io

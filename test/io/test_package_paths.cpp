@@ -1,4 +1,4 @@
-// Tests of the package directory search (core::packageDirs(), findPackageFile()): the
+// Tests of the package directory search (io::packageDirs(), findPackageFile()): the
 // environment override, the resolver the ROS layer registers, ROS_PACKAGE_PATH entries, and
 // the compiled-in source tree this test binary was built from.
 #include <cstdlib>
@@ -11,12 +11,12 @@
 
 #include <gtest/gtest.h>
 
-#include "treward/core/package_paths.h"
+#include "treward/io/package_paths.h"
 
 namespace fs = std::filesystem;
-using treward::core::findPackageFile;
-using treward::core::packageDirs;
-using treward::core::setPackageDirResolver;
+using treward::io::findPackageFile;
+using treward::io::packageDirs;
+using treward::io::setPackageDirResolver;
 
 namespace {
 
@@ -61,7 +61,7 @@ TEST(PackagePaths, SourceTreeIsFoundWithoutAnyEnvironment) {
   ScopedEnv a("TREWARD_PACKAGE_DIR", std::nullopt), b("ROS_PACKAGE_PATH", std::nullopt);
   setPackageDirResolver({});
   const std::string f = findPackageFile("config/tasks/hopper.yaml");
-  ASSERT_FALSE(f.empty()) << treward::core::packageSearchDescription();
+  ASSERT_FALSE(f.empty()) << treward::io::packageSearchDescription();
   EXPECT_TRUE(fs::equivalent(f, fs::path(TREWARD_TEST_DIR) / ".." / "config" / "tasks" / "hopper.yaml")) << f;
   EXPECT_EQ(findPackageFile("config/tasks/no_such_task.yaml"), "");
 }
@@ -118,7 +118,7 @@ TEST(PackagePaths, NoDuplicatesAndNoMissingDirectories) {
     EXPECT_NE(dirs[i], "/nonexistent/treward_package_dir");
     for (size_t j = i + 1; j < dirs.size(); ++j) EXPECT_NE(dirs[i], dirs[j]);
   }
-  const std::string desc = treward::core::packageSearchDescription();
+  const std::string desc = treward::io::packageSearchDescription();
   EXPECT_NE(desc.find("TREWARD_PACKAGE_DIR"), std::string::npos) << desc;
   setPackageDirResolver({});
 }

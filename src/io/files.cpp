@@ -1,4 +1,4 @@
-#include "treward/core/io.h"
+#include "treward/io/files.h"
 
 #include <cerrno>
 #include <cstdio>
@@ -12,7 +12,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-namespace treward::core {
+namespace treward::io {
 
 namespace {
 std::string osError() { return std::strerror(errno); }
@@ -90,4 +90,4 @@ std::string absolutePath(const std::string& path) {
   return std::string(cwd) + "/" + path;
 }
 
-}  // namespace treward::core
+}  // namespace treward::io

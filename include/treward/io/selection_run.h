@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "treward/core/selection.h"
-#include "treward/core/selection_io.h"
+#include "treward/io/selection_file.h"
 
-namespace treward::core {
+namespace treward::io {
 
 /// @brief State names for @p dim dimensions: @p given if non-empty, else @p from_messages
 ///        (JointState / Odometry), else @p from_config, else empty (the model uses s0, s1, ...).
@@ -25,16 +25,16 @@ std::vector<std::string> resolveStateNames(const std::vector<std::string>& given
 
 /// A selection and its exchange form.
 struct SelectionOutput {
-  SelectionResult result;
+  core::SelectionResult result;
   SelectionRecord record;
 };
 
 /// @brief The record of a selection: model, scores, mu_e, candidates evaluated, the
 ///        expectation options and the mean length of the expert trajectories kept (not
 ///        dropped as outliers).
-SelectionRecord makeRecord(const SelectionResult& result,
+SelectionRecord makeRecord(const core::SelectionResult& result,
                                  const std::vector<StateTrajectory>& expert,
-                                 const SelectionConfig& config);
+                                 const core::SelectionConfig& config);
 
 /// @brief selectFeatures() + makeRecord(): the selection step of every front end
 ///        (feature_selector's service handler and `treward select` both call this).
@@ -43,18 +43,18 @@ SelectionRecord makeRecord(const SelectionResult& result,
 SelectionOutput runSelection(const std::vector<StateTrajectory>& expert,
                              const std::vector<StateTrajectory>& non_expert,
                              const std::vector<std::string>& state_names, const std::string& task,
-                             const SelectionConfig& config,
+                             const core::SelectionConfig& config,
                              const std::function<void(const std::string&)>& progress = {});
 
 /// CSV of all candidates: `expr,F,p_value,selected` (selected 1/0), candidate order.
-std::string scoresCsv(const SelectionResult& result);
+std::string scoresCsv(const core::SelectionResult& result);
 /// CSV of the ranked rows: `trajectory,expert,log_p` (trajectory = index in its input set,
 /// expert 1/0), in the row order of the matrix X.
-std::string labelsCsv(const SelectionResult& result);
+std::string labelsCsv(const core::SelectionResult& result);
 /// CSV of the matrix X: header = candidate exprs, one row per ranked trajectory (as labelsCsv()).
-std::string featuresCsv(const SelectionResult& result);
+std::string featuresCsv(const core::SelectionResult& result);
 
 /// Multi-line summary: the selected terms with their F-scores, best first.
 std::string describeSelection(const SelectionRecord& record);
 
-}  // namespace treward::core
+}  // namespace treward::io

@@ -1,4 +1,4 @@
-// core::TaskFile: a task file is read and checked in one place, each section handed on as is.
+// io::TaskFile: a task file is read and checked in one place, each section handed on as is.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -9,9 +9,12 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "treward/core/task_file.h"
+#include "treward/io/task_file.h"
+#include "treward/io/selection_config.h"
 
+using namespace treward;
 using namespace treward::core;
+using namespace treward::io;
 
 namespace {
 
@@ -59,7 +62,7 @@ TEST(TaskFile, AnEmptyFileIsTheDefaults) {
   EXPECT_TRUE(t->state_names.empty());
   EXPECT_FALSE(t->hasRobot());
   EXPECT_EQ(t->settings.size(), 0u);
-  EXPECT_EQ(t->selection.toYaml(), SelectionConfig{}.toYaml());
+  EXPECT_EQ(io::selectionConfigToYaml(t->selection), io::selectionConfigToYaml(SelectionConfig{}));
   std::remove(path.c_str());
 }
 
@@ -116,7 +119,7 @@ TEST(TaskFile, FindingATasksFile) {
   EXPECT_EQ(taskFilePath("no_such_robot"), "");
   EXPECT_EQ(taskFilePath(""), "");
   EXPECT_EQ(loadTaskFile("no_such_robot")->path, "");
-  EXPECT_EQ(loadTaskFile("no_such_robot")->selection.toYaml(), SelectionConfig{}.toYaml());
+  EXPECT_EQ(io::selectionConfigToYaml(loadTaskFile("no_such_robot")->selection), io::selectionConfigToYaml(SelectionConfig{}));
   // a path is its own task file; a given path wins over the task's
   const std::string own = writeTask("own", "selection: {num_features: 7}\n");
   EXPECT_EQ(taskFilePath(own), own);

@@ -1,5 +1,5 @@
 #pragma once
-/// @file selection_io.h
+/// @file selection_file.h
 /// @brief A feature selection as a file: what the IRL learner starts from.
 #include <string>
 #include <vector>
@@ -10,17 +10,17 @@
 #include "treward/core/reward_model.h"
 #include "treward/core/selection.h"
 
-namespace treward::core {
+namespace treward::io {
 
 /// The result of a selection as stored and exchanged (FeatureSelection message, YAML file).
 struct SelectionRecord {
-  RewardModel model;                 ///< selected terms with initial weights, normalizer, names
+  core::RewardModel model;                 ///< selected terms with initial weights, normalizer, names
   std::vector<double> scores;        ///< F-statistic per selected term
   Eigen::VectorXd mu_e;              ///< expert feature expectations per selected term
   double expert_mean_length = 0;     ///< mean expert trajectory length (states)
-  ExpectationOptions expectation;    ///< how mu_e was computed
+  core::ExpectationOptions expectation;    ///< how mu_e was computed
   std::size_t candidates_evaluated = 0;
-  SelectionMode mode = SelectionMode::Proposed;  ///< how the terms were chosen (baselines)
+  core::SelectionMode mode = core::SelectionMode::Proposed;  ///< how the terms were chosen (baselines)
   /// Pooled per-state std of each term over expert and non-expert states (the IRL update's
   /// per-feature scale); empty in files written before it existed (then no scaling).
   Eigen::VectorXd feature_scale;
@@ -42,4 +42,4 @@ void saveSelectionYaml(const SelectionRecord& s, const std::string& path);
 /// @brief Load and validate. @throw std::runtime_error "<path>: <field>: <problem>".
 SelectionRecord loadSelectionYaml(const std::string& path);
 
-}  // namespace treward::core
+}  // namespace treward::io

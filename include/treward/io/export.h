@@ -17,7 +17,7 @@
 #include "treward/core/reward_model.h"
 #include "treward/core/types.h"
 
-namespace treward::core {
+namespace treward::io {
 
 /// Output formats of exportReward().
 enum class ExportFormat { Cpp, Python, Latex, Markdown, Text };
@@ -61,34 +61,34 @@ std::string exportNamespace(const std::string& task);
 ///        `double reward(const double* s)`; the state names as a comment table. Compiles with
 ///        -std=c++17 -Wall -Wextra -Werror -pedantic.
 /// @throw std::invalid_argument if @p ns is not a valid identifier path (a::b).
-std::string exportCpp(const RewardModel& model, const std::string& ns = "");
+std::string exportCpp(const core::RewardModel& model, const std::string& ns = "");
 
 /// @brief One Python 3 module using only the standard library: STATE_NAMES, TERM_EXPRS,
 ///        OFFSET, SCALE, INV_SCALE, LOW/HIGH (None when not clipped), WEIGHTS, STATE_DIM,
 ///        NUM_TERMS, `normalize(s)`, `term_values(s)` (list), `reward(s)` (float); if numpy can
 ///        be imported also `term_values_batch(states)` (n x NUM_TERMS array) and
 ///        `reward_batch(states)` (n array). HAVE_NUMPY tells which.
-std::string exportPython(const RewardModel& model);
+std::string exportPython(const core::RewardModel& model);
 
 /// @brief LaTeX: the reward as an equation (weights with options.precision significant
 ///        digits, names as \mathrm{name} with _ # $ % & { } ~ \ escaped, or s_{i} with
 ///        options.symbols), the factored form as a second equation, and a legend of the
 ///        symbols used (index, symbol, name, offset, scale, clip bounds). Needs amsmath
 ///        (equation + split); options.latex_document wraps it in a whole document.
-std::string exportLatex(const RewardModel& model, const ExportOptions& options = {});
+std::string exportLatex(const core::RewardModel& model, const ExportOptions& options = {});
 
 /// @brief Markdown: flat and factored expression, a table of the terms (index, weight,
 ///        monomial, and the mean contribution over options.demo_states when given) and a
 ///        table of the normalizer.
 /// @throw std::invalid_argument if demo_states has another column count than model.dim() or
 ///        no rows.
-std::string exportMarkdown(const RewardModel& model, const ExportOptions& options = {});
+std::string exportMarkdown(const core::RewardModel& model, const ExportOptions& options = {});
 
 /// "R = <factored expression>\n" (factoredExpression() with options.precision digits).
-std::string exportText(const RewardModel& model, const ExportOptions& options = {});
+std::string exportText(const core::RewardModel& model, const ExportOptions& options = {});
 
 /// The export of @p model in @p format (one of the functions above).
-std::string exportReward(const RewardModel& model, ExportFormat format,
+std::string exportReward(const core::RewardModel& model, ExportFormat format,
                          const ExportOptions& options = {});
 
-}  // namespace treward::core
+}  // namespace treward::io

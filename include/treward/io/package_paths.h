@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-namespace treward::core {
+namespace treward::io {
 
 /// @brief Give the package directory the ROS layer (or any caller) knows, as a resolver that
 ///        is called once, on the first lookup, so a program that never looks a file up never
@@ -37,4 +37,4 @@ std::string findPackageFile(const std::string& relative);
 ///        "searched: A, B (set TREWARD_PACKAGE_DIR to the treward package directory)".
 std::string packageSearchDescription();
 
-}  // namespace treward::core
+}  // namespace treward::io

@@ -1,4 +1,4 @@
-#include "treward/core/task_file.h"
+#include "treward/io/task_file.h"
 
 #include <dirent.h>
 #include <sys/stat.h>
@@ -14,12 +14,16 @@
 #include <stdexcept>
 #include <tuple>
 
-#include "treward/core/config_io.h"
-#include "treward/core/io.h"
-#include "treward/core/package_paths.h"
+#include "treward/io/config.h"
+#include "treward/io/files.h"
+#include "treward/io/package_paths.h"
 #include "treward/core/strings.h"
+#include "treward/io/selection_config.h"
 
-namespace treward::core {
+namespace treward::io {
+
+// The math this layer reads and writes.
+using namespace core;
 namespace {
 
 bool looksLikePath(const std::string& task) {
@@ -57,7 +61,7 @@ TaskFile TaskFile::fromYaml(const YAML::Node& root, const std::string& path) {
     config::requireMap(root, "the top level");
     config::checkKeys(root, "the top level", topLevelKeys());
     t.state_names = readStateNames(root["state_names"]);
-    t.selection = SelectionConfig::fromYaml(root["selection"]);
+    t.selection = selectionConfigFromYaml(root["selection"]);
     if (root["robot"]) t.robot = root["robot"];
     for (const std::string& s : settingSections())
       if (root[s]) t.settings[s] = root[s];
@@ -72,7 +76,7 @@ std::shared_ptr<const TaskFile> TaskFile::load(const std::string& path) {
     throw std::invalid_argument(path + ": cannot read the task file (no such file)");
   if (!S_ISREG(st.st_mode)) throw std::invalid_argument(path + ": cannot read the task file (not a regular file)");
   char real[PATH_MAX];
-  const std::string key = ::realpath(path.c_str(), real) ? std::string(real) : core::absolutePath(path);
+  const std::string key = ::realpath(path.c_str(), real) ? std::string(real) : io::absolutePath(path);
   using Stamp = std::tuple<std::string, long long, long long, long long>;
   const Stamp stamp{key, static_cast<long long>(st.st_size), static_cast<long long>(st.st_mtim.tv_sec),
                     static_cast<long long>(st.st_mtim.tv_nsec)};
@@ -90,8 +94,8 @@ std::shared_ptr<const TaskFile> TaskFile::load(const std::string& path) {
 std::string findTaskFile(const std::string& task) {
   if (task.empty()) throw std::invalid_argument("no task given (a task name such as hopper, or a task file)");
   if (looksLikePath(task)) {
-    if (!core::isRegularFile(task)) throw std::invalid_argument("task file '" + task + "' does not exist");
-    return core::absolutePath(task);
+    if (!io::isRegularFile(task)) throw std::invalid_argument("task file '" + task + "' does not exist");
+    return io::absolutePath(task);
   }
   const std::string found = findPackageFile("config/tasks/" + task + ".yaml");
   if (found.empty())
@@ -103,7 +107,7 @@ std::string findTaskFile(const std::string& task) {
 
 std::string taskFilePath(const std::string& task) {
   if (task.empty()) return "";
-  if (looksLikePath(task)) return core::isRegularFile(task) ? task : "";
+  if (looksLikePath(task)) return io::isRegularFile(task) ? task : "";
   const bool plain = std::all_of(task.begin(), task.end(), [](unsigned char c) { return std::isalnum(c) || c == '_'; });
   return plain ? findPackageFile("config/tasks/" + task + ".yaml") : "";
 }
@@ -130,4 +134,4 @@ std::shared_ptr<const TaskFile> loadTaskFile(const std::string& task, const std:
   return TaskFile::load(file);
 }
 
-}  // namespace treward::core
+}  // namespace treward::io
