@@ -24,12 +24,12 @@
 #include "bench_util.h"
 #include "treward/io/package_paths.h"
 #include "treward/io/selection_file.h"
-#include "treward/learn/irl.h"
-#include "treward/learn/learning_job.h"
 #include "treward/io/selection_run.h"
 #include "treward/io/task_file.h"
-#include "treward/ros/selection_pipeline.h"
+#include "treward/learn/irl.h"
+#include "treward/learn/learning_job.h"
 #include "treward/rl/sac.h"
+#include "treward/ros/selection_pipeline.h"
 #include "treward/sim/vec_env.h"
 
 namespace fs = std::filesystem;

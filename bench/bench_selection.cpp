@@ -25,12 +25,12 @@
 #include <vector>
 
 #include "treward/core/f_test.h"
-#include "treward/io/files.h"
 #include "treward/core/kde.h"
-#include "treward/io/task_file.h"
 #include "treward/core/parallel.h"
 #include "treward/core/pseudo_labels.h"
 #include "treward/core/selection.h"
+#include "treward/io/files.h"
+#include "treward/io/task_file.h"
 
 using namespace treward;
 using namespace treward::core;

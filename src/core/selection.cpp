@@ -12,9 +12,9 @@
 #include <stdexcept>
 
 #include "treward/core/f_test.h"
-#include "treward/core/strings.h"
 #include "treward/core/parallel.h"
 #include "treward/core/random.h"
+#include "treward/core/strings.h"
 
 namespace treward::core {
 

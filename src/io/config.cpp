@@ -5,8 +5,8 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "treward/io/files.h"
 #include "treward/core/numbers.h"
+#include "treward/io/files.h"
 
 namespace treward::io::config {
 

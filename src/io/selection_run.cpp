@@ -53,8 +53,8 @@ std::vector<std::string> resolveStateNames(const std::vector<std::string>& given
 }
 
 SelectionRecord makeRecord(const SelectionResult& result,
-                                 const std::vector<StateTrajectory>& expert,
-                                 const SelectionConfig& config) {
+                           const std::vector<StateTrajectory>& expert,
+                           const SelectionConfig& config) {
   SelectionRecord r;
   r.model = result.model;
   r.scores = result.scores;
@@ -132,8 +132,7 @@ std::string describeSelection(const SelectionRecord& rec) {
   std::ostringstream os;
   os << rec.model.numTerms() << " of " << rec.candidates_evaluated << " candidates selected (task "
      << (rec.model.task().empty() ? "-" : rec.model.task()) << ", expert mean length "
-     << rec.expert_mean_length << " states, expectation " << toString(rec.expectation.kind)
-     << "):";
+     << rec.expert_mean_length << " states, expectation " << toString(rec.expectation.kind) << "):";
   char buf[64];
   for (int k = 0; k < rec.model.numTerms(); ++k) {
     std::snprintf(buf, sizeof buf, "\n  %2d. F = %-12.6g mu_e = %-12.6g ", k + 1,

@@ -14,10 +14,10 @@
 #include <stdexcept>
 #include <tuple>
 
+#include "treward/core/strings.h"
 #include "treward/io/config.h"
 #include "treward/io/files.h"
 #include "treward/io/package_paths.h"
-#include "treward/core/strings.h"
 #include "treward/io/selection_config.h"
 
 namespace treward::io {

@@ -9,10 +9,10 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "treward/io/config.h"
-#include "treward/io/files.h"
 #include "treward/core/random.h"
 #include "treward/core/strings.h"
+#include "treward/io/config.h"
+#include "treward/io/files.h"
 #include "treward/learn/rollout.h"
 #include "treward/learn/run_dir.h"
 

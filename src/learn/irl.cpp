@@ -13,18 +13,18 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "treward/core/strings.h"
-#include "treward/io/config.h"
 #include "treward/core/factored.h"
-#include "treward/io/files.h"
-#include "treward/io/package_paths.h"
 #include "treward/core/metrics.h"
 #include "treward/core/random.h"
 #include "treward/core/selection.h"
-#include "treward/sim/robot.h"
+#include "treward/core/strings.h"
+#include "treward/io/config.h"
+#include "treward/io/files.h"
+#include "treward/io/package_paths.h"
+#include "treward/io/reward_model_file.h"
 #include "treward/learn/rollout.h"
 #include "treward/learn/run_dir.h"
-#include "treward/io/reward_model_file.h"
+#include "treward/sim/robot.h"
 
 namespace treward::learn {
 

@@ -8,11 +8,11 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "treward/io/config.h"
-#include "treward/io/files.h"
 #include "treward/core/metrics.h"
 #include "treward/core/random.h"
 #include "treward/core/strings.h"
+#include "treward/io/config.h"
+#include "treward/io/files.h"
 #include "treward/learn/run_dir.h"
 
 namespace treward::learn {

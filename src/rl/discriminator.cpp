@@ -7,8 +7,8 @@
 #include <string>
 
 #include "binary_io.h"
-#include "treward/io/files.h"
 #include "treward/core/random.h"
+#include "treward/io/files.h"
 
 namespace treward::rl {
 

@@ -7,8 +7,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "treward/ros/conversions.h"
 #include "treward/io/selection_run.h"
+#include "treward/ros/conversions.h"
 
 namespace treward {
 

@@ -9,9 +9,9 @@
 #include <stdexcept>
 
 #include "treward/core/parallel.h"
-#include "treward/ros/conversions.h"
 #include "treward/io/selection_run.h"
 #include "treward/io/task_file.h"
+#include "treward/ros/conversions.h"
 #include "treward/ros/selection_pipeline.h"
 
 namespace treward {

@@ -9,15 +9,15 @@
 #include <treward/IrlProgress.h>
 #include <treward/RewardModel.h>
 
-#include "treward/ros/conversions.h"
+#include "treward/io/selection_run.h"
+#include "treward/io/task_file.h"
 #include "treward/learn/adversarial.h"
 #include "treward/learn/learning_job.h"
 #include "treward/learn/run_dir.h"
+#include "treward/ros/conversions.h"
 #include "treward/ros/params.h"
-#include "treward/sim/task.h"
-#include "treward/io/selection_run.h"
-#include "treward/io/task_file.h"
 #include "treward/ros/selection_pipeline.h"
+#include "treward/sim/task.h"
 
 namespace treward {
 namespace {
@@ -318,7 +318,8 @@ void IrlLearnerNode::run(std::optional<io::SelectionRecord> sel) {
         learn::runLearning(cfg_, irl ? &*sel : nullptr, expert, params_.out, params_.resume, cb);
     if (res.finished) {
       finished_ = true;
-      writeStatus("done", irl ? params_.out + "/reward.yaml" : params_.out + "/policy.bin", res.completed);
+      writeStatus("done", params_.out + "/" + (irl ? learn::run_files::kReward : learn::run_files::kPolicy),
+                  res.completed);
       if (irl)
         ROS_INFO("irl_learner: done: %s: R = %s", res.result.c_str(), res.model.expression(3).c_str());
       else

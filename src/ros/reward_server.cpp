@@ -4,10 +4,10 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "treward/io/reward_model_file.h"
 #include "treward/ros/conversions.h"
 #include "treward/ros/params.h"
 #include "treward/ros/paths.h"
-#include "treward/io/reward_model_file.h"
 
 namespace treward {
 

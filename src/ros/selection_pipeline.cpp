@@ -1,5 +1,5 @@
-#include "treward/ros/selection_pipeline.h"
 #include "treward/ros/robot_bag.h"
+#include "treward/ros/selection_pipeline.h"
 #include "treward/sim/robot.h"
 
 #include "treward/io/task_file.h"

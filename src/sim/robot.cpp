@@ -22,10 +22,10 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "treward/core/strings.h"
 #include "treward/io/config.h"
 #include "treward/io/files.h"
 #include "treward/io/package_paths.h"
-#include "treward/core/strings.h"
 #include "treward/io/task_file.h"
 
 namespace treward::sim {

@@ -8,15 +8,16 @@
 #include <map>
 
 #include "cli.h"
+#include "treward/io/config.h"
 #include "treward/io/files.h"
 #include "treward/io/package_paths.h"
-#include "treward/io/config.h"
+#include "treward/io/reward_model_file.h"
 #include "treward/learn/adversarial.h"
 #include "treward/learn/evaluate.h"
-#include "treward/sim/task.h"
+#include "treward/learn/run_dir.h"
 #include "treward/ros/bag_reader.h"
 #include "treward/ros/selection_pipeline.h"
-#include "treward/io/reward_model_file.h"
+#include "treward/sim/task.h"
 
 namespace treward::cli {
 namespace {
@@ -127,15 +128,17 @@ int run(int argc, char** argv) {
   if (a.has("run")) {
     if (a.has("reward") || a.has("policy")) throw std::invalid_argument("give either --run or --reward/--policy, not both");
     const std::string dir = a.required("run");
+    namespace files = learn::run_files;
+    const auto in_run = [&](const char* name) { return dir + "/" + name; };
     // an adversarial baseline's run has a network instead of a reward model, the ground-truth
     // reference run neither
-    if (!io::fileExists(dir + "/reward.yaml") && io::fileExists(dir + "/discriminator.bin"))
-      reward_file = dir + "/discriminator.bin";
-    else if (!io::fileExists(dir + "/reward.yaml") && runKind(dir + "/settings.yaml") == "ground_truth")
+    if (!io::fileExists(in_run(files::kReward)) && io::fileExists(in_run(files::kDiscriminator)))
+      reward_file = in_run(files::kDiscriminator);
+    else if (!io::fileExists(in_run(files::kReward)) && runKind(in_run(files::kSettings)) == "ground_truth")
       reward_file = "none";
     else
-      reward_file = requireFile(dir + "/reward.yaml", "reward model (--run " + dir + ")");
-    policy_file = requireFile(dir + "/policy.bin", "learner policy (--run " + dir + ")");
+      reward_file = requireFile(in_run(files::kReward), "reward model (--run " + dir + ")");
+    policy_file = requireFile(in_run(files::kPolicy), "learner policy (--run " + dir + ")");
   } else {
     if (!a.has("reward") || !a.has("policy"))
       throw std::invalid_argument("missing --run DIR, or both --reward R.yaml and --policy P.bin");
@@ -149,7 +152,7 @@ int run(int argc, char** argv) {
   const bool network = reward_file.size() > 4 && reward_file.compare(reward_file.size() - 4, 4, ".bin") == 0;
   if (reward_file == "none") {  // the ground-truth reference: returns and W1 (expert-std units)
     const std::string dir = a.required("run");
-    in.reward.task = runTask(dir + "/settings.yaml");
+    in.reward.task = runTask(dir + "/" + learn::run_files::kSettings);
     in.reward.description = "none (SAC on the task's ground-truth reward)";
     in.reward.scale_units = "states divided by the expert's per-dimension std";
     in.reward.scale_label = "expert-std units";
@@ -157,7 +160,7 @@ int run(int argc, char** argv) {
     const std::string dir = reward_file.substr(0, reward_file.rfind('/'));
     in.reward = learn::trajectoryReward(
         std::make_shared<const learn::AdversarialReward>(learn::AdversarialReward::load(reward_file)),
-        runTask(dir + "/settings.yaml"));
+        runTask(dir + "/" + learn::run_files::kSettings));
   } else {
     in.reward = learn::TrajectoryReward::of(io::loadRewardModelYaml(reward_file));
   }

@@ -6,9 +6,9 @@
 #include "cli.h"
 #include "treward/io/export.h"
 #include "treward/io/files.h"
+#include "treward/io/reward_model_file.h"
 #include "treward/ros/bag_reader.h"
 #include "treward/ros/selection_pipeline.h"
-#include "treward/io/reward_model_file.h"
 
 namespace treward::cli {
 namespace {

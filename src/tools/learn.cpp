@@ -4,18 +4,18 @@
 #include <sstream>
 
 #include "cli.h"
-#include "treward/io/files.h"
 #include "treward/core/selection.h"
 #include "treward/core/strings.h"
+#include "treward/io/files.h"
+#include "treward/io/selection_run.h"
+#include "treward/io/task_file.h"
 #include "treward/learn/adversarial.h"
 #include "treward/learn/irl.h"
 #include "treward/learn/learning_job.h"
 #include "treward/learn/run_dir.h"
+#include "treward/ros/selection_pipeline.h"
 #include "treward/sim/robot.h"
 #include "treward/sim/task.h"
-#include "treward/io/selection_run.h"
-#include "treward/io/task_file.h"
-#include "treward/ros/selection_pipeline.h"
 
 namespace treward::cli {
 namespace {

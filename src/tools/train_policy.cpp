@@ -6,8 +6,8 @@
 
 #include "cli.h"
 #include "treward/core/reward_model.h"
-#include "treward/learn/policy_training.h"
 #include "treward/io/reward_model_file.h"
+#include "treward/learn/policy_training.h"
 
 namespace treward::cli {
 namespace {

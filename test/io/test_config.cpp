@@ -6,8 +6,8 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
-#include "treward/io/config.h"
 #include "treward/core/strings.h"
+#include "treward/io/config.h"
 
 using namespace treward;
 

@@ -17,9 +17,9 @@
 
 #include <gtest/gtest.h>
 
-#include "treward/io/export.h"
 #include "treward/core/factored.h"
 #include "treward/core/reward_model.h"
+#include "treward/io/export.h"
 #include "../core/model_helpers.h"
 
 #ifndef TREWARD_CXX_COMPILER

@@ -20,8 +20,8 @@
 
 #include <gtest/gtest.h>
 
-#include "treward/io/files.h"
 #include "treward/core/reward_model.h"
+#include "treward/io/files.h"
 #include "treward/io/reward_model_file.h"
 
 using namespace treward;

@@ -9,8 +9,8 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "treward/io/task_file.h"
 #include "treward/io/selection_config.h"
+#include "treward/io/task_file.h"
 
 using namespace treward;
 using namespace treward::core;

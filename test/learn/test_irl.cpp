@@ -15,12 +15,12 @@
 #include <yaml-cpp/yaml.h>
 #include "treward/core/feature_expectations.h"
 #include "treward/io/files.h"
+#include "treward/io/reward_model_file.h"
 #include "treward/learn/irl.h"
 #include "treward/learn/learning_job.h"
 #include "treward/learn/rollout.h"
 #include "treward/learn/run_dir.h"
 #include "treward/learn/sac_trainer.h"
-#include "treward/io/reward_model_file.h"
 
 #include "learn_test_util.h"
 

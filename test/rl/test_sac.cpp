@@ -10,8 +10,8 @@
 #include <sched.h>
 #include <unistd.h>
 
-#include "treward/io/files.h"
 #include "treward/core/parallel.h"
+#include "treward/io/files.h"
 #include "treward/rl/policy.h"
 #include "treward/rl/replay_buffer.h"
 #include "treward/rl/sac.h"

@@ -21,16 +21,16 @@
 #include <treward/FeatureSelection.h>
 #include <treward/State.h>
 
+#include "treward/io/selection_config.h"
+#include "treward/io/selection_run.h"
+#include "treward/io/selection_run.h"
+#include "treward/io/task_file.h"
+#include "treward/io/task_file.h"
 #include "treward/ros/bag_reader.h"
 #include "treward/ros/conversions.h"
 #include "treward/ros/demo_replayer_node.h"
-#include "treward/io/selection_run.h"
-#include "treward/io/task_file.h"
 #include "treward/ros/selection_pipeline.h"
-#include "treward/io/selection_run.h"
-#include "treward/io/task_file.h"
 #include "treward/ros/selection_pipeline.h"
-#include "treward/io/selection_config.h"
 
 namespace {
 

@@ -26,8 +26,8 @@
 #include <treward/State.h>
 
 #include "treward/core/reward_model.h"
-#include "treward/ros/paths.h"
 #include "treward/io/reward_model_file.h"
+#include "treward/ros/paths.h"
 
 namespace {
 

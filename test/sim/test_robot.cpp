@@ -10,9 +10,9 @@
 
 #include <unistd.h>
 
+#include "treward/io/task_file.h"
 #include "treward/sim/robot.h"
 #include "treward/sim/task.h"
-#include "treward/io/task_file.h"
 
 using treward::sim::Task;
 

@@ -33,8 +33,8 @@ struct SelectionOutput {
 ///        expectation options and the mean length of the expert trajectories kept (not
 ///        dropped as outliers).
 SelectionRecord makeRecord(const core::SelectionResult& result,
-                                 const std::vector<StateTrajectory>& expert,
-                                 const core::SelectionConfig& config);
+                           const std::vector<StateTrajectory>& expert,
+                           const core::SelectionConfig& config);
 
 /// @brief selectFeatures() + makeRecord(): the selection step of every front end
 ///        (feature_selector's service handler and `treward select` both call this).

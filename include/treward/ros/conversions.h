@@ -9,8 +9,8 @@
 #include <treward/Trajectory.h>
 
 #include "treward/core/reward_model.h"
-#include "treward/io/selection_file.h"
 #include "treward/core/types.h"
+#include "treward/io/selection_file.h"
 
 namespace treward::msgconv {
 
