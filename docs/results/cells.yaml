@@ -39,3 +39,5 @@
   runs: [ant/standard_induction_trajectory_action_penalty_0.5/irl_proposed, ant/standard_induction_trajectory_action_penalty_0.5_seed1/irl_proposed, ant/standard_induction_trajectory_action_penalty_0.5_seed2/irl_proposed]
 - cell: Ant, proposed + feature induction (trajectory gap) + action penalty 4 (a prior on the learner), standard (400k), Ant's task schedule
   runs: [ant/standard_induction_trajectory_action_penalty_4/irl_proposed, ant/standard_induction_trajectory_action_penalty_4_seed1/irl_proposed]
+- cell: Ant, proposed + feature induction (trajectory gap) + action penalty 8 (a prior on the learner), standard (400k), Ant's task schedule
+  runs: [ant/standard_induction_trajectory_action_penalty_8/irl_proposed, ant/standard_induction_trajectory_action_penalty_8_seed1/irl_proposed, ant/standard_induction_trajectory_action_penalty_8_seed2/irl_proposed]
