@@ -82,4 +82,16 @@ inline std::vector<StateTrajectory> bshinExpert() {
   return t;
 }
 
+/// The IRL's inputs from the selection's model, mu_e, mean expert length and expert states
+/// (no per-feature scale, no per-trajectory lengths).
+inline learn::IrlInputs irlInputs(core::RewardModel initial, Eigen::VectorXd mu_e, double expert_mean_length,
+                                  RowMatrixXd expert_states = {}) {
+  learn::IrlInputs in;
+  in.initial = std::move(initial);
+  in.mu_e = std::move(mu_e);
+  in.expert_mean_length = expert_mean_length;
+  in.expert_states = std::move(expert_states);
+  return in;
+}
+
 }  // namespace treward::learn_test

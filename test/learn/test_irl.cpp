@@ -108,7 +108,7 @@ TEST(IrlLearner, RewardNormalizationDividesSacRewardByItsStdOnTheExpertStates) {
   c.iterations = 2;
   c.sac_reward_normalization = learn::SacRewardNormalization::ExpertStd;
   const std::string dir = tempDir("reward_normalization");
-  learn::IrlInputs in{m, Eigen::VectorXd::Constant(3, 5.0), 100.0, states};
+  learn::IrlInputs in = irlInputs(m, Eigen::VectorXd::Constant(3, 5.0), 100.0, states);
   {
     learn::IrlLearner l(c, in, dir);
     l.runIteration();
@@ -130,7 +130,7 @@ TEST(IrlLearner, RewardNormalizationDividesSacRewardByItsStdOnTheExpertStates) {
     }
   }
   // without the expert states it refuses, naming the setting and what to give
-  learn::IrlInputs bare{m, Eigen::VectorXd::Constant(3, 5.0), 100.0, {}};
+  learn::IrlInputs bare = irlInputs(m, Eigen::VectorXd::Constant(3, 5.0), 100.0);
   try {
     learn::IrlLearner l(c, bare, tempDir("reward_normalization_bare"));
     FAIL() << "expected an error";
@@ -144,7 +144,8 @@ TEST(IrlLearner, RewardNormalizationDividesSacRewardByItsStdOnTheExpertStates) {
 TEST(IrlLearner, WritesRunDirectoryAndResumesAfterStop) {
   const std::string dir = tempDir("resume");
   // Expert states only feed the Wasserstein column of metrics.csv.
-  learn::IrlInputs in{cheetahModel(), Eigen::VectorXd::Constant(3, 5.0), 100.0, RowMatrixXd::Random(40, 17)};
+  learn::IrlInputs in =
+      irlInputs(cheetahModel(), Eigen::VectorXd::Constant(3, 5.0), 100.0, RowMatrixXd::Random(40, 17));
   {
     learn::IrlLearner l(tinyConfig(), in, dir);
     EXPECT_EQ(l.resume(), 0);
@@ -187,7 +188,7 @@ TEST(IrlLearner, WritesRunDirectoryAndResumesAfterStop) {
   EXPECT_EQ(rows[1].rfind("0,mu_e,5,5,5", 0), 0u) << rows[1];
   EXPECT_EQ(rows[2].rfind("2,mu_a,", 0), 0u) << rows[2];
   // A different selection must not resume from this directory.
-  learn::IrlInputs other{cheetahModel(), Eigen::VectorXd::Constant(3, 7.0), 100.0, {}};
+  learn::IrlInputs other = irlInputs(cheetahModel(), Eigen::VectorXd::Constant(3, 7.0), 100.0);
   learn::IrlLearner l3(tinyConfig(), other, dir);
   EXPECT_THROW(l3.resume(), std::runtime_error);
   std::filesystem::remove_all(dir);
@@ -195,7 +196,7 @@ TEST(IrlLearner, WritesRunDirectoryAndResumesAfterStop) {
 
 TEST(IrlLearner, ResumeRefusesAnotherConfigurationNamingTheKey) {
   const std::string dir = tempDir("resume_cfg");
-  learn::IrlInputs in{cheetahModel(), Eigen::VectorXd::Constant(3, 5.0), 100.0, {}};
+  learn::IrlInputs in = irlInputs(cheetahModel(), Eigen::VectorXd::Constant(3, 5.0), 100.0);
   learn::IrlConfig c = tinyConfig();
   c.wasserstein_states = 0;
   {
@@ -226,8 +227,8 @@ TEST(IrlLearner, ResumeRefusesAnotherConfigurationNamingTheKey) {
   core::RewardModel m = cheetahModel();
   std::vector<core::Monomial> mono = m.monomials();
   mono[2] = core::Monomial::fromFactors({1, 3});
-  learn::IrlInputs other{core::RewardModel("half_cheetah", {}, core::Normalizer::identity(17), mono, m.weights()),
-                         in.mu_e, 100.0, {}};
+  learn::IrlInputs other =
+      irlInputs(core::RewardModel("half_cheetah", {}, core::Normalizer::identity(17), mono, m.weights()), in.mu_e, 100.0);
   learn::IrlLearner l4(c, other, dir);
   try {
     l4.resume();
@@ -248,7 +249,7 @@ TEST(IrlLearner, ResumeRefusesAnotherConfigurationNamingTheKey) {
 // resume with the same profile (still auto) compares them resolved, and is not refused.
 TEST(IrlLearner, AutoThreadsAndPrecisionResumeAsTheyWereResolved) {
   const std::string dir = tempDir("resume_auto");
-  learn::IrlInputs in{cheetahModel(), Eigen::VectorXd::Constant(3, 5.0), 100.0, {}};
+  learn::IrlInputs in = irlInputs(cheetahModel(), Eigen::VectorXd::Constant(3, 5.0), 100.0);
   learn::IrlConfig c = tinyConfig();
   c.wasserstein_states = 0;
   c.train.sac.threads = 0;
@@ -291,7 +292,7 @@ std::map<std::string, std::string> treeOf(const std::string& dir) {
 // irl_learner can refuse a resume before anything in the run directory changes.
 TEST(IrlLearner, CheckResumeRefusesWithoutTouchingTheRunDirectory) {
   const std::string dir = tempDir("check_resume");
-  learn::IrlInputs in{cheetahModel(), Eigen::VectorXd::Constant(3, 5.0), 100.0, {}};
+  learn::IrlInputs in = irlInputs(cheetahModel(), Eigen::VectorXd::Constant(3, 5.0), 100.0);
   learn::IrlConfig c = tinyConfig();
   c.wasserstein_states = 0;
   EXPECT_EQ(learn::checkResume(dir, c, &in), 0);  // nothing to resume yet
@@ -330,7 +331,7 @@ TEST(IrlLearner, CheckResumeRefusesWithoutTouchingTheRunDirectory) {
 
 TEST(IrlLearner, StopFlagEndsAnIterationWithinASecondAndTheCheckpointResumes) {
   const std::string dir = tempDir("stop");
-  learn::IrlInputs in{cheetahModel(), Eigen::VectorXd::Constant(3, 5.0), 100.0, {}};
+  learn::IrlInputs in = irlInputs(cheetahModel(), Eigen::VectorXd::Constant(3, 5.0), 100.0);
   learn::IrlConfig c = tinyConfig();
   c.wasserstein_states = 0;
   c.iterations = 3;
@@ -472,7 +473,7 @@ TEST(IrlLearner, InductionNeedsTheExpertTrajectoriesAndRespectsTheBudget) {
   learn::IrlConfig c = tinyConfig();
   c.induction.every = 1;
   c.induction.start = 1;
-  learn::IrlInputs bare{cheetahModel(), Eigen::VectorXd::Constant(3, 5.0), 100.0, {}};
+  learn::IrlInputs bare = irlInputs(cheetahModel(), Eigen::VectorXd::Constant(3, 5.0), 100.0);
   try {
     learn::IrlLearner l(c, bare, tempDir("induction_bare"));
     FAIL() << "expected an error";
@@ -514,7 +515,7 @@ TEST(IrlLearner, InductionNeedsTheExpertTrajectoriesAndRespectsTheBudget) {
 
 TEST(Learner, CheckpointHistoryHasNamedColumnsAndOlderPositionalCheckpointsResume) {
   const std::string dir = tempDir("named_columns");
-  learn::IrlInputs in{cheetahModel(), Eigen::VectorXd::Constant(3, 5.0), 100.0, {}};
+  learn::IrlInputs in = irlInputs(cheetahModel(), Eigen::VectorXd::Constant(3, 5.0), 100.0);
   {
     learn::IrlLearner l(tinyConfig(), in, dir);
     l.runIteration();

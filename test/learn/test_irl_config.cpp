@@ -183,7 +183,7 @@ TEST(IrlConfig, NewLeversParseAndValidate) {
   // resets need the expert states
   learn::IrlConfig r = tinyConfig();
   r.expert_reset_prob = 0.5;
-  learn::IrlInputs in{cheetahModel(), Eigen::VectorXd::Constant(3, 5.0), 100.0, {}};
+  learn::IrlInputs in = irlInputs(cheetahModel(), Eigen::VectorXd::Constant(3, 5.0), 100.0);
   try {
     learn::IrlLearner l(r, in, tempDir("noexpert"));
     FAIL() << "expected an error";

@@ -54,7 +54,7 @@ TEST(RunDir, FreshRefusesAPreviousRunOverwriteRemovesOnlyItsOutputs) {
   EXPECT_TRUE(std::filesystem::exists(dir + "/demo.log"));  // not an IRL output: kept
   EXPECT_TRUE(std::filesystem::exists(dir + "/notes.txt"));
   // status.yaml round trip, with a message that needs quoting
-  learn::writeRunStatus(dir, {"failed", "IRL failed: \"x\": bad\nvalue", 3, 12});
+  learn::writeRunStatus(dir, {"failed", "IRL failed: \"x\": bad\nvalue", 3, 12, ""});
   const learn::RunStatus st = learn::readRunStatus(dir);
   EXPECT_EQ(st.state, "failed");
   EXPECT_EQ(st.message, "IRL failed: \"x\": bad\nvalue");

@@ -215,8 +215,11 @@ TEST(SacTrainer, ExpertStateResetsStartEpisodesAtExpertStates) {
     const float* o = buf.obsAt(i);
     const bool is0 = std::abs(o[8] - 5.5f) < 1e-5f, is1 = std::abs(o[8] - 6.0f) < 1e-5f;
     EXPECT_TRUE(is0 || is1) << "transition " << i << " starts at rootx_vel " << o[8];
-    for (int j = 0; j < 17; ++j)
-      if (j != 8) EXPECT_NEAR(o[j], is0 ? expert(0, j) : expert(1, j), 1e-5) << i << "," << j;
+    for (int j = 0; j < 17; ++j) {
+      if (j != 8) {
+        EXPECT_NEAR(o[j], is0 ? expert(0, j) : expert(1, j), 1e-5) << i << "," << j;
+      }
+    }
     ++starts;
   }
   EXPECT_EQ(starts, 6);

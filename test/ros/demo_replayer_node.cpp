@@ -286,7 +286,10 @@ TEST(BagReader, BadInputErrors) {
   const std::string empty = tmpPath("empty.bag");
   { rosbag::Bag b(empty, rosbag::bagmode::Write); }
   expectError([&] { readTrajectories(empty, o); }, {empty, "empty"});
-  expectError([&] { treward::pipeline::loadDemos({empty, "toy", "", "", {}}); }, {"empty"});
+  treward::pipeline::DemoSource empty_source;
+  empty_source.bag = empty;
+  empty_source.task = "toy";
+  expectError([&] { treward::pipeline::loadDemos(empty_source); }, {"empty"});
   // Ragged dimensions and NaN, named by trajectory and step.
   const std::string bad = tmpPath("bad.bag");
   {
