@@ -8,3 +8,7 @@ irl:
   sac_steps_per_iteration: 5000  # new env steps of each later iteration (>= 1)
 sac:
   buffer_capacity: 400000        # replay transitions kept (>= 1): every transition of the run
+# Pinned on 2026-12-24 (ant block): config/tasks/ant.yaml, which a profile's top-level keys do not
+# override, has since changed; this block keeps the settings the runs here used (settings.yaml).
+tasks:
+  ant: {irl: {expert_reset_prob: 0.5}, sac: {action_penalty: 0, updates_per_transition: 0.5}}

@@ -39,5 +39,7 @@ tasks:
   hopper:       {irl: {learning_rate: 0.2, lr_decay: 0.99}, sac: {terminate_when_unhealthy: true}}
   # hopper: Gymnasium's termination on during IRL too (authors' code: off); off, a fallen hopper
   # lies for the rest of its episode and the learner never gets up on this budget (docs/irl.md)
-  ant:          {irl: {learning_rate: 0.2, lr_decay: 0.99}, sac: {terminate_when_unhealthy: true, action_penalty: 0.5}}
+  ant: {irl: {expert_reset_prob: 0.5, learning_rate: 0.2, lr_decay: 0.99}, sac: {action_penalty: 0.5, terminate_when_unhealthy: true, updates_per_transition: 0.5}}
   # walker2d, ant: termination on as for hopper (a fallen walker or a flipped ant cannot get up)
+# Pinned on 2026-12-24 (ant block): config/tasks/ant.yaml, which a profile's top-level keys do not
+# override, has since changed; this block keeps the settings the runs here used (settings.yaml).

@@ -2,3 +2,7 @@ description: "standard (400k env steps), IRL seed 0, feature induction every 5 i
 base: standard
 irl: {seed: 0}
 induction: {every: 5, start: 10, gap: trajectory}
+# Pinned on 2026-12-24 (ant block): config/tasks/ant.yaml, which a profile's top-level keys do not
+# override, has since changed; this block keeps the settings the runs here used (settings.yaml).
+tasks:
+  ant: {sac: {action_penalty: 0}}

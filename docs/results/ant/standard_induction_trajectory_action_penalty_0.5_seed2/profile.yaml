@@ -3,3 +3,7 @@ base: standard
 irl: {seed: 2}
 induction: {every: 5, start: 10, gap: trajectory}
 sac: {action_penalty: 0.5, threads: 1}
+# Pinned on 2026-12-24 (ant block): config/tasks/ant.yaml, which a profile's top-level keys do not
+# override, has since changed; this block keeps the settings the runs here used (settings.yaml).
+tasks:
+  ant: {sac: {action_penalty: 0.5}}
