@@ -99,7 +99,7 @@ const io::config::FieldTable<IrlConfig>& irlFields() {
         .number("sac.updates_per_transition", [](C& c) -> double& { return c.train.updates_per_transition; }, 0.0,
                 1e6)
         .integer<std::size_t>("sac.buffer_capacity", [](C& c) -> std::size_t& { return c.train.buffer_capacity; },
-                              1, kSteps)
+                              1, kSteps, /*resumable=*/true)  // may grow, not shrink (checkCheckpointSettings)
         .flag("sac.terminate_when_unhealthy", [](C& c) -> bool& { return c.train.terminate_when_unhealthy; })
         .flag("sac.absorbing_termination", [](C& c) -> bool& { return c.train.absorbing_termination; })
         .integer<int>("sac.max_episode_steps", [](C& c) -> int& { return c.train.max_episode_steps; }, 1,

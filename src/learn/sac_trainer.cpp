@@ -357,6 +357,16 @@ void SacTrainer::loadCheckpoint(const std::string& path, bool with_buffer) {
       buffer_files_ = BufferFiles{dir, {}, 0, 0, 0};
     }
   }
+  if (with_buffer && buffer_->capacity() != cfg_.buffer_capacity) {
+    // The dump brought its own capacity: a resume may grow it (sac.buffer_capacity raised to
+    // extend a run, e.g. standard -> long), never shrink it (that would drop transitions).
+    if (buffer_->capacity() > cfg_.buffer_capacity)
+      throw std::runtime_error(path + ": the checkpoint's replay buffer holds up to " +
+                               std::to_string(buffer_->capacity()) + " transitions, more than sac.buffer_capacity = " +
+                               std::to_string(cfg_.buffer_capacity) +
+                               "; a resume may raise sac.buffer_capacity, not lower it");
+    buffer_->growCapacity(cfg_.buffer_capacity);  // the next checkpoint writes the whole buffer
+  }
   if (reward_) {
     buffer_->setRewardWeights(reward_->weights() * reward_scale_);
     buffer_->setActionPenalty(cfg_.action_penalty);

@@ -90,6 +90,36 @@ void ReplayBuffer::appendFeatures(int extra,
   if (relabel_) theta_.conservativeResizeLike(Eigen::VectorXd::Zero(nd));
 }
 
+void ReplayBuffer::growCapacity(std::size_t capacity) {
+  if (capacity < capacity_)
+    throw std::invalid_argument("ReplayBuffer::growCapacity: " + std::to_string(capacity) +
+                                " is below the capacity " + std::to_string(capacity_) +
+                                " (a smaller buffer would drop stored transitions)");
+  if (capacity == capacity_) return;
+  const std::size_t nd = static_cast<std::size_t>(feature_dim_);
+  std::vector<float> obs(capacity * obs_dim_, 0.0f), next_obs(capacity * obs_dim_, 0.0f), act(capacity * act_dim_, 0.0f),
+      reward(capacity, 0.0f), phi(capacity * nd, 0.0f);
+  std::vector<std::uint8_t> done(capacity, 0);
+  for (std::size_t k = 0; k < size_; ++k) {  // oldest first
+    const std::size_t i = slotOfAge(k);
+    std::copy_n(&obs_[i * obs_dim_], obs_dim_, &obs[k * obs_dim_]);
+    std::copy_n(&next_obs_[i * obs_dim_], obs_dim_, &next_obs[k * obs_dim_]);
+    std::copy_n(&act_[i * act_dim_], act_dim_, &act[k * act_dim_]);
+    reward[k] = reward_[i];
+    done[k] = done_[i];
+    std::copy_n(&phi_[i * nd], nd, &phi[k * nd]);
+  }
+  obs_ = std::move(obs);
+  next_obs_ = std::move(next_obs);
+  act_ = std::move(act);
+  reward_ = std::move(reward);
+  done_ = std::move(done);
+  phi_ = std::move(phi);
+  capacity_ = capacity;
+  head_ = size_;
+  ++layout_revision_;
+}
+
 void ReplayBuffer::setActionPenalty(double c) {
   if (!(c >= 0) || !std::isfinite(c))
     throw std::invalid_argument("ReplayBuffer::setActionPenalty: must be finite and >= 0, got " + std::to_string(c));

@@ -60,7 +60,8 @@ int run(int argc, char** argv) {
       std::printf("usage: treward learn --bag B.bag --task T --profile quick --out DIR [--resume | --overwrite]\n");
       for (const auto& kv : spec)
         if (!isDemoOptionFlag(kv.first)) std::printf("  --%-18s %s\n", kv.first.c_str(), kv.second.c_str());
-      std::printf("  --%-18s %s\n", "resume", "continue the run in --out after a stop");
+      std::printf("  --%-18s %s\n", "resume", "continue the run in --out after a stop, or extend a finished run");
+      std::printf("  %-20s %s\n", "", "(a profile with more irl.iterations and a larger sac.buffer_capacity)");
       std::printf("  --%-18s %s\n", "overwrite", "replace a previous run's outputs in --out (without --resume or");
       std::printf("  %-20s %s\n", "", "--overwrite, a directory holding a previous run is refused)");
       printDemoOptionFlags();

@@ -329,6 +329,74 @@ TEST(IrlLearner, CheckResumeRefusesWithoutTouchingTheRunDirectory) {
   std::filesystem::remove_all(dir);
 }
 
+// Extending a finished run (standard -> long: more iterations, a larger replay buffer): the
+// resume grows the buffer and keeps every transition, so the extended run goes on exactly as a
+// run of the longer profile from the start, resumed at the same iteration (a resume restarts
+// the episodes in progress, so it is compared with a resume). A lower capacity is refused
+// before anything changes.
+TEST(IrlLearner, ExtendingAFinishedRunGrowsItsReplayBufferAndMatchesTheLongerRun) {
+  const std::string dir = tempDir("extend"), direct = tempDir("extend_direct");
+  learn::IrlInputs in = irlInputs(cheetahModel(), Eigen::VectorXd::Constant(3, 5.0), 100.0);
+  learn::IrlConfig c = tinyConfig();
+  c.wasserstein_states = 0;
+  c.train.sac.threads = 1;
+  c.checkpoint_replay_buffer = true;
+  // 400 + 200 env steps: the buffer is exactly full when the run ends, as a standard run's;
+  // episodes of 100 steps on 2 envs end at the iteration boundaries, so none is in progress.
+  c.train.buffer_capacity = 600;
+  {
+    learn::IrlLearner l(c, in, dir);
+    l.runIteration();
+    l.runIteration();
+    EXPECT_TRUE(l.finished());
+  }
+  learn::IrlConfig longer = c;
+  longer.iterations = 3;
+  longer.train.buffer_capacity = 5000;
+  learn::IrlConfig smaller = longer;
+  smaller.train.buffer_capacity = 599;
+  const auto before = treeOf(dir);
+  try {
+    learn::checkResume(dir, smaller, &in);
+    FAIL() << "a resume with a smaller replay buffer was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("sac.buffer_capacity = 600 but this run has sac.buffer_capacity = 599"),
+              std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("sac.buffer_capacity >= 600"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(treeOf(dir), before);
+  learn::IrlLearner extended(longer, in, dir);
+  ASSERT_EQ(extended.resume(), 2);
+  EXPECT_FALSE(extended.finished());
+  const learn::IterationRecord r3 = extended.runIteration();
+  EXPECT_EQ(r3.iteration, 3);
+  EXPECT_TRUE(extended.finished());
+  {
+    learn::IrlLearner one_run(longer, in, direct);
+    one_run.runIteration();
+    one_run.runIteration();
+  }
+  learn::IrlLearner one_run(longer, in, direct);
+  ASSERT_EQ(one_run.resume(), 2);
+  const learn::IterationRecord d3 = one_run.runIteration();
+  EXPECT_EQ(r3.theta, d3.theta);
+  EXPECT_EQ(r3.return_gt_mean, d3.return_gt_mean);
+  EXPECT_EQ(r3.env_steps_total, d3.env_steps_total);
+  EXPECT_EQ(YAML::LoadFile(dir + "/settings.yaml")["sac.buffer_capacity"].as<std::size_t>(), 5000u);
+  // Its checkpoint holds the grown buffer: a whole state, written again after the growth (the
+  // chunks of the 600-transition state would no longer extend it), with every transition.
+  EXPECT_TRUE(std::filesystem::exists(dir + "/checkpoint/trainer_003.buffer.whole.800"));
+  learn::SacTrainer t(longer.train, std::make_shared<core::RewardModel>(cheetahModel()));
+  t.loadCheckpoint(dir + "/checkpoint/trainer_003", true);
+  EXPECT_EQ(t.buffer().capacity(), 5000u);
+  EXPECT_EQ(t.buffer().size(), 800u);
+  learn::IrlLearner again(longer, in, dir);
+  EXPECT_EQ(again.resume(), 3);
+  std::filesystem::remove_all(dir);
+  std::filesystem::remove_all(direct);
+}
+
 TEST(IrlLearner, StopFlagEndsAnIterationWithinASecondAndTheCheckpointResumes) {
   const std::string dir = tempDir("stop");
   learn::IrlInputs in = irlInputs(cheetahModel(), Eigen::VectorXd::Constant(3, 5.0), 100.0);

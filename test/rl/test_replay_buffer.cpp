@@ -82,6 +82,73 @@ TEST(ReplayBuffer, SampleIsConsistentAndCoversTheBuffer) {
   EXPECT_THROW(ReplayBuffer(4, 2, 1).sample(8, rng, batch), std::runtime_error);
 }
 
+// A resumed run given a larger sac.buffer_capacity grows its buffer: every transition kept,
+// oldest first; a buffer that never overwrote samples as one built with the larger capacity.
+TEST(ReplayBuffer, GrowCapacityKeepsEveryTransitionOldestFirst) {
+  ReplayBuffer filled(6, 2, 1, 3), built_large(20, 2, 1, 3);
+  for (int t = 0; t < 6; ++t) {  // exactly full, nothing overwritten (a finished standard run)
+    addNumbered(filled, t);
+    addNumbered(built_large, t);
+  }
+  const auto revision = filled.layoutRevision();
+  filled.growCapacity(20);
+  EXPECT_EQ(filled.capacity(), 20u);
+  EXPECT_EQ(filled.size(), 6u);
+  EXPECT_EQ(filled.added(), 6u);
+  EXPECT_NE(filled.layoutRevision(), revision);  // chunks saved before no longer extend it
+  for (int t = 6; t < 9; ++t) {  // no longer overwrites: the next add() goes to slot 6
+    addNumbered(filled, t);
+    addNumbered(built_large, t);
+  }
+  EXPECT_EQ(filled.size(), 9u);
+  for (std::size_t s = 0; s < 9; ++s) {
+    EXPECT_EQ(filled.obsAt(s)[0], built_large.obsAt(s)[0]);
+    EXPECT_EQ(filled.phiAt(s)[2], built_large.phiAt(s)[2]);
+    EXPECT_EQ(filled.terminalAt(s), built_large.terminalAt(s));
+  }
+  std::mt19937_64 r1(3), r2(3);
+  Batch b1, b2;
+  filled.sample(64, r1, b1);
+  built_large.sample(64, r2, b2);
+  EXPECT_EQ(b1.obs, b2.obs);
+  EXPECT_EQ(b1.reward, b2.reward);
+  EXPECT_EQ(b1.done, b2.done);
+
+  // A ring that wrapped: the kept transitions (t = 4..8) move to slots 0..4, oldest first.
+  ReplayBuffer ring(5, 2, 1, 3);
+  for (int t = 0; t < 9; ++t) addNumbered(ring, t);
+  ring.growCapacity(8);
+  EXPECT_EQ(ring.size(), 5u);
+  EXPECT_EQ(ring.added(), 9u);
+  for (std::size_t s = 0; s < 5; ++s) {
+    const int t = 4 + static_cast<int>(s);
+    EXPECT_EQ(ring.slotOfAge(s), s);
+    EXPECT_EQ(ring.obsAt(s)[0], static_cast<float>(t));
+    EXPECT_EQ(ring.actAt(s)[0], -static_cast<float>(t));
+    EXPECT_EQ(ring.nextObsAt(s)[1], t + 1.5f);
+    EXPECT_EQ(ring.storedRewardAt(s), 10.0f * t);
+    EXPECT_EQ(ring.terminalAt(s), t % 7 == 0);
+    EXPECT_FLOAT_EQ(ring.phiAt(s)[2], t * t / 100.0f);
+  }
+  for (int t = 9; t < 13; ++t) addNumbered(ring, t);  // fills slots 5..7, then overwrites t = 4
+  EXPECT_EQ(ring.size(), 8u);
+  EXPECT_EQ(ring.obsAt(ring.slotOfAge(0))[0], 5.0f);
+  EXPECT_EQ(ring.obsAt(ring.slotOfAge(7))[0], 12.0f);
+
+  // The same capacity changes nothing; a smaller one would drop transitions and is refused.
+  const auto now = ring.layoutRevision();
+  ring.growCapacity(8);
+  EXPECT_EQ(ring.layoutRevision(), now);
+  try {
+    ring.growCapacity(7);
+    FAIL() << "a smaller capacity was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("7 is below the capacity 8"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(ring.capacity(), 8u);
+  EXPECT_EQ(ring.obsAt(ring.slotOfAge(7))[0], 12.0f);
+}
+
 TEST(ReplayBuffer, RelabellingUsesThetaDotPhi) {
   ReplayBuffer b(20, 2, 1, 3);
   for (int t = 0; t < 25; ++t) addNumbered(b, t);

@@ -169,8 +169,9 @@ struct IrlConfig {
   ///        resolvedThreads(), resolvedPrecision()). What settings.yaml records and a resume
   ///        compares.
   IrlConfig resolvedHere() const;
-  /// @brief Settings a resumed run may change: irl.iterations (extend or shorten a run) and
-  ///        the thread counts (speed only).
+  /// @brief Settings a resumed run may change: irl.iterations (extend or shorten a run),
+  ///        sac.buffer_capacity (raise it only: the replay buffer grows and keeps every
+  ///        transition; a lower one is refused) and the thread counts (speed only).
   static bool mayChangeOnResume(const std::string& key);
 };
 

@@ -172,8 +172,11 @@ class SacTrainer {
   ///        checkpoint names files of its own until then).
   void removeUnlistedBufferFiles() const;
   /// @brief Restore what saveCheckpoint wrote (also the format before the incremental buffer,
-  ///        the buffer inside the ".sac" file). Episodes in progress restart from a reset.
-  /// @throw std::runtime_error naming the file that is missing, corrupted or does not fit.
+  ///        the buffer inside the ".sac" file). Episodes in progress restart from a reset. A
+  ///        buffer saved with a smaller capacity than this trainer's `buffer_capacity` grows to
+  ///        it, keeping every transition (rl::ReplayBuffer::growCapacity()).
+  /// @throw std::runtime_error naming the file that is missing, corrupted or does not fit
+  ///        (also a buffer saved with a larger capacity than this trainer's).
   void loadCheckpoint(const std::string& path, bool with_buffer);
 
  private:

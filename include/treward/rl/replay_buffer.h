@@ -56,6 +56,15 @@ class ReplayBuffer {
   /// Total number of add() calls since construction (or since the state that was loaded).
   std::uint64_t added() const { return added_; }
 
+  /// @brief Raise the capacity to @p capacity, keeping every stored transition: they move,
+  ///        oldest first, to slots 0 .. size() - 1 and the next add() writes slot size() (a
+  ///        resumed run given a larger `sac.buffer_capacity`). A buffer that never overwrote a
+  ///        transition (added() == size()) keeps every slot where it was, so sampling draws the
+  ///        same transitions as a buffer built with the larger capacity. Changes
+  ///        layoutRevision() unless @p capacity == capacity() (then nothing changes).
+  /// @throw std::invalid_argument if @p capacity < capacity() (it would drop transitions).
+  void growCapacity(std::size_t capacity);
+
   /// @brief Append @p extra feature columns to every slot (feature induction: the reward gains
   ///        terms while the buffer keeps its transitions). @p fn(next_obs, terminal, out) writes
   ///        the @p extra new values of a stored transition; existing columns are kept as stored.
