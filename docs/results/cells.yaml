@@ -43,3 +43,5 @@
   runs: [ant/standard_induction_trajectory_action_penalty_8/irl_proposed, ant/standard_induction_trajectory_action_penalty_8_seed1/irl_proposed, ant/standard_induction_trajectory_action_penalty_8_seed2/irl_proposed]
 - cell: Ant, proposed + feature induction (trajectory gap, max_added 12) + action penalty 8 (a prior on the learner), standard (400k), Ant's task schedule
   runs: [ant/standard_induction_trajectory_action_penalty_8_max_added_12/irl_proposed, ant/standard_induction_trajectory_action_penalty_8_max_added_12_seed1/irl_proposed, ant/standard_induction_trajectory_action_penalty_8_max_added_12_seed2/irl_proposed]
+- cell: Ant, proposed, long (1e6), Ant's task file (its SAC schedule, induction with the trajectory gap, action penalty 8); IRL seeds 1 and 2 extend their 400k runs (--resume --profile long)
+  runs: [ant/long_task_file/irl_proposed, ant/long_task_file_seed1/irl_proposed, ant/long_task_file_seed2/irl_proposed]
