@@ -45,3 +45,5 @@
   runs: [ant/standard_induction_trajectory_action_penalty_8_max_added_12/irl_proposed, ant/standard_induction_trajectory_action_penalty_8_max_added_12_seed1/irl_proposed, ant/standard_induction_trajectory_action_penalty_8_max_added_12_seed2/irl_proposed]
 - cell: Ant, proposed, long (1e6), Ant's task file (its SAC schedule, induction with the trajectory gap, action penalty 8); IRL seeds 1 and 2 extend their 400k runs (--resume --profile long)
   runs: [ant/long_task_file/irl_proposed, ant/long_task_file_seed1/irl_proposed, ant/long_task_file_seed2/irl_proposed]
+- cell: Walker2d, proposed + feature induction (trajectory gap), long (1e6), shipped bag (20 of 150 dropped); IRL seeds 1 and 2 extend their 400k runs (--resume --profile long)
+  runs: [walker2d/long_induction_trajectory/irl_proposed, walker2d/long_induction_trajectory_seed1/irl_proposed, walker2d/long_induction_trajectory_seed2/irl_proposed]
