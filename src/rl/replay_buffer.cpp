@@ -107,7 +107,7 @@ void ReplayBuffer::growCapacity(std::size_t capacity) {
     std::copy_n(&act_[i * act_dim_], act_dim_, &act[k * act_dim_]);
     reward[k] = reward_[i];
     done[k] = done_[i];
-    std::copy_n(&phi_[i * nd], nd, &phi[k * nd]);
+    std::copy_n(phi_.data() + i * nd, nd, phi.data() + k * nd);  // nd may be 0: no features
   }
   obs_ = std::move(obs);
   next_obs_ = std::move(next_obs);

@@ -147,6 +147,15 @@ TEST(ReplayBuffer, GrowCapacityKeepsEveryTransitionOldestFirst) {
   }
   EXPECT_EQ(ring.capacity(), 8u);
   EXPECT_EQ(ring.obsAt(ring.slotOfAge(7))[0], 12.0f);
+
+  // Without feature columns (a ground-truth or adversarial run's buffer) as well.
+  ReplayBuffer plain(3, 2, 1);
+  for (int t = 0; t < 4; ++t) addNumbered(plain, t);  // holds t = 1..3
+  plain.growCapacity(5);
+  for (std::size_t s = 0; s < 3; ++s) EXPECT_EQ(plain.obsAt(s)[0], static_cast<float>(s + 1));
+  addNumbered(plain, 4);
+  EXPECT_EQ(plain.obsAt(3)[0], 4.0f);
+  EXPECT_EQ(plain.size(), 4u);
 }
 
 TEST(ReplayBuffer, RelabellingUsesThetaDotPhi) {
