@@ -63,8 +63,9 @@ const io::config::FieldTable<IrlConfig>& irlFields() {
     using C = IrlConfig;
     constexpr double kBig = std::numeric_limits<double>::max();
     constexpr long kSteps = 1000000000000L;  // 1e12 env steps: any real budget
+    constexpr auto kAny = io::config::OnResume::any;
     io::config::FieldTable<C> t;
-    t.integer<int>("irl.iterations", [](C& c) -> int& { return c.iterations; }, 1, 1000000, /*resumable=*/true)
+    t.integer<int>("irl.iterations", [](C& c) -> int& { return c.iterations; }, 1, 1000000, kAny)
         .number("irl.learning_rate", [](C& c) -> double& { return c.learning_rate; }, core::above(0.0))
         .number("irl.lr_decay", [](C& c) -> double& { return c.lr_decay; }, core::Interval{0.0, 1.0, /*lo_open=*/true})
         .choice<IrlUpdate>("irl.update", [](C& c) -> IrlUpdate& { return c.update; }, kIrlUpdateNames)
@@ -88,18 +89,18 @@ const io::config::FieldTable<IrlConfig>& irlFields() {
         .integer<int>("irl.wasserstein_states", [](C& c) -> int& { return c.wasserstein_states; }, 0, 100000000)
         // the selection's, set by runLearning(): recorded, not read, and checked on resume
         // through the selection (mu_e), so not compared as settings
-        .recorded("irl.expectation", [](const C& c) { return core::toString(c.expectation.kind); }, true)
+        .recorded("irl.expectation", [](const C& c) { return core::toString(c.expectation.kind); }, kAny)
         .recorded("irl.expectation_gamma", [](const C& c) { return io::config::numberText(c.expectation.gamma); },
-                  true)
+                  kAny)
         .seed("irl.seed", [](C& c) -> uint64_t& { return c.seed; })
         .recorded("task", [](const C& c) { return c.train.task; })
         .integer<int>("sac.num_envs", [](C& c) -> int& { return c.train.num_envs; }, 1, 1024)
-        .integer<int>("sac.env_threads", [](C& c) -> int& { return c.train.env_threads; }, 0, 1024, true)
+        .integer<int>("sac.env_threads", [](C& c) -> int& { return c.train.env_threads; }, 0, 1024, kAny)
         .integer<long>("sac.learning_starts", [](C& c) -> long& { return c.train.learning_starts; }, 0, kSteps)
         .number("sac.updates_per_transition", [](C& c) -> double& { return c.train.updates_per_transition; }, 0.0,
                 1e6)
         .integer<std::size_t>("sac.buffer_capacity", [](C& c) -> std::size_t& { return c.train.buffer_capacity; },
-                              1, kSteps, /*resumable=*/true)  // may grow, not shrink (checkCheckpointSettings)
+                              1, kSteps, io::config::OnResume::grow)  // a grown buffer keeps every transition
         .flag("sac.terminate_when_unhealthy", [](C& c) -> bool& { return c.train.terminate_when_unhealthy; })
         .flag("sac.absorbing_termination", [](C& c) -> bool& { return c.train.absorbing_termination; })
         .integer<int>("sac.max_episode_steps", [](C& c) -> int& { return c.train.max_episode_steps; }, 1,
@@ -109,7 +110,7 @@ const io::config::FieldTable<IrlConfig>& irlFields() {
         .number("sac.gamma", [](C& c) -> double& { return c.train.sac.gamma; }, rl::SacConfig::kGammaRange)
         .number("sac.tau", [](C& c) -> double& { return c.train.sac.tau; }, rl::SacConfig::kTauRange)
         .integers("sac.hidden", [](C& c) -> std::vector<int>& { return c.train.sac.hidden; }, 1, 65536)
-        .integer<int>("sac.threads", [](C& c) -> int& { return c.train.sac.threads; }, 0, 1024, true)
+        .integer<int>("sac.threads", [](C& c) -> int& { return c.train.sac.threads; }, 0, 1024, kAny)
         .choice<rl::gemm::Precision>("sac.precision", [](C& c) -> rl::gemm::Precision& { return c.train.sac.precision; },
                                      kPrecisionNames)
         .number("sac.action_penalty", [](C& c) -> double& { return c.train.action_penalty; }, 0.0, kBig)
@@ -215,7 +216,9 @@ Eigen::VectorXd irlScaledUpdate(const Eigen::VectorXd& theta, const Eigen::Vecto
 
 std::vector<std::pair<std::string, std::string>> IrlConfig::settings() const { return irlFields().settings(*this); }
 
-bool IrlConfig::mayChangeOnResume(const std::string& key) { return irlFields().resumable(key); }
+std::string IrlConfig::resumeConflict(const std::string& key, const std::string& was, const std::string& now) {
+  return irlFields().resumeConflict(key, was, now);
+}
 
 IrlConfig IrlConfig::resolvedHere() const {
   IrlConfig c = *this;

@@ -164,18 +164,7 @@ int checkCheckpointSettings(const YAML::Node& n, const std::string& state, const
     if (n["config"]) {
       // A key an older checkpoint did not record was then at its default value.
       const auto defaults = IrlConfig{}.settings();
-      if (const YAML::Node was = n["config"]["sac.buffer_capacity"]) {  // may grow, not shrink
-        const std::string was_s = io::config::readString(was, "config.sac.buffer_capacity");
-        const long was_capacity = io::config::readInteger(was, "config.sac.buffer_capacity", 1);
-        if (static_cast<long>(cfg.train.buffer_capacity) < was_capacity)
-          throw std::runtime_error(state + ": the checkpoint was made with sac.buffer_capacity = " + was_s +
-                                   " but this run has sac.buffer_capacity = " +
-                                   std::to_string(cfg.train.buffer_capacity) +
-                                   "; a resume may raise the replay buffer's capacity, not lower it (it would drop "
-                                   "stored transitions): resume with sac.buffer_capacity >= " + was_s);
-      }
       for (const auto& [key, value] : cfg.settings()) {
-        if (IrlConfig::mayChangeOnResume(key)) continue;
         const YAML::Node was = n["config"][key];
         std::string was_s = "(not recorded)";
         if (was) {
@@ -184,10 +173,10 @@ int checkCheckpointSettings(const YAML::Node& n, const std::string& state, const
           for (const auto& [dk, dv] : defaults)
             if (dk == key) was_s = dv;
         }
-        if (was_s != value)
+        const std::string conflict = IrlConfig::resumeConflict(key, was_s, value);
+        if (!conflict.empty())
           throw std::runtime_error(state + ": the checkpoint was made with " + key + " = " + was_s +
-                                   " but this run has " + key + " = " + value +
-                                   "; resume with the profile of the original run, or start a new run");
+                                   " but this run has " + key + " = " + value + "; " + conflict);
       }
     }
     return done;

@@ -28,8 +28,8 @@ struct Demo {
 const io::config::FieldTable<Demo>& table() {
   static const io::config::FieldTable<Demo> t = [] {
     io::config::FieldTable<Demo> f;
-    f.integer<int>("run.count", [](Demo& d) -> int& { return d.count; }, 1, 10, /*resumable=*/true)
-        .number("run.rate", [](Demo& d) -> double& { return d.rate; }, 0.0, 1.0)
+    f.integer<int>("run.count", [](Demo& d) -> int& { return d.count; }, 1, 10, io::config::OnResume::any)
+        .number("run.rate", [](Demo& d) -> double& { return d.rate; }, 0.0, 1.0, io::config::OnResume::grow)
         .flag("run.on", [](Demo& d) -> bool& { return d.on; })
         .choice<Colour>("run.colour", [](Demo& d) -> Colour& { return d.colour; }, kColours)
         .integers("net.hidden", [](Demo& d) -> std::vector<int>& { return d.hidden; }, 1, 64)
@@ -89,7 +89,7 @@ TEST(FieldTable, RangesTypesAndUnknownKeysAreErrorsNamingTheKey) {
   EXPECT_EQ(d.count, 3);
 }
 
-TEST(FieldTable, SettingsTextAndResumableKeys) {
+TEST(FieldTable, SettingsTextAndResumeRules) {
   Demo d;
   d.rate = 0.1;
   d.hidden = {4, 5};
@@ -100,14 +100,32 @@ TEST(FieldTable, SettingsTextAndResumableKeys) {
   EXPECT_EQ(s[2].second, "false");
   EXPECT_EQ(s[3].second, "red");
   EXPECT_EQ(s[4].second, "[4 5]");
-  EXPECT_TRUE(table().resumable("run.count"));
-  EXPECT_FALSE(table().resumable("run.rate"));
-  EXPECT_FALSE(table().resumable("no.such"));
+  EXPECT_EQ(table().onResume("run.count"), io::config::OnResume::any);
+  EXPECT_EQ(table().onResume("run.rate"), io::config::OnResume::grow);
+  EXPECT_EQ(table().onResume("run.on"), io::config::OnResume::fixed);
+  EXPECT_EQ(table().onResume("no.such"), io::config::OnResume::fixed);
   EXPECT_EQ(io::config::numberText(3e-5), "3e-05");
   // shortest: 4e+05 (5 characters) rather than 400000; every text reads back as the same double
   EXPECT_EQ(io::config::numberText(400000), "4e+05");
   for (double v : {0.1, 1.0 / 3.0, 3e-5, 400000.0, -2.5, 1e300})
     EXPECT_EQ(std::stod(io::config::numberText(v)), v) << io::config::numberText(v);
+}
+
+TEST(FieldTable, ResumeConflictFollowsEachKeysRule) {
+  const auto& t = table();
+  // any: a different value resumes
+  EXPECT_EQ(t.resumeConflict("run.count", "3", "7"), "");
+  // fixed: only the same text resumes, and the refusal says what to do
+  EXPECT_EQ(t.resumeConflict("run.colour", "red", "red"), "");
+  EXPECT_NE(t.resumeConflict("run.colour", "red", "blue").find("profile of the original run"), std::string::npos);
+  EXPECT_NE(t.resumeConflict("no.such", "1", "2"), "");  // unknown: fixed
+  // grow: the same or larger resumes, by value (not text), a smaller one is refused with the bound
+  EXPECT_EQ(t.resumeConflict("run.rate", "0.25", "0.25"), "");
+  EXPECT_EQ(t.resumeConflict("run.rate", "0.25", "0.5"), "");
+  EXPECT_EQ(t.resumeConflict("run.rate", "4e+05", "1000000"), "");  // 4e5 < 1e6, though "4" > "1"
+  const std::string lower = t.resumeConflict("run.rate", "0.5", "0.25");
+  EXPECT_NE(lower.find("run.rate >= 0.5"), std::string::npos) << lower;
+  EXPECT_NE(t.resumeConflict("run.rate", "(not recorded)", "0.5"), "");  // unreadable: refused unless equal
 }
 
 TEST(ConfigMerge, OverReplacesScalarsAndListsMappingByMapping) {

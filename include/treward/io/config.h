@@ -110,9 +110,16 @@ YAML::Node merge(const YAML::Node& under, const YAML::Node& over);
 /// Shortest decimal text that reads back as the same double ("0.1", "3e-05", "4e+05").
 std::string numberText(double v);
 
+/// What a resumed run may do with a setting its checkpoint recorded.
+enum class OnResume {
+  fixed,  ///< must be the same (the default): a different value is another experiment
+  any,    ///< may differ (e.g. the iteration budget, thread counts)
+  grow,   ///< may stay or be raised, not lowered (a number; e.g. the replay buffer's capacity)
+};
+
 /// @brief A config struct's keys, in one table: reading a YAML section into it, its settings as
-///        (key, canonical text) pairs (what settings.yaml records and a resume compares), and the
-///        keys allowed to differ on resume.
+///        (key, canonical text) pairs (what settings.yaml records and a resume compares), and
+///        what a resume may do with each (OnResume).
 ///
 /// Each entry names a dotted key ("irl.learning_rate", "sac.hidden") and a reference into the
 /// struct; numbers carry their range, checked when read (cross-field rules stay in the struct's
@@ -126,8 +133,8 @@ class FieldTable {
 
   /// An integer field (int, long, std::size_t ...) in [lo, hi].
   template <class T>
-  FieldTable& integer(std::string key, std::function<T&(C&)> ref, long lo, long hi, bool resumable = false) {
-    add(std::move(key), resumable,
+  FieldTable& integer(std::string key, std::function<T&(C&)> ref, long lo, long hi, OnResume on_resume = OnResume::fixed) {
+    add(std::move(key), on_resume,
         [ref, lo, hi](C& c, const YAML::Node& n, const std::string& at) {
           ref(c) = static_cast<T>(readInteger(n, at, lo, hi));
         },
@@ -137,8 +144,8 @@ class FieldTable {
   }
   /// A finite number in [lo, hi].
   FieldTable& number(std::string key, std::function<double&(C&)> ref, double lo = -std::numeric_limits<double>::max(),
-                     double hi = std::numeric_limits<double>::max(), bool resumable = false) {
-    add(std::move(key), resumable,
+                     double hi = std::numeric_limits<double>::max(), OnResume on_resume = OnResume::fixed) {
+    add(std::move(key), on_resume,
         [ref, lo, hi](C& c, const YAML::Node& n, const std::string& at) { ref(c) = readNumber(n, at, lo, hi); },
         [ref](YAML::Emitter& y, const C& c) { y << ref(const_cast<C&>(c)); },
         [ref](const C& c) { return numberText(ref(const_cast<C&>(c))); });
@@ -146,22 +153,22 @@ class FieldTable {
   }
   /// A finite number in @p range (an Interval: either end may be open), the range the struct
   /// itself declares for the field.
-  FieldTable& number(std::string key, std::function<double&(C&)> ref, core::Interval range, bool resumable = false) {
-    add(std::move(key), resumable,
+  FieldTable& number(std::string key, std::function<double&(C&)> ref, core::Interval range, OnResume on_resume = OnResume::fixed) {
+    add(std::move(key), on_resume,
         [ref, range](C& c, const YAML::Node& n, const std::string& at) { ref(c) = readNumber(n, at, range); },
         [ref](YAML::Emitter& y, const C& c) { y << ref(const_cast<C&>(c)); },
         [ref](const C& c) { return numberText(ref(const_cast<C&>(c))); });
     return *this;
   }
   FieldTable& flag(std::string key, std::function<bool&(C&)> ref) {
-    add(std::move(key), false,
+    add(std::move(key), OnResume::fixed,
         [ref](C& c, const YAML::Node& n, const std::string& at) { ref(c) = readBool(n, at); },
         [ref](YAML::Emitter& y, const C& c) { y << ref(const_cast<C&>(c)); },
         [ref](const C& c) { return std::string(ref(const_cast<C&>(c)) ? "true" : "false"); });
     return *this;
   }
   FieldTable& seed(std::string key, std::function<uint64_t&(C&)> ref) {
-    add(std::move(key), false,
+    add(std::move(key), OnResume::fixed,
         [ref](C& c, const YAML::Node& n, const std::string& at) { ref(c) = readSeed(n, at); },
         [ref](YAML::Emitter& y, const C& c) { y << ref(const_cast<C&>(c)); },
         [ref](const C& c) { return std::to_string(ref(const_cast<C&>(c))); });
@@ -169,7 +176,7 @@ class FieldTable {
   }
   template <class E>
   FieldTable& choice(std::string key, std::function<E&(C&)> ref, const core::EnumNames<E>& names) {
-    add(std::move(key), false,
+    add(std::move(key), OnResume::fixed,
         [ref, &names](C& c, const YAML::Node& n, const std::string& at) { ref(c) = readEnum(n, at, names); },
         [ref, &names](YAML::Emitter& y, const C& c) { y << names.name(ref(const_cast<C&>(c))); },
         [ref, &names](const C& c) { return names.name(ref(const_cast<C&>(c))); });
@@ -177,7 +184,7 @@ class FieldTable {
   }
   /// A list of integers in [lo, hi], written "[a b c]" in settings.
   FieldTable& integers(std::string key, std::function<std::vector<int>&(C&)> ref, int lo, int hi) {
-    add(std::move(key), false,
+    add(std::move(key), OnResume::fixed,
         [ref, lo, hi](C& c, const YAML::Node& n, const std::string& at) { ref(c) = readInts(n, at, lo, hi); },
         [ref](YAML::Emitter& y, const C& c) { y << YAML::Flow << ref(const_cast<C&>(c)); },
         [ref](const C& c) {
@@ -189,7 +196,7 @@ class FieldTable {
   }
   /// A list of finite numbers (an absent or null value is an empty list).
   FieldTable& numbers(std::string key, std::function<std::vector<double>&(C&)> ref) {
-    add(std::move(key), false,
+    add(std::move(key), OnResume::fixed,
         [ref](C& c, const YAML::Node& n, const std::string& at) { ref(c) = readNumbers(n, at); },
         [ref](YAML::Emitter& y, const C& c) { y << YAML::Flow << ref(const_cast<C&>(c)); },
         [ref](const C& c) {
@@ -201,7 +208,7 @@ class FieldTable {
   }
   /// A list of strings.
   FieldTable& strings(std::string key, std::function<std::vector<std::string>&(C&)> ref) {
-    add(std::move(key), false,
+    add(std::move(key), OnResume::fixed,
         [ref](C& c, const YAML::Node& n, const std::string& at) { ref(c) = readStrings(n, at); },
         [ref](YAML::Emitter& y, const C& c) { y << YAML::Flow << ref(const_cast<C&>(c)); },
         [ref](const C& c) { return "[" + core::join(ref(const_cast<C&>(c)), ", ") + "]"; });
@@ -209,12 +216,12 @@ class FieldTable {
   }
   /// A field with its own reader and writer (a value of several forms, e.g. a rule or a number).
   FieldTable& custom(std::string key, Read read, Emit emit, Text text) {
-    add(std::move(key), false, std::move(read), std::move(emit), std::move(text));
+    add(std::move(key), OnResume::fixed, std::move(read), std::move(emit), std::move(text));
     return *this;
   }
   /// A setting that is recorded (settings()) but not read from a profile (e.g. the task name).
-  FieldTable& recorded(std::string key, Text text, bool resumable = false) {
-    add(std::move(key), resumable, nullptr, nullptr, std::move(text));
+  FieldTable& recorded(std::string key, Text text, OnResume on_resume = OnResume::fixed) {
+    add(std::move(key), on_resume, nullptr, nullptr, std::move(text));
     return *this;
   }
 
@@ -280,10 +287,33 @@ class FieldTable {
     for (const Entry& e : entries_) out.emplace_back(e.key, e.text(c));
     return out;
   }
-  /// Whether @p key may differ between a checkpoint and the run that resumes it.
-  bool resumable(const std::string& key) const {
+  /// What a resume may do with @p key (an unknown key is OnResume::fixed).
+  OnResume onResume(const std::string& key) const {
     const Entry* e = find(key);
-    return e && e->resumable;
+    return e ? e->on_resume : OnResume::fixed;
+  }
+  /// @brief Whether a run whose setting @p key is @p now (its settings() text) may resume a
+  ///        checkpoint that recorded @p was.
+  /// @return empty when it may; else what the user should do ("resume with <key> >= <was>"
+  ///         for an OnResume::grow key set lower, "resume with the profile of the original
+  ///         run, or start a new run" for a fixed one)
+  std::string resumeConflict(const std::string& key, const std::string& was, const std::string& now) const {
+    switch (onResume(key)) {
+      case OnResume::any:
+        return "";
+      case OnResume::grow: {
+        const YAML::Node w = YAML::Load(was), n = YAML::Load(now);
+        const std::string hint = "a resume may raise " + key + ", not lower it: resume with " + key + " >= " + was;
+        try {
+          return readNumber(n, key) < readNumber(w, key) ? hint : "";
+        } catch (const std::invalid_argument&) {
+          return was == now ? "" : hint;  // not numbers: only the same text resumes
+        }
+      }
+      case OnResume::fixed:
+        break;
+    }
+    return was == now ? "" : "resume with the profile of the original run, or start a new run";
   }
   /// The dotted keys, in table order.
   std::vector<std::string> keys() const {
@@ -295,13 +325,13 @@ class FieldTable {
  private:
   struct Entry {
     std::string key;
-    bool resumable;
+    OnResume on_resume;
     Read read;
     Emit emit;
     Text text;
   };
-  void add(std::string key, bool resumable, Read read, Emit emit, Text text) {
-    entries_.push_back({std::move(key), resumable, std::move(read), std::move(emit), std::move(text)});
+  void add(std::string key, OnResume on_resume, Read read, Emit emit, Text text) {
+    entries_.push_back({std::move(key), on_resume, std::move(read), std::move(emit), std::move(text)});
   }
   const Entry* find(const std::string& key) const {
     for (const Entry& e : entries_)

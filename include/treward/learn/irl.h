@@ -107,7 +107,7 @@ double sacRewardScale(const core::RewardModel& model, SacRewardNormalization how
 
 /// @brief Check, without writing anything, that the run in @p run_dir may be resumed: its
 ///        checkpoint (if any) was made with the same settings (IrlConfig::settings(), but for
-///        IrlConfig::mayChangeOnResume()) and, when @p inputs is given, the same selection (mu_e
+///        IrlConfig::resumeConflict()) and, when @p inputs is given, the same selection (mu_e
 ///        and terms). The CLI and irl_learner call it before they write anything into the run
 ///        directory, so a refused resume leaves every file as it was; IrlLearner::resume()
 ///        checks the same.

@@ -195,7 +195,7 @@ std::unique_ptr<sim::VecEnv> makeRolloutEnv(const IrlConfig& cfg);
 YAML::Node readCheckpointState(const std::string& run_dir);
 
 /// @brief Check a checkpoint's settings against @p cfg (IrlConfig::settings(), but for
-///        IrlConfig::mayChangeOnResume()) and its learner kind; @p n as readCheckpointState().
+///        IrlConfig::resumeConflict()) and its learner kind; @p n as readCheckpointState().
 /// @return the completed iterations of the checkpoint; 0 when @p n is null
 /// @throw std::runtime_error naming @p state and the first difference
 int checkCheckpointSettings(const YAML::Node& n, const std::string& state, const IrlConfig& cfg);

@@ -169,10 +169,14 @@ struct IrlConfig {
   ///        resolvedThreads(), resolvedPrecision()). What settings.yaml records and a resume
   ///        compares.
   IrlConfig resolvedHere() const;
-  /// @brief Settings a resumed run may change: irl.iterations (extend or shorten a run),
-  ///        sac.buffer_capacity (raise it only: the replay buffer grows and keeps every
-  ///        transition; a lower one is refused) and the thread counts (speed only).
-  static bool mayChangeOnResume(const std::string& key);
+  /// @brief Whether a run with setting @p key at @p now (settings() text) may resume a
+  ///        checkpoint that recorded @p was. Every setting must be the same but
+  ///        irl.iterations (extend or shorten a run), the thread counts (speed only) and
+  ///        sac.buffer_capacity, which may be raised, not lowered (the replay buffer grows and
+  ///        keeps every transition). One rule per key in the key table (io::config::OnResume).
+  /// @return empty when it may, else the next step for the user (io::config::FieldTable::
+  ///         resumeConflict())
+  static std::string resumeConflict(const std::string& key, const std::string& was, const std::string& now);
 };
 
 /// Parse "gradient" / "adam". @throw std::invalid_argument.
