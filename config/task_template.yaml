@@ -38,6 +38,8 @@ robot:
     finite: false            # unhealthy when any position or velocity is NaN or infinite
     bounds: []               # [{entries: [names or shell patterns, e.g. "*_vel"], except: [],
                              # low: -inf, high: inf, closed: false (strict)}, ...]
+    demos: keep              # keep | drop: leave out the expert demos in which the robot becomes
+                             # unhealthy (checked on their states: bounded entries must be observed)
   reset:
     keyframe: ""             # start from this model keyframe; "" = qpos0
     noise: 0                 # every position += U(-s, s); every velocity += noise below

@@ -1,7 +1,9 @@
 #include "treward/ros/robot_bag.h"
 #include "treward/ros/selection_pipeline.h"
 #include "treward/sim/robot.h"
+#include "treward/sim/task.h"
 
+#include "treward/core/strings.h"
 #include "treward/io/task_file.h"
 
 #include <algorithm>
@@ -13,6 +15,55 @@ namespace {
 bool hasTopic(const std::vector<bagio::BagTopic>& topics, const std::string& t) {
   return std::any_of(topics.begin(), topics.end(),
                      [&](const bagio::BagTopic& b) { return b.topic == t; });
+}
+
+// robot.health.demos: drop: the expert trajectories in which the task's robot becomes unhealthy
+// leave the set (a demo that falls does not demonstrate the task, and the learner's episodes
+// end at the same rule). Reported in d.warning; fewer than 3 left is an error.
+void dropUnhealthyDemos(const DemoSource& source, const std::shared_ptr<const sim::RobotSpec>& robot, Demos& d) {
+  if (!robot || !robot->drop_unhealthy_demos) return;
+  const std::unique_ptr<sim::Task> task = sim::Task::make(source.task);
+  bagio::TrajectorySet& e = d.expert;
+  if (static_cast<int>(e.dim()) != task->obsDim())
+    throw std::runtime_error(source.bag + ": the expert states of " + e.topic + " have " + std::to_string(e.dim()) +
+                             " dimensions but task " + source.task + "'s observation has " +
+                             std::to_string(task->obsDim()) +
+                             ": robot.health.demos: drop checks the task's health rule on its observation");
+  std::vector<std::size_t> keep;
+  std::vector<std::string> dropped;
+  for (std::size_t i = 0; i < e.trajectories.size(); ++i) {
+    const StateTrajectory& t = e.trajectories[i];
+    Eigen::Index bad = -1;
+    for (Eigen::Index r = 0; r < t.rows() && bad < 0; ++r)
+      if (!task->isHealthyObservation(t.row(r).data())) bad = r;
+    if (bad < 0) {
+      keep.push_back(i);
+    } else {
+      const bool has_id = i < e.episode_ids.size() && e.episode_ids[i] >= 0;
+      dropped.push_back((has_id ? "episode " + std::to_string(e.episode_ids[i]) : "trajectory " + std::to_string(i)) +
+                        " (step " + std::to_string(bad) + ")");
+    }
+  }
+  if (dropped.empty()) return;
+  if (keep.size() < 3)
+    throw std::runtime_error(source.bag + ": only " + std::to_string(keep.size()) + " of " +
+                             std::to_string(e.trajectories.size()) + " expert trajectories of " + e.topic +
+                             " keep the robot healthy, and at least 3 are needed (robot.health.demos: drop in the " +
+                             source.task + " task file): record more demos, or keep them (robot.health.demos: keep)");
+  const std::size_t n = e.trajectories.size();
+  auto pick = [&keep](auto& v) {
+    std::remove_reference_t<decltype(v)> out;
+    for (std::size_t i : keep) out.push_back(std::move(v[i]));
+    v = std::move(out);
+  };
+  pick(e.trajectories);
+  if (e.episode_ids.size() == n) pick(e.episode_ids);
+  if (e.start_times.size() == n) pick(e.start_times);
+  const std::size_t shown = std::min<std::size_t>(dropped.size(), 12);
+  std::vector<std::string> head(dropped.begin(), dropped.begin() + static_cast<std::ptrdiff_t>(shown));
+  d.warning += std::string(d.warning.empty() ? "" : "; ") + "dropped " + std::to_string(dropped.size()) + " of " +
+               std::to_string(n) + " expert trajectories in which the robot becomes unhealthy (robot.health.demos: "
+               "drop): " + core::join(head, ", ") + (shown < dropped.size() ? ", ..." : "");
 }
 
 }  // namespace
@@ -107,6 +158,7 @@ Demos loadDemos(const DemoSource& source) {
         d.non_expert = bagio::readRobotTrajectories(source.non_expert_bag, source.task, no, &w);
         if (!w.empty()) d.warning += (d.warning.empty() ? "" : "; ") + w;
       }
+      dropUnhealthyDemos(source, robot, d);
       return d;  // a robot's own bag has one /joint_states: non-expert states come from a second bag
     }
   }
@@ -136,6 +188,10 @@ Demos loadDemos(const DemoSource& source) {
   opt.topic = topic;
   opt.min_trajectories = 3;
   d.expert = bagio::readTrajectories(source.bag, opt);
+  if (!source.task.empty()) {
+    const std::shared_ptr<const io::TaskFile> tf = io::loadTaskFile(source.task);  // empty: none
+    if (tf->hasRobot()) dropUnhealthyDemos(source, sim::loadRobot(source.task), d);
+  }
 
   std::string non = source.non_expert_topic;
   if (non.empty()) {

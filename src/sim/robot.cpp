@@ -220,8 +220,14 @@ RobotSpec RobotSpec::fromYaml(const YAML::Node& r, const std::string& task_file)
       if (o["velocity_clip"]) s.velocity_clip = config::readNumber(o["velocity_clip"], "robot.observation.velocity_clip", 0.0);
     }
     if (const YAML::Node h = r["health"]) {
-      config::checkKeys(h, "robot.health", {"terminate", "finite", "bounds"});
+      config::checkKeys(h, "robot.health", {"terminate", "finite", "bounds", "demos"});
       if (h["terminate"]) s.terminate = config::readBool(h["terminate"], "robot.health.terminate");
+      if (h["demos"]) {
+        const std::string d = config::readString(h["demos"], "robot.health.demos");
+        if (d != "keep" && d != "drop")
+          config::fail("robot.health.demos", "expects keep or drop, got '" + d + "'");
+        s.drop_unhealthy_demos = d == "drop";
+      }
       if (h["finite"]) s.require_finite = config::readBool(h["finite"], "robot.health.finite");
       if (const YAML::Node b = h["bounds"]) {
         if (!b.IsSequence()) config::fail("robot.health.bounds", "expected a list");

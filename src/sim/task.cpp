@@ -367,6 +367,27 @@ bool Task::isHealthy() const {
   return true;
 }
 
+bool Task::isHealthyObservation(const double* obs) const {
+  if (spec_->require_finite)
+    for (int k = 0; k < obs_dim_; ++k)
+      if (!std::isfinite(obs[k])) return false;
+  for (const Bound& b : bounds_) {
+    const std::vector<int>& observed = b.entry.velocity ? obs_qvel_ : obs_qpos_;
+    const auto it = std::find(observed.begin(), observed.end(), b.entry.index);
+    if (it == observed.end())
+      throw std::invalid_argument(
+          "the health bound on '" +
+          (b.entry.velocity ? qvel_names_ : qpos_names_)[static_cast<std::size_t>(b.entry.index)] +
+          "' of task " + spec_->name +
+          " is not in the observation, so a demo's health cannot be checked: observe it "
+          "(robot.observation) or keep the demos (robot.health.demos: keep)");
+    const std::size_t k = static_cast<std::size_t>(it - observed.begin()) + (b.entry.velocity ? obs_qpos_.size() : 0);
+    const double v = obs[k];
+    if (b.closed ? !(v >= b.low && v <= b.high) : !(v > b.low && v < b.high)) return false;
+  }
+  return true;
+}
+
 void Task::setState(const double* qpos, const double* qvel) {
   const mjModel* m = model_.get();
   std::copy(qpos, qpos + m->nq, data_->qpos);

@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <sstream>
 #include <limits>
 #include <mutex>
 #include <string>
@@ -516,6 +518,64 @@ TEST_F(ReplayerTest, BadParamsBagsAndServiceFailures) {
 }  // namespace
 
 // A robot without a task file gets the shipped recipe, not the paper's text settings.
+// robot.health.demos: drop leaves out the expert demos in which the robot becomes unhealthy
+// (here Walker2d's rootz leaves (0.8, 2)), whatever front end reads the bag; keep (the
+// default) reads them all.
+TEST(LoadDemos, UnhealthyExpertDemosAreDroppedWhenTheTaskFileSaysSo) {
+  auto write = [](const std::string& name, const std::vector<int>& fall_at) {
+    const std::string path = tmpPath(name);
+    rosbag::Bag bag(path, rosbag::bagmode::Write);
+    double t = 1.0;
+    for (int e = 0; e < static_cast<int>(fall_at.size()); ++e)
+      for (int k = 0; k < 20; ++k) {
+        treward::State s;
+        s.header.stamp = ros::Time(t);
+        s.episode = static_cast<uint32_t>(e);
+        s.step = static_cast<uint32_t>(k);
+        s.data.assign(17, 0.0);
+        s.data[0] = fall_at[e] >= 0 && k >= fall_at[e] ? 0.5 : 1.25;  // rootz
+        s.data[8] = 1.0 + 0.01 * k;                                      // rootx_vel
+        bag.write("/walker/state", s.header.stamp, s);
+        t += 0.01;
+      }
+    bag.close();
+    return path;
+  };
+  std::string text;
+  {
+    std::ifstream f(treward::io::findTaskFile("walker2d"));
+    std::stringstream ss;
+    ss << f.rdbuf();
+    text = ss.str();
+  }
+  const std::string anchor = "  health:";
+  ASSERT_NE(text.find(anchor), std::string::npos);
+  const std::string drop_file = tmpPath("walker2d_drop.yaml");
+  std::ofstream(drop_file) << std::string(text).insert(text.find(anchor) + anchor.size(), "\n    demos: drop");
+
+  treward::pipeline::DemoSource src;
+  src.bag = write("falls.bag", {-1, -1, 7, -1, 19});
+  src.task = drop_file;
+  const treward::pipeline::Demos d = treward::pipeline::loadDemos(src);
+  ASSERT_EQ(d.expert.trajectories.size(), 3u);
+  EXPECT_EQ(d.expert.episode_ids, (std::vector<int64_t>{0, 1, 3}));
+  EXPECT_EQ(d.expert.start_times.size(), 3u);
+  EXPECT_DOUBLE_EQ(d.expert.trajectories[2](0, 8), 1.0);  // episode 3's own states
+  EXPECT_NE(d.warning.find("dropped 2 of 5"), std::string::npos) << d.warning;
+  EXPECT_NE(d.warning.find("episode 2 (step 7)"), std::string::npos) << d.warning;
+  EXPECT_NE(d.warning.find("episode 4 (step 19)"), std::string::npos) << d.warning;
+
+  src.task = "walker2d";  // the shipped file keeps every demo
+  const treward::pipeline::Demos all = treward::pipeline::loadDemos(src);
+  EXPECT_EQ(all.expert.trajectories.size(), 5u);
+  EXPECT_EQ(all.warning.find("dropped"), std::string::npos) << all.warning;
+
+  src.task = drop_file;  // fewer than 3 healthy demos: an error that says what to do
+  src.bag = write("mostly_falls.bag", {3, -1, 5, -1});
+  expectError([&] { treward::pipeline::loadDemos(src); }, {"only 2 of 4", "robot.health.demos: keep"});
+  std::remove(drop_file.c_str());
+}
+
 TEST(TaskFile, NoTaskFileGivesTheRecipe) {
   const auto none = treward::io::loadTaskFile("robot_without_a_task_file", "");
   EXPECT_TRUE(none->path.empty());

@@ -15,6 +15,7 @@
 #include "treward/sim/task.h"
 
 using treward::sim::Task;
+using treward::sim::loadRobot;
 
 namespace {
 
@@ -162,6 +163,49 @@ TEST_F(RobotDir, HealthBoundsTerminate) {
   EXPECT_TRUE(terminated);  // full torque on every joint: some velocity leaves (-1, 1) rad/s
   EXPECT_FALSE(t->hasGroundTruth());
   EXPECT_EQ(t->step(act.data(), obs.data()).reward, 0.0);  // no ground truth: no reward
+}
+
+TEST_F(RobotDir, HealthOfAnObservationFollowsTheBoundsAndLeavesTheStateAlone) {
+  auto t = Task::make("walker2d");  // healthy: 0.8 < rootz < 2, -1 < rooty < 1
+  ASSERT_EQ(t->stateNames()[0], "rootz");
+  ASSERT_EQ(t->stateNames()[1], "rooty");
+  std::vector<double> obs(t->obsDim()), now(t->obsDim());
+  t->resetWithoutNoise(obs.data());
+  EXPECT_TRUE(t->isHealthyObservation(obs.data()));
+  std::vector<double> fallen = obs, pitched = obs, high = obs;
+  fallen[0] = 0.5;
+  pitched[1] = -1.2;
+  high[0] = 2.0;  // the bounds are strict
+  EXPECT_FALSE(t->isHealthyObservation(fallen.data()));
+  EXPECT_FALSE(t->isHealthyObservation(pitched.data()));
+  EXPECT_FALSE(t->isHealthyObservation(high.data()));
+  EXPECT_TRUE(t->isHealthy());  // the simulation's own state is untouched
+  t->observe(now.data());
+  EXPECT_EQ(now, obs);
+
+  // a bound on an entry the observation leaves out cannot be checked on a demo's states
+  auto u = Task::make(write("r.yaml", std::string("robot:\n  model: strider.urdf\n") + kActuators +
+                                          "  observation: {exclude: [rootx]}\n  health:\n    bounds:\n"
+                                          "      - {entries: [rootx], low: -5, high: 5}\n"));
+  std::vector<double> o(u->obsDim());
+  u->resetWithoutNoise(o.data());
+  EXPECT_TRUE(u->isHealthy());
+  try {
+    u->isHealthyObservation(o.data());
+    ADD_FAILURE() << "a bound on an unobserved entry was checked";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("'rootx'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("robot.health.demos: keep"), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(RobotDir, HealthDemosIsKeepOrDrop) {
+  const std::string base = std::string("robot:\n  model: strider.urdf\n") + kActuators + "  health:\n";
+  EXPECT_FALSE(loadRobot(write("keep.yaml", base + "    terminate: true\n"))->drop_unhealthy_demos);
+  EXPECT_TRUE(loadRobot(write("drop.yaml", base + "    demos: drop\n"))->drop_unhealthy_demos);
+  const std::string e = error(write("bad.yaml", base + "    demos: discard\n"));
+  EXPECT_NE(e.find("robot.health.demos"), std::string::npos) << e;
+  EXPECT_NE(e.find("'discard'"), std::string::npos) << e;
 }
 
 TEST_F(RobotDir, MissingModelAndMissingRobotSectionAreNamed) {

@@ -88,6 +88,10 @@ struct RobotSpec {
   bool terminate = true;          ///< an unhealthy state ends the episode (unless options say no)
   bool require_finite = false;    ///< unhealthy when any qpos / qvel entry is NaN or Inf
   std::vector<BoundSpec> bounds;  ///< unhealthy outside any of these
+  /// Expert demos in which the robot becomes unhealthy are left out wherever demos are read
+  /// (`robot.health.demos: drop`; default keep): a demo that falls is not a demonstration of
+  /// the task, and the learner's own episodes end at the same rule (pipeline::loadDemos()).
+  bool drop_unhealthy_demos = false;
 
   std::string reset_keyframe;         ///< "" = qpos0; else the model keyframe of this name
   double reset_noise = 0;             ///< qpos += U(-s, s); qvel += U(-s, s) or s N(0, 1)

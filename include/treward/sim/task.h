@@ -136,6 +136,12 @@ class Task {
   bool terminateWhenUnhealthy() const { return opts_.terminate_when_unhealthy; }
   /// Health rule of the task evaluated on the current state.
   bool isHealthy() const;
+  /// @brief The health rule evaluated on an observation (obsDim() values, e.g. a state of a
+  ///        demo) instead of the simulation's state; the current state is not changed. Bounds
+  ///        on velocities see the observation's (clipped) values.
+  /// @throw std::invalid_argument when a bound's entry is not observed (its name, and that the
+  ///        observation would need it)
+  bool isHealthyObservation(const double* obs) const;
   /// Env steps since the last reset.
   int episodeStep() const { return episode_step_; }
 
