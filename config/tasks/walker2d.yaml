@@ -11,6 +11,9 @@ robot:                       # the robot (Gymnasium Walker2d-v4; docs/tasks.md)
     bounds:
       - {entries: [rootz], low: 0.8, high: 2.0}
       - {entries: [rooty], low: -1.0, high: 1.0}
+    demos: drop              # leave out the demos in which the walker falls: the shipped bags were
+                             # recorded without termination and 10-11 of their 150 demos lie on
+                             # the floor for hundreds of steps (docs/RESULTS.md, "Demos that fall")
   reset: {noise: 5.0e-3, velocity_noise: uniform}
   ground_truth: {forward: {joint: rootx}, ctrl_cost_weight: 1.0e-3, healthy_reward: 1.0}
 
