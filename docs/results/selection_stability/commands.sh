@@ -21,3 +21,7 @@ PY
   done
 done
 echo done $(date -u +%T)
+# 2026-12-24: with robot.health.demos: drop (the shipped Walker2d task file since then), the
+# demos in which the walker falls are left out before the selection:
+#   treward select --bag /work/exp/bags/walker2d_demo.bag --task walker2d --out walker2d_shipped_drop_unhealthy.yaml
+#   treward select --bag /work/exp/bags/walker2d_seed2000.bag --task walker2d --out walker2d_second_drop_unhealthy.yaml
