@@ -519,8 +519,8 @@ TEST_F(ReplayerTest, BadParamsBagsAndServiceFailures) {
 
 // A robot without a task file gets the shipped recipe, not the paper's text settings.
 // robot.health.demos: drop leaves out the expert demos in which the robot becomes unhealthy
-// (here Walker2d's rootz leaves (0.8, 2)), whatever front end reads the bag; keep (the
-// default) reads them all.
+// (here Walker2d's rootz leaves (0.8, 2)), whatever front end reads the bag; keep reads them
+// all.
 TEST(LoadDemos, UnhealthyExpertDemosAreDroppedWhenTheTaskFileSaysSo) {
   auto write = [](const std::string& name, const std::vector<int>& fall_at) {
     const std::string path = tmpPath(name);
@@ -548,10 +548,14 @@ TEST(LoadDemos, UnhealthyExpertDemosAreDroppedWhenTheTaskFileSaysSo) {
     ss << f.rdbuf();
     text = ss.str();
   }
+  // the shipped file with its own demos: line (if any) replaced, once by drop and once by keep
+  const std::size_t own = text.find("\n    demos:");
+  if (own != std::string::npos) text.erase(own, text.find('\n', own + 1) - own);
   const std::string anchor = "  health:";
   ASSERT_NE(text.find(anchor), std::string::npos);
-  const std::string drop_file = tmpPath("walker2d_drop.yaml");
+  const std::string drop_file = tmpPath("walker2d_drop.yaml"), keep_file = tmpPath("walker2d_keep.yaml");
   std::ofstream(drop_file) << std::string(text).insert(text.find(anchor) + anchor.size(), "\n    demos: drop");
+  std::ofstream(keep_file) << std::string(text).insert(text.find(anchor) + anchor.size(), "\n    demos: keep");
 
   treward::pipeline::DemoSource src;
   src.bag = write("falls.bag", {-1, -1, 7, -1, 19});
@@ -565,7 +569,7 @@ TEST(LoadDemos, UnhealthyExpertDemosAreDroppedWhenTheTaskFileSaysSo) {
   EXPECT_NE(d.warning.find("episode 2 (step 7)"), std::string::npos) << d.warning;
   EXPECT_NE(d.warning.find("episode 4 (step 19)"), std::string::npos) << d.warning;
 
-  src.task = "walker2d";  // the shipped file keeps every demo
+  src.task = keep_file;  // keep reads every demo
   const treward::pipeline::Demos all = treward::pipeline::loadDemos(src);
   EXPECT_EQ(all.expert.trajectories.size(), 5u);
   EXPECT_EQ(all.warning.find("dropped"), std::string::npos) << all.warning;
@@ -574,6 +578,7 @@ TEST(LoadDemos, UnhealthyExpertDemosAreDroppedWhenTheTaskFileSaysSo) {
   src.bag = write("mostly_falls.bag", {3, -1, 5, -1});
   expectError([&] { treward::pipeline::loadDemos(src); }, {"only 2 of 4", "robot.health.demos: keep"});
   std::remove(drop_file.c_str());
+  std::remove(keep_file.c_str());
 }
 
 TEST(TaskFile, NoTaskFileGivesTheRecipe) {
