@@ -47,3 +47,5 @@
   runs: [ant/long_task_file/irl_proposed, ant/long_task_file_seed1/irl_proposed, ant/long_task_file_seed2/irl_proposed]
 - cell: Walker2d, proposed + feature induction (trajectory gap), long (1e6), shipped bag (20 of 150 dropped); IRL seeds 1 and 2 extend their 400k runs (--resume --profile long)
   runs: [walker2d/long_induction_trajectory/irl_proposed, walker2d/long_induction_trajectory_seed1/irl_proposed, walker2d/long_induction_trajectory_seed2/irl_proposed]
+- cell: Walker2d, proposed, long (1e6), shipped bag, the falling demos left out (robot.health.demos drop, the task file since 2026-12-24)
+  runs: [walker2d/long_drop_unhealthy/irl_proposed, walker2d/long_drop_unhealthy_seed1/irl_proposed, walker2d/long_drop_unhealthy_seed2/irl_proposed]

@@ -1,0 +1,4 @@
+description: "long (1e6 env steps), IRL seed 1, the shipped Walker2d bag and task file with robot.health.demos: drop (the demos in which the walker falls are left out)"
+base: long
+irl: {seed: 1}
+sac: {threads: 1}
