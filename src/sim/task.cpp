@@ -185,7 +185,14 @@ Task::Task(std::shared_ptr<const RobotSpec> spec, ModelPtr model, const EnvOptio
     for (int i = 0; i < m->nv; ++i)
       if (matches(bs.entries, qvel_names_[i]) && !matches(bs.except, qvel_names_[i])) hit.push_back({true, i});
     if (hit.empty()) bad(where + ".entries", "matches no state entry of the model '" + s.model + "'");
-    for (const Entry& e : hit) bounds_.push_back(Bound{e, bs.low, bs.high, bs.closed});
+    for (const Entry& e : hit) {
+      const std::vector<int>& observed = e.velocity ? obs_qvel_ : obs_qpos_;
+      const auto at = std::find(observed.begin(), observed.end(), e.index);
+      const int obs_index = at == observed.end() ? -1
+                                                 : static_cast<int>(at - observed.begin()) +
+                                                       (e.velocity ? static_cast<int>(obs_qpos_.size()) : 0);
+      bounds_.push_back(Bound{e, bs.low, bs.high, bs.closed, obs_index});
+    }
   }
   terminate_ = s.terminate;
 
@@ -360,10 +367,8 @@ bool Task::isHealthy() const {
     for (int i = 0; i < m->nv; ++i)
       if (!std::isfinite(data_->qvel[i])) return false;
   }
-  for (const Bound& b : bounds_) {
-    const double v = value(b.entry);
-    if (b.closed ? !(v >= b.low && v <= b.high) : !(v > b.low && v < b.high)) return false;
-  }
+  for (const Bound& b : bounds_)
+    if (!b.contains(value(b.entry))) return false;
   return true;
 }
 
@@ -372,18 +377,14 @@ bool Task::isHealthyObservation(const double* obs) const {
     for (int k = 0; k < obs_dim_; ++k)
       if (!std::isfinite(obs[k])) return false;
   for (const Bound& b : bounds_) {
-    const std::vector<int>& observed = b.entry.velocity ? obs_qvel_ : obs_qpos_;
-    const auto it = std::find(observed.begin(), observed.end(), b.entry.index);
-    if (it == observed.end())
+    if (b.obs_index < 0)
       throw std::invalid_argument(
           "the health bound on '" +
           (b.entry.velocity ? qvel_names_ : qpos_names_)[static_cast<std::size_t>(b.entry.index)] +
           "' of task " + spec_->name +
           " is not in the observation, so a demo's health cannot be checked: observe it "
           "(robot.observation) or keep the demos (robot.health.demos: keep)");
-    const std::size_t k = static_cast<std::size_t>(it - observed.begin()) + (b.entry.velocity ? obs_qpos_.size() : 0);
-    const double v = obs[k];
-    if (b.closed ? !(v >= b.low && v <= b.high) : !(v > b.low && v < b.high)) return false;
+    if (!b.contains(obs[b.obs_index])) return false;
   }
   return true;
 }

@@ -177,6 +177,8 @@ class Task {
     Entry entry;
     double low, high;
     bool closed;
+    int obs_index = -1;  ///< the entry's place in the observation; -1 = not observed
+    bool contains(double v) const { return closed ? v >= low && v <= high : v > low && v < high; }
   };
   struct Term {
     std::vector<std::pair<Entry, int>> factors;  // entry, power
