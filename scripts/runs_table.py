@@ -154,8 +154,21 @@ def fmt(x, nd):
     return "%.*f" % (nd, x)
 
 
+def check_current(run, evaluation, ev):
+    """Refuse an evaluation of an earlier policy of its run: `treward evaluate --run` records the
+    iterations the run held (evaluated_run.completed_iterations), and a resume that trained the run
+    on since leaves status.yaml with more. (Older evaluation files have no such record.)"""
+    was = (ev.get("evaluated_run") or {}).get("completed_iterations")
+    now = load_yaml(os.path.join(run, "status.yaml")).get("completed_iterations")
+    if was is not None and now is not None and was != now:
+        sys.exit("runs_table: %s evaluates the policy of iteration %s, but the run now holds %s "
+                 "iterations (status.yaml): evaluate it again (treward evaluate --run %s --bag B.bag --out %s)"
+                 % (os.path.join(run, evaluation), was, now, run, os.path.join(run, evaluation)))
+
+
 def row(root, run, evaluation="evaluation.yaml"):
     ev = load_yaml(os.path.join(run, evaluation))
+    check_current(run, evaluation, ev)
     pooled = (ev.get("learner") or {}).get("pooled") or {}
     reward = load_yaml(os.path.join(run, "reward.yaml"))
     rel = os.path.relpath(run, root)

@@ -75,6 +75,23 @@ void prepareRunDir(const std::string& dir, RunDirPolicy policy, const std::strin
   io::makeDirectories(dir);
 }
 
+std::string staleEvaluationWarning(const std::string& dir, int completed, int iterations) {
+  if (completed >= iterations) return "";
+  std::string names;
+  int n = 0;
+  for (const auto& f : previousRunOutputs(dir)) {
+    if (f.rfind("evaluation", 0) != 0) continue;
+    names += (names.empty() ? "" : ", ") + (fs::path(dir) / f).string();
+    ++n;
+  }
+  if (n == 0) return "";
+  return names + (n == 1 ? " evaluates" : " evaluate") + " the policy of iteration " + std::to_string(completed) +
+         ", which this resume trains on to iteration " + std::to_string(iterations) + "; " +
+         (n == 1 ? "it is" : "they are") + " kept as " + (n == 1 ? "it is" : "they are") +
+         ": once the run ends, evaluate again (treward evaluate --run " + dir + " --bag B.bag --out " +
+         (fs::path(dir) / run_files::kEvaluation).string() + ")";
+}
+
 void writeRunStatus(const std::string& dir, const RunStatus& s) {
   char when[32] = "";
   const std::time_t now = std::time(nullptr);

@@ -88,6 +88,8 @@ IrlLearnerNode::IrlLearnerNode(ros::NodeHandle& nh, ros::NodeHandle& pnh)
   if (params_.resume) {
     // The settings now; the selection when it arrives (start()). Until then nothing is written.
     const int done = learn::checkResume(params_.out, cfg_, nullptr);
+    const std::string stale = learn::staleEvaluationWarning(params_.out, done, cfg_.iterations);
+    if (!stale.empty()) ROS_WARN("irl_learner: %s", stale.c_str());
     if (cfg_.adversarial.kind == learn::LearnerKind::Irl)
       ROS_INFO("irl_learner: resume: %s holds %d of %d iterations; the run continues once its "
                "selection arrives and matches the checkpoint",

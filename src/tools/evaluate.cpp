@@ -7,6 +7,8 @@
 #include <fstream>
 #include <map>
 
+#include <yaml-cpp/yaml.h>
+
 #include "cli.h"
 #include "treward/io/config.h"
 #include "treward/io/files.h"
@@ -223,6 +225,18 @@ int run(int argc, char** argv) {
     const std::string out = a.required("out");
     std::string yaml = "# treward evaluate --reward " + reward_file + " --policy " + policy_file + " --bag " + bag + "\n";
     yaml += res.toYaml();
+    if (a.has("run") && fileExists(a.required("run") + "/" + learn::run_files::kStatus)) {
+      // the iteration evaluated: a resume that trains the run on leaves this file behind it
+      // (learn::staleEvaluationWarning(); scripts/runs_table.py compares it with status.yaml)
+      const learn::RunStatus st = learn::readRunStatus(a.required("run"));
+      YAML::Emitter y;
+      y << YAML::BeginMap << YAML::Key << "evaluated_run" << YAML::Value << YAML::BeginMap;
+      y << YAML::Key << "directory" << YAML::Value << a.required("run");
+      y << YAML::Key << "state" << YAML::Value << st.state;
+      y << YAML::Key << "completed_iterations" << YAML::Value << st.completed_iterations;
+      y << YAML::EndMap << YAML::EndMap;
+      yaml += std::string(y.c_str()) + "\n";
+    }
     io::writeFileAtomic(out, yaml);
     std::printf("[evaluate] wrote %s\n", out.c_str());
   }

@@ -94,7 +94,10 @@ int run(int argc, char** argv) {
                                              : learn::RunDirPolicy::Fresh,
                        "--resume", "--overwrite");
   const bool irl = cfg.adversarial.kind == learn::LearnerKind::Irl;
-  if (resume) learn::checkResume(out, cfg, nullptr);  // the settings now, the selection below
+  if (resume) {  // the settings now, the selection below
+    const std::string stale = learn::staleEvaluationWarning(out, learn::checkResume(out, cfg, nullptr), cfg.iterations);
+    if (!stale.empty()) std::printf("[learn] warning: %s\n", stale.c_str());
+  }
 
   io::SelectionRecord sel;
   std::vector<StateTrajectory> expert;  // progress metric, resets, induction, discriminator (needs --bag)

@@ -73,3 +73,22 @@ TEST(RunDir, FreshRefusesAPreviousRunOverwriteRemovesOnlyItsOutputs) {
   EXPECT_EQ(learn::run_files::rewardIter(7), "reward_iter_007.yaml");
   std::filesystem::remove_all(dir);
 }
+
+// A resume that trains a run on leaves its evaluation files behind the policy: the warning names
+// them, both iterations and the command; none when the resume trains no further or there are none.
+TEST(RunDir, AResumeThatTrainsOnWarnsOfTheEvaluationsItLeavesBehind) {
+  const std::string dir = tempDir("rundir_stale");
+  std::ofstream(dir + "/reward.yaml") << "x\n";
+  EXPECT_EQ(learn::staleEvaluationWarning(dir, 75, 195), "");  // nothing evaluated yet
+  std::ofstream(dir + "/evaluation.yaml") << "x\n";
+  std::ofstream(dir + "/evaluation_paper.yaml") << "x\n";
+  EXPECT_EQ(learn::staleEvaluationWarning(dir, 75, 75), "");   // finished at this budget: current
+  EXPECT_EQ(learn::staleEvaluationWarning(dir, 80, 75), "");
+  const std::string w = learn::staleEvaluationWarning(dir, 75, 195);
+  for (const std::string& want : {dir + "/evaluation.yaml, " + dir + "/evaluation_paper.yaml evaluate",
+                                 std::string("policy of iteration 75"), std::string("to iteration 195"),
+                                 "treward evaluate --run " + dir})
+    EXPECT_NE(w.find(want), std::string::npos) << want << " in: " << w;
+  EXPECT_TRUE(std::filesystem::exists(dir + "/evaluation.yaml"));  // kept
+  std::filesystem::remove_all(dir);
+}

@@ -132,6 +132,23 @@ class RunsTable(unittest.TestCase):
         with open(self.md) as f:
             self.assertEqual(f.read(), 'no markers here\n')
 
+    def test_an_evaluation_of_an_earlier_policy_of_its_run_is_refused(self):
+        a = os.path.join(self.root, 'hopper', 'standard_seed2', 'irl_proposed')
+        with open(os.path.join(a, 'evaluation.yaml'), 'a') as f:
+            f.write(yaml.safe_dump({'evaluated_run': {'directory': a, 'state': 'done', 'completed_iterations': 75}}))
+        write(os.path.join(a, 'status.yaml'), 'state: done\ncompleted_iterations: 75\niterations: 75\n')
+        run = lambda: subprocess.run(['/usr/bin/python3', SCRIPT, self.root], stdout=subprocess.PIPE,
+                                     stderr=subprocess.STDOUT, universal_newlines=True)
+        p = run()
+        self.assertEqual(p.returncode, 0, p.stdout)  # the evaluated iteration is the run's
+        # the run was resumed with a longer profile since: its evaluation.yaml is of iteration 75
+        write(os.path.join(a, 'status.yaml'), 'state: done\ncompleted_iterations: 195\niterations: 195\n')
+        p = run()
+        self.assertNotEqual(p.returncode, 0, p.stdout)
+        for want in ('irl_proposed/evaluation.yaml evaluates the policy of iteration 75', 'now holds 195',
+                     'treward evaluate --run'):
+            self.assertIn(want, p.stdout)
+
     def test_sweep_report_pools_only_the_sweep_layout_by_seed(self):
         # a sweep's run: DIR/<task>/<mode>/seed_<n>; the other runs only in the cells and every-run tables
         s = os.path.join(self.root, 'hopper', 'gail', 'seed_3')

@@ -139,6 +139,9 @@ class LearnEndToEnd(unittest.TestCase):
         self.assertLessEqual(ev['wasserstein']['w1'], ev['wasserstein']['w2'] + 1e-9)
         self.assertEqual(ev['wasserstein']['states_per_set'], 150)
         self.assertGreater(ev['expert_return'], 1000.0)  # the shipped expert's demos
+        # the iteration evaluated, for a reader to tell an evaluation left behind by a resume
+        self.assertEqual(ev['evaluated_run'], {'directory': self.out, 'state': 'done',
+                                               'completed_iterations': self.iterations})
 
         # RL from scratch on the learned reward (tiny: 2 envs x 1000-step episodes = 2 episodes),
         # then the plots of all three kinds.

@@ -51,6 +51,19 @@ std::vector<std::string> previousRunOutputs(const std::string& dir);
 void prepareRunDir(const std::string& dir, RunDirPolicy policy, const std::string& how_to_resume,
                    const std::string& how_to_overwrite);
 
+/// @brief The warning for a resume that trains a run on while its directory holds evaluations.
+///
+/// `treward evaluate --run DIR --out DIR/evaluation*.yaml` measures the policy the run had then;
+/// a resume that continues past it (e.g. a finished 400k run extended with a 1e6 profile) leaves
+/// those files describing an earlier policy. They are kept (the earlier figure may be wanted), and
+/// `treward evaluate` records the iteration it evaluated (`evaluated_run.completed_iterations`),
+/// so a reader can tell (scripts/runs_table.py refuses a mismatch).
+/// @param completed the iterations the run holds (learn::checkResume())
+/// @param iterations the iterations the resumed run will hold
+/// @return "" when the resume trains no further or @p dir holds no evaluation*.yaml; else the
+///        warning, naming the files, both iterations and the command that evaluates again
+std::string staleEvaluationWarning(const std::string& dir, int completed, int iterations);
+
 /// @brief How a run stands, as written to `status.yaml` in its directory.
 struct RunStatus {
   std::string state;    ///< running | done | failed | stopped
