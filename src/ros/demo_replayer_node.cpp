@@ -70,11 +70,11 @@ const pipeline::Demos& DemoReplayerNode::readDemos() {
   ROS_INFO(
       "demo_replayer: %s: %zu expert trajectories (%zu states of dimension %zu) from %s (%s, times "
       "from %s)",
-      params_.source.bag.c_str(), e.trajectories.size(), e.messages_read, e.dim(), e.topic.c_str(),
+      params_.source.bag.c_str(), e.trajectories.size(), e.states(), e.dim(), e.topic.c_str(),
       e.datatype.c_str(), bagio::toString(e.stamp_source).c_str());
   if (!demos_.non_expert.trajectories.empty())
     ROS_INFO("demo_replayer: %zu non-expert trajectories (%zu states) from %s",
-             demos_.non_expert.trajectories.size(), demos_.non_expert.messages_read,
+             demos_.non_expert.trajectories.size(), demos_.non_expert.states(),
              demos_.non_expert.topic.c_str());
   return demos_;
 }

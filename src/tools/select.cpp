@@ -89,7 +89,7 @@ int run(int argc, char** argv) {
                                   task.state_names, e.dim(), task.path);
   if (!quiet) {
     std::printf("[select] %s: %zu expert trajectories (%zu states, dim %zu) from %s (%s)\n",
-                src.bag.c_str(), e.trajectories.size(), e.messages_read, e.dim(), e.topic.c_str(),
+                src.bag.c_str(), e.trajectories.size(), e.states(), e.dim(), e.topic.c_str(),
                 e.datatype.c_str());
     if (!demos.non_expert.trajectories.empty())
       std::printf("[select] %zu non-expert trajectories from %s\n",

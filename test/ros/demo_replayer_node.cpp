@@ -565,6 +565,8 @@ TEST(LoadDemos, UnhealthyExpertDemosAreDroppedWhenTheTaskFileSaysSo) {
   EXPECT_EQ(d.expert.episode_ids, (std::vector<int64_t>{0, 1, 3}));
   EXPECT_EQ(d.expert.start_times.size(), 3u);
   EXPECT_DOUBLE_EQ(d.expert.trajectories[2](0, 8), 1.0);  // episode 3's own states
+  EXPECT_EQ(d.expert.states(), 60u);          // the states held: the kept demos' (the logs count these)
+  EXPECT_EQ(d.expert.messages_read, 100u);    // the messages read, the dropped demos' included
   EXPECT_NE(d.warning.find("dropped 2 of 5"), std::string::npos) << d.warning;
   EXPECT_NE(d.warning.find("episode 2 (step 7)"), std::string::npos) << d.warning;
   EXPECT_NE(d.warning.find("episode 4 (step 19)"), std::string::npos) << d.warning;

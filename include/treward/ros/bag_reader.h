@@ -112,8 +112,16 @@ struct TrajectorySet {
   StampSource stamp_source = StampSource::Receipt;  ///< the resolved time source
   std::vector<int64_t> episode_ids;                 ///< State: the episode field; other types: -1
   std::vector<double> start_times;                  ///< time of each trajectory's first message (s)
-  std::size_t messages_read = 0;  ///< messages that went into the kept trajectories
+  /// messages that went into the trajectories as read (a robot bag's resampling and
+  /// pipeline::loadDemos' robot.health.demos: drop change the trajectories, not this count)
+  std::size_t messages_read = 0;
   std::size_t dim() const { return trajectories.empty() ? 0 : trajectories.front().cols(); }
+  /// The states (rows) of the trajectories held now.
+  std::size_t states() const {
+    std::size_t n = 0;
+    for (const auto& t : trajectories) n += static_cast<std::size_t>(t.rows());
+    return n;
+  }
 };
 
 /// @brief Read @p options.topic of @p bag_path into trajectories.
