@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 
 #include <yaml-cpp/yaml.h>
 
@@ -150,6 +151,17 @@ int run(int argc, char** argv) {
   if (!a.has("bag")) throw std::invalid_argument("missing required option --bag (expert demonstrations)");
   const std::string bag = requireFile(a.required("bag"), "bag (--bag)");
 
+  // The run's status now, before the policy is measured: the evaluation file records the
+  // iteration it evaluated. A status file that cannot be read costs that record, not the run.
+  std::optional<learn::RunStatus> run_status;
+  if (a.has("run") && fileExists(a.required("run") + "/" + learn::run_files::kStatus)) {
+    try {
+      run_status = learn::readRunStatus(a.required("run"));
+    } catch (const std::runtime_error& e) {
+      std::printf("[evaluate] warning: %s; the evaluation file will not record the iteration evaluated\n", e.what());
+    }
+  }
+
   learn::EvaluationInputs in;
   const bool network = reward_file.size() > 4 && reward_file.compare(reward_file.size() - 4, 4, ".bin") == 0;
   if (reward_file == "none") {  // the ground-truth reference: returns and W1 (expert-std units)
@@ -225,10 +237,10 @@ int run(int argc, char** argv) {
     const std::string out = a.required("out");
     std::string yaml = "# treward evaluate --reward " + reward_file + " --policy " + policy_file + " --bag " + bag + "\n";
     yaml += res.toYaml();
-    if (a.has("run") && fileExists(a.required("run") + "/" + learn::run_files::kStatus)) {
+    if (run_status) {
       // the iteration evaluated: a resume that trains the run on leaves this file behind it
       // (learn::staleEvaluationWarning(); scripts/runs_table.py compares it with status.yaml)
-      const learn::RunStatus st = learn::readRunStatus(a.required("run"));
+      const learn::RunStatus& st = *run_status;
       YAML::Emitter y;
       y << YAML::BeginMap << YAML::Key << "evaluated_run" << YAML::Value << YAML::BeginMap;
       y << YAML::Key << "directory" << YAML::Value << a.required("run");
