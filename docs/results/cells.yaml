@@ -51,3 +51,5 @@
   runs: [walker2d/long_drop_unhealthy/irl_proposed, walker2d/long_drop_unhealthy_seed1/irl_proposed, walker2d/long_drop_unhealthy_seed2/irl_proposed]
 - cell: Walker2d, proposed, long (1e6), shipped bag, the falling demos left out, irl.expert_reset_prob 0 (IRL seeds 0 and 1; seed 0 extends its 400k run; seed 2 stopped at iteration 60)
   runs: [walker2d/long_drop_unhealthy_expert_reset_0/irl_proposed, walker2d/long_drop_unhealthy_expert_reset_0_seed1/irl_proposed]
+- cell: Walker2d, proposed, long (1e6), shipped bag, the falling demos left out, sac.target_entropy -12 (SAC's default -6)
+  runs: [walker2d/long_drop_unhealthy_target_entropy_-12/irl_proposed, walker2d/long_drop_unhealthy_target_entropy_-12_seed1/irl_proposed, walker2d/long_drop_unhealthy_target_entropy_-12_seed2/irl_proposed]
