@@ -22,15 +22,19 @@ std::string run_files::rewardIter(int i) {
   return b;
 }
 
+bool run_files::isEvaluation(const std::string& name) {
+  static const std::regex evaluation(R"(evaluation.*\.yaml)");
+  return std::regex_match(name, evaluation);
+}
+
 bool run_files::isRunOutput(const std::string& name) {
   static const std::vector<std::string> fixed = {
       kReward,   kMetrics,    kFeatureExpectations, kPolicy,        kInputs,        kSettings,
       kSelection, kInduction, kStatus,              kProgress,      kCheckpoint,    kDiscriminator,
       kDiscriminatorYaml, kDiscriminatorCsv};
   static const std::regex iter(R"(reward_iter_[0-9]+\.yaml)");
-  static const std::regex evaluation(R"(evaluation.*\.yaml)");
   return std::find(fixed.begin(), fixed.end(), name) != fixed.end() || std::regex_match(name, iter) ||
-         std::regex_match(name, evaluation);
+         isEvaluation(name);
 }
 
 std::vector<std::string> previousRunOutputs(const std::string& dir) {
@@ -80,7 +84,7 @@ std::string staleEvaluationWarning(const std::string& dir, int completed, int it
   std::string names;
   int n = 0;
   for (const auto& f : previousRunOutputs(dir)) {
-    if (f.rfind("evaluation", 0) != 0) continue;
+    if (!run_files::isEvaluation(f)) continue;
     names += (names.empty() ? "" : ", ") + (fs::path(dir) / f).string();
     ++n;
   }

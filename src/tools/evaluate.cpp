@@ -128,11 +128,21 @@ int run(int argc, char** argv) {
     }
   Args a(argc, argv, 0, spec, flags);
   std::string reward_file, policy_file;
+  // --run: the run's status before the policy is measured, so that the evaluation file records
+  // the iteration it evaluated. A status file that cannot be read costs that record, not the run.
+  std::optional<learn::RunStatus> run_status;
   if (a.has("run")) {
     if (a.has("reward") || a.has("policy")) throw std::invalid_argument("give either --run or --reward/--policy, not both");
     const std::string dir = a.required("run");
     namespace files = learn::run_files;
     const auto in_run = [&](const char* name) { return dir + "/" + name; };
+    if (io::fileExists(in_run(files::kStatus))) {
+      try {
+        run_status = learn::readRunStatus(dir);
+      } catch (const std::runtime_error& e) {
+        std::printf("[evaluate] warning: %s; the evaluation file will not record the iteration evaluated\n", e.what());
+      }
+    }
     // an adversarial baseline's run has a network instead of a reward model, the ground-truth
     // reference run neither
     if (!io::fileExists(in_run(files::kReward)) && io::fileExists(in_run(files::kDiscriminator)))
@@ -150,17 +160,6 @@ int run(int argc, char** argv) {
   }
   if (!a.has("bag")) throw std::invalid_argument("missing required option --bag (expert demonstrations)");
   const std::string bag = requireFile(a.required("bag"), "bag (--bag)");
-
-  // The run's status now, before the policy is measured: the evaluation file records the
-  // iteration it evaluated. A status file that cannot be read costs that record, not the run.
-  std::optional<learn::RunStatus> run_status;
-  if (a.has("run") && fileExists(a.required("run") + "/" + learn::run_files::kStatus)) {
-    try {
-      run_status = learn::readRunStatus(a.required("run"));
-    } catch (const std::runtime_error& e) {
-      std::printf("[evaluate] warning: %s; the evaluation file will not record the iteration evaluated\n", e.what());
-    }
-  }
 
   learn::EvaluationInputs in;
   const bool network = reward_file.size() > 4 && reward_file.compare(reward_file.size() - 4, 4, ".bin") == 0;
@@ -240,12 +239,11 @@ int run(int argc, char** argv) {
     if (run_status) {
       // the iteration evaluated: a resume that trains the run on leaves this file behind it
       // (learn::staleEvaluationWarning(); scripts/runs_table.py compares it with status.yaml)
-      const learn::RunStatus& st = *run_status;
       YAML::Emitter y;
       y << YAML::BeginMap << YAML::Key << "evaluated_run" << YAML::Value << YAML::BeginMap;
       y << YAML::Key << "directory" << YAML::Value << a.required("run");
-      y << YAML::Key << "state" << YAML::Value << st.state;
-      y << YAML::Key << "completed_iterations" << YAML::Value << st.completed_iterations;
+      y << YAML::Key << "state" << YAML::Value << run_status->state;
+      y << YAML::Key << "completed_iterations" << YAML::Value << run_status->completed_iterations;
       y << YAML::EndMap << YAML::EndMap;
       yaml += std::string(y.c_str()) + "\n";
     }

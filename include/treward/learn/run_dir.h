@@ -27,6 +27,8 @@ inline constexpr const char* kDiscriminatorCsv = "discriminator.csv";
 inline constexpr const char* kEvaluation = "evaluation.yaml";    ///< `treward evaluate --out` (default name)
 /// "reward_iter_007.yaml": IRL's reward after iteration @p i.
 std::string rewardIter(int i);
+/// "evaluation.yaml", "evaluation_paper.yaml", ...: a `treward evaluate --out` file of the run.
+bool isEvaluation(const std::string& name);
 /// Every name above (evaluation*.yaml and reward_iter_*.yaml by pattern): what a run writes.
 bool isRunOutput(const std::string& name);
 }  // namespace run_files
