@@ -11,3 +11,10 @@ uint64  env_steps            # environment steps so far (all iterations)
 float64 wall_time_s          # wall time so far (s)
 float64 eta_s                # estimated time to finish (s)
 string  expression           # the reward after this iteration
+# The verdict without a ground truth (docs/evaluation.md, "The verdict"): this iteration's
+# rollout states against the expert demos' states, feature by feature, and episode lengths
+string  verdict              # does | does_not | not_measured
+string  verdict_summary      # the verdict in words: the largest gap, its limit, the episode lengths
+float64 largest_gap          # largest gap of a state feature (W1 over the demos' per-state std); NaN = not measured
+string  largest_gap_state    # the state feature of largest_gap
+float64 length_ratio         # learner's mean episode length over the demos' (capped at the step limit)

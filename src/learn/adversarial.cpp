@@ -235,7 +235,7 @@ TrajectoryReward trajectoryReward(std::shared_ptr<const AdversarialReward> rewar
 // ---- the learner ---------------------------------------------------------------------------------
 
 AdversarialLearner::AdversarialLearner(IrlConfig cfg, const std::vector<StateTrajectory>& expert, std::string run_dir)
-    : Learner(std::move(cfg), std::move(run_dir), stackTrajectories(expert)),
+    : Learner(std::move(cfg), std::move(run_dir), stackTrajectories(expert), trajectoryLengths(expert)),
       expert_(ExpertTransitions::of(expert, cfg_.train.max_episode_steps)),
       rng_(core::mixedStream(cfg_.seed, core::streams::mixed::kDiscriminatorBatches)) {
   const AdversarialConfig& a = cfg_.adversarial;
@@ -351,7 +351,8 @@ std::string AdversarialLearner::report(const IterationRecord& r) const {
   DiscriminatorRecord d;
   for (const auto& h : disc_history_)
     if (h.iteration == r.iteration) d = h;
-  return adversarialSummary(r, d, cfg_.iterations);
+  const std::string verdict = verdictLine(r);
+  return adversarialSummary(r, d, cfg_.iterations) + (verdict.empty() ? "" : "\n  " + verdict);
 }
 
 std::string AdversarialLearner::rewardDescription() const {

@@ -412,8 +412,44 @@ EvaluationResult evaluatePolicy(const EvaluationConfig& c, const EvaluationInput
     res.wasserstein_units = model.scale_units;
     res.wasserstein_label = model.scale_label;
   }
+  // 4. The verdict without a ground truth: the learner's evaluation states against the demos'.
+  {
+    const core::DemoReference ref(in.expert, roller.env().env(0).stateNames(), c.verdict);
+    std::vector<const StateTrajectory*> lp;
+    for (const auto& r : learner_rolls) lp.push_back(&r.states);
+    res.verdict = ref.judge(lp, c.max_episode_steps);
+    if (!in.non_expert.empty()) res.non_expert_verdict = ref.judge(in.non_expert, c.max_episode_steps);
+    say("verdict: the learner " + res.verdict.summary());
+  }
   res.wall_s = core::secondsSince(t0);
   return res;
+}
+
+static void emitVerdict(YAML::Emitter& y, const core::Verdict& v) {
+  y << YAML::BeginMap;
+  y << YAML::Key << "verdict" << YAML::Value << v.word();
+  y << YAML::Key << "summary" << YAML::Value << v.summary();
+  y << YAML::Key << "largest_gap" << YAML::Value << v.largest_gap;
+  y << YAML::Key << "largest_gap_state" << YAML::Value << v.largest_gap_name;
+  y << YAML::Key << "mean_gap" << YAML::Value << v.mean_gap;
+  y << YAML::Key << "demos_against_demos_gap" << YAML::Value << v.holdout_gap;
+  y << YAML::Key << "gap_limit" << YAML::Value << v.gap_limit;
+  y << YAML::Key << "episode_length" << YAML::Value << v.learner_length;
+  y << YAML::Key << "demo_episode_length" << YAML::Value << v.demo_length;
+  y << YAML::Key << "length_ratio" << YAML::Value << v.length_ratio;
+  y << YAML::Key << "min_length_ratio" << YAML::Value << v.min_length_ratio;
+  y << YAML::Key << "episodes" << YAML::Value << v.learner_episodes;
+  y << YAML::Key << "gap_columns" << YAML::Value << YAML::Flow
+    << std::vector<std::string>{"state", "gap", "mean", "demo_mean", "demo_spread"};
+  y << YAML::Key << "largest_gaps" << YAML::Value << YAML::BeginSeq;
+  for (const auto& g : v.largest)
+    y << YAML::Flow << YAML::BeginSeq << g.name << g.gap << g.learner_mean << g.demo_mean << g.demo_spread
+      << YAML::EndSeq;
+  y << YAML::EndSeq;
+  y << YAML::Key << "units" << YAML::Value
+    << "gap of a state feature: W1 between the learner's and the demos' values over the demos' per-state "
+       "std (spreads); demos against demos: odd demos against even ones";
+  y << YAML::EndMap;
 }
 
 std::string EvaluationResult::toYaml() const {
@@ -486,6 +522,12 @@ std::string EvaluationResult::toYaml() const {
   y << YAML::Key << "method" << YAML::Value
     << "exact optimal assignment on uniform subsamples without replacement, Euclidean ground distance";
   y << YAML::EndMap;
+  y << YAML::Key << "verdict" << YAML::Value;
+  emitVerdict(y, verdict);
+  if (non_expert_verdict.measured) {
+    y << YAML::Key << "non_expert_verdict" << YAML::Value;
+    emitVerdict(y, non_expert_verdict);
+  }
   y << YAML::Key << "wall_s" << YAML::Value << wall_s;
   y << YAML::EndMap;
   return std::string(y.c_str()) + "\n";
@@ -494,7 +536,7 @@ std::string EvaluationResult::toYaml() const {
 std::string EvaluationResult::table() const {
   std::ostringstream os;
   const auto row = [&](const std::string& k, const std::string& v) {
-    os << "  " << std::left << std::setw(38) << k << v << "\n";
+    os << "  " << std::left << std::setw(39) << k << " " << v << "\n";
   };
   const auto pm = [](const ReturnStats& s) { return fmt(s.mean) + " +- " + fmt(s.std); };
   os << "evaluation of " << task << " (" << reward_parameters << " reward parameters)\n";
@@ -530,6 +572,8 @@ std::string EvaluationResult::table() const {
                                                   std::to_string(wasserstein_states_used) +
                                                   " states per set, " + wasserstein_label + ")");
   row("reward parameters", std::to_string(reward_parameters));
+  row("verdict (no ground truth)", "the learner " + verdict.summary());
+  if (non_expert_verdict.measured) row("  the same on the non-expert demos", non_expert_verdict.summary());
   row("wall time", fmt(wall_s) + " s");
   return os.str();
 }

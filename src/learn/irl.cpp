@@ -355,7 +355,7 @@ IrlConfig IrlConfig::fromFile(const std::string& path, const std::string& task, 
 // ---- the IRL learner ---------------------------------------------------------------------------
 
 IrlLearner::IrlLearner(IrlConfig cfg, IrlInputs inputs, std::string run_dir)
-    : Learner(std::move(cfg), std::move(run_dir), std::move(inputs.expert_states)),
+    : Learner(std::move(cfg), std::move(run_dir), std::move(inputs.expert_states), inputs.expert_lengths),
       in_(std::move(inputs)),
       model_(in_.initial) {
   fresh_trainer_each_iteration_ = cfg_.fresh_sac_each_iteration;
@@ -567,7 +567,9 @@ void IrlLearner::endIteration(int it, const std::vector<Rollout>& rolls, Iterati
 }
 
 std::string IrlLearner::report(const IterationRecord& r) const {
-  return iterationSummary(r, cfg_.iterations) + "\n  R = " + model_.expression(3) + "\n    = " +
+  const std::string verdict = verdictLine(r);
+  return iterationSummary(r, cfg_.iterations) + (verdict.empty() ? "" : "\n  " + verdict) + "\n  R = " +
+         model_.expression(3) + "\n    = " +
          core::factoredExpression(core::factorReward(model_), model_.stateNames());
 }
 

@@ -30,14 +30,25 @@ const std::vector<std::string>& commonColumns() {
   static const std::vector<std::string> c = {"iteration",        "learning_rate",       "grad_norm",
                                              "return_gt_mean",   "return_gt_std",       "x_velocity_mean",
                                              "env_steps_iteration", "env_steps_total", "wall_s_iteration",
-                                             "wall_s_total",     "wasserstein"};
+                                             "wall_s_total",     "wasserstein",
+                                             "verdict_matches",  "verdict_largest_gap", "verdict_gap_index",
+                                             "verdict_length_ratio"};
   return c;
 }
 
+// Columns a checkpoint of an earlier treward may lack (their values are then not measured).
+bool optionalColumn(const std::string& c) {
+  return c == "wasserstein" || c.rfind("verdict_", 0) == 0;
+}
+
 std::vector<double> commonValues(const IterationRecord& h) {
+  const core::Verdict& v = h.verdict;
+  const double nan = std::nan("");
   return {static_cast<double>(h.iteration), h.learning_rate, h.grad_norm, h.return_gt_mean, h.return_gt_std,
           h.x_velocity_mean, static_cast<double>(h.env_steps_iteration), static_cast<double>(h.env_steps_total),
-          h.wall_s_iteration, h.wall_s_total, h.wasserstein};
+          h.wall_s_iteration, h.wall_s_total, h.wasserstein,
+          v.measured ? (v.matches ? 1.0 : 0.0) : nan, v.measured ? v.largest_gap : nan,
+          v.measured ? static_cast<double>(v.largest_gap_index) : nan, v.measured ? v.length_ratio : nan};
 }
 
 // A history value: a number, or .nan (a quantity that was not measured).
@@ -55,6 +66,7 @@ double historyValue(const YAML::Node& v, const std::string& where) {
 std::vector<std::string> olderHistoryColumns(const YAML::Node& rows, LearnerKind kind, const std::string& state) {
   const std::size_t n = rows && rows.IsSequence() && rows.size() > 0 ? rows[0].size() : commonColumns().size();
   std::vector<std::string> c = commonColumns();
+  c.resize(11);  // the verdict's columns came after the columns were named
   if (kind == LearnerKind::Irl && (n == 10 || n == 11 || n == 12)) {
     c.resize(n == 12 ? 11 : n);
     if (n == 12) c.push_back("terms");
@@ -79,14 +91,17 @@ std::vector<std::string> olderHistoryColumns(const YAML::Node& rows, LearnerKind
 std::string metricsCsv(const std::vector<IterationRecord>& history, bool with_terms) {
   std::ostringstream os;
   os << "iteration,learning_rate,grad_norm,return_gt_mean,return_gt_std,x_velocity_mean,"
-        "env_steps_iteration,env_steps_total,wall_s_iteration,wall_s_total,wasserstein"
+        "env_steps_iteration,env_steps_total,wall_s_iteration,wall_s_total,wasserstein,"
+        "verdict,largest_gap,largest_gap_state,length_ratio"
      << (with_terms ? ",terms,induced" : "") << "\n";
+  const auto num = [](double v) { return std::isfinite(v) ? std::to_string(v) : std::string("nan"); };
   os.precision(10);
   for (const auto& h : history) {
     os << h.iteration << "," << h.learning_rate << "," << h.grad_norm << "," << h.return_gt_mean << ","
        << h.return_gt_std << "," << h.x_velocity_mean << "," << h.env_steps_iteration << ","
        << h.env_steps_total << "," << h.wall_s_iteration << "," << h.wall_s_total << ","
-       << (std::isfinite(h.wasserstein) ? std::to_string(h.wasserstein) : std::string("nan"));
+       << num(h.wasserstein) << "," << h.verdict.word() << "," << num(h.verdict.largest_gap) << ","
+       << h.verdict.largest_gap_name << "," << num(h.verdict.length_ratio);
     if (with_terms) {
       os << "," << h.terms << ",";
       for (std::size_t i = 0; i < h.induced.size(); ++i) os << (i ? " " : "") << h.induced[i];
@@ -94,6 +109,10 @@ std::string metricsCsv(const std::vector<IterationRecord>& history, bool with_te
     os << "\n";
   }
   return os.str();
+}
+
+std::string verdictLine(const IterationRecord& r) {
+  return r.verdict.measured ? "verdict: the learner " + r.verdict.summary() : std::string();
 }
 
 void summariseRollouts(const std::vector<Rollout>& rolls, const RowMatrixXd& expert_states, int wasserstein_states,
@@ -189,8 +208,12 @@ int checkCheckpointSettings(const YAML::Node& n, const std::string& state, const
 
 // ---- the loop ---------------------------------------------------------------------------------
 
-Learner::Learner(IrlConfig cfg, std::string run_dir, RowMatrixXd expert_states)
-    : cfg_(cfg.resolvedHere()), run_dir_(std::move(run_dir)), expert_states_(std::move(expert_states)) {
+Learner::Learner(IrlConfig cfg, std::string run_dir, RowMatrixXd expert_states,
+                 std::vector<Eigen::Index> expert_lengths)
+    : cfg_(cfg.resolvedHere()),
+      run_dir_(std::move(run_dir)),
+      expert_states_(std::move(expert_states)),
+      expert_lengths_(std::move(expert_lengths)) {
   // sac.threads 0 and sac.precision auto are what this machine gives, recorded as such in
   // settings.yaml (a resume on a machine that resolves the precision otherwise is refused)
 }
@@ -200,6 +223,12 @@ Learner::~Learner() = default;
 void Learner::prepareRunDirectory() {
   io::makeDirectories(run_dir_ + "/" + run_files::kCheckpoint);
   rollout_env_ = makeRolloutEnv(cfg_);
+  if (expert_states_.rows() > 0) {
+    Eigen::Index total = 0;
+    for (Eigen::Index n : expert_lengths_) total += n;
+    if (total != expert_states_.rows()) expert_lengths_.clear();  // lengths unknown: one trajectory
+    demo_ref_ = core::DemoReference(expert_states_, expert_lengths_, rollout_env_->env(0).stateNames());
+  }
   writeRunSettings(run_dir_, cfg_);
 }
 
@@ -264,6 +293,11 @@ IterationRecord Learner::runIteration(const LogFn& log) {
       collectRollouts(*rollout_env_, pol, cfg_.rollouts, core::streams::kIrlRollouts.derive(0, static_cast<uint64_t>(it)));
   summariseRollouts(rolls, expert_states_, cfg_.wasserstein_states, wassersteinScale(),
                     cfg_.seed + static_cast<uint64_t>(it), rec);
+  if (demo_ref_.valid()) {
+    std::vector<const StateTrajectory*> visited;
+    for (const auto& r : rolls) visited.push_back(&r.states);
+    rec.verdict = demo_ref_.judge(visited, cfg_.train.max_episode_steps);
+  }
   rec.wall_s_rollouts = core::secondsSince(t_rollouts);
   const auto t_end = std::chrono::steady_clock::now();
   endIteration(it, rolls, rec, log);
@@ -362,7 +396,7 @@ int Learner::resume() {
     const std::vector<std::string> columns =
         positional ? olderHistoryColumns(n["history"], kind(), state) : readStrings(cols, "history_columns");
     for (const std::string& c : commonColumns())
-      if (c != "wasserstein" && std::find(columns.begin(), columns.end(), c) == columns.end())
+      if (!optionalColumn(c) && std::find(columns.begin(), columns.end(), c) == columns.end())
         throw std::invalid_argument("history_columns: no column '" + c + "'");
     std::vector<std::map<std::string, double>> rows;
     const YAML::Node h = n["history"];
@@ -398,6 +432,17 @@ int Learner::resume() {
       rec.wall_s_iteration = row["wall_s_iteration"];
       rec.wall_s_total = row["wall_s_total"];
       rec.wasserstein = row.count("wasserstein") ? row["wasserstein"] : std::nan("");
+      if (row.count("verdict_matches") && std::isfinite(row["verdict_matches"])) {
+        core::Verdict& v = rec.verdict;
+        v.measured = true;
+        v.matches = row["verdict_matches"] > 0.5;
+        v.largest_gap = row["verdict_largest_gap"];
+        v.length_ratio = row["verdict_length_ratio"];
+        const double gi = row["verdict_gap_index"];
+        v.largest_gap_index = std::isfinite(gi) ? static_cast<int>(gi) : -1;
+        if (v.largest_gap_index >= 0 && v.largest_gap_index < static_cast<int>(demo_ref_.names().size()))
+          v.largest_gap_name = demo_ref_.names()[static_cast<std::size_t>(v.largest_gap_index)];
+      }
       restoreOwnValues(rec, row);
       history_.push_back(rec);
     }

@@ -72,6 +72,7 @@ LearningOutcome runLearning(const IrlConfig& profile_cfg, const io::SelectionRec
   outcome.completed = learner->completedIterations();
   if (const core::RewardModel* m = learner->rewardModel()) outcome.model = *m;
   outcome.result = learner->resultFiles();
+  if (!learner->history().empty()) outcome.verdict = learner->history().back().verdict;
   return outcome;
 }
 

@@ -110,6 +110,10 @@ void writeRunStatus(const std::string& dir, const RunStatus& s) {
   y << YAML::Key << "completed_iterations" << YAML::Value << s.completed_iterations;
   y << YAML::Key << "iterations" << YAML::Value << s.iterations;
   if (!s.run_id.empty()) y << YAML::Key << "run_id" << YAML::Value << YAML::DoubleQuoted << s.run_id;
+  if (!s.verdict.empty()) {
+    y << YAML::Key << "verdict" << YAML::Value << s.verdict;
+    y << YAML::Key << "verdict_summary" << YAML::Value << YAML::DoubleQuoted << s.verdict_summary;
+  }
   y << YAML::Key << "updated" << YAML::Value << when;
   y << YAML::EndMap;
   const std::string text = std::string(y.c_str()) + "\n";
@@ -127,6 +131,8 @@ RunStatus readRunStatus(const std::string& dir) {
       s.completed_iterations = io::config::readInt(n["completed_iterations"], "completed_iterations", 0);
     if (n["iterations"]) s.iterations = io::config::readInt(n["iterations"], "iterations", 0);
     if (n["run_id"]) s.run_id = io::config::readString(n["run_id"], "run_id");
+    if (n["verdict"]) s.verdict = io::config::readString(n["verdict"], "verdict");
+    if (n["verdict_summary"]) s.verdict_summary = io::config::readString(n["verdict_summary"], "verdict_summary");
     return s;
   } catch (const std::invalid_argument& e) {
     throw std::runtime_error(path + ": malformed run status: " + e.what());

@@ -3,6 +3,7 @@
 
 #include <unistd.h>
 
+#include <cmath>
 #include <ctime>
 #include <sstream>
 
@@ -193,9 +194,15 @@ void IrlLearnerNode::onWaitTimer(const ros::WallTimerEvent&) {
     ROS_INFO("irl_learner: still waiting for a FeatureSelection on %s (%d s)", selection_sub_.getTopic().c_str(), w);
 }
 
-void IrlLearnerNode::writeStatus(const std::string& state, const std::string& message, int done) {
+void IrlLearnerNode::writeStatus(const std::string& state, const std::string& message, int done,
+                                 const core::Verdict& verdict) {
   try {
-    learn::writeRunStatus(params_.out, {state, message, done, cfg_.iterations, run_id_});
+    learn::RunStatus st{state, message, done, cfg_.iterations, run_id_};
+    if (verdict.measured) {
+      st.verdict = verdict.word();
+      st.verdict_summary = verdict.summary();
+    }
+    learn::writeRunStatus(params_.out, st);
   } catch (const std::exception& e) {
     ROS_WARN("irl_learner: %s", e.what());
   }
@@ -321,9 +328,10 @@ void IrlLearnerNode::run(std::optional<io::SelectionRecord> sel) {
     if (res.finished) {
       finished_ = true;
       writeStatus("done", params_.out + "/" + (irl ? learn::run_files::kReward : learn::run_files::kPolicy),
-                  res.completed);
+                  res.completed, res.verdict);
       if (irl)
         ROS_INFO("irl_learner: done: %s: R = %s", res.result.c_str(), res.model.expression(3).c_str());
+      if (res.verdict.measured) ROS_INFO("irl_learner: verdict: the learner %s", res.verdict.summary().c_str());
       else
         ROS_INFO("irl_learner: done: %s (mode %s; no RewardModel: /reward is not served)", res.result.c_str(),
                  params_.mode.c_str());
@@ -356,6 +364,11 @@ void IrlLearnerNode::publishProgress(const learn::IterationRecord& r, const std:
   p.wall_time_s = r.wall_s_total;
   p.eta_s = r.eta_s;
   p.expression = expression;
+  p.verdict = r.verdict.word();
+  p.verdict_summary = r.verdict.summary();
+  p.largest_gap = r.verdict.measured ? r.verdict.largest_gap : std::nan("");
+  p.largest_gap_state = r.verdict.largest_gap_name;
+  p.length_ratio = r.verdict.measured ? r.verdict.length_ratio : std::nan("");
   progress_pub_.publish(p);
   completed_ = r.iteration;
   writeStatus("running", "learning", r.iteration);

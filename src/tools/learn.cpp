@@ -171,8 +171,14 @@ int run(int argc, char** argv) {
   };
   try {
     const learn::LearningOutcome res = learn::runLearning(cfg, irl ? &sel : nullptr, expert, out, resume, cb);
-    learn::writeRunStatus(out, {"done", res.result, res.completed, cfg.iterations, ""});
+    learn::RunStatus st{"done", res.result, res.completed, cfg.iterations, ""};
+    if (res.verdict.measured) {
+      st.verdict = res.verdict.word();
+      st.verdict_summary = res.verdict.summary();
+    }
+    learn::writeRunStatus(out, st);
     std::printf("[learn] done: %s\n", res.result.c_str());
+    if (res.verdict.measured) std::printf("[learn] verdict: the learner %s\n", res.verdict.summary().c_str());
   } catch (const std::exception& e) {
     if (started)
       learn::writeRunStatus(out, {"failed", e.what(), completed, cfg.iterations, ""});

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <functional>
 #include <map>
 #include <string>
@@ -175,10 +176,28 @@ TEST(IrlLearner, WritesRunDirectoryAndResumesAfterStop) {
   std::vector<std::string> mrows;
   for (std::string l; std::getline(metrics, l);) mrows.push_back(l);
   ASSERT_EQ(mrows.size(), 3u);  // header + 2 iterations
-  EXPECT_NE(mrows[0].find(",wasserstein"), std::string::npos) << mrows[0];
-  for (int i = 1; i <= 2; ++i) {  // iteration 1's value survives the resume
-    const double w = std::stod(mrows[i].substr(mrows[i].rfind(',') + 1));
+  const auto fields = [](const std::string& line) {
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
+    return f;
+  };
+  const std::vector<std::string> header = fields(mrows[0]);
+  const auto col = [&](const std::string& name) {
+    const auto it = std::find(header.begin(), header.end(), name);
+    EXPECT_NE(it, header.end()) << name << " not in " << mrows[0];
+    return static_cast<std::size_t>(it - header.begin());
+  };
+  for (int i = 1; i <= 2; ++i) {  // iteration 1's values survive the resume
+    const std::vector<std::string> f = fields(mrows[i]);
+    ASSERT_EQ(f.size(), header.size()) << mrows[i];
+    const double w = std::stod(f[col("wasserstein")]);
     EXPECT_TRUE(std::isfinite(w) && w > 0) << mrows[i];
+    // the verdict of the iteration's rollouts against the demos
+    EXPECT_TRUE(f[col("verdict")] == "does" || f[col("verdict")] == "does_not") << mrows[i];
+    EXPECT_GT(std::stod(f[col("largest_gap")]), 0) << mrows[i];
+    EXPECT_FALSE(f[col("largest_gap_state")].empty()) << mrows[i];
+    EXPECT_GT(std::stod(f[col("length_ratio")]), 0) << mrows[i];
   }
   std::ifstream fe(dir + "/feature_expectations.csv");
   std::vector<std::string> rows;
@@ -606,6 +625,13 @@ TEST(Learner, CheckpointHistoryHasNamedColumnsAndOlderPositionalCheckpointsResum
   YAML::Node old = YAML::Clone(st);
   old.remove("history_columns");
   old.remove("kind");
+  {  // an older version's IRL row: the 11 common values and terms (no verdict columns)
+    YAML::Node row(YAML::NodeType::Sequence);
+    for (int c = 0; c < 11; ++c) row.push_back(st["history"][0][c]);
+    row.push_back(st["history"][0][cols.size() - 1]);  // terms: the last column
+    old["history"][0] = row;
+  }
+  ASSERT_EQ(cols.back(), "terms");
   old["history"][0][10] = -1.0;  // the Wasserstein column, not measured
   std::ofstream(dir + "/checkpoint/state.yaml") << old << "\n";
   {

@@ -7,6 +7,7 @@ that the run directory holds reloadable per-iteration rewards and metrics (with 
 column), that `treward evaluate` measures the run directory, `treward train-policy` trains on the
 learned reward and scripts/plot_results.py renders its three plots.
 """
+import csv
 import math
 import os
 import subprocess
@@ -113,11 +114,24 @@ class LearnEndToEnd(unittest.TestCase):
         with self.lock:
             w = [p.wasserstein for p in self.progress]
         self.assertTrue(w and all(math.isfinite(x) and x > 0 for x in w), w)
+        # the last progress message carries the verdict (no ground truth in it)
+        with self.lock:
+            last = self.progress[-1]
+        self.assertIn(last.verdict, ('does', 'does_not'), last)
+        self.assertTrue(last.verdict_summary.startswith('does'), last.verdict_summary)
+        self.assertTrue(math.isfinite(last.largest_gap) and last.largest_gap > 0, last.largest_gap)
+        self.assertTrue(last.largest_gap_state, last)
+        self.assertIn(last.largest_gap_state, last.verdict_summary)
+        self.assertGreater(last.length_ratio, 0)
         with open(os.path.join(self.out, 'metrics.csv')) as f:
-            rows = f.read().strip().splitlines()
-        self.assertEqual(len(rows), 1 + self.iterations)
-        self.assertTrue(rows[0].endswith(',wasserstein'), rows[0])
-        self.assertTrue(all(float(r.rsplit(',', 1)[1]) > 0 for r in rows[1:]), rows)
+            rows = list(csv.DictReader(f))
+        self.assertEqual(len(rows), self.iterations)
+        self.assertTrue(all(float(r['wasserstein']) > 0 for r in rows), rows)
+        self.assertEqual(rows[-1]['verdict'], last.verdict)
+        self.assertEqual(rows[-1]['largest_gap_state'], last.largest_gap_state)
+        with open(os.path.join(self.out, 'status.yaml')) as f:
+            status = yaml.safe_load(f)
+        self.assertEqual(status.get('verdict'), last.verdict, status)
         self.assertTrue(os.path.exists(os.path.join(self.out, 'policy.bin')))
         self.assertTrue(os.path.exists(os.path.join(self.out, 'selection.yaml')))
 

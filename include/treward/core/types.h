@@ -28,4 +28,11 @@ inline RowMatrixXd stackTrajectories(const std::vector<StateTrajectory>& traject
   return out;
 }
 
+/// The number of states of each of @p trajectories, in order.
+inline std::vector<Eigen::Index> trajectoryLengths(const std::vector<StateTrajectory>& trajectories) {
+  std::vector<Eigen::Index> out;
+  for (const auto& t : trajectories) out.push_back(t.rows());
+  return out;
+}
+
 }  // namespace treward

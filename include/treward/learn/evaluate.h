@@ -11,6 +11,7 @@
 
 #include "treward/core/reward_model.h"
 #include "treward/core/types.h"
+#include "treward/core/verdict.h"
 #include "treward/sim/task.h"
 
 namespace treward::learn {
@@ -39,6 +40,8 @@ struct EvaluationConfig {
   bool stochastic_actions = false;
   int num_envs = 4;     ///< parallel env copies of the rollouts
   int env_threads = 1;  ///< threads stepping them
+  /// The limits of the ground-truth-free verdict (core::VerdictOptions; docs/evaluation.md)
+  core::VerdictOptions verdict;
 
   /// @brief Check every field. @throw std::invalid_argument naming the field.
   void validate() const;
@@ -180,6 +183,13 @@ struct EvaluationResult {
   int learner_states = 0;
   std::string wasserstein_units;  ///< e.g. "zscore (normalizer scale)"
   std::string wasserstein_label = "normalizer units";  ///< TrajectoryReward::scale_label
+
+  /// @brief The verdict without a ground truth (core::DemoReference): the learner's
+  ///        evaluation-rollout states against the expert demos' states, and episode lengths.
+  core::Verdict verdict;
+  /// The same verdict on the non-expert demos (not measured when none are given): what a
+  /// learner that does not do what the demos do looks like to it.
+  core::Verdict non_expert_verdict;
 
   double wall_s = 0;
 

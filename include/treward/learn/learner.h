@@ -18,6 +18,7 @@
 
 #include "treward/core/reward_model.h"
 #include "treward/core/types.h"
+#include "treward/core/verdict.h"
 #include "treward/learn/rollout.h"
 #include "treward/learn/run_config.h"
 #include "treward/learn/sac_trainer.h"
@@ -40,6 +41,10 @@ struct IterationRecord {
   double x_velocity_mean = 0;
   /// W_1 between expert and learner-rollout states (NaN when not measured)
   double wasserstein = std::numeric_limits<double>::quiet_NaN();
+  /// The ground-truth-free verdict on this iteration's rollouts against the expert demos
+  /// (core::DemoReference; not measured without expert states). A resumed row keeps its
+  /// word, largest gap (with its state) and length ratio, not the list of gaps.
+  core::Verdict verdict;
   long env_steps_iteration = 0;
   long env_steps_total = 0;
   double wall_s_iteration = 0;
@@ -103,8 +108,11 @@ class Learner {
   virtual std::string resultFiles() const = 0;
 
  protected:
-  /// @param expert_states the expert's states (W1; may be empty)
-  Learner(IrlConfig cfg, std::string run_dir, RowMatrixXd expert_states);
+  /// @param expert_states the expert's states (W1, the verdict; may be empty)
+  /// @param expert_lengths their trajectories' lengths in order (the verdict's demos-against-
+  ///        demos gap and episode length; empty = one trajectory)
+  Learner(IrlConfig cfg, std::string run_dir, RowMatrixXd expert_states,
+          std::vector<Eigen::Index> expert_lengths = {});
   /// The end of a subclass's constructor: the checkpoint folder, the rollout env, settings.yaml.
   void prepareRunDirectory();
   /// Raise TrainingStopped if the stop flag is set.
@@ -163,6 +171,8 @@ class Learner {
   void writeCheckpoint();
 
   std::unique_ptr<sim::VecEnv> rollout_env_;
+  std::vector<Eigen::Index> expert_lengths_;
+  core::DemoReference demo_ref_;  ///< the verdict's view of the demos (invalid without expert states)
   int iteration_ = 0;
   std::vector<IterationRecord> history_;
   double wall_total_ = 0;
@@ -170,10 +180,16 @@ class Learner {
 
 /// @brief metrics.csv of a run: one row per iteration (iteration, learning_rate, grad_norm,
 ///        return_gt_mean, return_gt_std, x_velocity_mean, env_steps_iteration, env_steps_total,
-///        wall_s_iteration, wall_s_total, wasserstein), for every learner kind; with
+///        wall_s_iteration, wall_s_total, wasserstein, and the verdict: verdict (does /
+///        does_not / not_measured), largest_gap, largest_gap_state, length_ratio), for every
+///        learner kind; with
 ///        @p with_terms two more columns: terms (the model's term count) and induced (the
 ///        terms added at that iteration, separated by spaces).
 std::string metricsCsv(const std::vector<IterationRecord>& history, bool with_terms = false);
+
+/// @brief The verdict line reported after an iteration: "verdict: the learner <summary>"
+///        (core::Verdict::summary), or "" when the verdict was not measured.
+std::string verdictLine(const IterationRecord& r);
 
 /// @brief The learner-rollout fields of @p rec from @p rolls: ground-truth return mean and
 ///        (population) std, mean x-velocity; and, when @p expert_states has rows and

@@ -49,6 +49,9 @@ struct LearningOutcome {
   int resumed_from = 0;    ///< iterations the checkpoint held (resume), else 0
   core::RewardModel model; ///< IRL: the reward after the last completed iteration (empty otherwise)
   std::string result;      ///< the files the run leaves (Learner::resultFiles())
+  /// The ground-truth-free verdict of the last completed iteration (not measured without one
+  /// or without expert states)
+  core::Verdict verdict;
 };
 
 /// @brief The learning job of every learner kind into @p out: IRL (cfg.adversarial.kind irl)

@@ -73,6 +73,9 @@ struct RunStatus {
   int completed_iterations = 0;
   int iterations = 0;
   std::string run_id;   ///< the writer's run id (irl_learner: RewardModel.run_id); "" = none
+  /// The ground-truth-free verdict of the last iteration (core::Verdict::word and summary);
+  /// "" = none yet
+  std::string verdict, verdict_summary;
 };
 
 /// @brief Write @p dir/status.yaml atomically (with the time of writing).

@@ -83,7 +83,9 @@ class IrlLearnerNode {
   /// The IRL loop ended early: failed with the abort reason if ~abort_run asked for it, else
   /// stopped with @p message.
   void endEarly(const std::string& message);
-  void writeStatus(const std::string& state, const std::string& message, int done);
+  /// status.yaml; @p verdict (the last iteration's, when measured) goes into it too
+  void writeStatus(const std::string& state, const std::string& message, int done,
+                   const core::Verdict& verdict = {});
   treward::RewardModel modelMsg(const core::RewardModel& m) const;
 
   Params params_;
