@@ -29,49 +29,92 @@ IrlInputs irlInputsFromSelection(const io::SelectionRecord& sel, const std::vect
 
 LearningOutcome runLearning(const IrlConfig& profile_cfg, const io::SelectionRecord* sel,
                             const std::vector<StateTrajectory>& expert, const std::string& out, bool resume,
-                            const LearningCallbacks& cb) {
+                            const LearningCallbacks& cb, const RunOwnerOptions& owner_options) {
   const LearnerKind kind = profile_cfg.adversarial.kind;
-  std::unique_ptr<Learner> learner;
+  // The checks that can refuse the run come first: a refused resume (other settings or another
+  // selection) leaves every file as it was, status.yaml included.
+  IrlConfig cfg = profile_cfg;
+  IrlInputs inputs;
+  int completed = 0;
   if (kind == LearnerKind::Irl) {
     if (!sel) throw std::invalid_argument("IRL needs a feature selection (treward learn --bag, or --selection)");
-    const IrlConfig cfg = configForSelection(profile_cfg, *sel);
-    IrlInputs inputs = irlInputsFromSelection(*sel, expert);
-    // A refused resume (other settings or another selection) leaves every file as it was: the
-    // check comes before the learner and the selection writer touch the run directory.
-    if (resume) checkResume(out, cfg, &inputs);
-    learner = std::make_unique<IrlLearner>(cfg, std::move(inputs), out);
-    io::saveSelectionYaml(*sel, out + "/" + run_files::kSelection);
+    cfg = configForSelection(profile_cfg, *sel);
+    inputs = irlInputsFromSelection(*sel, expert);
+    if (resume) completed = checkResume(out, cfg, &inputs);
   } else {
     if (sel)
       throw std::invalid_argument("a selection does not apply to the " + learnerKindNames().name(kind) +
                                   " learner (it has no transparent reward)");
-    if (resume) checkResume(out, profile_cfg, nullptr);  // before anything is written
-    learner = std::make_unique<AdversarialLearner>(profile_cfg, expert, out);
+    if (resume) completed = checkResume(out, profile_cfg, nullptr);
   }
-  learner->setStopFlag(cb.stop_flag);
-  if (cb.log) {
-    const rl::SacConfig& sac = learner->config().train.sac;
-    cb.log("SAC update on " + std::to_string(sac.threads) + (sac.threads == 1 ? " thread" : " threads") +
-           (profile_cfg.train.sac.threads == 0 ? " (sac.threads auto: " + std::to_string(core::availableCpus()) +
-                                                     " CPU(s) for this process)"
-                                               : " (sac.threads)") +
-           ", " + (sac.precision == rl::gemm::Precision::Bf16 ? "bf16" : "fp32") + " products" +
-           (profile_cfg.train.sac.precision == rl::gemm::Precision::Auto
-                ? std::string(" (sac.precision auto: ") +
-                      (rl::gemm::bf16Available() ? "this CPU and build have bf16)" : "no bf16 on this CPU or build)")
-                : std::string(" (sac.precision)")));
-  }
+  // Accepted: from here on this run's status is recorded, whatever ends it.
+  const RunOwner owner(out, cfg.iterations, owner_options);
   LearningOutcome outcome;
-  if (resume) outcome.resumed_from = learner->resume();
-  if (cb.started) cb.started(*learner, learner->completedIterations());
-  while (!learner->finished() && !(cb.should_stop && cb.should_stop())) {
-    const IterationRecord r = learner->runIteration(cb.log);
-    if (cb.iteration) cb.iteration(r, *learner);
+  const auto endEarly = [&](bool in_iteration) {
+    const std::string reason = cb.abort_reason ? cb.abort_reason() : std::string();
+    if (reason.empty()) {
+      outcome.state = "stopped";
+      outcome.message = owner.stoppedMessage(completed, in_iteration);
+      owner.stopped(completed, in_iteration);
+    } else {
+      outcome.state = "failed";
+      outcome.message = reason + " (stopped after iteration " + std::to_string(completed) + "; " +
+                        owner_options.resume + " continues from the last checkpoint)";
+      owner.failed(completed, outcome.message);
+    }
+  };
+  try {
+    std::unique_ptr<Learner> learner;
+    if (kind == LearnerKind::Irl) {
+      learner = std::make_unique<IrlLearner>(cfg, std::move(inputs), out);
+      io::saveSelectionYaml(*sel, out + "/" + run_files::kSelection);
+    } else {
+      learner = std::make_unique<AdversarialLearner>(profile_cfg, expert, out);
+    }
+    learner->setStopFlag(cb.stop_flag);
+    if (cb.log) {
+      const rl::SacConfig& sac = learner->config().train.sac;
+      cb.log("SAC update on " + std::to_string(sac.threads) + (sac.threads == 1 ? " thread" : " threads") +
+             (profile_cfg.train.sac.threads == 0 ? " (sac.threads auto: " + std::to_string(core::availableCpus()) +
+                                                       " CPU(s) for this process)"
+                                                 : " (sac.threads)") +
+             ", " + (sac.precision == rl::gemm::Precision::Bf16 ? "bf16" : "fp32") + " products" +
+             (profile_cfg.train.sac.precision == rl::gemm::Precision::Auto
+                  ? std::string(" (sac.precision auto: ") +
+                        (rl::gemm::bf16Available() ? "this CPU and build have bf16)" : "no bf16 on this CPU or build)")
+                  : std::string(" (sac.precision)")));
+    }
+    if (resume) outcome.resumed_from = completed = learner->resume();
+    owner.running(completed);
+    if (cb.started) cb.started(*learner, learner->completedIterations());
+    while (!learner->finished() && !(cb.should_stop && cb.should_stop())) {
+      const IterationRecord r = learner->runIteration(cb.log);
+      completed = learner->completedIterations();
+      owner.running(completed);
+      if (cb.iteration) cb.iteration(r, *learner);
+    }
+    outcome.finished = learner->finished();
+    outcome.completed = completed;
+    if (const core::RewardModel* m = learner->rewardModel()) outcome.model = *m;
+    outcome.result = learner->resultFiles();
+    if (outcome.finished) {
+      outcome.state = "done";
+      outcome.message = outcome.result;
+      owner.done(completed, outcome.result);
+    } else {
+      endEarly(false);
+    }
+  } catch (const TrainingStopped&) {
+    outcome.completed = completed;
+    endEarly(true);
+  } catch (const std::exception& e) {
+    try {
+      owner.failed(completed, e.what());
+    } catch (const std::exception&) {
+      // status.yaml cannot be written: the error the caller gets is the first one
+    }
+    throw;
   }
-  outcome.finished = learner->finished();
-  outcome.completed = learner->completedIterations();
-  if (const core::RewardModel* m = learner->rewardModel()) outcome.model = *m;
-  outcome.result = learner->resultFiles();
   return outcome;
 }
 

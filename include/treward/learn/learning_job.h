@@ -11,6 +11,7 @@
 #include "treward/io/selection_file.h"
 #include "treward/learn/irl.h"
 #include "treward/learn/learner.h"
+#include "treward/learn/run_owner.h"
 
 namespace treward::learn {
 
@@ -38,13 +39,20 @@ struct LearningCallbacks {
   /// Polled between iterations: true ends the job after the current one.
   std::function<bool()> should_stop;
   /// Ends an iteration in progress within milliseconds (Learner::setStopFlag): runLearning()
-  /// then throws TrainingStopped, and the last checkpoint is complete.
+  /// then records the run stopped and returns, and the last checkpoint is complete.
   const std::atomic<bool>* stop_flag = nullptr;
+  /// Asked when the run ends before its last iteration: a non-empty reason records it `failed`
+  /// with that reason instead of `stopped` (irl_learner's ~abort_run while IRL runs).
+  std::function<std::string()> abort_reason;
 };
 
 /// What runLearning() ended with.
 struct LearningOutcome {
   bool finished = false;   ///< every iteration done
+  /// The state runLearning() recorded in status.yaml: done, stopped, or failed (an abort
+  /// reason; a failure of the learner itself is thrown).
+  std::string state;
+  std::string message;     ///< status.yaml's message
   int completed = 0;       ///< iterations done in the run directory
   int resumed_from = 0;    ///< iterations the checkpoint held (resume), else 0
   core::RewardModel model; ///< IRL: the reward after the last completed iteration (empty otherwise)
@@ -60,13 +68,19 @@ struct LearningOutcome {
 /// before anything in @p out is written. Then the learner writes its inputs and settings, IRL's
 /// selection is saved as out/selection.yaml, a resume loads the checkpoint, and iterations run
 /// until the profile's count is reached or @p cb asks to stop.
+///
+/// It owns out/status.yaml from the moment the run is accepted (after those checks; a RunOwner
+/// with @p owner): `running` at the start and after each iteration, then `done`; `stopped`
+/// (with @p owner's resume command) when @p cb stops it between iterations or its stop flag
+/// inside one; `failed` with the reason of cb.abort_reason, or with the error of any failure,
+/// which is then thrown on.
 /// @param sel the selection (IRL: required; the other kinds: must be nullptr)
 /// @param expert the expert's trajectories: the discriminator's data, the W1 metric, the
 ///        expert-state resets, feature induction (IRL: may be empty when none of these is used)
-/// @throw std::invalid_argument / std::runtime_error for a missing or mismatched selection, a
-///        refused resume or a learner failure; TrainingStopped when stopped inside an iteration.
+/// @throw std::invalid_argument / std::runtime_error for a missing or mismatched selection or a
+///        refused resume (status.yaml untouched), or a learner failure (recorded `failed`).
 LearningOutcome runLearning(const IrlConfig& cfg, const io::SelectionRecord* sel,
                             const std::vector<StateTrajectory>& expert, const std::string& out, bool resume,
-                            const LearningCallbacks& cb = {});
+                            const LearningCallbacks& cb = {}, const RunOwnerOptions& owner = {});
 
 }  // namespace treward::learn
