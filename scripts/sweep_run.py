@@ -233,7 +233,13 @@ class RunSteps:
 
 def write_status(run_dir, state, message, job):
     """status.yaml of @p run_dir with @p state and @p message (and the Slurm job), keeping what
-    `treward learn` wrote there (iterations, run id)."""
+    `treward learn` wrote there (iterations, run id).
+
+    `treward learn` owns the file while it learns (learn::runLearning: running, done, failed, and
+    stopped at SIGINT or SIGTERM), so this writer is only for what it cannot know: a step outside
+    it (recording the bag, a bag it refuses before its run starts, evaluating, a signal between
+    steps), the Slurm job's record that `treward sweep --status` reads (job id, exit code, log),
+    and that a Slurm run continues by submitting the sweep again."""
     old = read_yaml(os.path.join(run_dir, STATUS_FILE))
     s = {k: old[k] for k in ('completed_iterations', 'iterations', 'run_id') if k in old}
     s.update(state=state, message=message, updated=now())

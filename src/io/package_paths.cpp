@@ -13,6 +13,7 @@
 #include <fstream>
 #include <mutex>
 #include <sstream>
+#include <stdexcept>
 
 // Both are set for this file only by CMakeLists.txt; empty = not known.
 #ifndef TREWARD_SOURCE_DIR
@@ -142,6 +143,21 @@ std::string packageSearchDescription() {
   const std::string s = join(packageDirs());
   return "searched: " + (s.empty() ? std::string("(no package directory found)") : s) +
          " (set TREWARD_PACKAGE_DIR to the treward package directory)";
+}
+
+bool isProfilePath(const std::string& p) {
+  return p.find('/') != std::string::npos || (p.size() > 5 && p.compare(p.size() - 5, 5, ".yaml") == 0);
+}
+
+std::string findProfile(const std::string& p) {
+  if (isProfilePath(p)) return p;
+  if (!p.empty()) {
+    const std::string file = findPackageFile("config/profiles/" + p + ".yaml");
+    if (!file.empty()) return file;
+  }
+  throw std::invalid_argument("unknown profile '" + p +
+                              "' (quick, standard, long, paper, or a YAML file path); config/profiles/" + p +
+                              ".yaml " + packageSearchDescription());
 }
 
 }  // namespace treward::io

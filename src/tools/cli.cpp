@@ -1,6 +1,9 @@
 #include "cli.h"
 
+#include <signal.h>
+
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <algorithm>
 #include <cstring>
@@ -88,16 +91,7 @@ std::string duration(double s) {
   return buf;
 }
 
-std::string findProfile(const std::string& p) {
-  const bool is_path =
-      p.find('/') != std::string::npos || (p.size() > 5 && p.compare(p.size() - 5, 5, ".yaml") == 0);
-  if (is_path) return p;
-  const std::string file = io::findPackageFile("config/profiles/" + p + ".yaml");
-  if (!file.empty()) return file;
-  throw std::invalid_argument("unknown profile '" + p +
-                              "' (quick, paper, or a YAML file path); config/profiles/" + p +
-                              ".yaml " + io::packageSearchDescription());
-}
+std::string findProfile(const std::string& p) { return io::findProfile(p); }
 
 learn::IrlConfig loadProfile(const std::string& path, const std::string& task, const std::string& task_file) {
   return learn::IrlConfig::fromFile(path, task, task_file.empty() ? io::taskFilePath(task) : task_file);
@@ -175,6 +169,63 @@ void printDemoOptionFlags() {
 void readDemoOptionFlags(const Args& a, pipeline::DemoSource& src) {
   FlagOptions options(a);
   pipeline::readDemoOptions(options, src);
+}
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+volatile std::sig_atomic_t g_stop_signal = 0;
+static_assert(std::atomic<bool>::is_always_lock_free, "the stop flag is set in a signal handler");
+constexpr int kStopSignals[] = {SIGINT, SIGTERM, SIGHUP};
+struct sigaction g_previous[3];
+
+extern "C" void onStopSignal(int sig) {
+  g_stop_signal = sig;
+  g_stop.store(true);
+}
+
+}  // namespace
+
+StopSignals::StopSignals() {
+  g_stop.store(false);
+  g_stop_signal = 0;
+  struct sigaction sa {};
+  sa.sa_handler = onStopSignal;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = SA_RESETHAND;  // a second signal: the default action, the process ends at once
+  for (int i = 0; i < 3; ++i) sigaction(kStopSignals[i], &sa, &g_previous[i]);
+}
+
+StopSignals::~StopSignals() {
+  for (int i = 0; i < 3; ++i) sigaction(kStopSignals[i], &g_previous[i], nullptr);
+}
+
+const std::atomic<bool>* StopSignals::flag() const { return &g_stop; }
+
+int StopSignals::signal() const { return g_stop_signal; }
+
+std::string StopSignals::name(int sig) {
+  switch (sig) {
+    case SIGINT: return "SIGINT";
+    case SIGTERM: return "SIGTERM";
+    case SIGHUP: return "SIGHUP";
+    default: return "signal " + std::to_string(sig);
+  }
+}
+
+std::string shellCommand(const std::vector<std::string>& args) {
+  std::string out;
+  for (const std::string& a : args) {
+    const bool plain = !a.empty() && a.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                                         "0123456789_-./:=,+@%") == std::string::npos;
+    std::string w = plain ? a : "'";
+    if (!plain) {
+      for (char c : a) w += c == '\'' ? std::string("'\\''") : std::string(1, c);
+      w += "'";
+    }
+    out += (out.empty() ? "" : " ") + w;
+  }
+  return out;
 }
 
 }  // namespace treward::cli

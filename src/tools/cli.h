@@ -1,5 +1,6 @@
 #pragma once
 // Minimal argument parsing for the `treward` command's sub-commands.
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <limits>
@@ -62,10 +63,10 @@ std::string duration(double seconds);
 /// the same for roslaunch).
 inline constexpr char kDefaultProfile[] = "quick";
 
-/// @brief The file of a profile: a name ("quick", "paper") is config/profiles/<name>.yaml of
-///        the first package directory holding it (io::findPackageFile()); a value with a '/'
-///        or ending in ".yaml" is a path. @throw std::invalid_argument for an unknown name,
-///        listing the directories searched.
+/// @brief The file of a profile (io::findProfile(), the rule irl_learner's ~profile follows
+///        too): a name ("quick", "paper") is config/profiles/<name>.yaml of the first package
+///        directory holding it; a value with a '/' or ending in ".yaml" is a path.
+/// @throw std::invalid_argument for an unknown name, listing the directories searched.
 std::string findProfile(const std::string& name_or_path);
 /// @brief learn::IrlConfig::fromFile() of the profile file @p path for @p task, with the task
 ///        file @p task_file's irl: / sac: sections ("" = config/tasks/<task>.yaml if any).
@@ -90,5 +91,31 @@ void printDemoOptionFlags();
 /// @brief Fill @p src from them (pipeline::readDemoOptions()).
 /// @throw std::invalid_argument "--<flag>: ..." for a bad value.
 void readDemoOptionFlags(const Args& a, pipeline::DemoSource& src);
+
+/// @brief While it lives, SIGINT, SIGTERM and SIGHUP raise a stop flag instead of ending the
+///        process (`treward learn`: Ctrl-C, `kill`, Slurm's scancel and time limit, a closed
+///        terminal), so that the learner ends the iteration in progress within milliseconds and
+///        the run is recorded `stopped`. A second such signal ends the process at once (the
+///        default action). The destructor restores the previous handlers.
+class StopSignals {
+ public:
+  StopSignals();
+  ~StopSignals();
+  StopSignals(const StopSignals&) = delete;
+  StopSignals& operator=(const StopSignals&) = delete;
+  /// The flag to hand to the learner (learn::LearningCallbacks::stop_flag).
+  const std::atomic<bool>* flag() const;
+  bool raised() const { return flag()->load(); }
+  /// The signal that raised the flag (0 = none yet).
+  int signal() const;
+  /// The exit status of a process ended by @p sig: 128 + @p sig (130 SIGINT, 143 SIGTERM).
+  static int exitStatus(int sig) { return 128 + sig; }
+  /// "SIGINT", "SIGTERM", "SIGHUP".
+  static std::string name(int sig);
+};
+
+/// @brief @p args as a shell command line: each word as it is, or in single quotes when it holds
+///        anything a shell would read otherwise.
+std::string shellCommand(const std::vector<std::string>& args);
 
 }  // namespace treward::cli

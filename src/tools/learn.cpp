@@ -1,5 +1,6 @@
 // treward learn: the main job offline (no roscore): expert bag -> feature selection -> max-ent
 // IRL over SAC -> run directory. Same code path as learn.launch (selection pipeline + IrlLearner).
+#include <csignal>
 #include <cstdio>
 #include <sstream>
 
@@ -147,37 +148,41 @@ int run(int argc, char** argv) {
     }
   }
   if (irl && expert.empty()) std::printf("[learn] no --bag: no Wasserstein metric per iteration\n");
+  // How to continue a stopped run: this command with --resume (and without --overwrite).
+  std::vector<std::string> words = {"treward", "learn"};
+  for (int i = 0; i < argc; ++i)
+    if (std::string(argv[i]) != "--overwrite") words.push_back(argv[i]);
+  if (!resume) words.push_back("--resume");
+  learn::RunOwnerOptions owner;
+  owner.resume = shellCommand(words);
+  // From here on Ctrl-C, kill (SIGTERM), Slurm's scancel and a closed terminal (SIGHUP) stop
+  // the run: the iteration in progress ends within milliseconds and runLearning() records it
+  // stopped, with the command above (a second signal ends the process at once).
+  const StopSignals stop;
   learn::LearningCallbacks cb;
+  cb.stop_flag = stop.flag();
+  cb.should_stop = [&stop] { return stop.raised(); };
   cb.log = [](const std::string& line) {
     std::printf("[learn] %s\n", line.c_str());
     std::fflush(stdout);
   };
-  // status.yaml, as irl_learner writes it: only once the run is accepted (every check passed),
-  // so a refused run leaves the directory as it was
-  bool started = false;
-  int completed = 0;
   cb.started = [&](const learn::Learner&, int done) {
     if (resume) std::printf("[learn] resume: %d of %d iterations already done\n", done, cfg.iterations);
-    started = true;
-    completed = done;
-    learn::writeRunStatus(out, {"running", "learning (treward learn)", done, cfg.iterations, ""});
   };
   cb.iteration = [&](const learn::IterationRecord& r, const learn::Learner& l) {
     std::istringstream lines(l.report(r));
     for (std::string line; std::getline(lines, line);) std::printf("[learn] %s\n", line.c_str());
     std::fflush(stdout);
-    completed = r.iteration;
-    learn::writeRunStatus(out, {"running", "learning (treward learn)", completed, cfg.iterations, ""});
   };
-  try {
-    const learn::LearningOutcome res = learn::runLearning(cfg, irl ? &sel : nullptr, expert, out, resume, cb);
-    learn::writeRunStatus(out, {"done", res.result, res.completed, cfg.iterations, ""});
-    std::printf("[learn] done: %s\n", res.result.c_str());
-  } catch (const std::exception& e) {
-    if (started)
-      learn::writeRunStatus(out, {"failed", e.what(), completed, cfg.iterations, ""});
-    throw;
+  // runLearning() owns status.yaml: running, done, failed (a failure is thrown on) or stopped.
+  const learn::LearningOutcome res = learn::runLearning(cfg, irl ? &sel : nullptr, expert, out, resume, cb, owner);
+  if (!res.finished) {
+    const int sig = stop.signal() ? stop.signal() : SIGINT;
+    std::printf("[learn] %s: %s\n", StopSignals::name(sig).c_str(), res.message.c_str());
+    std::fflush(stdout);
+    return StopSignals::exitStatus(sig);
   }
+  std::printf("[learn] done: %s\n", res.result.c_str());
   return 0;
 }
 

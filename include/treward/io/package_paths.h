@@ -37,4 +37,16 @@ std::string findPackageFile(const std::string& relative);
 ///        "searched: A, B (set TREWARD_PACKAGE_DIR to the treward package directory)".
 std::string packageSearchDescription();
 
+/// @brief Whether a profile given as @p name_or_path is a path: it holds a '/' or ends in
+///        ".yaml" (anything else is the name of a shipped profile).
+bool isProfilePath(const std::string& name_or_path);
+
+/// @brief The file of a profile, by the one rule of `treward learn --profile` and the
+///        irl_learner node's `~profile` (learn.launch `profile:=`): a path (isProfilePath()) is
+///        returned as it is; a name ("quick", "long") is config/profiles/<name>.yaml of the first
+///        package directory holding it (findPackageFile()).
+/// @throw std::invalid_argument for an unknown name, naming the shipped profiles and the
+///        directories searched.
+std::string findProfile(const std::string& name_or_path);
+
 }  // namespace treward::io
