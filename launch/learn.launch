@@ -8,9 +8,10 @@
      iteration; reward_server serves /reward from it.
      When IRL is done, the launch keeps serving the final reward (amend it with rosservice
      call /reward_server/amend_weights, Ctrl-C to end); keep_serving:=false ends the launch
-     instead.
-     How it ended is in out/status.yaml (roslaunch itself always exits 0): irl_learner owns the
-     file. A failed step (unreadable bag or failed selection: demo_replayer reports it on
+     instead, as a Ctrl-C would (irl_learner signals roslaunch), with exit status 0 and no
+     "has died" banner.
+     How it ended is in out/status.yaml (roslaunch itself always exits 0), written by
+     irl_learner (the learning's states by learn::runLearning, as for treward learn). A failed step (unreadable bag or failed selection: demo_replayer reports it on
      irl_learner/abort_run; feature_selector that cannot start, likewise; an IRL error; no
      selection within selection_timeout) ends the launch with the error on the console and
      state failed with the message; Ctrl-C at any stage gives state stopped. A run directory
@@ -20,12 +21,12 @@
 <launch>
   <arg name="bag" doc="expert demonstration bag (required; a relative path is taken from the directory roslaunch was started in)"/>
   <arg name="task" default="half_cheetah" doc="half_cheetah | hopper | walker2d | ant"/>
-  <arg name="profile" default="quick" doc="quick (the demo, minutes) | standard | long | paper (appendix table), or a YAML path via profile_file"/>
-  <arg name="profile_file" default="$(find treward)/config/profiles/$(arg profile).yaml"/>
+  <arg name="profile" default="quick" doc="quick (the demo, minutes) | standard | long | paper (appendix table), or a profile YAML path (a relative one is taken from the directory roslaunch starts in)"/>
+  <arg name="profile_file" default="$(arg profile)" doc="the same as profile (the older spelling for a path)"/>
   <arg name="config" default="$(find treward)/config/tasks/$(arg task).yaml" doc="task file: state names, selection, the task's IRL and SAC settings"/>
   <arg name="mode" default="irl" doc="irl (the transparent reward) | gail | airl (adversarial baselines: no RewardModel, no /reward) | ground_truth (the reference: SAC on the task reward)"/>
   <arg name="transparent" value="$(eval mode == 'irl')"/>
-  <arg name="out" default="$(eval env('HOME') + '/.ros/treward/runs/' + (task if config == find('treward') + '/config/tasks/' + task + '.yaml' else config.split('/')[-1].rsplit('.', 1)[0]) + '_' + profile + ('' if mode == 'irl' else '_' + mode))" doc="run directory (its name: the task, or the task file's stem)"/>
+  <arg name="out" default="$(eval env('HOME') + '/.ros/treward/runs/' + (task if config == find('treward') + '/config/tasks/' + task + '.yaml' else config.split('/')[-1].rsplit('.', 1)[0]) + '_' + (profile_file.split('/')[-1][:-5] if profile_file.endswith('.yaml') else profile_file) + ('' if mode == 'irl' else '_' + mode))" doc="run directory (its name: the task, or the task file's stem, and the profile's name or file stem)"/>
   <arg name="topic" default="" doc="expert State topic in the bag; empty: /TASK/state, else the bag's only treward/State topic, else the robot's /joint_states (a robot of your own)"/>
   <arg name="non_expert_topic" default="" doc="empty: /TASK/non_expert_state when in the bag"/>
   <arg name="non_expert_bag" default="" doc="a robot of your own: a second bag of /joint_states and /tf with non-expert states"/>
@@ -58,12 +59,13 @@
   </node>
   <node pkg="treward" type="irl_learner" name="irl_learner" output="screen" required="true">
     <param name="task" value="$(arg task)"/>
-    <param name="profile" value="$(arg profile_file)"/>
+    <param name="profile" value="$(arg profile_file)"/>  <!-- a name or a path: irl_learner resolves it -->
     <param name="config" value="$(arg config)"/>  <!-- the task file's irl: / sac: sections -->
     <param name="out" value="$(arg out)"/>
     <param name="resume" value="$(arg resume)"/>
     <param name="overwrite" value="$(arg overwrite)"/>
     <param name="keep_alive" value="$(arg keep_serving)"/>
+    <param name="end_launch" value="true"/>  <!-- keep_serving:=false: a finished run ends the launch as Ctrl-C does -->
     <param name="selection_timeout" value="$(arg selection_timeout)"/>
     <param name="bag" value="$(arg bag)"/>  <!-- expert states for the Wasserstein progress metric -->
     <param name="topic" value="$(arg topic)"/>

@@ -1,14 +1,18 @@
 #include "treward/ros/irl_learner_node.h"
 #include "treward/sim/robot.h"
 
+#include <signal.h>
 #include <unistd.h>
 
 #include <ctime>
+#include <fstream>
+#include <iterator>
 #include <sstream>
 
 #include <treward/IrlProgress.h>
 #include <treward/RewardModel.h>
 
+#include "treward/io/package_paths.h"
 #include "treward/io/selection_run.h"
 #include "treward/io/task_file.h"
 #include "treward/learn/adversarial.h"
@@ -16,6 +20,7 @@
 #include "treward/learn/run_dir.h"
 #include "treward/ros/conversions.h"
 #include "treward/ros/params.h"
+#include "treward/ros/paths.h"
 #include "treward/ros/selection_pipeline.h"
 #include "treward/sim/task.h"
 
@@ -35,13 +40,19 @@ std::string makeRunId() {
   return ros::this_node::getName() + "@" + host + ":" + std::to_string(getpid()) + ":" + when;
 }
 
-// How a stopped run is recorded in status.yaml (IRL and the adversarial modes alike).
-std::string stoppedAfter(int completed) {
-  return "stopped after iteration " + std::to_string(completed) + "; resume:=true continues it";
+// The pid of this process's parent when it is roslaunch (its command line runs a program named
+// roslaunch), else 0: rosrun execs the node from a shell, rostest is not roslaunch.
+pid_t parentRoslaunch() {
+  const pid_t parent = getppid();
+  if (parent <= 1) return 0;
+  std::ifstream f("/proc/" + std::to_string(parent) + "/cmdline", std::ios::binary);
+  const std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  std::istringstream words(text);
+  int n = 0;
+  for (std::string w; std::getline(words, w, '\0') && n < 2; ++n)  // "roslaunch ..." or "python3 roslaunch ..."
+    if (w == "roslaunch" || (w.size() > 10 && w.compare(w.size() - 10, 10, "/roslaunch") == 0)) return parent;
+  return 0;
 }
-constexpr const char* kStoppedInIteration =
-    "stopped during an iteration; its partial work is dropped, the last checkpoint is complete: resume:=true "
-    "continues from it";
 
 }  // namespace
 
@@ -49,7 +60,13 @@ IrlLearnerNode::Params IrlLearnerNode::loadParams(ros::NodeHandle& pnh) {
   rosparam::ParamReader r(pnh, "irl_learner");
   Params p;
   p.task = r.getString("task", sim::kDefaultTask);
-  p.profile = r.getPath("profile", "", /*required=*/true);
+  // a name (quick, standard, ...) or a path, by the rule of `treward learn --profile`
+  const std::string profile = r.getString("profile", "", /*required=*/true);
+  try {
+    p.profile = io::findProfile(io::isProfilePath(profile) ? rospath::resolveUserPath(profile) : profile);
+  } catch (const std::invalid_argument& e) {
+    r.fail("profile", e.what());
+  }
   // the task file's irl: / sac: sections (default: the package's config/tasks/<task>.yaml);
   // a task file with a robot: section also defines the robot (a robot of your own)
   p.config = r.getPath("config", io::taskFilePath(p.task));
@@ -70,6 +87,7 @@ IrlLearnerNode::Params IrlLearnerNode::loadParams(ros::NodeHandle& pnh) {
   p.overwrite = r.getBool("overwrite", false);
   if (p.resume && p.overwrite) r.fail("overwrite", "and ~resume are both true: choose one");
   p.keep_alive = r.getBool("keep_alive", false);
+  p.end_launch = r.getBool("end_launch", false);
   p.selection_timeout = r.getDouble("selection_timeout", 600.0, 0.0);
   r.warnUnread();
   return p;
@@ -84,6 +102,7 @@ IrlLearnerNode::IrlLearnerNode(ros::NodeHandle& nh, ros::NodeHandle& pnh)
   } catch (const std::invalid_argument& e) {
     throw std::runtime_error(e.what());
   }
+  owner_.emplace(params_.out, cfg_.iterations, learn::RunOwnerOptions{run_id_, "resume:=true"});
   // The checks that can refuse the run directory come before anything is written into it.
   if (params_.resume) {
     // The settings now; the selection when it arrives (start()). Until then nothing is written.
@@ -98,7 +117,7 @@ IrlLearnerNode::IrlLearnerNode(ros::NodeHandle& nh, ros::NodeHandle& pnh)
     learn::prepareRunDir(params_.out, params_.overwrite ? learn::RunDirPolicy::Overwrite : learn::RunDirPolicy::Fresh,
                          "resume:=true", "overwrite:=true");
     accepted_ = true;
-    writeStatus("running", "waiting for the feature selection", 0);
+    record([&] { owner_->running(0, "waiting for the feature selection"); });
   }
   model_pub_ = nh.advertise<treward::RewardModel>("reward_model", 1, /*latch=*/true);
   progress_pub_ = nh.advertise<treward::IrlProgress>("irl_progress", 10, /*latch=*/true);
@@ -109,7 +128,7 @@ IrlLearnerNode::IrlLearnerNode(ros::NodeHandle& nh, ros::NodeHandle& pnh)
       completed_ = learn::checkResume(params_.out, cfg_, nullptr);
       learn::prepareRunDir(params_.out, learn::RunDirPolicy::Resume, "resume:=true", "overwrite:=true");
       accepted_ = true;
-      writeStatus("running", "resuming", completed_);
+      record([&] { owner_->running(completed_, "resuming"); });
     }
     ROS_INFO("irl_learner: mode %s: %s, not a RewardModel (nothing is published on %s; /reward is not served "
              "for this run)",
@@ -166,7 +185,7 @@ bool IrlLearnerNode::onAbort(treward::AbortRun::Request& req, treward::AbortRun:
       std::lock_guard<std::mutex> l(abort_mu_);
       abort_reason_ = reason;
     }
-    stop_ = true;  // the iteration in progress ends within milliseconds; endEarly() records it
+    stop_ = true;  // the iteration in progress ends within milliseconds; runLearning() records it
     res.accepted = true;
     res.message = "stopping the IRL run; " + params_.out + "/status.yaml will say failed";
   }
@@ -193,20 +212,20 @@ void IrlLearnerNode::onWaitTimer(const ros::WallTimerEvent&) {
     ROS_INFO("irl_learner: still waiting for a FeatureSelection on %s (%d s)", selection_sub_.getTopic().c_str(), w);
 }
 
-void IrlLearnerNode::writeStatus(const std::string& state, const std::string& message, int done) {
+void IrlLearnerNode::record(const std::function<void()>& write) {
   try {
-    learn::writeRunStatus(params_.out, {state, message, done, cfg_.iterations, run_id_});
+    write();
   } catch (const std::exception& e) {
     ROS_WARN("irl_learner: %s", e.what());
   }
 }
 
-void IrlLearnerNode::fail(const std::string& what, double shutdown_delay_s) {
+void IrlLearnerNode::fail(const std::string& what, double shutdown_delay_s, bool recorded) {
   failed_ = true;
   ROS_ERROR("irl_learner: %s", what.c_str());
-  if (accepted_)
-    writeStatus("failed", what, completed_);
-  else
+  if (accepted_ && !recorded)
+    record([&] { owner_->failed(completed_, what); });
+  else if (!accepted_)
     ROS_ERROR("irl_learner: the run was not started: nothing in %s was changed", params_.out.c_str());
   if (shutdown_delay_s > 0)
     shutdown_timer_ = ros::NodeHandle().createWallTimer(
@@ -216,19 +235,22 @@ void IrlLearnerNode::fail(const std::string& what, double shutdown_delay_s) {
     ros::requestShutdown();
 }
 
-void IrlLearnerNode::endEarly(const std::string& message) {
-  std::string reason;
-  {
-    std::lock_guard<std::mutex> l(abort_mu_);
-    reason = abort_reason_;
-  }
-  if (!reason.empty()) {
-    fail(reason + " (IRL stopped after iteration " + std::to_string(completed_) +
-         "; resume:=true continues from the last checkpoint)");
+void IrlLearnerNode::endLaunch() {
+  const pid_t launcher = params_.end_launch ? parentRoslaunch() : 0;
+  if (!launcher) {
+    ros::requestShutdown();
     return;
   }
-  ROS_INFO("irl_learner: %s", message.c_str());
-  writeStatus("stopped", message, completed_);
+  // roslaunch reports a required node that exits, even with status 0, as "REQUIRED process
+  // [...] has died!"; its own Ctrl-C ends every node without that. So the launch is ended as by
+  // a Ctrl-C, and this node stops when roslaunch stops it, like the others.
+  ROS_INFO("irl_learner: ending the launch (keep_serving:=false)");
+  if (kill(launcher, SIGINT) != 0) {
+    ros::requestShutdown();
+    return;
+  }
+  shutdown_timer_ = ros::NodeHandle().createWallTimer(
+      ros::WallDuration(20.0), [](const ros::WallTimerEvent&) { ros::requestShutdown(); }, /*oneshot=*/true);
 }
 
 IrlLearnerNode::~IrlLearnerNode() {
@@ -240,7 +262,7 @@ IrlLearnerNode::~IrlLearnerNode() {
     const std::string msg = "stopped before the feature selection arrived (Ctrl-C, or the launch ended); "
                             "nothing was learned";
     ROS_INFO("irl_learner: %s", msg.c_str());
-    writeStatus("stopped", msg, 0);
+    record([&] { owner_->stopped(0, msg); });
   }
 }
 
@@ -265,7 +287,7 @@ void IrlLearnerNode::start(io::SelectionRecord sel) {
     completed_ = learn::checkResume(params_.out, cfg_, &probe);
     learn::prepareRunDir(params_.out, learn::RunDirPolicy::Resume, "resume:=true", "overwrite:=true");
     accepted_ = true;
-    writeStatus("running", "resuming", completed_);
+    record([&] { owner_->running(completed_, "resuming"); });
   }
   started_ = true;
   worker_ = std::thread([this, s = std::move(sel)]() mutable { run(std::move(s)); });
@@ -273,6 +295,7 @@ void IrlLearnerNode::start(io::SelectionRecord sel) {
 
 void IrlLearnerNode::run(std::optional<io::SelectionRecord> sel) {
   const bool irl = sel.has_value();
+  bool learning = false;
   try {
     std::vector<StateTrajectory> expert;
     if (!params_.bag.empty()) {
@@ -294,12 +317,15 @@ void IrlLearnerNode::run(std::optional<io::SelectionRecord> sel) {
         expert = pipeline::loadExpertTrajectories(src);  // the baselines' data: a bag problem is an error
         ROS_INFO("irl_learner: %s: %zu expert trajectories (mode %s)", src.bag.c_str(), expert.size(),
                  params_.mode.c_str());
-        writeStatus("running", "learning", completed_);
       }
     }
     learn::LearningCallbacks cb;
     cb.stop_flag = &stop_;  // Ctrl-C: the iteration in progress ends within milliseconds
     cb.should_stop = [this] { return stop_ || !ros::ok(); };
+    cb.abort_reason = [this] {  // ~abort_run while IRL runs: failed with its reason, not stopped
+      std::lock_guard<std::mutex> l(abort_mu_);
+      return abort_reason_;
+    };
     cb.log = [](const std::string& line) { ROS_INFO("irl_learner: %s", line.c_str()); };
     cb.started = [this](const learn::Learner& l, int done) {
       if (params_.resume)
@@ -307,7 +333,6 @@ void IrlLearnerNode::run(std::optional<io::SelectionRecord> sel) {
                  params_.out.c_str());
       if (const core::RewardModel* m = l.rewardModel()) model_pub_.publish(modelMsg(*m));  // initial or resumed
       completed_ = done;
-      writeStatus("running", "learning", done);
     };
     cb.iteration = [this](const learn::IterationRecord& r, const learn::Learner& l) {
       // a transparent reward is published; a baseline's progress names its network instead
@@ -316,12 +341,14 @@ void IrlLearnerNode::run(std::optional<io::SelectionRecord> sel) {
       std::istringstream lines(l.report(r));
       for (std::string line; std::getline(lines, line);) ROS_INFO("irl_learner: %s", line.c_str());
     };
+    // From here the run's status is runLearning()'s (learn::RunOwner): running, done, stopped,
+    // failed; a failure it throws is recorded already.
+    learning = true;
     const learn::LearningOutcome res =
-        learn::runLearning(cfg_, irl ? &*sel : nullptr, expert, params_.out, params_.resume, cb);
+        learn::runLearning(cfg_, irl ? &*sel : nullptr, expert, params_.out, params_.resume, cb, owner_->options());
+    completed_ = res.completed;
     if (res.finished) {
       finished_ = true;
-      writeStatus("done", params_.out + "/" + (irl ? learn::run_files::kReward : learn::run_files::kPolicy),
-                  res.completed);
       if (irl)
         ROS_INFO("irl_learner: done: %s: R = %s", res.result.c_str(), res.model.expression(3).c_str());
       else
@@ -331,14 +358,14 @@ void IrlLearnerNode::run(std::optional<io::SelectionRecord> sel) {
         ROS_INFO("irl_learner: keeping the final reward on %s (reward_server serves /reward); "
                  "Ctrl-C ends the launch", model_pub_.getTopic().c_str());
       else if (!params_.keep_alive)
-        ros::requestShutdown();
+        endLaunch();
+    } else if (res.state == "failed") {  // ~abort_run
+      fail(res.message, 0.0, /*recorded=*/true);
     } else {
-      endEarly(stoppedAfter(res.completed));
+      ROS_INFO("irl_learner: %s", res.message.c_str());
     }
-  } catch (const learn::TrainingStopped&) {
-    endEarly(kStoppedInIteration);
   } catch (const std::exception& e) {
-    fail(std::string(irl ? "IRL" : params_.mode) + " failed: " + e.what());
+    fail(std::string(irl ? "IRL" : params_.mode) + " failed: " + e.what(), 0.0, /*recorded=*/learning);
   }
 }
 
@@ -358,7 +385,6 @@ void IrlLearnerNode::publishProgress(const learn::IterationRecord& r, const std:
   p.expression = expression;
   progress_pub_.publish(p);
   completed_ = r.iteration;
-  writeStatus("running", "learning", r.iteration);
 }
 
 }  // namespace treward

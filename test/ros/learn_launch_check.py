@@ -235,6 +235,26 @@ class LearnLaunch(unittest.TestCase):
         self.assertIn('must be a bool', out)
         self.assertIn('the int 1', out)
 
+    def test_profile_takes_a_name_or_a_path(self):
+        # profile:= is a name (config/profiles/<name>.yaml) or a path, resolved by irl_learner
+        # (io::findProfile, the rule of treward learn --profile); the default run directory is
+        # named after the profile's name or its file's stem; profile_file:= still works
+        def params(*args):
+            p = subprocess.run(['roslaunch', '--dump-params', 'treward', 'learn.launch', 'bag:=demo.bag'] + list(args),
+                               cwd=self.dir, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, timeout=60)
+            self.assertEqual(p.returncode, 0, p.stdout.decode(errors='replace'))
+            return yaml.safe_load(p.stdout)
+        home = os.path.join(os.environ['HOME'], '.ros', 'treward', 'runs')
+        for args, profile, out in [((), 'quick', 'half_cheetah_quick'),
+                                   (('profile:=standard', 'task:=hopper'), 'standard', 'hopper_standard'),
+                                   (('profile:=/some/where/my_profile.yaml',), '/some/where/my_profile.yaml',
+                                    'half_cheetah_my_profile'),
+                                   (('profile_file:=rel/p2.yaml', 'mode:=gail'), 'rel/p2.yaml', 'half_cheetah_p2_gail')]:
+            d = params(*args)
+            self.assertEqual(d['/irl_learner/profile'], profile, args)
+            self.assertEqual(d['/irl_learner/out'], os.path.join(home, out), args)
+            self.assertIs(d['/irl_learner/end_launch'], True)
+
     def test_ctrl_c_during_an_iteration_stops_within_seconds(self):
         # Item 7: the first iteration would take many minutes (1e6 SAC steps); Ctrl-C (SIGINT to
         # roslaunch) must end the launch within seconds, with the run marked stopped and no
@@ -292,13 +312,19 @@ class LearnLaunch(unittest.TestCase):
         self.assertIn('holds a previous run', out)
         self.assertIn('overwrite:=true', out)
         self.assertEqual(status(run)['state'], 'done')  # the old run's outputs are untouched
-        # 3. keep_serving:=false (and overwrite:=true): the launch ends by itself, status 0
-        p = self.launch(*(common + ['keep_serving:=false', 'overwrite:=true']))
+        # 3. keep_serving:=false (and overwrite:=true): the launch ends by itself, status 0, and
+        # without roslaunch's "REQUIRED process [irl_learner-4] has died!" banner; profile:= takes
+        # a path (relative: from the directory roslaunch starts in) as well as a name
+        shutil.copy(self.profile, os.path.join(self.dir, 'my_profile.yaml'))
+        p = self.launch('bag:=demo.bag', 'out:=run', 'profile:=my_profile.yaml', 'max_trajectories:=6',
+                        'keep_serving:=false', 'overwrite:=true')
         rc = p.wait(400)
         out = p.output()
         self.assertEqual(rc, 0, out[-3000:])
         self.assertEqual(status(run)['state'], 'done', out[-3000:])
         self.assertNotIn('ERROR', out)
+        self.assertNotIn('has died', out)
+        self.assertIn('irl_learner: ending the launch (keep_serving:=false)', out)
         # 4. issue 28: a refused resume leaves every file of the finished run byte-identical,
         # status.yaml included (it used to turn 'done' into 'failed'); the refusal is on the
         # console. Through the launch (another profile; another selection) and the CLI.

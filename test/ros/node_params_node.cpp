@@ -11,6 +11,7 @@
 
 #include "treward/ros/demo_replayer_node.h"
 #include "treward/ros/feature_selector_node.h"
+#include "treward/learn/run_dir.h"
 #include "treward/ros/irl_learner_node.h"
 #include "treward/ros/params.h"
 #include "treward/ros/reward_server.h"
@@ -133,6 +134,49 @@ TEST(NodeParams, EveryNodeRefusesAWrongType) {
     p.setParam("terminate_when_unhealthy", 0);
     expectError([&] { treward::SimNode n(nh, p); }, {ns(p) + "/terminate_when_unhealthy", "a bool", "the int 0"});
   }
+}
+
+// ~profile takes a name or a path by the rule of `treward learn --profile` (io::findProfile()):
+// learn.launch passes profile:= on as it is typed. An unknown name is refused naming ~profile and
+// the shipped profiles; a name is the package's config/profiles/<name>.yaml (its iteration count
+// reaches status.yaml, which a node constructed on a fresh run directory writes at once).
+TEST(NodeParams, IrlLearnerTakesAProfileNameOrAPath) {
+  ros::NodeHandle nh;
+  const std::string out = ::testing::TempDir() + "treward_node_params_profile_" + std::to_string(::getpid());
+  {
+    ros::NodeHandle p("~irl_unknown_profile");
+    p.setParam("profile", std::string("no_such_profile"));
+    p.setParam("out", out);
+    expectError([&] { treward::IrlLearnerNode n(nh, p); },
+                {ns(p) + "/profile", "unknown profile 'no_such_profile'", "quick, standard, long, paper"});
+    EXPECT_FALSE(std::filesystem::exists(out)) << "a refused node created its run directory";
+  }
+  {
+    ros::NodeHandle p("~irl_named_profile");
+    p.setParam("profile", std::string("quick"));
+    p.setParam("out", out);
+    p.setParam("selection_timeout", 0.0);
+    {
+      treward::IrlLearnerNode n(nh, p);
+      const treward::learn::RunStatus st = treward::learn::readRunStatus(out);
+      EXPECT_EQ(st.state, "running");
+      EXPECT_EQ(st.iterations, 30);  // config/profiles/quick.yaml's irl.iterations
+    }
+    EXPECT_EQ(treward::learn::readRunStatus(out).state, "stopped");  // shut down before the selection
+  }
+  std::filesystem::remove_all(out);
+  {
+    ros::NodeHandle p("~irl_path_profile");
+    const std::string profile = ros::NodeHandle("~").param<std::string>("profile", "");
+    p.setParam("profile", profile);  // a path: as it is
+    p.setParam("out", out);
+    p.setParam("selection_timeout", 0.0);
+    {
+      treward::IrlLearnerNode n(nh, p);
+      EXPECT_EQ(treward::learn::readRunStatus(out).iterations, 2);  // test/fixtures/tiny_profile.yaml
+    }
+  }
+  std::filesystem::remove_all(out);
 }
 
 }  // namespace
