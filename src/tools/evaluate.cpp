@@ -95,15 +95,13 @@ std::string runTask(const std::string& settings) { return runSetting(settings, "
 std::string runKind(const std::string& settings) { return runSetting(settings, "adversarial.kind"); }
 
 int run(int argc, char** argv) {
-  const std::map<std::string, std::string> spec = {
+  std::map<std::string, std::string> spec = {
       {"run", "run directory (reads DIR/reward.yaml, or an adversarial run's DIR/discriminator.bin, and "
               "DIR/policy.bin)"},
       {"reward", "reward model YAML (instead of --run)"},
       {"policy", "learner policy file (instead of --run)"},
       {"bag", "demo bag: expert (and non-expert) trajectories and their EpisodeReturn topics"},
       {"task", "task (default: the reward model's task)"},
-      {"topic", "expert State topic (default /<task>/state)"},
-      {"non-expert-topic", "non-expert topic (default /<task>/non_expert_state if present; none = off)"},
       {"return-topic", "expert EpisodeReturn topic (default: <topic> with state -> episode_return; none = off)"},
       {"non-expert-return-topic", "non-expert EpisodeReturn topic (default derived the same way)"},
       {"expert-policy", "expert policy (default data/policies/<task>_expert.bin if it exists; none = off)"},
@@ -118,12 +116,15 @@ int run(int argc, char** argv) {
       {"envs", "parallel env copies (default 4)"},
       {"seed", "first reset seed of the evaluation (default 3000000)"},
       {"out", "write the results as YAML to this file (atomic)"}};
-  const std::vector<std::string> flags = {"stochastic"};
+  std::vector<std::string> flags = {"stochastic"};
+  addDemoOptionFlags(spec, flags);  // the bag options of treward select and learn (--non-expert-bag, ...)
   for (int i = 0; i < argc; ++i)
     if (std::string(argv[i]) == "--help") {
       std::printf("usage: treward evaluate (--run DIR | --reward R.yaml --policy P.bin) --bag B.bag [options]\n");
-      for (const auto& kv : spec) std::printf("  --%-26s %s\n", kv.first.c_str(), kv.second.c_str());
+      for (const auto& kv : spec)
+        if (!isDemoOptionFlag(kv.first)) std::printf("  --%-26s %s\n", kv.first.c_str(), kv.second.c_str());
       std::printf("  --%-26s %s\n", "stochastic", "sample actions from the policies (default deterministic)");
+      printDemoOptionFlags();
       return 0;
     }
   Args a(argc, argv, 0, spec, flags);
@@ -207,8 +208,7 @@ int run(int argc, char** argv) {
   pipeline::DemoSource src;
   src.bag = bag;
   src.task = cfg.task;
-  src.topic = a.str("topic", "");
-  src.non_expert_topic = a.str("non-expert-topic", "");
+  readDemoOptionFlags(a, src);
   const pipeline::Demos demos = pipeline::loadDemos(src);
   in.expert = demos.expert.trajectories;
   in.non_expert = demos.non_expert.trajectories;
@@ -216,11 +216,15 @@ int run(int argc, char** argv) {
   in.expert_returns =
       matchReturns(bag, a.str("return-topic", returnTopicFor(demos.expert.topic)), demos.expert, note_e);
   if (!demos.non_expert.trajectories.empty())
-    in.non_expert_returns = matchReturns(
-        bag, a.str("non-expert-return-topic", returnTopicFor(demos.non_expert.topic)), demos.non_expert, note_n);
+    in.non_expert_returns =
+        matchReturns(src.non_expert_bag.empty() ? bag : src.non_expert_bag,  // --non-expert-bag: its own returns
+                     a.str("non-expert-return-topic", returnTopicFor(demos.non_expert.topic)), demos.non_expert, note_n);
   std::printf("[evaluate] %s: %zu expert trajectories from %s (returns: %s), %zu non-expert%s\n", bag.c_str(),
               in.expert.size(), demos.expert.topic.c_str(), note_e.c_str(), in.non_expert.size(),
-              in.non_expert.empty() ? "" : (" from " + demos.non_expert.topic + " (returns: " + note_n + ")").c_str());
+              in.non_expert.empty() ? ""
+                                    : (" from " + (src.non_expert_bag.empty() ? "" : src.non_expert_bag + " ") +
+                                       demos.non_expert.topic + " (returns: " + note_n + ")")
+                                          .c_str());
   std::printf("[evaluate] reward %s (%d %s), learner %s, expert policy %s, non-expert policy %s\n",
               reward_file.c_str(), in.reward.parameters, network ? "network parameters" : "terms", policy_file.c_str(),
               in.expert_policy_file.empty() ? "none" : in.expert_policy_file.c_str(),

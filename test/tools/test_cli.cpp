@@ -113,3 +113,23 @@ TEST(Cli, SettingsResolvesProfileAndTaskFile) {
   std::remove(bad.c_str());
   EXPECT_EQ(runCli("settings --task no_such_task").status, 1);
 }
+
+// `treward evaluate` reads the bag with the options of `treward select` and `treward learn`
+// (pipeline::demoOptions()): --non-expert-bag reaches the bag reader, which refuses it for a bag
+// of State topics (it is for robot bags of /joint_states), and the others are checked likewise.
+TEST(Cli, EvaluateTakesTheBagOptionsOfLearn) {
+  const std::string bag = std::string(TREWARD_TEST_DIR) + "/../data/half_cheetah_demo.bag";
+  const std::string args = "evaluate --reward " + kReward + " --policy " + kReward + " --task half_cheetah --bag " + bag;
+  const Result r = runCli(args + " --non-expert-bag /nonexistent/non_expert.bag");
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_EQ(r.output.find("unknown option"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("a non-expert bag (/nonexistent/non_expert.bag) is for robot bags"), std::string::npos)
+      << r.output;
+  expectRefused(args + " --max-trajectories -1", "--max-trajectories", "-1");
+  const Result t = runCli(args + " --type bogus");
+  EXPECT_EQ(t.status, 1) << t.output;
+  EXPECT_NE(t.output.find("--type: "), std::string::npos) << t.output;
+  const Result h = runCli("evaluate --help");
+  for (const char* flag : {"--non-expert-bag", "--non-expert-topic", "--topic", "--time-gap", "--joints", "--stochastic"})
+    EXPECT_NE(h.output.find(flag), std::string::npos) << "evaluate --help lacks " << flag;
+}
