@@ -92,7 +92,10 @@ std::vector<CandidateGap> GapRanker::rank(const std::vector<StateTrajectory>& le
     const double pooled_mean = (n_e_ * mean_e_[j] + n * mean_a[j]) / (n_e_ + n);
     const double pooled_sq = (n_e_ * sq_e_[j] + n * sq_a[j]) / (n_e_ + n);
     g.pooled_std = std::sqrt(std::max(0.0, pooled_sq - pooled_mean * pooled_mean));
-    if (how == InductionGap::Trajectory) {
+    g.learner_std = std::sqrt(std::max(0.0, sq_a[j] - mean_a[j] * mean_a[j]));
+    if (how == InductionGap::Gain) {
+      g.gap = (g.expert_mean - g.learner_mean) / std::max({g.learner_std, 0.1 * g.expert_std, kConstantStd});
+    } else if (how == InductionGap::Trajectory) {
       if (!(traj_std_e_[j] > kConstantStd)) continue;  // the same on every demo: no spread to measure by
       g.expert_mean = traj_mean_e_[j];
       g.learner_mean = traj_mean_a[j];

@@ -42,7 +42,8 @@ const core::EnumNames<core::InductionGap> kInductionGapNames{
     "induction gap",
     {{"expert_std", core::InductionGap::ExpertStd},
      {"pooled_std", core::InductionGap::PooledStd},
-     {"trajectory", core::InductionGap::Trajectory}}};
+     {"trajectory", core::InductionGap::Trajectory},
+     {"gain", core::InductionGap::Gain}}};
 
 const core::EnumNames<rl::gemm::Precision> kPrecisionNames{
     "SAC precision",
@@ -473,6 +474,7 @@ std::vector<std::string> IrlLearner::induceTerms(int it, const std::vector<State
   const std::vector<core::CandidateGap> gaps = ranker_->rank(learner, model_.monomials(), ic.gap);
   const char* unit = ic.gap == core::InductionGap::ExpertStd   ? "expert std"
                      : ic.gap == core::InductionGap::PooledStd ? "pooled std"
+                     : ic.gap == core::InductionGap::Gain      ? "learner std (gain = gap^2 / 2)"
                                                                : "std of mu_e over the demos";
   std::vector<std::string> added;
   for (const core::CandidateGap& g : gaps) {

@@ -99,3 +99,24 @@ TEST(GapRanker, TheTrajectoryGapSeesALearnerWhoseEpisodesEndEarly) {
   const core::GapRanker rm(core::Normalizer::identity(3), 2, expert, mean);
   EXPECT_LT(std::abs(rm.rank(learner, {}, core::InductionGap::Trajectory)[0].gap), 6.0);
 }
+
+TEST(GapRanker, TheGainPicksTheDegreeOneTermALearnerThatStandsLacks) {
+  // The demos move at z0 ~ N(1, 1) (speed: wide spread); they hold a posture z1 ~ N(0.5, 0.1).
+  // The learner stands: z0 ~ N(0, 0.02), and leans a little: z1 ~ N(0.3, 0.1).
+  // The expert-std gap prefers the posture (2 expert std against 1); the Della Pietra gain
+  // (expert - learner over the learner's std) prefers the speed the learner lacks.
+  const std::vector<StateTrajectory> expert = {gaussianStates(800, {1, 0.5, 0}, {1, 0.1, 1}, 1)};
+  const std::vector<StateTrajectory> learner = {gaussianStates(800, {0, 0.3, 0}, {0.02, 0.1, 1}, 2)};
+  const core::GapRanker r(core::Normalizer::identity(3), 1, expert);
+  const auto by_expert = r.rank(learner, {}, core::InductionGap::ExpertStd);
+  EXPECT_EQ(by_expert[0].term, core::Monomial::fromFactors({1}));
+  const auto by_gain = r.rank(learner, {}, core::InductionGap::Gain);
+  ASSERT_FALSE(by_gain.empty());
+  EXPECT_EQ(by_gain[0].term, core::Monomial::fromFactors({0}));
+  EXPECT_GT(by_gain[0].gap, 0);  // the expert has more of it
+  EXPECT_NEAR(by_gain[0].learner_std, 0.02, 0.005);
+  // floored at a tenth of the expert's std: (1 - 0) / max(0.02, 0.1 * 1) = 10
+  EXPECT_NEAR(by_gain[0].gap, 10.0, 1.0);
+  // the posture's gain: (0.5 - 0.3) / 0.1 = 2
+  EXPECT_NEAR(by_gain[1].gap, 2.0, 0.3);
+}

@@ -25,7 +25,14 @@ enum class InductionGap {
   /// candidate at weight 0 over its spread across demos. Unlike the per-state gaps it sees how
   /// long the learner's episodes last (a walker that falls early has the expert's early states,
   /// but a smaller sum of its height).
-  Trajectory
+  Trajectory,
+  /// (expert mean - learner mean) / the learner's per-state std: the square root of twice the
+  /// approximate log-likelihood gain of adding the candidate to the max-ent model, G ~ (E_expert
+  /// - E_model)^2 / (2 Var_model) (Della Pietra, Della Pietra and Lafferty 1997), a variance under
+  /// the model's (the learner's) distribution. A feature the learner holds nearly still (a robot
+  /// that stands has no spread in its velocity) gains most; the learner's std is floored at a
+  /// tenth of the expert's, so the gap stays finite (at most ten times the ExpertStd gap).
+  Gain
 };
 
 /// One candidate's gap (per-state statistics in normalizer units).
@@ -38,6 +45,7 @@ struct CandidateGap {
   double learner_mean = 0;  ///< the same over the learner's states (trajectories: mu_a)
   double expert_std = 0;    ///< per-state std over the expert's states (trajectories: across them)
   double pooled_std = 0;    ///< per-state std over the expert's and learner's states together
+  double learner_std = 0;   ///< per-state std over the learner's states
 };
 
 /// @brief The candidate set of the selection (every monomial of degree 1..max_degree of the

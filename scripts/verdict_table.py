@@ -1,0 +1,122 @@
+#!/usr/bin/env python3
+"""The verdict against the ground truth: a confusion table over run directories.
+
+    scripts/verdict_table.py RUN_DIR [RUN_DIR ...] [--markdown OUT.md]
+
+Each RUN_DIR is a finished run with `treward evaluate`'s evaluation.yaml (gymnasium protocol)
+and its metrics.csv. A run counts as a success when its learner returns >= 0.8 x the expert
+demos' return (evaluation.yaml's return_ratio), as a failure below 0.5 x; in between it is
+shown but not counted. The verdict (evaluation.yaml's `verdict`, computed without the ground
+truth) is set against that class for the final policy, and for every iteration of metrics.csv
+(the iteration's rollouts: its `verdict` column against its return_gt_mean over the same
+expert return). Prints the tables (markdown) with the verdict's inputs for each run.
+"""
+import argparse
+import csv
+import math
+import os
+import sys
+
+import yaml
+
+SUCCESS, FAILURE = 0.8, 0.5
+
+
+def klass(ratio):
+    if ratio is None or not math.isfinite(ratio):
+        return None
+    return 'success' if ratio >= SUCCESS else 'failure' if ratio < FAILURE else 'between'
+
+
+def read_run(d):
+    ev_path = os.path.join(d, 'evaluation.yaml')
+    if not os.path.exists(ev_path):
+        return None
+    with open(ev_path) as f:
+        ev = yaml.safe_load(f)
+    v = ev.get('verdict') or {}
+    run = {
+        'dir': d,
+        'name': os.path.basename(os.path.normpath(d)),
+        'task': ev.get('task', ''),
+        'return': ev['learner']['pooled']['mean'],
+        'expert': ev.get('expert_return', float('nan')),
+        'ratio': ev.get('return_ratio', float('nan')),
+        'verdict': v.get('verdict', 'not_measured'),
+        'gap': v.get('largest_gap', float('nan')),
+        'gap_state': v.get('largest_gap_state', ''),
+        'holdout': v.get('demos_against_demos_gap', float('nan')),
+        'limit': v.get('gap_limit', float('nan')),
+        'length_ratio': v.get('length_ratio', float('nan')),
+        'non_expert': (ev.get('non_expert_verdict') or {}).get('verdict', ''),
+        'non_expert_gap': (ev.get('non_expert_verdict') or {}).get('largest_gap', float('nan')),
+        'iterations': [],
+    }
+    m_path = os.path.join(d, 'metrics.csv')
+    if os.path.exists(m_path):
+        with open(m_path) as f:
+            for r in csv.DictReader(f):
+                if r.get('verdict') in ('does', 'does_not'):
+                    ratio = float(r['return_gt_mean']) / run['expert'] if run['expert'] else float('nan')
+                    run['iterations'].append((int(r['iteration']), r['verdict'], ratio))
+    return run
+
+
+def confusion(pairs):
+    """pairs: (verdict, class) -> counts[verdict][class]."""
+    c = {v: {'success': 0, 'between': 0, 'failure': 0} for v in ('does', 'does_not')}
+    for verdict, k in pairs:
+        if verdict in c and k in c[verdict]:
+            c[verdict][k] += 1
+    return c
+
+
+def confusion_md(title, c):
+    lines = [f'| {title} | learner >= {SUCCESS} x expert | between | learner < {FAILURE} x expert |',
+             '|---|---|---|---|']
+    for v, label in (('does', '"does what the demos do"'), ('does_not', '"does not"')):
+        lines.append(f'| {label} | {c[v]["success"]} | {c[v]["between"]} | {c[v]["failure"]} |')
+    succ = c['does']['success'] + c['does_not']['success']
+    fail = c['does']['failure'] + c['does_not']['failure']
+    lines.append('')
+    lines.append(f'False alarms ("does not" at >= {SUCCESS} x expert): {c["does_not"]["success"]} of {succ}; '
+                 f'missed failures ("does" below {FAILURE} x expert): {c["does"]["failure"]} of {fail}.')
+    return '\n'.join(lines)
+
+
+def main(argv):
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument('runs', nargs='+')
+    ap.add_argument('--markdown', help='also write the tables to this file')
+    a = ap.parse_args(argv)
+    runs = [r for r in (read_run(d) for d in a.runs) if r]
+    if not runs:
+        print('verdict_table: no run directory with an evaluation.yaml', file=sys.stderr)
+        return 1
+    out = ['| run | task | learner return | expert | ratio | class | verdict | largest gap (spreads) | '
+           'limit | demos vs demos | length ratio | non-expert demos |',
+           '|---|---|---|---|---|---|---|---|---|---|---|---|']
+    for r in sorted(runs, key=lambda r: (r['task'], r['name'])):
+        ne = f'{r["non_expert"]} ({r["non_expert_gap"]:.2f})' if r['non_expert'] else ''
+        out.append(f'| {r["name"]} | {r["task"]} | {r["return"]:.0f} | {r["expert"]:.0f} | {r["ratio"]:.2f} | '
+                   f'{klass(r["ratio"])} | {r["verdict"]} | {r["gap_state"]} {r["gap"]:.2f} | {r["limit"]:.2f} | '
+                   f'{r["holdout"]:.2f} | {r["length_ratio"]:.2f} | {ne} |')
+    out.append('')
+    out.append(confusion_md(f'final policy ({len(runs)} runs)', confusion((r['verdict'], klass(r['ratio'])) for r in runs)))
+    its = [(v, klass(ratio)) for r in runs for (_, v, ratio) in r['iterations']]
+    if its:
+        out.append('')
+        out.append(confusion_md(f'per iteration ({len(its)} iterations of {sum(1 for r in runs if r["iterations"])} runs)',
+                                confusion(its)))
+    text = '\n'.join(out) + '\n'
+    print(text, end='')
+    if a.markdown:
+        tmp = a.markdown + '.tmp'
+        with open(tmp, 'w') as f:
+            f.write(text)
+        os.replace(tmp, a.markdown)
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main(sys.argv[1:]))
