@@ -39,7 +39,7 @@ def read_run(d):
         'dir': d,
         'name': os.path.basename(os.path.normpath(d)),
         'task': ev.get('task', ''),
-        'return': ev['learner']['pooled']['mean'],
+        'return': ev['learner']['pooled']['return_mean'],
         'expert': ev.get('expert_return', float('nan')),
         'ratio': ev.get('return_ratio', float('nan')),
         'verdict': v.get('verdict', 'not_measured'),
