@@ -1,18 +1,27 @@
 #!/usr/bin/env python3
-"""Every run under a results folder, one row each: docs/results/runs.csv and the "Every run"
-table of docs/RESULTS.md are written from the run directories alone, so no run can be left out
-by hand.
+"""Every run under a results folder, one row each: docs/results/runs.csv, the table of every run
+(docs/results_runs.md) and the pooled cells (docs/results_cells.md) are written from the run
+directories alone, so no run can be left out by hand.
 
-usage: /usr/bin/python3 scripts/runs_table.py [ROOT] [--csv FILE] [--results-md FILE] [--cells FILE]
+usage: /usr/bin/python3 scripts/runs_table.py [ROOT] [--csv FILE] [--runs-md FILE] [--cells-md FILE]
+                                              [--results-md FILE] [--cells FILE]
 
   ROOT            folder searched for run directories (default docs/results)
   --csv FILE      where the CSV goes (default ROOT/runs.csv)
-  --results-md F  also replace the table between the markers
-                  <!-- runs-table:begin --> and <!-- runs-table:end --> in F, and (with cells)
-                  the one between <!-- cells-table:begin --> and <!-- cells-table:end -->
+  --runs-md F     also replace the table of every run between the markers
+                  <!-- runs-table:begin --> and <!-- runs-table:end --> in F
+                  (docs/results_runs.md)
+  --cells-md F    also replace the pooled cells between <!-- cells-table:begin --> and
+                  <!-- cells-table:end --> in F (docs/results_cells.md; needs a cells file)
+  --results-md F  both tables into the one file F (the same as --runs-md F --cells-md F, the
+                  cells only when there is a cells file)
   --cells FILE    the pooled cells: a YAML list of {cell: name, runs: [run dirs under ROOT]}
                   (default ROOT/cells.yaml if it exists); each cell's mean +- std over its
                   runs' means, per protocol that every run has, its worst run and every run
+
+The tables of docs/ are rewritten with
+  /usr/bin/python3 scripts/runs_table.py --runs-md docs/results_runs.md --cells-md docs/results_cells.md
+Every file named is checked for its markers before anything is written.
 
 A run directory is a folder holding evaluation.yaml (`treward evaluate --out`); each
 evaluation*.yaml in it is one row (e.g. evaluation_paper.yaml from `--protocol paper`). Read:
@@ -325,7 +334,7 @@ def replace_block(text, begin, end, body):
 def main(argv):
     args = list(argv)
     opts = {}
-    for key in ("--csv", "--results-md", "--cells"):
+    for key in ("--csv", "--runs-md", "--cells-md", "--results-md", "--cells"):
         if key in args:
             i = args.index(key)
             if i + 1 >= len(args):
@@ -337,7 +346,6 @@ def main(argv):
     root = args[0] if args else "docs/results"
     if not os.path.isdir(root):
         sys.exit("runs_table: no folder %s" % root)
-    md = opts.get("--results-md")
     cells_file = opts.get("--cells", os.path.join(root, "cells.yaml"))
     cells = None
     if "--cells" in opts or os.path.exists(cells_file):
@@ -348,14 +356,24 @@ def main(argv):
             sys.exit("runs_table: %s: %s" % (cells_file, e))
         if not isinstance(cells, list):
             sys.exit("runs_table: %s: expected a list of cells" % cells_file)
-    text = None
-    if md:  # checked before anything is written
-        with open(md) as f:
-            text = f.read()
-        if BEGIN not in text or END not in text:
-            sys.exit("runs_table: %s has no %s ... %s markers" % (md, BEGIN, END))
-        if cells is not None and (CELLS_BEGIN not in text or CELLS_END not in text):
-            sys.exit("runs_table: %s has no %s ... %s markers (for %s)" % (md, CELLS_BEGIN, CELLS_END, cells_file))
+    runs_md = opts.get("--runs-md", opts.get("--results-md"))
+    cells_md_file = opts.get("--cells-md")
+    if cells_md_file is None and cells is not None:
+        cells_md_file = opts.get("--results-md")
+    if "--cells-md" in opts and cells is None:
+        sys.exit("runs_table: --cells-md %s: no cells file (%s)" % (cells_md_file, cells_file))
+    texts = {}  # every Markdown file to rewrite, read and checked before anything is written
+    for path, begin, end in ((runs_md, BEGIN, END), (cells_md_file, CELLS_BEGIN, CELLS_END)):
+        if not path:
+            continue
+        if path not in texts:
+            try:
+                with open(path) as f:
+                    texts[path] = f.read()
+            except OSError as e:
+                sys.exit("runs_table: %s: %s" % (path, e))
+        if begin not in texts[path] or end not in texts[path]:
+            sys.exit("runs_table: %s has no %s ... %s markers" % (path, begin, end))
     rows = [row(root, r, e) for r in find_runs(root)
             for e in sorted(f for f in os.listdir(r) if re.fullmatch(r"evaluation.*\.yaml", f))]
     modes_of_copies(rows)
@@ -369,16 +387,20 @@ def main(argv):
         w.writerows(rows)
     os.replace(tmp, out_csv)
     print("runs_table: %d runs -> %s" % (len(rows), out_csv))
-    if md:
+    if runs_md:
         every = rows + [unevaluated_row(root, r) for r in find_unevaluated(root)]
         every.sort(key=lambda r: (r["task"], r["mode"], r["variant"], r["irl_seed"], r["run_dir"]))
-        text = replace_block(text, BEGIN, END, markdown(every))
-        if cells_md is not None:
-            text = replace_block(text, CELLS_BEGIN, CELLS_END, cells_md)
-        with open(md + ".tmp", "w") as f:
+        texts[runs_md] = replace_block(texts[runs_md], BEGIN, END, markdown(every))
+    if cells_md_file:
+        texts[cells_md_file] = replace_block(texts[cells_md_file], CELLS_BEGIN, CELLS_END, cells_md)
+    for path, text in texts.items():
+        with open(path + ".tmp", "w") as f:
             f.write(text)
-        os.replace(md + ".tmp", md)
-        print("runs_table: table of %d runs -> %s" % (len(rows), md))
+        os.replace(path + ".tmp", path)
+    if runs_md:
+        print("runs_table: table of %d runs -> %s" % (len(rows), runs_md))
+    if cells_md_file:
+        print("runs_table: %d cells -> %s" % (len(cells), cells_md_file))
 
 
 if __name__ == "__main__":

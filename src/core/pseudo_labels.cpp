@@ -1,5 +1,6 @@
 #include "treward/core/pseudo_labels.h"
 
+#include "treward/core/random.h"
 #include "treward/core/strings.h"
 
 #include <algorithm>
@@ -116,7 +117,7 @@ PseudoLabels computePseudoLabels(const std::vector<StateTrajectory>& trajectorie
     out.num_pairs = static_cast<std::size_t>(n_pairs);
     RowMatrixXd pairs = consecutivePairs(trajectories);
     KdeOptions ko = options.kde;
-    ko.seed = options.kde.seed + 1;
+    ko.seed = streams::kPairKde.derive(options.kde.seed);
     const GaussianKde kde(pairs, ko);
     pairs.resize(0, 0);
     Eigen::VectorXd err;
@@ -170,7 +171,7 @@ Eigen::VectorXd labelTrajectories(const std::vector<StateTrajectory>& reference,
   Eigen::VectorXd pair_ld;
   if (options.mode == LabelMode::Joint) {
     KdeOptions ko = options.kde;
-    ko.seed = options.kde.seed + 1;
+    ko.seed = streams::kPairKde.derive(options.kde.seed);
     const GaussianKde joint(consecutivePairs(reference), ko);
     pair_ld = joint.logDensity(consecutivePairs(queries));
   }

@@ -36,8 +36,6 @@ const core::EnumNames<IrlUpdate> kIrlUpdateNames{"IRL update",
                                                   {"sgd", IrlUpdate::GradientAscent}}};
 }  // namespace
 
-IrlUpdate parseIrlUpdate(const std::string& s) { return kIrlUpdateNames.parse(s); }
-
 const core::EnumNames<core::InductionGap> kInductionGapNames{
     "induction gap",
     {{"expert_std", core::InductionGap::ExpertStd},
@@ -514,7 +512,7 @@ std::vector<std::string> IrlLearner::induceTerms(int it, const std::vector<State
 void IrlLearner::beginIteration(int it, IterationRecord& rec, const LogFn& log) {
   rec.learning_rate = irlLearningRate(cfg_, it);
   if (cfg_.fresh_sac_each_iteration) {
-    newTrainer(cfg_.seed + 1000ULL * it, std::make_shared<core::RewardModel>(model_));
+    newTrainer(core::streams::kFreshAgent.derive(cfg_.seed, static_cast<uint64_t>(it)), std::make_shared<core::RewardModel>(model_));
     pushRewardToSac();
   } else {
     pushRewardToSac();

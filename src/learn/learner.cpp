@@ -292,7 +292,7 @@ IterationRecord Learner::runIteration(const LogFn& log) {
   const auto rolls =
       collectRollouts(*rollout_env_, pol, cfg_.rollouts, core::streams::kIrlRollouts.derive(0, static_cast<uint64_t>(it)));
   summariseRollouts(rolls, expert_states_, cfg_.wasserstein_states, wassersteinScale(),
-                    cfg_.seed + static_cast<uint64_t>(it), rec);
+                    core::streams::kIrlWasserstein.derive(cfg_.seed, static_cast<uint64_t>(it)), rec);
   if (demo_ref_.valid()) {
     std::vector<const StateTrajectory*> visited;
     for (const auto& r : rolls) visited.push_back(&r.states);

@@ -25,7 +25,7 @@ double seconds(Clock::time_point a, Clock::time_point b) {
 }  // namespace
 
 SacTrainer::SacTrainer(const TrainConfig& cfg, std::shared_ptr<const core::RewardModel> reward)
-    : cfg_(cfg), reward_(std::move(reward)), rng_(cfg.seed * 0x9E3779B97F4A7C15ULL + 17) {
+    : cfg_(cfg), reward_(std::move(reward)), rng_(core::streams::kTrainerActions.derive(cfg.seed)) {
   if (cfg_.num_envs < 1) throw std::invalid_argument("num_envs must be >= 1");
   if (cfg_.updates_per_transition < 0) throw std::invalid_argument("updates_per_transition must be >= 0");
   sim::EnvOptions topts;

@@ -136,7 +136,7 @@ int run(int argc, char** argv) {
                bodyFrameNames(task->model())};
   double sum = 0;
   for (long e = 0; e < n_exp; ++e) {
-    const EpisodeResult r = recordEpisode(rec, expert, static_cast<uint32_t>(e), seed + e,
+    const EpisodeResult r = recordEpisode(rec, expert, static_cast<uint32_t>(e), core::streams::kDemoExpertReset.derive(seed, static_cast<uint64_t>(e)),
                                           rec.prefix + "/state", rec.prefix + "/episode_return",
                                           e < rec.tf_episodes, samp);
     sum += r.ret;
@@ -148,7 +148,7 @@ int run(int argc, char** argv) {
   if (non_expert) {
     for (long e = 0; e < n_non; ++e) {
       const EpisodeResult r = recordEpisode(rec, *non_expert, static_cast<uint32_t>(e),
-                                            seed + 100000 + e, rec.prefix + "/non_expert_state",
+                                            core::streams::kDemoNonExpertReset.derive(seed, static_cast<uint64_t>(e)), rec.prefix + "/non_expert_state",
                                             rec.prefix + "/non_expert_episode_return", false, samp);
       sum_non += r.ret;
       std::printf("[record-demo] non-expert episode %ld/%ld return %.1f, %u steps\n", e + 1, n_non,

@@ -155,7 +155,6 @@ class GaussianKde {
   // Augmented reference rows [y, 1, -|y|^2/2] and the matching query rows [y, -|y|^2/2, 1]
   // make one GEMM produce -|y_q - y_r|^2 / 2 directly.
   void whitenRows(const Eigen::Ref<const RowMatrixXd>& x, RowMatrixXd& aug_query) const;
-  double exactLogSum(const double* yq) const;
   // self_pos: per query its row in the reference set (-1: not a reference) for the
   // exact-self-term estimator at data points; nullptr for arbitrary queries.
   Eigen::VectorXd evaluate(const Eigen::Ref<const RowMatrixXd>& query_aug,

@@ -49,6 +49,18 @@ inline constexpr SeedStream kEvaluationActions{"evaluation actions", 63641362238
                                                1442695040888963407ULL, 0, 0};
 /// Sampled actions while recording demonstrations.
 inline constexpr SeedStream kDemoActions{"demo actions", 7919ULL, 1, 0, 0};
+/// A SAC trainer's own generator (its actions' noise), of the trainer's seed.
+inline constexpr SeedStream kTrainerActions{"trainer actions", 0x9E3779B97F4A7C15ULL, 17, 0, 0};
+/// The fresh SAC agent of IRL iteration @p index (irl.fresh_sac_each_iteration).
+inline constexpr SeedStream kFreshAgent{"fresh agent", 1, 0, 0, 1000};
+/// The Wasserstein subsample of IRL iteration @p index (metrics.csv's wasserstein).
+inline constexpr SeedStream kIrlWasserstein{"IRL Wasserstein subsample", 1, 0, 0, 1};
+/// The reset of recorded expert episode @p index (record-demo --seed S: S + index).
+inline constexpr SeedStream kDemoExpertReset{"demo expert reset", 1, 0, 0, 1};
+/// The reset of recorded non-expert episode @p index (S + 100000 + index).
+inline constexpr SeedStream kDemoNonExpertReset{"demo non-expert reset", 1, 100000ULL, 0, 1};
+/// The pair KDE of the pseudo-labels (kde.seed + 1), beside the state KDE's own seed.
+inline constexpr SeedStream kPairKde{"pair KDE", 1, 1, 0, 0};
 /// The deterministic evaluation episodes that close `treward train-expert` and `train-policy`:
 /// the reset seed base 900000 + seed * 1000 of a trainer seeded with @p seed.
 inline constexpr SeedStream kPolicyEvaluation{"policy evaluation", 1000ULL, 900000ULL, 0, 0};

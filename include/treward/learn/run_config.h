@@ -179,7 +179,4 @@ struct IrlConfig {
   static std::string resumeConflict(const std::string& key, const std::string& was, const std::string& now);
 };
 
-/// Parse "gradient" / "adam". @throw std::invalid_argument.
-IrlUpdate parseIrlUpdate(const std::string& s);
-
 }  // namespace treward::learn
