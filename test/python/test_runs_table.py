@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """scripts/runs_table.py on a made-up results folder: one row per evaluation*.yaml, the fields
 read from the run directory (seed from settings.yaml or a seed file, env steps from metrics.csv,
-mode from selection.yaml, protocol from evaluation.yaml), and the Markdown table written between
-the markers of a RESULTS file and nowhere else."""
+mode from selection.yaml, protocol from evaluation.yaml), and the Markdown tables written between
+their markers and nowhere else: every run (--runs-md, docs/results_runs.md) and the pooled cells
+(--cells-md, docs/results_cells.md), or both into one file (--results-md)."""
 import csv
 import os
 import shutil
@@ -120,6 +121,53 @@ class RunsTable(unittest.TestCase):
         self.assertFalse(os.path.exists(os.path.join(self.root, 'r2.csv')))
         with open(self.md) as f:
             self.assertEqual(f.read(), before)
+
+    def test_runs_and_cells_go_to_their_own_files(self):
+        c = os.path.join(self.root, 'hopper', 'standard', 'irl_proposed')
+        write(os.path.join(c, 'evaluation.yaml'), evaluation('hopper_demo.bag', 2652.7, 72.0, 1.68, 'gymnasium'))
+        write(os.path.join(c, 'metrics.csv'), 'iteration,env_steps_total\n75,400000\n')
+        write(os.path.join(c, 'settings.yaml'), 'irl.seed: 1\n')
+        write(os.path.join(self.root, 'cells.yaml'), yaml.safe_dump([{'cell': 'Hopper proposed', 'runs': [
+            'hopper/standard/irl_proposed', 'hopper/standard_seed2/irl_proposed']}]))
+        runs_md = os.path.join(self.root, 'results_runs.md')
+        cells_md = os.path.join(self.root, 'results_cells.md')
+        write(runs_md, 'runs\n<!-- runs-table:begin -->\nold runs\n<!-- runs-table:end -->\nend\n')
+        write(cells_md, 'cells\n<!-- cells-table:begin -->\nold cells\n<!-- cells-table:end -->\nend\n')
+        results = os.path.join(self.root, 'RESULTS.md')
+        write(results, 'the narrative, no tables\n')
+        cmd = ['/usr/bin/python3', SCRIPT, self.root, '--csv', os.path.join(self.root, 'r.csv'),
+               '--runs-md', runs_md, '--cells-md', cells_md]
+        p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True)
+        self.assertEqual(p.returncode, 0, p.stdout)
+        with open(runs_md) as f:
+            runs = f.read()
+        with open(cells_md) as f:
+            cells = f.read()
+        self.assertTrue(runs.startswith('runs\n<!-- runs-table:begin -->\n| task |'), runs)
+        self.assertTrue(runs.endswith('<!-- runs-table:end -->\nend\n'), runs)
+        self.assertNotIn('old runs', runs)
+        self.assertEqual(runs.count('| hopper |'), 4, runs)
+        self.assertNotIn('Hopper proposed', runs)
+        self.assertTrue(cells.startswith('cells\n<!-- cells-table:begin -->\n| cell |'), cells)
+        self.assertIn('| Hopper proposed | gymnasium | 2 | **2553 +- 99** | 2454 | 1: 2653, 2: 2454 |', cells)
+        self.assertTrue(cells.endswith('<!-- cells-table:end -->\nend\n'), cells)
+        self.assertNotIn('| hopper |', cells)
+        with open(results) as f:
+            self.assertEqual(f.read(), 'the narrative, no tables\n')  # not named, not touched
+        # a cells file without its markers: refused before either file is written
+        write(cells_md, 'no markers\n')
+        write(runs_md, 'runs\n<!-- runs-table:begin -->\nold runs\n<!-- runs-table:end -->\n')
+        p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True)
+        self.assertNotEqual(p.returncode, 0, p.stdout)
+        self.assertIn('cells-table:begin', p.stdout)
+        with open(runs_md) as f:
+            self.assertIn('old runs', f.read())
+        # --cells-md needs a cells file
+        os.remove(os.path.join(self.root, 'cells.yaml'))
+        write(cells_md, 'cells\n<!-- cells-table:begin -->\n<!-- cells-table:end -->\n')
+        p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True)
+        self.assertNotEqual(p.returncode, 0, p.stdout)
+        self.assertIn('no cells file', p.stdout)
 
     def test_a_results_file_without_markers_is_refused_and_left_alone(self):
         write(self.md, 'no markers here\n')
