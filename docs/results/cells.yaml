@@ -1,6 +1,6 @@
 # The cells of the results tables that pool several IRL runs (one configuration, several IRL
 # seeds). scripts/runs_table.py writes each cell's mean +- std over the runs' mean returns, the
-# worst run and every run's figure into docs/RESULTS.md (between the cells-table markers), from
+# worst run and every run's figure into docs/results_cells.md (between the cells-table markers), from
 # the run directories listed here; a cell whose runs disagree in task or env steps is refused.
 # A run directory is relative to docs/results/. Every run is also a row of the "Every run" table.
 - cell: HalfCheetah, proposed, standard (400k), shipped bag
