@@ -221,7 +221,7 @@ std::string Verdict::summary() const {
           " (below " + fmt(min_length_ratio, 2) + " of them)";
   if (largest_gap > gap_limit) why += (why.empty() ? "" : "; ") + gap + " (limit " + fmt(gap_limit, 2) + ")";
   std::string more;
-  for (std::size_t k = 1; k < largest.size(); ++k)
+  for (std::size_t k = 1; k < std::min<std::size_t>(largest.size(), 3); ++k)
     more += (more.empty() ? "" : ", ") + largest[k].name + " " + fmt(largest[k].gap, 2);
   return "does not do what the demos do: " + why + (more.empty() ? "" : "; next " + more) +
          (std::isfinite(holdout_gap) ? "; demos against demos " + fmt(holdout_gap, 2) : std::string());

@@ -414,7 +414,9 @@ EvaluationResult evaluatePolicy(const EvaluationConfig& c, const EvaluationInput
   }
   // 4. The verdict without a ground truth: the learner's evaluation states against the demos'.
   {
-    const core::DemoReference ref(in.expert, roller.env().env(0).stateNames(), c.verdict);
+    core::VerdictOptions vo = c.verdict;
+    vo.reported = std::max(vo.reported, od);  // evaluation.yaml lists every feature's gap
+    const core::DemoReference ref(in.expert, roller.env().env(0).stateNames(), vo);
     std::vector<const StateTrajectory*> lp;
     for (const auto& r : learner_rolls) lp.push_back(&r.states);
     res.verdict = ref.judge(lp, c.max_episode_steps);

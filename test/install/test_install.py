@@ -216,9 +216,11 @@ class InstallTest:
         bag = os.path.join(self.share, "data", "half_cheetah_demo.bag")
         node = run(["roslaunch", "--args", "irl_learner", "treward", "learn.launch", "bag:=" + bag], env=env).strip()
         params = run(["roslaunch", "--dump-params", "treward", "learn.launch", "bag:=" + bag], env=env)
+        # The profile goes to irl_learner as its name, which the node resolves with the same
+        # package lookup as `treward paths` ("profile quick", checked under the install above).
         want = [os.path.join(self.prefix, "lib", "treward", "irl_learner"),
                 os.path.join(self.share, "config", "tasks", "half_cheetah.yaml"),
-                os.path.join(self.share, "config", "profiles", "quick.yaml")]
+                "/irl_learner/profile: quick"]
         if want[0] not in node or any(w not in params for w in want[1:]):
             raise StepFailed("roslaunch treward learn.launch does not use the install (%s):\n%s\n%s" % (want, node, params))
         report.append("roslaunch treward learn.launch: %s, %s, %s" % tuple(want))

@@ -34,7 +34,7 @@ struct VerdictOptions {
   double max_gap = 2.0;           ///< largest gap (spreads) of a learner that does what the demos do
   double holdout_factor = 2.0;    ///< demos far from each other widen the limit to this x their gap
   double min_length_ratio = 0.8;  ///< learner's mean episode length over the demos' (capped at max steps)
-  int reported = 3;               ///< gaps listed (largest first)
+  int reported = 3;               ///< gaps listed (largest first; the summary names at most 3)
   /// A feature whose spread over the demos is below this is constant there and is not judged.
   double min_spread = 1e-9;
 
