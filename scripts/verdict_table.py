@@ -9,7 +9,9 @@ demos' return (evaluation.yaml's return_ratio), as a failure below 0.5 x; in bet
 shown but not counted. The verdict (evaluation.yaml's `verdict`, computed without the ground
 truth) is set against that class for the final policy, and for every iteration of metrics.csv
 (the iteration's rollouts: its `verdict` column against its return_gt_mean over the same
-expert return). Prints the tables (markdown) with the verdict's inputs for each run.
+expert return), and for the reference sets evaluation.yaml judged beside the learner (the bag's
+non-expert demos, the expert policy's rollouts). Prints the tables (markdown) with the verdict's
+inputs for each run.
 """
 import argparse
 import csv
@@ -51,7 +53,18 @@ def read_run(d):
         'non_expert': (ev.get('non_expert_verdict') or {}).get('verdict', ''),
         'non_expert_gap': (ev.get('non_expert_verdict') or {}).get('largest_gap', float('nan')),
         'iterations': [],
+        'references': [],
     }
+    # The same verdict on the bag's non-expert demos and on the expert policy's rollouts: sets
+    # whose class is known (their ground-truth returns), not learners.
+    samples = (ev.get('correlation') or {}).get('samples') or []
+    ne = [s[1] for s in samples if s and s[0] == 'non_expert_demos']
+    if ev.get('non_expert_verdict') and ne and run['expert']:
+        run['references'].append(('non-expert demos', ev['non_expert_verdict']['verdict'],
+                                  sum(ne) / len(ne) / run['expert']))
+    if ev.get('expert_policy_verdict') and ev.get('expert_policy') and run['expert']:
+        run['references'].append(('expert policy', ev['expert_policy_verdict']['verdict'],
+                                  ev['expert_policy']['pooled']['return_mean'] / run['expert']))
     m_path = os.path.join(d, 'metrics.csv')
     if os.path.exists(m_path):
         with open(m_path) as f:
@@ -108,6 +121,15 @@ def main(argv):
         out.append('')
         out.append(confusion_md(f'per iteration ({len(its)} iterations of {sum(1 for r in runs if r["iterations"])} runs)',
                                 confusion(its)))
+    refs = [(r['name'], what, v, ratio) for r in runs for (what, v, ratio) in r['references']]
+    if refs:
+        out.append('')
+        out.append('| reference set | of the run\'s bag | return / expert | class | verdict |')
+        out.append('|---|---|---|---|---|')
+        for name, what, v, ratio in refs:
+            out.append(f'| {what} | {name} | {ratio:.2f} | {klass(ratio)} | {v} |')
+        out.append('')
+        out.append(confusion_md(f'reference sets ({len(refs)})', confusion((v, klass(ratio)) for _, _, v, ratio in refs)))
     text = '\n'.join(out) + '\n'
     print(text, end='')
     if a.markdown:

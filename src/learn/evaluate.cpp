@@ -286,12 +286,12 @@ EvaluationResult evaluatePolicy(const EvaluationConfig& c, const EvaluationInput
 
   // 1. Ground-truth returns over seeds x episodes (learner, and the expert policy if given).
   say("learner returns: " + std::to_string(c.seeds) + " seeds x " + std::to_string(c.episodes) + " episodes");
-  std::vector<Rollout> learner_rolls;
+  std::vector<Rollout> learner_rolls, expert_rolls;
   res.learner = evaluateReturns(roller, learner, in.policy_file, c, &learner_rolls);
   if (expert_pol) {
     say("expert policy returns: " + std::to_string(c.seeds) + " seeds x " + std::to_string(c.episodes) + " episodes");
     res.has_expert_policy = true;
-    res.expert_policy = evaluateReturns(roller, *expert_pol, in.expert_policy_file, c, nullptr);
+    res.expert_policy = evaluateReturns(roller, *expert_pol, in.expert_policy_file, c, &expert_rolls);
   }
   {
     std::vector<double> known;
@@ -421,6 +421,11 @@ EvaluationResult evaluatePolicy(const EvaluationConfig& c, const EvaluationInput
     for (const auto& r : learner_rolls) lp.push_back(&r.states);
     res.verdict = ref.judge(lp, c.max_episode_steps);
     if (!in.non_expert.empty()) res.non_expert_verdict = ref.judge(in.non_expert, c.max_episode_steps);
+    if (!expert_rolls.empty()) {
+      std::vector<const StateTrajectory*> ep;
+      for (const auto& r : expert_rolls) ep.push_back(&r.states);
+      res.expert_policy_verdict = ref.judge(ep, c.max_episode_steps);
+    }
     say("verdict: the learner " + res.verdict.summary());
   }
   res.wall_s = core::secondsSince(t0);
@@ -530,6 +535,10 @@ std::string EvaluationResult::toYaml() const {
     y << YAML::Key << "non_expert_verdict" << YAML::Value;
     emitVerdict(y, non_expert_verdict);
   }
+  if (expert_policy_verdict.measured) {
+    y << YAML::Key << "expert_policy_verdict" << YAML::Value;
+    emitVerdict(y, expert_policy_verdict);
+  }
   y << YAML::Key << "wall_s" << YAML::Value << wall_s;
   y << YAML::EndMap;
   return std::string(y.c_str()) + "\n";
@@ -576,6 +585,7 @@ std::string EvaluationResult::table() const {
   row("reward parameters", std::to_string(reward_parameters));
   row("verdict (no ground truth)", "the learner " + verdict.summary());
   if (non_expert_verdict.measured) row("  the same on the non-expert demos", non_expert_verdict.summary());
+  if (expert_policy_verdict.measured) row("  the same on the expert policy", expert_policy_verdict.summary());
   row("wall time", fmt(wall_s) + " s");
   return os.str();
 }

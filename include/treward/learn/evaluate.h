@@ -190,6 +190,9 @@ struct EvaluationResult {
   /// The same verdict on the non-expert demos (not measured when none are given): what a
   /// learner that does not do what the demos do looks like to it.
   core::Verdict non_expert_verdict;
+  /// The same verdict on the expert policy's evaluation rollouts (not measured without one):
+  /// what a learner that does it looks like to it.
+  core::Verdict expert_policy_verdict;
 
   double wall_s = 0;
 
