@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <fstream>
 #include <map>
 #include <memory>
 #include <sstream>
@@ -26,15 +27,6 @@ namespace {
 using core::lower;
 
 std::string joinNames(const std::vector<std::string>& v) { return "[" + core::join(v) + "]"; }
-
-/// Open a bag for reading; errors name the file.
-void openBag(rosbag::Bag& bag, const std::string& path) {
-  try {
-    bag.open(path, rosbag::bagmode::Read);
-  } catch (const rosbag::BagException& e) {
-    throw std::runtime_error(path + ": cannot open as a rosbag: " + e.what());
-  }
-}
 
 std::vector<BagTopic> topicsOf(const rosbag::Bag& bag) {
   std::map<std::string, BagTopic> by_name;
@@ -137,6 +129,31 @@ double odomValue(const nav_msgs::Odometry& m, const OdometryField& f) {
 }
 
 }  // namespace
+
+namespace {
+// true when @p path starts like a rosbag (its version line): a bag that then cannot be opened
+// lacks its index, as a recorder that did not close it leaves it (NAME.bag.active).
+bool hasBagHeader(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  char head[13] = {};
+  f.read(head, sizeof head);
+  return f.gcount() == static_cast<std::streamsize>(sizeof head) && std::string(head, sizeof head) == "#ROSBAG V2.0\n";
+}
+}  // namespace
+
+void openBag(rosbag::Bag& bag, const std::string& path) {
+  try {
+    bag.open(path, rosbag::bagmode::Read);
+  } catch (const rosbag::BagException& e) {
+    std::string msg = path + ": cannot open as a rosbag: " + e.what();
+    const bool active = path.size() > 7 && path.compare(path.size() - 7, 7, ".active") == 0;
+    if (active || hasBagHeader(path))
+      msg += ". It looks like a bag whose recorder did not close it (a killed or crashed `rosbag record` "
+             "leaves NAME.bag.active without its index): run `rosbag reindex " + path +
+             "` (it keeps the original as a .orig file) and read the reindexed bag";
+    throw std::runtime_error(msg);
+  }
+}
 
 namespace {
 const core::EnumNames<InputType> kInputTypeNames{"input type",

@@ -38,11 +38,7 @@ TrajectorySet readRobotTrajectories(const std::string& bag_path, const std::stri
   const std::string where = bag_path + ": topic " + map.joint_states;
 
   rosbag::Bag bag;
-  try {
-    bag.open(bag_path, rosbag::bagmode::Read);
-  } catch (const rosbag::BagException& e) {
-    throw std::runtime_error(bag_path + ": cannot open the bag: " + e.what());
-  }
+  openBag(bag, bag_path);
   const std::vector<BagTopic> topics = listTopics(bag_path);
   auto topicType = [&](const std::string& t) -> std::string {
     for (const auto& b : topics)

@@ -185,6 +185,31 @@ TEST_F(RobotBag, MissingTfIsNamed) {
   EXPECT_NE(msg.find("world -> torso"), std::string::npos) << msg;
 }
 
+TEST_F(RobotBag, ABagItsRecorderDidNotCloseIsRefusedWithTheReindexCommand) {
+  // a recorder killed mid-bag leaves NAME.bag.active: the chunks written so far, no index
+  record(bagPath("whole"), 2, 40);
+  const std::string whole = readText(bagPath("whole"));
+  const std::string active = dir_ + "/crashed.bag.active";
+  std::ofstream(active, std::ios::binary) << whole.substr(0, whole.size() / 2);
+  std::string msg;
+  try {
+    treward::bagio::readRobotTrajectories(active, task_);
+  } catch (const std::runtime_error& e) {
+    msg = e.what();
+  }
+  ASSERT_FALSE(msg.empty()) << "an unindexed bag was read";
+  EXPECT_NE(msg.find(active + ": cannot open as a rosbag"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("rosbag reindex " + active), std::string::npos) << msg;
+  // a file that is no bag at all gets no reindex advice
+  std::ofstream(dir_ + "/text.bag") << "not a bag\n";
+  try {
+    treward::bagio::readRobotTrajectories(dir_ + "/text.bag", task_);
+    FAIL() << "a text file was read as a bag";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()).find("reindex"), std::string::npos) << e.what();
+  }
+}
+
 int main(int argc, char** argv) {
   ::testing::InitGoogleTest(&argc, argv);
   ros::Time::init();

@@ -18,6 +18,8 @@
 #include <string>
 #include <vector>
 
+#include <rosbag/bag.h>
+
 #include "treward/core/types.h"
 
 namespace treward::bagio {
@@ -61,6 +63,11 @@ struct BagTopic {
 /// @brief Topics of a bag, sorted by name.
 /// @throw std::runtime_error naming the file when it cannot be opened as a bag.
 std::vector<BagTopic> listTopics(const std::string& bag_path);
+
+/// @brief Open @p path for reading.
+/// @throw std::runtime_error naming the file; for a bag without its index (a recorder that did
+///        not close it: NAME.bag.active) the message gives the `rosbag reindex` command to run.
+void openBag(rosbag::Bag& bag, const std::string& path);
 /// "  /a (sensor_msgs/JointState, 500 messages)\n  /b (...)" or "  (none: the bag is empty)".
 std::string describeTopics(const std::vector<BagTopic>& topics);
 
