@@ -82,6 +82,19 @@ inline std::vector<StateTrajectory> bshinExpert() {
   return t;
 }
 
+/// A selection of cheetahModel()'s three terms for config @p c, mu_e from @p expert
+/// (bshinExpert()), unit feature scales.
+inline io::SelectionRecord tinySelection(const learn::IrlConfig& c, const std::vector<StateTrajectory>& expert) {
+  io::SelectionRecord sel;
+  sel.model = cheetahModel();
+  sel.expectation = c.expectation;
+  sel.mu_e = core::meanFeatureExpectation(sel.model.features(), sel.model.normalizer(), expert, sel.expectation);
+  sel.expert_mean_length = 60;
+  sel.scores.assign(3, 1.0);
+  sel.feature_scale = Eigen::VectorXd::Ones(3);
+  return sel;
+}
+
 /// The IRL's inputs from the selection's model, mu_e, mean expert length and expert states
 /// (no per-feature scale, no per-trajectory lengths).
 inline learn::IrlInputs irlInputs(core::RewardModel initial, Eigen::VectorXd mu_e, double expert_mean_length,

@@ -487,13 +487,7 @@ TEST(IrlLearner, InductionAddsTheTermTheLearnerLacksServesItAndResumeRestoresIt)
   c.induction.per_step = 1;
   c.induction.min_gap = 3.0;
   const std::vector<StateTrajectory> expert = bshinExpert();
-  io::SelectionRecord sel;
-  sel.model = cheetahModel();
-  sel.expectation = c.expectation;
-  sel.mu_e = core::meanFeatureExpectation(sel.model.features(), sel.model.normalizer(), expert, sel.expectation);
-  sel.expert_mean_length = 60;
-  sel.scores.assign(3, 1.0);
-  sel.feature_scale = Eigen::VectorXd::Ones(3);
+  const io::SelectionRecord sel = tinySelection(c, expert);
   learn::IrlConfig c1 = c;
   c1.iterations = 1;
   std::vector<core::RewardModel> served;  // what the node publishes after each iteration

@@ -26,18 +26,6 @@ namespace {
 
 bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
 
-// A selection of cheetahModel()'s three terms, mu_e from bshinExpert().
-io::SelectionRecord tinySelection(const learn::IrlConfig& c, const std::vector<StateTrajectory>& expert) {
-  io::SelectionRecord sel;
-  sel.model = cheetahModel();
-  sel.expectation = c.expectation;
-  sel.mu_e = core::meanFeatureExpectation(sel.model.features(), sel.model.normalizer(), expert, sel.expectation);
-  sel.expert_mean_length = 60;
-  sel.scores.assign(3, 1.0);
-  sel.feature_scale = Eigen::VectorXd::Ones(3);
-  return sel;
-}
-
 learn::RunOwnerOptions cliOptions() {
   learn::RunOwnerOptions o;
   o.run_id = "test@host:1";
