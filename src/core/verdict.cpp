@@ -219,9 +219,10 @@ std::string Verdict::summary() const {
   if (length_ratio < min_length_ratio)
     why = "its episodes last " + fmt(learner_length, 0) + " steps, the demos' " + fmt(demo_length, 0) +
           " (below " + fmt(min_length_ratio, 2) + " of them)";
-  if (largest_gap > gap_limit) why += (why.empty() ? "" : "; ") + gap + " (limit " + fmt(gap_limit, 2) + ")";
+  const bool gap_fails = largest_gap > gap_limit;
+  why += (why.empty() ? "" : "; ") + gap + " (limit " + fmt(gap_limit, 2) + (gap_fails ? ")" : ", within it)");
   std::string more;
-  for (std::size_t k = 1; k < std::min<std::size_t>(largest.size(), 3); ++k)
+  for (std::size_t k = 1; gap_fails && k < std::min<std::size_t>(largest.size(), 3); ++k)
     more += (more.empty() ? "" : ", ") + largest[k].name + " " + fmt(largest[k].gap, 2);
   return "does not do what the demos do: " + why + (more.empty() ? "" : "; next " + more) +
          (std::isfinite(holdout_gap) ? "; demos against demos " + fmt(holdout_gap, 2) : std::string());

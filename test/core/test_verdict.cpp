@@ -107,12 +107,13 @@ TEST(Verdict, ALearnerThatFallsEarlyDoesNot) {
   EXPECT_FALSE(v.matches);
   EXPECT_NEAR(v.length_ratio, 0.3, 1e-12);
   EXPECT_NE(v.summary().find("episodes last 60 steps"), std::string::npos) << v.summary();
+  EXPECT_NE(v.summary().find("within it"), std::string::npos) << v.summary();  // its gaps are fine
   // a step limit below the demos' length caps the demos' length
   EXPECT_TRUE(ref.judge(walkers(10, 60, 3.0, 1.0, 2), 60).matches);
 }
 
 TEST(Verdict, DemosFarFromEachOtherWidenTheLimit) {
-  // half the demos run at 3, half at 6: odd against even demos differ by 1.5 / spread
+  // the even demos run at 3; half the odd ones at 9: odd against even demos differ
   std::vector<StateTrajectory> demos;
   const auto slow = walkers(10, 100, 3.0, 1.0, 1), fast = walkers(10, 100, 9.0, 1.0, 2);
   for (int i = 0; i < 10; ++i) {
