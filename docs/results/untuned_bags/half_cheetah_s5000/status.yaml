@@ -1,0 +1,6 @@
+# treward run status (irl_learner, treward learn)
+state: done
+message: "runs/half_cheetah_s5000/reward.yaml (12 terms)"
+completed_iterations: 75
+iterations: 75
+updated: 2026-12-25T03:10:22Z
