@@ -79,7 +79,8 @@ DemoReference::DemoReference(const std::vector<StateTrajectory>& demos, std::vec
                              VerdictOptions options)
     : opt_(options), names_(std::move(names)) {
   std::vector<const StateTrajectory*> p;
-  for (const auto& t : demos) p.push_back(&t);
+  for (const auto& t : demos)
+    if (t.rows() > 0) p.push_back(&t);  // an empty demo holds no state
   build(p);
 }
 
@@ -92,7 +93,8 @@ DemoReference::DemoReference(const RowMatrixXd& stacked, const std::vector<Eigen
   } else {
     Eigen::Index at = 0;
     for (Eigen::Index n : lengths) {
-      if (n < 1 || at + n > stacked.rows())
+      if (n == 0) continue;  // an empty demo holds no state
+      if (n < 0 || at + n > stacked.rows())
         throw std::invalid_argument("verdict: the demo lengths do not add up to the " +
                                     std::to_string(stacked.rows()) + " stacked demo states");
       own.push_back(stacked.middleRows(at, n));
@@ -109,11 +111,9 @@ DemoReference::DemoReference(const RowMatrixXd& stacked, const std::vector<Eigen
 
 void DemoReference::build(const std::vector<const StateTrajectory*>& demos) {
   opt_.validate();
-  if (demos.empty()) throw std::invalid_argument("verdict: no demos");
+  if (demos.empty()) throw std::invalid_argument("verdict: no demo holds a state");
   const int dim = static_cast<int>(demos.front()->cols());
   if (dim < 1) throw std::invalid_argument("verdict: the demos have no state dimension");
-  for (std::size_t i = 0; i < demos.size(); ++i)
-    if (demos[i]->rows() < 1) throw std::invalid_argument("verdict: demo " + std::to_string(i) + " is empty");
   checkTrajectories(demos, dim, "demo");
   if (names_.empty())
     for (int j = 0; j < dim; ++j) names_.push_back("s" + std::to_string(j));

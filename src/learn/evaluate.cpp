@@ -416,10 +416,7 @@ EvaluationResult evaluatePolicy(const EvaluationConfig& c, const EvaluationInput
   {
     core::VerdictOptions vo = c.verdict;
     vo.reported = std::max(vo.reported, od);  // evaluation.yaml lists every feature's gap
-    std::vector<StateTrajectory> demos;
-    for (const auto& t : in.expert)
-      if (t.rows() > 0) demos.push_back(t);  // an empty demo holds no state
-    const core::DemoReference ref(demos, roller.env().env(0).stateNames(), vo);
+    const core::DemoReference ref(in.expert, roller.env().env(0).stateNames(), vo);
     std::vector<const StateTrajectory*> lp;
     for (const auto& r : learner_rolls) lp.push_back(&r.states);
     res.verdict = ref.judge(lp, c.max_episode_steps);

@@ -225,13 +225,8 @@ void Learner::prepareRunDirectory() {
   rollout_env_ = makeRolloutEnv(cfg_);
   if (expert_states_.rows() > 0) {
     Eigen::Index total = 0;
-    std::vector<Eigen::Index> lengths;
-    for (Eigen::Index n : expert_lengths_)
-      if (n > 0) {  // an empty demo holds no state
-        lengths.push_back(n);
-        total += n;
-      }
-    expert_lengths_ = total == expert_states_.rows() ? lengths : std::vector<Eigen::Index>{};  // else: one trajectory
+    for (Eigen::Index n : expert_lengths_) total += n;
+    if (total != expert_states_.rows()) expert_lengths_.clear();  // lengths unknown: one trajectory
     demo_ref_ = core::DemoReference(expert_states_, expert_lengths_, rollout_env_->env(0).stateNames());
   }
   writeRunSettings(run_dir_, cfg_);

@@ -139,6 +139,15 @@ TEST(Verdict, StackedDemosGiveTheSameReference) {
 
 TEST(Verdict, BadInputIsRefusedWithItsPlace) {
   EXPECT_THROW(DemoReference({}, kNames), std::invalid_argument);
+  EXPECT_THROW(DemoReference({StateTrajectory(0, 3)}, kNames), std::invalid_argument);  // no demo states
+  {  // an empty demo among others is left out, in either form
+    auto with_empty = walkers(4, 20, 3.0, 1.0, 1);
+    with_empty.insert(with_empty.begin() + 1, StateTrajectory(0, 3));
+    const DemoReference a(with_empty, kNames);
+    const DemoReference b(stackTrajectories(with_empty), trajectoryLengths(with_empty), kNames);
+    EXPECT_DOUBLE_EQ(a.meanLength(), 20.0);
+    EXPECT_DOUBLE_EQ(b.meanLength(), 20.0);
+  }
   auto demos = walkers(3, 20, 3.0, 1.0, 1);
   EXPECT_THROW(DemoReference(demos, {"a", "b"}), std::invalid_argument);
   const DemoReference ref(demos, kNames);

@@ -83,9 +83,10 @@ struct Verdict {
 class DemoReference {
  public:
   DemoReference() = default;
-  /// @param demos the expert demonstrations, one trajectory each (>= 1, same dimension)
+  /// @param demos the expert demonstrations, one trajectory each (same dimension; empty ones
+  ///        are left out, at least one must hold states)
   /// @param names a name per state dimension (may be empty: "s0", "s1", ...)
-  /// @throw std::invalid_argument for no demos, an empty demo, differing dimensions, a NaN or
+  /// @throw std::invalid_argument for no demo states, differing dimensions, a NaN or
   ///        Inf value (names the demo and row), names of the wrong count or bad options.
   DemoReference(const std::vector<StateTrajectory>& demos, std::vector<std::string> names,
                 VerdictOptions options = {});
