@@ -18,3 +18,4 @@ string  verdict_summary      # the verdict in words: the largest gap, its limit,
 float64 largest_gap          # largest gap of a state feature (W1 over the demos' per-state std); NaN = not measured
 string  largest_gap_state    # the state feature of largest_gap
 float64 length_ratio         # learner's mean episode length over the demos' (capped at the step limit)
+float64 progress_ratio       # distance the learner's base covers per episode over the demos'; NaN = the base does not travel

@@ -1,10 +1,11 @@
 #!/usr/bin/env python3
 """The verdict against the ground truth: a confusion table over run directories.
 
-    scripts/verdict_table.py RUN_DIR [RUN_DIR ...] [--markdown OUT.md]
+    scripts/verdict_table.py RUN_DIR [RUN_DIR ...] [--evaluation FILE] [--markdown OUT.md]
 
-Each RUN_DIR is a finished run with `treward evaluate`'s evaluation.yaml (gymnasium protocol)
-and its metrics.csv. A run counts as a success when its learner returns >= 0.8 x the expert
+Each RUN_DIR is a finished run with `treward evaluate`'s evaluation.yaml (gymnasium protocol;
+--evaluation names another file of the run, e.g. one written by an earlier treward) and its
+metrics.csv. A run counts as a success when its learner returns >= 0.8 x the expert
 demos' return (evaluation.yaml's return_ratio), as a failure below 0.5 x; in between it is
 shown but not counted. The verdict (evaluation.yaml's `verdict`, computed without the ground
 truth) is set against that class for the final policy, and for every iteration of metrics.csv
@@ -12,6 +13,13 @@ truth) is set against that class for the final policy, and for every iteration o
 expert return), and for the reference sets evaluation.yaml judged beside the learner (the bag's
 non-expert demos, the expert policy's rollouts). Prints the tables (markdown) with the verdict's
 inputs for each run.
+
+Where the demos' base travels, the verdict is decided by the distance per episode (the
+`progress_ratio` column of metrics.csv). A metrics.csv written before that column existed holds
+the earlier gap verdict; its iterations are then judged again from the columns it has: the
+distance ratio from x_velocity_mean (the simulator's forward velocity of the base, the same
+quantity as the base's velocity state) over the demos' speed of evaluation.yaml, times
+length_ratio. The table's title counts those iterations.
 """
 import argparse
 import csv
@@ -30,8 +38,8 @@ def klass(ratio):
     return 'success' if ratio >= SUCCESS else 'failure' if ratio < FAILURE else 'between'
 
 
-def read_run(d):
-    ev_path = os.path.join(d, 'evaluation.yaml')
+def read_run(d, evaluation='evaluation.yaml'):
+    ev_path = os.path.join(d, evaluation)
     if not os.path.exists(ev_path):
         return None
     with open(ev_path) as f:
@@ -50,6 +58,9 @@ def read_run(d):
         'holdout': v.get('demos_against_demos_gap', float('nan')),
         'limit': v.get('gap_limit', float('nan')),
         'length_ratio': v.get('length_ratio', float('nan')),
+        'travels': bool(v.get('base_travels', False)),
+        'progress_ratio': v.get('progress_ratio', float('nan')),
+        'reconstructed': 0,
         'non_expert': (ev.get('non_expert_verdict') or {}).get('verdict', ''),
         'non_expert_gap': (ev.get('non_expert_verdict') or {}).get('largest_gap', float('nan')),
         'iterations': [],
@@ -67,11 +78,20 @@ def read_run(d):
                                   ev['expert_policy']['pooled']['return_mean'] / run['expert']))
     m_path = os.path.join(d, 'metrics.csv')
     if os.path.exists(m_path):
+        min_len = v.get('min_length_ratio', 0.8)
+        min_progress = v.get('min_progress_ratio', 0.8)
         with open(m_path) as f:
             for r in csv.DictReader(f):
-                if r.get('verdict') in ('does', 'does_not'):
-                    ratio = float(r['return_gt_mean']) / run['expert'] if run['expert'] else float('nan')
-                    run['iterations'].append((int(r['iteration']), r['verdict'], ratio))
+                verdict = r.get('verdict')
+                if verdict not in ('does', 'does_not'):
+                    continue
+                if run['travels'] and 'progress_ratio' not in r:
+                    # an earlier metrics.csv: the travel verdict from its own columns
+                    progress = float(r['x_velocity_mean']) / v['demo_speed'] * float(r['length_ratio'])
+                    verdict = 'does' if float(r['length_ratio']) >= min_len and progress >= min_progress else 'does_not'
+                    run['reconstructed'] += 1
+                ratio = float(r['return_gt_mean']) / run['expert'] if run['expert'] else float('nan')
+                run['iterations'].append((int(r['iteration']), verdict, ratio))
     return run
 
 
@@ -100,26 +120,30 @@ def confusion_md(title, c):
 def main(argv):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument('runs', nargs='+')
+    ap.add_argument('--evaluation', default='evaluation.yaml', help='the evaluation file of each run')
     ap.add_argument('--markdown', help='also write the tables to this file')
     a = ap.parse_args(argv)
-    runs = [r for r in (read_run(d) for d in a.runs) if r]
+    runs = [r for r in (read_run(d, a.evaluation) for d in a.runs) if r]
     if not runs:
-        print('verdict_table: no run directory with an evaluation.yaml', file=sys.stderr)
+        print(f'verdict_table: no run directory with an {a.evaluation}', file=sys.stderr)
         return 1
-    out = ['| run | task | learner return | expert | ratio | class | verdict | largest gap (spreads) | '
-           'limit | demos vs demos | length ratio | non-expert demos |',
-           '|---|---|---|---|---|---|---|---|---|---|---|---|']
+    out = ['| run | task | learner return | expert | ratio | class | verdict | distance ratio | length ratio | '
+           'largest gap (spreads) | limit | demos vs demos | non-expert demos |',
+           '|---|---|---|---|---|---|---|---|---|---|---|---|---|']
     for r in sorted(runs, key=lambda r: (r['task'], r['name'])):
         ne = f'{r["non_expert"]} ({r["non_expert_gap"]:.2f})' if r['non_expert'] else ''
+        dist = f'{r["progress_ratio"]:.2f}' if r['travels'] else '-'
         out.append(f'| {r["name"]} | {r["task"]} | {r["return"]:.0f} | {r["expert"]:.0f} | {r["ratio"]:.2f} | '
-                   f'{klass(r["ratio"])} | {r["verdict"]} | {r["gap_state"]} {r["gap"]:.2f} | {r["limit"]:.2f} | '
-                   f'{r["holdout"]:.2f} | {r["length_ratio"]:.2f} | {ne} |')
+                   f'{klass(r["ratio"])} | {r["verdict"]} | {dist} | {r["length_ratio"]:.2f} | '
+                   f'{r["gap_state"]} {r["gap"]:.2f} | {r["limit"]:.2f} | {r["holdout"]:.2f} | {ne} |')
     out.append('')
     out.append(confusion_md(f'final policy ({len(runs)} runs)', confusion((r['verdict'], klass(r['ratio'])) for r in runs)))
     its = [(v, klass(ratio)) for r in runs for (_, v, ratio) in r['iterations']]
     if its:
         out.append('')
-        out.append(confusion_md(f'per iteration ({len(its)} iterations of {sum(1 for r in runs if r["iterations"])} runs)',
+        rec = sum(r['reconstructed'] for r in runs)
+        note = f'; {rec} judged again from an earlier metrics.csv' if rec else ''
+        out.append(confusion_md(f'per iteration ({len(its)} iterations of {sum(1 for r in runs if r["iterations"])} runs{note})',
                                 confusion(its)))
     refs = [(r['name'], what, v, ratio) for r in runs for (what, v, ratio) in r['references']]
     if refs:

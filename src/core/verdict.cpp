@@ -55,6 +55,10 @@ void VerdictOptions::validate() const {
     throw std::invalid_argument("verdict.min_length_ratio must be in [0, 1]");
   if (reported < 1) throw std::invalid_argument("verdict.reported must be >= 1");
   if (!(min_spread >= 0)) throw std::invalid_argument("verdict.min_spread must be >= 0");
+  if (!(min_progress_ratio >= 0 && min_progress_ratio <= 1))
+    throw std::invalid_argument("verdict.min_progress_ratio must be in [0, 1]");
+  if (!(min_travel_speed >= 0) || !std::isfinite(min_travel_speed))
+    throw std::invalid_argument("verdict.min_travel_speed must be >= 0");
 }
 
 double wasserstein1dSorted(const double* a, Eigen::Index n, const double* b, Eigen::Index m) {
@@ -146,6 +150,36 @@ void DemoReference::build(const std::vector<const StateTrajectory*>& demos) {
     }
     holdout_gap_ = worst;
   }
+  // Does the base travel? Its mean horizontal velocity against the spread along that direction.
+  travels_ = false;
+  demo_speed_ = Verdict::kNaN;
+  travel_name_.clear();
+  const std::vector<int>& tr = opt_.travel_states;
+  if (tr.empty()) return;
+  for (std::size_t k = 0; k < tr.size(); ++k) {
+    if (tr[k] < 0 || tr[k] >= dim)
+      throw std::invalid_argument("verdict: travel state " + std::to_string(tr[k]) + " is not one of the " +
+                                  std::to_string(dim) + " state dimensions");
+    for (std::size_t l = 0; l < k; ++l)
+      if (tr[l] == tr[k]) throw std::invalid_argument("verdict: travel state " + std::to_string(tr[k]) + " twice");
+    travel_name_ += (k ? "+" : "") + names_[static_cast<std::size_t>(tr[k])];
+  }
+  Eigen::VectorXd m(tr.size());
+  for (std::size_t k = 0; k < tr.size(); ++k) m[static_cast<Eigen::Index>(k)] = mean_[tr[k]];
+  const double speed = m.norm();
+  if (!(speed > 0)) return;
+  direction_ = m / speed;
+  double sq = 0, n = 0;
+  for (const StateTrajectory* t : demos)
+    for (Eigen::Index r = 0; r < t->rows(); ++r) {
+      double p = 0;
+      for (std::size_t k = 0; k < tr.size(); ++k) p += direction_[static_cast<Eigen::Index>(k)] * (*t)(r, tr[k]);
+      sq += (p - speed) * (p - speed);
+      n += 1;
+    }
+  const double spread = std::sqrt(sq / n);
+  demo_speed_ = speed;
+  travels_ = speed >= opt_.min_travel_speed * spread;
 }
 
 Verdict DemoReference::judge(const std::vector<StateTrajectory>& learner, int max_episode_steps) const {
@@ -199,7 +233,27 @@ Verdict DemoReference::judge(const std::vector<const StateTrajectory*>& learner,
     v.largest_gap = 0;
     v.mean_gap = 0;
   }
-  v.matches = v.largest_gap <= v.gap_limit && v.length_ratio >= opt_.min_length_ratio;
+  const bool long_enough = v.length_ratio >= opt_.min_length_ratio;
+  v.travel_name = travel_name_;
+  v.demo_speed = demo_speed_;
+  if (travels_) {
+    double speed = 0;
+    for (std::size_t k = 0; k < opt_.travel_states.size(); ++k) {
+      double sum = 0, n = 0;
+      for (const StateTrajectory* t : ts) {
+        sum += t->col(opt_.travel_states[k]).sum();
+        n += static_cast<double>(t->rows());
+      }
+      speed += direction_[static_cast<Eigen::Index>(k)] * sum / n;
+    }
+    v.travels = true;
+    v.learner_speed = speed;
+    v.progress_ratio = (speed * v.learner_length) / (demo_speed_ * v.demo_length);
+    v.min_progress_ratio = opt_.min_progress_ratio;
+    v.matches = long_enough && v.progress_ratio >= opt_.min_progress_ratio;
+  } else {
+    v.matches = v.largest_gap <= v.gap_limit && long_enough;
+  }
   return v;
 }
 
@@ -207,25 +261,40 @@ std::string Verdict::word() const { return !measured ? "not_measured" : matches 
 
 std::string Verdict::summary() const {
   if (!measured) return "no verdict (no demo or learner states)";
+  const bool gap_fails = largest_gap > gap_limit;
   const std::string gap = largest_gap_name.empty()
                               ? std::string("no feature varies over the demos")
                               : "largest gap " + largest_gap_name + " " + fmt(largest_gap, 2) + " spreads";
-  const std::string context =
-      "limit " + fmt(gap_limit, 2) +
-      (std::isfinite(holdout_gap) ? "; demos against demos " + fmt(holdout_gap, 2) : std::string()) +
-      "; episodes " + fmt(learner_length, 0) + " steps, the demos' " + fmt(demo_length, 0);
-  if (matches) return "does what the demos do (" + gap + ", " + context + ")";
-  std::string why;
-  if (length_ratio < min_length_ratio)
-    why = "its episodes last " + fmt(learner_length, 0) + " steps, the demos' " + fmt(demo_length, 0) +
-          " (below " + fmt(min_length_ratio, 2) + " of them)";
-  const bool gap_fails = largest_gap > gap_limit;
-  why += (why.empty() ? "" : "; ") + gap + " (limit " + fmt(gap_limit, 2) + (gap_fails ? ")" : ", within it)");
   std::string more;
   for (std::size_t k = 1; gap_fails && k < std::min<std::size_t>(largest.size(), 3); ++k)
     more += (more.empty() ? "" : ", ") + largest[k].name + " " + fmt(largest[k].gap, 2);
-  return "does not do what the demos do: " + why + (more.empty() ? "" : "; next " + more) +
-         (std::isfinite(holdout_gap) ? "; demos against demos " + fmt(holdout_gap, 2) : std::string());
+  const std::string next = more.empty() ? std::string() : "; next " + more;
+  const std::string holdout =
+      std::isfinite(holdout_gap) ? "; demos against demos " + fmt(holdout_gap, 2) : std::string();
+  const std::string episodes = "episodes " + fmt(learner_length, 0) + " steps, the demos' " + fmt(demo_length, 0);
+  const std::string short_episodes = length_ratio < min_length_ratio
+                                         ? "its episodes last " + fmt(learner_length, 0) + " steps, the demos' " +
+                                               fmt(demo_length, 0) + " (below " + fmt(min_length_ratio, 2) +
+                                               " of them)"
+                                         : std::string();
+  if (travels) {
+    const std::string distance = "its base covers " + fmt(progress_ratio, 2) + " x the demos' distance per episode (" +
+                                 travel_name + " " + fmt(learner_speed, 2) + ", the demos' " + fmt(demo_speed, 2) +
+                                 ")";
+    // The gaps are reported, not judged, where the base travels (another gait, the same ground).
+    const std::string posture =
+        gap + (gap_fails ? ", beyond " + fmt(gap_limit, 2) + ": it moves otherwise than the demos" : std::string());
+    if (matches) return "does what the demos do (" + distance + "; " + episodes + "; " + posture + next + ")";
+    std::string why;
+    if (progress_ratio < min_progress_ratio) why = distance + ", below " + fmt(min_progress_ratio, 2);
+    if (!short_episodes.empty()) why += (why.empty() ? "" : "; ") + short_episodes;
+    return "does not do what the demos do: " + why + "; " + posture + next + holdout;
+  }
+  if (matches)
+    return "does what the demos do (" + gap + ", limit " + fmt(gap_limit, 2) + holdout + "; " + episodes + ")";
+  std::string why = short_episodes;
+  why += (why.empty() ? "" : "; ") + gap + " (limit " + fmt(gap_limit, 2) + (gap_fails ? ")" : ", within it)");
+  return "does not do what the demos do: " + why + next + holdout;
 }
 
 }  // namespace treward::core

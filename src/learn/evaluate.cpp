@@ -416,6 +416,7 @@ EvaluationResult evaluatePolicy(const EvaluationConfig& c, const EvaluationInput
   {
     core::VerdictOptions vo = c.verdict;
     vo.reported = std::max(vo.reported, od);  // evaluation.yaml lists every feature's gap
+    if (vo.travel_states.empty()) vo.travel_states = roller.env().env(0).baseTravelStates();
     const core::DemoReference ref(in.expert, roller.env().env(0).stateNames(), vo);
     std::vector<const StateTrajectory*> lp;
     for (const auto& r : learner_rolls) lp.push_back(&r.states);
@@ -446,6 +447,16 @@ static void emitVerdict(YAML::Emitter& y, const core::Verdict& v) {
   y << YAML::Key << "length_ratio" << YAML::Value << v.length_ratio;
   y << YAML::Key << "min_length_ratio" << YAML::Value << v.min_length_ratio;
   y << YAML::Key << "episodes" << YAML::Value << v.learner_episodes;
+  y << YAML::Key << "base_travels" << YAML::Value << v.travels;
+  if (!v.travel_name.empty()) {
+    y << YAML::Key << "travel_state" << YAML::Value << v.travel_name;
+    y << YAML::Key << "demo_speed" << YAML::Value << v.demo_speed;
+  }
+  if (v.travels) {
+    y << YAML::Key << "speed" << YAML::Value << v.learner_speed;
+    y << YAML::Key << "progress_ratio" << YAML::Value << v.progress_ratio;
+    y << YAML::Key << "min_progress_ratio" << YAML::Value << v.min_progress_ratio;
+  }
   y << YAML::Key << "gap_columns" << YAML::Value << YAML::Flow
     << std::vector<std::string>{"state", "gap", "mean", "demo_mean", "demo_spread"};
   y << YAML::Key << "largest_gaps" << YAML::Value << YAML::BeginSeq;

@@ -32,7 +32,7 @@ const std::vector<std::string>& commonColumns() {
                                              "env_steps_iteration", "env_steps_total", "wall_s_iteration",
                                              "wall_s_total",     "wasserstein",
                                              "verdict_matches",  "verdict_largest_gap", "verdict_gap_index",
-                                             "verdict_length_ratio"};
+                                             "verdict_length_ratio", "verdict_progress_ratio"};
   return c;
 }
 
@@ -48,7 +48,8 @@ std::vector<double> commonValues(const IterationRecord& h) {
           h.x_velocity_mean, static_cast<double>(h.env_steps_iteration), static_cast<double>(h.env_steps_total),
           h.wall_s_iteration, h.wall_s_total, h.wasserstein,
           v.measured ? (v.matches ? 1.0 : 0.0) : nan, v.measured ? v.largest_gap : nan,
-          v.measured ? static_cast<double>(v.largest_gap_index) : nan, v.measured ? v.length_ratio : nan};
+          v.measured ? static_cast<double>(v.largest_gap_index) : nan, v.measured ? v.length_ratio : nan,
+          v.measured && v.travels ? v.progress_ratio : nan};
 }
 
 // A history value: a number, or .nan (a quantity that was not measured).
@@ -92,7 +93,7 @@ std::string metricsCsv(const std::vector<IterationRecord>& history, bool with_te
   std::ostringstream os;
   os << "iteration,learning_rate,grad_norm,return_gt_mean,return_gt_std,x_velocity_mean,"
         "env_steps_iteration,env_steps_total,wall_s_iteration,wall_s_total,wasserstein,"
-        "verdict,largest_gap,largest_gap_state,length_ratio"
+        "verdict,largest_gap,largest_gap_state,length_ratio,progress_ratio"
      << (with_terms ? ",terms,induced" : "") << "\n";
   const auto num = [](double v) { return std::isfinite(v) ? std::to_string(v) : std::string("nan"); };
   os.precision(10);
@@ -101,7 +102,8 @@ std::string metricsCsv(const std::vector<IterationRecord>& history, bool with_te
        << h.return_gt_std << "," << h.x_velocity_mean << "," << h.env_steps_iteration << ","
        << h.env_steps_total << "," << h.wall_s_iteration << "," << h.wall_s_total << ","
        << num(h.wasserstein) << "," << h.verdict.word() << "," << num(h.verdict.largest_gap) << ","
-       << h.verdict.largest_gap_name << "," << num(h.verdict.length_ratio);
+       << h.verdict.largest_gap_name << "," << num(h.verdict.length_ratio) << ","
+       << num(h.verdict.travels ? h.verdict.progress_ratio : std::nan(""));
     if (with_terms) {
       os << "," << h.terms << ",";
       for (std::size_t i = 0; i < h.induced.size(); ++i) os << (i ? " " : "") << h.induced[i];
@@ -227,7 +229,9 @@ void Learner::prepareRunDirectory() {
     Eigen::Index total = 0;
     for (Eigen::Index n : expert_lengths_) total += n;
     if (total != expert_states_.rows()) expert_lengths_.clear();  // lengths unknown: one trajectory
-    demo_ref_ = core::DemoReference(expert_states_, expert_lengths_, rollout_env_->env(0).stateNames());
+    core::VerdictOptions vo;
+    vo.travel_states = rollout_env_->env(0).baseTravelStates();
+    demo_ref_ = core::DemoReference(expert_states_, expert_lengths_, rollout_env_->env(0).stateNames(), vo);
   }
   writeRunSettings(run_dir_, cfg_);
 }
@@ -438,6 +442,10 @@ int Learner::resume() {
         v.matches = row["verdict_matches"] > 0.5;
         v.largest_gap = row["verdict_largest_gap"];
         v.length_ratio = row["verdict_length_ratio"];
+        if (row.count("verdict_progress_ratio") && std::isfinite(row["verdict_progress_ratio"])) {
+          v.travels = true;
+          v.progress_ratio = row["verdict_progress_ratio"];
+        }
         const double gi = row["verdict_gap_index"];
         v.largest_gap_index = std::isfinite(gi) ? static_cast<int>(gi) : -1;
         if (v.largest_gap_index >= 0 && v.largest_gap_index < static_cast<int>(demo_ref_.names().size()))

@@ -390,6 +390,7 @@ void IrlLearnerNode::publishProgress(const learn::IterationRecord& r, const std:
   p.largest_gap = r.verdict.measured ? r.verdict.largest_gap : std::nan("");
   p.largest_gap_state = r.verdict.largest_gap_name;
   p.length_ratio = r.verdict.measured ? r.verdict.length_ratio : std::nan("");
+  p.progress_ratio = r.verdict.measured && r.verdict.travels ? r.verdict.progress_ratio : std::nan("");
   progress_pub_.publish(p);
   completed_ = r.iteration;
 }

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 
@@ -253,6 +254,23 @@ Task::Task(std::shared_ptr<const RobotSpec> spec, ModelPtr model, const EnvOptio
     else if (m->jnt_type[j] == mjJNT_HINGE || m->jnt_type[j] == mjJNT_SLIDE) joint_state_joints_.push_back(j);
   }
   std::sort(base_joints_.begin(), base_joints_.end());
+  {
+    // The base's horizontal velocity in the observation (the joint axes at the reset pose).
+    std::unique_ptr<mjData, void (*)(mjData*)> d(mj_makeData(m), mj_deleteData);
+    mj_kinematics(m, d.get());
+    std::vector<int> dofs;
+    for (int j : base_joints_) {
+      if (m->jnt_type[j] == mjJNT_FREE) {
+        dofs.push_back(m->jnt_dofadr[j]);
+        dofs.push_back(m->jnt_dofadr[j] + 1);
+      } else if (m->jnt_type[j] == mjJNT_SLIDE && std::abs(d->xaxis[3 * j + 2]) < 0.5) {
+        dofs.push_back(m->jnt_dofadr[j]);
+      }
+    }
+    for (int dof : dofs)
+      for (std::size_t k = 0; k < obs_qvel_.size(); ++k)
+        if (obs_qvel_[k] == dof) base_travel_states_.push_back(static_cast<int>(obs_qpos_.size() + k));
+  }
 
   act_low_.resize(m->nu);
   act_high_.resize(m->nu);

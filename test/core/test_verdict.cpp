@@ -112,6 +112,74 @@ TEST(Verdict, ALearnerThatFallsEarlyDoesNot) {
   EXPECT_TRUE(ref.judge(walkers(10, 60, 3.0, 1.0, 2), 60).matches);
 }
 
+// Where the base travels (s0 is its forward velocity), the distance per episode decides.
+core::VerdictOptions travelling() {
+  core::VerdictOptions o;
+  o.travel_states = {0};
+  return o;
+}
+
+TEST(Verdict, WhereTheBaseTravelsTheDistanceDecides) {
+  const DemoReference ref(walkers(40, 200, 3.0, 1.0, 1), kNames, travelling());
+  EXPECT_TRUE(ref.travels());
+  EXPECT_NEAR(ref.demoSpeed(), 3.0, 0.05);
+  // as fast as the demos, with the knee held still beyond a strict gap limit: another gait that
+  // covers the same ground does what the demos do; the gap is reported
+  core::VerdictOptions strict = travelling();
+  strict.max_gap = 0.5;
+  const DemoReference strict_ref(walkers(40, 200, 3.0, 1.0, 1), kNames, strict);
+  const Verdict stiff = strict_ref.judge(walkers(10, 200, 3.0, 0.0, 2));
+  EXPECT_TRUE(stiff.travels);
+  EXPECT_TRUE(stiff.matches) << stiff.summary();
+  EXPECT_NEAR(stiff.progress_ratio, 1.0, 0.05);
+  EXPECT_EQ(stiff.largest_gap_name, "knee");
+  EXPECT_NE(stiff.summary().find("moves otherwise than the demos"), std::string::npos) << stiff.summary();
+  // at 0.85 of the demos' speed (1.5 spreads) in episodes of 0.9 of theirs, every gap and the
+  // length are within their limits, but it covers 0.77 of the demos' distance per episode
+  const Verdict slow = ref.judge(walkers(10, 180, 2.55, 1.0, 2));
+  EXPECT_LT(slow.largest_gap, 2.0);
+  EXPECT_FALSE(slow.matches);
+  EXPECT_NEAR(slow.progress_ratio, 0.765, 0.02);
+  EXPECT_NE(slow.summary().find("x the demos' distance per episode"), std::string::npos) << slow.summary();
+  // without the travel states the same learner "does"
+  EXPECT_TRUE(DemoReference(walkers(40, 200, 3.0, 1.0, 1), kNames).judge(walkers(10, 180, 2.55, 1.0, 2)).matches);
+  // longer episodes at a lower speed cover the same distance: 0.8 of the speed x 1.25 the length
+  const Verdict longer = ref.judge(walkers(10, 250, 2.4, 1.0, 2), 0);
+  EXPECT_NEAR(longer.progress_ratio, 1.0, 0.03);
+  EXPECT_TRUE(longer.matches) << longer.summary();
+  // one that falls early does not, at the demos' speed
+  EXPECT_FALSE(ref.judge(walkers(10, 60, 3.0, 1.0, 2)).matches);
+  // backwards is negative progress
+  EXPECT_LT(ref.judge(walkers(10, 200, -3.0, 1.0, 2)).progress_ratio, 0);
+}
+
+TEST(Verdict, ABaseThatOnlySwaysDoesNotTravel) {
+  // s0 around 0.1 with spread 0.3: no net displacement, so the gap rule decides
+  const DemoReference ref(walkers(40, 200, 0.1, 1.0, 1), kNames, travelling());
+  EXPECT_FALSE(ref.travels());
+  const Verdict v = ref.judge(walkers(10, 200, 0.1, 1.0, 2));
+  EXPECT_FALSE(v.travels);
+  EXPECT_TRUE(v.matches);
+  EXPECT_TRUE(std::isnan(v.progress_ratio));
+  // a two-dimensional base velocity: the demos move along (3, 4)/5 at speed 5
+  std::vector<StateTrajectory> demos = walkers(20, 100, 3.0, 1.0, 1);
+  for (auto& t : demos) t.col(1) = t.col(0) * (4.0 / 3.0);
+  core::VerdictOptions two;
+  two.travel_states = {0, 1};
+  const DemoReference planar(demos, kNames, two);
+  EXPECT_TRUE(planar.travels());
+  EXPECT_NEAR(planar.demoSpeed(), 5.0, 0.1);
+  std::vector<StateTrajectory> sideways = walkers(5, 100, 4.0, 0.0, 2);
+  for (auto& t : sideways) t.col(1) = -0.75 * t.col(0);  // along (4, -3)/5: at right angles
+  EXPECT_NEAR(planar.judge(sideways).progress_ratio, 0.0, 0.05);
+  // a travel state out of range is refused
+  core::VerdictOptions bad;
+  bad.travel_states = {3};
+  EXPECT_THROW(DemoReference(walkers(3, 20, 3.0, 1.0, 1), kNames, bad), std::invalid_argument);
+  bad.travel_states = {0, 0};
+  EXPECT_THROW(DemoReference(walkers(3, 20, 3.0, 1.0, 1), kNames, bad), std::invalid_argument);
+}
+
 TEST(Verdict, DemosFarFromEachOtherWidenTheLimit) {
   // the even demos run at 3; half the odd ones at 9: odd against even demos differ
   std::vector<StateTrajectory> demos;

@@ -144,9 +144,11 @@ TEST(IrlLearner, RewardNormalizationDividesSacRewardByItsStdOnTheExpertStates) {
 
 TEST(IrlLearner, WritesRunDirectoryAndResumesAfterStop) {
   const std::string dir = tempDir("resume");
-  // Expert states only feed the Wasserstein column of metrics.csv.
-  learn::IrlInputs in =
-      irlInputs(cheetahModel(), Eigen::VectorXd::Constant(3, 5.0), 100.0, RowMatrixXd::Random(40, 17));
+  // Expert states only feed the Wasserstein and verdict columns of metrics.csv; their base
+  // travels (rootx_vel, state 8, around 3 m/s), so the verdict measures the distance ratio.
+  RowMatrixXd demo_states = RowMatrixXd::Random(40, 17);
+  demo_states.col(8).array() += 3.0;
+  learn::IrlInputs in = irlInputs(cheetahModel(), Eigen::VectorXd::Constant(3, 5.0), 100.0, demo_states);
   {
     learn::IrlLearner l(tinyConfig(), in, dir);
     EXPECT_EQ(l.resume(), 0);
@@ -198,6 +200,8 @@ TEST(IrlLearner, WritesRunDirectoryAndResumesAfterStop) {
     EXPECT_GT(std::stod(f[col("largest_gap")]), 0) << mrows[i];
     EXPECT_FALSE(f[col("largest_gap_state")].empty()) << mrows[i];
     EXPECT_GT(std::stod(f[col("length_ratio")]), 0) << mrows[i];
+    // HalfCheetah's demos travel: the distance ratio is measured (and survives the resume)
+    EXPECT_TRUE(std::isfinite(std::stod(f[col("progress_ratio")]))) << mrows[i];
   }
   std::ifstream fe(dir + "/feature_expectations.csv");
   std::vector<std::string> rows;

@@ -129,6 +129,10 @@ class LearnEndToEnd(unittest.TestCase):
         self.assertTrue(all(float(r['wasserstein']) > 0 for r in rows), rows)
         self.assertEqual(rows[-1]['verdict'], last.verdict)
         self.assertEqual(rows[-1]['largest_gap_state'], last.largest_gap_state)
+        # HalfCheetah's demos travel: the distance the base covers is measured and decides
+        self.assertTrue(math.isfinite(last.progress_ratio), last)
+        self.assertAlmostEqual(float(rows[-1]['progress_ratio']), last.progress_ratio, places=4)
+        self.assertIn("x the demos' distance per episode", last.verdict_summary)
         with open(os.path.join(self.out, 'status.yaml')) as f:
             status = yaml.safe_load(f)
         self.assertEqual(status.get('verdict'), last.verdict, status)

@@ -85,6 +85,8 @@ TEST_F(RobotDir, ShippedExampleRobotRunsFromAnotherDirectory) {
   ASSERT_EQ(t->jointStateJoints().size(), 4u);
   EXPECT_STREQ(mj_id2name(t->model(), mjOBJ_JOINT, t->jointStateJoints()[0]), "back_hip");
   EXPECT_STREQ(mj_id2name(t->model(), mjOBJ_BODY, t->baseBody()), "torso");
+  // The base's horizontal velocity (the verdict's travel): rootx's, not rootz's (vertical).
+  EXPECT_EQ(t->baseTravelStates(), std::vector<int>{6});
 
   // Ground truth: forward velocity of rootx - 0.1 |a|^2 - 0.5 rooty^2 on the post-step state.
   ASSERT_TRUE(t->hasGroundTruth());

@@ -521,3 +521,16 @@ TEST(SimTask, CloneSharesModelAndContinuesIdentically) {
   EXPECT_EQ(i1.reward, i2.reward);
   EXPECT_EQ(qposOf(*t), qposOf(*c));
 }
+
+TEST(SimTask, BaseTravelStatesAreTheBasesHorizontalVelocity) {
+  // planar tasks: the observed velocity of the horizontal slide rootx; Ant: its free base's vx, vy
+  for (const std::string task : {"half_cheetah", "hopper", "walker2d"}) {
+    auto t = Task::make(task);
+    ASSERT_EQ(t->baseTravelStates().size(), 1u) << task;
+    EXPECT_EQ(t->stateNames()[static_cast<std::size_t>(t->baseTravelStates()[0])], "rootx_vel") << task;
+  }
+  auto ant = Task::make("ant");
+  ASSERT_EQ(ant->baseTravelStates().size(), 2u);
+  EXPECT_EQ(ant->stateNames()[static_cast<std::size_t>(ant->baseTravelStates()[0])], "torso_vx");
+  EXPECT_EQ(ant->stateNames()[static_cast<std::size_t>(ant->baseTravelStates()[1])], "torso_vy");
+}

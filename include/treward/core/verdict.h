@@ -12,10 +12,18 @@
 ///    about 0.8;
 ///  - the same gap between two halves of the demos (odd against even trajectories) says how
 ///    far demos are from each other (the held-out gap);
-///  - the learner "does what the demos do" when its largest gap is at most
-///    max(VerdictOptions::max_gap, VerdictOptions::holdout_factor x the held-out gap) and
-///    its mean episode length is at least VerdictOptions::min_length_ratio of the demos'
-///    (a robot that falls early, where the health rule ends episodes).
+///  - where the robot has a base that travels in the demos (VerdictOptions::travel_states,
+///    the base's horizontal velocity, whose mean along the demos' mean direction is at least
+///    VerdictOptions::min_travel_speed of its spread), the demos' purpose is the distance the
+///    base covers: the learner "does what the demos do" when its base covers at least
+///    VerdictOptions::min_progress_ratio of the demos' distance per episode and its mean
+///    episode length is at least VerdictOptions::min_length_ratio of the demos' (a robot that
+///    falls early, where the health rule ends episodes). The largest gaps are reported, not
+///    judged: demos of one expert show one gait, and another gait that covers the same ground
+///    holds its joints elsewhere (docs/evaluation.md, "The verdict");
+///  - otherwise (a fixed base, or demos whose base does not travel) the learner does what the
+///    demos do when its largest gap is at most max(VerdictOptions::max_gap,
+///    VerdictOptions::holdout_factor x the held-out gap) and its episodes are long enough as above.
 /// ROS-free, Eigen only.
 #include <limits>
 #include <string>
@@ -27,13 +35,20 @@
 
 namespace treward::core {
 
-/// The verdict's limits. Their values are fixed before any run is judged (docs/evaluation.md,
-/// "The verdict"): a gap of two spreads, the conventional two-sigma line, and four fifths of
-/// the demos' episode length.
+/// The verdict's limits (docs/evaluation.md, "The verdict"): a gap of two spreads, the
+/// conventional two-sigma line, and four fifths of the demos' episode length and of the
+/// distance their base covers per episode.
 struct VerdictOptions {
   double max_gap = 2.0;           ///< largest gap (spreads) of a learner that does what the demos do
   double holdout_factor = 2.0;    ///< demos far from each other widen the limit to this x their gap
   double min_length_ratio = 0.8;  ///< learner's mean episode length over the demos' (capped at max steps)
+  double min_progress_ratio = 0.8;  ///< learner's base distance per episode over the demos'
+  /// The demos' base travels when its mean velocity along the mean's direction is at least this
+  /// x the per-state spread of that velocity (a net displacement, not a sway).
+  double min_travel_speed = 0.5;
+  /// State dimensions of the base's horizontal velocity (sim::Task::baseTravelStates()): one
+  /// (a planar robot's forward slide) or two (a free base's world vx, vy); empty = no base.
+  std::vector<int> travel_states;
   int reported = 3;               ///< gaps listed (largest first; the summary names at most 3)
   /// A feature whose spread over the demos is below this is constant there and is not judged.
   double min_spread = 1e-9;
@@ -69,9 +84,17 @@ struct Verdict {
   double length_ratio = kNaN;     ///< learner_length / demo_length
   double min_length_ratio = kNaN; ///< the limit applied
   int learner_episodes = 0;
+  /// The demos' base travels (VerdictOptions::travel_states): then the distance decides.
+  bool travels = false;
+  std::string travel_name;        ///< the travel states' names ("rootx_vel", "torso_vx+torso_vy")
+  double demo_speed = kNaN;       ///< the demos' mean base velocity along their mean direction
+  double learner_speed = kNaN;    ///< the learner's, along the demos' direction
+  /// (learner_speed x learner_length) / (demo_speed x demo_length): distance per episode.
+  double progress_ratio = kNaN;
+  double min_progress_ratio = kNaN;  ///< the limit applied
 
-  /// One line: "does what the demos do (largest gap rootx_vel 0.42 spreads, limit 2; ...)" or
-  /// "does not do what the demos do: largest gap torso_vx 4.1 spreads (limit 2; ...)".
+  /// One line: "does what the demos do (its base covers 1.02 x the demos' distance per episode;
+  /// ...)" or "does not do what the demos do: its base covers 0.35 x the demos' distance ...".
   std::string summary() const;
   /// "does" / "does_not" / "not_measured" (metrics.csv, status.yaml).
   std::string word() const;
@@ -87,7 +110,8 @@ class DemoReference {
   ///        are left out, at least one must hold states)
   /// @param names a name per state dimension (may be empty: "s0", "s1", ...)
   /// @throw std::invalid_argument for no demo states, differing dimensions, a NaN or
-  ///        Inf value (names the demo and row), names of the wrong count or bad options.
+  ///        Inf value (names the demo and row), names of the wrong count, bad options or a
+  ///        travel state out of range.
   DemoReference(const std::vector<StateTrajectory>& demos, std::vector<std::string> names,
                 VerdictOptions options = {});
   /// The same from the demos stacked (@p lengths: their lengths in order; empty = one demo).
@@ -99,6 +123,9 @@ class DemoReference {
   const std::vector<std::string>& names() const { return names_; }
   double holdoutGap() const { return holdout_gap_; }
   double meanLength() const { return mean_length_; }
+  /// The demos' base travels (see VerdictOptions::travel_states); its speed along its direction.
+  bool travels() const { return travels_; }
+  double demoSpeed() const { return demo_speed_; }
 
   /// @brief The verdict on @p learner's episodes.
   /// @param max_episode_steps the learner's step limit (caps the demos' length; 0 = none)
@@ -117,6 +144,10 @@ class DemoReference {
   Eigen::VectorXd mean_, spread_;
   double mean_length_ = 0;
   double holdout_gap_ = Verdict::kNaN;
+  bool travels_ = false;
+  Eigen::VectorXd direction_;  ///< unit vector over opt_.travel_states: the demos' mean direction
+  double demo_speed_ = Verdict::kNaN;
+  std::string travel_name_;
 };
 
 /// @brief W1 of two samples given sorted (ascending), sizes may differ; what

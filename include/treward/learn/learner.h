@@ -181,7 +181,8 @@ class Learner {
 /// @brief metrics.csv of a run: one row per iteration (iteration, learning_rate, grad_norm,
 ///        return_gt_mean, return_gt_std, x_velocity_mean, env_steps_iteration, env_steps_total,
 ///        wall_s_iteration, wall_s_total, wasserstein, and the verdict: verdict (does /
-///        does_not / not_measured), largest_gap, largest_gap_state, length_ratio), for every
+///        does_not / not_measured), largest_gap, largest_gap_state, length_ratio,
+///        progress_ratio (nan where the demos' base does not travel)), for every
 ///        learner kind; with
 ///        @p with_terms two more columns: terms (the model's term count) and induced (the
 ///        terms added at that iteration, separated by spaces).

@@ -108,6 +108,12 @@ class Task {
   int baseBody() const { return base_body_; }
   /// Joints of the base body and of its ancestors (the base's degrees of freedom).
   const std::vector<int>& baseJoints() const { return base_joints_; }
+  /// @brief Observation dimensions of the base's horizontal velocity: the observed velocity of
+  ///        each base slide joint whose axis is horizontal at the reset pose (|axis z| < 0.5),
+  ///        and a free base's world vx, vy. Empty for a fixed base or one whose horizontal
+  ///        velocity is not observed. What the verdict measures the base's travel by
+  ///        (core::VerdictOptions::travel_states); no ground truth enters it.
+  const std::vector<int>& baseTravelStates() const { return base_travel_states_; }
   /// Hinge and slide joints that are not base joints: what a robot's /joint_states names.
   const std::vector<int>& jointStateJoints() const { return joint_state_joints_; }
   /// Name of every action dimension: the joint each actuator drives.
@@ -201,6 +207,7 @@ class Task {
   std::vector<int> obs_qpos_, obs_qvel_;
   int base_body_ = -1;
   std::vector<int> base_joints_, joint_state_joints_;
+  std::vector<int> base_travel_states_;
   std::vector<Bound> bounds_;
   std::vector<Term> terms_;
   std::vector<std::string> qpos_names_, qvel_names_;
