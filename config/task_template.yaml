@@ -23,6 +23,15 @@ robot:
     timestep: 0              # simulation timestep (s); 0 = MuJoCo's 0.002
     joint_damping: 0         # damping of every joint that has none of its own
     joint_armature: 0        # armature of every joint
+    base: fixed              # the root link's joint to the world, which a legged robot's URDF
+                             # does not state: fixed (the URDF as written) | floating (a free
+                             # joint named after the root link: <link>_z, _qw.., _vx.. entries) |
+                             # planar (slides rootx, rootz and hinge rooty: the x-z plane)
+    base_height: 0           # floating / planar: the root link's start height (m) above the floor
+                             # Meshes: package://, file:// and relative collision meshes are
+                             # resolved (ROS_PACKAGE_PATH); STL, OBJ, MSH are used as they are, a
+                             # COLLADA (.dae) collision is refused with the conversion command;
+                             # <visual> elements are left out (physics needs none)
   frame_skip: 1              # simulation steps per control step; or instead:
   # control_rate: 20         # Hz; must be a whole number of timesteps (the error names both)
   episode_steps: 1000        # control steps of an episode (the default of sac.max_episode_steps

@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -35,6 +36,14 @@ namespace {
 bool isDir(const std::string& path) {
   struct stat st {};
   return ::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode);
+}
+
+std::string readText(const std::string& path) {
+  std::ifstream f(path);
+  if (!f) throw std::runtime_error("cannot read " + path);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
 }
 
 std::string dirOf(const std::string& path) {
@@ -187,7 +196,14 @@ RobotSpec RobotSpec::fromYaml(const YAML::Node& r, const std::string& task_file)
     readModelSection(r, task_file, s);
 
     if (const YAML::Node u = r["urdf"]) {
-      config::checkKeys(u, "robot.urdf", {"actuators", "floor", "timestep", "joint_damping", "joint_armature"});
+      config::checkKeys(u, "robot.urdf",
+                        {"actuators", "floor", "timestep", "joint_damping", "joint_armature", "base", "base_height"});
+      if (u["base"]) {
+        s.base = config::readString(u["base"], "robot.urdf.base");
+        if (s.base != "fixed" && s.base != "floating" && s.base != "planar")
+          config::fail("robot.urdf.base", "'" + s.base + "' is not fixed, floating or planar");
+      }
+      if (u["base_height"]) s.base_height = config::readNumber(u["base_height"], "robot.urdf.base_height", 0.0, 1000.0);
       if (const YAML::Node acts = u["actuators"]) {
         if (!acts.IsSequence()) config::fail("robot.urdf.actuators", "expected a list");
         for (std::size_t i = 0; i < acts.size(); ++i)
@@ -199,6 +215,8 @@ RobotSpec RobotSpec::fromYaml(const YAML::Node& r, const std::string& task_file)
       if (u["joint_armature"])
         s.joint_armature = config::readNumber(u["joint_armature"], "robot.urdf.joint_armature", 0.0);
     }
+    if (!s.urdf && s.base != "fixed")
+      config::fail("robot.urdf.base", "a base joint is added to a URDF only; an MJCF states its own ('" + s.model + "')");
     if (s.urdf && s.actuators.empty())
       config::fail("robot.urdf.actuators",
                    "the model '" + s.model + "' is a URDF, which declares no actuators: list the driven joints "
@@ -289,6 +307,114 @@ RobotSpec RobotSpec::fromYaml(const YAML::Node& r, const std::string& task_file)
   });
 }
 
+std::string prepareUrdf(const RobotSpec& spec, const std::string& text, int* visuals_dropped) {
+  const std::string where = spec.model_path;
+  auto bad = [&](const std::string& what) { throw std::invalid_argument(where + ": " + what); };
+  if (text.find("<mujoco") != std::string::npos)
+    bad("has a <mujoco> element of its own; treward sets MuJoCo's compiler options for a URDF (mesh paths, "
+        "visuals, the base): remove it, and give the rest in the task file's robot.urdf section");
+  // 0. Comments out (a comment may mention <mesh> or <visual>).
+  std::string src;
+  src.reserve(text.size());
+  for (std::size_t i = 0;;) {
+    const std::size_t at = text.find("<!--", i);
+    if (at == std::string::npos) {
+      src.append(text, i, std::string::npos);
+      break;
+    }
+    src.append(text, i, at - i);
+    const std::size_t end = text.find("-->", at + 4);
+    if (end == std::string::npos) bad("a comment is not closed");
+    i = end + 3;
+  }
+  // 1. <visual> elements out.
+  const auto isElement = [](const std::string& t, std::size_t at, std::size_t len) {  // "<visual", not "<visualx"
+    const char c = at + len < t.size() ? t[at + len] : '>';
+    return c == '>' || c == '/' || std::isspace(static_cast<unsigned char>(c));
+  };
+  std::string out;
+  out.reserve(src.size());
+  int dropped = 0;
+  for (std::size_t i = 0;;) {
+    const std::size_t at = src.find("<visual", i);
+    if (at == std::string::npos) {
+      out.append(src, i, std::string::npos);
+      break;
+    }
+    if (!isElement(src, at, 7)) {
+      out.append(src, i, at + 7 - i);
+      i = at + 7;
+      continue;
+    }
+    out.append(src, i, at - i);
+    const std::size_t gt = src.find('>', at);
+    if (gt == std::string::npos) bad("a <visual> element is not closed");
+    if (src[gt - 1] == '/') {
+      i = gt + 1;
+    } else {
+      const std::size_t close = src.find("</visual>", gt);
+      if (close == std::string::npos) bad("a <visual> element has no </visual>");
+      i = close + 9;
+    }
+    ++dropped;
+  }
+  if (visuals_dropped) *visuals_dropped = dropped;
+  // 2. Collision meshes: absolute paths of a format MuJoCo reads.
+  const std::string dir = dirOf(spec.model_path);
+  std::string res;
+  res.reserve(out.size());
+  for (std::size_t i = 0;;) {
+    const std::size_t at = out.find("<mesh", i);
+    if (at == std::string::npos) {
+      res.append(out, i, std::string::npos);
+      break;
+    }
+    const std::size_t gt = out.find('>', at);
+    const std::size_t fa = out.find("filename", at);
+    if (!isElement(out, at, 5) || gt == std::string::npos || fa == std::string::npos || fa > gt) {
+      res.append(out, i, at + 5 - i);
+      i = at + 5;
+      continue;
+    }
+    std::size_t q = out.find_first_of("\"'", fa);
+    if (q == std::string::npos || q > gt) bad("a <mesh> filename has no quoted value");
+    const char quote = out[q];
+    const std::size_t qe = out.find(quote, q + 1);
+    const std::string file = out.substr(q + 1, qe - q - 1);
+    std::string path;
+    if (file.rfind("package://", 0) == 0) {
+      try {
+        path = resolvePackageUri(file);
+      } catch (const std::invalid_argument& e) {
+        bad(std::string("collision mesh ") + e.what());
+      }
+    } else if (file.rfind("file://", 0) == 0) {
+      path = file.substr(7);
+    } else {
+      path = !file.empty() && file.front() == '/' ? file : dir + "/" + file;
+    }
+    const std::string ext = core::lower(path.substr(path.find_last_of('.') == std::string::npos ? path.size() : path.find_last_of('.')));
+    if (ext != ".stl" && ext != ".obj" && ext != ".msh") {
+      const std::string stl = path.substr(0, path.size() - ext.size()) + ".stl";
+      bad("collision mesh '" + file + "' is " + (ext == ".dae" ? std::string("COLLADA (.dae)") : "'" + ext + "'") +
+          ", which MuJoCo cannot read (it reads STL, OBJ and MSH): convert it, e.g. `assimp export " + path + " " + stl +
+          "` (Debian's assimp-utils), and point the <collision> at the .stl, or give that link a box, cylinder or "
+          "sphere collision");
+    }
+    if (!io::isRegularFile(path)) bad("collision mesh '" + file + "' not found (looked for " + path + ")");
+    res.append(out, i, q + 1 - i);
+    res += path;
+    i = qe;
+  }
+  // 3. MuJoCo keeps the paths (and the root link, for a base joint).
+  const std::size_t robot = res.find("<robot");
+  const std::size_t gt = robot == std::string::npos ? robot : res.find('>', robot);
+  if (gt == std::string::npos) bad("no <robot> element");
+  res.insert(gt + 1, std::string("\n  <mujoco><compiler strippath=\"false\" discardvisual=\"true\"") +
+                         (spec.base != "fixed" ? " fusestatic=\"false\"" : "") + "/></mujoco>");
+  return res;
+}
+
 std::string resolvePackageUri(const std::string& uri) {
   const std::string rest = uri.substr(std::string("package://").size());
   const auto slash = rest.find('/');
@@ -361,7 +487,30 @@ ModelPtr compileRobotModel(const RobotSpec& spec) {
   static std::mutex export_mu;
   std::unique_lock<std::mutex> export_lock(export_mu);
   std::array<char, 2048> err{};
-  mjModel* raw = mj_loadXML(spec.model_path.c_str(), nullptr, err.data(), static_cast<int>(err.size()));
+  std::string load_path = spec.model_path;
+  std::string prepared_path;  // the prepared URDF (removed below)
+  if (spec.urdf) {
+    int dropped = 0;
+    const std::string prepared = prepareUrdf(spec, readText(spec.model_path), &dropped);
+    static std::mutex said_mu;
+    static std::map<std::string, bool> said;
+    if (dropped > 0) {
+      std::lock_guard<std::mutex> lock(said_mu);
+      if (!said[spec.model_path])
+        std::fprintf(stderr, "[treward] %s: %d <visual> element%s left out (physics uses the <collision> ones)\n",
+                     spec.model_path.c_str(), dropped, dropped == 1 ? "" : "s");
+      said[spec.model_path] = true;
+    }
+    char ut[] = "/tmp/treward_urdf_XXXXXX.urdf";
+    const int ufd = ::mkstemps(ut, 5);
+    if (ufd < 0) fail("cannot create a temporary file in /tmp");
+    ::close(ufd);
+    prepared_path = ut;
+    std::ofstream(prepared_path) << prepared;
+    load_path = prepared_path;
+  }
+  mjModel* raw = mj_loadXML(load_path.c_str(), nullptr, err.data(), static_cast<int>(err.size()));
+  if (!prepared_path.empty()) ::unlink(prepared_path.c_str());
   if (!raw) fail(std::string("MuJoCo could not load it: ") + (err[0] ? err.data() : "unknown error"));
   ModelPtr first(raw, [](mjModel* m) { mj_deleteModel(m); });
   if (first->nu > 0 && !spec.actuators.empty())
@@ -426,6 +575,35 @@ ModelPtr compileRobotModel(const RobotSpec& spec) {
                                       "\n    <geom name=\"floor\" type=\"plane\" size=\"50 50 0.1\" condim=\"3\" "
                                       "rgba=\"0.8 0.9 0.8 1\"/>"))
       fail("the MJCF export has no <worldbody>");
+    if (spec.base != "fixed") {
+      // The root link's body (the first body of the worldbody) gets the base joint.
+      const auto wb = xml.find("<worldbody");
+      const auto at = wb == std::string::npos ? wb : xml.find("<body", wb);
+      if (at == std::string::npos) fail("the MJCF export has no body to give a " + spec.base + " base");
+      const auto end = xml.find('>', at);
+      std::string tag = xml.substr(at, end - at);  // "<body name=\"base\" pos=\"0 0 0\""
+      const auto name_at = tag.find("name=\"");
+      const std::string root =
+          name_at == std::string::npos ? std::string("base") : tag.substr(name_at + 6, tag.find('"', name_at + 6) - name_at - 6);
+      if (const auto pos = tag.find(" pos=\""); pos != std::string::npos)
+        tag.erase(pos, tag.find('"', pos + 6) + 1 - pos);
+      const bool self_closing = !tag.empty() && tag.back() == '/';
+      if (self_closing) fail("the root link '" + root + "' has nothing to move (no inertia, no child)");
+      tag += " pos=\"0 0 " + fmt(spec.base_height) + "\"";
+      std::string joints;
+      if (spec.base == "floating") {
+        joints = "\n      <freejoint name=\"" + root + "\"/>";
+      } else {
+        for (const char* j : {"rootx", "rootz", "rooty"})
+          if (xml.find(std::string("joint name=\"") + j + "\"") != std::string::npos)
+            fail(std::string("the URDF has a joint named '") + j + "' already; a planar base adds rootx, rootz, rooty");
+        joints = "\n      <joint name=\"rootx\" type=\"slide\" axis=\"1 0 0\" limited=\"false\" damping=\"0\" armature=\"0\"/>"
+                 "\n      <joint name=\"rootz\" type=\"slide\" axis=\"0 0 1\" limited=\"false\" damping=\"0\" armature=\"0\"/>"
+                 "\n      <joint name=\"rooty\" type=\"hinge\" axis=\"0 1 0\" limited=\"false\" damping=\"0\" armature=\"0\"/>";
+      }
+      xml.replace(at, end - at, tag);
+      xml.insert(at + tag.size() + 1, joints);
+    }
   }
   if (!spec.actuators.empty()) {
     std::ostringstream a;

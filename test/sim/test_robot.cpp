@@ -248,3 +248,166 @@ TEST(SimRobot, ShippedTaskFilesResolveToTheirNames) {
   EXPECT_EQ(treward::sim::resolveTask("walker2d", ""), "walker2d");
   EXPECT_EQ(treward::sim::taskDisplayName(kStrider + "strider.yaml"), "strider");
 }
+
+// ---- a robot as a ROS team has it: a description package, package:// meshes, a floating base
+
+namespace {
+
+// A binary STL (what MuJoCo reads) of an axis-aligned box of half sizes @p h, 12 triangles.
+void writeBoxStl(const std::string& path, float hx, float hy, float hz) {
+  const float v[8][3] = {{-hx, -hy, -hz}, {hx, -hy, -hz}, {hx, hy, -hz}, {-hx, hy, -hz},
+                         {-hx, -hy, hz},  {hx, -hy, hz},  {hx, hy, hz},  {-hx, hy, hz}};
+  const int f[12][3] = {{0, 2, 1}, {0, 3, 2}, {4, 5, 6}, {4, 6, 7}, {0, 1, 5}, {0, 5, 4},
+                        {1, 2, 6}, {1, 6, 5}, {2, 3, 7}, {2, 7, 6}, {3, 0, 4}, {3, 4, 7}};
+  std::ofstream out(path, std::ios::binary);
+  const std::string header(80, ' ');
+  out.write(header.data(), 80);
+  const uint32_t n = 12;
+  out.write(reinterpret_cast<const char*>(&n), 4);
+  for (const auto& t : f) {
+    const float normal[3] = {0, 0, 0};
+    out.write(reinterpret_cast<const char*>(normal), 12);
+    for (int k = 0; k < 3; ++k) out.write(reinterpret_cast<const char*>(v[t[k]]), 12);
+    const uint16_t attr = 0;
+    out.write(reinterpret_cast<const char*>(&attr), 2);
+  }
+}
+
+// A quadruped-like URDF with no joint to the world: a base_link (collision: @p base_mesh) and
+// two legs; its visuals are COLLADA meshes MuJoCo cannot read.
+std::string floatingUrdf(const std::string& base_mesh) {
+  std::string legs;
+  for (const char* side : {"front", "back"}) {
+    const std::string s = side, x = s == "front" ? "0.2" : "-0.2";
+    legs += "  <link name=\"" + s + "_leg\">\n"
+            "    <inertial><origin xyz=\"0 0 -0.1\"/><mass value=\"0.3\"/>"
+            "<inertia ixx=\"0.002\" iyy=\"0.002\" izz=\"0.001\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial>\n"
+            "    <visual><geometry><mesh filename=\"package://test_description/meshes/leg.dae\"/></geometry></visual>\n"
+            "    <collision><origin xyz=\"0 0 -0.1\"/><geometry><cylinder radius=\"0.02\" length=\"0.2\"/></geometry></collision>\n"
+            "  </link>\n"
+            "  <joint name=\"" + s + "_hip\" type=\"revolute\"><parent link=\"base_link\"/><child link=\"" + s +
+            "_leg\"/><origin xyz=\"" + x + " 0 0\"/><axis xyz=\"0 1 0\"/>"
+            "<limit lower=\"-1\" upper=\"1\" effort=\"10\" velocity=\"10\"/></joint>\n";
+  }
+  return "<?xml version=\"1.0\"?>\n<!-- a <visual> and a <mesh> named in a comment are not elements -->\n"
+         "<robot name=\"test_bot\">\n"
+         "  <link name=\"base_link\">\n"
+         "    <inertial><mass value=\"3\"/><inertia ixx=\"0.02\" iyy=\"0.05\" izz=\"0.05\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial>\n"
+         "    <visual><geometry><mesh filename=\"package://test_description/meshes/base.dae\"/></geometry></visual>\n"
+         "    <collision><geometry><mesh filename=\"" + base_mesh + "\"/></geometry></collision>\n"
+         "  </link>\n" + legs + "</robot>\n";
+}
+
+const char* kFloatingTask = R"(robot:
+  model: package://test_description/urdf/test_bot.urdf
+  urdf:
+    base: floating
+    base_height: 0.5
+    actuators:
+      - {joint: front_hip, gear: 5}
+      - {joint: back_hip, gear: 5}
+)";
+
+/// A description package in a temporary directory on ROS_PACKAGE_PATH.
+class DescriptionPackage : public RobotDir {
+ protected:
+  void SetUp() override {
+    RobotDir::SetUp();
+    pkg_ = dir_ + "/src/test_description";
+    ASSERT_EQ(std::system(("mkdir -p '" + pkg_ + "/urdf' '" + pkg_ + "/meshes'").c_str()), 0);
+    std::ofstream(pkg_ + "/package.xml") << "<?xml version=\"1.0\"?>\n<package format=\"2\"><name>test_description</name>"
+                                            "<version>0.0.1</version><description>test</description>"
+                                            "<maintainer email=\"a@b.c\">a</maintainer><license>BSD</license>"
+                                            "<buildtool_depend>catkin</buildtool_depend></package>\n";
+    writeBoxStl(pkg_ + "/meshes/base.stl", 0.25f, 0.1f, 0.05f);
+    std::ofstream(pkg_ + "/meshes/base.dae") << "<?xml version=\"1.0\"?><COLLADA/>\n";
+    std::ofstream(pkg_ + "/meshes/leg.dae") << "<?xml version=\"1.0\"?><COLLADA/>\n";
+    const char* old = std::getenv("ROS_PACKAGE_PATH");
+    old_rpp_ = old ? old : "";
+    had_rpp_ = old != nullptr;
+    ::setenv("ROS_PACKAGE_PATH", (dir_ + "/src").c_str(), 1);
+  }
+  void TearDown() override {
+    if (had_rpp_) ::setenv("ROS_PACKAGE_PATH", old_rpp_.c_str(), 1);
+    else ::unsetenv("ROS_PACKAGE_PATH");
+    RobotDir::TearDown();
+  }
+  void urdf(const std::string& text) { std::ofstream(pkg_ + "/urdf/test_bot.urdf") << text; }
+  std::string pkg_, old_rpp_;
+  bool had_rpp_ = false;
+};
+
+}  // namespace
+
+TEST_F(DescriptionPackage, PackageMeshesAndAFloatingBaseCompile) {
+  urdf(floatingUrdf("package://test_description/meshes/base.stl"));
+  auto t = Task::make(write("bot.yaml", kFloatingTask));
+  const mjModel* m = t->model();
+  // the root link is a body of its own with a free joint named after it; its collision is the STL
+  ASSERT_EQ(m->jnt_type[0], mjJNT_FREE);
+  EXPECT_STREQ(mj_id2name(m, mjOBJ_JOINT, 0), "base_link");
+  EXPECT_STREQ(mj_id2name(m, mjOBJ_BODY, t->baseBody()), "base_link");
+  EXPECT_EQ(m->nmesh, 1);  // the COLLADA visuals were left out
+  int mesh_geoms = 0;
+  for (int g = 0; g < m->ngeom; ++g) mesh_geoms += m->geom_type[g] == mjGEOM_MESH;
+  EXPECT_EQ(mesh_geoms, 1);
+  // the free base's pose and twist are named by its body; its travel is world vx, vy
+  const auto& n = t->stateNames();
+  EXPECT_EQ(n.front(), "base_link_z");  // a free joint's x, y are not observed by default
+  ASSERT_EQ(t->baseTravelStates().size(), 2u);
+  EXPECT_EQ(n[static_cast<std::size_t>(t->baseTravelStates()[0])], "base_link_vx");
+  EXPECT_EQ(n[static_cast<std::size_t>(t->baseTravelStates()[1])], "base_link_vy");
+  // it starts at base_height and falls onto the floor
+  std::vector<double> obs(t->obsDim()), act(t->actDim(), 0.0);
+  t->reset(1, obs.data());
+  EXPECT_NEAR(obs[0], 0.5, 1e-9);
+  for (int i = 0; i < 300; ++i) t->step(act.data(), obs.data());
+  EXPECT_LT(obs[0], 0.3);
+  EXPECT_GT(obs[0], 0.0);  // on the floor, not through it
+}
+
+TEST_F(DescriptionPackage, RelativeMeshPathsAndAPlanarBase) {
+  urdf(floatingUrdf("../meshes/base.stl"));  // relative to the URDF
+  std::string yaml = kFloatingTask;
+  yaml.replace(yaml.find("base: floating"), 14, "base: planar");
+  auto t = Task::make(write("planar.yaml", yaml));
+  const mjModel* m = t->model();
+  ASSERT_GE(m->njnt, 3);
+  EXPECT_STREQ(mj_id2name(m, mjOBJ_JOINT, 0), "rootx");
+  EXPECT_EQ(m->jnt_type[0], mjJNT_SLIDE);
+  EXPECT_EQ(m->jnt_type[2], mjJNT_HINGE);
+  ASSERT_EQ(t->baseTravelStates().size(), 1u);  // rootx, not the vertical rootz
+  EXPECT_EQ(t->stateNames()[static_cast<std::size_t>(t->baseTravelStates()[0])], "rootx_vel");
+}
+
+TEST_F(DescriptionPackage, ACollisionMeshMuJoCoCannotReadIsRefusedWithTheFix) {
+  urdf(floatingUrdf("package://test_description/meshes/base.dae"));
+  const std::string e = error(write("bot.yaml", kFloatingTask));
+  EXPECT_NE(e.find("test_bot.urdf"), std::string::npos) << e;
+  EXPECT_NE(e.find("collision mesh 'package://test_description/meshes/base.dae' is COLLADA (.dae)"), std::string::npos) << e;
+  EXPECT_NE(e.find("assimp export"), std::string::npos) << e;
+  // a missing mesh and an unknown package are named
+  urdf(floatingUrdf("package://test_description/meshes/nothere.stl"));
+  EXPECT_NE(error(write("bot.yaml", kFloatingTask)).find("nothere.stl' not found"), std::string::npos);
+  urdf(floatingUrdf("package://no_such_description/meshes/base.stl"));
+  const std::string p = error(write("bot.yaml", kFloatingTask));
+  EXPECT_NE(p.find("package 'no_such_description' not found"), std::string::npos) << p;
+}
+
+TEST_F(DescriptionPackage, BaseIsFixedFloatingOrPlanarAndOnlyForAUrdf) {
+  urdf(floatingUrdf("package://test_description/meshes/base.stl"));
+  std::string yaml = kFloatingTask;
+  yaml.replace(yaml.find("base: floating"), 14, "base: flying");
+  EXPECT_NE(error(write("bad.yaml", yaml)).find("robot.urdf.base"), std::string::npos);
+  // an MJCF states its own joints
+  const std::string mjcf = error(write("mjcf.yaml", "robot:\n  model: hopper.xml\n  urdf: {base: floating}\n"));
+  EXPECT_NE(mjcf.find("robot.urdf.base"), std::string::npos) << mjcf;
+  EXPECT_NE(mjcf.find("URDF only"), std::string::npos) << mjcf;
+  // fixed (the default): the root link stays welded to the world, as MuJoCo makes it
+  yaml = kFloatingTask;
+  const std::string base_lines = "    base: floating\n    base_height: 0.5\n";
+  yaml.replace(yaml.find(base_lines), base_lines.size(), "");
+  auto t = Task::make(write("fixed.yaml", yaml));
+  EXPECT_EQ(t->model()->jnt_type[0], mjJNT_HINGE);
+  EXPECT_TRUE(t->baseTravelStates().empty());
+}

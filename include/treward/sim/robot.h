@@ -75,6 +75,11 @@ struct RobotSpec {
   double timestep = 0;           ///< URDF: simulation timestep (s); 0 = MuJoCo's 0.002
   double joint_damping = 0;      ///< URDF: damping of every joint without its own (>= 0)
   double joint_armature = 0;     ///< URDF: armature of every joint (>= 0)
+  /// URDF: the root link's joint to the world, which a legged robot's URDF does not state:
+  /// "fixed" (the URDF as written), "floating" (a free joint named after the root link) or
+  /// "planar" (slides rootx, rootz and hinge rooty, the x-z plane).
+  std::string base = "fixed";
+  double base_height = 0;        ///< URDF, floating or planar base: the root link's start height (m)
 
   int frame_skip = 0;       ///< mj_step calls per env step (resolved from control_rate if 0)
   double control_rate = 0;  ///< Hz; 1 / (timestep x frame_skip); one of the two may be given
@@ -149,10 +154,25 @@ std::string taskDisplayName(const std::string& task);
 std::shared_ptr<const RobotSpec> loadRobot(const std::string& task);
 
 /// @brief Compile the robot's model: the MJCF as is, or the URDF with the task file's
-///        actuators, floor and options added (through MuJoCo's own MJCF export of the URDF).
+///        actuators, floor, base joint and options added (through MuJoCo's own MJCF export of
+///        the URDF, after prepareUrdf()).
 /// @throw std::runtime_error naming the file and MuJoCo's message; std::invalid_argument for an
-///        actuator on an unknown joint or an MJCF that has actuators and also gets some.
+///        actuator on an unknown joint, an MJCF that has actuators and also gets some, or a
+///        collision mesh prepareUrdf() refuses.
 ModelPtr compileRobotModel(const RobotSpec& spec);
+
+/// @brief A URDF's text as treward hands it to MuJoCo: its `<visual>` elements dropped
+///        (physics needs none; MuJoCo cannot read a COLLADA one), every collision mesh's
+///        `filename` resolved (`package://pkg/...` through ROS_PACKAGE_PATH, `file://`, a path
+///        relative to the URDF) to an absolute path, and MuJoCo's compiler told to keep those
+///        paths (and, for a floating or planar base, to keep the root link a body of its own).
+/// @param spec the robot (its model_path and base)
+/// @param text the URDF's text
+/// @param visuals_dropped set to the number of `<visual>` elements removed (may be nullptr)
+/// @throw std::invalid_argument naming the URDF and the mesh: a package that is not found, a
+///        missing file, or a format MuJoCo cannot read (COLLADA .dae and others; MuJoCo reads
+///        STL, OBJ and MSH), with the fix; or a URDF with a `<mujoco>` element of its own.
+std::string prepareUrdf(const RobotSpec& spec, const std::string& text, int* visuals_dropped = nullptr);
 
 /// @brief A `package://pkg/rest` URI's path: `pkg` found as a directory with a package.xml
 ///        naming it under ROS_PACKAGE_PATH (or one of treward's package directories for treward).
