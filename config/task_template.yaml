@@ -15,7 +15,10 @@ robot:
   name: ""                   # the task's name in logs and run directories; "" = this file's stem
   model: ""                  # required: an MJCF (.xml) or a URDF (.urdf) file, found beside this
                              # file, as package://<pkg>/<path> (ROS_PACKAGE_PATH), as an absolute
-                             # path, or in the model search path (TREWARD_MODEL_DIR, models/)
+                             # path, or in the model search path (TREWARD_MODEL_DIR, models/);
+                             # or param:/robot_description: the URDF on the parameter server (the
+                             # nodes read it; the offline treward takes --robot-description FILE;
+                             # a run directory keeps it as robot_description.urdf)
   urdf:                      # what a URDF cannot say (MuJoCo compiles the URDF, treward adds these)
     actuators: []            # required for a URDF: [{joint: J, type: motor | position,
                              # gear: 1 (motor), kp: (position, > 0), ctrl_range: [-1, 1]}, ...]

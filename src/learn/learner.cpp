@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <iomanip>
 #include <sstream>
 #include <stdexcept>
@@ -234,6 +235,14 @@ void Learner::prepareRunDirectory() {
     demo_ref_ = core::DemoReference(expert_states_, expert_lengths_, rollout_env_->env(0).stateNames(), vo);
   }
   writeRunSettings(run_dir_, cfg_);
+  // A robot from the parameter server: the run keeps its URDF (evaluate and resume read it).
+  const sim::RobotSpec& robot = rollout_env_->env(0).spec();
+  if (!robot.description_param.empty()) {
+    std::ifstream f(robot.model_path);
+    std::stringstream text;
+    text << f.rdbuf();
+    io::writeFileAtomic(run_dir_ + "/" + run_files::kRobotDescription, text.str());
+  }
 }
 
 void Learner::setStopFlag(const std::atomic<bool>* stop) {

@@ -1,4 +1,5 @@
 #include "treward/ros/feature_selector_node.h"
+#include "treward/ros/paths.h"
 #include "treward/sim/robot.h"
 
 #include "treward/core/strings.h"
@@ -22,6 +23,7 @@ FeatureSelectorNode::Params FeatureSelectorNode::loadParams(ros::NodeHandle& pnh
   const std::string config = r.getPath("config");
   p.task = r.getString("task", "");
   try {
+    rospath::fetchRobotDescription(config);  // robot.model: param:/robot_description
     p.task = sim::resolveTask(p.task, config);  // a task file with robot: is the task
   } catch (const std::exception& e) {
     throw std::runtime_error(pnh.getNamespace() + "/config: " + e.what());

@@ -1,6 +1,7 @@
 /// @file joint_state_observer_node.cpp
 /// @brief /joint_states (+ base pose) -> treward/State for reward_server.
 #include "treward/ros/joint_state_observer_node.h"
+#include "treward/ros/paths.h"
 
 #include <stdexcept>
 
@@ -18,6 +19,7 @@ JointStateObserverParams JointStateObserverNode::loadParams(const ros::NodeHandl
   const std::string config = r.getPath("config");
   if (task.empty() && config.empty()) r.fail("config", "is required: the robot's task file (or ~task)");
   try {
+    rospath::fetchRobotDescription(config);  // robot.model: param:/robot_description
     p.task = sim::resolveTask(task, config);
     sim::loadRobot(p.task);
   } catch (const std::exception& e) {

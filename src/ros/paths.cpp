@@ -1,13 +1,19 @@
 #include "treward/ros/paths.h"
 
+#include <cctype>
 #include <cstdlib>
 #include <filesystem>
 #include <stdexcept>
 #include <system_error>
 
 #include <ros/package.h>
+#include <ros/param.h>
+#include <yaml-cpp/yaml.h>
 
+#include "treward/io/files.h"
 #include "treward/io/package_paths.h"
+#include "treward/io/task_file.h"
+#include "treward/sim/robot.h"
 
 namespace treward::rospath {
 
@@ -30,6 +36,8 @@ std::string resolveUserPath(const std::string& path) {
   return (base / p).lexically_normal().string();
 }
 
+static std::string parentDir(const std::string& p) { return std::filesystem::path(p).parent_path().string(); }
+
 std::string defaultSaveDirectory() {
   namespace fs = std::filesystem;
   const char* ros_home = std::getenv("ROS_HOME");
@@ -38,6 +46,35 @@ std::string defaultSaveDirectory() {
   const char* home = std::getenv("HOME");
   if (home && *home) return (fs::path(home) / ".ros" / "treward" / "models").lexically_normal().string();
   return "";
+}
+
+std::string fetchRobotDescription(const std::string& task_file) {
+  if (task_file.empty() || !io::isRegularFile(task_file)) return "";
+  const std::shared_ptr<const io::TaskFile> tf = io::TaskFile::load(task_file);
+  if (!tf->hasRobot()) return "";
+  const YAML::Node m = tf->robot["model"];
+  if (!m || !m.IsScalar() || m.Scalar().rfind("param:", 0) != 0) return "";
+  const std::string name = m.Scalar().substr(6);
+  const std::string hint = "load the robot's description first (its package's launch file, e.g. `roslaunch "
+                           "my_robot_description upload.launch`, or `rosparam set " + name + " -t my_robot.urdf`)";
+  std::string text;
+  if (name.empty() || !::ros::param::has(name))
+    throw std::runtime_error(task_file + ": robot.model: 'param:" + name + "': the parameter '" + name +
+                             "' is not set on the parameter server; " + hint);
+  if (!::ros::param::get(name, text) || text.find("<robot") == std::string::npos)
+    throw std::runtime_error(task_file + ": robot.model: the parameter '" + name +
+                             "' does not hold a URDF (no <robot> element); " + hint);
+  std::string home = defaultSaveDirectory();  // .../treward/models
+  if (home.empty()) throw std::runtime_error("fetchRobotDescription: neither ROS_HOME nor HOME is set");
+  const std::string dir = (parentDir(home) + "/robot_description");
+  io::makeDirectories(dir);
+  std::string file = name;
+  for (char& c : file)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-') c = '_';
+  file = dir + "/" + file + ".urdf";
+  io::writeFileAtomic(file, text);
+  sim::setRobotDescription(name, file);
+  return file;
 }
 
 namespace {

@@ -2,6 +2,7 @@
 /// @brief The `sim` node: a MuJoCo task stepped in (or faster than) real time, with State,
 ///        tf2 and marker output.
 #include "treward/ros/sim_node.h"
+#include "treward/ros/paths.h"
 #include "treward/ros/params.h"
 
 #include <sys/stat.h>
@@ -33,6 +34,7 @@ SimNodeParams SimNode::loadParams(const ::ros::NodeHandle& pnh) {
   p.task = r.getString("task", p.task);
   p.config = r.getPath("config", p.config);
   try {
+    rospath::fetchRobotDescription(p.config);  // robot.model: param:/robot_description
     p.task = sim::resolveTask(p.task, p.config);
     sim::loadRobot(p.task);
   } catch (const std::exception& e) {

@@ -153,6 +153,18 @@ void readModelSection(const YAML::Node& r, const std::string& task_file, RobotSp
     s.model_path = p;
     return true;
   };
+  if (s.model.rfind("param:", 0) == 0) {
+    s.description_param = s.model.substr(6);
+    const std::string file = robotDescriptionPath(s.description_param);
+    if (file.empty())
+      config::fail("robot.model", "'" + s.model + "' is the URDF on the ROS parameter '" + s.description_param +
+                                      "': the nodes read it from the parameter server; the offline treward "
+                                      "needs --robot-description FILE (a run directory keeps the URDF it learned "
+                                      "with as robot_description.urdf, and evaluate --run reads it)");
+    if (!accept(file)) config::fail("robot.model", "'" + s.model + "': the registered file " + file + " is not readable");
+    s.urdf = true;
+    return;
+  }
   if (s.model.rfind("package://", 0) == 0) {
     accept(resolvePackageUri(s.model));
   } else if (s.model.front() == '/') {
@@ -305,6 +317,27 @@ RobotSpec RobotSpec::fromYaml(const YAML::Node& r, const std::string& task_file)
     }
     return s;
   });
+}
+
+namespace {
+std::mutex description_mu;
+std::map<std::string, std::string>& descriptions() {
+  static std::map<std::string, std::string> d;
+  return d;
+}
+}  // namespace
+
+void setRobotDescription(const std::string& name, const std::string& urdf_path) {
+  std::lock_guard<std::mutex> lock(description_mu);
+  descriptions()[name] = urdf_path;
+}
+
+std::string robotDescriptionPath(const std::string& name) {
+  std::lock_guard<std::mutex> lock(description_mu);
+  const auto& d = descriptions();
+  if (auto it = d.find(name); it != d.end()) return it->second;
+  if (auto it = d.find("*"); it != d.end()) return it->second;
+  return "";
 }
 
 std::string prepareUrdf(const RobotSpec& spec, const std::string& text, int* visuals_dropped) {

@@ -3,8 +3,49 @@
 #include <cstring>
 #include <exception>
 
+#include <stdexcept>
+#include <string>
+#include <vector>
+
 #include "cli.h"
+#include "treward/io/files.h"
+#include "treward/learn/run_dir.h"
 #include "treward/ros/paths.h"
+#include "treward/sim/robot.h"
+
+namespace {
+
+// `--robot-description FILE` (any command): the URDF a task file's `robot.model:
+// param:<name>` stands for, offline. Without it, a run directory (`--run DIR`, or `--out DIR`
+// with `--resume`) that keeps robot_description.urdf gives it. Removed from the arguments.
+std::vector<char*> takeRobotDescription(int argc, char** argv) {
+  std::vector<char*> rest;
+  std::string file, run;
+  bool resume = false, saw_run = false;
+  for (int i = 0; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--robot-description") {
+      if (i + 1 >= argc) throw std::invalid_argument("--robot-description needs a URDF file");
+      file = argv[++i];
+      if (!treward::io::isRegularFile(file))
+        throw std::invalid_argument("--robot-description " + file + ": no such file");
+      continue;
+    }
+    if ((a == "--run" || a == "--out") && i + 1 < argc) run = argv[i + 1];
+    if (a == "--run") saw_run = true;
+    if (a == "--resume") resume = true;
+    rest.push_back(argv[i]);
+  }
+  if (file.empty() && !run.empty()) {
+    const bool is_run = resume || saw_run;
+    const std::string kept = run + "/" + treward::learn::run_files::kRobotDescription;
+    if (is_run && treward::io::isRegularFile(kept)) file = kept;
+  }
+  if (!file.empty()) treward::sim::setRobotDescription("*", treward::io::absolutePath(file));
+  return rest;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   treward::rospath::usePackagePath();
@@ -17,7 +58,8 @@ int main(int argc, char** argv) {
   for (const auto& c : cmds) {
     if (c.name != argv[1]) continue;
     try {
-      return c.run(argc - 2, argv + 2);
+      std::vector<char*> rest = takeRobotDescription(argc - 2, argv + 2);
+      return c.run(static_cast<int>(rest.size()), rest.data());
     } catch (const std::exception& e) {
       std::fprintf(stderr, "treward %s: error: %s\n", argv[1], e.what());
       return 1;

@@ -22,6 +22,7 @@
 #include "treward/learn/rollout.h"
 #include "treward/learn/run_dir.h"
 #include "treward/learn/sac_trainer.h"
+#include "treward/sim/robot.h"
 
 #include "learn_test_util.h"
 
@@ -663,5 +664,30 @@ TEST(Learner, CheckpointHistoryHasNamedColumnsAndOlderPositionalCheckpointsResum
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("of a gail run, this run is irl"), std::string::npos) << e.what();
   }
+  std::filesystem::remove_all(dir);
+}
+
+// A robot whose task file takes its URDF from a parameter (robot.model: param:<name>): the run
+// directory keeps that URDF, so that evaluate and resume need no parameter server.
+TEST(IrlLearner, ARunOfARobotFromAParameterKeepsItsUrdf) {
+  const std::string dir = tempDir("robot_description");
+  const std::string src = std::string(TREWARD_TEST_DIR) + "/../examples/robots/strider/";
+  const std::string urdf = io::readFile(src + "strider.urdf");
+  io::writeFileAtomic(dir + "_described.urdf", urdf);
+  std::string yaml = io::readFile(src + "strider.yaml");
+  const std::string line = "  model: strider.urdf";
+  ASSERT_NE(yaml.find(line), std::string::npos);
+  yaml.replace(yaml.find(line), line.size(), "  model: param:/gtest_irl_robot_description");
+  io::writeFileAtomic(dir + "_robot.yaml", yaml);
+  sim::setRobotDescription("/gtest_irl_robot_description", dir + "_described.urdf");
+  learn::IrlConfig cfg = tinyConfig();
+  cfg.train.task = dir + "_robot.yaml";
+  std::vector<core::Monomial> m = {core::Monomial::fromFactors({6})};  // rootx_vel
+  learn::IrlInputs in = irlInputs(
+      core::RewardModel("strider", {}, core::Normalizer::identity(13), m, Eigen::VectorXd::Ones(1)),
+      Eigen::VectorXd::Constant(1, 1.0), 100.0);
+  learn::IrlLearner l(cfg, in, dir);
+  EXPECT_EQ(l.resume(), 0);
+  EXPECT_EQ(io::readFile(dir + "/" + learn::run_files::kRobotDescription), urdf);
   std::filesystem::remove_all(dir);
 }

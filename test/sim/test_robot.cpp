@@ -411,3 +411,23 @@ TEST_F(DescriptionPackage, BaseIsFixedFloatingOrPlanarAndOnlyForAUrdf) {
   EXPECT_EQ(t->model()->jnt_type[0], mjJNT_HINGE);
   EXPECT_TRUE(t->baseTravelStates().empty());
 }
+
+TEST_F(RobotDir, ModelFromAParameterNeedsTheRegisteredFile) {
+  std::string yaml = readText(kStrider + "strider.yaml");
+  const std::string line = "  model: strider.urdf";
+  ASSERT_NE(yaml.find(line), std::string::npos);
+  yaml.replace(yaml.find(line), line.size(), "  model: param:/gtest_robot_description");
+  const std::string path = write("from_param.yaml", yaml);
+  const std::string e = error(path);
+  EXPECT_NE(e.find("robot.model"), std::string::npos) << e;
+  EXPECT_NE(e.find("'/gtest_robot_description'"), std::string::npos) << e;
+  EXPECT_NE(e.find("--robot-description FILE"), std::string::npos) << e;
+  // the nodes (or --robot-description) register the file the parameter's URDF was written to
+  treward::sim::setRobotDescription("/gtest_robot_description", dir_ + "/strider.urdf");
+  auto t = Task::make(path);
+  EXPECT_EQ(t->spec().description_param, "/gtest_robot_description");
+  EXPECT_EQ(t->spec().model_path, dir_ + "/strider.urdf");
+  EXPECT_TRUE(t->spec().urdf);
+  EXPECT_EQ(t->obsDim(), 13);
+  EXPECT_EQ(treward::sim::robotDescriptionPath("/another"), "");  // no "*" registered here
+}

@@ -24,6 +24,9 @@ inline constexpr const char* kCheckpointState = "checkpoint/state.yaml";
 inline constexpr const char* kDiscriminator = "discriminator.bin";        ///< GAIL / AIRL network
 inline constexpr const char* kDiscriminatorYaml = "discriminator.yaml";
 inline constexpr const char* kDiscriminatorCsv = "discriminator.csv";
+/// The URDF a run learned with when its task file's robot.model is `param:<name>` (the robot's
+/// robot_description): evaluate and resume read it without the parameter server.
+inline constexpr const char* kRobotDescription = "robot_description.urdf";
 inline constexpr const char* kEvaluation = "evaluation.yaml";    ///< `treward evaluate --out` (default name)
 /// "reward_iter_007.yaml": IRL's reward after iteration @p i.
 std::string rewardIter(int i);

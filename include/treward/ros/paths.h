@@ -45,4 +45,14 @@ std::string confinedSavePath(const std::string& directory, const std::string& re
 ///        Every node and the `treward` tool call this first thing in main().
 void usePackagePath();
 
+/// @brief A task file whose `robot.model` is `param:<name>` (e.g. `param:/robot_description`):
+///        read that parameter's URDF from the parameter server, write it atomically to
+///        $ROS_HOME/treward/robot_description/<name>.urdf (else ~/.ros/...) and register it
+///        (sim::setRobotDescription) before the task file is loaded. Every node that loads a
+///        task file calls this first; other task files (and task names) are left alone.
+/// @return the file written, or "" when the task file names no parameter
+/// @throw std::runtime_error naming the task file and the parameter, with the command to set
+///        it, when the parameter is not set or is not a URDF string.
+std::string fetchRobotDescription(const std::string& task_file);
+
 }  // namespace treward::rospath

@@ -67,6 +67,9 @@ struct RobotSpec {
   std::string task_file;  ///< the file it was read from ("" for one built in code)
   std::string model;      ///< model file as written in the task file
   std::string model_path; ///< resolved absolute path of the model file
+  /// `robot.model: param:<name>`: the ROS parameter holding the URDF (robot_description);
+  /// model_path is then the file setRobotDescription() registered for it. "" = a file.
+  std::string description_param;
   bool urdf = false;      ///< the model is a URDF (by extension .urdf)
 
   // Additions to a URDF (which carries no actuators, floor or simulation options).
@@ -173,6 +176,15 @@ ModelPtr compileRobotModel(const RobotSpec& spec);
 ///        missing file, or a format MuJoCo cannot read (COLLADA .dae and others; MuJoCo reads
 ///        STL, OBJ and MSH), with the fix; or a URDF with a `<mujoco>` element of its own.
 std::string prepareUrdf(const RobotSpec& spec, const std::string& text, int* visuals_dropped = nullptr);
+
+/// @brief Say which URDF file a task file's `robot.model: param:<name>` stands for: the nodes
+///        write the parameter's text to a file and register it (rospath::fetchRobotDescription);
+///        the offline CLI registers `--robot-description FILE`, or a run directory's
+///        robot_description.urdf, under @p name "*" (any parameter). Call it before the task
+///        file is first loaded (loadRobot() keeps what it read).
+void setRobotDescription(const std::string& name, const std::string& urdf_path);
+/// The file registered for parameter @p name (or under "*"); "" = none.
+std::string robotDescriptionPath(const std::string& name);
 
 /// @brief A `package://pkg/rest` URI's path: `pkg` found as a directory with a package.xml
 ///        naming it under ROS_PACKAGE_PATH (or one of treward's package directories for treward).
