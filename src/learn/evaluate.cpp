@@ -12,6 +12,9 @@
 #include <yaml-cpp/yaml.h>
 
 #include "treward/core/strings.h"
+#include "treward/io/files.h"
+#include "treward/io/package_paths.h"
+#include "treward/sim/robot.h"
 #include "treward/core/random.h"
 #include "treward/core/metrics.h"
 #include "treward/learn/rollout.h"
@@ -19,6 +22,17 @@
 #include "treward/sim/vec_env.h"
 
 namespace treward::learn {
+
+std::string defaultExpertPolicy(const std::string& task) {
+  const std::string name = sim::taskDisplayName(task);
+  const bool file = name != task;
+  if (file) {
+    const std::string path = io::absolutePath(task);
+    const std::string beside = path.substr(0, path.rfind('/') + 1) + name + "_expert.bin";
+    if (io::isRegularFile(beside)) return beside;
+  }
+  return io::findPackageFile("data/policies/" + name + "_expert.bin");
+}
 
 namespace {
 

@@ -33,10 +33,6 @@ std::string requireFile(const std::string& path, const std::string& what) {
 }
 
 // data/policies/<task>_expert.bin of the package (io::packageDirs()); "" if none.
-std::string defaultExpertPolicy(const std::string& task) {
-  return io::findPackageFile("data/policies/" + task + "_expert.bin");
-}
-
 // The EpisodeReturn topic recorded next to a State topic: ".../state" -> ".../episode_return",
 // ".../non_expert_state" -> ".../non_expert_episode_return" (record-demo's naming).
 std::string returnTopicFor(const std::string& state_topic) {
@@ -104,7 +100,7 @@ int run(int argc, char** argv) {
       {"task", "task (default: the reward model's task)"},
       {"return-topic", "expert EpisodeReturn topic (default: <topic> with state -> episode_return; none = off)"},
       {"non-expert-return-topic", "non-expert EpisodeReturn topic (default derived the same way)"},
-      {"expert-policy", "expert policy (default data/policies/<task>_expert.bin if it exists; none = off)"},
+      {"expert-policy", "expert policy (default: <name>_expert.bin beside a task file, else data/policies/<name>_expert.bin, if it exists; none = off)"},
       {"non-expert-policy", "non-expert policy for the correlation set (optional)"},
       {"protocol", "gymnasium (default: termination on, deterministic actions, 3 seeds x 10 episodes) | paper "
                    "(the authors': termination off, sampled actions, 5 episodes)"},
@@ -200,7 +196,7 @@ int run(int argc, char** argv) {
   } else if (!ep.empty()) {
     in.expert_policy_file = requireFile(ep, "expert policy (--expert-policy)");
   } else {
-    in.expert_policy_file = defaultExpertPolicy(cfg.task);
+    in.expert_policy_file = learn::defaultExpertPolicy(cfg.task);
   }
   if (a.has("non-expert-policy"))
     in.non_expert_policy_file = requireFile(a.required("non-expert-policy"), "non-expert policy (--non-expert-policy)");

@@ -1,6 +1,7 @@
 // Tests of learn::evaluatePolicy on a tiny setup: a 2-term reward, an untrained policy saved to
 // a temporary file, short episodes. Checks that the fields are finite and consistent.
 #include <cmath>
+#include <filesystem>
 #include <numeric>
 #include <string>
 #include <unistd.h>
@@ -303,4 +304,24 @@ TEST(Evaluate, WithoutGroundTruthReportsNoReturn) {
   EXPECT_FALSE(y["ground_truth"].as<bool>());
   EXPECT_NE(y["note"].as<std::string>().find("no ground-truth reward"), std::string::npos);
   EXPECT_NE(r.table().find("there is no return to report"), std::string::npos);
+}
+
+// The expert policy evaluate compares with by default: a task name's shipped policy; for a task
+// file, the one beside it, else the package's of the robot's name.
+TEST(Evaluate, DefaultExpertPolicyOfATaskFile) {
+  EXPECT_NE(learn::defaultExpertPolicy("hopper").find("data/policies/hopper_expert.bin"), std::string::npos);
+  const std::string d = ::testing::TempDir() + "treward_eval_expert_" + std::to_string(::getpid());
+  io::makeDirectories(d);
+  const std::string src = std::string(TREWARD_TEST_DIR) + "/../examples/robots/strider/";
+  io::writeFileAtomic(d + "/strider.urdf", io::readFile(src + "strider.urdf"));
+  io::writeFileAtomic(d + "/strider.yaml", io::readFile(src + "strider.yaml"));
+  // robot.name strider: the package's strider policy
+  EXPECT_NE(learn::defaultExpertPolicy(d + "/strider.yaml").find("data/policies/strider_expert.bin"), std::string::npos);
+  io::writeFileAtomic(d + "/strider_expert.bin", "a policy");
+  EXPECT_EQ(learn::defaultExpertPolicy(d + "/strider.yaml"), d + "/strider_expert.bin");  // the one beside it
+  std::string yaml = io::readFile(src + "strider.yaml");
+  yaml.replace(yaml.find("name: strider"), 13, "name: nobody");
+  io::writeFileAtomic(d + "/nobody.yaml", yaml);
+  EXPECT_EQ(learn::defaultExpertPolicy(d + "/nobody.yaml"), "");
+  std::filesystem::remove_all(d);
 }

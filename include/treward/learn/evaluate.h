@@ -208,6 +208,12 @@ struct EvaluationResult {
 ///        whose size differs from its trajectories, a trajectory or policy whose dimensions
 ///        do not match the task or the reward model (names which).
 /// @throw std::runtime_error when a policy file cannot be read (names the file).
+/// @brief The expert policy `treward evaluate` compares with by default: for a task file,
+///        `<its name>_expert.bin` beside it, else the package's
+///        `data/policies/<name>_expert.bin` (name: the shipped task's, or the robot's
+///        `robot.name`, else the file's stem); "" when neither exists.
+std::string defaultExpertPolicy(const std::string& task);
+
 EvaluationResult evaluatePolicy(const EvaluationConfig& config, const EvaluationInputs& inputs,
                                 const std::function<void(const std::string&)>& log = {});
 
