@@ -62,6 +62,7 @@ void JointStateObserverNode::onJointState(const sensor_msgs::JointState::ConstPt
     if (!bound_) {
       mapper_.bind(msg->name, where);
       bound_ = true;
+      if (!mapper_.ignoredWarning().empty()) ROS_WARN("%s", mapper_.ignoredWarning().c_str());
     }
     const ros::Time stamp = msg->header.stamp.isZero() ? ros::Time::now() : msg->header.stamp;
     const sim::BagMapping& map = mapper_.task().spec().bag;

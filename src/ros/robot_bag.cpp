@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <memory>
 #include <stdexcept>
 
@@ -170,9 +171,9 @@ TrajectorySet readRobotTrajectories(const std::string& bag_path, const std::stri
   if (no_pose * 10 > index)
     throw std::runtime_error(std::to_string(no_pose) + " of " + std::to_string(index) +
                              " joint-state messages have no base transform at their stamp; the first: " + first_no_pose);
-  std::string notes;
+  std::string notes = mapper.ignoredWarning();
   if (no_pose > 0)
-    notes = std::to_string(no_pose) + " of " + std::to_string(index) +
+    notes += (notes.empty() ? "" : "; ") + std::to_string(no_pose) + " of " + std::to_string(index) +
             " joint-state messages had no base transform at their stamp and were left out (the first: " +
             first_no_pose + ")";
   const double dt = task.dt();
@@ -194,20 +195,36 @@ TrajectorySet readRobotTrajectories(const std::string& bag_path, const std::stri
   for (const auto& [s0, s1] : spans)
     for (std::size_t i = s0 + 1; i < s1; ++i) mapper.unwrap(samples[i - 1], samples[i]);
 
-  // The bag's rate against the control rate.
-  std::vector<double> periods;
-  for (const auto& [s0, s1] : spans)
+  // Each trajectory's rate (the median period: jitter does not move it) against the control
+  // rate; a driver may change its rate between recordings, so each is resampled on its own.
+  std::vector<bool> resampled(spans.size(), false);
+  std::map<std::string, std::vector<std::size_t>> by_rate;  // "10" Hz -> trajectories resampled
+  for (std::size_t k = 0; k < spans.size(); ++k) {
+    const auto [s0, s1] = spans[k];
+    std::vector<double> periods;
     for (std::size_t i = s0 + 1; i < s1; ++i) periods.push_back(samples[i].t - samples[i - 1].t);
-  double period = dt;
-  if (!periods.empty()) {
+    if (periods.empty()) continue;
     std::nth_element(periods.begin(), periods.begin() + periods.size() / 2, periods.end());
-    period = periods[periods.size() / 2];
+    const double period = periods[periods.size() / 2];
+    resampled[k] = period > 0 && std::abs(period - dt) > 0.05 * dt;
+    if (resampled[k]) by_rate[core::formatNumber(1.0 / period, 3)].push_back(k);  // 3 digits: jitter
   }
-  const bool resample = period > 0 && std::abs(period - dt) > 0.05 * dt;
   if (warning) *warning = notes;
-  if (resample && warning)
-    *warning += (warning->empty() ? "" : "; ") + where + ": the bag's rate (" + fmt(1.0 / period) + " Hz) differs from the control rate of " +
-               spec.name + " (" + fmt(1.0 / dt) + " Hz): the states were resampled to the control rate";
+  if (!by_rate.empty() && warning) {
+    std::string rates;
+    for (const auto& [hz, ks] : by_rate) {
+      std::string which;
+      if (ks.size() == spans.size()) which = "every trajectory";
+      else {
+        which = ks.size() == 1 ? "trajectory " : "trajectories ";
+        for (std::size_t n = 0; n < ks.size() && n < 5; ++n) which += (n ? ", " : "") + std::to_string(ks[n]);
+        if (ks.size() > 5) which += ", ...";
+      }
+      rates += (rates.empty() ? "" : ", ") + hz + " Hz (" + which + ")";
+    }
+    *warning += (warning->empty() ? "" : "; ") + where + ": the bag's rate " + rates + " differs from the control rate of " +
+                spec.name + " (" + fmt(1.0 / dt) + " Hz): those states were resampled to the control rate";
+  }
 
   TrajectorySet out;
   out.topic = map.joint_states;
@@ -217,6 +234,7 @@ TrajectorySet readRobotTrajectories(const std::string& bag_path, const std::stri
   out.state_names = task.stateNames();
   for (std::size_t k = 0; k < spans.size(); ++k) {
     const auto [s0, s1] = spans[k];
+    const bool resample = resampled[k];
     // Velocities the messages did not give: differences of positions (backward; forward at the start).
     for (std::size_t i = s0; i < s1; ++i) {
       const std::size_t a = i > s0 ? i - 1 : i, c = i > s0 ? i : std::min(i + 1, s1 - 1);

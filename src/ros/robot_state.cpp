@@ -86,11 +86,15 @@ void RobotStateMapper::bind(const std::vector<std::string>& names, const std::st
     if (is_base && base_source) continue;
     (is_base ? base_missing : missing).push_back(jointName(m, j));
   }
-  if (!unknown.empty() || !missing.empty() || !base_missing.empty()) {
+  ignored_warning_.clear();
+  if (!unknown.empty())
+    ignored_warning_ = where + ": joint names without a hinge or slide joint of that name in the model '" + spec.model +
+                       "' are ignored: " + core::join(unknown) +
+                       " (list them in robot.bag.ignore_joints of " + spec.task_file + " to say so and silence this)";
+  if (!missing.empty() || !base_missing.empty()) {
     std::string msg = where + " does not map onto the model '" + spec.model + "' of " + spec.task_file + ":";
     if (!unknown.empty())
-      msg += "\n  joint names without a hinge or slide joint of that name in the model: " + core::join(unknown) +
-             " (list them in robot.bag.ignore_joints if they are not the robot's)";
+      msg += "\n  joint names without a hinge or slide joint of that name in the model (ignored): " + core::join(unknown);
     if (!missing.empty()) msg += "\n  observed joints of the model the joint states lack: " + core::join(missing);
     if (!base_missing.empty())
       msg += "\n  the base joints " + core::join(base_missing) +

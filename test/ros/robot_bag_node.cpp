@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <random>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -171,10 +172,96 @@ TEST_F(RobotBag, EveryNameThatDoesNotMapIsNamedAtOnce) {
   record(bagPath("names"), 3, 10, 1, /*extra=*/"gripper", /*drop=*/"front_knee");
   const std::string msg = readError("names");
   ASSERT_FALSE(msg.empty()) << "expected an error";
-  EXPECT_NE(msg.find("gripper"), std::string::npos) << msg;
-  EXPECT_NE(msg.find("ignore_joints"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("gripper"), std::string::npos) << msg;  // named, for context
   EXPECT_NE(msg.find("lack: front_knee"), std::string::npos) << msg;
   EXPECT_NE(msg.find("/joint_states"), std::string::npos) << msg;
+}
+
+TEST_F(RobotBag, ADriversExtraJointIsIgnoredWithOneWarning) {
+  const Recording rec = record(bagPath("extra"), 2, 10, 1, /*extra=*/"gripper");
+  std::string warning;
+  const auto set = treward::bagio::readRobotTrajectories(bagPath("extra"), task_, {}, &warning);
+  ASSERT_EQ(set.trajectories.size(), 2u);
+  EXPECT_NE(warning.find("are ignored: gripper"), std::string::npos) << warning;
+  EXPECT_NE(warning.find("robot.bag.ignore_joints"), std::string::npos) << warning;
+  EXPECT_NEAR(set.trajectories[1](4, 2), rec.obs[1][4][2], 1e-9);  // the robot's joints as recorded
+  // listed in ignore_joints: no warning
+  std::string yaml = readText(task_);
+  const std::string line = "    joint_states: /joint_states";
+  ASSERT_NE(yaml.find(line), std::string::npos);
+  yaml.replace(yaml.find(line), line.size(), line + "\n    ignore_joints: [gripper]");
+  std::ofstream(dir_ + "/strider_ignore.yaml") << yaml;
+  treward::bagio::readRobotTrajectories(bagPath("extra"), dir_ + "/strider_ignore.yaml", {}, &warning);
+  EXPECT_EQ(warning.find("gripper"), std::string::npos) << warning;
+}
+
+// A bag written to look like a real driver's: stamps with jitter, a second episode recorded at
+// half the rate, an extra joint, the base's tf through a static frame (/tf_static world -> odom,
+// /tf odom -> bodies) and a 0.3 s stretch of lost messages that is not an episode end.
+TEST_F(RobotBag, ARealDriversBagIsRead) {
+  auto t = treward::sim::Task::make(task_);
+  const mjModel* m = t->model();
+  const std::vector<std::string> frames = treward::bodyFrameNames(m, "odom");
+  const std::string path = bagPath("driver");
+  {
+    rosbag::Bag bag(path, rosbag::bagmode::Write);
+    tf2_msgs::TFMessage stat;
+    geometry_msgs::TransformStamped w;
+    w.header.stamp = ros::Time(100.0);
+    w.header.frame_id = "world";
+    w.child_frame_id = "odom";
+    w.transform.rotation.w = 1.0;
+    stat.transforms.push_back(w);
+    bag.write("/tf_static", ros::Time(100.0), stat);
+    std::mt19937 rng(4);
+    std::uniform_real_distribution<double> jitter(-0.2, 0.2);  // of a control period
+    double clock = 100.0;
+    std::vector<double> obs(t->obsDim()), act(t->actDim());
+    for (int e = 0; e < 2; ++e) {
+      const int every = e == 0 ? 1 : 2;  // episode 1 at 10 Hz
+      t->reset(static_cast<uint64_t>(e), obs.data());
+      for (int k = 0; k <= 80; ++k) {
+        if (k > 0) {
+          for (int a = 0; a < t->actDim(); ++a) act[a] = std::sin(0.3 * k + a + e);
+          t->step(act.data(), obs.data());
+          clock += t->dt();
+        }
+        if (k % every) continue;
+        if (e == 0 && k >= 40 && k < 46) continue;  // 0.3 s lost
+        const ros::Time stamp(clock + jitter(rng) * t->dt());
+        sensor_msgs::JointState js;
+        js.header.stamp = stamp;
+        for (int j : t->jointStateJoints()) {
+          js.name.push_back(mj_id2name(m, mjOBJ_JOINT, j));
+          js.position.push_back(t->data()->qpos[m->jnt_qposadr[j]]);
+          js.velocity.push_back(t->data()->qvel[m->jnt_dofadr[j]]);
+        }
+        js.name.insert(js.name.begin(), "camera_pan");  // the driver's own joint, first
+        js.position.insert(js.position.begin(), 0.1);
+        js.velocity.insert(js.velocity.begin(), 0.0);
+        bag.write("/joint_states", stamp, js);
+        tf2_msgs::TFMessage tf;
+        treward::bodyTransforms(m, t->kinematics(), frames, stamp, tf.transforms);
+        bag.write("/tf", stamp, tf);
+      }
+      clock += 2.0;
+    }
+    bag.close();
+  }
+  std::string warning;
+  const auto set = treward::bagio::readRobotTrajectories(path, task_, {}, &warning);
+  ASSERT_EQ(set.trajectories.size(), 2u) << warning;  // the lost stretch is no episode end
+  EXPECT_EQ(set.trajectories[0].rows(), 81 - 6);        // jitter: the 20 Hz episode as recorded
+  EXPECT_EQ(set.trajectories[1].rows(), 81);            // 41 messages at 10 Hz resampled to 20 Hz
+  EXPECT_NE(warning.find("camera_pan"), std::string::npos) << warning;
+  EXPECT_NE(warning.find("10 Hz (trajectory 1)"), std::string::npos) << warning;
+  EXPECT_EQ(warning.find("trajectory 0"), std::string::npos) << warning;
+  for (Eigen::Index r = 0; r < set.trajectories[0].rows(); ++r)
+    EXPECT_TRUE(set.trajectories[0].row(r).allFinite()) << r;
+  // with the lost stretch taken as an episode end (time_gap below it): three trajectories
+  treward::bagio::RobotBagOptions split;
+  split.time_gap = 0.2;
+  EXPECT_EQ(treward::bagio::readRobotTrajectories(path, task_, split).trajectories.size(), 3u);
 }
 
 TEST_F(RobotBag, MissingTfIsNamed) {

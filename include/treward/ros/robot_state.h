@@ -45,12 +45,15 @@ class RobotStateMapper {
   explicit RobotStateMapper(const std::string& task);
 
   const sim::Task& task() const { return *task_; }
-  /// @brief Fix the name mapping from a first message's joint names.
-  /// @throw std::runtime_error naming, in one message prefixed by @p where: every bag-side name
-  ///        without a hinge / slide joint of the model (unless in robot.bag.ignore_joints),
-  ///        every observed model joint the names lack, and observed base joints when no base
-  ///        source is configured.
+  /// @brief Fix the name mapping from a first message's joint names. Names that are no hinge
+  ///        or slide joint of the model (a driver's extra joints: a camera pan, a gripper) are
+  ///        ignored and named in ignoredWarning(), unless listed in robot.bag.ignore_joints.
+  /// @throw std::runtime_error naming, in one message prefixed by @p where: every observed
+  ///        model joint the names lack and observed base joints when no base source is
+  ///        configured (with the ignored names, for context).
   void bind(const std::vector<std::string>& names, const std::string& where);
+  /// After bind(): "" or one warning naming the joint names ignored (not in ignore_joints).
+  const std::string& ignoredWarning() const { return ignored_warning_; }
   /// True when a base pose must be given to map() (base joints observed, not in the messages).
   bool needsBasePose() const { return need_pose_; }
   /// @brief The model state of one message (positions; velocities where the message or the
@@ -69,6 +72,7 @@ class RobotStateMapper {
  private:
   std::unique_ptr<sim::Task> task_;
   std::vector<int> bound_;   ///< model joints the messages give
+  std::string ignored_warning_;
   std::vector<int> solved_;  ///< base joints solved from the pose
   int free_joint_ = -1;
   bool need_pose_ = false;
