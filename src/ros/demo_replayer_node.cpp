@@ -23,6 +23,7 @@ class ParamOptions : public pipeline::DemoOptionReader {
   std::vector<std::string> list(const pipeline::DemoOption& o) override { return r_.getStringList(o.param); }
   bool enabled(const pipeline::DemoOption& o, bool def) override { return r_.getBool(o.param, def); }
   double number(const pipeline::DemoOption& o, double def) override { return r_.getDouble(o.param, def); }
+  bool given(const pipeline::DemoOption& o) override { return r_.has(o.param); }
   long count(const pipeline::DemoOption& o) override { return r_.getInt(o.param, 0, 0); }
   [[noreturn]] void fail(const pipeline::DemoOption& o, const std::string& why) override { r_.fail(o.param, why); }
 

@@ -69,6 +69,11 @@ int ParamReader::getInt(const std::string& name, int def, int lo, int hi) {
   return out;
 }
 
+bool ParamReader::has(const std::string& name) {
+  XmlRpc::XmlRpcValue v;
+  return fetch(name, v);
+}
+
 double ParamReader::getDouble(const std::string& name, double def, double lo, double hi) {
   XmlRpc::XmlRpcValue v;
   double out = def;

@@ -6,6 +6,7 @@
 #include "treward/core/strings.h"
 #include "treward/io/task_file.h"
 
+#include <cmath>
 #include <algorithm>
 #include <stdexcept>
 
@@ -123,7 +124,9 @@ void readDemoOptions(DemoOptionReader& r, DemoSource& src) {
     }
   }
   read.episode_topic = r.text(demoOption("episode_topic"), "");
-  read.time_gap = r.number(demoOption("time_gap"), 0.5);
+  const DemoOption& gap = demoOption("time_gap");
+  read.time_gap = r.number(gap, 0.5);
+  src.robot_time_gap = r.given(gap) ? read.time_gap : 0.0;
   read.max_trajectories = static_cast<std::size_t>(r.count(demoOption("max_trajectories")));
 }
 
@@ -150,10 +153,12 @@ Demos loadDemos(const DemoSource& source) {
       bagio::RobotBagOptions ro;
       ro.max_trajectories = source.read.max_trajectories;
       ro.min_trajectories = 3;
+      ro.time_gap = source.robot_time_gap;
       d.expert = bagio::readRobotTrajectories(source.bag, source.task, ro, &d.warning);
       if (!source.non_expert_bag.empty()) {
         bagio::RobotBagOptions no;
         no.min_trajectories = 1;
+        no.time_gap = source.robot_time_gap;
         std::string w;
         d.non_expert = bagio::readRobotTrajectories(source.non_expert_bag, source.task, no, &w);
         if (!w.empty()) d.warning += (d.warning.empty() ? "" : "; ") + w;

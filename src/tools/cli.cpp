@@ -133,6 +133,7 @@ class FlagOptions : public pipeline::DemoOptionReader {
   std::vector<std::string> list(const pipeline::DemoOption& o) override { return splitList(a_.str(o.flag, "")); }
   bool enabled(const pipeline::DemoOption& o, bool def) override { return a_.flag(o.flag) ? !def : def; }
   double number(const pipeline::DemoOption& o, double def) override { return a_.number(o.flag, def); }
+  bool given(const pipeline::DemoOption& o) override { return a_.has(o.flag); }
   long count(const pipeline::DemoOption& o) override { return a_.integer(o.flag, 0, 0, std::numeric_limits<int>::max()); }
   [[noreturn]] void fail(const pipeline::DemoOption& o, const std::string& why) override {
     throw std::invalid_argument("--" + std::string(o.flag) + ": " + why);

@@ -34,6 +34,8 @@ class ParamReader {
 
   /// @throw ParamError when set but not a bool.
   bool getBool(const std::string& name, bool def);
+  /// True when the parameter is set (it is then read, for warnUnread()).
+  bool has(const std::string& name);
   /// @throw ParamError when set but not an integer, or outside [lo, hi].
   int getInt(const std::string& name, int def, int lo = std::numeric_limits<int>::min(),
              int hi = std::numeric_limits<int>::max());

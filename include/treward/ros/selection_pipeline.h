@@ -28,6 +28,8 @@ struct DemoSource {
   /// Type, joints, fields, splitting, max_trajectories (per topic); topic and
   /// min_trajectories are set by loadDemos().
   bagio::BagReadOptions read;
+  /// A robot bag's split gap (s) when `time_gap` / `--time-gap` is given; 0 = 10 control periods.
+  double robot_time_gap = 0;
 };
 
 /// One option of a DemoSource as every front end names it: the ROS parameter of the nodes that
@@ -58,6 +60,8 @@ class DemoOptionReader {
   virtual bool enabled(const DemoOption& o, bool def) = 0;
   /// A finite number (@p def when not given).
   virtual double number(const DemoOption& o, double def) = 0;
+  /// True when the option was given (a default that depends on the bag's kind).
+  virtual bool given(const DemoOption& o) = 0;
   /// A count >= 0 (0 when not given).
   virtual long count(const DemoOption& o) = 0;
   /// @brief Refuse the option's value, naming it as this front end does.
