@@ -42,8 +42,8 @@ from sweep_run import treward_command, write_atomic  # noqa: E402  (shared with 
 
 TASKS = ('half_cheetah', 'hopper', 'walker2d', 'ant')
 PROTOCOLS = ('gymnasium', 'paper')
-SPEC_KEYS = {'name', 'tasks', 'modes', 'seeds', 'profile', 'bags', 'record', 'protocols', 'iterations',
-             'evaluate', 'work_root', 'slurm'}
+SPEC_KEYS = {'name', 'tasks', 'modes', 'seeds', 'profile', 'bags', 'non_expert_bags', 'record', 'protocols',
+             'iterations', 'evaluate', 'work_root', 'slurm'}
 BACKENDS = ('ros', 'slurm')
 MACHINE_KEYS = {'name', 'address', 'user', 'env_loader', 'slots', 'ssh_port', 'timeout'}
 # lines of a roslaunch log that say the machine, not the run, failed
@@ -123,6 +123,26 @@ def accepted_modes():
     return tuple(r.stdout.split())
 
 
+def task_entry(t, path):
+    """A spec's task: a shipped name, or a task file (a robot of one's own; relative to the spec
+    file, and at that path on every machine, as a bag). (name, task argument for treward)."""
+    if t in TASKS:
+        return t, t
+    if not isinstance(t, str) or not (t.endswith('.yaml') or t.endswith('.yml') or '/' in t):
+        fail('%s: tasks: unknown task %r (one of %s, or a task file)' % (path, t, ', '.join(TASKS)))
+    f = t if os.path.isabs(t) else os.path.join(os.path.dirname(os.path.abspath(path)), t)
+    if not os.path.isfile(f):
+        fail('%s: tasks: no task file %s' % (path, f))
+    data = load_yaml_file(f, 'task file')
+    robot = data.get('robot') if isinstance(data, dict) else None
+    if not isinstance(robot, dict):
+        fail('%s: tasks: %s has no robot: section (a task file of a robot of your own; docs/robots.md)' % (path, f))
+    name = str(robot.get('name') or os.path.splitext(os.path.basename(f))[0])
+    if not re.fullmatch(r'[A-Za-z][A-Za-z0-9_]*', name):
+        fail('%s: tasks: %s: robot.name %r: letters, digits and _ only (it names the run folders)' % (path, f, name))
+    return name, f
+
+
 def load_spec(path):
     spec = load_yaml_file(path, 'spec')
     unknown = set(spec) - SPEC_KEYS
@@ -132,9 +152,11 @@ def load_spec(path):
     modes = as_list(spec, 'modes', path, ['proposed'])
     seeds = as_list(spec, 'seeds', path, [0])
     protocols = as_list(spec, 'protocols', path, ['gymnasium'])
-    for t in tasks:
-        if t not in TASKS:
-            fail('%s: tasks: unknown task %r (one of %s)' % (path, t, ', '.join(TASKS)))
+    entries = [task_entry(t, path) for t in tasks]
+    names = [n for n, _ in entries]
+    for n in names:
+        if names.count(n) > 1:
+            fail('%s: tasks: %r is named twice' % (path, n))
     for m in modes:
         if m not in accepted_modes():
             fail('%s: modes: unknown mode %r (one of %s)' % (path, m, ', '.join(accepted_modes())))
@@ -148,19 +170,33 @@ def load_spec(path):
     bags = spec.get('bags') or {}
     if not isinstance(bags, dict):
         fail('%s: bags: expected a mapping task -> bag path or "record"' % path)
+    non_expert_bags = spec.get('non_expert_bags') or {}
+    if not isinstance(non_expert_bags, dict):
+        fail('%s: non_expert_bags: expected a mapping task -> bag path' % path)
+    here = os.path.dirname(os.path.abspath(path))
     record = spec.get('record') or {}
     runs = []
-    for t in tasks:
+    for t, task in entries:
         bag = bags.get(t)
+        if bag is None and task != t:
+            fail('%s: bags: %s is a robot of your own: give its bag (bags: {%s: PATH}; record is for the '
+                 'shipped tasks)' % (path, t, t))
         if bag is None:
             shipped = os.path.join(package_dir(), 'data', t + '_demo.bag')
             bag = shipped if os.path.isfile(shipped) else 'record'
+        elif bag == 'record' and task != t:
+            fail('%s: bags: %s: record needs a shipped task (scripts/record_bag); record its bag with '
+                 'scripts/record_robot_bag and give the path' % (path, t))
         elif bag != 'record' and not os.path.isabs(bag):
-            bag = os.path.join(os.path.dirname(os.path.abspath(path)), bag)
+            bag = os.path.join(here, bag)
+        non_expert = non_expert_bags.get(t) or ''
+        if non_expert and not os.path.isabs(non_expert):
+            non_expert = os.path.join(here, non_expert)
         for m in modes:
             for s in seeds:
                 runs.append({
-                    'run': '%s/%s/seed_%d' % (t, m, s), 'task': t, 'mode': m, 'seed': s,
+                    'run': '%s/%s/seed_%d' % (t, m, s), 'task': task, 'task_name': t, 'mode': m, 'seed': s,
+                    'non_expert_bag': non_expert,
                     'profile_text': text, 'profile_file': profile_file,
                     'bag': '' if bag == 'record' else bag, 'record': record if bag == 'record' else False,
                     'protocols': protocols, 'iterations': spec.get('iterations') or 0,
@@ -551,7 +587,10 @@ def slurm_sweep(a):
         for r in runs:  # the array tasks read the bags from the shared filesystem
             if r['bag'] and not os.path.isfile(r['bag']):
                 fail('%s: bags: %s: no bag %s (on a cluster it must be on the shared filesystem)' % (
-                    a.spec, r['task'], r['bag']))
+                    a.spec, r['task_name'], r['bag']))
+            if r['non_expert_bag'] and not os.path.isfile(r['non_expert_bag']):
+                fail('%s: non_expert_bags: %s: no bag %s (on a cluster it must be on the shared filesystem)' % (
+                    a.spec, r['task_name'], r['non_expert_bag']))
         for r in runs:
             r.pop('work_root', None)  # the run directories are the workers' (shared filesystem)
         sw = sweep_slurm.SlurmSweep(a.out, runs, opts, name=str(spec.get('name', 'sweep')), report=report,

@@ -215,6 +215,8 @@ class RunSteps:
                                     '--out', self.run_dir, '--resume' if resume else '--overwrite']
             if self.run.get('iterations'):
                 cmd += ['--iterations', str(self.run['iterations'])]
+            if self.run.get('non_expert_bag'):  # a robot of one's own: its second bag
+                cmd += ['--non-expert-bag', os.path.expanduser(self.run['non_expert_bag'])]
             if resume:
                 self.hear('learning', 'resuming the checkpoint in ' + self.run_dir, None)
             self.call(cmd, 'learning', 'learn.log')
