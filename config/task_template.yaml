@@ -71,8 +71,13 @@ robot:
   bag:                       # a bag of the robot's own topics (when it has no treward/State topic)
     joint_states: /joint_states  # sensor_msgs/JointState: the hinge and slide joints by name
     odometry: ""             # nav_msgs/Odometry of the base (pose and twist), or instead:
-    base_frames: {}          # {parent: world, child: <base body>}: the base pose from /tf
-    ignore_joints: []        # joint-state names that are not the model's
+    base_pose: ""            # a motion-capture topic of the base in the world frame
+                             # (geometry_msgs/PoseStamped or TransformStamped), or
+                             # {topic: /mocap/robot, body: <base body>}; or instead:
+    base_frames: {}          # {parent: world, child: <base body>}: the base pose from /tf (and
+                             # /tf_static: the whole chain is looked up)
+    ignore_joints: []        # joint-state names that are not the model's (others are ignored
+                             # with a warning)
 
 state_names: []              # one name per state dimension, in the message's order; empty: the
                              # names in the bag, else s0, s1, ...

@@ -34,21 +34,51 @@ JointStateObserverParams JointStateObserverNode::loadParams(const ros::NodeHandl
 }
 
 JointStateObserverNode::JointStateObserverNode(ros::NodeHandle& nh, ros::NodeHandle& pnh)
-    : params_(loadParams(pnh)), mapper_(params_.task) {
+    : params_(loadParams(pnh)), mapper_(params_.task), nh_(nh) {
   const sim::BagMapping& map = mapper_.task().spec().bag;
   if (params_.time_gap <= 0) params_.time_gap = 10 * mapper_.task().dt();
   obs_.assign(mapper_.task().obsDim(), 0.0);
   if (!map.base_child.empty()) tf_listener_ = std::make_unique<tf2_ros::TransformListener>(tf_buffer_, nh);
   if (!map.odometry.empty()) odom_sub_ = nh.subscribe(map.odometry, 10, &JointStateObserverNode::onOdometry, this);
+  if (!map.base_pose.empty())
+    pose_timer_ = nh.createTimer(ros::Duration(0.5), &JointStateObserverNode::subscribeBasePose, this);
   state_pub_ = nh.advertise<treward::State>(params_.state_topic, 100);
   js_sub_ = nh.subscribe(params_.joint_states, 100, &JointStateObserverNode::onJointState, this,
                          ros::TransportHints().tcpNoDelay());
   const std::string base = !map.base_child.empty() ? " + tf " + map.base_parent + " -> " + map.base_child
                            : !map.odometry.empty()  ? " + " + map.odometry
+                           : !map.base_pose.empty() ? " + " + map.base_pose
                                                     : std::string();
   ROS_INFO("joint_state_observer: robot %s, %s%s -> %s (treward/State, %d dimensions)",
            mapper_.task().name().c_str(), params_.joint_states.c_str(), base.c_str(), state_pub_.getTopic().c_str(),
            mapper_.task().obsDim());
+}
+
+void JointStateObserverNode::subscribeBasePose(const ros::TimerEvent&) {
+  const std::string& topic = mapper_.task().spec().bag.base_pose;
+  ros::master::V_TopicInfo topics;
+  if (!ros::master::getTopics(topics)) return;
+  for (const auto& t : topics) {
+    if (t.name != nh_.resolveName(topic)) continue;
+    if (t.datatype == "geometry_msgs/PoseStamped") {
+      pose_sub_ = nh_.subscribe<geometry_msgs::PoseStamped>(topic, 10, [this](const geometry_msgs::PoseStamped::ConstPtr& m) {
+        std::lock_guard<std::mutex> lock(odom_mu_);
+        base_pose_ = robot::fromPose(*m);
+      });
+    } else if (t.datatype == "geometry_msgs/TransformStamped") {
+      pose_sub_ = nh_.subscribe<geometry_msgs::TransformStamped>(
+          topic, 10, [this](const geometry_msgs::TransformStamped::ConstPtr& m) {
+            std::lock_guard<std::mutex> lock(odom_mu_);
+            base_pose_ = robot::fromTransform(*m);
+          });
+    } else {
+      ROS_ERROR("joint_state_observer: robot.bag.base_pose %s is advertised as %s, not geometry_msgs/PoseStamped "
+                "or geometry_msgs/TransformStamped; no base pose",
+                topic.c_str(), t.datatype.c_str());
+    }
+    pose_timer_.stop();
+    return;
+  }
 }
 
 void JointStateObserverNode::onOdometry(const nav_msgs::Odometry::ConstPtr& msg) {
@@ -71,6 +101,10 @@ void JointStateObserverNode::onJointState(const sensor_msgs::JointState::ConstPt
       if (!map.base_child.empty()) {
         pose = robot::fromTransform(
             tf_buffer_.lookupTransform(map.base_parent, map.base_child, stamp, ros::Duration(params_.tf_timeout)));
+      } else if (!map.base_pose.empty()) {
+        std::lock_guard<std::mutex> lock(odom_mu_);
+        if (!base_pose_) throw std::runtime_error("no base pose on " + map.base_pose + " yet");
+        pose = *base_pose_;
       } else {
         std::lock_guard<std::mutex> lock(odom_mu_);
         if (!odom_) throw std::runtime_error("no odometry on " + map.odometry + " yet");

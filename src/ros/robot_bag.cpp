@@ -11,6 +11,8 @@
 #include <memory>
 #include <stdexcept>
 
+#include <geometry_msgs/PoseStamped.h>
+#include <geometry_msgs/TransformStamped.h>
 #include <nav_msgs/Odometry.h>
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
@@ -61,6 +63,16 @@ TrajectorySet readRobotTrajectories(const std::string& bag_path, const std::stri
     if (t != "nav_msgs/Odometry")
       throw std::runtime_error(bag_path + ": topic " + map.odometry + " has type " + t + ", not nav_msgs/Odometry");
   }
+  std::string pose_type;
+  if (!map.base_pose.empty()) {
+    pose_type = topicType(map.base_pose);
+    if (pose_type.empty())
+      throw std::runtime_error(bag_path + ": no topic " + map.base_pose + " (robot.bag.base_pose of " + spec.task_file +
+                               "); the bag's topics:\n" + describeTopics(topics));
+    if (pose_type != "geometry_msgs/PoseStamped" && pose_type != "geometry_msgs/TransformStamped")
+      throw std::runtime_error(bag_path + ": topic " + map.base_pose + " has type " + pose_type +
+                               ", not geometry_msgs/PoseStamped or geometry_msgs/TransformStamped");
+  }
 
   // The first message decides the name mapping; every problem is named at once.
   {
@@ -96,6 +108,20 @@ TrajectorySet readRobotTrajectories(const std::string& bag_path, const std::stri
       }
     }
     std::sort(base_stamps.begin(), base_stamps.end());
+  } else if (mapper.needsBasePose() && !map.base_pose.empty()) {
+    // A motion-capture pose: the message nearest in time, as for odometry (no twist).
+    rosbag::View view(bag, rosbag::TopicQuery(map.base_pose));
+    for (const rosbag::MessageInstance& mi : view) {
+      if (pose_type == "geometry_msgs/PoseStamped") {
+        const auto p = mi.instantiate<geometry_msgs::PoseStamped>();
+        if (p) odom.emplace_back(p->header.stamp.isZero() ? mi.getTime().toSec() : p->header.stamp.toSec(), robot::fromPose(*p));
+      } else {
+        const auto t = mi.instantiate<geometry_msgs::TransformStamped>();
+        if (t) odom.emplace_back(t->header.stamp.isZero() ? mi.getTime().toSec() : t->header.stamp.toSec(), robot::fromTransform(*t));
+      }
+    }
+    std::sort(odom.begin(), odom.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    if (odom.empty()) throw std::runtime_error(bag_path + ": topic " + map.base_pose + " has no messages");
   } else if (mapper.needsBasePose()) {
     rosbag::View view(bag, rosbag::TopicQuery(map.odometry));
     for (const rosbag::MessageInstance& mi : view) {
@@ -136,7 +162,9 @@ TrajectorySet readRobotTrajectories(const std::string& bag_path, const std::stri
     if (it == odom.end() || (it != odom.begin() && std::abs(std::prev(it)->first - t) < std::abs(it->first - t)))
       it = std::prev(it);
     if (std::abs(it->first - t) > near)
-      throw std::runtime_error(at + ": no odometry on " + map.odometry + " within " + fmt(near) + " s of it");
+      throw std::runtime_error(at + ": no " + (map.base_pose.empty() ? "odometry on " + map.odometry
+                                                                     : "base pose on " + map.base_pose) +
+                               " within " + fmt(near) + " s of it");
     return it->second;
   };
 

@@ -41,6 +41,14 @@ BasePose fromTransform(const geometry_msgs::TransformStamped& ts) {
   return p;
 }
 
+BasePose fromPose(const geometry_msgs::PoseStamped& s) {
+  BasePose p;
+  p.p[0] = s.pose.position.x, p.p[1] = s.pose.position.y, p.p[2] = s.pose.position.z;
+  p.q[0] = s.pose.orientation.w, p.q[1] = s.pose.orientation.x;
+  p.q[2] = s.pose.orientation.y, p.q[3] = s.pose.orientation.z;
+  return p;
+}
+
 BasePose fromOdometry(const nav_msgs::Odometry& o) {
   BasePose p;
   p.p[0] = o.pose.pose.position.x, p.p[1] = o.pose.pose.position.y, p.p[2] = o.pose.pose.position.z;
@@ -79,7 +87,7 @@ void RobotStateMapper::bind(const std::vector<std::string>& names, const std::st
     else given.insert(j);
   }
   const std::vector<int>& base = task_->baseJoints();
-  const bool base_source = !map.base_child.empty() || !map.odometry.empty();
+  const bool base_source = !map.base_child.empty() || !map.odometry.empty() || !map.base_pose.empty();
   for (int j = 0; j < m->njnt; ++j) {
     if (given.count(j) || !observed(j)) continue;
     const bool is_base = std::find(base.begin(), base.end(), j) != base.end();
@@ -98,8 +106,8 @@ void RobotStateMapper::bind(const std::vector<std::string>& names, const std::st
     if (!missing.empty()) msg += "\n  observed joints of the model the joint states lack: " + core::join(missing);
     if (!base_missing.empty())
       msg += "\n  the base joints " + core::join(base_missing) +
-             " are observed but no base pose is configured: give robot.bag.base_frames {parent, child} or "
-             "robot.bag.odometry";
+             " are observed but no base pose is configured: give robot.bag.base_frames {parent, child}, "
+             "robot.bag.odometry or robot.bag.base_pose (a motion-capture pose topic)";
     std::vector<std::string> jsj;
     for (int j : task_->jointStateJoints()) jsj.push_back(jointName(m, j));
     msg += "\n  (the model's joint-state joints: " + core::join(jsj) + "; the message's names: " +

@@ -303,17 +303,26 @@ RobotSpec RobotSpec::fromYaml(const YAML::Node& r, const std::string& task_file)
       }
     }
     if (const YAML::Node b = r["bag"]) {
-      config::checkKeys(b, "robot.bag", {"joint_states", "odometry", "base_frames", "ignore_joints"});
+      config::checkKeys(b, "robot.bag", {"joint_states", "odometry", "base_pose", "base_frames", "ignore_joints"});
       if (b["joint_states"]) s.bag.joint_states = config::readString(b["joint_states"], "robot.bag.joint_states");
       if (b["odometry"]) s.bag.odometry = config::readString(b["odometry"], "robot.bag.odometry");
+      if (const YAML::Node bp = b["base_pose"]) {  // a topic, or {topic, body}
+        if (bp.IsMap()) {
+          config::checkKeys(bp, "robot.bag.base_pose", {"topic", "body"});
+          s.bag.base_pose = config::readString(config::require(bp, "topic", "robot.bag.base_pose"), "robot.bag.base_pose.topic");
+          if (bp["body"]) s.bag.base_pose_body = config::readString(bp["body"], "robot.bag.base_pose.body");
+        } else {
+          s.bag.base_pose = config::readString(bp, "robot.bag.base_pose");
+        }
+      }
       if (const YAML::Node f = b["base_frames"]; f && !(f.IsMap() && f.size() == 0)) {
         config::checkKeys(f, "robot.bag.base_frames", {"parent", "child"});
         s.bag.base_parent = config::readString(config::require(f, "parent", "robot.bag.base_frames"), "robot.bag.base_frames.parent");
         s.bag.base_child = config::readString(config::require(f, "child", "robot.bag.base_frames"), "robot.bag.base_frames.child");
       }
       s.bag.ignore_joints = config::readStrings(b["ignore_joints"], "robot.bag.ignore_joints");
-      if (!s.bag.odometry.empty() && !s.bag.base_child.empty())
-        config::fail("robot.bag", "give odometry or base_frames for the base, not both");
+      if (int(!s.bag.odometry.empty()) + int(!s.bag.base_child.empty()) + int(!s.bag.base_pose.empty()) > 1)
+        config::fail("robot.bag", "give one of odometry, base_pose and base_frames for the base");
     }
     return s;
   });

@@ -237,11 +237,13 @@ Task::Task(std::shared_ptr<const RobotSpec> spec, ModelPtr model, const EnvOptio
     terms_.push_back(term);
   }
 
-  if (!s.bag.base_child.empty()) {
-    base_body_ = mj_name2id(m, mjOBJ_BODY, s.bag.base_child.c_str());
+  if (!s.bag.base_child.empty() || !s.bag.base_pose_body.empty()) {
+    const bool tf = !s.bag.base_child.empty();
+    const std::string& body = tf ? s.bag.base_child : s.bag.base_pose_body;
+    base_body_ = mj_name2id(m, mjOBJ_BODY, body.c_str());
     if (base_body_ < 0)
-      bad("bag.base_frames.child", "the model '" + s.model + "' has no body '" + s.bag.base_child +
-                                       "' (the base frame must be a body's name)");
+      bad(tf ? "bag.base_frames.child" : "bag.base_pose.body",
+          "the model '" + s.model + "' has no body '" + body + "' (the base frame must be a body's name)");
   } else if (m->njnt > 0 && (m->jnt_type[0] == mjJNT_FREE || m->jnt_type[0] == mjJNT_SLIDE)) {
     base_body_ = m->jnt_bodyid[0];
   }

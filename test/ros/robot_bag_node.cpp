@@ -16,6 +16,8 @@
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 #include <rosbag/bag.h>
+#include <geometry_msgs/PoseStamped.h>
+#include <geometry_msgs/TransformStamped.h>
 #include <sensor_msgs/JointState.h>
 #include <tf2_msgs/TFMessage.h>
 
@@ -262,6 +264,89 @@ TEST_F(RobotBag, ARealDriversBagIsRead) {
   treward::bagio::RobotBagOptions split;
   split.time_gap = 0.2;
   EXPECT_EQ(treward::bagio::readRobotTrajectories(path, task_, split).trajectories.size(), 3u);
+}
+
+// The base from motion capture (robot.bag.base_pose): a PoseStamped, or a TransformStamped, of
+// the torso in the world frame instead of tf.
+TEST_F(RobotBag, ABasePoseFromMotionCaptureMapsLikeTf) {
+  std::string yaml = readText(task_);
+  const std::string line = "    base_frames: {parent: world, child: torso}";
+  ASSERT_NE(yaml.find(line), std::string::npos);
+  for (const std::string type : {"pose", "transform"}) {
+    std::string y = yaml;
+    y.replace(y.find(line), line.size(), "    base_pose: {topic: /mocap/torso, body: torso}");
+    const std::string task = dir_ + "/strider_mocap_" + type + ".yaml";
+    std::ofstream(task) << y;
+    auto t = treward::sim::Task::make(task_);
+    const mjModel* m = t->model();
+    const int torso = mj_name2id(m, mjOBJ_BODY, "torso");
+    const std::string path = bagPath("mocap_" + type);
+    std::vector<std::vector<double>> recorded;
+    {
+      rosbag::Bag bag(path, rosbag::bagmode::Write);
+      std::vector<double> obs(t->obsDim()), act(t->actDim());
+      double clock = 100.0;
+      for (int e = 0; e < 2; ++e) {
+        t->reset(static_cast<uint64_t>(e), obs.data());
+        for (int k = 0; k <= 30; ++k) {
+          if (k > 0) {
+            for (int a = 0; a < t->actDim(); ++a) act[a] = std::sin(0.3 * k + a + e);
+            t->step(act.data(), obs.data());
+            clock += t->dt();
+          }
+          if (e == 0) recorded.push_back(obs);
+          const ros::Time stamp(clock);
+          sensor_msgs::JointState js;
+          js.header.stamp = stamp;
+          for (int j : t->jointStateJoints()) {
+            js.name.push_back(mj_id2name(m, mjOBJ_JOINT, j));
+            js.position.push_back(t->data()->qpos[m->jnt_qposadr[j]]);
+            js.velocity.push_back(t->data()->qvel[m->jnt_dofadr[j]]);
+          }
+          bag.write("/joint_states", stamp, js);
+          const mjData* d = t->kinematics();
+          const double* p = d->xpos + 3 * torso;
+          const double* q = d->xquat + 4 * torso;
+          if (type == "pose") {
+            geometry_msgs::PoseStamped ps;
+            ps.header.stamp = stamp;
+            ps.header.frame_id = "world";
+            ps.pose.position.x = p[0], ps.pose.position.y = p[1], ps.pose.position.z = p[2];
+            ps.pose.orientation.w = q[0], ps.pose.orientation.x = q[1], ps.pose.orientation.y = q[2], ps.pose.orientation.z = q[3];
+            bag.write("/mocap/torso", stamp, ps);
+          } else {
+            geometry_msgs::TransformStamped ts;
+            ts.header.stamp = stamp;
+            ts.header.frame_id = "world";
+            ts.child_frame_id = "torso";
+            ts.transform.translation.x = p[0], ts.transform.translation.y = p[1], ts.transform.translation.z = p[2];
+            ts.transform.rotation.w = q[0], ts.transform.rotation.x = q[1], ts.transform.rotation.y = q[2], ts.transform.rotation.z = q[3];
+            bag.write("/mocap/torso", stamp, ts);
+          }
+        }
+        clock += 2.0;
+      }
+      bag.close();
+    }
+    const auto set = treward::bagio::readRobotTrajectories(path, task);
+    ASSERT_EQ(set.trajectories.size(), 2u) << type;
+    ASSERT_EQ(set.trajectories[0].rows(), 31) << type;
+    for (int r = 0; r < 31; ++r) {
+      EXPECT_NEAR(set.trajectories[0](r, 0), recorded[static_cast<std::size_t>(r)][0], 1e-6) << type << " rootz " << r;
+      EXPECT_NEAR(set.trajectories[0](r, 1), recorded[static_cast<std::size_t>(r)][1], 1e-6) << type << " rooty " << r;
+      EXPECT_NEAR(set.trajectories[0](r, 2), recorded[static_cast<std::size_t>(r)][2], 1e-9) << type << " a joint " << r;
+    }
+  }
+  // no such topic: named, with the bag's topics
+  std::string y = yaml;
+  y.replace(y.find(line), line.size(), "    base_pose: {topic: /vicon/torso, body: torso}");
+  std::ofstream(dir_ + "/strider_vicon.yaml") << y;
+  try {
+    treward::bagio::readRobotTrajectories(bagPath("mocap_pose"), dir_ + "/strider_vicon.yaml");
+    FAIL() << "a missing pose topic was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("no topic /vicon/torso (robot.bag.base_pose"), std::string::npos) << e.what();
+  }
 }
 
 TEST_F(RobotBag, MissingTfIsNamed) {

@@ -1,13 +1,16 @@
 #pragma once
 /// @file joint_state_observer_node.h
 /// @brief The `joint_state_observer` node: a robot's own /joint_states (and its base pose from
-///        tf or odometry) turned into treward/State, so reward_server serves /reward from them.
+///        tf, odometry or a motion-capture pose) turned into treward/State, so reward_server
+///        serves /reward from them.
 #include <memory>
 #include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include <geometry_msgs/PoseStamped.h>
+#include <geometry_msgs/TransformStamped.h>
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
 #include <sensor_msgs/JointState.h>
@@ -43,6 +46,9 @@ class JointStateObserverNode {
  private:
   void onJointState(const sensor_msgs::JointState::ConstPtr& msg);
   void onOdometry(const nav_msgs::Odometry::ConstPtr& msg);
+  /// robot.bag.base_pose: subscribe with the type the topic is advertised with
+  /// (geometry_msgs/PoseStamped or TransformStamped), checked every half second until it is.
+  void subscribeBasePose(const ros::TimerEvent&);
 
   JointStateObserverParams params_;
   robot::RobotStateMapper mapper_;
@@ -52,7 +58,10 @@ class JointStateObserverNode {
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   std::mutex odom_mu_;
   std::optional<nav_msgs::Odometry> odom_;
-  ros::Subscriber js_sub_, odom_sub_;
+  std::optional<robot::BasePose> base_pose_;  ///< the latest motion-capture pose (odom_mu_)
+  ros::NodeHandle nh_;
+  ros::Timer pose_timer_;
+  ros::Subscriber js_sub_, odom_sub_, pose_sub_;
   ros::Publisher state_pub_;
   std::vector<double> obs_;
   uint32_t episode_ = 0, step_ = 0;

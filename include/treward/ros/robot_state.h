@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/TransformStamped.h>
 #include <nav_msgs/Odometry.h>
 #include <sensor_msgs/JointState.h>
@@ -26,6 +27,8 @@ struct BasePose {
 
 /// The pose of a tf transform (no twist).
 BasePose fromTransform(const geometry_msgs::TransformStamped& t);
+/// The pose of a motion-capture PoseStamped (no twist).
+BasePose fromPose(const geometry_msgs::PoseStamped& p);
 /// The pose and twist of an odometry message.
 BasePose fromOdometry(const nav_msgs::Odometry& o);
 

@@ -50,6 +50,10 @@ struct GroundTruthTerm {
 struct BagMapping {
   std::string joint_states = "/joint_states";  ///< sensor_msgs/JointState topic
   std::string odometry;      ///< nav_msgs/Odometry topic of the base; "" = use tf (below)
+  /// A motion-capture pose topic of the base (geometry_msgs/PoseStamped or TransformStamped,
+  /// in the world frame); "" = none. Velocities are differences of poses, as from tf.
+  std::string base_pose;
+  std::string base_pose_body;  ///< the body base_pose is the pose of; "" = the model's first joint's body
   std::string base_parent;   ///< tf frame pair of the base pose: parent (e.g. odom, world)
   std::string base_child;    ///< ... and child (the base body's frame); "" = no base from tf
   /// Joint-state names of the bag that are not the model's and are to be ignored.

@@ -102,7 +102,8 @@ class Task {
   /// of each observed velocity.
   const std::vector<int>& observedQpos() const { return obs_qpos_; }
   const std::vector<int>& observedQvel() const { return obs_qvel_; }
-  /// @brief The base body: robot.bag.base_frames.child when the model has such a body, else the
+  /// @brief The base body: robot.bag.base_frames.child (or robot.bag.base_pose.body) when the
+  ///        model has such a body, else the
   ///        body of the model's first joint when that is a free or slide joint; -1 = a fixed
   ///        base. Its pose is what a bag gives through tf or odometry.
   int baseBody() const { return base_body_; }
