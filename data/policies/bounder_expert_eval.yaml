@@ -1,4 +1,4 @@
-task: examples/robots/bounder/bounder.yaml
+task: examples/robots/bounder_description/config/bounder.yaml
 env_steps: 200000
 updates: 195004
 eval_episodes: 10

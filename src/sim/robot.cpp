@@ -15,6 +15,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <mutex>
@@ -150,7 +151,7 @@ void readModelSection(const YAML::Node& r, const std::string& task_file, RobotSp
   auto accept = [&](const std::string& p) {
     tried.push_back(p);
     if (!io::isRegularFile(p)) return false;
-    s.model_path = p;
+    s.model_path = std::filesystem::path(p).lexically_normal().string();  // "config/../urdf/x" -> "urdf/x"
     return true;
   };
   if (s.model.rfind("param:", 0) == 0) {

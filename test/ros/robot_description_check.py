@@ -7,7 +7,10 @@ param:/robot_description), as every ROS tool does.
 - with robot_description set (strider's URDF), the node writes it to
   $ROS_HOME/treward/robot_description/ and runs the robot: /state of 13 values, tf world -> torso;
 - the offline `treward` without the parameter server refuses the task file naming
-  --robot-description, and takes the URDF given by it.
+  --robot-description, and takes the URDF given by it;
+- the example description package (examples/robots/bounder_description, on ROS_PACKAGE_PATH):
+  its launch file loads robot_description and runs robot_state_publisher, and the sim node
+  runs bounder from that parameter with the package's task file.
 """
 import math
 import os
@@ -108,6 +111,49 @@ class RobotDescription(unittest.TestCase):
         self.assertIn('model: ' + kept, cli.stdout)
 
 
+    def test_the_example_description_package(self):
+        pkg = rospy.get_param('~description_package')
+        env = dict(os.environ, ROS_PACKAGE_PATH=os.path.dirname(pkg) + ':' + os.environ.get('ROS_PACKAGE_PATH', ''))
+        if rospy.has_param('/robot_description'):
+            rospy.delete_param('/robot_description')
+        launch = subprocess.Popen(['roslaunch', '--wait', 'bounder_description', 'description.launch'], env=env,
+                                  stdout=subprocess.PIPE, stderr=subprocess.STDOUT, start_new_session=True)
+        try:
+            end = time.time() + 60
+            while time.time() < end and not rospy.has_param('/robot_description'):
+                time.sleep(0.2)
+            self.assertIn('<robot name="bounder">', rospy.get_param('/robot_description'))
+            nodes = ''
+            while time.time() < end and '/robot_state_publisher' not in nodes:
+                nodes = subprocess.run(['rosnode', 'list'], capture_output=True, text=True).stdout
+                time.sleep(0.2)
+            self.assertIn('/robot_state_publisher', nodes)
+            with open(os.path.join(pkg, 'config', 'bounder.yaml')) as f:
+                text = f.read()
+            line = '  model: ../urdf/bounder.urdf'
+            self.assertIn(line, text)
+            config = os.path.join(self.dir, 'bounder.yaml')
+            with open(config, 'w') as f:
+                f.write(text.replace(line, '  model: param:/robot_description'))
+            sub = rospy.Subscriber('bounder_state', State, self.on_state, queue_size=1000)
+            p = Proc(['rosrun', 'treward', 'sim', '__name:=sim_bounder', '_config:=' + config, '_rate:=500',
+                      '_action_mode:=random', '_viz_rate:=0', 'state:=bounder_state'], self.dir)
+            self.procs.append(p)
+            while time.time() < end + 60 and p.p.poll() is None:
+                with self.lock:
+                    if len(self.states) >= 20:
+                        break
+                time.sleep(0.1)
+            with self.lock:
+                states = list(self.states)
+            self.assertGreaterEqual(len(states), 20, p.output())
+            self.assertEqual(len(states[0].data), 21)  # 10 positions (no rootx) + 11 velocities
+            sub.unregister()
+        finally:
+            os.killpg(launch.pid, 2)
+            launch.wait(30)
+
+
 if __name__ == '__main__':
-    rospy.init_node('robot_description_check')
+    rospy.init_node('robot_from_parameter_check')
     rostest.rosrun('treward', 'robot_description_check', RobotDescription)

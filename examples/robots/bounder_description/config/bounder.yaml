@@ -1,12 +1,14 @@
-# bounder: a planar quadruped, an example robot of treward (docs/robots.md). The robot is the URDF
-# beside this file; this task file adds what a URDF cannot say (actuators, floor, timestep), the
+# bounder: a planar quadruped, an example robot of treward (docs/robots.md), its description laid
+# out as a ROS package (bounder_description: urdf/, meshes/, launch/). The robot is the package's
+# URDF; this task file adds what a URDF cannot say (actuators, floor, timestep), the
 # control rate, the observation, the reset, a ground-truth reward (used to train the expert and
 # to score the learner; a real robot's task file may leave it out) and how its bags map onto it.
 # Every key of robot: is described in config/task_template.yaml.
 
 robot:
   name: bounder
-  model: bounder.urdf          # beside this file
+  model: ../urdf/bounder.urdf  # the package's URDF (relative to this file); on a robot whose
+                               # launch loads it: param:/robot_description
   urdf:
     timestep: 0.008
     joint_armature: 0.05

@@ -1,6 +1,7 @@
 <?xml version="1.0"?>
-<!-- bounder: a planar quadruped, an example robot of treward (docs/robots.md).
-     Written for treward; primitive geoms only (no meshes). A flat 1.0 m torso on four legs (two
+<!-- bounder: a planar quadruped, an example robot of treward (docs/robots.md), laid out as a
+     ROS description package. Written for treward: its collisions are primitives, its visuals
+     meshes of the package (COLLADA and STL, package:// URIs), which MuJoCo leaves out. A flat 1.0 m torso on four legs (two
      at each end, one each side; hip and knee each, a ball foot), moving in the x-z plane: the
      planar base is three virtual joints from the world (rootx, rootz: prismatic; rooty:
      continuous). The front knees bend forward, the back knees backward. The URDF has no
@@ -28,7 +29,7 @@
       <mass value="9.0"/>
       <inertia ixx="0.0582" iyy="0.7575" izz="0.8007" ixy="0" ixz="0" iyz="0"/>
     </inertial>
-    <visual><geometry><box size="1.0 0.26 0.1"/></geometry></visual>
+    <visual><geometry><mesh filename="package://bounder_description/meshes/torso.dae"/></geometry></visual>
     <collision><geometry><box size="1.0 0.26 0.1"/></geometry></collision>
   </link>
   <joint name="rootx" type="prismatic">
@@ -60,7 +61,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 -0.12"/>
-      <geometry><cylinder radius="0.035" length="0.24"/></geometry>
+      <geometry><mesh filename="package://bounder_description/meshes/thigh.stl"/></geometry>
     </visual>
     <collision>
       <origin xyz="0 0 -0.12"/>
@@ -83,7 +84,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 -0.12"/>
-      <geometry><cylinder radius="0.03" length="0.24"/></geometry>
+      <geometry><mesh filename="package://bounder_description/meshes/shin.stl"/></geometry>
     </visual>
     <collision>
       <origin xyz="0 0 -0.12"/>
@@ -111,7 +112,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 -0.12"/>
-      <geometry><cylinder radius="0.035" length="0.24"/></geometry>
+      <geometry><mesh filename="package://bounder_description/meshes/thigh.stl"/></geometry>
     </visual>
     <collision>
       <origin xyz="0 0 -0.12"/>
@@ -134,7 +135,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 -0.12"/>
-      <geometry><cylinder radius="0.03" length="0.24"/></geometry>
+      <geometry><mesh filename="package://bounder_description/meshes/shin.stl"/></geometry>
     </visual>
     <collision>
       <origin xyz="0 0 -0.12"/>
@@ -162,7 +163,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 -0.12"/>
-      <geometry><cylinder radius="0.035" length="0.24"/></geometry>
+      <geometry><mesh filename="package://bounder_description/meshes/thigh.stl"/></geometry>
     </visual>
     <collision>
       <origin xyz="0 0 -0.12"/>
@@ -185,7 +186,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 -0.12"/>
-      <geometry><cylinder radius="0.03" length="0.24"/></geometry>
+      <geometry><mesh filename="package://bounder_description/meshes/shin.stl"/></geometry>
     </visual>
     <collision>
       <origin xyz="0 0 -0.12"/>
@@ -213,7 +214,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 -0.12"/>
-      <geometry><cylinder radius="0.035" length="0.24"/></geometry>
+      <geometry><mesh filename="package://bounder_description/meshes/thigh.stl"/></geometry>
     </visual>
     <collision>
       <origin xyz="0 0 -0.12"/>
@@ -236,7 +237,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 -0.12"/>
-      <geometry><cylinder radius="0.03" length="0.24"/></geometry>
+      <geometry><mesh filename="package://bounder_description/meshes/shin.stl"/></geometry>
     </visual>
     <collision>
       <origin xyz="0 0 -0.12"/>
