@@ -449,12 +449,40 @@ std::string prepareUrdf(const RobotSpec& spec, const std::string& text, int* vis
     res += path;
     i = qe;
   }
-  // 3. MuJoCo keeps the paths (and the root link, for a base joint).
+  // 3. MuJoCo keeps the paths (and, for a planar base, the root link as a body of its own; the
+  // fixed links of a robot are otherwise fused into their parents, their inertia summed).
   const std::size_t robot = res.find("<robot");
   const std::size_t gt = robot == std::string::npos ? robot : res.find('>', robot);
   if (gt == std::string::npos) bad("no <robot> element");
-  res.insert(gt + 1, std::string("\n  <mujoco><compiler strippath=\"false\" discardvisual=\"true\"") +
-                         (spec.base != "fixed" ? " fusestatic=\"false\"" : "") + "/></mujoco>");
+  // balanceinertia: a URDF's massless-looking sensor links often break the triangle inequality
+  // of their inertia, which MuJoCo refuses; it changes nothing of a valid inertia.
+  std::string added = std::string("\n  <mujoco><compiler strippath=\"false\" discardvisual=\"true\" balanceinertia=\"true\"") +
+                      (spec.base == "planar" ? " fusestatic=\"false\"" : "") + "/></mujoco>";
+  // 4. A floating base: a URDF floating joint (MuJoCo's free joint) from the world to the root
+  // link, named after it, at base_height.
+  if (spec.base == "floating") {
+    const auto names = [&](const std::string& open) {  // values of open="..." (e.g. <link name=")
+      std::vector<std::string> out;
+      for (std::size_t i = res.find(open); i != std::string::npos; i = res.find(open, i + 1)) {
+        const std::size_t a = i + open.size(), b = res.find('"', a);
+        if (b != std::string::npos) out.push_back(res.substr(a, b - a));
+      }
+      return out;
+    };
+    const std::vector<std::string> links = names("<link name=\""), children = names("<child link=\"");
+    std::vector<std::string> roots;
+    for (const auto& l : links)
+      if (std::find(children.begin(), children.end(), l) == children.end()) roots.push_back(l);
+    if (roots.size() != 1)
+      bad("robot.urdf.base floating needs one root link (a link that is no joint's child); found " +
+          (roots.empty() ? std::string("none") : core::join(roots)));
+    if (roots[0] == "world")
+      bad("robot.urdf.base floating: the root link is 'world' already (the URDF states its base joints); "
+          "leave robot.urdf.base fixed");
+    added += "\n  <link name=\"world\"/>\n  <joint name=\"" + roots[0] + "\" type=\"floating\"><parent link=\"world\"/>"
+             "<child link=\"" + roots[0] + "\"/><origin xyz=\"0 0 " + fmt(spec.base_height) + "\"/></joint>";
+  }
+  res.insert(gt + 1, added);
   return res;
 }
 
@@ -618,8 +646,8 @@ ModelPtr compileRobotModel(const RobotSpec& spec) {
                                       "\n    <geom name=\"floor\" type=\"plane\" size=\"50 50 0.1\" condim=\"3\" "
                                       "rgba=\"0.8 0.9 0.8 1\"/>"))
       fail("the MJCF export has no <worldbody>");
-    if (spec.base != "fixed") {
-      // The root link's body (the first body of the worldbody) gets the base joint.
+    if (spec.base == "planar") {
+      // The root link's body (the first body of the worldbody) gets the base joints.
       const auto wb = xml.find("<worldbody");
       const auto at = wb == std::string::npos ? wb : xml.find("<body", wb);
       if (at == std::string::npos) fail("the MJCF export has no body to give a " + spec.base + " base");
@@ -633,17 +661,13 @@ ModelPtr compileRobotModel(const RobotSpec& spec) {
       const bool self_closing = !tag.empty() && tag.back() == '/';
       if (self_closing) fail("the root link '" + root + "' has nothing to move (no inertia, no child)");
       tag += " pos=\"0 0 " + fmt(spec.base_height) + "\"";
-      std::string joints;
-      if (spec.base == "floating") {
-        joints = "\n      <freejoint name=\"" + root + "\"/>";
-      } else {
-        for (const char* j : {"rootx", "rootz", "rooty"})
-          if (xml.find(std::string("joint name=\"") + j + "\"") != std::string::npos)
-            fail(std::string("the URDF has a joint named '") + j + "' already; a planar base adds rootx, rootz, rooty");
-        joints = "\n      <joint name=\"rootx\" type=\"slide\" axis=\"1 0 0\" limited=\"false\" damping=\"0\" armature=\"0\"/>"
-                 "\n      <joint name=\"rootz\" type=\"slide\" axis=\"0 0 1\" limited=\"false\" damping=\"0\" armature=\"0\"/>"
-                 "\n      <joint name=\"rooty\" type=\"hinge\" axis=\"0 1 0\" limited=\"false\" damping=\"0\" armature=\"0\"/>";
-      }
+      for (const char* j : {"rootx", "rootz", "rooty"})
+        if (xml.find(std::string("joint name=\"") + j + "\"") != std::string::npos)
+          fail(std::string("the URDF has a joint named '") + j + "' already; a planar base adds rootx, rootz, rooty");
+      const std::string joints =
+          "\n      <joint name=\"rootx\" type=\"slide\" axis=\"1 0 0\" limited=\"false\" damping=\"0\" armature=\"0\"/>"
+          "\n      <joint name=\"rootz\" type=\"slide\" axis=\"0 0 1\" limited=\"false\" damping=\"0\" armature=\"0\"/>"
+          "\n      <joint name=\"rooty\" type=\"hinge\" axis=\"0 1 0\" limited=\"false\" damping=\"0\" armature=\"0\"/>";
       xml.replace(at, end - at, tag);
       xml.insert(at + tag.size() + 1, joints);
     }

@@ -295,7 +295,14 @@ std::string floatingUrdf(const std::string& base_mesh) {
          "    <inertial><mass value=\"3\"/><inertia ixx=\"0.02\" iyy=\"0.05\" izz=\"0.05\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial>\n"
          "    <visual><geometry><mesh filename=\"package://test_description/meshes/base.dae\"/></geometry></visual>\n"
          "    <collision><geometry><mesh filename=\"" + base_mesh + "\"/></geometry></collision>\n"
-         "  </link>\n" + legs + "</robot>\n";
+         "  </link>\n" + legs +
+         // a sensor on a fixed joint, with an inertia MuJoCo refuses unless balanced (as published
+         // descriptions often have): fused into base_link
+         "  <link name=\"camera\"><inertial><mass value=\"0.01\"/>"
+         "<inertia ixx=\"1e-6\" iyy=\"1e-6\" izz=\"1e-3\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial></link>\n"
+         "  <joint name=\"camera_mount\" type=\"fixed\"><parent link=\"base_link\"/><child link=\"camera\"/>"
+         "<origin xyz=\"0.25 0 0.05\"/></joint>\n"
+         "</robot>\n";
 }
 
 const char* kFloatingTask = R"(robot:
@@ -347,6 +354,7 @@ TEST_F(DescriptionPackage, PackageMeshesAndAFloatingBaseCompile) {
   ASSERT_EQ(m->jnt_type[0], mjJNT_FREE);
   EXPECT_STREQ(mj_id2name(m, mjOBJ_JOINT, 0), "base_link");
   EXPECT_STREQ(mj_id2name(m, mjOBJ_BODY, t->baseBody()), "base_link");
+  EXPECT_EQ(m->nbody, 4);  // world, base_link (the camera fused into it), two legs
   EXPECT_EQ(m->nmesh, 1);  // the COLLADA visuals were left out
   int mesh_geoms = 0;
   for (int g = 0; g < m->ngeom; ++g) mesh_geoms += m->geom_type[g] == mjGEOM_MESH;
