@@ -278,7 +278,9 @@ std::string Verdict::summary() const {
                                                " of them)"
                                          : std::string();
   if (travels) {
-    const std::string distance = "its base covers " + fmt(progress_ratio, 2) + " x the demos' distance per episode (" +
+    // Two digits, or three where two would round onto the limit ("0.799", not "0.80 ... below 0.80").
+    const int digits = std::abs(progress_ratio - min_progress_ratio) < 0.005 ? 3 : 2;
+    const std::string distance = "its base covers " + fmt(progress_ratio, digits) + " x the demos' distance per episode (" +
                                  travel_name + " " + fmt(learner_speed, 2) + ", the demos' " + fmt(demo_speed, 2) +
                                  ")";
     // The gaps are reported, not judged, where the base travels (another gait, the same ground).
