@@ -68,6 +68,7 @@
     <param name="end_launch" value="true"/>  <!-- keep_serving:=false: a finished run ends the launch as Ctrl-C does -->
     <param name="selection_timeout" value="$(arg selection_timeout)"/>
     <param name="bag" value="$(arg bag)"/>  <!-- expert states for the Wasserstein progress metric -->
+    <param name="non_expert_bag" value="$(arg non_expert_bag)"/>  <!-- recorded in out/demos.yaml -->
     <param name="topic" value="$(arg topic)"/>
     <param name="mode" value="$(arg mode)"/>
   </node>

@@ -31,10 +31,20 @@ bool run_files::isRunOutput(const std::string& name) {
   static const std::vector<std::string> fixed = {
       kReward,   kMetrics,    kFeatureExpectations, kPolicy,        kInputs,        kSettings,
       kSelection, kInduction, kStatus,              kProgress,      kCheckpoint,    kDiscriminator,
-      kDiscriminatorYaml, kDiscriminatorCsv, kRobotDescription};
+      kDiscriminatorYaml, kDiscriminatorCsv, kRobotDescription, kDemos};
   static const std::regex iter(R"(reward_iter_[0-9]+\.yaml)");
   return std::find(fixed.begin(), fixed.end(), name) != fixed.end() || std::regex_match(name, iter) ||
          isEvaluation(name);
+}
+
+void writeRunDemos(const std::string& dir, const std::string& bag, const std::string& non_expert_bag) {
+  if (bag.empty()) return;
+  YAML::Emitter y;
+  y << YAML::Comment("treward learn: the demonstrations of this run (treward evaluate --run reads them)");
+  y << YAML::BeginMap << YAML::Key << "bag" << YAML::Value << io::absolutePath(bag);
+  if (!non_expert_bag.empty()) y << YAML::Key << "non_expert_bag" << YAML::Value << io::absolutePath(non_expert_bag);
+  y << YAML::EndMap;
+  io::writeFileAtomic(dir + "/" + run_files::kDemos, std::string(y.c_str()) + "\n");
 }
 
 std::vector<std::string> previousRunOutputs(const std::string& dir) {

@@ -81,6 +81,7 @@ IrlLearnerNode::Params IrlLearnerNode::loadParams(ros::NodeHandle& pnh) {
   p.out = r.getPath("out", "", /*required=*/true);
   p.selection_file = r.getPath("selection_file");
   p.bag = r.getPath("bag");
+  p.non_expert_bag = r.getPath("non_expert_bag");  // recorded in the run's demos.yaml
   p.topic = r.getString("topic", "");
   p.mode = r.getChoice("mode", learn::learnerKindNames().name(learn::LearnerKind::Irl), learn::learnerKindNames().names());
   if (learn::learnerKindNames().parse(p.mode) != learn::LearnerKind::Irl && p.bag.empty())
@@ -335,6 +336,7 @@ void IrlLearnerNode::run(std::optional<io::SelectionRecord> sel) {
                  params_.out.c_str());
       if (const core::RewardModel* m = l.rewardModel()) model_pub_.publish(modelMsg(*m));  // initial or resumed
       completed_ = done;
+      learn::writeRunDemos(params_.out, params_.bag, params_.non_expert_bag);  // for evaluate --run
     };
     cb.iteration = [this](const learn::IterationRecord& r, const learn::Learner& l) {
       // a transparent reward is published; a baseline's progress names its network instead

@@ -96,7 +96,7 @@ int run(int argc, char** argv) {
               "DIR/policy.bin)"},
       {"reward", "reward model YAML (instead of --run)"},
       {"policy", "learner policy file (instead of --run)"},
-      {"bag", "demo bag: expert (and non-expert) trajectories and their EpisodeReturn topics"},
+      {"bag", "demo bag: expert (and non-expert) trajectories and their EpisodeReturn topics (default with --run: the bag it learned from)"},
       {"task", "task (default: the reward model's task)"},
       {"return-topic", "expert EpisodeReturn topic (default: <topic> with state -> episode_return; none = off)"},
       {"non-expert-return-topic", "non-expert EpisodeReturn topic (default derived the same way)"},
@@ -155,8 +155,17 @@ int run(int argc, char** argv) {
     reward_file = requireFile(a.required("reward"), "reward model (--reward)");
     policy_file = requireFile(a.required("policy"), "learner policy (--policy)");
   }
-  if (!a.has("bag")) throw std::invalid_argument("missing required option --bag (expert demonstrations)");
-  const std::string bag = requireFile(a.required("bag"), "bag (--bag)");
+  // A run's own bags (demos.yaml, written by treward learn) when not given.
+  std::string run_bag, run_non_expert_bag;
+  if (a.has("run") && io::fileExists(a.required("run") + "/" + learn::run_files::kDemos)) {
+    const YAML::Node d = YAML::LoadFile(a.required("run") + "/" + learn::run_files::kDemos);
+    if (d["bag"]) run_bag = d["bag"].as<std::string>();
+    if (d["non_expert_bag"]) run_non_expert_bag = d["non_expert_bag"].as<std::string>();
+  }
+  if (!a.has("bag") && run_bag.empty())
+    throw std::invalid_argument("missing required option --bag (expert demonstrations)");
+  const std::string bag = a.has("bag") ? requireFile(a.required("bag"), "bag (--bag)")
+                                       : requireFile(run_bag, "bag (the run's demos.yaml; or give --bag)");
 
   learn::EvaluationInputs in;
   const bool network = reward_file.size() > 4 && reward_file.compare(reward_file.size() - 4, 4, ".bin") == 0;
@@ -205,6 +214,11 @@ int run(int argc, char** argv) {
   src.bag = bag;
   src.task = cfg.task;
   readDemoOptionFlags(a, src);
+  // the run's non-expert bag goes with the run's bag (a robot bag holds one /joint_states)
+  if (src.non_expert_bag.empty() && !run_non_expert_bag.empty() && io::absolutePath(bag) == run_bag) {
+    src.non_expert_bag = requireFile(run_non_expert_bag, "non-expert bag (the run's demos.yaml; or give --non-expert-bag)");
+    std::printf("[evaluate] the run's non-expert bag: %s\n", src.non_expert_bag.c_str());
+  }
   const pipeline::Demos demos = pipeline::loadDemos(src);
   in.expert = demos.expert.trajectories;
   in.non_expert = demos.non_expert.trajectories;

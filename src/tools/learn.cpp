@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <sstream>
 
+#include <yaml-cpp/yaml.h>
+
 #include "cli.h"
 #include "treward/core/selection.h"
 #include "treward/core/strings.h"
@@ -168,6 +170,7 @@ int run(int argc, char** argv) {
   };
   cb.started = [&](const learn::Learner&, int done) {
     if (resume) std::printf("[learn] resume: %d of %d iterations already done\n", done, cfg.iterations);
+    learn::writeRunDemos(out, a.str("bag", ""), a.str("non-expert-bag", ""));  // for evaluate --run
   };
   cb.iteration = [&](const learn::IterationRecord& r, const learn::Learner& l) {
     std::istringstream lines(l.report(r));

@@ -141,7 +141,10 @@ class LearnEndToEnd(unittest.TestCase):
 
         # The evaluation tool on this run directory, with a tiny budget.
         ev_path = os.path.join(self.out, 'evaluation.yaml')
-        cmd = ['rosrun', 'treward', 'treward', 'evaluate', '--run', self.out, '--bag', self.bag,
+        # the run's demos.yaml names its bag: evaluate --run needs no --bag
+        with open(os.path.join(self.out, 'demos.yaml')) as f:
+            self.assertEqual(yaml.safe_load(f)['bag'], os.path.abspath(self.bag))
+        cmd = ['rosrun', 'treward', 'treward', 'evaluate', '--run', self.out,
                '--episodes', '2', '--seeds', '2', '--correlation-trajectories', '9',
                '--max-episode-steps', '100', '--wasserstein-states', '150', '--out', ev_path]
         self.run_ok(cmd)

@@ -27,6 +27,9 @@ inline constexpr const char* kDiscriminatorCsv = "discriminator.csv";
 /// The URDF a run learned with when its task file's robot.model is `param:<name>` (the robot's
 /// robot_description): evaluate and resume read it without the parameter server.
 inline constexpr const char* kRobotDescription = "robot_description.urdf";
+/// `treward learn`: the bags (and topics) the run learned from; `treward evaluate --run` reads
+/// them when not given (a robot's non-expert bag, its expert bag).
+inline constexpr const char* kDemos = "demos.yaml";
 inline constexpr const char* kEvaluation = "evaluation.yaml";    ///< `treward evaluate --out` (default name)
 /// "reward_iter_007.yaml": IRL's reward after iteration @p i.
 std::string rewardIter(int i);
@@ -47,6 +50,11 @@ enum class RunDirPolicy {
 ///        reward_iter_NNN.yaml, metrics.csv, checkpoint/, policy.bin, ...), sorted; other files
 ///        (e.g. a demo.log) are not listed.
 std::vector<std::string> previousRunOutputs(const std::string& dir);
+
+/// @brief Record in @p dir's demos.yaml the bags a run learns from (absolute paths), for
+///        `treward evaluate --run`; the CLI and the irl_learner node call it once the run is
+///        started. Nothing is written without a bag. Written atomically.
+void writeRunDemos(const std::string& dir, const std::string& bag, const std::string& non_expert_bag);
 
 /// @brief Make @p dir ready for a run under @p policy (creates it).
 /// @param how_to_resume, how_to_overwrite how the caller's user asks for the other policies

@@ -69,6 +69,7 @@ class IrlLearnerNode {
   struct Params {
     std::string task, profile, config, out, selection_file;
     std::string bag, topic;  ///< expert states for the Wasserstein progress metric ("" = none)
+    std::string non_expert_bag;  ///< a robot's second bag (only recorded in demos.yaml)
     std::string mode = "irl";  ///< irl | gail | airl
     bool resume = false;
     bool overwrite = false;
