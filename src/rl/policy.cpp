@@ -7,7 +7,7 @@
 
 #include "binary_io.h"
 #include "treward/io/files.h"
-#include "treward/rl/random.h"
+#include "treward/rl/normal.h"
 #include "treward/rl/sac_core.h"
 
 namespace treward::rl {

@@ -9,7 +9,7 @@
 #include <string>
 
 #include "binary_io.h"
-#include "treward/rl/random.h"
+#include "treward/rl/normal.h"
 
 namespace treward::rl {
 

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "treward/rl/gemm.h"
-#include "treward/rl/parallel.h"
+#include "treward/rl/lane_pair.h"
 #include "treward/rl/replay_buffer.h"
 #include "treward/rl/sac.h"
 #include "treward/rl/sac_core.h"

@@ -9,7 +9,7 @@
 
 #include "treward/rl/gemm.h"
 #include "treward/rl/mlp.h"
-#include "treward/rl/parallel.h"
+#include "treward/rl/lane_pair.h"
 
 using namespace treward::rl;
 

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "gradient_check.h"
-#include "treward/rl/random.h"
+#include "treward/rl/normal.h"
 #include "treward/rl/sac_core.h"
 
 using namespace treward::rl;

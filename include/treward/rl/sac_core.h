@@ -26,7 +26,7 @@
 
 #include "treward/rl/adam.h"
 #include "treward/rl/mlp.h"
-#include "treward/rl/parallel.h"
+#include "treward/rl/lane_pair.h"
 #include "treward/rl/sac_config.h"
 
 namespace treward::rl {

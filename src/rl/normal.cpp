@@ -1,4 +1,4 @@
-#include "treward/rl/random.h"
+#include "treward/rl/normal.h"
 
 #include <algorithm>
 #include <cmath>

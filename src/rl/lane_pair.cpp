@@ -1,4 +1,4 @@
-#include "treward/rl/parallel.h"
+#include "treward/rl/lane_pair.h"
 
 #include "treward/rl/gemm.h"
 

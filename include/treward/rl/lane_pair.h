@@ -1,5 +1,5 @@
 #pragma once
-/// @file parallel.h
+/// @file lane_pair.h
 /// @brief A two-lane task runner: the fixed work decomposition of the SAC update.
 ///
 /// The SAC update is written as a sequence of regions, each made of exactly two tasks (lane 0

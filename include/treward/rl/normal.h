@@ -1,5 +1,5 @@
 #pragma once
-/// @file random.h
+/// @file normal.h
 /// @brief Reproducible random numbers for the rl layer (independent of the standard library's
 ///        distribution implementations, which are not specified bit for bit).
 #include <cstddef>
