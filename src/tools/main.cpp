@@ -20,8 +20,8 @@ namespace {
 // with `--resume`) that keeps robot_description.urdf gives it. Removed from the arguments.
 std::vector<char*> takeRobotDescription(int argc, char** argv) {
   std::vector<char*> rest;
-  std::string file, run;
-  bool resume = false, saw_run = false;
+  std::string file, run, out;
+  bool resume = false;
   for (int i = 0; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--robot-description") {
@@ -31,17 +31,16 @@ std::vector<char*> takeRobotDescription(int argc, char** argv) {
         throw std::invalid_argument("--robot-description " + file + ": no such file");
       continue;
     }
-    if ((a == "--run" || a == "--out") && i + 1 < argc) run = argv[i + 1];
-    if (a == "--run") saw_run = true;
+    if (a == "--run" && i + 1 < argc) run = argv[i + 1];
+    if (a == "--out" && i + 1 < argc) out = argv[i + 1];
     if (a == "--resume") resume = true;
     rest.push_back(argv[i]);
   }
-  if (file.empty() && !run.empty()) {
-    const bool is_run = resume || saw_run;
-    const std::string kept = run + "/" + treward::learn::run_files::kRobotDescription;
-    if (is_run && treward::io::isRegularFile(kept)) file = kept;
-  }
+  const std::string dir = !run.empty() ? run : resume ? out : std::string();  // evaluate's --out is a file
+  const std::string kept = dir + "/" + treward::learn::run_files::kRobotDescription;
+  if (file.empty() && !dir.empty() && treward::io::isRegularFile(kept)) file = kept;
   if (!file.empty()) treward::sim::setRobotDescription("*", treward::io::absolutePath(file));
+  rest.push_back(nullptr);  // argv[argc] is NULL, as for main()
   return rest;
 }
 
@@ -59,7 +58,7 @@ int main(int argc, char** argv) {
     if (c.name != argv[1]) continue;
     try {
       std::vector<char*> rest = takeRobotDescription(argc - 2, argv + 2);
-      return c.run(static_cast<int>(rest.size()), rest.data());
+      return c.run(static_cast<int>(rest.size()) - 1, rest.data());
     } catch (const std::exception& e) {
       std::fprintf(stderr, "treward %s: error: %s\n", argv[1], e.what());
       return 1;
