@@ -1,11 +1,13 @@
 #!/usr/bin/env python3
 """The verdict against the ground truth: a confusion table over run directories.
 
-    scripts/verdict_table.py RUN_DIR [RUN_DIR ...] [--evaluation FILE] [--markdown OUT.md]
+    scripts/verdict_table.py RUN_DIR [RUN_DIR ...] [--evaluation FILE] [--compare FILE] [--markdown OUT.md]
 
 Each RUN_DIR is a finished run with `treward evaluate`'s evaluation.yaml (gymnasium protocol;
 --evaluation names another file of the run, e.g. one written by an earlier treward) and its
-metrics.csv. A run counts as a success when its learner returns >= 0.8 x the expert
+metrics.csv. --compare names a second evaluation file of each run (e.g. gap_rule_evaluation.yaml,
+an earlier treward's verdict on the same rollouts): its verdict becomes a column and gets its own
+final-policy table. A run counts as a success when its learner returns >= 0.8 x the expert
 demos' return (evaluation.yaml's return_ratio), as a failure below 0.5 x; in between it is
 shown but not counted. The verdict (evaluation.yaml's `verdict`, computed without the ground
 truth) is set against that class for the final policy, and for every iteration of metrics.csv
@@ -121,23 +123,36 @@ def main(argv):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument('runs', nargs='+')
     ap.add_argument('--evaluation', default='evaluation.yaml', help='the evaluation file of each run')
+    ap.add_argument('--compare', help="a second evaluation file of each run: its verdict beside the first's")
     ap.add_argument('--markdown', help='also write the tables to this file')
     a = ap.parse_args(argv)
     runs = [r for r in (read_run(d, a.evaluation) for d in a.runs) if r]
     if not runs:
         print(f'verdict_table: no run directory with an {a.evaluation}', file=sys.stderr)
         return 1
+    compared = {}
+    if a.compare:
+        for r in runs:
+            c = read_run(r['dir'], a.compare)
+            if c:
+                compared[r['name']] = c['verdict']
+    extra_h = f' {a.compare} |' if a.compare else ''
     out = ['| run | task | learner return | expert | ratio | class | verdict | distance ratio | length ratio | '
-           'largest gap (spreads) | limit | demos vs demos | non-expert demos |',
-           '|---|---|---|---|---|---|---|---|---|---|---|---|---|']
+           'largest gap (spreads) | limit | demos vs demos | non-expert demos |' + extra_h,
+           '|---|---|---|---|---|---|---|---|---|---|---|---|---|' + ('---|' if a.compare else '')]
     for r in sorted(runs, key=lambda r: (r['task'], r['name'])):
         ne = f'{r["non_expert"]} ({r["non_expert_gap"]:.2f})' if r['non_expert'] else ''
-        dist = f'{r["progress_ratio"]:.2f}' if r['travels'] else '-'
+        dist = f'{r["progress_ratio"]:.3f}' if r['travels'] else '-'
+        extra = f' {compared.get(r["name"], "")} |' if a.compare else ''
         out.append(f'| {r["name"]} | {r["task"]} | {r["return"]:.0f} | {r["expert"]:.0f} | {r["ratio"]:.2f} | '
                    f'{klass(r["ratio"])} | {r["verdict"]} | {dist} | {r["length_ratio"]:.2f} | '
-                   f'{r["gap_state"]} {r["gap"]:.2f} | {r["limit"]:.2f} | {r["holdout"]:.2f} | {ne} |')
+                   f'{r["gap_state"]} {r["gap"]:.2f} | {r["limit"]:.2f} | {r["holdout"]:.2f} | {ne} |' + extra)
     out.append('')
     out.append(confusion_md(f'final policy ({len(runs)} runs)', confusion((r['verdict'], klass(r['ratio'])) for r in runs)))
+    if compared:
+        out.append('')
+        out.append(confusion_md(f'final policy, {a.compare} ({len(compared)} runs)',
+                                confusion((compared[r['name']], klass(r['ratio'])) for r in runs if r['name'] in compared)))
     its = [(v, klass(ratio)) for r in runs for (_, v, ratio) in r['iterations']]
     if its:
         out.append('')

@@ -84,7 +84,17 @@ class VerdictTable(unittest.TestCase):
             f.write('3,2000,2.0,does,1.0,thigh,0.5\n')           # half the length: does not
         out = subprocess.run([sys.executable, SCRIPT, d], capture_output=True, text=True)
         self.assertEqual(out.returncode, 0, out.stderr)
-        self.assertIn('| travels | hopper | 2700 | 3000 | 0.90 | success | does | 0.95 | 1.00 | thigh 2.50 |', out.stdout)
+        self.assertIn('| travels | hopper | 2700 | 3000 | 0.90 | success | does | 0.950 | 1.00 | thigh 2.50 |', out.stdout)
+        # --compare: an earlier verdict of the same rollouts beside it (here the gap rule's false alarm)
+        ev['verdict'] = dict(ev['verdict'], verdict='does_not', base_travels=False)
+        with open(os.path.join(d, 'gap_rule_evaluation.yaml'), 'w') as f:
+            yaml.safe_dump(ev, f)
+        cmp = subprocess.run([sys.executable, SCRIPT, d, '--compare', 'gap_rule_evaluation.yaml'],
+                             capture_output=True, text=True)
+        self.assertEqual(cmp.returncode, 0, cmp.stderr)
+        self.assertIn('| thigh 2.50 | 2.00 | 0.10 |  | does_not |', cmp.stdout)
+        self.assertIn('final policy, gap_rule_evaluation.yaml (1 runs)', cmp.stdout)
+        self.assertIn('False alarms ("does not" at >= 0.8 x expert): 1 of 1', cmp.stdout)
         per_iteration = out.stdout.split('per iteration')[1]
         self.assertIn('(3 iterations of 1 runs; 3 judged again from an earlier metrics.csv)', per_iteration)
         self.assertIn('| "does what the demos do" | 1 | 0 | 0 |', per_iteration)
