@@ -47,7 +47,7 @@ class SlurmSweep(unittest.TestCase):
             cls.why = str(e)
         profile = os.path.join(cls.dir, 'profile.yaml')
         with open(profile, 'w') as f:  # the tiny budget with a longer second iteration to cancel inside
-            yaml.safe_dump({'base': TINY_PROFILE, 'irl': {'sac_steps_per_iteration': 40000}}, f)
+            yaml.safe_dump({'base': TINY_PROFILE, 'irl': {'sac_steps_per_iteration': 150000}}, f)
         cls.spec = os.path.join(cls.dir, 'spec.yaml')
         base = {'name': 'slurm_rostest', 'modes': ['proposed'], 'seeds': [0, 1], 'profile': profile, 'iterations': 2,
                 'protocols': ['gymnasium'],
