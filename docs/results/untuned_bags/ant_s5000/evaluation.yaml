@@ -59,7 +59,7 @@ learner:
         x_velocities: [0.005394264816, -0.005630038544, -0.0003929972824, 0.004703419168, 0.007958123503, 0.004132168863, 0.00176787237, 0.004469613881, 0.00860947726, 0.007698092863]
         lengths: [1000, 1000, 1000, 1000, 1000, 1000, 1000, 1000, 1000, 1000]
 expert_policy:
-  policy_file: /work/exp/pkg_v5/data/policies/ant_expert.bin
+  policy_file: data/policies/ant_expert.bin
   pooled:
     episodes: 30
     return_mean: 3971.786667
@@ -282,7 +282,7 @@ wasserstein:
   method: exact optimal assignment on uniform subsamples without replacement, Euclidean ground distance
 verdict:
   verdict: does_not
-  summary: "does not do what the demos do: largest gap ankle_3 5.29 spreads (limit 2.00); next ankle_2 3.62, torso_vx 3.18; demos against demos 0.25"
+  summary: "does not do what the demos do: its base covers 0.00 x the demos' distance per episode (torso_vx+torso_vy 0.00, the demos' 4.36), below 0.80; largest gap ankle_3 5.29 spreads, beyond 2.00: it moves otherwise than the demos; next ankle_2 3.62, torso_vx 3.18; demos against demos 0.25"
   largest_gap: 5.28566649
   largest_gap_state: ankle_3
   mean_gap: 1.202533422
@@ -293,6 +293,12 @@ verdict:
   length_ratio: 1.057760791
   min_length_ratio: 0.8
   episodes: 30
+  base_travels: true
+  travel_state: torso_vx+torso_vy
+  demo_speed: 4.364851796
+  speed: 0.003771435626
+  progress_ratio: 0.0009139546808
+  min_progress_ratio: 0.8
   gap_columns: [state, gap, mean, demo_mean, demo_spread]
   largest_gaps:
     - [ankle_3, 5.28566649, -1.18592504, -0.5477775004, 0.120744481]
@@ -325,7 +331,7 @@ verdict:
   units: "gap of a state feature: W1 between the learner's and the demos' values over the demos' per-state std (spreads); demos against demos: odd demos against even ones"
 non_expert_verdict:
   verdict: does_not
-  summary: "does not do what the demos do: largest gap ankle_3 5.37 spreads (limit 2.00); next ankle_1 3.43, ankle_4 3.42; demos against demos 0.25"
+  summary: "does not do what the demos do: its base covers 0.00 x the demos' distance per episode (torso_vx+torso_vy 0.01, the demos' 4.36), below 0.80; largest gap ankle_3 5.37 spreads, beyond 2.00: it moves otherwise than the demos; next ankle_1 3.43, ankle_4 3.42; demos against demos 0.25"
   largest_gap: 5.365778949
   largest_gap_state: ankle_3
   mean_gap: 1.130485871
@@ -336,6 +342,12 @@ non_expert_verdict:
   length_ratio: 1.057760791
   min_length_ratio: 0.8
   episodes: 20
+  base_travels: true
+  travel_state: torso_vx+torso_vy
+  demo_speed: 4.364851796
+  speed: 0.01302064235
+  progress_ratio: 0.003155370581
+  min_progress_ratio: 0.8
   gap_columns: [state, gap, mean, demo_mean, demo_spread]
   largest_gaps:
     - [ankle_3, 5.365778949, -1.195587437, -0.5477775004, 0.120744481]
@@ -368,7 +380,7 @@ non_expert_verdict:
   units: "gap of a state feature: W1 between the learner's and the demos' values over the demos' per-state std (spreads); demos against demos: odd demos against even ones"
 expert_policy_verdict:
   verdict: does
-  summary: does what the demos do (largest gap torso_vx 0.13 spreads, limit 2.00; demos against demos 0.25; episodes 894 steps, the demos' 945)
+  summary: does what the demos do (its base covers 0.98 x the demos' distance per episode (torso_vx+torso_vy 4.54, the demos' 4.36); episodes 894 steps, the demos' 945; largest gap torso_vx 0.13 spreads)
   largest_gap: 0.130700836
   largest_gap_state: torso_vx
   mean_gap: 0.04069225126
@@ -379,6 +391,12 @@ expert_policy_verdict:
   length_ratio: 0.9454618536
   min_length_ratio: 0.8
   episodes: 30
+  base_travels: true
+  travel_state: torso_vx+torso_vy
+  demo_speed: 4.364851796
+  speed: 4.544348304
+  progress_ratio: 0.9843422346
+  min_progress_ratio: 0.8
   gap_columns: [state, gap, mean, demo_mean, demo_spread]
   largest_gaps:
     - [torso_vx, 0.130700836, 4.540547307, 4.361261825, 1.371979338]
@@ -409,7 +427,7 @@ expert_policy_verdict:
     - [ankle_4_vel, 0.007139199809, 0.02866698424, 0.02707798033, 2.658547183]
     - [hip_4, 0.00473377635, 0.08353418397, 0.08488149263, 0.4258034302]
   units: "gap of a state feature: W1 between the learner's and the demos' values over the demos' per-state std (spreads); demos against demos: odd demos against even ones"
-wall_s: 66.6933895
+wall_s: 105.2279205
 evaluated_run:
   directory: runs/ant_s5000
   state: done

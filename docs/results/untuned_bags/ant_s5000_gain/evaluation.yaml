@@ -1,7 +1,7 @@
 # treward evaluate --reward runs/ant_s5000_gain/reward.yaml --policy runs/ant_s5000_gain/policy.bin --bag bags/ant_s5000.bag
 # treward evaluate: learned reward + policy (see include/treward/learn/evaluate.h)
 task: ant_gain
-task_file: /work/exp/ant_gain.yaml
+task_file: ant_gain.yaml
 ground_truth: true
 reward_expression: 94.82*torso_qw - 5.459*ankle_3_vel + 0.3411*ankle_4_vel - 12.07*torso_qw*ankle_3_vel + 0.4888*torso_qw*ankle_4_vel - 257.7*ankle_3_vel*ankle_4_vel - 416.6*torso_qw*ankle_3_vel*ankle_4_vel + 63.24*torso_z + 22.14*hip_1 + 0.05003*torso_vz + 34.15*torso_z*hip_1 - 0.09035*torso_z*torso_vz - 8.081*hip_1*torso_vz - 25.08*torso_z*hip_1*torso_vz - 20.63*ankle_4 - 0.9438*hip_1_vel + 23.58*torso_qw*ankle_4 - 1.917*torso_qw*hip_1_vel - 34.44*ankle_4*hip_1_vel - 60.99*torso_qw*ankle_4*hip_1_vel + 448.6*torso_qw^2*torso_vx + 287.6*torso_qw*torso_vx + 317.7*ankle_4*torso_vx - 589.2*torso_qw*torso_qz*torso_vx + 217.9*hip_1*torso_vx + 139.8*torso_vx - 249.6*torso_qz*torso_vx - 617.5*torso_z*torso_qz*torso_vx
 reward_parameters: 28
@@ -240,7 +240,7 @@ wasserstein:
   method: exact optimal assignment on uniform subsamples without replacement, Euclidean ground distance
 verdict:
   verdict: does_not
-  summary: "does not do what the demos do: largest gap ankle_2 4.99 spreads (limit 2.00); next ankle_3 4.51, ankle_3_vel 1.99; demos against demos 0.25"
+  summary: "does not do what the demos do: its base covers 0.35 x the demos' distance per episode (torso_vx+torso_vy 1.84, the demos' 4.36), below 0.80; largest gap ankle_2 4.99 spreads, beyond 2.00: it moves otherwise than the demos; next ankle_3 4.51, ankle_3_vel 1.99; demos against demos 0.25"
   largest_gap: 4.98528457
   largest_gap_state: ankle_2
   mean_gap: 1.024136234
@@ -251,6 +251,12 @@ verdict:
   length_ratio: 0.8326340359
   min_length_ratio: 0.8
   episodes: 30
+  base_travels: true
+  travel_state: torso_vx+torso_vy
+  demo_speed: 4.364851796
+  speed: 1.836643623
+  progress_ratio: 0.3503559945
+  min_progress_ratio: 0.8
   gap_columns: [state, gap, mean, demo_mean, demo_spread]
   largest_gaps:
     - [ankle_2, 4.98528457, -1.124375775, -0.5436556633, 0.1165197722]
@@ -283,7 +289,7 @@ verdict:
   units: "gap of a state feature: W1 between the learner's and the demos' values over the demos' per-state std (spreads); demos against demos: odd demos against even ones"
 non_expert_verdict:
   verdict: does_not
-  summary: "does not do what the demos do: largest gap ankle_3 5.37 spreads (limit 2.00); next ankle_1 3.43, ankle_4 3.42; demos against demos 0.25"
+  summary: "does not do what the demos do: its base covers 0.00 x the demos' distance per episode (torso_vx+torso_vy 0.01, the demos' 4.36), below 0.80; largest gap ankle_3 5.37 spreads, beyond 2.00: it moves otherwise than the demos; next ankle_1 3.43, ankle_4 3.42; demos against demos 0.25"
   largest_gap: 5.365778949
   largest_gap_state: ankle_3
   mean_gap: 1.130485871
@@ -294,6 +300,12 @@ non_expert_verdict:
   length_ratio: 1.057760791
   min_length_ratio: 0.8
   episodes: 20
+  base_travels: true
+  travel_state: torso_vx+torso_vy
+  demo_speed: 4.364851796
+  speed: 0.01302064235
+  progress_ratio: 0.003155370581
+  min_progress_ratio: 0.8
   gap_columns: [state, gap, mean, demo_mean, demo_spread]
   largest_gaps:
     - [ankle_3, 5.365778949, -1.195587437, -0.5477775004, 0.120744481]
@@ -324,7 +336,7 @@ non_expert_verdict:
     - [ankle_2, 0.1494549305, -0.5608989802, -0.5436556633, 0.1165197722]
     - [ankle_2_vel, 0.145572062, -0.005353115463, -0.01961181389, 0.5228525854]
   units: "gap of a state feature: W1 between the learner's and the demos' values over the demos' per-state std (spreads); demos against demos: odd demos against even ones"
-wall_s: 24.61164937
+wall_s: 41.95901183
 evaluated_run:
   directory: runs/ant_s5000_gain
   state: done

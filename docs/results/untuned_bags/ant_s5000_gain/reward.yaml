@@ -1,5 +1,5 @@
 # treward reward model: R(s) = sum_k weight_k * prod_j z[index_j]^power_j, z = (clip(s, low, high) - offset) / scale
-task: /work/exp/ant_gain.yaml
+task: ant_gain.yaml
 revision: 75
 expression: 94.82*torso_qw - 5.459*ankle_3_vel + 0.3411*ankle_4_vel - 12.07*torso_qw*ankle_3_vel + 0.4888*torso_qw*ankle_4_vel - 257.7*ankle_3_vel*ankle_4_vel - 416.6*torso_qw*ankle_3_vel*ankle_4_vel + 63.24*torso_z + 22.14*hip_1 + 0.05003*torso_vz + 34.15*torso_z*hip_1 - 0.09035*torso_z*torso_vz - 8.081*hip_1*torso_vz - 25.08*torso_z*hip_1*torso_vz - 20.63*ankle_4 - 0.9438*hip_1_vel + 23.58*torso_qw*ankle_4 - 1.917*torso_qw*hip_1_vel - 34.44*ankle_4*hip_1_vel - 60.99*torso_qw*ankle_4*hip_1_vel + 448.6*torso_qw^2*torso_vx + 287.6*torso_qw*torso_vx + 317.7*ankle_4*torso_vx - 589.2*torso_qw*torso_qz*torso_vx + 217.9*hip_1*torso_vx + 139.8*torso_vx - 249.6*torso_qz*torso_vx - 617.5*torso_z*torso_qz*torso_vx
 state_names: [torso_z, torso_qw, torso_qx, torso_qy, torso_qz, hip_1, ankle_1, hip_2, ankle_2, hip_3, ankle_3, hip_4, ankle_4, torso_vx, torso_vy, torso_vz, torso_wx, torso_wy, torso_wz, hip_1_vel, ankle_1_vel, hip_2_vel, ankle_2_vel, hip_3_vel, ankle_3_vel, hip_4_vel, ankle_4_vel]

@@ -1,5 +1,5 @@
 # treward reward model: R(s) = sum_k weight_k * prod_j z[index_j]^power_j, z = (clip(s, low, high) - offset) / scale
-task: /work/exp/ant_gain.yaml
+task: ant_gain.yaml
 revision: 0
 expression: 0.3945*torso_qw - 0.04076*ankle_3_vel + 0.01035*ankle_4_vel - 0.04135*torso_qw*ankle_3_vel + 0.017*torso_qw*ankle_4_vel + 2.78*ankle_3_vel*ankle_4_vel + 6.117*torso_qw*ankle_3_vel*ankle_4_vel - 0.7915*torso_z + 0.8304*hip_1 + 0.004635*torso_vz + 0.537*torso_z*hip_1 + 0.01199*torso_z*torso_vz - 0.1826*hip_1*torso_vz - 0.5586*torso_z*hip_1*torso_vz - 4.704*ankle_4 - 0.03487*hip_1_vel - 5.381*torso_qw*ankle_4 - 0.06927*torso_qw*hip_1_vel - 0.8789*ankle_4*hip_1_vel - 1.582*torso_qw*ankle_4*hip_1_vel
 state_names: [torso_z, torso_qw, torso_qx, torso_qy, torso_qz, hip_1, ankle_1, hip_2, ankle_2, hip_3, ankle_3, hip_4, ankle_4, torso_vx, torso_vy, torso_vz, torso_wx, torso_wy, torso_wz, hip_1_vel, ankle_1_vel, hip_2_vel, ankle_2_vel, hip_3_vel, ankle_3_vel, hip_4_vel, ankle_4_vel]

@@ -59,7 +59,7 @@ learner:
         x_velocities: [5.74614945, 5.96054478, 5.840337831, 5.584760384, 5.879129264, 5.676382891, 5.751835411, 5.907518174, 5.781192187, 5.679526705]
         lengths: [1000, 1000, 1000, 1000, 1000, 1000, 1000, 1000, 1000, 1000]
 expert_policy:
-  policy_file: /work/exp/pkg_v5/data/policies/half_cheetah_expert.bin
+  policy_file: data/policies/half_cheetah_expert.bin
   pooled:
     episodes: 30
     return_mean: 5638.136675
@@ -282,7 +282,7 @@ wasserstein:
   method: exact optimal assignment on uniform subsamples without replacement, Euclidean ground distance
 verdict:
   verdict: does
-  summary: does what the demos do (largest gap ffoot 0.93 spreads, limit 2.00; demos against demos 0.09; episodes 1000 steps, the demos' 1000)
+  summary: does what the demos do (its base covers 1.03 x the demos' distance per episode (rootx_vel 5.78, the demos' 5.61); episodes 1000 steps, the demos' 1000; largest gap ffoot 0.93 spreads)
   largest_gap: 0.9300531059
   largest_gap_state: ffoot
   mean_gap: 0.371491894
@@ -293,6 +293,12 @@ verdict:
   length_ratio: 1
   min_length_ratio: 0.8
   episodes: 30
+  base_travels: true
+  travel_state: rootx_vel
+  demo_speed: 5.614116047
+  speed: 5.78370468
+  progress_ratio: 1.03020754
+  min_progress_ratio: 0.8
   gap_columns: [state, gap, mean, demo_mean, demo_spread]
   largest_gaps:
     - [ffoot, 0.9300531059, 0.0491729099, 0.2576777857, 0.2242094886]
@@ -315,7 +321,7 @@ verdict:
   units: "gap of a state feature: W1 between the learner's and the demos' values over the demos' per-state std (spreads); demos against demos: odd demos against even ones"
 non_expert_verdict:
   verdict: does_not
-  summary: "does not do what the demos do: largest gap rootx_vel 2.54 spreads (limit 2.00); next rooty 1.07, rootz 1.05; demos against demos 0.09"
+  summary: "does not do what the demos do: its base covers 0.43 x the demos' distance per episode (rootx_vel 2.42, the demos' 5.61), below 0.80; largest gap rootx_vel 2.54 spreads, beyond 2.00: it moves otherwise than the demos; next rooty 1.07, rootz 1.05; demos against demos 0.09"
   largest_gap: 2.541368883
   largest_gap_state: rootx_vel
   mean_gap: 0.5538327484
@@ -326,6 +332,12 @@ non_expert_verdict:
   length_ratio: 1
   min_length_ratio: 0.8
   episodes: 20
+  base_travels: true
+  travel_state: rootx_vel
+  demo_speed: 5.614116047
+  speed: 2.424859668
+  progress_ratio: 0.4319218997
+  min_progress_ratio: 0.8
   gap_columns: [state, gap, mean, demo_mean, demo_spread]
   largest_gaps:
     - [rootx_vel, 2.541368883, 2.424859668, 5.614116047, 1.254936424]
@@ -348,7 +360,7 @@ non_expert_verdict:
   units: "gap of a state feature: W1 between the learner's and the demos' values over the demos' per-state std (spreads); demos against demos: odd demos against even ones"
 expert_policy_verdict:
   verdict: does
-  summary: does what the demos do (largest gap rootx_vel 0.33 spreads, limit 2.00; demos against demos 0.09; episodes 1000 steps, the demos' 1000)
+  summary: does what the demos do (its base covers 1.07 x the demos' distance per episode (rootx_vel 6.03, the demos' 5.61); episodes 1000 steps, the demos' 1000; largest gap rootx_vel 0.33 spreads)
   largest_gap: 0.3336606412
   largest_gap_state: rootx_vel
   mean_gap: 0.07459580913
@@ -359,6 +371,12 @@ expert_policy_verdict:
   length_ratio: 1
   min_length_ratio: 0.8
   episodes: 30
+  base_travels: true
+  travel_state: rootx_vel
+  demo_speed: 5.614116047
+  speed: 6.032838939
+  progress_ratio: 1.07458394
+  min_progress_ratio: 0.8
   gap_columns: [state, gap, mean, demo_mean, demo_spread]
   largest_gaps:
     - [rootx_vel, 0.3336606412, 6.032838939, 5.614116047, 1.254936424]
@@ -379,7 +397,7 @@ expert_policy_verdict:
     - [bshin_vel, 0.03318193055, 0.05321166881, 0.02317880839, 9.650446251]
     - [rooty_vel, 0.01722715047, -0.1049977697, -0.08942864737, 1.70434734]
   units: "gap of a state feature: W1 between the learner's and the demos' values over the demos' per-state std (spreads); demos against demos: odd demos against even ones"
-wall_s: 5.803749855
+wall_s: 11.57476941
 evaluated_run:
   directory: runs/half_cheetah_s5000
   state: done

@@ -59,7 +59,7 @@ learner:
         x_velocities: [5.342390899, 5.273015205, 5.202928909, 5.38111202, 5.290105841, 5.331742843, 5.233527208, 5.254548329, 5.266335896, 5.279479695]
         lengths: [1000, 1000, 1000, 1000, 1000, 1000, 1000, 1000, 1000, 1000]
 expert_policy:
-  policy_file: /work/exp/pkg_v5/data/policies/half_cheetah_expert.bin
+  policy_file: data/policies/half_cheetah_expert.bin
   pooled:
     episodes: 30
     return_mean: 5638.136675
@@ -282,7 +282,7 @@ wasserstein:
   method: exact optimal assignment on uniform subsamples without replacement, Euclidean ground distance
 verdict:
   verdict: does
-  summary: does what the demos do (largest gap ffoot 0.94 spreads, limit 2.00; demos against demos 0.04; episodes 1000 steps, the demos' 1000)
+  summary: does what the demos do (its base covers 0.95 x the demos' distance per episode (rootx_vel 5.32, the demos' 5.63); episodes 1000 steps, the demos' 1000; largest gap ffoot 0.94 spreads)
   largest_gap: 0.9442468178
   largest_gap_state: ffoot
   mean_gap: 0.3755795843
@@ -293,6 +293,12 @@ verdict:
   length_ratio: 1
   min_length_ratio: 0.8
   episodes: 30
+  base_travels: true
+  travel_state: rootx_vel
+  demo_speed: 5.625556057
+  speed: 5.316861951
+  progress_ratio: 0.9451264722
+  min_progress_ratio: 0.8
   gap_columns: [state, gap, mean, demo_mean, demo_spread]
   largest_gaps:
     - [ffoot, 0.9442468178, 0.04973049797, 0.2577969108, 0.2235961307]
@@ -315,7 +321,7 @@ verdict:
   units: "gap of a state feature: W1 between the learner's and the demos' values over the demos' per-state std (spreads); demos against demos: odd demos against even ones"
 non_expert_verdict:
   verdict: does_not
-  summary: "does not do what the demos do: largest gap rootx_vel 2.53 spreads (limit 2.00); next rooty 1.17, rootz 1.04; demos against demos 0.04"
+  summary: "does not do what the demos do: its base covers 0.44 x the demos' distance per episode (rootx_vel 2.49, the demos' 5.63), below 0.80; largest gap rootx_vel 2.53 spreads, beyond 2.00: it moves otherwise than the demos; next rooty 1.17, rootz 1.04; demos against demos 0.04"
   largest_gap: 2.53092494
   largest_gap_state: rootx_vel
   mean_gap: 0.5565443071
@@ -326,6 +332,12 @@ non_expert_verdict:
   length_ratio: 1
   min_length_ratio: 0.8
   episodes: 20
+  base_travels: true
+  travel_state: rootx_vel
+  demo_speed: 5.625556057
+  speed: 2.49432488
+  progress_ratio: 0.4433917029
+  min_progress_ratio: 0.8
   gap_columns: [state, gap, mean, demo_mean, demo_spread]
   largest_gaps:
     - [rootx_vel, 2.53092494, 2.49432488, 5.625556057, 1.237188479]
@@ -348,7 +360,7 @@ non_expert_verdict:
   units: "gap of a state feature: W1 between the learner's and the demos' values over the demos' per-state std (spreads); demos against demos: odd demos against even ones"
 expert_policy_verdict:
   verdict: does
-  summary: does what the demos do (largest gap rootx_vel 0.33 spreads, limit 2.00; demos against demos 0.04; episodes 1000 steps, the demos' 1000)
+  summary: does what the demos do (its base covers 1.07 x the demos' distance per episode (rootx_vel 6.03, the demos' 5.63); episodes 1000 steps, the demos' 1000; largest gap rootx_vel 0.33 spreads)
   largest_gap: 0.3292003508
   largest_gap_state: rootx_vel
   mean_gap: 0.07392845291
@@ -359,6 +371,12 @@ expert_policy_verdict:
   length_ratio: 1
   min_length_ratio: 0.8
   episodes: 30
+  base_travels: true
+  travel_state: rootx_vel
+  demo_speed: 5.625556057
+  speed: 6.032838939
+  progress_ratio: 1.072398689
+  min_progress_ratio: 0.8
   gap_columns: [state, gap, mean, demo_mean, demo_spread]
   largest_gaps:
     - [rootx_vel, 0.3292003508, 6.032838939, 5.625556057, 1.237188479]
@@ -379,7 +397,7 @@ expert_policy_verdict:
     - [bshin_vel, 0.03369644622, 0.05321166881, 0.02148966252, 9.632695087]
     - [rooty_vel, 0.01728099689, -0.1049977697, -0.08931695671, 1.705039716]
   units: "gap of a state feature: W1 between the learner's and the demos' values over the demos' per-state std (spreads); demos against demos: odd demos against even ones"
-wall_s: 5.974066482
+wall_s: 49.8702597
 evaluated_run:
   directory: runs/half_cheetah_s6000
   state: done

@@ -59,7 +59,7 @@ learner:
         x_velocities: [5.863290397, 5.973983163, 5.893610203, 5.820657725, 5.903839244, 5.917854224, 5.949112625, 5.935817841, 5.830235009, 5.915190067]
         lengths: [1000, 1000, 1000, 1000, 1000, 1000, 1000, 1000, 1000, 1000]
 expert_policy:
-  policy_file: /work/exp/pkg_v5/data/policies/half_cheetah_expert.bin
+  policy_file: data/policies/half_cheetah_expert.bin
   pooled:
     episodes: 30
     return_mean: 5638.136675
@@ -281,8 +281,8 @@ wasserstein:
   units: "states divided by the reward model's normalizer scale (box: half the clip box's width), not clipped"
   method: exact optimal assignment on uniform subsamples without replacement, Euclidean ground distance
 verdict:
-  verdict: does_not
-  summary: "does not do what the demos do: largest gap fthigh 2.57 spreads (limit 2.00); next ffoot 2.10, rootz 1.30; demos against demos 0.02"
+  verdict: does
+  summary: "does what the demos do (its base covers 1.02 x the demos' distance per episode (rootx_vel 5.78, the demos' 5.64); episodes 1000 steps, the demos' 1000; largest gap fthigh 2.57 spreads, beyond 2.00: it moves otherwise than the demos; next ffoot 2.10, rootz 1.30)"
   largest_gap: 2.571805496
   largest_gap_state: fthigh
   mean_gap: 0.6777382435
@@ -293,6 +293,12 @@ verdict:
   length_ratio: 1
   min_length_ratio: 0.8
   episodes: 30
+  base_travels: true
+  travel_state: rootx_vel
+  demo_speed: 5.641756478
+  speed: 5.780495914
+  progress_ratio: 1.024591532
+  min_progress_ratio: 0.8
   gap_columns: [state, gap, mean, demo_mean, demo_spread]
   largest_gaps:
     - [fthigh, 2.571805496, -0.2721479287, 0.3528201113, 0.2430075062]
@@ -315,7 +321,7 @@ verdict:
   units: "gap of a state feature: W1 between the learner's and the demos' values over the demos' per-state std (spreads); demos against demos: odd demos against even ones"
 non_expert_verdict:
   verdict: does_not
-  summary: "does not do what the demos do: largest gap rootx_vel 2.52 spreads (limit 2.00); next rootz 0.92, rooty 0.85; demos against demos 0.02"
+  summary: "does not do what the demos do: its base covers 0.45 x the demos' distance per episode (rootx_vel 2.55, the demos' 5.64), below 0.80; largest gap rootx_vel 2.52 spreads, beyond 2.00: it moves otherwise than the demos; next rootz 0.92, rooty 0.85; demos against demos 0.02"
   largest_gap: 2.524843084
   largest_gap_state: rootx_vel
   mean_gap: 0.5327200755
@@ -326,6 +332,12 @@ non_expert_verdict:
   length_ratio: 1
   min_length_ratio: 0.8
   episodes: 20
+  base_travels: true
+  travel_state: rootx_vel
+  demo_speed: 5.641756478
+  speed: 2.551921513
+  progress_ratio: 0.452327484
+  min_progress_ratio: 0.8
   gap_columns: [state, gap, mean, demo_mean, demo_spread]
   largest_gaps:
     - [rootx_vel, 2.524843084, 2.551921513, 5.641756478, 1.223773067]
@@ -348,7 +360,7 @@ non_expert_verdict:
   units: "gap of a state feature: W1 between the learner's and the demos' values over the demos' per-state std (spreads); demos against demos: odd demos against even ones"
 expert_policy_verdict:
   verdict: does
-  summary: does what the demos do (largest gap rootx_vel 0.32 spreads, limit 2.00; demos against demos 0.02; episodes 1000 steps, the demos' 1000)
+  summary: does what the demos do (its base covers 1.07 x the demos' distance per episode (rootx_vel 6.03, the demos' 5.64); episodes 1000 steps, the demos' 1000; largest gap rootx_vel 0.32 spreads)
   largest_gap: 0.3197149669
   largest_gap_state: rootx_vel
   mean_gap: 0.07018995739
@@ -359,6 +371,12 @@ expert_policy_verdict:
   length_ratio: 1
   min_length_ratio: 0.8
   episodes: 30
+  base_travels: true
+  travel_state: rootx_vel
+  demo_speed: 5.641756478
+  speed: 6.032838939
+  progress_ratio: 1.069319274
+  min_progress_ratio: 0.8
   gap_columns: [state, gap, mean, demo_mean, demo_spread]
   largest_gaps:
     - [rootx_vel, 0.3197149669, 6.032838939, 5.641756478, 1.223773067]
@@ -379,7 +397,7 @@ expert_policy_verdict:
     - [bshin_vel, 0.03235273917, 0.05321166881, 0.02486953999, 9.635836976]
     - [rooty_vel, 0.01690946886, -0.1049977697, -0.09000391491, 1.706581317]
   units: "gap of a state feature: W1 between the learner's and the demos' values over the demos' per-state std (spreads); demos against demos: odd demos against even ones"
-wall_s: 5.985247669
+wall_s: 14.75119755
 evaluated_run:
   directory: runs/half_cheetah_s7000
   state: done

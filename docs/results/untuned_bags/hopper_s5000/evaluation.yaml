@@ -59,7 +59,7 @@ learner:
         x_velocities: [1.810994433, 1.848328476, 1.809857107, 1.863513723, 1.758329419, 1.792433576, 1.769574727, 1.764199455, 1.79544431, 1.726397394]
         lengths: [1000, 1000, 1000, 1000, 1000, 1000, 1000, 1000, 1000, 1000]
 expert_policy:
-  policy_file: /work/exp/pkg_v5/data/policies/hopper_expert.bin
+  policy_file: data/policies/hopper_expert.bin
   pooled:
     episodes: 30
     return_mean: 2463.934307
@@ -282,7 +282,7 @@ wasserstein:
   method: exact optimal assignment on uniform subsamples without replacement, Euclidean ground distance
 verdict:
   verdict: does
-  summary: does what the demos do (largest gap thigh_joint 1.37 spreads, limit 2.00; demos against demos 0.05; episodes 1000 steps, the demos' 819)
+  summary: does what the demos do (its base covers 0.91 x the demos' distance per episode (rootx_vel 1.80, the demos' 2.40); episodes 1000 steps, the demos' 819; largest gap thigh_joint 1.37 spreads)
   largest_gap: 1.36928021
   largest_gap_state: thigh_joint
   mean_gap: 0.4875340656
@@ -293,6 +293,12 @@ verdict:
   length_ratio: 1.220405175
   min_length_ratio: 0.8
   episodes: 30
+  base_travels: true
+  travel_state: rootx_vel
+  demo_speed: 2.396012126
+  speed: 1.795775871
+  progress_ratio: 0.9146757405
+  min_progress_ratio: 0.8
   gap_columns: [state, gap, mean, demo_mean, demo_spread]
   largest_gaps:
     - [thigh_joint, 1.36928021, -0.2397085652, -0.4757335617, 0.1724879453]
@@ -309,7 +315,7 @@ verdict:
   units: "gap of a state feature: W1 between the learner's and the demos' values over the demos' per-state std (spreads); demos against demos: odd demos against even ones"
 non_expert_verdict:
   verdict: does_not
-  summary: "does not do what the demos do: its episodes last 141 steps, the demos' 819 (below 0.80 of them); largest gap leg_joint 2.95 spreads (limit 2.00); next rootz 1.46, rootx_vel 1.22; demos against demos 0.05"
+  summary: "does not do what the demos do: its base covers 0.13 x the demos' distance per episode (rootx_vel 1.80, the demos' 2.40), below 0.80; its episodes last 141 steps, the demos' 819 (below 0.80 of them); largest gap leg_joint 2.95 spreads, beyond 2.00: it moves otherwise than the demos; next rootz 1.46, rootx_vel 1.22; demos against demos 0.05"
   largest_gap: 2.948387136
   largest_gap_state: leg_joint
   mean_gap: 0.8494911141
@@ -320,6 +326,12 @@ non_expert_verdict:
   length_ratio: 0.1720771296
   min_length_ratio: 0.8
   episodes: 20
+  base_travels: true
+  travel_state: rootx_vel
+  demo_speed: 2.396012126
+  speed: 1.799253703
+  progress_ratio: 0.1292190508
+  min_progress_ratio: 0.8
   gap_columns: [state, gap, mean, demo_mean, demo_spread]
   largest_gaps:
     - [leg_joint, 2.948387136, -0.2737449165, -0.04922135353, 0.07622801413]
@@ -336,7 +348,7 @@ non_expert_verdict:
   units: "gap of a state feature: W1 between the learner's and the demos' values over the demos' per-state std (spreads); demos against demos: odd demos against even ones"
 expert_policy_verdict:
   verdict: does
-  summary: does what the demos do (largest gap rooty 0.11 spreads, limit 2.00; demos against demos 0.05; episodes 721 steps, the demos' 819)
+  summary: does what the demos do (its base covers 0.89 x the demos' distance per episode (rootx_vel 2.42, the demos' 2.40); episodes 721 steps, the demos' 819; largest gap rooty 0.11 spreads)
   largest_gap: 0.112744322
   largest_gap_state: rooty
   mean_gap: 0.05191743208
@@ -347,6 +359,12 @@ expert_policy_verdict:
   length_ratio: 0.8801562119
   min_length_ratio: 0.8
   episodes: 30
+  base_travels: true
+  travel_state: rootx_vel
+  demo_speed: 2.396012126
+  speed: 2.415180731
+  progress_ratio: 0.8871976483
+  min_progress_ratio: 0.8
   gap_columns: [state, gap, mean, demo_mean, demo_spread]
   largest_gaps:
     - [rooty, 0.112744322, -0.009050277264, -0.01010078438, 0.04078325886]
@@ -361,7 +379,7 @@ expert_policy_verdict:
     - [foot_joint_vel, 0.02001061338, 0.1000758131, 0.1040752164, 5.896044156]
     - [foot_joint, 0.01367505596, 0.1406541498, 0.1344634875, 0.5770172589]
   units: "gap of a state feature: W1 between the learner's and the demos' values over the demos' per-state std (spreads); demos against demos: odd demos against even ones"
-wall_s: 10.45664959
+wall_s: 20.27653469
 evaluated_run:
   directory: runs/hopper_s5000
   state: done

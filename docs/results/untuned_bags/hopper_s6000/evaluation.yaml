@@ -59,7 +59,7 @@ learner:
         x_velocities: [1.637301951, 1.695875368, 1.648202317, 1.644126633, 1.656052755, 1.62942459, 1.681932209, 1.667407312, 1.641182112, 1.650819844]
         lengths: [1000, 1000, 1000, 1000, 1000, 1000, 1000, 1000, 863, 1000]
 expert_policy:
-  policy_file: /work/exp/pkg_v5/data/policies/hopper_expert.bin
+  policy_file: data/policies/hopper_expert.bin
   pooled:
     episodes: 30
     return_mean: 2463.934307
@@ -282,7 +282,7 @@ wasserstein:
   method: exact optimal assignment on uniform subsamples without replacement, Euclidean ground distance
 verdict:
   verdict: does_not
-  summary: "does not do what the demos do: largest gap leg_joint 2.16 spreads (limit 2.00); next thigh_joint 1.91, rootx_vel 1.23; demos against demos 0.02"
+  summary: "does not do what the demos do: its base covers 0.799 x the demos' distance per episode (rootx_vel 1.66, the demos' 2.39), below 0.80; largest gap leg_joint 2.16 spreads, beyond 2.00: it moves otherwise than the demos; next thigh_joint 1.91, rootx_vel 1.23; demos against demos 0.02"
   largest_gap: 2.161072658
   largest_gap_state: leg_joint
   mean_gap: 0.6173629119
@@ -293,6 +293,12 @@ verdict:
   length_ratio: 1.149155921
   min_length_ratio: 0.8
   episodes: 30
+  base_travels: true
+  travel_state: rootx_vel
+  demo_speed: 2.38580408
+  speed: 1.658922554
+  progress_ratio: 0.7990432624
+  min_progress_ratio: 0.8
   gap_columns: [state, gap, mean, demo_mean, demo_spread]
   largest_gaps:
     - [leg_joint, 2.161072658, -0.2081135628, -0.0482626668, 0.07425967665]
@@ -309,7 +315,7 @@ verdict:
   units: "gap of a state feature: W1 between the learner's and the demos' values over the demos' per-state std (spreads); demos against demos: odd demos against even ones"
 non_expert_verdict:
   verdict: does_not
-  summary: "does not do what the demos do: its episodes last 163 steps, the demos' 866 (below 0.80 of them); largest gap leg_joint 3.13 spreads (limit 2.00); next rootz 1.54, rootx_vel 1.01; demos against demos 0.02"
+  summary: "does not do what the demos do: its base covers 0.16 x the demos' distance per episode (rootx_vel 1.97, the demos' 2.39), below 0.80; its episodes last 163 steps, the demos' 866 (below 0.80 of them); largest gap leg_joint 3.13 spreads, beyond 2.00: it moves otherwise than the demos; next rootz 1.54, rootx_vel 1.01; demos against demos 0.02"
   largest_gap: 3.125511821
   largest_gap_state: leg_joint
   mean_gap: 0.8487424679
@@ -320,6 +326,12 @@ non_expert_verdict:
   length_ratio: 0.1882294541
   min_length_ratio: 0.8
   episodes: 20
+  base_travels: true
+  travel_state: rootx_vel
+  demo_speed: 2.38580408
+  speed: 1.970831534
+  progress_ratio: 0.1554899444
+  min_progress_ratio: 0.8
   gap_columns: [state, gap, mean, demo_mean, demo_spread]
   largest_gaps:
     - [leg_joint, 3.125511821, -0.2803424195, -0.0482626668, 0.07425967665]
@@ -336,7 +348,7 @@ non_expert_verdict:
   units: "gap of a state feature: W1 between the learner's and the demos' values over the demos' per-state std (spreads); demos against demos: odd demos against even ones"
 expert_policy_verdict:
   verdict: does
-  summary: does what the demos do (largest gap thigh_joint 0.16 spreads, limit 2.00; demos against demos 0.02; episodes 721 steps, the demos' 866)
+  summary: does what the demos do (its base covers 0.84 x the demos' distance per episode (rootx_vel 2.42, the demos' 2.39); episodes 721 steps, the demos' 866; largest gap thigh_joint 0.16 spreads)
   largest_gap: 0.156481451
   largest_gap_state: thigh_joint
   mean_gap: 0.06523067404
@@ -347,6 +359,12 @@ expert_policy_verdict:
   length_ratio: 0.832573335
   min_length_ratio: 0.8
   episodes: 30
+  base_travels: true
+  travel_state: rootx_vel
+  demo_speed: 2.38580408
+  speed: 2.415180731
+  progress_ratio: 0.8428248963
+  min_progress_ratio: 0.8
   gap_columns: [state, gap, mean, demo_mean, demo_spread]
   largest_gaps:
     - [thigh_joint, 0.156481451, -0.4769829463, -0.4700641785, 0.1609991861]
@@ -361,7 +379,7 @@ expert_policy_verdict:
     - [foot_joint_vel, 0.02184591274, 0.1000758131, 0.1023805795, 5.888049296]
     - [foot_joint, 0.01433744115, 0.1406541498, 0.1352502985, 0.5762388584]
   units: "gap of a state feature: W1 between the learner's and the demos' values over the demos' per-state std (spreads); demos against demos: odd demos against even ones"
-wall_s: 10.92177787
+wall_s: 11.29128318
 evaluated_run:
   directory: runs/hopper_s6000
   state: done

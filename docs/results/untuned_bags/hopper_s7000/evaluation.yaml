@@ -59,7 +59,7 @@ learner:
         x_velocities: [2.453709073, 2.463616745, 2.451076397, 2.426426764, 2.445826173, 2.437185179, 2.457315474, 2.435228836, 2.464178647, 2.414351511]
         lengths: [287, 291, 286, 287, 284, 285, 293, 282, 291, 284]
 expert_policy:
-  policy_file: /work/exp/pkg_v5/data/policies/hopper_expert.bin
+  policy_file: data/policies/hopper_expert.bin
   pooled:
     episodes: 30
     return_mean: 2463.934307
@@ -282,7 +282,7 @@ wasserstein:
   method: exact optimal assignment on uniform subsamples without replacement, Euclidean ground distance
 verdict:
   verdict: does_not
-  summary: "does not do what the demos do: its episodes last 286 steps, the demos' 826 (below 0.80 of them); largest gap leg_joint 2.13 spreads (limit 2.00); next rooty 1.33, rootx_vel 1.04; demos against demos 0.02"
+  summary: "does not do what the demos do: its base covers 0.35 x the demos' distance per episode (rootx_vel 2.43, the demos' 2.39), below 0.80; its episodes last 286 steps, the demos' 826 (below 0.80 of them); largest gap leg_joint 2.13 spreads, beyond 2.00: it moves otherwise than the demos; next rooty 1.33, rootx_vel 1.04; demos against demos 0.02"
   largest_gap: 2.130597905
   largest_gap_state: leg_joint
   mean_gap: 0.7015229954
@@ -293,6 +293,12 @@ verdict:
   length_ratio: 0.3466721572
   min_length_ratio: 0.8
   episodes: 30
+  base_travels: true
+  travel_state: rootx_vel
+  demo_speed: 2.39284875
+  speed: 2.430647309
+  progress_ratio: 0.352148353
+  min_progress_ratio: 0.8
   gap_columns: [state, gap, mean, demo_mean, demo_spread]
   largest_gaps:
     - [leg_joint, 2.130597905, -0.2091969518, -0.04962141601, 0.07618789904]
@@ -309,7 +315,7 @@ verdict:
   units: "gap of a state feature: W1 between the learner's and the demos' values over the demos' per-state std (spreads); demos against demos: odd demos against even ones"
 non_expert_verdict:
   verdict: does_not
-  summary: "does not do what the demos do: its episodes last 143 steps, the demos' 826 (below 0.80 of them); largest gap leg_joint 2.86 spreads (limit 2.00); next rootz 1.51, rootx_vel 1.09; demos against demos 0.02"
+  summary: "does not do what the demos do: its base covers 0.13 x the demos' distance per episode (rootx_vel 1.86, the demos' 2.39), below 0.80; its episodes last 143 steps, the demos' 826 (below 0.80 of them); largest gap leg_joint 2.86 spreads, beyond 2.00: it moves otherwise than the demos; next rootz 1.51, rootx_vel 1.09; demos against demos 0.02"
   largest_gap: 2.857996997
   largest_gap_state: leg_joint
   mean_gap: 0.8194692348
@@ -320,6 +326,12 @@ non_expert_verdict:
   length_ratio: 0.1734975656
   min_length_ratio: 0.8
   episodes: 20
+  base_travels: true
+  travel_state: rootx_vel
+  demo_speed: 2.39284875
+  speed: 1.858533657
+  progress_ratio: 0.1347561416
+  min_progress_ratio: 0.8
   gap_columns: [state, gap, mean, demo_mean, demo_spread]
   largest_gaps:
     - [leg_joint, 2.857996997, -0.2673133653, -0.04962141601, 0.07618789904]
@@ -336,7 +348,7 @@ non_expert_verdict:
   units: "gap of a state feature: W1 between the learner's and the demos' values over the demos' per-state std (spreads); demos against demos: odd demos against even ones"
 expert_policy_verdict:
   verdict: does
-  summary: does what the demos do (largest gap thigh_joint 0.12 spreads, limit 2.00; demos against demos 0.02; episodes 721 steps, the demos' 826)
+  summary: does what the demos do (its base covers 0.88 x the demos' distance per episode (rootx_vel 2.42, the demos' 2.39); episodes 721 steps, the demos' 826; largest gap thigh_joint 0.12 spreads)
   largest_gap: 0.1171143873
   largest_gap_state: thigh_joint
   mean_gap: 0.05167852246
@@ -347,6 +359,12 @@ expert_policy_verdict:
   length_ratio: 0.8734830318
   min_length_ratio: 0.8
   episodes: 30
+  base_travels: true
+  travel_state: rootx_vel
+  demo_speed: 2.39284875
+  speed: 2.415180731
+  progress_ratio: 0.8816350753
+  min_progress_ratio: 0.8
   gap_columns: [state, gap, mean, demo_mean, demo_spread]
   largest_gaps:
     - [thigh_joint, 0.1171143873, -0.4769829463, -0.4716525035, 0.1693962784]
@@ -361,7 +379,7 @@ expert_policy_verdict:
     - [foot_joint_vel, 0.01891912019, 0.1000758131, 0.1156407396, 5.888846151]
     - [foot_joint, 0.01281220338, 0.1406541498, 0.1345784011, 0.5774008151]
   units: "gap of a state feature: W1 between the learner's and the demos' values over the demos' per-state std (spreads); demos against demos: odd demos against even ones"
-wall_s: 6.817850763
+wall_s: 18.36209959
 evaluated_run:
   directory: runs/hopper_s7000
   state: done

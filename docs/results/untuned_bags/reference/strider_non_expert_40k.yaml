@@ -1,7 +1,7 @@
-# treward evaluate --reward runs/strider_reduced_s5000/reward.yaml --policy /work/main/data/policies/strider_non_expert_40k.bin --bag bags/strider_s5000.bag
+# treward evaluate --reward runs/strider_reduced_s5000/reward.yaml --policy data/policies/strider_non_expert_40k.bin --bag bags/strider_s5000.bag
 # treward evaluate: learned reward + policy (see include/treward/learn/evaluate.h)
 task: strider
-task_file: /work/exp/strider_reduced/strider.yaml
+task_file: strider_reduced/strider.yaml
 ground_truth: true
 reward_expression: 182.4*rootx_vel - 0.8962*rooty_vel + 233.3*rootx_vel^2 - 33.92*rootx_vel*rooty_vel - 136.5*rootx_vel^2*rooty_vel - 143.9*back_knee - 337.9*back_knee*rootx_vel + 1.5*back_knee*rooty_vel + 56.75*back_knee*rootx_vel*rooty_vel + 0.1246*rootz_vel - 10.09*rootx_vel*rootz_vel - 45.87*rootx_vel^2*rootz_vel
 reward_parameters: 12
@@ -17,7 +17,7 @@ config:
   terminate_when_unhealthy: true
   actions: deterministic
 learner:
-  policy_file: /work/main/data/policies/strider_non_expert_40k.bin
+  policy_file: data/policies/strider_non_expert_40k.bin
   pooled:
     episodes: 30
     return_mean: 732.3484225
@@ -60,7 +60,7 @@ learner:
         x_velocities: [1.172722617, 1.622539742, 1.531634378, 1.490561353, 1.601786707, 1.049260768, 1.50115419, 1.526522475, 1.472671408, 1.588559237]
         lengths: [1000, 1000, 1000, 1000, 1000, 1000, 1000, 1000, 1000, 1000]
 expert_policy:
-  policy_file: /work/main/data/policies/strider_expert.bin
+  policy_file: data/policies/strider_expert.bin
   pooled:
     episodes: 30
     return_mean: 1735.273913
@@ -129,8 +129,8 @@ wasserstein:
   units: "states divided by the reward model's normalizer scale (box: half the clip box's width), not clipped"
   method: exact optimal assignment on uniform subsamples without replacement, Euclidean ground distance
 verdict:
-  verdict: does
-  summary: does what the demos do (largest gap rooty 1.81 spreads, limit 2.00; demos against demos 0.03; episodes 1000 steps, the demos' 976)
+  verdict: does_not
+  summary: "does not do what the demos do: its base covers 0.76 x the demos' distance per episode (rootx_vel 1.44, the demos' 1.94), below 0.80; largest gap rooty 1.81 spreads; demos against demos 0.03"
   largest_gap: 1.808776391
   largest_gap_state: rooty
   mean_gap: 0.4031144962
@@ -141,6 +141,12 @@ verdict:
   length_ratio: 1.024590164
   min_length_ratio: 0.8
   episodes: 30
+  base_travels: true
+  travel_state: rootx_vel
+  demo_speed: 1.935652203
+  speed: 1.435228486
+  progress_ratio: 0.7597031055
+  min_progress_ratio: 0.8
   gap_columns: [state, gap, mean, demo_mean, demo_spread]
   largest_gaps:
     - [rooty, 1.808776391, -0.4809435468, -0.2367516137, 0.1697842008]
@@ -159,7 +165,7 @@ verdict:
   units: "gap of a state feature: W1 between the learner's and the demos' values over the demos' per-state std (spreads); demos against demos: odd demos against even ones"
 expert_policy_verdict:
   verdict: does
-  summary: does what the demos do (largest gap rooty_vel 0.13 spreads, limit 2.00; demos against demos 0.03; episodes 1000 steps, the demos' 976)
+  summary: does what the demos do (its base covers 1.03 x the demos' distance per episode (rootx_vel 1.94, the demos' 1.94); episodes 1000 steps, the demos' 976; largest gap rooty_vel 0.13 spreads)
   largest_gap: 0.1319475533
   largest_gap_state: rooty_vel
   mean_gap: 0.02299699938
@@ -170,6 +176,12 @@ expert_policy_verdict:
   length_ratio: 1.024590164
   min_length_ratio: 0.8
   episodes: 30
+  base_travels: true
+  travel_state: rootx_vel
+  demo_speed: 1.935652203
+  speed: 1.938411191
+  progress_ratio: 1.026050567
+  min_progress_ratio: 0.8
   gap_columns: [state, gap, mean, demo_mean, demo_spread]
   largest_gaps:
     - [rooty_vel, 0.1319475533, -0.01909844903, -0.004604807535, 1.705320583]
@@ -186,4 +198,4 @@ expert_policy_verdict:
     - [back_hip_vel, 0.003734024427, 0.04533015081, 0.03446877571, 7.774943496]
     - [back_hip, 0.002250345036, -0.3979981319, -0.399097119, 0.680106585]
   units: "gap of a state feature: W1 between the learner's and the demos' values over the demos' per-state std (spreads); demos against demos: odd demos against even ones"
-wall_s: 4.788102503
+wall_s: 3.291833636

@@ -1,7 +1,7 @@
 # treward evaluate --reward runs/strider_reduced_s5000/reward.yaml --policy runs/strider_reduced_s5000/policy.bin --bag bags/strider_s5000.bag
 # treward evaluate: learned reward + policy (see include/treward/learn/evaluate.h)
 task: strider
-task_file: /work/exp/strider_reduced/strider.yaml
+task_file: strider_reduced/strider.yaml
 ground_truth: true
 reward_expression: 182.4*rootx_vel - 0.8962*rooty_vel + 233.3*rootx_vel^2 - 33.92*rootx_vel*rooty_vel - 136.5*rootx_vel^2*rooty_vel - 143.9*back_knee - 337.9*back_knee*rootx_vel + 1.5*back_knee*rooty_vel + 56.75*back_knee*rootx_vel*rooty_vel + 0.1246*rootz_vel - 10.09*rootx_vel*rootz_vel - 45.87*rootx_vel^2*rootz_vel
 reward_parameters: 12
@@ -60,7 +60,7 @@ learner:
         x_velocities: [1.486170368, 1.485337316, 1.482450546, 1.516620526, 1.483818906, 1.48104143, 1.512764503, 1.485570996, 1.479765602, 1.473550657]
         lengths: [1000, 1000, 1000, 1000, 1000, 1000, 1000, 1000, 1000, 1000]
 expert_policy:
-  policy_file: /work/main/data/policies/strider_expert.bin
+  policy_file: data/policies/strider_expert.bin
   pooled:
     episodes: 30
     return_mean: 1735.273913
@@ -278,7 +278,7 @@ wasserstein:
   method: exact optimal assignment on uniform subsamples without replacement, Euclidean ground distance
 verdict:
   verdict: does_not
-  summary: "does not do what the demos do: largest gap front_knee 35.43 spreads (limit 2.00); next front_knee_vel 4.01, rootx_vel 0.87; demos against demos 0.03"
+  summary: "does not do what the demos do: its base covers 0.79 x the demos' distance per episode (rootx_vel 1.50, the demos' 1.94), below 0.80; largest gap front_knee 35.43 spreads, beyond 2.00: it moves otherwise than the demos; next front_knee_vel 4.01, rootx_vel 0.87; demos against demos 0.03"
   largest_gap: 35.42838488
   largest_gap_state: front_knee
   mean_gap: 3.326367467
@@ -289,6 +289,12 @@ verdict:
   length_ratio: 1.024590164
   min_length_ratio: 0.8
   episodes: 30
+  base_travels: true
+  travel_state: rootx_vel
+  demo_speed: 1.935652203
+  speed: 1.497109697
+  progress_ratio: 0.7924584117
+  min_progress_ratio: 0.8
   gap_columns: [state, gap, mean, demo_mean, demo_spread]
   largest_gaps:
     - [front_knee, 35.42838488, 0.634041049, -1.205594954, 0.0522178347]
@@ -306,8 +312,8 @@ verdict:
     - [back_hip, 0.06940766872, -0.4279054457, -0.399097119, 0.680106585]
   units: "gap of a state feature: W1 between the learner's and the demos' values over the demos' per-state std (spreads); demos against demos: odd demos against even ones"
 non_expert_verdict:
-  verdict: does
-  summary: does what the demos do (largest gap rooty 1.76 spreads, limit 2.00; demos against demos 0.03; episodes 989 steps, the demos' 976)
+  verdict: does_not
+  summary: "does not do what the demos do: its base covers 0.75 x the demos' distance per episode (rootx_vel 1.43, the demos' 1.94), below 0.80; largest gap rooty 1.76 spreads; demos against demos 0.03"
   largest_gap: 1.759792166
   largest_gap_state: rooty
   mean_gap: 0.3917975735
@@ -318,6 +324,12 @@ non_expert_verdict:
   length_ratio: 1.013319672
   min_length_ratio: 0.8
   episodes: 20
+  base_travels: true
+  travel_state: rootx_vel
+  demo_speed: 1.935652203
+  speed: 1.425601759
+  progress_ratio: 0.7463067514
+  min_progress_ratio: 0.8
   gap_columns: [state, gap, mean, demo_mean, demo_spread]
   largest_gaps:
     - [rooty, 1.759792166, -0.4724429652, -0.2367516137, 0.1697842008]
@@ -336,7 +348,7 @@ non_expert_verdict:
   units: "gap of a state feature: W1 between the learner's and the demos' values over the demos' per-state std (spreads); demos against demos: odd demos against even ones"
 expert_policy_verdict:
   verdict: does
-  summary: does what the demos do (largest gap rooty_vel 0.13 spreads, limit 2.00; demos against demos 0.03; episodes 1000 steps, the demos' 976)
+  summary: does what the demos do (its base covers 1.03 x the demos' distance per episode (rootx_vel 1.94, the demos' 1.94); episodes 1000 steps, the demos' 976; largest gap rooty_vel 0.13 spreads)
   largest_gap: 0.1319475533
   largest_gap_state: rooty_vel
   mean_gap: 0.02299699938
@@ -347,6 +359,12 @@ expert_policy_verdict:
   length_ratio: 1.024590164
   min_length_ratio: 0.8
   episodes: 30
+  base_travels: true
+  travel_state: rootx_vel
+  demo_speed: 1.935652203
+  speed: 1.938411191
+  progress_ratio: 1.026050567
+  min_progress_ratio: 0.8
   gap_columns: [state, gap, mean, demo_mean, demo_spread]
   largest_gaps:
     - [rooty_vel, 0.1319475533, -0.01909844903, -0.004604807535, 1.705320583]
@@ -363,7 +381,7 @@ expert_policy_verdict:
     - [back_hip_vel, 0.003734024427, 0.04533015081, 0.03446877571, 7.774943496]
     - [back_hip, 0.002250345036, -0.3979981319, -0.399097119, 0.680106585]
   units: "gap of a state feature: W1 between the learner's and the demos' values over the demos' per-state std (spreads); demos against demos: odd demos against even ones"
-wall_s: 20.08009044
+wall_s: 11.25740144
 evaluated_run:
   directory: runs/strider_reduced_s5000
   state: done

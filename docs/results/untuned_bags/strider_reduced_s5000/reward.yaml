@@ -1,5 +1,5 @@
 # treward reward model: R(s) = sum_k weight_k * prod_j z[index_j]^power_j, z = (clip(s, low, high) - offset) / scale
-task: /work/exp/strider_reduced/strider.yaml
+task: strider_reduced/strider.yaml
 revision: 75
 expression: 182.4*rootx_vel - 0.8962*rooty_vel + 233.3*rootx_vel^2 - 33.92*rootx_vel*rooty_vel - 136.5*rootx_vel^2*rooty_vel - 143.9*back_knee - 337.9*back_knee*rootx_vel + 1.5*back_knee*rooty_vel + 56.75*back_knee*rootx_vel*rooty_vel + 0.1246*rootz_vel - 10.09*rootx_vel*rootz_vel - 45.87*rootx_vel^2*rootz_vel
 state_names: [rootz, rooty, back_hip, back_knee, front_hip, front_knee, rootx_vel, rootz_vel, rooty_vel, back_hip_vel, back_knee_vel, front_hip_vel, front_knee_vel]

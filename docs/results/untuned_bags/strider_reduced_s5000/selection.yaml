@@ -1,5 +1,5 @@
 # treward reward model: R(s) = sum_k weight_k * prod_j z[index_j]^power_j, z = (clip(s, low, high) - offset) / scale
-task: /work/exp/strider_reduced/strider.yaml
+task: strider_reduced/strider.yaml
 revision: 0
 expression: 7.026*rootx_vel + 0.0334*rooty_vel + 11.62*rootx_vel^2 - 2.235*rootx_vel*rooty_vel - 11.45*rootx_vel^2*rooty_vel + 2.53*back_knee - 12.95*back_knee*rootx_vel - 0.07457*back_knee*rooty_vel + 4.206*back_knee*rootx_vel*rooty_vel + 0.005707*rootz_vel - 0.6161*rootx_vel*rootz_vel - 3.138*rootx_vel^2*rootz_vel
 state_names: [rootz, rooty, back_hip, back_knee, front_hip, front_knee, rootx_vel, rootz_vel, rooty_vel, back_hip_vel, back_knee_vel, front_hip_vel, front_knee_vel]

@@ -59,7 +59,7 @@ learner:
         x_velocities: [0.258101016, 0.528691241, 0.3137673591, 0.1258315262, 0.1920311922, 0.005090564859, 0.6196804246, 0.2339342625, 1.364529559, 1.32610971]
         lengths: [90, 440, 552, 387, 94, 252, 118, 325, 685, 420]
 expert_policy:
-  policy_file: /work/exp/pkg_v5/data/policies/walker2d_expert.bin
+  policy_file: data/policies/walker2d_expert.bin
   pooled:
     episodes: 30
     return_mean: 4014.237629
@@ -282,7 +282,7 @@ wasserstein:
   method: exact optimal assignment on uniform subsamples without replacement, Euclidean ground distance
 verdict:
   verdict: does_not
-  summary: "does not do what the demos do: its episodes last 350 steps, the demos' 1000 (below 0.80 of them); next rooty 0.99, thigh_left_joint 0.78; demos against demos 0.01"
+  summary: "does not do what the demos do: its base covers 0.09 x the demos' distance per episode (rootx_vel 0.80, the demos' 2.97), below 0.80; its episodes last 350 steps, the demos' 1000 (below 0.80 of them); largest gap rootx_vel 1.96 spreads; demos against demos 0.01"
   largest_gap: 1.962249974
   largest_gap_state: rootx_vel
   mean_gap: 0.4415251558
@@ -293,6 +293,12 @@ verdict:
   length_ratio: 0.3497
   min_length_ratio: 0.8
   episodes: 30
+  base_travels: true
+  travel_state: rootx_vel
+  demo_speed: 2.969176026
+  speed: 0.8008405688
+  progress_ratio: 0.09432042576
+  min_progress_ratio: 0.8
   gap_columns: [state, gap, mean, demo_mean, demo_spread]
   largest_gaps:
     - [rootx_vel, 1.962249974, 0.8008405688, 2.969176026, 1.105025092]
@@ -315,7 +321,7 @@ verdict:
   units: "gap of a state feature: W1 between the learner's and the demos' values over the demos' per-state std (spreads); demos against demos: odd demos against even ones"
 non_expert_verdict:
   verdict: does_not
-  summary: "does not do what the demos do: largest gap rootz 6.74 spreads (limit 2.00); next rooty 4.60, leg_joint 2.24; demos against demos 0.01"
+  summary: "does not do what the demos do: its base covers 0.20 x the demos' distance per episode (rootx_vel 0.59, the demos' 2.97), below 0.80; largest gap rootz 6.74 spreads, beyond 2.00: it moves otherwise than the demos; next rooty 4.60, leg_joint 2.24; demos against demos 0.01"
   largest_gap: 6.7390644
   largest_gap_state: rootz
   mean_gap: 1.357095239
@@ -326,6 +332,12 @@ non_expert_verdict:
   length_ratio: 1
   min_length_ratio: 0.8
   episodes: 50
+  base_travels: true
+  travel_state: rootx_vel
+  demo_speed: 2.969176026
+  speed: 0.5913691696
+  progress_ratio: 0.1991694546
+  min_progress_ratio: 0.8
   gap_columns: [state, gap, mean, demo_mean, demo_spread]
   largest_gaps:
     - [rootz, 6.7390644, 0.6333839492, 1.271717599, 0.09498763887]
@@ -348,7 +360,7 @@ non_expert_verdict:
   units: "gap of a state feature: W1 between the learner's and the demos' values over the demos' per-state std (spreads); demos against demos: odd demos against even ones"
 expert_policy_verdict:
   verdict: does
-  summary: does what the demos do (largest gap leg_left_joint 0.06 spreads, limit 2.00; demos against demos 0.01; episodes 1000 steps, the demos' 1000)
+  summary: does what the demos do (its base covers 1.02 x the demos' distance per episode (rootx_vel 3.02, the demos' 2.97); episodes 1000 steps, the demos' 1000; largest gap leg_left_joint 0.06 spreads)
   largest_gap: 0.05596396575
   largest_gap_state: leg_left_joint
   mean_gap: 0.02873121041
@@ -359,6 +371,12 @@ expert_policy_verdict:
   length_ratio: 1
   min_length_ratio: 0.8
   episodes: 30
+  base_travels: true
+  travel_state: rootx_vel
+  demo_speed: 2.969176026
+  speed: 3.015595173
+  progress_ratio: 1.01563368
+  min_progress_ratio: 0.8
   gap_columns: [state, gap, mean, demo_mean, demo_spread]
   largest_gaps:
     - [leg_left_joint, 0.05596396575, -0.3160704834, -0.335743671, 0.3786590823]
@@ -379,7 +397,7 @@ expert_policy_verdict:
     - [foot_joint, 0.01640158616, 0.1893886058, 0.1784332892, 0.7078418598]
     - [rootz_vel, 0.01212483193, 0.003531533732, 0.002001835579, 1.182050178]
   units: "gap of a state feature: W1 between the learner's and the demos' values over the demos' per-state std (spreads); demos against demos: odd demos against even ones"
-wall_s: 13.87776199
+wall_s: 23.41961639
 evaluated_run:
   directory: runs/walker2d_s5000
   state: done

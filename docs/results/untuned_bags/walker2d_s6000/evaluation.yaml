@@ -59,7 +59,7 @@ learner:
         x_velocities: [1.698136808, 1.6319201, 1.716075144, 1.690701177, 1.75512351, 1.681565364, 1.756621834, 1.704090523, 1.578788346, 1.743105385]
         lengths: [86, 86, 84, 84, 84, 84, 83, 85, 88, 84]
 expert_policy:
-  policy_file: /work/exp/pkg_v5/data/policies/walker2d_expert.bin
+  policy_file: data/policies/walker2d_expert.bin
   pooled:
     episodes: 30
     return_mean: 4014.237629
@@ -282,7 +282,7 @@ wasserstein:
   method: exact optimal assignment on uniform subsamples without replacement, Euclidean ground distance
 verdict:
   verdict: does_not
-  summary: "does not do what the demos do: its episodes last 101 steps, the demos' 1000 (below 0.80 of them); next thigh_joint 1.22, rootx_vel 1.18; demos against demos 0.01"
+  summary: "does not do what the demos do: its base covers 0.06 x the demos' distance per episode (rootx_vel 1.77, the demos' 2.97), below 0.80; its episodes last 101 steps, the demos' 1000 (below 0.80 of them); largest gap rootz 1.51 spreads; demos against demos 0.01"
   largest_gap: 1.506153459
   largest_gap_state: rootz
   mean_gap: 0.5480636629
@@ -293,6 +293,12 @@ verdict:
   length_ratio: 0.1007
   min_length_ratio: 0.8
   episodes: 30
+  base_travels: true
+  travel_state: rootx_vel
+  demo_speed: 2.966847827
+  speed: 1.766795002
+  progress_ratio: 0.05996810994
+  min_progress_ratio: 0.8
   gap_columns: [state, gap, mean, demo_mean, demo_spread]
   largest_gaps:
     - [rootz, 1.506153459, 1.12823798, 1.271805339, 0.09532053892]
@@ -315,7 +321,7 @@ verdict:
   units: "gap of a state feature: W1 between the learner's and the demos' values over the demos' per-state std (spreads); demos against demos: odd demos against even ones"
 non_expert_verdict:
   verdict: does_not
-  summary: "does not do what the demos do: largest gap rootz 7.19 spreads (limit 2.00); next rooty 4.83, leg_joint 2.68; demos against demos 0.01"
+  summary: "does not do what the demos do: its base covers 0.18 x the demos' distance per episode (rootx_vel 0.54, the demos' 2.97), below 0.80; largest gap rootz 7.19 spreads, beyond 2.00: it moves otherwise than the demos; next rooty 4.83, leg_joint 2.68; demos against demos 0.01"
   largest_gap: 7.191759288
   largest_gap_state: rootz
   mean_gap: 1.386980534
@@ -326,6 +332,12 @@ non_expert_verdict:
   length_ratio: 1
   min_length_ratio: 0.8
   episodes: 50
+  base_travels: true
+  travel_state: rootx_vel
+  demo_speed: 2.966847827
+  speed: 0.5414100238
+  progress_ratio: 0.1824866172
+  min_progress_ratio: 0.8
   gap_columns: [state, gap, mean, demo_mean, demo_spread]
   largest_gaps:
     - [rootz, 7.191759288, 0.5862829683, 1.271805339, 0.09532053892]
@@ -348,7 +360,7 @@ non_expert_verdict:
   units: "gap of a state feature: W1 between the learner's and the demos' values over the demos' per-state std (spreads); demos against demos: odd demos against even ones"
 expert_policy_verdict:
   verdict: does
-  summary: does what the demos do (largest gap leg_left_joint 0.06 spreads, limit 2.00; demos against demos 0.01; episodes 1000 steps, the demos' 1000)
+  summary: does what the demos do (its base covers 1.02 x the demos' distance per episode (rootx_vel 3.02, the demos' 2.97); episodes 1000 steps, the demos' 1000; largest gap leg_left_joint 0.06 spreads)
   largest_gap: 0.06016773348
   largest_gap_state: leg_left_joint
   mean_gap: 0.02865403519
@@ -359,6 +371,12 @@ expert_policy_verdict:
   length_ratio: 1
   min_length_ratio: 0.8
   episodes: 30
+  base_travels: true
+  travel_state: rootx_vel
+  demo_speed: 2.966847827
+  speed: 3.015595173
+  progress_ratio: 1.016430686
+  min_progress_ratio: 0.8
   gap_columns: [state, gap, mean, demo_mean, demo_spread]
   largest_gaps:
     - [leg_left_joint, 0.06016773348, -0.3160704834, -0.3372885928, 0.3807699945]
@@ -379,7 +397,7 @@ expert_policy_verdict:
     - [foot_left_joint, 0.01456951288, -0.5145278816, -0.5046705227, 0.6782983915]
     - [rootz_vel, 0.01165124503, 0.003531533732, 0.003357659663, 1.182278284]
   units: "gap of a state feature: W1 between the learner's and the demos' values over the demos' per-state std (spreads); demos against demos: odd demos against even ones"
-wall_s: 9.052686237
+wall_s: 19.57364941
 evaluated_run:
   directory: runs/walker2d_s6000
   state: done
