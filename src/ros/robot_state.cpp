@@ -42,11 +42,11 @@ BasePose fromTransform(const geometry_msgs::TransformStamped& ts) {
 }
 
 BasePose fromPose(const geometry_msgs::PoseStamped& s) {
-  BasePose p;
-  p.p[0] = s.pose.position.x, p.p[1] = s.pose.position.y, p.p[2] = s.pose.position.z;
-  p.q[0] = s.pose.orientation.w, p.q[1] = s.pose.orientation.x;
-  p.q[2] = s.pose.orientation.y, p.q[3] = s.pose.orientation.z;
-  return p;
+  geometry_msgs::TransformStamped t;
+  t.transform.translation.x = s.pose.position.x, t.transform.translation.y = s.pose.position.y;
+  t.transform.translation.z = s.pose.position.z;
+  t.transform.rotation = s.pose.orientation;
+  return fromTransform(t);
 }
 
 BasePose fromOdometry(const nav_msgs::Odometry& o) {

@@ -34,6 +34,23 @@ std::string readText(const std::string& path) {
   return ss.str();
 }
 
+/// The task's joint states as a robot driver publishes them (hinge and slide joints by name,
+/// positions and velocities), without @p drop_joint.
+sensor_msgs::JointState jointStates(const treward::sim::Task& t, const ros::Time& stamp,
+                                    const std::string& drop_joint = "") {
+  const mjModel* m = t.model();
+  sensor_msgs::JointState js;
+  js.header.stamp = stamp;
+  for (int j : t.jointStateJoints()) {
+    const std::string name = mj_id2name(m, mjOBJ_JOINT, j);
+    if (name == drop_joint) continue;
+    js.name.push_back(name);
+    js.position.push_back(t.data()->qpos[m->jnt_qposadr[j]]);
+    js.velocity.push_back(t.data()->qvel[m->jnt_dofadr[j]]);
+  }
+  return js;
+}
+
 struct Recording {
   std::vector<std::vector<std::vector<double>>> obs;  // episode, step, observation
 };
@@ -77,15 +94,7 @@ class RobotBag : public ::testing::Test {
         rec.obs.back().push_back(obs);
         if (k % every) continue;
         const ros::Time stamp(clock);
-        sensor_msgs::JointState js;
-        js.header.stamp = stamp;
-        for (int j : t->jointStateJoints()) {
-          const std::string name = mj_id2name(m, mjOBJ_JOINT, j);
-          if (name == drop_joint) continue;
-          js.name.push_back(name);
-          js.position.push_back(t->data()->qpos[m->jnt_qposadr[j]]);
-          js.velocity.push_back(t->data()->qvel[m->jnt_dofadr[j]]);
-        }
+        sensor_msgs::JointState js = jointStates(*t, stamp, drop_joint);
         if (!extra_joint.empty()) {
           js.name.push_back(extra_joint);
           js.position.push_back(0.0);
@@ -231,13 +240,7 @@ TEST_F(RobotBag, ARealDriversBagIsRead) {
         if (k % every) continue;
         if (e == 0 && k >= 40 && k < 46) continue;  // 0.3 s lost
         const ros::Time stamp(clock + jitter(rng) * t->dt());
-        sensor_msgs::JointState js;
-        js.header.stamp = stamp;
-        for (int j : t->jointStateJoints()) {
-          js.name.push_back(mj_id2name(m, mjOBJ_JOINT, j));
-          js.position.push_back(t->data()->qpos[m->jnt_qposadr[j]]);
-          js.velocity.push_back(t->data()->qvel[m->jnt_dofadr[j]]);
-        }
+        sensor_msgs::JointState js = jointStates(*t, stamp);
         js.name.insert(js.name.begin(), "camera_pan");  // the driver's own joint, first
         js.position.insert(js.position.begin(), 0.1);
         js.velocity.insert(js.velocity.begin(), 0.0);
@@ -296,14 +299,7 @@ TEST_F(RobotBag, ABasePoseFromMotionCaptureMapsLikeTf) {
           }
           if (e == 0) recorded.push_back(obs);
           const ros::Time stamp(clock);
-          sensor_msgs::JointState js;
-          js.header.stamp = stamp;
-          for (int j : t->jointStateJoints()) {
-            js.name.push_back(mj_id2name(m, mjOBJ_JOINT, j));
-            js.position.push_back(t->data()->qpos[m->jnt_qposadr[j]]);
-            js.velocity.push_back(t->data()->qvel[m->jnt_dofadr[j]]);
-          }
-          bag.write("/joint_states", stamp, js);
+          bag.write("/joint_states", stamp, jointStates(*t, stamp));
           const mjData* d = t->kinematics();
           const double* p = d->xpos + 3 * torso;
           const double* q = d->xquat + 4 * torso;
