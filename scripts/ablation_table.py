@@ -2,23 +2,20 @@
 """Markdown table of an ablation directory written by scripts/ablation:
 one row per variant with the learner's evaluated return, x-velocity, Pearson r (with and
 without the learner's rollouts), W1, env steps, wall time and the selected terms."""
-import csv
 import os
 import sys
 
-import yaml
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import treward_run_dir as rd  # noqa: E402
 
 
 def row(out, variant):
     d = os.path.join(out, variant)
-    ev_path = os.path.join(d, 'evaluation.yaml')
+    ev_path = os.path.join(d, rd.EVALUATION)
     if not os.path.exists(ev_path):
         return f'| {variant} | (not finished) | | | | | | |'
-    with open(ev_path) as f:
-        ev = yaml.safe_load(f)
-    with open(os.path.join(d, 'metrics.csv')) as f:
-        metrics = list(csv.DictReader(f))
-    last = metrics[-1]
+    ev = rd.read_evaluation(ev_path)
+    last = rd.metrics(d)[-1]
     wall = ''
     if os.path.exists(os.path.join(d, 'wall_s')):
         with open(os.path.join(d, 'wall_s')) as f:

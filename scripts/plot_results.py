@@ -17,7 +17,6 @@ Needs python3-matplotlib, python3-yaml, python3-numpy (Debian; ./scripts/setup i
 Run it with Debian's python: /usr/bin/python3 scripts/plot_results.py ...
 """
 import argparse
-import csv
 import math
 import os
 import sys
@@ -28,7 +27,9 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
-import yaml  # noqa: E402
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import treward_run_dir as rd  # noqa: E402
 
 
 def fail(msg):
@@ -48,8 +49,7 @@ def named(spec, what):
 def read_csv(path, needed):
     if not os.path.isfile(path):
         fail("%s: no such file" % path)
-    with open(path, newline="") as f:
-        rows = list(csv.DictReader(f))
+    rows = rd.read_csv(path)
     if not rows:
         fail("%s: no rows" % path)
     for col in needed:
@@ -85,8 +85,8 @@ def plot_irl(runs, out_dir, expert_return):
     fig, (ax_r, ax_w) = plt.subplots(1, 2, figsize=(11, 4))
     any_w = False
     for name, d in runs:
-        rows = read_csv(os.path.join(d, "metrics.csv"), ["iteration", "return_gt_mean"])
-        it = [int(r["iteration"]) for r in rows]
+        rows = read_csv(os.path.join(d, rd.METRICS), ["iteration", "return_gt_mean"])
+        it = [r["iteration"] for r in rows]
         ret = np.array([num(r["return_gt_mean"]) for r in rows])
         std = np.array([num(r.get("return_gt_std")) for r in rows])
         (line,) = ax_r.plot(it, ret, marker="o", ms=3, label=name)
@@ -116,8 +116,10 @@ def plot_irl(runs, out_dir, expert_return):
 def plot_scatter(path, out_dir):
     if not os.path.isfile(path):
         fail("%s: no such file" % path)
-    with open(path) as f:
-        ev = yaml.safe_load(f)
+    try:
+        ev = rd.read_evaluation(path)
+    except rd.RunDirError as e:
+        fail(str(e))
     try:
         corr = ev["correlation"]
         cols = corr["sample_columns"]

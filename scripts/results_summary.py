@@ -7,30 +7,18 @@ Reads OUT_DIR/irl_<mode>/{evaluation.yaml,metrics.csv}, OUT_DIR/rl_*/train_polic
 OUT_DIR/amend_x{1,2,0.5}/evaluation.yaml as written by `treward learn`, `treward evaluate` and
 `treward train-policy`.
 """
-import csv
 import math
 import os
 import sys
 
-import yaml
-
-
-def load(path):
-    with open(path) as f:
-        return yaml.safe_load(f)
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import treward_run_dir as rd  # noqa: E402
 
 
 def fmt(x, nd=0):
     if x is None or (isinstance(x, float) and not math.isfinite(x)):
         return "n/a"
     return "%.*f" % (nd, x)
-
-
-def last_metrics(run):
-    path = os.path.join(run, "metrics.csv")
-    with open(path, newline="") as f:
-        rows = list(csv.DictReader(f))
-    return rows[-1] if rows else {}
 
 
 def main():
@@ -43,8 +31,8 @@ def main():
     print("|---|---|---|---|---|---|---|---|---|---|---|")
     for m in modes:
         run = os.path.join(out, "irl_" + m)
-        ev = load(os.path.join(run, "evaluation.yaml"))
-        met = last_metrics(run)
+        ev = rd.read_evaluation(os.path.join(run, rd.EVALUATION))
+        met = (rd.metrics(run) or [{}])[-1]
         lp = ev["learner"]["pooled"]
         corr = ev["correlation"]
         w = ev["wasserstein"]
@@ -57,13 +45,13 @@ def main():
             fmt(float(met.get("wall_s_total", "nan")) / 60, 1)))
     print()
     print("Correlation set of the %s run: %s" % (
-        modes[0], ", ".join("%s %d" % (k, v) for k, v in load(
-            os.path.join(out, "irl_" + modes[0], "evaluation.yaml"))["correlation"]["mix"].items())))
+        modes[0], ", ".join("%s %d" % (k, v) for k, v in rd.read_evaluation(
+            os.path.join(out, "irl_" + modes[0], rd.EVALUATION))["correlation"]["mix"].items())))
     print()
     for name in ("rl_recovered", "rl_ground_truth"):
         p = os.path.join(out, name, "train_policy.yaml")
         if os.path.isfile(p):
-            t = load(p)
+            t = rd.load_mapping(p)
             s = t.get("summary", {})
             print("- %s: %s" % (name, ", ".join("%s %s" % (k, v) for k, v in s.items()
                                                  if not isinstance(v, (list, dict)))))
@@ -77,10 +65,10 @@ def main():
         print("| x-velocity weight | mean x-velocity (m/s), mean +- std over episodes | ground-truth return |")
         print("|---|---|---|")
         for f in ("1", "2", "0.5"):
-            p = os.path.join(out, "amend_x" + f, "evaluation.yaml")
+            p = os.path.join(out, "amend_x" + f, rd.EVALUATION)
             if not os.path.isfile(p):
                 continue
-            learner = load(p)["learner"]
+            learner = rd.read_evaluation(p)["learner"]
             lp = learner["pooled"]
             xs = [x for ps in learner.get("per_seed", []) for x in ps["stats"].get("x_velocities", [])]
             sd = math.sqrt(sum((x - lp["mean_x_velocity"]) ** 2 for x in xs) / len(xs)) if xs else float("nan")

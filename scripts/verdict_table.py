@@ -24,12 +24,12 @@ quantity as the base's velocity state) over the demos' speed of evaluation.yaml,
 length_ratio. The table's title counts those iterations.
 """
 import argparse
-import csv
 import math
 import os
 import sys
 
-import yaml
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import treward_run_dir as rd  # noqa: E402
 
 SUCCESS, FAILURE = 0.8, 0.5
 
@@ -40,12 +40,11 @@ def klass(ratio):
     return 'success' if ratio >= SUCCESS else 'failure' if ratio < FAILURE else 'between'
 
 
-def read_run(d, evaluation='evaluation.yaml'):
+def read_run(d, evaluation=rd.EVALUATION):
     ev_path = os.path.join(d, evaluation)
     if not os.path.exists(ev_path):
         return None
-    with open(ev_path) as f:
-        ev = yaml.safe_load(f)
+    ev = rd.read_evaluation(ev_path)
     v = ev.get('verdict') or {}
     run = {
         'dir': d,
@@ -78,22 +77,19 @@ def read_run(d, evaluation='evaluation.yaml'):
     if ev.get('expert_policy_verdict') and ev.get('expert_policy') and run['expert']:
         run['references'].append(('expert policy', ev['expert_policy_verdict']['verdict'],
                                   ev['expert_policy']['pooled']['return_mean'] / run['expert']))
-    m_path = os.path.join(d, 'metrics.csv')
-    if os.path.exists(m_path):
-        min_len = v.get('min_length_ratio', 0.8)
-        min_progress = v.get('min_progress_ratio', 0.8)
-        with open(m_path) as f:
-            for r in csv.DictReader(f):
-                verdict = r.get('verdict')
-                if verdict not in ('does', 'does_not'):
-                    continue
-                if run['travels'] and 'progress_ratio' not in r:
-                    # an earlier metrics.csv: the travel verdict from its own columns
-                    progress = float(r['x_velocity_mean']) / v['demo_speed'] * float(r['length_ratio'])
-                    verdict = 'does' if float(r['length_ratio']) >= min_len and progress >= min_progress else 'does_not'
-                    run['reconstructed'] += 1
-                ratio = float(r['return_gt_mean']) / run['expert'] if run['expert'] else float('nan')
-                run['iterations'].append((int(r['iteration']), verdict, ratio))
+    min_len = v.get('min_length_ratio', 0.8)
+    min_progress = v.get('min_progress_ratio', 0.8)
+    for r in rd.metrics(d, missing_ok=True):
+        verdict = r.get('verdict')
+        if verdict not in ('does', 'does_not'):
+            continue
+        if run['travels'] and 'progress_ratio' not in r:
+            # an earlier metrics.csv: the travel verdict from its own columns
+            progress = r['x_velocity_mean'] / v['demo_speed'] * r['length_ratio']
+            verdict = 'does' if r['length_ratio'] >= min_len and progress >= min_progress else 'does_not'
+            run['reconstructed'] += 1
+        ratio = r['return_gt_mean'] / run['expert'] if run['expert'] else float('nan')
+        run['iterations'].append((r['iteration'], verdict, ratio))
     return run
 
 
@@ -122,7 +118,7 @@ def confusion_md(title, c):
 def main(argv):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument('runs', nargs='+')
-    ap.add_argument('--evaluation', default='evaluation.yaml', help='the evaluation file of each run')
+    ap.add_argument('--evaluation', default=rd.EVALUATION, help='the evaluation file of each run')
     ap.add_argument('--compare', help="a second evaluation file of each run: its verdict beside the first's")
     ap.add_argument('--markdown', help='also write the tables to this file')
     a = ap.parse_args(argv)
