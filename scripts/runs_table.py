@@ -24,13 +24,14 @@ The tables of docs/ are rewritten with
 Every file named is checked for its markers before anything is written.
 
 A run directory is a folder holding evaluation.yaml (`treward evaluate --out`); each
-evaluation*.yaml in it is one row (e.g. evaluation_paper.yaml from `--protocol paper`). Read:
-evaluation.yaml (task, bag, protocol, learner return), metrics.csv (env steps of an IRL run, and
-the learner's rollouts over its last 10 iterations: how steady the run ends),
-reward.yaml (terms), settings.yaml (the IRL settings, irl.seed among them; written by `treward
-learn` / irl_learner since 2026-12-18; `adversarial.kind` gail or airl is the mode of an
-adversarial baseline, whose size is discriminator.yaml's parameter count) and, for older runs,
-checkpoint/state.yaml or a `seed` file. A value a directory does not record is left empty.
+evaluation*.yaml in it is one row (e.g. evaluation_paper.yaml from `--protocol paper`). Read
+(through scripts/treward_run_dir.py): evaluation.yaml (task, protocol, learner return),
+demos.yaml (bag; a run from before it: the --bag of its evaluation file's command line),
+metrics.csv (env steps of an IRL run, and the learner's rollouts over its last 10 iterations:
+how steady the run ends), reward.yaml (terms), settings.yaml (the IRL settings, irl.seed among
+them; written by `treward learn` / irl_learner since 2026-12-18; `adversarial.kind` gail or airl
+is the mode of an adversarial baseline, whose size is discriminator.yaml's parameter count) and,
+for older runs, checkpoint/state.yaml or a `seed` file. A value a directory does not record is left empty.
 
 The mode of a run: `adversarial.kind` (gail, airl), else the directory name irl_<mode> (the
 layout of scripts/results, which runs `treward learn --mode <mode>` into OUT/irl_<mode>; a run fed
@@ -57,7 +58,8 @@ import os
 import re
 import sys
 
-import yaml
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import treward_run_dir as rd  # noqa: E402
 
 COLUMNS = ["task", "mode", "bag", "irl_seed", "env_steps", "protocol", "return_mean", "return_std",
            "x_velocity", "terms", "variant", "run_dir", "last10_rollouts_mean", "last10_rollouts_min",
@@ -65,14 +67,6 @@ COLUMNS = ["task", "mode", "bag", "irl_seed", "env_steps", "protocol", "return_m
 LAST = 10  # iterations of metrics.csv summarised: how steady the learner is at the end of the run
 BEGIN, END = "<!-- runs-table:begin -->", "<!-- runs-table:end -->"
 CELLS_BEGIN, CELLS_END = "<!-- cells-table:begin -->", "<!-- cells-table:end -->"
-
-
-def load_yaml(path):
-    try:
-        with open(path) as f:
-            return yaml.safe_load(f) or {}
-    except (OSError, yaml.YAMLError):
-        return {}
 
 
 def protocol(cfg):
@@ -87,29 +81,9 @@ def protocol(cfg):
     return "termination %s, %s actions" % ("on" if term else "off", acts)
 
 
-def bag_of(path):
-    """The --bag of the `# treward evaluate ...` command line at the top of evaluation.yaml."""
-    try:
-        with open(path) as f:
-            first = f.readline()
-    except OSError:
-        return ""
-    m = re.search(r"--bag (\S+)", first)
-    return os.path.basename(m.group(1)) if m else ""
-
-
-def metrics_rows(run):
-    """The rows of the run's metrics.csv ([] without one)."""
-    try:
-        with open(os.path.join(run, "metrics.csv")) as f:
-            return list(csv.DictReader(f))
-    except OSError:
-        return []
-
-
 def env_steps(metrics):
     try:
-        return int(float(metrics[-1]["env_steps_total"])) if metrics else ""
+        return int(metrics[-1]["env_steps_total"]) if metrics else ""
     except (KeyError, TypeError, ValueError):
         return ""
 
@@ -127,10 +101,10 @@ def last_rollouts(metrics, n=LAST):
 
 
 def irl_seed(run):
-    s = load_yaml(os.path.join(run, "settings.yaml"))
+    s = rd.read(run, rd.SETTINGS)
     if "irl.seed" in s:
         return str(s["irl.seed"])
-    st = load_yaml(os.path.join(run, "checkpoint", "state.yaml"))
+    st = rd.read(run, rd.CHECKPOINT_STATE)
     if "irl.seed" in (st.get("config") or {}):
         return str(st["config"]["irl.seed"])
     try:
@@ -141,17 +115,17 @@ def irl_seed(run):
 
 
 def mode_of(run):
-    kind = load_yaml(os.path.join(run, "settings.yaml")).get("adversarial.kind")
+    kind = rd.read(run, rd.SETTINGS).get("adversarial.kind")
     if kind and kind != "irl":
         return kind  # gail | airl: the adversarial baselines
     m = re.fullmatch(r"irl_(\w+)", os.path.basename(os.path.normpath(run)))
     if m:
         return m.group(1)  # scripts/results' OUT/irl_<mode>, whatever selection.yaml says
-    for name in ("selection.yaml", "selection_config_used.yaml"):
-        sel = load_yaml(os.path.join(run, name))
-        if isinstance(sel, dict) and (sel.get("selection") or {}).get("mode"):
+    for name in (rd.SELECTION, "selection_config_used.yaml"):
+        sel = rd.read(run, name)
+        if (sel.get("selection") or {}).get("mode"):
             return sel["selection"]["mode"]
-    tp = load_yaml(os.path.join(run, "train_policy.yaml"))
+    tp = rd.read(run, "train_policy.yaml")
     if tp:
         return "rl_on_ground_truth" if tp.get("reward") == "ground_truth" else "rl_on_reward"
     return ""
@@ -168,25 +142,25 @@ def check_current(run, evaluation, ev):
     iterations the run held (evaluated_run.completed_iterations), and a resume that trained the run
     on since leaves status.yaml with more. (Older evaluation files have no such record.)"""
     was = (ev.get("evaluated_run") or {}).get("completed_iterations")
-    now = load_yaml(os.path.join(run, "status.yaml")).get("completed_iterations")
+    now = rd.status(run).get("completed_iterations")
     if was is not None and now is not None and was != now:
         sys.exit("runs_table: %s evaluates the policy of iteration %s, but the run now holds %s "
                  "iterations (status.yaml): evaluate it again (treward evaluate --run %s --bag B.bag --out %s)"
                  % (os.path.join(run, evaluation), was, now, run, os.path.join(run, evaluation)))
 
 
-def row(root, run, evaluation="evaluation.yaml"):
-    ev = load_yaml(os.path.join(run, evaluation))
+def row(root, run, evaluation=rd.EVALUATION):
+    ev = rd.read_evaluation(os.path.join(run, evaluation))
     check_current(run, evaluation, ev)
     pooled = (ev.get("learner") or {}).get("pooled") or {}
-    reward = load_yaml(os.path.join(run, "reward.yaml"))
+    reward = rd.read(run, rd.REWARD)
     rel = os.path.relpath(run, root)
-    metrics = metrics_rows(run)
+    metrics = rd.metrics(run, missing_ok=True)
     last_mean, last_min, last_max = last_rollouts(metrics)
     return {
         "task": ev.get("task", ""),
         "mode": mode_of(run),
-        "bag": bag_of(os.path.join(run, evaluation)),
+        "bag": os.path.basename(rd.demos(run, evaluation).get("bag", "")),
         "irl_seed": irl_seed(run),
         "env_steps": env_steps(metrics),
         "protocol": protocol(ev.get("config") or {}),
@@ -195,7 +169,7 @@ def row(root, run, evaluation="evaluation.yaml"):
         "x_velocity": fmt(pooled.get("mean_x_velocity"), 2),
         # the reward's size: its terms, or an adversarial network's parameter count
         "terms": len(reward.get("terms") or []) or
-                 load_yaml(os.path.join(run, "discriminator.yaml")).get("parameters", ""),
+                 rd.read(run, rd.DISCRIMINATOR_YAML).get("parameters", ""),
         "variant": rel.split(os.sep)[1] if len(rel.split(os.sep)) > 2 else "",
         "run_dir": rel,
         "last10_rollouts_mean": last_mean,
@@ -231,13 +205,13 @@ def modes_of_copies(rows):
 def unevaluated_row(root, run):
     """A train-policy directory without an evaluation file: train_policy.yaml's own evaluation and
     the last LAST training episodes of learning_curve.csv (Markdown table only)."""
-    tp = load_yaml(os.path.join(run, "train_policy.yaml"))
+    tp = rd.read(run, "train_policy.yaml")
     summary = tp.get("summary") or {}
     rel = os.path.relpath(run, root)
+    curve = rd.read_csv(os.path.join(run, "learning_curve.csv"), missing_ok=True)
     try:
-        with open(os.path.join(run, "learning_curve.csv")) as f:
-            vals = [float(r["return_gt"]) for r in csv.DictReader(f)][-LAST:]
-    except (OSError, KeyError, TypeError, ValueError):
+        vals = [float(r["return_gt"]) for r in curve][-LAST:]
+    except (KeyError, TypeError, ValueError):
         vals = []
     n = summary.get("eval_episodes")
     return {
@@ -264,18 +238,9 @@ def find_unevaluated(root):
     out = []
     for base, dirs, files in os.walk(root):
         dirs.sort()
-        if "train_policy.yaml" in files and not any(re.fullmatch(r"evaluation.*\.yaml", f) for f in files):
+        if "train_policy.yaml" in files and not any(rd.is_evaluation(f) for f in files):
             out.append(base)
     return sorted(out)
-
-
-def find_runs(root):
-    runs = []
-    for base, dirs, files in os.walk(root):
-        dirs.sort()
-        if "evaluation.yaml" in files:
-            runs.append(base)
-    return sorted(runs)
 
 
 def markdown(rows):
@@ -349,11 +314,7 @@ def main(argv):
     cells_file = opts.get("--cells", os.path.join(root, "cells.yaml"))
     cells = None
     if "--cells" in opts or os.path.exists(cells_file):
-        try:
-            with open(cells_file) as f:
-                cells = yaml.safe_load(f) or []
-        except (OSError, yaml.YAMLError) as e:
-            sys.exit("runs_table: %s: %s" % (cells_file, e))
+        cells = rd.load_yaml(cells_file) or []
         if not isinstance(cells, list):
             sys.exit("runs_table: %s: expected a list of cells" % cells_file)
     runs_md = opts.get("--runs-md", opts.get("--results-md"))
@@ -374,8 +335,7 @@ def main(argv):
                 sys.exit("runs_table: %s: %s" % (path, e))
         if begin not in texts[path] or end not in texts[path]:
             sys.exit("runs_table: %s has no %s ... %s markers" % (path, begin, end))
-    rows = [row(root, r, e) for r in find_runs(root)
-            for e in sorted(f for f in os.listdir(r) if re.fullmatch(r"evaluation.*\.yaml", f))]
+    rows = [row(root, r, e) for r in rd.find_runs(root) for e in rd.evaluation_files(r)]
     modes_of_copies(rows)
     rows.sort(key=lambda r: (r["task"], r["mode"], r["variant"], r["irl_seed"], r["run_dir"]))
     cells_md = cells_markdown(cells, rows) if cells is not None else None  # checked before writing
@@ -404,4 +364,7 @@ def main(argv):
 
 
 if __name__ == "__main__":
-    main(sys.argv[1:])
+    try:
+        main(sys.argv[1:])
+    except rd.RunDirError as e:  # a malformed file of a run directory (or the cells file), named
+        sys.exit("runs_table: %s" % e)

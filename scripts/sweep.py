@@ -38,7 +38,8 @@ import yaml
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 import runs_table  # noqa: E402  (the results tables' row reader)
-from sweep_run import treward_command, write_atomic  # noqa: E402  (shared with the runs' side)
+import treward_run_dir as rd  # noqa: E402
+from sweep_run import DONE_FILE, treward_command, write_atomic  # noqa: E402  (shared with the runs' side)
 
 TASKS = ('half_cheetah', 'hopper', 'walker2d', 'ant')
 PROTOCOLS = ('gymnasium', 'paper')
@@ -72,15 +73,9 @@ def package_dir():
 
 def load_yaml_file(path, what):
     try:
-        with open(path) as f:
-            data = yaml.safe_load(f)
-    except OSError as e:
-        fail('%s %s: %s' % (what, path, e.strerror))
-    except yaml.YAMLError as e:
-        fail('%s %s: not YAML: %s' % (what, path, e))
-    if not isinstance(data, dict):
-        fail('%s %s: expected a mapping' % (what, path))
-    return data
+        return rd.load_mapping(path)
+    except rd.RunDirError as e:
+        fail('%s %s' % (what, e))
 
 
 def as_list(spec, key, path, default=None):
@@ -313,7 +308,7 @@ class Sweep:
         self.stopping = False
 
     def done_file(self, run):
-        return os.path.join(self.out, run, 'sweep_done.yaml')
+        return os.path.join(self.out, run, DONE_FILE)
 
     def log(self, msg):
         print('[sweep %s] %s' % (time.strftime('%H:%M:%S'), msg), flush=True)
@@ -486,8 +481,8 @@ def report(out, write=True, cells=None):
     and protocol the mean +- std over the seeds' mean returns (population std, as RESULTS' cells)
     and every seed's figure; then every run. Written to out/report.md, plots next to it."""
     rows = []
-    for run in runs_table.find_runs(out):
-        for e in sorted(f for f in os.listdir(run) if re.fullmatch(r'evaluation.*\.yaml', f)):
+    for run in rd.find_runs(out):
+        for e in rd.evaluation_files(run):
             r = runs_table.row(out, run, e)
             m = re.search(r'seed_(\d+)$', run)
             if not r['irl_seed'] and m:
@@ -537,7 +532,6 @@ def plot(out, groups):
         import matplotlib.pyplot as plt
     except ImportError:
         return
-    import csv
     tasks = sorted(set(k[0] for k in groups))
     for task in tasks:
         fig, ax = plt.subplots(figsize=(7, 4))
@@ -547,14 +541,13 @@ def plot(out, groups):
             seeds = [d for d in sorted(os.listdir(mdir)) if re.fullmatch(r'seed_\d+', d)] if os.path.isdir(mdir) else []
             labelled = False
             for seed in seeds:
-                path = os.path.join(mdir, seed, 'metrics.csv')
+                path = os.path.join(mdir, seed, rd.METRICS)
+                if not os.path.isfile(path):
+                    continue
                 try:
-                    with open(path) as f:
-                        rs = list(csv.DictReader(f))
+                    rs = rd.read_csv(path)
                     xs = [float(r['env_steps_total']) for r in rs]
                     ys = [float(r['return_gt_mean']) for r in rs]
-                except OSError:
-                    continue
                 except (KeyError, TypeError, ValueError) as e:  # not an IRL metrics.csv: no curve, the tables stand
                     print('treward sweep: %s: no curve (column %s missing or not a number)' % (path, e), file=sys.stderr)
                     continue
@@ -639,7 +632,7 @@ def main(argv):
         cells_file = a.cells or os.path.join(root, 'cells.yaml')
         cells = None
         if a.cells or os.path.isfile(cells_file):
-            data = yaml.safe_load(open(cells_file)) if os.path.isfile(cells_file) else None
+            data = rd.load_yaml(cells_file) if os.path.isfile(cells_file) else None
             if not isinstance(data, list):
                 fail('--cells %s: expected a list of cells (cell, runs)' % cells_file)
             cells = (cells_file, data)
@@ -673,4 +666,7 @@ def main(argv):
 
 
 if __name__ == '__main__':
-    sys.exit(main(sys.argv[1:]))
+    try:
+        sys.exit(main(sys.argv[1:]))
+    except rd.RunDirError as e:  # a malformed file of a run directory, named
+        fail(str(e))
