@@ -27,10 +27,9 @@ import tempfile
 
 import yaml
 
-# What `treward learn` writes after each iteration (learn::run_files::kProgress), and its status
-# file (learn::run_files::kStatus).
-PROGRESS_FILE = 'progress.yaml'
-STATUS_FILE = 'status.yaml'
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import treward_run_dir as rd  # noqa: E402
+
 DONE_FILE = 'sweep_done.yaml'
 
 
@@ -47,16 +46,6 @@ def write_atomic(path, data):
     with os.fdopen(fd, 'wb') as f:
         f.write(data)
     os.replace(tmp, path)
-
-
-def read_yaml(path):
-    """The mapping in @p path, or {} when it is missing or not a mapping."""
-    try:
-        with open(path) as f:
-            data = yaml.safe_load(f)
-    except (OSError, yaml.YAMLError):
-        return {}
-    return data if isinstance(data, dict) else {}
 
 
 def package_root():
@@ -115,7 +104,7 @@ class RunSteps:
 
     def read_progress(self):
         """progress.yaml of the run directory when it has changed since the last call, else None."""
-        path = os.path.join(self.run_dir, PROGRESS_FILE)
+        path = os.path.join(self.run_dir, rd.PROGRESS)
         try:
             mtime = os.stat(path).st_mtime_ns
         except OSError:
@@ -123,11 +112,11 @@ class RunSteps:
         if mtime == self.progress_mtime:
             return None
         self.progress_mtime = mtime
-        p = read_yaml(path)
         try:
+            p = rd.read(self.run_dir, rd.PROGRESS)
             return {'iteration': int(p['iteration']), 'iterations': int(p['iterations']),
                     'return_gt_mean': float(p['return_gt_mean']), 'eta_s': float(p['eta_s'])}
-        except (KeyError, TypeError, ValueError):
+        except (rd.RunDirError, KeyError, TypeError, ValueError):
             return None  # written atomically, so only a file of another version gets here
 
     def call(self, cmd, state, log_name):
@@ -209,7 +198,7 @@ class RunSteps:
         self.write_profile()
         learned = os.path.join(self.work, 'learned')
         if not os.path.exists(learned):
-            resume = os.path.isfile(os.path.join(self.run_dir, 'checkpoint', 'state.yaml'))
+            resume = os.path.isfile(os.path.join(self.run_dir, rd.CHECKPOINT_STATE))
             cmd = treward_command() + ['learn', '--bag', bag, '--task', self.run['task'], '--profile',
                                     os.path.join(self.work, 'profile.yaml'), '--mode', self.run['mode'],
                                     '--out', self.run_dir, '--resume' if resume else '--overwrite']
@@ -222,7 +211,7 @@ class RunSteps:
             self.call(cmd, 'learning', 'learn.log')
             open(learned, 'w').close()
         for protocol in self.run.get('protocols') or ['gymnasium']:
-            name = 'evaluation.yaml' if protocol == 'gymnasium' else 'evaluation_%s.yaml' % protocol
+            name = rd.EVALUATION if protocol == 'gymnasium' else 'evaluation_%s.yaml' % protocol
             if not os.path.isfile(os.path.join(self.run_dir, name)):
                 cmd = treward_command() + ['evaluate', '--run', self.run_dir, '--bag', bag, '--protocol', protocol,
                                         '--out', os.path.join(self.run_dir, name)]
@@ -242,12 +231,15 @@ def write_status(run_dir, state, message, job):
     it (recording the bag, a bag it refuses before its run starts, evaluating, a signal between
     steps), the Slurm job's record that `treward sweep --status` reads (job id, exit code, log),
     and that a Slurm run continues by submitting the sweep again."""
-    old = read_yaml(os.path.join(run_dir, STATUS_FILE))
+    try:
+        old = rd.status(run_dir)
+    except rd.RunDirError:
+        old = {}  # this writer is the one to record a failure: a malformed file is replaced
     s = {k: old[k] for k in ('completed_iterations', 'iterations', 'run_id') if k in old}
     s.update(state=state, message=message, updated=now())
     s.update({k: v for k, v in job.items() if v not in (None, '')})
     text = '# treward run status (treward learn; the Slurm array task of treward sweep)\n'
-    write_atomic(os.path.join(run_dir, STATUS_FILE), text + yaml.safe_dump(s, sort_keys=False))
+    write_atomic(os.path.join(run_dir, rd.STATUS), text + yaml.safe_dump(s, sort_keys=False))
 
 
 def threads_extra(run, cpus):
@@ -263,7 +255,11 @@ def threads_extra(run, cpus):
 
 def slurm_task(runs_file, index):
     """Run entry @p index of @p runs_file (written by `treward sweep --backend slurm`)."""
-    data = read_yaml(runs_file)
+    try:
+        data = rd.load_mapping(runs_file)
+    except rd.RunDirError as e:
+        print('sweep_run: %s' % e, file=sys.stderr)
+        return 2
     runs = data.get('runs') or []
     if not 0 <= index < len(runs):
         print('sweep_run: %s has no run %d (it lists %d)' % (runs_file, index, len(runs)), file=sys.stderr)

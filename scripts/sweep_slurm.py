@@ -28,7 +28,8 @@ import yaml
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
-from sweep_run import DONE_FILE, STATUS_FILE, PROGRESS_FILE, now, read_yaml, treward_command, write_atomic, write_status  # noqa: E402
+import treward_run_dir as rd  # noqa: E402
+from sweep_run import DONE_FILE, now, treward_command, write_atomic, write_status  # noqa: E402
 
 SLURM_KEYS = {'partition', 'time', 'cpus_per_task', 'mem', 'account', 'qos', 'sbatch', 'prologue', 'env_loader',
               'max_running', 'job_name'}
@@ -120,7 +121,7 @@ class SlurmSweep:
         self.env_loader = env_loader
         self.user = getpass.getuser()
         if runs is None:
-            data = read_yaml(os.path.join(self.dir, 'sweep.yaml'))
+            data = rd.load_mapping(os.path.join(self.dir, 'sweep.yaml'), missing_ok=True)
             if not data.get('runs'):
                 raise ValueError('%s is not a Slurm sweep folder (no %s; `treward sweep --spec S --backend slurm '
                                  '--out %s` makes one)' % (out, os.path.join(self.dir, 'sweep.yaml'), out))
@@ -136,7 +137,7 @@ class SlurmSweep:
     # ---- what Slurm and the run directories say ------------------------------------------------
 
     def submissions(self):
-        return read_yaml(os.path.join(self.dir, 'submissions.yaml')).get('submissions') or []
+        return rd.load_mapping(os.path.join(self.dir, 'submissions.yaml'), missing_ok=True).get('submissions') or []
 
     def jobs(self):
         """run -> its latest array task: {job (array id), task (index), submission, log}."""
@@ -195,10 +196,10 @@ class SlurmSweep:
         for run in self.names:
             d = os.path.join(self.out, run)
             j = jobs.get(run)
-            st = read_yaml(os.path.join(d, STATUS_FILE))
+            st = rd.status(d)
             s = {'state': 'new', 'slurm': '', 'job': '', 'exit_code': st.get('exit_code', ''),
                  'message': st.get('message', ''), 'log': '', 'line': last_line(d)}
-            p = read_yaml(os.path.join(d, PROGRESS_FILE))
+            p = rd.read(d, rd.PROGRESS)
             s['iteration'], s['iterations'] = p.get('iteration', ''), p.get('iterations', '')
             s['return'] = p.get('return_gt_mean', '')
             if j:
@@ -233,7 +234,7 @@ class SlurmSweep:
             if run in pending_ended:
                 s = out[run]
                 d = os.path.join(self.out, run)
-                never_started = read_yaml(os.path.join(d, STATUS_FILE)).get('state') == 'queued'
+                never_started = rd.status(d).get('state') == 'queued'
                 if (e and e[0].startswith('CANCELLED')) or (not e and never_started):
                     # cancelled (or gone) before its task started: nothing ran, the next
                     # submission starts it
@@ -329,7 +330,7 @@ class SlurmSweep:
                 if s['state'] == 'failed':
                     self.log('%s failed before (Slurm job %s, exit code %s): submitted again' % (
                         r['run'], s['job'], s['exit_code']))
-                if os.path.isfile(os.path.join(self.out, r['run'], 'checkpoint', 'state.yaml')):
+                if os.path.isfile(os.path.join(self.out, r['run'], rd.CHECKPOINT_STATE)):
                     self.log('%s resumes its checkpoint' % r['run'])
                 todo.append(r)
             done = sum(1 for s in states.values() if s['state'] == 'done')
