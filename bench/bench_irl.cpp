@@ -96,10 +96,10 @@ int main(int argc, char** argv) {
   const std::string profile_file =
       profile.find('/') != std::string::npos ? profile : io::findPackageFile("config/profiles/" + profile + ".yaml");
   const io::SelectionRecord sel = io::loadSelectionYaml(selection);
-  pipeline::DemoSource src;
+  rosio::DemoSource src;
   src.bag = bag;
   src.task = task;
-  const std::vector<StateTrajectory> expert = pipeline::loadExpertTrajectories(src);
+  const std::vector<StateTrajectory> expert = rosio::loadExpertTrajectories(src);
   const learn::IrlConfig base =
       learn::configForSelection(learn::IrlConfig::fromFile(profile_file, task, io::taskFilePath(task)), sel);
 

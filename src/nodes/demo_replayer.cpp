@@ -7,17 +7,17 @@
 
 int main(int argc, char** argv) {
   ros::init(argc, argv, "demo_replayer");
-  treward::rospath::usePackagePath();
+  treward::rosio::usePackagePath();
   ros::NodeHandle nh, pnh("~");
   try {
-    treward::DemoReplayerNode node(nh, pnh);
+    treward::rosio::DemoReplayerNode node(nh, pnh);
     const bool ok = node.run();
-    if (!ok) treward::rosutil::reportRunFailure(nh, pnh, "demo_replayer", node.failure());
+    if (!ok) treward::rosio::reportRunFailure(nh, pnh, "demo_replayer", node.failure());
     if (ok && node.keepAlive()) ros::spin();  // a failure ends the node (and a launch that requires it)
     return ok ? 0 : 1;
   } catch (const std::exception& e) {
     ROS_FATAL("demo_replayer: %s", e.what());
-    treward::rosutil::reportRunFailure(nh, pnh, "demo_replayer", e.what());
+    treward::rosio::reportRunFailure(nh, pnh, "demo_replayer", e.what());
     return 1;
   }
 }

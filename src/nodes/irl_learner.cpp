@@ -9,10 +9,10 @@
 int main(int argc, char** argv) {
   std::setvbuf(stdout, nullptr, _IOLBF, 0);  // progress lines reach roslaunch promptly
   ros::init(argc, argv, "irl_learner");
-  treward::rospath::usePackagePath();
+  treward::rosio::usePackagePath();
   ros::NodeHandle nh, pnh("~");
   try {
-    treward::IrlLearnerNode node(nh, pnh);
+    treward::rosio::IrlLearnerNode node(nh, pnh);
     ros::spin();
     return node.exitCode();
   } catch (const std::exception& e) {

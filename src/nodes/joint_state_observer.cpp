@@ -11,10 +11,10 @@
 
 int main(int argc, char** argv) {
   ros::init(argc, argv, "joint_state_observer");
-  treward::rospath::usePackagePath();
+  treward::rosio::usePackagePath();
   ros::NodeHandle nh, pnh("~");
   try {
-    treward::JointStateObserverNode node(nh, pnh);
+    treward::rosio::JointStateObserverNode node(nh, pnh);
     ros::spin();
   } catch (const std::exception& e) {
     ROS_FATAL("joint_state_observer: %s", e.what());

@@ -9,10 +9,10 @@
 int main(int argc, char** argv) {
   std::setvbuf(stdout, nullptr, _IOLBF, 0);  // progress lines reach roslaunch promptly
   ros::init(argc, argv, "reward_server");
-  treward::rospath::usePackagePath();
+  treward::rosio::usePackagePath();
   ros::NodeHandle nh, pnh("~");
   try {
-    treward::RewardServer server(nh, pnh);
+    treward::rosio::RewardServer server(nh, pnh);
     ros::spin();
   } catch (const std::exception& e) {
     ROS_FATAL("reward_server: %s", e.what());

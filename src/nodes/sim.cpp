@@ -12,10 +12,10 @@
 int main(int argc, char** argv) {
   std::setvbuf(stdout, nullptr, _IOLBF, 0);  // progress lines reach roslaunch promptly
   ros::init(argc, argv, "sim");
-  treward::rospath::usePackagePath();
+  treward::rosio::usePackagePath();
   ros::NodeHandle nh, pnh("~");
   try {
-    treward::SimNode node(nh, pnh);
+    treward::rosio::SimNode node(nh, pnh);
     node.spin();
   } catch (const std::exception& e) {
     ROS_FATAL("sim: %s", e.what());

@@ -21,7 +21,7 @@
 #include "treward/core/episodes.h"
 #include "treward/core/strings.h"
 
-namespace treward::bagio {
+namespace treward::rosio {
 namespace {
 
 using core::lower;
@@ -485,4 +485,4 @@ std::vector<EpisodeReturnRecord> readEpisodeReturns(const std::string& bag_path,
   return out;
 }
 
-}  // namespace treward::bagio
+}  // namespace treward::rosio

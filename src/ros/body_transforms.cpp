@@ -1,6 +1,6 @@
 #include "treward/ros/body_transforms.h"
 
-namespace treward {
+namespace treward::rosio {
 
 std::vector<std::string> bodyFrameNames(const mjModel* m, const std::string& world_frame) {
   std::vector<std::string> names(m->nbody);
@@ -33,4 +33,4 @@ void bodyTransforms(const mjModel* m, const mjData* d, const std::vector<std::st
   }
 }
 
-}  // namespace treward
+}  // namespace treward::rosio

@@ -4,7 +4,7 @@
 
 #include <ros/time.h>
 
-namespace treward::msgconv {
+namespace treward::rosio {
 
 treward::RewardModel toMsg(const core::RewardModel& model) {
   treward::RewardModel msg;
@@ -123,4 +123,4 @@ io::SelectionRecord fromMsg(const treward::FeatureSelection& msg) {
   return s;
 }
 
-}  // namespace treward::msgconv
+}  // namespace treward::rosio

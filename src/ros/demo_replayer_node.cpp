@@ -10,31 +10,31 @@
 #include "treward/io/selection_run.h"
 #include "treward/ros/conversions.h"
 
-namespace treward {
+namespace treward::rosio {
 
 namespace {
 
-// The DemoSource options (pipeline::demoOptions()) as ROS parameters: ~topic, ~time_gap, ...
-class ParamOptions : public pipeline::DemoOptionReader {
+// The DemoSource options (demoOptions()) as ROS parameters: ~topic, ~time_gap, ...
+class ParamOptions : public DemoOptionReader {
  public:
-  explicit ParamOptions(rosparam::ParamReader& r) : r_(r) {}
-  std::string text(const pipeline::DemoOption& o, const std::string& def) override { return r_.getString(o.param, def); }
-  std::string path(const pipeline::DemoOption& o) override { return r_.getPath(o.param); }
-  std::vector<std::string> list(const pipeline::DemoOption& o) override { return r_.getStringList(o.param); }
-  bool enabled(const pipeline::DemoOption& o, bool def) override { return r_.getBool(o.param, def); }
-  double number(const pipeline::DemoOption& o, double def) override { return r_.getDouble(o.param, def); }
-  bool given(const pipeline::DemoOption& o) override { return r_.has(o.param); }
-  long count(const pipeline::DemoOption& o) override { return r_.getInt(o.param, 0, 0); }
-  [[noreturn]] void fail(const pipeline::DemoOption& o, const std::string& why) override { r_.fail(o.param, why); }
+  explicit ParamOptions(ParamReader& r) : r_(r) {}
+  std::string text(const DemoOption& o, const std::string& def) override { return r_.getString(o.param, def); }
+  std::string path(const DemoOption& o) override { return r_.getPath(o.param); }
+  std::vector<std::string> list(const DemoOption& o) override { return r_.getStringList(o.param); }
+  bool enabled(const DemoOption& o, bool def) override { return r_.getBool(o.param, def); }
+  double number(const DemoOption& o, double def) override { return r_.getDouble(o.param, def); }
+  bool given(const DemoOption& o) override { return r_.has(o.param); }
+  long count(const DemoOption& o) override { return r_.getInt(o.param, 0, 0); }
+  [[noreturn]] void fail(const DemoOption& o, const std::string& why) override { r_.fail(o.param, why); }
 
  private:
-  rosparam::ParamReader& r_;
+  ParamReader& r_;
 };
 
 }  // namespace
 
 DemoReplayerNode::Params DemoReplayerNode::loadParams(ros::NodeHandle& pnh) {
-  rosparam::ParamReader r(pnh, "demo_replayer");
+  ParamReader r(pnh, "demo_replayer");
   Params p;
   auto& src = p.source;
   src.bag = r.getPath("bag", "", /*required=*/true);
@@ -47,14 +47,14 @@ DemoReplayerNode::Params DemoReplayerNode::loadParams(ros::NodeHandle& pnh) {
     r.fail("config", std::string("is invalid: ") + e.what());
   }
   ParamOptions options(r);
-  pipeline::readDemoOptions(options, src);
+  readDemoOptions(options, src);
   p.state_names = r.getStringList("state_names");
   p.max_degree = r.getInt("max_degree", 0, 0);      // 0 = the selector's config
   p.num_features = r.getInt("num_features", 0, 0);  // 0 = the selector's config
   p.service = r.getString("service", "select_features", /*required=*/true);
   p.wait_timeout = r.getDouble("wait_timeout", 0.0, 0.0);  // 0 = for ever
   p.keep_alive = r.getBool("keep_alive", false);
-  r.getString("abort_service", "");  // used by rosutil::reportRunFailure() in main()
+  r.getString("abort_service", "");  // used by reportRunFailure() in main()
   r.warnUnread();
   return p;
 }
@@ -62,9 +62,9 @@ DemoReplayerNode::Params DemoReplayerNode::loadParams(ros::NodeHandle& pnh) {
 DemoReplayerNode::DemoReplayerNode(ros::NodeHandle& nh, ros::NodeHandle& pnh)
     : nh_(nh), params_(loadParams(pnh)) {}
 
-const pipeline::Demos& DemoReplayerNode::readDemos() {
+const Demos& DemoReplayerNode::readDemos() {
   if (read_) return demos_;
-  demos_ = pipeline::loadDemos(params_.source);
+  demos_ = loadDemos(params_.source);
   if (!demos_.warning.empty()) ROS_WARN("demo_replayer: %s", demos_.warning.c_str());
   read_ = true;
   const auto& e = demos_.expert;
@@ -72,7 +72,7 @@ const pipeline::Demos& DemoReplayerNode::readDemos() {
       "demo_replayer: %s: %zu expert trajectories (%zu states of dimension %zu) from %s (%s, times "
       "from %s)",
       params_.source.bag.c_str(), e.trajectories.size(), e.states(), e.dim(), e.topic.c_str(),
-      e.datatype.c_str(), bagio::toString(e.stamp_source).c_str());
+      e.datatype.c_str(), toString(e.stamp_source).c_str());
   if (!demos_.non_expert.trajectories.empty())
     ROS_INFO("demo_replayer: %zu non-expert trajectories (%zu states) from %s",
              demos_.non_expert.trajectories.size(), demos_.non_expert.states(),
@@ -81,10 +81,10 @@ const pipeline::Demos& DemoReplayerNode::readDemos() {
 }
 
 treward::SelectFeatures::Request DemoReplayerNode::makeRequest() {
-  const pipeline::Demos& d = readDemos();
+  const Demos& d = readDemos();
   treward::SelectFeatures::Request req;
-  for (const auto& t : d.expert.trajectories) req.expert.push_back(msgconv::toMsg(t));
-  for (const auto& t : d.non_expert.trajectories) req.non_expert.push_back(msgconv::toMsg(t));
+  for (const auto& t : d.expert.trajectories) req.expert.push_back(toMsg(t));
+  for (const auto& t : d.non_expert.trajectories) req.non_expert.push_back(toMsg(t));
   req.state_names = io::resolveStateNames(params_.state_names, d.expert.state_names, {},
                                                 d.expert.dim(), "");
   req.max_degree = static_cast<uint32_t>(params_.max_degree);
@@ -138,4 +138,4 @@ bool DemoReplayerNode::run() {
   return true;
 }
 
-}  // namespace treward
+}  // namespace treward::rosio

@@ -15,15 +15,15 @@
 #include "treward/ros/conversions.h"
 #include "treward/ros/selection_pipeline.h"
 
-namespace treward {
+namespace treward::rosio {
 
 FeatureSelectorNode::Params FeatureSelectorNode::loadParams(ros::NodeHandle& pnh) {
-  rosparam::ParamReader r(pnh, "feature_selector");
+  ParamReader r(pnh, "feature_selector");
   Params p;
   const std::string config = r.getPath("config");
   p.task = r.getString("task", "");
   try {
-    rospath::fetchRobotDescription(config);  // robot.model: param:/robot_description
+    fetchRobotDescription(config);              // robot.model: param:/robot_description
     p.task = sim::resolveTask(p.task, config);  // a task file with robot: is the task
   } catch (const std::exception& e) {
     throw std::runtime_error(pnh.getNamespace() + "/config: " + e.what());
@@ -31,7 +31,7 @@ FeatureSelectorNode::Params FeatureSelectorNode::loadParams(ros::NodeHandle& pnh
   p.threads = r.getInt("threads", -1, -1);  // -1 = the config's, 0 = all cores
   p.spinner_threads = r.getInt("spinner_threads", 4, 2);  // one waits for the worker
   p.max_candidates = r.getInt("max_candidates", 200000, 1);
-  r.getString("abort_service", "");  // used by rosutil::reportRunFailure() in main()
+  r.getString("abort_service", "");  // used by reportRunFailure() in main()
   r.warnUnread();
   const std::string ns = pnh.getNamespace();
   try {
@@ -139,7 +139,7 @@ void FeatureSelectorNode::select(const treward::SelectFeatures::Request& req,
     out.reserve(in.size());
     for (std::size_t i = 0; i < in.size(); ++i) {
       try {
-        out.push_back(msgconv::fromMsg(in[i]));
+        out.push_back(fromMsg(in[i]));
       } catch (const std::invalid_argument& e) {
         throw std::invalid_argument(std::string(what) + "[" + std::to_string(i) + "]: " + e.what());
       }
@@ -174,7 +174,7 @@ void FeatureSelectorNode::select(const treward::SelectFeatures::Request& req,
   const io::SelectionOutput out = io::runSelection(
       expert, non_expert, names, params_.task, cfg,
       [](const std::string& line) { ROS_INFO("feature_selector: %s", line.c_str()); });
-  const treward::FeatureSelection msg = msgconv::toMsg(out.record);
+  const treward::FeatureSelection msg = toMsg(out.record);
   res.success = true;
   res.model = msg.model;
   res.scores = msg.scores;
@@ -193,4 +193,4 @@ void FeatureSelectorNode::select(const treward::SelectFeatures::Request& req,
            selection_pub_.getTopic().c_str(), io::describeSelection(out.record).c_str());
 }
 
-}  // namespace treward
+}  // namespace treward::rosio

@@ -25,7 +25,7 @@
 #include "treward/ros/selection_pipeline.h"
 #include "treward/sim/task.h"
 
-namespace treward {
+namespace treward::rosio {
 namespace {
 
 // "<node>@<host>:<pid>:<UTC start time>": differs between two learner processes, so a
@@ -58,13 +58,13 @@ pid_t parentRoslaunch() {
 }  // namespace
 
 IrlLearnerNode::Params IrlLearnerNode::loadParams(ros::NodeHandle& pnh) {
-  rosparam::ParamReader r(pnh, "irl_learner");
+  ParamReader r(pnh, "irl_learner");
   Params p;
   p.task = r.getString("task", sim::kDefaultTask);
   // a name (quick, standard, ...) or a path, by the rule of `treward learn --profile`
   const std::string profile = r.getString("profile", "", /*required=*/true);
   try {
-    p.profile = io::findProfile(io::isProfilePath(profile) ? rospath::resolveUserPath(profile) : profile);
+    p.profile = io::findProfile(io::isProfilePath(profile) ? resolveUserPath(profile) : profile);
   } catch (const std::invalid_argument& e) {
     r.fail("profile", e.what());
   }
@@ -72,7 +72,7 @@ IrlLearnerNode::Params IrlLearnerNode::loadParams(ros::NodeHandle& pnh) {
   // a task file with a robot: section also defines the robot (a robot of your own)
   p.config = r.getPath("config", io::taskFilePath(p.task));
   try {
-    rospath::fetchRobotDescription(p.config);  // robot.model: param:/robot_description
+    fetchRobotDescription(p.config);  // robot.model: param:/robot_description
     p.task = sim::resolveTask(p.task, p.config);
     sim::loadRobot(p.task);
   } catch (const std::exception& e) {
@@ -161,7 +161,7 @@ IrlLearnerNode::IrlLearnerNode(ros::NodeHandle& nh, ros::NodeHandle& pnh)
 }
 
 treward::RewardModel IrlLearnerNode::modelMsg(const core::RewardModel& m) const {
-  treward::RewardModel msg = msgconv::toMsg(m);
+  treward::RewardModel msg = toMsg(m);
   msg.run_id = run_id_;
   return msg;
 }
@@ -275,7 +275,7 @@ void IrlLearnerNode::onSelection(const treward::FeatureSelection::ConstPtr& msg)
     return;
   }
   try {
-    start(msgconv::fromMsg(*msg));
+    start(fromMsg(*msg));
   } catch (const std::exception& e) {
     fail(std::string("rejected the FeatureSelection on ") + selection_sub_.getTopic() + ": " + e.what());
   }
@@ -302,7 +302,7 @@ void IrlLearnerNode::run(std::optional<io::SelectionRecord> sel) {
   try {
     std::vector<StateTrajectory> expert;
     if (!params_.bag.empty()) {
-      pipeline::DemoSource src;
+      DemoSource src;
       src.bag = params_.bag;
       src.task = params_.task;
       src.topic = params_.topic;
@@ -311,13 +311,13 @@ void IrlLearnerNode::run(std::optional<io::SelectionRecord> sel) {
         // without resets and induction a bag problem is a warning (IrlLearner rejects those
         // without states).
         try {
-          expert = pipeline::loadExpertTrajectories(src);
+          expert = loadExpertTrajectories(src);
         } catch (const std::exception& e) {
           ROS_WARN("irl_learner: no Wasserstein metric and no expert-state resets (cannot read expert states: %s)",
                    e.what());
         }
       } else {
-        expert = pipeline::loadExpertTrajectories(src);  // the baselines' data: a bag problem is an error
+        expert = loadExpertTrajectories(src);  // the baselines' data: a bag problem is an error
         ROS_INFO("irl_learner: %s: %zu expert trajectories (mode %s)", src.bag.c_str(), expert.size(),
                  params_.mode.c_str());
       }
@@ -398,4 +398,4 @@ void IrlLearnerNode::publishProgress(const learn::IterationRecord& r, const std:
   completed_ = r.iteration;
 }
 
-}  // namespace treward
+}  // namespace treward::rosio

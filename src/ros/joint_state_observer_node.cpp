@@ -10,16 +10,16 @@
 #include "treward/ros/params.h"
 #include "treward/sim/robot.h"
 
-namespace treward {
+namespace treward::rosio {
 
 JointStateObserverParams JointStateObserverNode::loadParams(const ros::NodeHandle& pnh) {
-  rosparam::ParamReader r(pnh, "joint_state_observer");
+  ParamReader r(pnh, "joint_state_observer");
   JointStateObserverParams p;
   const std::string task = r.getString("task", "");
   const std::string config = r.getPath("config");
   if (task.empty() && config.empty()) r.fail("config", "is required: the robot's task file (or ~task)");
   try {
-    rospath::fetchRobotDescription(config);  // robot.model: param:/robot_description
+    fetchRobotDescription(config);  // robot.model: param:/robot_description
     p.task = sim::resolveTask(task, config);
     sim::loadRobot(p.task);
   } catch (const std::exception& e) {
@@ -63,13 +63,13 @@ void JointStateObserverNode::subscribeBasePose(const ros::TimerEvent&) {
     if (t.datatype == "geometry_msgs/PoseStamped") {
       pose_sub_ = nh_.subscribe<geometry_msgs::PoseStamped>(topic, 10, [this](const geometry_msgs::PoseStamped::ConstPtr& m) {
         std::lock_guard<std::mutex> lock(odom_mu_);
-        base_pose_ = robot::fromPose(*m);
+        base_pose_ = fromPose(*m);
       });
     } else if (t.datatype == "geometry_msgs/TransformStamped") {
       pose_sub_ = nh_.subscribe<geometry_msgs::TransformStamped>(
           topic, 10, [this](const geometry_msgs::TransformStamped::ConstPtr& m) {
             std::lock_guard<std::mutex> lock(odom_mu_);
-            base_pose_ = robot::fromTransform(*m);
+            base_pose_ = fromTransform(*m);
           });
     } else {
       ROS_ERROR("joint_state_observer: robot.bag.base_pose %s is advertised as %s, not geometry_msgs/PoseStamped "
@@ -96,10 +96,10 @@ void JointStateObserverNode::onJointState(const sensor_msgs::JointState::ConstPt
     }
     const ros::Time stamp = msg->header.stamp.isZero() ? ros::Time::now() : msg->header.stamp;
     const sim::BagMapping& map = mapper_.task().spec().bag;
-    robot::BasePose pose;
+    BasePose pose;
     if (mapper_.needsBasePose()) {
       if (!map.base_child.empty()) {
-        pose = robot::fromTransform(
+        pose = fromTransform(
             tf_buffer_.lookupTransform(map.base_parent, map.base_child, stamp, ros::Duration(params_.tf_timeout)));
       } else if (!map.base_pose.empty()) {
         std::lock_guard<std::mutex> lock(odom_mu_);
@@ -108,10 +108,10 @@ void JointStateObserverNode::onJointState(const sensor_msgs::JointState::ConstPt
       } else {
         std::lock_guard<std::mutex> lock(odom_mu_);
         if (!odom_) throw std::runtime_error("no odometry on " + map.odometry + " yet");
-        pose = robot::fromOdometry(*odom_);
+        pose = fromOdometry(*odom_);
       }
     }
-    robot::RobotSample s = mapper_.map(*msg, mapper_.needsBasePose() ? &pose : nullptr, stamp.toSec(), where);
+    RobotSample s = mapper_.map(*msg, mapper_.needsBasePose() ? &pose : nullptr, stamp.toSec(), where);
     const bool continues = prev_ && s.t > prev_->t && s.t - prev_->t <= params_.time_gap;
     if (continues) {
       mapper_.unwrap(*prev_, s);
@@ -137,4 +137,4 @@ void JointStateObserverNode::onJointState(const sensor_msgs::JointState::ConstPt
   }
 }
 
-}  // namespace treward
+}  // namespace treward::rosio

@@ -10,7 +10,7 @@
 
 #include "treward/ros/paths.h"
 
-namespace treward::rosparam {
+namespace treward::rosio {
 
 std::string describe(const XmlRpc::XmlRpcValue& v) {
   using X = XmlRpc::XmlRpcValue;
@@ -104,7 +104,7 @@ std::string ParamReader::getString(const std::string& name, const std::string& d
 }
 
 std::string ParamReader::getPath(const std::string& name, const std::string& def, bool required) {
-  return rospath::resolveUserPath(getString(name, def, required));
+  return resolveUserPath(getString(name, def, required));
 }
 
 std::vector<std::string> ParamReader::getStringList(const std::string& name) {
@@ -161,4 +161,4 @@ void ParamReader::warnUnread() const {
            extra.size() > 1 ? "s" : "", names.c_str(), known.c_str());
 }
 
-}  // namespace treward::rosparam
+}  // namespace treward::rosio

@@ -15,7 +15,7 @@
 #include "treward/io/task_file.h"
 #include "treward/sim/robot.h"
 
-namespace treward::rospath {
+namespace treward::rosio {
 
 std::string resolveUserPath(const std::string& path) {
   namespace fs = std::filesystem;
@@ -171,4 +171,4 @@ void usePackagePath() {
   });
 }
 
-}  // namespace treward::rospath
+}  // namespace treward::rosio

@@ -9,17 +9,17 @@
 #include "treward/ros/params.h"
 #include "treward/ros/paths.h"
 
-namespace treward {
+namespace treward::rosio {
 
 RewardServer::Params RewardServer::loadParams(ros::NodeHandle& pnh) {
-  rosparam::ParamReader r(pnh, "reward_server");
+  ParamReader r(pnh, "reward_server");
   Params p;
   p.model_file = r.getPath("model_file");
   p.state_topic = r.getString("state_topic", "state", /*required=*/true);
   p.model_topic = r.getString("model_topic", "reward_model");  // empty = follow no learner
   p.queue_size = r.getInt("queue_size", 2000, 1);
   p.save_directory = r.getPath("save_directory");
-  if (p.save_directory.empty()) p.save_directory = rospath::defaultSaveDirectory();
+  if (p.save_directory.empty()) p.save_directory = defaultSaveDirectory();
   p.max_clock_skew = r.getDouble("max_clock_skew", 10.0, 0.0);
   r.warnUnread();
   return p;
@@ -62,7 +62,7 @@ void RewardServer::serve(core::RewardModel model, const std::string& why) {
 }
 
 treward::RewardModel RewardServer::servedMsg() const {
-  treward::RewardModel m = msgconv::toMsg(*model_);
+  treward::RewardModel m = toMsg(*model_);
   m.run_id = last_topic_run_id_;
   return m;
 }
@@ -141,7 +141,7 @@ void RewardServer::onModel(const treward::RewardModel::ConstPtr& msg) {
     return;
   }
   try {
-    core::RewardModel m = msgconv::fromMsg(*msg);
+    core::RewardModel m = fromMsg(*msg);
     last_topic_stamp_ = stamp;
     last_topic_run_id_ = msg->run_id;
     serve(std::move(m), "RewardModel (revision " + std::to_string(msg->revision) + ", stamp " +
@@ -206,7 +206,7 @@ bool RewardServer::onSave(treward::SaveRewardModel::Request& req,
   }
   std::string path;
   try {
-    path = rospath::confinedSavePath(params_.save_directory, req.path);
+    path = confinedSavePath(params_.save_directory, req.path);
   } catch (const std::exception& e) {
     res.message = e.what();
     ROS_WARN("reward_server: save_reward_model %s", e.what());
@@ -223,4 +223,4 @@ bool RewardServer::onSave(treward::SaveRewardModel::Request& req,
   return true;
 }
 
-}  // namespace treward
+}  // namespace treward::rosio

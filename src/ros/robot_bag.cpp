@@ -24,7 +24,7 @@
 #include "treward/core/strings.h"
 #include "treward/sim/task.h"
 
-namespace treward::bagio {
+namespace treward::rosio {
 namespace {
 
 std::string fmt(double v) { return core::formatNumber(v, 6); }
@@ -34,7 +34,7 @@ std::string fmt(double v) { return core::formatNumber(v, 6); }
 TrajectorySet readRobotTrajectories(const std::string& bag_path, const std::string& task_name,
                                     const RobotBagOptions& options, std::string* warning) {
   if (warning) warning->clear();
-  robot::RobotStateMapper mapper(task_name);
+  RobotStateMapper mapper(task_name);
   const sim::Task& task = mapper.task();
   const sim::RobotSpec& spec = task.spec();
   const sim::BagMapping& map = spec.bag;
@@ -87,7 +87,7 @@ TrajectorySet readRobotTrajectories(const std::string& bag_path, const std::stri
   // Base poses: a tf buffer of the whole bag, or the odometry messages.
   std::unique_ptr<tf2::BufferCore> tf;
   std::vector<double> base_stamps;  // stamps of the base frame's own /tf messages
-  std::vector<std::pair<double, robot::BasePose>> odom;
+  std::vector<std::pair<double, BasePose>> odom;
   if (mapper.needsBasePose() && base_from_tf) {
     if (topicType("/tf").empty() && topicType("/tf_static").empty())
       throw std::runtime_error(bag_path + ": no /tf or /tf_static topic, but robot.bag.base_frames (" +
@@ -114,10 +114,10 @@ TrajectorySet readRobotTrajectories(const std::string& bag_path, const std::stri
     for (const rosbag::MessageInstance& mi : view) {
       if (pose_type == "geometry_msgs/PoseStamped") {
         const auto p = mi.instantiate<geometry_msgs::PoseStamped>();
-        if (p) odom.emplace_back(p->header.stamp.isZero() ? mi.getTime().toSec() : p->header.stamp.toSec(), robot::fromPose(*p));
+        if (p) odom.emplace_back(p->header.stamp.isZero() ? mi.getTime().toSec() : p->header.stamp.toSec(), fromPose(*p));
       } else {
         const auto t = mi.instantiate<geometry_msgs::TransformStamped>();
-        if (t) odom.emplace_back(t->header.stamp.isZero() ? mi.getTime().toSec() : t->header.stamp.toSec(), robot::fromTransform(*t));
+        if (t) odom.emplace_back(t->header.stamp.isZero() ? mi.getTime().toSec() : t->header.stamp.toSec(), fromTransform(*t));
       }
     }
     std::sort(odom.begin(), odom.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
@@ -127,7 +127,7 @@ TrajectorySet readRobotTrajectories(const std::string& bag_path, const std::stri
     for (const rosbag::MessageInstance& mi : view) {
       const auto o = mi.instantiate<nav_msgs::Odometry>();
       if (!o) continue;
-      odom.emplace_back(o->header.stamp.isZero() ? mi.getTime().toSec() : o->header.stamp.toSec(), robot::fromOdometry(*o));
+      odom.emplace_back(o->header.stamp.isZero() ? mi.getTime().toSec() : o->header.stamp.toSec(), fromOdometry(*o));
     }
     std::sort(odom.begin(), odom.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
     if (odom.empty()) throw std::runtime_error(bag_path + ": topic " + map.odometry + " has no messages");
@@ -150,7 +150,7 @@ TrajectorySet readRobotTrajectories(const std::string& bag_path, const std::stri
                                    " it in the bag's tf (a lost tf message, or the end of an episode)");
       }
       try {
-        return robot::fromTransform(tf->lookupTransform(map.base_parent, map.base_child, stamp));
+        return fromTransform(tf->lookupTransform(map.base_parent, map.base_child, stamp));
       } catch (const tf2::TransformException& e) {
         throw std::runtime_error(at + ": no transform " + map.base_parent + " -> " + map.base_child +
                                  " in the bag's tf at that time: " + e.what());
@@ -171,7 +171,7 @@ TrajectorySet readRobotTrajectories(const std::string& bag_path, const std::stri
   // Every joint-state message as a model state.
   // A message whose stamp has no base transform (tf lost in recording, or starting later than
   // the joint states) is left out; the bag fails only when more than a tenth of them are.
-  std::vector<robot::RobotSample> samples;
+  std::vector<RobotSample> samples;
   std::size_t index = 0, no_pose = 0;
   std::string first_no_pose;
   {
@@ -181,7 +181,7 @@ TrajectorySet readRobotTrajectories(const std::string& bag_path, const std::stri
       const auto js = mi.instantiate<sensor_msgs::JointState>();
       if (!js) throw std::runtime_error(at + " cannot be read as sensor_msgs/JointState");
       const ros::Time stamp = js->header.stamp.isZero() ? mi.getTime() : js->header.stamp;
-      robot::BasePose pose;
+      BasePose pose;
       if (mapper.needsBasePose()) {
         try {
           pose = poseAt(stamp, index);
@@ -286,7 +286,7 @@ TrajectorySet readRobotTrajectories(const std::string& bag_path, const std::stri
       const std::size_t j = std::min(i + 1, s1 - 1);
       const double span = samples[j].t - samples[i].t;
       const double u = span > 0 ? std::clamp((t - samples[i].t) / span, 0.0, 1.0) : 0.0;
-      robot::RobotSample x = samples[i];
+      RobotSample x = samples[i];
       for (std::size_t q = 0; q < x.qpos.size(); ++q) x.qpos[q] = (1 - u) * samples[i].qpos[q] + u * samples[j].qpos[q];
       for (std::size_t v = 0; v < x.qvel.size(); ++v) x.qvel[v] = (1 - u) * samples[i].qvel[v] + u * samples[j].qvel[v];
       mapper.observe(x, traj.row(static_cast<Eigen::Index>(r)).data());
@@ -303,4 +303,4 @@ TrajectorySet readRobotTrajectories(const std::string& bag_path, const std::stri
   return out;
 }
 
-}  // namespace treward::bagio
+}  // namespace treward::rosio

@@ -10,7 +10,7 @@
 
 #include "treward/core/strings.h"
 
-namespace treward::robot {
+namespace treward::rosio {
 namespace {
 
 void quatMul(const double* a, const double* b, double* out) {
@@ -246,4 +246,4 @@ void RobotStateMapper::observe(const RobotSample& s, double* obs) {
   task_->observe(obs);
 }
 
-}  // namespace treward::robot
+}  // namespace treward::rosio

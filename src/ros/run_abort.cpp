@@ -5,7 +5,7 @@
 #include <ros/ros.h>
 #include <treward/AbortRun.h>
 
-namespace treward::rosutil {
+namespace treward::rosio {
 
 bool reportRunFailure(ros::NodeHandle& nh, const ros::NodeHandle& pnh, const std::string& source,
                       const std::string& reason, double wait_s) {
@@ -38,4 +38,4 @@ bool reportRunFailure(ros::NodeHandle& nh, const ros::NodeHandle& pnh, const std
   }
 }
 
-}  // namespace treward::rosutil
+}  // namespace treward::rosio

@@ -10,12 +10,11 @@
 #include <algorithm>
 #include <stdexcept>
 
-namespace treward::pipeline {
+namespace treward::rosio {
 namespace {
 
-bool hasTopic(const std::vector<bagio::BagTopic>& topics, const std::string& t) {
-  return std::any_of(topics.begin(), topics.end(),
-                     [&](const bagio::BagTopic& b) { return b.topic == t; });
+bool hasTopic(const std::vector<BagTopic>& topics, const std::string& t) {
+  return std::any_of(topics.begin(), topics.end(), [&](const BagTopic& b) { return b.topic == t; });
 }
 
 // robot.health.demos: drop: the expert trajectories in which the task's robot becomes unhealthy
@@ -24,7 +23,7 @@ bool hasTopic(const std::vector<bagio::BagTopic>& topics, const std::string& t) 
 void dropUnhealthyDemos(const DemoSource& source, const std::shared_ptr<const sim::RobotSpec>& robot, Demos& d) {
   if (!robot || !robot->drop_unhealthy_demos) return;
   const std::unique_ptr<sim::Task> task = sim::Task::make(source.task);
-  bagio::TrajectorySet& e = d.expert;
+  TrajectorySet& e = d.expert;
   if (static_cast<int>(e.dim()) != task->obsDim())
     throw std::runtime_error(source.bag + ": the expert states of " + e.topic + " have " + std::to_string(e.dim()) +
                              " dimensions but task " + source.task + "'s observation has " +
@@ -99,16 +98,16 @@ void readDemoOptions(DemoOptionReader& r, DemoSource& src) {
   src.topic = r.text(demoOption("topic"), "");
   src.non_expert_topic = r.text(demoOption("non_expert_topic"), "");
   src.non_expert_bag = r.path(demoOption("non_expert_bag"));
-  bagio::BagReadOptions& read = src.read;
+  BagReadOptions& read = src.read;
   const DemoOption& type = demoOption("type");
   try {
-    read.type = bagio::parseInputType(r.text(type, "auto"));
+    read.type = parseInputType(r.text(type, "auto"));
   } catch (const std::invalid_argument& e) {
     r.fail(type, e.what());
   }
   const DemoOption& stamp = demoOption("stamp_source");
   try {
-    read.stamp_source = bagio::parseStampSource(r.text(stamp, "auto"));
+    read.stamp_source = parseStampSource(r.text(stamp, "auto"));
   } catch (const std::invalid_argument& e) {
     r.fail(stamp, e.what());
   }
@@ -118,7 +117,7 @@ void readDemoOptions(DemoOptionReader& r, DemoSource& src) {
   read.odom_fields = r.list(odom);
   for (const auto& f : read.odom_fields) {
     try {
-      bagio::parseOdometryField(f);
+      parseOdometryField(f);
     } catch (const std::invalid_argument& e) {
       r.fail(odom, e.what());
     }
@@ -133,7 +132,7 @@ void readDemoOptions(DemoOptionReader& r, DemoSource& src) {
 Demos loadDemos(const DemoSource& source) {
   if (source.bag.empty()) throw std::invalid_argument("no bag given");
   Demos d;
-  d.topics = bagio::listTopics(source.bag);
+  d.topics = listTopics(source.bag);
   if (d.topics.empty()) throw std::runtime_error(source.bag + ": the bag is empty (no messages)");
   std::string topic = source.topic;
   if (topic.empty() && !source.task.empty() && !hasTopic(d.topics, "/" + source.task + "/state")) {
@@ -146,21 +145,21 @@ Demos loadDemos(const DemoSource& source) {
       has_task_file = false;  // a task without a task file: its bag can only hold treward/State (below)
     }
     if (has_task_file) robot = sim::loadRobot(source.task);  // a bad robot: section is reported
-    const bool has_states = std::any_of(d.topics.begin(), d.topics.end(), [](const bagio::BagTopic& t) {
+    const bool has_states = std::any_of(d.topics.begin(), d.topics.end(), [](const BagTopic& t) {
       return t.datatype == "treward/State" && t.topic.find("non_expert") == std::string::npos;
     });
     if (robot && !has_states && hasTopic(d.topics, robot->bag.joint_states)) {
-      bagio::RobotBagOptions ro;
+      RobotBagOptions ro;
       ro.max_trajectories = source.read.max_trajectories;
       ro.min_trajectories = 3;
       ro.time_gap = source.robot_time_gap;
-      d.expert = bagio::readRobotTrajectories(source.bag, source.task, ro, &d.warning);
+      d.expert = readRobotTrajectories(source.bag, source.task, ro, &d.warning);
       if (!source.non_expert_bag.empty()) {
-        bagio::RobotBagOptions no;
+        RobotBagOptions no;
         no.min_trajectories = 1;
         no.time_gap = source.robot_time_gap;
         std::string w;
-        d.non_expert = bagio::readRobotTrajectories(source.non_expert_bag, source.task, no, &w);
+        d.non_expert = readRobotTrajectories(source.non_expert_bag, source.task, no, &w);
         if (!w.empty()) d.warning += (d.warning.empty() ? "" : "; ") + w;
       }
       dropUnhealthyDemos(source, robot, d);
@@ -182,17 +181,17 @@ Demos loadDemos(const DemoSource& source) {
             (source.task.empty() ? std::string("no task given") : "no " + task_topic) + ", " +
             std::to_string(state_topics.size()) +
             " treward/State topics); give the topic. The bag's topics:\n" +
-            bagio::describeTopics(d.topics));
+            describeTopics(d.topics));
       topic = state_topics.front();
     }
   }
   if (!source.non_expert_bag.empty())
     throw std::invalid_argument("a non-expert bag (" + source.non_expert_bag + ") is for robot bags of /joint_states; "
                                 "the expert topic " + topic + " is not one: give the non-expert topic instead");
-  bagio::BagReadOptions opt = source.read;
+  BagReadOptions opt = source.read;
   opt.topic = topic;
   opt.min_trajectories = 3;
-  d.expert = bagio::readTrajectories(source.bag, opt);
+  d.expert = readTrajectories(source.bag, opt);
   if (!source.task.empty()) {
     const std::shared_ptr<const io::TaskFile> tf = io::loadTaskFile(source.task);  // empty: none
     if (tf->hasRobot()) dropUnhealthyDemos(source, sim::loadRobot(source.task), d);
@@ -219,10 +218,10 @@ Demos loadDemos(const DemoSource& source) {
   if (!non.empty() && non != "none") {
     if (non == topic)
       throw std::invalid_argument("the non-expert topic is the expert topic " + topic);
-    bagio::BagReadOptions nopt = source.read;
+    BagReadOptions nopt = source.read;
     nopt.topic = non;
     nopt.min_trajectories = 1;
-    d.non_expert = bagio::readTrajectories(source.bag, nopt);
+    d.non_expert = readTrajectories(source.bag, nopt);
     if (d.non_expert.dim() != d.expert.dim())
       throw std::runtime_error(
           source.bag + ": non-expert topic " + non + " has " + std::to_string(d.non_expert.dim()) +
@@ -239,4 +238,4 @@ std::vector<StateTrajectory> loadExpertTrajectories(DemoSource source) {
   return loadDemos(source).expert.trajectories;
 }
 
-}  // namespace treward::pipeline
+}  // namespace treward::rosio

@@ -17,7 +17,7 @@
 
 #include "treward/ros/body_transforms.h"
 
-namespace treward {
+namespace treward::rosio {
 namespace {
 
 std::string str(double v) {
@@ -29,12 +29,12 @@ std::string str(double v) {
 }  // namespace
 
 SimNodeParams SimNode::loadParams(const ::ros::NodeHandle& pnh) {
-  rosparam::ParamReader r(pnh, "sim");
+  ParamReader r(pnh, "sim");
   SimNodeParams p;
   p.task = r.getString("task", p.task);
   p.config = r.getPath("config", p.config);
   try {
-    rospath::fetchRobotDescription(p.config);  // robot.model: param:/robot_description
+    fetchRobotDescription(p.config);  // robot.model: param:/robot_description
     p.task = sim::resolveTask(p.task, p.config);
     sim::loadRobot(p.task);
   } catch (const std::exception& e) {
@@ -70,7 +70,7 @@ SimNode::SimNode(::ros::NodeHandle& nh, ::ros::NodeHandle& pnh) : params_(loadPa
   task_ = sim::Task::make(params_.task, opts);
   maybeLoadPolicy();
   if (params_.rate < 0) params_.rate = 1.0 / task_->dt();  // real time
-  frames_ = treward::bodyFrameNames(task_->model(), params_.world_frame);
+  frames_ = bodyFrameNames(task_->model(), params_.world_frame);
   obs_.assign(task_->obsDim(), 0.0);
   action_.assign(task_->actDim(), 0.0);
   action_rng_.seed(static_cast<uint64_t>(params_.seed));
@@ -221,7 +221,7 @@ void SimNode::publishTf(const ::ros::Time& stamp) {
   }
   last_tf_ = now;
   // Poses of the current state (data() holds those before the last substep).
-  treward::bodyTransforms(task_->model(), task_->kinematics(), frames_, stamp, tf_msgs_);
+  bodyTransforms(task_->model(), task_->kinematics(), frames_, stamp, tf_msgs_);
   tf_.sendTransform(tf_msgs_);
 }
 
@@ -326,4 +326,4 @@ visualization_msgs::MarkerArray SimNode::buildMarkers() const {
   return arr;
 }
 
-}  // namespace treward
+}  // namespace treward::rosio

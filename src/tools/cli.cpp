@@ -125,17 +125,17 @@ std::vector<std::string> splitList(const std::string& s) {
 namespace {
 
 // The DemoSource options as command-line flags.
-class FlagOptions : public pipeline::DemoOptionReader {
+class FlagOptions : public rosio::DemoOptionReader {
  public:
   explicit FlagOptions(const Args& a) : a_(a) {}
-  std::string text(const pipeline::DemoOption& o, const std::string& def) override { return a_.str(o.flag, def); }
-  std::string path(const pipeline::DemoOption& o) override { return a_.str(o.flag, ""); }
-  std::vector<std::string> list(const pipeline::DemoOption& o) override { return splitList(a_.str(o.flag, "")); }
-  bool enabled(const pipeline::DemoOption& o, bool def) override { return a_.flag(o.flag) ? !def : def; }
-  double number(const pipeline::DemoOption& o, double def) override { return a_.number(o.flag, def); }
-  bool given(const pipeline::DemoOption& o) override { return a_.has(o.flag); }
-  long count(const pipeline::DemoOption& o) override { return a_.integer(o.flag, 0, 0, std::numeric_limits<int>::max()); }
-  [[noreturn]] void fail(const pipeline::DemoOption& o, const std::string& why) override {
+  std::string text(const rosio::DemoOption& o, const std::string& def) override { return a_.str(o.flag, def); }
+  std::string path(const rosio::DemoOption& o) override { return a_.str(o.flag, ""); }
+  std::vector<std::string> list(const rosio::DemoOption& o) override { return splitList(a_.str(o.flag, "")); }
+  bool enabled(const rosio::DemoOption& o, bool def) override { return a_.flag(o.flag) ? !def : def; }
+  double number(const rosio::DemoOption& o, double def) override { return a_.number(o.flag, def); }
+  bool given(const rosio::DemoOption& o) override { return a_.has(o.flag); }
+  long count(const rosio::DemoOption& o) override { return a_.integer(o.flag, 0, 0, std::numeric_limits<int>::max()); }
+  [[noreturn]] void fail(const rosio::DemoOption& o, const std::string& why) override {
     throw std::invalid_argument("--" + std::string(o.flag) + ": " + why);
   }
 
@@ -143,12 +143,12 @@ class FlagOptions : public pipeline::DemoOptionReader {
   const Args& a_;
 };
 
-bool isValueless(const pipeline::DemoOption& o) { return std::string(o.param) == "joint_velocities"; }
+bool isValueless(const rosio::DemoOption& o) { return std::string(o.param) == "joint_velocities"; }
 
 }  // namespace
 
 void addDemoOptionFlags(std::map<std::string, std::string>& spec, std::vector<std::string>& flags) {
-  for (const pipeline::DemoOption& o : pipeline::demoOptions()) {
+  for (const rosio::DemoOption& o : rosio::demoOptions()) {
     if (isValueless(o))
       flags.push_back(o.flag);
     else
@@ -157,19 +157,19 @@ void addDemoOptionFlags(std::map<std::string, std::string>& spec, std::vector<st
 }
 
 bool isDemoOptionFlag(const std::string& flag) {
-  for (const pipeline::DemoOption& o : pipeline::demoOptions())
+  for (const rosio::DemoOption& o : rosio::demoOptions())
     if (flag == o.flag) return true;
   return false;
 }
 
 void printDemoOptionFlags() {
   std::printf("reading the bag:\n");
-  for (const pipeline::DemoOption& o : pipeline::demoOptions()) std::printf("  --%-18s %s\n", o.flag, o.help);
+  for (const rosio::DemoOption& o : rosio::demoOptions()) std::printf("  --%-18s %s\n", o.flag, o.help);
 }
 
-void readDemoOptionFlags(const Args& a, pipeline::DemoSource& src) {
+void readDemoOptionFlags(const Args& a, rosio::DemoSource& src) {
   FlagOptions options(a);
-  pipeline::readDemoOptions(options, src);
+  rosio::readDemoOptions(options, src);
 }
 
 namespace {

@@ -81,16 +81,16 @@ std::string trainProgressLine(const std::string& tag, const learn::TrainProgress
 /// @brief Words of a list option: split on commas and white space ("a,b c" = a, b, c).
 std::vector<std::string> splitList(const std::string& s);
 
-/// @brief Add the bag-reading options of a DemoSource (pipeline::demoOptions(): --topic,
+/// @brief Add the bag-reading options of a DemoSource (rosio::demoOptions(): --topic,
 ///        --time-gap, ...; --no-velocities as a flag) to a command's @p spec and @p flags.
 void addDemoOptionFlags(std::map<std::string, std::string>& spec, std::vector<std::string>& flags);
 /// @brief Whether --@p flag is one of them (a help text lists them apart).
 bool isDemoOptionFlag(const std::string& flag);
 /// @brief Print them as a help section ("reading the bag:").
 void printDemoOptionFlags();
-/// @brief Fill @p src from them (pipeline::readDemoOptions()).
+/// @brief Fill @p src from them (rosio::readDemoOptions()).
 /// @throw std::invalid_argument "--<flag>: ..." for a bad value.
-void readDemoOptionFlags(const Args& a, pipeline::DemoSource& src);
+void readDemoOptionFlags(const Args& a, rosio::DemoSource& src);
 
 /// @brief While it lives, SIGINT, SIGTERM and SIGHUP raise a stop flag instead of ending the
 ///        process (`treward learn`: Ctrl-C, `kill`, Slurm's scancel and time limit, a closed

@@ -46,14 +46,14 @@ std::string returnTopicFor(const std::string& state_topic) {
 // Ground-truth return of every trajectory of @p set from the EpisodeReturn messages of
 // @p topic: matched by episode number (treward/State) and checked against the trajectory
 // length; other types are paired in order when the counts agree. NaN = unknown.
-std::vector<double> matchReturns(const std::string& bag, const std::string& topic, const bagio::TrajectorySet& set,
+std::vector<double> matchReturns(const std::string& bag, const std::string& topic, const rosio::TrajectorySet& set,
                                  std::string& note) {
   std::vector<double> out(set.trajectories.size(), std::nan(""));
   if (topic.empty() || topic == "none" || set.trajectories.empty()) {
     note = "no return topic";
     return out;
   }
-  const auto recs = bagio::readEpisodeReturns(bag, topic);
+  const auto recs = rosio::readEpisodeReturns(bag, topic);
   if (recs.empty()) {
     note = topic + " not in the bag";
     return out;
@@ -61,7 +61,7 @@ std::vector<double> matchReturns(const std::string& bag, const std::string& topi
   std::size_t matched = 0, length_mismatch = 0;
   const bool by_id = !set.episode_ids.empty() && set.episode_ids.front() >= 0;
   if (by_id) {
-    std::map<int64_t, bagio::EpisodeReturnRecord> by_ep;
+    std::map<int64_t, rosio::EpisodeReturnRecord> by_ep;
     for (const auto& r : recs) by_ep[r.episode] = r;
     for (std::size_t i = 0; i < set.trajectories.size(); ++i) {
       const auto it = by_ep.find(set.episode_ids[i]);
@@ -210,7 +210,7 @@ int run(int argc, char** argv) {
   if (a.has("non-expert-policy"))
     in.non_expert_policy_file = requireFile(a.required("non-expert-policy"), "non-expert policy (--non-expert-policy)");
 
-  pipeline::DemoSource src;
+  rosio::DemoSource src;
   src.bag = bag;
   src.task = cfg.task;
   readDemoOptionFlags(a, src);
@@ -219,7 +219,7 @@ int run(int argc, char** argv) {
     src.non_expert_bag = requireFile(run_non_expert_bag, "non-expert bag (the run's demos.yaml; or give --non-expert-bag)");
     std::printf("[evaluate] the run's non-expert bag: %s\n", src.non_expert_bag.c_str());
   }
-  const pipeline::Demos demos = pipeline::loadDemos(src);
+  const rosio::Demos demos = rosio::loadDemos(src);
   in.expert = demos.expert.trajectories;
   in.non_expert = demos.non_expert.trajectories;
   std::string note_e, note_n;

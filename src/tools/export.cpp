@@ -1,6 +1,7 @@
 // treward export: take a learned reward anywhere — a self-contained C++ header, a Python module,
 // LaTeX, Markdown or the factored text form (io::exportReward(), docs/export.md). Offline, no
-// roscore; the Markdown "mean contribution on the demo" column reads a bag (bagio).
+// roscore; the Markdown "mean contribution on the demo" column reads a bag
+// (rosio::readTrajectories()).
 #include <cstdio>
 
 #include "cli.h"
@@ -60,17 +61,17 @@ int run(int argc, char** argv) {
     const std::string bag = a.required("bag");
     std::string topic = a.str("topic", "");
     if (topic.empty()) {  // the selection's default topic (needs >= 3 trajectories)
-      pipeline::DemoSource src;
+      rosio::DemoSource src;
       src.bag = bag;
       src.task = model.task();
       src.non_expert_topic = "none";
-      const pipeline::Demos d = pipeline::loadDemos(src);
+      const rosio::Demos d = rosio::loadDemos(src);
       topic = d.expert.topic;
       demo = stackTrajectories(d.expert.trajectories);
     } else {
-      bagio::BagReadOptions ro;
+      rosio::BagReadOptions ro;
       ro.topic = topic;
-      demo = stackTrajectories(bagio::readTrajectories(bag, ro).trajectories);
+      demo = stackTrajectories(rosio::readTrajectories(bag, ro).trajectories);
     }
     if (demo.cols() != model.dim())
       throw std::invalid_argument(bag + " " + topic + ": states have " + std::to_string(demo.cols()) +

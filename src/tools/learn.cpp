@@ -29,13 +29,13 @@ using io::fileExists;
 // ground_truth): the discriminator's data, the W1 metric and the expert-state resets.
 std::vector<StateTrajectory> baselineExpert(const Args& a, const std::string& task, const std::string& kind) {
   if (a.has("selection")) throw std::invalid_argument("--selection does not apply to --mode " + kind + " (no selection)");
-  pipeline::DemoSource src;
+  rosio::DemoSource src;
   src.bag = a.str("bag", "");
   src.task = task;
   readDemoOptionFlags(a, src);
   src.non_expert_topic = "none";
   if (src.bag.empty()) throw std::invalid_argument("--mode " + kind + " needs --bag (the expert's transitions)");
-  const pipeline::Demos demos = pipeline::loadDemos(src);
+  const rosio::Demos demos = rosio::loadDemos(src);
   std::printf("[learn] %s: %zu expert trajectories from %s (mode %s)\n", src.bag.c_str(),
               demos.expert.trajectories.size(), demos.expert.topic.c_str(), kind.c_str());
   return demos.expert.trajectories;
@@ -111,7 +111,7 @@ int run(int argc, char** argv) {
     expert = baselineExpert(a, task, kinds.name(cfg.adversarial.kind));
   } else {
     const std::string sel_file = out + "/selection.yaml";
-    pipeline::DemoSource src;
+    rosio::DemoSource src;
     src.bag = a.str("bag", "");
     src.task = task;
     readDemoOptionFlags(a, src);
@@ -119,7 +119,7 @@ int run(int argc, char** argv) {
     if (!select_now && a.has("mode") && !learner_mode)
       std::printf("[learn] --mode is ignored: the selection comes from %s\n",
                   a.has("selection") ? a.required("selection").c_str() : sel_file.c_str());
-    if (!select_now && !src.bag.empty()) expert = pipeline::loadExpertTrajectories(src);
+    if (!select_now && !src.bag.empty()) expert = rosio::loadExpertTrajectories(src);
     if (a.has("selection")) {
       sel = io::loadSelectionYaml(a.required("selection"));
     } else if (!select_now) {
@@ -128,7 +128,7 @@ int run(int argc, char** argv) {
     } else {
       if (src.bag.empty()) throw std::invalid_argument("missing required option --bag (or give --selection)");
       const std::shared_ptr<const io::TaskFile> ts = io::loadTaskFile(task, a.str("config", ""));
-      const pipeline::Demos demos = pipeline::loadDemos(src);
+      const rosio::Demos demos = rosio::loadDemos(src);
       if (!demos.warning.empty()) std::printf("[learn] warning: %s\n", demos.warning.c_str());
       expert = demos.expert.trajectories;
       const auto names = io::resolveStateNames({}, demos.expert.state_names, ts->state_names,

@@ -47,7 +47,7 @@ std::vector<char*> takeRobotDescription(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  treward::rospath::usePackagePath();
+  treward::rosio::usePackagePath();
   auto& cmds = treward::cli::commands();
   if (argc < 2 || !std::strcmp(argv[1], "help") || !std::strcmp(argv[1], "--help")) {
     std::printf("usage: treward COMMAND [options]   (treward COMMAND --help for its options)\n\n");

@@ -55,7 +55,7 @@ EpisodeResult recordEpisode(Recorder& r, const rl::Policy& p, uint32_t episode, 
     std::copy(obs.begin(), obs.end(), st.data.begin());
     r.bag.write(state_topic, stamp, st);
     if (with_tf) {
-      bodyTransforms(r.task.model(), r.task.data(), r.frames, stamp, tfm.transforms);
+      rosio::bodyTransforms(r.task.model(), r.task.data(), r.frames, stamp, tfm.transforms);
       r.bag.write("/tf", stamp, tfm);
     }
     if (sampler)
@@ -133,7 +133,7 @@ int run(int argc, char** argv) {
   std::mt19937_64 sampler(core::streams::kDemoActions.derive(seed));
   std::mt19937_64* samp = actions == "stochastic" ? &sampler : nullptr;
   Recorder rec{bag, *task, "/" + task_name, static_cast<int>(a.integer("tf-episodes", 2, 0, 10000000)), 1.0,
-               bodyFrameNames(task->model())};
+               rosio::bodyFrameNames(task->model())};
   double sum = 0;
   for (long e = 0; e < n_exp; ++e) {
     const EpisodeResult r = recordEpisode(rec, expert, static_cast<uint32_t>(e), core::streams::kDemoExpertReset.derive(seed, static_cast<uint64_t>(e)),

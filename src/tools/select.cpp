@@ -49,7 +49,7 @@ int run(int argc, char** argv) {
     }
   Args a(argc, argv, 0, spec, flags);
   const std::string out = a.required("out");
-  pipeline::DemoSource src;
+  rosio::DemoSource src;
   src.bag = a.required("bag");
   src.task = sim::resolveTask(a.str("task", ""), a.str("config", ""));
   readDemoOptionFlags(a, src);
@@ -81,7 +81,7 @@ int run(int argc, char** argv) {
     std::printf("[select] config %s\n",
                 task.path.empty() ? "(built-in defaults)" : task.path.c_str());
 
-  const pipeline::Demos demos = pipeline::loadDemos(src);
+  const rosio::Demos demos = rosio::loadDemos(src);
   if (!demos.warning.empty()) std::printf("[select] warning: %s\n", demos.warning.c_str());
   const auto& e = demos.expert;
   const std::vector<std::string> names =

@@ -1,5 +1,5 @@
 // Tests of core::validateRewardModelParts(), the one validation of a reward model (run by the
-// RewardModel constructor, so by the YAML loader and msgconv::fromMsg), one rule at a time.
+// RewardModel constructor, so by the YAML loader and rosio::fromMsg), one rule at a time.
 #include <cmath>
 #include <limits>
 #include <string>

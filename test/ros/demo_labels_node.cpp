@@ -75,10 +75,10 @@ Eigen::VectorXd typicality(const std::vector<StateTrajectory>& z) {
 
 TEST(DemoLabels, ShippedConfigLabelsPointTheRightWay) {
   const std::string root = TREWARD_SOURCE_DIR;
-  pipeline::DemoSource src;
+  rosio::DemoSource src;
   src.bag = root + "/data/half_cheetah_demo.bag";
   src.task = "half_cheetah";
-  const pipeline::Demos demos = pipeline::loadDemos(src);
+  const rosio::Demos demos = rosio::loadDemos(src);
   const auto& expert = demos.expert.trajectories;
   const auto& non = demos.non_expert.trajectories;
   ASSERT_GE(expert.size(), 50u);
@@ -118,15 +118,15 @@ TEST(Paths, RelativeParametersMeanTheLaunchDirectory) {
   const char* old_pwd = std::getenv("PWD");
   const std::string keep = old_pwd ? old_pwd : "";
   ::setenv("PWD", "/tmp", 1);
-  EXPECT_EQ(rospath::resolveUserPath("demo.bag"), "/tmp/demo.bag");
-  EXPECT_EQ(rospath::resolveUserPath("runs/../data/demo.bag"), "/tmp/data/demo.bag");
-  EXPECT_EQ(rospath::resolveUserPath("/abs/demo.bag"), "/abs/demo.bag");
-  EXPECT_EQ(rospath::resolveUserPath(""), "");
+  EXPECT_EQ(rosio::resolveUserPath("demo.bag"), "/tmp/demo.bag");
+  EXPECT_EQ(rosio::resolveUserPath("runs/../data/demo.bag"), "/tmp/data/demo.bag");
+  EXPECT_EQ(rosio::resolveUserPath("/abs/demo.bag"), "/abs/demo.bag");
+  EXPECT_EQ(rosio::resolveUserPath(""), "");
   ::setenv("HOME", "/home/me", 1);
-  EXPECT_EQ(rospath::resolveUserPath("~/demo.bag"), "/home/me/demo.bag");
+  EXPECT_EQ(rosio::resolveUserPath("~/demo.bag"), "/home/me/demo.bag");
   ::setenv("PWD", "relative/nonsense", 1);  // not an absolute directory: the working directory
   const std::string cwd = std::filesystem::current_path().string();
-  EXPECT_EQ(rospath::resolveUserPath("demo.bag"), (std::filesystem::path(cwd) / "demo.bag").string());
+  EXPECT_EQ(rosio::resolveUserPath("demo.bag"), (std::filesystem::path(cwd) / "demo.bag").string());
   if (old_pwd) ::setenv("PWD", keep.c_str(), 1);
 }
 

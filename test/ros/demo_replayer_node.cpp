@@ -36,9 +36,9 @@
 
 namespace {
 
-using treward::bagio::BagReadOptions;
-using treward::bagio::InputType;
-using treward::bagio::readTrajectories;
+using treward::rosio::BagReadOptions;
+using treward::rosio::InputType;
+using treward::rosio::readTrajectories;
 
 std::string tmpPath(const std::string& name) {
   return "/tmp/treward_replayer_test_" + std::to_string(::getpid()) + "_" + name;
@@ -144,7 +144,7 @@ TEST(BagReader, JointStateSplitsOnTimeGapsInConfiguredOrder) {
   o.joints = {"knee", "hip"};
   const auto set = readTrajectories(bag, o);
   EXPECT_EQ(set.type, InputType::JointState);
-  EXPECT_EQ(set.stamp_source, treward::bagio::StampSource::Header);
+  EXPECT_EQ(set.stamp_source, treward::rosio::StampSource::Header);
   EXPECT_EQ(set.state_names, (std::vector<std::string>{"knee", "hip", "knee_vel", "hip_vel"}));
   ASSERT_EQ(set.trajectories.size(), 5u);
   EXPECT_EQ(set.messages_read, 200u);
@@ -177,7 +177,7 @@ TEST(BagReader, JointStateSplitsOnTimeGapsInConfiguredOrder) {
   EXPECT_EQ(three.messages_read, 120u);
   // Receipt times give the same split here.
   o.max_trajectories = 0;
-  o.stamp_source = treward::bagio::StampSource::Receipt;
+  o.stamp_source = treward::rosio::StampSource::Receipt;
   EXPECT_EQ(readTrajectories(bag, o).trajectories.size(), 5u);
   std::remove(bag.c_str());
 }
@@ -196,13 +196,13 @@ TEST(BagReader, StateSplitsOnEpisodeAndStepReset) {
   EXPECT_EQ(set.trajectories[4].rows(), 15);
   EXPECT_DOUBLE_EQ(set.trajectories[1](4, 2), stateVal(1, 4, 2, 0.0));
   EXPECT_DOUBLE_EQ(set.trajectories[4](0, 0), stateVal(3, 15, 0, 0.0));
-  const auto returns = treward::bagio::readEpisodeReturns(bag, "/toy/episode_return");
+  const auto returns = treward::rosio::readEpisodeReturns(bag, "/toy/episode_return");
   ASSERT_EQ(returns.size(), 4u);
   EXPECT_EQ(returns[2].episode, 2u);
   EXPECT_EQ(returns[2].steps, 30u);
   EXPECT_DOUBLE_EQ(returns[2].ground_truth_return, 102.0);
-  EXPECT_TRUE(treward::bagio::readEpisodeReturns(bag, "/absent").empty());
-  expectError([&] { treward::bagio::readEpisodeReturns(bag, "/toy/state"); },
+  EXPECT_TRUE(treward::rosio::readEpisodeReturns(bag, "/absent").empty());
+  expectError([&] { treward::rosio::readEpisodeReturns(bag, "/toy/state"); },
               {"/toy/state", "EpisodeReturn"});
   std::remove(bag.c_str());
 }
@@ -244,9 +244,9 @@ TEST(BagReader, OdometryFieldsAndFloat64MultiArrayWithEpisodeTopic) {
   EXPECT_DOUBLE_EQ(row[4], 1.0 - 0.01 * i);
   EXPECT_DOUBLE_EQ(row[5], 2.0 * i);
   EXPECT_DOUBLE_EQ(row[6], -1.0 * i);
-  expectError([&] { treward::bagio::parseOdometryField("twist.position.x"); },
+  expectError([&] { treward::rosio::parseOdometryField("twist.position.x"); },
               {"twist.position.x"});
-  expectError([&] { treward::bagio::parseOdometryField("orientation.q"); },
+  expectError([&] { treward::rosio::parseOdometryField("orientation.q"); },
               {"orientation.q", "accepted"});
 
   BagReadOptions a;
@@ -288,10 +288,10 @@ TEST(BagReader, BadInputErrors) {
   const std::string empty = tmpPath("empty.bag");
   { rosbag::Bag b(empty, rosbag::bagmode::Write); }
   expectError([&] { readTrajectories(empty, o); }, {empty, "empty"});
-  treward::pipeline::DemoSource empty_source;
+  treward::rosio::DemoSource empty_source;
   empty_source.bag = empty;
   empty_source.task = "toy";
-  expectError([&] { treward::pipeline::loadDemos(empty_source); }, {"empty"});
+  expectError([&] { treward::rosio::loadDemos(empty_source); }, {"empty"});
   // Ragged dimensions and NaN, named by trajectory and step.
   const std::string bad = tmpPath("bad.bag");
   {
@@ -373,7 +373,7 @@ TEST_F(ReplayerTest, JointStateBagThroughTheService) {
   pnh.setParam("type", "joint_state");
   pnh.setParam("joints", std::vector<std::string>{"hip", "knee"});
   pnh.setParam("wait_timeout", 30.0);
-  treward::DemoReplayerNode node(nh_, pnh);
+  treward::rosio::DemoReplayerNode node(nh_, pnh);
   const auto& demos = node.readDemos();
   ASSERT_EQ(demos.expert.trajectories.size(), 5u);
   EXPECT_TRUE(demos.non_expert.trajectories.empty());
@@ -392,7 +392,7 @@ TEST_F(ReplayerTest, JointStateBagThroughTheService) {
   EXPECT_TRUE(published(r)) << "the selection was not published on feature_selection";
 
   // The offline pipeline on the same bag and config gives the same selection.
-  treward::pipeline::DemoSource src;
+  treward::rosio::DemoSource src;
   src.bag = bag;
   src.topic = "/joint_states";
   src.read.joints = {"hip", "knee"};
@@ -400,7 +400,7 @@ TEST_F(ReplayerTest, JointStateBagThroughTheService) {
   ASSERT_TRUE(ros::NodeHandle("~").getParam("config", config))
       << "~config (the selector's config) not set";
   const auto task = treward::io::loadTaskFile("", config);
-  const auto d = treward::pipeline::loadDemos(src);
+  const auto d = treward::rosio::loadDemos(src);
   const auto names = treward::io::resolveStateNames(
       {}, d.expert.state_names, task->state_names, d.expert.dim(), task->path);
   const auto out =
@@ -411,11 +411,11 @@ TEST_F(ReplayerTest, JointStateBagThroughTheService) {
     EXPECT_DOUBLE_EQ(out.record.scores[k], r.scores[k]);
   }
   // FeatureSelection <-> SelectionRecord.
-  const treward::FeatureSelection msg = treward::msgconv::toMsg(out.record);
+  const treward::FeatureSelection msg = treward::rosio::toMsg(out.record);
   EXPECT_EQ(msg.expectation, "sum");
   EXPECT_DOUBLE_EQ(msg.expert_mean_length, 40.0);
   EXPECT_EQ(msg.candidates_evaluated, 14u);
-  const treward::io::SelectionRecord back = treward::msgconv::fromMsg(msg);
+  const treward::io::SelectionRecord back = treward::rosio::fromMsg(msg);
   ASSERT_EQ(back.model.numTerms(), 4);
   for (int k = 0; k < 4; ++k) {
     EXPECT_EQ(back.model.monomials()[k], out.record.model.monomials()[k]);
@@ -428,10 +428,10 @@ TEST_F(ReplayerTest, JointStateBagThroughTheService) {
   EXPECT_EQ(back.selection_frequency, out.record.selection_frequency);
   treward::FeatureSelection bad = msg;
   bad.scores.pop_back();
-  expectError([&] { treward::msgconv::fromMsg(bad); }, {"FeatureSelection", "scores"});
+  expectError([&] { treward::rosio::fromMsg(bad); }, {"FeatureSelection", "scores"});
   bad = msg;
   bad.expectation = "median";
-  expectError([&] { treward::msgconv::fromMsg(bad); }, {"expectation", "median"});
+  expectError([&] { treward::rosio::fromMsg(bad); }, {"expectation", "median"});
   std::remove(bag.c_str());
 }
 
@@ -442,7 +442,7 @@ TEST_F(ReplayerTest, StateBagWithAutoTopicsNonExpertAndNames) {
   pnh.setParam("task", "toy");  // -> /toy/state and /toy/non_expert_state
   pnh.setParam("state_names", "p, q, r");
   pnh.setParam("num_features", 3);
-  treward::DemoReplayerNode node(nh_, pnh);
+  treward::rosio::DemoReplayerNode node(nh_, pnh);
   const auto& demos = node.readDemos();
   EXPECT_EQ(demos.expert.topic, "/toy/state");
   EXPECT_EQ(demos.expert.trajectories.size(), 6u);
@@ -458,7 +458,7 @@ TEST_F(ReplayerTest, StateBagWithAutoTopicsNonExpertAndNames) {
   ros::NodeHandle pnh2("~state2");
   pnh2.setParam("bag", bag);
   pnh2.setParam("non_expert_topic", "none");
-  treward::DemoReplayerNode node2(nh_, pnh2);
+  treward::rosio::DemoReplayerNode node2(nh_, pnh2);
   EXPECT_EQ(node2.readDemos().expert.topic, "/toy/state");
   EXPECT_TRUE(node2.readDemos().non_expert.trajectories.empty());
   std::remove(bag.c_str());
@@ -467,23 +467,23 @@ TEST_F(ReplayerTest, StateBagWithAutoTopicsNonExpertAndNames) {
 TEST_F(ReplayerTest, BadParamsBagsAndServiceFailures) {
   // Missing ~bag; bad ~type.
   ros::NodeHandle p0("~nobag");
-  expectError([&] { treward::DemoReplayerNode n(nh_, p0); }, {"bag"});
+  expectError([&] { treward::rosio::DemoReplayerNode n(nh_, p0); }, {"bag"});
   ros::NodeHandle p1("~badtype");
   p1.setParam("bag", "/tmp/x.bag");
   p1.setParam("type", "pointcloud");
-  expectError([&] { treward::DemoReplayerNode n(nh_, p1); }, {"pointcloud", "joint_state"});
+  expectError([&] { treward::rosio::DemoReplayerNode n(nh_, p1); }, {"pointcloud", "joint_state"});
   // Too few trajectories in the bag: run() throws before calling the service.
   const std::string two = writeJointStateBag("replay_two.bag", 2);
   ros::NodeHandle p2("~two");
   p2.setParam("bag", two);
   p2.setParam("topic", "/joint_states");
-  treward::DemoReplayerNode n2(nh_, p2);
+  treward::rosio::DemoReplayerNode n2(nh_, p2);
   expectError([&] { n2.run(); }, {"2 trajectories", "at least 3"});
   // Unknown topic lists the topics.
   ros::NodeHandle p3("~unknown");
   p3.setParam("bag", two);
   p3.setParam("topic", "/joint_state");
-  treward::DemoReplayerNode n3(nh_, p3);
+  treward::rosio::DemoReplayerNode n3(nh_, p3);
   expectError([&] { n3.run(); },
               {"/joint_state", "/joint_states (sensor_msgs/JointState, 80 messages)"});
   // The service refuses (max_degree 9 is out of range): run() returns false with the reason.
@@ -492,7 +492,7 @@ TEST_F(ReplayerTest, BadParamsBagsAndServiceFailures) {
   p4.setParam("bag", ok);
   p4.setParam("topic", "/joint_states");
   p4.setParam("max_degree", 9);
-  treward::DemoReplayerNode n4(nh_, p4);
+  treward::rosio::DemoReplayerNode n4(nh_, p4);
   EXPECT_FALSE(n4.run());
   EXPECT_FALSE(n4.response().success);
   EXPECT_NE(n4.response().message.find("max_degree"), std::string::npos) << n4.response().message;
@@ -501,7 +501,7 @@ TEST_F(ReplayerTest, BadParamsBagsAndServiceFailures) {
   p5.setParam("bag", ok);
   p5.setParam("topic", "/joint_states");
   p5.setParam("state_names", std::vector<std::string>{"a", "b"});
-  treward::DemoReplayerNode n5(nh_, p5);
+  treward::rosio::DemoReplayerNode n5(nh_, p5);
   expectError([&] { n5.makeRequest(); }, {"2 names", "6 dimensions"});
   // A service that never appears.
   ros::NodeHandle p6("~noservice");
@@ -509,7 +509,7 @@ TEST_F(ReplayerTest, BadParamsBagsAndServiceFailures) {
   p6.setParam("topic", "/joint_states");
   p6.setParam("service", "no_such_service");
   p6.setParam("wait_timeout", 1.0);
-  treward::DemoReplayerNode n6(nh_, p6);
+  treward::rosio::DemoReplayerNode n6(nh_, p6);
   EXPECT_FALSE(n6.run());
   EXPECT_NE(n6.response().message.find("no_such_service"), std::string::npos);
   for (const auto& p : {two, ok}) std::remove(p.c_str());
@@ -557,10 +557,10 @@ TEST(LoadDemos, UnhealthyExpertDemosAreDroppedWhenTheTaskFileSaysSo) {
   std::ofstream(drop_file) << std::string(text).insert(text.find(anchor) + anchor.size(), "\n    demos: drop");
   std::ofstream(keep_file) << std::string(text).insert(text.find(anchor) + anchor.size(), "\n    demos: keep");
 
-  treward::pipeline::DemoSource src;
+  treward::rosio::DemoSource src;
   src.bag = write("falls.bag", {-1, -1, 7, -1, 19});
   src.task = drop_file;
-  const treward::pipeline::Demos d = treward::pipeline::loadDemos(src);
+  const treward::rosio::Demos d = treward::rosio::loadDemos(src);
   ASSERT_EQ(d.expert.trajectories.size(), 3u);
   EXPECT_EQ(d.expert.episode_ids, (std::vector<int64_t>{0, 1, 3}));
   EXPECT_EQ(d.expert.start_times.size(), 3u);
@@ -572,13 +572,13 @@ TEST(LoadDemos, UnhealthyExpertDemosAreDroppedWhenTheTaskFileSaysSo) {
   EXPECT_NE(d.warning.find("episode 4 (step 19)"), std::string::npos) << d.warning;
 
   src.task = keep_file;  // keep reads every demo
-  const treward::pipeline::Demos all = treward::pipeline::loadDemos(src);
+  const treward::rosio::Demos all = treward::rosio::loadDemos(src);
   EXPECT_EQ(all.expert.trajectories.size(), 5u);
   EXPECT_EQ(all.warning.find("dropped"), std::string::npos) << all.warning;
 
   src.task = drop_file;  // fewer than 3 healthy demos: an error that says what to do
   src.bag = write("mostly_falls.bag", {3, -1, 5, -1});
-  expectError([&] { treward::pipeline::loadDemos(src); }, {"only 2 of 4", "robot.health.demos: keep"});
+  expectError([&] { treward::rosio::loadDemos(src); }, {"only 2 of 4", "robot.health.demos: keep"});
   std::remove(drop_file.c_str());
   std::remove(keep_file.c_str());
 }

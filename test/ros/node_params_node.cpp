@@ -19,7 +19,7 @@
 
 namespace {
 
-using treward::rosparam::ParamReader;
+using treward::rosio::ParamReader;
 
 void expectError(const std::function<void()>& f, const std::vector<std::string>& parts) {
   try {
@@ -82,7 +82,7 @@ TEST(NodeParams, EveryNodeRefusesAWrongType) {
     p.setParam("profile", profile);
     p.setParam("out", out);
     p.setParam("resume", 1);
-    expectError([&] { treward::IrlLearnerNode n(nh, p); }, {ns(p) + "/resume", "must be a bool", "the int 1"});
+    expectError([&] { treward::rosio::IrlLearnerNode n(nh, p); }, {ns(p) + "/resume", "must be a bool", "the int 1"});
     EXPECT_FALSE(std::filesystem::exists(out)) << "a refused node created its run directory";
   }
   {
@@ -90,14 +90,14 @@ TEST(NodeParams, EveryNodeRefusesAWrongType) {
     p.setParam("profile", profile);
     p.setParam("out", out);
     p.setParam("selection_timeout", -3.0);
-    expectError([&] { treward::IrlLearnerNode n(nh, p); }, {"selection_timeout", "got -3"});
+    expectError([&] { treward::rosio::IrlLearnerNode n(nh, p); }, {"selection_timeout", "got -3"});
   }
   {
     ros::NodeHandle p("~irl_task");
     p.setParam("profile", profile);
     p.setParam("out", out);
     p.setParam("task", std::string("cheetah"));
-    expectError([&] { treward::IrlLearnerNode n(nh, p); }, {"task", "half_cheetah", "'cheetah'"});
+    expectError([&] { treward::rosio::IrlLearnerNode n(nh, p); }, {"task", "half_cheetah", "'cheetah'"});
   }
   {
     ros::NodeHandle p("~irl_both");
@@ -105,34 +105,34 @@ TEST(NodeParams, EveryNodeRefusesAWrongType) {
     p.setParam("out", out);
     p.setParam("resume", true);
     p.setParam("overwrite", true);
-    expectError([&] { treward::IrlLearnerNode n(nh, p); }, {"overwrite", "resume", "choose one"});
+    expectError([&] { treward::rosio::IrlLearnerNode n(nh, p); }, {"overwrite", "resume", "choose one"});
   }
   {
     ros::NodeHandle p("~selector");
     p.setParam("threads", std::string("two"));
-    expectError([&] { treward::FeatureSelectorNode n(nh, p); }, {ns(p) + "/threads", "an integer", "'two'"});
+    expectError([&] { treward::rosio::FeatureSelectorNode n(nh, p); }, {ns(p) + "/threads", "an integer", "'two'"});
   }
   {
     ros::NodeHandle p("~replayer");
     p.setParam("bag", std::string("/tmp/none.bag"));
     p.setParam("max_trajectories", 6.0);
-    expectError([&] { treward::DemoReplayerNode n(nh, p); }, {ns(p) + "/max_trajectories", "an integer", "the double 6"});
+    expectError([&] { treward::rosio::DemoReplayerNode n(nh, p); }, {ns(p) + "/max_trajectories", "an integer", "the double 6"});
   }
   {
     ros::NodeHandle p("~replayer_keep");
     p.setParam("bag", std::string("/tmp/none.bag"));
     p.setParam("keep_alive", std::string("yes"));
-    expectError([&] { treward::DemoReplayerNode n(nh, p); }, {"keep_alive", "a bool", "'yes'"});
+    expectError([&] { treward::rosio::DemoReplayerNode n(nh, p); }, {"keep_alive", "a bool", "'yes'"});
   }
   {
     ros::NodeHandle p("~server");
     p.setParam("queue_size", std::string("big"));
-    expectError([&] { treward::RewardServer n(nh, p); }, {ns(p) + "/queue_size", "an integer", "'big'"});
+    expectError([&] { treward::rosio::RewardServer n(nh, p); }, {ns(p) + "/queue_size", "an integer", "'big'"});
   }
   {
     ros::NodeHandle p("~simulator");
     p.setParam("terminate_when_unhealthy", 0);
-    expectError([&] { treward::SimNode n(nh, p); }, {ns(p) + "/terminate_when_unhealthy", "a bool", "the int 0"});
+    expectError([&] { treward::rosio::SimNode n(nh, p); }, {ns(p) + "/terminate_when_unhealthy", "a bool", "the int 0"});
   }
 }
 
@@ -147,7 +147,7 @@ TEST(NodeParams, IrlLearnerTakesAProfileNameOrAPath) {
     ros::NodeHandle p("~irl_unknown_profile");
     p.setParam("profile", std::string("no_such_profile"));
     p.setParam("out", out);
-    expectError([&] { treward::IrlLearnerNode n(nh, p); },
+    expectError([&] { treward::rosio::IrlLearnerNode n(nh, p); },
                 {ns(p) + "/profile", "unknown profile 'no_such_profile'", "quick, standard, long, paper"});
     EXPECT_FALSE(std::filesystem::exists(out)) << "a refused node created its run directory";
   }
@@ -157,7 +157,7 @@ TEST(NodeParams, IrlLearnerTakesAProfileNameOrAPath) {
     p.setParam("out", out);
     p.setParam("selection_timeout", 0.0);
     {
-      treward::IrlLearnerNode n(nh, p);
+      treward::rosio::IrlLearnerNode n(nh, p);
       const treward::learn::RunStatus st = treward::learn::readRunStatus(out);
       EXPECT_EQ(st.state, "running");
       EXPECT_EQ(st.iterations, 30);  // config/profiles/quick.yaml's irl.iterations
@@ -172,7 +172,7 @@ TEST(NodeParams, IrlLearnerTakesAProfileNameOrAPath) {
     p.setParam("out", out);
     p.setParam("selection_timeout", 0.0);
     {
-      treward::IrlLearnerNode n(nh, p);
+      treward::rosio::IrlLearnerNode n(nh, p);
       EXPECT_EQ(treward::learn::readRunStatus(out).iterations, 2);  // test/fixtures/tiny_profile.yaml
     }
   }

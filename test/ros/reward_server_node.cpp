@@ -544,7 +544,7 @@ TEST_F(RewardServerTest, OlderStampIgnoredZeroStampAcceptedAmendApplies) {
   EXPECT_EQ(weights(), std::vector<double>{-1.5});
 }
 
-// rospath::confinedSavePath() itself (no ROS): the save directory given through a symbolic link.
+// rosio::confinedSavePath() itself (no ROS): the save directory given through a symbolic link.
 // Issue 28: one valid model stamped far in the future (a publisher with a skewed clock) must
 // not lock out later models. Under the old rule (newest stamp wins) the model stamped now that
 // follows it was ignored until the server restarted. Now the future stamp counts as the time of
@@ -601,7 +601,7 @@ TEST(ConfinedSavePath, DirectoryBehindASymbolicLink) {
   fs::create_directories(base / "real");
   fs::create_directory_symlink(base / "real", base / "link");
   const std::string dir = (base / "link").string();
-  using treward::rospath::confinedSavePath;
+  using treward::rosio::confinedSavePath;
   EXPECT_EQ(confinedSavePath(dir, "a.yaml"), (base / "real" / "a.yaml").string());
   EXPECT_EQ(confinedSavePath(dir, (base / "link" / "b.yaml").string()), (base / "real" / "b.yaml").string());
   EXPECT_EQ(confinedSavePath(dir, (base / "real" / "c" / "d.yaml").string()),
@@ -624,11 +624,11 @@ TEST(ConfinedSavePath, DefaultDirectory) {
   const char* old_ros_home = std::getenv("ROS_HOME");
   const std::string saved = old_ros_home ? old_ros_home : "";
   ::setenv("ROS_HOME", "/somewhere/ros_home", 1);
-  EXPECT_EQ(treward::rospath::defaultSaveDirectory(), "/somewhere/ros_home/treward/models");
+  EXPECT_EQ(treward::rosio::defaultSaveDirectory(), "/somewhere/ros_home/treward/models");
   ::unsetenv("ROS_HOME");
   const char* home = std::getenv("HOME");
   if (home && *home) {
-    EXPECT_EQ(treward::rospath::defaultSaveDirectory(),
+    EXPECT_EQ(treward::rosio::defaultSaveDirectory(),
               (fs::path(home) / ".ros/treward/models").lexically_normal().string());
   }
   if (old_ros_home) ::setenv("ROS_HOME", saved.c_str(), 1);

@@ -1,4 +1,4 @@
-// rostest of bagio::readRobotTrajectories(): the example robot is simulated here, its
+// rostest of rosio::readRobotTrajectories(): the example robot is simulated here, its
 // /joint_states and /tf written into bags with the rosbag C++ API as a robot driver and
 // robot_state_publisher would, and read back onto the model by name: positions exact, base
 // velocities the differences of the base poses, a slower bag resampled with a warning, and
@@ -78,7 +78,7 @@ class RobotBag : public ::testing::Test {
     Recording rec;
     auto t = treward::sim::Task::make(task_);
     const mjModel* m = t->model();
-    const std::vector<std::string> frames = treward::bodyFrameNames(m, "world");
+    const std::vector<std::string> frames = treward::rosio::bodyFrameNames(m, "world");
     rosbag::Bag bag(path, rosbag::bagmode::Write);
     double clock = 100.0;
     std::vector<double> obs(t->obsDim()), act(t->actDim());
@@ -104,7 +104,7 @@ class RobotBag : public ::testing::Test {
         // lost_tf_step: the /tf message of that step lost in recording; -2: tf only at the start
         if (!with_tf || k == lost_tf_step || (lost_tf_step == -2 && k > 0)) continue;
         tf2_msgs::TFMessage tf;  // world -> every body at this state's pose, as the sim node sends it
-        treward::bodyTransforms(m, t->kinematics(), frames, stamp, tf.transforms);
+        treward::rosio::bodyTransforms(m, t->kinematics(), frames, stamp, tf.transforms);
         bag.write("/tf", stamp, tf);
       }
       clock += 2.0;  // a gap between episodes
@@ -116,7 +116,7 @@ class RobotBag : public ::testing::Test {
   /// The std::runtime_error reading bag @p name throws ("" when it reads).
   std::string readError(const std::string& name) const {
     try {
-      treward::bagio::readRobotTrajectories(bagPath(name), task_);
+      treward::rosio::readRobotTrajectories(bagPath(name), task_);
     } catch (const std::runtime_error& e) {
       return e.what();
     }
@@ -131,7 +131,7 @@ class RobotBag : public ::testing::Test {
 TEST_F(RobotBag, JointStatesAndTfMapOntoTheModel) {
   const Recording rec = record(bagPath("full"), 3, 40);
   std::string warning = "unset";
-  const auto set = treward::bagio::readRobotTrajectories(bagPath("full"), task_, {}, &warning);
+  const auto set = treward::rosio::readRobotTrajectories(bagPath("full"), task_, {}, &warning);
   EXPECT_EQ(warning, "");  // recorded at the control rate
   ASSERT_EQ(set.trajectories.size(), 3u);  // split on the 2 s gaps
   auto t = treward::sim::Task::make(task_);
@@ -157,7 +157,7 @@ TEST_F(RobotBag, JointStatesAndTfMapOntoTheModel) {
 TEST_F(RobotBag, AJointStateWithoutItsTransformIsLeftOutWithAWarning) {
   record(bagPath("lost"), 3, 40, 1, "", "", true, /*lost_tf_step=*/40);  // the last state of each episode
   std::string warning;
-  const auto set = treward::bagio::readRobotTrajectories(bagPath("lost"), task_, {}, &warning);
+  const auto set = treward::rosio::readRobotTrajectories(bagPath("lost"), task_, {}, &warning);
   EXPECT_NE(warning.find("3 of 123 joint-state messages had no base transform"), std::string::npos) << warning;
   ASSERT_EQ(set.trajectories.size(), 3u);
   EXPECT_EQ(set.trajectories[0].rows(), 40);
@@ -172,7 +172,7 @@ TEST_F(RobotBag, AJointStateWithoutItsTransformIsLeftOutWithAWarning) {
 TEST_F(RobotBag, SlowerBagIsResampledWithAWarningNamingBothRates) {
   record(bagPath("slow"), 3, 40, /*every=*/2);  // 10 Hz of a 20 Hz robot
   std::string warning;
-  const auto set = treward::bagio::readRobotTrajectories(bagPath("slow"), task_, {}, &warning);
+  const auto set = treward::rosio::readRobotTrajectories(bagPath("slow"), task_, {}, &warning);
   EXPECT_NE(warning.find("10 Hz"), std::string::npos) << warning;
   EXPECT_NE(warning.find("20 Hz"), std::string::npos) << warning;
   ASSERT_EQ(set.trajectories.size(), 3u);
@@ -191,7 +191,7 @@ TEST_F(RobotBag, EveryNameThatDoesNotMapIsNamedAtOnce) {
 TEST_F(RobotBag, ADriversExtraJointIsIgnoredWithOneWarning) {
   const Recording rec = record(bagPath("extra"), 2, 10, 1, /*extra=*/"gripper");
   std::string warning;
-  const auto set = treward::bagio::readRobotTrajectories(bagPath("extra"), task_, {}, &warning);
+  const auto set = treward::rosio::readRobotTrajectories(bagPath("extra"), task_, {}, &warning);
   ASSERT_EQ(set.trajectories.size(), 2u);
   EXPECT_NE(warning.find("are ignored: gripper"), std::string::npos) << warning;
   EXPECT_NE(warning.find("robot.bag.ignore_joints"), std::string::npos) << warning;
@@ -202,7 +202,7 @@ TEST_F(RobotBag, ADriversExtraJointIsIgnoredWithOneWarning) {
   ASSERT_NE(yaml.find(line), std::string::npos);
   yaml.replace(yaml.find(line), line.size(), line + "\n    ignore_joints: [gripper]");
   std::ofstream(dir_ + "/strider_ignore.yaml") << yaml;
-  treward::bagio::readRobotTrajectories(bagPath("extra"), dir_ + "/strider_ignore.yaml", {}, &warning);
+  treward::rosio::readRobotTrajectories(bagPath("extra"), dir_ + "/strider_ignore.yaml", {}, &warning);
   EXPECT_EQ(warning.find("gripper"), std::string::npos) << warning;
 }
 
@@ -212,7 +212,7 @@ TEST_F(RobotBag, ADriversExtraJointIsIgnoredWithOneWarning) {
 TEST_F(RobotBag, ARealDriversBagIsRead) {
   auto t = treward::sim::Task::make(task_);
   const mjModel* m = t->model();
-  const std::vector<std::string> frames = treward::bodyFrameNames(m, "odom");
+  const std::vector<std::string> frames = treward::rosio::bodyFrameNames(m, "odom");
   const std::string path = bagPath("driver");
   {
     rosbag::Bag bag(path, rosbag::bagmode::Write);
@@ -246,7 +246,7 @@ TEST_F(RobotBag, ARealDriversBagIsRead) {
         js.velocity.insert(js.velocity.begin(), 0.0);
         bag.write("/joint_states", stamp, js);
         tf2_msgs::TFMessage tf;
-        treward::bodyTransforms(m, t->kinematics(), frames, stamp, tf.transforms);
+        treward::rosio::bodyTransforms(m, t->kinematics(), frames, stamp, tf.transforms);
         bag.write("/tf", stamp, tf);
       }
       clock += 2.0;
@@ -254,7 +254,7 @@ TEST_F(RobotBag, ARealDriversBagIsRead) {
     bag.close();
   }
   std::string warning;
-  const auto set = treward::bagio::readRobotTrajectories(path, task_, {}, &warning);
+  const auto set = treward::rosio::readRobotTrajectories(path, task_, {}, &warning);
   ASSERT_EQ(set.trajectories.size(), 2u) << warning;  // the lost stretch is no episode end
   EXPECT_EQ(set.trajectories[0].rows(), 81 - 6);        // jitter: the 20 Hz episode as recorded
   EXPECT_EQ(set.trajectories[1].rows(), 81);            // 41 messages at 10 Hz resampled to 20 Hz
@@ -264,9 +264,9 @@ TEST_F(RobotBag, ARealDriversBagIsRead) {
   for (Eigen::Index r = 0; r < set.trajectories[0].rows(); ++r)
     EXPECT_TRUE(set.trajectories[0].row(r).allFinite()) << r;
   // with the lost stretch taken as an episode end (time_gap below it): three trajectories
-  treward::bagio::RobotBagOptions split;
+  treward::rosio::RobotBagOptions split;
   split.time_gap = 0.2;
-  EXPECT_EQ(treward::bagio::readRobotTrajectories(path, task_, split).trajectories.size(), 3u);
+  EXPECT_EQ(treward::rosio::readRobotTrajectories(path, task_, split).trajectories.size(), 3u);
 }
 
 // The base from motion capture (robot.bag.base_pose): a PoseStamped, or a TransformStamped, of
@@ -324,7 +324,7 @@ TEST_F(RobotBag, ABasePoseFromMotionCaptureMapsLikeTf) {
       }
       bag.close();
     }
-    const auto set = treward::bagio::readRobotTrajectories(path, task);
+    const auto set = treward::rosio::readRobotTrajectories(path, task);
     ASSERT_EQ(set.trajectories.size(), 2u) << type;
     ASSERT_EQ(set.trajectories[0].rows(), 31) << type;
     for (int r = 0; r < 31; ++r) {
@@ -338,7 +338,7 @@ TEST_F(RobotBag, ABasePoseFromMotionCaptureMapsLikeTf) {
   y.replace(y.find(line), line.size(), "    base_pose: {topic: /vicon/torso, body: torso}");
   std::ofstream(dir_ + "/strider_vicon.yaml") << y;
   try {
-    treward::bagio::readRobotTrajectories(bagPath("mocap_pose"), dir_ + "/strider_vicon.yaml");
+    treward::rosio::readRobotTrajectories(bagPath("mocap_pose"), dir_ + "/strider_vicon.yaml");
     FAIL() << "a missing pose topic was accepted";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("no topic /vicon/torso (robot.bag.base_pose"), std::string::npos) << e.what();
@@ -361,7 +361,7 @@ TEST_F(RobotBag, ABagItsRecorderDidNotCloseIsRefusedWithTheReindexCommand) {
   std::ofstream(active, std::ios::binary) << whole.substr(0, whole.size() / 2);
   std::string msg;
   try {
-    treward::bagio::readRobotTrajectories(active, task_);
+    treward::rosio::readRobotTrajectories(active, task_);
   } catch (const std::runtime_error& e) {
     msg = e.what();
   }
@@ -371,7 +371,7 @@ TEST_F(RobotBag, ABagItsRecorderDidNotCloseIsRefusedWithTheReindexCommand) {
   // a file that is no bag at all gets no reindex advice
   std::ofstream(dir_ + "/text.bag") << "not a bag\n";
   try {
-    treward::bagio::readRobotTrajectories(dir_ + "/text.bag", task_);
+    treward::rosio::readRobotTrajectories(dir_ + "/text.bag", task_);
     FAIL() << "a text file was read as a bag";
   } catch (const std::runtime_error& e) {
     EXPECT_EQ(std::string(e.what()).find("reindex"), std::string::npos) << e.what();

@@ -64,7 +64,7 @@ TEST(Cli, OtherCommandsRefuseBadNumbers) {
 }
 
 // The bag options of `treward select` and `treward learn` come from one table
-// (pipeline::demoOptions(), also demo_replayer's ROS parameters): both commands take and check them.
+// (rosio::demoOptions(), also demo_replayer's ROS parameters): both commands take and check them.
 TEST(Cli, SelectAndLearnShareTheBagOptions) {
   for (const std::string cmd : {"select --out /nonexistent/s.yaml", "learn --out /nonexistent/x"}) {
     expectRefused(cmd + " --bag x.bag --max-trajectories -1", "--max-trajectories", "-1");
@@ -115,7 +115,7 @@ TEST(Cli, SettingsResolvesProfileAndTaskFile) {
 }
 
 // `treward evaluate` reads the bag with the options of `treward select` and `treward learn`
-// (pipeline::demoOptions()): --non-expert-bag reaches the bag reader, which refuses it for a bag
+// (rosio::demoOptions()): --non-expert-bag reaches the bag reader, which refuses it for a bag
 // of State topics (it is for robot bags of /joint_states), and the others are checked likewise.
 TEST(Cli, EvaluateTakesTheBagOptionsOfLearn) {
   const std::string bag = std::string(TREWARD_TEST_DIR) + "/../data/half_cheetah_demo.bag";

@@ -34,7 +34,7 @@ struct Amendment {
 inline constexpr int kMaxRewardStateDim = 10000;
 
 /// @brief The one validation of a reward model, run by the RewardModel constructor and therefore
-///        by every way a model is made: the YAML loader, msgconv::fromMsg (the reward_server's
+///        by every way a model is made: the YAML loader, rosio::fromMsg (the reward_server's
 ///        model topic, the irl_learner's feature_selection), the selection and the services.
 ///
 /// Checks, in this order: state dimension in 1..kMaxRewardStateDim; one non-empty state name

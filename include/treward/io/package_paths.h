@@ -5,7 +5,7 @@
 /// The same binaries run from a devel space (the files are in the source tree) and from an
 /// install (the files are in <prefix>/share/treward), so the ROS-free layers search a list of
 /// package directories instead of one compiled-in path. The ROS layer adds the directory
-/// `ros::package::getPath("treward")` reports (treward::rospath::usePackagePath()).
+/// `ros::package::getPath("treward")` reports (treward::rosio::usePackagePath()).
 #include <functional>
 #include <string>
 #include <vector>

@@ -22,7 +22,7 @@
 
 #include "treward/core/types.h"
 
-namespace treward::bagio {
+namespace treward::rosio {
 
 /// Message type of the state topic.
 enum class InputType {
@@ -120,7 +120,7 @@ struct TrajectorySet {
   std::vector<int64_t> episode_ids;                 ///< State: the episode field; other types: -1
   std::vector<double> start_times;                  ///< time of each trajectory's first message (s)
   /// messages that went into the trajectories as read (a robot bag's resampling and
-  /// pipeline::loadDemos' robot.health.demos: drop change the trajectories, not this count)
+  /// loadDemos' robot.health.demos: drop change the trajectories, not this count)
   std::size_t messages_read = 0;
   std::size_t dim() const { return trajectories.empty() ? 0 : trajectories.front().cols(); }
   /// The states (rows) of the trajectories held now.
@@ -158,4 +158,4 @@ struct EpisodeReturnRecord {
 std::vector<EpisodeReturnRecord> readEpisodeReturns(const std::string& bag_path,
                                                     const std::string& topic);
 
-}  // namespace treward::bagio
+}  // namespace treward::rosio

@@ -9,7 +9,7 @@
 #include <mujoco/mujoco.h>
 #include <ros/time.h>
 
-namespace treward {
+namespace treward::rosio {
 
 /// @brief tf frame name of every body (index = body id): the body's name, or
 ///        "<parent frame>_child<k>" for an unnamed body; body 0 is @p world_frame.
@@ -20,4 +20,4 @@ std::vector<std::string> bodyFrameNames(const mjModel* m, const std::string& wor
 void bodyTransforms(const mjModel* m, const mjData* d, const std::vector<std::string>& frames,
                     const ros::Time& stamp, std::vector<geometry_msgs::TransformStamped>& out);
 
-}  // namespace treward
+}  // namespace treward::rosio

@@ -12,7 +12,7 @@
 #include "treward/core/types.h"
 #include "treward/io/selection_file.h"
 
-namespace treward::msgconv {
+namespace treward::rosio {
 
 /// @brief Core model -> message (header.stamp = now if @p stamp is zero).
 treward::RewardModel toMsg(const core::RewardModel& model);
@@ -36,4 +36,4 @@ treward::FeatureSelection toMsg(const io::SelectionRecord& selection);
 /// @throw std::invalid_argument naming the offending field (model, sizes, expectation).
 io::SelectionRecord fromMsg(const treward::FeatureSelection& msg);
 
-}  // namespace treward::msgconv
+}  // namespace treward::rosio

@@ -10,7 +10,7 @@
 
 #include "treward/ros/selection_pipeline.h"
 
-namespace treward {
+namespace treward::rosio {
 
 /// @brief Bag -> trajectories -> SelectFeatures call.
 ///
@@ -23,16 +23,16 @@ namespace treward {
 /// `num_features` (0 = the selector's config), `service` (default "select_features"),
 /// `wait_timeout` (s to wait for the service, 0 = forever), `keep_alive` (default false),
 /// `abort_service` (the learner's treward/AbortRun service that main() tells about a failure,
-/// rosutil::reportRunFailure(); "" = none; learn.launch: irl_learner/abort_run).
+/// reportRunFailure(); "" = none; learn.launch: irl_learner/abort_run).
 class DemoReplayerNode {
  public:
   /// @brief Read and validate the parameters (the bag is read by run()).
   /// @throw std::runtime_error naming the parameter on a missing or bad value.
   DemoReplayerNode(ros::NodeHandle& nh, ros::NodeHandle& pnh);
 
-  /// @brief Read the bag into trajectories (the same pipeline::loadDemos() as `treward select`).
+  /// @brief Read the bag into trajectories (the same loadDemos() as `treward select`).
   /// @throw std::runtime_error / std::invalid_argument with the bag reader's message.
-  const pipeline::Demos& readDemos();
+  const Demos& readDemos();
   /// @brief The request for the trajectories read by readDemos() (reads the bag if not yet).
   /// @throw as readDemos(), or std::invalid_argument when ~state_names does not fit.
   treward::SelectFeatures::Request makeRequest();
@@ -51,7 +51,7 @@ class DemoReplayerNode {
 
  private:
   struct Params {
-    pipeline::DemoSource source;
+    DemoSource source;
     std::vector<std::string> state_names;
     int max_degree = 0;
     int num_features = 0;
@@ -64,9 +64,9 @@ class DemoReplayerNode {
   ros::NodeHandle nh_;
   Params params_;
   bool read_ = false;
-  pipeline::Demos demos_;
+  Demos demos_;
   treward::SelectFeatures::Response response_;
   bool failed_call_ = false;  ///< the service answered success = false
 };
 
-}  // namespace treward
+}  // namespace treward::rosio

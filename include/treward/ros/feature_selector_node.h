@@ -15,7 +15,7 @@
 
 #include "treward/core/selection.h"
 
-namespace treward {
+namespace treward::rosio {
 
 /// @brief Serves `select_features` (treward/SelectFeatures) and publishes the latest result
 ///        latched on `feature_selection` (treward/FeatureSelection).
@@ -26,7 +26,7 @@ namespace treward {
 /// config's selection.threads when >= 0, default -1), `spinner_threads` (default 4, >= 2),
 /// `max_candidates` (refuse requests whose degree gives more candidates, default 200000),
 /// `abort_service` (main() tells this treward/AbortRun service when the node cannot start,
-/// rosutil::reportRunFailure(); "" = none; learn.launch: irl_learner/abort_run).
+/// reportRunFailure(); "" = none; learn.launch: irl_learner/abort_run).
 /// Request fields max_degree / num_features override the config when non-zero; empty
 /// state_names in a request fall back to the config's state_names, then to s0, s1, ...
 ///
@@ -80,4 +80,4 @@ class FeatureSelectorNode {
   std::thread worker_;
 };
 
-}  // namespace treward
+}  // namespace treward::rosio

@@ -19,11 +19,11 @@
 #include "treward/learn/irl.h"
 #include "treward/learn/run_owner.h"
 
-namespace treward {
+namespace treward::rosio {
 
 /// @brief ROS wrapper of learn::IrlLearner.
 ///
-/// Parameters (private, read with rosparam::ParamReader: a wrong type is an error):
+/// Parameters (private, read with ParamReader: a wrong type is an error):
 /// `task` (default half_cheetah), `profile` (required: a profile name such as quick or long,
 /// or a profile YAML path, by the rule of `treward learn --profile`, io::findProfile()), `config` (task
 /// file whose `irl:` / `sac:` sections apply; default config/tasks/<task>.yaml), `out` (run
@@ -123,4 +123,4 @@ class IrlLearnerNode {
   std::atomic<int> completed_{0};  ///< iterations done (for status.yaml at a stop or failure)
 };
 
-}  // namespace treward
+}  // namespace treward::rosio

@@ -19,7 +19,7 @@
 
 #include "treward/ros/robot_state.h"
 
-namespace treward {
+namespace treward::rosio {
 
 /// Parameters of joint_state_observer (private namespace ~).
 struct JointStateObserverParams {
@@ -31,7 +31,7 @@ struct JointStateObserverParams {
 };
 
 /// @brief One treward/State per JointState message: the model state by name
-///        (robot::RobotStateMapper), velocities the messages lack by differences from the
+///        (RobotStateMapper), velocities the messages lack by differences from the
 ///        previous message, the task's observation in `data`. A message that does not map is
 ///        dropped with a throttled ROS_ERROR naming the problem; the node keeps running.
 class JointStateObserverNode {
@@ -51,14 +51,14 @@ class JointStateObserverNode {
   void subscribeBasePose(const ros::TimerEvent&);
 
   JointStateObserverParams params_;
-  robot::RobotStateMapper mapper_;
+  RobotStateMapper mapper_;
   bool bound_ = false;
-  std::optional<robot::RobotSample> prev_;
+  std::optional<RobotSample> prev_;
   tf2_ros::Buffer tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   std::mutex odom_mu_;
   std::optional<nav_msgs::Odometry> odom_;
-  std::optional<robot::BasePose> base_pose_;  ///< the latest motion-capture pose (odom_mu_)
+  std::optional<BasePose> base_pose_;  ///< the latest motion-capture pose (odom_mu_)
   ros::NodeHandle nh_;
   ros::Timer pose_timer_;
   ros::Subscriber js_sub_, odom_sub_, pose_sub_;
@@ -68,4 +68,4 @@ class JointStateObserverNode {
   std::size_t published_ = 0;
 };
 
-}  // namespace treward
+}  // namespace treward::rosio

@@ -15,7 +15,7 @@
 
 #include <ros/node_handle.h>
 
-namespace treward::rosparam {
+namespace treward::rosio {
 
 /// @brief Thrown for a parameter of the wrong type or value; what() names it.
 class ParamError : public std::runtime_error {
@@ -45,7 +45,7 @@ class ParamReader {
                    double hi = std::numeric_limits<double>::max());
   /// @throw ParamError when set but not a string (or integer); when @p required and empty.
   std::string getString(const std::string& name, const std::string& def, bool required = false);
-  /// @brief A file or directory path, resolved as the user typed it (rospath::resolveUserPath).
+  /// @brief A file or directory path, resolved as the user typed it (resolveUserPath()).
   /// @throw ParamError as getString().
   std::string getPath(const std::string& name, const std::string& def = "", bool required = false);
   /// @brief A list of strings, given as a YAML list or as one "a, b c" string.
@@ -80,4 +80,4 @@ class ParamReader {
 /// @brief "the int 1", "the string 'abc'", ...: a received XmlRpc value for messages.
 std::string describe(const XmlRpc::XmlRpcValue& v);
 
-}  // namespace treward::rosparam
+}  // namespace treward::rosio

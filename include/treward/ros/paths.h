@@ -8,7 +8,7 @@
 /// environment on, including the shell's PWD, so that directory is still known.
 #include <string>
 
-namespace treward::rospath {
+namespace treward::rosio {
 
 /// @brief Absolute form of a path parameter: absolute paths and "~/..." as given (with HOME);
 ///        a relative path against the directory roslaunch (or rosrun) was started from (the
@@ -55,4 +55,4 @@ void usePackagePath();
 ///        it, when the parameter is not set or is not a URDF string.
 std::string fetchRobotDescription(const std::string& task_file);
 
-}  // namespace treward::rospath
+}  // namespace treward::rosio

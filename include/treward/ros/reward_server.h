@@ -16,14 +16,14 @@
 
 #include "treward/core/reward_model.h"
 
-namespace treward {
+namespace treward::rosio {
 
 /// @brief ROS wrapper around core::RewardModel.
 ///
 /// Parameters (private): `model_file` (YAML, optional), `state_topic` (default "state"),
 /// `model_topic` (default "reward_model", a learner's latched RewardModel), `queue_size`
 /// (default 2000 states: 2 s at 1 kHz), `save_directory` (default $ROS_HOME/treward/models,
-/// else ~/.ros/treward/models; "~/..." and relative paths as rospath::resolveUserPath()),
+/// else ~/.ros/treward/models; "~/..." and relative paths as resolveUserPath()),
 /// `max_clock_skew` (default 10 s; see Model updates).
 /// Publishes `reward` (RewardStamped) and the served model latched on `~reward_model`; services
 /// `~amend_weights`, `~get_reward_model`, `~save_reward_model`. Never throws out of a callback.
@@ -31,7 +31,7 @@ namespace treward {
 /// Saving: `~save_reward_model` writes only inside `save_directory` (any caller can call it, so
 /// it must not be a way to overwrite any file the process may write). A relative path is taken
 /// inside the directory, an absolute one must lie inside it; a path leaving it through `..` or a
-/// symbolic link is refused (rospath::confinedSavePath()) with success false and a message
+/// symbolic link is refused (confinedSavePath()) with success false and a message
 /// naming the reason and the directory, and nothing is written. The directory and the
 /// request's subdirectories in it are created on demand; the file is written atomically
 /// (io::saveRewardModelYaml(): temporary file in the same directory, then rename).
@@ -102,4 +102,4 @@ class RewardServer {
   ros::ServiceServer amend_srv_, get_srv_, save_srv_;
 };
 
-}  // namespace treward
+}  // namespace treward::rosio

@@ -7,7 +7,7 @@
 
 #include "treward/ros/bag_reader.h"
 
-namespace treward::bagio {
+namespace treward::rosio {
 
 /// How a robot bag is split and checked.
 struct RobotBagOptions {
@@ -41,4 +41,4 @@ struct RobotBagOptions {
 TrajectorySet readRobotTrajectories(const std::string& bag_path, const std::string& task,
                                     const RobotBagOptions& options = {}, std::string* warning = nullptr);
 
-}  // namespace treward::bagio
+}  // namespace treward::rosio

@@ -14,7 +14,7 @@
 
 #include "treward/sim/task.h"
 
-namespace treward::robot {
+namespace treward::rosio {
 
 /// The base body's pose (and, from odometry, twist in the child frame).
 struct BasePose {
@@ -83,4 +83,4 @@ class RobotStateMapper {
   std::vector<std::vector<double>> axis_;  ///< world axis of each solved joint at qpos0
 };
 
-}  // namespace treward::robot
+}  // namespace treward::rosio

@@ -6,7 +6,7 @@
 
 #include <ros/node_handle.h>
 
-namespace treward::rosutil {
+namespace treward::rosio {
 
 /// @brief Report a failed step to the learner's `abort_run` service (treward/AbortRun).
 ///
@@ -21,4 +21,4 @@ namespace treward::rosutil {
 bool reportRunFailure(ros::NodeHandle& nh, const ros::NodeHandle& pnh, const std::string& source,
                       const std::string& reason, double wait_s = 10.0);
 
-}  // namespace treward::rosutil
+}  // namespace treward::rosio

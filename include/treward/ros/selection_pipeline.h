@@ -10,7 +10,7 @@
 #include "treward/core/types.h"
 #include "treward/ros/bag_reader.h"
 
-namespace treward::pipeline {
+namespace treward::rosio {
 
 /// What to read from a bag.
 struct DemoSource {
@@ -27,7 +27,7 @@ struct DemoSource {
   std::string non_expert_bag;
   /// Type, joints, fields, splitting, max_trajectories (per topic); topic and
   /// min_trajectories are set by loadDemos().
-  bagio::BagReadOptions read;
+  BagReadOptions read;
   /// A robot bag's split gap (s) when `time_gap` / `--time-gap` is given; 0 = 10 control periods.
   double robot_time_gap = 0;
 };
@@ -74,17 +74,17 @@ void readDemoOptions(DemoOptionReader& r, DemoSource& src);
 
 /// Trajectories read from a bag.
 struct Demos {
-  bagio::TrajectorySet expert;          ///< at least 3 trajectories
-  bagio::TrajectorySet non_expert;      ///< empty when there is no non-expert topic
-  std::vector<bagio::BagTopic> topics;  ///< all topics of the bag
-  std::string warning;                  ///< e.g. a robot bag resampled to the control rate
+  TrajectorySet expert;          ///< at least 3 trajectories
+  TrajectorySet non_expert;      ///< empty when there is no non-expert topic
+  std::vector<BagTopic> topics;  ///< all topics of the bag
+  std::string warning;           ///< e.g. a robot bag resampled to the control rate
 };
 
 /// @brief Resolve the topics and read them (expert: at least 3 trajectories; non-expert: same
 ///        dimension as the expert states). With no topic given, no /<task>/state and no
 ///        treward/State topic in the bag, a bag holding the task's robot.bag.joint_states topic
-///        is read as the robot's own bag (bagio::readRobotTrajectories(); no non-expert states).
-/// @throw std::runtime_error / std::invalid_argument from bagio::readTrajectories(), or when
+///        is read as the robot's own bag (readRobotTrajectories(); no non-expert states).
+/// @throw std::runtime_error / std::invalid_argument from readTrajectories(), or when
 ///        no expert topic can be chosen (the message lists the bag's topics) or the
 ///        non-expert dimension differs.
 Demos loadDemos(const DemoSource& source);
@@ -94,4 +94,4 @@ Demos loadDemos(const DemoSource& source);
 ///        baselines' data. @throw as loadDemos().
 std::vector<StateTrajectory> loadExpertTrajectories(DemoSource source);
 
-}  // namespace treward::pipeline
+}  // namespace treward::rosio

@@ -16,7 +16,7 @@
 #include "treward/rl/policy.h"
 #include "treward/sim/task.h"
 
-namespace treward {
+namespace treward::rosio {
 
 /// Parameters of the sim node (private namespace ~).
 struct SimNodeParams {
@@ -52,7 +52,7 @@ struct SimNodeParams {
 ///
 /// Topics: `state` (treward/State, every env step and after every reset: header.stamp =
 /// ros::Time::now(), episode, step, data = observation in Task::stateNames() order),
-/// `/tf` (world -> every body, frame names from treward::bodyFrameNames(): unnamed bodies are
+/// `/tf` (world -> every body, frame names from bodyFrameNames(): unnamed bodies are
 /// `<parent>_child<k>`),
 /// `joint_states` (sensor_msgs/JointState of every hinge / slide joint that is not the base's,
 /// position and velocity, as a robot driver publishes them; the same stamps),
@@ -113,4 +113,4 @@ class SimNode {
   ::ros::WallTime last_tf_, last_markers_;
 };
 
-}  // namespace treward
+}  // namespace treward::rosio

@@ -102,7 +102,7 @@ struct RobotSpec {
   std::vector<BoundSpec> bounds;  ///< unhealthy outside any of these
   /// Expert demos in which the robot becomes unhealthy are left out wherever demos are read
   /// (`robot.health.demos: drop`; default keep): a demo that falls is not a demonstration of
-  /// the task, and the learner's own episodes end at the same rule (pipeline::loadDemos()).
+  /// the task, and the learner's own episodes end at the same rule (rosio::loadDemos()).
   bool drop_unhealthy_demos = false;
 
   std::string reset_keyframe;         ///< "" = qpos0; else the model keyframe of this name
@@ -182,7 +182,7 @@ ModelPtr compileRobotModel(const RobotSpec& spec);
 std::string prepareUrdf(const RobotSpec& spec, const std::string& text, int* visuals_dropped = nullptr);
 
 /// @brief Say which URDF file a task file's `robot.model: param:<name>` stands for: the nodes
-///        write the parameter's text to a file and register it (rospath::fetchRobotDescription);
+///        write the parameter's text to a file and register it (rosio::fetchRobotDescription);
 ///        the offline CLI registers `--robot-description FILE`, or a run directory's
 ///        robot_description.urdf, under @p name "*" (any parameter). Call it before the task
 ///        file is first loaded (loadRobot() keeps what it read).

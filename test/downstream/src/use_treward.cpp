@@ -28,8 +28,8 @@ int main() {
     batch << 1.5, 3.0, -1.0, 1.0;  // second: z = (-1, 0): R = -2
     const Eigen::VectorXd rb = model.evaluateBatch(batch);
 
-    const treward::RewardModel msg = treward::msgconv::toMsg(model);
-    const treward::core::RewardModel back = treward::msgconv::fromMsg(msg);
+    const treward::RewardModel msg = treward::rosio::toMsg(model);
+    const treward::core::RewardModel back = treward::rosio::fromMsg(msg);
 
     std::printf("reward %.6f\n", model.evaluate(s));
     std::printf("batch %.6f %.6f\n", rb[0], rb[1]);
