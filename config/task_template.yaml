@@ -162,21 +162,31 @@ irl: {}
 sac: {}
 
 # Feature induction during IRL (docs/irl.md, "Feature induction"): every `every` iterations
-# from `start` on, each degree <= max_degree monomial of the normalised state gets its gap
-# (expert mean - learner mean per state, over the gap's std) between the demos and the
+# from `start` on, while the verdict says the learner does not do what the demos do, each
+# degree <= max_degree monomial of the normalised state gets its gap between the demos and the
 # learner's latest rollouts; the largest |gap| >= min_gap not yet in the reward join it at
-# weight 0. A profile may set the same section; induction.yaml in the run directory lists
-# what was added and why.
+# weight 0, each as simple as the states allow. A profile may set the same section;
+# induction.yaml in the run directory lists what was added and why.
 induction:
-  every: 0                   # iterations between inductions (>= 0); 0 = off: the selection's
+  every: 5                   # iterations between inductions (>= 0); 0 = off: the selection's
                              # terms only (the paper)
   start: 10                  # first iteration that may induce (>= 1)
   per_step: 2                # most terms added at one induction (>= 1)
-  min_gap: 3.0               # smallest |gap| that adds a term (>= 0), in the gap's std units
+  min_gap: 1.0               # smallest |gap| that adds a term (>= 0), in the gap's std units
   max_added: 8               # most terms added over the run (>= 0)
   max_terms: 32              # the reward never holds more terms (>= 1)
-  gap: expert_std            # expert_std: per-state means over the expert's per-state std |
+  gap: gain                  # expert_std: per-state means over the expert's per-state std |
                              # pooled_std: over the std of expert and learner states together |
                              # trajectory: mu_e - mu_a with the IRL's own expectation, over the
-                             # spread of mu_e across the demos (sees episodes that end early)
+                             # spread of mu_e across the demos (sees episodes that end early) |
+                             # gain: over the learner's per-state std, the square root of twice
+                             # the Della Pietra gain (a speed the learner lacks gains most)
   max_degree: 3              # the candidates' largest degree (1-5), the selection's 3
+  max_correlation: 0.95      # (0, 1]: a candidate correlated at |r| >= this (over the demos'
+                             # and the learner's states) with a monomial of some of its factors
+                             # is added as that simpler term (torso_vx, not torso_qw^2*torso_vx,
+                             # when qw is nearly constant); one correlated so with a term the
+                             # reward holds is skipped as a near-copy
+  only_while_failing: true   # induce only at iterations whose rollouts the verdict judges "does
+                             # not do what the demos do" (docs/evaluation.md, "The verdict");
+                             # false: at every scheduled iteration

@@ -38,6 +38,9 @@ sac:
   buffer_capacity: 1000000       # replay buffer size in transitions
   terminate_when_unhealthy: false  # Gymnasium's early termination during IRL: true | false
                                    # (authors: false; evaluation always has it on)
+induction:
+  every: 0                       # the paper's reward: the selection's terms only, no feature induction
+
 tasks:                           # per task: the same keys as irl: and sac:, overriding them and
                                  # the task file (the authors keep termination off during IRL)
   half_cheetah: {irl: {learning_rate: 0.05, lr_decay: 0.985}, sac: {batch_size: 1024}}

@@ -39,20 +39,13 @@ sac:
   action_penalty: 8               # SAC trains on R(s') - 8 |a|^2: a prior on the learner, not a
                                   # term of the reward (reward.yaml and /reward do not hold it).
                                   # A state-only reward cannot see torque, and without it the
-                                  # learner flails; IRL seed 0 with induction: -741, 59, 253, 983,
-                                  # 1423, 959 for 0, 0.5, 2, 4, 8, 16; over IRL seeds 0-2 at 8:
-                                  # 1350 +- 262 (docs/RESULTS.md, "Feature induction and the
-                                  # per-task SAC schedule"). IRL modes only: the ground-truth
-                                  # reference trains on Ant's own reward, which has its control cost
+                                  # learner flails; IRL seed 0 with induction (the trajectory gap
+                                  # then): -741, 59, 253, 983, 1423, 959 for 0, 0.5, 2, 4, 8, 16;
+                                  # over IRL seeds 0-2 at 8: 1350 +- 262 (docs/RESULTS.md, "Feature
+                                  # induction and the per-task SAC schedule"); picked by the
+                                  # ground-truth return, so not yet a ground-truth-free key (docs/
+                                  # RESULTS.md, "Terms that do not depend on luck"). IRL modes
+                                  # only: the ground-truth reference trains on Ant's own reward,
+                                  # which has its control cost
 irl:
   expert_reset_prob: 0            # SAC episodes start from the task's own reset (recipe: 0.5)
-
-# Feature induction (docs/irl.md): from iteration 10, every 5 iterations, the candidates whose
-# feature expectations differ most between the demos and the learner join the reward (up to 8).
-# On Ant the selection alone leaves the learner in another posture (hip_1, ankle_2 terms 10-15
-# expert std away); with induction and the penalty above the ant walks on every seed.
-induction:
-  every: 5
-  start: 10
-  gap: trajectory                 # mu_e - mu_a with the IRL's own expectation, over the spread
-                                  # of mu_e across the demos (sees episodes that end early)

@@ -139,7 +139,9 @@ const io::config::FieldTable<IrlConfig>& irlFields() {
         .integer<int>("induction.max_terms", [](C& c) -> int& { return c.induction.max_terms; }, 1, 10000)
         .choice<core::InductionGap>("induction.gap", [](C& c) -> core::InductionGap& { return c.induction.gap; },
                                     kInductionGapNames)
-        .integer<int>("induction.max_degree", [](C& c) -> int& { return c.induction.max_degree; }, 1, 5);
+        .integer<int>("induction.max_degree", [](C& c) -> int& { return c.induction.max_degree; }, 1, 5)
+        .number("induction.max_correlation", [](C& c) -> double& { return c.induction.max_correlation; }, 1e-6, 1.0)
+        .flag("induction.only_while_failing", [](C& c) -> bool& { return c.induction.only_while_failing; });
     return t;
   }();
   return table;
@@ -461,22 +463,27 @@ void IrlLearner::appendTerm(const core::Monomial& m, const InducedTerm& t) {
   induced_.push_back(t);
 }
 
-std::vector<std::string> IrlLearner::induceTerms(int it, const std::vector<StateTrajectory>& learner, const LogFn& log) {
+std::vector<std::string> IrlLearner::induceTerms(int it, const std::vector<StateTrajectory>& learner,
+                                                 const core::Verdict& verdict, const LogFn& log) {
   const InductionConfig& ic = cfg_.induction;
-  if (!ic.enabled() || it < ic.start || (it - ic.start) % ic.every != 0) return {};
+  if (!ic.scheduled(it)) return {};
+  if (!ic.due(it, verdict)) {
+    if (log) log("iteration " + std::to_string(it) + ": induction: none, the learner does what the demos do");
+    return {};
+  }
   const int room = std::min({ic.per_step, ic.max_added - static_cast<int>(induced_.size()),
                              ic.max_terms - model_.numTerms()});
   if (room <= 0) return {};
   if (!ranker_)
     ranker_ = std::make_unique<core::GapRanker>(model_.normalizer(), ic.max_degree, expert_trajs_, cfg_.expectation);
-  const std::vector<core::CandidateGap> gaps = ranker_->rank(learner, model_.monomials(), ic.gap);
+  const std::vector<core::CandidateGap> chosen =
+      ranker_->choose(learner, model_.monomials(), ic.gap, room, ic.min_gap, ic.max_correlation);
   const char* unit = ic.gap == core::InductionGap::ExpertStd   ? "expert std"
                      : ic.gap == core::InductionGap::PooledStd ? "pooled std"
                      : ic.gap == core::InductionGap::Gain      ? "learner std (gain = gap^2 / 2)"
                                                                : "std of mu_e over the demos";
   std::vector<std::string> added;
-  for (const core::CandidateGap& g : gaps) {
-    if (static_cast<int>(added.size()) >= room || std::abs(g.gap) < ic.min_gap) break;
+  for (const core::CandidateGap& g : chosen) {
     const core::FeatureEvaluator fe({g.term}, model_.dim());
     InducedTerm t;
     t.iteration = it;
@@ -498,6 +505,7 @@ std::vector<std::string> IrlLearner::induceTerms(int it, const std::vector<State
     }
   }
   if (added.empty() && log) {
+    const std::vector<core::CandidateGap> gaps = ranker_->rank(learner, model_.monomials(), ic.gap);
     char buf[320];
     if (gaps.empty())
       std::snprintf(buf, sizeof buf, "iteration %d: induction: no candidate left", it);
@@ -550,7 +558,8 @@ void IrlLearner::endIteration(int it, const std::vector<Rollout>& rolls, Iterati
     // gap on the states mu_a is computed from; the new terms take this iteration's reward step.
     std::vector<StateTrajectory> visited;
     for (const auto& r : rolls) visited.push_back(r.states);
-    rec.induced = induceTerms(it, cfg_.induction.gap == core::InductionGap::Trajectory ? states : visited, log);
+    rec.induced =
+        induceTerms(it, cfg_.induction.gap == core::InductionGap::Trajectory ? states : visited, rec.verdict, log);
   }
   const Eigen::VectorXd mu_a = core::meanFeatureExpectation(model_.features(), model_.normalizer(), states,
                                                             cfg_.expectation, 2);

@@ -120,3 +120,44 @@ TEST(GapRanker, TheGainPicksTheDegreeOneTermALearnerThatStandsLacks) {
   // the posture's gain: (0.5 - 0.3) / 0.1 = 2
   EXPECT_NEAR(by_gain[1].gap, 2.0, 0.3);
 }
+
+TEST(GapRanker, ChooseTakesTheDivisorAProductWithANearConstantFactorCopies) {
+  // z2 ~ N(1, 0.01) is nearly constant (an upright torso's qw), so z0*z2 and z0*z2^2 carry z0's
+  // statistic; the demos move forwards (z0 ~ N(1, 0.2): z0^2 too is nearly z0), the learner
+  // stands (z0 ~ 0 with little spread). The gain ranks a product first (its spread under the
+  // learner is a little smaller), and choose() takes z0 itself.
+  const std::vector<StateTrajectory> expert = {gaussianStates(800, {1, 0.5, 1}, {0.2, 0.1, 0.01}, 1)};
+  const std::vector<StateTrajectory> learner = {gaussianStates(800, {0, 0.5, 1}, {0.02, 0.1, 0.01}, 2)};
+  const core::GapRanker r(core::Normalizer::identity(3), 3, expert);
+  const core::Monomial z0 = core::Monomial::fromFactors({0});
+  const auto ranked = r.rank(learner, {}, core::InductionGap::Gain);
+  ASSERT_FALSE(ranked.empty());
+  const auto chosen = r.choose(learner, {}, core::InductionGap::Gain, 2, 3.0, 0.95);
+  ASSERT_FALSE(chosen.empty());
+  EXPECT_NE(ranked[0].term, z0) << "the case needs a product ranked first";
+  EXPECT_EQ(chosen[0].term, z0) << "ranked first: " << ranked[0].term.expr({});
+  EXPECT_GT(chosen[0].gap, 3.0);
+  // z0's near-copies (z0*z2, z0*z2^2, ...) are not added beside it: nothing else has a gap of 3
+  ASSERT_EQ(chosen.size(), 1u) << chosen[1].term.expr({});
+  // a reward that already holds z0 gets none of its copies either
+  EXPECT_TRUE(r.choose(learner, {z0}, core::InductionGap::Gain, 2, 3.0, 0.95).empty());
+  // above 1 the choice is the ranking's own order
+  const auto plain = r.choose(learner, {}, core::InductionGap::Gain, 2, 3.0, 1.5);
+  ASSERT_EQ(plain.size(), 2u);
+  EXPECT_EQ(plain[0].term, ranked[0].term);
+  EXPECT_EQ(plain[1].term, ranked[1].term);
+  EXPECT_THROW(r.choose(learner, {}, core::InductionGap::Gain, 2, 3.0, 0.0), std::invalid_argument);
+}
+
+TEST(GapRanker, ChooseKeepsAProductThatIsNotACopyOfItsFactors) {
+  // The learner flails: its pitch z1 swings widely around the demos' mean 0 (N(0, 2) against
+  // N(0, 0.1)), so z1's mean matches and only z1^2 tells them apart; z1^2 is not correlated with
+  // z1 (a symmetric swing), so choose() keeps the square.
+  const std::vector<StateTrajectory> expert = {gaussianStates(2000, {1, 0, 0}, {0.1, 0.1, 1}, 3)};
+  const std::vector<StateTrajectory> learner = {gaussianStates(2000, {1, 0, 0}, {0.1, 2, 1}, 4)};
+  const core::GapRanker r(core::Normalizer::identity(3), 2, expert);
+  const auto chosen = r.choose(learner, {}, core::InductionGap::PooledStd, 1, 0.5, 0.95);
+  ASSERT_EQ(chosen.size(), 1u);
+  EXPECT_EQ(chosen[0].term, core::Monomial::fromFactors({1, 1}));
+  EXPECT_LT(chosen[0].gap, 0);  // the learner has more of it
+}

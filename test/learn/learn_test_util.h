@@ -43,6 +43,7 @@ inline core::RewardModel cheetahModel() {
 
 inline learn::IrlConfig tinyConfig() {
   learn::IrlConfig c;  // the paper's IRL settings (the recipe's defaults need expert states)
+  c.induction.every = 0;  // the paper's: no feature induction (its tests turn it on)
   c.learning_rate = 0.05;
   c.lr_decay = 0.985;
   c.deterministic_rollouts = true;

@@ -691,3 +691,36 @@ TEST(IrlLearner, ARunOfARobotFromAParameterKeepsItsUrdf) {
   EXPECT_EQ(io::readFile(dir + "/" + learn::run_files::kRobotDescription), urdf);
   std::filesystem::remove_all(dir);
 }
+
+// The shipped induction (InductionConfig's defaults: the Della Pietra gain, each term as simple
+// as the states allow, only while the verdict fails) adds the degree-1 term a learner lacks:
+// the demos hold bshin (s3) at 3 rad, where the learner never is. Ranked by the gain alone, its
+// square and cube (nearly s3 itself on these states) come first; the run adds s3.
+TEST(IrlLearner, TheDefaultInductionAddsTheDegreeOneTermTheLearnerLacks) {
+  const learn::InductionConfig defaults;
+  ASSERT_TRUE(defaults.enabled());
+  EXPECT_EQ(defaults.gap, core::InductionGap::Gain);
+  EXPECT_TRUE(defaults.only_while_failing);
+  learn::IrlConfig c = tinyConfig();
+  c.induction = defaults;
+  c.induction.start = 1;  // the tiny run has one iteration; the schedule is all that differs
+  c.induction.every = 1;
+  c.iterations = 1;
+  const std::vector<StateTrajectory> expert = bshinExpert();
+  const io::SelectionRecord sel = tinySelection(c, expert);
+  const std::string dir = tempDir("induction_default");
+  const learn::LearningOutcome out = learn::runLearning(c, &sel, expert, dir, false);
+  ASSERT_GE(out.model.numTerms(), 4);
+  EXPECT_EQ(out.model.termExpr(3), "s3");
+  EXPECT_EQ(out.model.monomials()[3].degree(), 1);
+  EXPECT_GT(out.model.weights()[3], 0.0);  // the expert has more of it
+  const YAML::Node ind = YAML::LoadFile(dir + "/induction.yaml");
+  EXPECT_EQ(ind["gap"].as<std::string>(), "gain");
+  ASSERT_GE(ind["induced"].size(), 1u);
+  EXPECT_EQ(ind["induced"][0]["term"].as<std::string>(), "s3");
+  for (const auto& t : ind["induced"]) {  // no near-copy of s3 beside it
+    const std::string term = t["term"].as<std::string>();
+    EXPECT_TRUE(term != "s3^2" && term != "s3^3") << term;
+  }
+  std::filesystem::remove_all(dir);
+}

@@ -193,8 +193,11 @@ TEST(IrlConfig, NewLeversParseAndValidate) {
 }
 
 TEST(IrlConfig, InductionSectionParsesAndValidates) {
-  const learn::IrlConfig off = learn::IrlConfig::fromYaml(YAML::Load("{}"), "ant");
-  EXPECT_FALSE(off.induction.enabled());
+  const learn::IrlConfig dflt = learn::IrlConfig::fromYaml(YAML::Load("{}"), "ant");
+  EXPECT_TRUE(dflt.induction.enabled());  // on by default (docs/irl.md, "Feature induction")
+  EXPECT_EQ(dflt.induction.gap, core::InductionGap::Gain);
+  EXPECT_TRUE(dflt.induction.only_while_failing);
+  EXPECT_FALSE(learn::IrlConfig::fromYaml(YAML::Load("induction: {every: 0}"), "ant").induction.enabled());
   const learn::IrlConfig on = learn::IrlConfig::fromYaml(
       YAML::Load("induction: {every: 5, start: 3, per_step: 1, min_gap: 2.5, max_added: 4, max_terms: 24, "
                  "gap: pooled_std}"),
@@ -207,11 +210,18 @@ TEST(IrlConfig, InductionSectionParsesAndValidates) {
   EXPECT_EQ(on.induction.max_added, 4);
   EXPECT_EQ(on.induction.max_terms, 24);
   EXPECT_EQ(on.induction.gap, core::InductionGap::PooledStd);
+  EXPECT_DOUBLE_EQ(on.induction.max_correlation, 0.95);  // the default
+  EXPECT_TRUE(on.induction.only_while_failing);
+  const learn::IrlConfig ungated = learn::IrlConfig::fromYaml(
+      YAML::Load("induction: {every: 5, max_correlation: 0.9, only_while_failing: false}"), "ant");
+  EXPECT_DOUBLE_EQ(ungated.induction.max_correlation, 0.9);
+  EXPECT_FALSE(ungated.induction.only_while_failing);
   // the task file and the profile's tasks.<task> block may set it too
   const learn::IrlConfig task = learn::IrlConfig::fromYaml(YAML::Load("tasks: {ant: {induction: {every: 2}}}"), "ant");
   EXPECT_EQ(task.induction.every, 2);
   for (const char* bad : {"induction: {every: -1}", "induction: {per_step: 0}", "induction: {gap: median}",
-                          "induction: {often: 3}"}) {
+                          "induction: {often: 3}", "induction: {max_correlation: 0}",
+                          "induction: {max_correlation: 1.5}", "induction: {only_while_failing: sometimes}"}) {
     try {
       learn::IrlConfig::fromYaml(YAML::Load(bad), "ant");
       ADD_FAILURE() << "accepted " << bad;
@@ -224,4 +234,45 @@ TEST(IrlConfig, InductionSectionParsesAndValidates) {
   for (const auto& [k, v] : on.settings())
     if (k == "induction.every") found = (v == "5");
   EXPECT_TRUE(found);
+}
+
+TEST(InductionConfig, DueOnTheScheduleAndWithTheGateOnlyWhileTheVerdictFails) {
+  learn::InductionConfig ic;
+  ic.every = 5;
+  ic.start = 10;
+  ic.only_while_failing = false;
+  core::Verdict fails, does, none;
+  fails.measured = does.measured = true;
+  fails.matches = false;
+  does.matches = true;
+  for (int it : {1, 9, 11, 14, 16}) EXPECT_FALSE(ic.due(it, fails)) << it;
+  for (int it : {10, 15, 20}) {
+    EXPECT_TRUE(ic.due(it, fails)) << it;
+    EXPECT_TRUE(ic.due(it, does)) << it;  // without the gate the verdict does not matter
+  }
+  ic.only_while_failing = true;
+  EXPECT_TRUE(ic.due(15, fails));
+  EXPECT_FALSE(ic.due(15, does));
+  EXPECT_TRUE(ic.due(15, none));  // no verdict measured: the schedule alone
+  EXPECT_FALSE(ic.due(16, fails));
+  ic.every = 0;
+  EXPECT_FALSE(ic.due(10, fails));
+}
+
+// config/task_template.yaml lists every induction key at its default: it cannot drift from the code.
+TEST(IrlConfig, TheTemplatesInductionSectionIsTheDefaults) {
+  const YAML::Node tmpl = YAML::LoadFile(std::string(TREWARD_TEST_DIR) + "/../config/task_template.yaml");
+  ASSERT_TRUE(tmpl["induction"] && tmpl["induction"].IsMap());
+  YAML::Node profile;
+  profile["induction"] = tmpl["induction"];
+  const auto from_template = learn::IrlConfig::fromYaml(profile, "ant").settings();
+  const auto defaults = learn::IrlConfig::fromYaml(YAML::Load("{}"), "ant").settings();
+  EXPECT_EQ(from_template, defaults);
+  int listed = 0;
+  for (const auto& [key, value] : defaults)
+    if (key.rfind("induction.", 0) == 0) {
+      ++listed;
+      EXPECT_TRUE(tmpl["induction"][key.substr(10)]) << "config/task_template.yaml lacks " << key;
+    }
+  EXPECT_GE(listed, 10);
 }

@@ -76,6 +76,22 @@ class GapRanker {
   std::vector<CandidateGap> rank(const std::vector<StateTrajectory>& learner, const std::vector<Monomial>& exclude,
                                  InductionGap how) const;
 
+  /// @brief The terms an induction adds: rank()'s candidates with |gap| >= @p min_gap in order,
+  ///        at most @p count, each made as simple as the states allow.
+  ///
+  /// A candidate is replaced by its lowest-degree divisor (a monomial of some of its factors:
+  /// `torso_vx` for `torso_qw^2*torso_vx`) when the two are correlated at |r| >= @p max_correlation
+  /// over the expert's and the learner's states and the divisor's own |gap| is >= @p min_gap: a
+  /// product with a factor the states hold nearly constant carries the same statistic as the
+  /// divisor, with more factors to read. A term correlated at |r| >= @p max_correlation with one
+  /// of @p model_terms or with a term chosen before it is skipped (a near-copy adds no statistic
+  /// and leaves the reward step ill-conditioned). With @p max_correlation > 1 this is rank()'s
+  /// first @p count with |gap| >= @p min_gap.
+  /// @param model_terms the reward's current terms (excluded from the candidates, as in rank())
+  /// @throw std::invalid_argument as rank(); if @p max_correlation <= 0.
+  std::vector<CandidateGap> choose(const std::vector<StateTrajectory>& learner, const std::vector<Monomial>& model_terms,
+                                   InductionGap how, int count, double min_gap, double max_correlation) const;
+
  private:
   Normalizer normalizer_;
   std::vector<Monomial> candidates_;
@@ -84,6 +100,7 @@ class GapRanker {
   double n_e_ = 0;                         ///< expert states
   ExpectationOptions expectation_;
   Eigen::VectorXd traj_mean_e_, traj_std_e_;  ///< mu_e and its std over the expert's trajectories
+  RowMatrixXd sample_e_;  ///< evenly spaced normalised expert states (at most 10000), for choose()
 };
 
 }  // namespace treward::core

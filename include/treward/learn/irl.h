@@ -83,8 +83,10 @@ class IrlLearner : public Learner {
   /// model: SacTrainer::setRewardModel).
   void pushRewardToSac();
   /// Feature induction at iteration @p it on the rollouts @p learner: adds terms to model_,
-  /// mu_e_, scale_ and adam_ (at weight 0); returns the names added.
-  std::vector<std::string> induceTerms(int it, const std::vector<StateTrajectory>& learner, const LogFn& log);
+  /// mu_e_, scale_ and adam_ (at weight 0); returns the names added. @p verdict: the
+  /// verdict on the same rollouts (InductionConfig::due()).
+  std::vector<std::string> induceTerms(int it, const std::vector<StateTrajectory>& learner,
+                                       const core::Verdict& verdict, const LogFn& log);
   /// Append @p t (a parsed term with its statistics) to the model and the IRL state.
   void appendTerm(const core::Monomial& m, const InducedTerm& t);
 

@@ -14,6 +14,7 @@
 
 #include "treward/core/feature_expectations.h"
 #include "treward/core/induction.h"
+#include "treward/core/verdict.h"
 #include "treward/io/task_file.h"
 #include "treward/learn/adversarial_config.h"
 #include "treward/learn/sac_trainer.h"
@@ -36,22 +37,39 @@ enum class SacRewardNormalization {
 };
 
 /// @brief Feature induction during IRL (the `induction:` section of a profile or task file;
-///        docs/irl.md, "Feature induction"). Every `every` iterations from `start` on, each
-///        candidate monomial of the selection's set (degree <= max_degree of the normalised
-///        state) gets its gap between the expert's states and the learner's latest rollouts
-///        (core::GapRanker); the largest |gap| >= min_gap not yet in the model join it, at most
-///        per_step at a time, max_added over the run, never beyond max_terms terms. A new term
-///        starts at weight 0 and takes this iteration's reward step with the others.
+///        docs/irl.md, "Feature induction"). Every `every` iterations from `start` on, while the
+///        verdict says the learner does not do what the demos do, each candidate monomial of the
+///        selection's set (degree <= max_degree of the normalised state) gets its gap between
+///        the expert's states and the learner's latest rollouts (core::GapRanker); the largest
+///        |gap| >= min_gap not yet in the model join it, each as simple as the states allow
+///        (core::GapRanker::choose()), at most per_step at a time, max_added over the run, never
+///        beyond max_terms terms. A new term starts at weight 0 and takes this iteration's
+///        reward step with the others. On by default: the selection picks its terms from the
+///        demos alone, and a robot whose selection lacks what the demos do (its forward speed)
+///        otherwise learns to stand (docs/RESULTS.md, "Terms that do not depend on luck").
 struct InductionConfig {
-  int every = 0;          ///< iterations between inductions; 0 = off (the selection's terms only)
+  int every = 5;          ///< iterations between inductions; 0 = off (the selection's terms only)
   int start = 10;         ///< first iteration that may induce (the learner needs time to show its gaps)
   int per_step = 2;       ///< most terms added at one induction
-  double min_gap = 3.0;   ///< smallest |gap| that adds a term (in the gap's std units)
+  double min_gap = 1.0;   ///< smallest |gap| that adds a term (in the gap's std units)
   int max_added = 8;      ///< most terms added over the run (the term budget beyond the selection)
   int max_terms = 32;     ///< the model never holds more terms than this
-  core::InductionGap gap = core::InductionGap::ExpertStd;  ///< the gap's normalisation
+  core::InductionGap gap = core::InductionGap::Gain;  ///< the gap's normalisation
   int max_degree = 3;     ///< the candidates' largest degree (the selection's)
+  /// a candidate correlated at |r| >= this with one of its divisors becomes that divisor; one
+  /// correlated so with a term already in the reward is skipped (core::GapRanker::choose())
+  double max_correlation = 0.95;
+  /// induce only at an iteration whose rollouts the verdict judges "does not do what the demos
+  /// do" (core::Verdict; where the verdict is not measured, at every induction iteration)
+  bool only_while_failing = true;
   bool enabled() const { return every > 0; }
+  /// Iteration @p it is one of the schedule's (start, start + every, ...).
+  bool scheduled(int it) const { return enabled() && it >= start && (it - start) % every == 0; }
+  /// An induction at iteration @p it whose rollouts got @p verdict: scheduled, and (with
+  /// only_while_failing) a verdict that is not "does what the demos do" or none at all.
+  bool due(int it, const core::Verdict& verdict) const {
+    return scheduled(it) && (!only_while_failing || !verdict.measured || !verdict.matches);
+  }
 };
 
 /// One term added by induction.
