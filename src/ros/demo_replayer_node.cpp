@@ -2,6 +2,7 @@
 #include "treward/sim/robot.h"
 
 #include "treward/ros/params.h"
+#include "treward/ros/paths.h"
 
 #include <cmath>
 #include <sstream>
@@ -42,7 +43,7 @@ DemoReplayerNode::Params DemoReplayerNode::loadParams(ros::NodeHandle& pnh) {
   // ~config: a task file; one with a robot: section defines the robot whose bag this is
   const std::string config = r.getPath("config");
   try {
-    src.task = sim::resolveTask(src.task, config);
+    src.task = resolveNodeTask(src.task, config);
   } catch (const std::exception& e) {
     r.fail("config", std::string("is invalid: ") + e.what());
   }

@@ -23,8 +23,7 @@ FeatureSelectorNode::Params FeatureSelectorNode::loadParams(ros::NodeHandle& pnh
   const std::string config = r.getPath("config");
   p.task = r.getString("task", "");
   try {
-    fetchRobotDescription(config);              // robot.model: param:/robot_description
-    p.task = sim::resolveTask(p.task, config);  // a task file with robot: is the task
+    p.task = resolveNodeTask(p.task, config);  // a task file with robot: is the task
   } catch (const std::exception& e) {
     throw std::runtime_error(pnh.getNamespace() + "/config: " + e.what());
   }

@@ -72,8 +72,7 @@ IrlLearnerNode::Params IrlLearnerNode::loadParams(ros::NodeHandle& pnh) {
   // a task file with a robot: section also defines the robot (a robot of your own)
   p.config = r.getPath("config", io::taskFilePath(p.task));
   try {
-    fetchRobotDescription(p.config);  // robot.model: param:/robot_description
-    p.task = sim::resolveTask(p.task, p.config);
+    p.task = resolveNodeTask(p.task, p.config);
     sim::loadRobot(p.task);
   } catch (const std::exception& e) {
     r.fail(p.config.empty() ? "task" : "config", std::string("is invalid: ") + e.what());

@@ -19,8 +19,7 @@ JointStateObserverParams JointStateObserverNode::loadParams(const ros::NodeHandl
   const std::string config = r.getPath("config");
   if (task.empty() && config.empty()) r.fail("config", "is required: the robot's task file (or ~task)");
   try {
-    fetchRobotDescription(config);  // robot.model: param:/robot_description
-    p.task = sim::resolveTask(task, config);
+    p.task = resolveNodeTask(task, config);
     sim::loadRobot(p.task);
   } catch (const std::exception& e) {
     r.fail(config.empty() ? "task" : "config", std::string("is invalid: ") + e.what());

@@ -171,4 +171,9 @@ void usePackagePath() {
   });
 }
 
+std::string resolveNodeTask(const std::string& task, const std::string& config) {
+  fetchRobotDescription(config);
+  return sim::resolveTask(task, config);
+}
+
 }  // namespace treward::rosio

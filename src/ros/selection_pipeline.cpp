@@ -135,6 +135,7 @@ Demos loadDemos(const DemoSource& source) {
   d.topics = listTopics(source.bag);
   if (d.topics.empty()) throw std::runtime_error(source.bag + ": the bag is empty (no messages)");
   std::string topic = source.topic;
+  std::string robot_topic;  // a robot's task file: the JointState topic its bags hold
   if (topic.empty() && !source.task.empty() && !hasTopic(d.topics, "/" + source.task + "/state")) {
     // A bag of the robot's own topics (JointState + tf / odometry), mapped onto its model.
     std::shared_ptr<const sim::RobotSpec> robot;
@@ -145,6 +146,7 @@ Demos loadDemos(const DemoSource& source) {
       has_task_file = false;  // a task without a task file: its bag can only hold treward/State (below)
     }
     if (has_task_file) robot = sim::loadRobot(source.task);  // a bad robot: section is reported
+    if (robot) robot_topic = robot->bag.joint_states;
     const bool has_states = std::any_of(d.topics.begin(), d.topics.end(), [](const BagTopic& t) {
       return t.datatype == "treward/State" && t.topic.find("non_expert") == std::string::npos;
     });
@@ -178,7 +180,10 @@ Demos loadDemos(const DemoSource& source) {
       if (state_topics.size() != 1)
         throw std::runtime_error(
             source.bag + ": cannot choose the expert topic (" +
-            (source.task.empty() ? std::string("no task given") : "no " + task_topic) + ", " +
+            (!robot_topic.empty() ? "no " + robot_topic + ", the robot's robot.bag.joint_states"
+             : source.task.empty() ? std::string("no task given")
+                                   : "no " + task_topic) +
+            ", " +
             std::to_string(state_topics.size()) +
             " treward/State topics); give the topic. The bag's topics:\n" +
             describeTopics(d.topics));

@@ -21,8 +21,10 @@ import threading
 import time
 import unittest
 
+import rosbag
 import rospy
 import rostest
+from std_msgs.msg import String
 from tf2_msgs.msg import TFMessage
 from treward.msg import State
 
@@ -110,6 +112,23 @@ class RobotDescription(unittest.TestCase):
         self.assertEqual(cli.returncode, 0, cli.stderr)
         self.assertIn('model: ' + kept, cli.stdout)
 
+
+    def test_demo_replayer_reads_it_as_the_other_nodes(self):
+        # learn.launch's first node: with robot.model: param:/robot_description it loads the robot
+        # from the parameter server and gets as far as the bag (one without /joint_states, the
+        # topic the robot's bag mapping names), not stopped at robot.model
+        rospy.set_param('/robot_description', self.urdf)
+        bag = os.path.join(self.dir, 'other.bag')
+        with rosbag.Bag(bag, 'w') as b:
+            b.write('/chatter', String(data='not a robot'), rospy.Time(1.0))
+        p = Proc(['rosrun', 'treward', 'demo_replayer', '__name:=replayer_with_description',
+                  '_config:=' + self.config, '_bag:=' + bag, '_wait_timeout:=5'], self.dir)
+        self.procs.append(p)
+        self.assertEqual(p.wait(60), 1, p.output())
+        out = p.output()
+        self.assertNotIn('--robot-description FILE', out)
+        self.assertIn('other.bag', out)
+        self.assertIn('/joint_states', out)
 
     def test_the_example_description_package(self):
         pkg = rospy.get_param('~description_package')

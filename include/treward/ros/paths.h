@@ -55,4 +55,10 @@ void usePackagePath();
 ///        it, when the parameter is not set or is not a URDF string.
 std::string fetchRobotDescription(const std::string& task_file);
 
+/// @brief The task a node runs: fetchRobotDescription(@p config), then sim::resolveTask(@p task,
+///        @p config) (a task file with a robot: section is the task). The one way every node
+///        that reads `~task` / `~config` resolves them, so none misses the parameter server.
+/// @throw std::runtime_error / std::invalid_argument as the two calls.
+std::string resolveNodeTask(const std::string& task, const std::string& config);
+
 }  // namespace treward::rosio
