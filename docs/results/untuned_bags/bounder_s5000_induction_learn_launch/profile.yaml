@@ -1,0 +1,3 @@
+base: standard
+sac:
+  threads: 1
