@@ -7,7 +7,6 @@ geometry_msgs/PoseStamped on /mocap/torso. Before the first pose the observer pu
 treward/State (rootz, rooty and their velocities) follow the pose it was given.
 """
 import math
-import os
 import shutil
 import sys
 import tempfile
@@ -20,7 +19,7 @@ from geometry_msgs.msg import PoseStamped
 from sensor_msgs.msg import JointState
 from treward.msg import State
 
-from learn_launch_check import Proc  # a subprocess in its own process group, output to a file
+from learn_launch_check import Proc, copy_task_file  # a subprocess in its own process group, output to a file
 
 LEGS = ['back_hip', 'back_knee', 'front_hip', 'front_knee']
 ROOTZ, ROOTY, ROOTX_VEL, ROOTZ_VEL, ROOTY_VEL = 0, 1, 6, 7, 8  # strider's state names
@@ -38,14 +37,8 @@ class BasePoseObserver(unittest.TestCase):
     def setUp(self):
         self.dir = tempfile.mkdtemp(prefix='treward_base_pose_')
         src = rospy.get_param('~robot_dir')
-        shutil.copy(os.path.join(src, 'strider.urdf'), self.dir)
-        with open(os.path.join(src, 'strider.yaml')) as f:
-            text = f.read()
-        line = '    base_frames: {parent: world, child: torso}'
-        self.assertIn(line, text)
-        self.config = os.path.join(self.dir, 'strider.yaml')
-        with open(self.config, 'w') as f:
-            f.write(text.replace(line, '    base_pose: {topic: /mocap/torso, body: torso}'))
+        self.config = copy_task_file(src, self.dir, 'strider.yaml', '    base_frames: {parent: world, child: torso}',
+                                     '    base_pose: {topic: /mocap/torso, body: torso}', beside=['strider.urdf'])
         self.proc = Proc(['rosrun', 'treward', 'joint_state_observer', '_config:=' + self.config,
                           '_state_topic:=/observed_state', '__name:=mocap_observer'], self.dir)
 

@@ -54,6 +54,22 @@ class Proc:
             return f.read()
 
 
+def copy_task_file(src_dir, dst_dir, name, old, new, beside=()):
+    """Copy the task file src_dir/name to dst_dir with the line (or text) old replaced by new,
+    and the files beside it that it names; returns the copy's path. Fails, naming the file, when
+    old is not in it (the shipped file changed and the test would test nothing)."""
+    with open(os.path.join(src_dir, name)) as f:
+        text = f.read()
+    if old not in text:
+        raise AssertionError('%s: no %r to replace' % (os.path.join(src_dir, name), old))
+    for b in beside:
+        shutil.copy(os.path.join(src_dir, b), dst_dir)
+    path = os.path.join(dst_dir, name)
+    with open(path, 'w') as f:
+        f.write(text.replace(old, new))
+    return path
+
+
 def status(run_dir):
     try:
         with open(os.path.join(run_dir, 'status.yaml')) as f:

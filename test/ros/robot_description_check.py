@@ -28,7 +28,7 @@ from std_msgs.msg import String
 from tf2_msgs.msg import TFMessage
 from treward.msg import State
 
-from learn_launch_check import Proc  # a subprocess in its own process group, output to a file
+from learn_launch_check import Proc, copy_task_file  # a subprocess in its own process group, output to a file
 
 
 class RobotDescription(unittest.TestCase):
@@ -37,13 +37,8 @@ class RobotDescription(unittest.TestCase):
         src = rospy.get_param('~robot_dir')
         with open(os.path.join(src, 'strider.urdf')) as f:
             self.urdf = f.read()
-        with open(os.path.join(src, 'strider.yaml')) as f:
-            text = f.read()
-        line = '  model: strider.urdf'
-        self.assertIn(line, text)
-        self.config = os.path.join(self.dir, 'strider.yaml')
-        with open(self.config, 'w') as f:
-            f.write(text.replace(line, '  model: param:/robot_description'))
+        self.config = copy_task_file(src, self.dir, 'strider.yaml', '  model: strider.urdf',
+                                     '  model: param:/robot_description')
         self.lock = threading.Lock()
         self.states, self.frames = [], set()
         self.procs = []

@@ -23,7 +23,7 @@ from sensor_msgs.msg import JointState
 from treward.msg import RewardModel, RewardStamped, State
 from treward.srv import GetRewardModel
 
-from learn_launch_check import Proc  # a subprocess in its own process group, output to a file
+from learn_launch_check import Proc, copy_task_file  # a subprocess in its own process group, output to a file
 
 EPISODE_STEPS = 120
 EPISODES = 4
@@ -42,15 +42,9 @@ class RobotEndToEnd(unittest.TestCase):
     def setUp(self):
         self.dir = tempfile.mkdtemp(prefix='treward_robot_e2e_')
         src = rospy.get_param('~robot_dir')
-        shutil.copy(os.path.join(src, 'strider.urdf'), self.dir)
-        with open(os.path.join(src, 'strider.yaml')) as f:
-            text = f.read()
         # A short episode for a test budget; everything else as shipped.
-        text = text.replace('episode_steps: 1000', 'episode_steps: %d' % EPISODE_STEPS)
-        self.assertIn('episode_steps: %d' % EPISODE_STEPS, text)
-        self.config = os.path.join(self.dir, 'strider.yaml')
-        with open(self.config, 'w') as f:
-            f.write(text)
+        self.config = copy_task_file(src, self.dir, 'strider.yaml', 'episode_steps: 1000',
+                                     'episode_steps: %d' % EPISODE_STEPS, beside=['strider.urdf'])
         self.profile = rospy.get_param('~profile')
         self.procs = []
 
