@@ -93,15 +93,16 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "bench_irl: --task, --bag and --selection are required\n");
     return 2;
   }
-  const std::string profile_file =
-      profile.find('/') != std::string::npos ? profile : io::findPackageFile("config/profiles/" + profile + ".yaml");
+  const std::string profile_file = io::findProfile(profile);
+  const sim::ResolvedTask resolved = sim::resolveTask(task, "");
   const io::SelectionRecord sel = io::loadSelectionYaml(selection);
   rosio::DemoSource src;
   src.bag = bag;
   src.task = task;
+  src.robot = resolved.robot;
   const std::vector<StateTrajectory> expert = rosio::loadExpertTrajectories(src);
   const learn::IrlConfig base =
-      learn::configForSelection(learn::IrlConfig::fromFile(profile_file, task, io::taskFilePath(task)), sel);
+      learn::configForSelection(learn::IrlConfig::fromFile(profile_file, task, resolved.settings.get()), sel);
 
   rl::SacConfig probe = base.train.sac;
   {

@@ -88,18 +88,13 @@ def as_list(spec, key, path, default=None):
 def read_profile(name_or_path, spec_path):
     """The profile with its base: chain merged in, as one YAML text (a worker on another machine
     needs no file of the head), and the file it came from. A path is relative to the spec's
-    folder, a name is looked up there, then in config/profiles/; the merge is treward's own
-    (`treward settings --merged-profile`, IrlConfig::mergedProfile)."""
+    folder, a name is looked up there, then in config/profiles/, by treward's one rule
+    (`treward settings --merged-profile --profile-folder`, io::findProfile); the merge is
+    treward's own (IrlConfig::mergedProfile)."""
     here = os.path.dirname(os.path.abspath(spec_path))
     p = name_or_path
-    if os.path.isabs(p) or '/' in p or p.endswith('.yaml'):
-        p = os.path.join(here, p)
-        if not os.path.isfile(p):
-            fail('%s: profile: no profile file %s' % (spec_path, p))
-    elif os.path.isfile(os.path.join(here, p + '.yaml')):
-        p = os.path.join(here, p + '.yaml')
-    r = subprocess.run(treward_command() + ['settings', '--merged-profile', '--profile', p], stdout=subprocess.PIPE,
-                       stderr=subprocess.PIPE, universal_newlines=True)
+    r = subprocess.run(treward_command() + ['settings', '--merged-profile', '--profile', p, '--profile-folder', here],
+                       stdout=subprocess.PIPE, stderr=subprocess.PIPE, universal_newlines=True)
     if r.returncode != 0:
         fail('%s: profile: %s' % (spec_path, (r.stderr or r.stdout).strip().replace('treward settings: ', '')))
     first = r.stdout.splitlines()[0].split('--profile ', 1)[-1].strip() if r.stdout else p

@@ -145,19 +145,24 @@ std::string packageSearchDescription() {
          " (set TREWARD_PACKAGE_DIR to the treward package directory)";
 }
 
-bool isProfilePath(const std::string& p) {
-  return p.find('/') != std::string::npos || (p.size() > 5 && p.compare(p.size() - 5, 5, ".yaml") == 0);
+bool isFileSpec(const std::string& s) {
+  return s.find('/') != std::string::npos || core::endsWith(s, ".yaml") || core::endsWith(s, ".yml");
 }
 
-std::string findProfile(const std::string& p) {
-  if (isProfilePath(p)) return p;
+std::string findProfile(const std::string& p, const std::string& folder) {
+  if (isFileSpec(p)) {
+    const std::string file = p[0] == '/' || folder.empty() ? p : folder + "/" + p;
+    if (!isRegularFile(file)) throw std::invalid_argument("profile file '" + file + "' does not exist");
+    return file;
+  }
   if (!p.empty()) {
+    if (!folder.empty() && isRegularFile(folder + "/" + p + ".yaml")) return folder + "/" + p + ".yaml";
     const std::string file = findPackageFile("config/profiles/" + p + ".yaml");
     if (!file.empty()) return file;
   }
-  throw std::invalid_argument("unknown profile '" + p +
-                              "' (quick, standard, long, paper, or a YAML file path); config/profiles/" + p +
-                              ".yaml " + packageSearchDescription());
+  throw std::invalid_argument("unknown profile '" + p + "' (quick, standard, long, paper, or a YAML file path); " +
+                              (folder.empty() ? std::string() : "no " + folder + "/" + p + ".yaml, ") +
+                              "config/profiles/" + p + ".yaml " + packageSearchDescription());
 }
 
 }  // namespace treward::io

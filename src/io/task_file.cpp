@@ -26,10 +26,6 @@ namespace treward::io {
 using namespace core;
 namespace {
 
-bool looksLikePath(const std::string& task) {
-  return task.find('/') != std::string::npos || core::endsWith(task, ".yaml") || core::endsWith(task, ".yml");
-}
-
 std::vector<std::string> readStateNames(const YAML::Node& n) {
   if (!n) return {};
   if (!n.IsSequence()) config::fail("state_names", "expected a list");
@@ -75,25 +71,12 @@ std::shared_ptr<const TaskFile> TaskFile::load(const std::string& path) {
   if (path.empty() || ::stat(path.c_str(), &st) != 0)
     throw std::invalid_argument(path + ": cannot read the task file (no such file)");
   if (!S_ISREG(st.st_mode)) throw std::invalid_argument(path + ": cannot read the task file (not a regular file)");
-  char real[PATH_MAX];
-  const std::string key = ::realpath(path.c_str(), real) ? std::string(real) : io::absolutePath(path);
-  using Stamp = std::tuple<std::string, long long, long long, long long>;
-  const Stamp stamp{key, static_cast<long long>(st.st_size), static_cast<long long>(st.st_mtim.tv_sec),
-                    static_cast<long long>(st.st_mtim.tv_nsec)};
-  static std::mutex mu;
-  static std::map<std::pair<Stamp, std::string>, std::shared_ptr<const TaskFile>> cache;
-  {
-    std::lock_guard<std::mutex> lock(mu);
-    if (auto it = cache.find({stamp, path}); it != cache.end()) return it->second;
-  }
-  auto parsed = std::make_shared<const TaskFile>(fromYaml(config::loadFile(path), path));
-  std::lock_guard<std::mutex> lock(mu);
-  return cache.emplace(std::make_pair(stamp, path), parsed).first->second;
+  return std::make_shared<const TaskFile>(fromYaml(config::loadFile(path), path));
 }
 
 std::string findTaskFile(const std::string& task) {
   if (task.empty()) throw std::invalid_argument("no task given (a task name such as hopper, or a task file)");
-  if (looksLikePath(task)) {
+  if (isFileSpec(task)) {
     if (!io::isRegularFile(task)) throw std::invalid_argument("task file '" + task + "' does not exist");
     return io::absolutePath(task);
   }
@@ -107,7 +90,7 @@ std::string findTaskFile(const std::string& task) {
 
 std::string taskFilePath(const std::string& task) {
   if (task.empty()) return "";
-  if (looksLikePath(task)) return io::isRegularFile(task) ? task : "";
+  if (isFileSpec(task)) return io::isRegularFile(task) ? task : "";
   const bool plain = std::all_of(task.begin(), task.end(), [](unsigned char c) { return std::isalnum(c) || c == '_'; });
   return plain ? findPackageFile("config/tasks/" + task + ".yaml") : "";
 }

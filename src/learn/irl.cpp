@@ -303,17 +303,15 @@ IrlConfig IrlConfig::fromYaml(const YAML::Node& profile, const std::string& task
 
 namespace {
 
-// The file a profile's `base:` names: a path (with '/' or ending in .yaml) relative to the
+// The file a profile's `base:` names, by the one rule (io::findProfile): a path relative to the
 // profile's folder, else a name in that folder, then in config/profiles/.
 std::string baseProfilePath(const std::string& base, const std::string& from) {
   const std::string dir = from.find('/') == std::string::npos ? "." : from.substr(0, from.rfind('/'));
-  const bool is_path = base.find('/') != std::string::npos ||
-                       (base.size() > 5 && base.compare(base.size() - 5, 5, ".yaml") == 0);
-  if (is_path) return base[0] == '/' ? base : dir + "/" + base;
-  if (io::fileExists(dir + "/" + base + ".yaml")) return dir + "/" + base + ".yaml";
-  const std::string shipped = io::findPackageFile("config/profiles/" + base + ".yaml");
-  if (shipped.empty()) io::config::fail("base", "no profile '" + base + "' next to " + from + " or in config/profiles/");
-  return shipped;
+  try {
+    return io::findProfile(base, dir);
+  } catch (const std::invalid_argument& e) {
+    io::config::fail("base", e.what());
+  }
 }
 
 }  // namespace
@@ -339,16 +337,15 @@ YAML::Node IrlConfig::mergedProfile(const std::string& path) {
   return merged;
 }
 
-IrlConfig IrlConfig::fromFile(const std::string& path, const std::string& task, const std::string& task_file_path) {
+IrlConfig IrlConfig::fromFile(const std::string& path, const std::string& task, const io::TaskFile* task_file) {
   const YAML::Node merged = mergedProfile(path);
-  std::shared_ptr<const io::TaskFile> task_file;
-  if (!task_file_path.empty()) task_file = io::TaskFile::load(task_file_path);
   try {
-    return fromYaml(merged, task, task_file.get());
+    return fromYaml(merged, task, task_file);
   } catch (const std::invalid_argument& e) {
     const std::string what = e.what();
     // errors of the task file's layer name that file, the others the profile
-    if (what.rfind("task file: ", 0) == 0) throw std::invalid_argument(task_file_path + ": " + what.substr(11));
+    if (what.rfind("task file: ", 0) == 0 && task_file)
+      throw std::invalid_argument(task_file->path + ": " + what.substr(11));
     throw std::invalid_argument(path + ": " + what);
   }
 }

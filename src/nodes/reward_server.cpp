@@ -3,7 +3,7 @@
 
 #include <ros/ros.h>
 
-#include "treward/ros/reward_server.h"
+#include "treward/ros/reward_server_node.h"
 #include "treward/ros/paths.h"
 
 int main(int argc, char** argv) {

@@ -43,7 +43,9 @@ DemoReplayerNode::Params DemoReplayerNode::loadParams(ros::NodeHandle& pnh) {
   // ~config: a task file; one with a robot: section defines the robot whose bag this is
   const std::string config = r.getPath("config");
   try {
-    src.task = resolveNodeTask(src.task, config);
+    const sim::ResolvedTask resolved = resolveNodeTask(src.task, config, sim::RobotNeed::IfAny);
+    src.task = resolved.name;
+    src.robot = resolved.robot;
   } catch (const std::exception& e) {
     r.fail("config", std::string("is invalid: ") + e.what());
   }

@@ -22,8 +22,10 @@ FeatureSelectorNode::Params FeatureSelectorNode::loadParams(ros::NodeHandle& pnh
   Params p;
   const std::string config = r.getPath("config");
   p.task = r.getString("task", "");
+  sim::ResolvedTask resolved;
   try {
-    p.task = resolveNodeTask(p.task, config);  // a task file with robot: is the task
+    resolved = resolveNodeTask(p.task, config, sim::RobotNeed::IfAny);  // a task file with robot: is the task
+    p.task = resolved.name;
   } catch (const std::exception& e) {
     throw std::runtime_error(pnh.getNamespace() + "/config: " + e.what());
   }
@@ -32,15 +34,9 @@ FeatureSelectorNode::Params FeatureSelectorNode::loadParams(ros::NodeHandle& pnh
   p.max_candidates = r.getInt("max_candidates", 200000, 1);
   r.getString("abort_service", "");  // used by reportRunFailure() in main()
   r.warnUnread();
-  const std::string ns = pnh.getNamespace();
-  try {
-    const std::shared_ptr<const io::TaskFile> s = io::loadTaskFile(p.task, config);
-    p.config_path = s->path;
-    p.selection = s->selection;
-    p.state_names = s->state_names;
-  } catch (const std::exception& e) {
-    throw std::runtime_error(ns + "/config: " + e.what());
-  }
+  p.config_path = resolved.settings->path;
+  p.selection = resolved.settings->selection;
+  p.state_names = resolved.settings->state_names;
   if (p.threads >= 0) p.selection.threads = p.threads;
   return p;
 }

@@ -64,16 +64,18 @@ IrlLearnerNode::Params IrlLearnerNode::loadParams(ros::NodeHandle& pnh) {
   // a name (quick, standard, ...) or a path, by the rule of `treward learn --profile`
   const std::string profile = r.getString("profile", "", /*required=*/true);
   try {
-    p.profile = io::findProfile(io::isProfilePath(profile) ? resolveUserPath(profile) : profile);
+    p.profile = io::findProfile(io::isFileSpec(profile) ? resolveUserPath(profile) : profile);
   } catch (const std::invalid_argument& e) {
     r.fail("profile", e.what());
   }
   // the task file's irl: / sac: sections (default: the package's config/tasks/<task>.yaml);
   // a task file with a robot: section also defines the robot (a robot of your own)
-  p.config = r.getPath("config", io::taskFilePath(p.task));
+  p.config = r.getPath("config");
   try {
-    p.task = resolveNodeTask(p.task, p.config);
-    sim::loadRobot(p.task);
+    const sim::ResolvedTask resolved = resolveNodeTask(p.task, p.config);
+    p.task = resolved.name;
+    p.config = resolved.file;
+    p.task_file = resolved.settings;
   } catch (const std::exception& e) {
     r.fail(p.config.empty() ? "task" : "config", std::string("is invalid: ") + e.what());
   }
@@ -98,7 +100,7 @@ IrlLearnerNode::Params IrlLearnerNode::loadParams(ros::NodeHandle& pnh) {
 IrlLearnerNode::IrlLearnerNode(ros::NodeHandle& nh, ros::NodeHandle& pnh)
     : params_(loadParams(pnh)), run_id_(makeRunId()) {
   try {
-    cfg_ = learn::IrlConfig::fromFile(params_.profile, params_.task, params_.config);
+    cfg_ = learn::IrlConfig::fromFile(params_.profile, params_.task, params_.task_file.get());
     const learn::LearnerKind kind = learn::learnerKindNames().parse(params_.mode);
     if (kind != learn::LearnerKind::Irl) cfg_.adversarial.kind = kind;  // ~mode irl: the profile's
   } catch (const std::invalid_argument& e) {

@@ -18,13 +18,15 @@ JointStateObserverParams JointStateObserverNode::loadParams(const ros::NodeHandl
   const std::string task = r.getString("task", "");
   const std::string config = r.getPath("config");
   if (task.empty() && config.empty()) r.fail("config", "is required: the robot's task file (or ~task)");
+  std::string default_joint_states;
   try {
-    p.task = resolveNodeTask(task, config);
-    sim::loadRobot(p.task);
+    const sim::ResolvedTask resolved = resolveNodeTask(task, config);
+    p.task = resolved.name;
+    default_joint_states = resolved.robot->bag.joint_states;
   } catch (const std::exception& e) {
     r.fail(config.empty() ? "task" : "config", std::string("is invalid: ") + e.what());
   }
-  p.joint_states = r.getString("joint_states", sim::loadRobot(p.task)->bag.joint_states);
+  p.joint_states = r.getString("joint_states", default_joint_states);
   p.state_topic = r.getString("state_topic", p.state_topic, /*required=*/true);
   p.tf_timeout = r.getDouble("tf_timeout", p.tf_timeout, 0.0);
   p.time_gap = r.getDouble("time_gap", p.time_gap);

@@ -171,9 +171,9 @@ void usePackagePath() {
   });
 }
 
-std::string resolveNodeTask(const std::string& task, const std::string& config) {
+sim::ResolvedTask resolveNodeTask(const std::string& task, const std::string& config, sim::RobotNeed need) {
   fetchRobotDescription(config);
-  return sim::resolveTask(task, config);
+  return sim::resolveTask(task, config, need);
 }
 
 }  // namespace treward::rosio

@@ -4,6 +4,7 @@
 #include "treward/sim/task.h"
 
 #include "treward/core/strings.h"
+#include "treward/io/package_paths.h"
 #include "treward/io/task_file.h"
 
 #include <cmath>
@@ -17,12 +18,20 @@ bool hasTopic(const std::vector<BagTopic>& topics, const std::string& t) {
   return std::any_of(topics.begin(), topics.end(), [&](const BagTopic& b) { return b.topic == t; });
 }
 
+// The source's robot: the front end's, else its task's (a task without a task file has none:
+// its bag can only hold treward/State topics); a bad robot: section is reported.
+std::shared_ptr<const sim::RobotSpec> robotOf(const DemoSource& source) {
+  if (source.robot || source.task.empty()) return source.robot;
+  if (io::taskFilePath(source.task).empty() && !io::isFileSpec(source.task)) return nullptr;
+  return sim::loadRobot(source.task);
+}
+
 // robot.health.demos: drop: the expert trajectories in which the task's robot becomes unhealthy
 // leave the set (a demo that falls does not demonstrate the task, and the learner's episodes
 // end at the same rule). Reported in d.warning; fewer than 3 left is an error.
 void dropUnhealthyDemos(const DemoSource& source, const std::shared_ptr<const sim::RobotSpec>& robot, Demos& d) {
   if (!robot || !robot->drop_unhealthy_demos) return;
-  const std::unique_ptr<sim::Task> task = sim::Task::make(source.task);
+  const std::unique_ptr<sim::Task> task = sim::Task::make(robot);
   TrajectorySet& e = d.expert;
   if (static_cast<int>(e.dim()) != task->obsDim())
     throw std::runtime_error(source.bag + ": the expert states of " + e.topic + " have " + std::to_string(e.dim()) +
@@ -138,14 +147,7 @@ Demos loadDemos(const DemoSource& source) {
   std::string robot_topic;  // a robot's task file: the JointState topic its bags hold
   if (topic.empty() && !source.task.empty() && !hasTopic(d.topics, "/" + source.task + "/state")) {
     // A bag of the robot's own topics (JointState + tf / odometry), mapped onto its model.
-    std::shared_ptr<const sim::RobotSpec> robot;
-    bool has_task_file = true;
-    try {
-      io::findTaskFile(source.task);
-    } catch (const std::invalid_argument&) {
-      has_task_file = false;  // a task without a task file: its bag can only hold treward/State (below)
-    }
-    if (has_task_file) robot = sim::loadRobot(source.task);  // a bad robot: section is reported
+    const std::shared_ptr<const sim::RobotSpec> robot = robotOf(source);
     if (robot) robot_topic = robot->bag.joint_states;
     const bool has_states = std::any_of(d.topics.begin(), d.topics.end(), [](const BagTopic& t) {
       return t.datatype == "treward/State" && t.topic.find("non_expert") == std::string::npos;
@@ -198,8 +200,7 @@ Demos loadDemos(const DemoSource& source) {
   opt.min_trajectories = 3;
   d.expert = readTrajectories(source.bag, opt);
   if (!source.task.empty()) {
-    const std::shared_ptr<const io::TaskFile> tf = io::loadTaskFile(source.task);  // empty: none
-    if (tf->hasRobot()) dropUnhealthyDemos(source, sim::loadRobot(source.task), d);
+    dropUnhealthyDemos(source, robotOf(source), d);
   }
 
   std::string non = source.non_expert_topic;

@@ -34,8 +34,7 @@ SimNodeParams SimNode::loadParams(const ::ros::NodeHandle& pnh) {
   p.task = r.getString("task", p.task);
   p.config = r.getPath("config", p.config);
   try {
-    p.task = resolveNodeTask(p.task, p.config);
-    sim::loadRobot(p.task);
+    p.task = resolveNodeTask(p.task, p.config).name;
   } catch (const std::exception& e) {
     r.fail(p.config.empty() ? "task" : "config", std::string("is invalid: ") + e.what());
   }

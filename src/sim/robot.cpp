@@ -505,23 +505,29 @@ std::string resolvePackageUri(const std::string& uri) {
                               "); source the workspace's devel/setup.bash or give the model's path");
 }
 
-std::string resolveTask(const std::string& task, const std::string& config) {
-  if (config.empty()) return task;
-  if (!io::TaskFile::load(config)->hasRobot()) return task;
-  const std::string path = io::absolutePath(config);
-  // A shipped task file stands for its task name (runs of `task: hopper` stay comparable).
-  for (const auto& name : io::shippedTaskNames()) {
-    const std::string shipped = io::findPackageFile("config/tasks/" + name + ".yaml");
-    char a[PATH_MAX], b[PATH_MAX];
-    if (!shipped.empty() && ::realpath(shipped.c_str(), a) && ::realpath(path.c_str(), b) && std::string(a) == b)
-      return name;
+ResolvedTask resolveTask(const std::string& task, const std::string& config, RobotNeed need) {
+  ResolvedTask r;
+  r.name = task;
+  r.settings = io::loadTaskFile(task, config);
+  r.file = r.settings->path;
+  if (!config.empty() && r.settings->hasRobot()) {
+    const std::string path = io::absolutePath(config);
+    r.name = path;
+    // A shipped task file stands for its task name (runs of `task: hopper` stay comparable).
+    for (const auto& name : io::shippedTaskNames()) {
+      const std::string shipped = io::findPackageFile("config/tasks/" + name + ".yaml");
+      char a[PATH_MAX], b[PATH_MAX];
+      if (!shipped.empty() && ::realpath(shipped.c_str(), a) && ::realpath(path.c_str(), b) && std::string(a) == b)
+        r.name = name;
+    }
   }
-  return path;
+  const bool has_file = io::isFileSpec(r.name) || !io::taskFilePath(r.name).empty();
+  if (!r.name.empty() && (need == RobotNeed::Required || has_file)) r.robot = loadRobot(r.name);
+  return r;
 }
 
 std::string taskDisplayName(const std::string& task) {
-  const bool path = task.find('/') != std::string::npos || core::endsWith(task, ".yaml") || core::endsWith(task, ".yml");
-  if (!path) return task;
+  if (!io::isFileSpec(task)) return task;
   try {
     return loadRobot(task)->name;
   } catch (const std::exception&) {

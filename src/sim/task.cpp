@@ -79,7 +79,11 @@ void coordinateNames(const mjModel* m, std::vector<std::string>& qpos_names,
 std::vector<std::string> Task::names() { return io::shippedTaskNames(); }
 
 std::unique_ptr<Task> Task::make(const std::string& task, const EnvOptions& opts) {
-  std::shared_ptr<const RobotSpec> spec = loadRobot(task);  // throws invalid_argument first
+  return make(loadRobot(task), opts);  // throws invalid_argument first
+}
+
+std::unique_ptr<Task> Task::make(std::shared_ptr<const RobotSpec> spec, const EnvOptions& opts) {
+  if (!spec) throw std::invalid_argument("treward::sim::Task::make: no robot");
   ModelPtr model;
   if (!opts.model_dir.empty()) {
     RobotSpec moved = *spec;

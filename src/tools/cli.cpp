@@ -91,11 +91,6 @@ std::string duration(double s) {
   return buf;
 }
 
-std::string findProfile(const std::string& p) { return io::findProfile(p); }
-
-learn::IrlConfig loadProfile(const std::string& path, const std::string& task, const std::string& task_file) {
-  return learn::IrlConfig::fromFile(path, task, task_file.empty() ? io::taskFilePath(task) : task_file);
-}
 
 std::string trainProgressLine(const std::string& tag, const learn::TrainProgress& p,
                               long total_steps, bool with_learned) {

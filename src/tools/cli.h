@@ -9,9 +9,11 @@
 #include <string>
 #include <vector>
 
+#include "treward/io/package_paths.h"
 #include "treward/learn/irl.h"
 #include "treward/learn/sac_trainer.h"
 #include "treward/ros/selection_pipeline.h"
+#include "treward/sim/robot.h"
 
 namespace treward::cli {
 
@@ -63,15 +65,6 @@ std::string duration(double seconds);
 /// the same for roslaunch).
 inline constexpr char kDefaultProfile[] = "quick";
 
-/// @brief The file of a profile (io::findProfile(), the rule irl_learner's ~profile follows
-///        too): a name ("quick", "paper") is config/profiles/<name>.yaml of the first package
-///        directory holding it; a value with a '/' or ending in ".yaml" is a path.
-/// @throw std::invalid_argument for an unknown name, listing the directories searched.
-std::string findProfile(const std::string& name_or_path);
-/// @brief learn::IrlConfig::fromFile() of the profile file @p path for @p task, with the task
-///        file @p task_file's irl: / sac: sections ("" = config/tasks/<task>.yaml if any).
-/// @throw std::invalid_argument "<path>: <problem>" (parse error, unknown key, bad value).
-learn::IrlConfig loadProfile(const std::string& path, const std::string& task, const std::string& task_file = "");
 
 /// @brief Progress line of a SAC training run: "[<tag>] <steps>/<total> steps  episodes N
 ///        return(last 10) R [learned L]  updates/s U  env steps/s E  ETA T".

@@ -122,3 +122,42 @@ TEST(PackagePaths, NoDuplicatesAndNoMissingDirectories) {
   EXPECT_NE(desc.find("TREWARD_PACKAGE_DIR"), std::string::npos) << desc;
   setPackageDirResolver({});
 }
+
+// The one name-or-path rule, and profiles found by it: a name in the given folder first, then
+// config/profiles/; a path relative to the folder; a missing file or an unknown name is refused
+// with its name.
+TEST(PackagePaths, ProfilesByTheOneNameOrPathRule) {
+  using treward::io::findProfile;
+  using treward::io::isFileSpec;
+  EXPECT_FALSE(isFileSpec("hopper"));
+  EXPECT_FALSE(isFileSpec("standard"));
+  EXPECT_TRUE(isFileSpec("my.yaml"));
+  EXPECT_TRUE(isFileSpec("my.yml"));
+  EXPECT_TRUE(isFileSpec("dir/my"));
+  EXPECT_TRUE(isFileSpec("/abs/robot.yaml"));
+
+  const std::string shipped = findProfile("standard");
+  EXPECT_NE(shipped.find("config/profiles/standard.yaml"), std::string::npos) << shipped;
+  const fs::path folder = fs::temp_directory_path() / ("treward_profiles_" + std::to_string(::getpid()));
+  fs::create_directories(folder / "sub");
+  { std::ofstream(folder / "standard.yaml") << "irl: {iterations: 2}\n"; }
+  { std::ofstream(folder / "sub" / "mine.yaml") << "irl: {iterations: 3}\n"; }
+  EXPECT_EQ(findProfile("standard", folder.string()), (folder / "standard.yaml").string());  // the folder's first
+  EXPECT_EQ(findProfile("quick", folder.string()), findProfile("quick"));                     // then the shipped
+  EXPECT_EQ(findProfile("sub/mine.yaml", folder.string()), (folder / "sub/mine.yaml").string());
+  EXPECT_EQ(findProfile((folder / "sub/mine.yaml").string(), "/elsewhere"), (folder / "sub/mine.yaml").string());
+  try {
+    findProfile("sub/none.yaml", folder.string());
+    ADD_FAILURE() << "a missing profile file was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find((folder / "sub/none.yaml").string() + "' does not exist"), std::string::npos)
+        << e.what();
+  }
+  try {
+    findProfile("no_such_profile");
+    ADD_FAILURE() << "an unknown profile name was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("unknown profile 'no_such_profile'"), std::string::npos) << e.what();
+  }
+  fs::remove_all(folder);
+}

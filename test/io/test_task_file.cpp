@@ -88,14 +88,11 @@ TEST(TaskFile, ErrorsNameTheFileAndTheKey) {
 }
 
 // Read once per process while unchanged; a changed file is read again.
-TEST(TaskFile, ParsedOnceUntilTheFileChanges) {
-  const std::string path = writeTask("cache", "selection: {num_features: 3}\n");
+TEST(TaskFile, LoadReadsTheFileAsItIsNow) {
+  const std::string path = writeTask("reread", "selection: {num_features: 3}\n");
   const auto a = TaskFile::load(path);
-  EXPECT_EQ(a.get(), TaskFile::load(path).get());
-  std::this_thread::sleep_for(std::chrono::milliseconds(20));
   { std::ofstream(path) << "selection: {num_features: 5}\n"; }
   const auto b = TaskFile::load(path);
-  EXPECT_NE(a.get(), b.get());
   EXPECT_EQ(b->selection.num_features, 5);
   EXPECT_EQ(a->selection.num_features, 3);  // an earlier reader's copy stays as it was
   std::remove(path.c_str());

@@ -33,7 +33,7 @@ TEST(IrlConfig, LayersOfProfileBaseAndTaskFile) {
       "derived_profile.yaml",
       "base: treward_base_profile.yaml\nirl: {iterations: 7}\ntasks: {hopper: {irl: {rollouts: 9}}}\n");
   const std::string task = writeTemp("task.yaml", "irl: {learning_rate: 0.35, rollouts: 3}\nsac: {terminate_when_unhealthy: true}\n");
-  const learn::IrlConfig c = learn::IrlConfig::fromFile(derived, "hopper", task);
+  const learn::IrlConfig c = learn::IrlConfig::fromFile(derived, "hopper", io::TaskFile::load(task).get());
   EXPECT_EQ(c.iterations, 7);                     // the derived profile over its base
   EXPECT_DOUBLE_EQ(c.train.sac.lr, 0.001);        // from the base
   EXPECT_DOUBLE_EQ(c.learning_rate, 0.35);        // the task file over the profiles
@@ -60,7 +60,7 @@ TEST(IrlConfig, LayersOfProfileBaseAndTaskFile) {
   // a task file's bad key names that file; a base cycle is refused
   const std::string bad_task = writeTemp("bad_task.yaml", "sac: {lr: fast}\n");
   try {
-    learn::IrlConfig::fromFile(base, "hopper", bad_task);
+    learn::IrlConfig::fromFile(base, "hopper", io::TaskFile::load(bad_task).get());
     ADD_FAILURE() << "a bad task-file value was accepted";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find(bad_task + ": sac.lr: expects a number"), std::string::npos) << e.what();
@@ -153,7 +153,7 @@ TEST(IrlConfig, ProfileYamlAndErrors) {
   for (const char* f : {"quick.yaml", "paper.yaml", "standard.yaml", "long.yaml", "experiments/quick_adam_30x5k.yaml",
                         "experiments/standard_775k.yaml"})
     for (const char* t : {"half_cheetah", "hopper", "walker2d", "ant"})
-      EXPECT_NO_THROW(learn::IrlConfig::fromFile(root + "profiles/" + f, t, root + "tasks/" + t + ".yaml"))
+      EXPECT_NO_THROW(learn::IrlConfig::fromFile(root + "profiles/" + f, t, io::TaskFile::load(root + "tasks/" + t + ".yaml").get()))
           << f << " " << t;
 }
 

@@ -14,7 +14,7 @@
 #include "treward/learn/run_dir.h"
 #include "treward/ros/irl_learner_node.h"
 #include "treward/ros/params.h"
-#include "treward/ros/reward_server.h"
+#include "treward/ros/reward_server_node.h"
 #include "treward/ros/sim_node.h"
 
 namespace {

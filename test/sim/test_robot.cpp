@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -244,8 +245,28 @@ TEST(SimRobot, ShippedTaskFilesResolveToTheirNames) {
   for (const char* n : {"ant", "half_cheetah", "hopper", "walker2d"})
     EXPECT_NE(std::find(names.begin(), names.end(), n), names.end()) << n;
   const std::string hopper = treward::io::findTaskFile("hopper");
-  EXPECT_EQ(treward::sim::resolveTask("half_cheetah", hopper), "hopper");  // its robot: wins
-  EXPECT_EQ(treward::sim::resolveTask("walker2d", ""), "walker2d");
+  const treward::sim::ResolvedTask own = treward::sim::resolveTask("half_cheetah", hopper);
+  EXPECT_EQ(own.name, "hopper");  // its robot: wins
+  EXPECT_EQ(own.file, hopper);
+  EXPECT_EQ(own.robot->name, "hopper");
+  EXPECT_EQ(own.settings->state_names.size(), 11u);
+  const treward::sim::ResolvedTask walker = treward::sim::resolveTask("walker2d", "");
+  EXPECT_EQ(walker.name, "walker2d");
+  EXPECT_EQ(walker.file, treward::io::findTaskFile("walker2d"));
+  // a task file without robot: changes the settings of the task it is given with
+  const std::string settings_only = (std::filesystem::temp_directory_path() / "treward_settings_only.yaml").string();
+  { std::ofstream(settings_only) << "selection: {num_features: 5}\n"; }
+  const treward::sim::ResolvedTask tuned = treward::sim::resolveTask("walker2d", settings_only);
+  EXPECT_EQ(tuned.name, "walker2d");
+  EXPECT_EQ(tuned.file, settings_only);
+  EXPECT_EQ(tuned.settings->selection.num_features, 5);
+  EXPECT_EQ(tuned.robot->name, "walker2d");
+  // no task at all (a selection from a bag alone): the defaults, no robot
+  const treward::sim::ResolvedTask none = treward::sim::resolveTask("", "", treward::sim::RobotNeed::IfAny);
+  EXPECT_EQ(none.file, "");
+  EXPECT_EQ(none.robot, nullptr);
+  EXPECT_EQ(treward::sim::resolveTask("toy", "", treward::sim::RobotNeed::IfAny).robot, nullptr);
+  EXPECT_THROW(treward::sim::resolveTask("no_such_task", ""), std::invalid_argument);
   EXPECT_EQ(treward::sim::taskDisplayName(kStrider + "strider.yaml"), "strider");
 }
 

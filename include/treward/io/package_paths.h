@@ -37,16 +37,24 @@ std::string findPackageFile(const std::string& relative);
 ///        "searched: A, B (set TREWARD_PACKAGE_DIR to the treward package directory)".
 std::string packageSearchDescription();
 
-/// @brief Whether a profile given as @p name_or_path is a path: it holds a '/' or ends in
-///        ".yaml" (anything else is the name of a shipped profile).
-bool isProfilePath(const std::string& name_or_path);
+/// @brief The one name-or-path rule of every task, profile and task-file argument (the CLI,
+///        the nodes' parameters, launch arguments, a profile's `base:`, a sweep spec): @p s
+///        names a file when it holds a '/' or ends in ".yaml" or ".yml"; anything else is the
+///        name of a shipped one (config/tasks/<name>.yaml, config/profiles/<name>.yaml).
+bool isFileSpec(const std::string& s);
 
-/// @brief The file of a profile, by the one rule of `treward learn --profile` and the
-///        irl_learner node's `~profile` (learn.launch `profile:=`): a path (isProfilePath()) is
-///        returned as it is; a name ("quick", "long") is config/profiles/<name>.yaml of the first
-///        package directory holding it (findPackageFile()).
-/// @throw std::invalid_argument for an unknown name, naming the shipped profiles and the
-///        directories searched.
-std::string findProfile(const std::string& name_or_path);
+/// @brief The file of a profile given as a name or a path (isFileSpec()), by the rule of
+///        `treward learn --profile`, the irl_learner node's `~profile` (learn.launch
+///        `profile:=`), a profile's `base:` and a sweep spec's `profile:`.
+/// @param name_or_path a path (absolute, or relative to @p folder; to the working directory
+///        when @p folder is empty) or a name ("quick", "long")
+/// @param folder where a relative path and, first, a name are looked up (a profile's folder
+///        for its `base:`, a sweep spec's folder); "" = the working directory, and a name is
+///        then looked up in config/profiles/ only
+/// @return the file: a path as resolved; a name as <folder>/<name>.yaml when that exists, else
+///         config/profiles/<name>.yaml of the first package directory holding it
+/// @throw std::invalid_argument for a path that is no file or an unknown name, naming the
+///        shipped profiles and the directories searched
+std::string findProfile(const std::string& name_or_path, const std::string& folder = "");
 
 }  // namespace treward::io

@@ -43,14 +43,12 @@ struct TaskFile {
   ///        state_names list or a bad selection: value.
   static TaskFile fromYaml(const YAML::Node& root, const std::string& path);
 
-  /// @brief Read and parse @p path. Parsed once per process while the file is unchanged (the
-  ///        cache is keyed by the real path, its size and modification time).
+  /// @brief Read and parse @p path (a front end does it once: sim::resolveTask()).
   /// @throw std::invalid_argument "<path>: cannot read ..." or as fromYaml().
   static std::shared_ptr<const TaskFile> load(const std::string& path);
 };
 
-/// @brief The task file of @p task: @p task itself when it is a path (holds a '/' or ends in
-///        .yaml / .yml), else config/tasks/<task>.yaml of the first package directory holding it.
+/// @brief The task file of @p task: @p task itself when it is a path (io::isFileSpec()), else config/tasks/<task>.yaml of the first package directory holding it.
 /// @throw std::invalid_argument naming the path, or the task and the shipped task names.
 std::string findTaskFile(const std::string& task);
 

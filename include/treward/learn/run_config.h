@@ -166,11 +166,11 @@ struct IrlConfig {
                             const io::TaskFile* task_file = nullptr);
   /// @brief Read the profile file @p path for @p task, with its `base:` chain (a profile may
   ///        extend another: `base: standard`, a name in the same folder or config/profiles/,
-  ///        or a path relative to the profile), then @p task_file_path's `irl:` / `sac:`
-  ///        sections ("" = none).
+  ///        or a path relative to the profile: io::findProfile()), then @p task_file's run
+  ///        sections (nullptr = none; a front end's sim::ResolvedTask::settings).
   /// @throw std::invalid_argument "<path>: <key>: <problem>" (unreadable file, YAML error, bad
   ///        key, a base cycle).
-  static IrlConfig fromFile(const std::string& path, const std::string& task, const std::string& task_file_path = "");
+  static IrlConfig fromFile(const std::string& path, const std::string& task, const io::TaskFile* task_file = nullptr);
   /// @brief The profile file @p path with its `base:` chain merged in (the base first, each
   ///        file's keys override its base's; mappings merge, everything else is replaced),
   ///        without `base:`: what fromFile() reads, and what a sweep sends to its runs

@@ -68,6 +68,7 @@ class IrlLearnerNode {
  private:
   struct Params {
     std::string task, profile, config, out, selection_file;
+    std::shared_ptr<const io::TaskFile> task_file;  ///< config parsed (sim::ResolvedTask::settings)
     std::string bag, topic;  ///< expert states for the Wasserstein progress metric ("" = none)
     std::string non_expert_bag;  ///< a robot's second bag (only recorded in demos.yaml)
     std::string mode = "irl";  ///< irl | gail | airl

@@ -8,6 +8,8 @@
 /// environment on, including the shell's PWD, so that directory is still known.
 #include <string>
 
+#include "treward/sim/robot.h"
+
 namespace treward::rosio {
 
 /// @brief Absolute form of a path parameter: absolute paths and "~/..." as given (with HOME);
@@ -55,10 +57,12 @@ void usePackagePath();
 ///        it, when the parameter is not set or is not a URDF string.
 std::string fetchRobotDescription(const std::string& task_file);
 
-/// @brief The task a node runs: fetchRobotDescription(@p config), then sim::resolveTask(@p task,
-///        @p config) (a task file with a robot: section is the task). The one way every node
-///        that reads `~task` / `~config` resolves them, so none misses the parameter server.
+/// @brief The task a node runs, resolved once: fetchRobotDescription(@p config), then
+///        sim::resolveTask(@p task, @p config) (a task file with a robot: section is the task).
+///        The one way every node that reads `~task` / `~config` resolves them, so none misses
+///        the parameter server.
 /// @throw std::runtime_error / std::invalid_argument as the two calls.
-std::string resolveNodeTask(const std::string& task, const std::string& config);
+sim::ResolvedTask resolveNodeTask(const std::string& task, const std::string& config,
+                                  sim::RobotNeed need = sim::RobotNeed::Required);
 
 }  // namespace treward::rosio

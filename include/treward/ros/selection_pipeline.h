@@ -9,6 +9,7 @@
 
 #include "treward/core/types.h"
 #include "treward/ros/bag_reader.h"
+#include "treward/sim/robot.h"
 
 namespace treward::rosio {
 
@@ -16,6 +17,9 @@ namespace treward::rosio {
 struct DemoSource {
   std::string bag;
   std::string task;  ///< used to find the default topics
+  /// The task's robot as the front end resolved it (sim::ResolvedTask::robot): a robot bag's
+  /// JointState topic and health rule; null = sim::loadRobot(task) when a task is given.
+  std::shared_ptr<const sim::RobotSpec> robot;
   /// Expert topic; "" = /<task>/state if in the bag, else the bag's only treward/State topic.
   std::string topic;
   /// Non-expert topic; "" = /<task>/non_expert_state (or <prefix>/non_expert_state next to

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "treward/io/task_file.h"
 #include "treward/sim/model.h"
 
 namespace YAML {
@@ -141,12 +142,34 @@ struct RobotRunDefaults {
   static RobotRunDefaults fromYaml(const YAML::Node& robot);
 };
 
-/// @brief The task a front end runs, from its task and task-file (config) arguments: the task
-///        file itself when @p config has a `robot:` section (a robot of your own; its shipped
-///        name when it is a shipped task file), else @p task. A config without `robot:` only
-///        changes the selection / IRL settings of @p task.
-/// @throw std::invalid_argument when @p config is given but cannot be read.
-std::string resolveTask(const std::string& task, const std::string& config);
+/// @brief A task as a front end resolves it, once: the run's task, the task file its settings
+///        and selection come from, that file parsed, and the robot. Every front end (the
+///        `treward` commands, the nodes through rosio::resolveNodeTask()) makes one from its
+///        task and task-file (config) arguments and hands its parts down.
+struct ResolvedTask {
+  /// The run's task: @p task, or the task file itself when the config has a `robot:` section
+  /// (a robot of your own: its absolute path, or its shipped name when it is a shipped task file).
+  std::string name;
+  /// The task file read for the settings and the selection: the config when given, else the
+  /// task's own file ("" = none).
+  std::string file;
+  /// That file parsed (never null; an empty TaskFile, the defaults, when there is no file).
+  std::shared_ptr<const io::TaskFile> settings;
+  /// The robot of `name` (null only with RobotNeed::IfAny for no task or a task without a
+  /// task file: a selection from a bag alone).
+  std::shared_ptr<const RobotSpec> robot;
+};
+
+/// Whether a front end needs the task's robot: every one that simulates it does; a selection
+/// (`treward select`, feature_selector, demo_replayer) runs on a task without a task file too.
+enum class RobotNeed { Required, IfAny };
+
+/// @brief Resolve a front end's task and task-file arguments (io::isFileSpec() tells a task
+///        file from a task name). A config without `robot:` only changes the selection / IRL
+///        settings of @p task.
+/// @throw std::invalid_argument for an unknown task (with RobotNeed::Required), a config that
+///        cannot be read, or a bad `robot:` section (loadRobot()).
+ResolvedTask resolveTask(const std::string& task, const std::string& config, RobotNeed need = RobotNeed::Required);
 
 /// @brief A task's short name for logs and run directories: the shipped name, or the robot's
 ///        name of a task file (its `robot.name`, else the file's stem).

@@ -68,6 +68,9 @@ class Task {
   /// @throw std::runtime_error when the model file is missing or invalid (names the file and
   ///        carries MuJoCo's message), or the model does not fit the task file (names the entry).
   static std::unique_ptr<Task> make(const std::string& task, const EnvOptions& opts = {});
+  /// @brief Create a task of a robot already resolved (sim::ResolvedTask::robot); throws as
+  ///        the above for the model.
+  static std::unique_ptr<Task> make(std::shared_ptr<const RobotSpec> robot, const EnvOptions& opts = {});
   /// The shipped task names (config/tasks/*.yaml), sorted.
   static std::vector<std::string> names();
 

@@ -1,5 +1,5 @@
 #pragma once
-/// @file reward_server.h
+/// @file reward_server_node.h
 /// @brief The reward_server node: serves R(s) of the current RewardModel on /reward, follows
 ///        the models a learner publishes, and lets people amend, inspect and save the model.
 #include <optional>

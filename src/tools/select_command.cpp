@@ -51,11 +51,13 @@ int run(int argc, char** argv) {
   const std::string out = a.required("out");
   rosio::DemoSource src;
   src.bag = a.required("bag");
-  src.task = sim::resolveTask(a.str("task", ""), a.str("config", ""));
+  const sim::ResolvedTask resolved = sim::resolveTask(a.str("task", ""), a.str("config", ""), sim::RobotNeed::IfAny);
+  src.task = resolved.name;
+  src.robot = resolved.robot;
   readDemoOptionFlags(a, src);
   const bool quiet = a.flag("quiet");
 
-  const io::TaskFile& task = *io::loadTaskFile(src.task, a.str("config", ""));
+  const io::TaskFile& task = *resolved.settings;
   core::SelectionConfig cfg = task.selection;
   if (a.has("k")) {
     const long k = a.integer("k", 0, 1, 1000000);

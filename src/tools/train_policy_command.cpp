@@ -60,8 +60,9 @@ int run(int argc, char** argv) {
   if (model && !model->task().empty() && model->task() != task)
     throw std::invalid_argument(o.reward_source + " is a reward for task '" + model->task() +
                                 "', not '" + task + "'");
-  o.profile_source = findProfile(a.str("profile", kDefaultProfile));
-  o.train = loadProfile(o.profile_source, task).train;
+  o.profile_source = io::findProfile(a.str("profile", kDefaultProfile));
+  const sim::ResolvedTask resolved = sim::resolveTask(task, "");
+  o.train = learn::IrlConfig::fromFile(o.profile_source, resolved.name, resolved.settings.get()).train;
   if (a.flag("terminate-when-unhealthy") && a.flag("no-terminate-when-unhealthy"))
     throw std::invalid_argument(
         "give --terminate-when-unhealthy or --no-terminate-when-unhealthy, not both");

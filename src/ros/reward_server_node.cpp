@@ -1,4 +1,4 @@
-#include "treward/ros/reward_server.h"
+#include "treward/ros/reward_server_node.h"
 
 #include <cmath>
 #include <cstdio>
@@ -113,7 +113,7 @@ std::string bounded(const std::string& s, std::size_t max = 2000) {
 }  // namespace
 
 void RewardServer::onModel(const treward::RewardModel::ConstPtr& msg) {
-  // The topic is the trust boundary: the newest valid model on it wins (reward_server.h, Model
+  // The topic is the trust boundary: the newest valid model on it wins (reward_server_node.h, Model
   // updates): a new run_id is a new learner run; within a run, newest by header stamp (zero,
   // or too far in the future, = time of receipt); revision is informational.
   const ros::Time now = ros::Time::now();

@@ -20,6 +20,8 @@ int run(int argc, char** argv) {
       {"task", "half_cheetah | hopper | walker2d | ant (default half_cheetah)"},
       {"profile", "quick | standard | long | paper, or a path to a profile YAML (default " + std::string(kDefaultProfile) + ")"},
       {"config", "task file (default config/tasks/<task>.yaml)"},
+      {"profile-folder", "with --merged-profile: a relative --profile path and, first, a profile name are looked up "
+                         "in this folder (a sweep spec's; io::findProfile)"},
       {"merged-profile", "print the profile with its base: chain merged in instead (YAML; what a sweep sends)"},
       {"modes", "print the modes `treward learn --mode` accepts instead, one a line: the selection modes, then "
                 "the learners without a selection (what a sweep's modes: may list)"}};
@@ -42,16 +44,17 @@ int run(int argc, char** argv) {
     return 0;
   }
   if (a.flag("merged-profile")) {
-    const std::string profile = findProfile(a.str("profile", kDefaultProfile));
+    const std::string profile = io::findProfile(a.str("profile", kDefaultProfile), a.str("profile-folder", ""));
     YAML::Emitter y;
     y << learn::IrlConfig::mergedProfile(profile);
     std::printf("# treward settings --merged-profile --profile %s\n%s\n", profile.c_str(), y.c_str());
     return 0;
   }
-  const std::string task = sim::resolveTask(a.str("task", sim::kDefaultTask), a.str("config", ""));
-  sim::loadRobot(task);  // an unknown task or a bad robot: section is refused, naming it
-  const std::string profile = findProfile(a.str("profile", kDefaultProfile));
-  const learn::IrlConfig cfg = loadProfile(profile, task, a.str("config", ""));
+  // an unknown task or a bad robot: section is refused, naming it
+  const sim::ResolvedTask resolved = sim::resolveTask(a.str("task", sim::kDefaultTask), a.str("config", ""));
+  const std::string& task = resolved.name;
+  const std::string profile = io::findProfile(a.str("profile", kDefaultProfile));
+  const learn::IrlConfig cfg = learn::IrlConfig::fromFile(profile, task, resolved.settings.get());
   std::printf("# treward settings --task %s --profile %s\n", task.c_str(), profile.c_str());
   for (const auto& [key, value] : cfg.settings()) std::printf("%s: \"%s\"\n", key.c_str(), value.c_str());
   return 0;

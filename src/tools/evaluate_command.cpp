@@ -196,8 +196,9 @@ int run(int argc, char** argv) {
   cfg.seed_base = a.seed("seed", cfg.seed_base);
   if (a.flag("stochastic")) cfg.stochastic_actions = true;
   cfg.validate();
+  const sim::ResolvedTask resolved = sim::resolveTask(cfg.task, "");
   // Episodes last the robot's episode_steps unless --max-episode-steps says otherwise.
-  if (!a.has("max-episode-steps")) cfg.max_episode_steps = sim::loadRobot(cfg.task)->episode_steps;
+  if (!a.has("max-episode-steps")) cfg.max_episode_steps = resolved.robot->episode_steps;
 
   const std::string ep = a.str("expert-policy", "");
   if (ep == "none") {
@@ -213,6 +214,7 @@ int run(int argc, char** argv) {
   rosio::DemoSource src;
   src.bag = bag;
   src.task = cfg.task;
+  src.robot = resolved.robot;
   readDemoOptionFlags(a, src);
   // the run's non-expert bag goes with the run's bag (a robot bag holds one /joint_states)
   if (src.non_expert_bag.empty() && !run_non_expert_bag.empty() && io::absolutePath(bag) == run_bag) {

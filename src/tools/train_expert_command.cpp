@@ -43,8 +43,9 @@ int run(int argc, char** argv) {
     }
   Args a(argc, argv, 0, spec, {"resume"});
   learn::TrainConfig cfg;
-  cfg.task = sim::resolveTask(a.str("task", sim::kDefaultTask), a.str("config", ""));
-  if (!sim::loadRobot(cfg.task)->has_ground_truth)
+  const sim::ResolvedTask resolved = sim::resolveTask(a.str("task", sim::kDefaultTask), a.str("config", ""));
+  cfg.task = resolved.name;
+  if (!resolved.robot->has_ground_truth)
     throw std::invalid_argument(cfg.task + ": the task file gives no robot.ground_truth reward, so there is no expert to "
                                 "train; record demonstrations of the robot instead (docs/robots.md)");
   const long steps = a.integer("steps", 300000, 1, 1000000000000L);

@@ -38,9 +38,10 @@ int run(int argc, char** argv) {
     std::printf("profile %s: %s\n", p,
                 orNone(io::findPackageFile(std::string("config/profiles/") + p + ".yaml")).c_str());
   if (a.has("task")) {
-    const std::string task = a.required("task");
-    std::printf("task config: %s\n", orNone(io::taskFilePath(task)).c_str());
-    std::printf("model: %s\n", sim::loadRobot(task)->model_path.c_str());
+    const sim::ResolvedTask resolved = sim::resolveTask(a.required("task"), "");
+    const std::string& task = resolved.name;
+    std::printf("task config: %s\n", orNone(resolved.file).c_str());
+    std::printf("model: %s\n", resolved.robot->model_path.c_str());
     std::printf("expert policy: %s\n",
                 orNone(io::findPackageFile("data/policies/" + task + "_expert.bin")).c_str());
   }

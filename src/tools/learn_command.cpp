@@ -27,11 +27,12 @@ using io::fileExists;
 
 // The bag's expert trajectories for a learner without a selection (--mode gail | airl |
 // ground_truth): the discriminator's data, the W1 metric and the expert-state resets.
-std::vector<StateTrajectory> baselineExpert(const Args& a, const std::string& task, const std::string& kind) {
+std::vector<StateTrajectory> baselineExpert(const Args& a, const sim::ResolvedTask& task, const std::string& kind) {
   if (a.has("selection")) throw std::invalid_argument("--selection does not apply to --mode " + kind + " (no selection)");
   rosio::DemoSource src;
   src.bag = a.str("bag", "");
-  src.task = task;
+  src.task = task.name;
+  src.robot = task.robot;
   readDemoOptionFlags(a, src);
   src.non_expert_topic = "none";
   if (src.bag.empty()) throw std::invalid_argument("--mode " + kind + " needs --bag (the expert's transitions)");
@@ -72,9 +73,11 @@ int run(int argc, char** argv) {
     }
   Args a(argc, argv, 0, spec, flags);
   // --config with a robot: section is the task (a robot of your own, docs/robots.md).
-  const std::string task = sim::resolveTask(a.str("task", sim::kDefaultTask), a.str("config", "")),
-                    out = a.required("out");
-  learn::IrlConfig cfg = loadProfile(findProfile(a.str("profile", kDefaultProfile)), task, a.str("config", ""));
+  const sim::ResolvedTask resolved = sim::resolveTask(a.str("task", sim::kDefaultTask), a.str("config", ""));
+  const std::string& task = resolved.name;
+  const std::string out = a.required("out");
+  learn::IrlConfig cfg =
+      learn::IrlConfig::fromFile(io::findProfile(a.str("profile", kDefaultProfile)), task, resolved.settings.get());
   if (a.has("iterations")) cfg.iterations = static_cast<int>(a.integer("iterations", cfg.iterations, 1, 1000000));
   const bool resume = a.flag("resume");
   if (resume && a.flag("overwrite")) throw std::invalid_argument("--resume and --overwrite exclude each other");
@@ -108,12 +111,13 @@ int run(int argc, char** argv) {
     if (a.has("mode") && !learner_mode)
       std::printf("[learn] --mode %s is ignored: the %s learner has no selection\n", mode.c_str(),
                   kinds.name(cfg.adversarial.kind).c_str());
-    expert = baselineExpert(a, task, kinds.name(cfg.adversarial.kind));
+    expert = baselineExpert(a, resolved, kinds.name(cfg.adversarial.kind));
   } else {
     const std::string sel_file = out + "/selection.yaml";
     rosio::DemoSource src;
     src.bag = a.str("bag", "");
     src.task = task;
+    src.robot = resolved.robot;
     readDemoOptionFlags(a, src);
     const bool select_now = !a.has("selection") && !(resume && fileExists(sel_file));
     if (!select_now && a.has("mode") && !learner_mode)
@@ -127,7 +131,7 @@ int run(int argc, char** argv) {
       std::printf("[learn] resume: using %s\n", sel_file.c_str());
     } else {
       if (src.bag.empty()) throw std::invalid_argument("missing required option --bag (or give --selection)");
-      const std::shared_ptr<const io::TaskFile> ts = io::loadTaskFile(task, a.str("config", ""));
+      const std::shared_ptr<const io::TaskFile>& ts = resolved.settings;
       const rosio::Demos demos = rosio::loadDemos(src);
       if (!demos.warning.empty()) std::printf("[learn] warning: %s\n", demos.warning.c_str());
       expert = demos.expert.trajectories;
