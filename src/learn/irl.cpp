@@ -244,18 +244,11 @@ namespace {
 // One layer's `irl:` and `sac:` sections (where: "irl", "tasks.ant" + ".irl", "task file" ...).
 void readLayer(const YAML::Node& irl, const YAML::Node& sac, const YAML::Node& adversarial,
                const YAML::Node& induction, const std::string& where, IrlConfig& c) {
-  YAML::Node rest = irl;
-  if (irl && irl.IsMap() && (irl["expectation"] || irl["expectation_gamma"])) {
-    // Older profiles name the expectation; the IRL now takes the selection's, and an explicit
-    // one must agree with it (configForSelection()).
-    if (irl["expectation"])
-      c.profile_expectation =
-          io::config::readEnum(irl["expectation"], where + "irl.expectation", core::expectationNames());
-    rest = YAML::Clone(irl);
-    rest.remove("expectation");
-    rest.remove("expectation_gamma");
-  }
-  irlFields().read(rest, "irl", where + "irl", c);
+  for (const char* key : {"expectation", "expectation_gamma"})
+    if (irl && irl.IsMap() && irl[key])
+      io::config::fail(where + "irl." + key, "is not a run setting: the IRL uses the selection's expectation (the "
+                                             "task file's selection.expectation); remove it");
+  irlFields().read(irl, "irl", where + "irl", c);
   irlFields().read(sac, "sac", where + "sac", c);
   irlFields().read(adversarial, "adversarial", where + "adversarial", c);
   irlFields().read(induction, "induction", where + "induction", c);

@@ -10,12 +10,6 @@
 namespace treward::learn {
 
 IrlConfig configForSelection(IrlConfig cfg, const io::SelectionRecord& sel) {
-  if (cfg.profile_expectation && *cfg.profile_expectation != sel.expectation.kind)
-    throw std::invalid_argument("the selection's mu_e was computed with expectation '" +
-                                core::toString(sel.expectation.kind) + "' but the profile's irl.expectation says '" +
-                                core::toString(*cfg.profile_expectation) +
-                                "': the IRL uses the selection's (the task file's selection.expectation); "
-                                "remove irl.expectation from the profile");
   cfg.expectation = sel.expectation;
   return cfg;
 }

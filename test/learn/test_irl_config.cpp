@@ -68,13 +68,18 @@ TEST(IrlConfig, LayersOfProfileBaseAndTaskFile) {
   const std::string a = writeTemp("cycle_a.yaml", "base: treward_cycle_b.yaml\n");
   writeTemp("cycle_b.yaml", "base: treward_cycle_a.yaml\n");
   EXPECT_THROW(learn::IrlConfig::fromFile(a, "hopper"), std::invalid_argument);
-  // an older profile's irl.expectation must agree with the selection's
-  const learn::IrlConfig old = learn::IrlConfig::fromYaml(YAML::Load("irl: {expectation: mean}"), "hopper");
+  // irl.expectation is the selection's, not a run setting: refused, naming the key
+  try {
+    learn::IrlConfig::fromYaml(YAML::Load("irl: {expectation: mean}"), "hopper");
+    ADD_FAILURE() << "irl.expectation was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("irl.expectation: is not a run setting"), std::string::npos) << e.what();
+  }
+  // the IRL's expectation is the selection's
   io::SelectionRecord sel;
-  sel.expectation.kind = core::ExpectationKind::Sum;
-  EXPECT_THROW(learn::configForSelection(old, sel), std::invalid_argument);
   sel.expectation.kind = core::ExpectationKind::Mean;
-  EXPECT_EQ(learn::configForSelection(old, sel).expectation.kind, core::ExpectationKind::Mean);
+  EXPECT_EQ(learn::configForSelection(learn::IrlConfig::fromYaml(YAML::Node(), "hopper"), sel).expectation.kind,
+            core::ExpectationKind::Mean);
 }
 
 TEST(IrlConfig, RobotEpisodeLengthAndDemoResetsAreTheTaskFilesDefaults) {

@@ -17,7 +17,6 @@ namespace treward::learn {
 
 /// @brief @p cfg for the selection @p sel: mu_a uses the feature expectation mu_e was computed
 ///        with (the task file's selection.expectation is its one source).
-/// @throw std::invalid_argument when an older profile's irl.expectation names another kind.
 IrlConfig configForSelection(IrlConfig cfg, const io::SelectionRecord& sel);
 
 /// @brief The IRL inputs of a selection.

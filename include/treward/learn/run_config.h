@@ -141,9 +141,6 @@ struct IrlConfig {
   /// mu_a's feature expectation: always the selection's (runLearning() sets it from the
   ///        selection record; a profile cannot set it, so mu_e and mu_a cannot disagree)
   core::ExpectationOptions expectation;
-  /// `irl.expectation` of an older profile: no longer a setting, but when given the selection's
-  /// kind must equal it (learn::configForSelection() refuses otherwise).
-  std::optional<core::ExpectationKind> profile_expectation;
   TrainConfig train = irlTrainDefaults();  ///< SAC and env settings
   /// The learner (`adversarial.kind`: irl, or a baseline set by `treward learn --mode`) and the
   /// adversarial baselines' discriminator settings (the `adversarial:` section; unused by IRL).
