@@ -7,12 +7,10 @@
 #include <sstream>
 #include <stdexcept>
 
-#include <yaml-cpp/yaml.h>
-
 #include "treward/core/random.h"
 #include "treward/core/strings.h"
-#include "treward/io/config.h"
 #include "treward/io/files.h"
+#include "treward/io/learner_files.h"
 #include "treward/learn/rollout.h"
 #include "treward/learn/run_dir.h"
 
@@ -234,6 +232,45 @@ TrajectoryReward trajectoryReward(std::shared_ptr<const AdversarialReward> rewar
 
 // ---- the learner ---------------------------------------------------------------------------------
 
+const std::vector<std::string>& discriminatorColumns() {
+  static const std::vector<std::string> c = {"discriminator_steps",          "discriminator_loss",
+                                             "discriminator_accuracy_expert", "discriminator_accuracy_learner",
+                                             "discriminator_reward_expert",  "discriminator_reward_learner"};
+  return c;
+}
+
+Eigen::VectorXd expertScale(const RowMatrixXd& states) {
+  const Eigen::RowVectorXd mean = states.colwise().mean();
+  Eigen::VectorXd scale =
+      ((states.rowwise() - mean).array().square().colwise().sum() / static_cast<double>(states.rows())).sqrt().transpose();
+  for (Eigen::Index j = 0; j < scale.size(); ++j) scale[j] = std::max(scale[j], 1e-3);  // constant dimensions
+  return scale;
+}
+
+void trainInRounds(SacTrainer& trainer, int it, long steps, long every, long warmup, const std::function<void()>& round,
+                   const std::function<double()>& loss, const LogFn& log) {
+  const long before = trainer.envSteps(), target = before + steps;
+  auto t_log = std::chrono::steady_clock::now();
+  while (trainer.envSteps() < target) {
+    // up to the next multiple of every (the vectorised envs may step past it), then a round
+    // once it is crossed
+    const long due = (trainer.envSteps() / every + 1) * every;
+    trainer.train(std::min(target, due) - trainer.envSteps());
+    if (trainer.envSteps() >= due && trainer.envSteps() >= warmup) round();
+    if (log && core::secondsSince(t_log) >= 20.0) {
+      t_log = std::chrono::steady_clock::now();
+      char buf[256];
+      const auto& ep = trainer.episodes();
+      double recent = 0;
+      const int k = std::min<int>(10, static_cast<int>(ep.size()));
+      for (int j = 0; j < k; ++j) recent += ep[ep.size() - 1 - j].return_gt / k;
+      std::snprintf(buf, sizeof buf, "iteration %d: SAC %ld/%ld steps, return(gt) %.1f, D loss %.3f", it,
+                    trainer.envSteps() - before, steps, recent, loss());
+      log(buf);
+    }
+  }
+}
+
 AdversarialLearner::AdversarialLearner(IrlConfig cfg, const std::vector<StateTrajectory>& expert, std::string run_dir)
     : Learner(std::move(cfg), std::move(run_dir), stackTrajectories(expert), trajectoryLengths(expert)),
       expert_(ExpertTransitions::of(expert, cfg_.train.max_episode_steps)),
@@ -241,6 +278,8 @@ AdversarialLearner::AdversarialLearner(IrlConfig cfg, const std::vector<StateTra
   const AdversarialConfig& a = cfg_.adversarial;
   if (a.kind == LearnerKind::Irl)
     throw std::invalid_argument("AdversarialLearner: adversarial.kind is irl (use IrlLearner)");
+  if (a.kind == LearnerKind::GroundTruth)
+    throw std::invalid_argument("AdversarialLearner: adversarial.kind is ground_truth (use GroundTruthLearner)");
   if (a.hidden.empty()) throw std::invalid_argument("adversarial.hidden: needs at least one hidden layer");
   newTrainer(cfg_.seed, nullptr);
   if (expert_states_.cols() != trainer_->obsDim())
@@ -248,21 +287,14 @@ AdversarialLearner::AdversarialLearner(IrlConfig cfg, const std::vector<StateTra
                                 " dimensions but task " + cfg_.train.task + " observes " +
                                 std::to_string(trainer_->obsDim()));
   const Eigen::RowVectorXd mean = expert_states_.colwise().mean();
-  Eigen::VectorXd scale =
-      ((expert_states_.rowwise() - mean).array().square().colwise().sum() / static_cast<double>(expert_states_.rows()))
-          .sqrt()
-          .transpose();
-  for (Eigen::Index j = 0; j < scale.size(); ++j) scale[j] = std::max(scale[j], 1e-3);  // constant dimensions
-  scale_ = scale;
-  if (a.kind != LearnerKind::GroundTruth) {
-    reward_ = std::make_unique<AdversarialReward>(a, cfg_.train.sac.gamma, mean.transpose(), scale, cfg_.seed);
-    // SAC trains on the discriminator of the moment, for every stored transition.
-    trainer_->setRewardFunction([this](rl::Batch& b) {
-      const RowMatrixXd s = b.obs.cast<double>(), sn = b.next_obs.cast<double>();
-      const Eigen::VectorXd term = b.done.col(0).cast<double>();
-      b.reward.col(0) = reward_->transitionReward(s, sn, term).cast<float>();
-    });
-  }  // ground truth: the rewards the buffer stores are the task's
+  wasserstein_scale_ = expertScale(expert_states_);
+  reward_ = std::make_unique<AdversarialReward>(a, cfg_.train.sac.gamma, mean.transpose(), wasserstein_scale_, cfg_.seed);
+  // SAC trains on the discriminator of the moment, for every stored transition.
+  trainer_->setRewardFunction([this](rl::Batch& b) {
+    const RowMatrixXd s = b.obs.cast<double>(), sn = b.next_obs.cast<double>();
+    const Eigen::VectorXd term = b.done.col(0).cast<double>();
+    b.reward.col(0) = reward_->transitionReward(s, sn, term).cast<float>();
+  });
   prepareRunDirectory();
 }
 
@@ -271,7 +303,7 @@ AdversarialLearner::~AdversarialLearner() = default;
 void AdversarialLearner::discriminatorRound(DiscriminatorRecord& acc) {
   const AdversarialConfig& a = cfg_.adversarial;
   const rl::ReplayBuffer& buf = trainer_->buffer();
-  if (!reward_ || buf.size() == 0 || a.updates == 0) return;
+  if (buf.size() == 0 || a.updates == 0) return;
   const bool airl = a.kind == LearnerKind::Airl;
   const bool log_pi = airl && a.airl_log_pi;  // AIRL's logit f - log pi (else f alone)
   const rl::Policy policy = log_pi ? trainer_->sac().policy() : rl::Policy();
@@ -306,35 +338,17 @@ void AdversarialLearner::discriminatorRound(DiscriminatorRecord& acc) {
   }
 }
 
-void AdversarialLearner::beginIteration(int it, IterationRecord& rec, const LogFn&) {
-  rec.learning_rate = reward_ ? cfg_.adversarial.lr : 0.0;
+void AdversarialLearner::begin(int it, IterationRecord& rec, const LogFn&) {
+  rec.learning_rate = cfg_.adversarial.lr;
   current_ = DiscriminatorRecord{};
   current_.iteration = it;
 }
 
-void AdversarialLearner::trainIteration(int it, long steps, const LogFn& log) {
+void AdversarialLearner::train(int it, long steps, const LogFn& log) {
   const AdversarialConfig& a = cfg_.adversarial;
   DiscriminatorRecord& d = current_;
-  const long before = trainer_->envSteps(), target = before + steps;
-  auto t_log = std::chrono::steady_clock::now();
-  while (trainer_->envSteps() < target) {
-    // up to the next multiple of update_every (the vectorised envs may step past it), then a
-    // discriminator round once it is crossed
-    const long due = (trainer_->envSteps() / a.update_every + 1) * a.update_every;
-    trainer_->train(std::min(target, due) - trainer_->envSteps());
-    if (trainer_->envSteps() >= due && trainer_->envSteps() >= a.warmup) discriminatorRound(d);
-    if (log && core::secondsSince(t_log) >= 20.0) {
-      t_log = std::chrono::steady_clock::now();
-      char buf[256];
-      const auto& ep = trainer_->episodes();
-      double recent = 0;
-      const int k = std::min<int>(10, static_cast<int>(ep.size()));
-      for (int j = 0; j < k; ++j) recent += ep[ep.size() - 1 - j].return_gt / k;
-      std::snprintf(buf, sizeof buf, "iteration %d: SAC %ld/%ld steps, return(gt) %.1f, D loss %.3f", it,
-                    trainer_->envSteps() - before, steps, recent, d.steps ? d.loss / d.steps : NAN);
-      log(buf);
-    }
-  }
+  trainInRounds(*trainer_, it, steps, a.update_every, a.warmup, [&] { discriminatorRound(d); },
+                [&] { return d.steps ? d.loss / d.steps : NAN; }, log);
   if (d.steps > 0) {
     d.loss /= d.steps;
     d.accuracy_expert /= d.steps;
@@ -342,7 +356,7 @@ void AdversarialLearner::trainIteration(int it, long steps, const LogFn& log) {
   }
 }
 
-void AdversarialLearner::endIteration(int, const std::vector<Rollout>&, IterationRecord& rec, const LogFn&) {
+void AdversarialLearner::update(int, const std::vector<Rollout>&, IterationRecord& rec, const LogFn&) {
   rec.grad_norm = current_.steps > 0 ? current_.loss : std::nan("");
   disc_history_.push_back(current_);
 }
@@ -355,20 +369,14 @@ std::string AdversarialLearner::report(const IterationRecord& r) const {
   return adversarialSummary(r, d, cfg_.iterations) + (verdict.empty() ? "" : "\n  " + verdict);
 }
 
-std::string AdversarialLearner::rewardDescription() const {
-  if (!reward_) return "the task's ground-truth reward";
-  return learnerKindNames().name(kind()) + " discriminator (" + run_dir_ + "/" + run_files::kDiscriminatorYaml + ")";
+Learner::Description AdversarialLearner::describe() const {
+  return {learnerKindNames().name(kind()) + " discriminator (" + run_dir_ + "/" + run_files::kDiscriminatorYaml + ")",
+          run_dir_ + "/" + run_files::kPolicy + ", " + run_dir_ + "/" + run_files::kDiscriminator + " (" +
+              std::to_string(completedIterations()) + " iterations)"};
 }
 
-std::string AdversarialLearner::resultFiles() const {
-  const std::string policy = run_dir_ + "/" + run_files::kPolicy;
-  if (!reward_) return policy + " (" + std::to_string(completedIterations()) + " iterations on the ground-truth reward)";
-  return policy + ", " + run_dir_ + "/" + run_files::kDiscriminator + " (" + std::to_string(completedIterations()) +
-         " iterations)";
-}
-
-void AdversarialLearner::writeOwnOutputs(const IterationRecord&) {
-  if (!reward_) return;  // the ground-truth reference has no network
+io::CheckpointFields AdversarialLearner::save(const IterationRecord&, const std::string& dir, const std::string& tag) {
+  // the run directory's files
   reward_->toFile(false).save(run_dir_ + "/" + run_files::kDiscriminator);
   std::ostringstream os;
   os.precision(10);
@@ -378,88 +386,65 @@ void AdversarialLearner::writeOwnOutputs(const IterationRecord&) {
        << h.mean_reward_expert << "," << h.mean_reward_learner << "\n";
   io::writeFileAtomic(run_dir_ + "/" + run_files::kDiscriminatorCsv, os.str());
   const rl::DiscriminatorFile f = reward_->toFile(false);
-  YAML::Emitter y;
-  y.SetDoublePrecision(10);
-  y << YAML::Comment("treward adversarial baseline: the network (discriminator.bin holds its parameters)");
-  y << YAML::BeginMap;
-  y << YAML::Key << "kind" << YAML::Value << f.kind;
-  y << YAML::Key << "task" << YAML::Value << cfg_.train.task;
-  y << YAML::Key << "description" << YAML::Value << reward_->description();
-  y << YAML::Key << "parameters" << YAML::Value << reward_->parameterCount();
-  y << YAML::Key << "hidden" << YAML::Value << YAML::Flow << f.hidden;
-  y << YAML::Key << "input" << YAML::Value
-    << (f.kind == "gail" ? "(s, s') standardised, 2 x state_dim" : "s (g, h) and s' (h) standardised");
-  y << YAML::Key << "learner_reward" << YAML::Value
-    << (f.kind == "gail" ? "-log(1 - D(s, s')) = softplus(logit)"
-                         : "f(s, s') = g(s) + gamma h(s') - h(s) (SAC's entropy bonus stands for -log pi)");
-  y << YAML::Key << "recovered_reward" << YAML::Value
-    << (f.kind == "gail" ? "the learner reward per (s, s')" : "g(s)");
-  y << YAML::Key << "gamma" << YAML::Value << f.gamma;
-  y << YAML::Key << "iterations" << YAML::Value << completedIterations();
-  long disc_steps = 0;
-  for (const auto& h : disc_history_) disc_steps += h.steps;
-  y << YAML::Key << "discriminator_steps" << YAML::Value << disc_steps;
-  y << YAML::Key << "input_mean" << YAML::Value << YAML::Flow
-    << std::vector<double>(f.input_mean.data(), f.input_mean.data() + f.input_mean.size());
-  y << YAML::Key << "input_scale" << YAML::Value << YAML::Flow
-    << std::vector<double>(f.input_scale.data(), f.input_scale.data() + f.input_scale.size());
-  y << YAML::EndMap;
-  io::writeFileAtomic(run_dir_ + "/" + run_files::kDiscriminatorYaml, std::string(y.c_str()) + "\n");
-}
-
-std::vector<std::string> AdversarialLearner::ownColumns() const {
-  return {"discriminator_steps",          "discriminator_loss",          "discriminator_accuracy_expert",
-          "discriminator_accuracy_learner", "discriminator_reward_expert", "discriminator_reward_learner"};
-}
-
-std::vector<double> AdversarialLearner::ownValues(std::size_t i, const IterationRecord&) const {
-  const DiscriminatorRecord& d = disc_history_.at(i);
-  return {static_cast<double>(d.steps), d.loss, d.accuracy_expert, d.accuracy_learner, d.mean_reward_expert,
-          d.mean_reward_learner};
-}
-
-void AdversarialLearner::restoreOwnValues(IterationRecord& rec, const std::map<std::string, double>& row) {
-  const auto get = [&](const char* key) {
-    const auto it = row.find(key);
-    if (it == row.end()) throw std::invalid_argument(std::string("history_columns: no column '") + key + "'");
-    return it->second;
-  };
-  DiscriminatorRecord d;
-  d.iteration = rec.iteration;
-  d.steps = static_cast<int>(get("discriminator_steps"));
-  d.loss = get("discriminator_loss");
-  d.accuracy_expert = get("discriminator_accuracy_expert");
-  d.accuracy_learner = get("discriminator_accuracy_learner");
-  d.mean_reward_expert = get("discriminator_reward_expert");
-  d.mean_reward_learner = get("discriminator_reward_learner");
-  disc_history_.push_back(d);
-}
-
-void AdversarialLearner::saveOwnState(YAML::Emitter& y, const std::string& dir, const std::string& tag) {
+  io::DiscriminatorSummary ds;
+  ds.kind = f.kind;
+  ds.task = cfg_.train.task;
+  ds.description = reward_->description();
+  ds.parameters = reward_->parameterCount();
+  ds.hidden = f.hidden;
+  const bool gail = f.kind == "gail";
+  ds.input = gail ? "(s, s') standardised, 2 x state_dim" : "s (g, h) and s' (h) standardised";
+  ds.learner_reward = gail ? "-log(1 - D(s, s')) = softplus(logit)"
+                           : "f(s, s') = g(s) + gamma h(s') - h(s) (SAC's entropy bonus stands for -log pi)";
+  ds.recovered_reward = gail ? "the learner reward per (s, s')" : "g(s)";
+  ds.gamma = f.gamma;
+  ds.iterations = completedIterations();
+  for (const auto& h : disc_history_) ds.discriminator_steps += h.steps;
+  ds.input_mean.assign(f.input_mean.data(), f.input_mean.data() + f.input_mean.size());
+  ds.input_scale.assign(f.input_scale.data(), f.input_scale.data() + f.input_scale.size());
+  io::writeFileAtomic(run_dir_ + "/" + run_files::kDiscriminatorYaml, io::discriminatorSummaryText(ds));
+  // the checkpoint: the network with its optimiser, the batches' random state, the statistics
+  io::CheckpointFields c;
   const std::string disc_file = "discriminator_" + tag + ".bin";
-  if (reward_) reward_->toFile(true).save(dir + "/" + disc_file);
+  reward_->toFile(true).save(dir + "/" + disc_file);
   std::ostringstream rng;
   rng << rng_;
-  y << YAML::Key << "discriminator" << YAML::Value << (reward_ ? disc_file : std::string("none"));
-  y << YAML::Key << "rng" << YAML::Value << rng.str();
+  c.keys.emplace_back("discriminator", io::CheckpointValue::ofText(disc_file));
+  c.keys.emplace_back("rng", io::CheckpointValue::ofText(rng.str()));
+  c.files = {disc_file};
+  c.columns = discriminatorColumns();
+  for (const DiscriminatorRecord& d : disc_history_)
+    c.rows.push_back({static_cast<double>(d.steps), d.loss, d.accuracy_expert, d.accuracy_learner, d.mean_reward_expert,
+                      d.mean_reward_learner});
+  return c;
 }
 
-void AdversarialLearner::checkCheckpoint(const YAML::Node& n, const std::string& state) const {
-  checkCheckpointSettings(n, state, cfg_);
-}
-
-void AdversarialLearner::loadOwnState(const YAML::Node& n, const std::string& dir) {
-  const std::string state = dir + "/state.yaml";
-  const std::string df = io::config::readString(io::config::require(n, "discriminator", ""), "discriminator");
-  if (reward_) reward_->restore(rl::DiscriminatorFile::load(dir + "/" + df));
-  std::istringstream rng(io::config::readString(io::config::require(n, "rng", ""), "rng"));
+std::vector<std::string> AdversarialLearner::restore(const io::CheckpointState& st, const std::string& dir,
+                                                     const std::string& state, std::vector<IterationRecord>& history) {
+  const std::string df = st.own.text("discriminator");
+  reward_->restore(rl::DiscriminatorFile::load(dir + "/" + df));
+  std::istringstream rng(st.own.text("rng"));
   rng >> rng_;
   if (!rng) throw std::runtime_error(state + ": unreadable rng state");
   disc_history_.clear();
-}
-
-void AdversarialLearner::removeOwnState(const std::string& dir, const std::string& old_tag) {
-  std::remove((dir + "/discriminator_" + old_tag + ".bin").c_str());
+  for (std::size_t r = 0; r < history.size(); ++r) {
+    std::vector<double> v;
+    for (const std::string& c : discriminatorColumns()) {
+      const std::optional<double> x = st.value(r, c);
+      if (!x) throw std::invalid_argument("history_columns: no column '" + c + "'");
+      v.push_back(*x);
+    }
+    DiscriminatorRecord d;
+    d.iteration = history[r].iteration;
+    d.steps = static_cast<int>(v[0]);
+    d.loss = v[1];
+    d.accuracy_expert = v[2];
+    d.accuracy_learner = v[3];
+    d.mean_reward_expert = v[4];
+    d.mean_reward_learner = v[5];
+    disc_history_.push_back(d);
+  }
+  return {df};
 }
 
 std::string adversarialSummary(const IterationRecord& r, const DiscriminatorRecord& d, int iterations) {

@@ -20,6 +20,7 @@
 #include "treward/core/strings.h"
 #include "treward/io/config.h"
 #include "treward/io/files.h"
+#include "treward/io/learner_files.h"
 #include "treward/io/package_paths.h"
 #include "treward/io/reward_model_file.h"
 #include "treward/learn/rollout.h"
@@ -149,14 +150,6 @@ const io::config::FieldTable<IrlConfig>& irlFields() {
 
 std::vector<double> toStd(const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
 
-// A checkpoint's list of numbers (a missing or malformed one is an unreadable checkpoint).
-Eigen::VectorXd yamlVec(const YAML::Node& n, const std::string& where) {
-  try {
-    return io::config::readVector(n, where);
-  } catch (const std::invalid_argument& e) {
-    throw std::runtime_error(e.what());
-  }
-}
 
 }  // namespace
 
@@ -402,44 +395,22 @@ IrlLearner::IrlLearner(IrlConfig cfg, IrlInputs inputs, std::string run_dir)
     }
   }
   model_.setRevision(0);
+  serveRewardModel(&model_);
+  wasserstein_scale_ = model_.normalizer().scale();
+  term_columns_ = cfg_.induction.enabled();
   newTrainer(cfg_.seed, std::make_shared<core::RewardModel>(model_));
-  pushRewardToSac();
+  pushReward();
   prepareRunDirectory();
   // inputs.yaml: what this run learns from (lets a resume check it is the same run).
-  YAML::Emitter y;
-  y.SetDoublePrecision(17);
-  y << YAML::Comment("IRL inputs: the initial model (selection) and the expert feature expectations");
-  y << YAML::BeginMap;
-  y << YAML::Key << "expert_mean_length" << YAML::Value << in_.expert_mean_length;
-  y << YAML::Key << "mu_e" << YAML::Value << YAML::Flow << toStd(in_.mu_e);
-  y << YAML::Key << "expectation" << YAML::Value << core::toString(cfg_.expectation.kind);
-  y << YAML::Key << "initial_model" << YAML::Value
-    << io::config::parseText(io::rewardModelToYaml(in_.initial), "initial model");
-  y << YAML::EndMap;
-  io::writeFileAtomic(run_dir_ + "/" + run_files::kInputs, std::string(y.c_str()) + "\n");
+  io::IrlInputsRecord inputs_file;
+  inputs_file.expert_mean_length = in_.expert_mean_length;
+  inputs_file.mu_e = toStd(in_.mu_e);
+  inputs_file.expectation = core::toString(cfg_.expectation.kind);
+  inputs_file.initial_model = &in_.initial;
+  io::writeFileAtomic(run_dir_ + "/" + run_files::kInputs, io::irlInputsText(inputs_file));
 }
 
 IrlLearner::~IrlLearner() = default;
-
-double sacRewardScale(const core::RewardModel& model, SacRewardNormalization how,
-                      const Eigen::Ref<const RowMatrixXd>& expert_states) {
-  if (how == SacRewardNormalization::None) return 1.0;
-  const Eigen::VectorXd r = model.evaluateBatch(expert_states);
-  if (r.size() < 2) return 1.0;
-  const double mean = r.mean();
-  const double sd = std::sqrt((r.array() - mean).square().sum() / static_cast<double>(r.size() - 1));
-  // A reward that is constant on the expert's states (the first, untrained one can be) has no
-  // spread to divide by: SAC then trains on it as it is.
-  return sd > 1e-12 && std::isfinite(sd) ? 1.0 / sd : 1.0;
-}
-
-void IrlLearner::pushRewardToSac() {
-  const double scale = sacRewardScale(model_, cfg_.sac_reward_normalization, expert_states_);
-  if (trainer_->rewardTerms() != model_.numTerms())
-    trainer_->setRewardModel(std::make_shared<core::RewardModel>(model_), scale);  // induced terms
-  else
-    trainer_->setRewardWeights(model_.weights(), scale);
-}
 
 void IrlLearner::appendTerm(const core::Monomial& m, const InducedTerm& t) {
   std::vector<core::Monomial> mons = model_.monomials();
@@ -517,13 +488,13 @@ std::vector<std::string> IrlLearner::induceTerms(int it, const std::vector<State
   return added;
 }
 
-void IrlLearner::beginIteration(int it, IterationRecord& rec, const LogFn& log) {
+void IrlLearner::begin(int it, IterationRecord& rec, const LogFn& log) {
   rec.learning_rate = irlLearningRate(cfg_, it);
   if (cfg_.fresh_sac_each_iteration) {
     newTrainer(core::streams::kFreshAgent.derive(cfg_.seed, static_cast<uint64_t>(it)), std::make_shared<core::RewardModel>(model_));
-    pushRewardToSac();
+    pushReward();
   } else {
-    pushRewardToSac();
+    pushReward();
     if (cfg_.sac_reset_every > 0 && it > 1 && (it - 1) % cfg_.sac_reset_every == 0) {
       trainer_->resetAgent(core::streams::kAgentReset.derive(cfg_.seed, static_cast<uint64_t>(it)), cfg_.sac_reset_updates);
       if (log)
@@ -539,7 +510,7 @@ void IrlLearner::beginIteration(int it, IterationRecord& rec, const LogFn& log) 
   }
 }
 
-void IrlLearner::endIteration(int it, const std::vector<Rollout>& rolls, IterationRecord& rec, const LogFn& log) {
+void IrlLearner::update(int it, const std::vector<Rollout>& rolls, IterationRecord& rec, const LogFn& log) {
   // mu_a from the learner's rollouts, exactly as mu_e was computed.
   std::vector<StateTrajectory> states;
   for (const auto& r : rolls) {
@@ -572,7 +543,7 @@ void IrlLearner::endIteration(int it, const std::vector<Rollout>& rolls, Iterati
   rec.theta = theta;
   rec.terms = model_.numTerms();
   // the trainer's buffer gains the new terms now, so the checkpoint holds them
-  if (!rec.induced.empty()) pushRewardToSac();
+  if (!rec.induced.empty()) pushReward();
 }
 
 std::string IrlLearner::report(const IterationRecord& r) const {
@@ -582,26 +553,11 @@ std::string IrlLearner::report(const IterationRecord& r) const {
          core::factoredExpression(core::factorReward(model_), model_.stateNames());
 }
 
-std::string IrlLearner::resultFiles() const {
-  return run_dir_ + "/" + run_files::kReward + " (" + std::to_string(model_.numTerms()) + " terms)";
+Learner::Description IrlLearner::describe() const {
+  return {model_.expression(3), run_dir_ + "/" + run_files::kReward + " (" + std::to_string(model_.numTerms()) + " terms)"};
 }
 
-namespace {
-
-// One induced term as a flow map: what induction.yaml lists, and with @p for_resume the mu_e and
-// scale a checkpoint needs.
-void emitInducedTerm(YAML::Emitter& y, const InducedTerm& t, bool for_resume) {
-  y << YAML::Flow << YAML::BeginMap << YAML::Key << "iteration" << YAML::Value << t.iteration << YAML::Key << "term"
-    << YAML::Value << t.term << YAML::Key << "gap" << YAML::Value << t.gap << YAML::Key << "expert_mean"
-    << YAML::Value << t.expert_mean << YAML::Key << "learner_mean" << YAML::Value << t.learner_mean << YAML::Key
-    << "expert_std" << YAML::Value << t.expert_std;
-  if (for_resume) y << YAML::Key << "mu_e" << YAML::Value << t.mu_e << YAML::Key << "scale" << YAML::Value << t.scale;
-  y << YAML::EndMap;
-}
-
-}  // namespace
-
-void IrlLearner::writeOwnOutputs(const IterationRecord& rec) {
+io::CheckpointFields IrlLearner::save(const IterationRecord& rec, const std::string&, const std::string&) {
   io::saveRewardModelYaml(model_, run_dir_ + "/" + run_files::rewardIter(rec.iteration));
   io::saveRewardModelYaml(model_, run_dir_ + "/" + run_files::kReward);
   // Per-term view of the feature matching (what the gradient is made of). Iterations resumed
@@ -630,58 +586,56 @@ void IrlLearner::writeOwnOutputs(const IterationRecord& rec) {
   }
   io::writeFileAtomic(run_dir_ + "/" + run_files::kFeatureExpectations, fe.str());
   if (cfg_.induction.enabled()) {
-    YAML::Emitter y;
-    y.SetDoublePrecision(10);
-    y << YAML::Comment("Feature induction: the terms added during IRL to the selection's (selection.yaml), with the "
-                       "gap that chose each;\nreward.yaml holds the current set");
-    y << YAML::BeginMap;
-    y << YAML::Key << "gap" << YAML::Value << kInductionGapNames.name(cfg_.induction.gap);
-    y << YAML::Key << "selected_terms" << YAML::Value << in_.initial.numTerms();
-    y << YAML::Key << "terms" << YAML::Value << model_.numTerms();
-    y << YAML::Key << "induced" << YAML::Value << YAML::BeginSeq;
-    for (const InducedTerm& t : induced_) emitInducedTerm(y, t, false);
-    y << YAML::EndSeq << YAML::EndMap;
-    io::writeFileAtomic(run_dir_ + "/" + run_files::kInduction, std::string(y.c_str()) + "\n");
+    io::InductionRecord ind;
+    ind.gap = kInductionGapNames.name(cfg_.induction.gap);
+    ind.selected_terms = in_.initial.numTerms();
+    ind.terms = model_.numTerms();
+    for (const InducedTerm& t : induced_)
+      ind.induced.push_back({t.iteration, t.term, t.gap, t.expert_mean, t.learner_mean, t.expert_std});
+    io::writeFileAtomic(run_dir_ + "/" + run_files::kInduction, io::inductionText(ind));
   }
-}
-
-std::vector<double> IrlLearner::ownValues(std::size_t, const IterationRecord& rec) const {
-  return {static_cast<double>(rec.terms)};
-}
-
-void IrlLearner::restoreOwnValues(IterationRecord& rec, const std::map<std::string, double>& row) {
-  const auto t = row.find("terms");
-  rec.terms = t != row.end() ? static_cast<int>(t->second) : in_.initial.numTerms();
-  for (const InducedTerm& it : induced_)
-    if (it.iteration == rec.iteration) rec.induced.push_back(it.term);
-}
-
-void IrlLearner::saveOwnState(YAML::Emitter& y, const std::string&, const std::string&) {
-  y << YAML::Key << "theta" << YAML::Value << YAML::Flow << toStd(model_.weights());
-  y << YAML::Key << "mu_e" << YAML::Value << YAML::Flow << toStd(in_.mu_e);
-  y << YAML::Key << "adam_m" << YAML::Value << YAML::Flow << toStd(adam_.m);
-  y << YAML::Key << "adam_v" << YAML::Value << YAML::Flow << toStd(adam_.v);
-  y << YAML::Key << "terms" << YAML::Value << YAML::BeginSeq;
-  for (int k = 0; k < in_.initial.numTerms(); ++k) y << in_.initial.termExpr(k);
-  y << YAML::EndSeq;
-  // feature induction: the terms appended to the selection's, in order, with what resume needs
-  y << YAML::Key << "induced" << YAML::Value << YAML::BeginSeq;
-  for (const InducedTerm& t : induced_) emitInducedTerm(y, t, true);
-  y << YAML::EndSeq;
+  // The checkpoint: weights, the selection it belongs to, Adam's moments, and the induced
+  // terms appended to the selection's, in order, with what a resume needs.
+  io::CheckpointFields c;
+  c.keys.emplace_back("theta", io::CheckpointValue::ofNumbers(toStd(model_.weights())));
+  c.keys.emplace_back("mu_e", io::CheckpointValue::ofNumbers(toStd(in_.mu_e)));
+  c.keys.emplace_back("adam_m", io::CheckpointValue::ofNumbers(toStd(adam_.m)));
+  c.keys.emplace_back("adam_v", io::CheckpointValue::ofNumbers(toStd(adam_.v)));
+  std::vector<std::string> terms;
+  for (int k = 0; k < in_.initial.numTerms(); ++k) terms.push_back(in_.initial.termExpr(k));
+  c.keys.emplace_back("terms", io::CheckpointValue::ofTexts(std::move(terms)));
+  std::vector<io::CheckpointRecord> induced;
+  for (const InducedTerm& t : induced_)
+    induced.push_back({{{"iteration", static_cast<long>(t.iteration)},
+                        {"term", t.term},
+                        {"gap", t.gap},
+                        {"expert_mean", t.expert_mean},
+                        {"learner_mean", t.learner_mean},
+                        {"expert_std", t.expert_std},
+                        {"mu_e", t.mu_e},
+                        {"scale", t.scale}}});
+  c.keys.emplace_back("induced", io::CheckpointValue::ofRecords(std::move(induced)));
+  c.columns = {"terms"};
+  for (const IterationRecord& h : history()) c.rows.push_back({static_cast<double>(h.terms)});
+  return c;
 }
 
 namespace {
 
+Eigen::VectorXd vectorOf(const std::vector<double>& v) {
+  return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
+}
+
 // The selection check of a checkpoint (its mu_e and terms against @p inputs).
-void checkSelection(const YAML::Node& n, const std::string& state, const IrlInputs& inputs) {
+void checkSelection(const io::CheckpointFields& n, const std::string& state, const IrlInputs& inputs) {
   try {
-    const Eigen::VectorXd mu_e = yamlVec(n["mu_e"], state + ": mu_e");
+    const Eigen::VectorXd mu_e = vectorOf(n.numbers("mu_e"));
     if (mu_e.size() != inputs.mu_e.size() ||
         (mu_e - inputs.mu_e).cwiseAbs().maxCoeff() > 1e-9 * (1 + inputs.mu_e.cwiseAbs().maxCoeff()))
       throw std::runtime_error(state + ": belongs to another selection (mu_e differs); use a new run directory");
     // Checkpoints record the selection's terms (older ones do not).
-    if (n["terms"]) {
-      const auto terms = io::config::readStrings(n["terms"], "terms");
+    if (n.has("terms")) {
+      const auto terms = n.texts("terms");
       const int now_terms = inputs.initial.numTerms();
       for (int k = 0; k < std::max<int>(static_cast<int>(terms.size()), now_terms); ++k) {
         const std::string was = k < static_cast<int>(terms.size()) ? terms[k] : "(none)";
@@ -693,64 +647,66 @@ void checkSelection(const YAML::Node& n, const std::string& state, const IrlInpu
     }
   } catch (const std::invalid_argument& e) {
     throw std::runtime_error(state + ": unreadable checkpoint: " + e.what());
-  } catch (const YAML::Exception& e) {
-    throw std::runtime_error(state + ": unreadable checkpoint: " + e.what());
   }
 }
 
 }  // namespace
 
-void IrlLearner::checkCheckpoint(const YAML::Node& n, const std::string& state) const {
-  checkCheckpointSettings(n, state, cfg_);
-  if (n && !n.IsNull()) checkSelection(n, state, in_);
-}
-
 int checkResume(const std::string& run_dir, const IrlConfig& cfg, const IrlInputs* inputs) {
   const std::string state = run_dir + "/" + run_files::kCheckpointState;
-  const YAML::Node n = readCheckpointState(run_dir);
+  const std::optional<io::CheckpointState> n = readCheckpointState(run_dir);
   const int done = checkCheckpointSettings(n, state, cfg);
-  if (inputs && n && !n.IsNull()) checkSelection(n, state, *inputs);
+  if (inputs && n) checkSelection(n->own, state, *inputs);
   return done;
 }
 
-void IrlLearner::loadOwnState(const YAML::Node& n, const std::string& dir) {
-  using namespace io::config;
-  const std::string state = dir + "/state.yaml";
-  if (const YAML::Node ind = n["induced"]) {  // the induced terms, before the weights that include them
-    if (!ind.IsSequence()) throw std::invalid_argument("induced: expected a list");
-    if (!induced_.empty() || model_.numTerms() != in_.initial.numTerms())
-      throw std::logic_error("IrlLearner::resume() on a learner that has induced terms");
-    for (std::size_t i = 0; i < ind.size(); ++i) {
-      const std::string where = "induced[" + std::to_string(i) + "]";
-      const YAML::Node e = ind[i];
-      InducedTerm t;
-      t.iteration = readInt(require(e, "iteration", where), where + ".iteration", 1);
-      t.term = readString(require(e, "term", where), where + ".term");
-      t.gap = readNumber(require(e, "gap", where), where + ".gap");
-      t.expert_mean = readNumber(require(e, "expert_mean", where), where + ".expert_mean");
-      t.learner_mean = readNumber(require(e, "learner_mean", where), where + ".learner_mean");
-      t.expert_std = readNumber(require(e, "expert_std", where), where + ".expert_std");
-      t.mu_e = readNumber(require(e, "mu_e", where), where + ".mu_e");
-      t.scale = readNumber(require(e, "scale", where), where + ".scale");
-      core::Monomial m;
-      try {
-        m = core::parseMonomial(t.term, model_.stateNames());
-      } catch (const std::invalid_argument& err) {
-        throw std::invalid_argument(where + ".term: " + err.what());
-      }
-      appendTerm(m, t);
+std::vector<std::string> IrlLearner::restore(const io::CheckpointState& st, const std::string&,
+                                             const std::string& state, std::vector<IterationRecord>& history) {
+  const io::CheckpointFields& n = st.own;
+  checkSelection(n, state, in_);  // refuses another selection before anything changes
+  // the induced terms, before the weights that include them
+  const std::vector<io::CheckpointRecord> ind = n.records("induced");
+  if (!ind.empty() && (!induced_.empty() || model_.numTerms() != in_.initial.numTerms()))
+    throw std::logic_error("IrlLearner::resume() on a learner that has induced terms");
+  for (std::size_t i = 0; i < ind.size(); ++i) {
+    const std::string where = "induced[" + std::to_string(i) + "]";
+    const io::CheckpointRecord& e = ind[i];
+    InducedTerm t;
+    const long iteration = e.integer("iteration", where);
+    if (iteration < 1 || iteration > std::numeric_limits<int>::max())
+      throw std::invalid_argument(where + ".iteration: expects an integer >= 1, got " + std::to_string(iteration));
+    t.iteration = static_cast<int>(iteration);
+    t.term = e.text("term", where);
+    t.gap = e.number("gap", where);
+    t.expert_mean = e.number("expert_mean", where);
+    t.learner_mean = e.number("learner_mean", where);
+    t.expert_std = e.number("expert_std", where);
+    t.mu_e = e.number("mu_e", where);
+    t.scale = e.number("scale", where);
+    core::Monomial m;
+    try {
+      m = core::parseMonomial(t.term, model_.stateNames());
+    } catch (const std::invalid_argument& err) {
+      throw std::invalid_argument(where + ".term: " + err.what());
     }
+    appendTerm(m, t);
   }
-  const int done = readInt(require(n, "completed_iterations", ""), "completed_iterations", 0);
-  model_.setWeights(yamlVec(n["theta"], state + ": theta"));
-  model_.setRevision(static_cast<uint32_t>(done));
-  adam_.m = yamlVec(n["adam_m"], state + ": adam_m");
-  adam_.v = yamlVec(n["adam_v"], state + ": adam_v");
-  if (!cfg_.fresh_sac_each_iteration) newTrainer(cfg_.seed, std::make_shared<core::RewardModel>(model_));
-}
-
-void IrlLearner::resumed() {
-  if (!cfg_.fresh_sac_each_iteration) pushRewardToSac();
+  try {
+    model_.setWeights(vectorOf(n.numbers("theta")));
+    adam_.m = vectorOf(n.numbers("adam_m"));
+    adam_.v = vectorOf(n.numbers("adam_v"));
+  } catch (const std::invalid_argument& e) {  // a missing or malformed list
+    throw std::runtime_error(state + ": " + e.what());
+  }
+  model_.setRevision(static_cast<uint32_t>(st.completed_iterations));
+  for (std::size_t r = 0; r < history.size(); ++r) {
+    IterationRecord& rec = history[r];
+    const std::optional<double> terms = st.value(r, "terms");
+    rec.terms = terms ? static_cast<int>(*terms) : in_.initial.numTerms();
+    for (const InducedTerm& it : induced_)
+      if (it.iteration == rec.iteration) rec.induced.push_back(it.term);
+  }
+  return {};
 }
 
 }  // namespace treward::learn

@@ -6,14 +6,15 @@
 #include <cstdio>
 #include <fstream>
 #include <iomanip>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 
 #include "treward/core/metrics.h"
 #include "treward/core/random.h"
 #include "treward/core/strings.h"
-#include "treward/io/config.h"
 #include "treward/io/files.h"
+#include "treward/io/learner_files.h"
 #include "treward/learn/run_dir.h"
 
 namespace treward::learn {
@@ -53,20 +54,12 @@ std::vector<double> commonValues(const IterationRecord& h) {
           v.measured && v.travels ? v.progress_ratio : nan};
 }
 
-// A history value: a number, or .nan (a quantity that was not measured).
-double historyValue(const YAML::Node& v, const std::string& where) {
-  if (v.IsScalar()) {
-    const std::string s = v.Scalar();
-    if (s == ".nan" || s == "nan" || s == ".NaN" || s == "NaN") return std::nan("");
-  }
-  return io::config::readNumber(v, where);
-}
-
 // The history columns of a checkpoint written before they were named (treward until
 // 2026-12-23): IRL rows held 10, 11 (+ wasserstein) or 12 (+ terms) values, the adversarial
 // learners' 17 (the common 11 and the discriminator's 6).
-std::vector<std::string> olderHistoryColumns(const YAML::Node& rows, LearnerKind kind, const std::string& state) {
-  const std::size_t n = rows && rows.IsSequence() && rows.size() > 0 ? rows[0].size() : commonColumns().size();
+std::vector<std::string> olderHistoryColumns(const std::vector<std::vector<double>>& rows, LearnerKind kind,
+                                             const std::string& state) {
+  const std::size_t n = !rows.empty() ? rows[0].size() : commonColumns().size();
   std::vector<std::string> c = commonColumns();
   c.resize(11);  // the verdict's columns came after the columns were named
   if (kind == LearnerKind::Irl && (n == 10 || n == 11 || n == 12)) {
@@ -140,12 +133,19 @@ void summariseRollouts(const std::vector<Rollout>& rolls, const RowMatrixXd& exp
 }
 
 void writeRunSettings(const std::string& run_dir, const IrlConfig& cfg) {
-  YAML::Emitter y;
-  y << YAML::Comment("treward run settings (IrlConfig::settings(): profile keys as the run used them)");
-  y << YAML::BeginMap;
-  for (const auto& [key, value] : cfg.settings()) y << YAML::Key << key << YAML::Value << value;
-  y << YAML::EndMap;
-  io::writeFileAtomic(run_dir + "/" + run_files::kSettings, std::string(y.c_str()) + "\n");
+  io::writeFileAtomic(run_dir + "/" + run_files::kSettings, io::runSettingsText(cfg.settings()));
+}
+
+double sacRewardScale(const core::RewardModel& model, SacRewardNormalization how,
+                      const Eigen::Ref<const RowMatrixXd>& expert_states) {
+  if (how == SacRewardNormalization::None) return 1.0;
+  const Eigen::VectorXd r = model.evaluateBatch(expert_states);
+  if (r.size() < 2) return 1.0;
+  const double mean = r.mean();
+  const double sd = std::sqrt((r.array() - mean).square().sum() / static_cast<double>(r.size() - 1));
+  // A reward that is constant on the expert's states (the first, untrained one can be) has no
+  // spread to divide by: SAC then trains on it as it is.
+  return sd > 1e-12 && std::isfinite(sd) ? 1.0 / sd : 1.0;
 }
 
 std::unique_ptr<sim::VecEnv> makeRolloutEnv(const IrlConfig& cfg) {
@@ -155,58 +155,39 @@ std::unique_ptr<sim::VecEnv> makeRolloutEnv(const IrlConfig& cfg) {
   return std::make_unique<sim::VecEnv>(cfg.train.task, std::min(cfg.rollouts, 4), topts, 1);
 }
 
-YAML::Node readCheckpointState(const std::string& run_dir) {
-  const std::string state = run_dir + "/" + run_files::kCheckpointState;
-  std::string text;
-  try {
-    text = io::readFile(state);
-  } catch (const std::runtime_error&) {
-    return YAML::Node();
-  }
-  try {
-    return io::config::parseText(text, state);
-  } catch (const std::invalid_argument& e) {
-    throw std::runtime_error(std::string(e.what()) + " (unreadable checkpoint)");
-  }
+std::optional<io::CheckpointState> readCheckpointState(const std::string& run_dir) {
+  return io::readCheckpointStateFile(run_dir + "/" + run_files::kCheckpointState);
 }
 
-int checkCheckpointSettings(const YAML::Node& n, const std::string& state, const IrlConfig& given) {
-  if (!n || n.IsNull()) return 0;
+int checkCheckpointSettings(const std::optional<io::CheckpointState>& s, const std::string& state,
+                            const IrlConfig& given) {
+  if (!s) return 0;
   const IrlConfig cfg = given.resolvedHere();  // the checkpoint recorded resolved values
-  try {
-    const int done = io::config::readInt(io::config::require(n, "completed_iterations", ""),
-                                           "completed_iterations", 0);
-    const std::string kind = learnerKindNames().name(cfg.adversarial.kind);
-    if (n["kind"]) {
-      const std::string was = io::config::readString(n["kind"], "kind");
-      if (was != kind)
-        throw std::runtime_error(state + ": the checkpoint is of a " + was + " run, this run is " + kind +
-                                 "; resume with --mode " + was + ", or start a new run");
-    }
-    if (n["config"]) {
-      // A key an older checkpoint did not record was then at its default value.
-      const auto defaults = IrlConfig{}.settings();
-      for (const auto& [key, value] : cfg.settings()) {
-        const YAML::Node was = n["config"][key];
-        std::string was_s = "(not recorded)";
-        if (was) {
-          was_s = io::config::readString(was, "config." + key);
-        } else {
-          for (const auto& [dk, dv] : defaults)
-            if (dk == key) was_s = dv;
+  const std::string kind = learnerKindNames().name(cfg.adversarial.kind);
+  if (!s->kind.empty() && s->kind != kind)
+    throw std::runtime_error(state + ": the checkpoint is of a " + s->kind + " run, this run is " + kind +
+                             "; resume with --mode " + s->kind + ", or start a new run");
+  if (s->has_config) {
+    // A key an older checkpoint did not record was then at its default value.
+    const auto defaults = IrlConfig{}.settings();
+    for (const auto& [key, value] : cfg.settings()) {
+      std::string was_s = "(not recorded)";
+      bool recorded = false;
+      for (const auto& [ck, cv] : s->config)
+        if (ck == key) {
+          was_s = cv;
+          recorded = true;
         }
-        const std::string conflict = IrlConfig::resumeConflict(key, was_s, value);
-        if (!conflict.empty())
-          throw std::runtime_error(state + ": the checkpoint was made with " + key + " = " + was_s +
-                                   " but this run has " + key + " = " + value + "; " + conflict);
-      }
+      if (!recorded)
+        for (const auto& [dk, dv] : defaults)
+          if (dk == key) was_s = dv;
+      const std::string conflict = IrlConfig::resumeConflict(key, was_s, value);
+      if (!conflict.empty())
+        throw std::runtime_error(state + ": the checkpoint was made with " + key + " = " + was_s +
+                                 " but this run has " + key + " = " + value + "; " + conflict);
     }
-    return done;
-  } catch (const std::invalid_argument& e) {
-    throw std::runtime_error(state + ": unreadable checkpoint: " + e.what());
-  } catch (const YAML::Exception& e) {
-    throw std::runtime_error(state + ": unreadable checkpoint: " + e.what());
   }
+  return s->completed_iterations;
 }
 
 // ---- the loop ---------------------------------------------------------------------------------
@@ -263,7 +244,16 @@ void Learner::newTrainer(uint64_t seed, std::shared_ptr<const core::RewardModel>
   if (cfg_.expert_reset_prob > 0) trainer_->setResetStates(expert_states_, cfg_.expert_reset_prob);
 }
 
-void Learner::trainIteration(int it, long steps, const LogFn& log) {
+void Learner::pushReward() {
+  if (!reward_model_) return;
+  const double scale = sacRewardScale(*reward_model_, cfg_.sac_reward_normalization, expert_states_);
+  if (trainer_->rewardTerms() != reward_model_->numTerms())
+    trainer_->setRewardModel(std::make_shared<core::RewardModel>(*reward_model_), scale);  // induced terms
+  else
+    trainer_->setRewardWeights(reward_model_->weights(), scale);
+}
+
+void Learner::train(int it, long steps, const LogFn& log) {
   const long before = trainer_->envSteps();
   trainer_->train(steps, [&](const TrainProgress& p) {
     if (!log) return;
@@ -281,13 +271,13 @@ IterationRecord Learner::runIteration(const LogFn& log) {
   const int it = iteration_ + 1;
   IterationRecord rec;
   rec.iteration = it;
-  beginIteration(it, rec, log);
+  begin(it, rec, log);
   const double t_begin = core::secondsSince(t0);
   // a warm-started SAC's first iteration warms up; a fresh SAC per iteration gets the same steps each time
   const long steps = iteration_ == 0 && !fresh_trainer_each_iteration_ ? cfg_.sac_steps_first : cfg_.sac_steps_per_iteration;
   const long before = trainer_->envSteps();
   const TrainTiming timing_before = trainer_->timing();
-  trainIteration(it, steps, log);
+  train(it, steps, log);
   rec.env_steps_iteration = trainer_->envSteps() - before;
   rec.wall_s_updates = trainer_->timing().updates_s - timing_before.updates_s;
   rec.wall_s_env = trainer_->timing().env_s - timing_before.env_s;
@@ -304,7 +294,7 @@ IterationRecord Learner::runIteration(const LogFn& log) {
   };
   const auto rolls =
       collectRollouts(*rollout_env_, pol, cfg_.rollouts, core::streams::kIrlRollouts.derive(0, static_cast<uint64_t>(it)));
-  summariseRollouts(rolls, expert_states_, cfg_.wasserstein_states, wassersteinScale(),
+  summariseRollouts(rolls, expert_states_, cfg_.wasserstein_states, wasserstein_scale_,
                     core::streams::kIrlWasserstein.derive(cfg_.seed, static_cast<uint64_t>(it)), rec);
   if (demo_ref_.valid()) {
     std::vector<const StateTrajectory*> visited;
@@ -313,7 +303,7 @@ IterationRecord Learner::runIteration(const LogFn& log) {
   }
   rec.wall_s_rollouts = core::secondsSince(t_rollouts);
   const auto t_end = std::chrono::steady_clock::now();
-  endIteration(it, rolls, rec, log);
+  update(it, rolls, rec, log);
   rec.wall_s_learner = t_begin + core::secondsSince(t_end);
   iteration_ = it;
   rec.wall_s_iteration = core::secondsSince(t0);
@@ -327,111 +317,103 @@ IterationRecord Learner::runIteration(const LogFn& log) {
   }
   rec.eta_s = wall_total_ / it * (cfg_.iterations - it);
   history_.push_back(rec);
-  writeOutputs(rec);
-  writeCheckpoint();
+  writeCheckpoint(writeOutputs(rec));
   return rec;
 }
 
-void Learner::writeOutputs(const IterationRecord& rec) {
+io::CheckpointFields Learner::writeOutputs(const IterationRecord& rec) {
   trainer_->sac().savePolicy(run_dir_ + "/" + run_files::kPolicy);
-  io::writeFileAtomic(run_dir_ + "/" + run_files::kMetrics, metricsCsv(history_, termColumns()));
-  writeOwnOutputs(rec);
+  io::writeFileAtomic(run_dir_ + "/" + run_files::kMetrics, metricsCsv(history_, term_columns_));
+  // the kind's files of the run directory, and its checkpoint files
+  io::CheckpointFields own = save(rec, run_dir_ + "/" + run_files::kCheckpoint, iterTag(iteration_));
   // progress.yaml: the last iteration for scripts (scripts/sweep_worker.py), not a log line
-  YAML::Emitter y;
-  y.SetDoublePrecision(10);
-  y << YAML::Comment("treward run progress: the last finished iteration (written after it)");
-  y << YAML::BeginMap;
-  y << YAML::Key << "learner" << YAML::Value << learnerKindNames().name(kind());
-  y << YAML::Key << "iteration" << YAML::Value << rec.iteration;
-  y << YAML::Key << "iterations" << YAML::Value << cfg_.iterations;
-  y << YAML::Key << "return_gt_mean" << YAML::Value << rec.return_gt_mean;
-  y << YAML::Key << "return_gt_std" << YAML::Value << rec.return_gt_std;
-  y << YAML::Key << "x_velocity_mean" << YAML::Value << rec.x_velocity_mean;
-  y << YAML::Key << "wasserstein" << YAML::Value << rec.wasserstein;
-  y << YAML::Key << "env_steps_total" << YAML::Value << rec.env_steps_total;
-  y << YAML::Key << "wall_s_total" << YAML::Value << rec.wall_s_total;
-  y << YAML::Key << "eta_s" << YAML::Value << rec.eta_s;
-  y << YAML::EndMap;
-  io::writeFileAtomic(run_dir_ + "/" + run_files::kProgress, std::string(y.c_str()) + "\n");
+  io::ProgressRecord p;
+  p.learner = learnerKindNames().name(kind());
+  p.iteration = rec.iteration;
+  p.iterations = cfg_.iterations;
+  p.return_gt_mean = rec.return_gt_mean;
+  p.return_gt_std = rec.return_gt_std;
+  p.x_velocity_mean = rec.x_velocity_mean;
+  p.wasserstein = rec.wasserstein;
+  p.env_steps_total = rec.env_steps_total;
+  p.wall_s_total = rec.wall_s_total;
+  p.eta_s = rec.eta_s;
+  io::writeFileAtomic(run_dir_ + "/" + run_files::kProgress, io::progressText(p));
+  return own;
 }
 
-void Learner::writeCheckpoint() {
+void Learner::writeCheckpoint(io::CheckpointFields own) {
   const std::string dir = run_dir_ + "/" + run_files::kCheckpoint;
   const std::string tag = iterTag(iteration_);
-  const std::string trainer_file = "trainer_" + tag;
-  trainer_->saveCheckpoint(dir + "/" + trainer_file, cfg_.checkpoint_replay_buffer);
-  YAML::Emitter y;
-  y.SetDoublePrecision(17);
-  y << YAML::Comment("treward checkpoint (written last; names the files it needs)");
-  y << YAML::BeginMap;
-  y << YAML::Key << "completed_iterations" << YAML::Value << iteration_;
-  y << YAML::Key << "kind" << YAML::Value << learnerKindNames().name(kind());
-  y << YAML::Key << "trainer" << YAML::Value << trainer_file;
-  y << YAML::Key << "with_buffer" << YAML::Value << cfg_.checkpoint_replay_buffer;
-  y << YAML::Key << "wall_s_total" << YAML::Value << wall_total_;
-  saveOwnState(y, dir, tag);
-  y << YAML::Key << "config" << YAML::Value << YAML::BeginMap;
-  for (const auto& [key, value] : cfg_.settings()) y << YAML::Key << key << YAML::Value << YAML::DoubleQuoted << value;  // text, as compared
-  y << YAML::EndMap;
-  std::vector<std::string> columns = commonColumns();
-  for (const std::string& c : ownColumns()) columns.push_back(c);
-  y << YAML::Key << "history_columns" << YAML::Value << YAML::Flow << columns;
-  y << YAML::Key << "history" << YAML::Value << YAML::BeginSeq;
+  io::CheckpointState st;
+  st.own = std::move(own);
+  st.completed_iterations = iteration_;
+  st.kind = learnerKindNames().name(kind());
+  st.trainer = "trainer_" + tag;
+  trainer_->saveCheckpoint(dir + "/" + st.trainer, cfg_.checkpoint_replay_buffer);
+  st.with_buffer = cfg_.checkpoint_replay_buffer;
+  st.wall_s_total = wall_total_;
+  st.config = cfg_.settings();
+  st.history_columns = commonColumns();
+  for (const std::string& c : st.own.columns) st.history_columns.push_back(c);
   for (std::size_t i = 0; i < history_.size(); ++i) {
     std::vector<double> v = commonValues(history_[i]);
-    for (double x : ownValues(i, history_[i])) v.push_back(x);
-    y << YAML::Flow << v;
+    if (i < st.own.rows.size())
+      for (double x : st.own.rows[i]) v.push_back(x);
+    st.history.push_back(std::move(v));
   }
-  y << YAML::EndSeq << YAML::EndMap;
-  io::writeFileAtomic(dir + "/state.yaml", std::string(y.c_str()) + "\n");
-  // Remove the previous iteration's files (the new state no longer names them).
+  io::writeFileAtomic(dir + "/state.yaml", io::checkpointStateText(st));
+  // Remove the previous checkpoint's files that the new state no longer names.
   trainer_->removeUnlistedBufferFiles();
-  if (iteration_ > 1) {
-    const std::string old_tag = iterTag(iteration_ - 1);
-    const std::string old = dir + "/trainer_" + old_tag;
+  if (!checkpoint_trainer_.empty() && checkpoint_trainer_ != st.trainer) {
+    const std::string old = dir + "/" + checkpoint_trainer_;
     std::remove(old.c_str());
     std::remove((old + ".sac").c_str());
-    removeOwnState(dir, old_tag);
   }
+  for (const std::string& f : checkpoint_files_)
+    if (std::find(st.own.files.begin(), st.own.files.end(), f) == st.own.files.end()) std::remove((dir + "/" + f).c_str());
+  checkpoint_trainer_ = st.trainer;
+  checkpoint_files_ = st.own.files;
 }
 
 int Learner::resume() {
   const std::string dir = run_dir_ + "/" + run_files::kCheckpoint;
   const std::string state = dir + "/state.yaml";
-  const YAML::Node n = readCheckpointState(run_dir_);  // read once, checked, then loaded
-  checkCheckpoint(n, state);  // throws for another kind, configuration or selection
-  if (!n || n.IsNull()) return 0;  // nothing to resume
+  std::optional<io::CheckpointState> read = readCheckpointState(run_dir_);  // read once, checked, then loaded
+  checkCheckpointSettings(read, state, cfg_);  // throws for another kind or configuration
+  if (!read) return 0;  // nothing to resume
+  io::CheckpointState& st = *read;
   try {
-    using namespace io::config;
-    const int done = readInt(require(n, "completed_iterations", ""), "completed_iterations", 0);
-    const YAML::Node cols = n["history_columns"];
-    const bool positional = !cols;  // a checkpoint of an older treward: its rows' meaning by position
-    const std::vector<std::string> columns =
-        positional ? olderHistoryColumns(n["history"], kind(), state) : readStrings(cols, "history_columns");
+    const int done = st.completed_iterations;
+    const bool positional = !st.has_history_columns;  // a checkpoint of an older treward: its rows' meaning by position
+    const std::vector<std::string> columns = positional ? olderHistoryColumns(st.history, kind(), state) : st.history_columns;
     for (const std::string& c : commonColumns())
       if (!optionalColumn(c) && std::find(columns.begin(), columns.end(), c) == columns.end())
         throw std::invalid_argument("history_columns: no column '" + c + "'");
     std::vector<std::map<std::string, double>> rows;
-    const YAML::Node h = n["history"];
-    for (std::size_t r = 0; h && r < h.size(); ++r) {
+    for (std::size_t r = 0; r < st.history.size(); ++r) {
       const std::string where = "history[" + std::to_string(r) + "]";
-      if (!h[r].IsSequence() || h[r].size() != columns.size())
+      if (st.history[r].size() != columns.size())
         throw std::invalid_argument(where + ": expected " + std::to_string(columns.size()) + " values (history_columns)");
       std::map<std::string, double> row;
-      for (std::size_t c = 0; c < columns.size(); ++c)
-        row[columns[c]] = historyValue(h[r][c], where + "[" + std::to_string(c) + "]");
+      for (std::size_t c = 0; c < columns.size(); ++c) row[columns[c]] = st.history[r][c];
       if (positional) {  // older checkpoints wrote -1 for a quantity that was not measured
         for (const char* k : {"wasserstein", "grad_norm"})
-          if (row[k] < 0) row[k] = std::nan("");
+          if (row[k] < 0) {
+            row[k] = std::nan("");
+            st.history[r][static_cast<std::size_t>(std::find(columns.begin(), columns.end(), k) - columns.begin())] =
+                std::nan("");
+          }
       }
       rows.push_back(std::move(row));
     }
+    st.history_columns = columns;  // the kind reads its columns by name
     if (static_cast<int>(rows.size()) != done)
       throw std::runtime_error(state + ": " + std::to_string(rows.size()) + " history rows for " +
                                std::to_string(done) + " completed iterations");
-    const double wall = readNumber(require(n, "wall_s_total", ""), "wall_s_total");
-    loadOwnState(n, dir);
-    history_.clear();
+    if (!st.wall_s_total) throw std::invalid_argument("wall_s_total: missing");
+    const double wall = *st.wall_s_total;
+    std::vector<IterationRecord> resumed;
     for (auto& row : rows) {
       IterationRecord rec;
       rec.iteration = static_cast<int>(row["iteration"]);
@@ -460,19 +442,23 @@ int Learner::resume() {
         if (v.largest_gap_index >= 0 && v.largest_gap_index < static_cast<int>(demo_ref_.names().size()))
           v.largest_gap_name = demo_ref_.names()[static_cast<std::size_t>(v.largest_gap_index)];
       }
-      restoreOwnValues(rec, row);
-      history_.push_back(rec);
+      resumed.push_back(rec);
     }
+    std::vector<std::string> files = restore(st, dir, state, resumed);
+    history_ = std::move(resumed);
     wall_total_ = wall;
     iteration_ = done;
-    if (!fresh_trainer_each_iteration_)
-      trainer_->loadCheckpoint(dir + "/" + readString(require(n, "trainer", ""), "trainer"),
-                               readBool(require(n, "with_buffer", ""), "with_buffer"));
-    resumed();
+    if (st.trainer.empty()) throw std::invalid_argument("trainer: missing");
+    if (!st.with_buffer) throw std::invalid_argument("with_buffer: missing");
+    if (!fresh_trainer_each_iteration_) {
+      if (reward_model_) newTrainer(cfg_.seed, std::make_shared<core::RewardModel>(*reward_model_));
+      trainer_->loadCheckpoint(dir + "/" + st.trainer, *st.with_buffer);
+      if (reward_model_) pushReward();
+    }
+    checkpoint_trainer_ = st.trainer;
+    checkpoint_files_ = std::move(files);
     return done;
   } catch (const std::invalid_argument& e) {
-    throw std::runtime_error(state + ": unreadable checkpoint: " + e.what());
-  } catch (const YAML::Exception& e) {
     throw std::runtime_error(state + ": unreadable checkpoint: " + e.what());
   }
 }

@@ -4,6 +4,7 @@
 
 #include "treward/core/parallel.h"
 #include "treward/learn/adversarial.h"
+#include "treward/learn/ground_truth.h"
 #include "treward/learn/run_dir.h"
 #include "treward/rl/gemm.h"
 
@@ -68,6 +69,8 @@ LearningOutcome runLearning(const IrlConfig& profile_cfg, const io::SelectionRec
     if (kind == LearnerKind::Irl) {
       learner = std::make_unique<IrlLearner>(cfg, std::move(inputs), out);
       io::saveSelectionYaml(*sel, out + "/" + run_files::kSelection);
+    } else if (kind == LearnerKind::GroundTruth) {
+      learner = std::make_unique<GroundTruthLearner>(profile_cfg, expert, out);
     } else {
       learner = std::make_unique<AdversarialLearner>(profile_cfg, expert, out);
     }

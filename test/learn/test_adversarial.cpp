@@ -13,6 +13,7 @@
 
 #include "treward/io/files.h"
 #include "treward/learn/adversarial.h"
+#include "treward/learn/ground_truth.h"
 #include "treward/rl/discriminator.h"
 
 #include "learn_test_util.h"
@@ -275,23 +276,36 @@ TEST(AdversarialLearner, RoundsFollowTheEnvStepsWhateverTheEnvCount) {
   std::filesystem::remove_all(dir);
 }
 
-// The ground-truth reference: the same loop, SAC on the task's reward, no network.
+// The ground-truth reference (learn/ground_truth.h): the same loop, SAC on the task's reward, no network.
 TEST(AdversarialLearner, GroundTruthReferenceRunsTheSameLoopWithoutANetwork) {
   const std::string dir = tempDir("gt");
   learn::IrlConfig c = tinyConfig(learn::LearnerKind::GroundTruth);
   c.iterations = 1;
-  learn::AdversarialLearner l(c, expertTrajectories(2, 40), dir);
-  EXPECT_EQ(l.reward(), nullptr);
+  learn::GroundTruthLearner l(c, expertTrajectories(2, 40), dir);
+  EXPECT_EQ(l.rewardModel(), nullptr);
   const learn::IterationRecord r = l.runIteration();
   EXPECT_EQ(r.env_steps_iteration, 400);
-  EXPECT_EQ(l.discriminatorHistory().back().steps, 0);
+  EXPECT_EQ(r.learning_rate, 0.0);  // no discriminator, no discriminator step
   EXPECT_TRUE(std::isnan(r.grad_norm));
   EXPECT_TRUE(std::isfinite(r.wasserstein));
   EXPECT_TRUE(io::fileExists(dir + "/policy.bin"));
   EXPECT_TRUE(io::fileExists(dir + "/metrics.csv"));
   EXPECT_FALSE(io::fileExists(dir + "/discriminator.bin"));
   EXPECT_EQ(YAML::LoadFile(dir + "/settings.yaml")["adversarial.kind"].as<std::string>(), "ground_truth");
-  EXPECT_EQ(learn::AdversarialLearner(c, expertTrajectories(2, 40), dir).resume(), 1);
+  // its checkpoint keeps the adversarial learners' form (older checkpoints resume, and it resumes
+  // in an older treward): no discriminator, the discriminator's history columns at 0
+  const YAML::Node st = YAML::LoadFile(dir + "/checkpoint/state.yaml");
+  EXPECT_EQ(st["discriminator"].as<std::string>(), "none");
+  EXPECT_TRUE(st["rng"].IsScalar());
+  const auto cols = st["history_columns"].as<std::vector<std::string>>();
+  ASSERT_EQ(cols.size(), st["history"][0].size());
+  EXPECT_EQ(cols.back(), "discriminator_reward_learner");
+  EXPECT_EQ(st["history"][0][cols.size() - 6].as<double>(), 0.0);
+  EXPECT_EQ(learn::GroundTruthLearner(c, expertTrajectories(2, 40), dir).resume(), 1);
+  // it is its own kind: the adversarial learner and the reference refuse each other's kind
+  EXPECT_THROW(learn::AdversarialLearner(c, expertTrajectories(2, 40), dir), std::invalid_argument);
+  EXPECT_THROW(learn::GroundTruthLearner(tinyConfig(learn::LearnerKind::Gail), expertTrajectories(2, 40), dir),
+               std::invalid_argument);
   std::filesystem::remove_all(dir);
 }
 

@@ -115,9 +115,7 @@ struct DiscriminatorRecord {
   double mean_reward_learner = 0;  ///< ... and of its learner rows
 };
 
-/// @brief An adversarial baseline on the one learner loop (learn::Learner); with kind
-///        ground_truth, the reference run of the same loop on the task's own reward (no
-///        network, no discriminator files).
+/// @brief An adversarial baseline (gail, airl) on the one learner loop (learn::Learner).
 ///
 /// Run directory, beyond the loop's: `discriminator.bin` (rl::DiscriminatorFile),
 /// `discriminator.yaml` (kind, architecture, parameter count, reward form, standardisation),
@@ -127,42 +125,49 @@ class AdversarialLearner : public Learner {
  public:
   /// @param expert the expert's trajectories (the bag's): the discriminator's class 1, the
   ///        standardisation, the expert-state resets and W1
-  /// @throw std::invalid_argument if cfg.adversarial.kind is irl, there are no expert pairs or
-  ///        their dimension is not the task's.
+  /// @throw std::invalid_argument if cfg.adversarial.kind is not gail or airl, there are no
+  ///        expert pairs or their dimension is not the task's.
   AdversarialLearner(IrlConfig cfg, const std::vector<StateTrajectory>& expert, std::string run_dir);
   ~AdversarialLearner() override;
 
-  /// The discriminator's reward (gail, airl); nullptr for the ground-truth reference.
+  /// The discriminator's reward.
   const AdversarialReward* reward() const { return reward_.get(); }
   const std::vector<DiscriminatorRecord>& discriminatorHistory() const { return disc_history_; }
   std::string report(const IterationRecord& r) const override;
-  std::string rewardDescription() const override;
-  std::string resultFiles() const override;
+  Description describe() const override;
 
  protected:
-  void beginIteration(int it, IterationRecord& rec, const LogFn& log) override;
-  void trainIteration(int it, long steps, const LogFn& log) override;
-  void endIteration(int it, const std::vector<Rollout>& rolls, IterationRecord& rec, const LogFn& log) override;
-  const Eigen::VectorXd& wassersteinScale() const override { return scale_; }
-  void writeOwnOutputs(const IterationRecord& rec) override;
-  std::vector<std::string> ownColumns() const override;
-  std::vector<double> ownValues(std::size_t i, const IterationRecord& rec) const override;
-  void restoreOwnValues(IterationRecord& rec, const std::map<std::string, double>& row) override;
-  void saveOwnState(YAML::Emitter& y, const std::string& dir, const std::string& tag) override;
-  void checkCheckpoint(const YAML::Node& n, const std::string& state) const override;
-  void loadOwnState(const YAML::Node& n, const std::string& dir) override;
-  void removeOwnState(const std::string& dir, const std::string& old_tag) override;
+  void begin(int it, IterationRecord& rec, const LogFn& log) override;
+  void train(int it, long steps, const LogFn& log) override;
+  void update(int it, const std::vector<Rollout>& rolls, IterationRecord& rec, const LogFn& log) override;
+  io::CheckpointFields save(const IterationRecord& rec, const std::string& checkpoint_dir,
+                            const std::string& tag) override;
+  std::vector<std::string> restore(const io::CheckpointState& state, const std::string& checkpoint_dir,
+                                   const std::string& state_file, std::vector<IterationRecord>& history) override;
 
  private:
   void discriminatorRound(DiscriminatorRecord& acc);
 
   ExpertTransitions expert_;
-  Eigen::VectorXd scale_;  ///< the expert's per-dimension std (standardisation, W1 units)
   std::unique_ptr<AdversarialReward> reward_;
   std::mt19937_64 rng_;
   DiscriminatorRecord current_;  ///< the iteration in progress
   std::vector<DiscriminatorRecord> disc_history_;
 };
+
+/// The checkpoint's history columns of the discriminator's statistics (DiscriminatorRecord).
+const std::vector<std::string>& discriminatorColumns();
+
+/// @brief The per-dimension std of @p states (population; at least 1e-3 for a constant
+///        dimension): the adversarial standardisation and the W1 units of the baselines.
+Eigen::VectorXd expertScale(const RowMatrixXd& states);
+
+/// @brief @p steps env steps of SAC in rounds: up to each multiple of @p every env steps (the
+///        vectorised envs may step past it), then @p round once one is crossed at or after
+///        @p warmup env steps; a progress line every 20 s with the mean loss @p loss() (NaN:
+///        none yet). The adversarial learners' schedule, which the ground-truth reference keeps.
+void trainInRounds(SacTrainer& trainer, int it, long steps, long every, long warmup, const std::function<void()>& round,
+                   const std::function<double()>& loss, const LogFn& log);
 
 /// @brief One-line summary of an adversarial iteration, as `treward learn` prints it:
 ///        "iteration i/M  D loss l (accuracy expert a, learner b; reward expert x, learner y)

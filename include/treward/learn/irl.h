@@ -11,7 +11,6 @@
 #include <vector>
 
 #include <Eigen/Core>
-#include <yaml-cpp/yaml.h>
 
 #include "treward/core/feature_expectations.h"
 #include "treward/core/induction.h"
@@ -55,33 +54,22 @@ class IrlLearner : public Learner {
 
   /// Current reward (revision = completed iterations).
   const core::RewardModel& model() const { return model_; }
-  const core::RewardModel* rewardModel() const override { return &model_; }
   /// The current expert feature expectations (the selection's, then the induced terms').
   const Eigen::VectorXd& muE() const { return mu_e_; }
   /// The terms feature induction added, in order.
   const std::vector<InducedTerm>& induced() const { return induced_; }
   std::string report(const IterationRecord& r) const override;
-  std::string rewardDescription() const override { return model_.expression(3); }
-  std::string resultFiles() const override;
+  Description describe() const override;
 
  protected:
-  void beginIteration(int it, IterationRecord& rec, const LogFn& log) override;
-  void endIteration(int it, const std::vector<Rollout>& rolls, IterationRecord& rec, const LogFn& log) override;
-  const Eigen::VectorXd& wassersteinScale() const override { return model_.normalizer().scale(); }
-  void writeOwnOutputs(const IterationRecord& rec) override;
-  bool termColumns() const override { return cfg_.induction.enabled(); }
-  std::vector<std::string> ownColumns() const override { return {"terms"}; }
-  std::vector<double> ownValues(std::size_t i, const IterationRecord& rec) const override;
-  void restoreOwnValues(IterationRecord& rec, const std::map<std::string, double>& row) override;
-  void saveOwnState(YAML::Emitter& y, const std::string& dir, const std::string& tag) override;
-  void checkCheckpoint(const YAML::Node& n, const std::string& state) const override;
-  void loadOwnState(const YAML::Node& n, const std::string& dir) override;
-  void resumed() override;
+  void begin(int it, IterationRecord& rec, const LogFn& log) override;
+  void update(int it, const std::vector<Rollout>& rolls, IterationRecord& rec, const LogFn& log) override;
+  io::CheckpointFields save(const IterationRecord& rec, const std::string& checkpoint_dir,
+                            const std::string& tag) override;
+  std::vector<std::string> restore(const io::CheckpointState& state, const std::string& checkpoint_dir,
+                                   const std::string& state_file, std::vector<IterationRecord>& history) override;
 
  private:
-  /// The current weights to SAC, with the factor of cfg_.sac_reward_normalization (a grown
-  /// model: SacTrainer::setRewardModel).
-  void pushRewardToSac();
   /// Feature induction at iteration @p it on the rollouts @p learner: adds terms to model_,
   /// mu_e_, scale_ and adam_ (at weight 0); returns the names added. @p verdict: the
   /// verdict on the same rollouts (InductionConfig::due()).
@@ -99,13 +87,6 @@ class IrlLearner : public Learner {
   std::unique_ptr<core::GapRanker> ranker_;     ///< built on first use
   std::vector<InducedTerm> induced_;
 };
-
-/// @brief The factor on the learned reward that SAC trains on (IrlConfig::sac_reward_normalization).
-/// @return 1 for None; for ExpertStd 1 / sigma, sigma the sample std of @p model over the rows
-///         of @p expert_states (1 when there are fewer than two rows or sigma is 0: a constant
-///         reward has no spread to divide by).
-double sacRewardScale(const core::RewardModel& model, SacRewardNormalization how,
-                      const Eigen::Ref<const RowMatrixXd>& expert_states);
 
 /// @brief Check, without writing anything, that the run in @p run_dir may be resumed: its
 ///        checkpoint (if any) was made with the same settings (IrlConfig::settings(), but for

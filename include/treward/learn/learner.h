@@ -4,21 +4,22 @@
 ///        reference): SAC on the current reward for an iteration's env steps, the learner's
 ///        rollouts, the kind's reward update, the run directory and a kill-safe checkpoint.
 ///        What differs between the kinds is the reward update, plugged in by a subclass
-///        (learn::IrlLearner, learn::AdversarialLearner). ROS-free.
+///        (learn::IrlLearner, learn::AdversarialLearner, learn::GroundTruthLearner) through
+///        seven virtual functions. ROS-free.
 #include <atomic>
 #include <functional>
 #include <limits>
-#include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
-#include <yaml-cpp/yaml.h>
 
 #include "treward/core/reward_model.h"
 #include "treward/core/types.h"
 #include "treward/core/verdict.h"
+#include "treward/io/checkpoint_file.h"
 #include "treward/learn/rollout.h"
 #include "treward/learn/run_config.h"
 #include "treward/learn/sac_trainer.h"
@@ -62,13 +63,22 @@ struct IterationRecord {
   std::vector<std::string> induced;  ///< IRL: terms added at this iteration (feature induction)
 };
 
-/// @brief The learner loop with its run directory.
+/// @brief The learner loop with its run directory, and the slim interface a learner kind
+///        plugs into it.
 ///
 /// Run directory (every kind; names in learn::run_files): `policy.bin` (latest SAC actor),
 /// `metrics.csv` (metricsCsv()), `progress.yaml` (the last iteration, for scripts),
 /// `settings.yaml` (IrlConfig::settings()) and `checkpoint/` (`state.yaml` written last and
 /// atomically, naming the files it needs; its history has named columns), so a kill at any
 /// moment loses at most the iteration in progress. Each kind adds its own files.
+///
+/// A learner kind (learn::IrlLearner, learn::AdversarialLearner, learn::GroundTruthLearner) is
+/// a subclass that implements the reward update: begin(), update(), optionally train(), its
+/// files and checkpoint state in save() (plain structs: io::CheckpointFields; the loop writes
+/// state.yaml through io), restore() and the text it reports (report(), describe()). Its
+/// constructor makes the trainer (newTrainer()), sets what SAC trains on, the W1 scale
+/// (wasserstein_scale_), serveRewardModel() if it learns a transparent reward, and ends with
+/// prepareRunDirectory().
 class Learner {
  public:
   virtual ~Learner();
@@ -98,14 +108,24 @@ class Learner {
   void setStopFlag(const std::atomic<bool>* stop);
 
   /// The transparent reward this learner serves (IRL); nullptr for the baselines.
-  virtual const core::RewardModel* rewardModel() const { return nullptr; }
+  const core::RewardModel* rewardModel() const { return reward_model_; }
+  /// What the run learns, in a few words (the progress topic's expression).
+  std::string rewardDescription() const { return describe().reward; }
+  /// The files a finished run leaves (for the closing line and status.yaml).
+  std::string resultFiles() const { return describe().result_files; }
+
+  // ---- what a learner kind implements -----------------------------------------------------------
   /// @brief The lines reported after iteration @p r: a one-line summary, then the kind's own
   ///        (IRL: the reward and its factored form).
   virtual std::string report(const IterationRecord& r) const = 0;
-  /// What the run learns, in a few words (the progress topic's expression).
-  virtual std::string rewardDescription() const = 0;
-  /// The files a finished run leaves (for the closing line and status.yaml).
-  virtual std::string resultFiles() const = 0;
+
+  /// A kind's words on its run.
+  struct Description {
+    std::string reward;        ///< what the run learns, in a few words
+    std::string result_files;  ///< the files a finished run leaves
+  };
+  /// What the run learns and leaves (rewardDescription(), resultFiles()).
+  virtual Description describe() const = 0;
 
  protected:
   /// @param expert_states the expert's states (W1, the verdict; may be empty)
@@ -113,69 +133,75 @@ class Learner {
   ///        demos gap and episode length; empty = one trajectory)
   Learner(IrlConfig cfg, std::string run_dir, RowMatrixXd expert_states,
           std::vector<Eigen::Index> expert_lengths = {});
+
+  /// Before the iteration's SAC steps: its learning rate, SAC's reward of the moment.
+  virtual void begin(int it, IterationRecord& rec, const LogFn& log) = 0;
+  /// The iteration's @p steps env steps of SAC (default: SacTrainer::train with a progress line
+  /// every 20 s).
+  virtual void train(int it, long steps, const LogFn& log);
+  /// After the rollouts (summarised into @p rec already): the kind's reward update.
+  virtual void update(int it, const std::vector<Rollout>& rolls, IterationRecord& rec, const LogFn& log) = 0;
+  /// @brief After the iteration (history() ends with @p rec): write the kind's files of the run
+  ///        directory, and its checkpoint files (names ending in @p tag, "001" for iteration 1)
+  ///        into @p checkpoint_dir.
+  /// @return its checkpoint keys, the history columns it adds (a row per history() row) and
+  ///         the checkpoint files it wrote
+  virtual io::CheckpointFields save(const IterationRecord& rec, const std::string& checkpoint_dir,
+                                    const std::string& tag) = 0;
+  /// @brief Resume: refuse another run's checkpoint (another selection: std::runtime_error
+  ///        naming @p state_file), restore the kind's state from @p state (read from
+  ///        @p checkpoint_dir; history columns by name) and its fields of @p history (the
+  ///        resumed rows, the loop's fields filled). Called before the trainer's checkpoint is
+  ///        loaded (a kind serving a reward model gets a new trainer on the restored model
+  ///        first, unless it makes one every iteration; pushReward() follows the load).
+  /// @return the checkpoint files of @p state it uses (removed with the next checkpoint)
+  virtual std::vector<std::string> restore(const io::CheckpointState& state, const std::string& checkpoint_dir,
+                                           const std::string& state_file, std::vector<IterationRecord>& history) = 0;
+
   /// The end of a subclass's constructor: the checkpoint folder, the rollout env, settings.yaml.
   void prepareRunDirectory();
   /// Raise TrainingStopped if the stop flag is set.
   void checkStop() const;
   /// A new trainer (its stop flag set); @p reward nullptr = the trainer's ground-truth reward.
   void newTrainer(uint64_t seed, std::shared_ptr<const core::RewardModel> reward);
-
-  // ---- what a learner kind plugs in -----------------------------------------------------------
-  /// Before the iteration's SAC steps: its learning rate, SAC's reward of the moment.
-  virtual void beginIteration(int it, IterationRecord& rec, const LogFn& log) = 0;
-  /// The iteration's @p steps env steps of SAC (default: SacTrainer::train with a progress line
-  /// every 20 s).
-  virtual void trainIteration(int it, long steps, const LogFn& log);
-  /// After the rollouts (summarised into @p rec already): the kind's reward update.
-  virtual void endIteration(int it, const std::vector<Rollout>& rolls, IterationRecord& rec, const LogFn& log) = 0;
-  /// The per-dimension scale of the W1 distance.
-  virtual const Eigen::VectorXd& wassersteinScale() const = 0;
-  /// The kind's own files of the run directory, after policy.bin and metrics.csv.
-  virtual void writeOwnOutputs(const IterationRecord& rec) = 0;
-  /// metrics.csv's optional terms / induced columns.
-  virtual bool termColumns() const { return false; }
-  /// The history columns the kind adds to the checkpoint, and the values of history row @p i.
-  virtual std::vector<std::string> ownColumns() const { return {}; }
-  virtual std::vector<double> ownValues(std::size_t i, const IterationRecord& rec) const {
-    (void)i;
-    (void)rec;
-    return {};
-  }
-  /// A resumed history row's own columns into @p rec (after loadOwnState(), in row order).
-  virtual void restoreOwnValues(IterationRecord& rec, const std::map<std::string, double>& row) {
-    (void)rec;
-    (void)row;
-  }
-  /// The kind's own checkpoint keys and files (tag: "001" for iteration 1).
-  virtual void saveOwnState(YAML::Emitter& y, const std::string& dir, const std::string& tag) = 0;
-  /// Before a resume reads anything: refuse another run's checkpoint @p n (settings, selection).
-  virtual void checkCheckpoint(const YAML::Node& n, const std::string& state) const = 0;
-  /// Restore the kind's state from @p n; before the trainer's checkpoint is loaded.
-  virtual void loadOwnState(const YAML::Node& n, const std::string& dir) = 0;
-  /// After the trainer's checkpoint is loaded.
-  virtual void resumed() {}
-  /// Remove the kind's checkpoint files of the iteration @p old_tag.
-  virtual void removeOwnState(const std::string& dir, const std::string& old_tag) { (void)dir; (void)old_tag; }
+  /// @brief The transparent reward rewardModel() returns and SAC trains on (a member of the
+  ///        kind: it must live as long as the learner).
+  void serveRewardModel(const core::RewardModel* model) { reward_model_ = model; }
+  /// @brief The served reward model to SAC: its weights, or the whole model when it has grown
+  ///        (induced terms), times sacRewardScale(). A resume does it once the trainer's
+  ///        checkpoint is loaded; a kind whenever its reward changes.
+  void pushReward();
 
   IrlConfig cfg_;
   std::string run_dir_;
   RowMatrixXd expert_states_;
   std::unique_ptr<SacTrainer> trainer_;
+  /// The per-dimension scale of the W1 distance (set by the kind's constructor).
+  Eigen::VectorXd wasserstein_scale_;
+  /// metrics.csv's optional terms / induced columns.
+  bool term_columns_ = false;
   /// true: a new trainer every iteration (irl.fresh_sac_each_iteration): the trainer's own
   /// checkpoint is then not loaded on resume, and the total env steps are the iterations' sum
   bool fresh_trainer_each_iteration_ = false;
   const std::atomic<bool>* stop_ = nullptr;
 
  private:
-  void writeOutputs(const IterationRecord& rec);
-  void writeCheckpoint();
+  /// policy.bin, metrics.csv, the kind's files (save()) and progress.yaml; the kind's checkpoint part.
+  io::CheckpointFields writeOutputs(const IterationRecord& rec);
+  /// The trainer's checkpoint and state.yaml (with the kind's part @p own), then the old files.
+  void writeCheckpoint(io::CheckpointFields own);
 
   std::unique_ptr<sim::VecEnv> rollout_env_;
   std::vector<Eigen::Index> expert_lengths_;
   core::DemoReference demo_ref_;  ///< the verdict's view of the demos (invalid without expert states)
+  const core::RewardModel* reward_model_ = nullptr;
   int iteration_ = 0;
   std::vector<IterationRecord> history_;
   double wall_total_ = 0;
+  /// The trainer's and the kind's files of the last checkpoint (written or resumed): removed
+  /// once the next one no longer names them.
+  std::string checkpoint_trainer_;
+  std::vector<std::string> checkpoint_files_;
 };
 
 /// @brief metrics.csv of a run: one row per iteration (iteration, learning_rate, grad_norm,
@@ -204,17 +230,26 @@ void summariseRollouts(const std::vector<Rollout>& rolls, const RowMatrixXd& exp
 ///        directories alone (scripts/runs_table.py). Atomic.
 void writeRunSettings(const std::string& run_dir, const IrlConfig& cfg);
 
+/// @brief The factor on the learned reward that SAC trains on (IrlConfig::sac_reward_normalization).
+/// @return 1 for None; for ExpertStd 1 / sigma, sigma the sample std of @p model over the rows
+///         of @p expert_states (1 when there are fewer than two rows or sigma is 0: a constant
+///         reward has no spread to divide by).
+double sacRewardScale(const core::RewardModel& model, SacRewardNormalization how,
+                      const Eigen::Ref<const RowMatrixXd>& expert_states);
+
 /// The env of a run's per-iteration rollouts: the training termination rule, at most 4 copies.
 std::unique_ptr<sim::VecEnv> makeRolloutEnv(const IrlConfig& cfg);
 
-/// @brief The checkpoint's state.yaml of @p run_dir, or a null node when there is none.
-/// @throw std::runtime_error naming the file when it exists but cannot be parsed.
-YAML::Node readCheckpointState(const std::string& run_dir);
+/// @brief The checkpoint's state.yaml of @p run_dir (io::readCheckpointStateFile), or nullopt
+///        when there is none.
+/// @throw std::runtime_error naming the file when it exists but cannot be read.
+std::optional<io::CheckpointState> readCheckpointState(const std::string& run_dir);
 
 /// @brief Check a checkpoint's settings against @p cfg (IrlConfig::settings(), but for
-///        IrlConfig::resumeConflict()) and its learner kind; @p n as readCheckpointState().
-/// @return the completed iterations of the checkpoint; 0 when @p n is null
+///        IrlConfig::resumeConflict()) and its learner kind; @p s as readCheckpointState().
+/// @return the completed iterations of the checkpoint; 0 when @p s is empty
 /// @throw std::runtime_error naming @p state and the first difference
-int checkCheckpointSettings(const YAML::Node& n, const std::string& state, const IrlConfig& cfg);
+int checkCheckpointSettings(const std::optional<io::CheckpointState>& s, const std::string& state,
+                            const IrlConfig& cfg);
 
 }  // namespace treward::learn
