@@ -78,7 +78,7 @@ TEST(IrlConfig, LayersOfProfileBaseAndTaskFile) {
   // the IRL's expectation is the selection's
   io::SelectionRecord sel;
   sel.expectation.kind = core::ExpectationKind::Mean;
-  EXPECT_EQ(learn::configForSelection(learn::IrlConfig::fromYaml(YAML::Node(), "hopper"), sel).expectation.kind,
+  EXPECT_EQ(learn::configForSelection(learn::IrlConfig::fromYaml(YAML::Load("{}"), "hopper"), sel).expectation.kind,
             core::ExpectationKind::Mean);
 }
 
