@@ -54,31 +54,6 @@ std::vector<double> commonValues(const IterationRecord& h) {
           v.measured && v.travels ? v.progress_ratio : nan};
 }
 
-// The history columns of a checkpoint written before they were named (treward until
-// 2026-12-23): IRL rows held 10, 11 (+ wasserstein) or 12 (+ terms) values, the adversarial
-// learners' 17 (the common 11 and the discriminator's 6).
-std::vector<std::string> olderHistoryColumns(const std::vector<std::vector<double>>& rows, LearnerKind kind,
-                                             const std::string& state) {
-  const std::size_t n = !rows.empty() ? rows[0].size() : commonColumns().size();
-  std::vector<std::string> c = commonColumns();
-  c.resize(11);  // the verdict's columns came after the columns were named
-  if (kind == LearnerKind::Irl && (n == 10 || n == 11 || n == 12)) {
-    c.resize(n == 12 ? 11 : n);
-    if (n == 12) c.push_back("terms");
-    return c;
-  }
-  if (kind != LearnerKind::Irl && n == 17) {
-    for (const char* k : {"discriminator_steps", "discriminator_loss", "discriminator_accuracy_expert",
-                          "discriminator_accuracy_learner", "discriminator_reward_expert",
-                          "discriminator_reward_learner"})
-      c.push_back(k);
-    return c;
-  }
-  throw std::runtime_error(state + ": a checkpoint without history_columns whose history rows hold " +
-                           std::to_string(n) + " values, which no treward version wrote for a " +
-                           learnerKindNames().name(kind) + " run; start a new run");
-}
-
 }  // namespace
 
 // ---- free functions of every learner ---------------------------------------------------------
@@ -385,8 +360,11 @@ int Learner::resume() {
   io::CheckpointState& st = *read;
   try {
     const int done = st.completed_iterations;
-    const bool positional = !st.has_history_columns;  // a checkpoint of an older treward: its rows' meaning by position
-    const std::vector<std::string> columns = positional ? olderHistoryColumns(st.history, kind(), state) : st.history_columns;
+    if (!st.has_history_columns)
+      throw std::runtime_error(state + ": a checkpoint without history_columns (written by a treward before "
+                               "2026-12-23) cannot be resumed; start the run again with --overwrite, or in a "
+                               "new directory");
+    const std::vector<std::string>& columns = st.history_columns;
     for (const std::string& c : commonColumns())
       if (!optionalColumn(c) && std::find(columns.begin(), columns.end(), c) == columns.end())
         throw std::invalid_argument("history_columns: no column '" + c + "'");
@@ -397,17 +375,8 @@ int Learner::resume() {
         throw std::invalid_argument(where + ": expected " + std::to_string(columns.size()) + " values (history_columns)");
       std::map<std::string, double> row;
       for (std::size_t c = 0; c < columns.size(); ++c) row[columns[c]] = st.history[r][c];
-      if (positional) {  // older checkpoints wrote -1 for a quantity that was not measured
-        for (const char* k : {"wasserstein", "grad_norm"})
-          if (row[k] < 0) {
-            row[k] = std::nan("");
-            st.history[r][static_cast<std::size_t>(std::find(columns.begin(), columns.end(), k) - columns.begin())] =
-                std::nan("");
-          }
-      }
       rows.push_back(std::move(row));
     }
-    st.history_columns = columns;  // the kind reads its columns by name
     if (static_cast<int>(rows.size()) != done)
       throw std::runtime_error(state + ": " + std::to_string(rows.size()) + " history rows for " +
                                std::to_string(done) + " completed iterations");

@@ -599,7 +599,7 @@ TEST(IrlLearner, InductionNeedsTheExpertTrajectoriesAndRespectsTheBudget) {
   std::filesystem::remove_all(dir);
 }
 
-TEST(Learner, CheckpointHistoryHasNamedColumnsAndOlderPositionalCheckpointsResume) {
+TEST(Learner, CheckpointHistoryHasNamedColumnsAndUnnamedOnesAreRefused) {
   const std::string dir = tempDir("named_columns");
   learn::IrlInputs in = irlInputs(cheetahModel(), Eigen::VectorXd::Constant(3, 5.0), 100.0);
   {
@@ -620,39 +620,19 @@ TEST(Learner, CheckpointHistoryHasNamedColumnsAndOlderPositionalCheckpointsResum
   EXPECT_EQ(p["iteration"].as<int>(), 1);
   EXPECT_EQ(p["iterations"].as<int>(), 2);
   EXPECT_EQ(p["learner"].as<std::string>(), "irl");
-  // a checkpoint of an older version (history rows by position, -1 = not measured) resumes
+  // a checkpoint of a version before the columns were named is refused, naming the way out
   YAML::Node old = YAML::Clone(st);
   old.remove("history_columns");
-  old.remove("kind");
-  {  // an older version's IRL row: the 11 common values and terms (no verdict columns)
-    YAML::Node row(YAML::NodeType::Sequence);
-    for (int c = 0; c < 11; ++c) row.push_back(st["history"][0][c]);
-    row.push_back(st["history"][0][cols.size() - 1]);  // terms: the last column
-    old["history"][0] = row;
-  }
-  ASSERT_EQ(cols.back(), "terms");
-  old["history"][0][10] = -1.0;  // the Wasserstein column, not measured
   std::ofstream(dir + "/checkpoint/state.yaml") << old << "\n";
   {
-    learn::IrlLearner l2(tinyConfig(), in, dir);
-    ASSERT_EQ(l2.resume(), 1);
-    EXPECT_EQ(l2.history()[0].iteration, 1);
-    EXPECT_EQ(l2.history()[0].terms, 3);
-    EXPECT_TRUE(std::isnan(l2.history()[0].wasserstein));
-    EXPECT_DOUBLE_EQ(l2.history()[0].return_gt_mean, st["history"][0][3].as<double>());
-  }
-  // ... but rows of a length no version wrote are refused, naming the way out
-  YAML::Node odd = YAML::Clone(old);
-  odd["history"][0].push_back(1.0);
-  odd["history"][0].push_back(2.0);
-  std::ofstream(dir + "/checkpoint/state.yaml") << odd << "\n";
-  learn::IrlLearner l3(tinyConfig(), in, dir);
-  try {
-    l3.resume();
-    FAIL() << "a checkpoint with 14-value rows was resumed";
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("14 values"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("start a new run"), std::string::npos) << e.what();
+    learn::IrlLearner l3(tinyConfig(), in, dir);
+    try {
+      l3.resume();
+      FAIL() << "a checkpoint without history_columns was resumed";
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find("without history_columns"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("--overwrite"), std::string::npos) << e.what();
+    }
   }
   // a checkpoint of another learner kind is refused naming both
   YAML::Node other = YAML::Clone(st);
