@@ -101,8 +101,8 @@ int main(int argc, char** argv) {
   src.task = task;
   src.robot = resolved.robot;
   const std::vector<StateTrajectory> expert = rosio::loadExpertTrajectories(src);
-  const learn::IrlConfig base =
-      learn::configForSelection(learn::IrlConfig::fromFile(profile_file, task, resolved.settings.get()), sel);
+  const learn::RunConfig base =
+      learn::configForSelection(learn::RunConfig::fromFile(profile_file, task, resolved.settings.get()), sel);
 
   rl::SacConfig probe = base.train.sac;
   {
@@ -123,7 +123,7 @@ int main(int argc, char** argv) {
   if (prec != "fp32" && prec != "bf16") throw std::invalid_argument("--precision: fp32 or bf16, not " + prec);
   for (double utd : utds) {
     for (double th : threads) {
-      learn::IrlConfig cfg = base;
+      learn::RunConfig cfg = base;
       cfg.train.sac.precision = prec == "bf16" ? rl::gemm::Precision::Bf16 : rl::gemm::Precision::Fp32;
       cfg.iterations = 1 + iterations;
       cfg.sac_steps_first = steps;

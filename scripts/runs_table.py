@@ -29,11 +29,11 @@ evaluation*.yaml in it is one row (e.g. evaluation_paper.yaml from `--protocol p
 demos.yaml (bag; a run from before it: the --bag of its evaluation file's command line),
 metrics.csv (env steps of an IRL run, and the learner's rollouts over its last 10 iterations:
 how steady the run ends), reward.yaml (terms), settings.yaml (the IRL settings, irl.seed among
-them; written by `treward learn` / irl_learner since 2026-12-18; `adversarial.kind` gail or airl
+them; written by `treward learn` / irl_learner since 2026-12-18; `learner` (`adversarial.kind` before 2026-12-25) gail or airl
 is the mode of an adversarial baseline, whose size is discriminator.yaml's parameter count) and,
 for older runs, checkpoint/state.yaml or a `seed` file. A value a directory does not record is left empty.
 
-The mode of a run: `adversarial.kind` (gail, airl), else the directory name irl_<mode> (the
+The mode of a run: `learner` (gail, airl), else the directory name irl_<mode> (the
 layout of scripts/results, which runs `treward learn --mode <mode>` into OUT/irl_<mode>; a run fed
 its selection by hand has `mode: manual` in selection.yaml although it is a run of that mode),
 else selection.yaml's selection.mode, else selection_config_used.yaml's (the task file an older
@@ -115,7 +115,8 @@ def irl_seed(run):
 
 
 def mode_of(run):
-    kind = rd.read(run, rd.SETTINGS).get("adversarial.kind")
+    settings = rd.read(run, rd.SETTINGS)
+    kind = settings.get("learner", settings.get("adversarial.kind"))  # the key until 2026-12-25
     if kind and kind != "irl":
         return kind  # gail | airl: the adversarial baselines
     m = re.fullmatch(r"irl_(\w+)", os.path.basename(os.path.normpath(run)))

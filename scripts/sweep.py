@@ -90,7 +90,7 @@ def read_profile(name_or_path, spec_path):
     needs no file of the head), and the file it came from. A path is relative to the spec's
     folder, a name is looked up there, then in config/profiles/, by treward's one rule
     (`treward settings --merged-profile --profile-folder`, io::findProfile); the merge is
-    treward's own (IrlConfig::mergedProfile)."""
+    treward's own (RunConfig::mergedProfile)."""
     here = os.path.dirname(os.path.abspath(spec_path))
     p = name_or_path
     r = subprocess.run(treward_command() + ['settings', '--merged-profile', '--profile', p, '--profile-folder', here],

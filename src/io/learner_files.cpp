@@ -11,7 +11,7 @@ namespace treward::io {
 
 std::string runSettingsText(const std::vector<std::pair<std::string, std::string>>& settings) {
   YAML::Emitter y;
-  y << YAML::Comment("treward run settings (IrlConfig::settings(): profile keys as the run used them)");
+  y << YAML::Comment("treward run settings (RunConfig::settings(): profile keys as the run used them)");
   y << YAML::BeginMap;
   for (const auto& [key, value] : settings) y << YAML::Key << key << YAML::Value << value;
   y << YAML::EndMap;

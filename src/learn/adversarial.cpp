@@ -73,9 +73,9 @@ ExpertTransitions ExpertTransitions::of(const std::vector<StateTrajectory>& traj
 
 // ---- the reward ----------------------------------------------------------------------------------
 
-AdversarialReward::AdversarialReward(const AdversarialConfig& cfg, double gamma, Eigen::VectorXd mean,
-                                     Eigen::VectorXd scale, uint64_t seed)
-    : kind_(cfg.kind), hidden_(cfg.hidden), gamma_(gamma), mean_(std::move(mean)), scale_(std::move(scale)) {
+AdversarialReward::AdversarialReward(LearnerKind kind, const AdversarialConfig& cfg, double gamma,
+                                     Eigen::VectorXd mean, Eigen::VectorXd scale, uint64_t seed)
+    : kind_(kind), hidden_(cfg.hidden), gamma_(gamma), mean_(std::move(mean)), scale_(std::move(scale)) {
   if (kind_ != LearnerKind::Gail && kind_ != LearnerKind::Airl)
     throw std::invalid_argument("AdversarialReward: kind must be gail or airl");
   if (mean_.size() < 1 || scale_.size() != mean_.size() || !(scale_.array() > 0).all())
@@ -94,7 +94,6 @@ AdversarialReward::AdversarialReward(const rl::DiscriminatorFile& f)
       scale_(f.input_scale) {
   // lr and penalty only matter for training; a resumed learner sets its own via the config
   AdversarialConfig c;
-  c.kind = kind_;
   c.hidden = f.hidden;
   if (kind_ == LearnerKind::Gail)
     gail_ = std::make_unique<rl::GailDiscriminator>(2 * f.state_dim, hidden_, c.lr, c.logit_penalty, 0);
@@ -271,15 +270,15 @@ void trainInRounds(SacTrainer& trainer, int it, long steps, long every, long war
   }
 }
 
-AdversarialLearner::AdversarialLearner(IrlConfig cfg, const std::vector<StateTrajectory>& expert, std::string run_dir)
+AdversarialLearner::AdversarialLearner(RunConfig cfg, const std::vector<StateTrajectory>& expert, std::string run_dir)
     : Learner(std::move(cfg), std::move(run_dir), stackTrajectories(expert), trajectoryLengths(expert)),
       expert_(ExpertTransitions::of(expert, cfg_.train.max_episode_steps)),
       rng_(core::mixedStream(cfg_.seed, core::streams::mixed::kDiscriminatorBatches)) {
   const AdversarialConfig& a = cfg_.adversarial;
-  if (a.kind == LearnerKind::Irl)
-    throw std::invalid_argument("AdversarialLearner: adversarial.kind is irl (use IrlLearner)");
-  if (a.kind == LearnerKind::GroundTruth)
-    throw std::invalid_argument("AdversarialLearner: adversarial.kind is ground_truth (use GroundTruthLearner)");
+  if (cfg_.learner == LearnerKind::Irl)
+    throw std::invalid_argument("AdversarialLearner: the learner is irl (use IrlLearner)");
+  if (cfg_.learner == LearnerKind::GroundTruth)
+    throw std::invalid_argument("AdversarialLearner: the learner is ground_truth (use GroundTruthLearner)");
   if (a.hidden.empty()) throw std::invalid_argument("adversarial.hidden: needs at least one hidden layer");
   newTrainer(cfg_.seed, nullptr);
   if (expert_states_.cols() != trainer_->obsDim())
@@ -288,7 +287,7 @@ AdversarialLearner::AdversarialLearner(IrlConfig cfg, const std::vector<StateTra
                                 std::to_string(trainer_->obsDim()));
   const Eigen::RowVectorXd mean = expert_states_.colwise().mean();
   wasserstein_scale_ = expertScale(expert_states_);
-  reward_ = std::make_unique<AdversarialReward>(a, cfg_.train.sac.gamma, mean.transpose(), wasserstein_scale_, cfg_.seed);
+  reward_ = std::make_unique<AdversarialReward>(cfg_.learner, a, cfg_.train.sac.gamma, mean.transpose(), wasserstein_scale_, cfg_.seed);
   // SAC trains on the discriminator of the moment, for every stored transition.
   trainer_->setRewardFunction([this](rl::Batch& b) {
     const RowMatrixXd s = b.obs.cast<double>(), sn = b.next_obs.cast<double>();
@@ -304,7 +303,7 @@ void AdversarialLearner::discriminatorRound(DiscriminatorRecord& acc) {
   const AdversarialConfig& a = cfg_.adversarial;
   const rl::ReplayBuffer& buf = trainer_->buffer();
   if (buf.size() == 0 || a.updates == 0) return;
-  const bool airl = a.kind == LearnerKind::Airl;
+  const bool airl = cfg_.learner == LearnerKind::Airl;
   const bool log_pi = airl && a.airl_log_pi;  // AIRL's logit f - log pi (else f alone)
   const rl::Policy policy = log_pi ? trainer_->sac().policy() : rl::Policy();
   const std::size_t window = std::min<std::size_t>(buf.size(), static_cast<std::size_t>(a.learner_window));

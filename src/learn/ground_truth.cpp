@@ -11,10 +11,10 @@
 
 namespace treward::learn {
 
-GroundTruthLearner::GroundTruthLearner(IrlConfig cfg, const std::vector<StateTrajectory>& expert, std::string run_dir)
+GroundTruthLearner::GroundTruthLearner(RunConfig cfg, const std::vector<StateTrajectory>& expert, std::string run_dir)
     : Learner(std::move(cfg), std::move(run_dir), stackTrajectories(expert), trajectoryLengths(expert)) {
-  if (cfg_.adversarial.kind != LearnerKind::GroundTruth)
-    throw std::invalid_argument("GroundTruthLearner: adversarial.kind is " + learnerKindNames().name(cfg_.adversarial.kind) +
+  if (cfg_.learner != LearnerKind::GroundTruth)
+    throw std::invalid_argument("GroundTruthLearner: the learner is " + learnerKindNames().name(cfg_.learner) +
                                 ", not ground_truth");
   // the checks of the adversarial learners, whose settings and demonstrations it shares
   ExpertTransitions::of(expert, cfg_.train.max_episode_steps);

@@ -56,11 +56,11 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// The profile keys of IrlConfig, in one table: what a profile may set (with its range), what
+// The profile keys of RunConfig, in one table: what a profile may set (with its range), what
 // settings.yaml and a checkpoint record, and what a resume may change.
-const io::config::FieldTable<IrlConfig>& irlFields() {
-  static const io::config::FieldTable<IrlConfig> table = [] {
-    using C = IrlConfig;
+const io::config::FieldTable<RunConfig>& irlFields() {
+  static const io::config::FieldTable<RunConfig> table = [] {
+    using C = RunConfig;
     constexpr double kBig = std::numeric_limits<double>::max();
     constexpr long kSteps = 1000000000000L;  // 1e12 env steps: any real budget
     constexpr auto kAny = io::config::OnResume::any;
@@ -94,6 +94,7 @@ const io::config::FieldTable<IrlConfig>& irlFields() {
                   kAny)
         .seed("irl.seed", [](C& c) -> uint64_t& { return c.seed; })
         .recorded("task", [](const C& c) { return c.train.task; })
+        .recorded("learner", [](const C& c) { return learnerKindNames().name(c.learner); })
         .integer<int>("sac.num_envs", [](C& c) -> int& { return c.train.num_envs; }, 1, 1024)
         .integer<int>("sac.env_threads", [](C& c) -> int& { return c.train.env_threads; }, 0, 1024, kAny)
         .integer<long>("sac.learning_starts", [](C& c) -> long& { return c.train.learning_starts; }, 0, kSteps)
@@ -119,8 +120,6 @@ const io::config::FieldTable<IrlConfig>& irlFields() {
                                         kSacRewardNormalizationNames)
         .number("sac.target_entropy", [](C& c) -> double& { return c.train.sac.target_entropy; }, -kBig, kBig)
         .number("sac.init_alpha", [](C& c) -> double& { return c.train.sac.init_alpha; }, rl::SacConfig::kInitAlphaRange)
-        .choice<LearnerKind>("adversarial.kind", [](C& c) -> LearnerKind& { return c.adversarial.kind; },
-                             learnerKindNames())
         .integers("adversarial.hidden", [](C& c) -> std::vector<int>& { return c.adversarial.hidden; }, 1, 65536)
         .number("adversarial.lr", [](C& c) -> double& { return c.adversarial.lr; }, 0.0, kBig)
         .number("adversarial.logit_penalty", [](C& c) -> double& { return c.adversarial.logit_penalty; }, 0.0, kBig)
@@ -163,11 +162,11 @@ std::string iterationSummary(const IterationRecord& r, int iterations) {
   return buf;
 }
 
-double irlLearningRate(const IrlConfig& cfg, int iteration) {
+double irlLearningRate(const RunConfig& cfg, int iteration) {
   return cfg.learning_rate * std::pow(cfg.lr_decay, iteration - 1);
 }
 
-Eigen::VectorXd irlGradient(const Eigen::VectorXd& mu_e, const Eigen::VectorXd& mu_a, const IrlConfig& cfg,
+Eigen::VectorXd irlGradient(const Eigen::VectorXd& mu_e, const Eigen::VectorXd& mu_a, const RunConfig& cfg,
                             double expert_mean_length) {
   if (mu_e.size() != mu_a.size())
     throw std::invalid_argument("mu_e has " + std::to_string(mu_e.size()) + " values, mu_a " +
@@ -179,7 +178,7 @@ Eigen::VectorXd irlGradient(const Eigen::VectorXd& mu_e, const Eigen::VectorXd& 
   return g;
 }
 
-Eigen::VectorXd irlUpdate(const Eigen::VectorXd& theta, const Eigen::VectorXd& grad, const IrlConfig& cfg,
+Eigen::VectorXd irlUpdate(const Eigen::VectorXd& theta, const Eigen::VectorXd& grad, const RunConfig& cfg,
                           int iteration, IrlUpdateState& st) {
   const double lr = irlLearningRate(cfg, iteration);
   if (cfg.update == IrlUpdate::GradientAscent) return theta + lr * grad;
@@ -193,7 +192,7 @@ Eigen::VectorXd irlUpdate(const Eigen::VectorXd& theta, const Eigen::VectorXd& g
 }
 
 Eigen::VectorXd irlScaledUpdate(const Eigen::VectorXd& theta, const Eigen::VectorXd& grad,
-                                const Eigen::VectorXd& feature_scale, const IrlConfig& cfg, int iteration,
+                                const Eigen::VectorXd& feature_scale, const RunConfig& cfg, int iteration,
                                 IrlUpdateState& state) {
   if (feature_scale.size() == 0) return irlUpdate(theta, grad, cfg, iteration, state);
   if (feature_scale.size() != theta.size())
@@ -208,14 +207,14 @@ Eigen::VectorXd irlScaledUpdate(const Eigen::VectorXd& theta, const Eigen::Vecto
   return t;
 }
 
-std::vector<std::pair<std::string, std::string>> IrlConfig::settings() const { return irlFields().settings(*this); }
+std::vector<std::pair<std::string, std::string>> RunConfig::settings() const { return irlFields().settings(*this); }
 
-std::string IrlConfig::resumeConflict(const std::string& key, const std::string& was, const std::string& now) {
+std::string RunConfig::resumeConflict(const std::string& key, const std::string& was, const std::string& now) {
   return irlFields().resumeConflict(key, was, now);
 }
 
-IrlConfig IrlConfig::resolvedHere() const {
-  IrlConfig c = *this;
+RunConfig RunConfig::resolvedHere() const {
+  RunConfig c = *this;
   c.train.sac.threads = c.train.sac.resolvedThreads();
   c.train.sac.precision = c.train.sac.resolvedPrecision();
   return c;
@@ -236,25 +235,36 @@ namespace {
 
 // One layer's `irl:` and `sac:` sections (where: "irl", "tasks.ant" + ".irl", "task file" ...).
 void readLayer(const YAML::Node& irl, const YAML::Node& sac, const YAML::Node& adversarial,
-               const YAML::Node& induction, const std::string& where, IrlConfig& c) {
+               const YAML::Node& induction, const std::string& where, RunConfig& c) {
   for (const char* key : {"expectation", "expectation_gamma"})
     if (irl && irl.IsMap() && irl[key])
       io::config::fail(where + "irl." + key, "is not a run setting: the IRL uses the selection's expectation (the "
                                              "task file's selection.expectation); remove it");
+  YAML::Node adv = adversarial;
+  if (adversarial && adversarial.IsMap() && adversarial["kind"]) {
+    // The learner's name until 2026-12-25 (deprecated; goes in the next release).
+    c.learner = io::config::readEnum(adversarial["kind"], where + "adversarial.kind", learnerKindNames());
+    std::fprintf(stderr, "treward: warning: %sadversarial.kind is deprecated: write `learner: %s` at the profile's "
+                 "top level (or give treward learn --learner)\n", where.c_str(),
+                 learnerKindNames().name(c.learner).c_str());
+    adv = YAML::Clone(adversarial);
+    adv.remove("kind");
+  }
   irlFields().read(irl, "irl", where + "irl", c);
   irlFields().read(sac, "sac", where + "sac", c);
-  irlFields().read(adversarial, "adversarial", where + "adversarial", c);
+  irlFields().read(adv, "adversarial", where + "adversarial", c);
   irlFields().read(induction, "induction", where + "induction", c);
 }
 
 }  // namespace
 
-IrlConfig IrlConfig::fromYaml(const YAML::Node& profile, const std::string& task, const io::TaskFile* task_file) {
-  IrlConfig c;
+RunConfig RunConfig::fromYaml(const YAML::Node& profile, const std::string& task, const io::TaskFile* task_file) {
+  RunConfig c;
   c.train.task = task;
   if (!profile || !profile.IsMap()) throw std::invalid_argument("profile: expected a mapping");
   io::config::checkKeys(profile, "profile",
-                          {"description", "base", "irl", "sac", "adversarial", "induction", "tasks"});
+                          {"description", "base", "learner", "irl", "sac", "adversarial", "induction", "tasks"});
+  if (profile["learner"]) c.learner = io::config::readEnum(profile["learner"], "learner", learnerKindNames());
   readLayer(profile["irl"], profile["sac"], profile["adversarial"], profile["induction"], "", c);
   if (task_file) {
     // The robot's episode length and reset.demos are what the task file says of
@@ -302,7 +312,7 @@ std::string baseProfilePath(const std::string& base, const std::string& from) {
 
 }  // namespace
 
-YAML::Node IrlConfig::mergedProfile(const std::string& path) {
+YAML::Node RunConfig::mergedProfile(const std::string& path) {
   // (yaml-cpp nodes share their data on assignment: each file keeps its own node, and the merge
   // works on clones.)
   std::vector<std::string> chain{path};
@@ -323,7 +333,7 @@ YAML::Node IrlConfig::mergedProfile(const std::string& path) {
   return merged;
 }
 
-IrlConfig IrlConfig::fromFile(const std::string& path, const std::string& task, const io::TaskFile* task_file) {
+RunConfig RunConfig::fromFile(const std::string& path, const std::string& task, const io::TaskFile* task_file) {
   const YAML::Node merged = mergedProfile(path);
   try {
     return fromYaml(merged, task, task_file);
@@ -338,7 +348,7 @@ IrlConfig IrlConfig::fromFile(const std::string& path, const std::string& task, 
 
 // ---- the IRL learner ---------------------------------------------------------------------------
 
-IrlLearner::IrlLearner(IrlConfig cfg, IrlInputs inputs, std::string run_dir)
+IrlLearner::IrlLearner(RunConfig cfg, IrlInputs inputs, std::string run_dir)
     : Learner(std::move(cfg), std::move(run_dir), std::move(inputs.expert_states), inputs.expert_lengths),
       in_(std::move(inputs)),
       model_(in_.initial) {
@@ -642,7 +652,7 @@ void checkSelection(const io::CheckpointFields& n, const std::string& state, con
 
 }  // namespace
 
-int checkResume(const std::string& run_dir, const IrlConfig& cfg, const IrlInputs* inputs) {
+int checkResume(const std::string& run_dir, const RunConfig& cfg, const IrlInputs* inputs) {
   const std::string state = run_dir + "/" + run_files::kCheckpointState;
   const std::optional<io::CheckpointState> n = readCheckpointState(run_dir);
   const int done = checkCheckpointSettings(n, state, cfg);

@@ -107,7 +107,7 @@ void summariseRollouts(const std::vector<Rollout>& rolls, const RowMatrixXd& exp
   }
 }
 
-void writeRunSettings(const std::string& run_dir, const IrlConfig& cfg) {
+void writeRunSettings(const std::string& run_dir, const RunConfig& cfg) {
   io::writeFileAtomic(run_dir + "/" + run_files::kSettings, io::runSettingsText(cfg.settings()));
 }
 
@@ -123,7 +123,7 @@ double sacRewardScale(const core::RewardModel& model, SacRewardNormalization how
   return sd > 1e-12 && std::isfinite(sd) ? 1.0 / sd : 1.0;
 }
 
-std::unique_ptr<sim::VecEnv> makeRolloutEnv(const IrlConfig& cfg) {
+std::unique_ptr<sim::VecEnv> makeRolloutEnv(const RunConfig& cfg) {
   sim::EnvOptions topts;
   topts.terminate_when_unhealthy = cfg.train.terminate_when_unhealthy;
   topts.max_episode_steps = cfg.train.max_episode_steps;
@@ -135,16 +135,16 @@ std::optional<io::CheckpointState> readCheckpointState(const std::string& run_di
 }
 
 int checkCheckpointSettings(const std::optional<io::CheckpointState>& s, const std::string& state,
-                            const IrlConfig& given) {
+                            const RunConfig& given) {
   if (!s) return 0;
-  const IrlConfig cfg = given.resolvedHere();  // the checkpoint recorded resolved values
-  const std::string kind = learnerKindNames().name(cfg.adversarial.kind);
+  const RunConfig cfg = given.resolvedHere();  // the checkpoint recorded resolved values
+  const std::string kind = learnerKindNames().name(cfg.learner);
   if (!s->kind.empty() && s->kind != kind)
     throw std::runtime_error(state + ": the checkpoint is of a " + s->kind + " run, this run is " + kind +
                              "; resume with --mode " + s->kind + ", or start a new run");
   if (s->has_config) {
     // A key an older checkpoint did not record was then at its default value.
-    const auto defaults = IrlConfig{}.settings();
+    const auto defaults = RunConfig{}.settings();
     for (const auto& [key, value] : cfg.settings()) {
       std::string was_s = "(not recorded)";
       bool recorded = false;
@@ -156,7 +156,8 @@ int checkCheckpointSettings(const std::optional<io::CheckpointState>& s, const s
       if (!recorded)
         for (const auto& [dk, dv] : defaults)
           if (dk == key) was_s = dv;
-      const std::string conflict = IrlConfig::resumeConflict(key, was_s, value);
+      if (!recorded && key == "learner" && !s->kind.empty()) was_s = s->kind;  // recorded as adversarial.kind until 2026-12-25
+      const std::string conflict = RunConfig::resumeConflict(key, was_s, value);
       if (!conflict.empty())
         throw std::runtime_error(state + ": the checkpoint was made with " + key + " = " + was_s +
                                  " but this run has " + key + " = " + value + "; " + conflict);
@@ -167,7 +168,7 @@ int checkCheckpointSettings(const std::optional<io::CheckpointState>& s, const s
 
 // ---- the loop ---------------------------------------------------------------------------------
 
-Learner::Learner(IrlConfig cfg, std::string run_dir, RowMatrixXd expert_states,
+Learner::Learner(RunConfig cfg, std::string run_dir, RowMatrixXd expert_states,
                  std::vector<Eigen::Index> expert_lengths)
     : cfg_(cfg.resolvedHere()),
       run_dir_(std::move(run_dir)),

@@ -10,7 +10,7 @@
 
 namespace treward::learn {
 
-IrlConfig configForSelection(IrlConfig cfg, const io::SelectionRecord& sel) {
+RunConfig configForSelection(RunConfig cfg, const io::SelectionRecord& sel) {
   cfg.expectation = sel.expectation;
   return cfg;
 }
@@ -22,13 +22,13 @@ IrlInputs irlInputsFromSelection(const io::SelectionRecord& sel, const std::vect
   return in;
 }
 
-LearningOutcome runLearning(const IrlConfig& profile_cfg, const io::SelectionRecord* sel,
+LearningOutcome runLearning(const RunConfig& profile_cfg, const io::SelectionRecord* sel,
                             const std::vector<StateTrajectory>& expert, const std::string& out, bool resume,
                             const LearningCallbacks& cb, const RunOwnerOptions& owner_options) {
-  const LearnerKind kind = profile_cfg.adversarial.kind;
+  const LearnerKind kind = profile_cfg.learner;
   // The checks that can refuse the run come first: a refused resume (other settings or another
   // selection) leaves every file as it was, status.yaml included.
-  IrlConfig cfg = profile_cfg;
+  RunConfig cfg = profile_cfg;
   IrlInputs inputs;
   int completed = 0;
   if (kind == LearnerKind::Irl) {

@@ -100,9 +100,9 @@ IrlLearnerNode::Params IrlLearnerNode::loadParams(ros::NodeHandle& pnh) {
 IrlLearnerNode::IrlLearnerNode(ros::NodeHandle& nh, ros::NodeHandle& pnh)
     : params_(loadParams(pnh)), run_id_(makeRunId()) {
   try {
-    cfg_ = learn::IrlConfig::fromFile(params_.profile, params_.task, params_.task_file.get());
+    cfg_ = learn::RunConfig::fromFile(params_.profile, params_.task, params_.task_file.get());
     const learn::LearnerKind kind = learn::learnerKindNames().parse(params_.mode);
-    if (kind != learn::LearnerKind::Irl) cfg_.adversarial.kind = kind;  // ~mode irl: the profile's
+    if (kind != learn::LearnerKind::Irl) cfg_.learner = kind;  // ~mode irl: the profile's
   } catch (const std::invalid_argument& e) {
     throw std::runtime_error(e.what());
   }
@@ -113,7 +113,7 @@ IrlLearnerNode::IrlLearnerNode(ros::NodeHandle& nh, ros::NodeHandle& pnh)
     const int done = learn::checkResume(params_.out, cfg_, nullptr);
     const std::string stale = learn::staleEvaluationWarning(params_.out, done, cfg_.iterations);
     if (!stale.empty()) ROS_WARN("irl_learner: %s", stale.c_str());
-    if (cfg_.adversarial.kind == learn::LearnerKind::Irl)
+    if (cfg_.learner == learn::LearnerKind::Irl)
       ROS_INFO("irl_learner: resume: %s holds %d of %d iterations; the run continues once its "
                "selection arrives and matches the checkpoint",
                params_.out.c_str(), done, cfg_.iterations);
@@ -126,7 +126,7 @@ IrlLearnerNode::IrlLearnerNode(ros::NodeHandle& nh, ros::NodeHandle& pnh)
   model_pub_ = nh.advertise<treward::RewardModel>("reward_model", 1, /*latch=*/true);
   progress_pub_ = nh.advertise<treward::IrlProgress>("irl_progress", 10, /*latch=*/true);
   abort_srv_ = pnh.advertiseService("abort_run", &IrlLearnerNode::onAbort, this);
-  if (cfg_.adversarial.kind != learn::LearnerKind::Irl) {
+  if (cfg_.learner != learn::LearnerKind::Irl) {
     // no selection: the baseline learns from the bag's expert transitions at once
     if (!accepted_) {  // resume: the settings were checked above
       completed_ = learn::checkResume(params_.out, cfg_, nullptr);
@@ -137,7 +137,7 @@ IrlLearnerNode::IrlLearnerNode(ros::NodeHandle& nh, ros::NodeHandle& pnh)
     ROS_INFO("irl_learner: mode %s: %s, not a RewardModel (nothing is published on %s; /reward is not served "
              "for this run)",
              params_.mode.c_str(),
-             cfg_.adversarial.kind == learn::LearnerKind::GroundTruth ? "SAC on the task's ground-truth reward"
+             cfg_.learner == learn::LearnerKind::GroundTruth ? "SAC on the task's ground-truth reward"
                                                                        : "a discriminator network",
              model_pub_.getTopic().c_str());
     started_ = true;

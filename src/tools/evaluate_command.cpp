@@ -88,7 +88,10 @@ std::string runSetting(const std::string& settings, const std::string& key) {
   return n[key] ? io::config::readString(n[key], settings + ": " + key) : "";
 }
 std::string runTask(const std::string& settings) { return runSetting(settings, "task"); }
-std::string runKind(const std::string& settings) { return runSetting(settings, "adversarial.kind"); }
+std::string runKind(const std::string& settings) {
+  const std::string kind = runSetting(settings, "learner");
+  return kind.empty() ? runSetting(settings, "adversarial.kind") : kind;  // the key until 2026-12-25
+}
 
 int run(int argc, char** argv) {
   std::map<std::string, std::string> spec = {

@@ -76,8 +76,8 @@ int run(int argc, char** argv) {
   const sim::ResolvedTask resolved = sim::resolveTask(a.str("task", sim::kDefaultTask), a.str("config", ""));
   const std::string& task = resolved.name;
   const std::string out = a.required("out");
-  learn::IrlConfig cfg =
-      learn::IrlConfig::fromFile(io::findProfile(a.str("profile", kDefaultProfile)), task, resolved.settings.get());
+  learn::RunConfig cfg =
+      learn::RunConfig::fromFile(io::findProfile(a.str("profile", kDefaultProfile)), task, resolved.settings.get());
   if (a.has("iterations")) cfg.iterations = static_cast<int>(a.integer("iterations", cfg.iterations, 1, 1000000));
   const bool resume = a.flag("resume");
   if (resume && a.flag("overwrite")) throw std::invalid_argument("--resume and --overwrite exclude each other");
@@ -85,13 +85,13 @@ int run(int argc, char** argv) {
   const std::string mode = a.str("mode", "");
   const auto& kinds = learn::learnerKindNames();
   if (a.has("learner")) {
-    cfg.adversarial.kind = kinds.parse(a.str("learner", ""));
-    if (a.has("mode") && kinds.has(mode) && kinds.parse(mode) != cfg.adversarial.kind)
+    cfg.learner = kinds.parse(a.str("learner", ""));
+    if (a.has("mode") && kinds.has(mode) && kinds.parse(mode) != cfg.learner)
       throw std::invalid_argument("--learner " + a.str("learner", "") + " and --mode " + mode + " disagree");
   } else if (kinds.has(mode) && kinds.parse(mode) != learn::LearnerKind::Irl) {
-    cfg.adversarial.kind = kinds.parse(mode);
+    cfg.learner = kinds.parse(mode);
     std::printf("[learn] --mode %s: read as --learner %s (the selection modes are proposed, linear, random, manual)\n",
-                mode.c_str(), kinds.name(cfg.adversarial.kind).c_str());
+                mode.c_str(), kinds.name(cfg.learner).c_str());
   }
   const bool learner_mode = kinds.has(mode);  // --mode named a learner, not a selection mode
   learn::prepareRunDir(out,
@@ -99,7 +99,7 @@ int run(int argc, char** argv) {
                        : a.flag("overwrite") ? learn::RunDirPolicy::Overwrite
                                              : learn::RunDirPolicy::Fresh,
                        "--resume", "--overwrite");
-  const bool irl = cfg.adversarial.kind == learn::LearnerKind::Irl;
+  const bool irl = cfg.learner == learn::LearnerKind::Irl;
   if (resume) {  // the settings now, the selection below
     const std::string stale = learn::staleEvaluationWarning(out, learn::checkResume(out, cfg, nullptr), cfg.iterations);
     if (!stale.empty()) std::printf("[learn] warning: %s\n", stale.c_str());
@@ -110,8 +110,8 @@ int run(int argc, char** argv) {
   if (!irl) {
     if (a.has("mode") && !learner_mode)
       std::printf("[learn] --mode %s is ignored: the %s learner has no selection\n", mode.c_str(),
-                  kinds.name(cfg.adversarial.kind).c_str());
-    expert = baselineExpert(a, resolved, kinds.name(cfg.adversarial.kind));
+                  kinds.name(cfg.learner).c_str());
+    expert = baselineExpert(a, resolved, kinds.name(cfg.learner));
   } else {
     const std::string sel_file = out + "/selection.yaml";
     rosio::DemoSource src;

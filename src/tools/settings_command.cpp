@@ -1,4 +1,4 @@
-// treward settings: the IRL settings a run would use, resolved from the defaults, a profile
+// treward settings: the settings a run would use, resolved from the defaults, a profile
 // (with its base chain), the task file and the profile's tasks.<task> block, without running
 // anything. The same text as the run's settings.yaml.
 #include <cstdio>
@@ -46,7 +46,7 @@ int run(int argc, char** argv) {
   if (a.flag("merged-profile")) {
     const std::string profile = io::findProfile(a.str("profile", kDefaultProfile), a.str("profile-folder", ""));
     YAML::Emitter y;
-    y << learn::IrlConfig::mergedProfile(profile);
+    y << learn::RunConfig::mergedProfile(profile);
     std::printf("# treward settings --merged-profile --profile %s\n%s\n", profile.c_str(), y.c_str());
     return 0;
   }
@@ -54,13 +54,13 @@ int run(int argc, char** argv) {
   const sim::ResolvedTask resolved = sim::resolveTask(a.str("task", sim::kDefaultTask), a.str("config", ""));
   const std::string& task = resolved.name;
   const std::string profile = io::findProfile(a.str("profile", kDefaultProfile));
-  const learn::IrlConfig cfg = learn::IrlConfig::fromFile(profile, task, resolved.settings.get());
+  const learn::RunConfig cfg = learn::RunConfig::fromFile(profile, task, resolved.settings.get());
   std::printf("# treward settings --task %s --profile %s\n", task.c_str(), profile.c_str());
   for (const auto& [key, value] : cfg.settings()) std::printf("%s: \"%s\"\n", key.c_str(), value.c_str());
   return 0;
 }
 
-const Register reg({"settings", "the IRL settings a run would use (profile + task file), as settings.yaml", run});
+const Register reg({"settings", "the settings a run would use (profile + task file), as settings.yaml", run});
 
 }  // namespace
 }  // namespace treward::cli

@@ -62,7 +62,7 @@ int run(int argc, char** argv) {
                                 "', not '" + task + "'");
   o.profile_source = io::findProfile(a.str("profile", kDefaultProfile));
   const sim::ResolvedTask resolved = sim::resolveTask(task, "");
-  o.train = learn::IrlConfig::fromFile(o.profile_source, resolved.name, resolved.settings.get()).train;
+  o.train = learn::RunConfig::fromFile(o.profile_source, resolved.name, resolved.settings.get()).train;
   if (a.flag("terminate-when-unhealthy") && a.flag("no-terminate-when-unhealthy"))
     throw std::invalid_argument(
         "give --terminate-when-unhealthy or --no-terminate-when-unhealthy, not both");

@@ -41,8 +41,8 @@ inline core::RewardModel cheetahModel() {
   return core::RewardModel("half_cheetah", {}, core::Normalizer::identity(17), m, w);
 }
 
-inline learn::IrlConfig tinyConfig() {
-  learn::IrlConfig c;  // the paper's IRL settings (the recipe's defaults need expert states)
+inline learn::RunConfig tinyConfig() {
+  learn::RunConfig c;  // the paper's IRL settings (the recipe's defaults need expert states)
   c.induction.every = 0;  // the paper's: no feature induction (its tests turn it on)
   c.learning_rate = 0.05;
   c.lr_decay = 0.985;
@@ -85,7 +85,7 @@ inline std::vector<StateTrajectory> bshinExpert() {
 
 /// A selection of cheetahModel()'s three terms for config @p c, mu_e from @p expert
 /// (bshinExpert()), unit feature scales.
-inline io::SelectionRecord tinySelection(const learn::IrlConfig& c, const std::vector<StateTrajectory>& expert) {
+inline io::SelectionRecord tinySelection(const learn::RunConfig& c, const std::vector<StateTrajectory>& expert) {
   io::SelectionRecord sel;
   sel.model = cheetahModel();
   sel.expectation = c.expectation;

@@ -31,14 +31,14 @@ std::string tempDir(const std::string& name) {
 
 // The IRL tests' tiny budget (learn_test::tinyConfig()) with the recipe's rollouts and resets and
 // a small discriminator.
-learn::IrlConfig tinyConfig(learn::LearnerKind kind) {
-  learn::IrlConfig c = learn_test::tinyConfig();
-  const learn::IrlConfig recipe;
+learn::RunConfig tinyConfig(learn::LearnerKind kind) {
+  learn::RunConfig c = learn_test::tinyConfig();
+  const learn::RunConfig recipe;
   c.learning_rate = recipe.learning_rate;  // (the IRL's step; not used by these learners)
   c.lr_decay = recipe.lr_decay;
   c.deterministic_rollouts = recipe.deterministic_rollouts;
   c.precondition = recipe.precondition;
-  c.adversarial.kind = kind;
+  c.learner = kind;
   c.adversarial.hidden = {8};
   c.adversarial.warmup = 100;
   c.adversarial.update_every = 100;
@@ -87,10 +87,9 @@ TEST(ExpertTransitions, ConsecutivePairsAndTheTerminalOfAnEarlyEnd) {
 
 TEST(AdversarialReward, GailRewardIsSoftplusOfTheLogitOnTheStandardisedPair) {
   learn::AdversarialConfig c;
-  c.kind = learn::LearnerKind::Gail;
   c.hidden = {6, 5};
   const Eigen::VectorXd mean = Eigen::VectorXd::LinSpaced(4, -1, 1), scale = Eigen::VectorXd::Constant(4, 2.0);
-  const learn::AdversarialReward r(c, 0.99, mean, scale, 3);
+  const learn::AdversarialReward r(learn::LearnerKind::Gail, c, 0.99, mean, scale, 3);
   EXPECT_EQ(r.parameterCount(), 8 * 6 + 6 + 6 * 5 + 5 + 5 + 1);
   const rl::DiscriminatorFile f = r.toFile(false);
   rl::GailDiscriminator d(8, c.hidden, 1e-3, 0.0, 0);
@@ -115,10 +114,9 @@ TEST(AdversarialReward, GailRewardIsSoftplusOfTheLogitOnTheStandardisedPair) {
 
 TEST(AdversarialReward, AirlRecoversGAndItsLearnerRewardIsF) {
   learn::AdversarialConfig c;
-  c.kind = learn::LearnerKind::Airl;
   c.hidden = {7};
   const Eigen::VectorXd mean = Eigen::VectorXd::Zero(3), scale = Eigen::VectorXd::Ones(3);
-  const auto rp = std::make_shared<const learn::AdversarialReward>(c, 0.9, mean, scale, 5);
+  const auto rp = std::make_shared<const learn::AdversarialReward>(learn::LearnerKind::Airl, c, 0.9, mean, scale, 5);
   const learn::AdversarialReward& r = *rp;
   const rl::DiscriminatorFile f = r.toFile(false);
   rl::AirlDiscriminator d(3, c.hidden, 0.9, 1e-3, 0.0, 0);
@@ -142,9 +140,8 @@ TEST(AdversarialReward, AirlRecoversGAndItsLearnerRewardIsF) {
 
 TEST(AdversarialReward, FileRoundTripGivesTheSameRewardAndBadFilesAreNamed) {
   learn::AdversarialConfig c;
-  c.kind = learn::LearnerKind::Gail;
   c.hidden = {5};
-  learn::AdversarialReward r(c, 0.99, Eigen::VectorXd::Zero(2), Eigen::VectorXd::Ones(2), 1);
+  learn::AdversarialReward r(learn::LearnerKind::Gail, c, 0.99, Eigen::VectorXd::Zero(2), Eigen::VectorXd::Ones(2), 1);
   // one training step so that the optimiser has a state
   learn::ExpertTransitions e{RowMatrixXd::Random(8, 2), RowMatrixXd::Random(8, 2), Eigen::VectorXd::Zero(8)};
   learn::ExpertTransitions l{RowMatrixXd::Random(8, 2) + RowMatrixXd::Ones(8, 2),
@@ -159,12 +156,12 @@ TEST(AdversarialReward, FileRoundTripGivesTheSameRewardAndBadFilesAreNamed) {
   EXPECT_EQ(f.adam_steps, 1);
   EXPECT_EQ(f.adam_m.size(), f.params.size());
   // restore() into a trainable reward keeps the optimiser state
-  learn::AdversarialReward fresh(c, 0.99, Eigen::VectorXd::Zero(2), Eigen::VectorXd::Ones(2), 9);
+  learn::AdversarialReward fresh(learn::LearnerKind::Gail, c, 0.99, Eigen::VectorXd::Zero(2), Eigen::VectorXd::Ones(2), 9);
   fresh.restore(f);
   EXPECT_EQ(fresh.toFile(true).adam_m, f.adam_m);
   learn::AdversarialConfig other = c;
   other.hidden = {6};
-  learn::AdversarialReward wrong(other, 0.99, Eigen::VectorXd::Zero(2), Eigen::VectorXd::Ones(2), 9);
+  learn::AdversarialReward wrong(learn::LearnerKind::Gail, other, 0.99, Eigen::VectorXd::Zero(2), Eigen::VectorXd::Ones(2), 9);
   EXPECT_THROW(wrong.restore(f), std::invalid_argument);
   // a truncated file: an error naming it
   const std::string data = io::readFile(dir + "/d.bin");
@@ -202,7 +199,7 @@ TEST(AdversarialLearner, GailAndAirlWriteTheirRunDirectoryAndResume) {
     const YAML::Node y = YAML::LoadFile(dir + "/discriminator.yaml");
     EXPECT_EQ(y["kind"].as<std::string>(), name);
     EXPECT_EQ(y["parameters"].as<int>(), learn::AdversarialReward::load(dir + "/discriminator.bin").parameterCount());
-    EXPECT_EQ(YAML::LoadFile(dir + "/settings.yaml")["adversarial.kind"].as<std::string>(), name);
+    EXPECT_EQ(YAML::LoadFile(dir + "/settings.yaml")["learner"].as<std::string>(), name);
     learn::AdversarialLearner l2(tinyConfig(kind), expert, dir);
     ASSERT_EQ(l2.resume(), 1);
     const learn::IterationRecord r2 = l2.runIteration();
@@ -213,7 +210,7 @@ TEST(AdversarialLearner, GailAndAirlWriteTheirRunDirectoryAndResume) {
     EXPECT_EQ(rows(dir + "/discriminator.csv"), 3);
     EXPECT_EQ(l2.discriminatorHistory()[0].steps, 12);
     // another discriminator setting must not resume this run
-    learn::IrlConfig other = tinyConfig(kind);
+    learn::RunConfig other = tinyConfig(kind);
     other.adversarial.lr = 1e-2;
     learn::AdversarialLearner l3(other, expert, dir);
     try {
@@ -237,28 +234,31 @@ TEST(AdversarialLearner, RefusesIrlKindAndExpertsOfAnotherTask) {
 
 TEST(AdversarialConfig, ProfileSectionParsesAndIsRecorded) {
   const YAML::Node p = YAML::Load(
-      "irl: {iterations: 3}\nadversarial: {kind: airl, hidden: [32], updates: 7, lr: 0.001, airl_log_pi: false}\n"
+      "learner: airl\nirl: {iterations: 3}\nadversarial: {hidden: [32], updates: 7, lr: 0.001, airl_log_pi: false}\n"
       "tasks: {hopper: {adversarial: {updates: 9}}}\n");
-  const learn::IrlConfig c = learn::IrlConfig::fromYaml(p, "half_cheetah");
-  EXPECT_EQ(c.adversarial.kind, learn::LearnerKind::Airl);
+  const learn::RunConfig c = learn::RunConfig::fromYaml(p, "half_cheetah");
+  EXPECT_EQ(c.learner, learn::LearnerKind::Airl);
   EXPECT_EQ(c.adversarial.hidden, std::vector<int>{32});
   EXPECT_EQ(c.adversarial.updates, 7);
   EXPECT_FALSE(c.adversarial.airl_log_pi);
-  EXPECT_TRUE(learn::IrlConfig::fromYaml(YAML::Load("irl: {iterations: 3}"), "hopper").adversarial.airl_log_pi);
-  EXPECT_EQ(learn::IrlConfig::fromYaml(p, "hopper").adversarial.updates, 9);
+  EXPECT_TRUE(learn::RunConfig::fromYaml(YAML::Load("irl: {iterations: 3}"), "hopper").adversarial.airl_log_pi);
+  EXPECT_EQ(learn::RunConfig::fromYaml(p, "hopper").adversarial.updates, 9);
   bool recorded = false;
   for (const auto& [k, v] : c.settings())
-    if (k == "adversarial.kind") recorded = v == "airl";
+    if (k == "learner") recorded = v == "airl";
   EXPECT_TRUE(recorded);
   try {
-    learn::IrlConfig::fromYaml(YAML::Load("adversarial: {kind: gan}"), "half_cheetah");
-    ADD_FAILURE() << "accepted kind gan";
+    learn::RunConfig::fromYaml(YAML::Load("learner: gan"), "half_cheetah");
+    ADD_FAILURE() << "accepted learner gan";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("adversarial.kind"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("learner"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(learn::IrlConfig::fromYaml(YAML::Load("adversarial: {updates: -1}"), "half_cheetah"),
+  // the older name, adversarial.kind, still sets it (deprecated)
+  EXPECT_EQ(learn::RunConfig::fromYaml(YAML::Load("adversarial: {kind: gail}"), "half_cheetah").learner,
+            learn::LearnerKind::Gail);
+  EXPECT_THROW(learn::RunConfig::fromYaml(YAML::Load("adversarial: {updates: -1}"), "half_cheetah"),
                std::invalid_argument);
-  EXPECT_THROW(learn::IrlConfig::fromYaml(YAML::Load("adversarial: {batch: 3}"), "half_cheetah"),
+  EXPECT_THROW(learn::RunConfig::fromYaml(YAML::Load("adversarial: {batch: 3}"), "half_cheetah"),
                std::invalid_argument);
 }
 
@@ -266,7 +266,7 @@ TEST(AdversarialConfig, ProfileSectionParsesAndIsRecorded) {
 // vectorised envs step past it (3 envs, rounds every 100 steps: at 102, 201, 300 and 402).
 TEST(AdversarialLearner, RoundsFollowTheEnvStepsWhateverTheEnvCount) {
   const std::string dir = tempDir("rounds");
-  learn::IrlConfig c = tinyConfig(learn::LearnerKind::Gail);
+  learn::RunConfig c = tinyConfig(learn::LearnerKind::Gail);
   c.train.num_envs = 3;
   c.iterations = 1;
   learn::AdversarialLearner l(c, expertTrajectories(2, 40), dir);
@@ -279,7 +279,7 @@ TEST(AdversarialLearner, RoundsFollowTheEnvStepsWhateverTheEnvCount) {
 // The ground-truth reference (learn/ground_truth.h): the same loop, SAC on the task's reward, no network.
 TEST(AdversarialLearner, GroundTruthReferenceRunsTheSameLoopWithoutANetwork) {
   const std::string dir = tempDir("gt");
-  learn::IrlConfig c = tinyConfig(learn::LearnerKind::GroundTruth);
+  learn::RunConfig c = tinyConfig(learn::LearnerKind::GroundTruth);
   c.iterations = 1;
   learn::GroundTruthLearner l(c, expertTrajectories(2, 40), dir);
   EXPECT_EQ(l.rewardModel(), nullptr);
@@ -291,7 +291,7 @@ TEST(AdversarialLearner, GroundTruthReferenceRunsTheSameLoopWithoutANetwork) {
   EXPECT_TRUE(io::fileExists(dir + "/policy.bin"));
   EXPECT_TRUE(io::fileExists(dir + "/metrics.csv"));
   EXPECT_FALSE(io::fileExists(dir + "/discriminator.bin"));
-  EXPECT_EQ(YAML::LoadFile(dir + "/settings.yaml")["adversarial.kind"].as<std::string>(), "ground_truth");
+  EXPECT_EQ(YAML::LoadFile(dir + "/settings.yaml")["learner"].as<std::string>(), "ground_truth");
   // its checkpoint keeps the adversarial learners' form (older checkpoints resume, and it resumes
   // in an older treward): no discriminator, the discriminator's history columns at 0
   const YAML::Node st = YAML::LoadFile(dir + "/checkpoint/state.yaml");
@@ -316,7 +316,7 @@ TEST(AdversarialLearner, AirlWithoutLogPiRunsOnFAloneAndIsRecorded) {
   std::vector<double> losses;
   for (const bool log_pi : {true, false}) {
     const std::string dir = tempDir(log_pi ? "airl_logpi" : "airl_f_only");
-    learn::IrlConfig c = tinyConfig(learn::LearnerKind::Airl);
+    learn::RunConfig c = tinyConfig(learn::LearnerKind::Airl);
     c.iterations = 1;
     c.adversarial.airl_log_pi = log_pi;
     learn::AdversarialLearner l(c, expert, dir);

@@ -30,7 +30,7 @@ using namespace treward;
 using namespace treward::learn_test;
 
 TEST(IrlUpdate, GradientAscentWithDecay) {
-  learn::IrlConfig c;
+  learn::RunConfig c;
   c.learning_rate = 0.1;
   c.lr_decay = 0.5;
   learn::IrlUpdateState st;
@@ -46,7 +46,7 @@ TEST(IrlUpdate, GradientAscentWithDecay) {
 }
 
 TEST(IrlUpdate, AdamClipsAndBiasCorrects) {
-  learn::IrlConfig c;
+  learn::RunConfig c;
   c.update = learn::IrlUpdate::Adam;
   c.learning_rate = 0.01;
   c.grad_clip = 1.0;
@@ -66,7 +66,7 @@ TEST(IrlGradient, ZeroWhenLearnerReplaysExpertData) {
   for (int e = 0; e < 3; ++e) trajs.push_back(StateTrajectory::Random(50 + 10 * e, 17));
   const Eigen::VectorXd mu_e = core::meanFeatureExpectation(m.features(), m.normalizer(), trajs);
   const Eigen::VectorXd mu_a = core::meanFeatureExpectation(m.features(), m.normalizer(), trajs);
-  learn::IrlConfig c;
+  learn::RunConfig c;
   const Eigen::VectorXd g = learn::irlGradient(mu_e, mu_a, c, 60.0);
   EXPECT_EQ(g.norm(), 0.0);
   learn::IrlUpdateState st;
@@ -76,7 +76,7 @@ TEST(IrlGradient, ZeroWhenLearnerReplaysExpertData) {
   EXPECT_NEAR((g2 * 60.0 - mu_e).norm(), 0.0, 1e-12);
   // Mean and discounted expectations are per-state already: never divided again.
   for (const auto kind : {core::ExpectationKind::Mean, core::ExpectationKind::Discounted}) {
-    learn::IrlConfig cm;
+    learn::RunConfig cm;
     cm.expectation.kind = kind;
     const Eigen::VectorXd g3 = learn::irlGradient(mu_e, Eigen::VectorXd::Zero(3), cm, 60.0);
     EXPECT_NEAR((g3 - mu_e).norm(), 0.0, 1e-12) << core::toString(kind);
@@ -84,12 +84,12 @@ TEST(IrlGradient, ZeroWhenLearnerReplaysExpertData) {
 }
 
 TEST(IrlLearner, RewardNormalizationDividesSacRewardByItsStdOnTheExpertStates) {
-  EXPECT_EQ(learn::IrlConfig::fromYaml(YAML::Load("{}"), "ant").sac_reward_normalization,
+  EXPECT_EQ(learn::RunConfig::fromYaml(YAML::Load("{}"), "ant").sac_reward_normalization,
             learn::SacRewardNormalization::None);
-  EXPECT_EQ(learn::IrlConfig::fromYaml(YAML::Load("sac: {reward_normalization: expert_std}"), "ant")
+  EXPECT_EQ(learn::RunConfig::fromYaml(YAML::Load("sac: {reward_normalization: expert_std}"), "ant")
                 .sac_reward_normalization,
             learn::SacRewardNormalization::ExpertStd);
-  EXPECT_THROW(learn::IrlConfig::fromYaml(YAML::Load("sac: {reward_normalization: median}"), "ant"),
+  EXPECT_THROW(learn::RunConfig::fromYaml(YAML::Load("sac: {reward_normalization: median}"), "ant"),
                std::invalid_argument);
 
   const core::RewardModel m = cheetahModel();
@@ -106,7 +106,7 @@ TEST(IrlLearner, RewardNormalizationDividesSacRewardByItsStdOnTheExpertStates) {
   flat.setWeights(Eigen::VectorXd::Zero(3));  // constant on every state: nothing to divide by
   EXPECT_DOUBLE_EQ(learn::sacRewardScale(flat, learn::SacRewardNormalization::ExpertStd, states), 1.0);
 
-  learn::IrlConfig c = tinyConfig();
+  learn::RunConfig c = tinyConfig();
   c.iterations = 2;
   c.sac_reward_normalization = learn::SacRewardNormalization::ExpertStd;
   const std::string dir = tempDir("reward_normalization");
@@ -221,13 +221,13 @@ TEST(IrlLearner, WritesRunDirectoryAndResumesAfterStop) {
 TEST(IrlLearner, ResumeRefusesAnotherConfigurationNamingTheKey) {
   const std::string dir = tempDir("resume_cfg");
   learn::IrlInputs in = irlInputs(cheetahModel(), Eigen::VectorXd::Constant(3, 5.0), 100.0);
-  learn::IrlConfig c = tinyConfig();
+  learn::RunConfig c = tinyConfig();
   c.wasserstein_states = 0;
   {
     learn::IrlLearner l(c, in, dir);
     l.runIteration();
   }
-  learn::IrlConfig lr = c;
+  learn::RunConfig lr = c;
   lr.learning_rate = 0.5;
   learn::IrlLearner l2(lr, in, dir);
   try {
@@ -238,7 +238,7 @@ TEST(IrlLearner, ResumeRefusesAnotherConfigurationNamingTheKey) {
     EXPECT_NE(m.find("irl.learning_rate = 0.05"), std::string::npos) << m;
     EXPECT_NE(m.find("irl.learning_rate = 0.5"), std::string::npos) << m;
   }
-  learn::IrlConfig env = c;
+  learn::RunConfig env = c;
   env.train.num_envs = 3;
   learn::IrlLearner l3(env, in, dir);
   try {
@@ -261,7 +261,7 @@ TEST(IrlLearner, ResumeRefusesAnotherConfigurationNamingTheKey) {
     EXPECT_NE(std::string(e.what()).find("term 3"), std::string::npos) << e.what();
   }
   // More iterations (extending the run) and other thread counts resume.
-  learn::IrlConfig longer = c;
+  learn::RunConfig longer = c;
   longer.iterations = 3;
   longer.train.sac.threads = 2;
   learn::IrlLearner l5(longer, in, dir);
@@ -274,7 +274,7 @@ TEST(IrlLearner, ResumeRefusesAnotherConfigurationNamingTheKey) {
 TEST(IrlLearner, AutoThreadsAndPrecisionResumeAsTheyWereResolved) {
   const std::string dir = tempDir("resume_auto");
   learn::IrlInputs in = irlInputs(cheetahModel(), Eigen::VectorXd::Constant(3, 5.0), 100.0);
-  learn::IrlConfig c = tinyConfig();
+  learn::RunConfig c = tinyConfig();
   c.wasserstein_states = 0;
   c.train.sac.threads = 0;
   c.train.sac.precision = rl::gemm::Precision::Auto;
@@ -289,7 +289,7 @@ TEST(IrlLearner, AutoThreadsAndPrecisionResumeAsTheyWereResolved) {
   learn::IrlLearner again(c, in, dir);
   EXPECT_EQ(again.resume(), 1);
   // the other precision, named, is refused
-  learn::IrlConfig other = c;
+  learn::RunConfig other = c;
   other.train.sac.precision = rl::gemm::bf16Available() ? rl::gemm::Precision::Fp32 : rl::gemm::Precision::Bf16;
   if (other.train.sac.precision == rl::gemm::Precision::Fp32) {
     try {
@@ -317,7 +317,7 @@ std::map<std::string, std::string> treeOf(const std::string& dir) {
 TEST(IrlLearner, CheckResumeRefusesWithoutTouchingTheRunDirectory) {
   const std::string dir = tempDir("check_resume");
   learn::IrlInputs in = irlInputs(cheetahModel(), Eigen::VectorXd::Constant(3, 5.0), 100.0);
-  learn::IrlConfig c = tinyConfig();
+  learn::RunConfig c = tinyConfig();
   c.wasserstein_states = 0;
   EXPECT_EQ(learn::checkResume(dir, c, &in), 0);  // nothing to resume yet
   {
@@ -327,7 +327,7 @@ TEST(IrlLearner, CheckResumeRefusesWithoutTouchingTheRunDirectory) {
   const auto before = treeOf(dir);
   EXPECT_EQ(learn::checkResume(dir, c, &in), 1);
   EXPECT_EQ(learn::checkResume(dir, c, nullptr), 1);
-  learn::IrlConfig other = c;
+  learn::RunConfig other = c;
   other.learning_rate = 0.5;
   const learn::IrlInputs* selections[] = {nullptr, &in};
   for (const learn::IrlInputs* sel : selections) {
@@ -346,7 +346,7 @@ TEST(IrlLearner, CheckResumeRefusesWithoutTouchingTheRunDirectory) {
   EXPECT_THROW(learn::checkResume(dir, c, &moved), std::runtime_error);
   EXPECT_EQ(learn::checkResume(dir, c, nullptr), 1);  // the settings alone do not see the selection
   // A new setting that an older checkpoint did not record counts as its default value.
-  learn::IrlConfig penalty = c;
+  learn::RunConfig penalty = c;
   penalty.train.action_penalty = 0.5;
   EXPECT_THROW(learn::checkResume(dir, penalty, &in), std::runtime_error);
   EXPECT_EQ(treeOf(dir), before);
@@ -361,7 +361,7 @@ TEST(IrlLearner, CheckResumeRefusesWithoutTouchingTheRunDirectory) {
 TEST(IrlLearner, ExtendingAFinishedRunGrowsItsReplayBufferAndMatchesTheLongerRun) {
   const std::string dir = tempDir("extend"), direct = tempDir("extend_direct");
   learn::IrlInputs in = irlInputs(cheetahModel(), Eigen::VectorXd::Constant(3, 5.0), 100.0);
-  learn::IrlConfig c = tinyConfig();
+  learn::RunConfig c = tinyConfig();
   c.wasserstein_states = 0;
   c.train.sac.threads = 1;
   c.checkpoint_replay_buffer = true;
@@ -374,10 +374,10 @@ TEST(IrlLearner, ExtendingAFinishedRunGrowsItsReplayBufferAndMatchesTheLongerRun
     l.runIteration();
     EXPECT_TRUE(l.finished());
   }
-  learn::IrlConfig longer = c;
+  learn::RunConfig longer = c;
   longer.iterations = 3;
   longer.train.buffer_capacity = 5000;
-  learn::IrlConfig smaller = longer;
+  learn::RunConfig smaller = longer;
   smaller.train.buffer_capacity = 599;
   const auto before = treeOf(dir);
   try {
@@ -424,7 +424,7 @@ TEST(IrlLearner, ExtendingAFinishedRunGrowsItsReplayBufferAndMatchesTheLongerRun
 TEST(IrlLearner, StopFlagEndsAnIterationWithinASecondAndTheCheckpointResumes) {
   const std::string dir = tempDir("stop");
   learn::IrlInputs in = irlInputs(cheetahModel(), Eigen::VectorXd::Constant(3, 5.0), 100.0);
-  learn::IrlConfig c = tinyConfig();
+  learn::RunConfig c = tinyConfig();
   c.wasserstein_states = 0;
   c.iterations = 3;
   std::atomic<bool> stop{false};
@@ -457,7 +457,7 @@ TEST(IrlLearner, StopFlagEndsAnIterationWithinASecondAndTheCheckpointResumes) {
 }
 
 TEST(IrlUpdate, PreconditionedStepAndWeightBound) {
-  learn::IrlConfig c;
+  learn::RunConfig c;
   c.learning_rate = 0.5;
   c.lr_decay = 1.0;
   learn::IrlUpdateState st;
@@ -485,7 +485,7 @@ TEST(IrlUpdate, PreconditionedStepAndWeightBound) {
 
 TEST(IrlLearner, InductionAddsTheTermTheLearnerLacksServesItAndResumeRestoresIt) {
   const std::string dir = tempDir("induction");
-  learn::IrlConfig c = tinyConfig();
+  learn::RunConfig c = tinyConfig();
   c.iterations = 2;
   c.induction.every = 1;
   c.induction.start = 1;
@@ -493,7 +493,7 @@ TEST(IrlLearner, InductionAddsTheTermTheLearnerLacksServesItAndResumeRestoresIt)
   c.induction.min_gap = 3.0;
   const std::vector<StateTrajectory> expert = bshinExpert();
   const io::SelectionRecord sel = tinySelection(c, expert);
-  learn::IrlConfig c1 = c;
+  learn::RunConfig c1 = c;
   c1.iterations = 1;
   std::vector<core::RewardModel> served;  // what the node publishes after each iteration
   learn::LearningCallbacks cb;
@@ -556,7 +556,7 @@ TEST(IrlLearner, InductionAddsTheTermTheLearnerLacksServesItAndResumeRestoresIt)
 }
 
 TEST(IrlLearner, InductionNeedsTheExpertTrajectoriesAndRespectsTheBudget) {
-  learn::IrlConfig c = tinyConfig();
+  learn::RunConfig c = tinyConfig();
   c.induction.every = 1;
   c.induction.start = 1;
   learn::IrlInputs bare = irlInputs(cheetahModel(), Eigen::VectorXd::Constant(3, 5.0), 100.0);
@@ -660,7 +660,7 @@ TEST(IrlLearner, ARunOfARobotFromAParameterKeepsItsUrdf) {
   yaml.replace(yaml.find(line), line.size(), "  model: param:/gtest_irl_robot_description");
   io::writeFileAtomic(dir + "_robot.yaml", yaml);
   sim::setRobotDescription("/gtest_irl_robot_description", dir + "_described.urdf");
-  learn::IrlConfig cfg = tinyConfig();
+  learn::RunConfig cfg = tinyConfig();
   cfg.train.task = dir + "_robot.yaml";
   std::vector<core::Monomial> m = {core::Monomial::fromFactors({6})};  // rootx_vel
   learn::IrlInputs in = irlInputs(
@@ -681,7 +681,7 @@ TEST(IrlLearner, TheDefaultInductionAddsTheDegreeOneTermTheLearnerLacks) {
   ASSERT_TRUE(defaults.enabled());
   EXPECT_EQ(defaults.gap, core::InductionGap::Gain);
   EXPECT_TRUE(defaults.only_while_failing);
-  learn::IrlConfig c = tinyConfig();
+  learn::RunConfig c = tinyConfig();
   c.induction = defaults;
   c.induction.start = 1;  // the tiny run has one iteration; the schedule is all that differs
   c.induction.every = 1;

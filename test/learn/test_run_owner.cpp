@@ -76,7 +76,7 @@ TEST(RunOwner, WritesEachStateWithItsMessage) {
 
 TEST(RunOwner, RunLearningRecordsRunningAfterEachIterationThenDone) {
   const std::string dir = tempDir("run_owner_done");
-  const learn::IrlConfig c = tinyConfig();
+  const learn::RunConfig c = tinyConfig();
   const std::vector<StateTrajectory> expert = bshinExpert();
   const io::SelectionRecord sel = tinySelection(c, expert);
   learn::LearningCallbacks cb;
@@ -102,7 +102,7 @@ TEST(RunOwner, RunLearningRecordsRunningAfterEachIterationThenDone) {
 
 TEST(RunOwner, AStopBetweenIterationsAndOneInsideAnIterationAreRecordedStoppedAndResumeContinues) {
   const std::string dir = tempDir("run_owner_stopped");
-  learn::IrlConfig c = tinyConfig();
+  learn::RunConfig c = tinyConfig();
   c.iterations = 3;
   c.sac_steps_per_iteration = 100000000;  // iteration 2 would take hours: only a stop ends it
   const std::vector<StateTrajectory> expert = bshinExpert();
@@ -150,7 +150,7 @@ TEST(RunOwner, AStopBetweenIterationsAndOneInsideAnIterationAreRecordedStoppedAn
   EXPECT_FALSE(std::filesystem::exists(dir + "/" + learn::run_files::rewardIter(2)));
   // 3. resumed with irl.iterations 1 (it may change on a resume): the checkpoint of iteration 1
   //    is the whole run, done
-  learn::IrlConfig one = c;
+  learn::RunConfig one = c;
   one.iterations = 1;
   out = learn::runLearning(one, &sel, expert, dir, true, {}, cliOptions());
   EXPECT_TRUE(out.finished);
@@ -163,7 +163,7 @@ TEST(RunOwner, AStopBetweenIterationsAndOneInsideAnIterationAreRecordedStoppedAn
 }
 
 TEST(RunOwner, AnAbortReasonIsRecordedFailedAndALearnerErrorIsRecordedAndThrown) {
-  const learn::IrlConfig c = tinyConfig();
+  const learn::RunConfig c = tinyConfig();
   const std::vector<StateTrajectory> expert = bshinExpert();
   const io::SelectionRecord sel = tinySelection(c, expert);
   {  // irl_learner's ~abort_run while IRL runs: the stop is a failure with the caller's reason
@@ -184,7 +184,7 @@ TEST(RunOwner, AnAbortReasonIsRecordedFailedAndALearnerErrorIsRecordedAndThrown)
   }
   {  // a learner that refuses its settings once the run is accepted: failed with its error, thrown
     const std::string dir = tempDir("run_owner_error");
-    learn::IrlConfig bad = c;
+    learn::RunConfig bad = c;
     bad.induction.every = 1;  // induction needs the expert's trajectories
     bad.induction.start = 1;
     try {
@@ -202,14 +202,14 @@ TEST(RunOwner, AnAbortReasonIsRecordedFailedAndALearnerErrorIsRecordedAndThrown)
 
 TEST(RunOwner, ARefusedResumeLeavesTheStatusByteIdentical) {
   const std::string dir = tempDir("run_owner_refused");
-  learn::IrlConfig c = tinyConfig();
+  learn::RunConfig c = tinyConfig();
   c.iterations = 1;
   const std::vector<StateTrajectory> expert = bshinExpert();
   const io::SelectionRecord sel = tinySelection(c, expert);
   learn::runLearning(c, &sel, expert, dir, false, {}, cliOptions());
   const std::string before = io::readFile(dir + "/" + learn::run_files::kStatus);
   std::this_thread::sleep_for(std::chrono::milliseconds(1100));  // a rewrite would carry a later time
-  learn::IrlConfig other = c;
+  learn::RunConfig other = c;
   other.iterations = 2;
   other.learning_rate = 0.07;  // another setting: checkResume() refuses it
   EXPECT_THROW(learn::runLearning(other, &sel, expert, dir, true, {}, cliOptions()), std::exception);

@@ -61,7 +61,7 @@ class LearnAdversarial(unittest.TestCase):
         self.assertEqual(len(drows), iterations)
         self.assertTrue(all(float(r['accuracy_expert']) >= 0 for r in drows))
         with open(os.path.join(run_dir, 'settings.yaml')) as f:
-            self.assertEqual(yaml.safe_load(f)['adversarial.kind'], kind)
+            self.assertEqual(yaml.safe_load(f)['learner'], kind)
         return disc
 
     def evaluate(self, run_dir, disc):

@@ -69,7 +69,7 @@ struct CheckpointFields {
 ///
 /// Keys in the file's order: completed_iterations, kind (absent in the oldest checkpoints),
 /// trainer (the trainer's checkpoint file), with_buffer, wall_s_total, the kind's keys,
-/// config (IrlConfig::settings() as text), history_columns (absent before they were named:
+/// config (RunConfig::settings() as text), history_columns (absent before they were named:
 /// rows by position) and history (one flow list of numbers per completed iteration, .nan
 /// where not measured).
 struct CheckpointState {

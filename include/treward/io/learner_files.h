@@ -12,7 +12,7 @@
 namespace treward::io {
 
 /// @brief The text of settings.yaml: every setting of a run, @p settings as (key, text) in
-///        order (learn::IrlConfig::settings()).
+///        order (learn::RunConfig::settings()).
 std::string runSettingsText(const std::vector<std::pair<std::string, std::string>>& settings);
 
 /// IRL's inputs.yaml: what a run learns from.

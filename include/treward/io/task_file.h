@@ -6,7 +6,7 @@
 ///
 /// Owners: `state_names:` and `selection:` are parsed here (core::SelectionConfig); `robot:`
 /// by sim::RobotSpec::fromYaml(); `irl:`, `sac:`, `adversarial:` and `induction:` by
-/// learn::IrlConfig::fromYaml() (they are the task's layer of the run settings).
+/// learn::RunConfig::fromYaml() (they are the task's layer of the run settings).
 #include <memory>
 #include <string>
 #include <vector>
@@ -30,7 +30,7 @@ struct TaskFile {
   /// @brief Whether the file has a `robot:` section (a value other than null).
   bool hasRobot() const { return robot.IsDefined() && !robot.IsNull(); }
   /// The run-setting sections `irl:`, `sac:`, `adversarial:`, `induction:` (absent ones left
-  /// out), for learn::IrlConfig::fromYaml().
+  /// out), for learn::RunConfig::fromYaml().
   YAML::Node settings;
 
   /// @brief The keys a task file may hold at its top level.

@@ -52,10 +52,10 @@ struct ExpertTransitions {
 ///        evaluate` (from discriminator.bin).
 class AdversarialReward {
  public:
-  /// @brief A new, untrained discriminator of @p cfg.kind (gail or airl).
+  /// @brief A new, untrained discriminator of @p kind (gail or airl) with @p cfg's settings.
   /// @param mean, scale the states' standardisation (the expert's mean and std)
   /// @throw std::invalid_argument for kind irl or bad settings.
-  AdversarialReward(const AdversarialConfig& cfg, double gamma, Eigen::VectorXd mean, Eigen::VectorXd scale,
+  AdversarialReward(LearnerKind kind, const AdversarialConfig& cfg, double gamma, Eigen::VectorXd mean, Eigen::VectorXd scale,
                     uint64_t seed);
   /// @brief From a discriminator file (with its optimiser state when it has one).
   /// @throw std::invalid_argument if the file's parameters do not fit its architecture.
@@ -125,9 +125,9 @@ class AdversarialLearner : public Learner {
  public:
   /// @param expert the expert's trajectories (the bag's): the discriminator's class 1, the
   ///        standardisation, the expert-state resets and W1
-  /// @throw std::invalid_argument if cfg.adversarial.kind is not gail or airl, there are no
+  /// @throw std::invalid_argument if cfg.learner is not gail or airl, there are no
   ///        expert pairs or their dimension is not the task's.
-  AdversarialLearner(IrlConfig cfg, const std::vector<StateTrajectory>& expert, std::string run_dir);
+  AdversarialLearner(RunConfig cfg, const std::vector<StateTrajectory>& expert, std::string run_dir);
   ~AdversarialLearner() override;
 
   /// The discriminator's reward.

@@ -25,7 +25,6 @@ const core::EnumNames<LearnerKind>& learnerKindNames();
 ///        + (irl.iterations - 1) x irl.sac_steps_per_iteration env steps, the same iterations
 ///        (each ends with the learner's rollouts and a metrics row).
 struct AdversarialConfig {
-  LearnerKind kind = LearnerKind::Irl;  ///< set by `treward learn --mode gail|airl`
   std::vector<int> hidden{64, 64};      ///< hidden layers of D (GAIL) and of g and h (AIRL)
   double lr = 3e-4;                     ///< Adam step of the discriminator
   double logit_penalty = 0.01;          ///< penalty * mean(logit^2): the stabiliser

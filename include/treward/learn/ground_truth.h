@@ -24,9 +24,9 @@ class GroundTruthLearner : public Learner {
  public:
   /// @param expert the expert's trajectories (the bag's): the expert-state resets, W1 and the
   ///        verdict
-  /// @throw std::invalid_argument if cfg.adversarial.kind is not ground_truth, there are no
+  /// @throw std::invalid_argument if cfg.learner is not ground_truth, there are no
   ///        expert pairs or their dimension is not the task's.
-  GroundTruthLearner(IrlConfig cfg, const std::vector<StateTrajectory>& expert, std::string run_dir);
+  GroundTruthLearner(RunConfig cfg, const std::vector<StateTrajectory>& expert, std::string run_dir);
   ~GroundTruthLearner() override;
 
   std::string report(const IterationRecord& r) const override;

@@ -31,7 +31,7 @@ struct IrlInputs {
   /// only measure progress; the update uses mu_e alone.
   RowMatrixXd expert_states;
   /// Pooled per-state std of each term (selection's feature_scale); empty = no per-feature
-  /// scaling (IrlConfig::precondition and weight_bound are then ignored).
+  /// scaling (RunConfig::precondition and weight_bound are then ignored).
   Eigen::VectorXd feature_scale;
   /// Lengths of the expert trajectories stacked in expert_states, in order (needed by feature
   /// induction, which computes a new term's mu_e per trajectory; may be empty otherwise).
@@ -49,7 +49,7 @@ class IrlLearner : public Learner {
  public:
   /// @throw std::invalid_argument if mu_e and the model's term count differ, or the model's
   ///        dimension differs from the task's.
-  IrlLearner(IrlConfig cfg, IrlInputs inputs, std::string run_dir);
+  IrlLearner(RunConfig cfg, IrlInputs inputs, std::string run_dir);
   ~IrlLearner() override;
 
   /// Current reward (revision = completed iterations).
@@ -89,8 +89,8 @@ class IrlLearner : public Learner {
 };
 
 /// @brief Check, without writing anything, that the run in @p run_dir may be resumed: its
-///        checkpoint (if any) was made with the same settings (IrlConfig::settings(), but for
-///        IrlConfig::resumeConflict()) and, when @p inputs is given, the same selection (mu_e
+///        checkpoint (if any) was made with the same settings (RunConfig::settings(), but for
+///        RunConfig::resumeConflict()) and, when @p inputs is given, the same selection (mu_e
 ///        and terms). The CLI and irl_learner call it before they write anything into the run
 ///        directory, so a refused resume leaves every file as it was; IrlLearner::resume()
 ///        checks the same.
@@ -98,7 +98,7 @@ class IrlLearner : public Learner {
 ///        before the selection has arrived)
 /// @return the completed iterations of the checkpoint; 0 when there is none
 /// @throw std::runtime_error naming checkpoint/state.yaml and the first difference
-int checkResume(const std::string& run_dir, const IrlConfig& cfg, const IrlInputs* inputs);
+int checkResume(const std::string& run_dir, const RunConfig& cfg, const IrlInputs* inputs);
 
 /// @brief One-line summary of a finished iteration, as the node and `treward learn` log it:
 ///        "iteration i/M  |mu_e-mu_a| g  return(gt) m +- s  vx v  W1 w  env steps n (+k)  t s  ETA e s".
@@ -106,25 +106,25 @@ std::string iterationSummary(const IterationRecord& r, int iterations);
 
 
 /// Learning rate of iteration @p iteration (1-based): alpha * decay^(iteration - 1).
-double irlLearningRate(const IrlConfig& cfg, int iteration);
+double irlLearningRate(const RunConfig& cfg, int iteration);
 
 /// @brief One theta update with gradient @p grad = mu_e - mu_a (already scaled).
 /// @param iteration 1-based (Adam bias correction)
 /// @param state     Adam moments, sized on first use
-Eigen::VectorXd irlUpdate(const Eigen::VectorXd& theta, const Eigen::VectorXd& grad, const IrlConfig& cfg,
+Eigen::VectorXd irlUpdate(const Eigen::VectorXd& theta, const Eigen::VectorXd& grad, const RunConfig& cfg,
                           int iteration, IrlUpdateState& state);
 
 /// @brief irlUpdate() with the per-feature scale @p feature_scale (empty = plain irlUpdate()):
 ///        with cfg.precondition the gradient is divided by scale^2 first; with
 ///        cfg.weight_bound > 0 the result is clipped to |theta_k| <= weight_bound / scale_k.
 Eigen::VectorXd irlScaledUpdate(const Eigen::VectorXd& theta, const Eigen::VectorXd& grad,
-                                const Eigen::VectorXd& feature_scale, const IrlConfig& cfg, int iteration,
+                                const Eigen::VectorXd& feature_scale, const RunConfig& cfg, int iteration,
                                 IrlUpdateState& state);
 
 /// @brief The IRL gradient: mu_e - mu_a, divided by @p expert_mean_length when
 ///        cfg.gradient_per_state and the expectation is the sum form (mean and discounted
 ///        expectations are per-state already).
-Eigen::VectorXd irlGradient(const Eigen::VectorXd& mu_e, const Eigen::VectorXd& mu_a, const IrlConfig& cfg,
+Eigen::VectorXd irlGradient(const Eigen::VectorXd& mu_e, const Eigen::VectorXd& mu_a, const RunConfig& cfg,
                             double expert_mean_length);
 
 }  // namespace treward::learn

@@ -68,7 +68,7 @@ struct IterationRecord {
 ///
 /// Run directory (every kind; names in learn::run_files): `policy.bin` (latest SAC actor),
 /// `metrics.csv` (metricsCsv()), `progress.yaml` (the last iteration, for scripts),
-/// `settings.yaml` (IrlConfig::settings()) and `checkpoint/` (`state.yaml` written last and
+/// `settings.yaml` (RunConfig::settings()) and `checkpoint/` (`state.yaml` written last and
 /// atomically, naming the files it needs; its history has named columns), so a kill at any
 /// moment loses at most the iteration in progress. Each kind adds its own files.
 ///
@@ -99,8 +99,8 @@ class Learner {
   IterationRecord runIteration(const LogFn& log = {});
   const std::vector<IterationRecord>& history() const { return history_; }
   const std::string& runDir() const { return run_dir_; }
-  const IrlConfig& config() const { return cfg_; }
-  LearnerKind kind() const { return cfg_.adversarial.kind; }
+  const RunConfig& config() const { return cfg_; }
+  LearnerKind kind() const { return cfg_.learner; }
   SacTrainer& trainer() { return *trainer_; }
   /// @brief Ctrl-C: while @p stop is true runIteration() throws TrainingStopped within
   ///        milliseconds, without writing that iteration's outputs; the last checkpoint stays
@@ -131,7 +131,7 @@ class Learner {
   /// @param expert_states the expert's states (W1, the verdict; may be empty)
   /// @param expert_lengths their trajectories' lengths in order (the verdict's demos-against-
   ///        demos gap and episode length; empty = one trajectory)
-  Learner(IrlConfig cfg, std::string run_dir, RowMatrixXd expert_states,
+  Learner(RunConfig cfg, std::string run_dir, RowMatrixXd expert_states,
           std::vector<Eigen::Index> expert_lengths = {});
 
   /// Before the iteration's SAC steps: its learning rate, SAC's reward of the moment.
@@ -172,7 +172,7 @@ class Learner {
   ///        checkpoint is loaded; a kind whenever its reward changes.
   void pushReward();
 
-  IrlConfig cfg_;
+  RunConfig cfg_;
   std::string run_dir_;
   RowMatrixXd expert_states_;
   std::unique_ptr<SacTrainer> trainer_;
@@ -225,12 +225,12 @@ std::string verdictLine(const IterationRecord& r);
 void summariseRollouts(const std::vector<Rollout>& rolls, const RowMatrixXd& expert_states,
                        int wasserstein_states, const Eigen::VectorXd& scale, uint64_t seed, IterationRecord& rec);
 
-/// @brief Write run_dir/settings.yaml: every setting of the run (IrlConfig::settings(), the IRL
+/// @brief Write run_dir/settings.yaml: every setting of the run (RunConfig::settings(), the IRL
 ///        seed and the learner kind among them), so that results tables can be built from run
 ///        directories alone (scripts/runs_table.py). Atomic.
-void writeRunSettings(const std::string& run_dir, const IrlConfig& cfg);
+void writeRunSettings(const std::string& run_dir, const RunConfig& cfg);
 
-/// @brief The factor on the learned reward that SAC trains on (IrlConfig::sac_reward_normalization).
+/// @brief The factor on the learned reward that SAC trains on (RunConfig::sac_reward_normalization).
 /// @return 1 for None; for ExpertStd 1 / sigma, sigma the sample std of @p model over the rows
 ///         of @p expert_states (1 when there are fewer than two rows or sigma is 0: a constant
 ///         reward has no spread to divide by).
@@ -238,18 +238,18 @@ double sacRewardScale(const core::RewardModel& model, SacRewardNormalization how
                       const Eigen::Ref<const RowMatrixXd>& expert_states);
 
 /// The env of a run's per-iteration rollouts: the training termination rule, at most 4 copies.
-std::unique_ptr<sim::VecEnv> makeRolloutEnv(const IrlConfig& cfg);
+std::unique_ptr<sim::VecEnv> makeRolloutEnv(const RunConfig& cfg);
 
 /// @brief The checkpoint's state.yaml of @p run_dir (io::readCheckpointStateFile), or nullopt
 ///        when there is none.
 /// @throw std::runtime_error naming the file when it exists but cannot be read.
 std::optional<io::CheckpointState> readCheckpointState(const std::string& run_dir);
 
-/// @brief Check a checkpoint's settings against @p cfg (IrlConfig::settings(), but for
-///        IrlConfig::resumeConflict()) and its learner kind; @p s as readCheckpointState().
+/// @brief Check a checkpoint's settings against @p cfg (RunConfig::settings(), but for
+///        RunConfig::resumeConflict()) and its learner kind; @p s as readCheckpointState().
 /// @return the completed iterations of the checkpoint; 0 when @p s is empty
 /// @throw std::runtime_error naming @p state and the first difference
 int checkCheckpointSettings(const std::optional<io::CheckpointState>& s, const std::string& state,
-                            const IrlConfig& cfg);
+                            const RunConfig& cfg);
 
 }  // namespace treward::learn

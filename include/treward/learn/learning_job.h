@@ -17,7 +17,7 @@ namespace treward::learn {
 
 /// @brief @p cfg for the selection @p sel: mu_a uses the feature expectation mu_e was computed
 ///        with (the task file's selection.expectation is its one source).
-IrlConfig configForSelection(IrlConfig cfg, const io::SelectionRecord& sel);
+RunConfig configForSelection(RunConfig cfg, const io::SelectionRecord& sel);
 
 /// @brief The IRL inputs of a selection.
 /// @param expert the expert's trajectories, for the Wasserstein metric, the expert-state resets
@@ -61,7 +61,7 @@ struct LearningOutcome {
   core::Verdict verdict;
 };
 
-/// @brief The learning job of every learner kind into @p out: IRL (cfg.adversarial.kind irl)
+/// @brief The learning job of every learner kind into @p out: IRL (cfg.learner irl)
 ///        from the selection @p sel, the adversarial baselines and the ground-truth reference
 ///        from the expert trajectories alone.
 ///
@@ -81,7 +81,7 @@ struct LearningOutcome {
 ///        expert-state resets, feature induction (IRL: may be empty when none of these is used)
 /// @throw std::invalid_argument / std::runtime_error for a missing or mismatched selection or a
 ///        refused resume (status.yaml untouched), or a learner failure (recorded `failed`).
-LearningOutcome runLearning(const IrlConfig& cfg, const io::SelectionRecord* sel,
+LearningOutcome runLearning(const RunConfig& cfg, const io::SelectionRecord* sel,
                             const std::vector<StateTrajectory>& expert, const std::string& out, bool resume,
                             const LearningCallbacks& cb = {}, const RunOwnerOptions& owner = {});
 

@@ -1,8 +1,8 @@
 #pragma once
 /// @file run_config.h
 /// @brief The settings of a learning run: the `irl:`, `sac:`, `adversarial:` and `induction:`
-///        sections of a profile and a task file, in one struct (IrlConfig) for every learner
-///        kind. Parsed by IrlConfig::fromYaml / fromFile (irl.cpp holds the one key table).
+///        sections of a profile and a task file, in one struct (RunConfig) for every learner
+///        kind. Parsed by RunConfig::fromYaml / fromFile (irl.cpp holds the one key table).
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -89,15 +89,17 @@ struct IrlUpdateState {
   Eigen::VectorXd m, v;
 };
 
-/// @brief SAC settings of the shipped IRL recipe (IrlConfig::train's defaults): 4 envs,
+/// @brief SAC settings of the shipped IRL recipe (RunConfig::train's defaults): 4 envs,
 ///        5000 random-action steps, 0.5 updates per transition, a 400k buffer, Gymnasium's
 ///        termination off (a task file turns it on for the tasks that fall).
 TrainConfig irlTrainDefaults();
 
-/// @brief IRL configuration: the `irl:` and `sac:` sections of a profile and a task file.
-///        The defaults are the shipped recipe (the `standard` profile's budget, 400k env
-///        steps); config/profiles/paper.yaml holds the paper's settings.
-struct IrlConfig {
+/// @brief A learning run's configuration, for every learner kind (IRL, the adversarial
+///        baselines, the ground-truth reference): the `irl:`, `sac:`, `adversarial:` and
+///        `induction:` sections of a profile and a task file. The defaults are the shipped
+///        recipe (the `standard` profile's budget, 400k env steps); config/profiles/paper.yaml
+///        holds the paper's settings. (Called IrlConfig before; that name is deprecated.)
+struct RunConfig {
   int iterations = 75;          ///< M (paper: 50)
   double learning_rate = 0.2;   ///< alpha, in feature-std units with precondition (paper: 0.05)
   double lr_decay = 0.99;       ///< alpha_i = alpha * decay^i
@@ -142,8 +144,10 @@ struct IrlConfig {
   ///        selection record; a profile cannot set it, so mu_e and mu_a cannot disagree)
   core::ExpectationOptions expectation;
   TrainConfig train = irlTrainDefaults();  ///< SAC and env settings
-  /// The learner (`adversarial.kind`: irl, or a baseline set by `treward learn --mode`) and the
-  /// adversarial baselines' discriminator settings (the `adversarial:` section; unused by IRL).
+  /// The learner kind (settings.yaml's `learner`): irl, or the adversarial baselines and the
+  /// ground-truth reference, set by `treward learn --learner`, learn.launch `mode:=`.
+  LearnerKind learner = LearnerKind::Irl;
+  /// The adversarial baselines' discriminator settings (the `adversarial:` section; unused by IRL).
   AdversarialConfig adversarial;
   InductionConfig induction;  ///< the `induction:` section (off by default)
   uint64_t seed = 0;
@@ -159,7 +163,7 @@ struct IrlConfig {
   ///
   /// From @p task_file (io::TaskFile, read once) come its run-setting sections and the robot's
   /// `episode_steps` / `reset.demos` (sim::RobotRunDefaults); nullptr = no task file.
-  static IrlConfig fromYaml(const YAML::Node& profile, const std::string& task,
+  static RunConfig fromYaml(const YAML::Node& profile, const std::string& task,
                             const io::TaskFile* task_file = nullptr);
   /// @brief Read the profile file @p path for @p task, with its `base:` chain (a profile may
   ///        extend another: `base: standard`, a name in the same folder or config/profiles/,
@@ -167,7 +171,7 @@ struct IrlConfig {
   ///        sections (nullptr = none; a front end's sim::ResolvedTask::settings).
   /// @throw std::invalid_argument "<path>: <key>: <problem>" (unreadable file, YAML error, bad
   ///        key, a base cycle).
-  static IrlConfig fromFile(const std::string& path, const std::string& task, const io::TaskFile* task_file = nullptr);
+  static RunConfig fromFile(const std::string& path, const std::string& task, const io::TaskFile* task_file = nullptr);
   /// @brief The profile file @p path with its `base:` chain merged in (the base first, each
   ///        file's keys override its base's; mappings merge, everything else is replaced),
   ///        without `base:`: what fromFile() reads, and what a sweep sends to its runs
@@ -183,7 +187,7 @@ struct IrlConfig {
   ///        them: `sac.threads` 0 (auto) and `sac.precision` auto (rl::SacConfig::
   ///        resolvedThreads(), resolvedPrecision()). What settings.yaml records and a resume
   ///        compares.
-  IrlConfig resolvedHere() const;
+  RunConfig resolvedHere() const;
   /// @brief Whether a run with setting @p key at @p now (settings() text) may resume a
   ///        checkpoint that recorded @p was. Every setting must be the same but
   ///        irl.iterations (extend or shorten a run), the thread counts (speed only) and
@@ -193,5 +197,8 @@ struct IrlConfig {
   ///         resumeConflict())
   static std::string resumeConflict(const std::string& key, const std::string& was, const std::string& now);
 };
+
+/// @deprecated The run configuration's old name; use RunConfig (removed in the next release).
+using IrlConfig [[deprecated("use treward::learn::RunConfig")]] = RunConfig;
 
 }  // namespace treward::learn

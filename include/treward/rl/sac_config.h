@@ -38,7 +38,7 @@ struct SacConfig {
   Eigen::VectorXf action_high;
 
   /// The ranges of the numeric fields, written once: validate() checks them, and the profile
-  /// key table (learn::IrlConfig's sac.* keys) reads them.
+  /// key table (learn::RunConfig's sac.* keys) reads them.
   static constexpr core::Interval kGammaRange{0.0, 1.0};
   static constexpr core::Interval kTauRange{0.0, 1.0, /*lo_open=*/true};
   static constexpr core::Interval kLrRange = core::above(0.0);

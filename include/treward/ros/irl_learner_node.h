@@ -100,7 +100,7 @@ class IrlLearnerNode {
   treward::RewardModel modelMsg(const core::RewardModel& m) const;
 
   Params params_;
-  learn::IrlConfig cfg_;
+  learn::RunConfig cfg_;
   /// status.yaml: the node's own early states (waiting for the selection, a failure or a stop
   /// before it arrives); the learning's are runLearning()'s, with the same options
   std::optional<learn::RunOwner> owner_;

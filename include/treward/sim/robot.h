@@ -133,7 +133,7 @@ struct RobotSpec {
 
 /// @brief The robot keys that are also the defaults of run settings: `robot.episode_steps`
 ///        (sac.max_episode_steps) and `robot.reset.demos` (irl.expert_reset_prob). Read here for
-///        RobotSpec::fromYaml() and learn::IrlConfig alike; absent keys are empty.
+///        RobotSpec::fromYaml() and learn::RunConfig alike; absent keys are empty.
 struct RobotRunDefaults {
   std::optional<int> episode_steps;
   std::optional<double> reset_demos;

@@ -1,4 +1,4 @@
-// Tests of learn::IrlConfig: profiles, their base chain, the task file's layer, ranges and the levers.
+// Tests of learn::RunConfig: profiles, their base chain, the task file's layer, ranges and the levers.
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -27,13 +27,13 @@ using namespace treward;
 using namespace treward::learn_test;
 
 // Defaults (the recipe) < profile (with its base chain) < task file < the profile's tasks.<task>.
-TEST(IrlConfig, LayersOfProfileBaseAndTaskFile) {
+TEST(RunConfig, LayersOfProfileBaseAndTaskFile) {
   const std::string base = writeTemp("base_profile.yaml", "irl: {iterations: 5, learning_rate: 0.3}\nsac: {lr: 0.001}\n");
   const std::string derived = writeTemp(
       "derived_profile.yaml",
       "base: treward_base_profile.yaml\nirl: {iterations: 7}\ntasks: {hopper: {irl: {rollouts: 9}}}\n");
   const std::string task = writeTemp("task.yaml", "irl: {learning_rate: 0.35, rollouts: 3}\nsac: {terminate_when_unhealthy: true}\n");
-  const learn::IrlConfig c = learn::IrlConfig::fromFile(derived, "hopper", io::TaskFile::load(task).get());
+  const learn::RunConfig c = learn::RunConfig::fromFile(derived, "hopper", io::TaskFile::load(task).get());
   EXPECT_EQ(c.iterations, 7);                     // the derived profile over its base
   EXPECT_DOUBLE_EQ(c.train.sac.lr, 0.001);        // from the base
   EXPECT_DOUBLE_EQ(c.learning_rate, 0.35);        // the task file over the profiles
@@ -42,35 +42,35 @@ TEST(IrlConfig, LayersOfProfileBaseAndTaskFile) {
   EXPECT_EQ(c.train.buffer_capacity, 400000u);    // the recipe's default
   // the merged profile alone (what a sweep sends its runs): the base's keys under the derived
   // file's, no base: key
-  const YAML::Node m = learn::IrlConfig::mergedProfile(derived);
+  const YAML::Node m = learn::RunConfig::mergedProfile(derived);
   EXPECT_FALSE(m["base"]);
   EXPECT_EQ(m["irl"]["iterations"].as<int>(), 7);
   EXPECT_DOUBLE_EQ(m["irl"]["learning_rate"].as<double>(), 0.3);
   EXPECT_DOUBLE_EQ(m["sac"]["lr"].as<double>(), 0.001);
   EXPECT_EQ(m["tasks"]["hopper"]["irl"]["rollouts"].as<int>(), 9);
-  EXPECT_EQ(learn::IrlConfig::fromYaml(m, "hopper", io::TaskFile::load(task).get()).settings(), c.settings());
+  EXPECT_EQ(learn::RunConfig::fromYaml(m, "hopper", io::TaskFile::load(task).get()).settings(), c.settings());
   // the recipe is the default: the shipped standard profile adds nothing to it
   const std::string root = std::string(TREWARD_TEST_DIR) + "/../config/";
-  EXPECT_EQ(learn::IrlConfig::fromFile(root + "profiles/standard.yaml", "half_cheetah").settings(),
+  EXPECT_EQ(learn::RunConfig::fromFile(root + "profiles/standard.yaml", "half_cheetah").settings(),
             [] {
-              learn::IrlConfig d;
+              learn::RunConfig d;
               d.train.task = "half_cheetah";
               return d.settings();
             }());
   // a task file's bad key names that file; a base cycle is refused
   const std::string bad_task = writeTemp("bad_task.yaml", "sac: {lr: fast}\n");
   try {
-    learn::IrlConfig::fromFile(base, "hopper", io::TaskFile::load(bad_task).get());
+    learn::RunConfig::fromFile(base, "hopper", io::TaskFile::load(bad_task).get());
     ADD_FAILURE() << "a bad task-file value was accepted";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find(bad_task + ": sac.lr: expects a number"), std::string::npos) << e.what();
   }
   const std::string a = writeTemp("cycle_a.yaml", "base: treward_cycle_b.yaml\n");
   writeTemp("cycle_b.yaml", "base: treward_cycle_a.yaml\n");
-  EXPECT_THROW(learn::IrlConfig::fromFile(a, "hopper"), std::invalid_argument);
+  EXPECT_THROW(learn::RunConfig::fromFile(a, "hopper"), std::invalid_argument);
   // irl.expectation is the selection's, not a run setting: refused, naming the key
   try {
-    learn::IrlConfig::fromYaml(YAML::Load("irl: {expectation: mean}"), "hopper");
+    learn::RunConfig::fromYaml(YAML::Load("irl: {expectation: mean}"), "hopper");
     ADD_FAILURE() << "irl.expectation was accepted";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("irl.expectation: is not a run setting"), std::string::npos) << e.what();
@@ -78,32 +78,32 @@ TEST(IrlConfig, LayersOfProfileBaseAndTaskFile) {
   // the IRL's expectation is the selection's
   io::SelectionRecord sel;
   sel.expectation.kind = core::ExpectationKind::Mean;
-  EXPECT_EQ(learn::configForSelection(learn::IrlConfig::fromYaml(YAML::Load("{}"), "hopper"), sel).expectation.kind,
+  EXPECT_EQ(learn::configForSelection(learn::RunConfig::fromYaml(YAML::Load("{}"), "hopper"), sel).expectation.kind,
             core::ExpectationKind::Mean);
 }
 
-TEST(IrlConfig, RobotEpisodeLengthAndDemoResetsAreTheTaskFilesDefaults) {
+TEST(RunConfig, RobotEpisodeLengthAndDemoResetsAreTheTaskFilesDefaults) {
   const YAML::Node profile = YAML::Load("irl: {expert_reset_prob: 0.5}\nsac: {max_episode_steps: 1000}");
   const YAML::Node robot = YAML::Load("robot: {model: x.urdf, episode_steps: 120, reset: {demos: 0.25}}");
   const io::TaskFile robot_file = io::TaskFile::fromYaml(robot, "");
-  learn::IrlConfig c = learn::IrlConfig::fromYaml(profile, "my_robot", &robot_file);
+  learn::RunConfig c = learn::RunConfig::fromYaml(profile, "my_robot", &robot_file);
   EXPECT_EQ(c.train.max_episode_steps, 120);  // the robot's episode over the profile's
   EXPECT_DOUBLE_EQ(c.expert_reset_prob, 0.25);
   const YAML::Node both =
       YAML::Load("robot: {episode_steps: 120, reset: {demos: 0.25}}\nirl: {expert_reset_prob: 0.1}");
   const io::TaskFile both_file = io::TaskFile::fromYaml(both, "");
-  EXPECT_DOUBLE_EQ(learn::IrlConfig::fromYaml(profile, "my_robot", &both_file).expert_reset_prob, 0.1);  // irl: wins
-  EXPECT_DOUBLE_EQ(learn::IrlConfig::fromYaml(profile, "my_robot").expert_reset_prob, 0.5);       // no robot
+  EXPECT_DOUBLE_EQ(learn::RunConfig::fromYaml(profile, "my_robot", &both_file).expert_reset_prob, 0.1);  // irl: wins
+  EXPECT_DOUBLE_EQ(learn::RunConfig::fromYaml(profile, "my_robot").expert_reset_prob, 0.5);       // no robot
   const io::TaskFile bad = io::TaskFile::fromYaml(YAML::Load("robot: {reset: {demos: 2}}"), "");
-  EXPECT_THROW(learn::IrlConfig::fromYaml(profile, "r", &bad), std::invalid_argument);
+  EXPECT_THROW(learn::RunConfig::fromYaml(profile, "r", &bad), std::invalid_argument);
 }
 
 // A field's range is written once (rl::SacConfig's kTauRange ...): a profile and a config built
 // in code refuse the same values with the same range.
-TEST(IrlConfig, RangesAreWrittenOnceForProfilesAndCode) {
+TEST(RunConfig, RangesAreWrittenOnceForProfilesAndCode) {
   auto profileError = [](const std::string& yaml) {
     try {
-      learn::IrlConfig::fromYaml(YAML::Load(yaml), "hopper");
+      learn::RunConfig::fromYaml(YAML::Load(yaml), "hopper");
     } catch (const std::invalid_argument& e) {
       return std::string(e.what());
     }
@@ -140,53 +140,53 @@ TEST(IrlConfig, RangesAreWrittenOnceForProfilesAndCode) {
   EXPECT_NE(profileError("irl: {iterations: 0}").find("irl.iterations: expects an integer in [1, "), std::string::npos);
 }
 
-TEST(IrlConfig, ProfileYamlAndErrors) {
+TEST(RunConfig, ProfileYamlAndErrors) {
   const YAML::Node p = YAML::Load(
       "irl: {iterations: 3, learning_rate: 0.1, update: adam}\n"
       "sac: {batch_size: 64, num_envs: 2}\n"
       "tasks: {hopper: {irl: {learning_rate: 0.2}}}\n");
-  const learn::IrlConfig c = learn::IrlConfig::fromYaml(p, "hopper");
+  const learn::RunConfig c = learn::RunConfig::fromYaml(p, "hopper");
   EXPECT_EQ(c.iterations, 3);
   EXPECT_DOUBLE_EQ(c.learning_rate, 0.2);
   EXPECT_EQ(c.update, learn::IrlUpdate::Adam);
   EXPECT_EQ(c.train.sac.batch_size, 64);
   EXPECT_FALSE(c.train.terminate_when_unhealthy);
-  EXPECT_THROW(learn::IrlConfig::fromYaml(YAML::Load("irl: {iteratons: 3}"), "hopper"), std::invalid_argument);
-  EXPECT_THROW(learn::IrlConfig::fromYaml(YAML::Load("irl: {update: newton}"), "hopper"), std::invalid_argument);
-  EXPECT_THROW(learn::IrlConfig::fromYaml(YAML::Load("irl: {iterations: 0}"), "hopper"), std::invalid_argument);
+  EXPECT_THROW(learn::RunConfig::fromYaml(YAML::Load("irl: {iteratons: 3}"), "hopper"), std::invalid_argument);
+  EXPECT_THROW(learn::RunConfig::fromYaml(YAML::Load("irl: {update: newton}"), "hopper"), std::invalid_argument);
+  EXPECT_THROW(learn::RunConfig::fromYaml(YAML::Load("irl: {iterations: 0}"), "hopper"), std::invalid_argument);
   const std::string root = std::string(TREWARD_TEST_DIR) + "/../config/";
   for (const char* f : {"quick.yaml", "paper.yaml", "standard.yaml", "long.yaml", "experiments/quick_adam_30x5k.yaml",
                         "experiments/standard_775k.yaml"})
     for (const char* t : {"half_cheetah", "hopper", "walker2d", "ant"})
-      EXPECT_NO_THROW(learn::IrlConfig::fromFile(root + "profiles/" + f, t, io::TaskFile::load(root + "tasks/" + t + ".yaml").get()))
+      EXPECT_NO_THROW(learn::RunConfig::fromFile(root + "profiles/" + f, t, io::TaskFile::load(root + "tasks/" + t + ".yaml").get()))
           << f << " " << t;
 }
 
-TEST(IrlConfig, NewLeversParseAndValidate) {
+TEST(RunConfig, NewLeversParseAndValidate) {
   const YAML::Node p = YAML::Load(
       "irl: {precondition: true, weight_bound: 3, expert_reset_prob: 0.5, sac_reset_every: 10, "
       "sac_reset_updates: 2000}\n");
-  const learn::IrlConfig c = learn::IrlConfig::fromYaml(p, "half_cheetah");
+  const learn::RunConfig c = learn::RunConfig::fromYaml(p, "half_cheetah");
   EXPECT_TRUE(c.precondition);
   EXPECT_DOUBLE_EQ(c.weight_bound, 3.0);
   EXPECT_DOUBLE_EQ(c.expert_reset_prob, 0.5);
   EXPECT_EQ(c.sac_reset_every, 10);
   EXPECT_EQ(c.sac_reset_updates, 2000);
-  const learn::IrlConfig a = learn::IrlConfig::fromYaml(
+  const learn::RunConfig a = learn::RunConfig::fromYaml(
       YAML::Load("sac: {terminate_when_unhealthy: true, absorbing_termination: true}"), "hopper");
   EXPECT_TRUE(a.train.terminate_when_unhealthy && a.train.absorbing_termination);
-  const learn::IrlConfig s = learn::IrlConfig::fromYaml(
+  const learn::RunConfig s = learn::RunConfig::fromYaml(
       YAML::Load("sac: {action_penalty: 0.5, target_entropy: -16, init_alpha: 0.1}"), "ant");
   EXPECT_DOUBLE_EQ(s.train.action_penalty, 0.5);
   EXPECT_DOUBLE_EQ(s.train.sac.target_entropy, -16.0);
   EXPECT_DOUBLE_EQ(s.train.sac.init_alpha, 0.1);
-  EXPECT_TRUE(std::isnan(learn::IrlConfig::fromYaml(YAML::Load("{}"), "ant").train.sac.target_entropy));
+  EXPECT_TRUE(std::isnan(learn::RunConfig::fromYaml(YAML::Load("{}"), "ant").train.sac.target_entropy));
   for (const char* bad : {"irl: {expert_reset_prob: 1.5}", "irl: {weight_bound: -1}", "irl: {sac_reset_every: -2}",
                           "sac: {absorbing_termination: true}", "sac: {action_penalty: -0.1}",
                           "sac: {init_alpha: 0}", "sac: {target_entropy: .inf}"})
-    EXPECT_THROW(learn::IrlConfig::fromYaml(YAML::Load(bad), "half_cheetah"), std::invalid_argument) << bad;
+    EXPECT_THROW(learn::RunConfig::fromYaml(YAML::Load(bad), "half_cheetah"), std::invalid_argument) << bad;
   // resets need the expert states
-  learn::IrlConfig r = tinyConfig();
+  learn::RunConfig r = tinyConfig();
   r.expert_reset_prob = 0.5;
   learn::IrlInputs in = irlInputs(cheetahModel(), Eigen::VectorXd::Constant(3, 5.0), 100.0);
   try {
@@ -197,13 +197,13 @@ TEST(IrlConfig, NewLeversParseAndValidate) {
   }
 }
 
-TEST(IrlConfig, InductionSectionParsesAndValidates) {
-  const learn::IrlConfig dflt = learn::IrlConfig::fromYaml(YAML::Load("{}"), "ant");
+TEST(RunConfig, InductionSectionParsesAndValidates) {
+  const learn::RunConfig dflt = learn::RunConfig::fromYaml(YAML::Load("{}"), "ant");
   EXPECT_TRUE(dflt.induction.enabled());  // on by default (docs/irl.md, "Feature induction")
   EXPECT_EQ(dflt.induction.gap, core::InductionGap::Gain);
   EXPECT_TRUE(dflt.induction.only_while_failing);
-  EXPECT_FALSE(learn::IrlConfig::fromYaml(YAML::Load("induction: {every: 0}"), "ant").induction.enabled());
-  const learn::IrlConfig on = learn::IrlConfig::fromYaml(
+  EXPECT_FALSE(learn::RunConfig::fromYaml(YAML::Load("induction: {every: 0}"), "ant").induction.enabled());
+  const learn::RunConfig on = learn::RunConfig::fromYaml(
       YAML::Load("induction: {every: 5, start: 3, per_step: 1, min_gap: 2.5, max_added: 4, max_terms: 24, "
                  "gap: pooled_std}"),
       "ant");
@@ -217,18 +217,18 @@ TEST(IrlConfig, InductionSectionParsesAndValidates) {
   EXPECT_EQ(on.induction.gap, core::InductionGap::PooledStd);
   EXPECT_DOUBLE_EQ(on.induction.max_correlation, 0.95);  // the default
   EXPECT_TRUE(on.induction.only_while_failing);
-  const learn::IrlConfig ungated = learn::IrlConfig::fromYaml(
+  const learn::RunConfig ungated = learn::RunConfig::fromYaml(
       YAML::Load("induction: {every: 5, max_correlation: 0.9, only_while_failing: false}"), "ant");
   EXPECT_DOUBLE_EQ(ungated.induction.max_correlation, 0.9);
   EXPECT_FALSE(ungated.induction.only_while_failing);
   // the task file and the profile's tasks.<task> block may set it too
-  const learn::IrlConfig task = learn::IrlConfig::fromYaml(YAML::Load("tasks: {ant: {induction: {every: 2}}}"), "ant");
+  const learn::RunConfig task = learn::RunConfig::fromYaml(YAML::Load("tasks: {ant: {induction: {every: 2}}}"), "ant");
   EXPECT_EQ(task.induction.every, 2);
   for (const char* bad : {"induction: {every: -1}", "induction: {per_step: 0}", "induction: {gap: median}",
                           "induction: {often: 3}", "induction: {max_correlation: 0}",
                           "induction: {max_correlation: 1.5}", "induction: {only_while_failing: sometimes}"}) {
     try {
-      learn::IrlConfig::fromYaml(YAML::Load(bad), "ant");
+      learn::RunConfig::fromYaml(YAML::Load(bad), "ant");
       ADD_FAILURE() << "accepted " << bad;
     } catch (const std::invalid_argument& e) {
       EXPECT_NE(std::string(e.what()).find("induction."), std::string::npos) << bad << ": " << e.what();
@@ -265,13 +265,13 @@ TEST(InductionConfig, DueOnTheScheduleAndWithTheGateOnlyWhileTheVerdictFails) {
 }
 
 // config/task_template.yaml lists every induction key at its default: it cannot drift from the code.
-TEST(IrlConfig, TheTemplatesInductionSectionIsTheDefaults) {
+TEST(RunConfig, TheTemplatesInductionSectionIsTheDefaults) {
   const YAML::Node tmpl = YAML::LoadFile(std::string(TREWARD_TEST_DIR) + "/../config/task_template.yaml");
   ASSERT_TRUE(tmpl["induction"] && tmpl["induction"].IsMap());
   YAML::Node profile;
   profile["induction"] = tmpl["induction"];
-  const auto from_template = learn::IrlConfig::fromYaml(profile, "ant").settings();
-  const auto defaults = learn::IrlConfig::fromYaml(YAML::Load("{}"), "ant").settings();
+  const auto from_template = learn::RunConfig::fromYaml(profile, "ant").settings();
+  const auto defaults = learn::RunConfig::fromYaml(YAML::Load("{}"), "ant").settings();
   EXPECT_EQ(from_template, defaults);
   int listed = 0;
   for (const auto& [key, value] : defaults)
