@@ -90,7 +90,10 @@ AdversarialReward::AdversarialReward(LearnerKind kind, const AdversarialConfig& 
 }
 
 AdversarialReward::AdversarialReward(const rl::DiscriminatorFile& f)
-    : kind_(learnerKindNames().parse(f.kind)), hidden_(f.hidden), gamma_(f.gamma), mean_(f.input_mean),
+    : kind_(f.kind == rl::DiscriminatorKind::Gail ? LearnerKind::Gail : LearnerKind::Airl),
+      hidden_(f.hidden),
+      gamma_(f.gamma),
+      mean_(f.input_mean),
       scale_(f.input_scale) {
   // lr and penalty only matter for training; a resumed learner sets its own via the config
   AdversarialConfig c;
@@ -105,8 +108,9 @@ AdversarialReward::AdversarialReward(const rl::DiscriminatorFile& f)
 }
 
 void AdversarialReward::restore(const rl::DiscriminatorFile& f) {
-  if (learnerKindNames().parse(f.kind) != kind_ || f.state_dim != stateDim() || f.hidden != hidden_)
-    throw std::invalid_argument("discriminator file: a " + f.kind + " network of another architecture");
+  if (f.kind != discriminatorKind() || f.state_dim != stateDim() || f.hidden != hidden_)
+    throw std::invalid_argument("discriminator file: a " + rl::discriminatorKindName(f.kind) +
+                                " network of another architecture");
   std::vector<double>& p = gail_ ? gail_->params() : airl_->params();
   if (p.size() != f.params.size())
     throw std::invalid_argument("discriminator file: " + std::to_string(f.params.size()) + " parameters, expected " +
@@ -133,7 +137,7 @@ AdversarialReward AdversarialReward::load(const std::string& path) {
 
 rl::DiscriminatorFile AdversarialReward::toFile(bool with_optimiser) const {
   rl::DiscriminatorFile f;
-  f.kind = learnerKindNames().name(kind_);
+  f.kind = discriminatorKind();
   f.state_dim = stateDim();
   f.hidden = hidden_;
   f.gamma = gamma_;
@@ -386,12 +390,12 @@ io::CheckpointFields AdversarialLearner::save(const IterationRecord&, const std:
   io::writeFileAtomic(run_dir_ + "/" + run_files::kDiscriminatorCsv, os.str());
   const rl::DiscriminatorFile f = reward_->toFile(false);
   io::DiscriminatorSummary ds;
-  ds.kind = f.kind;
+  ds.kind = rl::discriminatorKindName(f.kind);
   ds.task = cfg_.train.task;
   ds.description = reward_->description();
   ds.parameters = reward_->parameterCount();
   ds.hidden = f.hidden;
-  const bool gail = f.kind == "gail";
+  const bool gail = f.kind == rl::DiscriminatorKind::Gail;
   ds.input = gail ? "(s, s') standardised, 2 x state_dim" : "s (g, h) and s' (h) standardised";
   ds.learner_reward = gail ? "-log(1 - D(s, s')) = softplus(logit)"
                            : "f(s, s') = g(s) + gamma h(s') - h(s) (SAC's entropy bonus stands for -log pi)";

@@ -209,18 +209,19 @@ Eigen::VectorXd AirlDiscriminator::reward(const AirlBatch& b) const { return log
 
 // ---- file --------------------------------------------------------------------------------------
 
+std::string discriminatorKindName(DiscriminatorKind kind) { return kind == DiscriminatorKind::Gail ? "gail" : "airl"; }
+
 namespace {
 constexpr char kDiscMagic[9] = "TRWDSC01";
 constexpr std::uint32_t kDiscVersion = 1;
 
 std::size_t expectedParams(const DiscriminatorFile& f) {
-  if (f.kind == "gail") return scalarNet(2 * f.state_dim, f.hidden, "GAIL discriminator").paramCount();
+  if (f.kind == DiscriminatorKind::Gail) return scalarNet(2 * f.state_dim, f.hidden, "GAIL discriminator").paramCount();
   return 2 * scalarNet(f.state_dim, f.hidden, "AIRL discriminator").paramCount();
 }
 }  // namespace
 
 void DiscriminatorFile::save(const std::string& path) const {
-  if (kind != "gail" && kind != "airl") throw std::invalid_argument("discriminator file: kind must be gail or airl");
   if (input_mean.size() != state_dim || input_scale.size() != state_dim)
     throw std::invalid_argument("discriminator file: input_mean / input_scale must have state_dim values");
   if (params.size() != expectedParams(*this))
@@ -228,7 +229,7 @@ void DiscriminatorFile::save(const std::string& path) const {
                                 " parameters, the architecture has " + std::to_string(expectedParams(*this)));
   std::ostringstream os;
   bin::putHeader(os, kDiscMagic, kDiscVersion);
-  bin::putString(os, kind);
+  bin::putString(os, discriminatorKindName(kind));
   bin::put<std::int32_t>(os, state_dim);
   bin::put<std::int32_t>(os, static_cast<std::int32_t>(hidden.size()));
   for (int h : hidden) bin::put<std::int32_t>(os, h);
@@ -249,8 +250,9 @@ DiscriminatorFile DiscriminatorFile::load(const std::string& path) {
   bin::checkFraming(data, is, what, kDiscMagic, kDiscVersion);
   bin::Reader rd(is, what);
   DiscriminatorFile f;
-  f.kind = rd.getString("kind", 16);
-  if (f.kind != "gail" && f.kind != "airl") rd.fail("unknown kind '" + f.kind + "' (gail or airl)");
+  const std::string kind = rd.getString("kind", 16);
+  if (kind != "gail" && kind != "airl") rd.fail("unknown kind '" + kind + "' (gail or airl)");
+  f.kind = kind == "gail" ? DiscriminatorKind::Gail : DiscriminatorKind::Airl;
   f.state_dim = rd.get<std::int32_t>("state_dim");
   if (f.state_dim < 1 || f.state_dim > (1 << 20)) rd.fail("implausible state_dim " + std::to_string(f.state_dim));
   const auto nh = rd.get<std::int32_t>("number of hidden layers");

@@ -51,11 +51,7 @@ unsigned long LanePair::post(void (*fn)(void*), void* arg) {
 
 bool LanePair::claim(unsigned long seq) {
   unsigned long expected = 2 * seq;
-  if (state_.compare_exchange_strong(expected, 2 * seq + 1, std::memory_order_acq_rel)) {
-    ++stolen_;
-    return true;
-  }
-  return false;
+  return state_.compare_exchange_strong(expected, 2 * seq + 1, std::memory_order_acq_rel);
 }
 
 std::exception_ptr LanePair::wait(unsigned long seq) {

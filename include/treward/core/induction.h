@@ -63,10 +63,6 @@ class GapRanker {
 
   int numCandidates() const { return static_cast<int>(candidates_.size()); }
   const std::vector<Monomial>& candidates() const { return candidates_; }
-  /// Per-state expert mean of candidate @p j.
-  double expertMean(int j) const { return mean_e_[j]; }
-  /// Per-state expert std of candidate @p j.
-  double expertStd(int j) const { return std_e_[j]; }
 
   /// @brief Every candidate not in @p exclude, by |gap| descending (ties: candidate order).
   ///        Candidates that are constant on the expert's states (std below 1e-9, e.g. a power

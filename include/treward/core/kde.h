@@ -111,8 +111,6 @@ class GaussianKde {
   double factor() const { return factor_; }
   /// Kernel covariance (dim x dim).
   const Eigen::MatrixXd& kernelCovariance() const { return kernel_cov_; }
-  /// Constant added to log(sum_j exp(-|y - y_j|^2 / 2)): -log m - rank/2 log(2 pi) - log det/2.
-  double logNormalization() const { return log_norm_; }
   const KdeOptions& options() const { return options_; }
 
   /// @brief log p(x) for every row of @p queries (m x dim()).

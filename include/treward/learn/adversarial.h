@@ -70,6 +70,10 @@ class AdversarialReward {
   rl::DiscriminatorFile toFile(bool with_optimiser) const;
 
   LearnerKind kind() const { return kind_; }
+  /// The same as the rl layer's discriminator kind.
+  rl::DiscriminatorKind discriminatorKind() const {
+    return kind_ == LearnerKind::Gail ? rl::DiscriminatorKind::Gail : rl::DiscriminatorKind::Airl;
+  }
   int stateDim() const { return static_cast<int>(mean_.size()); }
   int parameterCount() const;
   /// "GAIL discriminator D(s, s'), MLP 34-64-64-1, 6337 parameters" and the like.

@@ -98,7 +98,6 @@ class Learner {
   /// @throw TrainingStopped when the stop flag is raised (the iteration's outputs are not written)
   IterationRecord runIteration(const LogFn& log = {});
   const std::vector<IterationRecord>& history() const { return history_; }
-  const std::string& runDir() const { return run_dir_; }
   const RunConfig& config() const { return cfg_; }
   LearnerKind kind() const { return cfg_.learner; }
   SacTrainer& trainer() { return *trainer_; }

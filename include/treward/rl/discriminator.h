@@ -119,6 +119,11 @@ class AirlDiscriminator {
   Adam<double> adam_;
 };
 
+/// The two discriminators: GAIL's D on (s, s'), AIRL's g and h.
+enum class DiscriminatorKind { Gail, Airl };
+/// "gail", "airl" (the file's and the run files' names).
+std::string discriminatorKindName(DiscriminatorKind kind);
+
 /// @brief The discriminator file of an adversarial run (`discriminator.bin`; checkpoints use
 ///        the same format with the optimiser state), little-endian: magic "TRWDSC01" | u32
 ///        version = 1 | string kind ("gail" | "airl") | i32 state_dim | i32 n_hidden,
@@ -127,7 +132,7 @@ class AirlDiscriminator {
 ///        preceding bytes. Vectors are (u64 count, data); the Adam vectors are empty when no
 ///        optimiser state is kept.
 struct DiscriminatorFile {
-  std::string kind;          ///< "gail" (params: D on (s, s')) or "airl" (params: g's, then h's)
+  DiscriminatorKind kind = DiscriminatorKind::Gail;  ///< gail (params: D on (s, s')) or airl (g's, then h's)
   int state_dim = 0;
   std::vector<int> hidden;
   double gamma = 0.99;       ///< AIRL's discount in f (recorded for GAIL too)

@@ -61,8 +61,6 @@ class LanePair {
     if (err1) std::rethrow_exception(err1);
   }
 
-  /// How often lane 1 ran on the caller because the worker was late (diagnostics).
-  unsigned long stolen() const { return stolen_; }
 
  private:
   template <class F>
@@ -83,7 +81,6 @@ class LanePair {
   std::atomic<bool> sleeping_{false};
   std::atomic<bool> stop_{false};
   unsigned long seq_ = 0;
-  unsigned long stolen_ = 0;
   void (*fn_)(void*) = nullptr;
   int precision_ = 0;  // the poster's gemm precision (a task runs in it on either thread)
   void* arg_ = nullptr;

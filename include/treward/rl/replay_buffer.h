@@ -82,8 +82,6 @@ class ReplayBuffer {
   ///        0 = off. Applies only while relabelling. @throw std::invalid_argument if c < 0 or
   ///        not finite.
   void setActionPenalty(double c);
-  double actionPenalty() const { return action_penalty_; }
-  const Eigen::VectorXd& rewardWeights() const { return theta_; }
 
   /// @brief A reward computed from the transitions at sampling time: after sample() and
   ///        gather() have filled a batch (obs, act, next_obs, done; reward as stored or

@@ -109,7 +109,6 @@ class SacCore {
 
   const SacConfig& config() const { return cfg_; }
   const MlpShape& actorShape() const { return actor_shape_; }
-  const MlpShape& criticShape() const { return critic_shape_; }
   /// Parameters of one critic.
   std::size_t criticSize() const { return critic_shape_.paramCount(); }
   std::vector<S>& actorParams() { return actor_; }

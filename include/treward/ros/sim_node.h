@@ -77,10 +77,6 @@ class SimNode {
 
   const SimNodeParams& params() const { return params_; }
   const sim::Task& task() const { return *task_; }
-  /// tf child frame name of every body (index = body id; entry 0 is the world frame).
-  const std::vector<std::string>& frameNames() const { return frames_; }
-  /// The task the node runs: ~task, or ~config when that defines a robot.
-  const std::string& taskName() const { return params_.task; }
 
  private:
   void resetEpisode();

@@ -98,9 +98,6 @@ class Task {
   /// Name of every observation dimension, from the model's joint names (e.g. "rootz", "rooty",
   /// "thigh_joint", ..., "rootx_vel"; for a free joint the body name with _z, _qw, .., _vx, _wx).
   const std::vector<std::string>& stateNames() const { return state_names_; }
-  /// Name of every qpos entry and of every qvel entry of the model (observed or not).
-  const std::vector<std::string>& qposNames() const { return qpos_names_; }
-  const std::vector<std::string>& qvelNames() const { return qvel_names_; }
   /// qpos index of each observed position, then (after them in the observation) the qvel index
   /// of each observed velocity.
   const std::vector<int>& observedQpos() const { return obs_qpos_; }
