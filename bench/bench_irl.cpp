@@ -156,6 +156,11 @@ int main(int argc, char** argv) {
       // against the precision's peak: bf16's is twice fp32's (vdpbf16ps, bench/README.md)
       const double prec_peak = (prec == "bf16" ? 2.0 : 1.0) * peak;
       const double pct = 100.0 * ups * flops * 1e-9 / (prec_peak * std::min(th, 2.0));
+      // the whole run: the updates' work over the wall time of the iterations (env steps,
+      // rollouts, the reward step and the files included), against the machine's roof: bf16
+      // on both cores (2 x the measured fp32 peak per core, bench/README.md)
+      const double run_gflops = p.wall > 0 ? p.updates_n * flops * 1e-9 / p.wall : 0;
+      const double roof = 2.0 * peak * 2.0;
       const std::string key = "utd" + fmt(utd, 2) + "_t" + std::to_string(static_cast<int>(th)) +
                               (prec == "fp32" ? "" : "_" + prec);
       const auto share = [&](double x) { return 100.0 * x / p.wall; };
@@ -166,8 +171,11 @@ int main(int argc, char** argv) {
                   p.wall,
                   share(p.updates), share(p.env), share(p.rollouts), share(p.learner), share(p.write));
       std::fflush(stdout);
+      std::printf("[%s, utd %.2f, %d thread(s)] whole run: %.1f GFLOP/s, %.1f%% of the two-core bf16 roof (%.0f GFLOP/s)\n",
+                  prec.c_str(), utd, static_cast<int>(th), run_gflops, 100.0 * run_gflops / roof, roof);
       json += ",\"" + key + "_env_steps_per_s\":" + fmt(p.env_steps / p.wall, 1) + ",\"" + key +
-              "_updates_per_s\":" + fmt(ups, 1) + ",\"" + key + "_pct_gemm_peak\":" + fmt(pct, 1);
+              "_updates_per_s\":" + fmt(ups, 1) + ",\"" + key + "_pct_gemm_peak\":" + fmt(pct, 1) + ",\"" + key +
+              "_run_gflops\":" + fmt(run_gflops, 2) + ",\"" + key + "_pct_bf16_roof_2t\":" + fmt(100.0 * run_gflops / roof, 1);
       for (const auto& [name, x] : std::vector<std::pair<std::string, double>>{
                {"updates", p.updates}, {"env", p.env}, {"rollouts", p.rollouts}, {"reward_step", p.learner},
                {"files", p.write}})
