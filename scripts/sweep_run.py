@@ -19,6 +19,7 @@ and the log to read; the next submission resumes a stopped run from its checkpoi
 import argparse
 import datetime
 import fcntl
+import functools
 import os
 import signal
 import subprocess
@@ -51,6 +52,18 @@ def write_atomic(path, data):
 def package_root():
     """The treward source tree this script belongs to (scripts/record_bag is in it)."""
     return os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+@functools.lru_cache(maxsize=None)
+def learner_kinds():
+    """The learners without a selection (gail, airl, ground_truth), from treward's own table
+    (`treward settings --learners`): a sweep's mode naming one goes to `treward learn --learner`,
+    any other (a selection mode) to `--mode`."""
+    r = subprocess.run(treward_command() + ['settings', '--learners'], stdout=subprocess.PIPE,
+                       stderr=subprocess.PIPE, universal_newlines=True)
+    if r.returncode != 0:
+        raise RuntimeError('treward settings --learners failed: %s' % (r.stderr or r.stdout).strip())
+    return frozenset(r.stdout.split())
 
 
 def treward_command():
@@ -200,7 +213,8 @@ class RunSteps:
         if not os.path.exists(learned):
             resume = os.path.isfile(os.path.join(self.run_dir, rd.CHECKPOINT_STATE))
             cmd = treward_command() + ['learn', '--bag', bag, '--task', self.run['task'], '--profile',
-                                    os.path.join(self.work, 'profile.yaml'), '--mode', self.run['mode'],
+                                    os.path.join(self.work, 'profile.yaml'),
+                                    '--learner' if self.run['mode'] in learner_kinds() else '--mode', self.run['mode'],
                                     '--out', self.run_dir, '--resume' if resume else '--overwrite']
             if self.run.get('iterations'):
                 cmd += ['--iterations', str(self.run['iterations'])]

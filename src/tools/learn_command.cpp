@@ -90,7 +90,8 @@ int run(int argc, char** argv) {
       throw std::invalid_argument("--learner " + a.str("learner", "") + " and --mode " + mode + " disagree");
   } else if (kinds.has(mode) && kinds.parse(mode) != learn::LearnerKind::Irl) {
     cfg.learner = kinds.parse(mode);
-    std::printf("[learn] --mode %s: read as --learner %s (the selection modes are proposed, linear, random, manual)\n",
+    std::printf("[learn] warning: --mode %s is deprecated (it goes in the next release): read as --learner %s; "
+                "--mode is the selection mode (proposed, linear, random, manual)\n",
                 mode.c_str(), kinds.name(cfg.learner).c_str());
   }
   const bool learner_mode = kinds.has(mode);  // --mode named a learner, not a selection mode

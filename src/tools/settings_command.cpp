@@ -23,12 +23,14 @@ int run(int argc, char** argv) {
       {"profile-folder", "with --merged-profile: a relative --profile path and, first, a profile name are looked up "
                          "in this folder (a sweep spec's; io::findProfile)"},
       {"merged-profile", "print the profile with its base: chain merged in instead (YAML; what a sweep sends)"},
+      {"learners", "print the learners without a selection instead, one a line (what `treward learn --learner` "
+                   "takes besides irl)"},
       {"modes", "print the modes `treward learn --mode` accepts instead, one a line: the selection modes, then "
                 "the learners without a selection (what a sweep's modes: may list)"}};
   for (int i = 0; i < argc; ++i)
     if (std::string(argv[i]) == "--help") {
       std::printf(
-          "usage: treward settings [--task T] [--profile P] [--config TASK.yaml] [--merged-profile | --modes]\n"
+          "usage: treward settings [--task T] [--profile P] [--config TASK.yaml] [--merged-profile | --modes | --learners]\n"
           "Prints every IRL setting a run of `treward learn` / learn.launch would use, as YAML (the\n"
           "run's settings.yaml): the defaults, then the profile and the profiles it extends, then\n"
           "the task file, then the profile's tasks.<task> block. irl.expectation is the\n"
@@ -36,7 +38,12 @@ int run(int argc, char** argv) {
       for (const auto& kv : spec) std::printf("  --%-10s %s\n", kv.first.c_str(), kv.second.c_str());
       return 0;
     }
-  Args a(argc, argv, 0, spec, {"merged-profile", "modes"});
+  Args a(argc, argv, 0, spec, {"merged-profile", "modes", "learners"});
+  if (a.flag("learners")) {
+    for (const std::string& k : learn::learnerKindNames().names())
+      if (learn::learnerKindNames().parse(k) != learn::LearnerKind::Irl) std::printf("%s\n", k.c_str());
+    return 0;
+  }
   if (a.flag("modes")) {
     for (const std::string& m : core::selectionModeNames().names()) std::printf("%s\n", m.c_str());
     for (const std::string& k : learn::learnerKindNames().names())

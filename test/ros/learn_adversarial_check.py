@@ -93,7 +93,7 @@ class LearnAdversarial(unittest.TestCase):
 
     def test_airl_through_treward_learn_with_a_resume(self):
         run_dir = os.path.join(self.dir, 'airl')
-        base = ['rosrun', 'treward', 'treward', 'learn', '--mode', 'airl', '--bag', self.bag, '--task',
+        base = ['rosrun', 'treward', 'treward', 'learn', '--learner', 'airl', '--bag', self.bag, '--task',
                 'half_cheetah', '--profile', self.profile, '--out', run_dir]
         rc, log = run(base + ['--iterations', '1'], self.dir, 300)
         self.assertEqual(rc, 0, log)

@@ -4,9 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 
 namespace {
@@ -133,3 +135,27 @@ TEST(Cli, EvaluateTakesTheBagOptionsOfLearn) {
   for (const char* flag : {"--non-expert-bag", "--non-expert-topic", "--topic", "--time-gap", "--joints", "--stochastic"})
     EXPECT_NE(h.output.find(flag), std::string::npos) << "evaluate --help lacks " << flag;
 }
+
+namespace {
+
+// A learner given as --mode (its spelling before --learner) still works, with a deprecation
+// warning naming the flag to use; --learner says nothing of it. Both stop at the missing bag,
+// before any work.
+TEST(Cli, ALearnerAsModeIsDeprecatedAndLearnerIsNot) {
+  const std::string out = "/tmp/treward_cli_mode_" + std::to_string(::getpid());
+  const Result old = runCli("learn --task half_cheetah --profile quick --mode gail --out " + out);
+  EXPECT_EQ(old.status, 1) << old.output;
+  EXPECT_NE(old.output.find("--mode gail is deprecated"), std::string::npos) << old.output;
+  EXPECT_NE(old.output.find("--learner gail"), std::string::npos) << old.output;
+  EXPECT_NE(old.output.find("needs --bag"), std::string::npos) << old.output;
+  const Result now = runCli("learn --task half_cheetah --profile quick --learner gail --out " + out + "_2");
+  EXPECT_EQ(now.status, 1) << now.output;
+  EXPECT_EQ(now.output.find("deprecated"), std::string::npos) << now.output;
+  EXPECT_NE(now.output.find("needs --bag"), std::string::npos) << now.output;
+  const Result learners = runCli("settings --learners");
+  EXPECT_EQ(learners.status, 0) << learners.output;
+  EXPECT_EQ(learners.output, "gail\nairl\nground_truth\n");
+  std::system(("rm -rf " + out + " " + out + "_2").c_str());
+}
+
+}  // namespace
