@@ -4,7 +4,6 @@
 #include "treward/sim/task.h"
 
 #include "treward/core/strings.h"
-#include "treward/io/package_paths.h"
 #include "treward/io/task_file.h"
 
 #include <cmath>
@@ -18,11 +17,10 @@ bool hasTopic(const std::vector<BagTopic>& topics, const std::string& t) {
   return std::any_of(topics.begin(), topics.end(), [&](const BagTopic& b) { return b.topic == t; });
 }
 
-// The source's robot: the front end's, else its task's (a task without a task file has none:
-// its bag can only hold treward/State topics); a bad robot: section is reported.
+// The source's robot: the front end's, else its task's (sim::hasTaskFile(); none without a task
+// file); a bad robot: section is reported.
 std::shared_ptr<const sim::RobotSpec> robotOf(const DemoSource& source) {
-  if (source.robot || source.task.empty()) return source.robot;
-  if (io::taskFilePath(source.task).empty() && !io::isFileSpec(source.task)) return nullptr;
+  if (source.robot || !sim::hasTaskFile(source.task)) return source.robot;
   return sim::loadRobot(source.task);
 }
 

@@ -521,9 +521,12 @@ ResolvedTask resolveTask(const std::string& task, const std::string& config, Rob
         r.name = name;
     }
   }
-  const bool has_file = io::isFileSpec(r.name) || !io::taskFilePath(r.name).empty();
-  if (!r.name.empty() && (need == RobotNeed::Required || has_file)) r.robot = loadRobot(r.name);
+  if (!r.name.empty() && (need == RobotNeed::Required || hasTaskFile(r.name))) r.robot = loadRobot(r.name);
   return r;
+}
+
+bool hasTaskFile(const std::string& task) {
+  return !task.empty() && (io::isFileSpec(task) || !io::taskFilePath(task).empty());
 }
 
 std::string taskDisplayName(const std::string& task) {

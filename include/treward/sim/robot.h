@@ -160,6 +160,11 @@ struct ResolvedTask {
   std::shared_ptr<const RobotSpec> robot;
 };
 
+/// @brief Whether @p task has a task file that defines its robot: a path (io::isFileSpec()),
+///        or a name with config/tasks/<name>.yaml. A task without one has no robot: its bag
+///        can only hold treward/State topics and it can only be selected on.
+bool hasTaskFile(const std::string& task);
+
 /// Whether a front end needs the task's robot: every one that simulates it does; a selection
 /// (`treward select`, feature_selector, demo_replayer) runs on a task without a task file too.
 enum class RobotNeed { Required, IfAny };
