@@ -1,0 +1,12 @@
+# the standard profile (400k env steps), one SAC thread, IRL seed 1, feature induction off (the defaults before)
+description: 400k env steps per IRL run, one SAC thread, IRL seed 1, induction off
+irl:
+  iterations: 75
+  sac_steps_first: 30000
+  sac_steps_per_iteration: 5000
+  seed: 1
+sac:
+  buffer_capacity: 400000
+  threads: 1
+induction:
+  every: 0
