@@ -1,4 +1,4 @@
-# treward evaluate --reward /work/exp/runs/ant_gail_s0/discriminator.bin --policy /work/exp/runs/ant_gail_s0/policy.bin --bag /work/exp/ant_demo.bag
+# treward evaluate --reward runs/ant_gail_s0/discriminator.bin --policy runs/ant_gail_s0/policy.bin --bag ant_demo.bag
 # treward evaluate: learned reward + policy (see include/treward/learn/evaluate.h)
 task: ant
 reward_expression: GAIL discriminator D(s, s'), MLP 54-64-64-1, reward -log(1 - D), 7745 parameters
@@ -15,7 +15,7 @@ config:
   terminate_when_unhealthy: false
   actions: stochastic
 learner:
-  policy_file: /work/exp/runs/ant_gail_s0/policy.bin
+  policy_file: runs/ant_gail_s0/policy.bin
   pooled:
     episodes: 5
     return_mean: 2176.080134

@@ -1,4 +1,4 @@
-# treward evaluate --reward /work/exp/runs/ant_airl_both_s0/discriminator.bin --policy /work/exp/runs/ant_airl_both_s0/policy.bin --bag /work/exp/ant_demo.bag
+# treward evaluate --reward runs/ant_airl_both_s0/discriminator.bin --policy runs/ant_airl_both_s0/policy.bin --bag ant_demo.bag
 # treward evaluate: learned reward + policy (see include/treward/learn/evaluate.h)
 task: ant
 reward_expression: AIRL f(s, s') = g(s) + 0.99 h(s') - h(s), g and h MLPs 27-64-64-1, recovered reward g(s), 12034 parameters
@@ -15,7 +15,7 @@ config:
   terminate_when_unhealthy: true
   actions: deterministic
 learner:
-  policy_file: /work/exp/runs/ant_airl_both_s0/policy.bin
+  policy_file: runs/ant_airl_both_s0/policy.bin
   pooled:
     episodes: 30
     return_mean: 831.7312839

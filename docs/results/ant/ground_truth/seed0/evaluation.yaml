@@ -1,4 +1,4 @@
-# treward evaluate --reward none --policy /work/exp/runs/gt_ant_s0/policy.bin --bag /work/exp/ant_demo.bag
+# treward evaluate --reward none --policy runs/gt_ant_s0/policy.bin --bag ant_demo.bag
 # treward evaluate: learned reward + policy (see include/treward/learn/evaluate.h)
 task: ant
 reward_expression: none (SAC on the task's ground-truth reward)
@@ -15,7 +15,7 @@ config:
   terminate_when_unhealthy: true
   actions: deterministic
 learner:
-  policy_file: /work/exp/runs/gt_ant_s0/policy.bin
+  policy_file: runs/gt_ant_s0/policy.bin
   pooled:
     episodes: 30
     return_mean: 948.3521819

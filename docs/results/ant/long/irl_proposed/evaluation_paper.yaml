@@ -1,4 +1,4 @@
-# treward evaluate --reward /work/exp/runs/ant_long_s0/reward.yaml --policy /work/exp/runs/ant_long_s0/policy.bin --bag /work/exp/ant_demo.bag
+# treward evaluate --reward runs/ant_long_s0/reward.yaml --policy runs/ant_long_s0/policy.bin --bag ant_demo.bag
 # treward evaluate: learned reward + policy (see include/treward/learn/evaluate.h)
 task: ant
 reward_expression: -8.424*ankle_3_vel + 1.1*ankle_4_vel - 297.6*ankle_3_vel^2 + 197.1*ankle_3_vel*ankle_4_vel - 18.2*ankle_3_vel^2*ankle_4_vel - 30.87*ankle_1 + 0.1344*torso_vz - 0.6416*torso_wx + 3.186*ankle_1*torso_vz - 26.81*ankle_1*torso_wx + 153.2*torso_vz*torso_wx + 304.1*ankle_1*torso_vz*torso_wx + 64.26*torso_z + 0.08326*torso_z*torso_vz - 0.8698*torso_z*torso_wx + 362.9*torso_z*torso_vz*torso_wx - 4.245*hip_2 + 251.6*torso_vx - 17.21*hip_2*torso_vx - 20.27*torso_z*ankle_4_vel
@@ -15,7 +15,7 @@ config:
   terminate_when_unhealthy: false
   actions: stochastic
 learner:
-  policy_file: /work/exp/runs/ant_long_s0/policy.bin
+  policy_file: runs/ant_long_s0/policy.bin
   pooled:
     episodes: 5
     return_mean: 39.70858905

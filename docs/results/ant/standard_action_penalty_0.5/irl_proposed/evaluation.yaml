@@ -1,4 +1,4 @@
-# treward evaluate --reward /work/exp/runs/ant_ap05_s0/reward.yaml --policy /work/exp/runs/ant_ap05_s0/policy.bin --bag /work/exp/ant_demo.bag
+# treward evaluate --reward runs/ant_ap05_s0/reward.yaml --policy runs/ant_ap05_s0/policy.bin --bag ant_demo.bag
 # treward evaluate: learned reward + policy (see include/treward/learn/evaluate.h)
 task: ant
 reward_expression: -3.856*ankle_3_vel + 0.5151*ankle_4_vel - 234.5*ankle_3_vel^2 + 86.71*ankle_3_vel*ankle_4_vel - 25.22*ankle_3_vel^2*ankle_4_vel - 17.46*ankle_1 + 0.0836*torso_vz + 0.8658*torso_wx + 10.38*ankle_1*torso_vz + 10.59*ankle_1*torso_wx + 139.7*torso_vz*torso_wx + 400.7*ankle_1*torso_vz*torso_wx + 92.12*torso_z + 0.0459*torso_z*torso_vz + 3.109*torso_z*torso_wx + 391*torso_z*torso_vz*torso_wx + 2.055*hip_2 + 162*torso_vx - 8.466*hip_2*torso_vx - 12.42*torso_z*ankle_4_vel
@@ -14,7 +14,7 @@ config:
   terminate_when_unhealthy: true
   actions: deterministic
 learner:
-  policy_file: /work/exp/runs/ant_ap05_s0/policy.bin
+  policy_file: runs/ant_ap05_s0/policy.bin
   pooled:
     episodes: 30
     return_mean: -508.3767337

@@ -1,4 +1,4 @@
-# treward evaluate --reward /work/exp/runs/ant_ap05_s1/reward.yaml --policy /work/exp/runs/ant_ap05_s1/policy.bin --bag /work/exp/ant_demo.bag
+# treward evaluate --reward runs/ant_ap05_s1/reward.yaml --policy runs/ant_ap05_s1/policy.bin --bag ant_demo.bag
 # treward evaluate: learned reward + policy (see include/treward/learn/evaluate.h)
 task: ant
 reward_expression: -5.196*ankle_3_vel + 0.6128*ankle_4_vel - 282.7*ankle_3_vel^2 + 84.04*ankle_3_vel*ankle_4_vel - 51.97*ankle_3_vel^2*ankle_4_vel - 21.53*ankle_1 + 0.08267*torso_vz - 0.1204*torso_wx + 9.602*ankle_1*torso_vz + 8.395*ankle_1*torso_wx + 145.3*torso_vz*torso_wx + 421.4*ankle_1*torso_vz*torso_wx + 116.3*torso_z + 0.007112*torso_z*torso_vz + 0.06468*torso_z*torso_wx + 409.7*torso_z*torso_vz*torso_wx + 1.913*hip_2 + 162.1*torso_vx - 8.114*hip_2*torso_vx - 12*torso_z*ankle_4_vel
@@ -15,7 +15,7 @@ config:
   terminate_when_unhealthy: false
   actions: stochastic
 learner:
-  policy_file: /work/exp/runs/ant_ap05_s1/policy.bin
+  policy_file: runs/ant_ap05_s1/policy.bin
   pooled:
     episodes: 5
     return_mean: -273.060611

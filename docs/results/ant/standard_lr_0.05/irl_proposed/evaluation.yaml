@@ -1,4 +1,4 @@
-# treward evaluate --reward /work/exp/runs/ant_lr005_s0/reward.yaml --policy /work/exp/runs/ant_lr005_s0/policy.bin --bag /work/exp/ant_demo.bag
+# treward evaluate --reward runs/ant_lr005_s0/reward.yaml --policy runs/ant_lr005_s0/policy.bin --bag ant_demo.bag
 # treward evaluate: learned reward + policy (see include/treward/learn/evaluate.h)
 task: ant
 reward_expression: -1.244*ankle_3_vel + 0.1432*ankle_4_vel - 61.62*ankle_3_vel^2 + 18.45*ankle_3_vel*ankle_4_vel - 9.204*ankle_3_vel^2*ankle_4_vel - 3.181*ankle_1 + 0.01863*torso_vz + 0.09415*torso_wx + 2.619*ankle_1*torso_vz + 2.932*ankle_1*torso_wx + 37.97*torso_vz*torso_wx + 113.8*ankle_1*torso_vz*torso_wx + 28.11*torso_z + 0.007008*torso_z*torso_vz + 0.4271*torso_z*torso_wx + 107.7*torso_z*torso_vz*torso_wx + 1.016*hip_2 + 42.39*torso_vx - 2.165*hip_2*torso_vx - 3.322*torso_z*ankle_4_vel
@@ -15,7 +15,7 @@ config:
   terminate_when_unhealthy: true
   actions: deterministic
 learner:
-  policy_file: /work/exp/runs/ant_lr005_s0/policy.bin
+  policy_file: runs/ant_lr005_s0/policy.bin
   pooled:
     episodes: 30
     return_mean: -756.2749079

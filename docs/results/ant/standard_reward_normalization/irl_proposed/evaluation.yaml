@@ -1,4 +1,4 @@
-# treward evaluate --reward /work/exp/runs/norm_ant_s0/reward.yaml --policy /work/exp/runs/norm_ant_s0/policy.bin --bag /work/exp/ant_demo.bag
+# treward evaluate --reward runs/norm_ant_s0/reward.yaml --policy runs/norm_ant_s0/policy.bin --bag ant_demo.bag
 # treward evaluate: learned reward + policy (see include/treward/learn/evaluate.h)
 task: ant
 reward_expression: -3.892*ankle_3_vel + 0.4868*ankle_4_vel - 237.6*ankle_3_vel^2 + 91.62*ankle_3_vel*ankle_4_vel - 37.2*ankle_3_vel^2*ankle_4_vel - 9.888*ankle_1 + 0.04842*torso_vz + 0.3217*torso_wx + 10.35*ankle_1*torso_vz + 11.04*ankle_1*torso_wx + 150.6*torso_vz*torso_wx + 451.6*ankle_1*torso_vz*torso_wx + 101.5*torso_z - 0.05316*torso_z*torso_vz + 1.526*torso_z*torso_wx + 429.6*torso_z*torso_vz*torso_wx + 1.601*hip_2 + 163.3*torso_vx - 8.131*hip_2*torso_vx - 12.86*torso_z*ankle_4_vel
@@ -15,7 +15,7 @@ config:
   terminate_when_unhealthy: true
   actions: deterministic
 learner:
-  policy_file: /work/exp/runs/norm_ant_s0/policy.bin
+  policy_file: runs/norm_ant_s0/policy.bin
   pooled:
     episodes: 30
     return_mean: -1138.007363

@@ -1,4 +1,4 @@
-# treward evaluate --reward /work/exp/runs/ant_te16_s0/reward.yaml --policy /work/exp/runs/ant_te16_s0/policy.bin --bag /work/exp/ant_demo.bag
+# treward evaluate --reward runs/ant_te16_s0/reward.yaml --policy runs/ant_te16_s0/policy.bin --bag ant_demo.bag
 # treward evaluate: learned reward + policy (see include/treward/learn/evaluate.h)
 task: ant
 reward_expression: -3.931*ankle_3_vel + 0.4941*ankle_4_vel - 232.1*ankle_3_vel^2 + 78.74*ankle_3_vel*ankle_4_vel - 9.722*ankle_3_vel^2*ankle_4_vel - 13.46*ankle_1 + 0.1085*torso_vz + 0.273*torso_wx + 7.059*ankle_1*torso_vz + 3.979*ankle_1*torso_wx + 130.9*torso_vz*torso_wx + 361.5*ankle_1*torso_vz*torso_wx + 87.82*torso_z + 0.1425*torso_z*torso_vz + 1.76*torso_z*torso_wx + 357.2*torso_z*torso_vz*torso_wx + 0.6226*hip_2 + 161.6*torso_vx - 8.719*hip_2*torso_vx - 13.16*torso_z*ankle_4_vel
@@ -14,7 +14,7 @@ config:
   terminate_when_unhealthy: true
   actions: deterministic
 learner:
-  policy_file: /work/exp/runs/ant_te16_s0/policy.bin
+  policy_file: runs/ant_te16_s0/policy.bin
   pooled:
     episodes: 30
     return_mean: -1180.082872

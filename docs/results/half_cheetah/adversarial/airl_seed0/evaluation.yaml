@@ -1,4 +1,4 @@
-# treward evaluate --reward /work/exp/runs/hc_airl_s0/discriminator.bin --policy /work/exp/runs/hc_airl_s0/policy.bin --bag /work/main/data/half_cheetah_demo.bag
+# treward evaluate --reward runs/hc_airl_s0/discriminator.bin --policy runs/hc_airl_s0/policy.bin --bag /work/main/data/half_cheetah_demo.bag
 # treward evaluate: learned reward + policy (see include/treward/learn/evaluate.h)
 task: half_cheetah
 reward_expression: AIRL f(s, s') = g(s) + 0.99 h(s') - h(s), g and h MLPs 17-64-64-1, recovered reward g(s), 10754 parameters
@@ -15,7 +15,7 @@ config:
   terminate_when_unhealthy: true
   actions: deterministic
 learner:
-  policy_file: /work/exp/runs/hc_airl_s0/policy.bin
+  policy_file: runs/hc_airl_s0/policy.bin
   pooled:
     episodes: 30
     return_mean: -345.6486026

@@ -1,4 +1,4 @@
-# treward evaluate --reward /work/exp/runs/hc_gail_s0/discriminator.bin --policy /work/exp/runs/hc_gail_s0/policy.bin --bag /work/main/data/half_cheetah_demo.bag
+# treward evaluate --reward runs/hc_gail_s0/discriminator.bin --policy runs/hc_gail_s0/policy.bin --bag /work/main/data/half_cheetah_demo.bag
 # treward evaluate: learned reward + policy (see include/treward/learn/evaluate.h)
 task: half_cheetah
 reward_expression: GAIL discriminator D(s, s'), MLP 34-64-64-1, reward -log(1 - D), 6465 parameters
@@ -15,7 +15,7 @@ config:
   terminate_when_unhealthy: false
   actions: stochastic
 learner:
-  policy_file: /work/exp/runs/hc_gail_s0/policy.bin
+  policy_file: runs/hc_gail_s0/policy.bin
   pooled:
     episodes: 5
     return_mean: 2875.300626

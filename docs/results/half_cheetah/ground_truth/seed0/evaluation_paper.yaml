@@ -1,4 +1,4 @@
-# treward evaluate --reward none --policy /work/exp/runs/hc_gt_s0/policy.bin --bag /work/main/data/half_cheetah_demo.bag
+# treward evaluate --reward none --policy runs/hc_gt_s0/policy.bin --bag /work/main/data/half_cheetah_demo.bag
 # treward evaluate: learned reward + policy (see include/treward/learn/evaluate.h)
 task: half_cheetah
 reward_expression: none (SAC on the task's ground-truth reward)
@@ -15,7 +15,7 @@ config:
   terminate_when_unhealthy: false
   actions: stochastic
 learner:
-  policy_file: /work/exp/runs/hc_gt_s0/policy.bin
+  policy_file: runs/hc_gt_s0/policy.bin
   pooled:
     episodes: 5
     return_mean: 5291.450201

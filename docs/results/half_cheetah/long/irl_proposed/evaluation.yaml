@@ -1,4 +1,4 @@
-# treward evaluate --reward /work/exp/runs/hc_long_s0/reward.yaml --policy /work/exp/runs/hc_long_s0/policy.bin --bag /work/main/data/half_cheetah_demo.bag
+# treward evaluate --reward runs/hc_long_s0/reward.yaml --policy runs/hc_long_s0/policy.bin --bag /work/main/data/half_cheetah_demo.bag
 # treward evaluate: learned reward + policy (see include/treward/learn/evaluate.h)
 task: half_cheetah
 reward_expression: 38.98*rootx_vel + 0.2979*rooty_vel + 1.632*ffoot_vel + 10.41*rootx_vel*rooty_vel - 11.41*rootx_vel*ffoot_vel - 5.854*rooty_vel*ffoot_vel - 52.91*rootx_vel*rooty_vel*ffoot_vel + 4.178*ffoot + 24.76*ffoot*rootx_vel - 15.35*rootx_vel^2 - 26.43*ffoot*rootx_vel^2 - 6.348*rootx_vel^3
@@ -15,7 +15,7 @@ config:
   terminate_when_unhealthy: true
   actions: deterministic
 learner:
-  policy_file: /work/exp/runs/hc_long_s0/policy.bin
+  policy_file: runs/hc_long_s0/policy.bin
   pooled:
     episodes: 30
     return_mean: 6986.887136

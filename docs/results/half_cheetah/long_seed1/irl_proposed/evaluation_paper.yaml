@@ -1,4 +1,4 @@
-# treward evaluate --reward /work/exp/runs/hc_1m_s1/reward.yaml --policy /work/exp/runs/hc_1m_s1/policy.bin --bag /work/main/data/half_cheetah_demo.bag
+# treward evaluate --reward runs/hc_1m_s1/reward.yaml --policy runs/hc_1m_s1/policy.bin --bag /work/main/data/half_cheetah_demo.bag
 # treward evaluate: learned reward + policy (see include/treward/learn/evaluate.h)
 task: half_cheetah
 reward_expression: 37.01*rootx_vel - 2.638*rooty_vel + 0.4932*ffoot_vel + 12.32*rootx_vel*rooty_vel - 34.45*rootx_vel*ffoot_vel - 5.515*rooty_vel*ffoot_vel - 105.1*rootx_vel*rooty_vel*ffoot_vel + 11.05*ffoot + 0.8668*ffoot*rootx_vel - 24.57*rootx_vel^2 - 35.21*ffoot*rootx_vel^2 - 26.49*rootx_vel^3
@@ -15,7 +15,7 @@ config:
   terminate_when_unhealthy: false
   actions: stochastic
 learner:
-  policy_file: /work/exp/runs/hc_1m_s1/policy.bin
+  policy_file: runs/hc_1m_s1/policy.bin
   pooled:
     episodes: 5
     return_mean: 5396.793844

@@ -1,4 +1,4 @@
-# treward evaluate --reward /work/exp/runs/hc_long_s2/reward.yaml --policy /work/exp/runs/hc_long_s2/policy.bin --bag /work/main/data/half_cheetah_demo.bag
+# treward evaluate --reward runs/hc_long_s2/reward.yaml --policy runs/hc_long_s2/policy.bin --bag /work/main/data/half_cheetah_demo.bag
 # treward evaluate: learned reward + policy (see include/treward/learn/evaluate.h)
 task: half_cheetah
 reward_expression: 50.43*rootx_vel + 2.532*rooty_vel + 1.616*ffoot_vel + 5.191*rootx_vel*rooty_vel - 17.95*rootx_vel*ffoot_vel + 50.46*rooty_vel*ffoot_vel + 79.89*rootx_vel*rooty_vel*ffoot_vel + 4.418*ffoot + 21.33*ffoot*rootx_vel + 7.889*rootx_vel^2 - 40.48*ffoot*rootx_vel^2 + 47.03*rootx_vel^3
@@ -15,7 +15,7 @@ config:
   terminate_when_unhealthy: true
   actions: deterministic
 learner:
-  policy_file: /work/exp/runs/hc_long_s2/policy.bin
+  policy_file: runs/hc_long_s2/policy.bin
   pooled:
     episodes: 30
     return_mean: 6912.468423

@@ -1,4 +1,4 @@
-# treward evaluate --reward /work/exp/runs/hc_s2/reward.yaml --policy /work/exp/runs/hc_s2/policy.bin --bag /work/main/data/half_cheetah_demo.bag
+# treward evaluate --reward runs/hc_s2/reward.yaml --policy runs/hc_s2/policy.bin --bag /work/main/data/half_cheetah_demo.bag
 # treward evaluate: learned reward + policy (see include/treward/learn/evaluate.h)
 task: half_cheetah
 reward_expression: 53.9*rootx_vel - 2.483*rooty_vel + 1.347*ffoot_vel - 7.706*rootx_vel*rooty_vel - 44.33*rootx_vel*ffoot_vel - 5.009*rooty_vel*ffoot_vel - 45*rootx_vel*rooty_vel*ffoot_vel + 1.704*ffoot + 4.989*ffoot*rootx_vel + 46.18*rootx_vel^2 - 25.77*ffoot*rootx_vel^2 + 131.3*rootx_vel^3
@@ -15,7 +15,7 @@ config:
   terminate_when_unhealthy: false
   actions: stochastic
 learner:
-  policy_file: /work/exp/runs/hc_s2/policy.bin
+  policy_file: runs/hc_s2/policy.bin
   pooled:
     episodes: 5
     return_mean: 6003.681856

@@ -1,4 +1,4 @@
-# treward evaluate --reward /work/exp/runs/hopper_gail_s0/discriminator.bin --policy /work/exp/runs/hopper_gail_s0/policy.bin --bag /work/exp/hopper_demo.bag
+# treward evaluate --reward runs/hopper_gail_s0/discriminator.bin --policy runs/hopper_gail_s0/policy.bin --bag hopper_demo.bag
 # treward evaluate: learned reward + policy (see include/treward/learn/evaluate.h)
 task: hopper
 reward_expression: GAIL discriminator D(s, s'), MLP 22-64-64-1, reward -log(1 - D), 5697 parameters
@@ -15,7 +15,7 @@ config:
   terminate_when_unhealthy: true
   actions: deterministic
 learner:
-  policy_file: /work/exp/runs/hopper_gail_s0/policy.bin
+  policy_file: runs/hopper_gail_s0/policy.bin
   pooled:
     episodes: 30
     return_mean: 816.1666716

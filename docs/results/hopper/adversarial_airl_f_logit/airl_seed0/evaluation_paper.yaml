@@ -1,4 +1,4 @@
-# treward evaluate --reward /work/exp/runs/hopper_airl_flogit_s0/discriminator.bin --policy /work/exp/runs/hopper_airl_flogit_s0/policy.bin --bag /work/exp/hopper_demo.bag
+# treward evaluate --reward runs/hopper_airl_flogit_s0/discriminator.bin --policy runs/hopper_airl_flogit_s0/policy.bin --bag hopper_demo.bag
 # treward evaluate: learned reward + policy (see include/treward/learn/evaluate.h)
 task: hopper
 reward_expression: AIRL f(s, s') = g(s) + 0.99 h(s') - h(s), g and h MLPs 11-64-64-1, recovered reward g(s), 9986 parameters
@@ -15,7 +15,7 @@ config:
   terminate_when_unhealthy: false
   actions: stochastic
 learner:
-  policy_file: /work/exp/runs/hopper_airl_flogit_s0/policy.bin
+  policy_file: runs/hopper_airl_flogit_s0/policy.bin
   pooled:
     episodes: 5
     return_mean: 340.2208622

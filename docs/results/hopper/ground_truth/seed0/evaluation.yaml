@@ -1,4 +1,4 @@
-# treward evaluate --reward none --policy /work/exp/runs/hopper_gt_s0/policy.bin --bag /work/exp/hopper_demo.bag
+# treward evaluate --reward none --policy runs/hopper_gt_s0/policy.bin --bag hopper_demo.bag
 # treward evaluate: learned reward + policy (see include/treward/learn/evaluate.h)
 task: hopper
 reward_expression: none (SAC on the task's ground-truth reward)
@@ -15,7 +15,7 @@ config:
   terminate_when_unhealthy: true
   actions: deterministic
 learner:
-  policy_file: /work/exp/runs/hopper_gt_s0/policy.bin
+  policy_file: runs/hopper_gt_s0/policy.bin
   pooled:
     episodes: 30
     return_mean: 2333.334043

@@ -1,4 +1,4 @@
-# treward evaluate --reward /work/exp/runs/hopper_s2/reward.yaml --policy /work/exp/runs/hopper_s2/policy.bin --bag /work/exp/hopper_demo.bag
+# treward evaluate --reward runs/hopper_s2/reward.yaml --policy runs/hopper_s2/policy.bin --bag hopper_demo.bag
 # treward evaluate: learned reward + policy (see include/treward/learn/evaluate.h)
 task: hopper
 reward_expression: -0.04404*foot_joint + 0.2012*rootz_vel - 96.82*foot_joint*rootz_vel + 313.7*rootz + 0.2293*rootz*foot_joint + 0.4461*rootz*rootz_vel - 186.2*rootz*foot_joint*rootz_vel + 294.8*rootx_vel + 482.9*rootz*rootx_vel + 5.921*foot_joint*rootx_vel + 10.18*rootz*foot_joint*rootx_vel + 158.9*rootz^2
@@ -15,7 +15,7 @@ config:
   terminate_when_unhealthy: true
   actions: deterministic
 learner:
-  policy_file: /work/exp/runs/hopper_s2/policy.bin
+  policy_file: runs/hopper_s2/policy.bin
   pooled:
     episodes: 30
     return_mean: 2454.063037

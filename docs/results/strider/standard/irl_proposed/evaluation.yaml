@@ -1,7 +1,7 @@
-# treward evaluate --reward runs/strider_v2_seed0/reward.yaml --policy runs/strider_v2_seed0/policy.bin --bag /work/exp/strider/strider_demo.bag
+# treward evaluate --reward runs/strider_v2_seed0/reward.yaml --policy runs/strider_v2_seed0/policy.bin --bag strider/strider_demo.bag
 # treward evaluate: learned reward + policy (see include/treward/learn/evaluate.h)
 task: strider
-task_file: /work/exp/strider/v2/strider.yaml
+task_file: strider/v2/strider.yaml
 ground_truth: true
 reward_expression: 0.1485*back_hip - 5.558*front_hip - 0.2468*rootz_vel + 0.2819*back_hip*front_hip + 14.85*back_hip*rootz_vel - 1.285*front_hip*rootz_vel - 39.68*back_hip*front_hip*rootz_vel + 32.33*rootx_vel + 0.3288*rooty_vel + 21.03*rootx_vel^2 - 70.82*rootx_vel*rooty_vel - 96.57*rootx_vel^2*rooty_vel
 reward_parameters: 12
@@ -60,7 +60,7 @@ learner:
         x_velocities: [2.054803404, 2.022633751, 2.044630702, 2.009407518, 2.03932553, 2.016100107, 2.033269832, 2.036697943, 2.006478944, 2.006711629]
         lengths: [1000, 1000, 1000, 1000, 1000, 1000, 1000, 1000, 1000, 1000]
 expert_policy:
-  policy_file: /work/exp/strider/expert/policy.bin
+  policy_file: strider/expert/policy.bin
   pooled:
     episodes: 30
     return_mean: 1735.273913

@@ -1,5 +1,5 @@
 # treward reward model: R(s) = sum_k weight_k * prod_j z[index_j]^power_j, z = (clip(s, low, high) - offset) / scale
-task: /work/exp/strider/v2/strider.yaml
+task: strider/v2/strider.yaml
 revision: 75
 expression: 0.1485*back_hip - 5.558*front_hip - 0.2468*rootz_vel + 0.2819*back_hip*front_hip + 14.85*back_hip*rootz_vel - 1.285*front_hip*rootz_vel - 39.68*back_hip*front_hip*rootz_vel + 32.33*rootx_vel + 0.3288*rooty_vel + 21.03*rootx_vel^2 - 70.82*rootx_vel*rooty_vel - 96.57*rootx_vel^2*rooty_vel
 state_names: [rootz, rooty, back_hip, back_knee, front_hip, front_knee, rootx_vel, rootz_vel, rooty_vel, back_hip_vel, back_knee_vel, front_hip_vel, front_knee_vel]

@@ -1,7 +1,7 @@
-# treward evaluate --reward runs/strider_v2_seed1/reward.yaml --policy runs/strider_v2_seed1/policy.bin --bag /work/exp/strider/strider_demo.bag
+# treward evaluate --reward runs/strider_v2_seed1/reward.yaml --policy runs/strider_v2_seed1/policy.bin --bag strider/strider_demo.bag
 # treward evaluate: learned reward + policy (see include/treward/learn/evaluate.h)
 task: strider
-task_file: /work/exp/strider/v2/strider.yaml
+task_file: strider/v2/strider.yaml
 ground_truth: true
 reward_expression: 0.2279*back_hip + 0.06804*front_hip - 0.1482*rootz_vel - 7.56*back_hip*front_hip - 16.33*back_hip*rootz_vel - 11.22*front_hip*rootz_vel - 30.18*back_hip*front_hip*rootz_vel + 27.9*rootx_vel + 1.354*rooty_vel + 35.12*rootx_vel^2 - 57.22*rootx_vel*rooty_vel - 186.9*rootx_vel^2*rooty_vel
 reward_parameters: 12
@@ -60,7 +60,7 @@ learner:
         x_velocities: [2.119729648, 2.129268144, 2.100276427, 2.084300558, 2.104367273, 2.097106229, 2.105493009, 1.994537298, 2.159351839, 2.140667012]
         lengths: [1000, 1000, 1000, 1000, 1000, 1000, 1000, 1000, 1000, 1000]
 expert_policy:
-  policy_file: /work/exp/strider/expert/policy.bin
+  policy_file: strider/expert/policy.bin
   pooled:
     episodes: 30
     return_mean: 1735.273913

@@ -1,5 +1,5 @@
 # treward reward model: R(s) = sum_k weight_k * prod_j z[index_j]^power_j, z = (clip(s, low, high) - offset) / scale
-task: /work/exp/strider/v2/strider.yaml
+task: strider/v2/strider.yaml
 revision: 75
 expression: 0.2279*back_hip + 0.06804*front_hip - 0.1482*rootz_vel - 7.56*back_hip*front_hip - 16.33*back_hip*rootz_vel - 11.22*front_hip*rootz_vel - 30.18*back_hip*front_hip*rootz_vel + 27.9*rootx_vel + 1.354*rooty_vel + 35.12*rootx_vel^2 - 57.22*rootx_vel*rooty_vel - 186.9*rootx_vel^2*rooty_vel
 state_names: [rootz, rooty, back_hip, back_knee, front_hip, front_knee, rootx_vel, rootz_vel, rooty_vel, back_hip_vel, back_knee_vel, front_hip_vel, front_knee_vel]

@@ -1,7 +1,7 @@
-# treward evaluate --reward runs/strider_v2_seed2/reward.yaml --policy runs/strider_v2_seed2/policy.bin --bag /work/exp/strider/strider_demo.bag
+# treward evaluate --reward runs/strider_v2_seed2/reward.yaml --policy runs/strider_v2_seed2/policy.bin --bag strider/strider_demo.bag
 # treward evaluate: learned reward + policy (see include/treward/learn/evaluate.h)
 task: strider
-task_file: /work/exp/strider/v2/strider.yaml
+task_file: strider/v2/strider.yaml
 ground_truth: true
 reward_expression: 0.6011*back_hip + 2.085*front_hip - 0.1229*rootz_vel - 1.977*back_hip*front_hip + 9.214*back_hip*rootz_vel + 3.152*front_hip*rootz_vel - 21.8*back_hip*front_hip*rootz_vel + 18.43*rootx_vel + 1.021*rooty_vel + 22.8*rootx_vel^2 - 7.453*rootx_vel*rooty_vel + 54.19*rootx_vel^2*rooty_vel
 reward_parameters: 12
@@ -60,7 +60,7 @@ learner:
         x_velocities: [2.028300074, 2.045501183, 2.006985403, 2.019373449, 2.050758608, 1.992976383, 2.026830494, 1.976120556, 2.054366881, 2.000962456]
         lengths: [1000, 1000, 1000, 1000, 1000, 1000, 1000, 1000, 1000, 1000]
 expert_policy:
-  policy_file: /work/exp/strider/expert/policy.bin
+  policy_file: strider/expert/policy.bin
   pooled:
     episodes: 30
     return_mean: 1735.273913

@@ -1,5 +1,5 @@
 # treward reward model: R(s) = sum_k weight_k * prod_j z[index_j]^power_j, z = (clip(s, low, high) - offset) / scale
-task: /work/exp/strider/v2/strider.yaml
+task: strider/v2/strider.yaml
 revision: 75
 expression: 0.6011*back_hip + 2.085*front_hip - 0.1229*rootz_vel - 1.977*back_hip*front_hip + 9.214*back_hip*rootz_vel + 3.152*front_hip*rootz_vel - 21.8*back_hip*front_hip*rootz_vel + 18.43*rootx_vel + 1.021*rooty_vel + 22.8*rootx_vel^2 - 7.453*rootx_vel*rooty_vel + 54.19*rootx_vel^2*rooty_vel
 state_names: [rootz, rooty, back_hip, back_knee, front_hip, front_knee, rootx_vel, rootz_vel, rooty_vel, back_hip_vel, back_knee_vel, front_hip_vel, front_knee_vel]

@@ -1,5 +1,5 @@
 # treward reward model: R(s) = sum_k weight_k * prod_j z[index_j]^power_j, z = (clip(s, low, high) - offset) / scale
-task: /work/exp/strider/v2/strider.yaml
+task: strider/v2/strider.yaml
 revision: 0
 expression: -0.7703*back_hip - 0.2365*front_hip + 0.007838*rootz_vel + 2.479*back_hip*front_hip + 2.082*back_hip*rootz_vel + 2.329*front_hip*rootz_vel - 8.797*back_hip*front_hip*rootz_vel + 7.873*rootx_vel + 0.03822*rooty_vel + 12.72*rootx_vel^2 - 18.41*rootx_vel*rooty_vel - 56.7*rootx_vel^2*rooty_vel
 state_names: [rootz, rooty, back_hip, back_knee, front_hip, front_knee, rootx_vel, rootz_vel, rooty_vel, back_hip_vel, back_knee_vel, front_hip_vel, front_knee_vel]

@@ -1,4 +1,4 @@
-# treward evaluate --reward /work/exp/runs/walker_airl_s0/discriminator.bin --policy /work/exp/runs/walker_airl_s0/policy.bin --bag /work/exp/walker2d_demo.bag
+# treward evaluate --reward runs/walker_airl_s0/discriminator.bin --policy runs/walker_airl_s0/policy.bin --bag walker2d_demo.bag
 # treward evaluate: learned reward + policy (see include/treward/learn/evaluate.h)
 task: walker2d
 reward_expression: AIRL f(s, s') = g(s) + 0.99 h(s') - h(s), g and h MLPs 17-64-64-1, recovered reward g(s), 10754 parameters
@@ -15,7 +15,7 @@ config:
   terminate_when_unhealthy: false
   actions: stochastic
 learner:
-  policy_file: /work/exp/runs/walker_airl_s0/policy.bin
+  policy_file: runs/walker_airl_s0/policy.bin
   pooled:
     episodes: 5
     return_mean: -81.27494691

@@ -1,4 +1,4 @@
-# treward evaluate --reward none --policy /work/exp/runs/walker_gt_s0/policy.bin --bag /work/exp/walker2d_demo.bag
+# treward evaluate --reward none --policy runs/walker_gt_s0/policy.bin --bag walker2d_demo.bag
 # treward evaluate: learned reward + policy (see include/treward/learn/evaluate.h)
 task: walker2d
 reward_expression: none (SAC on the task's ground-truth reward)
@@ -15,7 +15,7 @@ config:
   terminate_when_unhealthy: false
   actions: stochastic
 learner:
-  policy_file: /work/exp/runs/walker_gt_s0/policy.bin
+  policy_file: runs/walker_gt_s0/policy.bin
   pooled:
     episodes: 5
     return_mean: 3038.804372

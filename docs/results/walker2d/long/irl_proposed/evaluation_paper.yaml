@@ -1,4 +1,4 @@
-# treward evaluate --reward /work/exp/runs/walker2d_1m_s0/reward.yaml --policy /work/exp/runs/walker2d_1m_s0/policy.bin --bag /work/exp/walker2d_demo.bag
+# treward evaluate --reward runs/walker2d_1m_s0/reward.yaml --policy runs/walker2d_1m_s0/policy.bin --bag walker2d_demo.bag
 # treward evaluate: learned reward + policy (see include/treward/learn/evaluate.h)
 task: walker2d
 reward_expression: 224.7*rootx_vel + 4.514*rootz_vel - 2.802*rooty_vel + 73.3*rootx_vel*rootz_vel - 5.715*rootx_vel*rooty_vel + 130.5*rootz_vel*rooty_vel + 717.1*rootx_vel*rootz_vel*rooty_vel - 11.88*foot_left_joint - 187.4*foot_left_joint*rootx_vel + 141.8*rootz - 2.889*thigh_joint_vel + 6.438*foot_left_joint_vel - 6.229*rootz*thigh_joint_vel + 18.67*rootz*foot_left_joint_vel - 23.08*thigh_joint_vel*foot_left_joint_vel - 64.16*rootz*thigh_joint_vel*foot_left_joint_vel
@@ -15,7 +15,7 @@ config:
   terminate_when_unhealthy: false
   actions: stochastic
 learner:
-  policy_file: /work/exp/runs/walker2d_1m_s0/policy.bin
+  policy_file: runs/walker2d_1m_s0/policy.bin
   pooled:
     episodes: 5
     return_mean: 2782.000183

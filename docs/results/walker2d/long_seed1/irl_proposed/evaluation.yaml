@@ -1,4 +1,4 @@
-# treward evaluate --reward /work/exp/runs/walker_long_s1/reward.yaml --policy /work/exp/runs/walker_long_s1/policy.bin --bag /work/exp/walker2d_demo.bag
+# treward evaluate --reward runs/walker_long_s1/reward.yaml --policy runs/walker_long_s1/policy.bin --bag walker2d_demo.bag
 # treward evaluate: learned reward + policy (see include/treward/learn/evaluate.h)
 task: walker2d
 reward_expression: 205.1*rootx_vel + 4.188*rootz_vel - 3.462*rooty_vel + 73.99*rootx_vel*rootz_vel + 7.462*rootx_vel*rooty_vel + 134.9*rootz_vel*rooty_vel + 706.2*rootx_vel*rootz_vel*rooty_vel - 9.93*foot_left_joint - 170.7*foot_left_joint*rootx_vel + 141.8*rootz - 3.235*thigh_joint_vel + 7.665*foot_left_joint_vel - 6.26*rootz*thigh_joint_vel + 22.51*rootz*foot_left_joint_vel - 24.45*thigh_joint_vel*foot_left_joint_vel - 68.86*rootz*thigh_joint_vel*foot_left_joint_vel
@@ -15,7 +15,7 @@ config:
   terminate_when_unhealthy: true
   actions: deterministic
 learner:
-  policy_file: /work/exp/runs/walker_long_s1/policy.bin
+  policy_file: runs/walker_long_s1/policy.bin
   pooled:
     episodes: 30
     return_mean: 3148.618688

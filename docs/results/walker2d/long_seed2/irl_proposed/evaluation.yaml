@@ -1,4 +1,4 @@
-# treward evaluate --reward /work/exp/runs/walker_long_s2/reward.yaml --policy /work/exp/runs/walker_long_s2/policy.bin --bag /work/exp/walker2d_demo.bag
+# treward evaluate --reward runs/walker_long_s2/reward.yaml --policy runs/walker_long_s2/policy.bin --bag walker2d_demo.bag
 # treward evaluate: learned reward + policy (see include/treward/learn/evaluate.h)
 task: walker2d
 reward_expression: 207.4*rootx_vel + 4.302*rootz_vel - 1.701*rooty_vel + 48.04*rootx_vel*rootz_vel - 18.56*rootx_vel*rooty_vel + 109.9*rootz_vel*rooty_vel + 618.3*rootx_vel*rootz_vel*rooty_vel - 10.07*foot_left_joint - 176.9*foot_left_joint*rootx_vel + 127.2*rootz - 1.344*thigh_joint_vel + 6.873*foot_left_joint_vel - 1.715*rootz*thigh_joint_vel + 19.93*rootz*foot_left_joint_vel - 24.03*thigh_joint_vel*foot_left_joint_vel - 67.85*rootz*thigh_joint_vel*foot_left_joint_vel
@@ -15,7 +15,7 @@ config:
   terminate_when_unhealthy: true
   actions: deterministic
 learner:
-  policy_file: /work/exp/runs/walker_long_s2/policy.bin
+  policy_file: runs/walker_long_s2/policy.bin
   pooled:
     episodes: 30
     return_mean: 2502.716765

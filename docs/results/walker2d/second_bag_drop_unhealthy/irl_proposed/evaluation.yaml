@@ -1,7 +1,7 @@
 # treward evaluate --reward runs/w2_second_bag_drop_unhealthy/reward.yaml --policy runs/w2_second_bag_drop_unhealthy/policy.bin --bag bags/walker2d_seed2000.bag
 # treward evaluate: learned reward + policy (see include/treward/learn/evaluate.h)
 task: walker2d
-task_file: /work/exp/tasks/walker2d.yaml
+task_file: tasks/walker2d.yaml
 ground_truth: true
 reward_expression: 156.2*rootz + 176.3*rootx_vel + 4.611*foot_left_joint_vel + 322.6*rootz*rootx_vel + 12.73*rootz*foot_left_joint_vel + 28.28*rootx_vel*foot_left_joint_vel + 61.92*rootz*rootx_vel*foot_left_joint_vel + 475*rootx_vel^2 + 103.5*rootx_vel^2*foot_left_joint_vel + 3.93*foot_joint - 1.85*thigh_joint_vel - 0.9955*foot_joint_vel - 13.49*foot_joint*thigh_joint_vel - 18.91*foot_joint*foot_joint_vel + 4.872*thigh_joint_vel*foot_joint_vel + 71.81*foot_joint*thigh_joint_vel*foot_joint_vel
 reward_parameters: 16

@@ -1,5 +1,5 @@
 # treward reward model: R(s) = sum_k weight_k * prod_j z[index_j]^power_j, z = (clip(s, low, high) - offset) / scale
-task: /work/exp/tasks/walker2d.yaml
+task: tasks/walker2d.yaml
 revision: 75
 expression: 156.2*rootz + 176.3*rootx_vel + 4.611*foot_left_joint_vel + 322.6*rootz*rootx_vel + 12.73*rootz*foot_left_joint_vel + 28.28*rootx_vel*foot_left_joint_vel + 61.92*rootz*rootx_vel*foot_left_joint_vel + 475*rootx_vel^2 + 103.5*rootx_vel^2*foot_left_joint_vel + 3.93*foot_joint - 1.85*thigh_joint_vel - 0.9955*foot_joint_vel - 13.49*foot_joint*thigh_joint_vel - 18.91*foot_joint*foot_joint_vel + 4.872*thigh_joint_vel*foot_joint_vel + 71.81*foot_joint*thigh_joint_vel*foot_joint_vel
 state_names: [rootz, rooty, thigh_joint, leg_joint, foot_joint, thigh_left_joint, leg_left_joint, foot_left_joint, rootx_vel, rootz_vel, rooty_vel, thigh_joint_vel, leg_joint_vel, foot_joint_vel, thigh_left_joint_vel, leg_left_joint_vel, foot_left_joint_vel]

@@ -1,5 +1,5 @@
 # treward reward model: R(s) = sum_k weight_k * prod_j z[index_j]^power_j, z = (clip(s, low, high) - offset) / scale
-task: /work/exp/tasks/walker2d.yaml
+task: tasks/walker2d.yaml
 revision: 0
 expression: 2.233*rootz + 2.866*rootx_vel + 0.1408*foot_left_joint_vel + 5.8*rootz*rootx_vel + 0.3281*rootz*foot_left_joint_vel + 0.8689*rootx_vel*foot_left_joint_vel + 1.58*rootz*rootx_vel*foot_left_joint_vel + 7.54*rootx_vel^2 + 2.617*rootx_vel^2*foot_left_joint_vel + 0.07085*foot_joint - 0.05696*thigh_joint_vel - 0.02353*foot_joint_vel - 0.5755*foot_joint*thigh_joint_vel - 0.1742*foot_joint*foot_joint_vel + 0.1237*thigh_joint_vel*foot_joint_vel + 1.163*foot_joint*thigh_joint_vel*foot_joint_vel
 state_names: [rootz, rooty, thigh_joint, leg_joint, foot_joint, thigh_left_joint, leg_left_joint, foot_left_joint, rootx_vel, rootz_vel, rooty_vel, thigh_joint_vel, leg_joint_vel, foot_joint_vel, thigh_left_joint_vel, leg_left_joint_vel, foot_left_joint_vel]

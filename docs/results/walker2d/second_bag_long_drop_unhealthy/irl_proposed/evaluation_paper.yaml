@@ -1,7 +1,7 @@
 # treward evaluate --reward runs/w2_second_bag_long_drop_unhealthy/reward.yaml --policy runs/w2_second_bag_long_drop_unhealthy/policy.bin --bag bags/walker2d_seed2000.bag
 # treward evaluate: learned reward + policy (see include/treward/learn/evaluate.h)
 task: walker2d
-task_file: /work/exp/tasks/walker2d.yaml
+task_file: tasks/walker2d.yaml
 ground_truth: true
 reward_expression: 189.2*rootz + 238.3*rootx_vel + 5.467*foot_left_joint_vel + 436*rootz*rootx_vel + 14.93*rootz*foot_left_joint_vel + 36.32*rootx_vel*foot_left_joint_vel + 79.91*rootz*rootx_vel*foot_left_joint_vel + 663.6*rootx_vel^2 + 148.1*rootx_vel^2*foot_left_joint_vel + 1.708*foot_joint - 1.211*thigh_joint_vel - 0.4981*foot_joint_vel - 19.34*foot_joint*thigh_joint_vel - 27.28*foot_joint*foot_joint_vel + 0.9301*thigh_joint_vel*foot_joint_vel + 111.8*foot_joint*thigh_joint_vel*foot_joint_vel
 reward_parameters: 16

@@ -1,5 +1,5 @@
 # treward reward model: R(s) = sum_k weight_k * prod_j z[index_j]^power_j, z = (clip(s, low, high) - offset) / scale
-task: /work/exp/tasks/walker2d.yaml
+task: tasks/walker2d.yaml
 revision: 195
 expression: 189.2*rootz + 238.3*rootx_vel + 5.467*foot_left_joint_vel + 436*rootz*rootx_vel + 14.93*rootz*foot_left_joint_vel + 36.32*rootx_vel*foot_left_joint_vel + 79.91*rootz*rootx_vel*foot_left_joint_vel + 663.6*rootx_vel^2 + 148.1*rootx_vel^2*foot_left_joint_vel + 1.708*foot_joint - 1.211*thigh_joint_vel - 0.4981*foot_joint_vel - 19.34*foot_joint*thigh_joint_vel - 27.28*foot_joint*foot_joint_vel + 0.9301*thigh_joint_vel*foot_joint_vel + 111.8*foot_joint*thigh_joint_vel*foot_joint_vel
 state_names: [rootz, rooty, thigh_joint, leg_joint, foot_joint, thigh_left_joint, leg_left_joint, foot_left_joint, rootx_vel, rootz_vel, rooty_vel, thigh_joint_vel, leg_joint_vel, foot_joint_vel, thigh_left_joint_vel, leg_left_joint_vel, foot_left_joint_vel]

@@ -1,4 +1,4 @@
-# treward evaluate --reward /work/exp/runs/walker2d_bag2_s0/reward.yaml --policy /work/exp/runs/walker2d_bag2_s0/policy.bin --bag /work/exp/walker2d_seed2000.bag
+# treward evaluate --reward runs/walker2d_bag2_s0/reward.yaml --policy runs/walker2d_bag2_s0/policy.bin --bag walker2d_seed2000.bag
 # treward evaluate: learned reward + policy (see include/treward/learn/evaluate.h)
 task: walker2d
 reward_expression: 4.04*foot_joint + 169.5*rootx_vel + 0.08008*leg_joint_vel + 10.9*foot_joint*rootx_vel - 38.99*foot_joint*leg_joint_vel + 22.01*rootx_vel*leg_joint_vel - 233.9*foot_joint*rootx_vel*leg_joint_vel - 2.563*rooty_vel - 49.7*foot_joint*rooty_vel + 5.925*rootx_vel*rooty_vel - 281.4*foot_joint*rootx_vel*rooty_vel - 20.13*foot_left_joint - 151*foot_left_joint*rootx_vel + 474.2*rootx_vel^2 - 516.9*foot_left_joint*rootx_vel^2 + 958.5*rootx_vel^3
@@ -15,7 +15,7 @@ config:
   terminate_when_unhealthy: true
   actions: deterministic
 learner:
-  policy_file: /work/exp/runs/walker2d_bag2_s0/policy.bin
+  policy_file: runs/walker2d_bag2_s0/policy.bin
   pooled:
     episodes: 30
     return_mean: 261.6728203

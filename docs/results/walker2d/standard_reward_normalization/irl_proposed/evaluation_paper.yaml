@@ -1,4 +1,4 @@
-# treward evaluate --reward /work/exp/runs/norm_walker_s0/reward.yaml --policy /work/exp/runs/norm_walker_s0/policy.bin --bag /work/exp/walker2d_demo.bag
+# treward evaluate --reward runs/norm_walker_s0/reward.yaml --policy runs/norm_walker_s0/policy.bin --bag walker2d_demo.bag
 # treward evaluate: learned reward + policy (see include/treward/learn/evaluate.h)
 task: walker2d
 reward_expression: 153.3*rootx_vel + 3.601*rootz_vel - 0.8603*rooty_vel + 35.79*rootx_vel*rootz_vel + 1.746*rootx_vel*rooty_vel + 67.91*rootz_vel*rooty_vel + 395.1*rootx_vel*rootz_vel*rooty_vel - 10.06*foot_left_joint - 136.5*foot_left_joint*rootx_vel + 105.9*rootz - 0.4789*thigh_joint_vel + 3.751*foot_left_joint_vel + 0.7368*rootz*thigh_joint_vel + 10.79*rootz*foot_left_joint_vel - 12.25*thigh_joint_vel*foot_left_joint_vel - 34.74*rootz*thigh_joint_vel*foot_left_joint_vel
@@ -15,7 +15,7 @@ config:
   terminate_when_unhealthy: false
   actions: stochastic
 learner:
-  policy_file: /work/exp/runs/norm_walker_s0/policy.bin
+  policy_file: runs/norm_walker_s0/policy.bin
   pooled:
     episodes: 5
     return_mean: 1719.227838

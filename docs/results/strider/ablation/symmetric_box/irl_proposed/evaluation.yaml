@@ -1,7 +1,7 @@
-# treward evaluate --reward runs/strider_ne_seed0/reward.yaml --policy runs/strider_ne_seed0/policy.bin --bag /work/exp/strider/strider_demo.bag
+# treward evaluate --reward runs/strider_ne_seed0/reward.yaml --policy runs/strider_ne_seed0/policy.bin --bag strider/strider_demo.bag
 # treward evaluate: learned reward + policy (see include/treward/learn/evaluate.h)
 task: strider
-task_file: /work/exp/strider/strider.yaml
+task_file: strider/strider.yaml
 ground_truth: true
 reward_expression: 58.77*back_knee_vel + 18.36*front_knee_vel - 320.2*back_knee_vel*front_knee_vel - 641.5*back_knee_vel^2 + 467.1*back_knee_vel^2*front_knee_vel + 21.59*rootz - 4.044*front_hip - 0.6656*front_hip_vel - 15.24*rootz*front_hip - 135.8*rootz*front_hip_vel + 0.9247*front_hip*front_hip_vel + 520.3*rootz*front_hip*front_hip_vel
 reward_parameters: 12
@@ -60,7 +60,7 @@ learner:
         x_velocities: [0.2985540832, 0.2558552349, 0.277181397, 0.2862145626, 0.2603003981, 0.2664630481, 0.272970916, 0.2775444636, 0.3017804756, 0.2936281068]
         lengths: [1000, 1000, 1000, 1000, 1000, 1000, 1000, 1000, 1000, 1000]
 expert_policy:
-  policy_file: /work/exp/strider/expert/policy.bin
+  policy_file: strider/expert/policy.bin
   pooled:
     episodes: 30
     return_mean: 1735.273913

@@ -1,5 +1,5 @@
 # treward reward model: R(s) = sum_k weight_k * prod_j z[index_j]^power_j, z = (clip(s, low, high) - offset) / scale
-task: /work/exp/strider/strider.yaml
+task: strider/strider.yaml
 revision: 75
 expression: 58.77*back_knee_vel + 18.36*front_knee_vel - 320.2*back_knee_vel*front_knee_vel - 641.5*back_knee_vel^2 + 467.1*back_knee_vel^2*front_knee_vel + 21.59*rootz - 4.044*front_hip - 0.6656*front_hip_vel - 15.24*rootz*front_hip - 135.8*rootz*front_hip_vel + 0.9247*front_hip*front_hip_vel + 520.3*rootz*front_hip*front_hip_vel
 state_names: [rootz, rooty, back_hip, back_knee, front_hip, front_knee, rootx_vel, rootz_vel, rooty_vel, back_hip_vel, back_knee_vel, front_hip_vel, front_knee_vel]

@@ -1,5 +1,5 @@
 # treward reward model: R(s) = sum_k weight_k * prod_j z[index_j]^power_j, z = (clip(s, low, high) - offset) / scale
-task: /work/exp/strider/strider.yaml
+task: strider/strider.yaml
 revision: 0
 expression: 14.04*back_knee_vel - 4.9*front_knee_vel + 44.6*back_knee_vel*front_knee_vel + 1.49*back_knee_vel^2 - 85.57*back_knee_vel^2*front_knee_vel + 15.29*rootz - 1.908*front_hip - 0.463*front_hip_vel - 31.78*rootz*front_hip - 40.68*rootz*front_hip_vel - 7.001*front_hip*front_hip_vel + 203.5*rootz*front_hip*front_hip_vel
 state_names: [rootz, rooty, back_hip, back_knee, front_hip, front_knee, rootx_vel, rootz_vel, rooty_vel, back_hip_vel, back_knee_vel, front_hip_vel, front_knee_vel]

@@ -1,7 +1,7 @@
-# treward evaluate --reward runs/strider_seed0/reward.yaml --policy runs/strider_seed0/policy.bin --bag /work/exp/strider/strider_demo.bag
+# treward evaluate --reward runs/strider_seed0/reward.yaml --policy runs/strider_seed0/policy.bin --bag strider/strider_demo.bag
 # treward evaluate: learned reward + policy (see include/treward/learn/evaluate.h)
 task: strider
-task_file: /work/exp/strider/strider.yaml
+task_file: strider/strider.yaml
 ground_truth: true
 reward_expression: -43.76*front_knee + 58.18*front_knee^2 - 105.4*front_knee^3 - 28.3*back_knee + 116.4*back_knee*front_knee - 140.5*back_knee*front_knee^2 + 38.6*back_knee^2 - 131.2*back_knee^2*front_knee - 19.33*back_knee^3 + 0.1627*back_hip + 4.613*back_hip^2 - 17.12*front_hip
 reward_parameters: 12
@@ -38,7 +38,7 @@ learner:
         x_velocities: [0.01714425014, 0.04948372389, 0.02434359629, 0.05329983525, 0.003705845509]
         lengths: [1000, 1000, 1000, 1000, 1000]
 expert_policy:
-  policy_file: /work/exp/strider/expert/policy.bin
+  policy_file: strider/expert/policy.bin
   pooled:
     episodes: 5
     return_mean: 1702.836908

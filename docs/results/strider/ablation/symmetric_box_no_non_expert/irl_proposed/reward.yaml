@@ -1,5 +1,5 @@
 # treward reward model: R(s) = sum_k weight_k * prod_j z[index_j]^power_j, z = (clip(s, low, high) - offset) / scale
-task: /work/exp/strider/strider.yaml
+task: strider/strider.yaml
 revision: 75
 expression: -43.76*front_knee + 58.18*front_knee^2 - 105.4*front_knee^3 - 28.3*back_knee + 116.4*back_knee*front_knee - 140.5*back_knee*front_knee^2 + 38.6*back_knee^2 - 131.2*back_knee^2*front_knee - 19.33*back_knee^3 + 0.1627*back_hip + 4.613*back_hip^2 - 17.12*front_hip
 state_names: [rootz, rooty, back_hip, back_knee, front_hip, front_knee, rootx_vel, rootz_vel, rooty_vel, back_hip_vel, back_knee_vel, front_hip_vel, front_knee_vel]

@@ -1,5 +1,5 @@
 # treward reward model: R(s) = sum_k weight_k * prod_j z[index_j]^power_j, z = (clip(s, low, high) - offset) / scale
-task: /work/exp/strider/strider.yaml
+task: strider/strider.yaml
 revision: 0
 expression: -0.7146*front_knee + 0.9458*front_knee^2 + 0.1559*front_knee^3 - 0.4215*back_knee - 0.5871*back_knee*front_knee - 0.4326*back_knee*front_knee^2 + 0.3653*back_knee^2 + 0.48*back_knee^2*front_knee - 0.2583*back_knee^3 + 0.5761*back_hip - 0.7822*back_hip^2 + 0.7084*front_hip
 state_names: [rootz, rooty, back_hip, back_knee, front_hip, front_knee, rootx_vel, rootz_vel, rooty_vel, back_hip_vel, back_knee_vel, front_hip_vel, front_knee_vel]

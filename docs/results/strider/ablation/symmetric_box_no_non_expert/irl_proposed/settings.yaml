@@ -23,7 +23,7 @@ irl.wasserstein_states: 1000
 irl.expectation: sum
 irl.expectation_gamma: 0.99
 irl.seed: 0
-task: /work/exp/strider/strider.yaml
+task: strider/strider.yaml
 sac.num_envs: 4
 sac.env_threads: 1
 sac.learning_starts: 5000
