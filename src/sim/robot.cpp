@@ -505,6 +505,32 @@ std::string resolvePackageUri(const std::string& uri) {
                               "); source the workspace's devel/setup.bash or give the model's path");
 }
 
+namespace {
+
+// The robot of the task file @p path (as io::findTaskFile() gives it), from @p parsed when the
+// caller has read it already (sim::resolveTask), else read here; kept per path for the process.
+std::shared_ptr<const RobotSpec> robotOfFile(const std::string& path, const io::TaskFile* parsed) {
+  static std::mutex mu;
+  static std::map<std::string, std::shared_ptr<const RobotSpec>> cache;
+  {
+    std::lock_guard<std::mutex> lock(mu);
+    if (auto it = cache.find(path); it != cache.end()) return it->second;
+  }
+  std::shared_ptr<const io::TaskFile> read;
+  if (!parsed) {
+    read = io::TaskFile::load(path);
+    parsed = read.get();
+  }
+  if (!parsed->hasRobot())
+    throw std::invalid_argument(path + ": no robot: section (a task file defines its robot there; "
+                                "see config/task_template.yaml and docs/robots.md)");
+  auto spec = std::make_shared<const RobotSpec>(RobotSpec::fromYaml(parsed->robot, path));
+  std::lock_guard<std::mutex> lock(mu);
+  return cache.emplace(path, spec).first->second;
+}
+
+}  // namespace
+
 ResolvedTask resolveTask(const std::string& task, const std::string& config, RobotNeed need) {
   ResolvedTask r;
   r.name = task;
@@ -521,7 +547,12 @@ ResolvedTask resolveTask(const std::string& task, const std::string& config, Rob
         r.name = name;
     }
   }
-  if (!r.name.empty() && (need == RobotNeed::Required || hasTaskFile(r.name))) r.robot = loadRobot(r.name);
+  if (!r.name.empty() && (need == RobotNeed::Required || hasTaskFile(r.name))) {
+    const std::string robot_file = io::findTaskFile(r.name);
+    // the settings' file is the robot's own file (a task name, or a config with robot:): read once
+    const bool same = !r.file.empty() && io::absolutePath(r.file) == robot_file;
+    r.robot = robotOfFile(robot_file, same ? r.settings.get() : nullptr);
+  }
   return r;
 }
 
@@ -539,20 +570,7 @@ std::string taskDisplayName(const std::string& task) {
 }
 
 std::shared_ptr<const RobotSpec> loadRobot(const std::string& task) {
-  static std::mutex mu;
-  static std::map<std::string, std::shared_ptr<const RobotSpec>> cache;
-  const std::string path = io::findTaskFile(task);
-  {
-    std::lock_guard<std::mutex> lock(mu);
-    if (auto it = cache.find(path); it != cache.end()) return it->second;
-  }
-  const std::shared_ptr<const io::TaskFile> file = io::TaskFile::load(path);
-  if (!file->hasRobot())
-    throw std::invalid_argument(path + ": no robot: section (a task file defines its robot there; "
-                                "see config/task_template.yaml and docs/robots.md)");
-  auto spec = std::make_shared<const RobotSpec>(RobotSpec::fromYaml(file->robot, path));
-  std::lock_guard<std::mutex> lock(mu);
-  return cache.emplace(path, spec).first->second;
+  return robotOfFile(io::findTaskFile(task), nullptr);
 }
 
 ModelPtr compileRobotModel(const RobotSpec& spec) {
