@@ -167,7 +167,11 @@ class BagRecordCheck(unittest.TestCase):
                                       msg], stdout=subprocess.DEVNULL)
                 time.sleep(3.0)  # rostopic starts, connects, publishes ~1-2 s
                 p.send_signal(signal.SIGINT)
-                p.wait(timeout=20)
+                try:
+                    p.wait(timeout=20)
+                except subprocess.TimeoutExpired:  # rostopic under load can miss its SIGINT: what it
+                    p.kill()                       # published is what the bag is checked for
+                    p.wait()
                 time.sleep(1.0)
 
         bag = self.record('rostopic.bag', '/rec/pub_states', publish)
