@@ -22,6 +22,9 @@ irl:
   expert_reset_prob: 0           # SAC episodes start from the task's reset only (the recipe: 0.5)
                                  # (paper: sum)
   wasserstein_states: 1000        # W1(expert, learner states) per iteration on this many states (0 = off)
+  keep: last                     # the reward and policy a run leaves: the paper's last iteration's
+                                 # (the recipe: verdict, the iteration its policy check judges best)
+  check_episodes: 0              # no per-iteration policy check (the recipe: 8 deterministic episodes)
   # seed: the IRL seed (SAC and the run's other random draws). Keep this line without a
   # comment: scripts/ablation and docs/RESULTS.md edit it with sed 's/^  seed: 0$/.../'.
   seed: 0

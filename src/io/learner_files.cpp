@@ -52,6 +52,29 @@ std::string inductionText(const InductionRecord& r) {
   return std::string(y.c_str()) + "\n";
 }
 
+std::string keptText(const KeptRecord& r) {
+  YAML::Emitter y;
+  y.SetDoublePrecision(10);
+  y << YAML::Comment("treward: the iteration this run keeps (irl.keep: verdict). Its policy and the reward it trained "
+                     "on are\npolicy.bin and reward.yaml; the last iteration's are named below");
+  y << YAML::BeginMap;
+  y << YAML::Key << "kept_iteration" << YAML::Value << r.kept_iteration;
+  y << YAML::Key << "iterations" << YAML::Value << r.iterations;
+  y << YAML::Key << "rule" << YAML::Value << r.rule;
+  y << YAML::Key << "check_episodes" << YAML::Value << r.episodes;
+  y << YAML::Key << "verdict" << YAML::Value << (r.does ? "does" : "does_not");
+  y << YAML::Key << "summary" << YAML::Value << r.verdict;
+  y << YAML::Key << "length_ratio" << YAML::Value << r.length_ratio;
+  y << YAML::Key << "progress_ratio" << YAML::Value << r.progress_ratio;
+  y << YAML::Key << "wasserstein" << YAML::Value << r.wasserstein;
+  y << YAML::Key << "policy" << YAML::Value << r.policy;
+  y << YAML::Key << "reward" << YAML::Value << r.reward;
+  y << YAML::Key << "last_policy" << YAML::Value << r.last_policy;
+  y << YAML::Key << "last_reward" << YAML::Value << r.last_reward;
+  y << YAML::EndMap;
+  return std::string(y.c_str()) + "\n";
+}
+
 std::string discriminatorSummaryText(const DiscriminatorSummary& d) {
   YAML::Emitter y;
   y.SetDoublePrecision(10);

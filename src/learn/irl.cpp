@@ -37,6 +37,8 @@ const core::EnumNames<IrlUpdate> kIrlUpdateNames{"IRL update",
                                                   {"sgd", IrlUpdate::GradientAscent}}};
 }  // namespace
 
+const core::EnumNames<KeepRule> kKeepRuleNames{"keep rule", {{"last", KeepRule::Last}, {"verdict", KeepRule::Verdict}}};
+
 const core::EnumNames<core::InductionGap> kInductionGapNames{
     "induction gap",
     {{"expert_std", core::InductionGap::ExpertStd},
@@ -75,6 +77,8 @@ const io::config::FieldTable<RunConfig>& irlFields() {
         .number("irl.grad_clip", [](C& c) -> double& { return c.grad_clip; }, 0.0, kBig)
         .integer<int>("irl.rollouts", [](C& c) -> int& { return c.rollouts; }, 1, 100000)
         .flag("irl.deterministic_rollouts", [](C& c) -> bool& { return c.deterministic_rollouts; })
+        .integer<int>("irl.check_episodes", [](C& c) -> int& { return c.check_episodes; }, 0, 100000, kAny)
+        .choice<KeepRule>("irl.keep", [](C& c) -> KeepRule& { return c.keep; }, kKeepRuleNames, kAny)
         .integer<long>("irl.sac_steps_first", [](C& c) -> long& { return c.sac_steps_first; }, 1, kSteps)
         .integer<long>("irl.sac_steps_per_iteration", [](C& c) -> long& { return c.sac_steps_per_iteration; }, 1,
                        kSteps)

@@ -15,6 +15,7 @@
 #include "treward/core/strings.h"
 #include "treward/io/files.h"
 #include "treward/io/learner_files.h"
+#include "treward/io/reward_model_file.h"
 #include "treward/learn/run_dir.h"
 
 namespace treward::learn {
@@ -27,6 +28,17 @@ std::string iterTag(int i) {
   return os.str();
 }
 
+// The kept iteration's files in the checkpoint folder (KeepRule::Verdict).
+std::string keptPolicyFile(int it) { return "kept_policy_" + iterTag(it) + ".bin"; }
+std::string keptRewardFile(int it) { return "kept_reward_" + iterTag(it) + ".yaml"; }
+
+// min(length ratio, distance ratio): how near a check that does not pass came to passing.
+double passingScore(const core::Verdict& v) {
+  double s = std::isfinite(v.length_ratio) ? v.length_ratio : -1.0;
+  if (v.travels) s = std::min(s, std::isfinite(v.progress_ratio) ? v.progress_ratio : -1.0);
+  return s;
+}
+
 // The checkpoint's history columns every learner kind has, in order.
 const std::vector<std::string>& commonColumns() {
   static const std::vector<std::string> c = {"iteration",        "learning_rate",       "grad_norm",
@@ -34,24 +46,30 @@ const std::vector<std::string>& commonColumns() {
                                              "env_steps_iteration", "env_steps_total", "wall_s_iteration",
                                              "wall_s_total",     "wasserstein",
                                              "verdict_matches",  "verdict_largest_gap", "verdict_gap_index",
-                                             "verdict_length_ratio", "verdict_progress_ratio"};
+                                             "verdict_length_ratio", "verdict_progress_ratio",
+                                             "check_matches",    "check_length_ratio",  "check_progress_ratio",
+                                             "check_wasserstein", "check_return_gt",    "kept"};
   return c;
 }
 
 // Columns a checkpoint of an earlier treward may lack (their values are then not measured).
 bool optionalColumn(const std::string& c) {
-  return c == "wasserstein" || c.rfind("verdict_", 0) == 0;
+  return c == "wasserstein" || c == "kept" || c.rfind("verdict_", 0) == 0 || c.rfind("check_", 0) == 0;
 }
 
 std::vector<double> commonValues(const IterationRecord& h) {
   const core::Verdict& v = h.verdict;
+  const PolicyCheck& c = h.check;
   const double nan = std::nan("");
   return {static_cast<double>(h.iteration), h.learning_rate, h.grad_norm, h.return_gt_mean, h.return_gt_std,
           h.x_velocity_mean, static_cast<double>(h.env_steps_iteration), static_cast<double>(h.env_steps_total),
           h.wall_s_iteration, h.wall_s_total, h.wasserstein,
           v.measured ? (v.matches ? 1.0 : 0.0) : nan, v.measured ? v.largest_gap : nan,
           v.measured ? static_cast<double>(v.largest_gap_index) : nan, v.measured ? v.length_ratio : nan,
-          v.measured && v.travels ? v.progress_ratio : nan};
+          v.measured && v.travels ? v.progress_ratio : nan,
+          c.measured ? (c.verdict.matches ? 1.0 : 0.0) : nan, c.measured ? c.verdict.length_ratio : nan,
+          c.measured && c.verdict.travels ? c.verdict.progress_ratio : nan, c.measured ? c.wasserstein : nan,
+          c.measured ? c.return_gt : nan, static_cast<double>(h.kept)};
 }
 
 }  // namespace
@@ -63,7 +81,8 @@ std::string metricsCsv(const std::vector<IterationRecord>& history, bool with_te
   os << "iteration,learning_rate,grad_norm,return_gt_mean,return_gt_std,x_velocity_mean,"
         "env_steps_iteration,env_steps_total,wall_s_iteration,wall_s_total,wasserstein,"
         "verdict,largest_gap,largest_gap_state,length_ratio,progress_ratio"
-     << (with_terms ? ",terms,induced" : "") << "\n";
+     << (with_terms ? ",terms,induced" : "") << ",check_verdict,check_length_ratio,check_progress_ratio,"
+        "check_wasserstein,check_return_gt,kept\n";
   const auto num = [](double v) { return std::isfinite(v) ? std::to_string(v) : std::string("nan"); };
   os.precision(10);
   for (const auto& h : history) {
@@ -77,13 +96,29 @@ std::string metricsCsv(const std::vector<IterationRecord>& history, bool with_te
       os << "," << h.terms << ",";
       for (std::size_t i = 0; i < h.induced.size(); ++i) os << (i ? " " : "") << h.induced[i];
     }
-    os << "\n";
+    const PolicyCheck& c = h.check;
+    os << "," << (c.measured ? c.verdict.word() : std::string("not_measured")) << "," << num(c.verdict.length_ratio)
+       << "," << num(c.verdict.travels ? c.verdict.progress_ratio : std::nan("")) << "," << num(c.wasserstein) << ","
+       << num(c.return_gt) << "," << h.kept << "\n";
   }
   return os.str();
 }
 
 std::string verdictLine(const IterationRecord& r) {
   return r.verdict.measured ? "verdict: the learner " + r.verdict.summary() : std::string();
+}
+
+bool keepInstead(const PolicyCheck& candidate, const PolicyCheck& kept) {
+  if (!candidate.measured || !candidate.verdict.measured) return false;
+  if (!kept.measured || !kept.verdict.measured) return true;
+  if (candidate.verdict.matches != kept.verdict.matches) return candidate.verdict.matches;
+  if (candidate.verdict.matches) {
+    const double inf = std::numeric_limits<double>::infinity();
+    const double a = std::isfinite(candidate.wasserstein) ? candidate.wasserstein : inf;
+    const double b = std::isfinite(kept.wasserstein) ? kept.wasserstein : inf;
+    return a <= b;
+  }
+  return passingScore(candidate.verdict) >= passingScore(kept.verdict);
 }
 
 void summariseRollouts(const std::vector<Rollout>& rolls, const RowMatrixXd& expert_states, int wasserstein_states,
@@ -248,6 +283,7 @@ IterationRecord Learner::runIteration(const LogFn& log) {
   IterationRecord rec;
   rec.iteration = it;
   begin(it, rec, log);
+  if (reward_model_) trained_on_ = *reward_model_;  // what SAC trains on in this iteration
   const double t_begin = core::secondsSince(t0);
   // a warm-started SAC's first iteration warms up; a fresh SAC per iteration gets the same steps each time
   const long steps = iteration_ == 0 && !fresh_trainer_each_iteration_ ? cfg_.sac_steps_first : cfg_.sac_steps_per_iteration;
@@ -262,14 +298,8 @@ IterationRecord Learner::runIteration(const LogFn& log) {
   const auto t_rollouts = std::chrono::steady_clock::now();
 
   // The learner's rollouts: its ground-truth return, and what the reward update compares.
-  const BatchPolicy pol = [&](const Eigen::Ref<const RowMatrixXd>& o, RowMatrixXd& a) {
-    const Eigen::Index n = o.rows();
-    RowMatrixXf of = o.cast<float>(), af(n, trainer_->actDim());
-    trainer_->sac().act(of.data(), static_cast<int>(n), af.data(), cfg_.deterministic_rollouts);
-    a = af.cast<double>();
-  };
-  const auto rolls =
-      collectRollouts(*rollout_env_, pol, cfg_.rollouts, core::streams::kIrlRollouts.derive(0, static_cast<uint64_t>(it)));
+  const auto rolls = collectRollouts(*rollout_env_, policy(cfg_.deterministic_rollouts), cfg_.rollouts,
+                                     core::streams::kIrlRollouts.derive(0, static_cast<uint64_t>(it)));
   summariseRollouts(rolls, expert_states_, cfg_.wasserstein_states, wasserstein_scale_,
                     core::streams::kIrlWasserstein.derive(cfg_.seed, static_cast<uint64_t>(it)), rec);
   if (demo_ref_.valid()) {
@@ -277,6 +307,8 @@ IterationRecord Learner::runIteration(const LogFn& log) {
     for (const auto& r : rolls) visited.push_back(&r.states);
     rec.verdict = demo_ref_.judge(visited, cfg_.train.max_episode_steps);
   }
+  checkPolicy(it, rec);
+  keep(it, rec);
   rec.wall_s_rollouts = core::secondsSince(t_rollouts);
   const auto t_end = std::chrono::steady_clock::now();
   update(it, rolls, rec, log);
@@ -294,11 +326,96 @@ IterationRecord Learner::runIteration(const LogFn& log) {
   rec.eta_s = wall_total_ / it * (cfg_.iterations - it);
   history_.push_back(rec);
   writeCheckpoint(writeOutputs(rec));
+  if (finished()) publishKept();
   return rec;
+}
+
+BatchPolicy Learner::policy(bool deterministic) {
+  return [this, deterministic](const Eigen::Ref<const RowMatrixXd>& o, RowMatrixXd& a) {
+    const Eigen::Index n = o.rows();
+    RowMatrixXf of = o.cast<float>(), af(n, trainer_->actDim());
+    trainer_->sac().act(of.data(), static_cast<int>(n), af.data(), deterministic);
+    a = af.cast<double>();
+  };
+}
+
+void Learner::checkPolicy(int it, IterationRecord& rec) {
+  if (cfg_.check_episodes <= 0 || !demo_ref_.valid()) return;
+  const auto rolls = collectRollouts(*rollout_env_, policy(/*deterministic=*/true), cfg_.check_episodes,
+                                     core::streams::kIrlCheck.derive(0, static_cast<uint64_t>(it)));
+  IterationRecord summary;
+  summariseRollouts(rolls, expert_states_, cfg_.wasserstein_states, wasserstein_scale_,
+                    core::streams::kIrlWasserstein.derive(cfg_.seed, static_cast<uint64_t>(it)), summary);
+  std::vector<const StateTrajectory*> visited;
+  for (const auto& r : rolls) visited.push_back(&r.states);
+  rec.check.measured = true;
+  rec.check.verdict = demo_ref_.judge(visited, cfg_.train.max_episode_steps);
+  rec.check.wasserstein = summary.wasserstein;
+  rec.check.return_gt = summary.return_gt_mean;
+}
+
+void Learner::keep(int it, IterationRecord& rec) {
+  // a transparent reward's run keeps (the baselines leave their last iteration)
+  if (cfg_.keep == KeepRule::Verdict && reward_model_ && keepInstead(rec.check, kept_check_)) {
+    const std::string dir = run_dir_ + "/" + run_files::kCheckpoint + "/";
+    trainer_->sac().savePolicy(dir + keptPolicyFile(it));
+    kept_reward_.reset();
+    if (trained_on_) {
+      io::saveRewardModelYaml(*trained_on_, dir + keptRewardFile(it));
+      kept_reward_ = trained_on_;
+    }
+    kept_ = it;
+    kept_check_ = rec.check;
+  }
+  rec.kept = kept_;
+}
+
+const core::RewardModel* Learner::resultRewardModel() const {
+  if (finished() && kept_ > 0 && kept_reward_) return &*kept_reward_;
+  return reward_model_;
+}
+
+core::Verdict Learner::resultVerdict() const {
+  if (finished() && kept_ > 0) return kept_check_.verdict;
+  return history_.empty() ? core::Verdict{} : history_.back().verdict;
+}
+
+std::string Learner::resultFiles() const {
+  if (!finished() || kept_ <= 0) return describe().result_files;
+  return run_dir_ + "/" + run_files::kReward + " (" + std::to_string(kept_reward_ ? kept_reward_->numTerms() : 0) +
+         " terms) and " + run_files::kPolicy + ": iteration " + std::to_string(kept_) + " of " +
+         std::to_string(iteration_) + ", kept by its policy check (" + run_files::kKept + ")";
+}
+
+void Learner::publishKept() {
+  if (kept_ <= 0 || !finished()) return;
+  const std::string dir = run_dir_ + "/" + run_files::kCheckpoint + "/";
+  io::KeptRecord k;
+  k.kept_iteration = kept_;
+  k.iterations = iteration_;
+  k.rule = "verdict: of the iterations whose policy check does what the demos do, the nearest to their states "
+           "(W1); when none does, the closest to passing";
+  k.episodes = cfg_.check_episodes;
+  k.does = kept_check_.verdict.matches;
+  k.verdict = kept_check_.verdict.summary();
+  k.length_ratio = kept_check_.verdict.length_ratio;
+  k.progress_ratio = kept_check_.verdict.travels ? kept_check_.verdict.progress_ratio : std::nan("");
+  k.wasserstein = kept_check_.wasserstein;
+  k.policy = run_files::kPolicy;
+  trainer_->sac().savePolicy(run_dir_ + "/" + run_files::kPolicyLast);  // the trainer's is the last policy
+  k.last_policy = run_files::kPolicyLast;
+  io::writeFileAtomic(run_dir_ + "/" + run_files::kPolicy, io::readFile(dir + keptPolicyFile(kept_)));
+  if (kept_reward_) {
+    io::saveRewardModelYaml(*kept_reward_, run_dir_ + "/" + run_files::kReward);
+    k.reward = run_files::kReward;
+    k.last_reward = run_files::rewardIter(iteration_);
+  }
+  io::writeFileAtomic(run_dir_ + "/" + run_files::kKept, io::keptText(k));
 }
 
 io::CheckpointFields Learner::writeOutputs(const IterationRecord& rec) {
   trainer_->sac().savePolicy(run_dir_ + "/" + run_files::kPolicy);
+  if (!finished()) std::remove((run_dir_ + "/" + run_files::kKept).c_str());  // a finished run extended
   io::writeFileAtomic(run_dir_ + "/" + run_files::kMetrics, metricsCsv(history_, term_columns_));
   // the kind's files of the run directory, and its checkpoint files
   io::CheckpointFields own = save(rec, run_dir_ + "/" + run_files::kCheckpoint, iterTag(iteration_));
@@ -323,6 +440,10 @@ void Learner::writeCheckpoint(io::CheckpointFields own) {
   const std::string tag = iterTag(iteration_);
   io::CheckpointState st;
   st.own = std::move(own);
+  if (kept_ > 0) {  // the kept iteration's files (the last history row's `kept` names them)
+    st.own.files.push_back(keptPolicyFile(kept_));
+    if (kept_reward_) st.own.files.push_back(keptRewardFile(kept_));
+  }
   st.completed_iterations = iteration_;
   st.kind = learnerKindNames().name(kind());
   st.trainer = "trainer_" + tag;
@@ -412,6 +533,19 @@ int Learner::resume() {
         if (v.largest_gap_index >= 0 && v.largest_gap_index < static_cast<int>(demo_ref_.names().size()))
           v.largest_gap_name = demo_ref_.names()[static_cast<std::size_t>(v.largest_gap_index)];
       }
+      if (row.count("check_matches") && std::isfinite(row["check_matches"])) {
+        PolicyCheck& c = rec.check;
+        c.measured = c.verdict.measured = true;
+        c.verdict.matches = row["check_matches"] > 0.5;
+        c.verdict.length_ratio = row["check_length_ratio"];
+        if (row.count("check_progress_ratio") && std::isfinite(row["check_progress_ratio"])) {
+          c.verdict.travels = true;
+          c.verdict.progress_ratio = row["check_progress_ratio"];
+        }
+        c.wasserstein = row.count("check_wasserstein") ? row["check_wasserstein"] : std::nan("");
+        c.return_gt = row.count("check_return_gt") ? row["check_return_gt"] : std::nan("");
+      }
+      if (row.count("kept") && std::isfinite(row["kept"])) rec.kept = static_cast<int>(row["kept"]);
       resumed.push_back(rec);
     }
     std::vector<std::string> files = restore(st, dir, state, resumed);
@@ -426,7 +560,23 @@ int Learner::resume() {
       if (reward_model_) pushReward();
     }
     checkpoint_trainer_ = st.trainer;
+    // the kept iteration (the last row's `kept`): its check, and its files named by the checkpoint
+    kept_ = cfg_.keep == KeepRule::Verdict && !history_.empty() ? history_.back().kept : 0;
+    if (kept_ < 0 || kept_ > done) throw std::invalid_argument("history: kept iteration " + std::to_string(kept_) +
+                                                               " outside 0.." + std::to_string(done));
+    kept_check_ = kept_ > 0 ? history_[static_cast<std::size_t>(kept_ - 1)].check : PolicyCheck{};
+    kept_reward_.reset();
+    if (kept_ > 0) {
+      const std::string policy = dir + "/" + keptPolicyFile(kept_);
+      if (!io::fileExists(policy)) throw std::invalid_argument("the kept iteration's policy " + policy + " is missing");
+      files.push_back(keptPolicyFile(kept_));
+      if (reward_model_) {
+        kept_reward_ = io::loadRewardModelYaml(dir + "/" + keptRewardFile(kept_));
+        files.push_back(keptRewardFile(kept_));
+      }
+    }
     checkpoint_files_ = std::move(files);
+    if (finished()) publishKept();  // a finished run resumed: what it leaves, once more
     return done;
   } catch (const std::invalid_argument& e) {
     throw std::runtime_error(state + ": unreadable checkpoint: " + e.what());

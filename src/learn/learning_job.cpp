@@ -98,9 +98,11 @@ LearningOutcome runLearning(const RunConfig& profile_cfg, const io::SelectionRec
     }
     outcome.finished = learner->finished();
     outcome.completed = completed;
-    if (const core::RewardModel* m = learner->rewardModel()) outcome.model = *m;
+    if (const core::RewardModel* m = learner->resultRewardModel()) outcome.model = *m;  // finished: the kept one
     outcome.result = learner->resultFiles();
     if (outcome.finished) {
+      outcome.verdict = learner->resultVerdict();  // the kept iteration's check, when one is kept
+      owner.setVerdict(outcome.verdict);
       outcome.state = "done";
       outcome.message = outcome.result;
       owner.done(completed, outcome.result);

@@ -31,7 +31,7 @@ bool run_files::isRunOutput(const std::string& name) {
   static const std::vector<std::string> fixed = {
       kReward,   kMetrics,    kFeatureExpectations, kPolicy,        kInputs,        kSettings,
       kSelection, kInduction, kStatus,              kProgress,      kCheckpoint,    kDiscriminator,
-      kDiscriminatorYaml, kDiscriminatorCsv, kRobotDescription, kDemos};
+      kDiscriminatorYaml, kDiscriminatorCsv, kRobotDescription, kDemos, kKept, kPolicyLast, kLastEvaluation};
   static const std::regex iter(R"(reward_iter_[0-9]+\.yaml)");
   return std::find(fixed.begin(), fixed.end(), name) != fixed.end() || std::regex_match(name, iter) ||
          isEvaluation(name);

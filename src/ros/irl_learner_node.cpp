@@ -354,8 +354,10 @@ void IrlLearnerNode::run(std::optional<io::SelectionRecord> sel) {
     completed_ = res.completed;
     if (res.finished) {
       finished_ = true;
-      if (irl)
+      if (irl) {
+        model_pub_.publish(modelMsg(res.model));  // what the run leaves (the kept iteration's, irl.keep)
         ROS_INFO("irl_learner: done: %s: R = %s", res.result.c_str(), res.model.expression(3).c_str());
+      }
       else
         ROS_INFO("irl_learner: done: %s (mode %s; no RewardModel: /reward is not served)", res.result.c_str(),
                  params_.mode.c_str());

@@ -44,6 +44,8 @@ inline core::RewardModel cheetahModel() {
 inline learn::RunConfig tinyConfig() {
   learn::RunConfig c;  // the paper's IRL settings (the recipe's defaults need expert states)
   c.induction.every = 0;  // the paper's: no feature induction (its tests turn it on)
+  c.keep = learn::KeepRule::Last;  // the paper's: the last iteration's reward (its tests turn the check on)
+  c.check_episodes = 0;
   c.learning_rate = 0.05;
   c.lr_decay = 0.985;
   c.deterministic_rollouts = true;

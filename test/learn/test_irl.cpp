@@ -171,6 +171,7 @@ TEST(IrlLearner, WritesRunDirectoryAndResumesAfterStop) {
   EXPECT_EQ(final_model.revision(), 2u);
   EXPECT_EQ(final_model.numTerms(), 3);
   EXPECT_NO_THROW(io::loadRewardModelYaml(dir + "/reward_iter_002.yaml"));
+  EXPECT_FALSE(io::fileExists(dir + "/kept.yaml"));  // irl.keep: last leaves the last iteration's
   // sac.threads 0 (the default: auto) is recorded as the count the run used, never as 0
   ASSERT_EQ(tinyConfig().train.sac.threads, 0);
   const YAML::Node settings = YAML::LoadFile(dir + "/settings.yaml");
@@ -215,6 +216,118 @@ TEST(IrlLearner, WritesRunDirectoryAndResumesAfterStop) {
   learn::IrlInputs other = irlInputs(cheetahModel(), Eigen::VectorXd::Constant(3, 7.0), 100.0);
   learn::IrlLearner l3(tinyConfig(), other, dir);
   EXPECT_THROW(l3.resume(), std::runtime_error);
+  std::filesystem::remove_all(dir);
+}
+
+namespace {
+learn::PolicyCheck check(bool does, double w1, double length_ratio, double progress_ratio) {
+  learn::PolicyCheck c;
+  c.measured = c.verdict.measured = true;
+  c.verdict.matches = does;
+  c.wasserstein = w1;
+  c.verdict.length_ratio = length_ratio;
+  c.verdict.travels = std::isfinite(progress_ratio);
+  c.verdict.progress_ratio = progress_ratio;
+  return c;
+}
+}  // namespace
+
+TEST(KeepRule, ACheckThatDoesBeatsOneThatDoesNotThenTheNearerToTheDemosThenTheCloserToPassing) {
+  const learn::PolicyCheck none;
+  const learn::PolicyCheck does_far = check(true, 0.5, 1.0, 1.3), does_near = check(true, 0.3, 0.9, 0.85);
+  const learn::PolicyCheck falls = check(false, 0.2, 0.3, 0.25), slow = check(false, 0.4, 1.0, 0.6);
+  EXPECT_FALSE(learn::keepInstead(none, does_far));  // nothing measured is never kept
+  EXPECT_TRUE(learn::keepInstead(falls, none));      // anything measured beats nothing
+  EXPECT_TRUE(learn::keepInstead(does_far, falls));  // does what the demos do, though farther in W1
+  EXPECT_FALSE(learn::keepInstead(falls, does_far));
+  EXPECT_TRUE(learn::keepInstead(does_near, does_far));  // both do: the nearer to the demos' states
+  EXPECT_FALSE(learn::keepInstead(does_far, does_near));  // ... though it travels farther
+  EXPECT_TRUE(learn::keepInstead(does_near, does_near));  // a tie goes to the later iteration
+  // neither does: the larger min(length ratio, distance ratio), whatever W1 says
+  EXPECT_TRUE(learn::keepInstead(slow, falls));
+  EXPECT_FALSE(learn::keepInstead(falls, slow));
+  // where the demos' base does not travel, the length alone
+  EXPECT_TRUE(learn::keepInstead(check(false, 1.0, 0.7, std::nan("")), check(false, 0.1, 0.6, std::nan(""))));
+  // a W1 that was not measured loses to one that was
+  EXPECT_TRUE(learn::keepInstead(check(true, 0.9, 1, 1), check(true, std::nan(""), 1, 1)));
+  EXPECT_FALSE(learn::keepInstead(check(true, std::nan(""), 1, 1), check(true, 0.9, 1, 1)));
+}
+
+TEST(IrlLearner, TheRunLeavesTheIterationItsPolicyCheckJudgesBestAndAResumeKeepsIt) {
+  const std::string dir = tempDir("keep");
+  RowMatrixXd demo_states = RowMatrixXd::Random(40, 17);
+  demo_states.col(8).array() += 3.0;  // the demos' base travels (rootx_vel)
+  const core::RewardModel initial = cheetahModel();
+  learn::IrlInputs in = irlInputs(initial, Eigen::VectorXd::Constant(3, 5.0), 100.0, demo_states);
+  learn::RunConfig c = tinyConfig();
+  c.iterations = 4;
+  c.keep = learn::KeepRule::Verdict;
+  c.check_episodes = 3;
+  {
+    learn::IrlLearner l(c, in, dir);
+    l.runIteration();
+    l.runIteration();
+    EXPECT_FALSE(io::fileExists(dir + "/kept.yaml"));  // only a finished run says what it keeps
+  }  // stopped after iteration 2
+  learn::IrlLearner l2(c, in, dir);
+  ASSERT_EQ(l2.resume(), 2);
+  l2.runIteration();
+  l2.runIteration();
+  ASSERT_TRUE(l2.finished());
+  // every iteration's check, and the kept iteration after it, as keepInstead() folds them
+  std::vector<learn::PolicyCheck> checks;
+  int expect_kept = 0;
+  for (const learn::IterationRecord& r : l2.history()) {
+    ASSERT_TRUE(r.check.measured) << r.iteration;
+    EXPECT_TRUE(std::isfinite(r.check.wasserstein) && r.check.wasserstein > 0) << r.iteration;
+    EXPECT_TRUE(std::isfinite(r.check.verdict.progress_ratio)) << r.iteration;
+    if (expect_kept == 0 || learn::keepInstead(r.check, checks[static_cast<std::size_t>(expect_kept - 1)]))
+      expect_kept = r.iteration;
+    checks.push_back(r.check);
+    EXPECT_EQ(r.kept, expect_kept) << r.iteration;
+  }
+  const int k = l2.keptIteration();
+  ASSERT_EQ(k, expect_kept);
+  // policy.bin is the kept policy; the last one is policy_last.bin
+  char tag[8];
+  std::snprintf(tag, sizeof tag, "%03d", k);
+  EXPECT_EQ(io::readFile(dir + "/policy.bin"), io::readFile(dir + "/checkpoint/kept_policy_" + tag + ".bin"));
+  EXPECT_TRUE(io::fileExists(dir + "/policy_last.bin"));
+  // reward.yaml is the reward SAC trained on in iteration k: the one after iteration k - 1
+  const core::RewardModel left = io::loadRewardModelYaml(dir + "/reward.yaml");
+  const Eigen::VectorXd trained_on =
+      k == 1 ? initial.weights() : io::loadRewardModelYaml(dir + "/" + learn::run_files::rewardIter(k - 1)).weights();
+  EXPECT_TRUE(left.weights().isApprox(trained_on, 1e-12)) << left.weights().transpose() << " vs " << trained_on.transpose();
+  ASSERT_NE(l2.resultRewardModel(), nullptr);
+  EXPECT_TRUE(l2.resultRewardModel()->weights().isApprox(trained_on, 1e-12));
+  const YAML::Node kept = YAML::LoadFile(dir + "/kept.yaml");
+  EXPECT_EQ(kept["kept_iteration"].as<int>(), k);
+  EXPECT_EQ(kept["iterations"].as<int>(), 4);
+  EXPECT_EQ(kept["last_reward"].as<std::string>(), "reward_iter_004.yaml");
+  EXPECT_EQ(kept["verdict"].as<std::string>(), checks[static_cast<std::size_t>(k - 1)].verdict.matches ? "does" : "does_not");
+  // the checkpoint holds the kept iteration's files and no other's
+  int kept_files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir + "/checkpoint"))
+    if (e.path().filename().string().rfind("kept_", 0) == 0) {
+      ++kept_files;
+      EXPECT_NE(e.path().filename().string().find(tag), std::string::npos) << e.path();
+    }
+  EXPECT_EQ(kept_files, 2);
+  // metrics.csv: the check's columns and the kept iteration
+  std::ifstream metrics(dir + "/metrics.csv");
+  std::string header, last;
+  std::getline(metrics, header);
+  for (std::string line; std::getline(metrics, line);) last = line;
+  EXPECT_NE(header.find(",check_verdict,check_length_ratio,check_progress_ratio,check_wasserstein,check_return_gt,kept"),
+            std::string::npos) << header;
+  EXPECT_EQ(last.substr(last.rfind(',') + 1), std::to_string(k)) << last;
+  // a finished run resumed leaves the same
+  learn::IrlLearner l3(c, in, dir);
+  ASSERT_EQ(l3.resume(), 4);
+  EXPECT_EQ(l3.keptIteration(), k);
+  EXPECT_EQ(io::readFile(dir + "/policy.bin"), io::readFile(dir + "/checkpoint/kept_policy_" + tag + ".bin"));
+  ASSERT_NE(l3.resultRewardModel(), nullptr);
+  EXPECT_TRUE(l3.resultRewardModel()->weights().isApprox(trained_on, 1e-12));
   std::filesystem::remove_all(dir);
 }
 

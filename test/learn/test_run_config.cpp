@@ -162,6 +162,37 @@ TEST(RunConfig, ProfileYamlAndErrors) {
           << f << " " << t;
 }
 
+TEST(RunConfig, TheKeepRuleAndThePolicyCheckParseAndThePaperKeepsTheLastIteration) {
+  const learn::RunConfig dflt = learn::RunConfig::fromYaml(YAML::Load("{}"), "hopper");
+  EXPECT_EQ(dflt.keep, learn::KeepRule::Verdict);  // the recipe (docs/irl.md, "The iteration a run keeps")
+  EXPECT_EQ(dflt.check_episodes, 8);
+  const learn::RunConfig last = learn::RunConfig::fromYaml(YAML::Load("irl: {keep: last, check_episodes: 0}"), "hopper");
+  EXPECT_EQ(last.keep, learn::KeepRule::Last);
+  EXPECT_EQ(last.check_episodes, 0);
+  const auto settings = dflt.settings();
+  const auto has = [&](const std::string& key, const std::string& value) {
+    return std::find(settings.begin(), settings.end(), std::make_pair(key, value)) != settings.end();
+  };
+  EXPECT_TRUE(has("irl.keep", "verdict"));
+  EXPECT_TRUE(has("irl.check_episodes", "8"));
+  for (const char* bad : {"irl: {keep: best}", "irl: {check_episodes: -1}"}) {
+    try {
+      learn::RunConfig::fromYaml(YAML::Load(bad), "hopper");
+      ADD_FAILURE() << bad << " was accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(std::string(bad).find("keep") != std::string::npos ? "irl.keep" : "irl.check_episodes"),
+                std::string::npos) << e.what();
+    }
+  }
+  // a run made before the rule resumes under either: the keys may change on resume
+  EXPECT_EQ(learn::RunConfig::resumeConflict("irl.keep", "verdict", "last"), "");
+  EXPECT_EQ(learn::RunConfig::resumeConflict("irl.check_episodes", "8", "0"), "");
+  const std::string root = std::string(TREWARD_TEST_DIR) + "/../config/";
+  const learn::RunConfig paper = learn::RunConfig::fromFile(root + "profiles/paper.yaml", "hopper");
+  EXPECT_EQ(paper.keep, learn::KeepRule::Last);
+  EXPECT_EQ(paper.check_episodes, 0);
+}
+
 TEST(RunConfig, NewLeversParseAndValidate) {
   const YAML::Node p = YAML::Load(
       "irl: {precondition: true, weight_bound: 3, expert_reset_prob: 0.5, sac_reset_every: 10, "

@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """End-to-end rostest of learn.launch's node graph on a tiny budget.
 
-Checks that the learner publishes RewardModels with k finite terms (revision = iteration), that
-/reward answers a State with the served model, that amend_weights works on the learned model, and
+Checks that the learner publishes RewardModels with k finite terms (revision = iteration) and
+last the reward of the iteration it keeps (kept.yaml, reward.yaml), that /reward answers a State
+with the served model, that amend_weights works on the learned model, and
 that the run directory holds reloadable per-iteration rewards and metrics (with the Wasserstein
 column), that `treward evaluate` measures the run directory, `treward train-policy` trains on the
 learned reward and scripts/plot_results.py renders its three plots.
@@ -63,6 +64,27 @@ class LearnEndToEnd(unittest.TestCase):
         for t in model.terms:
             self.assertTrue(math.isfinite(t.weight))
             self.assertTrue(all(p >= 1 for p in t.power))
+
+        # what the run leaves (irl.keep: verdict, the default): the reward SAC trained on in the
+        # iteration whose policy check the verdict judged best (kept.yaml), in reward.yaml, and
+        # published last
+        kept_file = os.path.join(self.out, 'kept.yaml')
+        self.wait_for(lambda: os.path.exists(kept_file), 60, 'kept.yaml')
+        with open(kept_file) as f:
+            kept = yaml.safe_load(f)
+        k = kept['kept_iteration']
+        self.assertTrue(1 <= k <= self.iterations, kept)
+        self.assertEqual(kept['last_reward'], 'reward_iter_%03d.yaml' % self.iterations, kept)
+        with open(os.path.join(self.out, 'reward.yaml')) as f:
+            left = yaml.safe_load(f)
+        self.assertEqual(left['revision'], k - 1, left)  # trained on in iteration k: the reward after k - 1
+        if k > 1:
+            with open(os.path.join(self.out, 'reward_iter_%03d.yaml' % (k - 1))) as f:
+                self.assertEqual([t['weight'] for t in yaml.safe_load(f)['terms']], [t['weight'] for t in left['terms']])
+        self.wait_for(lambda: self.models[-1].revision == k - 1, 30, 'the kept RewardModel published last')
+        with self.lock:
+            model = self.models[-1]
+        self.assertEqual([t.weight for t in model.terms], [t['weight'] for t in left['terms']])
 
         rospy.wait_for_service('reward_server/get_reward_model', timeout=30)
         get = rospy.ServiceProxy('reward_server/get_reward_model', GetRewardModel)
@@ -129,13 +151,17 @@ class LearnEndToEnd(unittest.TestCase):
         self.assertTrue(all(float(r['wasserstein']) > 0 for r in rows), rows)
         self.assertEqual(rows[-1]['verdict'], last.verdict)
         self.assertEqual(rows[-1]['largest_gap_state'], last.largest_gap_state)
+        # every iteration's policy check (deterministic actions) and the iteration kept after it
+        self.assertTrue(all(r['check_verdict'] in ('does', 'does_not') for r in rows), rows)
+        self.assertEqual(int(rows[-1]['kept']), k)
+        self.assertTrue(os.path.exists(os.path.join(self.out, 'policy_last.bin')))
         # HalfCheetah's demos travel: the distance the base covers is measured and decides
         self.assertTrue(math.isfinite(last.progress_ratio), last)
         self.assertAlmostEqual(float(rows[-1]['progress_ratio']), last.progress_ratio, places=4)
         self.assertIn("x the demos' distance per episode", last.verdict_summary)
         with open(os.path.join(self.out, 'status.yaml')) as f:
             status = yaml.safe_load(f)
-        self.assertEqual(status.get('verdict'), last.verdict, status)
+        self.assertEqual(status.get('verdict'), kept['verdict'], status)  # on what the run leaves
         self.assertTrue(os.path.exists(os.path.join(self.out, 'policy.bin')))
         self.assertTrue(os.path.exists(os.path.join(self.out, 'selection.yaml')))
 

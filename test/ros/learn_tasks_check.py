@@ -87,7 +87,10 @@ class LearnTasks(unittest.TestCase):
             selection = yaml.safe_load(f)
         self.assertEqual(reward['task'], task)
         self.assertEqual(len(reward['state_names']), dims)
-        self.assertEqual(reward['revision'], 1)
+        with open(os.path.join(run_dir, 'kept.yaml')) as f:  # irl.keep: verdict, the default
+            kept = yaml.safe_load(f)
+        self.assertEqual(kept['kept_iteration'], 1)  # the only iteration
+        self.assertEqual(reward['revision'], 0)  # the reward its policy trained on: the selection's
         self.assertEqual(selection['selection']['candidates_evaluated'], candidates)
         self.assertEqual(selection['selection']['mode'], 'proposed')
         self.assertEqual(len(reward['terms']), k)

@@ -42,6 +42,9 @@ inline constexpr SeedStream kAgentReset{"agent reset", 1, 0, 0, 7919};
 /// The learner rollouts of IRL iteration @p index that estimate mu_a (the same initial states
 /// for every IRL seed, so seeds differ in their learners, not in their test states).
 inline constexpr SeedStream kIrlRollouts{"IRL rollouts", 0, 500000ULL, 0, 1000};
+/// The deterministic-action check of IRL iteration @p index (irl.check_episodes): reset seeds
+/// of their own, apart from the rollouts' and from every evaluation's (3000000 on).
+inline constexpr SeedStream kIrlCheck{"IRL policy check", 0, 50000000ULL, 0, 1000};
 /// Random-action rollouts (treward box, baselines).
 inline constexpr SeedStream kRandomActions{"random actions", 1, 0, 0x5851F42D4C957F2DULL, 0};
 /// Sampled actions of an evaluation (one LCG step of the evaluation's seed base).

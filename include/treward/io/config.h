@@ -175,8 +175,9 @@ class FieldTable {
     return *this;
   }
   template <class E>
-  FieldTable& choice(std::string key, std::function<E&(C&)> ref, const core::EnumNames<E>& names) {
-    add(std::move(key), OnResume::fixed,
+  FieldTable& choice(std::string key, std::function<E&(C&)> ref, const core::EnumNames<E>& names,
+                     OnResume on_resume = OnResume::fixed) {
+    add(std::move(key), on_resume,
         [ref, &names](C& c, const YAML::Node& n, const std::string& at) { ref(c) = readEnum(n, at, names); },
         [ref, &names](YAML::Emitter& y, const C& c) { y << names.name(ref(const_cast<C&>(c))); },
         [ref, &names](const C& c) { return names.name(ref(const_cast<C&>(c))); });

@@ -55,4 +55,18 @@ struct DiscriminatorSummary {
 /// The text of discriminator.yaml (numbers with 10 significant digits).
 std::string discriminatorSummaryText(const DiscriminatorSummary& d);
 
+/// kept.yaml: the iteration a finished run keeps (learn::KeepRule::Verdict) and why.
+struct KeptRecord {
+  int kept_iteration = 0, iterations = 0;
+  std::string rule;              ///< the keep rule's words
+  std::string verdict;           ///< the check's verdict summary (core::Verdict::summary)
+  bool does = false;             ///< the check's verdict: does what the demos do
+  double length_ratio = 0, progress_ratio = 0, wasserstein = 0;  ///< NaN where not measured
+  int episodes = 0;              ///< the check's episodes
+  std::string policy, reward;    ///< the files that hold the kept policy and reward
+  std::string last_policy, last_reward;  ///< and the last iteration's ("" = none)
+};
+/// The text of kept.yaml (numbers with 10 significant digits).
+std::string keptText(const KeptRecord& r);
+
 }  // namespace treward::io

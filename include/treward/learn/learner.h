@@ -30,6 +30,26 @@ namespace treward::learn {
 /// Progress lines inside an iteration.
 using LogFn = std::function<void(const std::string&)>;
 
+/// @brief The policy check of an iteration (RunConfig::check_episodes): the policy's
+///        deterministic actions (what a run leaves and an evaluation scores) from reset seeds
+///        of their own (core::streams::kIrlCheck), judged by the verdict against the demos.
+struct PolicyCheck {
+  bool measured = false;
+  core::Verdict verdict;  ///< a resumed row keeps its word and its ratios, not its gaps
+  /// W1 between the expert's states and the check's (the same scale and subsample size as the
+  /// iteration's own; NaN when not measured)
+  double wasserstein = std::numeric_limits<double>::quiet_NaN();
+  double return_gt = std::numeric_limits<double>::quiet_NaN();  ///< reported, never used
+};
+
+/// @brief Whether a run keeps @p candidate's iteration instead of @p kept's (KeepRule::
+///        Verdict): a measured check beats none; one that does what the demos do beats one that
+///        does not; of two that do, the nearer to the demos' states (smaller W1; equal: the
+///        later, @p candidate); of two that do not, the closer to passing: the larger of
+///        min(length ratio, distance ratio) (the distance where the demos' base travels;
+///        equal: @p candidate). No ground truth enters.
+bool keepInstead(const PolicyCheck& candidate, const PolicyCheck& kept);
+
 /// One finished iteration (metrics.csv's row; the checkpoint's history row).
 struct IterationRecord {
   int iteration = 0;             ///< 1-based
@@ -46,6 +66,9 @@ struct IterationRecord {
   /// (core::DemoReference; not measured without expert states). A resumed row keeps its
   /// word, largest gap (with its state) and length ratio, not the list of gaps.
   core::Verdict verdict;
+  PolicyCheck check;  ///< the deterministic-action check (not measured with check_episodes 0)
+  /// The iteration the run keeps after this one (KeepRule::Verdict); 0 = the last (none kept)
+  int kept = 0;
   long env_steps_iteration = 0;
   long env_steps_total = 0;
   double wall_s_iteration = 0;
@@ -108,10 +131,20 @@ class Learner {
 
   /// The transparent reward this learner serves (IRL); nullptr for the baselines.
   const core::RewardModel* rewardModel() const { return reward_model_; }
+  /// @brief The reward the run leaves: once finished with a kept iteration (KeepRule::Verdict),
+  ///        the reward SAC trained on in that iteration (run_dir/reward.yaml then holds it);
+  ///        else rewardModel().
+  const core::RewardModel* resultRewardModel() const;
+  /// @brief The verdict on what the run leaves: once finished with a kept iteration, its policy
+  ///        check's; else the last iteration's (not measured before the first).
+  core::Verdict resultVerdict() const;
+  /// The iteration kept so far (KeepRule::Verdict); 0 = none (the last is what the run leaves).
+  int keptIteration() const { return kept_; }
   /// What the run learns, in a few words (the progress topic's expression).
   std::string rewardDescription() const { return describe().reward; }
-  /// The files a finished run leaves (for the closing line and status.yaml).
-  std::string resultFiles() const { return describe().result_files; }
+  /// The files a finished run leaves (for the closing line and status.yaml), with the kept
+  /// iteration when there is one.
+  std::string resultFiles() const;
 
   // ---- what a learner kind implements -----------------------------------------------------------
   /// @brief The lines reported after iteration @p r: a one-line summary, then the kind's own
@@ -189,12 +222,28 @@ class Learner {
   io::CheckpointFields writeOutputs(const IterationRecord& rec);
   /// The trainer's checkpoint and state.yaml (with the kind's part @p own), then the old files.
   void writeCheckpoint(io::CheckpointFields own);
+  /// The trainer's policy for collectRollouts(): its mean action, or sampled actions.
+  BatchPolicy policy(bool deterministic);
+  /// The policy check of iteration @p it into @p rec (RunConfig::check_episodes).
+  void checkPolicy(int it, IterationRecord& rec);
+  /// KeepRule::Verdict: keep iteration @p it when keepInstead() says so (its policy and the
+  /// reward it trained on into the checkpoint folder); sets rec.kept.
+  void keep(int it, IterationRecord& rec);
+  /// A finished run with a kept iteration: its policy and reward become run_dir/policy.bin and
+  /// reward.yaml (the last ones stay as policy_last.bin and the kind's reward_iter file), and
+  /// kept.yaml says which. Idempotent (a finished run that is resumed does it again).
+  void publishKept();
 
   std::unique_ptr<sim::VecEnv> rollout_env_;
   std::vector<Eigen::Index> expert_lengths_;
   core::DemoReference demo_ref_;  ///< the verdict's view of the demos (invalid without expert states)
   const core::RewardModel* reward_model_ = nullptr;
   int iteration_ = 0;
+  /// KeepRule::Verdict: the kept iteration (0 = none), its check, and the reward SAC trained on
+  /// in it (IRL); trained_on_ is the reward of the iteration in progress.
+  int kept_ = 0;
+  PolicyCheck kept_check_;
+  std::optional<core::RewardModel> kept_reward_, trained_on_;
   std::vector<IterationRecord> history_;
   double wall_total_ = 0;
   /// The trainer's and the kind's files of the last checkpoint (written or resumed): removed

@@ -54,9 +54,10 @@ struct LearningOutcome {
   std::string message;     ///< status.yaml's message
   int completed = 0;       ///< iterations done in the run directory
   int resumed_from = 0;    ///< iterations the checkpoint held (resume), else 0
-  core::RewardModel model; ///< IRL: the reward after the last completed iteration (empty otherwise)
+  core::RewardModel model; ///< IRL: the reward the run leaves (Learner::resultRewardModel(); empty otherwise)
   std::string result;      ///< the files the run leaves (Learner::resultFiles())
-  /// The ground-truth-free verdict of the last completed iteration (not measured without one
+  /// The ground-truth-free verdict of the last completed iteration; of a finished run, on what it
+  /// leaves (Learner::resultVerdict(): the kept iteration's policy check) (not measured without one
   /// or without expert states)
   core::Verdict verdict;
 };

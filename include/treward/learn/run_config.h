@@ -36,6 +36,17 @@ enum class SacRewardNormalization {
              ///< at every reward step (needs IrlInputs::expert_states)
 };
 
+/// @brief Which iteration's reward and policy an IRL run leaves when it ends (`irl.keep`).
+///        The learner oscillates from one iteration to the next (a Hopper learner's
+///        deterministic return goes 900 -> 3400 -> 900 in three iterations), so the last
+///        iteration is a draw from that oscillation, not the run's result.
+enum class KeepRule {
+  Last,    ///< the last iteration's (the paper's)
+  Verdict  ///< the iteration whose policy check (irl.check_episodes deterministic episodes) the
+           ///< verdict judges best: among the ones that do what the demos do, the nearest to the
+           ///< demos' states (W1); when none does, the one closest to passing (learn::keepInstead)
+};
+
 /// @brief Feature induction during IRL (the `induction:` section of a profile or task file;
 ///        docs/irl.md, "Feature induction"). Every `every` iterations from `start` on, while the
 ///        verdict says the learner does not do what the demos do, each candidate monomial of the
@@ -109,6 +120,12 @@ struct RunConfig {
   int rollouts = 4;             ///< N learner trajectories per iteration for mu_a (paper: 10)
   bool deterministic_rollouts = false;  ///< true: rollouts use the policy mean; false: sampled,
                                         ///< as the shipped demos were recorded
+  /// Episodes of the deterministic-action policy check after each iteration's rollouts (the
+  /// verdict on the policy a run leaves: metrics.csv's check_* columns); 0 = no check.
+  int check_episodes = 8;
+  /// What the run leaves at its end (KeepRule): `verdict` needs the check (check_episodes > 0)
+  /// and expert states; without them the last iteration is kept.
+  KeepRule keep = KeepRule::Verdict;
   long sac_steps_first = 30000;        ///< env transitions in iteration 1 (warm start)
   long sac_steps_per_iteration = 5000; ///< env transitions added per later iteration
   bool fresh_sac_each_iteration = false;  ///< authors: new SAC from scratch every iteration

@@ -9,10 +9,15 @@ namespace treward::learn {
 
 /// The file names of a run directory, in one place (docs/architecture.md, "Run directories").
 namespace run_files {
-inline constexpr const char* kReward = "reward.yaml";            ///< IRL: the current reward
+inline constexpr const char* kReward = "reward.yaml";            ///< IRL: the current reward (finished: the kept one)
 inline constexpr const char* kMetrics = "metrics.csv";           ///< one row per iteration
 inline constexpr const char* kFeatureExpectations = "feature_expectations.csv";  ///< IRL
-inline constexpr const char* kPolicy = "policy.bin";             ///< the latest SAC actor
+inline constexpr const char* kPolicy = "policy.bin";             ///< the latest SAC actor (finished: the kept one)
+/// A finished run with a kept iteration (RunConfig::keep): which, and why; the last policy.
+inline constexpr const char* kKept = "kept.yaml";
+inline constexpr const char* kPolicyLast = "policy_last.bin";
+/// The evaluation of that last policy (scripts/untuned_bags; not an evaluation*.yaml of the run's).
+inline constexpr const char* kLastEvaluation = "last_evaluation.yaml";
 inline constexpr const char* kInputs = "inputs.yaml";            ///< IRL: initial model and mu_e
 inline constexpr const char* kSettings = "settings.yaml";        ///< every setting of the run
 inline constexpr const char* kSelection = "selection.yaml";      ///< IRL: the selection
