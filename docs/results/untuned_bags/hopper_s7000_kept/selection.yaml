@@ -1,0 +1,69 @@
+# treward reward model: R(s) = sum_k weight_k * prod_j z[index_j]^power_j, z = (clip(s, low, high) - offset) / scale
+task: hopper
+revision: 0
+expression: 2.084*rootz_vel + 0.01247*foot_joint_vel + 1.614*rootz_vel*foot_joint_vel + 3.363*foot_joint_vel^2 + 6.37*rootz_vel*foot_joint_vel^2 - 0.4716*foot_joint + 14.44*rootx_vel + 0.3655*foot_joint*rootx_vel + 4.042*thigh_joint_vel - 2.091*thigh_joint_vel^2 + 2.453*thigh_joint_vel*foot_joint_vel - 28.18*thigh_joint_vel^2*foot_joint_vel
+state_names: [rootz, rooty, thigh_joint, leg_joint, foot_joint, rootx_vel, rootz_vel, rooty_vel, thigh_joint_vel, leg_joint_vel, foot_joint_vel]
+normalizer:
+  offset: [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]
+  scale: [2.4105762655735568, 0.2993426038899355, 2.3755636240206459, 1.5663010374773276, 1.4174972671275838, 7.308997341116938, 7.9839048192452946, 7.5180797475801455, 10.059865767749161, 15, 15]
+  low: [-2.4105762655735568, -0.2993426038899355, -2.3755636240206459, -1.5663010374773276, -1.4174972671275838, -7.308997341116938, -7.9839048192452946, -7.5180797475801455, -10.059865767749161, -15, -15]
+  high: [2.4105762655735568, 0.2993426038899355, 2.3755636240206459, 1.5663010374773276, 1.4174972671275838, 7.308997341116938, 7.9839048192452946, 7.5180797475801455, 10.059865767749161, 15, 15]
+terms:
+  - expr: rootz_vel
+    weight: 2.0842855635736433
+    index: [6]
+    power: [1]
+  - expr: foot_joint_vel
+    weight: 0.012467015977473704
+    index: [10]
+    power: [1]
+  - expr: rootz_vel*foot_joint_vel
+    weight: 1.614463761962287
+    index: [6, 10]
+    power: [1, 1]
+  - expr: foot_joint_vel^2
+    weight: 3.363165791614859
+    index: [10]
+    power: [2]
+  - expr: rootz_vel*foot_joint_vel^2
+    weight: 6.3696736313716595
+    index: [6, 10]
+    power: [1, 2]
+  - expr: foot_joint
+    weight: -0.47160057435595443
+    index: [4]
+    power: [1]
+  - expr: rootx_vel
+    weight: 14.440822101683025
+    index: [5]
+    power: [1]
+  - expr: foot_joint*rootx_vel
+    weight: 0.36551450756622744
+    index: [4, 5]
+    power: [1, 1]
+  - expr: thigh_joint_vel
+    weight: 4.0419236103265899
+    index: [8]
+    power: [1]
+  - expr: thigh_joint_vel^2
+    weight: -2.0908080902569934
+    index: [8]
+    power: [2]
+  - expr: thigh_joint_vel*foot_joint_vel
+    weight: 2.4525131479491535
+    index: [8, 10]
+    power: [1, 1]
+  - expr: thigh_joint_vel^2*foot_joint_vel
+    weight: -28.184752131922092
+    index: [8, 10]
+    power: [2, 1]
+selection:
+  scores: [171.30504197235896, 49.069919230392067, 727.3800254739308, 743.73375294907703, 1530.3079912633384, 1116.4938610196923, 731.4748788537986, 1469.9686058119369, 54.738196536515282, 569.68897275184509, 114.49816815500743, 1438.8783187554259]
+  expert_feature_expectations: [-3.0871825264255186, 6.365328870933749, -8.7047990546255161, 127.3053293507874, 7.6584723433095929, 78.388865511276364, 270.30786937278759, 20.338526175900096, -12.161944621500815, 22.499954057072355, 0.43538544902535975, -6.2662843418398104]
+  expert_mean_length: 825.65999999999997
+  expectation: sum
+  expectation_gamma: 0.98999999999999999
+  candidates_evaluated: 363
+  mode: proposed
+  feature_scale: [0.18247390175384851, 0.39080861988463744, 0.081134587901041402, 0.13693344139953351, 0.048036762100334911, 0.40683984006039259, 0.087573538581543361, 0.13722221214581887, 0.16445303786641588, 0.043615623510422093, 0.074933084979329143, 0.02352969515852112]
+  selection_frequency: [0.94999999999999996, 0.91000000000000003, 0.71999999999999997, 0.71999999999999997, 0.71999999999999997, 0.97999999999999998, 0.75, 0.75, 0.56999999999999995, 0.51000000000000001, 0.54000000000000004, 0.51000000000000001]
