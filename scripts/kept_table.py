@@ -15,7 +15,6 @@ last_evaluation.yaml (its kept iteration is its last, or it was not evaluated) s
 it has. The mean over the runs closes the table.
 """
 import argparse
-import csv
 import math
 import os
 import sys
@@ -24,11 +23,9 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import treward_run_dir as rd  # noqa: E402
 
 
-def number(text):
-    try:
-        return float(text)
-    except (TypeError, ValueError):
-        return float('nan')
+def number(cell):
+    """A metrics.csv cell (rd.metrics: numbers as numbers) as a float; NaN where it is not one."""
+    return float(cell) if isinstance(cell, (int, float)) else float('nan')
 
 
 def scored(path):
@@ -44,8 +41,7 @@ def read_run(d):
     if not os.path.exists(kept_path):
         return None
     kept = rd.read(d, rd.KEPT)
-    with open(os.path.join(d, rd.METRICS)) as f:
-        rows = list(csv.DictReader(f))
+    rows = rd.metrics(d)
     checks = [number(r.get('check_return_gt')) for r in rows]
     checks = [c for c in checks if math.isfinite(c)]
     k = int(kept['kept_iteration'])
@@ -100,10 +96,7 @@ def main(argv):
     text = table(runs)
     sys.stdout.write(text)
     if a.markdown:
-        tmp = a.markdown + '.tmp'
-        with open(tmp, 'w') as f:
-            f.write(text)
-        os.replace(tmp, a.markdown)
+        rd.write_text_atomic(a.markdown, text)
     return 0
 
 

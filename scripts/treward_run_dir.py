@@ -133,6 +133,14 @@ def read_csv(path, missing_ok=False):
         raise RunDirError('%s: not CSV: %s' % (path, e)) from None
 
 
+def write_text_atomic(path, text):
+    """Write @p text to @p path through a temporary file beside it and a rename."""
+    tmp = path + '.tmp'
+    with open(tmp, 'w') as f:
+        f.write(text)
+    os.replace(tmp, path)
+
+
 def metrics(run_dir, missing_ok=False):
     """metrics.csv of @p run_dir: one row per iteration (read_csv)."""
     return read_csv(os.path.join(run_dir, METRICS), missing_ok)

@@ -168,10 +168,7 @@ def main(argv):
     text = '\n'.join(out) + '\n'
     print(text, end='')
     if a.markdown:
-        tmp = a.markdown + '.tmp'
-        with open(tmp, 'w') as f:
-            f.write(text)
-        os.replace(tmp, a.markdown)
+        rd.write_text_atomic(a.markdown, text)
     return 0
 
 
