@@ -326,7 +326,7 @@ IterationRecord Learner::runIteration(const LogFn& log) {
   rec.eta_s = wall_total_ / it * (cfg_.iterations - it);
   history_.push_back(rec);
   writeCheckpoint(writeOutputs(rec));
-  if (finished()) publishKept();
+  if (finished()) publishKept(/*trainer_is_last=*/true);
   return rec;
 }
 
@@ -387,7 +387,7 @@ std::string Learner::resultFiles() const {
          std::to_string(iteration_) + ", kept by its policy check (" + run_files::kKept + ")";
 }
 
-void Learner::publishKept() {
+void Learner::publishKept(bool trainer_is_last) {
   if (kept_ <= 0 || !finished()) return;
   const std::string dir = run_dir_ + "/" + run_files::kCheckpoint + "/";
   io::KeptRecord k;
@@ -402,8 +402,11 @@ void Learner::publishKept() {
   k.progress_ratio = kept_check_.verdict.travels ? kept_check_.verdict.progress_ratio : std::nan("");
   k.wasserstein = kept_check_.wasserstein;
   k.policy = run_files::kPolicy;
-  trainer_->sac().savePolicy(run_dir_ + "/" + run_files::kPolicyLast);  // the trainer's is the last policy
-  k.last_policy = run_files::kPolicyLast;
+  // the trainer holds the last policy after an iteration and after a warm-started resume; a
+  // resumed run of a fresh SAC per iteration left policy_last.bin when it finished
+  const std::string last = run_dir_ + "/" + run_files::kPolicyLast;
+  if (trainer_is_last) trainer_->sac().savePolicy(last);
+  k.last_policy = io::fileExists(last) ? run_files::kPolicyLast : "";
   io::writeFileAtomic(run_dir_ + "/" + run_files::kPolicy, io::readFile(dir + keptPolicyFile(kept_)));
   if (kept_reward_) {
     io::saveRewardModelYaml(*kept_reward_, run_dir_ + "/" + run_files::kReward);
@@ -576,7 +579,7 @@ int Learner::resume() {
       }
     }
     checkpoint_files_ = std::move(files);
-    if (finished()) publishKept();  // a finished run resumed: what it leaves, once more
+    if (finished()) publishKept(!fresh_trainer_each_iteration_);  // a finished run resumed: what it leaves, once more
     return done;
   } catch (const std::invalid_argument& e) {
     throw std::runtime_error(state + ": unreadable checkpoint: " + e.what());

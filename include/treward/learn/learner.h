@@ -232,7 +232,9 @@ class Learner {
   /// A finished run with a kept iteration: its policy and reward become run_dir/policy.bin and
   /// reward.yaml (the last ones stay as policy_last.bin and the kind's reward_iter file), and
   /// kept.yaml says which. Idempotent (a finished run that is resumed does it again).
-  void publishKept();
+  /// @param trainer_is_last the trainer holds the last iteration's policy (policy_last.bin is
+  ///        written from it; false: a resumed run of a fresh SAC per iteration keeps the file)
+  void publishKept(bool trainer_is_last);
 
   std::unique_ptr<sim::VecEnv> rollout_env_;
   std::vector<Eigen::Index> expert_lengths_;
