@@ -283,7 +283,7 @@ IterationRecord Learner::runIteration(const LogFn& log) {
   IterationRecord rec;
   rec.iteration = it;
   begin(it, rec, log);
-  if (reward_model_) trained_on_ = *reward_model_;  // what SAC trains on in this iteration
+  if (reward_model_ && cfg_.keep == KeepRule::Verdict) trained_on_ = *reward_model_;  // what SAC trains on now
   const double t_begin = core::secondsSince(t0);
   // a warm-started SAC's first iteration warms up; a fresh SAC per iteration gets the same steps each time
   const long steps = iteration_ == 0 && !fresh_trainer_each_iteration_ ? cfg_.sac_steps_first : cfg_.sac_steps_per_iteration;
